@@ -1,0 +1,44 @@
+# rtire: real-time tyre models. Top-level build.
+# Layout: core/ (portable, pure), port/ (platform), tools/ (rtire CLI), tests/, bench/.
+cmake_minimum_required(VERSION 3.25)
+project(rtire VERSION 0.1.0 LANGUAGES CXX)
+
+option(RTIRE_BUILD_TESTS "Build the googletest suite" ON)
+option(RTIRE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(RTIRE_BUILD_TOOLS "Build the rtire command-line tool" ON)
+set(RTIRE_REAL "double" CACHE STRING "Scalar type of the core (double is the reference; float builds too)")
+set_property(CACHE RTIRE_REAL PROPERTY STRINGS double float)
+set(RTIRE_PORT "posix" CACHE STRING "Platform backend under port/")
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The one place the project's flags live. Determinism: no FMA contraction, no fast-math,
+# so GCC, Clang and aarch64 builds agree bit for bit on the same inputs.
+add_library(rtire_flags INTERFACE)
+target_compile_features(rtire_flags INTERFACE cxx_std_17)
+target_compile_options(rtire_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
+  -Wnon-virtual-dtor -Wold-style-cast -Werror
+  -ffp-contract=off -fno-fast-math -fno-associative-math)
+# Core only: no exceptions, no RTTI, Eigen may never allocate.
+add_library(rtire_core_flags INTERFACE)
+target_link_libraries(rtire_core_flags INTERFACE rtire_flags)
+target_compile_options(rtire_core_flags INTERFACE -fno-exceptions -fno-rtti -Wfloat-equal)
+
+add_subdirectory(port)
+add_subdirectory(core)
+if(RTIRE_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(RTIRE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RTIRE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark). See bench/README.md.

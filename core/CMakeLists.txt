@@ -1,0 +1,16 @@
+# rtire::core: portable and pure. No heap, no exceptions, no I/O, no mutable globals, no clock.
+add_library(rtire_core
+  src/status.cpp
+  src/tir.cpp
+  src/param_reader.cpp
+  src/model.cpp
+  src/models.cpp
+  src/models/harty.cpp
+)
+add_library(rtire::core ALIAS rtire_core)
+target_include_directories(rtire_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Eigen's config is PUBLIC so every TU (including a host simulator's) sees the same layout.
+target_link_libraries(rtire_core PUBLIC Eigen3::Eigen PRIVATE rtire_core_flags)
+target_compile_definitions(rtire_core PUBLIC EIGEN_RUNTIME_NO_MALLOC
+  $<$<STREQUAL:${RTIRE_REAL},float>:RTIRE_REAL_IS_FLOAT>)
+target_compile_features(rtire_core PUBLIC cxx_std_17)

@@ -1,0 +1,96 @@
+// rtire: the common force-law interface. Every law (Harty, linear, HSRI, Fiala, elastic
+// foundation, brush, Magic Formula) is a pure, noexcept, allocation-free function
+//     ForceOutput Evaluate(const XParams&, const SlipInput&)
+// of its parameters and the slip state. No state, no time. The runtime (tire.h) and the tools
+// reach every law through the tagged `Model` below.
+//
+// Axis system: ISO 8855 / TYDEX-W contact frame W at the contact point: x forward in the wheel
+// plane, y left, z up along the road normal. SI units throughout.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "rtire/status.h"
+#include "rtire/types.h"
+
+namespace rtire {
+
+/// Slip state at the contact point (ISO-W). Steady state: the transient slips equal the
+/// kinematic ones (use MakeSteadyState). In the runtime they come from the deflection states.
+struct SlipInput {
+  Real Fz_N = 0;           ///< vertical load, N, >= 0 (compression)
+  Real kappa = 0;          ///< longitudinal slip -V_sx/|V_x| (-): > 0 driving, -1 locked wheel
+  Real alpha_rad = 0;      ///< slip angle, rad: tan(alpha) = V_sy/|V_x|; alpha > 0 gives F_y < 0
+  Real gamma_rad = 0;      ///< inclination, rad: > 0 when the wheel top leans to -y (right)
+  Real phit_1pm = 0;       ///< turn slip, 1/m (ecosystem-notes §1.3)
+  Real vx_mps = 0;         ///< longitudinal speed of the contact point, m/s; sign = running direction
+  Real omega_radps = 0;    ///< wheel spin rate about +y_C, rad/s (> 0 forward rolling); see omega_given
+  Real p_pa = 0;           ///< inflation pressure, Pa; <= 0 means the model's nominal pressure
+  Real mu_road = 1;        ///< road friction scale (-)
+  Real kappa_t = 0;        ///< transient (lagged) longitudinal slip (-)
+  Real alpha_t_rad = 0;    ///< transient (lagged) slip angle, rad
+  Real pen_rate_mps = 0;   ///< penetration rate, m/s (> 0 compressing); for models whose moments use it
+  bool omega_given = false;  ///< omega_radps is meaningful (else the model assumes free rolling)
+};
+
+/// The kinematic slips also as the transient ones: steady-state evaluation.
+constexpr SlipInput MakeSteadyState(SlipInput in) noexcept {
+  in.kappa_t = in.kappa;
+  in.alpha_t_rad = in.alpha_rad;
+  return in;
+}
+
+/// Derived quantities a law reports beside the wrench (NaN-free; 0 where a law has no notion).
+struct ModelExtras {
+  Real Re_m = 0;              ///< effective rolling radius used for kappa, m
+  Real Rl_m = 0;              ///< loaded radius, m
+  Real rho_m = 0;             ///< vertical deflection, m
+  Real contact_length_m = 0;  ///< contact length 2a, m
+  Real contact_width_m = 0;   ///< contact width 2b, m
+  Real trail_m = 0;           ///< pneumatic trail t, m
+  Real Mzr_Nm = 0;            ///< residual aligning moment, N m
+  Real mu_x = 0;              ///< longitudinal friction coefficient in use (-)
+  Real mu_y = 0;              ///< lateral friction coefficient in use (-)
+  Real Cx_Npm = 0;            ///< longitudinal carcass stiffness, N/m
+  Real Cy_Npm = 0;            ///< lateral carcass stiffness, N/m
+  Real Cz_Npm = 0;            ///< vertical stiffness, N/m
+  Real Kxk_N = 0;             ///< longitudinal slip stiffness dF_x/dkappa at zero slip, N
+  Real Kya_Nprad = 0;         ///< cornering stiffness dF_y/dalpha at zero slip, N/rad (< 0 normal tyre)
+  Real sigma_x_m = 0;         ///< longitudinal relaxation length, m (< 1e-4: no lag)
+  Real sigma_y_m = 0;         ///< lateral relaxation length, m (< 1e-4: no lag)
+  Real kappa_sat = 0;         ///< |kappa| beyond which F_x no longer grows (runtime wind-up limit)
+  Real alpha_sat_rad = 0;     ///< |alpha| beyond which F_y no longer grows, rad
+};
+
+/// Forces and moments at the contact point, ISO-W, plus extras and health.
+struct ForceOutput {
+  Real Fx_N = 0;   ///< longitudinal force, N (> 0 forward)
+  Real Fy_N = 0;   ///< lateral force, N (> 0 left)
+  Real Fz_N = 0;   ///< vertical load, N (>= 0)
+  Real Mx_Nm = 0;  ///< overturning moment about x_W, N m
+  Real My_Nm = 0;  ///< rolling-resistance moment about y_W, N m (< 0 opposes forward rolling)
+  Real Mz_Nm = 0;  ///< aligning moment about z_W, N m
+  ModelExtras extras{};
+  Health health{};
+};
+
+/// Bounds beyond which an input is "absurd": clamped and flagged before any law sees it.
+struct InputLimits {
+  Real Fz_max_N = Real(1e6);
+  Real kappa_max = Real(100);
+  Real alpha_max_rad = Real(1.5707963267948966);  ///< pi/2: tan(alpha) beyond is meaningless
+  Real gamma_max_rad = Real(3.141592653589793);
+  Real phit_max_1pm = Real(1e3);
+  Real vx_max_mps = Real(1e3);
+  Real omega_max_radps = Real(1e4);
+  Real p_max_pa = Real(1e8);
+  Real mu_road_max = Real(10);
+  Real pen_rate_max_mps = Real(1e3);
+};
+
+/// Replaces non-finite fields by safe values (0 slips, 0 load, mu_road 1, nominal pressure) and
+/// clamps absurd ones, raising kNonFiniteInput / kInputClamped. Pure; every law calls it first.
+SlipInput SanitizeSlipInput(const SlipInput& in, const InputLimits& lim, Health& health) noexcept;
+
+}  // namespace rtire

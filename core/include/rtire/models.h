@@ -1,0 +1,63 @@
+// rtire: every force law behind one value type. `Model` is a tagged union of the laws'
+// trivially copyable parameter structs (no heap, no virtual calls), so the runtime, the rig and
+// `rtire eval` work with any law. To add a law: a Kind, a union member, a case in each function
+// of core/src/models.cpp, and its Load in LoadModel's detection.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <type_traits>
+
+#include "rtire/model.h"
+#include "rtire/models/harty.h"
+#include "rtire/param_reader.h"
+#include "rtire/tir.h"
+
+namespace rtire {
+
+enum class ModelKind : std::uint8_t {
+  kNone = 0,
+  kHarty,
+};
+
+/// Name used on the command line and in files ("harty", ...); "none" for kNone.
+const char* ModelName(ModelKind k) noexcept;
+/// Parses a model name (case-insensitive); kNone if unknown.
+ModelKind ModelFromName(std::string_view name) noexcept;
+
+struct Model {
+  ModelKind kind = ModelKind::kNone;
+  union {
+    harty::Params harty;
+  };
+  Model() noexcept : harty() {}
+};
+static_assert(std::is_trivially_copyable_v<Model>, "snapshot/replay copy models by value");
+
+/// Geometry and vertical properties the runtime needs from any law.
+struct ModelGeometry {
+  Real R0_m = 0;          ///< unloaded radius, m
+  Real width_m = 0;       ///< tread width, m
+  Real crown_radius_m = 0;  ///< toroidal crown radius, m (0: disc geometry)
+  Real Kz_Npm = 0;        ///< vertical stiffness at nominal load, N/m
+  Real Cz_Nspm = 0;       ///< vertical damping, N s/m
+  Real vx_low_mps = 1;    ///< low-speed threshold the law's file gives (VXLOW), m/s
+};
+
+/// Reads the model the file declares (or `force_kind` if not kNone). Errors name key and line.
+Status LoadModel(tir::Document& doc, Model& out, LoadError& err,
+                 ModelKind force_kind = ModelKind::kNone) noexcept;
+
+/// Detects the law from [MODEL] keys (FUNCTION_NAME, PROPERTY_FILE_FORMAT, FITTYP).
+ModelKind DetectModel(const tir::Document& doc) noexcept;
+
+/// Steady-state force law of any model, after SanitizeSlipInput.
+ForceOutput Evaluate(const Model& m, const SlipInput& in) noexcept;
+
+/// Vertical law of any model: load from penetration (m, > 0 in contact) and its rate (m/s,
+/// > 0 compressing), N, >= 0. Slip-dependent terms (MF 6.2) use `in` where the law has them.
+Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept;
+
+ModelGeometry Geometry(const Model& m) noexcept;
+
+}  // namespace rtire

@@ -1,0 +1,311 @@
+// Harty (TYR501) force law. Section letters (D, V, M, X, ...) follow ../shared/specs/harty.md §3;
+// Q-numbers are the quirks of §7. Internally the original's SAE contact frame is used (x forward,
+// y right, z down, F_Z <= 0); the ISO-W mapping is applied once at the end (§1.3).
+#include "rtire/models/harty.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rtire::harty {
+namespace {
+
+constexpr Real kDeadBandDeg = Real(1e-10);   // |a| below this: no slip-angle force (original)
+constexpr Real kClampDeg = Real(80);         // slip-angle clamp of the Fy formula, degrees
+constexpr Real kNoLagSigma_m = Real(1e-4);   // relaxation below this length: no lag
+constexpr Real kDeepSlipLo = Real(50);       // deep-slip blend STEP on |s| from 50 %...
+constexpr Real kDeepSlipHi = Real(100);      // ...to 100 %
+constexpr Real kOffGroundFz_N = Real(448);   // original's (unused) off-ground STEP end
+
+// Fortran SIGN(1, x): +1 for x > 0 or +0, -1 for x < 0 or -0.
+inline Real Sgn(Real x) noexcept { return std::copysign(Real(1), x); }
+
+// ADAMS cubic STEP weight in [0, 1] (spec §4); callers never evaluate a branch whose weight is 0.
+inline Real StepWeight(Real x, Real x0, Real x1) noexcept {
+  if (x <= x0) return Real(0);
+  if (x >= x1) return Real(1);
+  const Real xi = (x - x0) / (x1 - x0);
+  return xi * xi * (Real(3) - Real(2) * xi);
+}
+
+struct Reading {
+  const char* block;
+  const char* key;
+  tir::Dim dim;
+  bool abs;
+  Real Params::*field;
+};
+
+// The original reader's table (spec §2): dimension factor and ABS() per key, quirks included.
+constexpr Reading kReadings[] = {
+    {"DIMENSION", "UNLOADED_RADIUS", tir::dim::kLength, false, &Params::R0_m},
+    {"DIMENSION", "WIDTH", tir::dim::kLength, false, &Params::width_m},
+    {"PARAMETER", "VERTICAL_STIFFNESS", tir::dim::kForcePerLength, true, &Params::Kz_Npm},
+    {"PARAMETER", "VERTICAL_DAMPING", tir::dim::kForceTimePerLength, false, &Params::Cz_Nspm},
+    {"PARAMETER", "ROLLING_RESISTANCE", tir::dim::kNone, false, &Params::crr_m},  // Q22: raw
+    {"PARAMETER", "CMX", tir::dim::kNone, false, &Params::Cmx},
+    {"PARAMETER", "CGAMMA", tir::dim::kForcePerAngle, false, &Params::Cgamma},  // Q22: F/A
+    {"PARAMETER", "UMIN", tir::dim::kNone, false, &Params::mu_min},
+    {"PARAMETER", "UMAX", tir::dim::kNone, false, &Params::mu_max},
+    {"PARAMETER", "RELAXATION_LENGTH", tir::dim::kLength, true, &Params::sigma_m},
+    {"PARAMETER", "ALPHA_CRITICAL", tir::dim::kAngle, true, &Params::alpha_c_deg},  // degrees!
+    {"PARAMETER", "CURVATURE_FACTOR_ANGLE", tir::dim::kNone, true, &Params::Ay},
+    {"PARAMETER", "SCALE_FACTOR_LATERAL", tir::dim::kNone, true, &Params::B0},
+    {"PARAMETER", "RATED_LOAD", tir::dim::kMass, true, &Params::Fr_N},  // Q22: mass factor
+    {"PARAMETER", "SLIP_RATIO_CRITICAL", tir::dim::kNone, true, &Params::sc_pct},  // percent
+    {"PARAMETER", "CURVATURE_FACTOR_RATIO", tir::dim::kNone, true, &Params::Ax},
+    {"PARAMETER", "PNEUM_TRAILING_SCALING", tir::dim::kNone, true, &Params::tp},
+    {"PARAMETER", "PNEUMATIC_LEAD_CAMBER", tir::dim::kLength, true, &Params::lgamma_m},
+    {"PARAMETER", "LIMIT_CAMBER_ONSET_FRIC", tir::dim::kAngle, true, &Params::T},  // Q22
+};
+
+Status Reject(LoadError& err, const char* key, const char* message) noexcept {
+  err.status = Status::kInvalidParameter;
+  err.key = key;
+  err.message = message;
+  return err.status;
+}
+
+}  // namespace
+
+Status Validate(const Params& p, LoadError& err) noexcept {
+  err = LoadError{};
+  const Real fields[] = {p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm, p.crr_m, p.Cmx, p.Cgamma,
+                         p.mu_min, p.mu_max, p.sigma_m, p.alpha_c_deg, p.Ay, p.B0, p.Fr_N,
+                         p.kB_pN, p.sc_pct, p.Ax, p.tp, p.lgamma_m, p.T};
+  for (const Real v : fields)
+    if (!std::isfinite(v)) return Reject(err, "", "non-finite parameter");
+  if (!(p.R0_m > 0)) return Reject(err, "UNLOADED_RADIUS", "must be > 0");
+  if (!(p.width_m > 0)) return Reject(err, "WIDTH", "must be > 0");
+  if (!(p.Kz_Npm > 0)) return Reject(err, "VERTICAL_STIFFNESS", "must be > 0");
+  if (!(p.Cz_Nspm >= 0)) return Reject(err, "VERTICAL_DAMPING", "must be >= 0");
+  if (!(p.mu_max > 0)) return Reject(err, "UMAX", "must be > 0");
+  if (!(p.mu_min >= 0)) return Reject(err, "UMIN", "must be >= 0");
+  if (!(p.Cgamma >= 0)) return Reject(err, "CGAMMA", "must be >= 0");
+  if (!(p.sc_pct > 0)) return Reject(err, "SLIP_RATIO_CRITICAL", "must be > 0 (0/0 at zero slip, Q25)");
+  if (!(p.alpha_c_deg > 0)) return Reject(err, "ALPHA_CRITICAL", "must be > 0 (0/0 at zero slip, Q25)");
+  if (!(p.T > 0)) return Reject(err, "LIMIT_CAMBER_ONSET_FRIC", "must be > 0 (camber clip 0/0 at gamma = 0, Q9)");
+  if (!(p.T * p.Cgamma < 1))
+    return Reject(err, "LIMIT_CAMBER_ONSET_FRIC", "LIMIT_CAMBER_ONSET_FRIC * CGAMMA must be < 1 (Q9)");
+  if (!(p.B0 - p.Fr_N * p.kB_pN > 0) && !p.signed_kB)
+    return Reject(err, "SCALE_FACTOR_LATERAL", "lateral scale B must be > 0 at zero load (Q26)");
+  if (p.signed_kB && !(p.B0 + p.Fr_N * std::abs(p.kB_pN) > 0))
+    return Reject(err, "SCALE_FACTOR_LATERAL", "lateral scale B must be > 0 at zero load (Q26)");
+  return Status::kOk;
+}
+
+Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt) noexcept {
+  ParamReader r(doc);
+  Params p;
+  for (const Reading& rd : kReadings) {
+    double v = 0.0;
+    if (!r.Required(rd.block, rd.key, rd.dim, v)) break;
+    p.*rd.field = static_cast<Real>(rd.abs ? std::abs(v) : v);
+  }
+  double kB = 0.0, use_mode = 0.0;
+  if (r.ok() && r.Required("PARAMETER", "SCALE_FACTOR_DIM", tir::dim::kNone, kB)) {
+    if (kB < 0.0 && !opt.signed_kB)
+      r.Warn("PARAMETER", "SCALE_FACTOR_DIM",
+             "negative value loaded as ABS() like the original reader: B rises with load "
+             "(use the signed-kB option for the intended fall)");
+    p.kB_pN = static_cast<Real>(opt.signed_kB ? kB : std::abs(kB));
+    p.signed_kB = opt.signed_kB;
+  }
+  if (r.ok()) (void)r.Optional("MODEL", "USE_MODE", tir::dim::kNone, use_mode, 0.0);
+  p.use_mode = static_cast<std::int32_t>(std::lround(use_mode));
+  if (!r.ok()) {
+    err = r.error();
+    return err.status;
+  }
+  // [SHAPE] is passed to ROAD only in the original; rtire's disc/toroid geometry does not use it.
+  r.MarkBlockUsed("MDI_HEADER");
+  r.MarkBlockUsed("UNITS");
+  r.MarkBlockUsed("SHAPE");
+  (void)r.Lookup("MODEL", "PROPERTY_FILE_FORMAT");
+  (void)r.Lookup("MODEL", "FUNCTION_NAME");
+  r.ReportUnused();
+  if (Validate(p, err) != Status::kOk) {
+    const tir::Entry* e = doc.Find("", err.key);
+    if (e != nullptr) {
+      err.line = e->line;
+      err.key = e->key;
+    }
+    return err.status;
+  }
+  out = p;
+  err = LoadError{};
+  return Status::kOk;
+}
+
+Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
+  // (V): F_Z = min(0, -Kz*rho - Cz*rho_dot) in SAE, i.e. the load max(0, ...) in ISO.
+  const Real load = p.Kz_Npm * pen_m + p.Cz_Nspm * pen_rate_mps;
+  return load > 0 ? load : Real(0);
+}
+
+Real RawFriction(const Params& p, Real kappa_t, Real alpha_t_rad, Real mu_road) noexcept {
+  const Real ta = std::tan(-alpha_t_rad);  // SAE angle; squared below, so the sign is moot
+  return mu_road * (p.mu_max + (p.mu_min - p.mu_max) * std::sqrt(kappa_t * kappa_t + ta * ta));
+}
+
+LagRates LaggedSlipRates(const Params& p, const SlipInput& in) noexcept {
+  LagRates r;
+  if (p.sigma_m < kNoLagSigma_m) return r;
+  const Real gain = std::abs(in.vx_mps) / p.sigma_m;
+  r.dkappa_t_ps = gain * (in.kappa - in.kappa_t);
+  r.dalpha_t_radps = gain * (in.alpha_rad - in.alpha_t_rad);
+  return r;
+}
+
+namespace {
+
+// (C) Camber force, SAE F_Y gamma part, for mu > 0 and F_Z < 0 (caller guarantees).
+// Clip branch in the reduced form of the spec: sgn(g)|F_Z| mu [(1-T) Cg E + T^2/((1-T)E + T)],
+// identical to the original's A_INT/B_INT/C_INT expression for mu > 0 and free of its 0/0 (Q2).
+Real CamberForce(const Params& p, Real FZ, Real mu, Real gamma) noexcept {
+  if (!(p.Cgamma > 0)) return Real(0);
+  const Real gamma_c = std::atan(p.T * mu / p.Cgamma);
+  const Real abs_g = std::abs(gamma);
+  if (abs_g < gamma_c) return -FZ * p.Cgamma * std::tan(gamma);
+  const Real cos_c = std::cos(gamma_c);
+  const Real A = Real(1) / ((Real(1) - p.T * p.Cgamma) * cos_c * cos_c);
+  const Real E = -std::expm1(-A * (abs_g - gamma_c));
+  const Real one_m_T = Real(1) - p.T;
+  return Sgn(gamma) * std::abs(FZ) * mu *
+         (one_m_T * p.Cgamma * E + p.T * p.T / (one_m_T * E + p.T));
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+  ForceOutput out;
+  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+  const Real d = in.vx_mps >= 0 ? Real(1) : Real(-1);  // Q21: exactly 0 (and -0) is forward
+
+  // Inputs in the original's SAE frame.
+  const Real FZ = -in.Fz_N;                           // <= 0
+  const Real kappa = in.kappa;                        // unlagged
+  const bool lag = p.sigma_m >= kNoLagSigma_m;        // (D)
+  const Real kappa_L = lag ? in.kappa_t : kappa;
+  const Real alpha_L = lag ? -in.alpha_t_rad : -in.alpha_rad;  // SAE slip angle, lagged
+  const Real gamma = in.gamma_rad;                    // same in SAE and ISO
+  const Real absFZ = std::abs(FZ);
+
+  // (M) friction; rtire floors it at zero (Q1/Q2: the original changes sign and runs away).
+  const Real ta_L = std::tan(alpha_L);
+  Real mu = in.mu_road * (p.mu_max + (p.mu_min - p.mu_max) * std::sqrt(kappa_L * kappa_L + ta_L * ta_L));
+  if (!(mu > 0)) {
+    if (mu < 0) out.health.Raise(Health::kFrictionFloored);
+    mu = 0;
+  }
+
+  // (B) lateral scale, floored only in the signed-kB option (Q26).
+  Real B = p.B0 + (absFZ - p.Fr_N) * p.kB_pN;
+  if (B < p.B_min) B = p.B_min;
+
+  // (A) degrees and clamp.
+  const Real a = std::clamp(alpha_L * kDegPerRad, -kClampDeg, kClampDeg);
+  const Real abs_a = std::abs(a);
+
+  Real FX = 0, FY = 0, FYs = 0, FYg = 0, TZt = 0;
+  const bool grip = mu > 0 && absFZ > 0;  // Q2/Q3: no friction or no load -> no horizontal force
+  if (grip) {
+    // (X) longitudinal force on the unlagged slip in percent.
+    const Real s = Real(100) * kappa;
+    const Real abs_s = std::abs(s);
+    const Real shape_x = abs_s <= p.sc_pct ? -std::expm1(-p.Ax * abs_s / p.sc_pct)
+                                           : -std::expm1(-p.Ax);
+    FX = Sgn(s) * mu * absFZ * shape_x;
+
+    // (Y) lateral force from slip angle and (L, Z) the trail moment.
+    if (abs_a > kDeadBandDeg) {
+      const bool rising = abs_a <= p.alpha_c_deg;
+      const Real shape_y = rising ? -std::expm1(-p.Ay * abs_a / p.alpha_c_deg) : -std::expm1(-p.Ay);
+      FYs = Sgn(a) * mu * B * FZ * shape_y;
+      if (rising) {
+        // Q10: deflection clamped to [0, R0], so the length never turns NaN or shrinks.
+        const Real defl = std::min(absFZ / p.Kz_Npm, p.R0_m);
+        const Real r = p.R0_m - defl;
+        const Real L = Real(2) * std::sqrt(p.R0_m * p.R0_m - r * r);
+        TZt = -FYs * (L / Real(6)) * (Real(1) - abs_a / p.alpha_c_deg) * p.tp;
+      }
+    }
+
+    // (C) camber force; total lateral force before truncation.
+    FYg = CamberForce(p, FZ, mu, gamma);
+    const Real FY0 = FYs + FYg;
+    FY = FY0;
+
+    // (E) friction ellipse and deep slip.
+    const Real ux = FX / (FZ * mu);
+    const Real uy = FY0 / (FZ * mu * B);
+    const Real phi = ux * ux + uy * uy;
+    if (phi > 1) {
+      out.health.Raise(Health::kSaturated);
+      const Real root = std::sqrt(phi);
+      const Real FX1 = FX / root;  // Q4: the ratio-preserving projection without dividing by F_X
+      const Real FY1 = FY0 / root;
+      const Real w = StepWeight(abs_s, kDeepSlipLo, kDeepSlipHi);
+      Real FXn = FX1, FYn = FY1;
+      if (w > 0) {  // Q5: the Coulomb branch is evaluated only where it is used (kappa != 0 here)
+        const Real tan_a = std::tan(a / kDegPerRad);
+        const Real kap = s / Real(100);
+        const Real r = std::sqrt(kap * kap + tan_a * tan_a);
+        const Real muFZ = std::abs(mu * FZ);
+        const Real FX2 = Sgn(FX) * muFZ * (std::abs(kap) / r);
+        const Real FY2 = Sgn(FY0) * muFZ * (std::abs(tan_a) / r);
+        FXn = w >= 1 ? FX2 : FX1 + (FX2 - FX1) * w;
+        FYn = w >= 1 ? FY2 : FY1 + (FY2 - FY1) * w;
+      }
+      if (std::abs(FY0) > 0) FYg = FYg * FYn / FY0;  // Q16 guard (phi > 1 implies FY0 != 0)
+      FX = FXn;
+      FY = FYn;
+    }
+  }
+
+  // (R) rolling resistance, (O) overturning moment and contact-point shift, (P) camber lead.
+  const Real TY = p.crr_m * FZ;
+  const Real half_w = p.width_m / Real(2);
+  const Real e = Real(2) * gamma * half_w * (p.Cmx - Real(1));
+  const Real e_used = std::abs(e) < half_w ? e : half_w * Sgn(e);
+  const Real TX = FZ * e_used;
+  Real TZ = TZt - FX * e_used;  // Q32: the unflipped model F_X, as the original
+  TZ = TZ + FYg * p.lgamma_m;
+
+  // Optional MSC-template fade (spec §6), off by default.
+  Real fade = 1;
+  if (p.offground_fade) fade = StepWeight(absFZ, Real(0), kOffGroundFz_N);
+
+  // §1.3 to ISO-W: F_x = d F_X, F_y = -F_Y, F_z = -F_Z, M_x = T_X, M_y = d T_Y, M_z = -T_Z.
+  out.Fx_N = fade * d * FX;
+  out.Fy_N = fade * -FY;
+  out.Fz_N = absFZ;
+  out.Mx_Nm = fade * TX;
+  out.My_Nm = fade * d * TY;
+  out.Mz_Nm = fade * -TZ;
+  if (absFZ <= 0) out.health.Raise(Health::kAirborne);
+
+  // Extras.
+  ModelExtras& x = out.extras;
+  const Real defl = std::min(absFZ / p.Kz_Npm, p.R0_m);
+  x.rho_m = defl;
+  x.Rl_m = p.R0_m - defl;
+  x.Re_m = x.Rl_m;  // Harty 2013 (ACTCLC) forms kappa with the loaded radius
+  {
+    const Real r = p.R0_m - defl;
+    x.contact_length_m = Real(2) * std::sqrt(p.R0_m * p.R0_m - r * r);
+  }
+  x.contact_width_m = p.width_m;
+  x.trail_m = std::abs(FYs) > 0 ? TZt / FYs : Real(0);
+  x.mu_x = mu;
+  x.mu_y = mu * B;
+  x.Cz_Npm = p.Kz_Npm;
+  x.Kxk_N = in.mu_road * p.mu_max * absFZ * p.Ax * Real(100) / p.sc_pct;
+  x.Kya_Nprad = -in.mu_road * p.mu_max * B * absFZ * p.Ay * kDegPerRad / p.alpha_c_deg;
+  x.sigma_x_m = p.sigma_m;
+  x.sigma_y_m = p.sigma_m;
+  x.kappa_sat = p.sc_pct / Real(100);
+  x.alpha_sat_rad = p.alpha_c_deg / kDegPerRad;
+  return out;
+}
+
+}  // namespace rtire::harty

@@ -1,0 +1,6 @@
+# rtire::port: what touches a platform (files, clocks). One backend per RTIRE_PORT.
+file(GLOB RTIRE_PORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${RTIRE_PORT}/*.cpp)
+add_library(rtire_port ${RTIRE_PORT_SOURCES})
+add_library(rtire::port ALIAS rtire_port)
+target_include_directories(rtire_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rtire_port PRIVATE rtire_flags)

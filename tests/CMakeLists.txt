@@ -1,0 +1,34 @@
+# Tests: googletest, run by ctest. Tests reading ../shared/data skip with a message when absent.
+if(RTIRE_GTEST_FROM_SOURCE)
+  # Cross builds: Debian's googletest source package, built for the target.
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  add_library(GTest::gtest ALIAS gtest)
+  add_library(GTest::gtest_main ALIAS gtest_main)
+else()
+  find_package(GTest REQUIRED)
+endif()
+include(GoogleTest)
+
+get_filename_component(RTIRE_SHARED_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+# Test-side helpers (may allocate). Flags: the project's, with exceptions (gtest needs them).
+add_library(rtire_test_support STATIC
+  support/shared_data.cpp support/csv.cpp support/tyres.cpp)
+target_include_directories(rtire_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rtire_test_support PUBLIC rtire::core rtire::port GTest::gtest rtire_flags)
+target_compile_definitions(rtire_test_support PRIVATE
+  RTIRE_SHARED_DATA_DEFAULT="${RTIRE_SHARED_DATA_DEFAULT}")
+target_compile_definitions(rtire_test_support PUBLIC
+  RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One test binary per area; alloc_guard.cpp replaces operator new in each binary that links it.
+function(rtire_add_test name)
+  add_executable(${name} ${ARGN} support/alloc_guard.cpp)
+  target_link_libraries(${name} PRIVATE rtire_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+rtire_add_test(test_harty
+  harty/test_harty_tables.cpp)

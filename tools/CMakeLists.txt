@@ -1,0 +1,1 @@
+# The rtire command-line tool.
