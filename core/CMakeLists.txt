@@ -6,6 +6,11 @@ add_library(rtire_core
   src/model.cpp
   src/models.cpp
   src/models/harty.cpp
+  src/models/linear.cpp
+  src/models/hsri.cpp
+  src/models/fiala.cpp
+  src/models/foundation.cpp
+  src/models/brush.cpp
 )
 add_library(rtire::core ALIAS rtire_core)
 target_include_directories(rtire_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

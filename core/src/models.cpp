@@ -21,12 +21,18 @@ const char* ModelName(ModelKind k) noexcept {
   switch (k) {
     case ModelKind::kNone: return "none";
     case ModelKind::kHarty: return "harty";
+    case ModelKind::kLinear: return "linear";
+    case ModelKind::kHsri: return "hsri";
+    case ModelKind::kFiala: return "fiala";
+    case ModelKind::kFoundation: return "foundation";
+    case ModelKind::kBrush: return "brush";
   }
   return "none";
 }
 
 ModelKind ModelFromName(std::string_view name) noexcept {
-  for (const ModelKind k : {ModelKind::kHarty}) {
+  for (const ModelKind k : {ModelKind::kHarty, ModelKind::kLinear, ModelKind::kHsri,
+                            ModelKind::kFiala, ModelKind::kFoundation, ModelKind::kBrush}) {
     if (tir::NameEquals(name, ModelName(k))) return k;
   }
   return ModelKind::kNone;
@@ -37,6 +43,11 @@ ModelKind DetectModel(const tir::Document& doc) noexcept {
   const std::string_view fmt = StringValue(doc, "PROPERTY_FILE_FORMAT");
   if (ContainsCi(fn, "TYR501") || ContainsCi(fn, "HARTY") || tir::NameEquals(fmt, "HARTY"))
     return ModelKind::kHarty;
+  if (tir::NameEquals(fmt, "RTIRE_LINEAR")) return ModelKind::kLinear;
+  if (tir::NameEquals(fmt, "RTIRE_HSRI")) return ModelKind::kHsri;
+  if (tir::NameEquals(fmt, "FIALA")) return ModelKind::kFiala;
+  if (tir::NameEquals(fmt, "RTIRE_FOUNDATION")) return ModelKind::kFoundation;
+  if (tir::NameEquals(fmt, "RTIRE_BRUSH")) return ModelKind::kBrush;
   return ModelKind::kNone;
 }
 
@@ -47,6 +58,11 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
   Status s = Status::kUnsupported;
   switch (kind) {
     case ModelKind::kHarty: s = harty::Load(doc, m.harty, err); break;
+    case ModelKind::kLinear: m.linear = linear::Params{}; s = linear::Load(doc, m.linear, err); break;
+    case ModelKind::kHsri: m.hsri = hsri::Params{}; s = hsri::Load(doc, m.hsri, err); break;
+    case ModelKind::kFiala: m.fiala = fiala::Params{}; s = fiala::Load(doc, m.fiala, err); break;
+    case ModelKind::kFoundation: m.foundation = foundation::Params{}; s = foundation::Load(doc, m.foundation, err); break;
+    case ModelKind::kBrush: m.brush = brush::Params{}; s = brush::Load(doc, m.brush, err); break;
     case ModelKind::kNone: {
       const tir::Entry* e = doc.Find("MODEL", "PROPERTY_FILE_FORMAT");
       err = LoadError{Status::kUnsupported, e != nullptr ? e->line : 0, "PROPERTY_FILE_FORMAT",
@@ -62,6 +78,11 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
 ForceOutput Evaluate(const Model& m, const SlipInput& in) noexcept {
   switch (m.kind) {
     case ModelKind::kHarty: return harty::Evaluate(m.harty, in);
+    case ModelKind::kLinear: return linear::Evaluate(m.linear, in);
+    case ModelKind::kHsri: return hsri::Evaluate(m.hsri, in);
+    case ModelKind::kFiala: return fiala::Evaluate(m.fiala, in);
+    case ModelKind::kFoundation: return foundation::Evaluate(m.foundation, in);
+    case ModelKind::kBrush: return brush::Evaluate(m.brush, in);
     case ModelKind::kNone: break;
   }
   ForceOutput out;
@@ -74,6 +95,11 @@ Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInpu
   if (!(pen_m > 0)) return Real(0);
   switch (m.kind) {
     case ModelKind::kHarty: return harty::VerticalForce(m.harty, pen_m, pen_rate_mps);
+    case ModelKind::kLinear: return linear::VerticalForce(m.linear, pen_m, pen_rate_mps);
+    case ModelKind::kHsri: return hsri::VerticalForce(m.hsri, pen_m, pen_rate_mps);
+    case ModelKind::kFiala: return fiala::VerticalForce(m.fiala, pen_m, pen_rate_mps);
+    case ModelKind::kFoundation: return foundation::VerticalForce(m.foundation, pen_m, pen_rate_mps);
+    case ModelKind::kBrush: return brush::VerticalForce(m.brush, pen_m, pen_rate_mps);
     case ModelKind::kNone: break;
   }
   return Real(0);
@@ -87,6 +113,36 @@ ModelGeometry Geometry(const Model& m) noexcept {
       g.width_m = m.harty.width_m;
       g.Kz_Npm = m.harty.Kz_Npm;
       g.Cz_Nspm = m.harty.Cz_Nspm;
+      break;
+    case ModelKind::kLinear:
+      g.R0_m = m.linear.R0_m;
+      g.width_m = m.linear.width_m;
+      g.Kz_Npm = m.linear.Kz_Npm;
+      g.Cz_Nspm = m.linear.Cz_Nspm;
+      break;
+    case ModelKind::kHsri:
+      g.R0_m = m.hsri.R0_m;
+      g.width_m = m.hsri.width_m;
+      g.Kz_Npm = m.hsri.c1_Npm;
+      g.Cz_Nspm = m.hsri.Cz_Nspm;
+      break;
+    case ModelKind::kFiala:
+      g.R0_m = m.fiala.R0_m;
+      g.width_m = m.fiala.width_m;
+      g.Kz_Npm = m.fiala.Kz_Npm;
+      g.Cz_Nspm = m.fiala.Cz_Nspm;
+      break;
+    case ModelKind::kFoundation:
+      g.R0_m = m.foundation.R0_m;
+      g.width_m = m.foundation.width_m;
+      g.Kz_Npm = m.foundation.Kz_Npm;
+      g.Cz_Nspm = m.foundation.Cz_Nspm;
+      break;
+    case ModelKind::kBrush:
+      g.R0_m = m.brush.R0_m;
+      g.width_m = m.brush.width_m;
+      g.Kz_Npm = m.brush.Kz_Npm;
+      g.Cz_Nspm = m.brush.Cz_Nspm;
       break;
     case ModelKind::kNone: break;
   }

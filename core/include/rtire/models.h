@@ -10,6 +10,11 @@
 
 #include "rtire/model.h"
 #include "rtire/models/harty.h"
+#include "rtire/models/brush.h"
+#include "rtire/models/fiala.h"
+#include "rtire/models/foundation.h"
+#include "rtire/models/hsri.h"
+#include "rtire/models/linear.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
 
@@ -18,6 +23,11 @@ namespace rtire {
 enum class ModelKind : std::uint8_t {
   kNone = 0,
   kHarty,
+  kLinear,
+  kHsri,
+  kFiala,
+  kFoundation,
+  kBrush,
 };
 
 /// Name used on the command line and in files ("harty", ...); "none" for kNone.
@@ -29,6 +39,11 @@ struct Model {
   ModelKind kind = ModelKind::kNone;
   union {
     harty::Params harty;
+    linear::Params linear;
+    hsri::Params hsri;
+    fiala::Params fiala;
+    foundation::Params foundation;
+    brush::Params brush;
   };
   Model() noexcept : harty() {}
 };

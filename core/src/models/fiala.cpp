@@ -1,0 +1,177 @@
+// Fiala (ADAMS) force law: see rtire/models/fiala.h and docs/models.md §3.
+#include "rtire/models/fiala.h"
+
+#include <cmath>
+
+#include "law_common.h"
+
+namespace rtire::fiala {
+namespace {
+
+constexpr laws::KeySpec<Params> kModernKeys[] = {
+    {"DIMENSION", "UNLOADED_RADIUS", tir::dim::kLength, &Params::R0_m, true, 0.0},
+    {"DIMENSION", "WIDTH", tir::dim::kLength, &Params::width_m, true, 0.0},
+    {"PARAMETER", "VERTICAL_STIFFNESS", tir::dim::kForcePerLength, &Params::Kz_Npm, true, 0.0},
+    {"PARAMETER", "VERTICAL_DAMPING", tir::dim::kForceTimePerLength, &Params::Cz_Nspm, true, 0.0},
+    {"PARAMETER", "ROLLING_RESISTANCE", tir::dim::kLength, &Params::crr_m, true, 0.0},
+    {"PARAMETER", "CSLIP", tir::dim::kForce, &Params::Cslip_N, true, 0.0},
+    {"PARAMETER", "CALPHA", tir::dim::kForcePerAngle, &Params::Calpha_Nprad, true, 0.0},
+    {"PARAMETER", "CGAMMA", tir::dim::kForcePerAngle, &Params::Cgamma_Nprad, false, 0.0},
+    {"PARAMETER", "UMIN", tir::dim::kNone, &Params::mu_min, true, 0.0},
+    {"PARAMETER", "UMAX", tir::dim::kNone, &Params::mu_max, true, 0.0},
+    {"PARAMETER", "RELAX_LENGTH_X", tir::dim::kLength, &Params::sigma_x_m, false, 0.0},
+    {"PARAMETER", "RELAX_LENGTH_Y", tir::dim::kLength, &Params::sigma_y_m, false, 0.0},
+};
+
+// The ADAMS TIRE statement's ten parameters (any block: RecurDyn and old files vary).
+constexpr laws::KeySpec<Params> kClassicKeys[] = {
+    {"", "R1", tir::dim::kLength, &Params::R0_m, true, 0.0},
+    {"", "R2", tir::dim::kLength, &Params::width_m, true, 0.0},
+    {"", "CNORMAL", tir::dim::kForcePerLength, &Params::Kz_Npm, true, 0.0},
+    {"", "CSLIP", tir::dim::kForce, &Params::Cslip_N, true, 0.0},
+    {"", "CALPHA", tir::dim::kForcePerAngle, &Params::Calpha_Nprad, true, 0.0},
+    {"", "CGAMMA", tir::dim::kForcePerAngle, &Params::Cgamma_Nprad, false, 0.0},
+    {"", "CRR", tir::dim::kLength, &Params::crr_m, true, 0.0},
+    {"", "U0", tir::dim::kNone, &Params::mu_max, true, 0.0},
+    {"", "U1", tir::dim::kNone, &Params::mu_min, true, 0.0},
+    {"", "RELAX_LENGTH_X", tir::dim::kLength, &Params::sigma_x_m, false, 0.0},
+    {"", "RELAX_LENGTH_Y", tir::dim::kLength, &Params::sigma_y_m, false, 0.0},
+};
+
+// A relaxation length this short in SI is most likely metres written in an mm file (a trap
+// seen in real parsers, ecosystem-notes §2.2): accepted, but warned about.
+constexpr Real kSuspiciousRelax_m = Real(1e-3);
+
+}  // namespace
+
+Status Validate(const Params& p, LoadError& err) noexcept {
+  err = LoadError{};
+  const Real v[] = {p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm, p.crr_m, p.Cslip_N, p.Calpha_Nprad,
+                    p.Cgamma_Nprad, p.mu_min, p.mu_max, p.sigma_x_m, p.sigma_y_m};
+  if (!laws::AllFinite(v)) return laws::Reject(err, "", "non-finite parameter");
+  const bool c = p.classic;
+  if (!(p.R0_m > 0)) return laws::Reject(err, c ? "R1" : "UNLOADED_RADIUS", "must be > 0");
+  if (!(p.width_m > 0)) return laws::Reject(err, c ? "R2" : "WIDTH", "must be > 0");
+  if (!(p.Kz_Npm > 0)) return laws::Reject(err, c ? "CNORMAL" : "VERTICAL_STIFFNESS", "must be > 0");
+  if (!(p.Cz_Nspm >= 0)) return laws::Reject(err, c ? "RDR" : "VERTICAL_DAMPING", "must be >= 0");
+  if (!(p.crr_m >= 0)) return laws::Reject(err, c ? "CRR" : "ROLLING_RESISTANCE", "must be >= 0");
+  if (!(p.Cslip_N > 0)) return laws::Reject(err, "CSLIP", "must be > 0 (S* = U F_z / (2 CSLIP))");
+  if (!(p.Calpha_Nprad > 0)) return laws::Reject(err, "CALPHA", "must be > 0 (alpha* = atan(3 U F_z / CALPHA))");
+  if (!(p.mu_max > 0)) return laws::Reject(err, c ? "U0" : "UMAX", "must be > 0");
+  if (!(p.mu_min >= 0)) return laws::Reject(err, c ? "U1" : "UMIN", "must be >= 0");
+  if (!(p.sigma_x_m >= 0)) return laws::Reject(err, "RELAX_LENGTH_X", "must be >= 0");
+  if (!(p.sigma_y_m >= 0)) return laws::Reject(err, "RELAX_LENGTH_Y", "must be >= 0");
+  return Status::kOk;
+}
+
+Status Load(tir::Document& doc, Params& out, LoadError& err) noexcept {
+  ParamReader r(doc);
+  Params p;
+  p.classic = doc.Find("", "UNLOADED_RADIUS") == nullptr && doc.Find("", "R1") != nullptr;
+  if (!p.classic) {
+    (void)laws::ReadKeys(r, kModernKeys, p);
+  } else if (laws::ReadKeys(r, kClassicKeys, p)) {
+    // RDR is a damping ratio: c_z = 2 RDR sqrt(m K_z), m the tyre mass (ADAMS lists the tyre
+    // mass among the Fiala inputs for damping; an assumption, see docs/models.md §3).
+    double rdr = 0.0, mass = 0.0;
+    if (r.Optional("", "RDR", tir::dim::kNone, rdr, 0.0) && rdr > 0.0) {
+      const tir::Entry* m = doc.Find("", "MASS") != nullptr ? doc.Find("", "MASS")
+                                                             : doc.Find("", "TIRE_MASS");
+      if (m == nullptr) {
+        r.Fail(Status::kMissingKey, doc.Find("", "RDR")->line, "MASS",
+               "RDR (damping ratio) needs the tyre mass: add MASS in [INERTIA] (kg)");
+      } else if (r.Required("", m->key, tir::dim::kMass, mass)) {
+        if (!(mass > 0.0)) r.Invalid("", m->key, "tyre mass must be > 0 for RDR");
+        p.Cz_Nspm = static_cast<Real>(2.0 * rdr * std::sqrt(mass * static_cast<double>(p.Kz_Npm)));
+      }
+    } else if (rdr < 0.0) {
+      r.Invalid("", "RDR", "must be >= 0");
+    }
+  }
+  double use_mode = 0.0;
+  if (r.ok() && r.Optional("MODEL", "USE_MODE", tir::dim::kNone, use_mode, 0.0))
+    p.use_mode = static_cast<std::int32_t>(std::lround(use_mode));
+  (void)r.Lookup("DIMENSION", "ASPECT_RATIO");  // not used in the force calculation (ADAMS)
+  if (r.ok() && p.sigma_x_m > 0 && p.sigma_x_m < kSuspiciousRelax_m)
+    r.Warn("", "RELAX_LENGTH_X", "below 1 mm after unit conversion: metres in an mm file?");
+  if (r.ok() && p.sigma_y_m > 0 && p.sigma_y_m < kSuspiciousRelax_m)
+    r.Warn("", "RELAX_LENGTH_Y", "below 1 mm after unit conversion: metres in an mm file?");
+  if (r.ok() && doc.Find("", "CGAMMA") != nullptr && std::abs(doc.Find("", "CGAMMA")->number) > 0.0)
+    r.Warn("", "CGAMMA", "read but not used: the Fiala model has no camber force");
+  return laws::FinishLoad(doc, r, p, out, err, Validate);
+}
+
+Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
+  return laws::SpringDamperLoad(p.Kz_Npm, p.Cz_Nspm, pen_m, pen_rate_mps);
+}
+
+Real Friction(const Params& p, Real kappa, Real alpha_rad, Real mu_road) noexcept {
+  const Real t = std::tan(alpha_rad);
+  const Real s = std::sqrt(kappa * kappa + t * t);
+  const Real S = s < Real(1) ? s : Real(1);
+  return mu_road * (p.mu_max - (p.mu_max - p.mu_min) * S);
+}
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+  ForceOutput out;
+  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+  const Real Fz = in.Fz_N;
+  const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
+  const Real Rl = p.R0_m - rho;
+  out.Fz_N = Fz;
+  ModelExtras& x = out.extras;
+  x.rho_m = rho;
+  x.Rl_m = Rl;
+  x.Re_m = Rl;
+  x.contact_length_m = laws::ContactLength(p.R0_m, rho);
+  x.contact_width_m = p.width_m;
+  x.Cz_Npm = p.Kz_Npm;
+  x.sigma_x_m = p.sigma_x_m;
+  x.sigma_y_m = p.sigma_y_m;
+  x.kappa_sat = Real(1);  // F_x keeps growing towards U F_z up to the locked wheel
+
+  Real U = Friction(p, in.kappa, in.alpha_rad, in.mu_road);
+  if (U < 0) {  // UMIN >= 0 is validated; mu_road >= 0 sanitised: defensive only
+    out.health.Raise(Health::kFrictionFloored);
+    U = 0;
+  }
+  const Real UFz = U * Fz;
+  x.mu_x = U;
+  x.mu_y = U;
+  x.Kxk_N = p.Cslip_N;
+  x.Kya_Nprad = -p.Calpha_Nprad;
+  x.alpha_sat_rad = std::atan(Real(3) * UFz / p.Calpha_Nprad);
+  if (!(Fz > 0)) {
+    out.health.Raise(Health::kAirborne);
+    return out;
+  }
+
+  // Longitudinal: linear up to S*, then the sliding branch (C1 at S*).
+  const Real abs_k = std::abs(in.kappa);
+  const Real S_star = UFz / (Real(2) * p.Cslip_N);
+  if (abs_k <= S_star) {
+    out.Fx_N = p.Cslip_N * in.kappa;
+  } else {  // abs_k > S_star >= 0, so abs_k > 0
+    out.Fx_N = laws::Sgn(in.kappa) * (UFz - UFz * UFz / (Real(4) * abs_k * p.Cslip_N));
+  }
+
+  // Lateral and aligning moment: the parabolic brush law with C_Falpha = CALPHA, lever WIDTH.
+  const Real abs_a = std::abs(in.alpha_rad);
+  const Real sa = laws::Sign0(in.alpha_rad);
+  if (abs_a <= x.alpha_sat_rad && UFz > 0) {
+    const Real H = Real(1) - p.Calpha_Nprad * std::abs(std::tan(in.alpha_rad)) / (Real(3) * UFz);
+    const Real H3 = H * H * H;
+    out.Fy_N = -UFz * (Real(1) - H3) * sa;
+    out.Mz_Nm = UFz * p.width_m * (Real(1) - H) * H3 * sa;
+    const Real Fy_abs = std::abs(out.Fy_N);
+    x.trail_m = Fy_abs > 0 ? std::abs(out.Mz_Nm) / Fy_abs : p.width_m / Real(3);
+  } else {
+    out.Fy_N = -UFz * sa;
+    out.Mz_Nm = 0;
+    if (UFz > 0) out.health.Raise(Health::kSaturated);
+  }
+  out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
+  return out;
+}
+
+}  // namespace rtire::fiala

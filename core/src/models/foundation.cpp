@@ -1,0 +1,139 @@
+// Elastic foundation force law: see rtire/models/foundation.h and docs/models.md §4.
+#include "rtire/models/foundation.h"
+
+#include <cmath>
+
+#include "law_common.h"
+
+namespace rtire::foundation {
+namespace {
+
+constexpr tir::Dim kForcePerArea{-2, 1, 0, 0, 0, 0};  // N/m per m of contact
+constexpr tir::Dim kPerAngle{0, 0, -1, 0, 0, 0};
+
+constexpr laws::KeySpec<Params> kKeys[] = {
+    {"DIMENSION", "UNLOADED_RADIUS", tir::dim::kLength, &Params::R0_m, true, 0.0},
+    {"DIMENSION", "WIDTH", tir::dim::kLength, &Params::width_m, true, 0.0},
+    {"VERTICAL", "VERTICAL_STIFFNESS", tir::dim::kForcePerLength, &Params::Kz_Npm, true, 0.0},
+    {"VERTICAL", "VERTICAL_DAMPING", tir::dim::kForceTimePerLength, &Params::Cz_Nspm, false, 0.0},
+    {"PARAMETER", "FOUNDATION_STIFFNESS_X", kForcePerArea, &Params::cx_Npm2, true, 0.0},
+    {"PARAMETER", "FOUNDATION_STIFFNESS_Y", kForcePerArea, &Params::cy_Npm2, true, 0.0},
+    {"PARAMETER", "FRICTION", tir::dim::kNone, &Params::mu, true, 0.0},
+    {"PARAMETER", "CAMBER_STIFFNESS_COEFF", kPerAngle, &Params::CC_prad, false, 0.0},
+    {"PARAMETER", "CONTACT_LENGTH", tir::dim::kLength, &Params::length_m, false, 0.0},
+    {"PARAMETER", "ROLLING_RESISTANCE", tir::dim::kLength, &Params::crr_m, false, 0.0},
+    {"PARAMETER", "RELAX_LENGTH_X", tir::dim::kLength, &Params::sigma_x_m, false, -1.0},
+    {"PARAMETER", "RELAX_LENGTH_Y", tir::dim::kLength, &Params::sigma_y_m, false, -1.0},
+};
+
+}  // namespace
+
+Status Validate(const Params& p, LoadError& err) noexcept {
+  err = LoadError{};
+  const Real v[] = {p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm, p.cx_Npm2, p.cy_Npm2, p.mu,
+                    p.CC_prad, p.length_m, p.crr_m, p.sigma_x_m, p.sigma_y_m};
+  if (!laws::AllFinite(v)) return laws::Reject(err, "", "non-finite parameter");
+  if (!(p.R0_m > 0)) return laws::Reject(err, "UNLOADED_RADIUS", "must be > 0");
+  if (!(p.width_m > 0)) return laws::Reject(err, "WIDTH", "must be > 0");
+  if (!(p.Kz_Npm > 0)) return laws::Reject(err, "VERTICAL_STIFFNESS", "must be > 0");
+  if (!(p.Cz_Nspm >= 0)) return laws::Reject(err, "VERTICAL_DAMPING", "must be >= 0");
+  if (!(p.cx_Npm2 > 0)) return laws::Reject(err, "FOUNDATION_STIFFNESS_X", "must be > 0");
+  if (!(p.cy_Npm2 > 0)) return laws::Reject(err, "FOUNDATION_STIFFNESS_Y", "must be > 0");
+  if (!(p.mu > 0)) return laws::Reject(err, "FRICTION", "must be > 0");
+  if (!(p.length_m >= 0)) return laws::Reject(err, "CONTACT_LENGTH", "must be >= 0 (0: from deflection)");
+  if (!(p.length_m <= Real(2) * p.R0_m)) return laws::Reject(err, "CONTACT_LENGTH", "must be <= 2 UNLOADED_RADIUS");
+  if (!(p.crr_m >= 0)) return laws::Reject(err, "ROLLING_RESISTANCE", "must be >= 0");
+  if (!(p.sigma_x_m >= 0)) return laws::Reject(err, "RELAX_LENGTH_X", "must be >= 0");
+  if (!(p.sigma_y_m >= 0)) return laws::Reject(err, "RELAX_LENGTH_Y", "must be >= 0");
+  return Status::kOk;
+}
+
+Status Load(tir::Document& doc, Params& out, LoadError& err) noexcept {
+  ParamReader r(doc);
+  Params p;
+  if (laws::ReadKeys(r, kKeys, p)) {
+    p.sigma_given = !(p.sigma_x_m < 0) || !(p.sigma_y_m < 0);
+    if (p.sigma_x_m < 0) p.sigma_x_m = 0;
+    if (p.sigma_y_m < 0) p.sigma_y_m = 0;
+  }
+  return laws::FinishLoad(doc, r, p, out, err, Validate);
+}
+
+Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
+  return laws::SpringDamperLoad(p.Kz_Npm, p.Cz_Nspm, pen_m, pen_rate_mps);
+}
+
+Real ContactLength(const Params& p, Real Fz_N) noexcept {
+  if (p.length_m > 0) return p.length_m;
+  return laws::ContactLength(p.R0_m, laws::Deflection(Fz_N, p.Kz_Npm, p.R0_m));
+}
+
+Magnitudes Law(Real S_N, Real l_m, Real muFz_N) noexcept {
+  Magnitudes m;
+  if (!(S_N > 0) || !(muFz_N > 0)) {
+    m.sliding = S_N > 0;  // no friction: "sliding" with zero force
+    return m;
+  }
+  if (S_N <= muFz_N) {  // no element slides: deflection c s xi grows to c l s at the rear
+    m.F_N = Real(0.5) * S_N;
+    m.M_Nm = S_N * l_m / Real(12);
+    return m;
+  }
+  const Real q = muFz_N / S_N;  // in (0, 1): adhesion fraction of the contact length
+  m.sliding = true;
+  m.F_N = muFz_N * (Real(1) - Real(0.5) * q);
+  m.M_Nm = muFz_N * l_m * q * (Real(0.25) - q / Real(6));
+  return m;
+}
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+  ForceOutput out;
+  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+  const Real Fz = in.Fz_N;
+  const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
+  const Real Rl = p.R0_m - rho;
+  const Real l = ContactLength(p, Fz);
+  const Real mu = p.mu * in.mu_road;
+  const Real muFz = mu * Fz;
+  out.Fz_N = Fz;
+  ModelExtras& x = out.extras;
+  x.rho_m = rho;
+  x.Rl_m = Rl;
+  x.Re_m = Rl;
+  x.contact_length_m = l;
+  x.contact_width_m = p.width_m;
+  x.Cz_Npm = p.Kz_Npm;
+  x.mu_x = mu;
+  x.mu_y = mu;
+  const Real l2 = l * l;
+  x.Kxk_N = Real(0.5) * p.cx_Npm2 * l2;
+  x.Kya_Nprad = -Real(0.5) * p.cy_Npm2 * l2;
+  x.sigma_x_m = p.sigma_given ? p.sigma_x_m : Real(0.5) * l;
+  x.sigma_y_m = p.sigma_given ? p.sigma_y_m : Real(0.5) * l;
+  // Slip where the pure-slip force reaches 7/8 of mu F_z (q = 1/4): the runtime's wind-up limit.
+  x.kappa_sat = l2 > 0 ? Real(4) * muFz / (p.cx_Npm2 * l2) : Real(1);
+  x.alpha_sat_rad = l2 > 0 ? std::atan(Real(4) * muFz / (p.cy_Npm2 * l2)) : laws::kHalfPi;
+  if (x.kappa_sat > 1) x.kappa_sat = 1;
+  if (!(Fz > 0)) {
+    out.health.Raise(Health::kAirborne);
+    return out;
+  }
+  const Real tan_a = std::tan(in.alpha_rad);
+  const Real Sx = p.cx_Npm2 * l2 * in.kappa;
+  const Real Sa = p.cy_Npm2 * l2 * tan_a;
+  const Real Sy = Sa + Real(2) * p.CC_prad * Fz * in.gamma_rad;
+  const Real S = std::hypot(Sx, Sy);
+  const Magnitudes m = Law(S, l, muFz);
+  if (S > 0) {
+    out.Fx_N = m.F_N * Sx / S;
+    out.Fy_N = -m.F_N * Sy / S;
+    out.Mz_Nm = m.M_Nm * Sa / S;
+    x.trail_m = std::abs(out.Fy_N) > 0 ? std::abs(m.M_Nm / m.F_N) : l / Real(6);
+  } else {
+    x.trail_m = l / Real(6);
+  }
+  out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
+  return out;
+}
+
+}  // namespace rtire::foundation

@@ -1,0 +1,144 @@
+// Private helpers shared by the simple and physical force laws (linear, HSRI, Fiala, elastic
+// foundation, brush): sign and blend functions, contact geometry, the rolling-resistance sign
+// through zero speed, and a table-driven property-file reader. Not a public header.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <string_view>
+
+#include "rtire/model.h"
+#include "rtire/param_reader.h"
+#include "rtire/tir.h"
+
+namespace rtire::laws {
+
+inline constexpr Real kPi = Real(3.141592653589793);
+inline constexpr Real kHalfPi = Real(1.5707963267948966);
+/// Rolling speed, m/s, over which the rolling-resistance moment turns smoothly through zero
+/// (C1 cubic blend; Chrono's Fiala uses a similar sine step over 0.125...0.5 m/s).
+inline constexpr Real kRollingBlend_mps = Real(0.5);
+/// Loads below this carry no horizontal force (the laws divide by F_z), N.
+inline constexpr Real kFzEps_N = Real(1e-9);
+
+/// +1 for x >= +0, -1 for x <= -0 (keeps the sign of zero: odd symmetry at exactly 0 is moot).
+inline Real Sgn(Real x) noexcept { return std::copysign(Real(1), x); }
+/// -1, 0 or +1.
+inline Real Sign0(Real x) noexcept { return x > 0 ? Real(1) : (x < 0 ? Real(-1) : Real(0)); }
+
+/// C1 cubic 0 -> 1 as t goes 0 -> 1, clamped outside.
+inline Real SmoothStep01(Real t) noexcept {
+  if (t <= 0) return Real(0);
+  if (t >= 1) return Real(1);
+  return t * t * (Real(3) - Real(2) * t);
+}
+
+/// Divides by den, but never by less than eps in magnitude; keeps the sign of den.
+inline Real SafeDiv(Real num, Real den, Real eps) noexcept {
+  const Real mag = std::abs(den) > eps ? std::abs(den) : eps;
+  return num / (den < 0 ? -mag : mag);
+}
+
+/// Vertical deflection from the load on a linear spring, clamped to [0, R0], m.
+inline Real Deflection(Real Fz_N, Real Kz_Npm, Real R0_m) noexcept {
+  const Real rho = Fz_N / Kz_Npm;  // Kz > 0 validated
+  return rho < R0_m ? (rho > 0 ? rho : Real(0)) : R0_m;
+}
+
+/// Chord of a circle of radius R0 pressed in by rho: the geometric contact length 2a, m.
+inline Real ContactLength(Real R0_m, Real rho_m) noexcept {
+  const Real r = R0_m - rho_m;
+  const Real h2 = R0_m * R0_m - r * r;
+  return h2 > 0 ? Real(2) * std::sqrt(h2) : Real(0);
+}
+
+/// Running direction of the rolling-resistance moment through zero speed, in [-1, 1]: the
+/// circumferential speed omega*R if the wheel speed is given, else V_x, blended over
+/// kRollingBlend_mps so a wheel at rest gets no moment and there is no chatter.
+inline Real RollingDirection(const SlipInput& in, Real R_m) noexcept {
+  const Real v = in.omega_given ? in.omega_radps * R_m : in.vx_mps;
+  return Sign0(v) * SmoothStep01(std::abs(v) / kRollingBlend_mps);
+}
+
+/// Linear spring-damper vertical law, never tensile, N.
+inline Real SpringDamperLoad(Real Kz_Npm, Real Cz_Nspm, Real pen_m, Real pen_rate_mps) noexcept {
+  const Real load = Kz_Npm * pen_m + Cz_Nspm * pen_rate_mps;
+  return load > 0 ? load : Real(0);
+}
+
+/// One numeric key of a law's property file: where it lives, its dimension, whether it is
+/// mandatory, and its default (SI) when optional.
+template <typename P>
+struct KeySpec {
+  const char* block;
+  const char* key;
+  tir::Dim dim;
+  Real P::*field;
+  bool required;
+  double fallback;
+};
+
+/// Reads every key of the table into p; stops at the first error (kept in r).
+template <typename P, std::size_t N>
+bool ReadKeys(ParamReader& r, const KeySpec<P> (&specs)[N], P& p) noexcept {
+  for (const KeySpec<P>& s : specs) {
+    double v = 0.0;
+    const bool ok = s.required ? r.Required(s.block, s.key, s.dim, v)
+                               : r.Optional(s.block, s.key, s.dim, v, s.fallback);
+    if (!ok) return false;
+    p.*s.field = static_cast<Real>(v);
+  }
+  return true;
+}
+
+/// Marks the header blocks and [MODEL] identification keys every rtire law accepts.
+inline void MarkCommonUsed(ParamReader& r) noexcept {
+  r.MarkBlockUsed("MDI_HEADER");
+  r.MarkBlockUsed("UNITS");
+  r.MarkBlockUsed("SHAPE");
+  (void)r.Lookup("MODEL", "PROPERTY_FILE_FORMAT");
+  (void)r.Lookup("MODEL", "FUNCTION_NAME");
+  (void)r.Lookup("MODEL", "TYRESIDE");
+}
+
+/// Invalid-parameter error for `key` (line filled in by FinishLoad).
+inline Status Reject(LoadError& err, const char* key, const char* message) noexcept {
+  err.status = Status::kInvalidParameter;
+  err.key = key;
+  err.message = message;
+  return err.status;
+}
+
+/// Common tail of a law's Load: reader errors, unused-key warnings, validation with the key's
+/// line looked up in the document.
+template <typename P, typename ValidateFn>
+Status FinishLoad(tir::Document& doc, ParamReader& r, const P& p, P& out, LoadError& err,
+                  ValidateFn validate) noexcept {
+  if (!r.ok()) {
+    err = r.error();
+    return err.status;
+  }
+  MarkCommonUsed(r);
+  r.ReportUnused();
+  if (validate(p, err) != Status::kOk) {
+    const tir::Entry* e = doc.Find("", err.key);
+    if (e != nullptr) {
+      err.line = e->line;
+      err.key = e->key;
+    }
+    return err.status;
+  }
+  out = p;
+  err = LoadError{};
+  return Status::kOk;
+}
+
+/// True if every value is finite.
+template <std::size_t N>
+bool AllFinite(const Real (&v)[N]) noexcept {
+  for (const Real x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+}  // namespace rtire::laws

@@ -1,0 +1,126 @@
+// Linear tyre law: see rtire/models/linear.h and docs/models.md §1.
+#include "rtire/models/linear.h"
+
+#include <cmath>
+
+#include "law_common.h"
+
+namespace rtire::linear {
+namespace {
+
+constexpr tir::Dim kMomentPerAngle{1, 1, -1, 0, 0, 0};  // N m / rad
+
+constexpr laws::KeySpec<Params> kKeys[] = {
+    {"DIMENSION", "UNLOADED_RADIUS", tir::dim::kLength, &Params::R0_m, true, 0.0},
+    {"DIMENSION", "WIDTH", tir::dim::kLength, &Params::width_m, true, 0.0},
+    {"VERTICAL", "VERTICAL_STIFFNESS", tir::dim::kForcePerLength, &Params::Kz_Npm, true, 0.0},
+    {"VERTICAL", "VERTICAL_DAMPING", tir::dim::kForceTimePerLength, &Params::Cz_Nspm, false, 0.0},
+    {"VERTICAL", "FNOMIN", tir::dim::kForce, &Params::Fz_nom_N, true, 0.0},
+    {"PARAMETER", "LONGITUDINAL_STIFFNESS", tir::dim::kForce, &Params::Ckappa_N, true, 0.0},
+    {"PARAMETER", "CORNERING_STIFFNESS", tir::dim::kForcePerAngle, &Params::Calpha_Nprad, true, 0.0},
+    {"PARAMETER", "CAMBER_STIFFNESS", tir::dim::kForcePerAngle, &Params::Cgamma_Nprad, false, 0.0},
+    {"PARAMETER", "ALIGNING_STIFFNESS", kMomentPerAngle, &Params::CMalpha_Nmprad, false, 0.0},
+    {"PARAMETER", "CAMBER_ALIGNING_STIFFNESS", kMomentPerAngle, &Params::CMgamma_Nmprad, false, 0.0},
+    {"PARAMETER", "LOAD_SENSITIVITY", tir::dim::kNone, &Params::K_load, false, 0.0},
+    {"PARAMETER", "FX0", tir::dim::kForce, &Params::Fx0_N, false, 0.0},
+    {"PARAMETER", "FY0", tir::dim::kForce, &Params::Fy0_N, false, 0.0},
+    {"PARAMETER", "ROLLING_RESISTANCE", tir::dim::kLength, &Params::crr_m, false, 0.0},
+    {"PARAMETER", "RELAX_LENGTH_X", tir::dim::kLength, &Params::sigma_x_m, false, 0.0},
+    {"PARAMETER", "RELAX_LENGTH_Y", tir::dim::kLength, &Params::sigma_y_m, false, 0.0},
+};
+
+}  // namespace
+
+Status Validate(const Params& p, LoadError& err) noexcept {
+  err = LoadError{};
+  const Real v[] = {p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm, p.Fz_nom_N, p.Ckappa_N,
+                    p.Calpha_Nprad, p.Cgamma_Nprad, p.CMalpha_Nmprad, p.CMgamma_Nmprad,
+                    p.K_load, p.Fx0_N, p.Fy0_N, p.crr_m, p.sigma_x_m, p.sigma_y_m};
+  if (!laws::AllFinite(v)) return laws::Reject(err, "", "non-finite parameter");
+  if (!(p.R0_m > 0)) return laws::Reject(err, "UNLOADED_RADIUS", "must be > 0");
+  if (!(p.width_m > 0)) return laws::Reject(err, "WIDTH", "must be > 0");
+  if (!(p.Kz_Npm > 0)) return laws::Reject(err, "VERTICAL_STIFFNESS", "must be > 0");
+  if (!(p.Cz_Nspm >= 0)) return laws::Reject(err, "VERTICAL_DAMPING", "must be >= 0");
+  if (!(p.Fz_nom_N > 0)) return laws::Reject(err, "FNOMIN", "must be > 0");
+  if (!(p.Ckappa_N >= 0)) return laws::Reject(err, "LONGITUDINAL_STIFFNESS", "must be >= 0");
+  if (!(p.Calpha_Nprad >= 0)) return laws::Reject(err, "CORNERING_STIFFNESS", "must be >= 0 (ISO: F_y = -C_alpha alpha)");
+  if (!(p.K_load >= 0)) return laws::Reject(err, "LOAD_SENSITIVITY", "must be >= 0");
+  if (!(p.crr_m >= 0)) return laws::Reject(err, "ROLLING_RESISTANCE", "must be >= 0");
+  if (!(p.sigma_x_m >= 0)) return laws::Reject(err, "RELAX_LENGTH_X", "must be >= 0");
+  if (!(p.sigma_y_m >= 0)) return laws::Reject(err, "RELAX_LENGTH_Y", "must be >= 0");
+  return Status::kOk;
+}
+
+Status Load(tir::Document& doc, Params& out, LoadError& err) noexcept {
+  ParamReader r(doc);
+  Params p;
+  std::string_view law;
+  double use_tan = 0.0;
+  if (laws::ReadKeys(r, kKeys, p) && r.String("MODEL", "STIFFNESS_LAW", law, "CONSTANT") &&
+      r.Optional("PARAMETER", "USE_TAN_ALPHA", tir::dim::kNone, use_tan, 0.0)) {
+    if (tir::NameEquals(law, "CONSTANT")) {
+      p.load_law = LoadLaw::kConstant;
+    } else if (tir::NameEquals(law, "LOAD_PROPORTIONAL")) {
+      p.load_law = LoadLaw::kLoadProportional;
+    } else if (tir::NameEquals(law, "EXPONENTIAL")) {
+      p.load_law = LoadLaw::kExponential;
+    } else {
+      r.Invalid("MODEL", "STIFFNESS_LAW", "must be 'CONSTANT', 'LOAD_PROPORTIONAL' or 'EXPONENTIAL'");
+    }
+    p.use_tan_alpha = use_tan > 0.5;
+  }
+  return laws::FinishLoad(doc, r, p, out, err, Validate);
+}
+
+Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
+  return laws::SpringDamperLoad(p.Kz_Npm, p.Cz_Nspm, pen_m, pen_rate_mps);
+}
+
+Real LoadFactor(const Params& p, Real Fz_N) noexcept {
+  const Real r = Fz_N / p.Fz_nom_N;
+  switch (p.load_law) {
+    case LoadLaw::kConstant: return Real(1);
+    case LoadLaw::kLoadProportional: return r;
+    case LoadLaw::kExponential: return r * std::exp(-p.K_load * (r - Real(1)));
+  }
+  return Real(1);
+}
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+  ForceOutput out;
+  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+  const Real Fz = in.Fz_N;
+  const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
+  const Real Rl = p.R0_m - rho;
+  out.Fz_N = Fz;
+  ModelExtras& x = out.extras;
+  x.rho_m = rho;
+  x.Rl_m = Rl;
+  x.Re_m = Rl;
+  x.contact_length_m = laws::ContactLength(p.R0_m, rho);
+  x.contact_width_m = p.width_m;
+  x.Cz_Npm = p.Kz_Npm;
+  x.sigma_x_m = p.sigma_x_m;
+  x.sigma_y_m = p.sigma_y_m;
+  x.kappa_sat = Real(1);            // no saturation: the slip limit of the definition
+  x.alpha_sat_rad = laws::kHalfPi;  // no saturation
+  if (!(Fz > 0)) {
+    out.health.Raise(Health::kAirborne);
+    return out;
+  }
+  const Real g = LoadFactor(p, Fz);
+  // tan(alpha) is finite for |alpha| <= pi/2 in floating point (sanitised bound).
+  const Real s_alpha = p.use_tan_alpha ? std::tan(in.alpha_rad) : in.alpha_rad;
+  out.Fx_N = g * p.Ckappa_N * in.kappa + p.Fx0_N;
+  out.Fy_N = -g * (p.Calpha_Nprad * s_alpha + p.Cgamma_Nprad * in.gamma_rad) + p.Fy0_N;
+  out.Mz_Nm = g * (p.CMalpha_Nmprad * s_alpha + p.CMgamma_Nmprad * in.gamma_rad);
+  out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
+  x.Kxk_N = g * p.Ckappa_N;
+  x.Kya_Nprad = -g * p.Calpha_Nprad;
+  x.trail_m = p.Calpha_Nprad > 0 ? p.CMalpha_Nmprad / p.Calpha_Nprad : Real(0);
+  x.mu_x = in.mu_road;
+  x.mu_y = in.mu_road;
+  return out;
+}
+
+}  // namespace rtire::linear
