@@ -273,7 +273,11 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
   const Real dx = Real(2) * a_m / static_cast<Real>(N);
   const Real inv_rows = Real(1) / static_cast<Real>(R);
   const Real cx = p.cpx_Npm2 * inv_rows, cy = p.cpy_Npm2 * inv_rows;  // per row
-  const Real Fz_row = Fz_N * inv_rows;
+  // The midpoint sum of the parabola over N cells is (4/3)(1 + 1/(2N²)) instead of 4/3: scale
+  // the load so the discrete pressure carries exactly F_z (the friction bound holds exactly).
+  const Real n_inv = Real(1) / static_cast<Real>(N);
+  const Real discrete = p.pressure == Pressure::kParabolic ? Real(1) + Real(0.5) * n_inv * n_inv : Real(1);
+  const Real Fz_row = Fz_N * inv_rows / discrete;
   const bool iso = !(std::abs(cx - cy) > Real(0));
   bool all_sliding = true;
   for (std::int32_t j = 0; j < R; ++j) {
