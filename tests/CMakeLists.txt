@@ -34,4 +34,5 @@ rtire_add_test(test_harty
   harty/test_harty_tables.cpp)
 
 rtire_add_test(test_models
-  models/test_laws_common.cpp)
+  models/test_laws_common.cpp
+  models/test_brush.cpp)

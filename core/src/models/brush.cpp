@@ -14,8 +14,7 @@ constexpr tir::Dim kForcePerArea{-2, 1, 0, 0, 0, 0};  // N/m per m of contact
 // 1 + kappa is floored here: at and beyond the locked wheel the theoretical slips are huge
 // (everything slides) but finite and keep their direction.
 constexpr Real kRollEps = Real(1e-6);
-// Roots of the single-row event quadratics closer than this (in xi = x/a) to the current
-// point are the point itself (or a tangency): not a new event.
+// Tolerance (in xi = x/a and in the normalised deflection) of the single-row event tests.
 constexpr Real kEventTol = Real(1e-7);
 // Newton iterations of the anisotropic return mapping (fixed count: bounded time).
 constexpr int kReturnIterations = 8;
@@ -36,15 +35,36 @@ constexpr laws::KeySpec<Params> kKeys[] = {
     {"PARAMETER", "RELAX_LENGTH_Y", tir::dim::kLength, &Params::sigma_y_m, false, -1.0},
 };
 
-// Largest root of A x² + B x + C in [-1, below - kEventTol], or -2 if none.
-Real LargestRootBelow(Real A, Real B, Real C, Real below) noexcept {
-  const Real hi = below - kEventTol;
+// Where an adhesion trajectory w(xi) leaves through one boundary, moving rearward from x0:
+// f(xi) = A xi² + B xi + C is w minus the boundary (sign chosen so f > 0 is outside). Returns
+// the largest xi in [-1, x0] with f > 0 just below it, or -2 if the trajectory stays inside.
+// When x0 lies on the boundary (f(x0) ~ 0) the known root is deflated exactly, so tangencies
+// (a trajectory leaving a sliding zone) and near-tangencies at the leading edge are decided by
+// the sign structure, not by rounding.
+Real ExitThrough(Real A, Real B, Real C, Real x0) noexcept {
+  const Real scale = std::abs(A) + std::abs(B) + std::abs(C) + Real(1);
+  const Real f0 = (A * x0 + B) * x0 + C;
+  if (std::abs(f0) <= Real(1e-12) * scale) {
+    // f = (xi - x0)(A xi + A x0 + B) = A (xi - x0)(xi - r2)
+    if (std::abs(A) <= Real(1e-14) * scale) {
+      return B < -kEventTol ? x0 : Real(-2);  // linear: outside below x0 iff slope < 0
+    }
+    const Real r2 = -x0 - B / A;
+    if (A > 0) {
+      const Real e = std::min(r2, x0);  // outside below both roots
+      return e >= Real(-1) ? e : Real(-2);
+    }
+    // A < 0: outside only between r2 and x0; a tangency (r2 ~ x0) keeps the trajectory inside
+    return r2 < x0 - kEventTol ? x0 : Real(-2);
+  }
+  if (f0 > 0) return x0;  // already outside (cannot happen for consistent modes): slide now
+  // Strictly inside at x0: the largest root below x0 is the exit.
   Real best = Real(-2);
   auto consider = [&](Real r) {
-    if (std::isfinite(r) && r <= hi && r >= Real(-1) && r > best) best = r;
+    if (std::isfinite(r) && r < x0 && r >= Real(-1) && r > best) best = r;
   };
-  if (std::abs(A) < Real(1e-14)) {
-    if (std::abs(B) > Real(0)) consider(-C / B);
+  if (std::abs(A) <= Real(1e-14) * scale) {
+    if (std::abs(B) > 0) consider(-C / B);
     return best;
   }
   const Real disc = B * B - Real(4) * A * C;
@@ -207,43 +227,54 @@ Normalized SmallSpinSideSlip(Real s, Real p) noexcept {
 }
 
 Normalized SingleRowLateral(Real s, Real p) noexcept {
-  // Normalised deflection w = v 2θ/a on xi = x/a in [-1, 1], boundary |w| <= 1 - xi²,
+  // Normalised deflection w = v 2θ/a on xi = x/a in [-1, 1], boundary |w| <= B = 1 - xi²,
   // adhesion w' = 2s - 2p xi, entering at xi = 1 with w = 0. Modes: 0 adhesion, +1/-1 sliding
-  // on the upper/lower boundary. At most two sliding zones and one adhesion zone occur;
-  // the loop bound is a safety net.
+  // on the upper/lower boundary. At most two sliding zones and one adhesion zone occur in
+  // the book's regimes; the segment bound is a safety net (the remainder then slides).
   Real xi = 1, w = 0, I0 = 0, I1 = 0;
   int mode = 0;
-  if (s - p >= 1) mode = -1;
-  else if (s - p <= -1) mode = 1;
   bool any_adhesion = false;
-  for (int seg = 0; seg < 8 && xi > Real(-1); ++seg) {
+  for (int seg = 0; seg < 12 && xi > Real(-1); ++seg) {
     if (mode == 0) {
-      any_adhesion = true;
       const Real c2 = -p, c1 = Real(2) * s, c0 = w - Real(2) * s * xi + p * xi * xi;
-      const Real e_up = LargestRootBelow(c2 + Real(1), c1, c0 - Real(1), xi);
-      const Real e_dn = LargestRootBelow(c2 - Real(1), c1, c0 + Real(1), xi);
+      // outside +B: w - B > 0;  outside -B: -(w + B) > 0
+      const Real e_up = ExitThrough(c2 + Real(1), c1, c0 - Real(1), xi);
+      const Real e_dn = ExitThrough(Real(1) - c2, -c1, -(c0 + Real(1)), xi);
       Real xe = std::max(e_up, e_dn);
       int next = e_up >= e_dn ? 1 : -1;
       if (xe < Real(-1)) {
         xe = Real(-1);
         next = 0;
       }
+      if (xe < xi) any_adhesion = true;
       AddPoly(c0, c1, c2, xi, xe, I0, I1);
-      w = c0 + c1 * xe + c2 * xe * xe;
+      w = next > 0 ? Real(1) - xe * xe : (next < 0 ? xe * xe - Real(1) : c0 + c1 * xe + c2 * xe * xe);
       xi = xe;
       mode = next;
     } else {
-      // Leave +B where s + xi(1 - p) turns > 0, -B where s - xi(1 + p) turns < 0 (moving rearward).
+      // On +B the adhesion direction points inward where g = s + xi(1 - p) > 0; on -B where
+      // h = s - xi(1 + p) < 0. Slide while it points outward; leave where that changes.
       Real xl = Real(-1);
-      if (mode > 0 && p > 1) xl = s / (p - Real(1));
-      if (mode < 0 && p < -1) xl = s / (Real(1) + p);
-      if (!(xl < xi - kEventTol) || xl < Real(-1)) xl = Real(-1);
+      if (mode > 0) {
+        const Real g = s + xi * (Real(1) - p);
+        if (g > kEventTol) xl = xi;
+        else if (p > 1) xl = std::min(xi, s / (p - Real(1)));
+      } else {
+        const Real h = s - xi * (Real(1) + p);
+        if (h < -kEventTol) xl = xi;
+        else if (p < -1) xl = std::min(xi, s / (Real(1) + p));
+      }
+      if (xl < Real(-1)) xl = Real(-1);
       const Real sgn = mode > 0 ? Real(1) : Real(-1);
       AddPoly(sgn, 0, -sgn, xi, xl, I0, I1);
       w = sgn * (Real(1) - xl * xl);
       xi = xl;
       mode = 0;
     }
+  }
+  if (xi > Real(-1)) {  // safety net: slide the rest on the nearer boundary
+    const Real sgn = w >= 0 ? Real(1) : Real(-1);
+    AddPoly(sgn, 0, -sgn, xi, Real(-1), I0, I1);
   }
   Normalized n;
   // The integrals run from xi = 1 down to -1: flip the sign to get int_{-1}^{1}.
