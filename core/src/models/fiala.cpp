@@ -75,13 +75,14 @@ Status Load(tir::Document& doc, Params& out, LoadError& err) noexcept {
     // mass among the Fiala inputs for damping; an assumption, see docs/models.md §3).
     double rdr = 0.0, mass = 0.0;
     if (r.Optional("", "RDR", tir::dim::kNone, rdr, 0.0) && rdr > 0.0) {
-      const tir::Entry* m = doc.Find("", "MASS") != nullptr ? doc.Find("", "MASS")
-                                                             : doc.Find("", "TIRE_MASS");
+      // [INERTIA] MASS (not [UNITS] MASS, the mass unit), or TIRE_MASS in any block.
+      const tir::Entry* m = doc.Find("INERTIA", "MASS") != nullptr ? doc.Find("INERTIA", "MASS")
+                                                                    : doc.Find("", "TIRE_MASS");
       if (m == nullptr) {
         r.Fail(Status::kMissingKey, doc.Find("", "RDR")->line, "MASS",
                "RDR (damping ratio) needs the tyre mass: add MASS in [INERTIA] (kg)");
-      } else if (r.Required("", m->key, tir::dim::kMass, mass)) {
-        if (!(mass > 0.0)) r.Invalid("", m->key, "tyre mass must be > 0 for RDR");
+      } else if (r.Required(m->block, m->key, tir::dim::kMass, mass)) {
+        if (!(mass > 0.0)) r.Invalid(m->block, m->key, "tyre mass must be > 0 for RDR");
         p.Cz_Nspm = static_cast<Real>(2.0 * rdr * std::sqrt(mass * static_cast<double>(p.Kz_Npm)));
       }
     } else if (rdr < 0.0) {
