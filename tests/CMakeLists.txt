@@ -36,4 +36,5 @@ rtire_add_test(test_harty
 rtire_add_test(test_models
   models/test_laws_common.cpp
   models/test_brush.cpp
-  models/test_fiala.cpp)
+  models/test_fiala.cpp
+  models/test_simple_laws.cpp)
