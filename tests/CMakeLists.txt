@@ -31,4 +31,6 @@ function(rtire_add_test name)
 endfunction()
 
 rtire_add_test(test_harty
-  harty/test_harty_tables.cpp)
+  harty/test_harty_tables.cpp
+  harty/test_harty_edges.cpp
+  harty/test_harty_properties.cpp)
