@@ -33,4 +33,8 @@ endfunction()
 rtire_add_test(test_harty
   harty/test_harty_tables.cpp
   harty/test_harty_edges.cpp
-  harty/test_harty_properties.cpp)
+  harty/test_harty_properties.cpp
+  harty/test_harty_load.cpp)
+
+rtire_add_test(test_tir
+  tir/test_tir.cpp)
