@@ -38,3 +38,9 @@ rtire_add_test(test_harty
 
 rtire_add_test(test_tir
   tir/test_tir.cpp)
+
+if(TARGET rtire_tools_lib)
+  rtire_add_test(test_tools
+    tools/test_eval.cpp)
+  target_link_libraries(test_tools PRIVATE rtire_tools_lib)
+endif()

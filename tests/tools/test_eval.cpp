@@ -1,0 +1,82 @@
+// rtire eval end to end: exact round-trip output, defaults, and one-line errors with file, line
+// and column and no partial output.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rtire/eval_cmd.h"
+#include "rtire/models.h"
+#include "support/csv.h"
+#include "support/tyres.h"
+
+namespace rtire::test {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir != nullptr ? dir : "/tmp") + "/rtire_test_eval_" + name;
+}
+
+int Eval(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return tools::RunEval(static_cast<int>(argv.size()), argv.data());
+}
+
+void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(Eval, OutputRoundTripsExactlyAndMatchesTheLaw) {
+  const std::string in = TempPath("in.csv"), out = TempPath("out.csv");
+  Write(in, "alpha_rad,fz_n,kappa,gamma_rad,vx_mps\n0.05,1000,0.1,0.02,-5\n-0.3,2500,-0.9,0,12\n");
+  std::remove(out.c_str());
+  ASSERT_EQ(Eval({"--in", in, "--out", out}), 0);
+  CsvTable t;
+  ASSERT_TRUE(ReadCsv(out, t));
+  ASSERT_EQ(t.header[0], "fx_n");
+  ASSERT_EQ(t.rows.size(), 2u);
+  const auto tyre = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_tg2.tir");
+  ASSERT_EQ(tyre->status, Status::kOk);
+  const ForceOutput f = Evaluate(tyre->model, MakeSteadyState(SlipInput{1000, 0.1, 0.05, 0.02, 0, -5}));
+  EXPECT_EQ(t.Num(0, "fx_n"), f.Fx_N);  // bit-exact through the text
+  EXPECT_EQ(t.Num(0, "fy_n"), f.Fy_N);
+  EXPECT_EQ(t.Num(0, "mz_nm"), f.Mz_Nm);
+  EXPECT_LT(t.Num(0, "fx_n"), 0.0) << "driving slip in reverse pushes backwards";
+  EXPECT_EQ(t.Str(1, "flags"), "saturated");
+}
+
+TEST(Eval, PenetrationInputUsesTheVerticalLaw) {
+  const std::string in = TempPath("pen.csv"), out = TempPath("pen_out.csv");
+  Write(in, "pen_m,pen_rate_mps\n0.01,0.1\n");
+  ASSERT_EQ(Eval({"--in", in, "--out", out, "--tir", "builtin:harty_car", "--extras"}), 0);
+  CsvTable t;
+  ASSERT_TRUE(ReadCsv(out, t));
+  EXPECT_DOUBLE_EQ(t.Num(0, "fz_n"), 210000.0 * 0.01 + 500.0 * 0.1);
+  EXPECT_DOUBLE_EQ(t.Num(0, "sigma_y_m"), 0.4);
+}
+
+TEST(Eval, BadInputGivesAnErrorAndNoOutput) {
+  const std::string out = TempPath("bad_out.csv");
+  const struct {
+    const char* text;
+  } cases[] = {{"fz_n,kapa\n1000,0\n"},        // unknown column
+               {"fz_n,kappa\n1000,0.1x\n"},    // malformed number
+               {"kappa\n0.1\n"},               // neither fz_n nor pen_m
+               {"fz_n,kappa\n1000\n"}};        // short row
+  for (const auto& c : cases) {
+    const std::string in = TempPath("bad.csv");
+    Write(in, c.text);
+    std::remove(out.c_str());
+    EXPECT_EQ(Eval({"--in", in, "--out", out}), 2) << c.text;
+    EXPECT_FALSE(std::ifstream(out).good()) << "no partial output for: " << c.text;
+  }
+  EXPECT_EQ(Eval({"--in", TempPath("does_not_exist.csv")}), 2);
+  EXPECT_EQ(Eval({"--tir", TempPath("missing.tir")}), 2);
+  EXPECT_EQ(Eval({"--model", "no_such_model"}), 2);
+}
+
+}  // namespace
+}  // namespace rtire::test

@@ -1,0 +1,29 @@
+// rtire: command-line entry point. Subcommands live in their own files.
+#include <cstring>
+#include <iostream>
+
+#include "rtire/eval_cmd.h"
+#include "rtire/tir_cmd.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rtire <command> [options]\n"
+    "commands:\n"
+    "  eval     steady-state evaluation of a force law over a CSV of operating points\n"
+    "  tir      property-file tools: rtire tir check FILE\n"
+    "Run 'rtire <command> --help' for the options of a command.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const char* cmd = argv[1];
+  if (std::strcmp(cmd, "eval") == 0) return rtire::tools::RunEval(argc - 2, argv + 2);
+  if (std::strcmp(cmd, "tir") == 0) return rtire::tools::RunTir(argc - 2, argv + 2);
+  std::cerr << "rtire: unknown command '" << cmd << "'\n" << kUsage;
+  return 2;
+}

@@ -1,0 +1,78 @@
+#include "rtire/tyre_source.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "rtire/builtin_tyres.h"
+
+namespace rtire::tools {
+namespace {
+
+bool ReadWhole(const std::string& path, std::string& out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  out = ss.str();
+  return true;
+}
+
+}  // namespace
+
+std::string BuiltinList() {
+  std::string s;
+  for (std::size_t i = 0; i < kBuiltinTyreCount; ++i) {
+    if (i != 0) s += ", ";
+    s += std::string("builtin:") + kBuiltinTyres[i].name;
+  }
+  return s;
+}
+
+bool LoadTyre(const std::string& spec, ModelKind kind, LoadedTyre& out, std::string& error) {
+  out.name = spec;
+  const std::string prefix = "builtin:";
+  if (spec.rfind(prefix, 0) == 0) {
+    const std::string name = spec.substr(prefix.size());
+    bool found = false;
+    for (std::size_t i = 0; i < kBuiltinTyreCount; ++i) {
+      if (name == kBuiltinTyres[i].name) {
+        out.text = kBuiltinTyres[i].text;
+        found = true;
+      }
+    }
+    if (!found) {
+      error = spec + ": error: no such built-in tyre (have " + BuiltinList() + ")";
+      return false;
+    }
+  } else if (!ReadWhole(spec, out.text)) {
+    error = spec + ": error: cannot open file";
+    return false;
+  }
+  out.doc = std::make_unique<tir::Document>();
+  const tir::ParseError pe = out.doc->Parse(out.text);
+  if (pe.status != Status::kOk) {
+    error = spec + ":" + std::to_string(pe.line) + ":" + std::to_string(pe.column) + ": error: " +
+            pe.message + (pe.key.empty() ? "" : " (" + std::string(pe.key) + ")");
+    return false;
+  }
+  LoadError le;
+  if (LoadModel(*out.doc, out.model, le, kind) != Status::kOk) {
+    error = spec + ":" + std::to_string(le.line) + ": error: " +
+            (le.key.empty() ? "" : std::string(le.key) + ": ") + le.message + " [" +
+            ToString(le.status) + "]";
+    return false;
+  }
+  return true;
+}
+
+std::string FormatWarnings(const LoadedTyre& t) {
+  std::string s;
+  for (std::size_t i = 0; i < t.doc->warning_count(); ++i) {
+    const tir::Warning& w = t.doc->warning(i);
+    s += t.name + ":" + std::to_string(w.line) + ": warning: " + std::string(w.key) + ": " +
+         w.message + "\n";
+  }
+  return s;
+}
+
+}  // namespace rtire::tools
