@@ -4,8 +4,10 @@ if(RTIRE_GTEST_FROM_SOURCE)
   set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
   set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
   add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
-  add_library(GTest::gtest ALIAS gtest)
-  add_library(GTest::gtest_main ALIAS gtest_main)
+  if(NOT TARGET GTest::gtest)
+    add_library(GTest::gtest ALIAS gtest)
+    add_library(GTest::gtest_main ALIAS gtest_main)
+  endif()
 else()
   find_package(GTest REQUIRED)
 endif()
@@ -30,6 +32,14 @@ function(rtire_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
 endfunction()
 
+if(RTIRE_REAL STREQUAL "float")
+  # The float build runs its own checks (float accuracy); the reference suites are double-only.
+  rtire_add_test(test_float float/test_float_build.cpp)
+  target_compile_options(test_float PRIVATE -Wno-conversion -Wno-double-promotion -Wno-float-conversion)
+  target_compile_options(rtire_test_support PRIVATE -Wno-conversion -Wno-double-promotion -Wno-float-conversion)
+  return()
+endif()
+
 rtire_add_test(test_harty
   harty/test_harty_tables.cpp
   harty/test_harty_edges.cpp
@@ -44,3 +54,14 @@ if(TARGET rtire_tools_lib)
     tools/test_eval.cpp)
   target_link_libraries(test_tools PRIVATE rtire_tools_lib)
 endif()
+
+# Every public header compiles on its own, with the core's flags.
+file(GLOB_RECURSE RTIRE_PUBLIC_HEADERS CONFIGURE_DEPENDS
+  RELATIVE ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/include/rtire/*.h)
+add_library(rtire_header_check OBJECT)
+foreach(h IN LISTS RTIRE_PUBLIC_HEADERS)
+  string(MAKE_C_IDENTIFIER ${h} id)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp "#include <${h}>\n")
+  target_sources(rtire_header_check PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+endforeach()
+target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Sets up (installs missing Debian packages), builds and runs the whole test suite on every
+# toolchain: host GCC (reference), host Clang, the float build, and aarch64 under qemu.
+# Also checks that GCC and Clang produce the same golden bits (the replay tests compare both
+# against the same committed golden files).
+# Usage: tools/run-tests.sh [preset ...]   (default: gcc clang float aarch64)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+presets=("$@")
+[ ${#presets[@]} -gt 0 ] || presets=(gcc clang float aarch64)
+need=host
+for p in "${presets[@]}"; do [ "$p" = aarch64 ] && need=all; done
+bash tools/setup-debian.sh "$need"
+jobs=$(nproc 2>/dev/null || echo 2)
+for p in "${presets[@]}"; do
+  echo "=== preset $p: configure, build, test"
+  cmake --preset "$p" >/dev/null
+  cmake --build --preset "$p" -j "$jobs"
+  ctest --preset "$p" -j "$jobs"
+done
+echo "=== all presets passed: ${presets[*]}"
