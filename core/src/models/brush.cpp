@@ -86,14 +86,6 @@ void AddPoly(Real c0, Real c1, Real c2, Real x0, Real x1, Real& I0, Real& I1) no
   I1 += c0 * d2 / Real(2) + c1 * d3 / Real(3) + c2 * d4 / Real(4);
 }
 
-// Normal pressure per unit length at x for load Fz over [-a, a], N/m.
-inline Real PressurePerLength(Pressure pr, Real Fz, Real a, Real x) noexcept {
-  if (pr == Pressure::kUniform) return Fz / (Real(2) * a);
-  const Real xi = x / a;
-  const Real q = Real(0.75) * Fz / a * (Real(1) - xi * xi);
-  return q > 0 ? q : Real(0);
-}
-
 }  // namespace
 
 Status Validate(const Params& p, LoadError& err) noexcept {
@@ -310,6 +302,10 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
   const Real discrete = p.pressure == Pressure::kParabolic ? Real(1) + Real(0.5) * n_inv * n_inv : Real(1);
   const Real Fz_row = Fz_N * inv_rows / discrete;
   const bool iso = !(std::abs(cx - cy) > Real(0));
+  // Friction limit per unit length: mu q_z(x) = q_peak (1 - x²/a²) or uniform mu F_z/(2a).
+  const Real q_peak = mu * Real(0.75) * Fz_row / a_m;
+  const Real q_uniform = mu * Fz_row / (Real(2) * a_m);
+  const Real inv_a2 = Real(1) / (a_m * a_m);
   bool all_sliding = true;
   for (std::int32_t j = 0; j < R; ++j) {
     const Real y = R == 1 ? Real(0)
@@ -323,10 +319,13 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
       u += sx_row * d;
       v += -s.sy * d + Real(0.5) * s.sphi_1pm * d * (x_prev + x);
       x_prev = x;
-      const Real q = mu * PressurePerLength(p.pressure, Fz_row, a_m, x);
+      const Real q = p.pressure == Pressure::kUniform ? q_uniform
+                                                      : q_peak * (Real(1) - x * x * inv_a2);
       Real fx = cx * u, fy = cy * v;
-      const Real f = std::hypot(fx, fy);
-      if (f > q) {
+      const Real f2 = fx * fx + fy * fy;
+      if (f2 > q * q) {
+        // hypot only where the squares overflow (absurd slips in a float build)
+        const Real f = std::isfinite(f2) ? std::sqrt(f2) : std::hypot(fx, fy);
         // Sliding: return the tip onto the friction circle; it slides against its force.
         if (iso) {
           const Real k = q / f;
@@ -347,10 +346,10 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
           }
           u /= (Real(1) + lam * cx);
           v /= (Real(1) + lam * cy);
-          const Real f2 = std::hypot(cx * u, cy * v);
-          if (f2 > 0) {
-            u *= q / f2;
-            v *= q / f2;
+          const Real f_new = std::hypot(cx * u, cy * v);
+          if (f_new > 0) {
+            u *= q / f_new;
+            v *= q / f_new;
           } else {
             u = v = 0;
           }
