@@ -143,6 +143,11 @@ TEST_P(BrushRegime, AnalyticMatchesNumericalWithin1e3MuFz) {
   EXPECT_NEAR(n.Fx_N, Fx, tol);
   EXPECT_NEAR(n.Fy_N, Fy, tol);
   EXPECT_NEAR(n.Mz_Nm, Mz, tol * 0.1) << "moment tolerance 1e-3 mu F_z a";
+  // and already at the default files' 100 elements per row
+  const brush::NumericalResult c = Num(SingleRow(), r.sx, r.sy, r.sphi, 100);
+  EXPECT_NEAR(c.Fx_N, Fx, tol);
+  EXPECT_NEAR(c.Fy_N, Fy, tol);
+  EXPECT_NEAR(c.Mz_Nm, Mz, tol * 0.1);
 }
 
 TEST_P(BrushRegime, NumericalConvergesAsElementsGrow) {
