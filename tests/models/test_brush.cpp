@@ -255,6 +255,27 @@ TEST(BrushNumerical, TwoRowsGiveTheSpinMomentOfTheContactWidth) {
   EXPECT_NEAR(Num(p, 0.0, 0.0, sphi, 2000, 1).Mz_Nm, 0.0, 1e-9);
 }
 
+TEST(BrushNumerical, SelfConvergesWhereNoFormulaExists) {
+  // GIVEN combined slip with camber and turn slip on two and four rows (no analytic solution)
+  // WHEN the element count grows THEN the result settles (differences shrink, < 1e-3 mu F_z)
+  brush::Params p = SingleRow(brush::Solver::kNumerical);
+  p.cpx_Npm2 = 3e6;  // anisotropic too
+  for (int rows : {2, 4})
+    for (const Regime& r : {Regime{"a", 0.05, 0.08, -2.0}, Regime{"b", -0.2, -0.05, 6.0},
+                            Regime{"c", 0.01, 0.3, 1.0}}) {
+      const brush::NumericalResult ref = Num(p, r.sx, r.sy, r.sphi, 3200, rows);
+      double prev = 1e30;
+      for (int n : {50, 200, 800}) {
+        const brush::NumericalResult q = Num(p, r.sx, r.sy, r.sphi, n, rows);
+        const double d = std::abs(q.Fx_N - ref.Fx_N) + std::abs(q.Fy_N - ref.Fy_N) +
+                         std::abs(q.Mz_Nm - ref.Mz_Nm) / 0.1;
+        EXPECT_LE(d, prev * 1.05 + 1e-6 * kFz) << r.name << " rows " << rows << " n " << n;
+        prev = d;
+      }
+      EXPECT_LT(prev, 1e-3 * kFz) << r.name << " rows " << rows;
+    }
+}
+
 TEST(BrushNumerical, AnisotropicReturnMappingStaysOnTheFrictionCircle) {
   brush::Params p = SingleRow(brush::Solver::kNumerical);
   p.cpx_Npm2 = 5e6;

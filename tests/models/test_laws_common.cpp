@@ -199,6 +199,24 @@ TEST_P(Law, RollingResistanceOpposesRollingAndVanishesAtRest) {
   EXPECT_NEAR(Evaluate(m, in).My_Nm, 0.0, 1e-6 * std::abs(fwd) + 1e-9);
 }
 
+TEST_P(Law, ReverseRunningFlipsOnlyRollingResistance) {
+  // kappa and alpha are formed with |V_x|, so the slip forces need no flip in reverse; M_z is
+  // the forward-running moment (docs/models.md: reverse running is not mirrored), M_y flips.
+  const Model m = LoadDefault(GetParam().file);
+  for (double k : {-0.3, 0.0, 0.05})
+    for (double a : {-0.2, 0.0, 0.04})
+      for (double g : {0.0, 0.03}) {
+        SlipInput in = Slip(4000.0, k, a, g);
+        const ForceOutput f = Evaluate(m, in);
+        in.vx_mps = -in.vx_mps;
+        const ForceOutput r = Evaluate(m, in);
+        EXPECT_EQ(r.Fx_N, f.Fx_N);
+        EXPECT_EQ(r.Fy_N, f.Fy_N);
+        EXPECT_EQ(r.Mz_Nm, f.Mz_Nm);
+        EXPECT_EQ(r.My_Nm, -f.My_Nm);
+      }
+}
+
 TEST_P(Law, VerticalForceIsSpringDamperAndNeverTensile) {
   const Model m = LoadDefault(GetParam().file);
   const ModelGeometry g = Geometry(m);
