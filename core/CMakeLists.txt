@@ -6,6 +6,11 @@ add_library(rtire_core
   src/model.cpp
   src/models.cpp
   src/models/harty.cpp
+  src/road.cpp
+  src/kinematics.cpp
+  src/transient.cpp
+  src/tire.cpp
+  src/corner.cpp
 )
 add_library(rtire::core ALIAS rtire_core)
 target_include_directories(rtire_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,80 @@
+// Contact kinematics (runtime.md §3). Every division has a guarded denominator.
+#include "rtire/kinematics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rtire {
+
+ContactKinematics ComputeContact(const ContactGeometry& geo, const CarrierMotion& m,
+                                 const RoadSample& road) noexcept {
+  ContactKinematics k;
+  const Vec3 n = road.normal_E;
+  const Vec3 y_C = m.R_EC.col(1).normalized();
+  k.h_m = (m.centre_pos_E_m - road.point_E_m).dot(n);
+
+  // x_W = normalise(y_C × n); |y_C × n| = cos(gamma).
+  const Vec3 x_raw = y_C.cross(n);
+  const Real cos_g = x_raw.norm();
+  const Real sin_g = std::clamp(y_C.dot(n), Real(-1), Real(1));
+  k.gamma_rad = std::asin(sin_g);
+  if (!(cos_g > std::cos(kMaxInclination_rad))) {
+    k.degenerate = true;  // spin axis within 1 degree of the normal: no contact frame
+    k.rho_m = 0;
+    k.P_E_m = m.centre_pos_E_m;
+    return k;
+  }
+  const Vec3 x_W = x_raw / cos_g;
+  const Vec3 y_W = n.cross(x_W);
+  k.R_EW.col(0) = x_W;
+  k.R_EW.col(1) = y_W;
+  k.R_EW.col(2) = n;
+
+  // Down direction in the wheel plane (unit: y_C ⟂ x_W).
+  const Vec3 d = y_C.cross(x_W);
+  if (geo.shape == ContactShape::kToroidal) {
+    const Real rc_m = geo.crown_radius_m;
+    const Vec3 c = m.centre_pos_E_m + (geo.R0_m - rc_m) * d;  // crown-circle centre
+    const Real hc_m = (c - road.point_E_m).dot(n);
+    k.rho_m = rc_m - hc_m;
+    k.P_E_m = c - rc_m * n;
+    k.Rl_m = (k.P_E_m - m.centre_pos_E_m).norm();
+  } else {
+    // A centre below the road would give a negative radius: P stays at the centre then.
+    k.Rl_m = std::max(k.h_m / cos_g, Real(0));
+    k.rho_m = geo.R0_m - k.Rl_m;
+    k.P_E_m = m.centre_pos_E_m + k.Rl_m * d;
+  }
+
+  // Velocity of the carrier point at P relative to the road surface.
+  const Vec3 r = k.P_E_m - m.centre_pos_E_m;
+  const Vec3 Vc = m.centre_vel_E_mps + m.carrier_angvel_E_radps.cross(r) - road.velocity_E_mps;
+  k.vx_mps = Vc.dot(x_W);
+  k.vy_mps = Vc.dot(y_W);
+  k.rho_dot_mps = -Vc.dot(n);
+  k.yaw_rate_radps = m.carrier_angvel_E_radps.dot(n);
+  return k;
+}
+
+KinematicSlip ComputeSlip(Real vx_mps, Real vy_mps, Real yaw_rate_radps, Real omega_radps,
+                          Real Re_m, Real v_eps_mps) noexcept {
+  KinematicSlip s;
+  s.vsx_mps = vx_mps - Re_m * omega_radps;
+  s.vsy_mps = vy_mps;
+  const Real den_mps = std::max(std::abs(vx_mps), v_eps_mps);  // named floor, never a bare 1/|V_x|
+  s.kappa = -s.vsx_mps / den_mps;
+  s.alpha_rad = std::atan(s.vsy_mps / den_mps);
+  s.phit_1pm = -yaw_rate_radps / den_mps;
+  return s;
+}
+
+Wrench WrenchAtCentre(const Mat33& R_EW, const Vec3& P_E_m, const Vec3& centre_pos_E_m,
+                      const Vec3& F_W_N, const Vec3& M_W_Nm) noexcept {
+  Wrench w;
+  w.F_E_N = R_EW * F_W_N;
+  const Vec3 r = P_E_m - centre_pos_E_m;
+  w.M_E_Nm = R_EW * M_W_Nm + r.cross(w.F_E_N);
+  return w;
+}
+
+}  // namespace rtire

@@ -1,0 +1,452 @@
+// The tyre runtime (runtime.md §1-§8). One accepted step: kinematics -> vertical load -> probe
+// of the law's extras (R_e, relaxation lengths, slip stiffnesses) -> deflection update (ZOH) ->
+// low-speed fade and damping -> the law -> wrench at the centre. A rejected sample (non-finite
+// or absurd) is never applied: the held wrench is returned, the state is untouched.
+#include "rtire/tire.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rtire {
+namespace {
+
+constexpr Real kFdSlip = Real(1e-6);  // slip step of the dF_x/domega finite difference (-)
+constexpr Real kMinSatSlip = Real(1e-3);  // wind-up limit floor when a law reports no saturation
+constexpr Real kMaxSatAngle_rad = Real(1.5);  // alpha_sat cap below pi/2 (tan stays finite)
+
+bool Finite(Real v) noexcept { return std::isfinite(v); }
+bool Within(Real v, Real bound) noexcept { return std::abs(v) <= bound; }
+
+// The common part of both input levels, after the load is known.
+struct ContactState {
+  Real Fz_N = 0;
+  Real pen_rate_mps = 0;
+  Real gamma_rad = 0;
+  Real vx_mps = 0;
+  Real omega_radps = 0;
+  Real p_pa = 0;
+  Real mu_road = 1;
+  Real vsx_mps = 0;
+  Real vsy_mps = 0;
+  Real kappa_kin = 0;
+  Real alpha_kin_rad = 0;
+  Real phit_kin_1pm = 0;
+  Real den_mps = 1;        // max(|V_x|, v_eps): d(kappa_kin)/d(omega) = Re/den
+  Real Re_m = 0;
+};
+
+struct Evaluated {
+  ForceOutput f{};
+  SlipInput in{};
+  Deflection next{};
+  Real w = 0;
+  Real k_low_x_Nspm = 0;
+  Real dkappa_domega = 0;    // d(kappa given to the law)/d(omega), s/rad
+  Real dkappa_t_domega = 0;  // d(kappa_t)/d(omega), s/rad
+  bool limited = false;
+};
+
+// Probe: the law at zero slip with this load, for the extras the runtime needs.
+ModelExtras Probe(const Model& m, Real Fz_N, Real gamma_rad, Real vx_mps, Real omega_radps,
+                  Real p_pa, Real mu_road) noexcept {
+  SlipInput s;
+  s.Fz_N = Fz_N;
+  s.gamma_rad = gamma_rad;
+  s.vx_mps = vx_mps;
+  s.omega_radps = omega_radps;
+  s.omega_given = true;
+  s.p_pa = p_pa;
+  s.mu_road = mu_road;
+  return Evaluate(m, MakeSteadyState(s)).extras;
+}
+
+}  // namespace
+
+Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noexcept {
+  configured_ = false;
+  if (dt.ns <= 0) return Status::kInvalidArgument;
+  if (model.kind == ModelKind::kNone) return Status::kUnsupported;
+  const bool finite_cfg = Finite(config.crown_radius_m) && Finite(config.v_low_mps) &&
+                          Finite(config.lowspeed_zeta) && Finite(config.lowspeed_damping_Nspm) &&
+                          Finite(config.v_eps_mps) && Finite(config.gravity_mps2) &&
+                          Finite(config.road.height_m) && Finite(config.road.grade_rad) &&
+                          Finite(config.road.heading_rad) && Finite(config.road.mu_scale);
+  if (!finite_cfg) return Status::kInvalidArgument;
+  if (config.lowspeed_zeta < 0 || config.lowspeed_damping_Nspm < 0 || !(config.v_eps_mps > 0) ||
+      !(config.gravity_mps2 > 0) || config.road.mu_scale < 0 ||
+      !(std::abs(config.road.grade_rad) < Real(1.5)))
+    return Status::kInvalidArgument;
+  const ModelGeometry g = Geometry(model);
+  if (!(g.R0_m > 0) || !Finite(g.R0_m)) return Status::kInvalidParameter;
+  ContactGeometry geo;
+  geo.shape = config.shape;
+  geo.R0_m = g.R0_m;
+  if (config.shape == ContactShape::kToroidal) {
+    Real rc = config.crown_radius_m > 0 ? config.crown_radius_m
+              : g.crown_radius_m > 0    ? g.crown_radius_m
+                                        : g.width_m / Real(2);
+    if (!(rc > 0) || rc > g.R0_m) return Status::kInvalidParameter;
+    geo.crown_radius_m = rc;
+  }
+  model_ = model;
+  config_ = config;
+  dt_ = dt;
+  dt_s_ = dt.s();
+  geo_ = geo;
+  v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
+  configured_ = true;
+  Reset();
+  return Status::kOk;
+}
+
+void Tire::Reset() noexcept { state_ = TireState{}; }
+
+Real Tire::time_s() const noexcept {
+  return static_cast<Real>(static_cast<double>(state_.tick) * static_cast<double>(dt_.ns) * 1e-9);
+}
+
+namespace {
+
+// Rejected sample: the held wrench, nothing else; the state is not touched.
+void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
+  out = StepOutput{};
+  const HeldWrench& h = st.held;
+  out.contact.Fx_N = h.Fx_N;
+  out.contact.Fy_N = h.Fy_N;
+  out.contact.Fz_N = h.Fz_N;
+  out.contact.Mx_Nm = h.Mx_Nm;
+  out.contact.My_Nm = h.My_Nm;
+  out.contact.Mz_Nm = h.Mz_Nm;
+  out.centre.F_E_N = Vec3(h.F_E_N[0], h.F_E_N[1], h.F_E_N[2]);
+  out.centre.M_E_Nm = Vec3(h.M_E_Nm[0], h.M_E_Nm[1], h.M_E_Nm[2]);
+  out.health = why;
+  if (!(h.Fz_N > 0)) out.health.Raise(Health::kAirborne);
+}
+
+void Hold(const StepOutput& out, HeldWrench& h) noexcept {
+  h.Fx_N = out.contact.Fx_N;
+  h.Fy_N = out.contact.Fy_N;
+  h.Fz_N = out.contact.Fz_N;
+  h.Mx_Nm = out.contact.Mx_Nm;
+  h.My_Nm = out.contact.My_Nm;
+  h.Mz_Nm = out.contact.Mz_Nm;
+  for (int i = 0; i < 3; ++i) {
+    h.F_E_N[i] = out.centre.F_E_N[i];
+    h.M_E_Nm[i] = out.centre.M_E_Nm[i];
+  }
+}
+
+// Vertical load from penetration and rate (§4): the law's, with the continuous-touchdown option
+// limiting the damping part to ±(spring part).
+Real VerticalLoad(const Model& m, bool continuous, Real rho_m, Real rho_dot_mps) noexcept {
+  if (!(rho_m > 0)) return Real(0);
+  const SlipInput none{};
+  const Real full_N = VerticalForce(m, rho_m, rho_dot_mps, none);
+  if (!continuous) return full_N;
+  const Real spring_N = VerticalForce(m, rho_m, Real(0), none);
+  const Real damp_N = std::clamp(full_N - spring_N, -spring_N, spring_N);
+  return spring_N + damp_N;
+}
+
+// Transient slip, low-speed fade and damping, and the law (§5).
+Evaluated EvaluateTransient(const Model& m, const TireConfig& cfg, Real v_low_mps, Real dt_s,
+                            const Deflection& defl, const ContactState& c,
+                            const ModelExtras& x) noexcept {
+  Evaluated e;
+  e.w = LowSpeedWeight(c.vx_mps, v_low_mps);
+
+  RelaxationParams rp;
+  rp.sigma_x_m = cfg.transient ? x.sigma_x_m : Real(0);
+  rp.sigma_y_m = cfg.transient ? x.sigma_y_m : Real(0);
+  rp.kappa_sat = std::max(x.kappa_sat, kMinSatSlip);
+  rp.alpha_sat_rad = std::clamp(x.alpha_sat_rad, kMinSatSlip, kMaxSatAngle_rad);
+  rp.v_low_mps = v_low_mps;
+  const DeflectionStep ds = AdvanceDeflection(defl, rp, c.vx_mps, c.vsx_mps, c.vsy_mps, dt_s);
+  e.next = ds.next;
+  e.limited = ds.limited;
+  const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
+  const bool lag_y = rp.sigma_y_m >= kNoLagSigma_m;
+
+  // Deflection slips; without lag the kinematic slip, faded out below V_low (it is not defined
+  // at standstill: there only the damping acts).
+  const Real fade = Real(1) - e.w;
+  const Real kappa_def = lag_x ? e.next.u_m / rp.sigma_x_m : fade * c.kappa_kin;
+  const Real alpha_def = lag_y ? std::atan(e.next.v_m / rp.sigma_y_m) : fade * c.alpha_kin_rad;
+  const Real dkdef_domega = lag_x ? ds.phi_x_s * c.Re_m / rp.sigma_x_m : fade * c.Re_m / c.den_mps;
+
+  // Low-speed damping (Pacejka's k_Vlow): a force -k_low w V_s, applied through the slips with
+  // the zero-slip stiffnesses. Default k_low: zeta times critical damping of the deflection
+  // spring C/sigma against the carried mass F_z/g.
+  const Real mass_kg = c.Fz_N / cfg.gravity_mps2;
+  const Real sx_m = std::max(lag_x ? rp.sigma_x_m : Real(0), kNoLagSigma_m);
+  const Real sy_m = std::max(lag_y ? rp.sigma_y_m : Real(0), kNoLagSigma_m);
+  const Real Kx_N = std::abs(x.Kxk_N);
+  const Real Ky_N = std::abs(x.Kya_Nprad);
+  const Real kx = cfg.lowspeed_damping_Nspm > 0
+                      ? cfg.lowspeed_damping_Nspm
+                      : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Kx_N / sx_m);
+  const Real ky = cfg.lowspeed_damping_Nspm > 0
+                      ? cfg.lowspeed_damping_Nspm
+                      : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Ky_N / sy_m);
+  e.k_low_x_Nspm = kx;
+  Real dkappa = 0, dalpha = 0, ddk_domega = 0;
+  if (e.w > 0 && Kx_N > 0) {
+    dkappa = -e.w * kx * c.vsx_mps / Kx_N;
+    ddk_domega = e.w * kx * c.Re_m / Kx_N;
+  }
+  // Kya < 0 for a normal tyre: F_y ~ Kya alpha, so -k v_sy needs alpha += k v_sy / |Kya|.
+  if (e.w > 0 && Ky_N > 0) dalpha = e.w * ky * c.vsy_mps / Ky_N;
+
+  const Real kappa_t = kappa_def + dkappa;
+  const Real alpha_t = alpha_def + dalpha;
+  SlipInput& s = e.in;
+  s.Fz_N = c.Fz_N;
+  s.kappa = fade * c.kappa_kin + e.w * kappa_t;
+  s.alpha_rad = fade * c.alpha_kin_rad + e.w * alpha_t;
+  s.gamma_rad = c.gamma_rad;
+  s.phit_1pm = fade * c.phit_kin_1pm;
+  s.vx_mps = c.vx_mps;
+  s.omega_radps = c.omega_radps;
+  s.omega_given = true;
+  s.p_pa = c.p_pa;
+  s.mu_road = c.mu_road;
+  s.kappa_t = kappa_t;
+  s.alpha_t_rad = alpha_t;
+  s.pen_rate_mps = c.pen_rate_mps;
+  e.dkappa_t_domega = dkdef_domega + ddk_domega;
+  e.dkappa_domega = fade * c.Re_m / c.den_mps + e.w * e.dkappa_t_domega;
+  e.f = Evaluate(m, s);
+  return e;
+}
+
+// Fills the common outputs of an evaluated contact.
+void FillContact(const Evaluated& e, const ContactState& c, StepOutput& out) noexcept {
+  out.contact = e.f;
+  out.Re_m = c.Re_m;
+  out.gamma_rad = c.gamma_rad;
+  out.vsx_mps = c.vsx_mps;
+  out.vsy_mps = c.vsy_mps;
+  out.kappa = e.in.kappa;
+  out.alpha_rad = e.in.alpha_rad;
+  out.phit_1pm = e.in.phit_1pm;
+  out.kappa_t = e.in.kappa_t;
+  out.alpha_t_rad = e.in.alpha_t_rad;
+  out.low_speed_weight = e.w;
+  out.k_low_Nspm = e.k_low_x_Nspm;
+  out.health.Merge(e.f.health);
+  if (e.w > 0) out.health.Raise(Health::kLowSpeed);
+  if (e.limited) out.health.Raise(Health::kSaturated);
+}
+
+bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
+  const CarrierMotion& m = in.carrier;
+  const bool finite = m.centre_pos_E_m.allFinite() && m.centre_vel_E_mps.allFinite() &&
+                      m.R_EC.allFinite() && m.carrier_angvel_E_radps.allFinite() &&
+                      Finite(in.omega_radps) && Finite(in.p_pa) &&
+                      (!in.road_given ||
+                       (in.road.point_E_m.allFinite() && in.road.normal_E.allFinite() &&
+                        in.road.velocity_E_mps.allFinite() && Finite(in.road.mu_scale)));
+  if (!finite) {
+    why.Raise(Health::kNonFiniteInput);
+    return false;
+  }
+  const Mat33 RtR = m.R_EC.transpose() * m.R_EC;
+  const Real ortho_err = (RtR - Mat33::Identity()).cwiseAbs().maxCoeff();
+  const bool sane = m.centre_pos_E_m.norm() <= lim.pos_max_m &&
+                    m.centre_vel_E_mps.norm() <= lim.vel_max_mps &&
+                    m.carrier_angvel_E_radps.norm() <= lim.angvel_max_radps &&
+                    Within(in.omega_radps, lim.omega_max_radps) && ortho_err <= lim.orthonormal_tol &&
+                    Within(in.p_pa, lim.p_max_pa) &&
+                    (!in.road_given ||
+                     RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
+  if (!sane) {
+    why.Raise(Health::kInputClamped);
+    return false;
+  }
+  return true;
+}
+
+bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_m, Health& why) noexcept {
+  const bool finite = Finite(in.Fz_N) && Finite(in.pen_m) && Finite(in.pen_rate_mps) &&
+                      Finite(in.kappa) && Finite(in.alpha_rad) && Finite(in.gamma_rad) &&
+                      Finite(in.phit_1pm) && Finite(in.vx_mps) && Finite(in.omega_radps) &&
+                      Finite(in.p_pa) && Finite(in.mu_road) && Finite(in.vsx_mps) &&
+                      Finite(in.vsy_mps);
+  if (!finite) {
+    why.Raise(Health::kNonFiniteInput);
+    return false;
+  }
+  const bool sane = in.Fz_N <= lim.Fz_max_N && Within(in.pen_m, pos_max_m) &&
+                    Within(in.pen_rate_mps, lim.pen_rate_max_mps) && Within(in.kappa, lim.kappa_max) &&
+                    std::abs(in.alpha_rad) < lim.alpha_max_rad &&
+                    Within(in.gamma_rad, lim.gamma_max_rad) && Within(in.phit_1pm, lim.phit_max_1pm) &&
+                    Within(in.vx_mps, lim.vx_max_mps) && Within(in.omega_radps, lim.omega_max_radps) &&
+                    Within(in.p_pa, lim.p_max_pa) && in.mu_road >= 0 && in.mu_road <= lim.mu_road_max &&
+                    Within(in.vsx_mps, lim.vx_max_mps) && Within(in.vsy_mps, lim.vx_max_mps);
+  if (!sane) {
+    why.Raise(Health::kInputClamped);
+    return false;
+  }
+  return true;
+}
+
+// Out of contact (airborne or degenerate): zero wrench, deflections reset, state advanced.
+void NoContact(TireState& st, Health::Bit why, StepOutput& out) noexcept {
+  out.contact = ForceOutput{};
+  out.centre = Wrench{};
+  out.health.Raise(why);
+  st.defl = Deflection{};
+  st.in_contact = 0;
+  st.held = HeldWrench{};
+  st.tick += 1;
+}
+
+}  // namespace
+
+const StepOutput& Tire::Step(const WheelInput& in) noexcept {
+  Step(in, out_);
+  return out_;
+}
+
+const StepOutput& Tire::StepSlip(const SlipLevelInput& in) noexcept {
+  StepSlip(in, out_);
+  return out_;
+}
+
+void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
+  Health why;
+  if (!configured_) {
+    out = StepOutput{};
+    out.health.Raise(Health::kAirborne);
+    return;
+  }
+  if (!WheelInputOk(in, config_.wheel_limits, why)) {
+    HeldOutput(state_, why, out);
+    return;
+  }
+  out = StepOutput{};
+
+  RoadSample road = in.road_given ? in.road : SampleRoad(config_.road, in.carrier.centre_pos_E_m);
+  road.normal_E.normalize();  // within kRoadNormalTolerance of unit (checked)
+  const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
+  out.P_E_m = k.P_E_m;
+  out.R_EW = k.R_EW;
+  out.rho_m = k.rho_m;
+  out.rho_dot_mps = k.rho_dot_mps;
+  out.Rl_m = k.Rl_m;
+  out.gamma_rad = k.gamma_rad;
+  out.vx_mps = k.vx_mps;
+  out.vy_mps = k.vy_mps;
+  if (k.degenerate) {
+    NoContact(state_, Health::kDegenerateGeometry, out);
+    return;
+  }
+  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
+  if (Fz_N > config_.slip_limits.Fz_max_N) {
+    Fz_N = config_.slip_limits.Fz_max_N;
+    out.health.Raise(Health::kInputClamped);
+  }
+  if (!(Fz_N > 0)) {
+    NoContact(state_, Health::kAirborne, out);
+    return;
+  }
+
+  ContactState c;
+  c.Fz_N = Fz_N;
+  c.pen_rate_mps = k.rho_dot_mps;
+  c.gamma_rad = k.gamma_rad;
+  c.vx_mps = k.vx_mps;
+  c.omega_radps = in.omega_radps;
+  c.p_pa = in.p_pa;
+  c.mu_road = road.mu_scale;
+  const ModelExtras x = Probe(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
+  const KinematicSlip ks = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m,
+                                       config_.v_eps_mps);
+  c.vsx_mps = ks.vsx_mps;
+  c.vsy_mps = ks.vsy_mps;
+  c.kappa_kin = ks.kappa;
+  c.alpha_kin_rad = ks.alpha_rad;
+  c.phit_kin_1pm = ks.phit_1pm;
+  c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
+
+  const Evaluated e = EvaluateTransient(model_, config_, v_low_mps_, dt_s_, state_.defl, c, x);
+  FillContact(e, c, out);
+
+  // dF_x/domega by a forward difference of the law along the slips' dependence on omega.
+  const Real gain = std::max(std::abs(e.dkappa_domega), std::abs(e.dkappa_t_domega));
+  if (gain > 0) {
+    const Real h_radps = kFdSlip / gain;
+    SlipInput s2 = e.in;
+    s2.kappa += e.dkappa_domega * h_radps;
+    s2.kappa_t += e.dkappa_t_domega * h_radps;
+    const Real dFx = Evaluate(model_, s2).Fx_N - e.f.Fx_N;
+    out.dFx_domega_Nsprad = std::max(dFx / h_radps, Real(0));
+  }
+
+  out.centre = WrenchAtCentre(k.R_EW, k.P_E_m, in.carrier.centre_pos_E_m,
+                              Vec3(e.f.Fx_N, e.f.Fy_N, e.f.Fz_N), Vec3(e.f.Mx_Nm, e.f.My_Nm, e.f.Mz_Nm));
+  state_.defl = e.next;
+  state_.in_contact = 1;
+  Hold(out, state_.held);
+  state_.tick += 1;
+}
+
+void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
+  Health why;
+  if (!configured_) {
+    out = StepOutput{};
+    out.health.Raise(Health::kAirborne);
+    return;
+  }
+  if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
+    HeldOutput(state_, why, out);
+    return;
+  }
+  out = StepOutput{};
+  out.gamma_rad = in.gamma_rad;
+  out.vx_mps = in.vx_mps;
+  Real Fz_N = in.Fz_N;
+  if (in.use_penetration) {
+    out.rho_m = in.pen_m;
+    out.rho_dot_mps = in.pen_rate_mps;
+    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
+    if (Fz_N > config_.slip_limits.Fz_max_N) {
+      Fz_N = config_.slip_limits.Fz_max_N;
+      out.health.Raise(Health::kInputClamped);
+    }
+  }
+  if (!(Fz_N > 0)) {
+    NoContact(state_, Health::kAirborne, out);
+    return;
+  }
+
+  ContactState c;
+  c.Fz_N = Fz_N;
+  c.pen_rate_mps = in.pen_rate_mps;
+  c.gamma_rad = in.gamma_rad;
+  c.vx_mps = in.vx_mps;
+  c.omega_radps = in.omega_radps;
+  c.p_pa = in.p_pa;
+  c.mu_road = in.mu_road;
+  const ModelExtras x = Probe(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  c.Re_m = x.Re_m;
+  const Real abs_vx = std::abs(in.vx_mps);
+  c.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
+  c.vsy_mps = in.slip_velocity_given ? in.vsy_mps : std::tan(in.alpha_rad) * abs_vx;
+  c.kappa_kin = in.kappa;
+  c.alpha_kin_rad = in.alpha_rad;
+  c.phit_kin_1pm = in.phit_1pm;
+  c.den_mps = std::max(abs_vx, config_.v_eps_mps);
+  out.vy_mps = c.vsy_mps;
+
+  const Evaluated e = EvaluateTransient(model_, config_, v_low_mps_, dt_s_, state_.defl, c, x);
+  FillContact(e, c, out);
+  out.Rl_m = e.f.extras.Rl_m;
+  state_.defl = e.next;
+  state_.in_contact = 1;
+  Hold(out, state_.held);
+  state_.tick += 1;
+}
+
+}  // namespace rtire
