@@ -34,3 +34,6 @@ rtire_add_test(test_harty
   harty/test_harty_tables.cpp
   harty/test_harty_edges.cpp
   harty/test_harty_properties.cpp)
+rtire_add_test(test_runtime
+  runtime/test_kinematics.cpp
+  runtime/test_tire.cpp)

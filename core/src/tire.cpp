@@ -7,6 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
+#error "rtire core must be compiled with -fno-exceptions (runtime.md §9 item 9)"
+#endif
+
 namespace rtire {
 namespace {
 
@@ -43,8 +47,23 @@ struct Evaluated {
   Real k_low_x_Nspm = 0;
   Real dkappa_domega = 0;    // d(kappa given to the law)/d(omega), s/rad
   Real dkappa_t_domega = 0;  // d(kappa_t)/d(omega), s/rad
+  Real kappa_iso = 0;        // kappa given to the law, ISO sign (before LawKappaSign)
+  Real kappa_t_iso = 0;      // kappa_t given to the law, ISO sign
   bool limited = false;
 };
+
+// Sign of the slip a law expects relative to the ISO kappa = -V_sx/|V_x| the runtime forms.
+// Harty (ADAMS TYR501) takes the slip in the running direction, -V_sx/V_x (ACTCLC: "-1 = locked,
+// > 0 = driving" in either direction) and applies the running direction d to F_x itself
+// (harty.md §1.3); it therefore gets d * kappa. With its odd F_X this gives F_x = F_X(kappa_ISO),
+// continuous through V_x = 0.
+Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
+  switch (kind) {
+    case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
+    case ModelKind::kNone: break;
+  }
+  return Real(1);
+}
 
 // Probe: the law at zero slip with this load, for the extras the runtime needs.
 ModelExtras Probe(const Model& m, Real Fz_N, Real gamma_rad, Real vx_mps, Real omega_radps,
@@ -213,8 +232,13 @@ Evaluated EvaluateTransient(const Model& m, const TireConfig& cfg, Real v_low_mp
   s.kappa_t = kappa_t;
   s.alpha_t_rad = alpha_t;
   s.pen_rate_mps = c.pen_rate_mps;
-  e.dkappa_t_domega = dkdef_domega + ddk_domega;
-  e.dkappa_domega = fade * c.Re_m / c.den_mps + e.w * e.dkappa_t_domega;
+  e.kappa_iso = s.kappa;
+  e.kappa_t_iso = s.kappa_t;
+  const Real sgn = LawKappaSign(m.kind, c.vx_mps);
+  s.kappa *= sgn;
+  s.kappa_t *= sgn;
+  e.dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);
+  e.dkappa_domega = sgn * (fade * c.Re_m / c.den_mps + e.w * (dkdef_domega + ddk_domega));
   e.f = Evaluate(m, s);
   return e;
 }
@@ -226,10 +250,10 @@ void FillContact(const Evaluated& e, const ContactState& c, StepOutput& out) noe
   out.gamma_rad = c.gamma_rad;
   out.vsx_mps = c.vsx_mps;
   out.vsy_mps = c.vsy_mps;
-  out.kappa = e.in.kappa;
+  out.kappa = e.kappa_iso;
   out.alpha_rad = e.in.alpha_rad;
   out.phit_1pm = e.in.phit_1pm;
-  out.kappa_t = e.in.kappa_t;
+  out.kappa_t = e.kappa_t_iso;
   out.alpha_t_rad = e.in.alpha_t_rad;
   out.low_speed_weight = e.w;
   out.k_low_Nspm = e.k_low_x_Nspm;
@@ -276,7 +300,7 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
     why.Raise(Health::kNonFiniteInput);
     return false;
   }
-  const bool sane = in.Fz_N <= lim.Fz_max_N && Within(in.pen_m, pos_max_m) &&
+  const bool sane = Within(in.Fz_N, lim.Fz_max_N) && Within(in.pen_m, pos_max_m) &&
                     Within(in.pen_rate_mps, lim.pen_rate_max_mps) && Within(in.kappa, lim.kappa_max) &&
                     std::abs(in.alpha_rad) < lim.alpha_max_rad &&
                     Within(in.gamma_rad, lim.gamma_max_rad) && Within(in.phit_1pm, lim.phit_max_1pm) &&

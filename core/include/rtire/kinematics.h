@@ -15,6 +15,8 @@
 
 #include <cstdint>
 
+#include <Eigen/Geometry>  // cross products
+
 #include "rtire/road.h"
 #include "rtire/types.h"
 

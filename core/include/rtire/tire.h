@@ -101,10 +101,11 @@ struct StepOutput {
   Real vy_mps = 0;           ///< contact-point V_y, m/s
   Real vsx_mps = 0;          ///< slip velocity V_x - R_e omega, m/s
   Real vsy_mps = 0;          ///< slip velocity V_y, m/s
-  Real kappa = 0;            ///< kinematic slip as given to the law (low-speed faded), (-)
+  Real kappa = 0;            ///< kinematic slip given to the law (low-speed faded), ISO -V_sx/|V_x| (-);
+                             ///< a law in the running-direction convention (Harty) receives sign(V_x) kappa
   Real alpha_rad = 0;        ///< kinematic slip angle as given to the law (low-speed faded), rad
   Real phit_1pm = 0;         ///< turn slip as given to the law, 1/m
-  Real kappa_t = 0;          ///< transient slip u/sigma_x (+ low-speed damping) given to the law (-)
+  Real kappa_t = 0;          ///< transient slip u/sigma_x (+ low-speed damping), ISO sign (-)
   Real alpha_t_rad = 0;      ///< transient slip angle atan(v/sigma_y) (+ damping) given to the law, rad
   Real low_speed_weight = 0;  ///< w in [0, 1]: 1 at standstill, 0 above V_low
   Real k_low_Nspm = 0;       ///< low-speed damping coefficient in use, N s/m

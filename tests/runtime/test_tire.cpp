@@ -1,0 +1,422 @@
+// The tyre runtime with the Harty law: steady-state convergence, step-size robustness, reverse,
+// airborne, bad input, no allocation, snapshot/restore (runtime.md §9 items 1, 2, 5, 6, 8, 9).
+#include <cmath>
+#include <vector>
+
+#include "runtime_fixture.h"
+#include "support/alloc_guard.h"
+
+namespace rtire::test {
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+
+double RelErr(double got, double ref) { return std::abs(got - ref) / std::max(1.0, std::abs(ref)); }
+
+// ---- 1. Steady state -------------------------------------------------------------------------
+
+struct SteadyCase {
+  double kappa, alpha_rad, gamma_rad, Fz_N, V_mps;
+};
+
+class SteadyState : public ::testing::TestWithParam<SteadyCase> {};
+
+TEST_P(SteadyState, ConvergesToTheForceLaw) {
+  // GIVEN the Harty car tyre held at constant V_x, omega, alpha, gamma and penetration
+  const SteadyCase c = GetParam();
+  const Model m = HartyCar();
+  Tire tire = MakeTire(m);
+  const Rolling r{c.V_mps, c.kappa, c.alpha_rad, c.gamma_rad, c.Fz_N};
+  const WheelInput in = RollingInput(m, r);
+  // WHEN it runs for 30 relaxation lengths of travel (e^-30 ~ 1e-13; after 20 lengths the
+  // first-order lag from rest is still e^-20 = 2e-9 away, above the 1e-9 target)
+  const double sigma_m = m.harty.sigma_m;
+  const int steps = static_cast<int>(std::ceil(30 * sigma_m / (std::abs(c.V_mps) * 1e-3)));
+  StepOutput o;
+  for (int i = 0; i < steps; ++i) tire.Step(in, o);
+  // THEN every output equals the law's steady state within 1e-9 relative (scale max(1, |ref|))
+  const ForceOutput ref = SteadyLaw(m, r);
+  EXPECT_LT(RelErr(o.contact.Fz_N, ref.Fz_N), 1e-9);
+  EXPECT_LT(RelErr(o.contact.Fx_N, ref.Fx_N), 1e-9) << o.contact.Fx_N << " vs " << ref.Fx_N;
+  EXPECT_LT(RelErr(o.contact.Fy_N, ref.Fy_N), 1e-9) << o.contact.Fy_N << " vs " << ref.Fy_N;
+  EXPECT_LT(RelErr(o.contact.Mx_Nm, ref.Mx_Nm), 1e-9);
+  EXPECT_LT(RelErr(o.contact.My_Nm, ref.My_Nm), 1e-9);
+  EXPECT_LT(RelErr(o.contact.Mz_Nm, ref.Mz_Nm), 1e-9) << o.contact.Mz_Nm << " vs " << ref.Mz_Nm;
+  EXPECT_NEAR(o.kappa_t, o.kappa, 1e-12);
+  EXPECT_NEAR(o.alpha_t_rad, o.alpha_rad, 1e-12);
+  EXPECT_FALSE(o.health.Has(Health::kLowSpeed));
+  EXPECT_GT(std::abs(ref.Fy_N) + std::abs(ref.Fx_N), 1.0) << "a case with force";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Grid, SteadyState,
+    ::testing::Values(SteadyCase{0.0, 0.02, 0.0, 4000, 20}, SteadyCase{0.05, 0.0, 0.0, 4000, 20},
+                      SteadyCase{-0.08, 0.05, 0.0, 3000, 15}, SteadyCase{0.03, -0.1, 0.05, 5000, 30},
+                      SteadyCase{-0.3, 0.2, -0.1, 4000, 20}, SteadyCase{0.0, 0.0, 0.1, 4000, 10},
+                      SteadyCase{0.02, 0.03, 0.0, 4000, -12}, SteadyCase{-1.0, 0.0, 0.0, 4000, 20}));
+
+// ---- 2. Step size ----------------------------------------------------------------------------
+
+struct Trace {
+  std::vector<double> Fx, Fy, Mz;
+};
+
+// 5 s at 20 m/s: slip angle 5 deg sin(2 pi t), slip ratio 0.1 sin(2 pi t + 1), on 4 kN.
+Trace RunManoeuvre(const Model& m, std::int64_t dt_ns, int every) {
+  Tire tire = MakeTire(m, TireConfig{}, dt_ns);
+  const double dt = static_cast<double>(dt_ns) * 1e-9;
+  const int n = static_cast<int>(std::llround(5.0 / dt));
+  Trace t;
+  StepOutput o;
+  for (int i = 0; i < n; ++i) {
+    const double time = i * dt;
+    Rolling r{20, 0.1 * std::sin(2 * kPi * time + 1), 5 * kPi / 180 * std::sin(2 * kPi * time), 0, 4000};
+    tire.Step(RollingInput(m, r), o);
+    if (i % every == 0) {
+      t.Fx.push_back(o.contact.Fx_N);
+      t.Fy.push_back(o.contact.Fy_N);
+      t.Mz.push_back(o.contact.Mz_Nm);
+    }
+  }
+  return t;
+}
+
+double RmsOfPeak(const std::vector<double>& a, const std::vector<double>& ref) {
+  double se = 0, peak = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    se += (a[i] - ref[i]) * (a[i] - ref[i]);
+    peak = std::max(peak, std::abs(ref[i]));
+  }
+  return std::sqrt(se / static_cast<double>(ref.size())) / peak;
+}
+
+TEST(StepSize, ManoeuvreAgreesWithinOnePercentRmsOfPeak) {
+  // GIVEN the 5 s combined-slip manoeuvre, sampled every 2 ms
+  const Model m = HartyCar();
+  const Trace ref = RunManoeuvre(m, 100'000, 20);  // 0.1 ms
+  for (const auto& [dt_ns, every] : {std::pair<std::int64_t, int>{500'000, 4}, {1'000'000, 2}, {2'000'000, 1}}) {
+    // WHEN it is run at 0.5, 1 and 2 ms
+    const Trace t = RunManoeuvre(m, dt_ns, every);
+    ASSERT_EQ(t.Fy.size(), ref.Fy.size());
+    // THEN F_x, F_y and M_z agree with the 0.1 ms run within 1 % RMS of the peak
+    const double ex = RmsOfPeak(t.Fx, ref.Fx), ey = RmsOfPeak(t.Fy, ref.Fy), ez = RmsOfPeak(t.Mz, ref.Mz);
+    EXPECT_LT(ex, 0.01) << "dt " << dt_ns << " ns";
+    EXPECT_LT(ey, 0.01) << "dt " << dt_ns << " ns";
+    EXPECT_LT(ez, 0.01) << "dt " << dt_ns << " ns";
+    RecordProperty("rms_of_peak_dt" + std::to_string(dt_ns), std::to_string(std::max({ex, ey, ez})));
+    std::printf("dt %lld ns: RMS/peak Fx %.3e Fy %.3e Mz %.3e\n", static_cast<long long>(dt_ns), ex, ey, ez);
+  }
+}
+
+// ---- 5. Reverse ------------------------------------------------------------------------------
+
+TEST(Reverse, RunningBackwardsMirrorsTheForces) {
+  // GIVEN the same driving slip, slip angle and camber forward and backward
+  const Model m = HartyCar();
+  for (const double kappa : {-0.2, -0.05, 0.04, 0.15}) {
+    for (const double alpha : {-0.08, 0.0, 0.03}) {
+      Tire fwd = MakeTire(m), rev = MakeTire(m);
+      const WheelInput in_f = RollingInput(m, {15, kappa, alpha, 0.02, 4000});
+      // mirrored motion: V_x and V_sx reversed, so the ISO slip -V_sx/|V_x| changes sign
+      const WheelInput in_r = RollingInput(m, {-15, -kappa, alpha, 0.02, 4000});
+      StepOutput f, r;
+      for (int i = 0; i < 1000; ++i) fwd.Step(in_f, f), rev.Step(in_r, r);
+      // THEN (Harty's definition, harty.md §1.3): F_x and M_y flip with the running direction,
+      // F_y, M_x and M_z stay; the deflections mirror the same way
+      EXPECT_NEAR(r.contact.Fx_N, -f.contact.Fx_N, 1e-9 * std::max(1.0, std::abs(f.contact.Fx_N)));
+      EXPECT_NEAR(r.contact.My_Nm, -f.contact.My_Nm, 1e-9);
+      EXPECT_NEAR(r.contact.Fy_N, f.contact.Fy_N, 1e-9 * std::max(1.0, std::abs(f.contact.Fy_N)));
+      EXPECT_NEAR(r.contact.Mx_Nm, f.contact.Mx_Nm, 1e-9);
+      EXPECT_NEAR(r.kappa, -f.kappa, 1e-12);  // ISO kappa = -V_sx/|V_x| flips with V_sx
+      EXPECT_NEAR(r.alpha_t_rad, f.alpha_t_rad, 1e-12);
+      // physics: a braking wheel (kappa < 0 in the running direction) opposes the motion
+      if (kappa < 0) {
+        EXPECT_LT(f.contact.Fx_N * 15, 0);
+        EXPECT_LT(r.contact.Fx_N * -15, 0);
+      }
+    }
+  }
+}
+
+// ---- 6. Airborne (tyre level) ----------------------------------------------------------------
+
+TEST(Airborne, LiftOffGivesZeroWrenchAndResetsTheDeflections) {
+  // GIVEN a cornering tyre with built-up deflection
+  const Model m = HartyCar();
+  Tire tire = MakeTire(m);
+  WheelInput in = RollingInput(m, {20, 0.05, 0.05, 0, 4000});
+  StepOutput o;
+  for (int i = 0; i < 200; ++i) tire.Step(in, o);
+  ASSERT_GT(std::abs(tire.state().defl.v_m), 1e-3);
+  // WHEN the wheel leaves the road
+  in.carrier.centre_pos_E_m.z() = Geometry(m).R0_m + 0.01;
+  tire.Step(in, o);
+  // THEN all forces are exactly zero, flagged, the deflections are reset
+  EXPECT_TRUE(o.health.Has(Health::kAirborne));
+  EXPECT_EQ(o.contact.Fx_N, 0.0);
+  EXPECT_EQ(o.contact.Fy_N, 0.0);
+  EXPECT_EQ(o.contact.Fz_N, 0.0);
+  EXPECT_EQ(o.contact.Mz_Nm, 0.0);
+  EXPECT_EQ(o.centre.F_E_N.norm(), 0.0);
+  EXPECT_EQ(o.centre.M_E_Nm.norm(), 0.0);
+  EXPECT_EQ(tire.state().defl.u_m, 0.0);
+  EXPECT_EQ(tire.state().defl.v_m, 0.0);
+  EXPECT_EQ(tire.state().in_contact, 0u);
+  EXPECT_LT(o.rho_m, 0);
+}
+
+TEST(Airborne, ContinuousTouchdownLimitsTheDampingPart) {
+  // GIVEN a heavily damped variant of the car tyre touching down at 2 m/s
+  Model m = HartyCar();
+  m.harty.Cz_Nspm = 5000;
+  for (const bool continuous : {true, false}) {
+    TireConfig cfg;
+    cfg.continuous_touchdown = continuous;
+    Tire tire = MakeTire(m, cfg);
+    WheelInput in = RollingInput(m, {10, 0, 0, 0, 0});
+    in.carrier.centre_vel_E_mps.z() = -2;
+    in.carrier.centre_pos_E_m.z() = m.harty.R0_m - 0.0005;  // 0.5 mm into the road
+    const StepOutput& o = tire.Step(in);
+    const double spring_N = m.harty.Kz_Npm * 0.0005;  // 105 N
+    // THEN with the option the load is at most twice the spring part; without it the damper
+    // adds C_z * 2 m/s = 10 kN at once
+    if (continuous) EXPECT_LE(o.contact.Fz_N, 2 * spring_N * (1 + 1e-12));
+    else EXPECT_NEAR(o.contact.Fz_N, spring_N + 10000, 1e-6);
+  }
+}
+
+// ---- 8. Bad input ----------------------------------------------------------------------------
+
+// A reference run of 300 steps of a manoeuvre; the bad run replaces step 150 by a bad sample.
+WheelInput ManoeuvreInput(const Model& m, int i) {
+  const double t = i * 1e-3;
+  return RollingInput(m, {20, 0.05 * std::sin(7 * t), 0.06 * std::sin(5 * t), 0.01, 4000});
+}
+
+using Poison = void (*)(WheelInput&, double);
+struct Field {
+  const char* name;
+  Poison set;
+};
+
+const Field kFields[] = {
+    {"centre.x", [](WheelInput& w, double v) { w.carrier.centre_pos_E_m.x() = v; }},
+    {"centre.z", [](WheelInput& w, double v) { w.carrier.centre_pos_E_m.z() = v; }},
+    {"vel.x", [](WheelInput& w, double v) { w.carrier.centre_vel_E_mps.x() = v; }},
+    {"vel.y", [](WheelInput& w, double v) { w.carrier.centre_vel_E_mps.y() = v; }},
+    {"vel.z", [](WheelInput& w, double v) { w.carrier.centre_vel_E_mps.z() = v; }},
+    {"R_EC(1,1)", [](WheelInput& w, double v) { w.carrier.R_EC(1, 1) = v; }},
+    {"R_EC(2,0)", [](WheelInput& w, double v) { w.carrier.R_EC(2, 0) = v; }},
+    {"angvel.z", [](WheelInput& w, double v) { w.carrier.carrier_angvel_E_radps.z() = v; }},
+    {"omega", [](WheelInput& w, double v) { w.omega_radps = v; }},
+    {"p_pa", [](WheelInput& w, double v) { w.p_pa = v; }},
+    {"road.normal.z", [](WheelInput& w, double v) { w.road_given = true; w.road.normal_E.z() = v; }},
+    {"road.point.z", [](WheelInput& w, double v) { w.road_given = true; w.road.point_E_m.z() = v; }},
+    {"road.velocity.x", [](WheelInput& w, double v) { w.road_given = true; w.road.velocity_E_mps.x() = v; }},
+    {"road.mu", [](WheelInput& w, double v) { w.road_given = true; w.road.mu_scale = v; }},
+};
+
+TEST(BadInput, EveryWheelFieldNonFiniteOrAbsurdLeavesTheStateUntouched) {
+  const Model m = HartyCar();
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  // GIVEN the reference run
+  Tire ref = MakeTire(m);
+  std::vector<StepOutput> ref_out(300);
+  std::vector<TireState> ref_state(300);
+  for (std::size_t i = 0; i < 300; ++i)
+    ref.Step(ManoeuvreInput(m, static_cast<int>(i)), ref_out[i]), ref_state[i] = ref.state();
+  for (const Field& f : kFields) {
+    for (const double bad : {nan, inf, -inf, 1e30, -1e30}) {
+      // WHEN step 150 carries the bad value in one field (and is then sent again, good)
+      Tire t = MakeTire(m);
+      StepOutput o;
+      for (int i = 0; i < 150; ++i) t.Step(ManoeuvreInput(m, i), o);
+      WheelInput w = ManoeuvreInput(m, 150);
+      f.set(w, bad);
+      t.Step(w, o);
+      // THEN the output is finite, flagged, holds the last good wrench, the state is unchanged
+      const std::string what = std::string(f.name) + " = " + std::to_string(bad);
+      EXPECT_TRUE(OutputFinite(o)) << what;
+      const Health::Bit bit = std::isfinite(bad) ? Health::kInputClamped : Health::kNonFiniteInput;
+      EXPECT_TRUE(o.health.Has(bit)) << what;
+      EXPECT_EQ(o.contact.Fy_N, ref_out[149].contact.Fy_N) << what;
+      EXPECT_TRUE(BitEqual(t.state(), ref_state[149])) << what;
+      // and the run continues bit-identical to the one that never saw the bad sample
+      for (int i = 150; i < 300; ++i) t.Step(ManoeuvreInput(m, i), o);
+      EXPECT_TRUE(BitEqual(t.state(), ref_state[299])) << what;
+      EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref_out[299].contact.Fx_N)) << what;
+      EXPECT_TRUE(BitEqual(o.contact.Mz_Nm, ref_out[299].contact.Mz_Nm)) << what;
+    }
+  }
+}
+
+using SlipPoison = void (*)(SlipLevelInput&, double);
+struct SlipField {
+  const char* name;
+  SlipPoison set;
+};
+const SlipField kSlipFields[] = {
+    {"Fz", [](SlipLevelInput& s, double v) { s.Fz_N = v; }},
+    {"pen", [](SlipLevelInput& s, double v) { s.use_penetration = true; s.pen_m = v; }},
+    {"pen_rate", [](SlipLevelInput& s, double v) { s.use_penetration = true; s.pen_m = 0.02; s.pen_rate_mps = v; }},
+    {"kappa", [](SlipLevelInput& s, double v) { s.kappa = v; }},
+    {"alpha", [](SlipLevelInput& s, double v) { s.alpha_rad = v; }},
+    {"gamma", [](SlipLevelInput& s, double v) { s.gamma_rad = v; }},
+    {"phit", [](SlipLevelInput& s, double v) { s.phit_1pm = v; }},
+    {"vx", [](SlipLevelInput& s, double v) { s.vx_mps = v; }},
+    {"omega", [](SlipLevelInput& s, double v) { s.omega_radps = v; }},
+    {"p", [](SlipLevelInput& s, double v) { s.p_pa = v; }},
+    {"mu", [](SlipLevelInput& s, double v) { s.mu_road = v; }},
+    {"vsx", [](SlipLevelInput& s, double v) { s.slip_velocity_given = true; s.vsx_mps = v; }},
+    {"vsy", [](SlipLevelInput& s, double v) { s.slip_velocity_given = true; s.vsy_mps = v; }},
+};
+
+SlipLevelInput SlipManoeuvre(int i) {
+  SlipLevelInput s;
+  const double t = i * 1e-3;
+  s.Fz_N = 4000 + 500 * std::sin(3 * t);
+  s.kappa = 0.05 * std::sin(7 * t);
+  s.alpha_rad = 0.06 * std::sin(5 * t);
+  s.vx_mps = 20;
+  s.omega_radps = 20 * (1 + s.kappa) / 0.294;
+  return s;
+}
+
+TEST(BadInput, EverySlipLevelFieldNonFiniteOrAbsurdLeavesTheStateUntouched) {
+  const Model m = HartyCar();
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  Tire ref = MakeTire(m);
+  StepOutput ro;
+  for (int i = 0; i < 300; ++i) ref.StepSlip(SlipManoeuvre(i), ro);
+  for (const SlipField& f : kSlipFields) {
+    for (const double bad : {nan, inf, -inf, 1e30, -1e30}) {
+      Tire t = MakeTire(m);
+      StepOutput o;
+      for (int i = 0; i < 150; ++i) t.StepSlip(SlipManoeuvre(i), o);
+      const TireState before = t.state();
+      const double Fy_before = o.contact.Fy_N;
+      SlipLevelInput s = SlipManoeuvre(150);
+      f.set(s, bad);
+      t.StepSlip(s, o);
+      const std::string what = std::string(f.name) + " = " + std::to_string(bad);
+      EXPECT_TRUE(OutputFinite(o)) << what;
+      EXPECT_TRUE(o.health.Has(std::isfinite(bad) ? Health::kInputClamped : Health::kNonFiniteInput)) << what;
+      EXPECT_EQ(o.contact.Fy_N, Fy_before) << what;
+      EXPECT_TRUE(BitEqual(t.state(), before)) << what;
+      for (int i = 150; i < 300; ++i) t.StepSlip(SlipManoeuvre(i), o);
+      EXPECT_TRUE(BitEqual(t.state(), ref.state())) << what;
+      EXPECT_TRUE(BitEqual(o.contact.Fy_N, ro.contact.Fy_N)) << what;
+    }
+  }
+}
+
+TEST(BadInput, ExtremeButValidInputsGiveFiniteOutput) {
+  // GIVEN finite inputs at the edges of the valid range (standstill, reverse spin, deep
+  // penetration, large camber, the friction scale 0)
+  const Model m = HartyCar();
+  Tire t = MakeTire(m);
+  StepOutput o;
+  for (const double vx : {0.0, 1e-9, -1e-9, 0.3, -50.0, 999.0}) {
+    for (const double omega : {0.0, -500.0, 9000.0}) {
+      for (const double z : {0.0, 0.1, 0.31, 0.5}) {
+        for (const double g : {0.0, 0.7, 1.5}) {
+          WheelInput w;
+          w.carrier.R_EC = CarrierRotation(g);
+          w.carrier.centre_pos_E_m = Vec3(0, 0, z);
+          w.carrier.centre_vel_E_mps = Vec3(vx, 3, -1);
+          w.omega_radps = omega;
+          t.Step(w, o);
+          EXPECT_TRUE(OutputFinite(o)) << vx << " " << omega << " " << z << " " << g;
+          EXPECT_GE(o.contact.Fz_N, 0.0);
+        }
+      }
+    }
+  }
+}
+
+// ---- 9. Real time ----------------------------------------------------------------------------
+
+TEST(RealTime, StepDoesNotAllocate) {
+  const Model m = HartyCar();
+  Tire t = MakeTire(m);
+  Corner c;
+  ASSERT_EQ(c.Configure(m, TireConfig{}, CornerParams{}, Dt{}), Status::kOk);
+  std::vector<WheelInput> inputs;
+  for (int i = 0; i < 2000; ++i) inputs.push_back(ManoeuvreInput(m, i));
+  inputs[500].omega_radps = std::nan("");
+  inputs[600].carrier.centre_pos_E_m.z() = 1;  // airborne
+  StepOutput o;
+  CornerInput ci;
+  const AllocGuard guard;
+  for (const WheelInput& w : inputs) {
+    t.Step(w, o);
+    t.StepSlip(SlipManoeuvre(3), o);
+    ci.wheel = w;
+    ci.brake_torque_Nm = 100;
+    (void)c.Step(ci);
+  }
+  EXPECT_EQ(guard.allocations(), 0);
+}
+
+TEST(RealTime, StateIsTriviallyCopyableAndRestoreReplaysBitForBit) {
+  static_assert(std::is_trivially_copyable_v<TireState>);
+  static_assert(std::is_trivially_copyable_v<CornerState>);
+  const Model m = HartyCar();
+  Tire t = MakeTire(m);
+  StepOutput o;
+  for (int i = 0; i < 100; ++i) t.Step(ManoeuvreInput(m, i), o);
+  const TireState snap = t.state();
+  std::vector<double> first;
+  for (int i = 100; i < 200; ++i) first.push_back(t.Step(ManoeuvreInput(m, i)).contact.Fy_N);
+  t.Restore(snap);
+  for (int i = 100; i < 200; ++i) EXPECT_TRUE(BitEqual(t.Step(ManoeuvreInput(m, i)).contact.Fy_N, first[static_cast<std::size_t>(i - 100)]));
+  // time is tick * dt
+  EXPECT_EQ(t.state().tick, 200);
+  EXPECT_DOUBLE_EQ(t.time_s(), 0.2);
+}
+
+TEST(Configure, RejectsBadArguments) {
+  const Model m = HartyCar();
+  Tire t;
+  EXPECT_EQ(t.Configure(m, TireConfig{}, Dt{0}), Status::kInvalidArgument);
+  EXPECT_EQ(t.Configure(Model{}, TireConfig{}, Dt{}), Status::kUnsupported);
+  TireConfig bad;
+  bad.v_eps_mps = 0;
+  EXPECT_EQ(t.Configure(m, bad, Dt{}), Status::kInvalidArgument);
+  bad = TireConfig{};
+  bad.lowspeed_zeta = std::nan("");
+  EXPECT_EQ(t.Configure(m, bad, Dt{}), Status::kInvalidArgument);
+  bad = TireConfig{};
+  bad.shape = ContactShape::kToroidal;
+  bad.crown_radius_m = 1.0;  // larger than R0
+  EXPECT_EQ(t.Configure(m, bad, Dt{}), Status::kInvalidParameter);
+  EXPECT_FALSE(t.configured());
+  const StepOutput& o = t.Step(RollingInput(m, {}));
+  EXPECT_EQ(o.contact.Fz_N, 0.0);
+  EXPECT_TRUE(o.health.Has(Health::kAirborne));
+  bad.crown_radius_m = 0;  // default: width / 2
+  EXPECT_EQ(t.Configure(m, bad, Dt{}), Status::kOk);
+  EXPECT_NEAR(t.geometry().crown_radius_m, m.harty.width_m / 2, 1e-15);
+}
+
+TEST(SlipLevel, AgreesWithTheWheelLevelInSteadyState) {
+  // GIVEN the same rolling state at both levels
+  const Model m = HartyCar();
+  Tire a = MakeTire(m), b = MakeTire(m);
+  const Rolling r{20, 0.04, 0.05, 0.02, 4000};
+  const WheelInput w = RollingInput(m, r);
+  SlipLevelInput s;
+  s.Fz_N = 4000;
+  s.kappa = r.kappa;
+  s.alpha_rad = r.alpha_rad;
+  s.gamma_rad = r.gamma_rad;
+  s.vx_mps = r.V_mps * std::cos(r.alpha_rad);
+  s.omega_radps = w.omega_radps;
+  StepOutput oa, ob;
+  for (int i = 0; i < 1000; ++i) a.Step(w, oa), b.StepSlip(s, ob);
+  EXPECT_NEAR(ob.contact.Fy_N, oa.contact.Fy_N, 1e-8 * std::abs(oa.contact.Fy_N));
+  EXPECT_NEAR(ob.contact.Fx_N, oa.contact.Fx_N, 1e-8 * std::abs(oa.contact.Fx_N));
+}
+
+}  // namespace
+}  // namespace rtire::test
