@@ -36,4 +36,5 @@ rtire_add_test(test_harty
   harty/test_harty_properties.cpp)
 rtire_add_test(test_runtime
   runtime/test_kinematics.cpp
-  runtime/test_tire.cpp)
+  runtime/test_tire.cpp
+  runtime/test_corner.cpp)

@@ -15,6 +15,7 @@ namespace rtire {
 namespace {
 
 constexpr Real kFdSlip = Real(1e-6);  // slip step of the dF_x/domega finite difference (-)
+constexpr Real kSecantSlipFloor = Real(1e-3);  // |kappa| floor of the secant slope (-)
 constexpr Real kMinSatSlip = Real(1e-3);  // wind-up limit floor when a law reports no saturation
 constexpr Real kMaxSatAngle_rad = Real(1.5);  // alpha_sat cap below pi/2 (tan stays finite)
 
@@ -404,8 +405,13 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
     SlipInput s2 = e.in;
     s2.kappa += e.dkappa_domega * h_radps;
     s2.kappa_t += e.dkappa_t_domega * h_radps;
-    const Real dFx = Evaluate(model_, s2).Fx_N - e.f.Fx_N;
-    out.dFx_domega_Nsprad = std::max(dFx / h_radps, Real(0));
+    const Real slope = (Evaluate(model_, s2).Fx_N - e.f.Fx_N) / h_radps;
+    // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local slope
+    // is ~0 and a spin integrator linearised with it would jump across the peak (limit cycle at
+    // low speed); the secant keeps each linearised step short of the equilibrium.
+    const Real secant = std::abs(e.f.Fx_N) * std::abs(e.dkappa_domega) /
+                        std::max(std::abs(e.kappa_iso), kSecantSlipFloor);
+    out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
   }
 
   out.centre = WrenchAtCentre(k.R_EW, k.P_E_m, in.carrier.centre_pos_E_m,

@@ -44,7 +44,7 @@ struct TireConfig {
   bool transient = true;        ///< false: steady state (no deflection lag; kinematic slips only)
   bool continuous_touchdown = true;  ///< limit the damping part of F_z to ±(spring part) (§4)
   Real v_low_mps = 0;           ///< low-speed threshold V_low, m/s; <= 0: the model's VXLOW, else 1
-  Real lowspeed_zeta = Real(0.5);  ///< low-speed damping as a fraction of critical damping of the
+  Real lowspeed_zeta = Real(1);    ///< low-speed damping as a fraction of critical damping of the
                                    ///< deflection spring C_kappa/sigma against the carried mass F_z/g
   Real lowspeed_damping_Nspm = 0;  ///< > 0: fixed low-speed damping k_low, N s/m (overrides zeta)
   Real v_eps_mps = Real(1e-3);  ///< denominator floor of the kinematic slips, m/s (> 0)
@@ -109,8 +109,10 @@ struct StepOutput {
   Real alpha_t_rad = 0;      ///< transient slip angle atan(v/sigma_y) (+ damping) given to the law, rad
   Real low_speed_weight = 0;  ///< w in [0, 1]: 1 at standstill, 0 above V_low
   Real k_low_Nspm = 0;       ///< low-speed damping coefficient in use, N s/m
-  /// Linearisation for wheel-spin integrators: dF_x/d(omega) at this step, N s/rad (>= 0; by a
-  /// finite difference of the law along the slips' dependence on omega). Zero at slip level.
+  /// Linearisation for wheel-spin integrators: dF_x/d(omega) at this step, N s/rad (>= 0): the
+  /// larger of the local slope (finite difference of the law along the slips' dependence on
+  /// omega) and the secant |F_x|/|kappa| dkappa/domega, so that a linearised implicit spin step
+  /// never jumps across the friction peak. Zero at slip level.
   Real dFx_domega_Nsprad = 0;
   Health health{};           ///< runtime bits merged with the law's bits
 };
