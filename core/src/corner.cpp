@@ -87,6 +87,7 @@ void Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
     w.carrier.centre_pos_E_m.z() = z_m_;
     w.carrier.centre_vel_E_mps.z() = vz_mps_;
   }
+  out.tire_input = w;
   const std::int64_t tick_before = tire_.state().tick;
   const StepOutput& t = tire_.Step(w);
   out.tire = t;

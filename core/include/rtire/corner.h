@@ -52,6 +52,7 @@ struct CornerState {
 static_assert(std::is_trivially_copyable_v<CornerState>, "snapshot/replay copy the state");
 
 struct CornerOutput {
+  WheelInput tire_input{};     ///< the input the tyre was stepped with (spin and z from the corner)
   StepOutput tire{};           ///< the tyre step (evaluated with the spin rate at the step's start)
   Real omega_radps = 0;        ///< spin rate after the step, rad/s
   Real brake_torque_Nm = 0;    ///< friction torque applied (brake + rolling resistance), N m, about -sign(omega)
