@@ -133,10 +133,8 @@ void Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
     z_next = z_m_ + dt_s_ * vz_next;
   }
   if (!Finite(omega_next) || !Finite(z_next) || !Finite(vz_next)) {
-    out.health.Raise(Health::kUnstable);
-    omega_next = 0;
-    z_next = z_m_;
-    vz_next = 0;
+    out.health.Raise(Health::kUnstable);  // keep spin and height: never store a non-finite value
+    return;
   }
   omega_radps_ = omega_next;
   z_m_ = z_next;

@@ -315,6 +315,16 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
   return true;
 }
 
+// Last line of defence: a law or geometry bug must never reach the host or the state. A step
+// whose wrench or new deflection is not finite is treated as rejected (kUnstable).
+bool Committable(const StepOutput& o, const Deflection& next) noexcept {
+  const ForceOutput& c = o.contact;
+  return Finite(c.Fx_N) && Finite(c.Fy_N) && Finite(c.Fz_N) && Finite(c.Mx_Nm) && Finite(c.My_Nm) &&
+         Finite(c.Mz_Nm) && o.centre.F_E_N.allFinite() && o.centre.M_E_Nm.allFinite() &&
+         Finite(next.u_m) && Finite(next.v_m) && Finite(o.dFx_domega_Nsprad) && Finite(o.kappa) &&
+         Finite(o.alpha_rad) && Finite(o.kappa_t) && Finite(o.alpha_t_rad);
+}
+
 // Out of contact (airborne or degenerate): zero wrench, deflections reset, state advanced.
 void NoContact(TireState& st, Health::Bit why, StepOutput& out) noexcept {
   out.contact = ForceOutput{};
@@ -416,6 +426,10 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
 
   out.centre = WrenchAtCentre(k.R_EW, k.P_E_m, in.carrier.centre_pos_E_m,
                               Vec3(e.f.Fx_N, e.f.Fy_N, e.f.Fz_N), Vec3(e.f.Mx_Nm, e.f.My_Nm, e.f.Mz_Nm));
+  if (!Committable(out, e.next)) {
+    HeldOutput(state_, Health{Health::kUnstable}, out);
+    return;
+  }
   state_.defl = e.next;
   state_.in_contact = 1;
   Hold(out, state_.held);
@@ -473,6 +487,10 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   const Evaluated e = EvaluateTransient(model_, config_, v_low_mps_, dt_s_, state_.defl, c, x);
   FillContact(e, c, out);
   out.Rl_m = e.f.extras.Rl_m;
+  if (!Committable(out, e.next)) {
+    HeldOutput(state_, Health{Health::kUnstable}, out);
+    return;
+  }
   state_.defl = e.next;
   state_.in_contact = 1;
   Hold(out, state_.held);
