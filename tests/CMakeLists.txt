@@ -32,3 +32,6 @@ endfunction()
 
 rtire_add_test(test_harty
   harty/test_harty_tables.cpp)
+
+rtire_add_test(test_mf
+  mf/test_mf_tables.cpp)

@@ -21,12 +21,13 @@ const char* ModelName(ModelKind k) noexcept {
   switch (k) {
     case ModelKind::kNone: return "none";
     case ModelKind::kHarty: return "harty";
+    case ModelKind::kMagicFormula: return "mf";
   }
   return "none";
 }
 
 ModelKind ModelFromName(std::string_view name) noexcept {
-  for (const ModelKind k : {ModelKind::kHarty}) {
+  for (const ModelKind k : {ModelKind::kHarty, ModelKind::kMagicFormula}) {
     if (tir::NameEquals(name, ModelName(k))) return k;
   }
   return ModelKind::kNone;
@@ -37,6 +38,14 @@ ModelKind DetectModel(const tir::Document& doc) noexcept {
   const std::string_view fmt = StringValue(doc, "PROPERTY_FILE_FORMAT");
   if (ContainsCi(fn, "TYR501") || ContainsCi(fn, "HARTY") || tir::NameEquals(fmt, "HARTY"))
     return ModelKind::kHarty;
+  // Magic Formula: any FITTYP (an unsupported one is rejected by mf::Load with its reason) or an
+  // MF PROPERTY_FILE_FORMAT ('PAC2002', 'MF_05', ...).
+  mf::Version v{};
+  std::int32_t fittyp = 0;
+  const char* why = "";
+  const char* key = "";
+  if (doc.Find("", "FITTYP") != nullptr || mf::DetectVersion(doc, v, fittyp, why, key))
+    return ModelKind::kMagicFormula;
   return ModelKind::kNone;
 }
 
@@ -47,6 +56,7 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
   Status s = Status::kUnsupported;
   switch (kind) {
     case ModelKind::kHarty: s = harty::Load(doc, m.harty, err); break;
+    case ModelKind::kMagicFormula: s = mf::Load(doc, m.mf, err); break;
     case ModelKind::kNone: {
       const tir::Entry* e = doc.Find("MODEL", "PROPERTY_FILE_FORMAT");
       err = LoadError{Status::kUnsupported, e != nullptr ? e->line : 0, "PROPERTY_FILE_FORMAT",
@@ -62,6 +72,7 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
 ForceOutput Evaluate(const Model& m, const SlipInput& in) noexcept {
   switch (m.kind) {
     case ModelKind::kHarty: return harty::Evaluate(m.harty, in);
+    case ModelKind::kMagicFormula: return mf::Evaluate(m.mf, in);
     case ModelKind::kNone: break;
   }
   ForceOutput out;
@@ -74,6 +85,7 @@ Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInpu
   if (!(pen_m > 0)) return Real(0);
   switch (m.kind) {
     case ModelKind::kHarty: return harty::VerticalForce(m.harty, pen_m, pen_rate_mps);
+    case ModelKind::kMagicFormula: return mf::VerticalForce(m.mf, pen_m, pen_rate_mps, in);
     case ModelKind::kNone: break;
   }
   return Real(0);
@@ -87,6 +99,13 @@ ModelGeometry Geometry(const Model& m) noexcept {
       g.width_m = m.harty.width_m;
       g.Kz_Npm = m.harty.Kz_Npm;
       g.Cz_Nspm = m.harty.Cz_Nspm;
+      break;
+    case ModelKind::kMagicFormula:
+      g.R0_m = m.mf.UNLOADED_RADIUS;
+      g.width_m = m.mf.WIDTH;
+      g.Kz_Npm = m.mf.VERTICAL_STIFFNESS;
+      g.Cz_Nspm = m.mf.VERTICAL_DAMPING;
+      g.vx_low_mps = m.mf.VXLOW;
       break;
     case ModelKind::kNone: break;
   }

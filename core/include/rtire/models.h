@@ -10,6 +10,7 @@
 
 #include "rtire/model.h"
 #include "rtire/models/harty.h"
+#include "rtire/models/mf.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
 
@@ -18,6 +19,7 @@ namespace rtire {
 enum class ModelKind : std::uint8_t {
   kNone = 0,
   kHarty,
+  kMagicFormula,  ///< MF 5.2 / 6.1 / 6.2; the version is mf::Params::version
 };
 
 /// Name used on the command line and in files ("harty", ...); "none" for kNone.
@@ -29,6 +31,7 @@ struct Model {
   ModelKind kind = ModelKind::kNone;
   union {
     harty::Params harty;
+    mf::Params mf;
   };
   Model() noexcept : harty() {}
 };

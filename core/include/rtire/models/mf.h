@@ -1,0 +1,269 @@
+// rtire: the Magic Formula tyre model, versions 5.2 (FITTYP 6, ADAMS 'PAC2002' / 'MF_05'),
+// 6.1 (FITTYP 61) and 6.2 (FITTYP 62), steady state, evaluated the way MFeval 4.0 does
+// (Besselink/Schmeitz/Pacejka 2010 "A" equations, Pacejka 2012 "4.E" equations, MFeval's
+// TNO-matching choices). Equations: ../shared/specs/magic-formula.md; user docs and every
+// deliberate difference from MFeval: docs/magic-formula.md.
+//
+// Axis system ISO-W (TYDEX W) at the contact point C: x forward, y left, z up; Fz >= 0.
+// alpha > 0 gives Fy < 0 for a normal file (PKY1 < 0). All parameters are SI after Load.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "rtire/model.h"
+#include "rtire/param_reader.h"
+#include "rtire/tir.h"
+
+namespace rtire::mf {
+
+/// Which equation set a file uses.
+enum class Version : std::uint8_t {
+  kMf52 = 0,  ///< MF 5.2 / PAC2002 / MF_05 (FITTYP 5, 6, 21, 52 or the PROPERTY_FILE_FORMAT)
+  kMf61,      ///< MF 6.1 (FITTYP 61): closed-form loaded radius
+  kMf62,      ///< MF 6.2 (FITTYP 62): 6.2 vertical model, loaded radius by a fixed-cost Newton solve
+};
+
+/// MFeval's use-mode digits as switches. Default = MFeval useMode 111.
+struct Options {
+  /// Hundreds digit 1: apply the file's limits (FZMAX, KPU*, ALP*, CAM*, PRES*, the E <= 1 guards,
+  /// FZMIN for Mz/Rl) and the low-speed model below VXLOW. 2 (false): neither.
+  bool limits_and_low_speed = true;
+  /// Tens digit 2: alpha* = tan(alpha) sgn(Vx), gamma* = sin(gamma) (book). 1 (false): alpha, gamma (TNO).
+  bool alpha_star = false;
+  /// Units digit 2: turn slip (MF 6.x only; ignored for MF 5.2, which has no turn-slip parameters).
+  bool turn_slip = false;
+};
+
+/// Parses MFeval's three-digit useMode (111, 112, 121, 122, 211, 212, 221, 222). False if invalid.
+bool OptionsFromUseMode(int use_mode, Options& out) noexcept;
+/// The MFeval useMode of a set of options.
+int UseModeOf(const Options& o) noexcept;
+
+// Every parameter the model reads: X(key, dimension, default). The field name is the .tir key;
+// the value is SI after Load (dimension below; "-" = dimensionless). Defaults are those of
+// MFeval 4.0's readTIR (the book's 205/60R15 tyre) so that a file that omits a key is evaluated as
+// MFeval evaluates it; Load warns for each omitted force/moment coefficient of the file's version.
+#define RTIRE_MF_PARAMS(X)                                                        \
+  /* [MODEL] */                                                                   \
+  X(LONGVL, kSpeed, 16.7)          /* reference speed V0, m/s */                  \
+  X(VXLOW, kSpeed, 1.0)            /* low-speed threshold, m/s */                 \
+  /* [DIMENSION] */                                                               \
+  X(UNLOADED_RADIUS, kLength, 0.3135) /* R0, m */                                 \
+  X(WIDTH, kLength, 0.205)         /* m */                                        \
+  X(ASPECT_RATIO, kNone, 0.6)      /* - */                                        \
+  X(RIM_RADIUS, kLength, 0.1905)   /* m */                                        \
+  X(RIM_WIDTH, kLength, 0.152)     /* m */                                        \
+  /* [OPERATING_CONDITIONS] */                                                    \
+  X(INFLPRES, kPressure, 220000.0) /* default operating pressure, Pa */           \
+  X(NOMPRES, kPressure, 220000.0)  /* reference pressure p0, Pa */                \
+  /* [VERTICAL] */                                                                \
+  X(FNOMIN, kForce, 4000.0)        /* nominal load Fz0, N */                      \
+  X(VERTICAL_STIFFNESS, kForcePerLength, 200000.0) /* Cz0, N/m */                 \
+  X(VERTICAL_DAMPING, kForceTimePerLength, 50.0)   /* N s/m */                    \
+  X(BREFF, kNone, 8.4)                                                            \
+  X(DREFF, kNone, 0.27)                                                           \
+  X(FREFF, kNone, 0.07)                                                           \
+  X(Q_RE0, kNone, 1.0)                                                            \
+  X(Q_V1, kNone, 0.0)                                                             \
+  X(Q_V2, kNone, 0.0)                                                             \
+  X(Q_FZ2, kNone, 1.0e-4)                                                         \
+  X(Q_FCX, kNone, 0.0)                                                            \
+  X(Q_FCY, kNone, 0.0)                                                            \
+  X(PFZ1, kNone, 0.0)                                                             \
+  X(Q_FCY2, kNone, 0.0)                                                           \
+  X(Q_CAM1, kInvLength, 0.0)       /* 1/m */                                      \
+  X(Q_CAM2, kInvLength2, 0.0)      /* 1/m^2 */                                    \
+  X(Q_CAM3, kNone, 0.0)                                                           \
+  X(Q_FYS1, kForce, 0.0)           /* N (per rad of camber) */                    \
+  X(Q_FYS2, kForce, 0.0)                                                          \
+  X(Q_FYS3, kForce, 0.0)                                                          \
+  X(BOTTOM_OFFST, kLength, 0.01)   /* m */                                        \
+  X(BOTTOM_STIFF, kForcePerLength, 2000000.0) /* N/m (not used by MFeval 4.0) */  \
+  /* [STRUCTURAL] */                                                              \
+  X(LONGITUDINAL_STIFFNESS, kForcePerLength, 300000.0) /* N/m */                  \
+  X(LATERAL_STIFFNESS, kForcePerLength, 100000.0)      /* N/m */                  \
+  X(PCFX1, kNone, 0.0) X(PCFX2, kNone, 0.0) X(PCFX3, kNone, 0.0)                  \
+  X(PCFY1, kNone, 0.0) X(PCFY2, kNone, 0.0) X(PCFY3, kNone, 0.0)                  \
+  /* [CONTACT_PATCH] */                                                           \
+  X(Q_RA1, kNone, 0.5) X(Q_RA2, kNone, 1.0) X(Q_RB1, kNone, 1.0) X(Q_RB2, kNone, -1.0) \
+  X(Q_A1, kNone, 0.0) X(Q_A2, kNone, 0.0)   /* MF 5.2 contact length */           \
+  /* ranges */                                                                    \
+  X(PRESMIN, kPressure, 10000.0) X(PRESMAX, kPressure, 1000000.0)                 \
+  X(FZMIN, kForce, 100.0) X(FZMAX, kForce, 10000.0)                               \
+  X(KPUMIN, kNone, -1.5) X(KPUMAX, kNone, 1.5)                                    \
+  X(ALPMIN, kAngle, -1.5) X(ALPMAX, kAngle, 1.5)                                  \
+  X(CAMMIN, kAngle, -0.175) X(CAMMAX, kAngle, 0.175)                              \
+  /* [SCALING_COEFFICIENTS] */                                                    \
+  X(LFZO, kNone, 1.0) X(LCX, kNone, 1.0) X(LMUX, kNone, 1.0) X(LEX, kNone, 1.0)    \
+  X(LKX, kNone, 1.0) X(LHX, kNone, 1.0) X(LVX, kNone, 1.0) X(LCY, kNone, 1.0)      \
+  X(LMUY, kNone, 1.0) X(LEY, kNone, 1.0) X(LKY, kNone, 1.0) X(LHY, kNone, 1.0)     \
+  X(LVY, kNone, 1.0) X(LTR, kNone, 1.0) X(LRES, kNone, 1.0) X(LXAL, kNone, 1.0)    \
+  X(LYKA, kNone, 1.0) X(LVYKA, kNone, 1.0) X(LS, kNone, 1.0) X(LKYC, kNone, 1.0)   \
+  X(LKZC, kNone, 1.0) X(LVMX, kNone, 1.0) X(LMX, kNone, 1.0) X(LMY, kNone, 1.0)    \
+  X(LMP, kNone, 1.0) X(LSGKP, kNone, 1.0) X(LSGAL, kNone, 1.0)                    \
+  /* [LONGITUDINAL_COEFFICIENTS] */                                               \
+  X(PCX1, kNone, 1.65) X(PDX1, kNone, 1.3) X(PDX2, kNone, -0.15) X(PDX3, kNone, 0.0) \
+  X(PEX1, kNone, 0.0) X(PEX2, kNone, 0.0) X(PEX3, kNone, 0.0) X(PEX4, kNone, 0.0)  \
+  X(PKX1, kNone, 20.0) X(PKX2, kNone, 0.0) X(PKX3, kNone, 0.0)                    \
+  X(PHX1, kNone, 0.0) X(PHX2, kNone, 0.0) X(PVX1, kNone, 0.0) X(PVX2, kNone, 0.0)  \
+  X(PPX1, kNone, 0.0) X(PPX2, kNone, 0.0) X(PPX3, kNone, 0.0) X(PPX4, kNone, 0.0)  \
+  X(RBX1, kNone, 20.0) X(RBX2, kNone, 15.0) X(RBX3, kNone, 0.0) X(RCX1, kNone, 1.0) \
+  X(REX1, kNone, 0.0) X(REX2, kNone, 0.0) X(RHX1, kNone, 0.0)                     \
+  X(PTX1, kNone, 0.0) X(PTX2, kNone, 0.0) X(PTX3, kNone, 0.0) /* MF 5.2 */        \
+  /* [OVERTURNING_COEFFICIENTS] */                                                \
+  X(QSX1, kNone, 0.0) X(QSX2, kNone, 0.0) X(QSX3, kNone, 0.0) X(QSX4, kNone, 5.0)  \
+  X(QSX5, kNone, 1.0) X(QSX6, kNone, 10.0) X(QSX7, kNone, 0.0) X(QSX8, kNone, 0.0) \
+  X(QSX9, kNone, 0.4) X(QSX10, kNone, 0.0) X(QSX11, kNone, 5.0) X(QSX12, kNone, 0.0) \
+  X(QSX13, kNone, 0.0) X(QSX14, kNone, 0.0) X(PPMX1, kNone, 0.0)                  \
+  /* [LATERAL_COEFFICIENTS] */                                                    \
+  X(PCY1, kNone, 1.3) X(PDY1, kNone, 1.1) X(PDY2, kNone, -0.15) X(PDY3, kNone, 0.0) \
+  X(PEY1, kNone, 0.0) X(PEY2, kNone, 0.0) X(PEY3, kNone, 0.0) X(PEY4, kNone, 0.0)  \
+  X(PEY5, kNone, 0.0) X(PKY1, kNone, -20.0) X(PKY2, kNone, 1.0) X(PKY3, kNone, 0.0) \
+  X(PKY4, kNone, 2.0) X(PKY5, kNone, 0.0) X(PKY6, kNone, -1.0) X(PKY7, kNone, 0.0) \
+  X(PHY1, kNone, 0.0) X(PHY2, kNone, 0.0) X(PHY3, kNone, 0.0) /* PHY3: MF 5.2 */  \
+  X(PVY1, kNone, 0.0) X(PVY2, kNone, 0.0) X(PVY3, kNone, 0.0) X(PVY4, kNone, 0.0)  \
+  X(PPY1, kNone, 0.0) X(PPY2, kNone, 0.0) X(PPY3, kNone, 0.0) X(PPY4, kNone, 0.0)  \
+  X(PPY5, kNone, 0.0) X(RBY1, kNone, 10.0) X(RBY2, kNone, 10.0) X(RBY3, kNone, 0.0) \
+  X(RBY4, kNone, 0.0) X(RCY1, kNone, 1.0) X(REY1, kNone, 0.0) X(REY2, kNone, 0.0)  \
+  X(RHY1, kNone, 0.0) X(RHY2, kNone, 0.0) X(RVY1, kNone, 0.0) X(RVY2, kNone, 0.0)  \
+  X(RVY3, kNone, 0.0) X(RVY4, kNone, 20.0) X(RVY5, kNone, 2.0) X(RVY6, kNone, 10.0) \
+  X(PTY1, kNone, 0.0) X(PTY2, kNone, 0.0) /* MF 5.2 */                            \
+  /* [ROLLING_COEFFICIENTS] */                                                    \
+  X(QSY1, kNone, 0.01) X(QSY2, kNone, 0.0) X(QSY3, kNone, 4.0e-4) X(QSY4, kNone, 4.0e-5) \
+  X(QSY5, kNone, 0.0) X(QSY6, kNone, 0.0) X(QSY7, kNone, 0.85) X(QSY8, kNone, -0.4) \
+  /* [ALIGNING_COEFFICIENTS] */                                                   \
+  X(QBZ1, kNone, 10.0) X(QBZ2, kNone, 0.0) X(QBZ3, kNone, 0.0) X(QBZ4, kNone, 0.0) \
+  X(QBZ5, kNone, 0.0) X(QBZ9, kNone, 10.0) X(QBZ10, kNone, 0.0) X(QCZ1, kNone, 1.1) \
+  X(QDZ1, kNone, 0.12) X(QDZ2, kNone, 0.0) X(QDZ3, kNone, 0.0) X(QDZ4, kNone, 0.0) \
+  X(QDZ6, kNone, 0.0) X(QDZ7, kNone, 0.0) X(QDZ8, kNone, -0.05) X(QDZ9, kNone, 0.0) \
+  X(QDZ10, kNone, 0.0) X(QDZ11, kNone, 0.0) X(QEZ1, kNone, 0.0) X(QEZ2, kNone, 0.0) \
+  X(QEZ3, kNone, 0.0) X(QEZ4, kNone, 0.0) X(QEZ5, kNone, 0.0) X(QHZ1, kNone, 0.0)  \
+  X(QHZ2, kNone, 0.0) X(QHZ3, kNone, 0.0) X(QHZ4, kNone, 0.0) X(PPZ1, kNone, 0.0)  \
+  X(PPZ2, kNone, 0.0) X(SSZ1, kNone, 0.0) X(SSZ2, kNone, 0.0) X(SSZ3, kNone, 0.0)  \
+  X(SSZ4, kNone, 0.0)                                                             \
+  /* [TURNSLIP_COEFFICIENTS] */                                                   \
+  X(PDXP1, kNone, 0.4) X(PDXP2, kNone, 0.0) X(PDXP3, kNone, 0.0) X(PKYP1, kNone, 1.0) \
+  X(PDYP1, kNone, 0.4) X(PDYP2, kNone, 0.0) X(PDYP3, kNone, 0.0) X(PDYP4, kNone, 0.0) \
+  X(PHYP1, kNone, 1.0) X(PHYP2, kNone, 0.15) X(PHYP3, kNone, 0.0) X(PHYP4, kNone, -4.0) \
+  X(PECP1, kNone, 0.5) X(PECP2, kNone, 0.0) X(QDTP1, kNone, 10.0) X(QCRP1, kNone, 0.2) \
+  X(QCRP2, kNone, 0.1) X(QBRP1, kNone, 0.1) X(QDRP1, kNone, 1.0)
+
+/// Tyre side of a mounting (for TYRESIDE mirroring at load).
+enum class Side : std::uint8_t { kAsFile = 0, kLeft, kRight };
+
+/// Effective SI parameters plus values derived once at load.
+struct Params {
+#define RTIRE_MF_FIELD(name, dim, def) Real name = Real(def);
+  RTIRE_MF_PARAMS(RTIRE_MF_FIELD)
+#undef RTIRE_MF_FIELD
+  Version version = Version::kMf61;
+  Options options{};             ///< use mode used by Evaluate(params, in) (default 111)
+  Side file_side = Side::kLeft;  ///< TYRESIDE of the file (LEFT if absent/unknown)
+  bool mirrored = false;         ///< asymmetric coefficients were mirrored at load
+  std::int32_t fittyp = 61;      ///< FITTYP as read (or implied by PROPERTY_FILE_FORMAT)
+  std::int32_t use_mode_file = 4;  ///< USE_MODE of the file (informative; see docs)
+  // Derived at load (Finalize):
+  Real Q_FZ1 = 0;        ///< sqrt((Cz0 R0/Fz0)^2 - 4 Q_FZ2) (-), not a file key
+  Real Fz0_prime_N = 0;  ///< LFZO * FNOMIN, N
+  Real Q_A1_eff = 0;     ///< MF 5.2 contact length coefficients after MFeval's empirical default
+  Real Q_A2_eff = 0;
+  Real peak_x = 0;       ///< tan(pi/(2 Cx)) (> 0 when Cx > 1, else 0): peak-slip estimate B kappa_peak
+  Real peak_y = 0;       ///< tan(pi/(2 Cy)), same for alpha
+};
+
+/// Load options: what the reader does beyond reading.
+struct LoadOptions {
+  /// Mount side. If it differs from the file's TYRESIDE, the asymmetric coefficients are
+  /// mirrored (y -> -y; list in docs/magic-formula.md). kAsFile: no mirroring (MFeval).
+  Side mount_side = Side::kAsFile;
+  Options options{};  ///< stored in Params::options; USE_MODE units digit 5 turns turn_slip on
+};
+
+/// Version a document declares (FITTYP, else PROPERTY_FILE_FORMAT); false if none is usable.
+/// On false, `why` names the problem and `key` the key (FITTYP or PROPERTY_FILE_FORMAT).
+bool DetectVersion(const tir::Document& doc, Version& v, std::int32_t& fittyp, const char*& why,
+                   const char*& key) noexcept;
+
+/// Reads and validates an MF property file. Returns kOk or the first error with key and line
+/// (unsupported FITTYP / USE_MODE: kUnsupported). Warnings go to the document.
+Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt = {}) noexcept;
+
+/// Validates parameters: finite, R0, FNOMIN, LFZO, VERTICAL_STIFFNESS, NOMPRES, LONGVL, WIDTH > 0,
+/// (Cz0 R0/Fz0)^2 > 4 Q_FZ2, ordered ranges, VXLOW > 0. Sets err.key. Does not judge the curve
+/// coefficients: that is CheckCoefficients.
+Status Validate(const Params& p, LoadError& err) noexcept;
+
+/// Recomputes the derived fields (Q_FZ1, Fz0', MF 5.2 contact-length defaults). Load calls it;
+/// call it after editing a Params by hand.
+void Finalize(Params& p) noexcept;
+
+/// Steady-state combined slip with p.options. Inputs: in.Fz_N, kappa, alpha_rad, gamma_rad,
+/// phit_1pm, vx_mps, p_pa (<= 0: INFLPRES), omega_radps if omega_given (else omega is estimated
+/// as MFeval does, from Vx(1+kappa)/Re). The slips used are the transient ones, in.kappa_t and
+/// in.alpha_t_rad (equal to kappa/alpha_rad after MakeSteadyState); in.mu_road scales LMUX/LMUY.
+ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
+ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt) noexcept;
+
+/// MF vertical law (6.1 polynomial, or the 6.2 model with camber) from a deflection pen_m (> 0 in
+/// contact) plus VERTICAL_DAMPING * pen_rate; lateral/longitudinal force terms taken as 0.
+/// in supplies gamma, omega (if given) and pressure. N, >= 0.
+Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept;
+
+/// Loaded radius from Fz (MF 6.1 closed form; 6.2/5.2 with a fixed 6-step Newton solve), exposed
+/// for tests. Fx, Fy: the call's forces. Returns Rl and sets rho (deflection, m).
+Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad,
+                  Real omega_radps, Real dpi, Real R_omega_m, Real& rho_m) noexcept;
+
+// ---------------------------------------------------------------------------------------------
+// Coefficient check (in the spirit of MFeval's coefficientCheck): the curve coefficients that
+// must keep a sign or a bound are evaluated on a fixed grid over the file's ranges.
+
+enum class Check : std::uint8_t {
+  kCxPositive = 0,  ///< Cx = PCX1 LCX > 0
+  kDxPositive,      ///< Dx = mux Fz > 0 over FZMIN..FZMAX, CAMMIN..CAMMAX, PRESMIN..PRESMAX
+  kExAtMostOne,     ///< Ex <= 1 over loads and both signs of kappa
+  kKxkPositive,     ///< Kxk > 0
+  kCyPositive,      ///< Cy = PCY1 LCY > 0
+  kDyPositive,      ///< Dy = muy Fz > 0
+  kEyAtMostOne,     ///< Ey <= 1 over loads, cambers, both signs of alpha
+  kKyaNegative,     ///< Kya < 0 (ISO: alpha > 0 gives Fy < 0)
+  kBtPositive,      ///< Bt > 0
+  kCtPositive,      ///< Ct = QCZ1 > 0
+  kEtAtMostOne,     ///< Et <= 1 over loads, cambers, slip angles
+  kGxaPositive,     ///< combined weighting Gxa > 0 over the alpha range
+  kGykPositive,     ///< combined weighting Gyk > 0 over the kappa range
+  kExaAtMostOne,    ///< Exa = REX1 + REX2 dfz <= 1
+  kEykAtMostOne,    ///< Eyk = REY1 + REY2 dfz <= 1
+  kCount
+};
+
+/// Name of a check ("Cx>0", ...), static storage.
+const char* CheckName(Check c) noexcept;
+
+/// One failed check: the worst value found and where (SI).
+struct Finding {
+  Check check = Check::kCxPositive;
+  Real worst = 0;       ///< worst value of the checked quantity
+  Real Fz_N = 0;        ///< where it was found
+  Real kappa = 0;
+  Real alpha_rad = 0;
+  Real gamma_rad = 0;
+  Real p_pa = 0;
+  std::uint32_t failures = 0;  ///< grid points that failed this check
+};
+
+/// Fixed-capacity report: at most one finding per Check.
+struct CheckReport {
+  static constexpr std::size_t kMaxFindings = static_cast<std::size_t>(Check::kCount);
+  Finding findings[kMaxFindings]{};
+  std::size_t count = 0;
+  std::uint32_t points = 0;  ///< grid points evaluated
+  bool ok() const noexcept { return count == 0; }
+};
+
+/// Evaluates the checks on a fixed grid (11 loads, 5 pressures, 9 cambers, 21 slips). Pure; no
+/// allocation; bounded cost. Returns kOk when all pass, kInvalidParameter when some fail.
+Status CheckCoefficients(const Params& p, CheckReport& report) noexcept;
+
+}  // namespace rtire::mf
