@@ -4,6 +4,7 @@
 // listed in docs/magic-formula.md with its test.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rtire/models/mf.h"
 
@@ -11,6 +12,7 @@ namespace rtire::mf {
 namespace {
 
 constexpr Real kPi = Real(3.14159265358979323846);
+constexpr Real kTiny = std::numeric_limits<Real>::min();  // floor of a denominator that must not be 0
 constexpr Real kEps = Real(1e-6);          // MFeval's epsilon for the D, Kya and Vc guards (4.E6a)
 constexpr Real kEpsWeight = Real(1e-12);   // rtire: floor of |Gxa0|, |Gyk0| (MFeval: none)
 constexpr Real kEpsTurn = Real(1e-12);     // rtire: R0 |phit| below which zeta7 takes its limit
@@ -90,10 +92,10 @@ Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn) noexcept
   // rtire: the atan argument's denominator is floored (MFeval: 0/0 at Fz = 0 with PKY2 = 0).
   const Real kden = (p.PKY2 + p.PKY5 * gs * gs) * (1 + p.PPY2 * c.dpi);
   o.Kya = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) * (1 - p.PKY3 * std::abs(gs)) *
-          std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz / Fz0p, kden, Real(1e-300)))) * zeta3 * p.LKY;
+          std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz / Fz0p, kden, kTiny))) * zeta3 * p.LKY;
   const Real SVyg = c.Fz * (p.PVY3 + p.PVY4 * c.dfz) * gs * p.LKYC * c.lmuy * o.zeta2;
   if (c.v52) {
-    const Real Kya0 = p.PKY1 * Fz0p * std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz, p.PKY2 * Fz0p, Real(1e-300)))) * p.LKYC;
+    const Real Kya0 = p.PKY1 * Fz0p * std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz, p.PKY2 * Fz0p, kTiny))) * p.LKYC;
     o.Kyg0 = (p.PHY3 * Kya0 + c.Fz * (p.PVY3 + p.PVY4 * c.dfz)) * p.LKYC;
   } else {
     o.Kyg0 = c.Fz * (p.PKY6 + p.PKY7 * c.dfz) * (1 + p.PPY5 * c.dpi) * p.LKYC;
@@ -101,7 +103,7 @@ Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn) noexcept
   Real zeta0 = 1, zeta4 = 1;
   if (turn) {
     const Real Kya0 = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) *
-                      std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz / Fz0p, p.PKY2 * (1 + p.PPY2 * c.dpi), Real(1e-300)))) *
+                      std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz / Fz0p, p.PKY2 * (1 + p.PPY2 * c.dpi), kTiny))) *
                       zeta3 * p.LKY;
     const Real Kya_p = o.Kya + kEps * Sgn1(o.Kya);
     const Real Kya0_p = Kya0 + kEps * Sgn1(Kya0);
@@ -270,17 +272,40 @@ Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_r
   // MF 6.2 (and MF 5.2, as in MFeval): invert Fz62(Rl) = Fz by Newton from the 6.1 estimate,
   // a fixed number of steps (MFeval: fminsearch from Rl = 0.3 m, which can end on the zero-force
   // plateau; see docs/magic-formula.md).
-  Real u = R_omega_m - rho61;
+  // The physical branch is Rl <= R_omega (free-rolling deflection >= 0), where Fz falls with Rl.
+  // Beyond R_omega the camber term alone makes a second, spurious branch on which MFeval's
+  // fminsearch sometimes ends; rtire never leaves the physical one. If even Rl = R_omega gives
+  // more than Fz (light load, large camber), Rl = R_omega: the camber deflection alone.
+  Real u = std::min(R_omega_m - rho61, R_omega_m);
   if (Fz_N > 0) {
     for (int i = 0; i < kRlNewtonSteps; ++i) {
       const Fz62Out f = Fz62(p, u, gamma_rad, omega_radps, dpi, R_omega_m, Fx_N, Fy_N);
-      if (!(f.dFz_du < 0)) break;  // flat (rho = 0) or rising: no Newton step possible
-      const Real step = (f.Fz - Fz_N) / f.dFz_du;
-      u -= step;
+      if (!(f.dFz_du < 0)) break;  // flat (rho = 0): no Newton step possible
+      u = std::min(u - (f.Fz - Fz_N) / f.dFz_du, R_omega_m);
     }
+  } else {
+    u = R_omega_m;
   }
   rho_m = Fz62(p, u, gamma_rad, omega_radps, dpi, R_omega_m, Fx_N, Fy_N).rho;
   return u;
+}
+
+Real FreeRadius(const Params& p, Real omega_radps) noexcept {
+  const Real s = omega_radps * p.UNLOADED_RADIUS / p.LONGVL;
+  return p.UNLOADED_RADIUS * (p.Q_RE0 + p.Q_V1 * s * s);
+}
+
+Real LoadFromRadius(const Params& p, Real Rl_m, Real gamma_rad, Real omega_radps, Real dpi, Real Fx_N,
+                    Real Fy_N) noexcept {
+  const Real R_omega = FreeRadius(p, omega_radps);
+  if (p.version == Version::kMf61) {
+    const Real rho = std::max(R_omega - Rl_m, Real(0));
+    const Real x = rho / p.UNLOADED_RADIUS;
+    const Real fxe = p.Q_FCX * Fx_N / p.FNOMIN, fye = p.Q_FCY * Fy_N / p.FNOMIN;
+    return (1 + p.Q_V2 * (p.UNLOADED_RADIUS / p.LONGVL) * std::abs(omega_radps) - fxe * fxe - fye * fye) *
+           (1 + p.PFZ1 * dpi) * (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
+  }
+  return Fz62(p, Rl_m, gamma_rad, omega_radps, dpi, R_omega, Fx_N, Fy_N).Fz;
 }
 
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
@@ -430,7 +455,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     const Real DDrp = Mzp_inf / std::sin(Real(0.5) * kPi * CDrp);
     const Real Kzgr0 = Fz_M * R0 * (p.QDZ8 * p.QDZ9 * c.dfz + (p.QDZ10 + p.QDZ11 * c.dfz * std::abs(gamma))) * p.LKZC;
     const Real bden = CDrp * DDrp * (1 - c.eps_gamma);
-    const Real BDrp = SafeDiv(Kzgr0, bden, Real(1e-300));
+    const Real BDrp = SafeDiv(Kzgr0, bden, kTiny);
     const Real Drp = DDrp * std::sin(CDrp * std::atan(BDrp * R0 * phit));
     const Real Mzp90 = Mzp_inf * (2 / kPi) * std::atan(p.QCRP2 * R0 * std::abs(phit)) * Gyk;
     // rtire: zeta7 = (2/pi) acos(Mzp90/|Drp|) with the ratio clamped to [-1, 1] (MATLAB's real
@@ -562,11 +587,11 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   e.Cy_Npm = p.LATERAL_STIFFNESS * (1 + p.PCFY1 * c.dfz + p.PCFY2 * c.dfz * c.dfz) * (1 + p.PCFY3 * c.dpi);
   if (c.v52) {
     e.sigma_x_m = (p.PTX1 + p.PTX2 * c.dfz) * std::exp(-p.PTX3 * c.dfz) * p.LSGKP * R0 * Fz / Fz0;
-    e.sigma_y_m = p.PTY1 * std::sin(2 * std::atan(SafeDiv(Fz, p.PTY2 * Fz0p, Real(1e-300)))) *
+    e.sigma_y_m = p.PTY1 * std::sin(2 * std::atan(SafeDiv(Fz, p.PTY2 * Fz0p, kTiny))) *
                   (1 - p.PKY3 * std::abs(gamma)) * R0 * p.LFZO * p.LSGAL;
   } else {
-    e.sigma_x_m = std::abs(SafeDiv(Kxk, e.Cx_Npm, Real(1e-300)));
-    e.sigma_y_m = std::abs(SafeDiv(fy.Kya, e.Cy_Npm, Real(1e-300)));
+    e.sigma_x_m = std::abs(SafeDiv(Kxk, e.Cx_Npm, kTiny));
+    e.sigma_y_m = std::abs(SafeDiv(fy.Kya, e.Cy_Npm, kTiny));
   }
   e.kappa_sat = p.peak_x > 0 && std::abs(Bx) > 0 ? std::min(Real(1), p.peak_x / std::abs(Bx)) : Real(1);
   e.alpha_sat_rad = p.peak_y > 0 && std::abs(fy.By) > 0 ? std::min(Real(1.5), p.peak_y / std::abs(fy.By))

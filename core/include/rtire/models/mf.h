@@ -215,6 +215,14 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInp
 Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad,
                   Real omega_radps, Real dpi, Real R_omega_m, Real& rho_m) noexcept;
 
+/// Free-spinning radius R_omega = R0 (Q_RE0 + Q_V1 (omega R0/V0)^2), m.
+Real FreeRadius(const Params& p, Real omega_radps) noexcept;
+
+/// The vertical law the loaded radius inverts: Fz(Rl) of MF 6.1 (polynomial) or MF 6.2 (with
+/// camber and Fy terms; also used for MF 5.2 files, as MFeval does), N. dpi = (p - NOMPRES)/NOMPRES.
+Real LoadFromRadius(const Params& p, Real Rl_m, Real gamma_rad, Real omega_radps, Real dpi, Real Fx_N,
+                    Real Fy_N) noexcept;
+
 // ---------------------------------------------------------------------------------------------
 // Coefficient check (in the spirit of MFeval's coefficientCheck): the curve coefficients that
 // must keep a sign or a bound are evaluated on a fixed grid over the file's ranges.
