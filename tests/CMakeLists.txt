@@ -34,4 +34,5 @@ rtire_add_test(test_harty
   harty/test_harty_tables.cpp)
 
 rtire_add_test(test_mf
-  mf/test_mf_tables.cpp)
+  mf/test_mf_tables.cpp
+  mf/test_mf_files.cpp)

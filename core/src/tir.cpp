@@ -254,6 +254,24 @@ ParseError Document::ParseLine(std::string_view raw, std::int32_t line_no) noexc
   }
   const std::size_t eq = line.find('=');
   if (eq == std::string_view::npos) {
+    // Some MF_05/PAC2002 writers omit the {radial width} header of [SHAPE]: a row of numbers
+    // directly after [SHAPE] opens an unlabelled table there (and only there).
+    if (open_table_ == nullptr && NameEquals(block_, "SHAPE") && FindTable(block_) == nullptr) {
+      double probe = 0.0;
+      std::size_t n = 0;
+      while (n < line.size() && !IsSpace(line[n]) && line[n] != ',') ++n;
+      if (ParseNumber(line.substr(0, n), probe)) {
+        if (table_count_ >= kMaxTables)
+          return Error(Status::kCapacityExceeded, line_no, 1, block_, "too many tables");
+        Table& t = tables_[table_count_++];
+        t = Table{};
+        t.block = block_;
+        t.sub_block = sub_block_;
+        t.line = line_no;
+        t.first = static_cast<std::uint32_t>(table_value_count_);
+        open_table_ = &t;
+      }
+    }
     if (open_table_ == nullptr)
       return Error(Status::kParseError, line_no, Column(raw, line), {},
                    "expected 'KEY = value', a [block], a (sub-block) or a {table}");

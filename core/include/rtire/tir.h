@@ -6,7 +6,8 @@
 //   [BLOCK]            opens a block (names case-insensitive)
 //   (SUB_BLOCK)        opens a sub-block inside the current block
 //   {col col ...}      opens a table (numbers, one row per line) ended by a blank line, comment,
-//                      block, sub-block, another table or EOF
+//                      block, sub-block, another table or EOF; in [SHAPE] the header may be
+//                      missing (rows of numbers right after [SHAPE]: an unlabelled table)
 //   KEY = value        number, 'single' or "double" quoted string; keys case-insensitive
 //   $ ... / ! ...      comments, whole-line or after a value (outside quotes)
 //   LF, CRLF, CR line ends; tabs; optional UTF-8 BOM; optional final newline.

@@ -147,9 +147,10 @@ void Finalize(Params& p) noexcept {
   p.peak_y = Cy > 1 ? std::tan(kHalfPi / Cy) : Real(0);
   p.Q_A1_eff = p.Q_A1;
   p.Q_A2_eff = p.Q_A2;
-  if (!(std::abs(p.Q_A1) > 0) && !(std::abs(p.Q_A2) > 0)) {
+  const Real ratio = p.UNLOADED_RADIUS * (p.VERTICAL_STIFFNESS / p.FNOMIN);
+  if (!(std::abs(p.Q_A1) > 0) && !(std::abs(p.Q_A2) > 0) && ratio > 0) {
     // MFeval's empirical MF 5.2 default ("empirically discovered") for files without Q_A1/Q_A2.
-    const Real y = std::log10(p.UNLOADED_RADIUS * (p.VERTICAL_STIFFNESS / p.FNOMIN));
+    const Real y = std::log10(ratio);
     p.Q_A1_eff = Real(-0.0388) * y * y * y + Real(0.2509) * y * y + Real(-0.6283) * y + Real(0.6279);
     p.Q_A2_eff = Real(1.693) * p.Q_A1_eff * p.Q_A1_eff;
   }
@@ -171,7 +172,7 @@ Status Validate(const Params& p, LoadError& err) noexcept {
   const Real c = p.VERTICAL_STIFFNESS * p.UNLOADED_RADIUS / p.FNOMIN;
   const Rule rules[] = {
       {p.UNLOADED_RADIUS > 0, "UNLOADED_RADIUS", "must be > 0"},
-      {p.WIDTH > 0, "WIDTH", "must be > 0"},
+      {p.WIDTH >= 0, "WIDTH", "must be >= 0"},
       {p.FNOMIN > 0, "FNOMIN", "must be > 0 (every load is normalised by it)"},
       {p.LFZO > 0, "LFZO", "must be > 0 (Fz0' = LFZO FNOMIN divides dfz)"},
       {p.VERTICAL_STIFFNESS > 0, "VERTICAL_STIFFNESS", "must be > 0"},
@@ -288,13 +289,14 @@ Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt) no
     r.Warn("", first_absent,
            "force/moment coefficient absent: MFeval 4.0 readTIR default used (as for every "
            "absent key; see docs/magic-formula.md)");
+  if (!(p.WIDTH > 0)) r.Warn("", "WIDTH", "WIDTH = 0: contact width 2b is 0");
   r.MarkBlockUsed("MDI_HEADER");
   r.MarkBlockUsed("UNITS");
   r.MarkBlockUsed("SHAPE");
   r.MarkBlockUsed("INERTIA");
   r.ReportUnused();
   Finalize(p);
-  if (Validate(p, err) != Status::kOk) {
+  if (opt.validate && Validate(p, err) != Status::kOk) {
     const tir::Entry* e = doc.Find("", err.key);
     if (e != nullptr) {
       err.line = e->line;

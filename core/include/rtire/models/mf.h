@@ -178,6 +178,9 @@ struct LoadOptions {
   /// mirrored (y -> -y; list in docs/magic-formula.md). kAsFile: no mirroring (MFeval).
   Side mount_side = Side::kAsFile;
   Options options{};  ///< stored in Params::options; USE_MODE units digit 5 turns turn_slip on
+  /// false: skip Validate, so that a file with invalid values can still be read for
+  /// CheckCoefficients (`rtire tir check`). Never evaluate such parameters.
+  bool validate = true;
 };
 
 /// Version a document declares (FITTYP, else PROPERTY_FILE_FORMAT); false if none is usable.
