@@ -35,4 +35,5 @@ rtire_add_test(test_harty
 
 rtire_add_test(test_mf
   mf/test_mf_tables.cpp
-  mf/test_mf_files.cpp)
+  mf/test_mf_files.cpp
+  mf/test_mf_edges.cpp)

@@ -21,6 +21,7 @@ constexpr Real kDoubleEps = Real(2.220446049250313e-16);  // MATLAB eps added to
 constexpr int kReMaxIter = 12;             // bound of MFeval's Re fixed point (|dRe| < 1e-9)
 constexpr Real kReTol_m = Real(1e-9);
 constexpr int kRlNewtonSteps = 6;          // fixed cost of the MF 6.2 loaded-radius solve
+constexpr Real kMuScaleFloor = Real(1e-6);  // rtire: lambda*_muy floor where it divides (Bt, Br)
 
 // MATLAB sign(): 0 at 0.
 inline Real Sgn0(Real x) noexcept { return x > 0 ? Real(1) : (x < 0 ? Real(-1) : Real(0)); }
@@ -114,10 +115,11 @@ Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn) noexcept
     const Real KyRp0 = o.Kyg0 / (1 - c.eps_gamma);
     const Real den = CHyp * DHyp * Kya0_p;
     // rtire: SHyp = DHyp sin(...) is 0 when DHyp = 0 (MFeval: BHyp = x/0 and Inf*0 at Vx = 0).
+    // B x is formed as (KyRp0 R0 phi)/den so that phi = 0 gives 0, never Inf*0.
     Real SHyp = 0;
     if (!IsZero(den)) {
-      const Real BHyp = KyRp0 / den;
-      SHyp = DHyp * SinShape(BHyp, CHyp, EHyp, p.UNLOADED_RADIUS * c.phi) * Sgn0(c.vx);
+      const Real bx = KyRp0 * p.UNLOADED_RADIUS * c.phi / den;
+      SHyp = DHyp * std::sin(CHyp * std::atan(bx - EHyp * (bx - std::atan(bx)))) * Sgn0(c.vx);
     }
     zeta0 = 0;
     zeta4 = 1 + SHyp - SVyg / Kya_p;
@@ -435,7 +437,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real Dt = (p.QDZ1 + p.QDZ2 * c.dfz) * (1 - p.PPZ1 * c.dpi) *
                   (1 + p.QDZ3 * gamma + p.QDZ4 * gamma * gamma) * Fz_M * (R0 / Fz0p) * p.LTR * zeta5;
   const Real Bt = (p.QBZ1 + p.QBZ2 * c.dfz + p.QBZ3 * c.dfz * c.dfz) *
-                  (1 + p.QBZ4 * gamma + p.QBZ5 * std::abs(gamma)) * p.LKY / c.lmuy;
+                  (1 + p.QBZ4 * gamma + p.QBZ5 * std::abs(gamma)) * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor);
   const Real Ct = p.QCZ1;
   Real Et = (p.QEZ1 + p.QEZ2 * c.dfz + p.QEZ3 * c.dfz * c.dfz) *
             (1 + (p.QEZ4 + p.QEZ5 * gs) * (2 / kPi) * std::atan(Bt * Ct * alphat));
@@ -455,8 +457,8 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     const Real DDrp = Mzp_inf / std::sin(Real(0.5) * kPi * CDrp);
     const Real Kzgr0 = Fz_M * R0 * (p.QDZ8 * p.QDZ9 * c.dfz + (p.QDZ10 + p.QDZ11 * c.dfz * std::abs(gamma))) * p.LKZC;
     const Real bden = CDrp * DDrp * (1 - c.eps_gamma);
-    const Real BDrp = SafeDiv(Kzgr0, bden, kTiny);
-    const Real Drp = DDrp * std::sin(CDrp * std::atan(BDrp * R0 * phit));
+    // rtire: Drp = DDrp sin(...) is 0 when DDrp = 0 (no lateral friction; MFeval: x/0, Inf*0).
+    const Real Drp = IsZero(bden) ? Real(0) : DDrp * std::sin(CDrp * std::atan(Kzgr0 * R0 * phit / bden));
     const Real Mzp90 = Mzp_inf * (2 / kPi) * std::atan(p.QCRP2 * R0 * std::abs(phit)) * Gyk;
     // rtire: zeta7 = (2/pi) acos(Mzp90/|Drp|) with the ratio clamped to [-1, 1] (MATLAB's real
     // part of a complex acos) and, at phit -> 0 where MFeval gives 0/0, its limit
@@ -479,7 +481,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
                            gs * p.LKZC * zeta0) *
                       c.lmuy * Sgn0(vx) * std::cos(c.alpha_s) +
                   zeta8 - 1;
-  const Real Br = (p.QBZ9 * p.LKY / c.lmuy + p.QBZ10 * fy.By * fy.Cy) * zeta6;
+  const Real Br = (p.QBZ9 * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor) + p.QBZ10 * fy.By * fy.Cy) * zeta6;
   const Real Cr = zeta7;
 
   // ---- Combined longitudinal (4.E50-4.E57) ----
@@ -563,7 +565,9 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   e.Rl_m = LoadedRadius(p, Fz_rl, Fx, Fy, gamma, omega, c.dpi, R_omega, rho);
   if (!(Fz_rl > 0)) rho = kRhoAtZeroLoad_m;
   e.rho_m = rho;
-  e.Cz_Npm = Fz_rl / rho;
+  // Cz = Fz/rho (MFeval). rtire: when a load so small that rho rounds to 0 (MFeval: Fz/0 = Inf),
+  // the initial slope Q_FZ1 Fz0/R0 (1 + PFZ1 dpi) of the load-deflection law.
+  e.Cz_Npm = rho > 0 ? Fz_rl / rho : p.Q_FZ1 * Fz0 / R0 * (1 + p.PFZ1 * c.dpi);
   // Contact patch (MFeval's bottoming clamp of the load).
   const Real NCz = p.VERTICAL_STIFFNESS * (1 + p.PFZ1 * c.dpi);
   Real Fz_cp = uFz;
