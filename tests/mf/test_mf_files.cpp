@@ -158,3 +158,41 @@ TEST(MfCoefficientCheck, ReportsTheWorstPointOfEachCheck) {
 
 }  // namespace
 }  // namespace rtire::test
+
+namespace rtire::test {
+namespace {
+
+TEST(MfDefaultTyre, LoadsCleanlyAndBehavesLikeACarTyre) {
+  // GIVEN rtire's own MF 6.1 file (data/tyres/mf61_car.tir)
+  auto t = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/mf61_car.tir");
+  ASSERT_EQ(t->status, Status::kOk) << t->load.key << ": " << t->load.message;
+  const mf::Params& p = t->model.mf;
+  EXPECT_EQ(p.version, mf::Version::kMf61);
+  EXPECT_EQ(t->doc->warning_count(), 0u);
+  mf::CheckReport r;
+  EXPECT_EQ(mf::CheckCoefficients(p, r), Status::kOk) << Findings(r);
+  // WHEN swept in slip at nominal load
+  SlipInput in;
+  in.Fz_N = p.FNOMIN;
+  in.vx_mps = 20;
+  double fx_peak = 0, fy_peak = 0;
+  for (int i = 1; i <= 100; ++i) {
+    in.kappa = 0.01 * i;
+    in.alpha_rad = 0;
+    fx_peak = std::max(fx_peak, static_cast<double>(mf::Evaluate(p, MakeSteadyState(in)).Fx_N));
+    in.kappa = 0;
+    in.alpha_rad = 0.005 * i;
+    const ForceOutput o = mf::Evaluate(p, MakeSteadyState(in));
+    EXPECT_LT(o.Fy_N, 0.0);  // ISO: alpha > 0 gives Fy < 0
+    fy_peak = std::max(fy_peak, -static_cast<double>(o.Fy_N));
+    if (i <= 4) {
+      EXPECT_GT(o.Mz_Nm, 0.0);  // aligning at small slip angles
+    }
+  }
+  // THEN the peak friction coefficients are those of a dry-road car tyre
+  EXPECT_NEAR(fx_peak / p.FNOMIN, 1.15, 0.05);
+  EXPECT_NEAR(fy_peak / p.FNOMIN, 1.05, 0.05);
+}
+
+}  // namespace
+}  // namespace rtire::test
