@@ -35,11 +35,16 @@ inline Real SinShape(Real B, Real C, Real E, Real x) noexcept {
   return std::sin(C * std::atan(bx - E * (bx - std::atan(bx))));
 }
 inline Real CosShape(Real B, Real C, Real E, Real x) noexcept {
+  if (IsZero(x)) return 1;  // cos(C atan(0)) (saves the library calls at zero shifts)
   const Real bx = B * x;
   return std::cos(C * std::atan(bx - E * (bx - std::atan(bx))));
 }
-// cos(atan(x)) exactly as MFeval writes it (kept as the composition for 1e-9 agreement).
-inline Real CosAtan(Real x) noexcept { return std::cos(std::atan(x)); }
+// cos(atan(x)) = 1/sqrt(1 + x^2) (MFeval writes the composition; equal to rounding).
+inline Real CosAtan(Real x) noexcept { return 1 / std::sqrt(1 + x * x); }
+
+// x^y for the MF's real exponents: exp(y log x) for x > 0 (a fraction of pow's cost; equal to
+// rounding), pow's own special cases otherwise.
+inline Real PowPos(Real x, Real y) noexcept { return x > 0 ? std::exp(y * std::log(x)) : std::pow(x, y); }
 
 // Divides by den, floored at eps in magnitude (sign kept, sgn(0) := +).
 inline Real SafeDiv(Real num, Real den, Real eps) noexcept {
@@ -65,6 +70,7 @@ struct Point {
   Real vx = 0;       // m/s (unclipped)
   Real phi = 0;      // spin (turn slip), 1/m
   Real phit = 0;     // processed turn slip, 1/m
+  Real tan_alpha = 0;
   Real eps_gamma = 0;
   Real smooth = 1;   // low-speed "reductionSmooth" (1 above VXLOW)
   Real lmux = 1, lmuy = 1;  // lambda*_mu (= lambda'_mu: LMUV = 0, A_mu = 1)
@@ -77,23 +83,26 @@ struct Point {
 
 struct Fy0Out {
   Real Fy0 = 0, muy = 0, Kya = 0, Kyg0 = 0, SHy = 0, SVy = 0, By = 0, Cy = 0, zeta2 = 1;
+  Real kya_shape = 0;  // sin(PKY4 atan((Fz/Fz0')/((PKY2 + PKY5 gs^2)(1 + PPY2 dpi))))
 };
 
 // Pure lateral force (4.E19-4.E30 with MFeval's MF 5.2 branch and turn slip 4.77-4.89).
-Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn) noexcept {
+// kya_shape: sin(PKY4 atan(...)) of a previous call with the same atan argument, or NaN.
+Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn, Real kya_shape) noexcept {
   Fy0Out o;
   const Real Fz0p = p.Fz0_prime_N;
   Real zeta3 = 1;
   if (turn) {
     zeta3 = CosAtan(p.PKYP1 * p.UNLOADED_RADIUS * p.UNLOADED_RADIUS * c.phi * c.phi);
-    const Real Byp = p.PDYP1 * (1 + p.PDYP2 * c.dfz) * CosAtan(p.PDYP3 * std::tan(c.alpha));
+    const Real Byp = p.PDYP1 * (1 + p.PDYP2 * c.dfz) * CosAtan(p.PDYP3 * c.tan_alpha);
     const Real r_phi = p.UNLOADED_RADIUS * std::abs(c.phi);
     o.zeta2 = CosAtan(Byp * (r_phi + p.PDYP4 * std::sqrt(r_phi)));
   }
   // rtire: the atan argument's denominator is floored (MFeval: 0/0 at Fz = 0 with PKY2 = 0).
   const Real kden = (p.PKY2 + p.PKY5 * gs * gs) * (1 + p.PPY2 * c.dpi);
-  o.Kya = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) * (1 - p.PKY3 * std::abs(gs)) *
-          std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz / Fz0p, kden, kTiny))) * zeta3 * p.LKY;
+  o.kya_shape = std::isnan(kya_shape) ? std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz / Fz0p, kden, kTiny)))
+                                      : kya_shape;
+  o.Kya = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) * (1 - p.PKY3 * std::abs(gs)) * o.kya_shape * zeta3 * p.LKY;
   const Real SVyg = c.Fz * (p.PVY3 + p.PVY4 * c.dfz) * gs * p.LKYC * c.lmuy * o.zeta2;
   if (c.v52) {
     const Real Kya0 = p.PKY1 * Fz0p * std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz, p.PKY2 * Fz0p, kTiny))) * p.LKYC;
@@ -163,7 +172,9 @@ Real LateralWeight(const Params& p, const Point& c, Real gs) noexcept {
 
 // kappa-induced ply-steer force SVyk (4.E66-4.E67), low-speed smoothed.
 Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zeta2) noexcept {
-  const Real DVyk = muy * c.Fz * (p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * gs) * CosAtan(p.RVY4 * c.alpha_s) * zeta2;
+  const Real dv = p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * gs;
+  if (IsZero(dv)) return 0;  // no ply-steer force (saves the library calls)
+  const Real DVyk = muy * c.Fz * dv * CosAtan(p.RVY4 * c.alpha_s) * zeta2;
   Real SVyk = DVyk * std::sin(p.RVY5 * std::atan(p.RVY6 * c.kappa)) * p.LVYKA;
   if (c.low_speed) SVyk *= c.smooth;
   return SVyk;
@@ -204,8 +215,8 @@ struct Fz62Out {
 
 // MF 6.2 vertical force as a function of the loaded radius u (MF-Tyre 6.2 manual, as MFeval's
 // calculateFz62), with its analytic derivative for the Newton solve.
-Fz62Out Fz62(const Params& p, Real u, Real gamma, Real omega, Real dpi, Real R_omega, Real Fx,
-             Real Fy) noexcept {
+Fz62Out Fz62(const Params& p, Real u, Real gamma, Real abs_tan_gamma, Real omega, Real dpi,
+             Real R_omega, Real Fx, Real Fy) noexcept {
   Fz62Out o;
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
   const Real r = u / R_omega;
@@ -219,7 +230,7 @@ Fz62Out Fz62(const Params& p, Real u, Real gamma, Real omega, Real dpi, Real R_o
   Real rho_zg = 0, drho_zg = 0;
   // MFeval: 0/0 (gamma = 0 or Q_CAM1 = Q_CAM2 = 0) is NaN, set to 0.
   if (!IsZero(G * gamma)) {
-    const Real k = (rtw / 8) * std::abs(std::tan(gamma));
+    const Real k = (rtw / 8) * abs_tan_gamma;
     const Real q = (p.Q_CAM1 * u + p.Q_CAM2 * u * u) / G;
     const Real dq = (p.Q_CAM1 + 2 * p.Q_CAM2 * u) / G;
     rho_zg = q * q * k - p.Q_CAM3 * rho_fr * std::abs(gamma);
@@ -230,7 +241,7 @@ Fz62Out Fz62(const Params& p, Real u, Real gamma, Real omega, Real dpi, Real R_o
   if (!(o.rho > 0)) return o;  // no deflection: no force (and no pow(0, Q_FCY2 < 0))
   const Real drho = drho_fr + drho_zg;
   const Real x = o.rho / R0;
-  const Real pw = IsZero(p.Q_FCY2) ? Real(1) : std::pow(x, p.Q_FCY2);
+  const Real pw = IsZero(p.Q_FCY2) ? Real(1) : PowPos(x, p.Q_FCY2);
   const Real hy = p.Q_FCY * (Fy - Sfyg) / Fz0;
   const Real w = pw * hy;
   const Real fx = p.Q_FCX * Fx / Fz0;
@@ -279,16 +290,17 @@ Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_r
   // fminsearch sometimes ends; rtire never leaves the physical one. If even Rl = R_omega gives
   // more than Fz (light load, large camber), Rl = R_omega: the camber deflection alone.
   Real u = std::min(R_omega_m - rho61, R_omega_m);
+  const Real abs_tan_gamma = std::abs(std::tan(gamma_rad));
   if (Fz_N > 0) {
     for (int i = 0; i < kRlNewtonSteps; ++i) {
-      const Fz62Out f = Fz62(p, u, gamma_rad, omega_radps, dpi, R_omega_m, Fx_N, Fy_N);
+      const Fz62Out f = Fz62(p, u, gamma_rad, abs_tan_gamma, omega_radps, dpi, R_omega_m, Fx_N, Fy_N);
       if (!(f.dFz_du < 0)) break;  // flat (rho = 0): no Newton step possible
       u = std::min(u - (f.Fz - Fz_N) / f.dFz_du, R_omega_m);
     }
   } else {
     u = R_omega_m;
   }
-  rho_m = Fz62(p, u, gamma_rad, omega_radps, dpi, R_omega_m, Fx_N, Fy_N).rho;
+  rho_m = Fz62(p, u, gamma_rad, abs_tan_gamma, omega_radps, dpi, R_omega_m, Fx_N, Fy_N).rho;
   return u;
 }
 
@@ -307,7 +319,7 @@ Real LoadFromRadius(const Params& p, Real Rl_m, Real gamma_rad, Real omega_radps
     return (1 + p.Q_V2 * (p.UNLOADED_RADIUS / p.LONGVL) * std::abs(omega_radps) - fxe * fxe - fye * fye) *
            (1 + p.PFZ1 * dpi) * (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
   }
-  return Fz62(p, Rl_m, gamma_rad, omega_radps, dpi, R_omega, Fx_N, Fy_N).Fz;
+  return Fz62(p, Rl_m, gamma_rad, std::abs(std::tan(gamma_rad)), omega_radps, dpi, R_omega, Fx_N, Fy_N).Fz;
 }
 
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
@@ -331,10 +343,12 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   Real phit = in.phit_1pm;
   Real pres = in.p_pa > 0 ? in.p_pa : p.INFLPRES;
   Real Fz_low = Fz;
+  Real tan_alpha = std::tan(alpha);
+  bool alpha_changed = false;
 
   // ---- Limits and low-speed model (MFeval parseInputs, modes 1xx) ----
   if (c.limits) {
-    phit *= std::cos(alpha);  // MFeval: "empirically discovered"
+    if (c.turn) phit *= std::cos(alpha);  // MFeval: "empirically discovered" (phit unused otherwise)
     c.low_speed = std::abs(vx) <= p.VXLOW;
     Real lin = 1;
     if (c.low_speed) {
@@ -343,10 +357,13 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
       phit *= lin;
       health.Raise(Health::kLowSpeed);
     }
-    const Real vsy = std::tan(alpha) * vx;
+    const Real vsy = tan_alpha * vx;
     if (vx < 0) phit = -phit;
     const Real speed_sum = std::abs(vx) + std::abs(vsy);
-    if (speed_sum < p.VXLOW) alpha *= speed_sum / p.VXLOW;
+    if (speed_sum < p.VXLOW) {
+      alpha *= speed_sum / p.VXLOW;
+      alpha_changed = true;
+    }
     if (c.low_speed) kappa *= lin;
     bool clamped = false;
     auto clip = [&clamped](Real v, Real lo, Real hi) noexcept {
@@ -354,6 +371,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
       if (v > hi) { clamped = true; return hi; }
       return v;
     };
+    if (alpha < p.ALPMIN || alpha > p.ALPMAX) alpha_changed = true;
     alpha = clip(alpha, p.ALPMIN, p.ALPMAX);
     gamma = clip(gamma, p.CAMMIN, p.CAMMAX);
     if (Fz > p.FZMAX) { Fz = p.FZMAX; clamped = true; }
@@ -363,6 +381,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     kappa = clip(kappa, p.KPUMIN, p.KPUMAX);
     if (clamped) health.Raise(Health::kInputClamped);
   }
+  if (alpha_changed) tan_alpha = std::tan(alpha);
   c.Fz = Fz;
   c.Fz_M = c.limits ? (Fz > 0 ? Fz_low : Real(0)) : Fz;
   c.kappa = kappa;
@@ -379,7 +398,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real Fz0p = p.Fz0_prime_N;
   c.dfz = (Fz - Fz0p) / Fz0p;
   if (c.turn) {
-    const Real vsy_t = -std::tan(alpha) * std::abs(vx);
+    const Real vsy_t = -tan_alpha * std::abs(vx);
     const Real V = std::sqrt(vx * vx + vsy_t * vsy_t);
     c.eps_gamma = p.PECP1 * (1 + p.PECP2 * c.dfz);
     const Real vc = std::abs(vx) < p.VXLOW ? p.VXLOW * Sgn1(vx) : V;  // singularity protection
@@ -389,10 +408,11 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   c.phit = phit;
 
   // ---- Basic quantities (calculateBasic) ----
-  const Real vsy = std::tan(alpha) * std::abs(vx);
+  const Real vsy = tan_alpha * std::abs(vx);
   const Real Vc = std::sqrt(vx * vx + vsy * vsy);
   const Real cos_alpha_p = vx / (Vc + kEps * Sgn1(Vc));  // cos(acos(Vcx/Vc')) (4.E6)
-  c.alpha_s = c.star ? std::tan(alpha) * Sgn0(vx) : alpha;
+  c.alpha_s = c.star ? tan_alpha * Sgn0(vx) : alpha;
+  c.tan_alpha = tan_alpha;
   c.gamma_s = c.star ? std::sin(gamma) : gamma;
   c.lmux = p.LMUX * in.mu_road;
   c.lmuy = p.LMUY * in.mu_road;
@@ -409,7 +429,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
              (1 - p.PDX3 * gamma * gamma) * c.lmux;
   if (!(Fz > 0)) mux = 0;
   const Real Dx = mux * Fz * zeta1;
-  const Real Kxk = Fz * (p.PKX1 + p.PKX2 * c.dfz) * std::exp(p.PKX3 * c.dfz) *
+  const Real Kxk = Fz * (p.PKX1 + p.PKX2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : std::exp(p.PKX3 * c.dfz)) *
                    (1 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi) * p.LKX;
   const Real Bx = Kxk / (Cx * Dx + kEps * Sgn1(Dx));
   Real SHx = (p.PHX1 + p.PHX2 * c.dfz) * p.LHX;
@@ -425,7 +445,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   if (vx < 0) Fx0 = -Fx0;
 
   // ---- Pure lateral ----
-  const Fy0Out fy = PureLateral(p, c, gs, c.turn);
+  const Fy0Out fy = PureLateral(p, c, gs, c.turn, std::numeric_limits<Real>::quiet_NaN());
 
   // ---- Aligning-moment coefficients (calculateMz0) ----
   const Real Fz_M = c.Fz_M;
@@ -439,8 +459,9 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real Bt = (p.QBZ1 + p.QBZ2 * c.dfz + p.QBZ3 * c.dfz * c.dfz) *
                   (1 + p.QBZ4 * gamma + p.QBZ5 * std::abs(gamma)) * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor);
   const Real Ct = p.QCZ1;
+  const Real et_asym = p.QEZ4 + p.QEZ5 * gs;
   Real Et = (p.QEZ1 + p.QEZ2 * c.dfz + p.QEZ3 * c.dfz * c.dfz) *
-            (1 + (p.QEZ4 + p.QEZ5 * gs) * (2 / kPi) * std::atan(Bt * Ct * alphat));
+            (1 + (IsZero(et_asym) ? Real(0) : et_asym * (2 / kPi) * std::atan(Bt * Ct * alphat)));
   if (c.limits && Et > 1) Et = 1;
 
   // Combined weights (Gyk does not depend on gamma = 0 vs gamma: MFeval uses starVar in both).
@@ -502,12 +523,14 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   // ---- Overturning moment (Besselink draft eq. 49, MFeval's form) ----
   Real Fz_x = Fz;
   if (Fz < p.FZMIN) Fz_x = Fz * (Fz / p.FZMIN) * (Fz / p.FZMIN);  // MFeval's low-load taper
+  // The QSX4 and QSX10 terms are skipped when their coefficient is 0 (exactly the same sum).
+  const Real mx_mixed = IsZero(p.QSX4) ? Real(0)
+                        : p.QSX4 * std::cos(p.QSX5 * std::atan((p.QSX6 * Fz_x / Fz0) * (p.QSX6 * Fz_x / Fz0))) *
+                              std::sin(p.QSX7 * gamma + p.QSX8 * std::atan(p.QSX9 * Fy / Fz0));
+  const Real mx_load = IsZero(p.QSX10) ? Real(0) : p.QSX10 * std::atan(p.QSX11 * Fz_x / Fz0) * gamma;
   const Real Mx = R0 * Fz_x * p.LMX *
                       (p.QSX1 * p.LVMX - p.QSX2 * gamma * (1 + p.PPMX1 * c.dpi) - p.QSX12 * gamma * std::abs(gamma) +
-                       p.QSX3 * Fy / Fz0 +
-                       p.QSX4 * std::cos(p.QSX5 * std::atan((p.QSX6 * Fz_x / Fz0) * (p.QSX6 * Fz_x / Fz0))) *
-                           std::sin(p.QSX7 * gamma + p.QSX8 * std::atan(p.QSX9 * Fy / Fz0)) +
-                       p.QSX10 * std::atan(p.QSX11 * Fz_x / Fz0) * gamma) +
+                       p.QSX3 * Fy / Fz0 + mx_mixed + mx_load) +
                   R0 * Fy * p.LMX * (p.QSX13 + p.QSX14 * std::abs(gamma));
 
   // ---- Rolling resistance (A48; MF 5.2 form) with MFeval's low-load and low-speed shaping ----
@@ -522,7 +545,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     My = -R0 * Fz0 * p.LMY *
          (p.QSY1 + p.QSY2 * (Fx / Fz0) + p.QSY3 * std::abs(v_ratio) + p.QSY4 * v4 +
           (p.QSY5 + p.QSY6 * (Fz_y / Fz0)) * gamma * gamma) *
-         (std::pow(Fz_y / Fz0, p.QSY7) * std::pow(pres / p.NOMPRES, p.QSY8));
+         (PowPos(Fz_y / Fz0, p.QSY7) * (IsZero(c.dpi) ? Real(1) : PowPos(pres / p.NOMPRES, p.QSY8)));
   }
   if (vx < 0) My = -My;
   if (!IsZero(vx)) {
@@ -540,10 +563,13 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real alphar_eq = std::atan(std::sqrt(tr * tr + kr)) * Sgn0(alphar);
   const Real alphat_eq = std::atan(std::sqrt(tt * tt + kr)) * Sgn0(alphat);
   const Real s = R0 * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gamma) * p.LS;
-  Real Mzr = Dr * std::cos(Cr * std::atan(Br * alphar_eq));
+  // Cr = 1 without turn slip: cos(atan(x)) = 1/sqrt(1 + x^2).
+  Real Mzr = Dr * (c.turn ? std::cos(Cr * std::atan(Br * alphar_eq)) : CosAtan(Br * alphar_eq));
   // Fy at zero camber (MFeval: gamma* = 0, turn slip as in the call, zeta2 = 1 for SVyk).
   const bool same = IsZero(gs);
-  const Fy0Out fy0 = same ? fy : PureLateral(p, c, Real(0), c.turn);
+  const Fy0Out fy0 = same ? fy
+                          : PureLateral(p, c, Real(0), c.turn,
+                                        IsZero(p.PKY5) ? fy.kya_shape : std::numeric_limits<Real>::quiet_NaN());
   Real t = Dt * CosShape(Bt, Ct, Et, alphat_eq) * cos_alpha_p * p.LFZO;
   if (c.low_speed) {
     t *= c.smooth;
@@ -579,7 +605,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   } else {
     const Real z = Fz_cp / (NCz * R0);
     e.contact_length_m = 2 * R0 * (p.Q_RA2 * z + p.Q_RA1 * std::sqrt(z));
-    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * std::pow(z, Real(1) / Real(3)));
+    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * std::cbrt(z));
   }
   e.trail_m = t;
   e.Mzr_Nm = Mzr;
@@ -638,7 +664,7 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInp
     Fz = (1 + p.Q_V2 * (R0 / p.LONGVL) * std::abs(omega)) * (1 + p.PFZ1 * dpi) *
          (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
   } else {
-    Fz = Fz62(p, R_omega - pen_m, gamma, omega, dpi, R_omega, Real(0), Real(0)).Fz;
+    Fz = Fz62(p, R_omega - pen_m, gamma, std::abs(std::tan(gamma)), omega, dpi, R_omega, Real(0), Real(0)).Fz;
   }
   const Real rate = std::isfinite(pen_rate_mps) ? pen_rate_mps : Real(0);
   const Real load = Fz + p.VERTICAL_DAMPING * rate;
