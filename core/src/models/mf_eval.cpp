@@ -20,7 +20,7 @@ constexpr Real kRhoAtZeroLoad_m = Real(1e-6);  // MFeval: rho := 1e-6 m at Fz = 
 constexpr Real kDoubleEps = Real(2.220446049250313e-16);  // MATLAB eps added to a given omega
 constexpr int kReMaxIter = 12;             // bound of MFeval's Re fixed point (|dRe| < 1e-9)
 constexpr Real kReTol_m = Real(1e-9);
-constexpr int kRlNewtonSteps = 6;          // fixed cost of the MF 6.2 loaded-radius solve
+constexpr int kRlNewtonSteps = 5;          // fixed cost of the MF 6.2 loaded-radius solve
 constexpr Real kMuScaleFloor = Real(1e-6);  // rtire: lambda*_muy floor where it divides (Bt, Br)
 
 // MATLAB sign(): 0 at 0.
@@ -636,14 +636,20 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   out.Mz_Nm = Mz;
 
   // Safety net (never reached on the tested domain): a non-finite result becomes 0 and is flagged.
+  // One sum tells whether any value is non-finite (NaN and Inf propagate), so the common case
+  // costs a few additions.
   Real* const all[] = {&out.Fx_N, &out.Fy_N, &out.Mx_Nm, &out.My_Nm, &out.Mz_Nm, &e.Re_m, &e.Rl_m,
                        &e.rho_m, &e.contact_length_m, &e.contact_width_m, &e.trail_m, &e.Mzr_Nm,
                        &e.mu_x, &e.mu_y, &e.Cx_Npm, &e.Cy_Npm, &e.Cz_Npm, &e.Kxk_N, &e.Kya_Nprad,
                        &e.sigma_x_m, &e.sigma_y_m, &e.kappa_sat, &e.alpha_sat_rad};
-  for (Real* v : all) {
-    if (!std::isfinite(*v)) {
-      *v = 0;
-      health.Raise(Health::kUnstable);
+  Real sum = 0;
+  for (const Real* v : all) sum += *v * 0;  // 0 for finite values, NaN for Inf or NaN
+  if (!std::isfinite(sum)) {
+    for (Real* v : all) {
+      if (!std::isfinite(*v)) {
+        *v = 0;
+        health.Raise(Health::kUnstable);
+      }
     }
   }
   return out;
