@@ -2,9 +2,12 @@
 // (docs/magic-formula.md, "Differences from MFeval") tested on its own, plus finite output for any
 // finite input, non-finite input flagged, no allocation, load-time rejections, TYRESIDE mirroring
 // and a few values computed by hand from the spec's equations.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -222,8 +225,8 @@ TEST(MfRobustness, NonFiniteInputIsFlaggedAndReplaced) {
   auto tyre = Load("mf62");
   SlipInput in;
   in.Fz_N = std::nan("");
-  in.kappa = INFINITY;
-  in.alpha_rad = -INFINITY;
+  in.kappa = std::numeric_limits<double>::infinity();
+  in.alpha_rad = -std::numeric_limits<double>::infinity();
   in.vx_mps = std::nan("");
   const ForceOutput o = mf::Evaluate(tyre->model.mf, MakeSteadyState(in));
   EXPECT_TRUE(AllFinite(o));

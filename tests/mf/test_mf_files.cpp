@@ -1,6 +1,7 @@
 // Every sample property file in ../shared/data/tir either loads as a Magic Formula model or is
 // rejected with the documented reason (docs/magic-formula.md, "Sample files"); the coefficient
 // check flags Model_Unstable.tir; USE_MODE / FITTYP rejections name key and line.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
