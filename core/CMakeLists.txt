@@ -11,6 +11,9 @@ add_library(rtire_core
   src/transient.cpp
   src/tire.cpp
   src/corner.cpp
+  src/models/mf.cpp
+  src/models/mf_eval.cpp
+  src/models/mf_check.cpp
 )
 add_library(rtire::core ALIAS rtire_core)
 target_include_directories(rtire_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

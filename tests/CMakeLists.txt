@@ -75,3 +75,7 @@ if(TARGET rtire_tools_lib)
     replay/test_replay.cpp)
   target_link_libraries(test_replay PRIVATE rtire_tools_lib)
 endif()
+rtire_add_test(test_mf
+  mf/test_mf_tables.cpp
+  mf/test_mf_files.cpp
+  mf/test_mf_edges.cpp)
