@@ -6,6 +6,14 @@ add_library(rtire_core
   src/model.cpp
   src/models.cpp
   src/models/harty.cpp
+  src/road.cpp
+  src/kinematics.cpp
+  src/transient.cpp
+  src/tire.cpp
+  src/corner.cpp
+  src/models/mf.cpp
+  src/models/mf_eval.cpp
+  src/models/mf_check.cpp
   src/models/linear.cpp
   src/models/hsri.cpp
   src/models/fiala.cpp

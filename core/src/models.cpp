@@ -21,6 +21,7 @@ const char* ModelName(ModelKind k) noexcept {
   switch (k) {
     case ModelKind::kNone: return "none";
     case ModelKind::kHarty: return "harty";
+    case ModelKind::kMagicFormula: return "mf";
     case ModelKind::kLinear: return "linear";
     case ModelKind::kHsri: return "hsri";
     case ModelKind::kFiala: return "fiala";
@@ -31,8 +32,9 @@ const char* ModelName(ModelKind k) noexcept {
 }
 
 ModelKind ModelFromName(std::string_view name) noexcept {
-  for (const ModelKind k : {ModelKind::kHarty, ModelKind::kLinear, ModelKind::kHsri,
-                            ModelKind::kFiala, ModelKind::kFoundation, ModelKind::kBrush}) {
+  for (const ModelKind k : {ModelKind::kHarty, ModelKind::kMagicFormula, ModelKind::kLinear,
+                            ModelKind::kHsri, ModelKind::kFiala, ModelKind::kFoundation,
+                            ModelKind::kBrush}) {
     if (tir::NameEquals(name, ModelName(k))) return k;
   }
   return ModelKind::kNone;
@@ -43,6 +45,14 @@ ModelKind DetectModel(const tir::Document& doc) noexcept {
   const std::string_view fmt = StringValue(doc, "PROPERTY_FILE_FORMAT");
   if (ContainsCi(fn, "TYR501") || ContainsCi(fn, "HARTY") || tir::NameEquals(fmt, "HARTY"))
     return ModelKind::kHarty;
+  // Magic Formula: any FITTYP (an unsupported one is rejected by mf::Load with its reason) or an
+  // MF PROPERTY_FILE_FORMAT ('PAC2002', 'MF_05', ...).
+  mf::Version v{};
+  std::int32_t fittyp = 0;
+  const char* why = "";
+  const char* key = "";
+  if (doc.Find("", "FITTYP") != nullptr || mf::DetectVersion(doc, v, fittyp, why, key))
+    return ModelKind::kMagicFormula;
   if (tir::NameEquals(fmt, "RTIRE_LINEAR")) return ModelKind::kLinear;
   if (tir::NameEquals(fmt, "RTIRE_HSRI")) return ModelKind::kHsri;
   if (tir::NameEquals(fmt, "FIALA")) return ModelKind::kFiala;
@@ -58,6 +68,7 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
   Status s = Status::kUnsupported;
   switch (kind) {
     case ModelKind::kHarty: s = harty::Load(doc, m.harty, err); break;
+    case ModelKind::kMagicFormula: s = mf::Load(doc, m.mf, err); break;
     case ModelKind::kLinear: m.linear = linear::Params{}; s = linear::Load(doc, m.linear, err); break;
     case ModelKind::kHsri: m.hsri = hsri::Params{}; s = hsri::Load(doc, m.hsri, err); break;
     case ModelKind::kFiala: m.fiala = fiala::Params{}; s = fiala::Load(doc, m.fiala, err); break;
@@ -78,6 +89,7 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
 ForceOutput Evaluate(const Model& m, const SlipInput& in) noexcept {
   switch (m.kind) {
     case ModelKind::kHarty: return harty::Evaluate(m.harty, in);
+    case ModelKind::kMagicFormula: return mf::Evaluate(m.mf, in);
     case ModelKind::kLinear: return linear::Evaluate(m.linear, in);
     case ModelKind::kHsri: return hsri::Evaluate(m.hsri, in);
     case ModelKind::kFiala: return fiala::Evaluate(m.fiala, in);
@@ -95,6 +107,7 @@ Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInpu
   if (!(pen_m > 0)) return Real(0);
   switch (m.kind) {
     case ModelKind::kHarty: return harty::VerticalForce(m.harty, pen_m, pen_rate_mps);
+    case ModelKind::kMagicFormula: return mf::VerticalForce(m.mf, pen_m, pen_rate_mps, in);
     case ModelKind::kLinear: return linear::VerticalForce(m.linear, pen_m, pen_rate_mps);
     case ModelKind::kHsri: return hsri::VerticalForce(m.hsri, pen_m, pen_rate_mps);
     case ModelKind::kFiala: return fiala::VerticalForce(m.fiala, pen_m, pen_rate_mps);
@@ -113,6 +126,13 @@ ModelGeometry Geometry(const Model& m) noexcept {
       g.width_m = m.harty.width_m;
       g.Kz_Npm = m.harty.Kz_Npm;
       g.Cz_Nspm = m.harty.Cz_Nspm;
+      break;
+    case ModelKind::kMagicFormula:
+      g.R0_m = m.mf.UNLOADED_RADIUS;
+      g.width_m = m.mf.WIDTH;
+      g.Kz_Npm = m.mf.VERTICAL_STIFFNESS;
+      g.Cz_Nspm = m.mf.VERTICAL_DAMPING;
+      g.vx_low_mps = m.mf.VXLOW;
       break;
     case ModelKind::kLinear:
       g.R0_m = m.linear.R0_m;

@@ -10,6 +10,7 @@
 
 #include "rtire/model.h"
 #include "rtire/models/harty.h"
+#include "rtire/models/mf.h"
 #include "rtire/models/brush.h"
 #include "rtire/models/fiala.h"
 #include "rtire/models/foundation.h"
@@ -23,6 +24,7 @@ namespace rtire {
 enum class ModelKind : std::uint8_t {
   kNone = 0,
   kHarty,
+  kMagicFormula,  ///< MF 5.2 / 6.1 / 6.2; the version is mf::Params::version
   kLinear,
   kHsri,
   kFiala,
@@ -39,6 +41,7 @@ struct Model {
   ModelKind kind = ModelKind::kNone;
   union {
     harty::Params harty;
+    mf::Params mf;
     linear::Params linear;
     hsri::Params hsri;
     fiala::Params fiala;

@@ -115,7 +115,7 @@ Real Friction(const Params& p, Real kappa, Real alpha_rad, Real mu_road) noexcep
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
   const Real Rl = p.R0_m - rho;

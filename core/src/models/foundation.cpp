@@ -88,7 +88,7 @@ Magnitudes Law(Real S_N, Real l_m, Real muFz_N) noexcept {
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
   const Real Rl = p.R0_m - rho;

@@ -118,7 +118,7 @@ Real CorneringStiffness(const Params& p, Real Fz_N) noexcept {
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
   const Real Fz = in.Fz_N;
   const Real rho = DeflectionAt(p, Fz);
   const Real Rl = p.R0_m - rho;

@@ -60,6 +60,15 @@ inline Real RollingDirection(const SlipInput& in, Real R_m) noexcept {
   return Sign0(v) * SmoothStep01(std::abs(v) / kRollingBlend_mps);
 }
 
+/// The slips that generate force are the transient ones (kappa_t, alpha_t_rad: from the
+/// runtime's deflection states; equal to the kinematic ones in steady state, MakeSteadyState).
+/// Returns the sanitised input with kappa/alpha_rad replaced by them, so each law reads one pair.
+inline SlipInput ForceSlips(SlipInput in) noexcept {
+  in.kappa = in.kappa_t;
+  in.alpha_rad = in.alpha_t_rad;
+  return in;
+}
+
 /// Linear spring-damper vertical law, never tensile, N.
 inline Real SpringDamperLoad(Real Kz_Npm, Real Cz_Nspm, Real pen_m, Real pen_rate_mps) noexcept {
   const Real load = Kz_Npm * pen_m + Cz_Nspm * pen_rate_mps;
