@@ -78,4 +78,5 @@ endif()
 rtire_add_test(test_mf
   mf/test_mf_tables.cpp
   mf/test_mf_files.cpp
-  mf/test_mf_edges.cpp)
+  mf/test_mf_edges.cpp
+  mf/test_mf_runtime.cpp)

@@ -61,6 +61,9 @@ struct Evaluated {
 Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
   switch (kind) {
     case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
+    // Magic Formula (MFeval): Fx0 is negated for V_x < 0, which is right only for the slip in the
+    // running direction, -V_sx/V_x (docs/magic-formula.md): the same d * kappa as Harty.
+    case ModelKind::kMagicFormula: return vx_mps >= 0 ? Real(1) : Real(-1);
     case ModelKind::kNone: break;
   }
   return Real(1);
