@@ -164,7 +164,7 @@ TEST(MfDifferences, LoadedRadiusSolvesTheVerticalLawOnThePhysicalBranch) {
           ++at_free;
           EXPECT_GE(Fz_at_Rl, Fz - 1e-9 * p.FNOMIN) << folder << "/" << file << " line " << i + 2;
         } else {
-          // ... else the fixed 6-step Newton solve has inverted the vertical law
+          // ... else the fixed 5-step Newton solve has inverted the vertical law
           worst = std::max(worst, std::abs(Fz_at_Rl - Fz));
           EXPECT_NEAR(Fz_at_Rl, Fz, 1e-9 * p.FNOMIN) << folder << "/" << file << " line " << i + 2;
         }

@@ -213,7 +213,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt) n
 /// in supplies gamma, omega (if given) and pressure. N, >= 0.
 Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept;
 
-/// Loaded radius from Fz (MF 6.1 closed form; 6.2/5.2 with a fixed 6-step Newton solve), exposed
+/// Loaded radius from Fz (MF 6.1 closed form; 6.2/5.2 with a fixed 5-step Newton solve), exposed
 /// for tests. Fx, Fy: the call's forces. Returns Rl and sets rho (deflection, m).
 Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad,
                   Real omega_radps, Real dpi, Real R_omega_m, Real& rho_m) noexcept;
