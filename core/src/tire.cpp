@@ -61,7 +61,7 @@ struct Evaluated {
 Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
   switch (kind) {
     case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
-    case ModelKind::kNone: break;
+    default: break;  // every other law takes the ISO kappa
   }
   return Real(1);
 }
