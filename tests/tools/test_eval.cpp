@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "rtire/eval_cmd.h"
+#include "rtire/tir_cmd.h"
 #include "rtire/models.h"
 #include "support/csv.h"
+#include "support/shared_data.h"
 #include "support/tyres.h"
 
 namespace rtire::test {
@@ -76,6 +78,33 @@ TEST(Eval, BadInputGivesAnErrorAndNoOutput) {
   EXPECT_EQ(Eval({"--in", TempPath("does_not_exist.csv")}), 2);
   EXPECT_EQ(Eval({"--tir", TempPath("missing.tir")}), 2);
   EXPECT_EQ(Eval({"--model", "no_such_model"}), 2);
+}
+
+int Tir(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return tools::RunTir(static_cast<int>(argv.size()), argv.data());
+}
+
+TEST(TirCheck, PassesTheShippedTyresAndFlagsTheUnstableModel) {
+  for (const char* t : {"builtin:harty_tg2", "builtin:harty_car", "builtin:mf61_car"}) EXPECT_EQ(Tir({"check", t}), 0) << t;
+  EXPECT_NE(Tir({"check", TempPath("none.tir")}), 0);
+  RTIRE_REQUIRE_SHARED_DATA();
+  EXPECT_NE(Tir({"check", SharedData("tir/mfeval/Model_Unstable.tir")}), 0);
+  EXPECT_EQ(Tir({"check", SharedData("tir/mfeval/MagicFormula61_Parameters.tir")}), 0);
+}
+
+TEST(Eval, UseModeSelectsMfevalSwitchesForMagicFormulaOnly) {
+  const std::string in = TempPath("um.csv"), a = TempPath("um_a.csv"), b = TempPath("um_b.csv");
+  Write(in, "fz_n,kappa,alpha_rad,phit_1pm\n4000,0.05,0.05,0.2\n");
+  ASSERT_EQ(Eval({"--tir", "builtin:mf61_car", "--in", in, "--out", a, "--use-mode", "111"}), 0);
+  ASSERT_EQ(Eval({"--tir", "builtin:mf61_car", "--in", in, "--out", b, "--use-mode", "112"}), 0);
+  CsvTable ta, tb;
+  ASSERT_TRUE(ReadCsv(a, ta));
+  ASSERT_TRUE(ReadCsv(b, tb));
+  EXPECT_NE(ta.Num(0, "mz_nm"), tb.Num(0, "mz_nm")) << "turn slip on changes M_z";
+  EXPECT_EQ(Eval({"--in", in, "--out", a, "--use-mode", "111"}), 2) << "Harty has no use modes";
+  EXPECT_EQ(Eval({"--tir", "builtin:mf61_car", "--in", in, "--use-mode", "333"}), 2);
 }
 
 }  // namespace

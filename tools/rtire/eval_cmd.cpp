@@ -2,6 +2,7 @@
 #include "rtire/eval_cmd.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -19,6 +20,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: rtire eval [--tir FILE|builtin:NAME] [--model NAME] [--in FILE] [--out FILE] [--extras]\n"
+    "                  [--use-mode N]\n"
     "\n"
     "Steady-state evaluation of a tyre force law, one CSV row per operating point.\n"
     "Input columns (any order; missing ones take the default; unknown ones are an error):\n"
@@ -38,6 +40,9 @@ constexpr const char* kHelp =
     "then flags ('ok' or health names joined by '|'); with --extras the derived quantities\n"
     "re_m,rl_m,rho_m,contact_length_m,contact_width_m,trail_m,mzr_nm,mu_x,mu_y,cx_npm,cy_npm,\n"
     "cz_npm,kxk_n,kya_nprad,sigma_x_m,sigma_y_m. Numbers round-trip exactly.\n"
+    "--use-mode N: MFeval's use-mode digits for Magic Formula tyres (hundreds: 1 limits and\n"
+    "low-speed model on, 2 off; tens: 1 alpha/gamma as TNO, 2 alpha*/gamma* as the book; units:\n"
+    "1 no turn slip, 2 turn slip). Default 111.\n"
     "Default tyre: builtin:" "harty_tg2" "; built-in tyres: ";
 
 enum Column {
@@ -50,7 +55,7 @@ constexpr double kDefaultVx_mps = 10.0;
 
 struct Options {
   std::string tir = std::string("builtin:") + kDefaultTyre;
-  std::string model, in, out;
+  std::string model, in, out, use_mode;
   bool extras = false;
 };
 
@@ -77,6 +82,8 @@ bool ParseArgs(int argc, char** argv, Options& o, std::string& err) {
       if (!value(o.in)) return false;
     } else if (a == "--out") {
       if (!value(o.out)) return false;
+    } else if (a == "--use-mode") {
+      if (!value(o.use_mode)) return false;
     } else if (a == "--extras") {
       o.extras = true;
     } else {
@@ -132,6 +139,15 @@ int RunEval(int argc, char** argv) {
     return 2;
   }
   std::cerr << FormatWarnings(tyre);
+  if (!o.use_mode.empty()) {
+    const int mode = std::atoi(o.use_mode.c_str());
+    if (tyre.model.kind != ModelKind::kMagicFormula ||
+        !mf::OptionsFromUseMode(mode, tyre.model.mf.options)) {
+      std::cerr << "rtire eval: --use-mode takes MFeval's digits (111, 112, 121, 122, 211, 212, "
+                   "221, 222) and applies to Magic Formula tyres only\n";
+      return 2;
+    }
+  }
 
   std::ifstream file;
   const std::string in_name = o.in.empty() ? "<stdin>" : o.in;

@@ -1,6 +1,8 @@
-// rtire tir check FILE: parse, load, validate; print warnings and the loaded model.
+// rtire tir check FILE: parse, load, validate; print warnings; for the Magic Formula also the
+// coefficient check in the spirit of MFeval's (mf::CheckCoefficients).
 #include "rtire/tir_cmd.h"
 
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -9,26 +11,66 @@
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
+namespace {
+
+// Runs the MF coefficient check; prints the findings. True if every check passed.
+bool CheckMf(const std::string& name, const mf::Params& p) {
+  static mf::CheckReport report;  // fixed capacity, no heap
+  report = mf::CheckReport{};
+  const Status s = mf::CheckCoefficients(p, report);
+  for (std::size_t i = 0; i < report.count; ++i) {
+    const mf::Finding& f = report.findings[i];
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: check failed: %s (worst %.6g at Fz %.6g N, kappa %.4g, alpha %.4g rad, "
+                  "gamma %.4g rad, p %.6g Pa; %u of %u points)",
+                  name.c_str(), mf::CheckName(f.check), static_cast<double>(f.worst),
+                  static_cast<double>(f.Fz_N), static_cast<double>(f.kappa),
+                  static_cast<double>(f.alpha_rad), static_cast<double>(f.gamma_rad),
+                  static_cast<double>(f.p_pa), f.failures, report.points);
+    std::cout << buf << "\n";
+  }
+  std::cout << name << ": coefficient check: " << (s == Status::kOk ? "passed" : "FAILED") << " ("
+            << report.points << " grid points)\n";
+  return s == Status::kOk;
+}
+
+}  // namespace
 
 int RunTir(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[0], "check") != 0) {
     std::cerr << "usage: rtire tir check FILE|builtin:NAME [--model NAME]\n"
                  "Parses and validates a property file; prints warnings (unknown keys and\n"
-                 "blocks, suspicious values) and exits non-zero on any error.\n";
+                 "blocks, suspicious values); for Magic Formula files also runs the coefficient\n"
+                 "check (shape factors, curvatures, stiffnesses over a grid of loads, slips,\n"
+                 "cambers and pressures). Exits non-zero on any error or failed check.\n";
     return argc >= 1 && std::strcmp(argv[0], "--help") == 0 ? 0 : 2;
   }
   ModelKind kind = ModelKind::kNone;
   if (argc >= 4 && std::strcmp(argv[2], "--model") == 0) kind = ModelFromName(argv[3]);
+  const std::string name = argv[1];
   LoadedTyre t;
   std::string err;
-  if (!LoadTyre(argv[1], kind, t, err)) {
+  if (!LoadTyre(name, kind, t, err)) {
     std::cerr << err << "\n";
+    // An MF file that fails validation is still read for the coefficient check.
+    if (t.doc != nullptr && (kind == ModelKind::kMagicFormula ||
+                             (kind == ModelKind::kNone && DetectModel(*t.doc) == ModelKind::kMagicFormula))) {
+      static mf::Params p;
+      LoadError le;
+      mf::LoadOptions opt;
+      opt.validate = false;
+      if (mf::Load(*t.doc, p, le, opt) == Status::kOk) (void)CheckMf(name, p);
+    }
     return 2;
   }
   std::cout << FormatWarnings(t);
-  std::cout << argv[1] << ": ok: model " << ModelName(t.model.kind) << ", "
-            << t.doc->entry_count() << " entries, " << t.doc->warning_count() << " warnings\n";
-  return 0;
+  bool ok = true;
+  if (t.model.kind == ModelKind::kMagicFormula) ok = CheckMf(name, t.model.mf);
+  std::cout << name << ": " << (ok ? "ok" : "FAILED") << ": model " << ModelName(t.model.kind)
+            << ", " << t.doc->entry_count() << " entries, " << t.doc->warning_count()
+            << " warnings\n";
+  return ok ? 0 : 1;
 }
 
 }  // namespace rtire::tools
