@@ -15,6 +15,10 @@ add_library(rtire_tools_lib STATIC
   rtire/csv_io.cpp
   rtire/eval_cmd.cpp
   rtire/tir_cmd.cpp
+  rtire/rig_cmd.cpp
+  rig/rig.cpp
+  rig/scenarios.cpp
+  rig/svg.cpp
   ${RTIRE_BUILTIN_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port PRIVATE rtire_flags)

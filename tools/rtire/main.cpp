@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "rtire/eval_cmd.h"
+#include "rtire/rig_cmd.h"
 #include "rtire/tir_cmd.h"
 
 namespace {
@@ -12,6 +13,7 @@ constexpr const char* kUsage =
     "commands:\n"
     "  eval     steady-state evaluation of a force law over a CSV of operating points\n"
     "  tir      property-file tools: rtire tir check FILE\n"
+    "  rig      virtual tyre test rig: the verification matrix, forward and reverse\n"
     "Run 'rtire <command> --help' for the options of a command.\n";
 
 }  // namespace
@@ -24,6 +26,7 @@ int main(int argc, char** argv) {
   const char* cmd = argv[1];
   if (std::strcmp(cmd, "eval") == 0) return rtire::tools::RunEval(argc - 2, argv + 2);
   if (std::strcmp(cmd, "tir") == 0) return rtire::tools::RunTir(argc - 2, argv + 2);
+  if (std::strcmp(cmd, "rig") == 0) return rtire::tools::RunRig(argc - 2, argv + 2);
   std::cerr << "rtire: unknown command '" << cmd << "'\n" << kUsage;
   return 2;
 }

@@ -1,0 +1,34 @@
+// A small SVG writer for the rig's time-history plots: a grid of panels, each with axes,
+// nice ticks, a y label with units and any number of line series. No dependencies.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rtire::rig::svg {
+
+struct Series {
+  std::string label;          ///< legend text
+  std::string colour;         ///< CSS colour
+  bool dashed = false;
+  std::vector<double> x, y;   ///< same length
+};
+
+struct Panel {
+  std::string title;          ///< quantity, e.g. "F_x"
+  std::string y_label;        ///< with unit, e.g. "F_x (N)"
+  std::vector<Series> series;
+};
+
+struct Figure {
+  std::string title;          ///< figure heading
+  std::string subtitle;       ///< second line (tyre, speed, ...)
+  std::string x_label = "time (s)";
+  int columns = 3;
+  std::vector<Panel> panels;
+};
+
+/// Renders the figure as a standalone SVG document. Deterministic text (fixed formatting).
+std::string Render(const Figure& f);
+
+}  // namespace rtire::rig::svg

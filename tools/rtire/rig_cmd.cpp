@@ -1,0 +1,357 @@
+// rtire rig: runs the scenario matrix of docs/rig.md forward and reverse on one tyre and writes
+// CSV time histories, SVG plots and a Markdown summary. See docs/rig.md.
+#include "rtire/rig_cmd.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "rig/scenarios.h"
+#include "rig/svg.h"
+#include "rtire/builtin_tyres.h"
+#include "rtire/csv_io.h"
+#include "rtire/tyre_source.h"
+
+namespace rtire::tools {
+namespace {
+
+using rig::RunResult;
+using rig::Sample;
+using rig::ScenarioDef;
+using rig::ScenarioResult;
+
+constexpr const char* kHelp =
+    "usage: rtire rig [--tir FILE|builtin:NAME] [--model NAME] [--scenario NAME|all] [--out DIR]\n"
+    "                 [--dt SECONDS] [--speed M/S] [--duration-scale X] [--shape auto|disc|toroidal]\n"
+    "                 [--list] [--help]\n"
+    "\n"
+    "The virtual tyre test rig: a carriage runs at constant speed over a flat road, the wheel\n"
+    "hangs on a guide with a dead load, the rig yaws (slip angle) and rolls (camber) it and\n"
+    "spins it free, at a prescribed overspeed, stationary or under torque. Every scenario of the\n"
+    "Harty verification plan runs forward and reverse (the reverse run is the antiphase mirror:\n"
+    "same rig yaw, camber negated) and is checked; see docs/rig.md.\n"
+    "\n"
+    "  --tir FILE|builtin:NAME  tyre property file (default builtin:harty_tg2)\n"
+    "  --model NAME             force the law (default: detected from the file)\n"
+    "  --scenario NAME|all      run one scenario (see --list) or all (default all)\n"
+    "  --out DIR                output directory (default rig-out/): per scenario NAME_forward.csv,\n"
+    "                           NAME_reverse.csv (every step, exact numbers) and NAME.svg; summary.md\n"
+    "  --dt SECONDS             fixed step (default 0.001)\n"
+    "  --speed M/S              carriage speed |V| (default 10)\n"
+    "  --duration-scale X       multiply every scenario's duration (default 1; >= 0.5)\n"
+    "  --shape auto|disc|toroidal  contact shape (auto: toroidal for builtin:harty_tg2, else disc)\n"
+    "  --list                   list the scenarios and exit\n"
+    "Exit status: 0 every check passed, 1 a check failed, 2 bad usage or input.\n"
+    "Built-in tyres: ";
+
+struct Options {
+  std::string tir = std::string("builtin:") + kDefaultTyre;
+  std::string model, scenario = "all", out = "rig-out", shape = "auto";
+  double dt_s = 0.001, speed = 10, scale = 1;
+  bool list = false;
+};
+
+bool ParseNumber(const std::string& a, const std::string& v, double& out, std::string& err) {
+  if (!ParseCsvNumber(v, out) || !std::isfinite(out)) {
+    err = "rtire rig: " + a + ": not a number: '" + v + "'";
+    return false;
+  }
+  return true;
+}
+
+bool ParseArgs(int argc, char** argv, Options& o, std::string& err) {
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    std::string v;
+    auto value = [&]() {
+      if (i + 1 >= argc) {
+        err = "rtire rig: " + a + " needs a value";
+        return false;
+      }
+      v = argv[++i];
+      return true;
+    };
+    if (a == "--list") {
+      o.list = true;
+    } else if (a == "--tir" || a == "--model" || a == "--scenario" || a == "--out" || a == "--shape") {
+      if (!value()) return false;
+      (a == "--tir" ? o.tir : a == "--model" ? o.model : a == "--scenario" ? o.scenario : a == "--out" ? o.out : o.shape) = v;
+    } else if (a == "--dt" || a == "--speed" || a == "--duration-scale") {
+      if (!value()) return false;
+      double& dst = a == "--dt" ? o.dt_s : a == "--speed" ? o.speed : o.scale;
+      if (!ParseNumber(a, v, dst, err)) return false;
+    } else {
+      err = "rtire rig: unknown option '" + a + "' (see rtire rig --help)";
+      return false;
+    }
+  }
+  if (!(o.dt_s >= 1e-5 && o.dt_s <= 0.01)) {
+    err = "rtire rig: --dt must be in [1e-5, 0.01] s";
+    return false;
+  }
+  if (!(o.speed >= 1 && o.speed <= 100)) {
+    err = "rtire rig: --speed must be in [1, 100] m/s";
+    return false;
+  }
+  if (!(o.scale >= 0.5 && o.scale <= 20)) {
+    err = "rtire rig: --duration-scale must be in [0.5, 20]";
+    return false;
+  }
+  if (o.shape != "auto" && o.shape != "disc" && o.shape != "toroidal") {
+    err = "rtire rig: --shape must be auto, disc or toroidal";
+    return false;
+  }
+  return true;
+}
+
+std::string CsvHeader() {
+  return "t_s,speed_mps,yaw_rad,camber_rad,overspeed,torque_nm,kappa,alpha_rad,gamma_rad,fx_n,fy_n,fz_n,"
+         "mx_nm,my_nm,mz_nm,mx_hub_nm,spin_torque_nm,omega_radps,re_m,rl_m,z_m,travel_m,mu_x,mu_y,health\n";
+}
+
+std::string Csv(const RunResult& r) {
+  std::string o = CsvHeader();
+  o.reserve(r.samples.size() * 400);
+  for (const Sample& s : r.samples) {
+    const double v[] = {s.t_s, s.speed_mps, s.yaw_rad, s.camber_rad, s.overspeed, s.torque_Nm, s.kappa,
+                        s.alpha_rad, s.gamma_rad, s.Fx_N, s.Fy_N, s.Fz_N, s.Mx_Nm, s.My_Nm, s.Mz_Nm,
+                        s.Mx_centre_Nm, s.spin_torque_Nm, s.omega_radps, s.Re_m, s.Rl_m, s.z_m,
+                        s.travel_m, s.mu_x, s.mu_y};
+    for (const double x : v) {
+      o += FormatExact(x);
+      o += ',';
+    }
+    char flags[160];
+    FormatHealth(Health{s.health}, flags, sizeof flags);
+    o += flags[0] != '\0' ? flags : "ok";
+    o += '\n';
+  }
+  return o;
+}
+
+bool WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  return static_cast<bool>(f);
+}
+
+rig::svg::Series Line(const RunResult& r, double Sample::*field, double scale, const char* label,
+                      const char* colour, bool dashed) {
+  rig::svg::Series s;
+  s.label = label;
+  s.colour = colour;
+  s.dashed = dashed;
+  s.x.reserve(r.samples.size());
+  s.y.reserve(r.samples.size());
+  for (const Sample& smp : r.samples) {
+    s.x.push_back(smp.t_s);
+    s.y.push_back(smp.*field * scale);
+  }
+  return s;
+}
+
+std::string Plot(const ScenarioResult& res, const std::string& tyre, double speed) {
+  rig::svg::Figure f;
+  const ScenarioDef& d = *res.def;
+  f.title = d.name + " (" + d.group + "): " + d.title;
+  char sub[256];
+  std::snprintf(sub, sizeof sub, "%s, |V| = %.1f m/s; forward solid, reverse dashed (antiphase mirror); %s",
+                tyre.c_str(), speed, res.pass ? "all checks pass" : "A CHECK FAILED");
+  f.subtitle = sub;
+  constexpr double kRad2Deg = 57.29577951308232;
+  struct P {
+    const char* title;
+    const char* ylabel;
+    double Sample::*field;
+    double scale;
+  };
+  const P ps[] = {{"longitudinal force F_x", "F_x (N)", &Sample::Fx_N, 1},
+                  {"lateral force F_y", "F_y (N)", &Sample::Fy_N, 1},
+                  {"vertical load F_z", "F_z (N)", &Sample::Fz_N, 1},
+                  {"overturning moment M_x", "M_x (N m)", &Sample::Mx_Nm, 1},
+                  {"rolling resistance moment M_y", "M_y (N m)", &Sample::My_Nm, 1},
+                  {"aligning moment M_z", "M_z (N m)", &Sample::Mz_Nm, 1},
+                  {"wheel spin rate", "omega (rad/s)", &Sample::omega_radps, 1},
+                  {"longitudinal slip kappa", "kappa (-)", &Sample::kappa, 1},
+                  {"slip angle alpha", "alpha (deg)", &Sample::alpha_rad, kRad2Deg},
+                  {"inclination gamma", "gamma (deg)", &Sample::gamma_rad, kRad2Deg},
+                  {"wheel-centre height", "z (mm)", &Sample::z_m, 1000},
+                  {"spin moment on the wheel", "T_spin (N m)", &Sample::spin_torque_Nm, 1}};
+  for (const P& p : ps) {
+    rig::svg::Panel panel;
+    panel.title = p.title;
+    panel.y_label = p.ylabel;
+    panel.series.push_back(Line(res.fwd, p.field, p.scale, "forward (V > 0)", "#1f5fbf", false));
+    panel.series.push_back(Line(res.rev, p.field, p.scale, "reverse (V < 0)", "#d0402a", true));
+    f.panels.push_back(std::move(panel));
+  }
+  f.columns = 3;
+  return rig::svg::Render(f);
+}
+
+std::string Status(const RunResult& r) {
+  if (r.status == rig::RunStatus::kOk) return "ok";
+  char b[64];
+  std::snprintf(b, sizeof b, "%s@%.3fs", rig::RunStatusName(r.status), r.t_stop_s);
+  return b;
+}
+
+double PeakAbs(const RunResult& r, double Sample::*field) {
+  double p = 0;
+  for (const Sample& s : r.samples)
+    if (std::abs(s.*field) > std::abs(p)) p = s.*field;
+  return p;
+}
+
+std::string KeyNumbers(const RunResult& r) {
+  if (r.samples.empty()) return "-";
+  const Sample& e = r.samples.back();
+  char b[200];
+  std::snprintf(b, sizeof b, "end F_x %.0f, F_y %.0f, F_z %.0f N; peak F_y %.0f, F_z %.0f N", e.Fx_N, e.Fy_N,
+                e.Fz_N, PeakAbs(r, &Sample::Fy_N), PeakAbs(r, &Sample::Fz_N));
+  return b;
+}
+
+std::string Summary(const std::vector<ScenarioResult>& results, const std::vector<rig::CheckResult>& cross,
+                    const std::string& tyre, const Options& o, bool all_pass) {
+  std::string m;
+  m += "# rtire rig: verification matrix\n\n";
+  m += "Tyre `" + tyre + "`, |V| = " + FormatExact(o.speed) + " m/s, dt = " + FormatExact(o.dt_s) +
+       " s. Every scenario runs forward (V > 0) and reverse (V < 0, the antiphase mirror: same rig yaw, "
+       "camber negated). Scenarios and checks are explained in docs/rig.md.\n\n";
+  m += std::string("**Result: ") + (all_pass ? "every check passed" : "A CHECK FAILED") + ".**\n\n";
+  m += "| scenario | group | forward | reverse | checks | plot |\n|---|---|---|---|---|---|\n";
+  for (const ScenarioResult& r : results) {
+    int n = 0;
+    for (const rig::CheckResult& c : r.checks) n += c.pass ? 1 : 0;
+    m += "| " + r.def->name + " | " + r.def->group + " | " + Status(r.fwd) + " | " + Status(r.rev) + " | " +
+         std::to_string(n) + "/" + std::to_string(r.checks.size()) + (r.pass ? " pass" : " **FAIL**") +
+         " | [svg](" + r.def->name + ".svg) |\n";
+  }
+  m += "\n";
+  for (const ScenarioResult& r : results) {
+    m += "## " + r.def->name + " (" + r.def->group + ")\n\n";
+    m += r.def->title + ". Seed: " + r.def->seed + ".\n\n";
+    m += "Forward: " + Status(r.fwd) + "; " + KeyNumbers(r.fwd) + ".  \nReverse: " + Status(r.rev) + "; " +
+         KeyNumbers(r.rev) + ".\n\n";
+    for (const rig::CheckResult& c : r.checks)
+      m += std::string("- ") + (c.pass ? "pass" : "**FAIL**") + " " + rig::CheckName(c.kind) + ": " + c.detail + "\n";
+    m += "\n![" + r.def->name + "](" + r.def->name + ".svg)\n\n";
+  }
+  if (!cross.empty()) {
+    m += "## Across scenarios\n\n";
+    for (const rig::CheckResult& c : cross)
+      m += std::string("- ") + (c.pass ? "pass" : "**FAIL**") + " " + c.detail + "\n";
+    m += "\n";
+  }
+  return m;
+}
+
+}  // namespace
+
+int RunRig(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::cout << kHelp << BuiltinList() << "\n";
+      return 0;
+    }
+  }
+  Options o;
+  std::string err;
+  if (!ParseArgs(argc, argv, o, err)) {
+    std::cerr << err << "\n";
+    return 2;
+  }
+  const std::vector<ScenarioDef>& all = rig::Scenarios();
+  if (o.list) {
+    for (const ScenarioDef& d : all)
+      std::printf("%-22s %-22s %s\n", d.name.c_str(), d.group.c_str(), d.title.c_str());
+    return 0;
+  }
+  std::vector<const ScenarioDef*> run;
+  for (const ScenarioDef& d : all)
+    if (o.scenario == "all" || o.scenario == d.name) run.push_back(&d);
+  if (run.empty()) {
+    std::cerr << "rtire rig: unknown scenario '" << o.scenario << "' (see rtire rig --list)\n";
+    return 2;
+  }
+  ModelKind kind = ModelKind::kNone;
+  if (!o.model.empty()) {
+    kind = ModelFromName(o.model);
+    if (kind == ModelKind::kNone) {
+      std::cerr << "rtire rig: unknown model '" << o.model << "'\n";
+      return 2;
+    }
+  }
+  LoadedTyre tyre;
+  if (!LoadTyre(o.tir, kind, tyre, err)) {
+    std::cerr << err << "\n";
+    return 2;
+  }
+  std::cerr << FormatWarnings(tyre);
+
+  rig::TyreSetup ts;
+  ts.model = tyre.model;
+  const bool toroidal = o.shape == "toroidal" || (o.shape == "auto" && o.tir == "builtin:harty_tg2");
+  ts.config.shape = toroidal ? ContactShape::kToroidal : ContactShape::kDisc;
+  rig::RunOptions ro;
+  ro.speed_mps = o.speed;
+  ro.dt.ns = static_cast<std::int64_t>(std::llround(o.dt_s * 1e9));
+  ro.duration_scale = o.scale;
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) {
+    std::cerr << o.out << ": error: cannot create directory: " << ec.message() << "\n";
+    return 2;
+  }
+  std::printf("rtire rig: %s (%s contact), |V| = %g m/s, dt = %g s, %zu scenarios forward and reverse\n",
+              o.tir.c_str(), toroidal ? "toroidal" : "disc", o.speed, o.dt_s, run.size());
+  std::vector<ScenarioResult> results;
+  bool all_pass = true, io_ok = true;
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ScenarioResult r = rig::RunScenario(ts, *run[i], ro);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string base = o.out + "/" + run[i]->name;
+    io_ok = WriteFile(base + "_forward.csv", Csv(r.fwd)) && io_ok;
+    io_ok = WriteFile(base + "_reverse.csv", Csv(r.rev)) && io_ok;
+    io_ok = WriteFile(base + ".svg", Plot(r, o.tir, o.speed)) && io_ok;
+    int n = 0;
+    for (const rig::CheckResult& c : r.checks) n += c.pass ? 1 : 0;
+    std::printf("[%2zu/%zu] %-22s fwd %-16s rev %-16s %d/%zu checks %s  (%.2f s)\n", i + 1, run.size(),
+                run[i]->name.c_str(), Status(r.fwd).c_str(), Status(r.rev).c_str(), n, r.checks.size(),
+                r.pass ? "pass" : "FAIL", wall);
+    for (const rig::CheckResult& c : r.checks)
+      if (!c.pass) std::printf("        FAIL %s: %s\n", rig::CheckName(c.kind), c.detail.c_str());
+    std::fflush(stdout);
+    all_pass = all_pass && r.pass;
+    results.push_back(std::move(r));
+  }
+  const std::vector<rig::CheckResult> cross = rig::CrossChecks(results);
+  for (const rig::CheckResult& c : cross) all_pass = all_pass && c.pass;
+
+  std::printf("\n%-22s %-22s %-16s %-16s %s\n", "scenario", "group", "forward", "reverse", "result");
+  for (const ScenarioResult& r : results)
+    std::printf("%-22s %-22s %-16s %-16s %s\n", r.def->name.c_str(), r.def->group.c_str(),
+                Status(r.fwd).c_str(), Status(r.rev).c_str(), r.pass ? "pass" : "FAIL");
+  for (const rig::CheckResult& c : cross) std::printf("%s %s\n", c.pass ? "pass" : "FAIL", c.detail.c_str());
+  io_ok = WriteFile(o.out + "/summary.md", Summary(results, cross, o.tir, o, all_pass)) && io_ok;
+  if (!io_ok) {
+    std::cerr << o.out << ": error: cannot write the output files\n";
+    return 2;
+  }
+  std::printf("\n%s. Plots: %s/*.svg, time histories: %s/*_forward.csv, *_reverse.csv, summary: %s/summary.md\n",
+              all_pass ? "Every check passed" : "SOME CHECKS FAILED", o.out.c_str(), o.out.c_str(),
+              o.out.c_str());
+  return all_pass ? 0 : 1;
+}
+
+}  // namespace rtire::tools
