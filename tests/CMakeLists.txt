@@ -65,3 +65,8 @@ foreach(h IN LISTS RTIRE_PUBLIC_HEADERS)
   target_sources(rtire_header_check PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
 endforeach()
 target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
+
+rtire_add_test(test_runtime
+  runtime/test_kinematics.cpp
+  runtime/test_tire.cpp
+  runtime/test_corner.cpp)
