@@ -83,7 +83,9 @@ Status Rig::Configure(const TyreSetup& tyre, const RigSetup& setup, Dt dt) noexc
   else
     h0_m = (geo.R0_m - rho0_m) * std::cos(gamma0);
   const Real cth = std::cos(setup.anti_rad);
-  s0_m_ = h0_m / cth;  // guide coordinate (along u) of the start, from the road-level reference
+  s0_m_ = h0_m / cth;
+  camber_lever_m_ = geo.shape == ContactShape::kToroidal ? geo.R0_m - geo.crown_radius_m
+                                                         : geo.R0_m - rho_static_m;  // guide coordinate (along u) of the start, from the road-level reference
   s_m_ = 0;
   sdot_mps_ = 0;
   s_static_m_ = setup.drop_m > 0 ? -(setup.drop_m + rho_static_m) / cth : Real(0);
@@ -123,9 +125,14 @@ bool Rig::Step(Sample& out) noexcept {
   CornerInput in;
   CarrierMotion& m = in.wheel.carrier;
   // Reference point of the guide: road-level point below the carriage, s0 along u.
+  // Camber is applied about the contact point, as tyre rigs do: the centre moves sideways by
+  // -L sin(gamma) so the contact point stays on the track (no slip from the camber rate).
+  const Vec3 y_head(-std::sin(psi), std::cos(psi), 0);
+  const Real L_m = camber_lever_m_;
   const Vec3 base(V * t, 0, 0);
-  m.centre_pos_E_m = base + (s0_m_ + s_m_) * u;
-  m.centre_vel_E_mps = Vec3(V, 0, 0) + sdot_mps_ * u;
+  m.centre_pos_E_m = base + (s0_m_ + s_m_) * u - L_m * std::sin(gamma) * y_head;
+  m.centre_vel_E_mps = Vec3(V, 0, 0) + sdot_mps_ * u - L_m * std::cos(gamma) * gamma_rate * y_head +
+                       psi_rate * L_m * std::sin(gamma) * x_head;
   m.R_EC = R_EC;
   m.carrier_angvel_E_radps = psi_rate * Vec3::UnitZ() + gamma_rate * Vec3(R_EC.col(0));
 
