@@ -84,8 +84,9 @@ Status Rig::Configure(const TyreSetup& tyre, const RigSetup& setup, Dt dt) noexc
     h0_m = (geo.R0_m - rho0_m) * std::cos(gamma0);
   const Real cth = std::cos(setup.anti_rad);
   s0_m_ = h0_m / cth;
-  camber_lever_m_ = geo.shape == ContactShape::kToroidal ? geo.R0_m - geo.crown_radius_m
-                                                         : geo.R0_m - rho_static_m;  // guide coordinate (along u) of the start, from the road-level reference
+  const bool torus = geo.shape == ContactShape::kToroidal;
+  camber_lever_m_ = torus ? geo.R0_m - geo.crown_radius_m : geo.R0_m - rho_static_m;
+  crown_radius_m_ = torus ? geo.crown_radius_m : Real(0);  // guide coordinate (along u) of the start, from the road-level reference
   s_m_ = 0;
   sdot_mps_ = 0;
   s_static_m_ = setup.drop_m > 0 ? -(setup.drop_m + rho_static_m) / cth : Real(0);
@@ -125,14 +126,17 @@ bool Rig::Step(Sample& out) noexcept {
   CornerInput in;
   CarrierMotion& m = in.wheel.carrier;
   // Reference point of the guide: road-level point below the carriage, s0 along u.
-  // Camber is applied about the contact point, as tyre rigs do: the centre moves sideways by
-  // -L sin(gamma) so the contact point stays on the track (no slip from the camber rate).
+  // Camber is applied as the tyre rolls over its own crown, as a leaning wheel does: the centre
+  // moves sideways by -(L sin(gamma) + r_c gamma), so the material at the contact point has no
+  // lateral velocity from the camber rate (L: centre to crown centre, r_c: crown radius; a disc
+  // has r_c = 0 and L = R_l). Without this the camber sweep itself would make a slip angle.
   const Vec3 y_head(-std::sin(psi), std::cos(psi), 0);
-  const Real L_m = camber_lever_m_;
+  const Real L_m = camber_lever_m_, rc_m = crown_radius_m_;
+  const Real offset_m = L_m * std::sin(gamma) + rc_m * gamma;
   const Vec3 base(V * t, 0, 0);
-  m.centre_pos_E_m = base + (s0_m_ + s_m_) * u - L_m * std::sin(gamma) * y_head;
-  m.centre_vel_E_mps = Vec3(V, 0, 0) + sdot_mps_ * u - L_m * std::cos(gamma) * gamma_rate * y_head +
-                       psi_rate * L_m * std::sin(gamma) * x_head;
+  m.centre_pos_E_m = base + (s0_m_ + s_m_) * u - offset_m * y_head;
+  m.centre_vel_E_mps = Vec3(V, 0, 0) + sdot_mps_ * u - (L_m * std::cos(gamma) + rc_m) * gamma_rate * y_head +
+                       psi_rate * offset_m * x_head;
   m.R_EC = R_EC;
   m.carrier_angvel_E_radps = psi_rate * Vec3::UnitZ() + gamma_rate * Vec3(R_EC.col(0));
 

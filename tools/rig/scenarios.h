@@ -32,7 +32,6 @@ enum class CheckKind {
   kLateralFollowsCamber, ///< steady F_y opposite to gamma (camber force wins) at partial slip
   kEllipse,              ///< combined force inside the friction ellipse; truncation reached
   kMirror,               ///< reverse = mirrored forward (sign map, tolerance)
-  kMirrorLateral,        ///< F_y, F_z, M_x, z mirrored; F_x, M_y, M_z, omega reported (free cambered wheel)
   kReverseUnstable,      ///< reverse divergence detected and reported (never NaN); forward fine
   kAsymmetry,            ///< forward and reverse steady loads differ (anti geometry visible)
   kSteadyConverged,      ///< the last part of the run is steady (forward and reverse)
