@@ -70,3 +70,9 @@ rtire_add_test(test_runtime
   runtime/test_kinematics.cpp
   runtime/test_tire.cpp
   runtime/test_corner.cpp)
+
+if(TARGET rtire_tools_lib)
+  rtire_add_test(test_rig
+    rig/test_rig.cpp)
+  target_link_libraries(test_rig PRIVATE rtire_tools_lib)
+endif()

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rtire/csv_io.h"
+
 namespace rtire::rig {
 namespace {
 
@@ -243,6 +245,28 @@ RunResult Run(const TyreSetup& tyre, const RigSetup& setup, Dt dt, Real duration
   }
   r.t_stop_s = r.samples.empty() ? Real(0) : r.samples.back().t_s;
   return r;
+}
+
+std::string ToCsv(const RunResult& r) {
+  std::string o =
+      "t_s,speed_mps,yaw_rad,camber_rad,overspeed,torque_nm,kappa,alpha_rad,gamma_rad,fx_n,fy_n,fz_n,"
+      "mx_nm,my_nm,mz_nm,mx_hub_nm,spin_torque_nm,omega_radps,re_m,rl_m,z_m,travel_m,mu_x,mu_y,health\n";
+  o.reserve(r.samples.size() * 420);
+  for (const Sample& s : r.samples) {
+    const Real v[] = {s.t_s, s.speed_mps, s.yaw_rad, s.camber_rad, s.overspeed, s.torque_Nm, s.kappa,
+                      s.alpha_rad, s.gamma_rad, s.Fx_N, s.Fy_N, s.Fz_N, s.Mx_Nm, s.My_Nm, s.Mz_Nm,
+                      s.Mx_centre_Nm, s.spin_torque_Nm, s.omega_radps, s.Re_m, s.Rl_m, s.z_m,
+                      s.travel_m, s.mu_x, s.mu_y};
+    for (const Real x : v) {
+      o += tools::FormatExact(x);
+      o += ',';
+    }
+    char flags[160];
+    FormatHealth(Health{s.health}, flags, sizeof flags);
+    o += flags[0] != '\0' ? flags : "ok";
+    o += '\n';
+  }
+  return o;
 }
 
 }  // namespace rtire::rig

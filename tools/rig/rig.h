@@ -139,4 +139,8 @@ class Rig {
 /// Runs a setup for duration_s (stops early on instability).
 RunResult Run(const TyreSetup& tyre, const RigSetup& setup, Dt dt, Real duration_s);
 
+/// The time history as CSV: a header line, then one row per step with every number exact
+/// (shortest text that reads back to the same double) and the health names ('ok' if none).
+std::string ToCsv(const RunResult& r);
+
 }  // namespace rtire::rig

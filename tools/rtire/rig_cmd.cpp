@@ -110,31 +110,6 @@ bool ParseArgs(int argc, char** argv, Options& o, std::string& err) {
   return true;
 }
 
-std::string CsvHeader() {
-  return "t_s,speed_mps,yaw_rad,camber_rad,overspeed,torque_nm,kappa,alpha_rad,gamma_rad,fx_n,fy_n,fz_n,"
-         "mx_nm,my_nm,mz_nm,mx_hub_nm,spin_torque_nm,omega_radps,re_m,rl_m,z_m,travel_m,mu_x,mu_y,health\n";
-}
-
-std::string Csv(const RunResult& r) {
-  std::string o = CsvHeader();
-  o.reserve(r.samples.size() * 400);
-  for (const Sample& s : r.samples) {
-    const double v[] = {s.t_s, s.speed_mps, s.yaw_rad, s.camber_rad, s.overspeed, s.torque_Nm, s.kappa,
-                        s.alpha_rad, s.gamma_rad, s.Fx_N, s.Fy_N, s.Fz_N, s.Mx_Nm, s.My_Nm, s.Mz_Nm,
-                        s.Mx_centre_Nm, s.spin_torque_Nm, s.omega_radps, s.Re_m, s.Rl_m, s.z_m,
-                        s.travel_m, s.mu_x, s.mu_y};
-    for (const double x : v) {
-      o += FormatExact(x);
-      o += ',';
-    }
-    char flags[160];
-    FormatHealth(Health{s.health}, flags, sizeof flags);
-    o += flags[0] != '\0' ? flags : "ok";
-    o += '\n';
-  }
-  return o;
-}
-
 bool WriteFile(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   f << text;
@@ -156,6 +131,13 @@ rig::svg::Series Line(const RunResult& r, double Sample::*field, double scale, c
   return s;
 }
 
+std::string Status(const RunResult& r) {
+  if (r.status == rig::RunStatus::kOk) return "ok";
+  char b[64];
+  std::snprintf(b, sizeof b, "%s@%.3fs", rig::RunStatusName(r.status), r.t_stop_s);
+  return b;
+}
+
 std::string Plot(const ScenarioResult& res, const std::string& tyre, double speed) {
   rig::svg::Figure f;
   const ScenarioDef& d = *res.def;
@@ -164,6 +146,8 @@ std::string Plot(const ScenarioResult& res, const std::string& tyre, double spee
   std::snprintf(sub, sizeof sub, "%s, |V| = %.1f m/s; forward solid, reverse dashed (antiphase mirror); %s",
                 tyre.c_str(), speed, res.pass ? "all checks pass" : "A CHECK FAILED");
   f.subtitle = sub;
+  if (res.fwd.status != rig::RunStatus::kOk || res.rev.status != rig::RunStatus::kOk)
+    f.subtitle += "; forward " + Status(res.fwd) + ", reverse " + Status(res.rev) + " (trace ends where the rig stopped)";
   constexpr double kRad2Deg = 57.29577951308232;
   struct P {
     const char* title;
@@ -193,13 +177,6 @@ std::string Plot(const ScenarioResult& res, const std::string& tyre, double spee
   }
   f.columns = 3;
   return rig::svg::Render(f);
-}
-
-std::string Status(const RunResult& r) {
-  if (r.status == rig::RunStatus::kOk) return "ok";
-  char b[64];
-  std::snprintf(b, sizeof b, "%s@%.3fs", rig::RunStatusName(r.status), r.t_stop_s);
-  return b;
 }
 
 double PeakAbs(const RunResult& r, double Sample::*field) {
@@ -321,8 +298,8 @@ int RunRig(int argc, char** argv) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::string base = o.out + "/" + run[i]->name;
-    io_ok = WriteFile(base + "_forward.csv", Csv(r.fwd)) && io_ok;
-    io_ok = WriteFile(base + "_reverse.csv", Csv(r.rev)) && io_ok;
+    io_ok = WriteFile(base + "_forward.csv", rig::ToCsv(r.fwd)) && io_ok;
+    io_ok = WriteFile(base + "_reverse.csv", rig::ToCsv(r.rev)) && io_ok;
     io_ok = WriteFile(base + ".svg", Plot(r, o.tir, o.speed)) && io_ok;
     int n = 0;
     for (const rig::CheckResult& c : r.checks) n += c.pass ? 1 : 0;

@@ -1,0 +1,207 @@
+// The virtual tyre test rig: the whole verification matrix passes on both default tyres, forward
+// and reverse; runs are deterministic to the byte; the reverse anti-geometry divergence is
+// detected and flagged, never NaN; the rig agrees with the force law in steady state; its step
+// does not allocate; the command line writes what it promises.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rig/rig.h"
+#include "rig/scenarios.h"
+#include "rtire/rig_cmd.h"
+#include "support/alloc_guard.h"
+#include "support/tyres.h"
+
+namespace rtire::test {
+namespace {
+
+struct TyreCase {
+  const char* file;
+  ContactShape shape;
+};
+
+rig::TyreSetup LoadSetup(const TyreCase& c) {
+  const auto t = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/" + c.file);
+  EXPECT_EQ(t->status, Status::kOk) << c.file << ": " << t->load.message;
+  rig::TyreSetup s;
+  s.model = t->model;
+  s.config.shape = c.shape;
+  return s;
+}
+
+const rig::ScenarioDef& Find(const std::string& name) {
+  for (const rig::ScenarioDef& d : rig::Scenarios())
+    if (d.name == name) return d;
+  ADD_FAILURE() << "no scenario " << name;
+  return rig::Scenarios().front();
+}
+
+class RigMatrix : public ::testing::TestWithParam<TyreCase> {};
+
+TEST_P(RigMatrix, EveryCheckPassesForwardAndReverse) {
+  // GIVEN a default tyre on the rig WHEN every scenario runs forward and reverse
+  const rig::TyreSetup tyre = LoadSetup(GetParam());
+  rig::RunOptions opt;
+  std::vector<rig::ScenarioResult> results;
+  for (const rig::ScenarioDef& d : rig::Scenarios()) {
+    results.push_back(rig::RunScenario(tyre, d, opt));
+    // THEN each of its checks passes (the detail says why not)
+    ASSERT_FALSE(results.back().checks.empty()) << d.name;
+    for (const rig::CheckResult& c : results.back().checks)
+      EXPECT_TRUE(c.pass) << GetParam().file << " " << d.name << ": " << rig::CheckName(c.kind) << ": " << c.detail;
+    EXPECT_TRUE(results.back().pass) << d.name;
+  }
+  const std::vector<rig::CheckResult> cross = rig::CrossChecks(results);
+  ASSERT_EQ(cross.size(), 1u) << "drive/brake symmetry check expected";
+  EXPECT_TRUE(cross[0].pass) << cross[0].detail;
+}
+
+TEST_P(RigMatrix, SameScenarioTwiceGivesByteIdenticalCsv) {
+  const rig::TyreSetup tyre = LoadSetup(GetParam());
+  for (const char* name : {"free_landing", "drive_slip", "all_stationary_anti"}) {
+    const rig::ScenarioResult a = rig::RunScenario(tyre, Find(name), {});
+    const rig::ScenarioResult b = rig::RunScenario(tyre, Find(name), {});
+    EXPECT_EQ(rig::ToCsv(a.fwd), rig::ToCsv(b.fwd)) << name;
+    EXPECT_EQ(rig::ToCsv(a.rev), rig::ToCsv(b.rev)) << name;
+    EXPECT_GT(a.fwd.samples.size(), 100u);
+  }
+}
+
+TEST_P(RigMatrix, ReverseAntiGeometryIsFlaggedNeverNaN) {
+  // GIVEN the locked wheel on the 45 degree anti guide WHEN run in reverse (the guide "sprags")
+  const rig::TyreSetup tyre = LoadSetup(GetParam());
+  const rig::ScenarioDef& d = Find("all_stationary_anti");
+  const rig::ScenarioResult r = rig::RunScenario(tyre, d, {});
+  // THEN the forward run converges, the reverse one stops early, flagged kUnstable, all finite
+  EXPECT_EQ(r.fwd.status, rig::RunStatus::kOk);
+  ASSERT_EQ(r.rev.status, rig::RunStatus::kUnstable);
+  ASSERT_FALSE(r.rev.samples.empty());
+  EXPECT_LT(r.rev.t_stop_s, d.duration_s);
+  EXPECT_NE(r.rev.samples.back().health & Health::kUnstable, 0u);
+  for (const rig::Sample& s : r.rev.samples) {
+    ASSERT_TRUE(std::isfinite(s.Fx_N) && std::isfinite(s.Fz_N) && std::isfinite(s.z_m) &&
+                std::isfinite(s.Mz_Nm) && std::isfinite(s.omega_radps));
+  }
+  // AND the load was running away (above the rig's limit), not merely noisy
+  EXPECT_GT(r.rev.samples.back().Fz_N, 5 * r.rev.dead_load_N);
+
+  // Stepping a stopped rig keeps returning the last finite, flagged sample.
+  rig::Rig rig;
+  rig::RigSetup s = rig::ReverseOf(d.setup);
+  s.speed_mps = -10;
+  s.mass_kg = rig::DefaultMassKg(tyre.model);
+  ASSERT_EQ(rig.Configure(tyre, s, Dt{}), Status::kOk);
+  rig::Sample smp;
+  int steps = 0;
+  while (rig.Step(smp) && steps < 100000) ++steps;
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_FALSE(rig.Step(smp));
+    EXPECT_TRUE(std::isfinite(smp.Fz_N));
+    EXPECT_NE(smp.health & Health::kUnstable, 0u);
+  }
+}
+
+TEST_P(RigMatrix, SteadyStateAgreesWithTheForceLaw) {
+  // GIVEN camber and slip angle held with the wheel rolling at V/R_e on a vertical guide
+  const rig::TyreSetup tyre = LoadSetup(GetParam());
+  const rig::ScenarioResult r = rig::RunScenario(tyre, Find("camber_slip"), {});
+  for (const rig::RunResult* run : {&r.fwd, &r.rev}) {
+    const rig::Sample& e = run->samples.back();
+    // THEN the guide carries exactly the dead load (no anti angle, F_z = m g)
+    EXPECT_NEAR(e.Fz_N, run->dead_load_N, 1e-3 * run->dead_load_N);
+    // AND the forces are the law's at the final slip state (steady: transient = kinematic slips)
+    SlipInput in;
+    in.Fz_N = e.Fz_N;
+    in.kappa = e.kappa;
+    in.alpha_rad = e.alpha_rad;
+    in.gamma_rad = e.gamma_rad;
+    in.vx_mps = e.speed_mps;
+    in.omega_radps = e.omega_radps;
+    in.omega_given = true;
+    const ForceOutput f = Evaluate(tyre.model, MakeSteadyState(in));
+    EXPECT_NEAR(e.Fy_N, f.Fy_N, 2e-3 * e.Fz_N);
+    EXPECT_NEAR(e.Mx_Nm, f.Mx_Nm, 2e-3 * e.Fz_N * 0.1);
+    // AND the slip angle is what the rig commanded (the yaw sign follows the running direction)
+    EXPECT_NEAR(std::abs(e.alpha_rad), 6.0 * 0.017453292519943295, 1e-3);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(DefaultTyres, RigMatrix,
+                         ::testing::Values(TyreCase{"harty_tg2.tir", ContactShape::kToroidal},
+                                           TyreCase{"harty_car.tir", ContactShape::kDisc}),
+                         [](const ::testing::TestParamInfo<TyreCase>& p) {
+                           return std::string(p.param.file).substr(6, 3);
+                         });
+
+TEST(Rig, StepDoesNotAllocate) {
+  const rig::TyreSetup tyre = LoadSetup({"harty_tg2.tir", ContactShape::kToroidal});
+  rig::RigSetup s = Find("drive_slip").setup;
+  s.mass_kg = 100;
+  rig::Rig rig;
+  ASSERT_EQ(rig.Configure(tyre, s, Dt{}), Status::kOk);
+  rig::Sample smp;
+  const AllocGuard guard;
+  for (int i = 0; i < 2000; ++i) (void)rig.Step(smp);
+  EXPECT_EQ(guard.allocations(), 0);
+}
+
+TEST(Rig, RejectsBadSetup) {
+  const rig::TyreSetup tyre = LoadSetup({"harty_car.tir", ContactShape::kDisc});
+  rig::Rig rig;
+  rig::RigSetup s;
+  s.mass_kg = -1;
+  EXPECT_EQ(rig.Configure(tyre, s, Dt{}), Status::kInvalidArgument);
+  s.mass_kg = 100;
+  s.speed_mps = std::nan("");
+  EXPECT_EQ(rig.Configure(tyre, s, Dt{}), Status::kInvalidArgument);
+  s.speed_mps = 10;
+  s.anti_rad = 2;
+  EXPECT_EQ(rig.Configure(tyre, s, Dt{}), Status::kInvalidArgument);
+  s.anti_rad = 0;
+  EXPECT_EQ(rig.Configure(tyre, s, Dt{0}), Status::kInvalidArgument);
+}
+
+TEST(Rig, ReverseIsTheAntiphaseMirror) {
+  rig::RigSetup f;
+  f.speed_mps = 10;
+  f.slip_angle_rad = rig::Ramp{0.01, 0.1, 0.5, 1.5};
+  f.camber_rad = rig::Const(0.3);
+  f.omega0_radps = 5;
+  const rig::RigSetup r = rig::ReverseOf(f);
+  EXPECT_EQ(r.speed_mps, -10);
+  EXPECT_EQ(r.slip_angle_rad.v0, -0.01);
+  EXPECT_EQ(r.slip_angle_rad.v1, -0.1);
+  EXPECT_EQ(r.slip_angle_rad.t1_s, 1.5);
+  EXPECT_EQ(r.camber_rad.At(0), -0.3);
+  EXPECT_EQ(r.omega0_radps, -5);
+  EXPECT_EQ(rig::Ramp({0, 1, 1, 3}).At(2), 0.5);
+  EXPECT_EQ(rig::Ramp({0, 1, 1, 3}).At(0.5), 0);
+  EXPECT_EQ(rig::Ramp({0, 1, 1, 3}).At(9), 1);
+}
+
+int Rig(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return tools::RunRig(static_cast<int>(argv.size()), argv.data());
+}
+
+TEST(RigCommand, WritesCsvSvgAndSummaryAndExitsZero) {
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string dir = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_rig_out";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(Rig({"--scenario", "free_landing", "--out", dir}), 0);
+  for (const char* f : {"free_landing_forward.csv", "free_landing_reverse.csv", "free_landing.svg", "summary.md"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  EXPECT_EQ(Rig({"--scenario", "no_such_scenario", "--out", dir}), 2);
+  EXPECT_EQ(Rig({"--dt", "zero"}), 2);
+  EXPECT_EQ(Rig({"--list"}), 0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rtire::test
