@@ -88,7 +88,8 @@ Status Rig::Configure(const TyreSetup& tyre, const RigSetup& setup, Dt dt) noexc
   s0_m_ = h0_m / cth;
   const bool torus = geo.shape == ContactShape::kToroidal;
   camber_lever_m_ = torus ? geo.R0_m - geo.crown_radius_m : geo.R0_m - rho_static_m;
-  crown_radius_m_ = torus ? geo.crown_radius_m : Real(0);  // guide coordinate (along u) of the start, from the road-level reference
+  crown_radius_m_ = torus ? geo.crown_radius_m : Real(0);
+  gamma0_rad_ = gamma0;  // guide coordinate (along u) of the start, from the road-level reference
   s_m_ = 0;
   sdot_mps_ = 0;
   s_static_m_ = setup.drop_m > 0 ? -(setup.drop_m + rho_static_m) / cth : Real(0);
@@ -135,10 +136,14 @@ bool Rig::Step(Sample& out) noexcept {
   const Vec3 y_head(-std::sin(psi), std::cos(psi), 0);
   const Real L_m = camber_lever_m_, rc_m = crown_radius_m_;
   const Real offset_m = L_m * std::sin(gamma) + rc_m * gamma;
-  const Vec3 base(V * t, 0, 0);
+  // The camber head also lifts the mount by the crown geometry, h(gamma) = r_c + L cos(gamma),
+  // so the tyre's deflection (and the guide) are not disturbed by the camber motion itself.
+  const Real lift_m = L_m * (std::cos(gamma) - std::cos(gamma0_rad_));
+  const Real lift_rate_mps = -L_m * std::sin(gamma) * gamma_rate;
+  const Vec3 base(V * t, 0, lift_m);
   m.centre_pos_E_m = base + (s0_m_ + s_m_) * u - offset_m * y_head;
-  m.centre_vel_E_mps = Vec3(V, 0, 0) + sdot_mps_ * u - (L_m * std::cos(gamma) + rc_m) * gamma_rate * y_head +
-                       psi_rate * offset_m * x_head;
+  m.centre_vel_E_mps = Vec3(V, 0, lift_rate_mps) + sdot_mps_ * u -
+                       (L_m * std::cos(gamma) + rc_m) * gamma_rate * y_head + psi_rate * offset_m * x_head;
   m.R_EC = R_EC;
   m.carrier_angvel_E_radps = psi_rate * Vec3::UnitZ() + gamma_rate * Vec3(R_EC.col(0));
 

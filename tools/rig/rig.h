@@ -127,6 +127,7 @@ class Rig {
   Real c_guide_Nspm_ = 0;
   Real camber_lever_m_ = 0;  // centre to the crown centre (disc: to the contact), m
   Real crown_radius_m_ = 0;  // toroidal crown radius (disc: 0), m
+  Real gamma0_rad_ = 0;      // camber at the start (the mount height reference)
   Real s0_m_ = 0;            // guide position of the mount reference (start)
   Real s_static_m_ = 0;      // guide position at the static load (for the travel limit)
   Real s_m_ = 0, sdot_mps_ = 0;

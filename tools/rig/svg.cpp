@@ -102,9 +102,9 @@ void RenderPanel(const Panel& p, const std::string& x_label, int ox, int oy, std
   o += "<text transform=\"translate(" + Num(ox + 16) + "," + Num(y0 + h / 2.0) +
        ") rotate(-90)\" text-anchor=\"middle\" font-size=\"11\">" + Esc(p.y_label) + "</text>\n";
   for (const Series& s : p.series) {
-    // Decimate to at most ~1 point per 0.5 px column so files stay small (deterministic).
+    // Decimate to about one point per pixel column so files stay small (deterministic).
     const std::size_t n = std::min(s.x.size(), s.y.size());
-    const std::size_t stride = std::max<std::size_t>(1, n / static_cast<std::size_t>(2 * w));
+    const std::size_t stride = std::max<std::size_t>(1, n / static_cast<std::size_t>(w));
     o += "<polyline fill=\"none\" stroke=\"" + s.colour + "\" stroke-width=\"1.4\"" +
          (s.dashed ? " stroke-dasharray=\"5,3\"" : "") + " points=\"";
     for (std::size_t i = 0; i < n; i += stride) {
