@@ -27,7 +27,9 @@ Mat33 CarrierRotation(Real psi_rad, Real gamma_rad) noexcept {
 }
 
 // Yaw of the rig that gives the tyre the commanded slip angle: tan(alpha) = -sign(V) tan(psi).
-Real YawFor(Real alpha_rad, Real speed_mps) noexcept { return speed_mps < 0 ? alpha_rad : -alpha_rad; }
+Real YawFor(Real alpha_rad, Real speed_mps) noexcept {
+  return speed_mps < 0 ? alpha_rad : Real(0) - alpha_rad;  // 0 - x: no negative zero in the CSV
+}
 
 }  // namespace
 
@@ -97,9 +99,10 @@ Status Rig::Configure(const TyreSetup& tyre, const RigSetup& setup, Dt dt) noexc
   tick_ = 0;
   unstable_ = false;
   last_ = Sample{};
-  const Real omega0 = (setup.spin == SpinMode::kFree || setup.spin == SpinMode::kTorque)
-                          ? setup.omega0_radps
-                          : Real(0);
+  const bool spinning = setup.spin == SpinMode::kFree || setup.spin == SpinMode::kTorque;
+  const Real omega0 = !spinning ? Real(0)
+                      : setup.start_rolling ? setup.speed_mps * std::cos(YawFor(setup.slip_angle_rad.At(0), setup.speed_mps)) / Re_prev_m_
+                                            : setup.omega0_radps;
   corner_.Reset(omega0);
   return Status::kOk;
 }

@@ -60,7 +60,8 @@ struct RigSetup {
   SpinMode spin = SpinMode::kFree;
   Ramp overspeed{};             ///< s for kOverspeed (-)
   Ramp torque_Nm{};             ///< for kTorque: drive (> 0 along the running direction), N m
-  Real omega0_radps = 0;        ///< initial spin for kFree / kTorque, rad/s
+  bool start_rolling = true;    ///< kFree / kTorque start at omega = V/R_e (else omega0_radps)
+  Real omega0_radps = 0;        ///< initial spin for kFree / kTorque when !start_rolling, rad/s
   Real unstable_load_factor = 6;   ///< F_z above this times the dead load: unstable
   Real unstable_travel_m = Real(0.25);  ///< guide travel from the static point beyond this: unstable
 };

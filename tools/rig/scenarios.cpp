@@ -13,6 +13,7 @@ constexpr Real kDeg = Real(0.017453292519943295);
 constexpr Real kSlipDeadband_rad = Real(1) * kDeg;  // below this a (relaxing) slip angle has no sign
 constexpr Real kCamberDeadband_rad = Real(0.5) * kDeg;
 constexpr Real kMirrorRelTol = Real(1e-6);   // of the channel's peak magnitude
+constexpr Real kMirrorLoadFraction = Real(0.1);  // floor of the wrench scale, of the dead load
 constexpr Real kSteadyFraction = Real(0.1);  // last 10 % of a run is the steady window
 constexpr Real kSteadyTolLoad = Real(0.01);  // steady: variation below 1 % of the dead load
 constexpr Real kAnti_rad = Real(45) * kDeg;  // the rig's "positive anti" guide inclination
@@ -218,7 +219,11 @@ Verdict Mirror(const RunResult& f, const RunResult& r, const Model& model) {
       dev = std::max(dev, std::abs(a - c.sign * b));
     }
     const Real rel = dev / std::max(peak, Real(1e-9));
-    if (dev > kMirrorRelTol * peak + Real(1e-9)) ok = false;
+    // Forces and moments are judged against the load scale too: a channel that is nearly zero
+    // (rolling resistance drag) must not demand a tighter mirror than rounding allows.
+    const bool wrench = c.field != &Sample::omega_radps && c.field != &Sample::z_m;
+    const Real scale = wrench ? std::max(peak, kMirrorLoadFraction * f.dead_load_N) : peak;
+    if (dev > kMirrorRelTol * scale + Real(1e-9)) ok = false;
     if (rel > worst_rel) {
       worst_rel = rel;
       worst_name = c.name;
@@ -266,6 +271,7 @@ std::vector<ScenarioDef> BuildScenarios() {
     RigSetup s = Base();
     s.drop_m = Real(0.01);
     s.spin = SpinMode::kFree;
+    s.start_rolling = false;  // omega0 = 0: the wheel is stationary at touch-down
     add("free_landing", "free running", "drop 10 mm onto the road with the wheel stationary, then roll free",
         "force during the landing pulls back on the rig; the spin moment spins the wheel up; in "
         "steady state the wheel spins the right way and rolling resistance pulls back",
