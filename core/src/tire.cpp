@@ -61,7 +61,9 @@ struct Evaluated {
 Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
   switch (kind) {
     case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
-    case ModelKind::kMagicFormula: break;  // MF takes the ISO kappa in both directions
+    // The MF law (MFeval's) also negates F_x0 (and M_y) for V_x < 0, so it too expects the slip
+    // in the running direction; with the ISO kappa a reversing wheel drove itself (rtire rig).
+    case ModelKind::kMagicFormula: return vx_mps >= 0 ? Real(1) : Real(-1);
     case ModelKind::kNone: break;
   }
   return Real(1);
