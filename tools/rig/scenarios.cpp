@@ -137,10 +137,13 @@ Verdict SideForceOpposesSlip(const RunResult& r) {
   return {n > 0 && bad == 0, Fmt3("%g of %g samples with F_y against alpha; peak F_y %.1f N", n - bad, n, peak)};
 }
 
-Verdict OverturningMoment(const RunResult& r) {
+Verdict OverturningMoment(const RunResult& r, bool contact_mx_zero_without_camber) {
   Real worst_contact = 0, worst_hub = 0;
   for (const Sample& s : r.samples) {
-    if (std::abs(s.gamma_rad) < Real(1e-12)) worst_contact = std::max(worst_contact, std::abs(s.Mx_Nm));
+    // Harty's contact point moves only with camber: no contact M_x without it. Other laws
+    // (MF's Q_SX terms) have one; for them only the wrench transfer is checked.
+    if (contact_mx_zero_without_camber && std::abs(s.gamma_rad) < Real(1e-12))
+      worst_contact = std::max(worst_contact, std::abs(s.Mx_Nm));
     worst_hub = std::max(worst_hub, std::abs(s.Mx_centre_Nm - (s.Rl_m * s.Fy_N + s.Mx_Nm)));
   }
   const Real tol = Real(1e-6) * r.dead_load_N;
@@ -481,7 +484,14 @@ ScenarioResult RunScenario(const TyreSetup& tyre, const ScenarioDef& def, const 
       case CheckKind::kSpinUp: both(SpinUp); break;
       case CheckKind::kSteadyRolling: both(SteadyRolling); break;
       case CheckKind::kSideForceOpposesSlip: both(SideForceOpposesSlip); break;
-      case CheckKind::kOverturningMoment: both(OverturningMoment); break;
+      case CheckKind::kOverturningMoment: {
+        const bool harty = tyre.model.kind == ModelKind::kHarty;
+        vf = OverturningMoment(res.fwd, harty);
+        vr = OverturningMoment(res.rev, harty);
+        c.pass = vf.pass && vr.pass;
+        c.detail = "fwd: " + vf.detail + "; rev: " + vr.detail;
+        break;
+      }
       case CheckKind::kCamberForceSign: both(CamberForceSign); break;
       case CheckKind::kDriveForce: both([](const RunResult& r) { return LongForce(r, true); }); break;
       case CheckKind::kBrakeForce: both([](const RunResult& r) { return LongForce(r, false); }); break;
@@ -495,12 +505,28 @@ ScenarioResult RunScenario(const TyreSetup& tyre, const ScenarioDef& def, const 
         break;
       }
       case CheckKind::kReverseUnstable: {
+        // The guide springs when |F_x/F_z| tan(theta) > 1 with F_x pushing the wheel forward
+        // along x_C, which a braking force does in reverse. The forward run measures the
+        // tyre's |F_x/F_z| at this slip; the check expects the divergence exactly when the
+        // prediction says so (a law with less locked-wheel friction converges, correctly).
+        const Real fx = SteadyMean(res.fwd, [](const Sample& s) { return s.Fx_N; });
+        const Real fz = SteadyMean(res.fwd, [](const Sample& s) { return s.Fz_N; });
+        const Real margin = std::abs(fx) / std::max(fz, Real(1e-9)) * std::tan(def.setup.anti_rad);
+        // Below 1 the load settles at W / (1 - margin), which can still exceed the rig's limit.
+        const bool predicted = margin >= 1 || 1 / (1 - margin) > def.setup.unstable_load_factor;
         const bool flagged = res.rev.status == RunStatus::kUnstable && !res.rev.samples.empty() &&
                              (res.rev.samples.back().health & Health::kUnstable) != 0u;
-        c.pass = flagged && AllFinite(res.rev) && res.fwd.status == RunStatus::kOk;
-        c.detail = flagged ? Fmt("reverse stopped at t = %.3f s: ", res.rev.t_stop_s) + res.rev.message +
-                                 "; forward " + RunStatusName(res.fwd.status)
-                           : std::string("reverse ") + RunStatusName(res.rev.status) + " (expected unstable)";
+        c.pass = AllFinite(res.rev) && res.fwd.status == RunStatus::kOk &&
+                 (predicted ? flagged : res.rev.status == RunStatus::kOk);
+        const std::string why =
+            Fmt("|F_x/F_z| tan(theta) = %.3f", margin) +
+            (margin >= 1 ? " >= 1: divergence expected"
+                         : Fmt(", static load gain 1/(1 - that) = %.2f", 1 / (1 - margin)) +
+                               (predicted ? " above the rig's limit: runaway expected" : ": convergence expected"));
+        c.detail = why + "; " +
+                   (flagged ? Fmt("reverse stopped at t = %.3f s: ", res.rev.t_stop_s) + res.rev.message
+                            : std::string("reverse ") + RunStatusName(res.rev.status)) +
+                   "; forward " + RunStatusName(res.fwd.status);
         break;
       }
       case CheckKind::kAsymmetry: {
