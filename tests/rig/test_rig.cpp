@@ -138,6 +138,31 @@ INSTANTIATE_TEST_SUITE_P(DefaultTyres, RigMatrix,
                            return std::string(p.param.file).substr(6, 3);
                          });
 
+TEST(Rig, DriveTorqueDrivesInBothDirections) {
+  // GIVEN a free wheel with 150 N m of drive torque in the running direction
+  const rig::TyreSetup tyre = LoadSetup({"harty_tg2.tir", ContactShape::kToroidal});
+  rig::RigSetup f;
+  f.speed_mps = 10;
+  f.mass_kg = 100;
+  f.spin = rig::SpinMode::kTorque;
+  f.torque_Nm = rig::Const(150);
+  const rig::RunResult a = rig::Run(tyre, f, Dt{}, 1.0);
+  const rig::RunResult b = rig::Run(tyre, rig::ReverseOf(f), Dt{}, 1.0);
+  ASSERT_EQ(a.status, rig::RunStatus::kOk);
+  ASSERT_EQ(b.status, rig::RunStatus::kOk);
+  const rig::Sample& ea = a.samples.back();
+  const rig::Sample& eb = b.samples.back();
+  // THEN the steady F_x balances torque and rolling resistance, (T + M_y sign) / R_l, and pushes
+  // along the running direction; the wheel spins slightly faster than it rolls; reverse mirrors.
+  EXPECT_NEAR(ea.Fx_N, (150.0 + ea.My_Nm) / ea.Rl_m, 0.02 * std::abs(ea.Fx_N));
+  EXPECT_GT(ea.Fx_N, 0);
+  EXPECT_GT(ea.kappa, 0);
+  EXPECT_NEAR(eb.Fx_N, -ea.Fx_N, 1e-6 * std::abs(ea.Fx_N));
+  EXPECT_NEAR(eb.omega_radps, -ea.omega_radps, 1e-9 * std::abs(ea.omega_radps));
+  EXPECT_GT(ea.torque_Nm, 0);
+  EXPECT_LT(eb.torque_Nm, 0);
+}
+
 TEST(Rig, StepDoesNotAllocate) {
   const rig::TyreSetup tyre = LoadSetup({"harty_tg2.tir", ContactShape::kToroidal});
   rig::RigSetup s = Find("drive_slip").setup;

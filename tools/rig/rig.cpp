@@ -87,11 +87,11 @@ Status Rig::Configure(const TyreSetup& tyre, const RigSetup& setup, Dt dt) noexc
   else
     h0_m = (geo.R0_m - rho0_m) * std::cos(gamma0);
   const Real cth = std::cos(setup.anti_rad);
-  s0_m_ = h0_m / cth;
+  s0_m_ = h0_m / cth;  // guide coordinate (along u) of the start, from the road-level reference
   const bool torus = geo.shape == ContactShape::kToroidal;
   camber_lever_m_ = torus ? geo.R0_m - geo.crown_radius_m : geo.R0_m - rho_static_m;
   crown_radius_m_ = torus ? geo.crown_radius_m : Real(0);
-  gamma0_rad_ = gamma0;  // guide coordinate (along u) of the start, from the road-level reference
+  gamma0_rad_ = gamma0;
   s_m_ = 0;
   sdot_mps_ = 0;
   s_static_m_ = setup.drop_m > 0 ? -(setup.drop_m + rho_static_m) / cth : Real(0);
@@ -100,9 +100,8 @@ Status Rig::Configure(const TyreSetup& tyre, const RigSetup& setup, Dt dt) noexc
   unstable_ = false;
   last_ = Sample{};
   const bool spinning = setup.spin == SpinMode::kFree || setup.spin == SpinMode::kTorque;
-  const Real omega0 = !spinning ? Real(0)
-                      : setup.start_rolling ? setup.speed_mps * std::cos(YawFor(setup.slip_angle_rad.At(0), setup.speed_mps)) / Re_prev_m_
-                                            : setup.omega0_radps;
+  const Real vx0_mps = setup.speed_mps * std::cos(YawFor(setup.slip_angle_rad.At(0), setup.speed_mps));
+  const Real omega0 = !spinning ? Real(0) : setup.start_rolling ? vx0_mps / Re_prev_m_ : setup.omega0_radps;
   corner_.Reset(omega0);
   return Status::kOk;
 }
