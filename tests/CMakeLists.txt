@@ -69,7 +69,8 @@ target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
 rtire_add_test(test_runtime
   runtime/test_kinematics.cpp
   runtime/test_tire.cpp
-  runtime/test_corner.cpp)
+  runtime/test_corner.cpp
+  runtime/test_geometry_regimes.cpp)
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_replay
     replay/test_replay.cpp)
