@@ -138,6 +138,19 @@ INSTANTIATE_TEST_SUITE_P(DefaultTyres, RigMatrix,
                            return std::string(p.param.file).substr(6, 3);
                          });
 
+TEST(Rig, MagicFormulaWheelLandsAndRollsBothWays) {
+  // GIVEN the MF 6.1 car file (its law negates F_x0 for V_x < 0, so it needs the slip in the
+  // running direction) WHEN the wheel lands stationary on the moving road, forward and reverse
+  const rig::TyreSetup tyre = LoadSetup({"mf61_car.tir", ContactShape::kDisc});
+  for (const char* name : {"free_landing", "drive_overspeed", "brake_stationary"}) {
+    const rig::ScenarioResult r = rig::RunScenario(tyre, Find(name), {});
+    // THEN the landing drags back, the wheel spins up the right way and rolls (it once ran away
+    // to 1768 rad/s in reverse), drive and brake push the right way, and reverse mirrors
+    for (const rig::CheckResult& c : r.checks)
+      EXPECT_TRUE(c.pass) << name << ": " << rig::CheckName(c.kind) << ": " << c.detail;
+  }
+}
+
 TEST(Rig, DriveTorqueDrivesInBothDirections) {
   // GIVEN a free wheel with 150 N m of drive torque in the running direction
   const rig::TyreSetup tyre = LoadSetup({"harty_tg2.tir", ContactShape::kToroidal});
