@@ -61,10 +61,12 @@ struct Evaluated {
 Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
   switch (kind) {
     case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
-    // The MF law (MFeval's) also negates F_x0 (and M_y) for V_x < 0, so it too expects the slip
-    // in the running direction; with the ISO kappa a reversing wheel drove itself (rtire rig).
+    // Magic Formula (MFeval): Fx0 is negated for V_x < 0, which is right only for the slip in the
+    // running direction, -V_sx/V_x (docs/magic-formula.md, "Running backwards"): the same
+    // d * kappa as Harty. With the ISO kappa a wheel braking backwards would push along its motion
+    // (test MfRuntime.SettlesAndRunsBackwardsWithTheRunningDirectionSlip).
     case ModelKind::kMagicFormula: return vx_mps >= 0 ? Real(1) : Real(-1);
-    case ModelKind::kNone: break;
+    default: break;  // every other law takes the ISO kappa
   }
   return Real(1);
 }
