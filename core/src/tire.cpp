@@ -54,14 +54,14 @@ struct Evaluated {
 };
 
 // Sign of the slip a law expects relative to the ISO kappa = -V_sx/|V_x| the runtime forms.
-// Harty (ADAMS TYR501) takes the slip in the running direction, -V_sx/V_x (ACTCLC: "-1 = locked,
-// > 0 = driving" in either direction) and applies the running direction d to F_x itself
-// (harty.md §1.3); it therefore gets d * kappa. With its odd F_X this gives F_x = F_X(kappa_ISO),
-// continuous through V_x = 0.
+// Harty (ADAMS TYR501) and the Magic Formula (as MFeval) take the slip in the running direction,
+// -V_sx/V_x ("-1 = locked, > 0 = driving" in either direction) and flip F_x with the running
+// direction themselves (harty.md §1.3; MFeval Fx0 = -Fx0 for V_x < 0); they therefore get
+// sign(V_x) kappa. With an odd F_x(kappa) this gives F_x = F(kappa_ISO), continuous through V_x = 0.
 Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
   switch (kind) {
     case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
-    case ModelKind::kMagicFormula: break;  // ISO kappa, as MFeval and TNO
+    case ModelKind::kMagicFormula: return vx_mps >= 0 ? Real(1) : Real(-1);  // MFeval: Fx0 = -Fx0 for V_x < 0
     case ModelKind::kNone: break;
   }
   return Real(1);
@@ -110,6 +110,9 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
     geo.crown_radius_m = rc;
   }
   model_ = model;
+  // The runtime's deflection states and low-speed damping replace MFeval's low-speed scaling
+  // (which takes all force away at standstill, so a braked wheel could not hold on a slope).
+  if (model_.kind == ModelKind::kMagicFormula) model_.mf.options.low_speed_model = false;
   config_ = config;
   dt_ = dt;
   dt_s_ = dt.s();

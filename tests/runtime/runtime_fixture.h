@@ -121,9 +121,17 @@ struct PointMassCorner {
 
   void Place(const RoadPlane& road, double along_m) {
     // Centre at static equilibrium along the normal: distance R0 - m g cos(theta)/Kz.
-    const ModelGeometry g = Geometry(corner.tire().model());
+    const Model& m = corner.tire().model();
+    const ModelGeometry g = Geometry(m);
     const Vec3 n = RoadNormal(road);
-    const double rho0 = mass_kg * g_mps2 * n.z() / g.Kz_Npm;
+    // Static deflection of the model's own vertical law (bisection: MF's is not linear).
+    const double load_N = mass_kg * g_mps2 * n.z();
+    double lo = 0, hi = 0.5 * g.R0_m;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (VerticalForce(m, mid, 0, SlipInput{}) < load_N ? lo : hi) = mid;
+    }
+    const double rho0 = 0.5 * (lo + hi);
     const Vec3 dir = Vec3(std::cos(road.heading_rad), std::sin(road.heading_rad), 0);
     const RoadSample s = SampleRoad(road, along_m * dir);
     pos_E_m = s.point_E_m + (g.R0_m - rho0) * n;

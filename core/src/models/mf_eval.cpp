@@ -349,7 +349,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   // ---- Limits and low-speed model (MFeval parseInputs, modes 1xx) ----
   if (c.limits) {
     if (c.turn) phit *= std::cos(alpha);  // MFeval: "empirically discovered" (phit unused otherwise)
-    c.low_speed = std::abs(vx) <= p.VXLOW;
+    c.low_speed = opt.low_speed_model && std::abs(vx) <= p.VXLOW;
     Real lin = 1;
     if (c.low_speed) {
       c.smooth = 1 - Real(0.5) * (1 + std::cos(kPi * (vx / p.VXLOW)));
@@ -360,7 +360,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     const Real vsy = tan_alpha * vx;
     if (vx < 0) phit = -phit;
     const Real speed_sum = std::abs(vx) + std::abs(vsy);
-    if (speed_sum < p.VXLOW) {
+    if (opt.low_speed_model && speed_sum < p.VXLOW) {
       alpha *= speed_sum / p.VXLOW;
       alpha_changed = true;
     }

@@ -33,6 +33,11 @@ struct Options {
   bool alpha_star = false;
   /// Units digit 2: turn slip (MF 6.x only; ignored for MF 5.2, which has no turn-slip parameters).
   bool turn_slip = false;
+  /// MFeval's low-speed model below VXLOW (slips and shifts scaled down towards V_x = 0), applied
+  /// only together with limits_and_low_speed. The tyre runtime switches it off on its copy of
+  /// the model: its contact-deflection states and low-speed damping replace it (runtime.md §5),
+  /// and the file's limits stay on. Not part of the useMode.
+  bool low_speed_model = true;
 };
 
 /// Parses MFeval's three-digit useMode (111, 112, 121, 122, 211, 212, 221, 222). False if invalid.

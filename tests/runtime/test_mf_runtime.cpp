@@ -1,0 +1,87 @@
+// The runtime over the Magic Formula law (data/tyres/mf61_car.tir): steady-state convergence at
+// the slip level and standstill on a 20 % slope (runtime.md §9 items 1 and 3 for a second law).
+#include <cmath>
+#include <tuple>
+
+#include "runtime_fixture.h"
+
+namespace rtire::test {
+namespace {
+
+Model Mf61Car() {
+  static const std::unique_ptr<LoadedTyre> t = LoadTyreFile(ProjectTyre("mf61_car.tir"));
+  EXPECT_EQ(t->status, Status::kOk) << "data/tyres/mf61_car.tir: " << t->load.key;
+  return t->model;
+}
+
+TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {
+  const Model m = Mf61Car();
+  ASSERT_EQ(m.kind, ModelKind::kMagicFormula);
+  for (const auto& [kappa, alpha, gamma, vx] : {std::tuple{0.05, 0.03, 0.0, 20.0},
+                                                std::tuple{-0.1, -0.06, 0.03, 15.0},
+                                                std::tuple{0.02, 0.1, -0.02, -10.0}}) {
+    // GIVEN constant slips at 4 kN
+    Tire t = MakeTire(m);
+    SlipLevelInput s;
+    s.Fz_N = 4000;
+    s.kappa = kappa;
+    s.alpha_rad = alpha;
+    s.gamma_rad = gamma;
+    s.vx_mps = vx;
+    s.omega_radps = (vx + kappa * std::abs(vx)) / 0.3;
+    // WHEN run for 30 of the law's relaxation lengths
+    const StepOutput& first = t.StepSlip(s);
+    const double sigma = std::max(first.contact.extras.sigma_x_m, first.contact.extras.sigma_y_m);
+    ASSERT_GT(sigma, 1e-3) << "the MF file gives relaxation lengths";
+    const int n = static_cast<int>(30 * sigma / (std::abs(vx) * 1e-3)) + 1;
+    StepOutput o;
+    for (int i = 0; i < n; ++i) t.StepSlip(s, o);
+    // THEN the forces equal the law's steady state within 1e-9 relative
+    SlipInput ref;
+    ref.Fz_N = 4000;
+    ref.kappa = vx < 0 ? -kappa : kappa;  // MFeval's slip is in the running direction (tire.cpp)
+    ref.alpha_rad = alpha;
+    ref.gamma_rad = gamma;
+    ref.vx_mps = vx;
+    ref.omega_radps = s.omega_radps;
+    ref.omega_given = true;
+    const ForceOutput r = Evaluate(m, MakeSteadyState(ref));
+    for (const auto& [got, want] : {std::pair{o.contact.Fx_N, r.Fx_N}, std::pair{o.contact.Fy_N, r.Fy_N},
+                                    std::pair{o.contact.Mz_Nm, r.Mz_Nm}, std::pair{o.contact.Mx_Nm, r.Mx_Nm}}) {
+      EXPECT_LT(std::abs(got - want) / std::max(1.0, std::abs(want)), 1e-9) << got << " vs " << want;
+    }
+  }
+}
+
+TEST(MfRuntime, BrakedCornerOnTwentyPercentSlopeHolds) {
+  // GIVEN a 400 kg corner with the MF tyre on a 20 % slope, wheel braked
+  const Model m = Mf61Car();
+  TireConfig cfg;
+  cfg.road = InclinedRoad(std::atan(0.2));
+  PointMassCorner pc;
+  ASSERT_EQ(pc.corner.Configure(m, cfg, CornerParams{}, Dt{}), Status::kOk);
+  pc.Place(cfg.road, 0.0);
+  Vec3 pos_2s = Vec3::Zero();
+  double Fx_min = 1e300, Fx_max = -1e300, Fz_min = 1e300, Fz_max = -1e300;
+  CornerOutput o;
+  for (int i = 0; i < 62000; ++i) {
+    o = pc.Step(0, 1500);
+    ASSERT_TRUE(OutputFinite(o.tire)) << i;
+    if (i == 2000) pos_2s = pc.pos_E_m;
+    if (i >= 2000) {
+      Fx_min = std::min(Fx_min, o.tire.contact.Fx_N), Fx_max = std::max(Fx_max, o.tire.contact.Fx_N);
+      Fz_min = std::min(Fz_min, o.tire.contact.Fz_N), Fz_max = std::max(Fz_max, o.tire.contact.Fz_N);
+    }
+  }
+  const double creep = (pc.pos_E_m - pos_2s).norm();
+  std::printf("MF: creep %.3e m over 60 s, Fx p-p %.3e N, Fz p-p %.3e N, Fx %.1f N\n", creep,
+              Fx_max - Fx_min, Fz_max - Fz_min, o.tire.contact.Fx_N);
+  // THEN creep < 1 mm over 60 s and oscillation < 1 % of the load after 2 s
+  EXPECT_LT(creep, 1e-3);
+  EXPECT_LT(Fx_max - Fx_min, 0.01 * o.tire.contact.Fz_N);
+  EXPECT_LT(Fz_max - Fz_min, 0.01 * o.tire.contact.Fz_N);
+  EXPECT_NEAR(o.tire.contact.Fx_N, 400 * 9.80665 * std::sin(std::atan(0.2)), 5.0);
+}
+
+}  // namespace
+}  // namespace rtire::test
