@@ -80,15 +80,11 @@ endif()
 rtire_add_test(test_mf
   mf/test_mf_tables.cpp
   mf/test_mf_files.cpp
-<<<<<<< HEAD
-  mf/test_mf_edges.cpp)
+  mf/test_mf_edges.cpp
+  mf/test_mf_runtime.cpp)
 
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_rig
     rig/test_rig.cpp)
   target_link_libraries(test_rig PRIVATE rtire_tools_lib)
 endif()
-=======
-  mf/test_mf_edges.cpp
-  mf/test_mf_runtime.cpp)
->>>>>>> main
