@@ -1,1 +1,17 @@
 # Benchmarks (Google Benchmark). See bench/README.md.
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+# Input sets, timer and tyre loading shared by every bench program (bench-only: may allocate).
+add_library(rtire_bench_support STATIC inputs.cpp timer.cpp)
+target_include_directories(rtire_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rtire_bench_support PUBLIC rtire::core rtire::port rtire_flags Threads::Threads)
+target_compile_definitions(rtire_bench_support PRIVATE RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Per-call throughput and latency of every law (and the tyre step): bench_laws.cpp.
+add_executable(bench_laws bench_laws.cpp)
+target_link_libraries(bench_laws PRIVATE rtire_bench_support benchmark::benchmark)
+
+# Driver for bench/instructions.sh (callgrind instruction counts); no Google Benchmark.
+add_executable(count_driver count_driver.cpp)
+target_link_libraries(count_driver PRIVATE rtire_bench_support)

@@ -1,0 +1,215 @@
+// rtire bench: per-call cost of every force law (and the tyre step once it exists), on the fixed
+// input sets of inputs.h. Three kinds of benchmark per (tyre, regime):
+//   .../throughput    batch mean: Google Benchmark's time per iteration = one call, cycling over
+//                     the set's 4096 inputs (items_per_second = calls per second).
+//   .../latency       every call timed on its own (2^20 calls): counters min/p50/p99/p99.9/max in
+//                     ns, each including the timer, and timer_* = the same statistics of an empty
+//                     timed region measured just before, so net ~= latency - timer_p50.
+//   .../latency_cold  as latency, but the caches are swept (8 MiB written) before each of 4096
+//                     calls: the first-call-after-other-work figure a HIL loop sees.
+// Plus timer/overhead (the timer alone) and, for wide_random, a two-thread throughput run.
+//
+// Run pinned (rule 18): ./bench_laws --rtire_cpu=1 --benchmark_format=json --benchmark_out=laws.json
+// Extra tyres (any law on main): --rtire_tyre=name=/path/to/file.tir (repeatable).
+#include <sched.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "inputs.h"
+#include "rtire/models.h"
+#include "timer.h"
+
+namespace rtire::bench {
+namespace {
+
+constexpr int kHotStartCalls = 5000;
+constexpr std::int64_t kLatencyCalls = 1 << 20;
+constexpr std::int64_t kColdCalls = 4096;
+constexpr std::size_t kSweepBytes = std::size_t{8} << 20;  // > L2 per core, a good part of L3
+
+struct Tyre {
+  std::string name;
+  Model model;
+  std::vector<InputSet> sets;
+};
+
+// Kept alive for the whole run: the registered benchmarks point into it.
+std::vector<Tyre>& Tyres() {
+  static std::vector<Tyre> t;
+  return t;
+}
+
+void AddCoverageCounters(benchmark::State& st, const Model& m, const InputSet& set) {
+  if (m.kind != ModelKind::kHarty) return;
+  const HartyCoverage c = CoverageHarty(m.harty, set.inputs);
+  st.counters["cov_saturated"] = c.saturated;
+  st.counters["cov_deep_blend"] = c.deep_blend;
+  st.counters["cov_coulomb"] = c.coulomb;
+  st.counters["cov_camber_clip"] = c.camber_clip;
+  st.counters["cov_airborne"] = c.airborne;
+  st.counters["cov_reverse"] = c.reverse;
+}
+
+void HotStart(const Model& m, const InputSet& set) {
+  const std::size_t mask = set.inputs.size() - 1;
+  for (int i = 0; i < kHotStartCalls; ++i) {
+    ForceOutput o = Evaluate(m, set.inputs[static_cast<std::size_t>(i) & mask]);
+    benchmark::DoNotOptimize(o);
+  }
+}
+
+void Throughput(benchmark::State& st, const Tyre* tyre, const InputSet* set) {
+  const std::vector<SlipInput>& in = set->inputs;
+  const std::size_t mask = in.size() - 1;
+  HotStart(tyre->model, *set);
+  // Threads start at different offsets so two threads do not walk the same inputs in lockstep.
+  std::size_t i = static_cast<std::size_t>(st.thread_index()) * 1021u;
+  for (auto _ : st) {
+    ForceOutput o = Evaluate(tyre->model, in[i++ & mask]);
+    benchmark::DoNotOptimize(o);
+  }
+  st.SetItemsProcessed(st.iterations());
+  if (st.thread_index() == 0) AddCoverageCounters(st, tyre->model, *set);
+}
+
+void SweepCaches(std::vector<unsigned char>& buf) {
+  for (std::size_t i = 0; i < buf.size(); i += 64) buf[i] = static_cast<unsigned char>(buf[i] + 1);
+  benchmark::ClobberMemory();
+}
+
+void Latency(benchmark::State& st, const Tyre* tyre, const InputSet* set, bool cold) {
+  const std::vector<SlipInput>& in = set->inputs;
+  const std::size_t mask = in.size() - 1;
+  std::vector<std::uint64_t> ticks(static_cast<std::size_t>(st.max_iterations));
+  std::vector<unsigned char> sweep(cold ? kSweepBytes : 0);
+  LatencyStats timer = TimerOverhead(1 << 16);
+  HotStart(tyre->model, *set);
+  std::size_t i = 0;
+  for (auto _ : st) {
+    if (cold) {
+      st.PauseTiming();
+      SweepCaches(sweep);
+      st.ResumeTiming();
+    }
+    const SlipInput& x = in[i & mask];
+    ForceOutput o;
+    const std::uint64_t t0 = Ticks();
+    o = Evaluate(tyre->model, x);
+    benchmark::DoNotOptimize(o);
+    const std::uint64_t t1 = Ticks();
+    if (i < ticks.size()) ticks[i] = t1 - t0;
+    ++i;
+  }
+  ticks.resize(std::min(i, ticks.size()));
+  const LatencyStats s = Summarise(ticks, NsPerTick());
+  st.counters["min_ns"] = s.min_ns;
+  st.counters["p50_ns"] = s.p50_ns;
+  st.counters["p99_ns"] = s.p99_ns;
+  st.counters["p999_ns"] = s.p999_ns;
+  st.counters["max_ns"] = s.max_ns;
+  st.counters["timer_p50_ns"] = timer.p50_ns;
+  st.counters["timer_p999_ns"] = timer.p999_ns;
+  st.counters["net_p50_ns"] = s.p50_ns - timer.p50_ns;
+  st.counters["calls"] = static_cast<double>(s.n);
+  st.SetItemsProcessed(st.iterations());
+}
+
+void TimerOnly(benchmark::State& st) {
+  std::vector<std::uint64_t> ticks(static_cast<std::size_t>(st.max_iterations));
+  std::size_t i = 0;
+  for (auto _ : st) {
+    const std::uint64_t t0 = Ticks();
+    const std::uint64_t t1 = Ticks();
+    if (i < ticks.size()) ticks[i] = t1 - t0;
+    ++i;
+  }
+  ticks.resize(std::min(i, ticks.size()));
+  const LatencyStats s = Summarise(ticks, NsPerTick());
+  st.counters["min_ns"] = s.min_ns;
+  st.counters["p50_ns"] = s.p50_ns;
+  st.counters["p99_ns"] = s.p99_ns;
+  st.counters["p999_ns"] = s.p999_ns;
+  st.counters["max_ns"] = s.max_ns;
+}
+
+void AddTyre(const std::string& name, const std::string& path) {
+  Tyre t;
+  t.name = name;
+  if (!LoadModelFile(path, t.model)) std::exit(2);
+  const Scales sc = ScalesOf(t.model);
+  for (const Regime r : kAllRegimes) t.sets.push_back(MakeInputSet(r, sc));
+  Tyres().push_back(std::move(t));
+}
+
+void RegisterAll() {
+  benchmark::RegisterBenchmark("timer/overhead", TimerOnly)->Iterations(kLatencyCalls);
+  for (const Tyre& t : Tyres()) {
+    const std::string law = std::string("law/") + ModelName(t.model.kind) + "/" + t.name + "/";
+    for (const InputSet& s : t.sets) {
+      const std::string base = law + s.name;
+      auto* b = benchmark::RegisterBenchmark((base + "/throughput").c_str(), Throughput, &t, &s);
+      if (s.regime == Regime::kWideRandom) b->Threads(1)->Threads(2)->UseRealTime();
+      benchmark::RegisterBenchmark((base + "/latency").c_str(), Latency, &t, &s, false)
+          ->Iterations(kLatencyCalls);
+      benchmark::RegisterBenchmark((base + "/latency_cold").c_str(), Latency, &t, &s, true)
+          ->Iterations(kColdCalls);
+    }
+  }
+}
+
+// Pins the process to one CPU (rule 18: benchmark on pinned cores). Returns false on failure.
+bool PinToCpu(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(static_cast<std::size_t>(cpu), &set);
+  if (sched_setaffinity(0, sizeof(set), &set) != 0) {
+    std::perror("rtire bench: sched_setaffinity");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+}  // namespace rtire::bench
+
+int main(int argc, char** argv) {
+  using namespace rtire::bench;
+  int cpu = -1;
+  std::vector<std::pair<std::string, std::string>> extra;
+  int out = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--rtire_cpu=", 12) == 0) {
+      cpu = std::atoi(argv[i] + 12);
+    } else if (std::strncmp(argv[i], "--rtire_tyre=", 13) == 0) {
+      const std::string spec = argv[i] + 13;
+      const std::size_t eq = spec.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "--rtire_tyre=name=path expected\n");
+        return 2;
+      }
+      extra.emplace_back(spec.substr(0, eq), spec.substr(eq + 1));
+    } else {
+      argv[out++] = argv[i];
+    }
+  }
+  argc = out;
+  if (cpu >= 0 && !PinToCpu(cpu)) return 2;
+  AddTyre("car", ShippedTyre("harty_car.tir"));
+  AddTyre("tg2", ShippedTyre("harty_tg2.tir"));
+  for (const auto& [name, path] : extra) AddTyre(name, path);
+  RegisterAll();
+  benchmark::AddCustomContext("rtire_timer", kTimerName);
+  benchmark::AddCustomContext("rtire_ns_per_tick", std::to_string(NsPerTick()));
+  benchmark::AddCustomContext("rtire_pinned_cpu", cpu >= 0 ? std::to_string(cpu) : "not pinned");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,86 @@
+// rtire bench: the driver bench/instructions.sh runs under callgrind to count instructions per
+// call. It makes the same fixed input sets as the benchmarks and, for every (tyre, regime):
+//   1. runs the whole set once as warm-up (lazy symbol binding, first-touch), then discards those
+//      counts with a dump labelled "warmup";
+//   2. runs the whole set again and dumps "batch <tyre> <regime> <n>": the per-call mean;
+//   3. runs the first --per-call inputs one by one, dumping "call <tyre> <regime> <i>" after each:
+//      per-call min and max.
+// Callgrind counts only inside the function given to --toggle-collect (the law, or the tyre
+// step), so the driver's own loop and the dumps are not counted. Without valgrind the client
+// requests are no-ops and the driver just runs.
+//
+// Usage: count_driver [--per-call K] [--mode law|harty-direct]
+#include <valgrind/callgrind.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "inputs.h"
+#include "rtire/models.h"
+
+namespace rtire::bench {
+namespace {
+
+enum class Mode { kLaw, kHartyDirect };
+
+// noinline: callgrind toggles on these functions' callees only via the patterns in the script;
+// keeping the call sites out of line keeps the driver's loop out of the counted region.
+[[gnu::noinline]] ForceOutput CallLaw(Mode mode, const Model& m, const SlipInput& in) {
+  if (mode == Mode::kHartyDirect) return harty::Evaluate(m.harty, in);
+  return Evaluate(m, in);
+}
+
+void Dump(const std::string& label) { CALLGRIND_DUMP_STATS_AT(label.c_str()); }
+
+double Run(Mode mode, const std::string& tyre, const Model& m, int per_call) {
+  double sink = 0;
+  for (const Regime r : kAllRegimes) {
+    const InputSet set = MakeInputSet(r, ScalesOf(m));
+    for (const SlipInput& in : set.inputs) sink += static_cast<double>(CallLaw(mode, m, in).Fx_N);
+    Dump("warmup");
+    for (const SlipInput& in : set.inputs) sink += static_cast<double>(CallLaw(mode, m, in).Fx_N);
+    Dump("batch " + tyre + " " + set.name + " " + std::to_string(set.inputs.size()));
+    for (int i = 0; i < per_call && static_cast<std::size_t>(i) < set.inputs.size(); ++i) {
+      sink += static_cast<double>(CallLaw(mode, m, set.inputs[static_cast<std::size_t>(i)]).Fx_N);
+      Dump("call " + tyre + " " + set.name + " " + std::to_string(i));
+    }
+  }
+  return sink;
+}
+
+}  // namespace
+}  // namespace rtire::bench
+
+int main(int argc, char** argv) {
+  using namespace rtire::bench;
+  int per_call = 64;
+  Mode mode = Mode::kLaw;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--per-call") == 0 && i + 1 < argc) {
+      per_call = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--mode") == 0 && i + 1 < argc) {
+      const char* m = argv[++i];
+      if (std::strcmp(m, "law") == 0) {
+        mode = Mode::kLaw;
+      } else if (std::strcmp(m, "harty-direct") == 0) {
+        mode = Mode::kHartyDirect;
+      } else {
+        std::fprintf(stderr, "unknown mode %s\n", m);
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode law|harty-direct]\n");
+      return 2;
+    }
+  }
+  rtire::Model car, tg2;
+  if (!LoadModelFile(ShippedTyre("harty_car.tir"), car)) return 2;
+  if (!LoadModelFile(ShippedTyre("harty_tg2.tir"), tg2)) return 2;
+  double sink = Run(mode, "harty_car", car, per_call);
+  sink += Run(mode, "harty_tg2", tg2, per_call);
+  std::printf("count_driver done (checksum %.6g)\n", sink);
+  return 0;
+}

@@ -1,0 +1,94 @@
+// rtire bench: fixed, documented input sets for the benchmarks, the HIL loop and the
+// instruction-count driver. Bench-only code (may allocate during setup; never in a timed region).
+//
+// Every set is generated from a fixed seed by a portable generator (splitmix64 -> 53-bit double),
+// so the same inputs come out on every compiler, standard library and machine: instruction counts
+// are comparable between runs and between branches.
+//
+// Sets are scaled to the law under test (nominal load, slips at the force peaks), so one regime
+// means the same branch for every law:
+//   mild        |kappa| <= kappa_peak/2, |alpha| <= alpha_peak/2, |gamma| <= 0.05 rad,
+//               Fz in [0.5, 1.5] Fz_nom, vx in [5, 40] m/s, mu_road 1. Rising branches only.
+//   ellipse     combined slip beyond both peaks but |kappa| < 0.45 (below deep slip): the
+//               friction-ellipse projection (Harty phi > 1). Fz in [0.5, 1.5] Fz_nom.
+//   deep_slip   |kappa| in [0.5, 1.5] (every 16th input kappa = -1, the locked wheel), |alpha| up to
+//               3 alpha_peak: the deep-slip blend (|s| 50..100 %) and the Coulomb branch (> 100 %).
+//   camber_clip |gamma| in [0.8, 1.2] rad, mild slips: the camber clip branch (Harty gamma > gamma_c).
+//   airborne    Fz = 0 with wide slips: the no-load early-out.
+//   low_speed   vx in [-0.5, 0.5] m/s (both running directions, every 8th input vx = 0 or -0),
+//               moderate slips: direction handling; for the tyre step, low-speed regularisation.
+//   wide_random Fz in [0, 3] Fz_nom, kappa in [-1.5, 1.5], alpha in [-0.6, 0.6] rad,
+//               gamma in [-0.6, 0.6] rad, vx in [-60, 60] m/s, mu_road in [0.2, 1.2]: every branch
+//               in proportion to its share of a wide operating envelope (the target set).
+// All inputs are steady state (kappa_t = kappa, alpha_t = alpha) and finite.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rtire/model.h"
+#include "rtire/models.h"
+
+namespace rtire::bench {
+
+/// The fixed seed of every set ("rtire" in ASCII); sets differ by a per-regime stream id.
+inline constexpr std::uint64_t kSeed = 0x7274697265ull;
+
+/// Inputs per set: a power of two so the benchmarks cycle with a mask.
+inline constexpr std::size_t kSetSize = 4096;
+
+enum class Regime : std::uint8_t {
+  kMild,
+  kEllipse,
+  kDeepSlip,
+  kCamberClip,
+  kAirborne,
+  kLowSpeed,
+  kWideRandom,
+};
+inline constexpr Regime kAllRegimes[] = {Regime::kMild,       Regime::kEllipse,  Regime::kDeepSlip,
+                                         Regime::kCamberClip, Regime::kAirborne, Regime::kLowSpeed,
+                                         Regime::kWideRandom};
+
+const char* RegimeName(Regime r) noexcept;
+
+/// What a set is scaled by: the law's nominal load and the slips at its force peaks.
+struct Scales {
+  Real Fz_nom_N = 4000;          ///< nominal (rated) load, N
+  Real kappa_peak = Real(0.12);  ///< |kappa| at peak F_x (-)
+  Real alpha_peak_rad = Real(0.12);  ///< |alpha| at peak F_y, rad
+};
+
+/// Scales of a loaded model (Harty: RATED_LOAD, SLIP_RATIO_CRITICAL, ALPHA_CRITICAL).
+Scales ScalesOf(const Model& m) noexcept;
+
+struct InputSet {
+  Regime regime = Regime::kMild;
+  std::string name;
+  std::vector<SlipInput> inputs;  ///< kSetSize entries unless asked otherwise
+};
+
+/// One regime's inputs, deterministic for (regime, scales, n).
+InputSet MakeInputSet(Regime r, const Scales& s, std::size_t n = kSetSize);
+
+/// Branch coverage of a set for the Harty law, in fractions of the set's inputs: evidence that
+/// each set exercises what its name says (reported beside the timings).
+struct HartyCoverage {
+  double saturated = 0;    ///< friction ellipse reached (Health::kSaturated)
+  double deep_blend = 0;   ///< saturated and 0.5 < |kappa| < 1: blend of ellipse and Coulomb
+  double coulomb = 0;      ///< saturated and |kappa| >= 1: Coulomb branch only
+  double camber_clip = 0;  ///< |gamma| >= gamma_c = atan(T mu / C_gamma)
+  double airborne = 0;     ///< F_z = 0 (Health::kAirborne)
+  double reverse = 0;      ///< vx < 0 (or -0)
+};
+HartyCoverage CoverageHarty(const harty::Params& p, const std::vector<SlipInput>& in);
+
+/// Loads a property file (path) into a model; prints the error and returns false on failure.
+bool LoadModelFile(const std::string& path, Model& out);
+
+/// The project's shipped tyres (data/tyres), absolute paths from the build.
+std::string ShippedTyre(const char* file_name);
+
+}  // namespace rtire::bench

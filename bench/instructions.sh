@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# rtire bench: instructions per call, deterministic, from callgrind (valgrind --tool=callgrind).
+#
+# Runs bench/count_driver (built by the gcc preset) under callgrind with collection switched on
+# only inside the measured function (--toggle-collect), so only the call itself is counted: the
+# law with its libm calls, not the driver's loop. Counts per (tyre, regime): mean over the 4096
+# inputs of the set, min and max over the first 64 calls one by one; and the spread max/min of
+# the regime means. Deterministic for a given binary and libm (no timing involved).
+#
+# Usage: bench/instructions.sh [build_dir] [out.csv]
+#   build_dir  default build/gcc (RelWithDebInfo: -O2, the shipped flags)
+#   out.csv    default <build_dir>/bench/instructions.csv; a Markdown table goes to stdout.
+# Targets (issue 5): Harty force law <= 250 instructions per call on wide_random,
+# max/min over regimes <= 2; full tyre step with Harty <= 600.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+build="${1:-$here/../build/gcc}"
+out="${2:-$build/bench/instructions.csv}"
+driver="$build/bench/count_driver"
+[ -x "$driver" ] || { echo "build $driver first (cmake --build --preset gcc --target count_driver)" >&2; exit 2; }
+command -v valgrind >/dev/null || { echo "valgrind not installed" >&2; exit 2; }
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+# name | driver mode | function whose inclusive cost is counted
+runs=(
+  "harty_direct|harty-direct|rtire::harty::Evaluate(*"
+  "law_dispatch|law|rtire::Evaluate(rtire::Model const&*"
+)
+if "$driver" --list-modes 2>/dev/null | grep -q '^tire-step$'; then
+  runs+=("tire_step|tire-step|rtire::Tire::Step(*")
+fi
+
+for r in "${runs[@]}"; do
+  IFS='|' read -r name mode fn <<<"$r"
+  mkdir -p "$tmp/$name"
+  # LD_BIND_NOW: resolve libm symbols at start, not on the first (counted) call.
+  LD_BIND_NOW=1 valgrind --tool=callgrind --collect-atstart=no "--toggle-collect=$fn" \
+    --callgrind-out-file="$tmp/$name/cg.out" "$driver" --mode "$mode" --per-call 64 \
+    >"$tmp/$name/log" 2>&1 || { cat "$tmp/$name/log" >&2; exit 1; }
+done
+
+python3 - "$tmp" "$out" <<'EOF'
+import collections, glob, os, sys
+tmp, out = sys.argv[1], sys.argv[2]
+rows = []
+for run in sorted(os.listdir(tmp)):
+    batch, calls = {}, collections.defaultdict(list)
+    for f in glob.glob(os.path.join(tmp, run, "cg.out*")):
+        desc, total = None, None
+        with open(f) as fh:
+            for line in fh:
+                if line.startswith("desc: Trigger: Client Request: "):
+                    desc = line[len("desc: Trigger: Client Request: "):].split()
+                elif line.startswith("totals:") or (total is None and line.startswith("summary:")):
+                    total = int(line.split()[1])
+        if not desc or total is None:
+            continue
+        if desc[0] == "batch":
+            batch[(desc[1], desc[2])] = total / int(desc[3])
+        elif desc[0] == "call":
+            calls[(desc[1], desc[2])].append(total)
+    for key in sorted(batch):
+        c = calls.get(key, [0])
+        rows.append((run, key[0], key[1], batch[key], min(c), max(c)))
+with open(out, "w") as fh:
+    fh.write("run,tyre,regime,mean_ir_per_call,min_ir_call,max_ir_call\n")
+    for r in rows:
+        fh.write("%s,%s,%s,%.1f,%d,%d\n" % r)
+print("| run | tyre | regime | mean Ir/call | min (64 calls) | max (64 calls) |")
+print("|---|---|---|---:|---:|---:|")
+for r in rows:
+    print("| %s | %s | %s | %.1f | %d | %d |" % r)
+print()
+print("| run | tyre | wide_random mean | regime means max/min | per-call max/min |")
+print("|---|---|---:|---:|---:|")
+groups = collections.defaultdict(list)
+for r in rows:
+    groups[(r[0], r[1])].append(r)
+for (run, tyre), g in sorted(groups.items()):
+    means = [x[3] for x in g]
+    wide = [x[3] for x in g if x[2] == "wide_random"]
+    lo = min(x[4] for x in g); hi = max(x[5] for x in g)
+    print("| %s | %s | %.1f | %.2f | %.2f |" % (run, tyre, wide[0] if wide else float("nan"),
+          max(means) / min(means), hi / lo if lo else float("nan")))
+print()
+print("CSV: " + out)
+EOF
