@@ -6,7 +6,10 @@ namespace rtire {
 namespace {
 
 // Replaces a non-finite value by `safe`, clamps to [lo, hi]; raises the matching bit.
+// Fast path first: one range test accepts every finite in-range value (NaN fails both
+// comparisons, +-Inf fails one), so the common case costs two compares; the rest is unchanged.
 Real Clean(Real v, Real safe, Real lo, Real hi, Health& h) noexcept {
+  if (v >= lo && v <= hi) return v;
   if (!std::isfinite(v)) {
     h.Raise(Health::kNonFiniteInput);
     return safe;
