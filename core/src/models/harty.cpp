@@ -15,6 +15,8 @@ constexpr Real kNoLagSigma_m = Real(1e-4);   // relaxation below this length: no
 constexpr Real kDeepSlipLo = Real(50);       // deep-slip blend STEP on |s| from 50 %...
 constexpr Real kDeepSlipHi = Real(100);      // ...to 100 %
 constexpr Real kOffGroundFz_N = Real(448);   // original's (unused) off-ground STEP end
+constexpr Real kHalfPi = Real(1.5707963267948966);  // camber: tan is monotone below this
+constexpr InputLimits kLimits{};             // built once, not per call
 
 // Fortran SIGN(1, x): +1 for x > 0 or +0, -1 for x < 0 or -0.
 inline Real Sgn(Real x) noexcept { return std::copysign(Real(1), x); }
@@ -161,13 +163,19 @@ namespace {
 // (C) Camber force, SAE F_Y gamma part, for mu > 0 and F_Z < 0 (caller guarantees).
 // Clip branch in the reduced form of the spec: sgn(g)|F_Z| mu [(1-T) Cg E + T^2/((1-T)E + T)],
 // identical to the original's A_INT/B_INT/C_INT expression for mu > 0 and free of its 0/0 (Q2).
+// Cost: the onset gamma_c = atan(x), x = T mu / Cg, is compared through tan (monotone on
+// [0, pi/2)), so the linear branch needs only the tan(gamma) it uses anyway; the clip branch uses
+// 1/cos^2(gamma_c) = 1 + x^2 instead of a cos call. Same values to rounding (bench/README.md).
 Real CamberForce(const Params& p, Real FZ, Real mu, Real gamma) noexcept {
   if (!(p.Cgamma > 0)) return Real(0);
-  const Real gamma_c = std::atan(p.T * mu / p.Cgamma);
+  const Real tan_c = p.T * mu / p.Cgamma;  // tan(gamma_c), >= 0
   const Real abs_g = std::abs(gamma);
-  if (abs_g < gamma_c) return -FZ * p.Cgamma * std::tan(gamma);
-  const Real cos_c = std::cos(gamma_c);
-  const Real A = Real(1) / ((Real(1) - p.T * p.Cgamma) * cos_c * cos_c);
+  if (abs_g < kHalfPi) {
+    const Real tan_g = std::tan(gamma);
+    if (std::abs(tan_g) < tan_c) return -FZ * p.Cgamma * tan_g;  // |gamma| < gamma_c
+  }
+  const Real gamma_c = std::atan(tan_c);
+  const Real A = (Real(1) + tan_c * tan_c) / (Real(1) - p.T * p.Cgamma);  // 1/((1-T Cg) cos^2)
   const Real E = -std::expm1(-A * (abs_g - gamma_c));
   const Real one_m_T = Real(1) - p.T;
   return Sgn(gamma) * std::abs(FZ) * mu *
@@ -178,7 +186,7 @@ Real CamberForce(const Params& p, Real FZ, Real mu, Real gamma) noexcept {
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+  const SlipInput in = SanitizeSlipInput(raw, kLimits, out.health);
   const Real d = in.vx_mps >= 0 ? Real(1) : Real(-1);  // Q21: exactly 0 (and -0) is forward
 
   // Inputs in the original's SAE frame.
@@ -247,7 +255,9 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
       const Real w = StepWeight(abs_s, kDeepSlipLo, kDeepSlipHi);
       Real FXn = FX1, FYn = FY1;
       if (w > 0) {  // Q5: the Coulomb branch is evaluated only where it is used (kappa != 0 here)
-        const Real tan_a = std::tan(a / kDegPerRad);
+        // tan of the clamped angle: the friction's tan(alpha_L) unless the +-80 deg clamp acted
+        // (a / kDegPerRad == alpha_L to rounding when |alpha_L| <= 80 deg).
+        const Real tan_a = abs_a < kClampDeg ? ta_L : std::tan(a / kDegPerRad);
         const Real kap = s / Real(100);
         const Real r = std::sqrt(kap * kap + tan_a * tan_a);
         const Real muFZ = std::abs(mu * FZ);
