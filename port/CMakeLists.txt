@@ -4,3 +4,6 @@ add_library(rtire_port ${RTIRE_PORT_SOURCES})
 add_library(rtire::port ALIAS rtire_port)
 target_include_directories(rtire_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rtire_port PRIVATE rtire_flags)
+# rt.cpp (threads, SCHED_FIFO, mlockall, clock_nanosleep) needs the platform's thread library.
+find_package(Threads REQUIRED)
+target_link_libraries(rtire_port PUBLIC Threads::Threads)
