@@ -8,6 +8,8 @@
 //   .../latency_cold  as latency, but the caches are swept (8 MiB written) before each of 4096
 //                     calls: the first-call-after-other-work figure a HIL loop sees.
 // Plus timer/overhead (the timer alone) and, for wide_random, a two-thread throughput run.
+// The full tyre step: step_wheel/... (Tire::Step, wheel motion in) and step_slip/...
+// (Tire::StepSlip, slips in), same three kinds, one Tire per benchmark stepping through the set.
 //
 // Run pinned (rule 18): ./bench_laws --rtire_cpu=1 --benchmark_format=json --benchmark_out=laws.json
 // Extra tyres (any law on main): --rtire_tyre=name=/path/to/file.tir (repeatable).
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,7 @@
 
 #include "inputs.h"
 #include "rtire/models.h"
+#include "rtire/tire.h"
 #include "timer.h"
 
 namespace rtire::bench {
@@ -56,26 +60,19 @@ void AddCoverageCounters(benchmark::State& st, const Model& m, const InputSet& s
   st.counters["cov_reverse"] = c.reverse;
 }
 
-void HotStart(const Model& m, const InputSet& set) {
-  const std::size_t mask = set.inputs.size() - 1;
-  for (int i = 0; i < kHotStartCalls; ++i) {
-    ForceOutput o = Evaluate(m, set.inputs[static_cast<std::size_t>(i) & mask]);
-    benchmark::DoNotOptimize(o);
-  }
+// One timed unit of work: `call(i)` performs call number i (the caller cycles its inputs).
+template <class Call>
+void HotStart(Call& call) {
+  for (int i = 0; i < kHotStartCalls; ++i) call(static_cast<std::size_t>(i));
 }
 
-void Throughput(benchmark::State& st, const Tyre* tyre, const InputSet* set) {
-  const std::vector<SlipInput>& in = set->inputs;
-  const std::size_t mask = in.size() - 1;
-  HotStart(tyre->model, *set);
+template <class Call>
+void ThroughputT(benchmark::State& st, Call call) {
+  HotStart(call);
   // Threads start at different offsets so two threads do not walk the same inputs in lockstep.
   std::size_t i = static_cast<std::size_t>(st.thread_index()) * 1021u;
-  for (auto _ : st) {
-    ForceOutput o = Evaluate(tyre->model, in[i++ & mask]);
-    benchmark::DoNotOptimize(o);
-  }
+  for (auto _ : st) call(i++);
   st.SetItemsProcessed(st.iterations());
-  if (st.thread_index() == 0) AddCoverageCounters(st, tyre->model, *set);
 }
 
 void SweepCaches(std::vector<unsigned char>& buf) {
@@ -83,13 +80,12 @@ void SweepCaches(std::vector<unsigned char>& buf) {
   benchmark::ClobberMemory();
 }
 
-void Latency(benchmark::State& st, const Tyre* tyre, const InputSet* set, bool cold) {
-  const std::vector<SlipInput>& in = set->inputs;
-  const std::size_t mask = in.size() - 1;
+template <class Call>
+void LatencyT(benchmark::State& st, bool cold, Call call) {
   std::vector<std::uint64_t> ticks(static_cast<std::size_t>(st.max_iterations));
   std::vector<unsigned char> sweep(cold ? kSweepBytes : 0);
-  LatencyStats timer = TimerOverhead(1 << 16);
-  HotStart(tyre->model, *set);
+  const LatencyStats timer = TimerOverhead(1 << 16);
+  HotStart(call);
   std::size_t i = 0;
   for (auto _ : st) {
     if (cold) {
@@ -97,11 +93,8 @@ void Latency(benchmark::State& st, const Tyre* tyre, const InputSet* set, bool c
       SweepCaches(sweep);
       st.ResumeTiming();
     }
-    const SlipInput& x = in[i & mask];
-    ForceOutput o;
     const std::uint64_t t0 = Ticks();
-    o = Evaluate(tyre->model, x);
-    benchmark::DoNotOptimize(o);
+    call(i);
     const std::uint64_t t1 = Ticks();
     if (i < ticks.size()) ticks[i] = t1 - t0;
     ++i;
@@ -118,6 +111,74 @@ void Latency(benchmark::State& st, const Tyre* tyre, const InputSet* set, bool c
   st.counters["net_p50_ns"] = s.p50_ns - timer.p50_ns;
   st.counters["calls"] = static_cast<double>(s.n);
   st.SetItemsProcessed(st.iterations());
+}
+
+// The force law through the Model dispatch, as the runtime and tools call it.
+struct LawCall {
+  const Model* m;
+  const std::vector<SlipInput>* in;
+  void operator()(std::size_t i) const {
+    ForceOutput o = Evaluate(*m, (*in)[i & (in->size() - 1)]);
+    benchmark::DoNotOptimize(o);
+  }
+};
+
+void Throughput(benchmark::State& st, const Tyre* tyre, const InputSet* set) {
+  ThroughputT(st, LawCall{&tyre->model, &set->inputs});
+  if (st.thread_index() == 0) AddCoverageCounters(st, tyre->model, *set);
+}
+
+void Latency(benchmark::State& st, const Tyre* tyre, const InputSet* set, bool cold) {
+  LatencyT(st, cold, LawCall{&tyre->model, &set->inputs});
+}
+
+// The full tyre step (kinematics + vertical + transient + law) on one configured Tire, wheel
+// level (Step) or slip level (StepSlip). The state evolves from call to call as in a loop.
+struct StepCall {
+  Tire* tire;
+  const std::vector<WheelInput>* wheel;      // wheel level when non-null
+  const std::vector<SlipLevelInput>* slip;   // else slip level
+  StepOutput* out;
+  void operator()(std::size_t i) const {
+    if (wheel != nullptr) {
+      tire->Step((*wheel)[i & (wheel->size() - 1)], *out);
+    } else {
+      tire->StepSlip((*slip)[i & (slip->size() - 1)], *out);
+    }
+    benchmark::DoNotOptimize(*out);
+  }
+};
+
+void AddStepCounters(benchmark::State& st, const StepCall& c, std::size_t n) {
+  double sat = 0, air = 0, low = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    c(i);
+    sat += c.out->health.Has(Health::kSaturated) ? 1 : 0;
+    air += c.out->health.Has(Health::kAirborne) ? 1 : 0;
+    low += c.out->health.Has(Health::kLowSpeed) ? 1 : 0;
+  }
+  st.counters["cov_saturated"] = sat / static_cast<double>(n);
+  st.counters["cov_airborne"] = air / static_cast<double>(n);
+  st.counters["cov_low_speed"] = low / static_cast<double>(n);
+}
+
+void StepBench(benchmark::State& st, const Tyre* tyre, const InputSet* set, bool wheel_level,
+               int kind) {  // kind 0 throughput, 1 latency, 2 cold latency
+  auto tire = std::make_unique<Tire>();
+  if (ConfigureBenchTire(*tire, tyre->model) != Status::kOk) {
+    st.SkipWithError("Tire::Configure failed");
+    return;
+  }
+  const std::vector<WheelInput> wheel = ToWheelInputs(*set, tyre->model);
+  const std::vector<SlipLevelInput> slip = ToSlipLevelInputs(*set);
+  StepOutput out;
+  const StepCall call{tire.get(), wheel_level ? &wheel : nullptr, &slip, &out};
+  if (kind == 0) {
+    ThroughputT(st, call);
+    AddStepCounters(st, call, set->inputs.size());
+  } else {
+    LatencyT(st, kind == 2, call);
+  }
 }
 
 void TimerOnly(benchmark::State& st) {
@@ -159,6 +220,18 @@ void RegisterAll() {
           ->Iterations(kLatencyCalls);
       benchmark::RegisterBenchmark((base + "/latency_cold").c_str(), Latency, &t, &s, true)
           ->Iterations(kColdCalls);
+    }
+    // The full tyre step with this law, wheel level and slip level.
+    for (const InputSet& s : t.sets) {
+      for (const bool wheel : {true, false}) {
+        const std::string base = std::string("step_") + (wheel ? "wheel" : "slip") + "/" +
+                                 ModelName(t.model.kind) + "/" + t.name + "/" + s.name;
+        benchmark::RegisterBenchmark((base + "/throughput").c_str(), StepBench, &t, &s, wheel, 0);
+        benchmark::RegisterBenchmark((base + "/latency").c_str(), StepBench, &t, &s, wheel, 1)
+            ->Iterations(kLatencyCalls);
+        benchmark::RegisterBenchmark((base + "/latency_cold").c_str(), StepBench, &t, &s, wheel, 2)
+            ->Iterations(kColdCalls);
+      }
     }
   }
 }

@@ -9,12 +9,15 @@
 // step), so the driver's own loop and the dumps are not counted. Without valgrind the client
 // requests are no-ops and the driver just runs.
 //
-// Usage: count_driver [--per-call K] [--mode law|harty-direct]
+// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip] [--list-modes]
+// Tyre-step modes: one Tire (default TireConfig, dt 1 ms) per tyre, reset at each regime, stepping
+// through the regime's points converted by ToWheelInputs / ToSlipLevelInputs (inputs.h).
 #include <valgrind/callgrind.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,7 +27,7 @@
 namespace rtire::bench {
 namespace {
 
-enum class Mode { kLaw, kHartyDirect };
+enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip };
 
 // noinline: callgrind toggles on these functions' callees only via the patterns in the script;
 // keeping the call sites out of line keeps the driver's loop out of the counted region.
@@ -35,7 +38,48 @@ enum class Mode { kLaw, kHartyDirect };
 
 void Dump(const std::string& label) { CALLGRIND_DUMP_STATS_AT(label.c_str()); }
 
+// The tyre step: one configured Tire per regime stepping through the set (state evolves).
+[[gnu::noinline]] double CallStep(Tire& t, const WheelInput* w, const SlipLevelInput* s,
+                                  StepOutput& out) {
+  if (w != nullptr) {
+    t.Step(*w, out);
+  } else {
+    t.StepSlip(*s, out);
+  }
+  return static_cast<double>(out.contact.Fx_N);
+}
+
+double RunStep(Mode mode, const std::string& tyre, const Model& m, int per_call) {
+  double sink = 0;
+  auto tire = std::make_unique<Tire>();
+  auto out = std::make_unique<StepOutput>();
+  if (ConfigureBenchTire(*tire, m) != Status::kOk) {
+    std::fprintf(stderr, "Tire::Configure failed\n");
+    std::exit(2);
+  }
+  const bool wheel = mode == Mode::kTireWheel;
+  for (const Regime r : kAllRegimes) {
+    const InputSet set = MakeInputSet(r, ScalesOf(m));
+    const std::vector<WheelInput> wi = ToWheelInputs(set, m);
+    const std::vector<SlipLevelInput> si = ToSlipLevelInputs(set);
+    auto step = [&](std::size_t i) {
+      return CallStep(*tire, wheel ? &wi[i] : nullptr, wheel ? nullptr : &si[i], *out);
+    };
+    tire->Reset();
+    for (std::size_t i = 0; i < set.inputs.size(); ++i) sink += step(i);
+    Dump("warmup");
+    for (std::size_t i = 0; i < set.inputs.size(); ++i) sink += step(i);
+    Dump("batch " + tyre + " " + set.name + " " + std::to_string(set.inputs.size()));
+    for (int i = 0; i < per_call && static_cast<std::size_t>(i) < set.inputs.size(); ++i) {
+      sink += step(static_cast<std::size_t>(i));
+      Dump("call " + tyre + " " + set.name + " " + std::to_string(i));
+    }
+  }
+  return sink;
+}
+
 double Run(Mode mode, const std::string& tyre, const Model& m, int per_call) {
+  if (mode == Mode::kTireWheel || mode == Mode::kTireSlip) return RunStep(mode, tyre, m, per_call);
   double sink = 0;
   for (const Regime r : kAllRegimes) {
     const InputSet set = MakeInputSet(r, ScalesOf(m));
@@ -67,12 +111,19 @@ int main(int argc, char** argv) {
         mode = Mode::kLaw;
       } else if (std::strcmp(m, "harty-direct") == 0) {
         mode = Mode::kHartyDirect;
+      } else if (std::strcmp(m, "tire-wheel") == 0) {
+        mode = Mode::kTireWheel;
+      } else if (std::strcmp(m, "tire-slip") == 0) {
+        mode = Mode::kTireSlip;
       } else {
         std::fprintf(stderr, "unknown mode %s\n", m);
         return 2;
       }
+    } else if (std::strcmp(argv[i], "--list-modes") == 0) {
+      std::printf("law\nharty-direct\ntire-wheel\ntire-slip\n");
+      return 0;
     } else {
-      std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode law|harty-direct]\n");
+      std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode M] [--list-modes]\n");
       return 2;
     }
   }

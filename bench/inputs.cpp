@@ -152,6 +152,50 @@ HartyCoverage CoverageHarty(const harty::Params& p, const std::vector<SlipInput>
   return c;
 }
 
+std::vector<WheelInput> ToWheelInputs(const InputSet& set, const Model& m) {
+  const ModelGeometry g = Geometry(m);
+  std::vector<WheelInput> out;
+  out.reserve(set.inputs.size());
+  for (const SlipInput& in : set.inputs) {
+    const double gamma = static_cast<double>(in.gamma_rad);
+    const double rho = in.Fz_N > 0 ? static_cast<double>(in.Fz_N / g.Kz_Npm) : -0.02;
+    const double Re = static_cast<double>(g.R0_m) - std::max(rho, 0.0);
+    const double vx = static_cast<double>(in.vx_mps);
+    WheelInput w;
+    w.carrier.R_EC << 1, 0, 0,                         //
+        0, R(std::cos(gamma)), R(-std::sin(gamma)),    //
+        0, R(std::sin(gamma)), R(std::cos(gamma));
+    w.carrier.centre_pos_E_m = Vec3(0, 0, R((static_cast<double>(g.R0_m) - rho) * std::cos(gamma)));
+    w.carrier.centre_vel_E_mps =
+        Vec3(R(vx), R(std::abs(vx) * std::tan(static_cast<double>(in.alpha_rad))), 0);
+    w.omega_radps = R((vx + static_cast<double>(in.kappa) * std::abs(vx)) / Re);
+    out.push_back(w);
+  }
+  return out;
+}
+
+std::vector<SlipLevelInput> ToSlipLevelInputs(const InputSet& set) {
+  std::vector<SlipLevelInput> out;
+  out.reserve(set.inputs.size());
+  for (const SlipInput& in : set.inputs) {
+    SlipLevelInput s;
+    s.Fz_N = in.Fz_N;
+    s.kappa = in.kappa;
+    s.alpha_rad = in.alpha_rad;
+    s.gamma_rad = in.gamma_rad;
+    s.vx_mps = in.vx_mps;
+    s.mu_road = in.mu_road;
+    out.push_back(s);
+  }
+  return out;
+}
+
+Status ConfigureBenchTire(Tire& t, const Model& m) {
+  Dt dt;
+  dt.ns = 1'000'000;
+  return t.Configure(m, TireConfig{}, dt);
+}
+
 bool LoadModelFile(const std::string& path, Model& out) {
   // Static storage: the Document views into the text; both live for the program (bench setup).
   static std::vector<std::unique_ptr<std::string>> texts;

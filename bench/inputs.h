@@ -30,6 +30,7 @@
 
 #include "rtire/model.h"
 #include "rtire/models.h"
+#include "rtire/tire.h"
 
 namespace rtire::bench {
 
@@ -84,6 +85,18 @@ struct HartyCoverage {
   double reverse = 0;      ///< vx < 0 (or -0)
 };
 HartyCoverage CoverageHarty(const harty::Params& p, const std::vector<SlipInput>& in);
+
+/// The same operating points as tyre-step inputs. Wheel level: carrier heading +x_E on the flat
+/// road, cambered by gamma about x_C, wheel centre at the height that gives the point's load from
+/// the model's static stiffness (airborne: 20 mm above the road), velocity (vx, |vx| tan(alpha), 0),
+/// spin omega = (vx + kappa |vx|) / R_e with R_e = R0 - Fz/Kz. The runtime's transient states make
+/// the law's slips lag these kinematic ones, so the branch mix is close to, not equal to, the set's.
+std::vector<WheelInput> ToWheelInputs(const InputSet& set, const Model& m);
+/// Slip level: the point as SlipLevelInput (load given, slip velocities from the slips).
+std::vector<SlipLevelInput> ToSlipLevelInputs(const InputSet& set);
+
+/// The runtime configured as the benchmarks use it: default TireConfig, dt = 1 ms.
+Status ConfigureBenchTire(Tire& t, const Model& m);
 
 /// Loads a property file (path) into a model; prints the error and returns false on failure.
 bool LoadModelFile(const std::string& path, Model& out);

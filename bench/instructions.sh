@@ -28,8 +28,11 @@ runs=(
   "harty_direct|harty-direct|rtire::harty::Evaluate(*"
   "law_dispatch|law|rtire::Evaluate(rtire::Model const&*"
 )
-if "$driver" --list-modes 2>/dev/null | grep -q '^tire-step$'; then
-  runs+=("tire_step|tire-step|rtire::Tire::Step(*")
+# The tyre step (wheel level: kinematics + vertical + transient + law; slip level: from slips).
+# The out-parameter overloads are the ones that do the work (the others forward to them).
+if "$driver" --list-modes 2>/dev/null | grep -q '^tire-wheel$'; then
+  runs+=("step_wheel|tire-wheel|rtire::Tire::Step(rtire::WheelInput const&, rtire::StepOutput&)")
+  runs+=("step_slip|tire-slip|rtire::Tire::StepSlip(rtire::SlipLevelInput const&, rtire::StepOutput&)")
 fi
 
 for r in "${runs[@]}"; do
