@@ -10,9 +10,12 @@
 //   response t_k -> all tyres done               (wake + compute + hand-over); fraction = response/P
 //   overrun  response > P                        (forces not ready by the next period start)
 //
-// Work per tyre: the tyre step. Until rtire::Tire exists this is a clearly labelled stand-in:
-// the Harty force law (rtire::Evaluate on the Model) plus the lagged-slip state update of the
-// original model (backward Euler, kappa_t += h/(tau + h) (kappa - kappa_t), tau = sigma/|vx|).
+// Work per tyre (--work): "tire" (default) is the full runtime step, rtire::Tire::Step at wheel
+// level (contact kinematics, vertical load, transient deflections, Harty law), one Tire per tyre
+// configured with dt = the period, driven by the manoeuvre below as wheel motion (inputs.h
+// ToWheelInputs). "standin" is the force law alone plus the original's lagged-slip update
+// (backward Euler, kappa_t += h/(tau + h) (kappa - kappa_t), tau = sigma/|vx|), kept for
+// comparison with the runs made before the runtime existed.
 //
 // --spin-us M: hybrid wait, clock_nanosleep to t_k - M us then spin to t_k. Off by default (pure
 // clock_nanosleep); on a VM it removes the timer-interrupt/vCPU wake-up part of the latency.
@@ -21,7 +24,7 @@
 // allows; otherwise the run goes on best-effort and the report says why (errno).
 //
 // Usage: hil_loop [--rates 1000,2000,10000] [--tyres 4,16] [--seconds S | --periods N]
-//                 [--threads 1|2] [--load idle|busy] [--no-rt] [--spin-us M]
+//                 [--threads 1|2] [--load idle|busy] [--no-rt] [--spin-us M] [--work tire|standin]
 //                 [--json out.json] [--md out.md] [--csv out.csv]
 #include <sys/utsname.h>
 
@@ -43,6 +46,7 @@
 #include "rtire/models.h"
 #include "rtire/port/clock.h"
 #include "rtire/port/rt.h"
+#include "rtire/tire.h"
 
 namespace rtire::bench {
 namespace {
@@ -50,12 +54,15 @@ namespace {
 constexpr int kFifoPriority = 80;
 constexpr std::size_t kManoeuvreSteps = 4096;  // one pass of the manoeuvre table, power of two
 
+enum class Work { kTire, kStandIn };
+
 struct Options {
   std::vector<int> rates_hz{1000, 2000, 10000};
   std::vector<int> tyres{4, 16};
   double seconds = 2.0;
   long long periods = 0;  // > 0 overrides seconds
   int threads = 2;
+  Work work = Work::kTire;
   bool busy = false;
   bool rt = true;
   std::int64_t spin_ns = 0;  // > 0: sleep to t_k - spin_ns, then spin to t_k (hybrid wait)
@@ -69,9 +76,15 @@ struct TyreSlot {
   Real alpha_t_rad = 0;
   std::size_t phase = 0;
   ForceOutput out;
+  Tire tire;           // the runtime (work = tire)
+  StepOutput step_out;
 };
 
-const char* kWorkName = "stand-in: Harty force law + lagged-slip update (rtire::Tire not yet on main)";
+const char* WorkName(Work w) {
+  return w == Work::kTire
+             ? "rtire::Tire::Step (wheel level: kinematics + vertical + transient + Harty law), dt = period"
+             : "stand-in: Harty force law + lagged-slip update (not the runtime)";
+}
 
 // A combined manoeuvre, sampled at kManoeuvreSteps points: slip angle +-8 deg, slip ratio
 // -0.25..+0.15 (braking and driving), load 4000 +- 1500 N, camber +-3 deg, 25 m/s. Each tyre starts
@@ -93,7 +106,12 @@ std::vector<SlipInput> MakeManoeuvre() {
   return m;
 }
 
-// The stand-in tyre step (see the header): one force-law call and the lag update. RT-safe.
+// The tyre step: Tire::Step on the manoeuvre's wheel motion. RT-safe (noexcept, no allocation).
+inline void StepTire(TyreSlot& t, const std::vector<WheelInput>& man, std::int64_t k) {
+  t.tire.Step(man[(static_cast<std::size_t>(k) + t.phase) & (kManoeuvreSteps - 1)], t.step_out);
+}
+
+// The stand-in tyre step (--work standin): one force-law call and the lag update. RT-safe.
 inline void StepTyre(TyreSlot& t, const std::vector<SlipInput>& man, std::int64_t k, Real dt_s) {
   SlipInput in = man[(static_cast<std::size_t>(k) + t.phase) & (kManoeuvreSteps - 1)];
   in.kappa_t = t.kappa_t;
@@ -118,6 +136,8 @@ struct Shared {
   Real dt_s = 0;
   std::vector<TyreSlot>* tyres = nullptr;
   const std::vector<SlipInput>* man = nullptr;
+  const std::vector<WheelInput>* man_wheel = nullptr;
+  Work work = Work::kTire;
   std::atomic<std::int64_t> done1{-1};  // last period thread 1 finished
   std::atomic<int> ready{0};
   std::vector<std::int32_t> response;  // thread 0 only
@@ -151,7 +171,11 @@ void RunThread(Shared& sh, int tid, int cpu, bool rt, std::size_t lo, std::size_
       port::SleepUntilNs(tk);
     }
     const std::int64_t w = port::MonotonicNs();
-    for (std::size_t i = lo; i < hi; ++i) StepTyre(tyres[i], *sh.man, k, sh.dt_s);
+    if (sh.work == Work::kTire) {
+      for (std::size_t i = lo; i < hi; ++i) StepTire(tyres[i], *sh.man_wheel, k);
+    } else {
+      for (std::size_t i = lo; i < hi; ++i) StepTyre(tyres[i], *sh.man, k, sh.dt_s);
+    }
     const std::int64_t e = port::MonotonicNs();
     s.wake[static_cast<std::size_t>(k)] = static_cast<std::int32_t>(std::min<std::int64_t>(w - tk, INT32_MAX));
     s.compute[static_cast<std::size_t>(k)] = static_cast<std::int32_t>(std::min<std::int64_t>(e - w, INT32_MAX));
@@ -230,7 +254,7 @@ std::string StatJson(const Stat& s) {
 }
 
 Result RunConfig(const Options& o, int rate_hz, int n_tyres, const Model& model,
-                 const std::vector<SlipInput>& man) {
+                 const std::vector<SlipInput>& man, const std::vector<WheelInput>& man_wheel) {
   Result res;
   res.rate_hz = rate_hz;
   res.tyres = n_tyres;
@@ -243,9 +267,15 @@ Result RunConfig(const Options& o, int rate_hz, int n_tyres, const Model& model,
   res.periods = measured;
 
   std::vector<TyreSlot> tyres(static_cast<std::size_t>(n_tyres));
+  Dt dt;
+  dt.ns = 1'000'000'000 / rate_hz;
   for (std::size_t i = 0; i < tyres.size(); ++i) {
     tyres[i].model = model;
     tyres[i].phase = i * (kManoeuvreSteps / tyres.size());
+    if (tyres[i].tire.Configure(model, TireConfig{}, dt) != Status::kOk) {
+      std::fprintf(stderr, "Tire::Configure failed\n");
+      std::exit(2);
+    }
   }
   Shared sh;
   sh.period_ns = res.period_ns;
@@ -254,6 +284,8 @@ Result RunConfig(const Options& o, int rate_hz, int n_tyres, const Model& model,
   sh.spin_ns = o.spin_ns;
   sh.tyres = &tyres;
   sh.man = &man;
+  sh.man_wheel = &man_wheel;
+  sh.work = o.work;
   sh.response.assign(static_cast<std::size_t>(sh.periods), 0);
   Samples s0, s1;
   for (Samples* s : {&s0, &s1}) {
@@ -352,6 +384,7 @@ int main(int argc, char** argv) {
     else if (a == "--threads") o.threads = std::atoi(next());
     else if (a == "--load") o.busy = std::string(next()) == "busy";
     else if (a == "--no-rt") o.rt = false;
+    else if (a == "--work") o.work = std::string(next()) == "standin" ? Work::kStandIn : Work::kTire;
     else if (a == "--spin-us") o.spin_ns = static_cast<std::int64_t>(std::atof(next()) * 1e3);
     else if (a == "--json") o.json = next();
     else if (a == "--md") o.md = next();
@@ -371,7 +404,10 @@ int main(int argc, char** argv) {
 
   rtire::Model model;
   if (!LoadModelFile(ShippedTyre("harty_car.tir"), model)) return 2;
-  const std::vector<rtire::SlipInput> man = MakeManoeuvre();
+  InputSet man_set;
+  man_set.inputs = MakeManoeuvre();
+  const std::vector<rtire::SlipInput>& man = man_set.inputs;
+  const std::vector<rtire::WheelInput> man_wheel = ToWheelInputs(man_set, model);
 
   // Memory lock before the loops: every buffer below is allocated and touched before t_0.
   int mlock_error = 0;
@@ -385,7 +421,7 @@ int main(int argc, char** argv) {
   std::vector<Result> results;
   for (const int rate : o.rates_hz)
     for (const int n : o.tyres) {
-      results.push_back(RunConfig(o, rate, n, model, man));
+      results.push_back(RunConfig(o, rate, n, model, man, man_wheel));
       const Result& r = results.back();
       std::printf("%6d Hz %3d tyres %d thr %-4s: critical p50 %6.0f p99.9 %6.0f max %7.0f ns | "
                   "wake p99.9 %6.0f max %7.0f ns | response max %7.0f ns (%.1f %% of P) | "
@@ -411,14 +447,14 @@ int main(int argc, char** argv) {
                           " us, then spin"
                     : std::string("wait: clock_nanosleep(TIMER_ABSTIME) to t_k");
   std::printf("%s; %s; %s; work: %s\n", fifo_note.c_str(), mlock_note.c_str(), wait_note.c_str(),
-              kWorkName);
+              WorkName(o.work));
 
   if (!o.json.empty()) {
     std::ofstream f(o.json);
     f << "{\n  \"machine\": {\"cpu\": \"" << cpu.substr(cpu.find(':') + 2) << "\", \"kernel\": \""
       << un.sysname << " " << un.release << "\", \"cpus\": " << rtire::port::AvailableCpus()
       << ", \"loadavg_at_start\": \"" << loadavg << "\"},\n  \"rt\": {\"fifo\": \"" << fifo_note
-      << "\", \"mlock\": \"" << mlock_note << "\", \"wait\": \"" << wait_note << "\"},\n  \"work\": \"" << kWorkName
+      << "\", \"mlock\": \"" << mlock_note << "\", \"wait\": \"" << wait_note << "\"},\n  \"work\": \"" << WorkName(o.work)
       << "\",\n  \"units\": \"ns\",\n  \"runs\": [\n";
     for (std::size_t i = 0; i < results.size(); ++i) {
       const Result& r = results[i];
@@ -443,7 +479,7 @@ int main(int argc, char** argv) {
     std::ofstream f(o.md);
     f << "HIL loop, " << cpu.substr(cpu.find(':') + 2) << ", " << un.sysname << " " << un.release
       << ", load average at start " << loadavg << ".  \n" << fifo_note << "; " << mlock_note << "; " << wait_note
-      << ".  \nWork per tyre: " << kWorkName << ". Times in microseconds.\n\n"
+      << ".  \nWork per tyre: " << WorkName(o.work) << ". Times in microseconds.\n\n"
       << "| rate | tyres | threads | other load | periods | critical p50 | p99 | p99.9 | max | "
          "p99.9 / P | wake p50 | wake p99.9 | wake max | response max | overruns (events) |\n"
       << "|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
