@@ -26,6 +26,7 @@
 
 #include "inputs.h"
 #include "rtire/models.h"
+#include "rtire/port/rt.h"
 #include "rtire/tire.h"
 #include "timer.h"
 
@@ -68,6 +69,9 @@ void HotStart(Call& call) {
 
 template <class Call>
 void ThroughputT(benchmark::State& st, Call call) {
+  // Multi-threaded runs: thread i on CPU i (the process-wide --rtire_cpu pin would put both
+  // threads on one core).
+  if (st.threads() > 1) (void)port::PinThisThread(st.thread_index());
   HotStart(call);
   // Threads start at different offsets so two threads do not walk the same inputs in lockstep.
   std::size_t i = static_cast<std::size_t>(st.thread_index()) * 1021u;

@@ -76,17 +76,19 @@ print("|---|---|---|---:|---:|---:|")
 for r in rows:
     print("| %s | %s | %s | %.1f | %d | %d |" % r)
 print()
-print("| run | tyre | wide_random mean | regime means max/min | per-call max/min |")
-print("|---|---|---:|---:|---:|")
+print("| run | tyre | wide_random mean | max regime mean | regime means max/min | same, without airborne | per-call max/min |")
+print("|---|---|---:|---:|---:|---:|---:|")
 groups = collections.defaultdict(list)
 for r in rows:
     groups[(r[0], r[1])].append(r)
 for (run, tyre), g in sorted(groups.items()):
     means = [x[3] for x in g]
+    grounded = [x[3] for x in g if x[2] != "airborne"]
     wide = [x[3] for x in g if x[2] == "wide_random"]
     lo = min(x[4] for x in g); hi = max(x[5] for x in g)
-    print("| %s | %s | %.1f | %.2f | %.2f |" % (run, tyre, wide[0] if wide else float("nan"),
-          max(means) / min(means), hi / lo if lo else float("nan")))
+    print("| %s | %s | %.1f | %.1f | %.2f | %.2f | %.2f |" % (run, tyre, wide[0] if wide else float("nan"),
+          max(means), max(means) / min(means), max(grounded) / min(grounded),
+          hi / lo if lo else float("nan")))
 print()
 print("CSV: " + out)
 EOF
