@@ -19,3 +19,13 @@ target_link_libraries(count_driver PRIVATE rtire_bench_support)
 # Fixed-rate HIL loop on two pinned cores (SCHED_FIFO/mlockall when allowed): hil_loop.cpp.
 add_executable(hil_loop hil_loop.cpp)
 target_link_libraries(hil_loop PRIVATE rtire_bench_support)
+
+# Smoke tests (ctest): each bench program runs briefly and exits 0. They check that the programs
+# build and run, never a timing (timings belong in the benchmarks, not in tests).
+if(RTIRE_BUILD_TESTS)
+  add_test(NAME bench_smoke_laws COMMAND bench_laws
+    --benchmark_filter=law/harty/car/mild/throughput|step_wheel/harty/car/mild/throughput
+    --benchmark_min_time=0.01)
+  add_test(NAME bench_smoke_count_driver COMMAND count_driver --per-call 2)
+  add_test(NAME bench_smoke_hil_loop COMMAND hil_loop --rates 1000 --tyres 4 --seconds 0.05 --no-rt)
+endif()
