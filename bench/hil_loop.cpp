@@ -25,7 +25,8 @@
 //
 // Usage: hil_loop [--rates 1000,2000,10000] [--tyres 4,16] [--seconds S | --periods N]
 //                 [--threads 1|2] [--load idle|busy] [--no-rt] [--spin-us M] [--work tire|standin]
-//                 [--json out.json] [--md out.md] [--csv out.csv]
+//                 [--json out.json] [--md out.md] [--csv out.csv] [--hist hist.csv]
+// --hist: histograms of wake, critical and response per run (log bins, 10 per decade, from 100 ns).
 #include <sys/utsname.h>
 
 #include <algorithm>
@@ -66,7 +67,7 @@ struct Options {
   bool busy = false;
   bool rt = true;
   std::int64_t spin_ns = 0;  // > 0: sleep to t_k - spin_ns, then spin to t_k (hybrid wait)
-  std::string json, md, csv;
+  std::string json, md, csv, hist;
 };
 
 // One tyre of the loop: model, transient state and its phase in the manoeuvre.
@@ -236,8 +237,22 @@ Stat Summ(std::vector<std::int32_t> v) {
   return s;
 }
 
+// Log-spaced histogram bins (ns): 100 ns .. 100 ms, 10 bins per decade; last bin open-ended.
+constexpr int kHistBins = 61;
+double HistEdge(int i) { return 100.0 * std::pow(10.0, i / 10.0); }
+std::vector<std::int64_t> Histogram(const std::vector<std::int32_t>& v) {
+  std::vector<std::int64_t> h(kHistBins, 0);
+  for (const std::int32_t x : v) {
+    int i = 0;
+    while (i + 1 < kHistBins && static_cast<double>(x) >= HistEdge(i + 1)) ++i;
+    ++h[static_cast<std::size_t>(i)];
+  }
+  return h;
+}
+
 struct Result {
   int rate_hz = 0, tyres = 0, threads = 0;
+  std::vector<std::int64_t> hist_wake, hist_critical, hist_response;
   bool busy = false;
   std::int64_t period_ns = 0, periods = 0;
   Stat wake, compute, critical, response;
@@ -339,6 +354,9 @@ Result RunConfig(const Options& o, int rate_hz, int n_tyres, const Model& model,
     late = over;
   }
   for (const std::int32_t w : wake) res.missed_wakeups += w > res.period_ns ? 1 : 0;
+  res.hist_wake = Histogram(wake);
+  res.hist_critical = Histogram(crit);
+  res.hist_response = Histogram(resp);
   res.wake = Summ(wake);
   res.compute = Summ(comp);
   res.critical = Summ(crit);
@@ -389,6 +407,7 @@ int main(int argc, char** argv) {
     else if (a == "--json") o.json = next();
     else if (a == "--md") o.md = next();
     else if (a == "--csv") o.csv = next();
+    else if (a == "--hist") o.hist = next();
     else {
       std::fprintf(stderr, "unknown option %s (see the header of bench/hil_loop.cpp)\n", a.c_str());
       return 2;
@@ -510,6 +529,19 @@ int main(int argc, char** argv) {
         << "," << r.wake.max << "," << r.response.p999 << "," << r.response.max << ","
         << r.overruns << "," << r.overrun_events << "," << r.missed_wakeups << "," << (fifo_error == 0 && o.rt ? "ok" : "no")
         << "," << (mlock_error == 0 && o.rt ? "ok" : "no") << "\n";
+  }
+  if (!o.hist.empty()) {
+    std::ofstream f(o.hist);
+    f << std::fixed << std::setprecision(0);
+    f << "rate_hz,tyres,threads,other_load,bin_lo_ns,bin_hi_ns,wake,critical,response\n";
+    for (const Result& r : results)
+      for (int i = 0; i < kHistBins; ++i) {
+        const std::size_t b = static_cast<std::size_t>(i);
+        if (r.hist_wake[b] == 0 && r.hist_critical[b] == 0 && r.hist_response[b] == 0) continue;
+        f << r.rate_hz << "," << r.tyres << "," << r.threads << "," << (r.busy ? "busy" : "idle") << ","
+          << HistEdge(i) << "," << (i + 1 < kHistBins ? HistEdge(i + 1) : 0.0) << "," << r.hist_wake[b]
+          << "," << r.hist_critical[b] << "," << r.hist_response[b] << "\n";
+      }
   }
   return 0;
 }
