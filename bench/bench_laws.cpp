@@ -12,7 +12,8 @@
 // (Tire::StepSlip, slips in), same three kinds, one Tire per benchmark stepping through the set.
 //
 // Run pinned (rule 18): ./bench_laws --rtire_cpu=1 --benchmark_format=json --benchmark_out=laws.json
-// Extra tyres (any law on main): --rtire_tyre=name=/path/to/file.tir (repeatable).
+// Tyres: every data/tyres/*.tir that loads (so each law with a shipped file is benchmarked), plus
+// --rtire_tyre=name=/path/to/file.tir (repeatable). Names: law/<law>/<file stem>/<regime>/<kind>.
 #include <sched.h>
 
 #include <cstdio>
@@ -203,10 +204,14 @@ void TimerOnly(benchmark::State& st) {
   st.counters["max_ns"] = s.max_ns;
 }
 
+// A shipped file whose law this build does not have is skipped with a note, not an error.
 void AddTyre(const std::string& name, const std::string& path) {
   Tyre t;
   t.name = name;
-  if (!LoadModelFile(path, t.model)) std::exit(2);
+  if (!LoadModelFile(path, t.model)) {
+    std::fprintf(stderr, "rtire bench: skipping %s\n", name.c_str());
+    return;
+  }
   const Scales sc = ScalesOf(t.model);
   for (const Regime r : kAllRegimes) t.sets.push_back(MakeInputSet(r, sc));
   Tyres().push_back(std::move(t));
@@ -277,8 +282,7 @@ int main(int argc, char** argv) {
   }
   argc = out;
   if (cpu >= 0 && !PinToCpu(cpu)) return 2;
-  AddTyre("car", ShippedTyre("harty_car.tir"));
-  AddTyre("tg2", ShippedTyre("harty_tg2.tir"));
+  for (const auto& [name, path] : ShippedTyres()) AddTyre(name, path);
   for (const auto& [name, path] : extra) AddTyre(name, path);
   RegisterAll();
   benchmark::AddCustomContext("rtire_timer", kTimerName);

@@ -127,11 +127,17 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  rtire::Model car, tg2;
-  if (!LoadModelFile(ShippedTyre("harty_car.tir"), car)) return 2;
-  if (!LoadModelFile(ShippedTyre("harty_tg2.tir"), tg2)) return 2;
-  double sink = Run(mode, "harty_car", car, per_call);
-  sink += Run(mode, "harty_tg2", tg2, per_call);
+  // Every shipped tyre whose law this build has; harty-direct only the Harty ones.
+  double sink = 0;
+  for (const auto& [name, path] : ShippedTyres()) {
+    rtire::Model m;
+    if (!LoadModelFile(path, m)) {
+      std::fprintf(stderr, "count_driver: skipping %s\n", name.c_str());
+      continue;
+    }
+    if (mode == Mode::kHartyDirect && m.kind != rtire::ModelKind::kHarty) continue;
+    sink += Run(mode, name, m, per_call);
+  }
   std::printf("count_driver done (checksum %.6g)\n", sink);
   return 0;
 }

@@ -25,7 +25,8 @@
 //
 // Usage: hil_loop [--rates 1000,2000,10000] [--tyres 4,16] [--seconds S | --periods N]
 //                 [--threads 1|2] [--load idle|busy] [--no-rt] [--spin-us M] [--work tire|standin]
-//                 [--json out.json] [--md out.md] [--csv out.csv] [--hist hist.csv]
+//                 [--json out.json] [--md out.md] [--csv out.csv] [--hist hist.csv] [--tyre FILE]
+// --tyre FILE: the property file every tyre uses (default data/tyres/harty_car.tir; any law).
 // --hist: histograms of wake, critical and response per run (log bins, 10 per decade, from 100 ns).
 #include <sys/utsname.h>
 
@@ -68,6 +69,7 @@ struct Options {
   bool rt = true;
   std::int64_t spin_ns = 0;  // > 0: sleep to t_k - spin_ns, then spin to t_k (hybrid wait)
   std::string json, md, csv, hist;
+  std::string tyre;  // property file; default data/tyres/harty_car.tir
 };
 
 // One tyre of the loop: model, transient state and its phase in the manoeuvre.
@@ -408,6 +410,7 @@ int main(int argc, char** argv) {
     else if (a == "--md") o.md = next();
     else if (a == "--csv") o.csv = next();
     else if (a == "--hist") o.hist = next();
+    else if (a == "--tyre") o.tyre = next();
     else {
       std::fprintf(stderr, "unknown option %s (see the header of bench/hil_loop.cpp)\n", a.c_str());
       return 2;
@@ -422,7 +425,12 @@ int main(int argc, char** argv) {
                  rtire::port::AvailableCpus(), o.threads);
 
   rtire::Model model;
-  if (!LoadModelFile(ShippedTyre("harty_car.tir"), model)) return 2;
+  const std::string tyre_path = o.tyre.empty() ? ShippedTyre("harty_car.tir") : o.tyre;
+  if (!LoadModelFile(tyre_path, model)) return 2;
+  if (o.work == Work::kStandIn && model.kind != rtire::ModelKind::kHarty) {
+    std::fprintf(stderr, "--work standin needs a Harty tyre\n");
+    return 2;
+  }
   InputSet man_set;
   man_set.inputs = MakeManoeuvre();
   const std::vector<rtire::SlipInput>& man = man_set.inputs;

@@ -1,6 +1,8 @@
 #include "inputs.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -69,7 +71,16 @@ Scales ScalesOf(const Model& m) noexcept {
     s.Fz_nom_N = m.harty.Fr_N;
     s.kappa_peak = m.harty.sc_pct / Real(100);
     s.alpha_peak_rad = m.harty.alpha_c_deg / harty::kDegPerRad;
+    return s;
   }
+  // Any other law: the peak slips it reports in its extras at the default load (a car tyre's
+  // 4000 N), where it reports them.
+  SlipInput probe;
+  probe.Fz_N = s.Fz_nom_N;
+  probe.vx_mps = 20;
+  const ModelExtras x = Evaluate(m, MakeSteadyState(probe)).extras;
+  if (x.kappa_sat > 0 && x.kappa_sat < 1) s.kappa_peak = x.kappa_sat;
+  if (x.alpha_sat_rad > 0 && x.alpha_sat_rad < Real(0.7)) s.alpha_peak_rad = x.alpha_sat_rad;
   return s;
 }
 
@@ -226,6 +237,15 @@ bool LoadModelFile(const std::string& path, Model& out) {
 
 std::string ShippedTyre(const char* file_name) {
   return std::string(RTIRE_SOURCE_DIR) + "/data/tyres/" + file_name;
+}
+
+std::vector<std::pair<std::string, std::string>> ShippedTyres() {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(ShippedTyre(""), ec))
+    if (e.path().extension() == ".tir") out.emplace_back(e.path().stem().string(), e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace rtire::bench

@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rtire/model.h"
@@ -103,5 +104,9 @@ bool LoadModelFile(const std::string& path, Model& out);
 
 /// The project's shipped tyres (data/tyres), absolute paths from the build.
 std::string ShippedTyre(const char* file_name);
+
+/// Every shipped tyre file (data/tyres/*.tir) as (stem, path), sorted by stem: the benchmarks
+/// cover each law that has a shipped file, so a new law is measured as soon as its file lands.
+std::vector<std::pair<std::string, std::string>> ShippedTyres();
 
 }  // namespace rtire::bench
