@@ -12,7 +12,11 @@
 // Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip] [--list-modes]
 // Tyre-step modes: one Tire (default TireConfig, dt 1 ms) per tyre, reset at each regime, stepping
 // through the regime's points converted by ToWheelInputs / ToSlipLevelInputs (inputs.h).
+#if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_DUMP_STATS_AT(label) ((void)(label))  // no valgrind headers: plain run
+#endif
 
 #include <cstdio>
 #include <cstdlib>

@@ -442,7 +442,8 @@ int main(int argc, char** argv) {
 
   utsname un{};
   uname(&un);
-  const std::string cpu = ReadFirstLine("/proc/cpuinfo", "model name");
+  std::string cpu = ReadFirstLine("/proc/cpuinfo", "model name");
+  cpu = cpu.find(": ") == std::string::npos ? std::string("unknown CPU") : cpu.substr(cpu.find(": ") + 2);
   const std::string loadavg = ReadFirstLine("/proc/loadavg", nullptr);
 
   std::vector<Result> results;
@@ -478,7 +479,7 @@ int main(int argc, char** argv) {
 
   if (!o.json.empty()) {
     std::ofstream f(o.json);
-    f << "{\n  \"machine\": {\"cpu\": \"" << cpu.substr(cpu.find(':') + 2) << "\", \"kernel\": \""
+    f << "{\n  \"machine\": {\"cpu\": \"" << cpu << "\", \"kernel\": \""
       << un.sysname << " " << un.release << "\", \"cpus\": " << rtire::port::AvailableCpus()
       << ", \"loadavg_at_start\": \"" << loadavg << "\"},\n  \"rt\": {\"fifo\": \"" << fifo_note
       << "\", \"mlock\": \"" << mlock_note << "\", \"wait\": \"" << wait_note << "\"},\n  \"work\": \"" << WorkName(o.work)
@@ -504,7 +505,7 @@ int main(int argc, char** argv) {
   }
   if (!o.md.empty()) {
     std::ofstream f(o.md);
-    f << "HIL loop, " << cpu.substr(cpu.find(':') + 2) << ", " << un.sysname << " " << un.release
+    f << "HIL loop, " << cpu << ", " << un.sysname << " " << un.release
       << ", load average at start " << loadavg << ".  \n" << fifo_note << "; " << mlock_note << "; " << wait_note
       << ".  \nWork per tyre: " << WorkName(o.work) << ". Times in microseconds.\n\n"
       << "| rate | tyres | threads | other load | periods | critical p50 | p99 | p99.9 | max | "

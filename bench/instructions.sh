@@ -12,6 +12,8 @@
 #   out.csv    default <build_dir>/bench/instructions.csv; a Markdown table goes to stdout.
 # Targets (issue 5): Harty force law <= 250 instructions per call on wide_random,
 # max/min over regimes <= 2; full tyre step with Harty <= 600.
+# Regression guard (CI): RTIRE_MAX_LAW_IR=N and/or RTIRE_MAX_STEP_IR=N make the script exit 1
+# when any regime's mean for a law run (harty_direct, law_dispatch) / a step run exceeds N.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-$here/../build/gcc}"
@@ -91,4 +93,13 @@ for (run, tyre), g in sorted(groups.items()):
           hi / lo if lo else float("nan")))
 print()
 print("CSV: " + out)
+limits = {"law": os.environ.get("RTIRE_MAX_LAW_IR"), "step": os.environ.get("RTIRE_MAX_STEP_IR")}
+bad = []
+for r in rows:
+    lim = limits["step" if r[0].startswith("step_") else "law"]
+    if lim and r[3] > float(lim):
+        bad.append("%s %s %s: %.1f > %s" % (r[0], r[1], r[2], r[3], lim))
+if bad:
+    print("instruction-count limit exceeded:\n  " + "\n  ".join(bad))
+    sys.exit(1)
 EOF
