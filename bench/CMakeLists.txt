@@ -29,3 +29,8 @@ if(RTIRE_BUILD_TESTS)
   add_test(NAME bench_smoke_count_driver COMMAND count_driver --per-call 2)
   add_test(NAME bench_smoke_hil_loop COMMAND hil_loop --rates 1000 --tyres 4 --seconds 0.05 --no-rt)
 endif()
+
+# The Magic Formula's own benchmark (mf branch): MF 6.1/6.2 combined slip, loaded-radius solve.
+add_executable(bench_mf bench_mf.cpp)
+target_link_libraries(bench_mf PRIVATE rtire::core rtire_flags benchmark::benchmark)
+target_compile_definitions(bench_mf PRIVATE RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -68,4 +68,14 @@ target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
 
 rtire_add_test(test_runtime
   runtime/test_kinematics.cpp
-  runtime/test_tire.cpp)
+  runtime/test_tire.cpp
+  runtime/test_corner.cpp)
+if(TARGET rtire_tools_lib)
+  rtire_add_test(test_replay
+    replay/test_replay.cpp)
+  target_link_libraries(test_replay PRIVATE rtire_tools_lib)
+endif()
+rtire_add_test(test_mf
+  mf/test_mf_tables.cpp
+  mf/test_mf_files.cpp
+  mf/test_mf_edges.cpp)

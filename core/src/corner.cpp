@@ -87,6 +87,7 @@ void Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
     w.carrier.centre_pos_E_m.z() = z_m_;
     w.carrier.centre_vel_E_mps.z() = vz_mps_;
   }
+  out.tire_input = w;
   const std::int64_t tick_before = tire_.state().tick;
   const StepOutput& t = tire_.Step(w);
   out.tire = t;
@@ -132,10 +133,8 @@ void Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
     z_next = z_m_ + dt_s_ * vz_next;
   }
   if (!Finite(omega_next) || !Finite(z_next) || !Finite(vz_next)) {
-    out.health.Raise(Health::kUnstable);
-    omega_next = 0;
-    z_next = z_m_;
-    vz_next = 0;
+    out.health.Raise(Health::kUnstable);  // keep spin and height: never store a non-finite value
+    return;
   }
   omega_radps_ = omega_next;
   z_m_ = z_next;
