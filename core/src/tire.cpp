@@ -61,6 +61,7 @@ struct Evaluated {
 Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
   switch (kind) {
     case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
+    case ModelKind::kMagicFormula: break;  // MF takes the ISO slip
     case ModelKind::kNone: break;
   }
   return Real(1);
