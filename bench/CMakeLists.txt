@@ -2,3 +2,37 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_runtime bench_runtime.cpp)
 target_link_libraries(bench_runtime PRIVATE rtire::core benchmark::benchmark_main rtire_flags)
+find_package(Threads REQUIRED)
+
+# Input sets, timer and tyre loading shared by every bench program (bench-only: may allocate).
+add_library(rtire_bench_support STATIC inputs.cpp timer.cpp)
+target_include_directories(rtire_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rtire_bench_support PUBLIC rtire::core rtire::port rtire_flags Threads::Threads)
+target_compile_definitions(rtire_bench_support PRIVATE RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Per-call throughput and latency of every law (and the tyre step): bench_laws.cpp.
+add_executable(bench_laws bench_laws.cpp)
+target_link_libraries(bench_laws PRIVATE rtire_bench_support benchmark::benchmark)
+
+# Driver for bench/instructions.sh (callgrind instruction counts); no Google Benchmark.
+add_executable(count_driver count_driver.cpp)
+target_link_libraries(count_driver PRIVATE rtire_bench_support)
+
+# Fixed-rate HIL loop on two pinned cores (SCHED_FIFO/mlockall when allowed): hil_loop.cpp.
+add_executable(hil_loop hil_loop.cpp)
+target_link_libraries(hil_loop PRIVATE rtire_bench_support)
+
+# Smoke tests (ctest): each bench program runs briefly and exits 0. They check that the programs
+# build and run, never a timing (timings belong in the benchmarks, not in tests).
+if(RTIRE_BUILD_TESTS)
+  add_test(NAME bench_smoke_laws COMMAND bench_laws
+    --benchmark_filter=law/harty/car/mild/throughput|step_wheel/harty/car/mild/throughput
+    --benchmark_min_time=0.01)
+  add_test(NAME bench_smoke_count_driver COMMAND count_driver --per-call 2)
+  add_test(NAME bench_smoke_hil_loop COMMAND hil_loop --rates 1000 --tyres 4 --seconds 0.05 --no-rt)
+endif()
+
+# The Magic Formula's own benchmark (mf branch): MF 6.1/6.2 combined slip, loaded-radius solve.
+add_executable(bench_mf bench_mf.cpp)
+target_link_libraries(bench_mf PRIVATE rtire::core rtire_flags benchmark::benchmark)
+target_compile_definitions(bench_mf PRIVATE RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

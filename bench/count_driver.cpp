@@ -1,0 +1,147 @@
+// rtire bench: the driver bench/instructions.sh runs under callgrind to count instructions per
+// call. It makes the same fixed input sets as the benchmarks and, for every (tyre, regime):
+//   1. runs the whole set once as warm-up (lazy symbol binding, first-touch), then discards those
+//      counts with a dump labelled "warmup";
+//   2. runs the whole set again and dumps "batch <tyre> <regime> <n>": the per-call mean;
+//   3. runs the first --per-call inputs one by one, dumping "call <tyre> <regime> <i>" after each:
+//      per-call min and max.
+// Callgrind counts only inside the function given to --toggle-collect (the law, or the tyre
+// step), so the driver's own loop and the dumps are not counted. Without valgrind the client
+// requests are no-ops and the driver just runs.
+//
+// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip] [--list-modes]
+// Tyre-step modes: one Tire (default TireConfig, dt 1 ms) per tyre, reset at each regime, stepping
+// through the regime's points converted by ToWheelInputs / ToSlipLevelInputs (inputs.h).
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_DUMP_STATS_AT(label) ((void)(label))  // no valgrind headers: plain run
+#endif
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "inputs.h"
+#include "rtire/models.h"
+
+namespace rtire::bench {
+namespace {
+
+enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip };
+
+// noinline: callgrind toggles on these functions' callees only via the patterns in the script;
+// keeping the call sites out of line keeps the driver's loop out of the counted region.
+[[gnu::noinline]] ForceOutput CallLaw(Mode mode, const Model& m, const SlipInput& in) {
+  if (mode == Mode::kHartyDirect) return harty::Evaluate(m.harty, in);
+  return Evaluate(m, in);
+}
+
+void Dump(const std::string& label) { CALLGRIND_DUMP_STATS_AT(label.c_str()); }
+
+// The tyre step: one configured Tire per regime stepping through the set (state evolves).
+[[gnu::noinline]] double CallStep(Tire& t, const WheelInput* w, const SlipLevelInput* s,
+                                  StepOutput& out) {
+  if (w != nullptr) {
+    t.Step(*w, out);
+  } else {
+    t.StepSlip(*s, out);
+  }
+  return static_cast<double>(out.contact.Fx_N);
+}
+
+double RunStep(Mode mode, const std::string& tyre, const Model& m, int per_call) {
+  double sink = 0;
+  auto tire = std::make_unique<Tire>();
+  auto out = std::make_unique<StepOutput>();
+  if (ConfigureBenchTire(*tire, m) != Status::kOk) {
+    std::fprintf(stderr, "Tire::Configure failed\n");
+    std::exit(2);
+  }
+  const bool wheel = mode == Mode::kTireWheel;
+  for (const Regime r : kAllRegimes) {
+    const InputSet set = MakeInputSet(r, ScalesOf(m));
+    const std::vector<WheelInput> wi = ToWheelInputs(set, m);
+    const std::vector<SlipLevelInput> si = ToSlipLevelInputs(set);
+    auto step = [&](std::size_t i) {
+      return CallStep(*tire, wheel ? &wi[i] : nullptr, wheel ? nullptr : &si[i], *out);
+    };
+    tire->Reset();
+    for (std::size_t i = 0; i < set.inputs.size(); ++i) sink += step(i);
+    Dump("warmup");
+    for (std::size_t i = 0; i < set.inputs.size(); ++i) sink += step(i);
+    Dump("batch " + tyre + " " + set.name + " " + std::to_string(set.inputs.size()));
+    for (int i = 0; i < per_call && static_cast<std::size_t>(i) < set.inputs.size(); ++i) {
+      sink += step(static_cast<std::size_t>(i));
+      Dump("call " + tyre + " " + set.name + " " + std::to_string(i));
+    }
+  }
+  return sink;
+}
+
+double Run(Mode mode, const std::string& tyre, const Model& m, int per_call) {
+  if (mode == Mode::kTireWheel || mode == Mode::kTireSlip) return RunStep(mode, tyre, m, per_call);
+  double sink = 0;
+  for (const Regime r : kAllRegimes) {
+    const InputSet set = MakeInputSet(r, ScalesOf(m));
+    for (const SlipInput& in : set.inputs) sink += static_cast<double>(CallLaw(mode, m, in).Fx_N);
+    Dump("warmup");
+    for (const SlipInput& in : set.inputs) sink += static_cast<double>(CallLaw(mode, m, in).Fx_N);
+    Dump("batch " + tyre + " " + set.name + " " + std::to_string(set.inputs.size()));
+    for (int i = 0; i < per_call && static_cast<std::size_t>(i) < set.inputs.size(); ++i) {
+      sink += static_cast<double>(CallLaw(mode, m, set.inputs[static_cast<std::size_t>(i)]).Fx_N);
+      Dump("call " + tyre + " " + set.name + " " + std::to_string(i));
+    }
+  }
+  return sink;
+}
+
+}  // namespace
+}  // namespace rtire::bench
+
+int main(int argc, char** argv) {
+  using namespace rtire::bench;
+  int per_call = 64;
+  Mode mode = Mode::kLaw;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--per-call") == 0 && i + 1 < argc) {
+      per_call = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--mode") == 0 && i + 1 < argc) {
+      const char* m = argv[++i];
+      if (std::strcmp(m, "law") == 0) {
+        mode = Mode::kLaw;
+      } else if (std::strcmp(m, "harty-direct") == 0) {
+        mode = Mode::kHartyDirect;
+      } else if (std::strcmp(m, "tire-wheel") == 0) {
+        mode = Mode::kTireWheel;
+      } else if (std::strcmp(m, "tire-slip") == 0) {
+        mode = Mode::kTireSlip;
+      } else {
+        std::fprintf(stderr, "unknown mode %s\n", m);
+        return 2;
+      }
+    } else if (std::strcmp(argv[i], "--list-modes") == 0) {
+      std::printf("law\nharty-direct\ntire-wheel\ntire-slip\n");
+      return 0;
+    } else {
+      std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode M] [--list-modes]\n");
+      return 2;
+    }
+  }
+  // Every shipped tyre whose law this build has; harty-direct only the Harty ones.
+  double sink = 0;
+  for (const auto& [name, path] : ShippedTyres()) {
+    rtire::Model m;
+    if (!LoadModelFile(path, m)) {
+      std::fprintf(stderr, "count_driver: skipping %s\n", name.c_str());
+      continue;
+    }
+    if (mode == Mode::kHartyDirect && m.kind != rtire::ModelKind::kHarty) continue;
+    sink += Run(mode, name, m, per_call);
+  }
+  std::printf("count_driver done (checksum %.6g)\n", sink);
+  return 0;
+}
