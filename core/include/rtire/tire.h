@@ -102,7 +102,7 @@ struct StepOutput {
   Real vsx_mps = 0;          ///< slip velocity V_x - R_e omega, m/s
   Real vsy_mps = 0;          ///< slip velocity V_y, m/s
   Real kappa = 0;            ///< kinematic slip given to the law (low-speed faded), ISO -V_sx/|V_x| (-);
-                             ///< a law in the running-direction convention (Harty) receives sign(V_x) kappa
+                             ///< laws in the running-direction convention (Harty, MF) receive sign(V_x) kappa
   Real alpha_rad = 0;        ///< kinematic slip angle as given to the law (low-speed faded), rad
   Real phit_1pm = 0;         ///< turn slip as given to the law, 1/m
   Real kappa_t = 0;          ///< transient slip u/sigma_x (+ low-speed damping), ISO sign (-)
