@@ -48,28 +48,10 @@ struct Evaluated {
   Real k_low_x_Nspm = 0;
   Real dkappa_domega = 0;    // d(kappa given to the law)/d(omega), s/rad
   Real dkappa_t_domega = 0;  // d(kappa_t)/d(omega), s/rad
-  Real kappa_iso = 0;        // kappa given to the law, ISO sign (before LawKappaSign)
+  Real kappa_iso = 0;        // kappa given to the law, ISO sign (before KappaSignForLaw)
   Real kappa_t_iso = 0;      // kappa_t given to the law, ISO sign
   bool limited = false;
 };
-
-// Sign of the slip a law expects relative to the ISO kappa = -V_sx/|V_x| the runtime forms.
-// Harty (ADAMS TYR501) and the Magic Formula (as MFeval) take the slip in the running direction,
-// -V_sx/V_x ("-1 = locked, > 0 = driving" in either direction) and flip F_x with the running
-// direction themselves (harty.md §1.3; MFeval Fx0 = -Fx0 for V_x < 0); they therefore get
-// sign(V_x) kappa. With an odd F_x(kappa) this gives F_x = F(kappa_ISO), continuous through V_x = 0.
-Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
-  switch (kind) {
-    case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
-    // Magic Formula (MFeval): Fx0 is negated for V_x < 0, which is right only for the slip in the
-    // running direction, -V_sx/V_x (docs/magic-formula.md, "Running backwards"): the same
-    // d * kappa as Harty. With the ISO kappa a wheel braking backwards would push along its motion
-    // (test MfRuntime.SettlesAndRunsBackwardsWithTheRunningDirectionSlip).
-    case ModelKind::kMagicFormula: return vx_mps >= 0 ? Real(1) : Real(-1);
-    default: break;  // every other law takes the ISO kappa
-  }
-  return Real(1);
-}
 
 // Probe: the law at zero slip with this load, for the extras the runtime needs.
 ModelExtras Probe(const Model& m, Real Fz_N, Real gamma_rad, Real vx_mps, Real omega_radps,
@@ -243,7 +225,7 @@ Evaluated EvaluateTransient(const Model& m, const TireConfig& cfg, Real v_low_mp
   s.pen_rate_mps = c.pen_rate_mps;
   e.kappa_iso = s.kappa;
   e.kappa_t_iso = s.kappa_t;
-  const Real sgn = LawKappaSign(m.kind, c.vx_mps);
+  const Real sgn = KappaSignForLaw(m.kind, c.vx_mps);  // models.h: the law's slip convention
   s.kappa *= sgn;
   s.kappa_t *= sgn;
   e.dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);

@@ -81,7 +81,7 @@ inline ForceOutput SteadyLaw(const Model& m, const Rolling& r) {
   s.omega_radps = (s.vx_mps + r.kappa * std::abs(s.vx_mps)) / (g.R0_m - r.Fz_N / g.Kz_Npm);
   s.omega_given = true;
   // Harty takes the slip in the running direction (-V_sx/V_x): the runtime's ISO kappa times
-  // sign(V_x) (tire.cpp, LawKappaSign).
+  // sign(V_x) (models.h, KappaSignForLaw).
   if (m.kind == ModelKind::kHarty && s.vx_mps < 0) s.kappa = -s.kappa;
   return Evaluate(m, MakeSteadyState(s));
 }
