@@ -69,7 +69,9 @@ target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
 rtire_add_test(test_runtime
   runtime/test_kinematics.cpp
   runtime/test_tire.cpp
-  runtime/test_corner.cpp)
+  runtime/test_corner.cpp
+  runtime/test_geometry_regimes.cpp
+  runtime/test_mf_runtime.cpp)
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_replay
     replay/test_replay.cpp)
@@ -78,7 +80,15 @@ endif()
 rtire_add_test(test_mf
   mf/test_mf_tables.cpp
   mf/test_mf_files.cpp
-  mf/test_mf_edges.cpp)
+  mf/test_mf_edges.cpp
+  mf/test_mf_runtime.cpp)
+
+if(TARGET rtire_tools_lib)
+  rtire_add_test(test_rig
+    rig/test_rig.cpp)
+  target_link_libraries(test_rig PRIVATE rtire_tools_lib)
+endif()
+
 rtire_add_test(test_models
   models/test_laws_common.cpp
   models/test_brush.cpp

@@ -48,31 +48,10 @@ struct Evaluated {
   Real k_low_x_Nspm = 0;
   Real dkappa_domega = 0;    // d(kappa given to the law)/d(omega), s/rad
   Real dkappa_t_domega = 0;  // d(kappa_t)/d(omega), s/rad
-  Real kappa_iso = 0;        // kappa given to the law, ISO sign (before LawKappaSign)
+  Real kappa_iso = 0;        // kappa given to the law, ISO sign (before KappaSignForLaw)
   Real kappa_t_iso = 0;      // kappa_t given to the law, ISO sign
   bool limited = false;
 };
-
-// Sign of the slip a law expects relative to the ISO kappa = -V_sx/|V_x| the runtime forms.
-// Harty (ADAMS TYR501) takes the slip in the running direction, -V_sx/V_x (ACTCLC: "-1 = locked,
-// > 0 = driving" in either direction) and applies the running direction d to F_x itself
-// (harty.md §1.3); it therefore gets d * kappa. With its odd F_X this gives F_x = F_X(kappa_ISO),
-// continuous through V_x = 0.
-Real LawKappaSign(ModelKind kind, Real vx_mps) noexcept {
-  switch (kind) {
-    case ModelKind::kHarty: return vx_mps >= 0 ? Real(1) : Real(-1);
-    // MF and the simple/physical laws take the ISO kappa itself (docs/models.md: F_x(kappa)
-    // needs no flip in reverse).
-    case ModelKind::kMagicFormula:
-    case ModelKind::kLinear:
-    case ModelKind::kHsri:
-    case ModelKind::kFiala:
-    case ModelKind::kFoundation:
-    case ModelKind::kBrush:
-    case ModelKind::kNone: break;
-  }
-  return Real(1);
-}
 
 // Probe: the law at zero slip with this load, for the extras the runtime needs.
 ModelExtras Probe(const Model& m, Real Fz_N, Real gamma_rad, Real vx_mps, Real omega_radps,
@@ -117,6 +96,9 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
     geo.crown_radius_m = rc;
   }
   model_ = model;
+  // The runtime's deflection states and low-speed damping replace MFeval's low-speed scaling
+  // (which takes all force away at standstill, so a braked wheel could not hold on a slope).
+  if (model_.kind == ModelKind::kMagicFormula) model_.mf.options.low_speed_model = false;
   config_ = config;
   dt_ = dt;
   dt_s_ = dt.s();
@@ -243,7 +225,7 @@ Evaluated EvaluateTransient(const Model& m, const TireConfig& cfg, Real v_low_mp
   s.pen_rate_mps = c.pen_rate_mps;
   e.kappa_iso = s.kappa;
   e.kappa_t_iso = s.kappa_t;
-  const Real sgn = LawKappaSign(m.kind, c.vx_mps);
+  const Real sgn = KappaSignForLaw(m.kind, c.vx_mps);  // models.h: the law's slip convention
   s.kappa *= sgn;
   s.kappa_t *= sgn;
   e.dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);

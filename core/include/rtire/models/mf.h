@@ -33,6 +33,11 @@ struct Options {
   bool alpha_star = false;
   /// Units digit 2: turn slip (MF 6.x only; ignored for MF 5.2, which has no turn-slip parameters).
   bool turn_slip = false;
+  /// MFeval's low-speed model below VXLOW (slips and shifts scaled down towards V_x = 0), applied
+  /// only together with limits_and_low_speed. The tyre runtime switches it off on its copy of
+  /// the model: its contact-deflection states and low-speed damping replace it (runtime.md §5),
+  /// and the file's limits stay on. Not part of the useMode.
+  bool low_speed_model = true;
 };
 
 /// Parses MFeval's three-digit useMode (111, 112, 121, 122, 211, 212, 221, 222). False if invalid.
@@ -213,7 +218,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt) n
 /// in supplies gamma, omega (if given) and pressure. N, >= 0.
 Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept;
 
-/// Loaded radius from Fz (MF 6.1 closed form; 6.2/5.2 with a fixed 6-step Newton solve), exposed
+/// Loaded radius from Fz (MF 6.1 closed form; 6.2/5.2 with a fixed 5-step Newton solve), exposed
 /// for tests. Fx, Fy: the call's forces. Returns Rl and sets rho (deflection, m).
 Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad,
                   Real omega_radps, Real dpi, Real R_omega_m, Real& rho_m) noexcept;
