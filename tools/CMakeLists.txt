@@ -20,6 +20,7 @@ add_library(rtire_tools_lib STATIC
   rtire/rig_cmd.cpp
   rig/rig.cpp
   rig/scenarios.cpp
+  rig/law_traits.cpp
   rig/svg.cpp
   ${RTIRE_BUILTIN_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

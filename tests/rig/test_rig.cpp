@@ -2,6 +2,7 @@
 // and reverse; runs are deterministic to the byte; the reverse anti-geometry divergence is
 // detected and flagged, never NaN; the rig agrees with the force law in steady state; its step
 // does not allocate; the command line writes what it promises.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -239,6 +240,104 @@ TEST(RigCommand, WritesCsvSvgAndSummaryAndExitsZero) {
   EXPECT_EQ(Rig({"--dt", "zero"}), 2);
   EXPECT_EQ(Rig({"--list"}), 0);
   std::filesystem::remove_all(dir);
+}
+
+// Every shipped tyre, every law: the whole matrix with the checks that apply to the law.
+std::vector<std::string> ShippedTyres() {
+  std::vector<std::string> stems;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(RTIRE_SOURCE_DIR) + "/data/tyres"))
+    if (e.path().extension() == ".tir") stems.push_back(e.path().stem().string());
+  std::sort(stems.begin(), stems.end());
+  return stems;
+}
+
+const rig::CheckResult* FindCheck(const rig::ScenarioResult& r, rig::CheckKind k) {
+  for (const rig::CheckResult& c : r.checks)
+    if (c.kind == k) return &c;
+  return nullptr;
+}
+
+TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
+  // GIVEN every data/tyres/*.tir, as the built-in tyre of the same name
+  const std::vector<std::string> stems = ShippedTyres();
+  ASSERT_GE(stems.size(), 8u);
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string dir = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_rig_laws";
+  for (const std::string& stem : stems) {
+    // WHEN `rtire rig` runs the whole matrix on it THEN every applicable check passes (exit 0;
+    // the always-applicable "finite" check in every scenario means no NaN anywhere)
+    std::filesystem::remove_all(dir);
+    EXPECT_EQ(Rig({"--tir", "builtin:" + stem, "--out", dir}), 0) << stem;
+    // AND the summary reports the checks that do not apply as n/a, never as passes
+    std::FILE* f = std::fopen((dir + "/summary.md").c_str(), "rb");
+    ASSERT_NE(f, nullptr) << stem;
+    std::string md;
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) md.append(buf, n);
+    std::fclose(f);
+    EXPECT_EQ(md.find("FAIL"), std::string::npos) << stem;
+    const bool has_na = md.find(": n/a (") != std::string::npos;
+    const bool harty = stem.rfind("harty", 0) == 0;
+    EXPECT_EQ(has_na, !harty) << stem << ": Harty has every property the checks test";
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RigLaws, ApplicableChecksPassAndTheOthersAreNotApplicable) {
+  // GIVEN each shipped tyre's law and its traits
+  for (const std::string& stem : ShippedTyres()) {
+    const rig::TyreSetup tyre = LoadSetup({(stem + ".tir").c_str(), ContactShape::kDisc});
+    const rig::LawTraits law = rig::TraitsOf(tyre.model);
+    // WHEN the slip-angle sweep runs THEN the side force opposes the slip and reverse mirrors
+    // strictly (M_z included: no camber here), for every law
+    const rig::ScenarioResult slip = rig::RunScenario(tyre, Find("slip_sweep"), {});
+    for (const rig::CheckKind k : {rig::CheckKind::kSideForceOpposesSlip, rig::CheckKind::kMirror}) {
+      const rig::CheckResult* c = FindCheck(slip, k);
+      ASSERT_NE(c, nullptr);
+      EXPECT_TRUE(c->applicable && c->pass) << stem << ": " << rig::CheckName(k) << ": " << c->detail;
+    }
+    // AND the camber sweep's camber-force check passes where the law has a camber force and is
+    // n/a with its reason (not a pass) where it has none (Fiala)
+    const rig::ScenarioResult cam = rig::RunScenario(tyre, Find("camber_sweep"), {});
+    const rig::CheckResult* cf = FindCheck(cam, rig::CheckKind::kCamberForceSign);
+    ASSERT_NE(cf, nullptr);
+    EXPECT_EQ(cf->applicable, law.camber_force) << stem;
+    EXPECT_EQ(cf->pass, law.camber_force) << stem << ": " << cf->detail;
+    if (!law.camber_force) {
+      EXPECT_NE(cf->detail.find("n/a (Fiala"), std::string::npos) << cf->detail;
+    }
+    // AND the truncation check applies exactly to the laws with a friction bound
+    const rig::ScenarioResult ds = rig::RunScenario(tyre, Find("drive_slip"), {});
+    const rig::CheckResult* el = FindCheck(ds, rig::CheckKind::kEllipse);
+    ASSERT_NE(el, nullptr);
+    EXPECT_EQ(el->applicable, law.bound != rig::FrictionBound::kNone) << stem;
+    EXPECT_EQ(el->pass, el->applicable) << stem << ": " << el->detail;
+    EXPECT_TRUE(ds.pass) << stem;
+  }
+}
+
+TEST(RigLaws, TraitsTable) {
+  // GIVEN the laws WHEN their traits are asked THEN they say what docs/models.md says
+  Model m;
+  m.kind = ModelKind::kFiala;
+  EXPECT_FALSE(rig::TraitsOf(m).camber_force);
+  EXPECT_EQ(rig::TraitsOf(m).bound, rig::FrictionBound::kPerAxis);
+  m.kind = ModelKind::kLinear;
+  EXPECT_EQ(rig::TraitsOf(m).bound, rig::FrictionBound::kNone);
+  EXPECT_TRUE(rig::TraitsOf(m).camber_force);
+  m.kind = ModelKind::kHarty;
+  EXPECT_TRUE(rig::TraitsOf(m).contact_mx_zero_without_camber);
+  EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, -1);
+  m.kind = ModelKind::kMagicFormula;
+  EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, 1);
+  EXPECT_TRUE(rig::TraitsOf(m).lateral_mirrors);  // symmetric coefficients (all zero)
+  m.mf.QEZ4 = 0.2;
+  EXPECT_FALSE(rig::TraitsOf(m).lateral_mirrors);
+  for (const ModelKind k : {ModelKind::kHsri, ModelKind::kFoundation, ModelKind::kBrush}) {
+    m.kind = k;
+    EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, -1) << ModelName(k);
+    EXPECT_EQ(rig::TraitsOf(m).bound, rig::FrictionBound::kEllipse) << ModelName(k);
+  }
 }
 
 }  // namespace

@@ -182,25 +182,36 @@ Verdict LateralFollowsCamber(const RunResult& r) {
           Fmt2("steady F_y = %.1f N at gamma %.1f deg", fy, g / kDeg)};
 }
 
-Verdict Ellipse(const RunResult& r) {
+// The combined-slip bound in the law's own form (law_traits.h). Truncation "reached": the law
+// flagged Health::kSaturated, or, for a law that only approaches its bound asymptotically and
+// does not flag, the combined force came within 10 % of it.
+Verdict Ellipse(const RunResult& r, const LawTraits& law) {
   Real worst = 0;
   int saturated = 0;
   for (const Sample& s : r.samples) {
     if (!(s.Fz_N > 0) || !(s.mu_x > 0)) continue;
-    const Real ax = s.mu_x * s.Fz_N, ay = std::max(s.mu_x, s.mu_y) * s.Fz_N;
-    worst = std::max(worst, (s.Fx_N / ax) * (s.Fx_N / ax) + (s.Fy_N / ay) * (s.Fy_N / ay));
+    if (law.bound == FrictionBound::kPerAxis) {
+      const Real bx = std::abs(s.Fx_N) / (s.mu_x * s.Fz_N), by = std::abs(s.Fy_N) / (std::max(s.mu_y, s.mu_x) * s.Fz_N);
+      worst = std::max(worst, std::max(bx, by));
+    } else {
+      const Real ax = s.mu_x * s.Fz_N, ay = std::max(s.mu_x, s.mu_y) * s.Fz_N;
+      worst = std::max(worst, (s.Fx_N / ax) * (s.Fx_N / ax) + (s.Fy_N / ay) * (s.Fy_N / ay));
+    }
     if ((s.health & Health::kSaturated) != 0u) ++saturated;
   }
-  return {worst <= Real(1) + Real(1e-9) && saturated > 0,
-          Fmt2("max (F_x/muF_z)^2 + (F_y/mu_yF_z)^2 = %.6f; %g samples truncated", worst, saturated)};
+  const bool reached = law.flags_saturation ? saturated > 0 : worst >= Real(0.81);  // 0.9^2
+  const char* form = law.bound == FrictionBound::kPerAxis
+                         ? "max(|F_x|/muF_z, |F_y|/mu_yF_z) = %.6f; %g samples truncated"
+                         : "max (F_x/muF_z)^2 + (F_y/mu_yF_z)^2 = %.6f; %g samples truncated";
+  std::string d = Fmt2(form, worst, saturated);
+  if (!law.flags_saturation) d += " (the law does not flag; bound approached: >= 0.81 needed)";
+  return {worst <= Real(1) + Real(1e-9) && reached, d};
 }
 
 // Mirror map for the antiphase reverse: F_x, F_y, M_x, M_y, omega change sign; F_z, z do not.
-// M_z: Harty keeps its trail and lead fixed in the wheel's own frame (Q33), so its M_z changes
-// sign too (a physical trail would follow the running direction and keep M_z).
-Real MzMirrorSign(const Model& m) { return m.kind == ModelKind::kHarty ? Real(-1) : Real(1); }
-
-Verdict Mirror(const RunResult& f, const RunResult& r, const Model& model) {
+// M_z's sign is the law's (law_traits.h): Harty and the simple laws keep their trail in the
+// wheel's frame (M_z changes sign), the MF's trail follows the running direction (M_z kept).
+Verdict Mirror(const RunResult& f, const RunResult& r, const LawTraits& law) {
   if (f.samples.size() != r.samples.size()) return {false, "forward and reverse runs differ in length"};
   struct Ch {
     const char* name;
@@ -209,12 +220,16 @@ Verdict Mirror(const RunResult& f, const RunResult& r, const Model& model) {
   };
   const Ch ch[] = {{"F_x", -1, &Sample::Fx_N},   {"F_y", -1, &Sample::Fy_N},
                    {"F_z", 1, &Sample::Fz_N},    {"M_x", -1, &Sample::Mx_Nm},
-                   {"M_y", -1, &Sample::My_Nm},  {"M_z", MzMirrorSign(model), &Sample::Mz_Nm},
+                   {"M_y", -1, &Sample::My_Nm},  {"M_z", law.mz_mirror_sign, &Sample::Mz_Nm},
                    {"omega", -1, &Sample::omega_radps}, {"z", 1, &Sample::z_m}};
+  // A law whose F_y (and so M_x, M_z) is asymmetric in the slip angle's sign: those three are not
+  // compared (the detail says so); every other channel stays strict.
+  const bool skip_lat = !law.lateral_mirrors;
   bool ok = true;
   std::string worst_name = "-";
   Real worst_rel = 0;
   for (const Ch& c : ch) {
+    if (skip_lat && (c.field == &Sample::Fy_N || c.field == &Sample::Mx_Nm || c.field == &Sample::Mz_Nm)) continue;
     Real peak = 0, dev = 0;
     for (std::size_t i = 0; i < f.samples.size(); ++i) {
       const Real a = f.samples[i].*c.field, b = r.samples[i].*c.field;
@@ -232,7 +247,9 @@ Verdict Mirror(const RunResult& f, const RunResult& r, const Model& model) {
       worst_name = c.name;
     }
   }
-  return {ok, "largest mirror deviation " + Fmt("%.2e", worst_rel) + " of the peak (" + worst_name + ")"};
+  std::string d = "largest mirror deviation " + Fmt("%.2e", worst_rel) + " of the peak (" + worst_name + ")";
+  if (skip_lat) d += std::string("; F_y, M_x, M_z n/a (") + law.no_lateral_mirror_why + ")";
+  return {ok, d};
 }
 
 Verdict SteadyConverged(const RunResult& r) {
@@ -424,6 +441,10 @@ const char* CheckName(CheckKind k) noexcept {
   return "?";
 }
 
+const char* VerdictName(const CheckResult& c) noexcept {
+  return !c.applicable ? "n/a" : c.pass ? "pass" : "FAIL";
+}
+
 const std::vector<ScenarioDef>& Scenarios() {
   static const std::vector<ScenarioDef> v = BuildScenarios();
   return v;
@@ -456,9 +477,15 @@ ScenarioResult RunScenario(const TyreSetup& tyre, const ScenarioDef& def, const 
   res.fwd = Run(tyre, f, opt.dt, dur);
   res.rev = Run(tyre, ReverseOf(f), opt.dt, dur);
   res.pass = true;
+  const LawTraits law = TraitsOf(tyre.model);
   for (const CheckKind k : def.checks) {
     CheckResult c;
     c.kind = k;
+    auto not_applicable = [&](const char* why) {
+      c.applicable = false;
+      c.pass = false;
+      c.detail = std::string("n/a (") + why + ")";
+    };
     Verdict vf, vr;
     auto both = [&](Verdict (*fn)(const RunResult&)) {
       vf = fn(res.fwd);
@@ -485,21 +512,35 @@ ScenarioResult RunScenario(const TyreSetup& tyre, const ScenarioDef& def, const 
       case CheckKind::kSteadyRolling: both(SteadyRolling); break;
       case CheckKind::kSideForceOpposesSlip: both(SideForceOpposesSlip); break;
       case CheckKind::kOverturningMoment: {
-        const bool harty = tyre.model.kind == ModelKind::kHarty;
-        vf = OverturningMoment(res.fwd, harty);
-        vr = OverturningMoment(res.rev, harty);
+        vf = OverturningMoment(res.fwd, law.contact_mx_zero_without_camber);
+        vr = OverturningMoment(res.rev, law.contact_mx_zero_without_camber);
         c.pass = vf.pass && vr.pass;
         c.detail = "fwd: " + vf.detail + "; rev: " + vr.detail;
         break;
       }
-      case CheckKind::kCamberForceSign: both(CamberForceSign); break;
+      case CheckKind::kCamberForceSign:
+        if (!law.camber_force) not_applicable(law.no_camber_why);
+        else both(CamberForceSign);
+        break;
       case CheckKind::kDriveForce: both([](const RunResult& r) { return LongForce(r, true); }); break;
       case CheckKind::kBrakeForce: both([](const RunResult& r) { return LongForce(r, false); }); break;
-      case CheckKind::kLateralFollowsCamber: both(LateralFollowsCamber); break;
-      case CheckKind::kEllipse: both(Ellipse); break;
+      case CheckKind::kLateralFollowsCamber:
+        if (!law.camber_force) not_applicable(law.no_camber_why);
+        else both(LateralFollowsCamber);
+        break;
+      case CheckKind::kEllipse:
+        if (law.bound == FrictionBound::kNone) {
+          not_applicable(law.no_bound_why);
+        } else {
+          vf = Ellipse(res.fwd, law);
+          vr = Ellipse(res.rev, law);
+          c.pass = vf.pass && vr.pass;
+          c.detail = "fwd: " + vf.detail + "; rev: " + vr.detail;
+        }
+        break;
       case CheckKind::kSteadyConverged: both(SteadyConverged); break;
       case CheckKind::kMirror: {
-        const Verdict v = Mirror(res.fwd, res.rev, tyre.model);
+        const Verdict v = Mirror(res.fwd, res.rev, law);
         c.pass = v.pass;
         c.detail = v.detail;
         break;
@@ -545,7 +586,7 @@ ScenarioResult RunScenario(const TyreSetup& tyre, const ScenarioDef& def, const 
         break;
       }
     }
-    if (!c.pass) res.pass = false;
+    if (c.applicable && !c.pass) res.pass = false;
     res.checks.push_back(std::move(c));
   }
   return res;

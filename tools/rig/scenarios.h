@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "rig/law_traits.h"
 #include "rig/rig.h"
 
 namespace rtire::rig {
@@ -56,15 +57,19 @@ RigSetup ReverseOf(const RigSetup& fwd);
 
 struct CheckResult {
   CheckKind kind{};
-  bool pass = false;
-  std::string detail;   ///< numbers behind the verdict
+  bool applicable = true;  ///< false: the law lacks the property (law_traits.h); pass stays false
+  bool pass = false;       ///< meaningful only when applicable
+  std::string detail;      ///< numbers behind the verdict, or "n/a (reason)"
 };
+
+/// "pass", "FAIL" or "n/a" for a check.
+const char* VerdictName(const CheckResult& c) noexcept;
 
 struct ScenarioResult {
   const ScenarioDef* def = nullptr;
   RunResult fwd, rev;
   std::vector<CheckResult> checks;
-  bool pass = false;
+  bool pass = false;  ///< every applicable check passed
 };
 
 struct RunOptions {

@@ -195,6 +195,30 @@ std::string KeyNumbers(const RunResult& r) {
   return b;
 }
 
+// "n/m" over the applicable checks, with ", k n/a" when some do not apply to the law.
+struct Tally {
+  int passed = 0, applicable = 0, na = 0;
+};
+Tally Count(const std::vector<rig::CheckResult>& checks) {
+  Tally t;
+  for (const rig::CheckResult& c : checks) {
+    if (!c.applicable) {
+      ++t.na;
+      continue;
+    }
+    ++t.applicable;
+    t.passed += c.pass ? 1 : 0;
+  }
+  return t;
+}
+std::string NaSuffix(const Tally& t) { return t.na > 0 ? ", " + std::to_string(t.na) + " n/a" : std::string(); }
+
+// One check as a line: "pass NAME: detail", "**FAIL** NAME: detail" or "NAME: n/a (reason)".
+std::string CheckLine(const rig::CheckResult& c, bool markdown) {
+  if (!c.applicable) return std::string(rig::CheckName(c.kind)) + ": " + c.detail;
+  return std::string(c.pass ? "pass" : (markdown ? "**FAIL**" : "FAIL")) + " " + rig::CheckName(c.kind) + ": " + c.detail;
+}
+
 std::string Summary(const std::vector<ScenarioResult>& results, const std::vector<rig::CheckResult>& cross,
                     const std::string& tyre, const Options& o, bool all_pass) {
   std::string m;
@@ -203,12 +227,22 @@ std::string Summary(const std::vector<ScenarioResult>& results, const std::vecto
        " s. Every scenario runs forward (V > 0) and reverse (V < 0, the antiphase mirror: same rig yaw, "
        "camber negated). Scenarios and checks are explained in docs/rig.md.\n\n";
   m += std::string("**Result: ") + (all_pass ? "every check passed" : "A CHECK FAILED") + ".**\n\n";
+  Tally all;
+  for (const ScenarioResult& r : results) {
+    const Tally t = Count(r.checks);
+    all.passed += t.passed;
+    all.applicable += t.applicable;
+    all.na += t.na;
+  }
+  if (all.na > 0)
+    m += "Checks: " + std::to_string(all.passed) + " of " + std::to_string(all.applicable) +
+         " applicable passed; " + std::to_string(all.na) +
+         " n/a (the law lacks the property, see docs/rig.md \"Which checks apply to which law\").\n\n";
   m += "| scenario | group | forward | reverse | checks | plot |\n|---|---|---|---|---|---|\n";
   for (const ScenarioResult& r : results) {
-    int n = 0;
-    for (const rig::CheckResult& c : r.checks) n += c.pass ? 1 : 0;
+    const Tally t = Count(r.checks);
     m += "| " + r.def->name + " | " + r.def->group + " | " + Status(r.fwd) + " | " + Status(r.rev) + " | " +
-         std::to_string(n) + "/" + std::to_string(r.checks.size()) + (r.pass ? " pass" : " **FAIL**") +
+         std::to_string(t.passed) + "/" + std::to_string(t.applicable) + (r.pass ? " pass" : " **FAIL**") + NaSuffix(t) +
          " | [svg](" + r.def->name + ".svg) |\n";
   }
   m += "\n";
@@ -217,8 +251,7 @@ std::string Summary(const std::vector<ScenarioResult>& results, const std::vecto
     m += r.def->title + ". Seed: " + r.def->seed + ".\n\n";
     m += "Forward: " + Status(r.fwd) + "; " + KeyNumbers(r.fwd) + ".  \nReverse: " + Status(r.rev) + "; " +
          KeyNumbers(r.rev) + ".\n\n";
-    for (const rig::CheckResult& c : r.checks)
-      m += std::string("- ") + (c.pass ? "pass" : "**FAIL**") + " " + rig::CheckName(c.kind) + ": " + c.detail + "\n";
+    for (const rig::CheckResult& c : r.checks) m += "- " + CheckLine(c, true) + "\n";
     m += "\n![" + r.def->name + "](" + r.def->name + ".svg)\n\n";
   }
   if (!cross.empty()) {
@@ -301,13 +334,12 @@ int RunRig(int argc, char** argv) {
     io_ok = WriteFile(base + "_forward.csv", rig::ToCsv(r.fwd)) && io_ok;
     io_ok = WriteFile(base + "_reverse.csv", rig::ToCsv(r.rev)) && io_ok;
     io_ok = WriteFile(base + ".svg", Plot(r, o.tir, o.speed)) && io_ok;
-    int n = 0;
-    for (const rig::CheckResult& c : r.checks) n += c.pass ? 1 : 0;
-    std::printf("[%2zu/%zu] %-22s fwd %-16s rev %-16s %d/%zu checks %s  (%.2f s)\n", i + 1, run.size(),
-                run[i]->name.c_str(), Status(r.fwd).c_str(), Status(r.rev).c_str(), n, r.checks.size(),
-                r.pass ? "pass" : "FAIL", wall);
+    const Tally t = Count(r.checks);
+    std::printf("[%2zu/%zu] %-22s fwd %-16s rev %-16s %d/%d checks %s%s  (%.2f s)\n", i + 1, run.size(),
+                run[i]->name.c_str(), Status(r.fwd).c_str(), Status(r.rev).c_str(), t.passed, t.applicable,
+                r.pass ? "pass" : "FAIL", NaSuffix(t).c_str(), wall);
     for (const rig::CheckResult& c : r.checks)
-      if (!c.pass) std::printf("        FAIL %s: %s\n", rig::CheckName(c.kind), c.detail.c_str());
+      if (!c.applicable || !c.pass) std::printf("        %s\n", CheckLine(c, false).c_str());
     std::fflush(stdout);
     all_pass = all_pass && r.pass;
     results.push_back(std::move(r));
@@ -317,8 +349,8 @@ int RunRig(int argc, char** argv) {
 
   std::printf("\n%-22s %-22s %-16s %-16s %s\n", "scenario", "group", "forward", "reverse", "result");
   for (const ScenarioResult& r : results)
-    std::printf("%-22s %-22s %-16s %-16s %s\n", r.def->name.c_str(), r.def->group.c_str(),
-                Status(r.fwd).c_str(), Status(r.rev).c_str(), r.pass ? "pass" : "FAIL");
+    std::printf("%-22s %-22s %-16s %-16s %s%s\n", r.def->name.c_str(), r.def->group.c_str(),
+                Status(r.fwd).c_str(), Status(r.rev).c_str(), r.pass ? "pass" : "FAIL", NaSuffix(Count(r.checks)).c_str());
   for (const rig::CheckResult& c : cross) std::printf("%s %s\n", c.pass ? "pass" : "FAIL", c.detail.c_str());
   io_ok = WriteFile(o.out + "/summary.md", Summary(results, cross, o.tir, o, all_pass)) && io_ok;
   if (!io_ok) {
