@@ -251,13 +251,12 @@ std::vector<std::string> ShippedTyres() {
   return stems;
 }
 
-// Open defects, reported to the lead (not the rig's to fix, and not hidden as n/a): the HSRI and
-// brush laws do not give the mirrored reverse. Brush: F_x differs by 9-12 % of its peak between
-// forward and reverse braking/driving (sigma_x = kappa/(1 + kappa) is formed with the ISO slip,
-// whose sign flips between driving and braking only in the running direction), M_z by up to 2x.
-// HSRI: M_z differs by up to 2x its peak in combined slip. These checks are asserted to FAIL so
+// Open defect, reported to the lead (not the rig's to fix, and not hidden as n/a): the brush law
+// does not give the mirrored reverse. F_x differs by 9-12 % of its peak between forward and
+// reverse braking/driving: sigma_x = kappa/(1 + kappa) is formed with the ISO slip, so a locked
+// wheel has 1 + kappa = 0 forward but 2 in reverse. Its mirror checks are asserted to FAIL so
 // that a fix shows up here and the list is shortened.
-bool KnownMirrorDefect(const std::string& stem) { return stem == "hsri_car" || stem == "brush_car"; }
+bool KnownMirrorDefect(const std::string& stem) { return stem == "brush_car"; }
 
 const rig::CheckResult* FindCheck(const rig::ScenarioResult& r, rig::CheckKind k) {
   for (const rig::CheckResult& c : r.checks)
@@ -351,6 +350,8 @@ TEST(RigLaws, TraitsTable) {
   EXPECT_TRUE(rig::TraitsOf(m).lateral_mirrors);  // symmetric coefficients (all zero)
   m.mf.QEZ4 = 0.2;
   EXPECT_FALSE(rig::TraitsOf(m).lateral_mirrors);
+  m.kind = ModelKind::kHsri;
+  EXPECT_FALSE(rig::TraitsOf(m).mz_mirrors);  // -F_x y_c keeps its sign, the trail term does not
   for (const ModelKind k : {ModelKind::kHsri, ModelKind::kFoundation, ModelKind::kBrush}) {
     m.kind = k;
     EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, -1) << ModelName(k);

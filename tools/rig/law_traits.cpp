@@ -52,6 +52,13 @@ LawTraits TraitsOf(const Model& m) noexcept {
       t.flags_saturation = false;  // approaches mu F_z asymptotically (docs/models.md section 2)
       t.mz_mirror_sign = -1;
       t.mz_why = kSimpleMzWhy;
+      // models.md section 2: M_z = -F_y n_y - F_x y_c + C_Mgamma gamma. The trail and camber terms
+      // are odd in (alpha, gamma) (they change sign in the antiphase reverse); -F_x y_c is a product
+      // of two odd factors and keeps its sign: no single mirror sign exists once F_x != 0.
+      t.mz_mirrors = false;
+      t.no_mz_mirror_why =
+          "HSRI's M_z = -F_y n_y - F_x y_c: the trail term changes sign in reverse, the F_x y_c term "
+          "does not (docs/models.md section 2)";
       break;
     case ModelKind::kFiala:
       t.camber_force = false;

@@ -29,6 +29,8 @@ struct LawTraits {
   Real mz_mirror_sign = 1;         ///< reverse M_z = sign * forward M_z; -1: the law keeps its
                                    ///< trail in the wheel's frame, +1: the trail follows the motion
   const char* mz_why = "";         ///< why M_z mirrors with that sign
+  bool mz_mirrors = true;          ///< M_z mirrors with one sign (false: not compared)
+  const char* no_mz_mirror_why = "";
   bool lateral_mirrors = true;     ///< F_y, M_x, M_z mirror (false: the parameters are asymmetric
                                    ///< in the sign of the slip angle, so they are not compared)
   const char* no_lateral_mirror_why = "";

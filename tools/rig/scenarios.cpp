@@ -230,6 +230,7 @@ Verdict Mirror(const RunResult& f, const RunResult& r, const LawTraits& law) {
   Real worst_rel = 0;
   for (const Ch& c : ch) {
     if (skip_lat && (c.field == &Sample::Fy_N || c.field == &Sample::Mx_Nm || c.field == &Sample::Mz_Nm)) continue;
+    if (!law.mz_mirrors && c.field == &Sample::Mz_Nm) continue;
     Real peak = 0, dev = 0;
     for (std::size_t i = 0; i < f.samples.size(); ++i) {
       const Real a = f.samples[i].*c.field, b = r.samples[i].*c.field;
@@ -249,6 +250,7 @@ Verdict Mirror(const RunResult& f, const RunResult& r, const LawTraits& law) {
   }
   std::string d = "largest mirror deviation " + Fmt("%.2e", worst_rel) + " of the peak (" + worst_name + ")";
   if (skip_lat) d += std::string("; F_y, M_x, M_z n/a (") + law.no_lateral_mirror_why + ")";
+  if (!law.mz_mirrors) d += std::string("; M_z n/a (") + law.no_mz_mirror_why + ")";
   return {ok, d};
 }
 
