@@ -253,8 +253,9 @@ std::vector<std::string> ShippedTyres() {
 
 // Open defect, reported to the lead (not the rig's to fix, and not hidden as n/a): the brush law
 // does not give the mirrored reverse. F_x differs by 9-12 % of its peak between forward and
-// reverse braking/driving: sigma_x = kappa/(1 + kappa) is formed with the ISO slip, so a locked
-// wheel has 1 + kappa = 0 forward but 2 in reverse. Its mirror checks are asserted to FAIL so
+// reverse braking/driving: sigma_x = kappa/(1 + kappa) (asymmetric by the brush's physics) is fed
+// the ISO slip, not the running-direction one, so a locked wheel has 1 + kappa = 0 forward but 2
+// in reverse (docs/rig.md). Its mirror checks are asserted to FAIL so
 // that a fix shows up here and the list is shortened.
 bool KnownMirrorDefect(const std::string& stem) { return stem == "brush_car"; }
 
