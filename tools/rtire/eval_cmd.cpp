@@ -125,20 +125,8 @@ int RunEval(int argc, char** argv) {
     std::cerr << err << "\n";
     return 2;
   }
-  ModelKind kind = ModelKind::kNone;
-  if (!o.model.empty()) {
-    kind = ModelFromName(o.model);
-    if (kind == ModelKind::kNone) {
-      std::cerr << "rtire eval: unknown model '" << o.model << "'\n";
-      return 2;
-    }
-  }
   LoadedTyre tyre;
-  if (!LoadTyre(o.tir, kind, tyre, err)) {
-    std::cerr << err << "\n";
-    return 2;
-  }
-  std::cerr << FormatWarnings(tyre);
+  if (!LoadCommandTyre("rtire eval", o.tir, o.model, tyre)) return 2;
   if (!o.use_mode.empty()) {
     const int mode = std::atoi(o.use_mode.c_str());
     if (tyre.model.kind != ModelKind::kMagicFormula ||

@@ -291,20 +291,8 @@ int RunRig(int argc, char** argv) {
     std::cerr << "rtire rig: unknown scenario '" << o.scenario << "' (see rtire rig --list)\n";
     return 2;
   }
-  ModelKind kind = ModelKind::kNone;
-  if (!o.model.empty()) {
-    kind = ModelFromName(o.model);
-    if (kind == ModelKind::kNone) {
-      std::cerr << "rtire rig: unknown model '" << o.model << "'\n";
-      return 2;
-    }
-  }
   LoadedTyre tyre;
-  if (!LoadTyre(o.tir, kind, tyre, err)) {
-    std::cerr << err << "\n";
-    return 2;
-  }
-  std::cerr << FormatWarnings(tyre);
+  if (!LoadCommandTyre("rtire rig", o.tir, o.model, tyre)) return 2;
 
   rig::TyreSetup ts;
   ts.model = tyre.model;

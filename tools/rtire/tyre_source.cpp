@@ -1,6 +1,7 @@
 #include "rtire/tyre_source.h"
 
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "rtire/builtin_tyres.h"
@@ -62,6 +63,25 @@ bool LoadTyre(const std::string& spec, ModelKind kind, LoadedTyre& out, std::str
             ToString(le.status) + "]";
     return false;
   }
+  return true;
+}
+
+bool LoadCommandTyre(const char* command, const std::string& spec, const std::string& model_name,
+                     LoadedTyre& out) {
+  ModelKind kind = ModelKind::kNone;
+  if (!model_name.empty()) {
+    kind = ModelFromName(model_name);
+    if (kind == ModelKind::kNone) {
+      std::cerr << command << ": unknown model '" << model_name << "'\n";
+      return false;
+    }
+  }
+  std::string err;
+  if (!LoadTyre(spec, kind, out, err)) {
+    std::cerr << err << "\n";
+    return false;
+  }
+  std::cerr << FormatWarnings(out);
   return true;
 }
 

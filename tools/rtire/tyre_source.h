@@ -21,6 +21,12 @@ struct LoadedTyre {
 /// one-line "FILE:LINE:COL: error: ..." message.
 bool LoadTyre(const std::string& spec, ModelKind kind, LoadedTyre& out, std::string& error);
 
+/// What `rtire eval` and `rtire rig` do with --tir/--model: resolve the model name ("" = detect
+/// from the file), load the tyre, print errors (prefixed by `command`) or the file's warnings to
+/// stderr. False on any error (the caller exits with status 2).
+bool LoadCommandTyre(const char* command, const std::string& spec, const std::string& model_name,
+                     LoadedTyre& out);
+
 /// Warning lines ("FILE:LINE: warning: KEY: message") of a loaded document.
 std::string FormatWarnings(const LoadedTyre& t);
 
