@@ -1,6 +1,7 @@
 # rtire::core: portable and pure. No heap, no exceptions, no I/O, no mutable globals, no clock.
 add_library(rtire_core
   src/status.cpp
+  src/rmath.cpp
   src/tir.cpp
   src/param_reader.cpp
   src/model.cpp

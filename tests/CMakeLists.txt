@@ -40,6 +40,8 @@ if(RTIRE_REAL STREQUAL "float")
   return()
 endif()
 
+rtire_add_test(test_rmath math/test_rmath.cpp)
+
 rtire_add_test(test_harty
   harty/test_harty_tables.cpp
   harty/test_harty_edges.cpp

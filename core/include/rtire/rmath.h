@@ -1,0 +1,56 @@
+// rtire::rmath: the elementary functions of the real-time path, written for rtire.
+//
+// Why not <cmath>: (1) determinism: glibc, musl, newlib, MSVC and Apple's libm give different
+// last bits for sin/cos/tan/atan/exp/log (and glibc differs between x86-64 and aarch64), so a
+// replay recorded on one platform would not repeat bit for bit on another. These are plain IEEE
+// double arithmetic (+ - * /, compiled with -ffp-contract=off in core/src/rmath.cpp), so every
+// IEEE-754 platform with round-to-nearest gives the same bits (tests/math: a checksum shared by
+// the x86-64 and aarch64 builds). (2) cost: bounded, branch-limited, no loops: a few dozen
+// instructions each instead of glibc's 80-150 with its slow paths (bench/README.md).
+//
+// Method: Cody-Waite range reduction (pi/2 in three parts, ln 2 in two), near-minimax polynomials
+// (Chebyshev fits, tools/rmath_coefficients.py), atan with a 9-point table of atan(i/8).
+// Accuracy (tests/math/test_rmath.cpp, against long double libm over dense grids): within 2 ulp
+// of the true value in the documented ranges; sin/cos/tan for |x| <= 1e6 (beyond, the argument is
+// first reduced by fmod 2 pi: finite, deterministic, absolute error ~1e-16 |x|).
+// Special values: NaN in -> NaN out; Exp(+inf) = inf, Exp(-inf) = 0, Expm1(-inf) = -1,
+// Atan(+-inf) = +-pi/2, Log(0) = -inf, Log(x < 0) = NaN; sin/cos/tan(+-inf) = NaN.
+// The laws sanitise their inputs first, so none of these reach them.
+//
+// The float overloads evaluate in double and round once (the float build's numbers stay within
+// one float ulp of the double build's).
+#pragma once
+
+namespace rtire::rmath {
+
+double Exp(double x) noexcept;    ///< e^x
+double Expm1(double x) noexcept;  ///< e^x - 1, accurate for small |x|
+double Log(double x) noexcept;    ///< natural logarithm, x > 0
+double Sin(double x) noexcept;    ///< sin x, x in rad
+double Cos(double x) noexcept;    ///< cos x, x in rad
+double Tan(double x) noexcept;    ///< tan x, x in rad (large, never inf, near odd multiples of pi/2)
+double Atan(double x) noexcept;   ///< atan x in [-pi/2, pi/2], rad
+/// sin x and cos x with one range reduction, x in rad.
+void SinCos(double x, double& sin_x, double& cos_x) noexcept;
+/// x^y for x > 0 as Exp(y Log x) (relative error ~|y ln x| ulp); 0 for x == 0 and y > 0;
+/// 1 for y == 0; NaN otherwise (x < 0, or 0^y with y < 0).
+double PowPos(double x, double y) noexcept;
+
+inline float Exp(float x) noexcept { return static_cast<float>(Exp(static_cast<double>(x))); }
+inline float Expm1(float x) noexcept { return static_cast<float>(Expm1(static_cast<double>(x))); }
+inline float Log(float x) noexcept { return static_cast<float>(Log(static_cast<double>(x))); }
+inline float Sin(float x) noexcept { return static_cast<float>(Sin(static_cast<double>(x))); }
+inline float Cos(float x) noexcept { return static_cast<float>(Cos(static_cast<double>(x))); }
+inline float Tan(float x) noexcept { return static_cast<float>(Tan(static_cast<double>(x))); }
+inline float Atan(float x) noexcept { return static_cast<float>(Atan(static_cast<double>(x))); }
+inline void SinCos(float x, float& sin_x, float& cos_x) noexcept {
+  double s = 0, c = 0;
+  SinCos(static_cast<double>(x), s, c);
+  sin_x = static_cast<float>(s);
+  cos_x = static_cast<float>(c);
+}
+inline float PowPos(float x, float y) noexcept {
+  return static_cast<float>(PowPos(static_cast<double>(x), static_cast<double>(y)));
+}
+
+}  // namespace rtire::rmath

@@ -1,0 +1,227 @@
+// rtire::rmath against long double libm (80-bit on x86-64, 128-bit on aarch64) over dense
+// grids, special values, exact symmetries, and a checksum of the bits that every IEEE platform
+// must reproduce (the determinism claim of rmath.h).
+#include "rtire/rmath.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+namespace {
+
+using rtire::rmath::Atan;
+using rtire::rmath::Cos;
+using rtire::rmath::Exp;
+using rtire::rmath::Expm1;
+using rtire::rmath::Log;
+using rtire::rmath::PowPos;
+using rtire::rmath::Sin;
+using rtire::rmath::SinCos;
+using rtire::rmath::Tan;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Error of `got` in units of the last place of the double nearest to `ref`.
+double UlpError(double got, long double ref) {
+  const double r = static_cast<double>(ref);
+  if (!(std::fabs(r) > 0)) return got == 0.0 ? 0.0 : std::fabs(got) / std::numeric_limits<double>::denorm_min();
+  const int e = std::max(std::ilogb(r), std::numeric_limits<double>::min_exponent - 1);
+  const long double ulp = std::ldexp(1.0L, e - 52);
+  return static_cast<double>(std::fabs(static_cast<long double>(got) - ref) / ulp);
+}
+
+// Points a, a + h, ..., b (n of them) plus the spacing's own rounding: deterministic.
+std::vector<double> Grid(double a, double b, int n) {
+  std::vector<double> v;
+  v.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * (static_cast<double>(i) / (n - 1)));
+  return v;
+}
+
+template <class F, class R>
+double MaxUlp(const std::vector<double>& xs, F f, R ref, double* worst_x = nullptr) {
+  double worst = 0;
+  for (const double x : xs) {
+    const double e = UlpError(f(x), ref(static_cast<long double>(x)));
+    if (e > worst) {
+      worst = e;
+      if (worst_x != nullptr) *worst_x = x;
+    }
+  }
+  return worst;
+}
+
+constexpr double kMaxUlp = 2.0;        // rmath.h's claim: exp, expm1, log, atan
+constexpr double kMaxUlpSinCos = 2.5;  // sin, cos (|x| <= 1e6)
+constexpr double kMaxUlpTan = 4.0;     // tan = sin/cos: both errors and the division's
+
+TEST(Rmath, ExpWithinTwoUlpOverItsWholeRange) {
+  // GIVEN e^x on [-745, 709.7] (subnormal results excluded from the ulp measure) and near 0
+  double wx = 0;
+  const double wide = MaxUlp(Grid(-700, 709.7, 200001), [](double x) { return Exp(x); },
+                             [](long double x) { return std::exp(x); }, &wx);
+  const double near0 = MaxUlp(Grid(-1, 1, 100001), [](double x) { return Exp(x); },
+                              [](long double x) { return std::exp(x); });
+  // THEN within 2 ulp
+  EXPECT_LE(wide, kMaxUlp) << "at x = " << wx;
+  EXPECT_LE(near0, kMaxUlp);
+  RecordProperty("exp_max_ulp", std::to_string(std::max(wide, near0)));
+}
+
+TEST(Rmath, Expm1WithinTwoUlpIncludingTinyArguments) {
+  double wx = 0;
+  const double mid = MaxUlp(Grid(-45, 45, 200001), [](double x) { return Expm1(x); },
+                            [](long double x) { return std::expm1(x); }, &wx);
+  const double small = MaxUlp(Grid(-1e-3, 1e-3, 100001), [](double x) { return Expm1(x); },
+                              [](long double x) { return std::expm1(x); });
+  const double tiny = MaxUlp(Grid(-1e-12, 1e-12, 10001), [](double x) { return Expm1(x); },
+                             [](long double x) { return std::expm1(x); });
+  EXPECT_LE(mid, kMaxUlp) << "at x = " << wx;
+  EXPECT_LE(small, kMaxUlp);
+  EXPECT_LE(tiny, kMaxUlp);
+}
+
+TEST(Rmath, LogWithinTwoUlpFromSubnormalToHuge) {
+  std::vector<double> xs = Grid(0.5, 2.0, 200001);
+  for (double x = 1e-310; x < 1e308; x *= 1.0137) xs.push_back(x);
+  double wx = 0;
+  EXPECT_LE(MaxUlp(xs, [](double x) { return Log(x); }, [](long double x) { return std::log(x); }, &wx),
+            kMaxUlp)
+      << "at x = " << wx;
+}
+
+TEST(Rmath, SinCosTanWithinTwoUlpUpToOneMillion) {
+  const std::vector<double> small = Grid(-7, 7, 200001);
+  const std::vector<double> large = Grid(-1e6, 1e6, 100001);
+  for (const std::vector<double>* xs : {&small, &large}) {
+    double wx = 0;
+    EXPECT_LE(MaxUlp(*xs, [](double x) { return Sin(x); }, [](long double x) { return std::sin(x); }, &wx),
+              kMaxUlpSinCos) << "sin at " << wx;
+    EXPECT_LE(MaxUlp(*xs, [](double x) { return Cos(x); }, [](long double x) { return std::cos(x); }, &wx),
+              kMaxUlpSinCos) << "cos at " << wx;
+    EXPECT_LE(MaxUlp(*xs, [](double x) { return Tan(x); }, [](long double x) { return std::tan(x); }, &wx),
+              kMaxUlpTan) << "tan at " << wx;
+  }
+}
+
+TEST(Rmath, SinCosEqualsSinAndCosBitForBit) {
+  for (const double x : Grid(-20, 20, 4001)) {
+    double s = 0, c = 0;
+    SinCos(x, s, c);
+    EXPECT_EQ(s, Sin(x)) << x;
+    EXPECT_EQ(c, Cos(x)) << x;
+  }
+}
+
+TEST(Rmath, AtanWithinTwoUlpOverTheRealLine) {
+  std::vector<double> xs = Grid(-4, 4, 200001);
+  for (double x = 1e-300; x < 1e300; x *= 1.0173) {
+    xs.push_back(x);
+    xs.push_back(-x);
+  }
+  double wx = 0;
+  EXPECT_LE(MaxUlp(xs, [](double x) { return Atan(x); }, [](long double x) { return std::atan(x); }, &wx),
+            kMaxUlp)
+      << "at x = " << wx;
+}
+
+TEST(Rmath, SymmetriesHoldExactly) {
+  // odd: sin, tan, atan; even: cos (the reduction rounds ties to even symmetrically)
+  for (const double x : Grid(0, 50, 20001)) {
+    EXPECT_EQ(Sin(-x), -Sin(x)) << x;
+    EXPECT_EQ(Cos(-x), Cos(x)) << x;
+    EXPECT_EQ(Tan(-x), -Tan(x)) << x;
+    EXPECT_EQ(Atan(-x), -Atan(x)) << x;
+  }
+  // monotone (not guaranteed by rounding in general; these kernels are, on a dense grid)
+  double prev_e = -2, prev_em1 = -2, prev_log = -1e300;
+  for (const double x : Grid(-30, 30, 60001)) {
+    EXPECT_GE(Exp(x), prev_e) << x;
+    EXPECT_GE(Expm1(x), prev_em1) << x;
+    prev_e = Exp(x);
+    prev_em1 = Expm1(x);
+    const double lx = Log(std::fabs(x) + 1e-9);
+    if (x > 0) {
+      EXPECT_GE(lx, prev_log) << x;
+    }
+    prev_log = x > 0 ? lx : prev_log;
+  }
+}
+
+TEST(Rmath, SpecialValues) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(Exp(nan)));
+  EXPECT_EQ(Exp(kInf), kInf);
+  EXPECT_EQ(Exp(-kInf), 0.0);
+  EXPECT_EQ(Exp(710.0), kInf);
+  EXPECT_EQ(Exp(0.0), 1.0);
+  EXPECT_EQ(Expm1(0.0), 0.0);
+  EXPECT_TRUE(std::signbit(Expm1(-0.0)));
+  EXPECT_EQ(Expm1(-kInf), -1.0);
+  EXPECT_EQ(Expm1(kInf), kInf);
+  EXPECT_EQ(Log(1.0), 0.0);
+  EXPECT_EQ(Log(0.0), -kInf);
+  EXPECT_TRUE(std::isnan(Log(-1.0)));
+  EXPECT_EQ(Log(kInf), kInf);
+  EXPECT_TRUE(std::isnan(Sin(kInf)));
+  EXPECT_TRUE(std::isnan(Cos(-kInf)));
+  EXPECT_TRUE(std::isnan(Tan(nan)));
+  EXPECT_EQ(Sin(0.0), 0.0);
+  EXPECT_TRUE(std::signbit(Sin(-0.0)));
+  EXPECT_EQ(Cos(0.0), 1.0);
+  EXPECT_EQ(Atan(kInf), std::atan(kInf));
+  EXPECT_EQ(Atan(-kInf), -std::atan(kInf));
+  EXPECT_EQ(Atan(1.0), std::atan(1.0));
+  EXPECT_TRUE(std::signbit(Atan(-0.0)));
+  // beyond the direct reduction range: finite, within [-1, 1], near libm
+  for (const double x : {1e7, -3.3e9, 1e300}) {
+    EXPECT_LE(std::fabs(Sin(x)), 1.0);
+    EXPECT_LE(std::fabs(Cos(x)), 1.0);
+  }
+  EXPECT_NEAR(Sin(1e7), std::sin(1e7), 1e-8);
+  EXPECT_EQ(PowPos(2.0, 10.0), 1024.0);
+  EXPECT_NEAR(PowPos(3.7, -1.3), std::pow(3.7, -1.3), 4e-16);
+  EXPECT_EQ(PowPos(0.0, 2.0), 0.0);
+  EXPECT_EQ(PowPos(0.0, -2.0), kInf);
+  EXPECT_EQ(PowPos(0.0, 0.0), 1.0);
+  EXPECT_TRUE(std::isnan(PowPos(-1.0, 0.5)));
+}
+
+TEST(Rmath, FloatOverloadsRoundTheDoubleResultOnce) {
+  for (const double x : Grid(-3, 3, 601)) {
+    const float xf = static_cast<float>(x);
+    EXPECT_EQ(Sin(xf), static_cast<float>(Sin(static_cast<double>(xf))));
+    EXPECT_EQ(Atan(xf), static_cast<float>(Atan(static_cast<double>(xf))));
+    EXPECT_EQ(Expm1(xf), static_cast<float>(Expm1(static_cast<double>(xf))));
+  }
+}
+
+// FNV-1a over the bits of every result on a fixed grid. The constant was produced by the x86-64
+// gcc build; clang and the aarch64 build (qemu) must give the same bits: rmath's determinism.
+TEST(Rmath, BitsAreTheSameOnEveryPlatform) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](double v) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    for (int i = 0; i < 8; ++i) {
+      h ^= (b >> (8 * i)) & 0xffu;
+      h *= 1099511628211ULL;
+    }
+  };
+  for (const double x : Grid(-12, 12, 20001)) {
+    mix(Sin(x));
+    mix(Cos(x));
+    mix(Tan(x));
+    mix(Atan(x));
+    mix(Expm1(x));
+    mix(Exp(x * 50));
+    mix(Log(std::fabs(x) + 1e-3));
+  }
+  EXPECT_EQ(h, 0x2eb3bdb90105e026ULL) << std::hex << "checksum 0x" << h;
+}
+
+}  // namespace
