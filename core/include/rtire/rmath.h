@@ -10,9 +10,9 @@
 //
 // Method: Cody-Waite range reduction (pi/2 in three parts, ln 2 in two), near-minimax polynomials
 // (Chebyshev fits, tools/rmath_coefficients.py), atan with a 9-point table of atan(i/8).
-// Accuracy (tests/math/test_rmath.cpp, against long double libm over dense grids): within 2 ulp
-// of the true value in the documented ranges; sin/cos/tan for |x| <= 1e6 (beyond, the argument is
-// first reduced by fmod 2 pi: finite, deterministic, absolute error ~1e-16 |x|).
+// Accuracy (tests/math/test_rmath.cpp, against long double libm over dense grids): exp, expm1,
+// log, atan within 2 ulp; sin, cos within 2.5 ulp and tan within 4 ulp for |x| <= 1e6 (beyond,
+// the argument is first reduced by fmod 2 pi: finite, deterministic, absolute error ~1e-16 |x|).
 // Special values: NaN in -> NaN out; Exp(+inf) = inf, Exp(-inf) = 0, Expm1(-inf) = -1,
 // Atan(+-inf) = +-pi/2, Log(0) = -inf, Log(x < 0) = NaN; sin/cos/tan(+-inf) = NaN.
 // The laws sanitise their inputs first, so none of these reach them.
