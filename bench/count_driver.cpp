@@ -9,7 +9,10 @@
 // step), so the driver's own loop and the dumps are not counted. Without valgrind the client
 // requests are no-ops and the driver just runs.
 //
-// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip] [--list-modes]
+// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct]
+//        [--list-modes]
+// mf-direct: mf::Evaluate on each shipped MF tyre and, for each MF 6.1 one, its MF 6.2 variant
+// (Mf62BenchVariant, named <tyre>_as62): the loaded-radius Newton solve included.
 // Tyre-step modes: one Tire (default TireConfig, dt 1 ms) per tyre, reset at each regime, stepping
 // through the regime's points converted by ToWheelInputs / ToSlipLevelInputs (inputs.h).
 #if __has_include(<valgrind/callgrind.h>)
@@ -31,12 +34,13 @@
 namespace rtire::bench {
 namespace {
 
-enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip };
+enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect };
 
 // noinline: callgrind toggles on these functions' callees only via the patterns in the script;
 // keeping the call sites out of line keeps the driver's loop out of the counted region.
 [[gnu::noinline]] ForceOutput CallLaw(Mode mode, const Model& m, const SlipInput& in) {
   if (mode == Mode::kHartyDirect) return harty::Evaluate(m.harty, in);
+  if (mode == Mode::kMfDirect) return mf::Evaluate(m.mf, in, m.mf.options);
   return Evaluate(m, in);
 }
 
@@ -119,12 +123,14 @@ int main(int argc, char** argv) {
         mode = Mode::kTireWheel;
       } else if (std::strcmp(m, "tire-slip") == 0) {
         mode = Mode::kTireSlip;
+      } else if (std::strcmp(m, "mf-direct") == 0) {
+        mode = Mode::kMfDirect;
       } else {
         std::fprintf(stderr, "unknown mode %s\n", m);
         return 2;
       }
     } else if (std::strcmp(argv[i], "--list-modes") == 0) {
-      std::printf("law\nharty-direct\ntire-wheel\ntire-slip\n");
+      std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\n");
       return 0;
     } else {
       std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode M] [--list-modes]\n");
@@ -140,7 +146,12 @@ int main(int argc, char** argv) {
       continue;
     }
     if (mode == Mode::kHartyDirect && m.kind != rtire::ModelKind::kHarty) continue;
+    if (mode == Mode::kMfDirect && m.kind != rtire::ModelKind::kMagicFormula) continue;
     sink += Run(mode, name, m, per_call);
+    if (mode == Mode::kMfDirect && m.mf.version == rtire::mf::Version::kMf61) {
+      m.mf = Mf62BenchVariant(m.mf);
+      sink += Run(mode, name + "_as62", m, per_call);
+    }
   }
   std::printf("count_driver done (checksum %.6g)\n", sink);
   return 0;

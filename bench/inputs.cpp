@@ -248,4 +248,21 @@ std::vector<std::pair<std::string, std::string>> ShippedTyres() {
   return out;
 }
 
+mf::Params Mf62BenchVariant(const mf::Params& mf61) {
+  mf::Params p = mf61;
+  p.version = mf::Version::kMf62;
+  p.fittyp = 62;
+  p.Q_CAM1 = Real(60);
+  p.Q_CAM2 = Real(200);
+  p.Q_CAM3 = Real(0.4);
+  p.Q_FYS1 = Real(-15000);
+  p.Q_FYS2 = Real(-40000);
+  p.Q_FYS3 = Real(60000);
+  p.Q_FCY = Real(0.2);
+  p.Q_FCY2 = Real(-0.4);
+  p.Q_FCX = Real(-0.1);
+  mf::Finalize(p);
+  return p;
+}
+
 }  // namespace rtire::bench

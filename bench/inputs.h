@@ -109,4 +109,9 @@ std::string ShippedTyre(const char* file_name);
 /// cover each law that has a shipped file, so a new law is measured as soon as its file lands.
 std::vector<std::pair<std::string, std::string>> ShippedTyres();
 
+/// The MF 6.2 case of the MF benchmarks: an MF 6.1 file's parameters (data/tyres/mf61_car.tir)
+/// with 6.2 vertical coefficients added (camber, Fy and Fx terms), so that the loaded-radius
+/// Newton solve does real work. No 6.2 tyre is shipped; bench_mf and count_driver share this.
+mf::Params Mf62BenchVariant(const mf::Params& mf61);
+
 }  // namespace rtire::bench

@@ -11,7 +11,8 @@
 #   build_dir  default build/gcc (RelWithDebInfo: -O2, the shipped flags)
 #   out.csv    default <build_dir>/bench/instructions.csv; a Markdown table goes to stdout.
 # Targets (issue 5): Harty force law <= 250 instructions per call on wide_random,
-# max/min over regimes <= 2; full tyre step with Harty <= 600.
+# max/min over regimes <= 2; full tyre step with Harty <= 600. Issue 7: MF 6.1 combined slip
+# <= 2,500 (mf_direct mf61_car), MF 6.2 with its loaded radius <= 4,000 (mf_direct mf61_car_as62).
 # Regression guard (CI): RTIRE_MAX_LAW_IR=N and/or RTIRE_MAX_STEP_IR=N make the script exit 1
 # when any regime's mean for a law run (harty_direct, law_dispatch) / a step run exceeds N.
 set -euo pipefail
@@ -30,6 +31,10 @@ runs=(
   "harty_direct|harty-direct|rtire::harty::Evaluate(*"
   "law_dispatch|law|rtire::Evaluate(rtire::Model const&*"
 )
+# The Magic Formula called directly (MF 6.1 file and its MF 6.2 variant with the loaded radius).
+if "$driver" --list-modes 2>/dev/null | grep -q '^mf-direct$'; then
+  runs+=("mf_direct|mf-direct|rtire::mf::Evaluate(rtire::mf::Params const&, rtire::SlipInput const&, rtire::mf::Options const&)")
+fi
 # The tyre step (wheel level: kinematics + vertical + transient + law; slip level: from slips).
 # The out-parameter overloads are the ones that do the work (the others forward to them).
 if "$driver" --list-modes 2>/dev/null | grep -q '^tire-wheel$'; then
