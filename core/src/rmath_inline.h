@@ -1,0 +1,278 @@
+// rtire::rmath kernels, inline, for core's own translation units (laws, runtime): the same code
+// as the public rtire::rmath functions (rmath.cpp wraps these), without a call. Internal: only
+// core/src includes it, so it is always compiled with core's flags (-ffp-contract=off, no
+// fast-math), which is what makes the results identical on every IEEE platform. See rmath.h.
+#pragma once
+
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+static_assert(std::numeric_limits<double>::is_iec559, "rmath needs IEEE-754 double");
+static_assert(FLT_EVAL_METHOD == 0, "rmath needs double arithmetic without excess precision");
+
+namespace rtire::rmath::inl {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// (v + kRound) - kRound rounds v (|v| < 2^51) to the nearest integer, ties to even.
+constexpr double kRound = 0x1.8p52;
+
+// ln 2 = kLn2Hi + kLn2Lo; kLn2Hi has 32 significant bits, so k kLn2Hi is exact for |k| < 2^21.
+constexpr double kInvLn2 = 0x1.71547652b82fep+0;
+constexpr double kLn2Hi = 0x1.62e42fee00000p-1;
+constexpr double kLn2Lo = 0x1.a39ef35793c76p-33;
+constexpr double kHalfLn2 = 0x1.62e42fefa39efp-2;
+constexpr double kExpOverflow = 0x1.62e42fefa39efp+9;  // ln(DBL_MAX) = 709.78: above, e^x = inf
+constexpr double kExpUnderflow = -0x1.74910d52d3051p+9;  // -745.13: below, e^x rounds to 0
+constexpr double kExpm1MinusOne = -40;  // below, e^x - 1 rounds to -1 (e^-40 = 4e-18)
+
+// pi/2 = kPio2_1 + kPio2_2 + kPio2_3; the first two have 33 significant bits, so n kPio2_1 and
+// n kPio2_2 are exact for |n| < 2^20 (|x| <= kTrigDirectMax).
+constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+constexpr double kPio2_1 = 0x1.921fb54400000p+0;
+constexpr double kPio2_2 = 0x1.0b4611a600000p-34;
+constexpr double kPio2_3 = 0x1.3198a2e037073p-69;
+constexpr double kTrigDirectMax = 1e6;
+constexpr double kTwoPi = 0x1.921fb54442d18p+2;
+constexpr double kPio2 = 0x1.921fb54442d18p+0;
+constexpr double kPio2Lo = 0x1.1a62633145c07p-54;  // pi/2 - kPio2
+constexpr double kSqrt2 = 0x1.6a09e667f3bcdp+0;
+
+// atan(i/8), i = 0..8.
+constexpr double kAtanEighths[9] = {
+    0.0,
+    0x1.fd5ba9aac2f6ep-4,
+    0x1.f5b75f92c80ddp-3,
+    0x1.6f61941e4def1p-2,
+    0x1.dac670561bb4fp-2,
+    0x1.1e00babdefeb4p-1,
+    0x1.4978fa3269ee1p-1,
+    0x1.700a7c5784634p-1,
+    0x1.921fb54442d18p-1,
+};
+
+inline double Pow2(int k) noexcept {  // 2^k for -1022 <= k <= 1023, exact
+  const std::uint64_t bits = static_cast<std::uint64_t>(k + 1023) << 52;
+  double d = 0;
+  std::memcpy(&d, &bits, sizeof d);
+  return d;
+}
+
+// e^r - 1 = r + r^2 P(r) for |r| <= ln2/2 (fit error 1.4e-18).
+inline double Expm1Reduced(double r) noexcept {
+  double p = 0x1.1f72fc730b4ffp-29;
+  p = p * r + 0x1.af4ddd84882fep-26;
+  p = p * r + 0x1.27e4db67b4303p-22;
+  p = p * r + 0x1.71de02375656cp-19;
+  p = p * r + 0x1.a01a01a6d7808p-16;
+  p = p * r + 0x1.a01a01abe62ddp-13;
+  p = p * r + 0x1.6c16c16c162d6p-10;
+  p = p * r + 0x1.11111111100dfp-7;
+  p = p * r + 0x1.5555555555556p-5;
+  p = p * r + 0x1.5555555555557p-3;
+  p = p * r + 0x1.0000000000000p-1;
+  return r + (r * r) * p;
+}
+
+struct Ln2Reduced {
+  double r;  // x - k ln2, |r| <= ln2/2
+  int k;
+};
+
+inline Ln2Reduced ReduceLn2(double x) noexcept {  // |x| <= 746
+  const double k = (x * kInvLn2 + kRound) - kRound;
+  return {(x - k * kLn2Hi) - k * kLn2Lo, static_cast<int>(k)};
+}
+
+// sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), for |r| <= pi/4.
+inline double SinReduced(double r) noexcept {
+  if (std::fabs(r) < 0x1p-27) return r;  // sin r rounds to r (and -0 stays -0)
+  const double z = r * r;
+  double p = 0x1.5e0b19f8b1451p-33;
+  p = p * z - 0x1.ae600b02b6262p-26;
+  p = p * z + 0x1.71de37968a100p-19;
+  p = p * z - 0x1.a01a019e83aaep-13;
+  p = p * z + 0x1.1111111110bb2p-7;
+  p = p * z - 0x1.5555555555555p-3;
+  return r + (r * z) * p;
+}
+
+inline double CosReduced(double r) noexcept {
+  const double z = r * r;
+  double p = -0x1.907da367a37cbp-37;
+  p = p * z + 0x1.1eeb68e93b64cp-29;
+  p = p * z - 0x1.27e4fa17da09ep-22;
+  p = p * z + 0x1.a01a019f4eb01p-16;
+  p = p * z - 0x1.6c16c16c16967p-10;
+  p = p * z + 0x1.5555555555555p-5;
+  return (1.0 - 0.5 * z) + (z * z) * p;
+}
+
+struct Quadrant {
+  double r;       // x - n pi/2, |r| <= pi/4 (to rounding)
+  unsigned n;     // n mod 4
+};
+
+inline Quadrant ReducePio2(double x) noexcept {
+  if (!(std::fabs(x) <= kTrigDirectMax)) {
+    if (!std::isfinite(x)) return {kNaN, 0};
+    x = std::fmod(x, kTwoPi);  // exact operation: the same result everywhere
+  }
+  const double n = (x * kTwoOverPi + kRound) - kRound;
+  const double r = ((x - n * kPio2_1) - n * kPio2_2) - n * kPio2_3;
+  return {r, static_cast<unsigned>(static_cast<std::int64_t>(n) & 3)};
+}
+
+inline double Exp(double x) noexcept {
+  if (std::isnan(x)) return x;
+  if (x > kExpOverflow) return kInf;
+  if (x < kExpUnderflow) return 0.0;
+  const Ln2Reduced t = ReduceLn2(x);
+  const double y = 1.0 + Expm1Reduced(t.r);
+  if (t.k > 1023) return (y * 2.0) * Pow2(t.k - 1);
+  if (t.k < -1021) return (y * Pow2(t.k + 1000)) * 0x1p-1000;  // subnormal result
+  return y * Pow2(t.k);
+}
+
+inline double Expm1(double x) noexcept {
+  if (std::isnan(x)) return x;
+  if (std::fabs(x) < 0x1p-54) return x;  // e^x - 1 rounds to x (and -0 stays -0)
+  if (std::fabs(x) <= kHalfLn2) return Expm1Reduced(x);
+  if (x < kExpm1MinusOne) return -1.0;
+  if (x > 40.0) return Exp(x);  // e^x - 1 rounds to e^x
+  const Ln2Reduced t = ReduceLn2(x);  // -58 <= k <= 58
+  const double two_k = Pow2(t.k);
+  // 2^k (1 + q) - 1 = 2^k q + (2^k - 1); 2^k - 1 is exact for |k| <= 53.
+  return two_k * Expm1Reduced(t.r) + (two_k - 1.0);
+}
+
+inline double Log(double x) noexcept {
+  if (std::isnan(x)) return x;
+  if (x < 0) return kNaN;
+  if (!(x > 0)) return -kInf;
+  if (x > DBL_MAX) return x;
+  int e_adjust = 0;
+  if (x < DBL_MIN) {  // subnormal: scale into the normal range first
+    x *= 0x1p54;
+    e_adjust = -54;
+  }
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  int e = static_cast<int>((bits >> 52) & 0x7ff) - 1023 + e_adjust;
+  bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
+  double m = 0;  // x = m 2^e, m in [1, 2)
+  std::memcpy(&m, &bits, sizeof m);
+  if (m > kSqrt2) {
+    m *= 0.5;
+    e += 1;
+  }
+  // log(1 + f) = f - (f^2/2 - s (f^2/2 + R)), s = f/(2 + f), R = 2 s^2 L(s^2) (fdlibm's form:
+  // the exact f carries the leading bits).
+  const double f = m - 1.0;  // exact, in [sqrt(1/2) - 1, sqrt(2) - 1]
+  const double s = f / (2.0 + f);
+  const double z = s * s;
+  double p = 0x1.2b5900de53b32p-4;
+  p = p * z + 0x1.39fe51a7c18f9p-4;
+  p = p * z + 0x1.7462b51cb66b1p-4;
+  p = p * z + 0x1.c71c62e3f11e6p-4;
+  p = p * z + 0x1.2492492df281ap-3;
+  p = p * z + 0x1.99999999952d7p-3;
+  p = p * z + 0x1.5555555555558p-2;
+  const double R = 2.0 * z * p;
+  const double hfsq = 0.5 * f * f;
+  const double log_m = f - (hfsq - s * (hfsq + R));
+  const double ed = static_cast<double>(e);
+  return ed * kLn2Hi + (log_m + ed * kLn2Lo);
+}
+
+inline double Sin(double x) noexcept {
+  const Quadrant q = ReducePio2(x);
+  switch (q.n) {
+    case 0: return SinReduced(q.r);
+    case 1: return CosReduced(q.r);
+    case 2: return -SinReduced(q.r);
+    default: return -CosReduced(q.r);
+  }
+}
+
+inline double Cos(double x) noexcept {
+  const Quadrant q = ReducePio2(x);
+  switch (q.n) {
+    case 0: return CosReduced(q.r);
+    case 1: return -SinReduced(q.r);
+    case 2: return -CosReduced(q.r);
+    default: return SinReduced(q.r);
+  }
+}
+
+inline void SinCos(double x, double& sin_x, double& cos_x) noexcept {
+  const Quadrant q = ReducePio2(x);
+  const double s = SinReduced(q.r);
+  const double c = CosReduced(q.r);
+  switch (q.n) {
+    case 0: sin_x = s; cos_x = c; break;
+    case 1: sin_x = c; cos_x = -s; break;
+    case 2: sin_x = -s; cos_x = -c; break;
+    default: sin_x = -c; cos_x = s; break;
+  }
+}
+
+inline double Tan(double x) noexcept {
+  const Quadrant q = ReducePio2(x);
+  const double s = SinReduced(q.r);
+  const double c = CosReduced(q.r);
+  return (q.n & 1u) != 0 ? -c / s : s / c;
+}
+
+inline double Atan(double x) noexcept {
+  if (std::isnan(x)) return x;
+  const double a = std::fabs(x);
+  const bool inverted = a > 1.0;  // atan a = pi/2 - atan(1/a)
+  const double t = inverted ? 1.0 / a : a;  // in [0, 1]
+  const double i = (t * 8.0 + kRound) - kRound;
+  const double c = i * 0.125;
+  // atan t = atan c + atan u, u = (t - c)/(1 + t c), |u| <= 1/16; t - c is exact (Sterbenz).
+  const double u = (t - c) / (1.0 + t * c);
+  const double z = u * u;
+  double p = -0x1.714da24e2f3a8p-4;
+  p = p * z + 0x1.c719c5628982cp-4;
+  p = p * z - 0x1.249248aa71337p-3;
+  p = p * z + 0x1.999999998a567p-3;
+  p = p * z - 0x1.5555555555553p-2;
+  double y = kAtanEighths[static_cast<int>(i)] + (u + (u * z) * p);
+  if (inverted) y = (kPio2 - y) + kPio2Lo;
+  return std::copysign(y, x);
+}
+
+inline double PowPos(double x, double y) noexcept {
+  if (x > 0) return Exp(y * Log(x));
+  if (std::isnan(x) || std::isnan(y) || x < 0) return kNaN;
+  // x == 0 (either sign)
+  if (y > 0) return 0.0;
+  if (y < 0) return kInf;
+  return 1.0;
+}
+
+// The float build (RTIRE_REAL=float): evaluate in double, round once (rmath.h).
+inline float Exp(float x) noexcept { return static_cast<float>(Exp(static_cast<double>(x))); }
+inline float Expm1(float x) noexcept { return static_cast<float>(Expm1(static_cast<double>(x))); }
+inline float Log(float x) noexcept { return static_cast<float>(Log(static_cast<double>(x))); }
+inline float Sin(float x) noexcept { return static_cast<float>(Sin(static_cast<double>(x))); }
+inline float Cos(float x) noexcept { return static_cast<float>(Cos(static_cast<double>(x))); }
+inline float Tan(float x) noexcept { return static_cast<float>(Tan(static_cast<double>(x))); }
+inline float Atan(float x) noexcept { return static_cast<float>(Atan(static_cast<double>(x))); }
+inline void SinCos(float x, float& sin_x, float& cos_x) noexcept {
+  double s = 0, c = 0;
+  SinCos(static_cast<double>(x), s, c);
+  sin_x = static_cast<float>(s);
+  cos_x = static_cast<float>(c);
+}
+inline float PowPos(float x, float y) noexcept {
+  return static_cast<float>(PowPos(static_cast<double>(x), static_cast<double>(y)));
+}
+
+}  // namespace rtire::rmath::inl
