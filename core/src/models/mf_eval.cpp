@@ -7,9 +7,14 @@
 #include <limits>
 
 #include "rtire/models/mf.h"
+#include "../rmath_inline.h"
 
 namespace rtire::mf {
 namespace {
+
+// Elementary functions: rtire::rmath (deterministic, identical on every IEEE platform; a few
+// ulp), never the platform libm, on the evaluation path.
+namespace rm = rtire::rmath::inl;
 
 constexpr Real kPi = Real(3.14159265358979323846);
 constexpr Real kTiny = std::numeric_limits<Real>::min();  // floor of a denominator that must not be 0
@@ -32,19 +37,22 @@ inline bool IsZero(Real x) noexcept { return !(x < 0) && !(x > 0); }
 // sin/cos Magic Formula shapes: D sin(C atan(Bx - E(Bx - atan Bx))) without D.
 inline Real SinShape(Real B, Real C, Real E, Real x) noexcept {
   const Real bx = B * x;
-  return std::sin(C * std::atan(bx - E * (bx - std::atan(bx))));
+  return rm::Sin(C * rm::Atan(bx - E * (bx - rm::Atan(bx))));
 }
 inline Real CosShape(Real B, Real C, Real E, Real x) noexcept {
   if (IsZero(x)) return 1;  // cos(C atan(0)) (saves the library calls at zero shifts)
   const Real bx = B * x;
-  return std::cos(C * std::atan(bx - E * (bx - std::atan(bx))));
+  return rm::Cos(C * rm::Atan(bx - E * (bx - rm::Atan(bx))));
 }
 // cos(atan(x)) = 1/sqrt(1 + x^2) (MFeval writes the composition; equal to rounding).
 inline Real CosAtan(Real x) noexcept { return 1 / std::sqrt(1 + x * x); }
 
-// x^y for the MF's real exponents: exp(y log x) for x > 0 (a fraction of pow's cost; equal to
-// rounding), pow's own special cases otherwise.
-inline Real PowPos(Real x, Real y) noexcept { return x > 0 ? std::exp(y * std::log(x)) : std::pow(x, y); }
+// x^y for the MF's real exponents (x >= 0): rmath's Exp(y Log x); 0^y = 0 for y > 0, inf for y < 0.
+inline Real PowPos(Real x, Real y) noexcept { return rm::PowPos(x, y); }
+
+// acos x for x in [-1, 1] as 2 atan(sqrt((1 - x)/(1 + x))) (rmath has no acos; x = -1 gives
+// 2 atan(inf) = pi).
+inline Real AcosUnit(Real x) noexcept { return 2 * rm::Atan(std::sqrt((1 - x) / (1 + x))); }
 
 // Divides by den, floored at eps in magnitude (sign kept, sgn(0) := +).
 inline Real SafeDiv(Real num, Real den, Real eps) noexcept {
@@ -100,12 +108,12 @@ Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn, Real kya
   }
   // rtire: the atan argument's denominator is floored (MFeval: 0/0 at Fz = 0 with PKY2 = 0).
   const Real kden = (p.PKY2 + p.PKY5 * gs * gs) * (1 + p.PPY2 * c.dpi);
-  o.kya_shape = std::isnan(kya_shape) ? std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz / Fz0p, kden, kTiny)))
+  o.kya_shape = std::isnan(kya_shape) ? rm::Sin(p.PKY4 * rm::Atan(SafeDiv(c.Fz / Fz0p, kden, kTiny)))
                                       : kya_shape;
   o.Kya = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) * (1 - p.PKY3 * std::abs(gs)) * o.kya_shape * zeta3 * p.LKY;
   const Real SVyg = c.Fz * (p.PVY3 + p.PVY4 * c.dfz) * gs * p.LKYC * c.lmuy * o.zeta2;
   if (c.v52) {
-    const Real Kya0 = p.PKY1 * Fz0p * std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz, p.PKY2 * Fz0p, kTiny))) * p.LKYC;
+    const Real Kya0 = p.PKY1 * Fz0p * rm::Sin(p.PKY4 * rm::Atan(SafeDiv(c.Fz, p.PKY2 * Fz0p, kTiny))) * p.LKYC;
     o.Kyg0 = (p.PHY3 * Kya0 + c.Fz * (p.PVY3 + p.PVY4 * c.dfz)) * p.LKYC;
   } else {
     o.Kyg0 = c.Fz * (p.PKY6 + p.PKY7 * c.dfz) * (1 + p.PPY5 * c.dpi) * p.LKYC;
@@ -113,7 +121,7 @@ Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn, Real kya
   Real zeta0 = 1, zeta4 = 1;
   if (turn) {
     const Real Kya0 = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) *
-                      std::sin(p.PKY4 * std::atan(SafeDiv(c.Fz / Fz0p, p.PKY2 * (1 + p.PPY2 * c.dpi), kTiny))) *
+                      rm::Sin(p.PKY4 * rm::Atan(SafeDiv(c.Fz / Fz0p, p.PKY2 * (1 + p.PPY2 * c.dpi), kTiny))) *
                       zeta3 * p.LKY;
     const Real Kya_p = o.Kya + kEps * Sgn1(o.Kya);
     const Real Kya0_p = Kya0 + kEps * Sgn1(Kya0);
@@ -128,7 +136,7 @@ Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn, Real kya
     Real SHyp = 0;
     if (!IsZero(den)) {
       const Real bx = KyRp0 * p.UNLOADED_RADIUS * c.phi / den;
-      SHyp = DHyp * std::sin(CHyp * std::atan(bx - EHyp * (bx - std::atan(bx)))) * Sgn0(c.vx);
+      SHyp = DHyp * rm::Sin(CHyp * rm::Atan(bx - EHyp * (bx - rm::Atan(bx)))) * Sgn0(c.vx);
     }
     zeta0 = 0;
     zeta4 = 1 + SHyp - SVyg / Kya_p;
@@ -175,7 +183,7 @@ Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zet
   const Real dv = p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * gs;
   if (IsZero(dv)) return 0;  // no ply-steer force (saves the library calls)
   const Real DVyk = muy * c.Fz * dv * CosAtan(p.RVY4 * c.alpha_s) * zeta2;
-  Real SVyk = DVyk * std::sin(p.RVY5 * std::atan(p.RVY6 * c.kappa)) * p.LVYKA;
+  Real SVyk = DVyk * rm::Sin(p.RVY5 * rm::Atan(p.RVY6 * c.kappa)) * p.LVYKA;
   if (c.low_speed) SVyk *= c.smooth;
   return SVyk;
 }
@@ -185,7 +193,7 @@ Real EffectiveRadius(const Params& p, Real uFz, Real ukappa, Real uvx, Real dpi,
                      Real omega_in, Real& R_omega, Real& omega) noexcept {
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN, V0 = p.LONGVL;
   const Real Cz = p.VERTICAL_STIFFNESS * (1 + p.PFZ1 * dpi);
-  const Real load_term = (Fz0 / Cz) * (p.DREFF * std::atan(p.BREFF * (uFz / Fz0)) + p.FREFF * (uFz / Fz0));
+  const Real load_term = (Fz0 / Cz) * (p.DREFF * rm::Atan(p.BREFF * (uFz / Fz0)) + p.FREFF * (uFz / Fz0));
   if (omega_given) {
     omega = omega_in + kDoubleEps;
     const Real s = omega * R0 / V0;
@@ -290,7 +298,7 @@ Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_r
   // fminsearch sometimes ends; rtire never leaves the physical one. If even Rl = R_omega gives
   // more than Fz (light load, large camber), Rl = R_omega: the camber deflection alone.
   Real u = std::min(R_omega_m - rho61, R_omega_m);
-  const Real abs_tan_gamma = std::abs(std::tan(gamma_rad));
+  const Real abs_tan_gamma = std::abs(rm::Tan(gamma_rad));
   if (Fz_N > 0) {
     for (int i = 0; i < kRlNewtonSteps; ++i) {
       const Fz62Out f = Fz62(p, u, gamma_rad, abs_tan_gamma, omega_radps, dpi, R_omega_m, Fx_N, Fy_N);
@@ -319,7 +327,7 @@ Real LoadFromRadius(const Params& p, Real Rl_m, Real gamma_rad, Real omega_radps
     return (1 + p.Q_V2 * (p.UNLOADED_RADIUS / p.LONGVL) * std::abs(omega_radps) - fxe * fxe - fye * fye) *
            (1 + p.PFZ1 * dpi) * (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
   }
-  return Fz62(p, Rl_m, gamma_rad, std::abs(std::tan(gamma_rad)), omega_radps, dpi, R_omega, Fx_N, Fy_N).Fz;
+  return Fz62(p, Rl_m, gamma_rad, std::abs(rm::Tan(gamma_rad)), omega_radps, dpi, R_omega, Fx_N, Fy_N).Fz;
 }
 
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
@@ -343,16 +351,16 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   Real phit = in.phit_1pm;
   Real pres = in.p_pa > 0 ? in.p_pa : p.INFLPRES;
   Real Fz_low = Fz;
-  Real tan_alpha = std::tan(alpha);
+  Real tan_alpha = rm::Tan(alpha);
   bool alpha_changed = false;
 
   // ---- Limits and low-speed model (MFeval parseInputs, modes 1xx) ----
   if (c.limits) {
-    if (c.turn) phit *= std::cos(alpha);  // MFeval: "empirically discovered" (phit unused otherwise)
+    if (c.turn) phit *= rm::Cos(alpha);  // MFeval: "empirically discovered" (phit unused otherwise)
     c.low_speed = opt.low_speed_model && std::abs(vx) <= p.VXLOW;
     Real lin = 1;
     if (c.low_speed) {
-      c.smooth = 1 - Real(0.5) * (1 + std::cos(kPi * (vx / p.VXLOW)));
+      c.smooth = 1 - Real(0.5) * (1 + rm::Cos(kPi * (vx / p.VXLOW)));
       lin = std::abs(vx / p.VXLOW);
       phit *= lin;
       health.Raise(Health::kLowSpeed);
@@ -381,7 +389,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     kappa = clip(kappa, p.KPUMIN, p.KPUMAX);
     if (clamped) health.Raise(Health::kInputClamped);
   }
-  if (alpha_changed) tan_alpha = std::tan(alpha);
+  if (alpha_changed) tan_alpha = rm::Tan(alpha);
   c.Fz = Fz;
   c.Fz_M = c.limits ? (Fz > 0 ? Fz_low : Real(0)) : Fz;
   c.kappa = kappa;
@@ -403,7 +411,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     c.eps_gamma = p.PECP1 * (1 + p.PECP2 * c.dfz);
     const Real vc = std::abs(vx) < p.VXLOW ? p.VXLOW * Sgn1(vx) : V;  // singularity protection
     const Real psi_dot = -phit * vc;
-    c.phi = (1 / vc) * (psi_dot - (1 - c.eps_gamma) * omega_phi * std::sin(gamma));
+    c.phi = (1 / vc) * (psi_dot - (1 - c.eps_gamma) * omega_phi * rm::Sin(gamma));
   }
   c.phit = phit;
 
@@ -413,7 +421,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real cos_alpha_p = vx / (Vc + kEps * Sgn1(Vc));  // cos(acos(Vcx/Vc')) (4.E6)
   c.alpha_s = c.star ? tan_alpha * Sgn0(vx) : alpha;
   c.tan_alpha = tan_alpha;
-  c.gamma_s = c.star ? std::sin(gamma) : gamma;
+  c.gamma_s = c.star ? rm::Sin(gamma) : gamma;
   c.lmux = p.LMUX * in.mu_road;
   c.lmuy = p.LMUY * in.mu_road;
   const Real gs = c.gamma_s;
@@ -429,7 +437,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
              (1 - p.PDX3 * gamma * gamma) * c.lmux;
   if (!(Fz > 0)) mux = 0;
   const Real Dx = mux * Fz * zeta1;
-  const Real Kxk = Fz * (p.PKX1 + p.PKX2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : std::exp(p.PKX3 * c.dfz)) *
+  const Real Kxk = Fz * (p.PKX1 + p.PKX2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
                    (1 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi) * p.LKX;
   const Real Bx = Kxk / (Cx * Dx + kEps * Sgn1(Dx));
   Real SHx = (p.PHX1 + p.PHX2 * c.dfz) * p.LHX;
@@ -461,7 +469,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real Ct = p.QCZ1;
   const Real et_asym = p.QEZ4 + p.QEZ5 * gs;
   Real Et = (p.QEZ1 + p.QEZ2 * c.dfz + p.QEZ3 * c.dfz * c.dfz) *
-            (1 + (IsZero(et_asym) ? Real(0) : et_asym * (2 / kPi) * std::atan(Bt * Ct * alphat)));
+            (1 + (IsZero(et_asym) ? Real(0) : et_asym * (2 / kPi) * rm::Atan(Bt * Ct * alphat)));
   if (c.limits && Et > 1) Et = 1;
 
   // Combined weights (Gyk does not depend on gamma = 0 vs gamma: MFeval uses starVar in both).
@@ -475,12 +483,12 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     Real Mzp_inf = p.QCRP1 * std::abs(fy.muy) * R0 * Fz_M * std::sqrt(Fz_M / Fz0p) * p.LMP;
     if (Mzp_inf < 0) Mzp_inf = Real(1e-6);
     const Real CDrp = p.QDRP1;
-    const Real DDrp = Mzp_inf / std::sin(Real(0.5) * kPi * CDrp);
+    const Real DDrp = Mzp_inf / rm::Sin(Real(0.5) * kPi * CDrp);
     const Real Kzgr0 = Fz_M * R0 * (p.QDZ8 * p.QDZ9 * c.dfz + (p.QDZ10 + p.QDZ11 * c.dfz * std::abs(gamma))) * p.LKZC;
     const Real bden = CDrp * DDrp * (1 - c.eps_gamma);
     // rtire: Drp = DDrp sin(...) is 0 when DDrp = 0 (no lateral friction; MFeval: x/0, Inf*0).
-    const Real Drp = IsZero(bden) ? Real(0) : DDrp * std::sin(CDrp * std::atan(Kzgr0 * R0 * phit / bden));
-    const Real Mzp90 = Mzp_inf * (2 / kPi) * std::atan(p.QCRP2 * R0 * std::abs(phit)) * Gyk;
+    const Real Drp = IsZero(bden) ? Real(0) : DDrp * rm::Sin(CDrp * rm::Atan(Kzgr0 * R0 * phit / bden));
+    const Real Mzp90 = Mzp_inf * (2 / kPi) * rm::Atan(p.QCRP2 * R0 * std::abs(phit)) * Gyk;
     // rtire: zeta7 = (2/pi) acos(Mzp90/|Drp|) with the ratio clamped to [-1, 1] (MATLAB's real
     // part of a complex acos) and, at phit -> 0 where MFeval gives 0/0, its limit
     // Mzp_inf (2/pi) QCRP2 Gyk |1 - eps_gamma| / |Kzgr0| (both sides are linear in phit).
@@ -493,14 +501,14 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
       ratio = std::abs(Drp) > 0 ? Mzp90 / std::abs(Drp) : Real(1);
     }
     ratio = std::min(Real(1), std::max(Real(-1), ratio));
-    zeta7 = (2 / kPi) * std::acos(ratio);
+    zeta7 = (2 / kPi) * AcosUnit(ratio);
     zeta8 = 1 + Drp;
   }
   const Real Dr = Fz_M * R0 *
                       ((p.QDZ6 + p.QDZ7 * c.dfz) * p.LRES * zeta2 +
                        ((p.QDZ8 + p.QDZ9 * c.dfz) * (1 + p.PPZ2 * c.dpi) + (p.QDZ10 + p.QDZ11 * c.dfz) * std::abs(gs)) *
                            gs * p.LKZC * zeta0) *
-                      c.lmuy * Sgn0(vx) * std::cos(c.alpha_s) +
+                      c.lmuy * Sgn0(vx) * rm::Cos(c.alpha_s) +
                   zeta8 - 1;
   const Real Br = (p.QBZ9 * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor) + p.QBZ10 * fy.By * fy.Cy) * zeta6;
   const Real Cr = zeta7;
@@ -525,9 +533,9 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   if (Fz < p.FZMIN) Fz_x = Fz * (Fz / p.FZMIN) * (Fz / p.FZMIN);  // MFeval's low-load taper
   // The QSX4 and QSX10 terms are skipped when their coefficient is 0 (exactly the same sum).
   const Real mx_mixed = IsZero(p.QSX4) ? Real(0)
-                        : p.QSX4 * std::cos(p.QSX5 * std::atan((p.QSX6 * Fz_x / Fz0) * (p.QSX6 * Fz_x / Fz0))) *
-                              std::sin(p.QSX7 * gamma + p.QSX8 * std::atan(p.QSX9 * Fy / Fz0));
-  const Real mx_load = IsZero(p.QSX10) ? Real(0) : p.QSX10 * std::atan(p.QSX11 * Fz_x / Fz0) * gamma;
+                        : p.QSX4 * rm::Cos(p.QSX5 * rm::Atan((p.QSX6 * Fz_x / Fz0) * (p.QSX6 * Fz_x / Fz0))) *
+                              rm::Sin(p.QSX7 * gamma + p.QSX8 * rm::Atan(p.QSX9 * Fy / Fz0));
+  const Real mx_load = IsZero(p.QSX10) ? Real(0) : p.QSX10 * rm::Atan(p.QSX11 * Fz_x / Fz0) * gamma;
   const Real Mx = R0 * Fz_x * p.LMX *
                       (p.QSX1 * p.LVMX - p.QSX2 * gamma * (1 + p.PPMX1 * c.dpi) - p.QSX12 * gamma * std::abs(gamma) +
                        p.QSX3 * Fy / Fz0 + mx_mixed + mx_load) +
@@ -551,7 +559,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   if (!IsZero(vx)) {
     const Real hi = p.VXLOW / std::abs(vx) - 1;
     const Real lo = -1 - p.VXLOW - hi;
-    if (ukappa >= lo && ukappa <= hi) My *= std::sin((kPi / 2) * (ukappa + 1) / (hi + 1));
+    if (ukappa >= lo && ukappa <= hi) My *= rm::Sin((kPi / 2) * (ukappa + 1) / (hi + 1));
     if (ukappa < lo) My = -My;
   } else {
     My = 0;
@@ -559,12 +567,12 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
 
   // ---- Aligning moment (4.E71-4.E78 with A54-A56) ----
   const Real kr = (Kxk / Kya_p) * (Kxk / Kya_p) * kappa * kappa;
-  const Real tr = std::tan(alphar), tt = std::tan(alphat);
-  const Real alphar_eq = std::atan(std::sqrt(tr * tr + kr)) * Sgn0(alphar);
-  const Real alphat_eq = std::atan(std::sqrt(tt * tt + kr)) * Sgn0(alphat);
+  const Real tr = rm::Tan(alphar), tt = rm::Tan(alphat);
+  const Real alphar_eq = rm::Atan(std::sqrt(tr * tr + kr)) * Sgn0(alphar);
+  const Real alphat_eq = rm::Atan(std::sqrt(tt * tt + kr)) * Sgn0(alphat);
   const Real s = R0 * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gamma) * p.LS;
   // Cr = 1 without turn slip: cos(atan(x)) = 1/sqrt(1 + x^2).
-  Real Mzr = Dr * (c.turn ? std::cos(Cr * std::atan(Br * alphar_eq)) : CosAtan(Br * alphar_eq));
+  Real Mzr = Dr * (c.turn ? rm::Cos(Cr * rm::Atan(Br * alphar_eq)) : CosAtan(Br * alphar_eq));
   // Fy at zero camber (MFeval: gamma* = 0, turn slip as in the call, zeta2 = 1 for SVyk).
   const bool same = IsZero(gs);
   const Fy0Out fy0 = same ? fy
@@ -605,7 +613,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   } else {
     const Real z = Fz_cp / (NCz * R0);
     e.contact_length_m = 2 * R0 * (p.Q_RA2 * z + p.Q_RA1 * std::sqrt(z));
-    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * std::cbrt(z));
+    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * PowPos(z, Real(1) / Real(3)));
   }
   e.trail_m = t;
   e.Mzr_Nm = Mzr;
@@ -616,8 +624,8 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   e.Cx_Npm = p.LONGITUDINAL_STIFFNESS * (1 + p.PCFX1 * c.dfz + p.PCFX2 * c.dfz * c.dfz) * (1 + p.PCFX3 * c.dpi);
   e.Cy_Npm = p.LATERAL_STIFFNESS * (1 + p.PCFY1 * c.dfz + p.PCFY2 * c.dfz * c.dfz) * (1 + p.PCFY3 * c.dpi);
   if (c.v52) {
-    e.sigma_x_m = (p.PTX1 + p.PTX2 * c.dfz) * std::exp(-p.PTX3 * c.dfz) * p.LSGKP * R0 * Fz / Fz0;
-    e.sigma_y_m = p.PTY1 * std::sin(2 * std::atan(SafeDiv(Fz, p.PTY2 * Fz0p, kTiny))) *
+    e.sigma_x_m = (p.PTX1 + p.PTX2 * c.dfz) * rm::Exp(-p.PTX3 * c.dfz) * p.LSGKP * R0 * Fz / Fz0;
+    e.sigma_y_m = p.PTY1 * rm::Sin(2 * rm::Atan(SafeDiv(Fz, p.PTY2 * Fz0p, kTiny))) *
                   (1 - p.PKY3 * std::abs(gamma)) * R0 * p.LFZO * p.LSGAL;
   } else {
     e.sigma_x_m = std::abs(SafeDiv(Kxk, e.Cx_Npm, kTiny));
@@ -670,7 +678,7 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInp
     Fz = (1 + p.Q_V2 * (R0 / p.LONGVL) * std::abs(omega)) * (1 + p.PFZ1 * dpi) *
          (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
   } else {
-    Fz = Fz62(p, R_omega - pen_m, gamma, std::abs(std::tan(gamma)), omega, dpi, R_omega, Real(0), Real(0)).Fz;
+    Fz = Fz62(p, R_omega - pen_m, gamma, std::abs(rm::Tan(gamma)), omega, dpi, R_omega, Real(0), Real(0)).Fz;
   }
   const Real rate = std::isfinite(pen_rate_mps) ? pen_rate_mps : Real(0);
   const Real load = Fz + p.VERTICAL_DAMPING * rate;
