@@ -145,6 +145,7 @@ void Finalize(Params& p) noexcept {
   const Real Cx = p.PCX1 * p.LCX, Cy = p.PCY1 * p.LCY;
   p.peak_x = Cx > 1 ? std::tan(kHalfPi / Cx) : Real(0);
   p.peak_y = Cy > 1 ? std::tan(kHalfPi / Cy) : Real(0);
+  p.pky4_is_two = !(p.PKY4 < 2) && !(p.PKY4 > 2);
   p.Q_A1_eff = p.Q_A1;
   p.Q_A2_eff = p.Q_A2;
   const Real ratio = p.UNLOADED_RADIUS * (p.VERTICAL_STIFFNESS / p.FNOMIN);

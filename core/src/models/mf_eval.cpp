@@ -90,77 +90,109 @@ struct Point {
 };
 
 struct Fy0Out {
-  Real Fy0 = 0, muy = 0, Kya = 0, Kyg0 = 0, SHy = 0, SVy = 0, By = 0, Cy = 0, zeta2 = 1;
-  Real kya_shape = 0;  // sin(PKY4 atan((Fz/Fz0')/((PKY2 + PKY5 gs^2)(1 + PPY2 dpi))))
+  Real Fy0 = 0, muy = 0, Kya = 0, SHy = 0, SVy = 0, By = 0;
+  Real kya_shape = 0;  // KyaShape of this call's atan argument
 };
 
-// Pure lateral force (4.E19-4.E30 with MFeval's MF 5.2 branch and turn slip 4.77-4.89).
-// kya_shape: sin(PKY4 atan(...)) of a previous call with the same atan argument, or NaN.
-Fy0Out PureLateral(const Params& p, const Point& c, Real gs, bool turn, Real kya_shape) noexcept {
-  Fy0Out o;
+// sin(PKY4 atan(x)), the shape of Kya over load; 2x/(1 + x^2) when PKY4 = 2 (the usual value:
+// the same function without the two library calls).
+inline Real KyaShape(const Params& p, Real x) noexcept {
+  if (p.pky4_is_two) return std::abs(x) < Real(1e150) ? 2 * x / (1 + x * x) : 2 / x;
+  return rm::Sin(p.PKY4 * rm::Atan(x));
+}
+
+// The parts of the pure lateral force that do not depend on gamma*: computed once per call and
+// shared by Fy0(gamma*) and by MFeval's Fy0 at gamma* = 0 that the aligning moment uses.
+struct LateralCommon {
+  Real Cy = 0;
+  Real zeta2 = 1;
+  Real Kya_scale = 0;  // PKY1 Fz0' (1 + PPY1 dpi) zeta3 LKY
+  Real kden_p = 0;     // 1 + PPY2 dpi
+  Real load = 0;       // Fz/Fz0'
+  Real Kyg0 = 0;       // camber stiffness (MF 6.x; 0 for MF 5.2, which does not use it)
+  Real SHy0 = 0;       // (PHY1 + PHY2 dfz) LHY
+  Real SVy0 = 0;       // Fz (PVY1 + PVY2 dfz) LVY lmuy zeta2
+  Real SVyg_unit = 0;  // Fz (PVY3 + PVY4 dfz) LKYC lmuy zeta2 (times gamma*: SVyg)
+  Real muy0 = 0;       // (PDY1 + PDY2 dfz)(1 + PPY3 dpi + PPY4 dpi^2) lmuy
+  Real Ey0 = 0;        // (PEY1 + PEY2 dfz) LEY
+  Real SHyp = 0;       // turn slip: the spin part of SHy (zeta4 = 1 + SHyp - SVyg/Kya')
+};
+
+// 4.E19-4.E30 without gamma*, with MFeval's turn slip (4.77-4.89).
+LateralCommon LateralWithoutCamber(const Params& p, const Point& c) noexcept {
+  LateralCommon l;
   const Real Fz0p = p.Fz0_prime_N;
   Real zeta3 = 1;
-  if (turn) {
+  if (c.turn) {
     zeta3 = CosAtan(p.PKYP1 * p.UNLOADED_RADIUS * p.UNLOADED_RADIUS * c.phi * c.phi);
     const Real Byp = p.PDYP1 * (1 + p.PDYP2 * c.dfz) * CosAtan(p.PDYP3 * c.tan_alpha);
     const Real r_phi = p.UNLOADED_RADIUS * std::abs(c.phi);
-    o.zeta2 = CosAtan(Byp * (r_phi + p.PDYP4 * std::sqrt(r_phi)));
+    l.zeta2 = CosAtan(Byp * (r_phi + p.PDYP4 * std::sqrt(r_phi)));
   }
-  // rtire: the atan argument's denominator is floored (MFeval: 0/0 at Fz = 0 with PKY2 = 0).
-  const Real kden = (p.PKY2 + p.PKY5 * gs * gs) * (1 + p.PPY2 * c.dpi);
-  o.kya_shape = std::isnan(kya_shape) ? rm::Sin(p.PKY4 * rm::Atan(SafeDiv(c.Fz / Fz0p, kden, kTiny)))
-                                      : kya_shape;
-  o.Kya = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) * (1 - p.PKY3 * std::abs(gs)) * o.kya_shape * zeta3 * p.LKY;
-  const Real SVyg = c.Fz * (p.PVY3 + p.PVY4 * c.dfz) * gs * p.LKYC * c.lmuy * o.zeta2;
-  if (c.v52) {
-    const Real Kya0 = p.PKY1 * Fz0p * rm::Sin(p.PKY4 * rm::Atan(SafeDiv(c.Fz, p.PKY2 * Fz0p, kTiny))) * p.LKYC;
-    o.Kyg0 = (p.PHY3 * Kya0 + c.Fz * (p.PVY3 + p.PVY4 * c.dfz)) * p.LKYC;
-  } else {
-    o.Kyg0 = c.Fz * (p.PKY6 + p.PKY7 * c.dfz) * (1 + p.PPY5 * c.dpi) * p.LKYC;
-  }
-  Real zeta0 = 1, zeta4 = 1;
-  if (turn) {
-    const Real Kya0 = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) *
-                      rm::Sin(p.PKY4 * rm::Atan(SafeDiv(c.Fz / Fz0p, p.PKY2 * (1 + p.PPY2 * c.dpi), kTiny))) *
-                      zeta3 * p.LKY;
-    const Real Kya_p = o.Kya + kEps * Sgn1(o.Kya);
+  l.Cy = p.PCY1 * p.LCY;
+  l.Kya_scale = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) * zeta3 * p.LKY;
+  l.kden_p = 1 + p.PPY2 * c.dpi;
+  l.load = c.Fz / Fz0p;
+  const Real lmuy_zeta2 = c.lmuy * l.zeta2;
+  l.SVyg_unit = c.Fz * (p.PVY3 + p.PVY4 * c.dfz) * p.LKYC * lmuy_zeta2;
+  l.SVy0 = c.Fz * (p.PVY1 + p.PVY2 * c.dfz) * p.LVY * lmuy_zeta2;
+  l.SHy0 = (p.PHY1 + p.PHY2 * c.dfz) * p.LHY;
+  l.muy0 = (p.PDY1 + p.PDY2 * c.dfz) * (1 + p.PPY3 * c.dpi + p.PPY4 * c.dpi * c.dpi) * c.lmuy;
+  l.Ey0 = (p.PEY1 + p.PEY2 * c.dfz) * p.LEY;
+  if (!c.v52) l.Kyg0 = c.Fz * (p.PKY6 + p.PKY7 * c.dfz) * (1 + p.PPY5 * c.dpi) * p.LKYC;
+  if (c.turn) {
+    // rtire: the atan argument's denominator is floored (MFeval: 0/0 at Fz = 0 with PKY2 = 0).
+    const Real Kya0 = l.Kya_scale * KyaShape(p, SafeDiv(l.load, p.PKY2 * l.kden_p, kTiny));
     const Real Kya0_p = Kya0 + kEps * Sgn1(Kya0);
     const Real CHyp = p.PHYP1;
     const Real DHyp = (p.PHYP2 + p.PHYP3 * c.dfz) * Sgn0(c.vx);
     Real EHyp = p.PHYP4;
     if (c.limits && EHyp > 1) EHyp = 1;
-    const Real KyRp0 = o.Kyg0 / (1 - c.eps_gamma);
+    const Real KyRp0 = l.Kyg0 / (1 - c.eps_gamma);
     const Real den = CHyp * DHyp * Kya0_p;
     // rtire: SHyp = DHyp sin(...) is 0 when DHyp = 0 (MFeval: BHyp = x/0 and Inf*0 at Vx = 0).
     // B x is formed as (KyRp0 R0 phi)/den so that phi = 0 gives 0, never Inf*0.
-    Real SHyp = 0;
     if (!IsZero(den)) {
       const Real bx = KyRp0 * p.UNLOADED_RADIUS * c.phi / den;
-      SHyp = DHyp * rm::Sin(CHyp * rm::Atan(bx - EHyp * (bx - rm::Atan(bx)))) * Sgn0(c.vx);
+      l.SHyp = DHyp * rm::Sin(CHyp * rm::Atan(bx - EHyp * (bx - rm::Atan(bx)))) * Sgn0(c.vx);
     }
-    zeta0 = 0;
-    zeta4 = 1 + SHyp - SVyg / Kya_p;
   }
+  return l;
+}
+
+// Pure lateral force at gamma* = gs (4.E19-4.E30 with MFeval's MF 5.2 branch and turn slip).
+// kya_shape: KyaShape of the same atan argument from a previous call, or NaN.
+Fy0Out PureLateral(const Params& p, const Point& c, const LateralCommon& l, Real gs,
+                   Real kya_shape) noexcept {
+  Fy0Out o;
+  const Real gs2 = gs * gs;
+  // rtire: the atan argument's denominator is floored (MFeval: 0/0 at Fz = 0 with PKY2 = 0).
+  const Real shape = std::isnan(kya_shape)
+                         ? KyaShape(p, SafeDiv(l.load, (p.PKY2 + p.PKY5 * gs2) * l.kden_p, kTiny))
+                         : kya_shape;
+  o.kya_shape = shape;
+  o.Kya = l.Kya_scale * (1 - p.PKY3 * std::abs(gs)) * shape;
+  const Real SVyg = l.SVyg_unit * gs;
   if (c.v52) {
-    o.SHy = (p.PHY1 + p.PHY2 * c.dfz) * p.LHY + p.PHY3 * gs * p.LKYC;
+    o.SHy = l.SHy0 + p.PHY3 * gs * p.LKYC;
+  } else if (c.turn) {
+    const Real zeta4 = 1 + l.SHyp - SVyg / (o.Kya + kEps * Sgn1(o.Kya));
+    o.SHy = l.SHy0 + zeta4 - 1;  // zeta0 = 0: no camber term
   } else {
-    o.SHy = (p.PHY1 + p.PHY2 * c.dfz) * p.LHY +
-            ((o.Kyg0 * gs - SVyg) / (o.Kya + kEps * Sgn1(o.Kya))) * zeta0 + zeta4 - 1;
+    o.SHy = l.SHy0 + (l.Kyg0 * gs - SVyg) / (o.Kya + kEps * Sgn1(o.Kya));
   }
-  o.SVy = c.Fz * (p.PVY1 + p.PVY2 * c.dfz) * p.LVY * c.lmuy * o.zeta2 + SVyg;
+  o.SVy = l.SVy0 + SVyg;
   if (c.low_speed) {
     o.SVy *= c.smooth;
     o.SHy *= c.smooth;
   }
   const Real alphay = c.alpha_s + o.SHy;
-  o.Cy = p.PCY1 * p.LCY;
-  o.muy = (p.PDY1 + p.PDY2 * c.dfz) * (1 + p.PPY3 * c.dpi + p.PPY4 * c.dpi * c.dpi) *
-          (1 - p.PDY3 * gs * gs) * c.lmuy;
-  const Real Dy = o.muy * c.Fz * o.zeta2;
-  Real Ey = (p.PEY1 + p.PEY2 * c.dfz) * (1 + p.PEY5 * gs * gs - (p.PEY3 + p.PEY4 * gs) * Sgn1(alphay)) * p.LEY;
+  o.muy = l.muy0 * (1 - p.PDY3 * gs2);
+  const Real Dy = o.muy * c.Fz * l.zeta2;
+  Real Ey = l.Ey0 * (1 + p.PEY5 * gs2 - (p.PEY3 + p.PEY4 * gs) * Sgn1(alphay));
   if (c.limits && Ey > 1) Ey = 1;
-  o.By = o.Kya / (o.Cy * Dy + kEps * Sgn1(Dy));
-  o.Fy0 = Dy * SinShape(o.By, o.Cy, Ey, alphay) + o.SVy;
+  o.By = o.Kya / (l.Cy * Dy + kEps * Sgn1(Dy));
+  o.Fy0 = Dy * SinShape(o.By, l.Cy, Ey, alphay) + o.SVy;
   if (c.star && c.vx < 0) o.Fy0 = -o.Fy0;
   if (!(c.Fz > 0)) o.muy = 0;
   return o;
@@ -453,7 +485,9 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   if (vx < 0) Fx0 = -Fx0;
 
   // ---- Pure lateral ----
-  const Fy0Out fy = PureLateral(p, c, gs, c.turn, std::numeric_limits<Real>::quiet_NaN());
+  const LateralCommon lat = LateralWithoutCamber(p, c);
+  const Real kNoShape = std::numeric_limits<Real>::quiet_NaN();
+  const Fy0Out fy = PureLateral(p, c, lat, gs, kNoShape);
 
   // ---- Aligning-moment coefficients (calculateMz0) ----
   const Real Fz_M = c.Fz_M;
@@ -478,7 +512,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   Real zeta0 = 1, zeta6 = 1, zeta7 = 1, zeta8 = 1, zeta2 = 1;
   if (c.turn) {
     zeta0 = 0;
-    zeta2 = fy.zeta2;
+    zeta2 = lat.zeta2;
     zeta6 = CosAtan(p.QBRP1 * R0 * c.phi);
     Real Mzp_inf = p.QCRP1 * std::abs(fy.muy) * R0 * Fz_M * std::sqrt(Fz_M / Fz0p) * p.LMP;
     if (Mzp_inf < 0) Mzp_inf = Real(1e-6);
@@ -510,7 +544,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
                            gs * p.LKZC * zeta0) *
                       c.lmuy * Sgn0(vx) * rm::Cos(c.alpha_s) +
                   zeta8 - 1;
-  const Real Br = (p.QBZ9 * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor) + p.QBZ10 * fy.By * fy.Cy) * zeta6;
+  const Real Br = (p.QBZ9 * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor) + p.QBZ10 * fy.By * lat.Cy) * zeta6;
   const Real Cr = zeta7;
 
   // ---- Combined longitudinal (4.E50-4.E57) ----
@@ -525,7 +559,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real Fx = Gxa * Fx0;
 
   // ---- Combined lateral (4.E58) ----
-  const Real SVyk = KappaInducedFy(p, c, gs, fy.muy, fy.zeta2);
+  const Real SVyk = KappaInducedFy(p, c, gs, fy.muy, lat.zeta2);
   const Real Fy = Gyk * fy.Fy0 + SVyk;
 
   // ---- Overturning moment (Besselink draft eq. 49, MFeval's form) ----
@@ -573,22 +607,22 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real s = R0 * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gamma) * p.LS;
   // Cr = 1 without turn slip: cos(atan(x)) = 1/sqrt(1 + x^2).
   Real Mzr = Dr * (c.turn ? rm::Cos(Cr * rm::Atan(Br * alphar_eq)) : CosAtan(Br * alphar_eq));
-  // Fy at zero camber (MFeval: gamma* = 0, turn slip as in the call, zeta2 = 1 for SVyk).
-  const bool same = IsZero(gs);
-  const Fy0Out fy0 = same ? fy
-                          : PureLateral(p, c, Real(0), c.turn,
-                                        IsZero(p.PKY5) ? fy.kya_shape : std::numeric_limits<Real>::quiet_NaN());
   Real t = Dt * CosShape(Bt, Ct, Et, alphat_eq) * cos_alpha_p * p.LFZO;
   if (c.low_speed) {
     t *= c.smooth;
     Mzr *= c.smooth;
   }
+  // MFeval's Mz uses the lateral force at gamma* = 0 (turn slip as in the call). MF 5.2 needs
+  // only its mu_y (for SVyk with zeta2 = 1); MF 6.x its Fy0, computed only when gamma* != 0.
   Real Mz = 0;
   if (c.v52) {
-    const Real SVyk0 = KappaInducedFy(p, c, gs, fy0.muy, Real(1));
+    const Real muy_g0 = c.Fz > 0 ? lat.muy0 : Real(0);
+    const Real SVyk0 = KappaInducedFy(p, c, gs, muy_g0, Real(1));
     Mz = -t * (Fy - SVyk0) + Mzr + s * Fx;
   } else {
-    Mz = -t * (Gyk * fy0.Fy0) + Mzr + s * Fx;
+    const Real Fy0_g0 =
+        IsZero(gs) ? fy.Fy0 : PureLateral(p, c, lat, Real(0), IsZero(p.PKY5) ? fy.kya_shape : kNoShape).Fy0;
+    Mz = -t * (Gyk * Fy0_g0) + Mzr + s * Fx;
   }
 
   // ---- Extras (doExtras) ----

@@ -175,6 +175,7 @@ struct Params {
   Real Q_A2_eff = 0;
   Real peak_x = 0;       ///< tan(pi/(2 Cx)) (> 0 when Cx > 1, else 0): peak-slip estimate B kappa_peak
   Real peak_y = 0;       ///< tan(pi/(2 Cy)), same for alpha
+  bool pky4_is_two = false;  ///< PKY4 == 2: sin(PKY4 atan x) = 2x/(1 + x^2) (no library calls)
 };
 
 /// Load options: what the reader does beyond reading.
