@@ -27,6 +27,7 @@ constexpr int kReMaxIter = 12;             // bound of MFeval's Re fixed point (
 constexpr Real kReTol_m = Real(1e-9);
 constexpr int kRlNewtonSteps = 5;          // fixed cost of the MF 6.2 loaded-radius solve
 constexpr Real kMuScaleFloor = Real(1e-6);  // rtire: lambda*_muy floor where it divides (Bt, Br)
+constexpr InputLimits kLimits{};           // sanitising limits, built once, not per call
 
 // MATLAB sign(): 0 at 0.
 inline Real Sgn0(Real x) noexcept { return x > 0 ? Real(1) : (x < 0 ? Real(-1) : Real(0)); }
@@ -367,7 +368,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Eva
 ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) noexcept {
   ForceOutput out;
   Health& health = out.health;
-  const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, health);
+  const SlipInput in = SanitizeSlipInput(raw, kLimits, health);
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
 
   Point c;
@@ -383,8 +384,6 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   Real phit = in.phit_1pm;
   Real pres = in.p_pa > 0 ? in.p_pa : p.INFLPRES;
   Real Fz_low = Fz;
-  Real tan_alpha = rm::Tan(alpha);
-  bool alpha_changed = false;
 
   // ---- Limits and low-speed model (MFeval parseInputs, modes 1xx) ----
   if (c.limits) {
@@ -397,12 +396,11 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
       phit *= lin;
       health.Raise(Health::kLowSpeed);
     }
-    const Real vsy = tan_alpha * vx;
     if (vx < 0) phit = -phit;
-    const Real speed_sum = std::abs(vx) + std::abs(vsy);
-    if (opt.low_speed_model && speed_sum < p.VXLOW) {
-      alpha *= speed_sum / p.VXLOW;
-      alpha_changed = true;
+    // |vx| + |vsy| < VXLOW needs |vx| < VXLOW: only then is tan(alpha) of the input needed.
+    if (opt.low_speed_model && std::abs(vx) < p.VXLOW) {
+      const Real speed_sum = std::abs(vx) + std::abs(rm::Tan(alpha) * vx);
+      if (speed_sum < p.VXLOW) alpha *= speed_sum / p.VXLOW;
     }
     if (c.low_speed) kappa *= lin;
     bool clamped = false;
@@ -411,7 +409,6 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
       if (v > hi) { clamped = true; return hi; }
       return v;
     };
-    if (alpha < p.ALPMIN || alpha > p.ALPMAX) alpha_changed = true;
     alpha = clip(alpha, p.ALPMIN, p.ALPMAX);
     gamma = clip(gamma, p.CAMMIN, p.CAMMAX);
     if (Fz > p.FZMAX) { Fz = p.FZMAX; clamped = true; }
@@ -421,7 +418,10 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     kappa = clip(kappa, p.KPUMIN, p.KPUMAX);
     if (clamped) health.Raise(Health::kInputClamped);
   }
-  if (alpha_changed) tan_alpha = rm::Tan(alpha);
+  // tan and cos of the slip angle used (one range reduction for both; bit-identical to rm::Tan).
+  Real sin_alpha = 0, cos_alpha = 1;
+  rm::SinCos(alpha, sin_alpha, cos_alpha);
+  const Real tan_alpha = sin_alpha / cos_alpha;
   c.Fz = Fz;
   c.Fz_M = c.limits ? (Fz > 0 ? Fz_low : Real(0)) : Fz;
   c.kappa = kappa;
@@ -542,7 +542,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
                       ((p.QDZ6 + p.QDZ7 * c.dfz) * p.LRES * zeta2 +
                        ((p.QDZ8 + p.QDZ9 * c.dfz) * (1 + p.PPZ2 * c.dpi) + (p.QDZ10 + p.QDZ11 * c.dfz) * std::abs(gs)) *
                            gs * p.LKZC * zeta0) *
-                      c.lmuy * Sgn0(vx) * rm::Cos(c.alpha_s) +
+                      c.lmuy * Sgn0(vx) * (c.star ? rm::Cos(c.alpha_s) : cos_alpha) +
                   zeta8 - 1;
   const Real Br = (p.QBZ9 * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor) + p.QBZ10 * fy.By * lat.Cy) * zeta6;
   const Real Cr = zeta7;
@@ -678,15 +678,18 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   out.Mz_Nm = Mz;
 
   // Safety net (never reached on the tested domain): a non-finite result becomes 0 and is flagged.
-  // One sum tells whether any value is non-finite (NaN and Inf propagate), so the common case
-  // costs a few additions.
-  Real* const all[] = {&out.Fx_N, &out.Fy_N, &out.Mx_Nm, &out.My_Nm, &out.Mz_Nm, &e.Re_m, &e.Rl_m,
-                       &e.rho_m, &e.contact_length_m, &e.contact_width_m, &e.trail_m, &e.Mzr_Nm,
-                       &e.mu_x, &e.mu_y, &e.Cx_Npm, &e.Cy_Npm, &e.Cz_Npm, &e.Kxk_N, &e.Kya_Nprad,
-                       &e.sigma_x_m, &e.sigma_y_m, &e.kappa_sat, &e.alpha_sat_rad};
-  Real sum = 0;
-  for (const Real* v : all) sum += *v * 0;  // 0 for finite values, NaN for Inf or NaN
+  // One plain sum tells whether any value is non-finite (NaN and Inf propagate; an overflow of
+  // the sum only sends finite values through the slow check), so the common case costs a few
+  // additions.
+  const Real sum = out.Fx_N + out.Fy_N + out.Mx_Nm + out.My_Nm + out.Mz_Nm + e.Re_m + e.Rl_m + e.rho_m +
+                   e.contact_length_m + e.contact_width_m + e.trail_m + e.Mzr_Nm + e.mu_x + e.mu_y +
+                   e.Cx_Npm + e.Cy_Npm + e.Cz_Npm + e.Kxk_N + e.Kya_Nprad + e.sigma_x_m + e.sigma_y_m +
+                   e.kappa_sat + e.alpha_sat_rad;
   if (!std::isfinite(sum)) {
+    Real* const all[] = {&out.Fx_N, &out.Fy_N, &out.Mx_Nm, &out.My_Nm, &out.Mz_Nm, &e.Re_m, &e.Rl_m,
+                         &e.rho_m, &e.contact_length_m, &e.contact_width_m, &e.trail_m, &e.Mzr_Nm,
+                         &e.mu_x, &e.mu_y, &e.Cx_Npm, &e.Cy_Npm, &e.Cz_Npm, &e.Kxk_N, &e.Kya_Nprad,
+                         &e.sigma_x_m, &e.sigma_y_m, &e.kappa_sat, &e.alpha_sat_rad};
     for (Real* v : all) {
       if (!std::isfinite(*v)) {
         *v = 0;
