@@ -25,7 +25,8 @@ constexpr Real kRhoAtZeroLoad_m = Real(1e-6);  // MFeval: rho := 1e-6 m at Fz = 
 constexpr Real kDoubleEps = Real(2.220446049250313e-16);  // MATLAB eps added to a given omega
 constexpr int kReMaxIter = 12;             // bound of MFeval's Re fixed point (|dRe| < 1e-9)
 constexpr Real kReTol_m = Real(1e-9);
-constexpr int kRlNewtonSteps = 5;          // fixed cost of the MF 6.2 loaded-radius solve
+constexpr int kRlNewtonSteps = 5;          // bound of the MF 6.2 loaded-radius Newton solve
+constexpr Real kRlStepTol_m = Real(1e-9);  // a Newton step below this ends the solve (error ~1e-17 m)
 constexpr Real kMuScaleFloor = Real(1e-6);  // rtire: lambda*_muy floor where it divides (Bt, Br)
 constexpr InputLimits kLimits{};           // sanitising limits, built once, not per call
 
@@ -254,45 +255,83 @@ struct Fz62Out {
   Real rho = 0;     // m
 };
 
+// What the MF 6.2 vertical law needs that does not change during one loaded-radius solve.
+struct Fz62Setup {
+  Real inv_R_omega = 0;          // 1/R_omega, 1/m
+  Real R_omega = 0;              // m
+  Real fys1 = 0, fys2 = 0, fys3 = 0;  // Q_FYS1..3 gamma, N
+  bool camber = false;           // the camber deflection term is active (G gamma != 0)
+  Real k = 0;                    // (reference tread width / 8) |tan gamma|, m
+  Real inv_G = 0;                // 1/(Q_CAM1 R_omega + Q_CAM2 R_omega^2)
+  Real cam3 = 0;                 // Q_CAM3 |gamma|
+  Real Fy = 0;                   // N
+  Real base = 0;                 // 1 + Q_V2 (R0/V0)|omega| - (Q_FCX Fx/Fz0)^2
+  Real pe = 0;                   // 1 + PFZ1 dpi
+};
+
+Fz62Setup MakeFz62Setup(const Params& p, Real gamma, Real omega, Real dpi, Real R_omega, Real Fx,
+                        Real Fy) noexcept {
+  Fz62Setup s;
+  s.R_omega = R_omega;
+  s.inv_R_omega = 1 / R_omega;
+  s.fys1 = p.Q_FYS1 * gamma;
+  s.fys2 = p.Q_FYS2 * gamma;
+  s.fys3 = p.Q_FYS3 * gamma;
+  const Real G = p.Q_CAM1 * R_omega + p.Q_CAM2 * R_omega * R_omega;
+  // MFeval: 0/0 (gamma = 0 or Q_CAM1 = Q_CAM2 = 0) is NaN, set to 0.
+  s.camber = !IsZero(G * gamma);
+  if (s.camber) {
+    const Real rtw = (Real(1.075) - Real(0.5) * p.ASPECT_RATIO) * p.WIDTH;
+    s.k = (rtw / 8) * std::abs(rm::Tan(gamma));
+    s.inv_G = 1 / G;
+    s.cam3 = p.Q_CAM3 * std::abs(gamma);
+  }
+  s.Fy = Fy;
+  const Real fx = p.Q_FCX * Fx / p.FNOMIN;
+  s.base = 1 + p.Q_V2 * (p.UNLOADED_RADIUS / p.LONGVL) * std::abs(omega) - fx * fx;
+  s.pe = 1 + p.PFZ1 * dpi;
+  return s;
+}
+
+// Deflection of the MF 6.2 law at loaded radius u (free-rolling plus camber part, >= 0), m, and
+// its derivative d rho/du.
+inline Real Rho62(const Params& p, const Fz62Setup& s, Real u, Real& drho) noexcept {
+  const bool free_defl = s.R_omega - u > 0;
+  const Real rho_fr = free_defl ? s.R_omega - u : Real(0);
+  const Real drho_fr = free_defl ? Real(-1) : Real(0);
+  Real rho_zg = 0, drho_zg = 0;
+  if (s.camber) {
+    const Real q = (p.Q_CAM1 * u + p.Q_CAM2 * u * u) * s.inv_G;
+    const Real dq = (p.Q_CAM1 + 2 * p.Q_CAM2 * u) * s.inv_G;
+    rho_zg = q * q * s.k - s.cam3 * rho_fr;
+    drho_zg = 2 * q * dq * s.k - s.cam3 * drho_fr;
+  }
+  drho = drho_fr + drho_zg;
+  const Real sum = rho_fr + rho_zg;
+  return sum > 0 ? sum : Real(0);
+}
+
 // MF 6.2 vertical force as a function of the loaded radius u (MF-Tyre 6.2 manual, as MFeval's
 // calculateFz62), with its analytic derivative for the Newton solve.
-Fz62Out Fz62(const Params& p, Real u, Real gamma, Real abs_tan_gamma, Real omega, Real dpi,
-             Real R_omega, Real Fx, Real Fy) noexcept {
+Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noexcept {
   Fz62Out o;
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
-  const Real r = u / R_omega;
-  const Real Sfyg = (p.Q_FYS1 + p.Q_FYS2 * r + p.Q_FYS3 * r * r) * gamma;
-  const Real dSfyg = (p.Q_FYS2 + 2 * p.Q_FYS3 * r) * gamma / R_omega;
-  const bool free_defl = R_omega - u > 0;
-  const Real rho_fr = free_defl ? R_omega - u : Real(0);
-  const Real drho_fr = free_defl ? Real(-1) : Real(0);
-  const Real rtw = (Real(1.075) - Real(0.5) * p.ASPECT_RATIO) * p.WIDTH;
-  const Real G = p.Q_CAM1 * R_omega + p.Q_CAM2 * R_omega * R_omega;
-  Real rho_zg = 0, drho_zg = 0;
-  // MFeval: 0/0 (gamma = 0 or Q_CAM1 = Q_CAM2 = 0) is NaN, set to 0.
-  if (!IsZero(G * gamma)) {
-    const Real k = (rtw / 8) * abs_tan_gamma;
-    const Real q = (p.Q_CAM1 * u + p.Q_CAM2 * u * u) / G;
-    const Real dq = (p.Q_CAM1 + 2 * p.Q_CAM2 * u) / G;
-    rho_zg = q * q * k - p.Q_CAM3 * rho_fr * std::abs(gamma);
-    drho_zg = 2 * q * dq * k - p.Q_CAM3 * std::abs(gamma) * drho_fr;
-  }
-  const Real sum = rho_fr + rho_zg;
-  o.rho = sum > 0 ? sum : Real(0);
+  Real drho = 0;
+  o.rho = Rho62(p, s, u, drho);
   if (!(o.rho > 0)) return o;  // no deflection: no force (and no pow(0, Q_FCY2 < 0))
-  const Real drho = drho_fr + drho_zg;
+  const Real r = u * s.inv_R_omega;
+  const Real Sfyg = s.fys1 + s.fys2 * r + s.fys3 * r * r;
+  const Real dSfyg = (s.fys2 + 2 * s.fys3 * r) * s.inv_R_omega;
   const Real x = o.rho / R0;
   const Real pw = IsZero(p.Q_FCY2) ? Real(1) : PowPos(x, p.Q_FCY2);
-  const Real hy = p.Q_FCY * (Fy - Sfyg) / Fz0;
+  const Real hy = p.Q_FCY * (s.Fy - Sfyg) / Fz0;
   const Real w = pw * hy;
-  const Real fx = p.Q_FCX * Fx / Fz0;
-  const Real pe = 1 + p.PFZ1 * dpi;
-  const Real fcorr = (1 + p.Q_V2 * (R0 / p.LONGVL) * std::abs(omega) - fx * fx - w * w) * pe;
+  const Real fcorr = (s.base - w * w) * s.pe;
   const Real poly = (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * Fz0;
   o.Fz = fcorr * poly;
   const Real dpw = p.Q_FCY2 * pw / o.rho * drho;
   const Real dw = dpw * hy + pw * (-p.Q_FCY * dSfyg / Fz0);
-  const Real dfcorr = -2 * w * dw * pe;
+  const Real dfcorr = -2 * w * dw * s.pe;
   const Real dpoly = (p.Q_FZ1 + 2 * p.Q_FZ2 * x) * Fz0 * drho / R0;
   o.dFz_du = dfcorr * poly + fcorr * dpoly;
   return o;
@@ -331,17 +370,21 @@ Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_r
   // fminsearch sometimes ends; rtire never leaves the physical one. If even Rl = R_omega gives
   // more than Fz (light load, large camber), Rl = R_omega: the camber deflection alone.
   Real u = std::min(R_omega_m - rho61, R_omega_m);
-  const Real abs_tan_gamma = std::abs(rm::Tan(gamma_rad));
+  const Fz62Setup setup = MakeFz62Setup(p, gamma_rad, omega_radps, dpi, R_omega_m, Fx_N, Fy_N);
   if (Fz_N > 0) {
     for (int i = 0; i < kRlNewtonSteps; ++i) {
-      const Fz62Out f = Fz62(p, u, gamma_rad, abs_tan_gamma, omega_radps, dpi, R_omega_m, Fx_N, Fy_N);
+      const Fz62Out f = Fz62(p, setup, u);
       if (!(f.dFz_du < 0)) break;  // flat (rho = 0): no Newton step possible
-      u = std::min(u - (f.Fz - Fz_N) / f.dFz_du, R_omega_m);
+      const Real u_next = std::min(u - (f.Fz - Fz_N) / f.dFz_du, R_omega_m);
+      const bool converged = std::abs(u_next - u) < kRlStepTol_m;
+      u = u_next;
+      if (converged) break;  // quadratic convergence: the next step would be below rounding
     }
   } else {
     u = R_omega_m;
   }
-  rho_m = Fz62(p, u, gamma_rad, abs_tan_gamma, omega_radps, dpi, R_omega_m, Fx_N, Fy_N).rho;
+  Real drho = 0;
+  rho_m = Rho62(p, setup, u, drho);
   return u;
 }
 
@@ -360,7 +403,7 @@ Real LoadFromRadius(const Params& p, Real Rl_m, Real gamma_rad, Real omega_radps
     return (1 + p.Q_V2 * (p.UNLOADED_RADIUS / p.LONGVL) * std::abs(omega_radps) - fxe * fxe - fye * fye) *
            (1 + p.PFZ1 * dpi) * (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
   }
-  return Fz62(p, Rl_m, gamma_rad, std::abs(rm::Tan(gamma_rad)), omega_radps, dpi, R_omega, Fx_N, Fy_N).Fz;
+  return Fz62(p, MakeFz62Setup(p, gamma_rad, omega_radps, dpi, R_omega, Fx_N, Fy_N), Rl_m).Fz;
 }
 
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
@@ -715,7 +758,7 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInp
     Fz = (1 + p.Q_V2 * (R0 / p.LONGVL) * std::abs(omega)) * (1 + p.PFZ1 * dpi) *
          (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
   } else {
-    Fz = Fz62(p, R_omega - pen_m, gamma, std::abs(rm::Tan(gamma)), omega, dpi, R_omega, Real(0), Real(0)).Fz;
+    Fz = Fz62(p, MakeFz62Setup(p, gamma, omega, dpi, R_omega, Real(0), Real(0)), R_omega - pen_m).Fz;
   }
   const Real rate = std::isfinite(pen_rate_mps) ? pen_rate_mps : Real(0);
   const Real load = Fz + p.VERTICAL_DAMPING * rate;
