@@ -4,6 +4,8 @@
 // listed in docs/magic-formula.md with its test.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "rtire/models/mf.h"
@@ -51,6 +53,26 @@ inline Real CosAtan(Real x) noexcept { return 1 / std::sqrt(1 + x * x); }
 
 // x^y for the MF's real exponents (x >= 0): rmath's Exp(y Log x); 0^y = 0 for y > 0, inf for y < 0.
 inline Real PowPos(Real x, Real y) noexcept { return rm::PowPos(x, y); }
+
+// Cube root of z >= 0 (rmath has none; Exp(Log(z)/3) costs twice as much): a bit-level first
+// guess (the exponent divided by 3, within 3.3 %) and three Halley steps (cubic convergence:
+// 3e-2 -> 1e-5 -> 1e-15 -> rounding; measured within 1.7 ulp for 2e-308 <= z <= 1e300). Plain
+// IEEE double arithmetic: the same bits everywhere. z below the smallest normal double gives 0
+// (the true root is below 3e-103). Here z = Fz/(Cz R0) < 1 (bottoming clamp).
+inline Real CbrtNonNeg(Real z_in) noexcept {
+  const double z = static_cast<double>(z_in);
+  if (!(z >= 0x1p-1022)) return Real(0);
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &z, sizeof bits);
+  bits = bits / 3 + 0x2a9f7893782da1ceULL;  // ~ 2^((e - 1023)/3 + 1023) with the mantissa
+  double y = 0;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int i = 0; i < 3; ++i) {
+    const double y3 = y * y * y;
+    y = y * ((y3 + 2 * z) / (2 * y3 + z));  // the ratio (~1) first: no underflow of y z
+  }
+  return static_cast<Real>(y);
+}
 
 // acos x for x in [-1, 1] as 2 atan(sqrt((1 - x)/(1 + x))) (rmath has no acos; x = -1 gives
 // 2 atan(inf) = pi).
@@ -690,7 +712,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   } else {
     const Real z = Fz_cp / (NCz * R0);
     e.contact_length_m = 2 * R0 * (p.Q_RA2 * z + p.Q_RA1 * std::sqrt(z));
-    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * PowPos(z, Real(1) / Real(3)));
+    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * CbrtNonNeg(z));
   }
   e.trail_m = t;
   e.Mzr_Nm = Mzr;
