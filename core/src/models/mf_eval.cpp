@@ -153,8 +153,8 @@ LateralCommon LateralWithoutCamber(const Params& p, const Point& c) noexcept {
     const Real r_phi = p.UNLOADED_RADIUS * std::abs(c.phi);
     l.zeta2 = CosAtan(Byp * (r_phi + p.PDYP4 * std::sqrt(r_phi)));
   }
-  l.Cy = p.PCY1 * p.LCY;
-  l.Kya_scale = p.PKY1 * Fz0p * (1 + p.PPY1 * c.dpi) * zeta3 * p.LKY;
+  l.Cy = p.Cy;
+  l.Kya_scale = p.Kya1_N * (1 + p.PPY1 * c.dpi) * zeta3;
   l.kden_p = 1 + p.PPY2 * c.dpi;
   l.load = c.Fz / Fz0p;
   const Real lmuy_zeta2 = c.lmuy * l.zeta2;
@@ -247,25 +247,24 @@ Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zet
 // MFeval's Re fixed point (or the given omega). Returns Re; sets R_omega and omega.
 Real EffectiveRadius(const Params& p, Real uFz, Real ukappa, Real uvx, Real dpi, bool omega_given,
                      Real omega_in, Real& R_omega, Real& omega) noexcept {
-  const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN, V0 = p.LONGVL;
+  const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
   const Real Cz = p.VERTICAL_STIFFNESS * (1 + p.PFZ1 * dpi);
   const Real load_term = (Fz0 / Cz) * (p.DREFF * rm::Atan(p.BREFF * (uFz / Fz0)) + p.FREFF * (uFz / Fz0));
   if (omega_given) {
     omega = omega_in + kDoubleEps;
-    const Real s = omega * R0 / V0;
-    R_omega = R0 * (p.Q_RE0 + p.Q_V1 * s * s);
+    R_omega = p.re_a_m + p.re_b_m * omega * omega;
     return R_omega - load_term;
   }
   Real Re = R0 * Real(0.965), Re_old = R0;
   omega = 0;
-  R_omega = R0 * p.Q_RE0;
+  R_omega = p.re_a_m;
+  const Real v_roll = ukappa * uvx + uvx;  // Vx (1 + kappa)
   // Bounded: MFeval iterates until |dRe| <= 1e-9 (a contraction with factor ~Q_V1); rtire stops
   // at the same point or after kReMaxIter steps.
   for (int i = 0; i < kReMaxIter && std::abs(Re_old - Re) > kReTol_m; ++i) {
     Re_old = Re;
-    omega = (ukappa * uvx + uvx) / Re;
-    const Real s = omega * R0 / V0;
-    R_omega = R0 * (p.Q_RE0 + p.Q_V1 * s * s);
+    omega = v_roll / Re;
+    R_omega = p.re_a_m + p.re_b_m * omega * omega;
     Re = R_omega - load_term;
   }
   return Re;
@@ -529,16 +528,16 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     const Real Bxp = p.PDXP1 * (1 + p.PDXP2 * c.dfz) * CosAtan(p.PDXP3 * kappa);
     zeta1 = CosAtan(Bxp * R0 * c.phi);
   }
-  const Real Cx = p.PCX1 * p.LCX;
+  const Real Cx = p.Cx;
   Real mux = (p.PDX1 + p.PDX2 * c.dfz) * (1 + p.PPX3 * c.dpi + p.PPX4 * c.dpi * c.dpi) *
              (1 - p.PDX3 * gamma * gamma) * c.lmux;
   if (!(Fz > 0)) mux = 0;
   const Real Dx = mux * Fz * zeta1;
-  const Real Kxk = Fz * (p.PKX1 + p.PKX2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
-                   (1 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi) * p.LKX;
+  const Real Kxk = Fz * (p.Kx1 + p.Kx2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
+                   (1 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi);
   const Real Bx = Kxk / (Cx * Dx + kEps * Sgn1(Dx));
-  Real SHx = (p.PHX1 + p.PHX2 * c.dfz) * p.LHX;
-  Real SVx = Fz * (p.PVX1 + p.PVX2 * c.dfz) * p.LVX * c.lmux * zeta1;
+  Real SHx = p.SHx1 + p.SHx2 * c.dfz;
+  Real SVx = Fz * (p.SVx1 + p.SVx2 * c.dfz) * c.lmux * zeta1;
   if (c.low_speed) {
     SVx *= c.smooth;
     SHx *= c.smooth;
@@ -562,7 +561,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real alphat = c.alpha_s + SHt;
   const Real zeta5 = c.turn ? CosAtan(p.QDTP1 * R0 * c.phi) : Real(1);
   const Real Dt = (p.QDZ1 + p.QDZ2 * c.dfz) * (1 - p.PPZ1 * c.dpi) *
-                  (1 + p.QDZ3 * gamma + p.QDZ4 * gamma * gamma) * Fz_M * (R0 / Fz0p) * p.LTR * zeta5;
+                  (1 + p.QDZ3 * gamma + p.QDZ4 * gamma * gamma) * Fz_M * p.Dt_scale_mpN * zeta5;
   const Real Bt = (p.QBZ1 + p.QBZ2 * c.dfz + p.QBZ3 * c.dfz * c.dfz) *
                   (1 + p.QBZ4 * gamma + p.QBZ5 * std::abs(gamma)) * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor);
   const Real Ct = p.QCZ1;
@@ -635,10 +634,10 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
                         : p.QSX4 * rm::Cos(p.QSX5 * rm::Atan((p.QSX6 * Fz_x / Fz0) * (p.QSX6 * Fz_x / Fz0))) *
                               rm::Sin(p.QSX7 * gamma + p.QSX8 * rm::Atan(p.QSX9 * Fy / Fz0));
   const Real mx_load = IsZero(p.QSX10) ? Real(0) : p.QSX10 * rm::Atan(p.QSX11 * Fz_x / Fz0) * gamma;
-  const Real Mx = R0 * Fz_x * p.LMX *
+  const Real Mx = p.Mx_scale_m * Fz_x *
                       (p.QSX1 * p.LVMX - p.QSX2 * gamma * (1 + p.PPMX1 * c.dpi) - p.QSX12 * gamma * std::abs(gamma) +
                        p.QSX3 * Fy / Fz0 + mx_mixed + mx_load) +
-                  R0 * Fy * p.LMX * (p.QSX13 + p.QSX14 * std::abs(gamma));
+                  p.Mx_scale_m * Fy * (p.QSX13 + p.QSX14 * std::abs(gamma));
 
   // ---- Rolling resistance (A48; MF 5.2 form) with MFeval's low-load and low-speed shaping ----
   Real Fz_y = uFz;
@@ -649,7 +648,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   if (c.v52) {
     My = -R0 * Fz_y * p.LMY * (p.QSY1 + p.QSY2 * (Fx / Fz0) + p.QSY3 * std::abs(v_ratio) + p.QSY4 * v4);
   } else {
-    My = -R0 * Fz0 * p.LMY *
+    My = p.My_scale_Nm *
          (p.QSY1 + p.QSY2 * (Fx / Fz0) + p.QSY3 * std::abs(v_ratio) + p.QSY4 * v4 +
           (p.QSY5 + p.QSY6 * (Fz_y / Fz0)) * gamma * gamma) *
          (PowPos(Fz_y / Fz0, p.QSY7) * (IsZero(c.dpi) ? Real(1) : PowPos(pres / p.NOMPRES, p.QSY8)));
@@ -669,7 +668,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real tr = rm::Tan(alphar), tt = rm::Tan(alphat);
   const Real alphar_eq = rm::Atan(std::sqrt(tr * tr + kr)) * Sgn0(alphar);
   const Real alphat_eq = rm::Atan(std::sqrt(tt * tt + kr)) * Sgn0(alphat);
-  const Real s = R0 * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gamma) * p.LS;
+  const Real s = p.s_scale_m * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gamma);
   // Cr = 1 without turn slip: cos(atan(x)) = 1/sqrt(1 + x^2).
   Real Mzr = Dr * (c.turn ? rm::Cos(Cr * rm::Atan(Br * alphar_eq)) : CosAtan(Br * alphar_eq));
   Real t = Dt * CosShape(Bt, Ct, Et, alphat_eq) * cos_alpha_p * p.LFZO;

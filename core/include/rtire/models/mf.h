@@ -176,6 +176,19 @@ struct Params {
   Real peak_x = 0;       ///< tan(pi/(2 Cx)) (> 0 when Cx > 1, else 0): peak-slip estimate B kappa_peak
   Real peak_y = 0;       ///< tan(pi/(2 Cy)), same for alpha
   bool pky4_is_two = false;  ///< PKY4 == 2: sin(PKY4 atan x) = 2x/(1 + x^2) (no library calls)
+  // Products of parameters every evaluation uses (Finalize), so that the per-call path does not
+  // form them again:
+  Real re_a_m = 0;       ///< R0 Q_RE0, m: R_omega = re_a + re_b omega^2
+  Real re_b_m = 0;       ///< R0 Q_V1 (R0/V0)^2, m s^2
+  Real Cx = 0, Cy = 0;   ///< PCX1 LCX, PCY1 LCY (-)
+  Real Kx1 = 0, Kx2 = 0;  ///< PKX1 LKX, PKX2 LKX (-)
+  Real SHx1 = 0, SHx2 = 0;  ///< PHX1 LHX, PHX2 LHX (-)
+  Real SVx1 = 0, SVx2 = 0;  ///< PVX1 LVX, PVX2 LVX (-)
+  Real Kya1_N = 0;       ///< PKY1 Fz0' LKY, N (per rad)
+  Real Dt_scale_mpN = 0;  ///< (R0/Fz0') LTR, m/N
+  Real Mx_scale_m = 0;   ///< R0 LMX, m
+  Real My_scale_Nm = 0;  ///< -R0 Fz0 LMY (MF 6.x), N m
+  Real s_scale_m = 0;    ///< R0 LS, m
 };
 
 /// Load options: what the reader does beyond reading.
