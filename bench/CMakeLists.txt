@@ -34,5 +34,5 @@ endif()
 
 # The Magic Formula's own benchmark (mf branch): MF 6.1/6.2 combined slip, loaded-radius solve.
 add_executable(bench_mf bench_mf.cpp)
-target_link_libraries(bench_mf PRIVATE rtire::core rtire_flags benchmark::benchmark)
+target_link_libraries(bench_mf PRIVATE rtire_bench_support benchmark::benchmark)
 target_compile_definitions(bench_mf PRIVATE RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,7 +2,7 @@
 // combined slip with camber, useMode 111 (limits and low-speed model on), above VXLOW.
 // The tyre is rtire's data/tyres/mf61_car.tir; the MF 6.2 case adds 6.2 vertical coefficients
 // (camber and Fy terms) chosen here, so that the Newton solve does real work.
-// Instructions per call: see bench/README.md (perf stat over two iteration counts, differenced).
+// Instructions per call: bench/instructions.sh (run mf_direct: the same two parameter sets).
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "inputs.h"
 #include "rtire/models/mf.h"
 #include "rtire/tir.h"
 
@@ -40,19 +41,7 @@ const Tyres& GetTyres() {
     rtire::LoadError err;
     r.ok = r.doc->Parse(r.text).status == rtire::Status::kOk &&
            rtire::mf::Load(*r.doc, r.mf61, err) == rtire::Status::kOk;
-    r.mf62 = r.mf61;
-    r.mf62.version = rtire::mf::Version::kMf62;
-    r.mf62.fittyp = 62;
-    r.mf62.Q_CAM1 = Real(60);
-    r.mf62.Q_CAM2 = Real(200);
-    r.mf62.Q_CAM3 = Real(0.4);
-    r.mf62.Q_FYS1 = Real(-15000);
-    r.mf62.Q_FYS2 = Real(-40000);
-    r.mf62.Q_FYS3 = Real(60000);
-    r.mf62.Q_FCY = Real(0.2);
-    r.mf62.Q_FCY2 = Real(-0.4);
-    r.mf62.Q_FCX = Real(-0.1);
-    rtire::mf::Finalize(r.mf62);
+    r.mf62 = rtire::bench::Mf62BenchVariant(r.mf61);  // shared with count_driver (inputs.h)
     return r;
   }();
   return t;
