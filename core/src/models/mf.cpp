@@ -162,6 +162,7 @@ void Finalize(Params& p) noexcept {
   p.Mx_scale_m = R0 * p.LMX;
   p.My_scale_Nm = -R0 * p.FNOMIN * p.LMY;
   p.s_scale_m = R0 * p.LS;
+  p.at_inflpres = PressureFactorsAt(p, p.INFLPRES);
   p.Q_A1_eff = p.Q_A1;
   p.Q_A2_eff = p.Q_A2;
   const Real ratio = p.UNLOADED_RADIUS * (p.VERTICAL_STIFFNESS / p.FNOMIN);

@@ -94,6 +94,7 @@ struct Point {
   Real Fz = 0;       // load after FZMAX (forces), N
   Real Fz_M = 0;     // load for Dt/Dr/Mzp: FZMIN floor in limit mode, N
   Real dfz = 0, dpi = 0;
+  const PressureFactors* pf = nullptr;  // the factors at this call's pressure
   Real kappa = 0;    // clipped, low-speed reduced
   Real alpha = 0;    // clipped, low-speed reduced, rad
   Real gamma = 0;    // clipped, rad
@@ -154,16 +155,16 @@ LateralCommon LateralWithoutCamber(const Params& p, const Point& c) noexcept {
     l.zeta2 = CosAtan(Byp * (r_phi + p.PDYP4 * std::sqrt(r_phi)));
   }
   l.Cy = p.Cy;
-  l.Kya_scale = p.Kya1_N * (1 + p.PPY1 * c.dpi) * zeta3;
-  l.kden_p = 1 + p.PPY2 * c.dpi;
+  l.Kya_scale = p.Kya1_N * c.pf->Kya * zeta3;
+  l.kden_p = c.pf->Kya_load;
   l.load = c.Fz / Fz0p;
   const Real lmuy_zeta2 = c.lmuy * l.zeta2;
   l.SVyg_unit = c.Fz * (p.PVY3 + p.PVY4 * c.dfz) * p.LKYC * lmuy_zeta2;
   l.SVy0 = c.Fz * (p.PVY1 + p.PVY2 * c.dfz) * p.LVY * lmuy_zeta2;
   l.SHy0 = (p.PHY1 + p.PHY2 * c.dfz) * p.LHY;
-  l.muy0 = (p.PDY1 + p.PDY2 * c.dfz) * (1 + p.PPY3 * c.dpi + p.PPY4 * c.dpi * c.dpi) * c.lmuy;
+  l.muy0 = (p.PDY1 + p.PDY2 * c.dfz) * c.pf->muy * c.lmuy;
   l.Ey0 = (p.PEY1 + p.PEY2 * c.dfz) * p.LEY;
-  if (!c.v52) l.Kyg0 = c.Fz * (p.PKY6 + p.PKY7 * c.dfz) * (1 + p.PPY5 * c.dpi) * p.LKYC;
+  if (!c.v52) l.Kyg0 = c.Fz * (p.PKY6 + p.PKY7 * c.dfz) * c.pf->Kyg * p.LKYC;
   if (c.turn) {
     // rtire: the atan argument's denominator is floored (MFeval: 0/0 at Fz = 0 with PKY2 = 0).
     const Real Kya0 = l.Kya_scale * KyaShape(p, SafeDiv(l.load, p.PKY2 * l.kden_p, kTiny));
@@ -427,6 +428,26 @@ Real LoadFromRadius(const Params& p, Real Rl_m, Real gamma_rad, Real omega_radps
   return Fz62(p, MakeFz62Setup(p, gamma_rad, omega_radps, dpi, R_omega, Fx_N, Fy_N), Rl_m).Fz;
 }
 
+PressureFactors PressureFactorsAt(const Params& p, Real p_pa) noexcept {
+  PressureFactors f;
+  const Real dpi = (p_pa - p.NOMPRES) / p.NOMPRES;
+  f.dpi = dpi;
+  f.mux = 1 + p.PPX3 * dpi + p.PPX4 * dpi * dpi;
+  f.Kxk = 1 + p.PPX1 * dpi + p.PPX2 * dpi * dpi;
+  f.Kya = 1 + p.PPY1 * dpi;
+  f.Kya_load = 1 + p.PPY2 * dpi;
+  f.muy = 1 + p.PPY3 * dpi + p.PPY4 * dpi * dpi;
+  f.Kyg = 1 + p.PPY5 * dpi;
+  f.Dt = 1 - p.PPZ1 * dpi;
+  f.Dr = 1 + p.PPZ2 * dpi;
+  f.Mx = 1 + p.PPMX1 * dpi;
+  f.Cz = 1 + p.PFZ1 * dpi;
+  f.Cx = 1 + p.PCFX3 * dpi;
+  f.Cy = 1 + p.PCFY3 * dpi;
+  f.My = IsZero(dpi) ? Real(1) : PowPos(p_pa / p.NOMPRES, p.QSY8);
+  return f;
+}
+
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) noexcept {
@@ -491,7 +512,15 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   c.kappa = kappa;
   c.alpha = alpha;
   c.gamma = gamma;
-  c.dpi = (pres - p.NOMPRES) / p.NOMPRES;
+  // The pressure factors: those of INFLPRES (computed at load) unless the call's pressure differs.
+  PressureFactors pf_call;
+  if (pres < p.INFLPRES || pres > p.INFLPRES) {
+    pf_call = PressureFactorsAt(p, pres);
+    c.pf = &pf_call;
+  } else {
+    c.pf = &p.at_inflpres;
+  }
+  c.dpi = c.pf->dpi;
 
   // ---- Spin and effective rolling radius (MFeval calculateRe, used for phi and the extras) ----
   const bool omega_given = in.omega_given && !IsZero(in.omega_radps);
@@ -529,12 +558,12 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     zeta1 = CosAtan(Bxp * R0 * c.phi);
   }
   const Real Cx = p.Cx;
-  Real mux = (p.PDX1 + p.PDX2 * c.dfz) * (1 + p.PPX3 * c.dpi + p.PPX4 * c.dpi * c.dpi) *
+  Real mux = (p.PDX1 + p.PDX2 * c.dfz) * c.pf->mux *
              (1 - p.PDX3 * gamma * gamma) * c.lmux;
   if (!(Fz > 0)) mux = 0;
   const Real Dx = mux * Fz * zeta1;
   const Real Kxk = Fz * (p.Kx1 + p.Kx2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
-                   (1 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi);
+                   c.pf->Kxk;
   const Real Bx = Kxk / (Cx * Dx + kEps * Sgn1(Dx));
   Real SHx = p.SHx1 + p.SHx2 * c.dfz;
   Real SVx = Fz * (p.SVx1 + p.SVx2 * c.dfz) * c.lmux * zeta1;
@@ -560,7 +589,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real alphar = c.alpha_s + fy.SHy + fy.SVy / Kya_p;
   const Real alphat = c.alpha_s + SHt;
   const Real zeta5 = c.turn ? CosAtan(p.QDTP1 * R0 * c.phi) : Real(1);
-  const Real Dt = (p.QDZ1 + p.QDZ2 * c.dfz) * (1 - p.PPZ1 * c.dpi) *
+  const Real Dt = (p.QDZ1 + p.QDZ2 * c.dfz) * c.pf->Dt *
                   (1 + p.QDZ3 * gamma + p.QDZ4 * gamma * gamma) * Fz_M * p.Dt_scale_mpN * zeta5;
   const Real Bt = (p.QBZ1 + p.QBZ2 * c.dfz + p.QBZ3 * c.dfz * c.dfz) *
                   (1 + p.QBZ4 * gamma + p.QBZ5 * std::abs(gamma)) * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor);
@@ -604,7 +633,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   }
   const Real Dr = Fz_M * R0 *
                       ((p.QDZ6 + p.QDZ7 * c.dfz) * p.LRES * zeta2 +
-                       ((p.QDZ8 + p.QDZ9 * c.dfz) * (1 + p.PPZ2 * c.dpi) + (p.QDZ10 + p.QDZ11 * c.dfz) * std::abs(gs)) *
+                       ((p.QDZ8 + p.QDZ9 * c.dfz) * c.pf->Dr + (p.QDZ10 + p.QDZ11 * c.dfz) * std::abs(gs)) *
                            gs * p.LKZC * zeta0) *
                       c.lmuy * Sgn0(vx) * (c.star ? rm::Cos(c.alpha_s) : cos_alpha) +
                   zeta8 - 1;
@@ -635,7 +664,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
                               rm::Sin(p.QSX7 * gamma + p.QSX8 * rm::Atan(p.QSX9 * Fy / Fz0));
   const Real mx_load = IsZero(p.QSX10) ? Real(0) : p.QSX10 * rm::Atan(p.QSX11 * Fz_x / Fz0) * gamma;
   const Real Mx = p.Mx_scale_m * Fz_x *
-                      (p.QSX1 * p.LVMX - p.QSX2 * gamma * (1 + p.PPMX1 * c.dpi) - p.QSX12 * gamma * std::abs(gamma) +
+                      (p.QSX1 * p.LVMX - p.QSX2 * gamma * c.pf->Mx - p.QSX12 * gamma * std::abs(gamma) +
                        p.QSX3 * Fy / Fz0 + mx_mixed + mx_load) +
                   p.Mx_scale_m * Fy * (p.QSX13 + p.QSX14 * std::abs(gamma));
 
@@ -651,7 +680,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
     My = p.My_scale_Nm *
          (p.QSY1 + p.QSY2 * (Fx / Fz0) + p.QSY3 * std::abs(v_ratio) + p.QSY4 * v4 +
           (p.QSY5 + p.QSY6 * (Fz_y / Fz0)) * gamma * gamma) *
-         (PowPos(Fz_y / Fz0, p.QSY7) * (IsZero(c.dpi) ? Real(1) : PowPos(pres / p.NOMPRES, p.QSY8)));
+         (PowPos(Fz_y / Fz0, p.QSY7) * c.pf->My);
   }
   if (vx < 0) My = -My;
   if (!IsZero(vx)) {
@@ -699,9 +728,9 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   e.rho_m = rho;
   // Cz = Fz/rho (MFeval). rtire: when a load so small that rho rounds to 0 (MFeval: Fz/0 = Inf),
   // the initial slope Q_FZ1 Fz0/R0 (1 + PFZ1 dpi) of the load-deflection law.
-  e.Cz_Npm = rho > 0 ? Fz_rl / rho : p.Q_FZ1 * Fz0 / R0 * (1 + p.PFZ1 * c.dpi);
+  e.Cz_Npm = rho > 0 ? Fz_rl / rho : p.Q_FZ1 * Fz0 / R0 * c.pf->Cz;
   // Contact patch (MFeval's bottoming clamp of the load).
-  const Real NCz = p.VERTICAL_STIFFNESS * (1 + p.PFZ1 * c.dpi);
+  const Real NCz = p.VERTICAL_STIFFNESS * c.pf->Cz;
   Real Fz_cp = uFz;
   if (R0 - Fz_cp / NCz - (p.RIM_RADIUS + p.BOTTOM_OFFST) < 0) Fz_cp = (R0 - p.RIM_RADIUS - p.BOTTOM_OFFST) * NCz;
   Fz_cp = std::max(Fz_cp, Real(0));
@@ -719,8 +748,8 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   e.mu_y = c.limits ? std::abs(fy.muy) : fy.muy;
   e.Kxk_N = Kxk;
   e.Kya_Nprad = fy.Kya;
-  e.Cx_Npm = p.LONGITUDINAL_STIFFNESS * (1 + p.PCFX1 * c.dfz + p.PCFX2 * c.dfz * c.dfz) * (1 + p.PCFX3 * c.dpi);
-  e.Cy_Npm = p.LATERAL_STIFFNESS * (1 + p.PCFY1 * c.dfz + p.PCFY2 * c.dfz * c.dfz) * (1 + p.PCFY3 * c.dpi);
+  e.Cx_Npm = p.LONGITUDINAL_STIFFNESS * (1 + p.PCFX1 * c.dfz + p.PCFX2 * c.dfz * c.dfz) * c.pf->Cx;
+  e.Cy_Npm = p.LATERAL_STIFFNESS * (1 + p.PCFY1 * c.dfz + p.PCFY2 * c.dfz * c.dfz) * c.pf->Cy;
   if (c.v52) {
     e.sigma_x_m = (p.PTX1 + p.PTX2 * c.dfz) * rm::Exp(-p.PTX3 * c.dfz) * p.LSGKP * R0 * Fz / Fz0;
     e.sigma_y_m = p.PTY1 * rm::Sin(2 * rm::Atan(SafeDiv(Fz, p.PTY2 * Fz0p, kTiny))) *

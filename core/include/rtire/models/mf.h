@@ -157,6 +157,26 @@ int UseModeOf(const Options& o) noexcept;
 /// Tyre side of a mounting (for TYRESIDE mirroring at load).
 enum class Side : std::uint8_t { kAsFile = 0, kLeft, kRight };
 
+/// The inflation-pressure factors of the MF 6.x equations at one pressure (all 1 at NOMPRES; the
+/// MF 5.2 coefficients they use are 0, so they are 1 there too). Params::at_inflpres holds them
+/// at INFLPRES, the pressure of every call that gives none.
+struct PressureFactors {
+  Real dpi = 0;       ///< (p - NOMPRES)/NOMPRES (-)
+  Real mux = 1;       ///< 1 + PPX3 dpi + PPX4 dpi^2
+  Real Kxk = 1;       ///< 1 + PPX1 dpi + PPX2 dpi^2
+  Real Kya = 1;       ///< 1 + PPY1 dpi
+  Real Kya_load = 1;  ///< 1 + PPY2 dpi
+  Real muy = 1;       ///< 1 + PPY3 dpi + PPY4 dpi^2
+  Real Kyg = 1;       ///< 1 + PPY5 dpi
+  Real Dt = 1;        ///< 1 - PPZ1 dpi
+  Real Dr = 1;        ///< 1 + PPZ2 dpi
+  Real Mx = 1;        ///< 1 + PPMX1 dpi
+  Real Cz = 1;        ///< 1 + PFZ1 dpi (vertical stiffness)
+  Real Cx = 1;        ///< 1 + PCFX3 dpi
+  Real Cy = 1;        ///< 1 + PCFY3 dpi
+  Real My = 1;        ///< (p/NOMPRES)^QSY8 (exactly 1 at dpi = 0)
+};
+
 /// Effective SI parameters plus values derived once at load.
 struct Params {
 #define RTIRE_MF_FIELD(name, dim, def) Real name = Real(def);
@@ -189,7 +209,11 @@ struct Params {
   Real Mx_scale_m = 0;   ///< R0 LMX, m
   Real My_scale_Nm = 0;  ///< -R0 Fz0 LMY (MF 6.x), N m
   Real s_scale_m = 0;    ///< R0 LS, m
+  PressureFactors at_inflpres{};  ///< the pressure factors at INFLPRES
 };
+
+/// The pressure factors at p_pa (Pa, > 0; not clipped here).
+PressureFactors PressureFactorsAt(const Params& p, Real p_pa) noexcept;
 
 /// Load options: what the reader does beyond reading.
 struct LoadOptions {
