@@ -70,10 +70,10 @@ std::string Findings(const mf::CheckReport& r) {
   for (std::size_t i = 0; i < r.count; ++i) {
     char buf[160];
     const mf::Finding& f = r.findings[i];
-    std::snprintf(buf, sizeof buf, " %s(worst %.4g at Fz %.0f N, kappa %.2f, alpha %.3f, gamma %.3f, %u points)",
+    std::snprintf(buf, sizeof buf, " %s(worst %.4g at Fz %.0f N, kappa %.2f, alpha %.3f, gamma %.3f, %u of %u samples)",
                   mf::CheckName(f.check), static_cast<double>(f.worst), static_cast<double>(f.Fz_N),
                   static_cast<double>(f.kappa), static_cast<double>(f.alpha_rad),
-                  static_cast<double>(f.gamma_rad), f.failures);
+                  static_cast<double>(f.gamma_rad), f.failures, f.checked);
     s += buf;
   }
   return s;
@@ -155,6 +155,47 @@ TEST(MfCoefficientCheck, ReportsTheWorstPointOfEachCheck) {
   // THEN the worst point is at FZMAX, where Ex = 0.5 + (FZMAX - Fz0)/Fz0
   EXPECT_DOUBLE_EQ(r.findings[0].Fz_N, p.FZMAX);
   EXPECT_NEAR(r.findings[0].worst, 0.5 + (p.FZMAX - p.FNOMIN) / p.FNOMIN, 1e-12);
+  // AND the count is that of Ex's own samples (loads x signs of kappa): the 11 loads run from
+  // FZMIN = 100 N to FZMAX = 10 kN in steps of 990 N; Ex = 0.5 + dfz > 1 above 1.5 Fz0 = 6 kN,
+  // i.e. at 6040, 7030, 8020, 9010 and 10000 N, for both signs: 10 of 22.
+  EXPECT_EQ(r.findings[0].failures, 10u);
+  EXPECT_EQ(r.findings[0].checked, 22u);
+  EXPECT_EQ(r.points, 11u * 5u * 9u);
+}
+
+TEST(MfCoefficientCheck, CountsEachCheckAgainstItsOwnSamples) {
+  RTIRE_REQUIRE_SHARED_DATA();
+  // GIVEN MFeval's broken sample (an MF 6.x file: 11 loads x 5 pressures x 9 cambers = 495
+  // operating points, 21 slip values, 5 of the other slip in the combined weights)
+  mf::Params p;
+  LoadError err;
+  Status st = Status::kOk;
+  auto keep = LoadUnvalidated(SharedData("tir/mfeval/Model_Unstable.tir"), p, err, st);
+  ASSERT_EQ(st, Status::kOk);
+  ASSERT_NE(p.version, mf::Version::kMf52);
+  // WHEN checked
+  mf::CheckReport r;
+  EXPECT_EQ(mf::CheckCoefficients(p, r), Status::kInvalidParameter);
+  EXPECT_EQ(r.points, 495u);
+  // THEN every finding counts failures among the samples of its own check, never more
+  ASSERT_GT(r.count, 0u);
+  for (std::size_t i = 0; i < r.count; ++i) {
+    const mf::Finding& f = r.findings[i];
+    std::uint32_t expected = 0;
+    switch (f.check) {
+      case mf::Check::kCxPositive: case mf::Check::kCyPositive: case mf::Check::kCtPositive: expected = 1; break;
+      case mf::Check::kExaAtMostOne: case mf::Check::kEykAtMostOne: expected = 11; break;
+      case mf::Check::kExAtMostOne: expected = 22; break;
+      case mf::Check::kKxkPositive: expected = 55; break;
+      case mf::Check::kEyAtMostOne: expected = 990; break;
+      case mf::Check::kEtAtMostOne: expected = 495 * 21; break;
+      case mf::Check::kGxaPositive: case mf::Check::kGykPositive: expected = 495 * 21 * 5; break;
+      default: expected = 495; break;  // Dx, Dy, Kya, Bt: one sample per operating point
+    }
+    EXPECT_EQ(f.checked, expected) << mf::CheckName(f.check) << " (" << mf::CheckDomain(f.check) << ")";
+    EXPECT_GE(f.failures, 1u) << mf::CheckName(f.check);
+    EXPECT_LE(f.failures, f.checked) << mf::CheckName(f.check);
+  }
 }
 
 }  // namespace

@@ -20,18 +20,18 @@ bool CheckMf(const std::string& name, const mf::Params& p) {
   const Status s = mf::CheckCoefficients(p, report);
   for (std::size_t i = 0; i < report.count; ++i) {
     const mf::Finding& f = report.findings[i];
-    char buf[256];
+    char buf[384];
     std::snprintf(buf, sizeof buf,
                   "%s: check failed: %s (worst %.6g at Fz %.6g N, kappa %.4g, alpha %.4g rad, "
-                  "gamma %.4g rad, p %.6g Pa; %u of %u points)",
+                  "gamma %.4g rad, p %.6g Pa; fails at %u of %u samples: %s)",
                   name.c_str(), mf::CheckName(f.check), static_cast<double>(f.worst),
                   static_cast<double>(f.Fz_N), static_cast<double>(f.kappa),
                   static_cast<double>(f.alpha_rad), static_cast<double>(f.gamma_rad),
-                  static_cast<double>(f.p_pa), f.failures, report.points);
+                  static_cast<double>(f.p_pa), f.failures, f.checked, mf::CheckDomain(f.check));
     std::cout << buf << "\n";
   }
   std::cout << name << ": coefficient check: " << (s == Status::kOk ? "passed" : "FAILED") << " ("
-            << report.points << " grid points)\n";
+            << report.points << " operating points: loads x pressures x cambers)\n";
   return s == Status::kOk;
 }
 

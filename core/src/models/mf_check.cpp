@@ -21,6 +21,7 @@ class Tally {
  public:
   Tally(Check c, bool lower_bound, Real bound) noexcept : check_(c), lower_(lower_bound), bound_(bound) {}
   void Add(Real v, const Where& w) noexcept {
+    ++checked_;
     const bool fail = lower_ ? !(v > bound_) : !(v <= bound_);
     if (!fail) return;
     const bool worse = failures_ == 0 || (lower_ ? v < worst_ : v > worst_) || !std::isfinite(v);
@@ -41,6 +42,7 @@ class Tally {
     f.gamma_rad = where_.gamma_rad;
     f.p_pa = where_.p_pa;
     f.failures = failures_;
+    f.checked = checked_;
   }
 
  private:
@@ -49,7 +51,8 @@ class Tally {
   Real bound_;
   Real worst_ = 0;
   Where where_{};
-  std::uint32_t failures_ = 0;
+  std::uint32_t failures_ = 0;  // samples that failed
+  std::uint32_t checked_ = 0;   // samples evaluated
 };
 
 inline Real Grid(Real lo, Real hi, int i, int n) noexcept {
@@ -80,6 +83,28 @@ const char* CheckName(Check c) noexcept {
     case Check::kGykPositive: return "Gyk>0";
     case Check::kExaAtMostOne: return "Exa<=1";
     case Check::kEykAtMostOne: return "Eyk<=1";
+    case Check::kCount: break;
+  }
+  return "?";
+}
+
+const char* CheckDomain(Check c) noexcept {
+  switch (c) {
+    case Check::kCxPositive:
+    case Check::kCyPositive:
+    case Check::kCtPositive: return "constant (1 sample)";
+    case Check::kExaAtMostOne:
+    case Check::kEykAtMostOne: return "loads";
+    case Check::kExAtMostOne: return "loads x signs of kappa";
+    case Check::kKxkPositive: return "loads x pressures";
+    case Check::kDxPositive:
+    case Check::kDyPositive:
+    case Check::kKyaNegative:
+    case Check::kBtPositive: return "loads x pressures x cambers";
+    case Check::kEyAtMostOne: return "loads x pressures x cambers x signs of alpha";
+    case Check::kEtAtMostOne: return "loads x pressures x cambers x slip angles";
+    case Check::kGxaPositive: return "loads x pressures x cambers x slip angles x 5 slip ratios";
+    case Check::kGykPositive: return "loads x pressures x cambers x slip ratios x 5 slip angles";
     case Check::kCount: break;
   }
   return "?";

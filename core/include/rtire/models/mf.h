@@ -294,6 +294,9 @@ enum class Check : std::uint8_t {
 
 /// Name of a check ("Cx>0", ...), static storage.
 const char* CheckName(Check c) noexcept;
+/// What one sample of a check is, i.e. the grid it is evaluated on ("loads x pressures x
+/// cambers", ...), static storage. Finding::failures and Finding::checked count these samples.
+const char* CheckDomain(Check c) noexcept;
 
 /// One failed check: the worst value found and where (SI).
 struct Finding {
@@ -304,7 +307,8 @@ struct Finding {
   Real alpha_rad = 0;
   Real gamma_rad = 0;
   Real p_pa = 0;
-  std::uint32_t failures = 0;  ///< grid points that failed this check
+  std::uint32_t failures = 0;  ///< samples of this check that failed (<= checked)
+  std::uint32_t checked = 0;   ///< samples of this check evaluated (its grid: CheckDomain)
 };
 
 /// Fixed-capacity report: at most one finding per Check.
@@ -312,7 +316,10 @@ struct CheckReport {
   static constexpr std::size_t kMaxFindings = static_cast<std::size_t>(Check::kCount);
   Finding findings[kMaxFindings]{};
   std::size_t count = 0;
-  std::uint32_t points = 0;  ///< grid points evaluated
+  /// Operating points (load, pressure, camber) of the grid. Each check samples its own subset or
+  /// refinement of them (Finding::checked, CheckDomain), so compare a finding's failures with
+  /// its own `checked`, not with this.
+  std::uint32_t points = 0;
   bool ok() const noexcept { return count == 0; }
 };
 
