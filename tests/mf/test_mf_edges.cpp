@@ -290,7 +290,7 @@ std::string ReplaceLine(std::string text, const std::string& key, const std::str
 TEST(MfLoad, UnsupportedUseModeIsAnErrorNotAZeroForce) {
   RTIRE_REQUIRE_SHARED_DATA();
   const std::string base = ReadText(MfTirPath("mf61"));
-  for (const char* mode : {"0", "1", "2", "3", "11", "123", "7"}) {
+  for (const char* mode : {"0", "1", "2", "11", "122", "7"}) {
     auto t = LoadTyreText(ReplaceLine(base, "USE_MODE", std::string("USE_MODE = ") + mode));
     EXPECT_EQ(t->status, Status::kUnsupported) << "USE_MODE " << mode;
     EXPECT_EQ(t->load.key, "USE_MODE");
@@ -302,6 +302,14 @@ TEST(MfLoad, UnsupportedUseModeIsAnErrorNotAZeroForce) {
   auto ts = LoadTyreText(ReplaceLine(base, "USE_MODE", "USE_MODE = 5"));
   ASSERT_EQ(ts->status, Status::kOk);
   EXPECT_TRUE(ts->model.mf.options.turn_slip);
+  EXPECT_TRUE(ts->model.mf.options.combined_slip);
+  // USE_MODE 3 (and 13, 123: the higher digits are the runtime's) is the uncombined mode
+  for (const char* mode : {"3", "13", "123"}) {
+    auto un = LoadTyreText(ReplaceLine(base, "USE_MODE", std::string("USE_MODE = ") + mode));
+    ASSERT_EQ(un->status, Status::kOk) << mode;
+    EXPECT_FALSE(un->model.mf.options.combined_slip) << mode;
+    EXPECT_FALSE(un->model.mf.options.turn_slip) << mode;
+  }
 }
 
 TEST(MfLoad, FittypSelectsTheVersionOrIsRejected) {
@@ -432,6 +440,77 @@ TEST(MfHandValues, VerticalForceInvertsTheLoadedRadius) {
     }
     EXPECT_EQ(mf::VerticalForce(p, -0.01, 0.0, in), 0.0);
   }
+}
+
+// ---- Uncombined forces and moments (USE_MODE 3) ----
+SlipInput UncombinedPoint(Real Fz, Real kappa, Real alpha, Real gamma) {
+  SlipInput in;
+  in.Fz_N = Fz;
+  in.kappa = kappa;
+  in.alpha_rad = alpha;
+  in.gamma_rad = gamma;
+  in.vx_mps = 20;  // above VXLOW: no low-speed scaling
+  return MakeSteadyState(in);
+}
+
+TEST(MfUncombined, ForcesArePureSlipAndMzIsMfevalsMz0) {
+  // GIVEN rtire's MF 6.1 tyre, combined (default) and uncombined (USE_MODE 3) options
+  auto tyre = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/mf61_car.tir");
+  ASSERT_EQ(tyre->status, Status::kOk);
+  const mf::Params& p = tyre->model.mf;
+  mf::Options comb, unc;
+  unc.combined_slip = false;
+  for (const Real kappa : {Real(-0.2), Real(0.08)}) {
+    for (const Real alpha : {Real(-0.1), Real(0.05), Real(0.2)}) {
+      for (const Real gamma : {Real(0), Real(0.04)}) {
+        // WHEN evaluated uncombined at (kappa, alpha), and combined with one slip set to 0
+        const ForceOutput u = mf::Evaluate(p, UncombinedPoint(4000, kappa, alpha, gamma), unc);
+        const ForceOutput cx = mf::Evaluate(p, UncombinedPoint(4000, kappa, 0, gamma), comb);
+        const ForceOutput cy = mf::Evaluate(p, UncombinedPoint(4000, 0, alpha, gamma), comb);
+        const ForceOutput u0 = mf::Evaluate(p, UncombinedPoint(4000, kappa, alpha, 0), unc);
+        // THEN Fx = Fx0(kappa) and Fy = Fy0(alpha): the combined forces at the other slip = 0,
+        // where G = 1 and SVyk = 0 exactly (4.E50-4.E67)
+        EXPECT_DOUBLE_EQ(u.Fx_N, cx.Fx_N) << kappa << " " << alpha << " " << gamma;
+        EXPECT_DOUBLE_EQ(u.Fy_N, cy.Fy_N) << kappa << " " << alpha << " " << gamma;
+        // AND Mz = Mz0 of MFeval's calculateMz0 (4.E31-4.E36): -t0 Fy0(gamma = 0) + Mzr0, with
+        // t0 the trail of the pure slip angle (the combined one at kappa = 0, there without the
+        // LFZO factor, 1 here) and Mzr0 the combined residual torque at kappa = 0 times cos alpha'
+        const Real vsy = std::tan(alpha) * Real(20);
+        const Real cos_alpha_p = Real(20) / (std::sqrt(Real(400) + vsy * vsy) + Real(1e-6));
+        const Real t0 = cy.extras.trail_m / p.LFZO;
+        const Real Mzr0 = cy.extras.Mzr_Nm * cos_alpha_p;
+        EXPECT_NEAR(u.extras.trail_m, t0, 1e-12 * std::abs(t0) + 1e-15);
+        EXPECT_NEAR(u.extras.Mzr_Nm, Mzr0, 1e-12 * std::abs(Mzr0) + 1e-12);
+        const Real Mz0 = -t0 * u0.Fy_N + Mzr0;
+        EXPECT_NEAR(u.Mz_Nm, Mz0, 1e-9 * std::max(Real(1), std::abs(Mz0))) << kappa << " " << alpha << " " << gamma;
+        // AND Mx, My follow the uncombined forces (the combined call at the same slips differs)
+        const ForceOutput c = mf::Evaluate(p, UncombinedPoint(4000, kappa, alpha, gamma), comb);
+        EXPECT_GT(std::abs(u.Fx_N), std::abs(c.Fx_N));  // Gxa < 1 in combined slip
+        EXPECT_TRUE(std::isfinite(u.Mx_Nm) && std::isfinite(u.My_Nm));
+      }
+    }
+  }
+}
+
+TEST(MfUncombined, TurnSlipUsesTheFy0WithoutTurnSlipInMz0) {
+  // GIVEN uncombined slip with turn slip (set programmatically; no USE_MODE digit combines them)
+  auto tyre = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/mf61_car.tir");
+  ASSERT_EQ(tyre->status, Status::kOk);
+  mf::Options unc;
+  unc.combined_slip = false;
+  unc.turn_slip = true;
+  mf::Options unc_no_turn = unc;
+  unc_no_turn.turn_slip = false;
+  SlipInput in = UncombinedPoint(4000, 0.05, 0.08, 0.03);
+  in.phit_1pm = 0.3;
+  // WHEN evaluated, and again at gamma = 0 without turn slip
+  const ForceOutput u = mf::Evaluate(tyre->model.mf, in, unc);
+  const ForceOutput ref = mf::Evaluate(tyre->model.mf, UncombinedPoint(4000, 0.05, 0.08, 0), unc_no_turn);
+  // THEN Mz = -t0 Fy0(gamma = 0, no turn slip) + Mzr0, finite
+  const Real Mz0 = -u.extras.trail_m * ref.Fy_N + u.extras.Mzr_Nm;
+  EXPECT_NEAR(u.Mz_Nm, Mz0, 1e-9 * std::max(Real(1), std::abs(Mz0)));
+  EXPECT_TRUE(std::isfinite(u.Mz_Nm));
+  EXPECT_FALSE(u.health.Has(Health::kUnstable));
 }
 
 }  // namespace

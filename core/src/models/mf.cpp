@@ -270,14 +270,11 @@ Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt) no
                    "USE_MODE units digit 2 (Fy, Mx, Mz only) is not supported: rtire evaluates "
                    "combined slip (units digit 4); it never silently zeroes Fx");
         return err.status;
-      case 3:
-        (void)Fail(err, Status::kUnsupported, e, "USE_MODE",
-                   "USE_MODE units digit 3 (uncombined slip) is not supported: rtire evaluates "
-                   "combined slip (units digit 4)");
-        return err.status;
+      case 3: p.options.combined_slip = false; break;  // uncombined forces and moments
       default:
         (void)Fail(err, Status::kUnsupported, e, "USE_MODE",
-                   "USE_MODE units digit must be 4 (combined) or 5 (combined + turn slip)");
+                   "USE_MODE units digit must be 3 (uncombined), 4 (combined) or 5 (combined + "
+                   "turn slip)");
         return err.status;
     }
   }

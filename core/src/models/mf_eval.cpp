@@ -649,11 +649,13 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   const Real alphas = c.alpha_s + SHxa;
   const Real Gxa0 = CosShape(Bxa, Cxa, Exa, SHxa);
   const Real Gxa = CosShape(Bxa, Cxa, Exa, alphas) / FloorMagnitude(Gxa0, kEpsWeight);
-  const Real Fx = Gxa * Fx0;
+  // Uncombined (USE_MODE 3): G = 1. (Gyk above is still computed: the turn-slip zeta7 uses it,
+  // as MFeval's calculateMz0 does.)
+  const Real Fx = opt.combined_slip ? Gxa * Fx0 : Fx0;
 
   // ---- Combined lateral (4.E58) ----
-  const Real SVyk = KappaInducedFy(p, c, gs, fy.muy, lat.zeta2);
-  const Real Fy = Gyk * fy.Fy0 + SVyk;
+  const Real SVyk = opt.combined_slip ? KappaInducedFy(p, c, gs, fy.muy, lat.zeta2) : Real(0);
+  const Real Fy = opt.combined_slip ? Gyk * fy.Fy0 + SVyk : fy.Fy0;
 
   // ---- Overturning moment (Besselink draft eq. 49, MFeval's form) ----
   Real Fz_x = Fz;
@@ -693,14 +695,24 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   }
 
   // ---- Aligning moment (4.E71-4.E78 with A54-A56) ----
-  const Real kr = (Kxk / Kya_p) * (Kxk / Kya_p) * kappa * kappa;
+  // Uncombined (USE_MODE 3): MFeval's calculateMz0 (4.E31-4.E36): the pure slip angles (no
+  // kappa term), cos(alpha') on both parts, no LFZO on the trail, no s Fx, and the lateral force
+  // at gamma = 0 without turn slip.
+  const Real kr = opt.combined_slip ? (Kxk / Kya_p) * (Kxk / Kya_p) * kappa * kappa : Real(0);
   const Real tr = rm::Tan(alphar), tt = rm::Tan(alphat);
   const Real alphar_eq = rm::Atan(std::sqrt(tr * tr + kr)) * Sgn0(alphar);
   const Real alphat_eq = rm::Atan(std::sqrt(tt * tt + kr)) * Sgn0(alphat);
   const Real s = p.s_scale_m * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gamma);
   // Cr = 1 without turn slip: cos(atan(x)) = 1/sqrt(1 + x^2).
-  Real Mzr = Dr * (c.turn ? rm::Cos(Cr * rm::Atan(Br * alphar_eq)) : CosAtan(Br * alphar_eq));
-  Real t = Dt * CosShape(Bt, Ct, Et, alphat_eq) * cos_alpha_p * p.LFZO;
+  const Real ar = opt.combined_slip ? alphar_eq : alphar;
+  const Real at = opt.combined_slip ? alphat_eq : alphat;
+  Real Mzr = Dr * (c.turn ? rm::Cos(Cr * rm::Atan(Br * ar)) : CosAtan(Br * ar));
+  Real t = Dt * CosShape(Bt, Ct, Et, at) * cos_alpha_p;
+  if (opt.combined_slip) {
+    t *= p.LFZO;
+  } else {
+    Mzr *= cos_alpha_p;
+  }
   if (c.low_speed) {
     t *= c.smooth;
     Mzr *= c.smooth;
@@ -708,7 +720,17 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   // MFeval's Mz uses the lateral force at gamma* = 0 (turn slip as in the call). MF 5.2 needs
   // only its mu_y (for SVyk with zeta2 = 1); MF 6.x its Fy0, computed only when gamma* != 0.
   Real Mz = 0;
-  if (c.v52) {
+  if (!opt.combined_slip) {
+    Point c0 = c;  // gamma = 0, no turn slip (MFeval's calculateMz0)
+    c0.turn = false;
+    c0.phi = 0;
+    const LateralCommon lat0 = c.turn ? LateralWithoutCamber(p, c0) : lat;
+    const bool same = IsZero(gs) && !c.turn;
+    const Real Fy0_g0 =
+        same ? fy.Fy0
+             : PureLateral(p, c0, lat0, Real(0), IsZero(p.PKY5) && !c.turn ? fy.kya_shape : kNoShape).Fy0;
+    Mz = -t * Fy0_g0 + Mzr;
+  } else if (c.v52) {
     const Real muy_g0 = c.Fz > 0 ? lat.muy0 : Real(0);
     const Real SVyk0 = KappaInducedFy(p, c, gs, muy_g0, Real(1));
     Mz = -t * (Fy - SVyk0) + Mzr + s * Fx;

@@ -38,6 +38,12 @@ struct Options {
   /// the model: its contact-deflection states and low-speed damping replace it (runtime.md §5),
   /// and the file's limits stay on. Not part of the useMode.
   bool low_speed_model = true;
+  /// false: uncombined forces and moments (the file's USE_MODE units digit 3; MFeval's useMode has
+  /// no digit for it): F_x = F_x0, F_y = F_y0 (combined-slip weights G = 1, no kappa-induced
+  /// F_y), M_z = M_z0 as MFeval's calculateMz0 defines it (-t0 F_y0(gamma = 0, no turn slip) +
+  /// M_zr0, with t0 and M_zr0 of the pure slip angles, both times cos alpha', no s F_x term);
+  /// M_x, M_y and the extras from those forces. true: combined slip (units digit 4 or 5).
+  bool combined_slip = true;
 };
 
 /// Parses MFeval's three-digit useMode (111, 112, 121, 122, 211, 212, 221, 222). False if invalid.
