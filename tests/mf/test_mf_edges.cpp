@@ -205,11 +205,13 @@ TEST(MfRobustness, FiniteForAnyFiniteInput) {
       in.omega_given = rng.Next() < 0.3;
       in.omega_radps = in.omega_given ? rng.In(-200, 200) : 0.0;
       in.mu_road = rng.Next() < 0.1 ? 0.0 : rng.In(0.1, 1.5);
-      const mf::Options& opt = kAllModes[static_cast<std::size_t>(k) % 8];
+      mf::Options opt = kAllModes[static_cast<std::size_t>(k) % 8];
+      opt.combined_slip = k % 3 != 0;  // every third point uncombined (USE_MODE 3), all 8 modes
       const ForceOutput o = mf::Evaluate(p, MakeSteadyState(in), opt);
       ++n;
       ASSERT_TRUE(AllFinite(o)) << "Fz " << in.Fz_N << " kappa " << in.kappa << " alpha " << in.alpha_rad
-                                << " vx " << in.vx_mps << " mode " << mf::UseModeOf(opt);
+                                << " vx " << in.vx_mps << " mode " << mf::UseModeOf(opt)
+                                << " combined " << opt.combined_slip;
       ASSERT_FALSE(o.health.Has(Health::kUnstable))
           << "safety net fired: Fz " << in.Fz_N << " kappa " << in.kappa << " alpha " << in.alpha_rad
           << " gamma " << in.gamma_rad << " phit " << in.phit_1pm << " vx " << in.vx_mps << " p " << in.p_pa
@@ -271,7 +273,9 @@ TEST(MfRobustness, DoesNotAllocate) {
     in.gamma_rad = 0.02;
     in.phit_1pm = 0.01;
     in.vx_mps = (i % 7) - 1.0;
-    const ForceOutput o = mf::Evaluate(models[i % 3]->mf, MakeSteadyState(in), kAllModes[i % 8]);
+    mf::Options opt = kAllModes[i % 8];
+    opt.combined_slip = i % 5 != 0;  // uncombined too
+    const ForceOutput o = mf::Evaluate(models[i % 3]->mf, MakeSteadyState(in), opt);
     sink += o.Fx_N + o.extras.Rl_m + Evaluate(*models[i % 3], MakeSteadyState(in)).Mz_Nm;
     sink += VerticalForce(*models[i % 3], 0.01, 0.1, in);
   }
