@@ -242,6 +242,93 @@ TEST(BrushEvaluate, CamberAndTurnSlipSignsInIso) {
   EXPECT_NEAR(z.Mz_Nm, 0.0, 1e-9 * kFz);
 }
 
+// A rolling state given by its running-direction slip kappa_r = -V_sx/V_x (-1: locked) at
+// speed V (> 0 forward, < 0 reverse): the ISO input the runtime forms (kappa = -V_sx/|V_x|).
+SlipInput Running(double kappa_r, double V, double alpha, double gamma, double phit, double Re) {
+  SlipInput in = Slip(kFz, V > 0 ? kappa_r : -kappa_r, alpha, gamma, phit);
+  in.vx_mps = V;
+  in.omega_radps = V * (1.0 + kappa_r) / Re;
+  in.omega_given = true;
+  return in;
+}
+
+TEST(BrushEvaluate, ReverseRunningIsTheAntiphaseMirrorOfForward) {
+  // GIVEN a forward state (kappa_r, alpha, gamma, phi_t) at +20 m/s and its antiphase mirror at
+  // -20 m/s (half a turn about z: ISO kappa, alpha, gamma change sign; kappa_r and the yaw rate,
+  // so phi_t = -psi_dot/|V_x|, do not), for each solver (single row; two numerical rows)
+  brush::Params two_rows = SingleRow(brush::Solver::kNumerical, 200);
+  two_rows.rows = 2;
+  two_rows.eps_gamma = 0.5;
+  for (const brush::Params& p : {SingleRow(brush::Solver::kAnalytic), two_rows}) {
+    const double Re = brush::Evaluate(p, Slip(kFz, 0, 0)).extras.Re_m;
+    for (double k : {-1.0, -0.3, -0.02, 0.0, 0.01, 0.1, 1.0})
+      for (double a : {0.0, 0.01, -0.1})
+        for (double g : {0.0, 0.04})
+          for (double ph : {0.0, -0.8, 3.0}) {
+            const ForceOutput f = brush::Evaluate(p, Running(k, 20.0, a, g, ph, Re));
+            const ForceOutput r = brush::Evaluate(p, Running(k, -20.0, -a, -g, ph, Re));
+            // THEN F_x, F_y, M_y and M_z (the forward-running moment) change sign, F_z does not
+            const double tol = 1e-12 * kFz;
+            EXPECT_NEAR(r.Fx_N, -f.Fx_N, tol) << k << " " << a << " " << g << " " << ph;
+            EXPECT_NEAR(r.Fy_N, -f.Fy_N, tol) << k << " " << a << " " << g << " " << ph;
+            EXPECT_NEAR(r.Mz_Nm, -f.Mz_Nm, tol * 0.1) << k << " " << a << " " << g << " " << ph;
+            EXPECT_NEAR(r.My_Nm, -f.My_Nm, tol * 0.1) << k << " " << a << " " << g << " " << ph;
+            EXPECT_EQ(r.Fz_N, f.Fz_N);
+            EXPECT_EQ(r.health.Has(Health::kSaturated), f.health.Has(Health::kSaturated));
+          }
+  }
+}
+
+TEST(BrushEvaluate, LockedWheelSlidesFullyInBothRunningDirections) {
+  // GIVEN a soft tread (theta = 1/3: driving at kappa_r = +1 does not saturate)
+  brush::Params p = SingleRow(brush::Solver::kAnalytic);
+  p.cpx_Npm2 = p.cpy_Npm2 = 2e5;
+  const double Re = brush::Evaluate(p, Slip(kFz, 0, 0)).extras.Re_m;
+  for (double V : {20.0, -20.0}) {
+    // WHEN the wheel is locked (omega = 0: kappa_r = -1, ISO kappa = -sign(V_x))
+    const SlipInput in = Running(-1.0, V, 0.0, 0.0, 0.0, Re);
+    ASSERT_EQ(in.omega_radps, 0.0);
+    const ForceOutput o = brush::Evaluate(p, in);
+    // THEN every element slides: mu F_z against the motion, flagged saturated
+    EXPECT_TRUE(o.health.Has(Health::kSaturated)) << V;
+    EXPECT_NEAR(o.Fx_N, -std::copysign(kFz, V), 1e-9 * kFz) << V;
+    const brush::TheoreticalSlip s = brush::Slips(p, in, Re);
+    EXPECT_GT(std::abs(s.sx), 1e5) << V << ": 1 + kappa_r floored, not " << s.sx;
+    // AND driving at kappa_r = +1 (the wheel spins at twice the rolling speed) gives
+    // sigma_x = 1/2 in the direction of travel, the brush's drive/brake asymmetry, both ways
+    const ForceOutput d = brush::Evaluate(p, Running(1.0, V, 0.0, 0.0, 0.0, Re));
+    const double l = 0.5 / 3.0;  // theta sigma_x
+    EXPECT_NEAR(d.Fx_N, std::copysign(kFz * (3 * l - 3 * l * l + l * l * l), V), 1e-9 * kFz) << V;
+    EXPECT_FALSE(d.health.Has(Health::kSaturated)) << V;
+  }
+}
+
+TEST(BrushEvaluate, ContinuousThroughStandstillWithAHeldDeflection) {
+  // GIVEN the transient slips of a held wheel (the runtime's deflection) at V_x near 0
+  const brush::Params p = SingleRow(brush::Solver::kAnalytic);
+  SlipInput in = Slip(kFz, -0.02, 0.01, 0.0, 0.5);
+  // WHEN V_x jitters through zero THEN the force does not jump (the running direction of
+  // 1 + kappa_r and of the turn slip fades out below 0.5 m/s): sigma = kappa at V_x = 0
+  in.vx_mps = 1e-7;
+  const ForceOutput plus = brush::Evaluate(p, in);
+  in.vx_mps = -1e-7;
+  const ForceOutput minus = brush::Evaluate(p, in);
+  EXPECT_NEAR(plus.Fx_N, minus.Fx_N, 1e-9 * kFz);
+  EXPECT_NEAR(plus.Fy_N, minus.Fy_N, 1e-9 * kFz);
+  in.vx_mps = 0.0;
+  const brush::TheoreticalSlip s0 = brush::Slips(p, in, 0.3);
+  EXPECT_EQ(s0.sx, -0.02);
+  EXPECT_EQ(s0.sphi_1pm, 0.0);
+  // AND from 0.5 m/s on the slips are those of the running direction
+  EXPECT_EQ(brush::RunningDirection(0.5), 1.0);
+  EXPECT_EQ(brush::RunningDirection(-0.7), -1.0);
+  EXPECT_EQ(brush::RunningDirection(0.0), 0.0);
+  in.vx_mps = -0.5;
+  EXPECT_DOUBLE_EQ(brush::Slips(p, in, 0.3).sx, -0.02 / 1.02);
+  in.vx_mps = 0.5;
+  EXPECT_DOUBLE_EQ(brush::Slips(p, in, 0.3).sx, -0.02 / 0.98);
+}
+
 TEST(BrushNumerical, TwoRowsGiveTheSpinMomentOfTheContactWidth) {
   // full adhesion, rows at +-b/2: M_z = sum_rows (c_px/R) 2a² sphi y² = 2 a² c_px sphi b²/4
   const brush::Params p = SingleRow(brush::Solver::kNumerical);

@@ -20,15 +20,17 @@ struct LawCase {
   double mu_max;  // friction bound of the default file, or 0 if the law has none (linear)
   bool odd_in_kappa;
   bool per_component_bound;  // Fiala: F_x and F_y each bounded by U F_z (no friction circle)
+  bool same_slip_same_force_in_reverse;  // F(kappa, alpha) independent of the running direction
 };
 
 const LawCase kLaws[] = {
-    {"linear_car.tir", ModelKind::kLinear, 0.0, true, false},
-    {"hsri_car.tir", ModelKind::kHsri, 1.0, true, false},
-    {"fiala_car.tir", ModelKind::kFiala, 1.0, true, true},
-    {"foundation_car.tir", ModelKind::kFoundation, 1.0, true, false},
-    // brush: sigma_x = kappa/(1 + kappa) is not odd in kappa (driving vs braking differ)
-    {"brush_car.tir", ModelKind::kBrush, 1.0, false, false},
+    {"linear_car.tir", ModelKind::kLinear, 0.0, true, false, true},
+    {"hsri_car.tir", ModelKind::kHsri, 1.0, true, false, true},
+    {"fiala_car.tir", ModelKind::kFiala, 1.0, true, true, true},
+    {"foundation_car.tir", ModelKind::kFoundation, 1.0, true, false, true},
+    // brush: sigma_x = kappa/(1 + kappa_r) is not odd in kappa (driving vs braking differ), and
+    // 1 + kappa_r is taken in the running direction (test_brush.cpp: the reverse mirror)
+    {"brush_car.tir", ModelKind::kBrush, 1.0, false, false, false},
 };
 
 class Law : public ::testing::TestWithParam<LawCase> {};
@@ -202,6 +204,9 @@ TEST_P(Law, RollingResistanceOpposesRollingAndVanishesAtRest) {
 TEST_P(Law, ReverseRunningFlipsOnlyRollingResistance) {
   // kappa and alpha are formed with |V_x|, so the slip forces need no flip in reverse; M_z is
   // the forward-running moment (docs/models.md: reverse running is not mirrored), M_y flips.
+  if (!GetParam().same_slip_same_force_in_reverse)
+    GTEST_SKIP() << "the brush's 1 + kappa_r is in the running direction: "
+                    "BrushEvaluate.ReverseRunningIsTheAntiphaseMirrorOfForward";
   const Model m = LoadDefault(GetParam().file);
   for (double k : {-0.3, 0.0, 0.05})
     for (double a : {-0.2, 0.0, 0.04})

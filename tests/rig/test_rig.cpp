@@ -251,14 +251,6 @@ std::vector<std::string> ShippedTyres() {
   return stems;
 }
 
-// Open defect, reported to the lead (not the rig's to fix, and not hidden as n/a): the brush law
-// does not give the mirrored reverse. F_x differs by 9-12 % of its peak between forward and
-// reverse braking/driving: sigma_x = kappa/(1 + kappa) (asymmetric by the brush's physics) is fed
-// the ISO slip, not the running-direction one, so a locked wheel has 1 + kappa = 0 forward but 2
-// in reverse (docs/rig.md). Its mirror checks are asserted to FAIL so
-// that a fix shows up here and the list is shortened.
-bool KnownMirrorDefect(const std::string& stem) { return stem == "brush_car"; }
-
 const rig::CheckResult* FindCheck(const rig::ScenarioResult& r, rig::CheckKind k) {
   for (const rig::CheckResult& c : r.checks)
     if (c.kind == k) return &c;
@@ -275,7 +267,7 @@ TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
     // WHEN `rtire rig` runs the whole matrix on it THEN every applicable check passes (exit 0;
     // the always-applicable "finite" check in every scenario means no NaN anywhere)
     std::filesystem::remove_all(dir);
-    EXPECT_EQ(Rig({"--tir", "builtin:" + stem, "--out", dir}), KnownMirrorDefect(stem) ? 1 : 0) << stem;
+    EXPECT_EQ(Rig({"--tir", "builtin:" + stem, "--out", dir}), 0) << stem;
     // AND the summary reports the checks that do not apply as n/a, never as passes
     std::FILE* f = std::fopen((dir + "/summary.md").c_str(), "rb");
     ASSERT_NE(f, nullptr) << stem;
@@ -283,12 +275,11 @@ TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
     char buf[4096];
     for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) md.append(buf, n);
     std::fclose(f);
-    // (the known defects fail only the mirror check)
+    // (and no check fails anywhere: every scenario's list is clean)
     for (std::size_t at = md.find("**FAIL**"); at != std::string::npos; at = md.find("**FAIL**", at + 1)) {
       const std::string line = md.substr(at, md.find('\n', at) - at);
       if (line.find(" | ") != std::string::npos) continue;  // the table row of a failed scenario
-      EXPECT_TRUE(KnownMirrorDefect(stem) && line.find("forward/reverse mirrored") != std::string::npos)
-          << stem << ": " << line;
+      ADD_FAILURE() << stem << ": " << line;
     }
     const rig::LawTraits law = rig::TraitsOf(LoadSetup({(stem + ".tir").c_str(), ContactShape::kDisc}).model);
     const bool whole_check_na = !law.camber_force || law.bound == rig::FrictionBound::kNone;
@@ -309,9 +300,8 @@ TEST(RigLaws, ApplicableChecksPassAndTheOthersAreNotApplicable) {
     for (const rig::CheckKind k : {rig::CheckKind::kSideForceOpposesSlip, rig::CheckKind::kMirror}) {
       const rig::CheckResult* c = FindCheck(slip, k);
       ASSERT_NE(c, nullptr);
-      const bool expect_pass = !(k == rig::CheckKind::kMirror && KnownMirrorDefect(stem));
       EXPECT_TRUE(c->applicable) << stem;
-      EXPECT_EQ(c->pass, expect_pass) << stem << ": " << rig::CheckName(k) << ": " << c->detail;
+      EXPECT_TRUE(c->pass) << stem << ": " << rig::CheckName(k) << ": " << c->detail;
     }
     // AND the camber sweep's camber-force check passes where the law has a camber force and is
     // n/a with its reason (not a pass) where it has none (Fiala)
@@ -329,7 +319,7 @@ TEST(RigLaws, ApplicableChecksPassAndTheOthersAreNotApplicable) {
     ASSERT_NE(el, nullptr);
     EXPECT_EQ(el->applicable, law.bound != rig::FrictionBound::kNone) << stem;
     EXPECT_EQ(el->pass, el->applicable) << stem << ": " << el->detail;
-    EXPECT_EQ(ds.pass, !KnownMirrorDefect(stem)) << stem;
+    EXPECT_TRUE(ds.pass) << stem;
   }
 }
 

@@ -276,13 +276,28 @@ Normalized SingleRowLateral(Real s, Real p) noexcept {
   return n;
 }
 
+Real RunningDirection(Real vx_mps) noexcept {
+  return laws::Sign0(vx_mps) * laws::SmoothStep01(std::abs(vx_mps) / laws::kRollingBlend_mps);
+}
+
+// The brush's slips are per distance rolled by the tread base, V_r = omega R_e = V_x (1 + kappa_r)
+// with kappa_r = -V_sx/V_x the slip in the running direction (-1: locked, both ways):
+//     sigma_x = -V_sx/|V_r| = kappa/(1 + kappa_r),  sigma_y = V_sy/|V_r| = tan(alpha)/(1 + kappa_r)
+//     sigma_phi = -(psi_dot - (1 - eps) Omega sin(gamma))/V_r = d phi_t/(1 + kappa_r) - (1 - eps) sin(gamma)/R_e
+// kappa, alpha and phi_t = -psi_dot/|V_x| arrive in ISO; d = sign(V_x) and kappa_r = d kappa.
+// So the x and y slips divide by |V_r| and the spin by the signed V_r: the antiphase reverse
+// (half a turn about z: kappa, alpha, gamma change sign, psi_dot and kappa_r do not) flips all
+// three theoretical slips, and with them F_x, F_y and M_z (the forward-running moment).
+// d is blended to 0 over kRollingBlend_mps, so the law is continuous through V_x = 0, where a
+// held wheel's deflection slip keeps jittering around (there sigma = kappa: nothing rolls).
 TheoreticalSlip Slips(const Params& p, const SlipInput& in, Real Re_m) noexcept {
-  const Real opk = std::max(Real(1) + in.kappa, kRollEps);
+  const Real d = RunningDirection(in.vx_mps);
+  const Real opk = std::max(Real(1) + d * in.kappa, kRollEps);
   TheoreticalSlip s;
   s.sx = in.kappa / opk;
   s.sy = std::tan(in.alpha_rad) / opk;
   const Real camber = Re_m > 0 ? (Real(1) - p.eps_gamma) * std::sin(in.gamma_rad) / Re_m : Real(0);
-  s.sphi_1pm = in.phit_1pm / opk - camber;
+  s.sphi_1pm = d * in.phit_1pm / opk - camber;
   return s;
 }
 

@@ -2,8 +2,10 @@
 // slip; seed 003; ../shared/specs/models.md §5). Rigid carcass, tread elements of stiffness
 // c_px, c_py per unit length (per unit area times the width), contact half-length a, half-width
 // b, friction μ. Derived in the ISO-W frame (the book's adapted-SAE derivations differ in signs):
-//     σ_x = κ/(1+κ), σ_y = tan α/(1+κ)                      theoretical slips (1+κ floored)
-//     σ_φ = φ_t/(1+κ) - (1 - ε_γ) sin γ / R_e               spin per rolled distance, 1/m
+//     σ_x = κ/(1+κ_r), σ_y = tan α/(1+κ_r)                  theoretical slips (1+κ_r floored)
+//     σ_φ = d φ_t/(1+κ_r) - (1 - ε_γ) sin γ / R_e           spin per rolled distance, 1/m
+// with κ, α, φ_t in ISO (-V_sx/|V_x|, ...) and 1 + κ_r = 1 + d κ = V_r/V_x in the running
+// direction d = sign(V_x) (see Slips): a locked wheel slides fully forward and in reverse.
 // so that α > 0, γ > 0 (top to -y) and turning left (φ_t < 0) all give F_y < 0. In adhesion an
 // element at (x, y) entering at x = a carries
 //     u = (σ_x - σ_φ y)(a - x),   v = -σ_y (a - x) + ½ σ_φ (a² - x²)
@@ -87,12 +89,18 @@ Normalized SmallSpinSideSlip(Real s, Real p) noexcept;
 /// (adhesion and up to two sliding zones; the large-spin case 3.77-3.87).
 Normalized SingleRowLateral(Real s, Real p) noexcept;
 
-/// Slip state the brush sees (after flooring 1 + κ).
+/// Slip state the brush sees (after flooring 1 + κ_r).
 struct TheoreticalSlip {
-  Real sx = 0;      ///< σ_x (-)
-  Real sy = 0;      ///< σ_y (-)
+  Real sx = 0;      ///< σ_x (-), ISO sign (the sign of F_x)
+  Real sy = 0;      ///< σ_y (-), ISO sign (σ_y > 0 gives F_y < 0)
   Real sphi_1pm = 0;  ///< σ_φ, 1/m
 };
+/// Running direction d of the brush's slips, in [-1, 1]: sign(V_x), blended to 0 below
+/// |V_x| = 0.5 m/s (laws::kRollingBlend_mps) so the law is continuous through standstill.
+Real RunningDirection(Real vx_mps) noexcept;
+/// σ_x = κ/(1 + κ_r), σ_y = tan α/(1 + κ_r), σ_φ = d φ_t/(1 + κ_r) − (1 − ε_γ) sin γ/R_e with the
+/// ISO inputs κ = −V_sx/|V_x|, α, γ, φ_t = −ψ̇/|V_x| and the running-direction slip κ_r = d κ
+/// (−1 locked in either direction): slip velocity per rolling speed |V_r|, spin per signed V_r.
 TheoreticalSlip Slips(const Params& p, const SlipInput& in, Real Re_m) noexcept;
 
 /// The numerical tread-element model at load F_z, friction mu (already times mu_road), contact
