@@ -385,21 +385,16 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
+  const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
-  const Real Rl = p.R0_m - rho;
+  const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
   const Real a = HalfLength(p, Fz);
   const Real mu = p.mu * in.mu_road;
   const Real muFz = mu * Fz;
-  out.Fz_N = Fz;
   ModelExtras& x = out.extras;
-  x.rho_m = rho;
-  x.Rl_m = Rl;
-  x.Re_m = Rl;
   x.contact_length_m = Real(2) * a;
   x.contact_width_m = Real(2) * p.b_m;
-  x.Cz_Npm = p.Kz_Npm;
   x.mu_x = mu;
   x.mu_y = mu;
   const Real a2 = a * a;

@@ -115,18 +115,13 @@ Real Friction(const Params& p, Real kappa, Real alpha_rad, Real mu_road) noexcep
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
+  const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
-  const Real Rl = p.R0_m - rho;
-  out.Fz_N = Fz;
+  const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
   ModelExtras& x = out.extras;
-  x.rho_m = rho;
-  x.Rl_m = Rl;
-  x.Re_m = Rl;
   x.contact_length_m = laws::ContactLength(p.R0_m, rho);
   x.contact_width_m = p.width_m;
-  x.Cz_Npm = p.Kz_Npm;
   x.sigma_x_m = p.sigma_x_m;
   x.sigma_y_m = p.sigma_y_m;
   x.kappa_sat = Real(1);  // F_x keeps growing towards U F_z up to the locked wheel

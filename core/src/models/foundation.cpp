@@ -88,21 +88,16 @@ Magnitudes Law(Real S_N, Real l_m, Real muFz_N) noexcept {
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
+  const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
-  const Real Rl = p.R0_m - rho;
+  const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
   const Real l = ContactLength(p, Fz);
   const Real mu = p.mu * in.mu_road;
   const Real muFz = mu * Fz;
-  out.Fz_N = Fz;
   ModelExtras& x = out.extras;
-  x.rho_m = rho;
-  x.Rl_m = Rl;
-  x.Re_m = Rl;
   x.contact_length_m = l;
   x.contact_width_m = p.width_m;
-  x.Cz_Npm = p.Kz_Npm;
   x.mu_x = mu;
   x.mu_y = mu;
   const Real l2 = l * l;

@@ -118,21 +118,16 @@ Real CorneringStiffness(const Params& p, Real Fz_N) noexcept {
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
+  const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
   const Real rho = DeflectionAt(p, Fz);
-  const Real Rl = p.R0_m - rho;
+  const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.c1_Npm);
   const Real a = Real(0.5) * laws::ContactLength(p.R0_m, rho);  // contact half-length
   const Real Ca = CorneringStiffness(p, Fz);
   const Real muFz = p.mu * in.mu_road * Fz;
-  out.Fz_N = Fz;
   ModelExtras& x = out.extras;
-  x.rho_m = rho;
-  x.Rl_m = Rl;
-  x.Re_m = Rl;
   x.contact_length_m = Real(2) * a;
   x.contact_width_m = p.width_m;
-  x.Cz_Npm = p.c1_Npm;
   x.Cy_Npm = p.cy_Npm;
   x.mu_x = p.mu * in.mu_road;
   x.mu_y = x.mu_x;

@@ -69,6 +69,25 @@ inline SlipInput ForceSlips(SlipInput in) noexcept {
   return in;
 }
 
+/// The start of every law's Evaluate: the input sanitised (flags raised in out.health), with the
+/// transient slips as the force slips (ForceSlips), and F_z in the output.
+inline SlipInput BeginEvaluate(const SlipInput& raw, ForceOutput& out) noexcept {
+  const SlipInput in = ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
+  out.Fz_N = in.Fz_N;
+  return in;
+}
+
+/// The vertical extras of a rigid-ring law: deflection rho, loaded radius R_l = R_0 - rho, which
+/// is also reported as the rolling radius R_e (the radius the caller should use in kappa), and
+/// the vertical stiffness C_z. Returns R_l, m.
+inline Real SetLoadedRadius(ModelExtras& x, Real R0_m, Real rho_m, Real Cz_Npm) noexcept {
+  x.rho_m = rho_m;
+  x.Rl_m = R0_m - rho_m;
+  x.Re_m = x.Rl_m;
+  x.Cz_Npm = Cz_Npm;
+  return x.Rl_m;
+}
+
 /// Linear spring-damper vertical law, never tensile, N.
 inline Real SpringDamperLoad(Real Kz_Npm, Real Cz_Nspm, Real pen_m, Real pen_rate_mps) noexcept {
   const Real load = Kz_Npm * pen_m + Cz_Nspm * pen_rate_mps;
