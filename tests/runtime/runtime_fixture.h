@@ -1,11 +1,15 @@
 // Test-side helpers for the runtime tests: the project's Harty car tyre, wheel inputs for a
-// prescribed rolling state, a point-mass body on a road, bit-exact state comparison.
+// prescribed rolling state, the step-size manoeuvre, a point-mass body on a road, bit-exact
+// state comparison.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -80,10 +84,47 @@ inline ForceOutput SteadyLaw(const Model& m, const Rolling& r) {
   s.vx_mps = r.V_mps * std::cos(r.alpha_rad);
   s.omega_radps = (s.vx_mps + r.kappa * std::abs(s.vx_mps)) / (g.R0_m - r.Fz_N / g.Kz_Npm);
   s.omega_given = true;
-  // Harty takes the slip in the running direction (-V_sx/V_x): the runtime's ISO kappa times
-  // sign(V_x) (models.h, KappaSignForLaw).
-  if (m.kind == ModelKind::kHarty && s.vx_mps < 0) s.kappa = -s.kappa;
+  // Harty and the MF take the slip in the running direction (-V_sx/V_x): the runtime's ISO
+  // kappa times sign(V_x) (models.h, KappaSignForLaw).
+  s.kappa *= KappaSignForLaw(m.kind, s.vx_mps);
   return Evaluate(m, MakeSteadyState(s));
+}
+
+/// F_x, F_y, M_z of a run, one sample every `every` steps.
+struct Trace {
+  std::vector<double> Fx, Fy, Mz;
+};
+
+/// The combined-slip step-size manoeuvre (runtime.md §9): duration_s at 20 m/s on 4 kN, slip
+/// angle 5 deg sin(2 pi t), slip ratio 0.1 sin(2 pi t + 1), at the step dt_ns.
+inline Trace RunManoeuvre(const Model& m, double duration_s, std::int64_t dt_ns, int every) {
+  constexpr double kPi = 3.141592653589793;
+  Tire tire = MakeTire(m, TireConfig{}, dt_ns);
+  const double dt = static_cast<double>(dt_ns) * 1e-9;
+  const int n = static_cast<int>(std::llround(duration_s / dt));
+  Trace t;
+  StepOutput o;
+  for (int i = 0; i < n; ++i) {
+    const double time = i * dt;
+    Rolling r{20, 0.1 * std::sin(2 * kPi * time + 1), 5 * kPi / 180 * std::sin(2 * kPi * time), 0, 4000};
+    tire.Step(RollingInput(m, r), o);
+    if (i % every == 0) {
+      t.Fx.push_back(o.contact.Fx_N);
+      t.Fy.push_back(o.contact.Fy_N);
+      t.Mz.push_back(o.contact.Mz_Nm);
+    }
+  }
+  return t;
+}
+
+/// RMS of a - ref over the peak |ref|.
+inline double RmsOfPeak(const std::vector<double>& a, const std::vector<double>& ref) {
+  double se = 0, peak = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    se += (a[i] - ref[i]) * (a[i] - ref[i]);
+    peak = std::max(peak, std::abs(ref[i]));
+  }
+  return std::sqrt(se / static_cast<double>(ref.size())) / peak;
 }
 
 inline bool BitEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }

@@ -9,8 +9,6 @@
 namespace rtire::test {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-
 double RelErr(double got, double ref) { return std::abs(got - ref) / std::max(1.0, std::abs(ref)); }
 
 // ---- 1. Steady state -------------------------------------------------------------------------
@@ -57,46 +55,13 @@ INSTANTIATE_TEST_SUITE_P(
 
 // ---- 2. Step size ----------------------------------------------------------------------------
 
-struct Trace {
-  std::vector<double> Fx, Fy, Mz;
-};
-
-// 5 s at 20 m/s: slip angle 5 deg sin(2 pi t), slip ratio 0.1 sin(2 pi t + 1), on 4 kN.
-Trace RunManoeuvre(const Model& m, std::int64_t dt_ns, int every) {
-  Tire tire = MakeTire(m, TireConfig{}, dt_ns);
-  const double dt = static_cast<double>(dt_ns) * 1e-9;
-  const int n = static_cast<int>(std::llround(5.0 / dt));
-  Trace t;
-  StepOutput o;
-  for (int i = 0; i < n; ++i) {
-    const double time = i * dt;
-    Rolling r{20, 0.1 * std::sin(2 * kPi * time + 1), 5 * kPi / 180 * std::sin(2 * kPi * time), 0, 4000};
-    tire.Step(RollingInput(m, r), o);
-    if (i % every == 0) {
-      t.Fx.push_back(o.contact.Fx_N);
-      t.Fy.push_back(o.contact.Fy_N);
-      t.Mz.push_back(o.contact.Mz_Nm);
-    }
-  }
-  return t;
-}
-
-double RmsOfPeak(const std::vector<double>& a, const std::vector<double>& ref) {
-  double se = 0, peak = 0;
-  for (std::size_t i = 0; i < ref.size(); ++i) {
-    se += (a[i] - ref[i]) * (a[i] - ref[i]);
-    peak = std::max(peak, std::abs(ref[i]));
-  }
-  return std::sqrt(se / static_cast<double>(ref.size())) / peak;
-}
-
 TEST(StepSize, ManoeuvreAgreesWithinOnePercentRmsOfPeak) {
   // GIVEN the 5 s combined-slip manoeuvre, sampled every 2 ms
   const Model m = HartyCar();
-  const Trace ref = RunManoeuvre(m, 100'000, 20);  // 0.1 ms
+  const Trace ref = RunManoeuvre(m, 5.0, 100'000, 20);  // 0.1 ms
   for (const auto& [dt_ns, every] : {std::pair<std::int64_t, int>{500'000, 4}, {1'000'000, 2}, {2'000'000, 1}}) {
     // WHEN it is run at 0.5, 1 and 2 ms
-    const Trace t = RunManoeuvre(m, dt_ns, every);
+    const Trace t = RunManoeuvre(m, 5.0, dt_ns, every);
     ASSERT_EQ(t.Fy.size(), ref.Fy.size());
     // THEN F_x, F_y and M_z agree with the 0.1 ms run within 1 % RMS of the peak
     const double ex = RmsOfPeak(t.Fx, ref.Fx), ey = RmsOfPeak(t.Fy, ref.Fy), ez = RmsOfPeak(t.Mz, ref.Mz);
