@@ -2,7 +2,8 @@
 // other (closed forms vs the exact piecewise solution), and against the numerical
 // tread-element model (the oracle) within 1e-3 mu F_z in every regime; convergence of the
 // numerical model; continuity at the adhesion limits and spin regime switches; signs of
-// camber and turn slip; the contact-width spin moment.
+// camber and turn slip; reverse running as the antiphase mirror (1 + kappa and the turn slip in
+// the running direction), continuity through standstill; the contact-width spin moment.
 #include <cmath>
 #include <string>
 
