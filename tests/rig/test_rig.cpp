@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "rig/rig.h"
@@ -223,6 +225,12 @@ TEST(Rig, ReverseIsTheAntiphaseMirror) {
   EXPECT_EQ(rig::Ramp({0, 1, 1, 3}).At(9), 1);
 }
 
+// A directory of this process under TMPDIR: several checkouts run these tests at once.
+std::string TempDir(const std::string& name) {
+  const char* tmp = std::getenv("TMPDIR");
+  return std::string(tmp != nullptr ? tmp : "/tmp") + "/" + name + "_" + std::to_string(getpid());
+}
+
 int Rig(std::vector<std::string> args) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -230,8 +238,7 @@ int Rig(std::vector<std::string> args) {
 }
 
 TEST(RigCommand, WritesCsvSvgAndSummaryAndExitsZero) {
-  const char* tmp = std::getenv("TMPDIR");
-  const std::string dir = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_rig_out";
+  const std::string dir = TempDir("rtire_test_rig_out");
   std::filesystem::remove_all(dir);
   ASSERT_EQ(Rig({"--scenario", "free_landing", "--out", dir}), 0);
   for (const char* f : {"free_landing_forward.csv", "free_landing_reverse.csv", "free_landing.svg", "summary.md"})
@@ -261,8 +268,7 @@ TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
   // GIVEN every data/tyres/*.tir, as the built-in tyre of the same name
   const std::vector<std::string> stems = ShippedTyres();
   ASSERT_GE(stems.size(), 8u);
-  const char* tmp = std::getenv("TMPDIR");
-  const std::string dir = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_rig_laws";
+  const std::string dir = TempDir("rtire_test_rig_laws");
   for (const std::string& stem : stems) {
     // WHEN `rtire rig` runs the whole matrix on it THEN every applicable check passes (exit 0;
     // the always-applicable "finite" check in every scenario means no NaN anywhere)

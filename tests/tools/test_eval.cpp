@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "rtire/eval_cmd.h"
@@ -20,7 +22,8 @@ namespace {
 
 std::string TempPath(const std::string& name) {
   const char* dir = std::getenv("TMPDIR");
-  return std::string(dir != nullptr ? dir : "/tmp") + "/rtire_test_eval_" + name;
+  // per process: several checkouts run these tests at once
+  return std::string(dir != nullptr ? dir : "/tmp") + "/rtire_test_eval_" + std::to_string(getpid()) + "_" + name;
 }
 
 int Eval(std::vector<std::string> args) {
