@@ -11,7 +11,7 @@ namespace rtire::brush {
 namespace {
 
 constexpr tir::Dim kForcePerArea{-2, 1, 0, 0, 0, 0};  // N/m per m of contact
-// 1 + kappa is floored here: at and beyond the locked wheel the theoretical slips are huge
+// 1 + kappa_r is floored here: at and beyond the locked wheel the theoretical slips are huge
 // (everything slides) but finite and keep their direction.
 constexpr Real kRollEps = Real(1e-6);
 // Tolerance (in xi = x/a and in the normalised deflection) of the single-row event tests.
@@ -288,8 +288,9 @@ Real RunningDirection(Real vx_mps) noexcept {
 // So the x and y slips divide by |V_r| and the spin by the signed V_r: the antiphase reverse
 // (half a turn about z: kappa, alpha, gamma change sign, psi_dot and kappa_r do not) flips all
 // three theoretical slips, and with them F_x, F_y and M_z (the forward-running moment).
-// d is blended to 0 over kRollingBlend_mps, so the law is continuous through V_x = 0, where a
-// held wheel's deflection slip keeps jittering around (there sigma = kappa: nothing rolls).
+// d is blended to 0 over kRollingBlend_mps, so the law is continuous through V_x = 0: a held
+// wheel's V_x jitters around zero while its deflection slip carries the load (at V_x = 0,
+// sigma = kappa: nothing rolls).
 TheoreticalSlip Slips(const Params& p, const SlipInput& in, Real Re_m) noexcept {
   const Real d = RunningDirection(in.vx_mps);
   const Real opk = std::max(Real(1) + d * in.kappa, kRollEps);
