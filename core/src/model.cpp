@@ -28,6 +28,7 @@ Real Clean(Real v, Real safe, Real lo, Real hi, Health& h) noexcept {
 }  // namespace
 
 SlipInput SanitizeSlipInput(const SlipInput& in, const InputLimits& lim, Health& h) noexcept {
+  if (SlipInputWithin(in, lim)) return in;
   SlipInput s = in;
   s.Fz_N = Clean(in.Fz_N, Real(0), Real(0), lim.Fz_max_N, h);
   s.kappa = Clean(in.kappa, Real(0), -lim.kappa_max, lim.kappa_max, h);

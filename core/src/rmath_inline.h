@@ -13,6 +13,14 @@
 static_assert(std::numeric_limits<double>::is_iec559, "rmath needs IEEE-754 double");
 static_assert(FLT_EVAL_METHOD == 0, "rmath needs double arithmetic without excess precision");
 
+// The kernels are small; inlining them into a law removes the call and lets the compiler keep the
+// law's values in registers (measured: -10 instructions per expm1 call in the Harty law).
+#if defined(__GNUC__)
+#define RTIRE_RMATH_INLINE inline __attribute__((always_inline))
+#else
+#define RTIRE_RMATH_INLINE inline
+#endif
+
 namespace rtire::rmath::inl {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -63,7 +71,7 @@ inline double Pow2(int k) noexcept {  // 2^k for -1022 <= k <= 1023, exact
 }
 
 // e^r - 1 = r + r^2 P(r) for |r| <= ln2/2 (fit error 1.4e-18).
-inline double Expm1Reduced(double r) noexcept {
+RTIRE_RMATH_INLINE double Expm1Reduced(double r) noexcept {
   double p = 0x1.1f72fc730b4ffp-29;
   p = p * r + 0x1.af4ddd84882fep-26;
   p = p * r + 0x1.27e4db67b4303p-22;
@@ -138,7 +146,7 @@ inline double Exp(double x) noexcept {
   return y * Pow2(t.k);
 }
 
-inline double Expm1(double x) noexcept {
+RTIRE_RMATH_INLINE double Expm1(double x) noexcept {
   if (std::isnan(x)) return x;
   if (std::fabs(x) < 0x1p-54) return x;  // e^x - 1 rounds to x (and -0 stays -0)
   if (std::fabs(x) <= kHalfLn2) return Expm1Reduced(x);

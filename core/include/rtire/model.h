@@ -8,6 +8,7 @@
 // plane, y left, z up along the road normal. SI units throughout.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string_view>
 
@@ -97,5 +98,26 @@ struct InputLimits {
 /// Replaces non-finite fields by safe values (0 slips, 0 load, mu_road 1, nominal pressure) and
 /// clamps absurd ones, raising kNonFiniteInput / kInputClamped. Pure; every law calls it first.
 SlipInput SanitizeSlipInput(const SlipInput& in, const InputLimits& lim, Health& health) noexcept;
+
+/// True when every field is finite and within `lim` (NaN fails every comparison), i.e. when
+/// SanitizeSlipInput would return the input unchanged with no bit raised. The common case of a
+/// law call costs about three instructions per field (a compare and a branch).
+inline bool SlipInputWithin(const SlipInput& s, const InputLimits& lim) noexcept {
+  return s.Fz_N >= 0 && s.Fz_N <= lim.Fz_max_N && std::abs(s.kappa) <= lim.kappa_max &&
+         std::abs(s.kappa_t) <= lim.kappa_max && std::abs(s.alpha_rad) <= lim.alpha_max_rad &&
+         std::abs(s.alpha_t_rad) <= lim.alpha_max_rad && std::abs(s.gamma_rad) <= lim.gamma_max_rad &&
+         std::abs(s.vx_mps) <= lim.vx_max_mps && s.mu_road >= 0 && s.mu_road <= lim.mu_road_max &&
+         std::abs(s.phit_1pm) <= lim.phit_max_1pm && std::abs(s.omega_radps) <= lim.omega_max_radps &&
+         std::abs(s.p_pa) <= lim.p_max_pa && std::abs(s.pen_rate_mps) <= lim.pen_rate_max_mps;
+}
+
+/// The input itself when it is within the limits (no copy), else its sanitised copy in `scratch`
+/// with the bits raised in `health`. Laws use it as `const SlipInput& in = SanitizedView(...)`.
+inline const SlipInput& SanitizedView(const SlipInput& raw, const InputLimits& lim,
+                                      SlipInput& scratch, Health& health) noexcept {
+  if (SlipInputWithin(raw, lim)) return raw;
+  scratch = SanitizeSlipInput(raw, lim, health);
+  return scratch;
+}
 
 }  // namespace rtire

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../rmath_inline.h"
+
 namespace rtire::harty {
 namespace {
 
@@ -133,10 +135,42 @@ Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt) no
     }
     return err.status;
   }
+  Prepare(p);
   out = p;
   err = LoadError{};
   return Status::kOk;
 }
+
+namespace {
+
+Params::Derived MakeDerived(const Params& p) noexcept {
+  Params::Derived d;
+  d.ready = true;
+  d.shape_x_sat = -rmath::inl::Expm1(-p.Ax);
+  d.shape_y_sat = -rmath::inl::Expm1(-p.Ay);
+  d.Ax_per_sc = p.Ax / p.sc_pct;
+  d.Ay_per_ac = p.Ay / p.alpha_c_deg;
+  d.inv_ac = Real(1) / p.alpha_c_deg;
+  d.inv_Kz = Real(1) / p.Kz_Npm;
+  d.R0_sq = p.R0_m * p.R0_m;
+  d.dmu = p.mu_min - p.mu_max;
+  d.tan_c_per_mu = p.Cgamma > 0 ? p.T / p.Cgamma : Real(0);
+  d.clip_gain = Real(1) / (Real(1) - p.T * p.Cgamma);
+  d.one_m_T = Real(1) - p.T;
+  d.one_m_T_Cg = d.one_m_T * p.Cgamma;
+  d.T_sq = p.T * p.T;
+  d.half_w = p.width_m / Real(2);
+  d.e_per_gamma = Real(2) * d.half_w * (p.Cmx - Real(1));
+  d.Kxk_per_load = p.mu_max * p.Ax * Real(100) / p.sc_pct;
+  d.Kya_per_load = -p.mu_max * p.Ay * kDegPerRad / p.alpha_c_deg;
+  d.kappa_sat = p.sc_pct / Real(100);
+  d.alpha_sat_rad = p.alpha_c_deg / kDegPerRad;
+  return d;
+}
+
+}  // namespace
+
+void Prepare(Params& p) noexcept { p.derived = MakeDerived(p); }
 
 Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
   // (V): F_Z = min(0, -Kz*rho - Cz*rho_dot) in SAE, i.e. the load max(0, ...) in ISO.
@@ -145,7 +179,7 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
 }
 
 Real RawFriction(const Params& p, Real kappa_t, Real alpha_t_rad, Real mu_road) noexcept {
-  const Real ta = std::tan(-alpha_t_rad);  // SAE angle; squared below, so the sign is moot
+  const Real ta = rmath::inl::Tan(-alpha_t_rad);  // SAE angle; squared below, so the sign is moot
   return mu_road * (p.mu_max + (p.mu_min - p.mu_max) * std::sqrt(kappa_t * kappa_t + ta * ta));
 }
 
@@ -166,27 +200,30 @@ namespace {
 // Cost: the onset gamma_c = atan(x), x = T mu / Cg, is compared through tan (monotone on
 // [0, pi/2)), so the linear branch needs only the tan(gamma) it uses anyway; the clip branch uses
 // 1/cos^2(gamma_c) = 1 + x^2 instead of a cos call. Same values to rounding (bench/README.md).
-Real CamberForce(const Params& p, Real FZ, Real mu, Real gamma) noexcept {
+Real CamberForce(const Params& p, const Params::Derived& k, Real FZ, Real mu, Real gamma) noexcept {
   if (!(p.Cgamma > 0)) return Real(0);
-  const Real tan_c = p.T * mu / p.Cgamma;  // tan(gamma_c), >= 0
+  const Real tan_c = k.tan_c_per_mu * mu;  // tan(gamma_c), >= 0
   const Real abs_g = std::abs(gamma);
   if (abs_g < kHalfPi) {
-    const Real tan_g = std::tan(gamma);
+    const Real tan_g = rmath::inl::Tan(gamma);
     if (std::abs(tan_g) < tan_c) return -FZ * p.Cgamma * tan_g;  // |gamma| < gamma_c
   }
-  const Real gamma_c = std::atan(tan_c);
-  const Real A = (Real(1) + tan_c * tan_c) / (Real(1) - p.T * p.Cgamma);  // 1/((1-T Cg) cos^2)
-  const Real E = -std::expm1(-A * (abs_g - gamma_c));
-  const Real one_m_T = Real(1) - p.T;
-  return Sgn(gamma) * std::abs(FZ) * mu *
-         (one_m_T * p.Cgamma * E + p.T * p.T / (one_m_T * E + p.T));
+  const Real gamma_c = rmath::inl::Atan(tan_c);
+  const Real A = (Real(1) + tan_c * tan_c) * k.clip_gain;  // 1/((1-T Cg) cos^2)
+  const Real E = -rmath::inl::Expm1(-A * (abs_g - gamma_c));
+  return Sgn(gamma) * std::abs(FZ) * mu * (k.one_m_T_Cg * E + k.T_sq / (k.one_m_T * E + p.T));
 }
 
-}  // namespace
+// Contact length 2 sqrt(R0^2 - (R0 - rho)^2) with the deflection clamped to [0, R0] (Q10: the
+// length never turns NaN or shrinks).
+Real ContactLength(const Params& p, const Params::Derived& k, Real defl) noexcept {
+  const Real r = p.R0_m - defl;
+  return Real(2) * std::sqrt(k.R0_sq - r * r);
+}
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
-  ForceOutput out;
-  const SlipInput in = SanitizeSlipInput(raw, kLimits, out.health);
+// The law on a sanitised input; `out` holds the sanitiser's health bits.
+void EvaluateSane(const Params& p, const SlipInput& in, ForceOutput& out) noexcept {
+  const Params::Derived& k = p.derived;
   const Real d = in.vx_mps >= 0 ? Real(1) : Real(-1);  // Q21: exactly 0 (and -0) is forward
 
   // Inputs in the original's SAE frame.
@@ -197,10 +234,12 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   const Real alpha_L = lag ? -in.alpha_t_rad : -in.alpha_rad;  // SAE slip angle, lagged
   const Real gamma = in.gamma_rad;                    // same in SAE and ISO
   const Real absFZ = std::abs(FZ);
+  const Real defl = std::min(absFZ * k.inv_Kz, p.R0_m);  // Q10
+  const Real L = ContactLength(p, k, defl);
 
   // (M) friction; rtire floors it at zero (Q1/Q2: the original changes sign and runs away).
-  const Real ta_L = std::tan(alpha_L);
-  Real mu = in.mu_road * (p.mu_max + (p.mu_min - p.mu_max) * std::sqrt(kappa_L * kappa_L + ta_L * ta_L));
+  const Real ta_L = rmath::inl::Tan(alpha_L);
+  Real mu = in.mu_road * (p.mu_max + k.dmu * std::sqrt(kappa_L * kappa_L + ta_L * ta_L));
   if (!(mu > 0)) {
     if (mu < 0) out.health.Raise(Health::kFrictionFloored);
     mu = 0;
@@ -220,32 +259,26 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
     // (X) longitudinal force on the unlagged slip in percent.
     const Real s = Real(100) * kappa;
     const Real abs_s = std::abs(s);
-    const Real shape_x = abs_s <= p.sc_pct ? -std::expm1(-p.Ax * abs_s / p.sc_pct)
-                                           : -std::expm1(-p.Ax);
+    const Real shape_x = abs_s <= p.sc_pct ? -rmath::inl::Expm1(-k.Ax_per_sc * abs_s) : k.shape_x_sat;
     FX = Sgn(s) * mu * absFZ * shape_x;
 
     // (Y) lateral force from slip angle and (L, Z) the trail moment.
     if (abs_a > kDeadBandDeg) {
       const bool rising = abs_a <= p.alpha_c_deg;
-      const Real shape_y = rising ? -std::expm1(-p.Ay * abs_a / p.alpha_c_deg) : -std::expm1(-p.Ay);
+      const Real shape_y = rising ? -rmath::inl::Expm1(-k.Ay_per_ac * abs_a) : k.shape_y_sat;
       FYs = Sgn(a) * mu * B * FZ * shape_y;
-      if (rising) {
-        // Q10: deflection clamped to [0, R0], so the length never turns NaN or shrinks.
-        const Real defl = std::min(absFZ / p.Kz_Npm, p.R0_m);
-        const Real r = p.R0_m - defl;
-        const Real L = Real(2) * std::sqrt(p.R0_m * p.R0_m - r * r);
-        TZt = -FYs * (L / Real(6)) * (Real(1) - abs_a / p.alpha_c_deg) * p.tp;
-      }
+      if (rising) TZt = -FYs * (L / Real(6)) * (Real(1) - abs_a * k.inv_ac) * p.tp;
     }
 
     // (C) camber force; total lateral force before truncation.
-    FYg = CamberForce(p, FZ, mu, gamma);
+    FYg = CamberForce(p, k, FZ, mu, gamma);
     const Real FY0 = FYs + FYg;
     FY = FY0;
 
     // (E) friction ellipse and deep slip.
-    const Real ux = FX / (FZ * mu);
-    const Real uy = FY0 / (FZ * mu * B);
+    const Real muFZ = mu * FZ;
+    const Real ux = FX / muFZ;
+    const Real uy = FY0 / (muFZ * B);
     const Real phi = ux * ux + uy * uy;
     if (phi > 1) {
       out.health.Raise(Health::kSaturated);
@@ -257,12 +290,12 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
       if (w > 0) {  // Q5: the Coulomb branch is evaluated only where it is used (kappa != 0 here)
         // tan of the clamped angle: the friction's tan(alpha_L) unless the +-80 deg clamp acted
         // (a / kDegPerRad == alpha_L to rounding when |alpha_L| <= 80 deg).
-        const Real tan_a = abs_a < kClampDeg ? ta_L : std::tan(a / kDegPerRad);
+        const Real tan_a = abs_a < kClampDeg ? ta_L : rmath::inl::Tan(a / kDegPerRad);
         const Real kap = s / Real(100);
         const Real r = std::sqrt(kap * kap + tan_a * tan_a);
-        const Real muFZ = std::abs(mu * FZ);
-        const Real FX2 = Sgn(FX) * muFZ * (std::abs(kap) / r);
-        const Real FY2 = Sgn(FY0) * muFZ * (std::abs(tan_a) / r);
+        const Real abs_muFZ = std::abs(muFZ);
+        const Real FX2 = Sgn(FX) * abs_muFZ * (std::abs(kap) / r);
+        const Real FY2 = Sgn(FY0) * abs_muFZ * (std::abs(tan_a) / r);
         FXn = w >= 1 ? FX2 : FX1 + (FX2 - FX1) * w;
         FYn = w >= 1 ? FY2 : FY1 + (FY2 - FY1) * w;
       }
@@ -274,16 +307,14 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
 
   // (R) rolling resistance, (O) overturning moment and contact-point shift, (P) camber lead.
   const Real TY = p.crr_m * FZ;
-  const Real half_w = p.width_m / Real(2);
-  const Real e = Real(2) * gamma * half_w * (p.Cmx - Real(1));
-  const Real e_used = std::abs(e) < half_w ? e : half_w * Sgn(e);
+  const Real e = gamma * k.e_per_gamma;
+  const Real e_used = std::abs(e) < k.half_w ? e : k.half_w * Sgn(e);
   const Real TX = FZ * e_used;
   Real TZ = TZt - FX * e_used;  // Q32: the unflipped model F_X, as the original
   TZ = TZ + FYg * p.lgamma_m;
 
   // Optional MSC-template fade (spec §6), off by default.
-  Real fade = 1;
-  if (p.offground_fade) fade = StepWeight(absFZ, Real(0), kOffGroundFz_N);
+  const Real fade = p.offground_fade ? StepWeight(absFZ, Real(0), kOffGroundFz_N) : Real(1);
 
   // §1.3 to ISO-W: F_x = d F_X, F_y = -F_Y, F_z = -F_Z, M_x = T_X, M_y = d T_Y, M_z = -T_Z.
   out.Fx_N = fade * d * FX;
@@ -296,25 +327,36 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
 
   // Extras.
   ModelExtras& x = out.extras;
-  const Real defl = std::min(absFZ / p.Kz_Npm, p.R0_m);
   x.rho_m = defl;
   x.Rl_m = p.R0_m - defl;
   x.Re_m = x.Rl_m;  // Harty 2013 (ACTCLC) forms kappa with the loaded radius
-  {
-    const Real r = p.R0_m - defl;
-    x.contact_length_m = Real(2) * std::sqrt(p.R0_m * p.R0_m - r * r);
-  }
+  x.contact_length_m = L;
   x.contact_width_m = p.width_m;
   x.trail_m = std::abs(FYs) > 0 ? TZt / FYs : Real(0);
   x.mu_x = mu;
   x.mu_y = mu * B;
   x.Cz_Npm = p.Kz_Npm;
-  x.Kxk_N = in.mu_road * p.mu_max * absFZ * p.Ax * Real(100) / p.sc_pct;
-  x.Kya_Nprad = -in.mu_road * p.mu_max * B * absFZ * p.Ay * kDegPerRad / p.alpha_c_deg;
+  x.Kxk_N = in.mu_road * absFZ * k.Kxk_per_load;
+  x.Kya_Nprad = in.mu_road * B * absFZ * k.Kya_per_load;
   x.sigma_x_m = p.sigma_m;
   x.sigma_y_m = p.sigma_m;
-  x.kappa_sat = p.sc_pct / Real(100);
-  x.alpha_sat_rad = p.alpha_c_deg / kDegPerRad;
+  x.kappa_sat = k.kappa_sat;
+  x.alpha_sat_rad = k.alpha_sat_rad;
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+  ForceOutput out;
+  if (!p.derived.ready) {  // hand-built parameters: prepare a copy (correct, slower)
+    Params q = p;
+    Prepare(q);
+    EvaluateSane(q, SanitizeSlipInput(raw, kLimits, out.health), out);
+  } else if (SlipInputWithin(raw, kLimits)) {
+    EvaluateSane(p, raw, out);  // the common case: no copy of the input
+  } else {
+    EvaluateSane(p, SanitizeSlipInput(raw, kLimits, out.health), out);
+  }
   return out;
 }
 
