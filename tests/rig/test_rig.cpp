@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "rig/rig.h"
 #include "rig/scenarios.h"
@@ -231,7 +232,8 @@ int Rig(std::vector<std::string> args) {
 
 TEST(RigCommand, WritesCsvSvgAndSummaryAndExitsZero) {
   const char* tmp = std::getenv("TMPDIR");
-  const std::string dir = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_rig_out";
+  const std::string dir = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_rig_out_" +
+                          std::to_string(::getpid());  // per process: checkouts may test at once
   std::filesystem::remove_all(dir);
   ASSERT_EQ(Rig({"--scenario", "free_landing", "--out", dir}), 0);
   for (const char* f : {"free_landing_forward.csv", "free_landing_reverse.csv", "free_landing.svg", "summary.md"})
@@ -270,7 +272,8 @@ TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
   const std::vector<std::string> stems = ShippedTyres();
   ASSERT_GE(stems.size(), 8u);
   const char* tmp = std::getenv("TMPDIR");
-  const std::string dir = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_rig_laws";
+  const std::string dir = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_rig_laws_" +
+                          std::to_string(::getpid());  // per process: checkouts may test at once
   for (const std::string& stem : stems) {
     // WHEN `rtire rig` runs the whole matrix on it THEN every applicable check passes (exit 0;
     // the always-applicable "finite" check in every scenario means no NaN anywhere)
