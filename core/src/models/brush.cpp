@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "../rmath_inline.h"
 
 namespace rtire::brush {
 namespace {
@@ -296,8 +297,8 @@ TheoreticalSlip Slips(const Params& p, const SlipInput& in, Real Re_m) noexcept 
   const Real opk = std::max(Real(1) + d * in.kappa, kRollEps);
   TheoreticalSlip s;
   s.sx = in.kappa / opk;
-  s.sy = std::tan(in.alpha_rad) / opk;
-  const Real camber = Re_m > 0 ? (Real(1) - p.eps_gamma) * std::sin(in.gamma_rad) / Re_m : Real(0);
+  s.sy = rmath::inl::Tan(in.alpha_rad) / opk;
+  const Real camber = Re_m > 0 ? (Real(1) - p.eps_gamma) * rmath::inl::Sin(in.gamma_rad) / Re_m : Real(0);
   s.sphi_1pm = d * in.phit_1pm / opk - camber;
   return s;
 }
@@ -418,7 +419,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   const Real th_y = Real(2) * p.cpy_Npm2 * a2 / (Real(3) * muFz);
   const Real sx_sl = Real(1) / th_x;
   x.kappa_sat = sx_sl < 1 ? sx_sl / (Real(1) - sx_sl) : Real(1);
-  x.alpha_sat_rad = std::atan(Real(1) / th_y);
+  x.alpha_sat_rad = rmath::inl::Atan(Real(1) / th_y);
 
   const TheoreticalSlip s = Slips(p, in, Rl);
   const bool spin = std::abs(s.sphi_1pm) > 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "../rmath_inline.h"
 
 namespace rtire::fiala {
 namespace {
@@ -107,7 +108,7 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
 }
 
 Real Friction(const Params& p, Real kappa, Real alpha_rad, Real mu_road) noexcept {
-  const Real t = std::tan(alpha_rad);
+  const Real t = rmath::inl::Tan(alpha_rad);
   const Real s = std::sqrt(kappa * kappa + t * t);
   const Real S = s < Real(1) ? s : Real(1);
   return mu_road * (p.mu_max - (p.mu_max - p.mu_min) * S);
@@ -136,7 +137,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   x.mu_y = U;
   x.Kxk_N = p.Cslip_N;
   x.Kya_Nprad = -p.Calpha_Nprad;
-  x.alpha_sat_rad = std::atan(Real(3) * UFz / p.Calpha_Nprad);
+  x.alpha_sat_rad = rmath::inl::Atan(Real(3) * UFz / p.Calpha_Nprad);
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
     return out;
@@ -155,7 +156,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   const Real abs_a = std::abs(in.alpha_rad);
   const Real sa = laws::Sign0(in.alpha_rad);
   if (abs_a <= x.alpha_sat_rad && UFz > 0) {
-    const Real H = Real(1) - p.Calpha_Nprad * std::abs(std::tan(in.alpha_rad)) / (Real(3) * UFz);
+    const Real H = Real(1) - p.Calpha_Nprad * std::abs(rmath::inl::Tan(in.alpha_rad)) / (Real(3) * UFz);
     const Real H3 = H * H * H;
     out.Fy_N = -UFz * (Real(1) - H3) * sa;
     out.Mz_Nm = UFz * p.width_m * (Real(1) - H) * H3 * sa;

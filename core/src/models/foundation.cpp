@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "../rmath_inline.h"
 
 namespace rtire::foundation {
 namespace {
@@ -107,13 +108,13 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   x.sigma_y_m = p.sigma_given ? p.sigma_y_m : Real(0.5) * l;
   // Slip where the pure-slip force reaches 7/8 of mu F_z (q = 1/4): the runtime's wind-up limit.
   x.kappa_sat = l2 > 0 ? Real(4) * muFz / (p.cx_Npm2 * l2) : Real(1);
-  x.alpha_sat_rad = l2 > 0 ? std::atan(Real(4) * muFz / (p.cy_Npm2 * l2)) : laws::kHalfPi;
+  x.alpha_sat_rad = l2 > 0 ? rmath::inl::Atan(Real(4) * muFz / (p.cy_Npm2 * l2)) : laws::kHalfPi;
   if (x.kappa_sat > 1) x.kappa_sat = 1;
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
     return out;
   }
-  const Real tan_a = std::tan(in.alpha_rad);
+  const Real tan_a = rmath::inl::Tan(in.alpha_rad);
   const Real Sx = p.cx_Npm2 * l2 * in.kappa;
   const Real Sa = p.cy_Npm2 * l2 * tan_a;
   const Real Sy = Sa + Real(2) * p.CC_prad * Fz * in.gamma_rad;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "../rmath_inline.h"
 
 namespace rtire::hsri {
 namespace {
@@ -88,9 +89,9 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
   if (p.s1_m > 0 && pen_m > 0) {
     const Real t = pen_m / p.s1_m;
     if (t <= kMaxExponent) {
-      spring = p.c1_Npm * p.s1_m * std::expm1(t);
+      spring = p.c1_Npm * p.s1_m * rmath::inl::Expm1(t);
     } else {  // C1 linear continuation: no overflow for absurd penetrations
-      const Real e = std::exp(kMaxExponent);
+      const Real e = rmath::inl::Exp(kMaxExponent);
       spring = p.c1_Npm * (p.s1_m * (e - Real(1)) + e * (pen_m - p.s1_m * kMaxExponent));
     }
   }
@@ -102,7 +103,7 @@ Real DeflectionAt(const Params& p, Real Fz_N) noexcept {
   if (!(Fz_N > 0)) return Real(0);
   Real rho = Fz_N / p.c1_Npm;
   if (p.s1_m > 0) {
-    const Real e = std::exp(kMaxExponent);
+    const Real e = rmath::inl::Exp(kMaxExponent);
     const Real F_cap = p.c1_Npm * p.s1_m * (e - Real(1));
     rho = Fz_N <= F_cap ? p.s1_m * std::log1p(Fz_N / (p.c1_Npm * p.s1_m))
                         : p.s1_m * kMaxExponent + (Fz_N - F_cap) / (p.c1_Npm * e);
@@ -138,7 +139,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   // Slips where the pure-slip force reaches 7/8 of mu F_z (s_R = 2): the law saturates only
   // asymptotically, so this is the runtime's wind-up limit.
   x.kappa_sat = Real(2) * muFz / (p.Ckappa_N + Real(2) * muFz);
-  x.alpha_sat_rad = Ca > 0 ? std::atan(Real(2) * muFz / Ca) : laws::kHalfPi;
+  x.alpha_sat_rad = Ca > 0 ? rmath::inl::Atan(Real(2) * muFz / Ca) : laws::kHalfPi;
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
     return out;
@@ -150,7 +151,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
     out.health.Raise(Health::kInputClamped);
   }
   const Real om = Real(1) - std::abs(kappa);  // in [0, 1]
-  const Real tan_a = std::tan(in.alpha_rad);
+  const Real tan_a = rmath::inl::Tan(in.alpha_rad);
   const Real Sx = p.Ckappa_N * kappa;
   const Real Sa = Ca * tan_a;
   const Real Sy = Sa + p.Cgamma_Nprad * in.gamma_rad * om;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "../rmath_inline.h"
 
 namespace rtire::linear {
 namespace {
@@ -81,7 +82,7 @@ Real LoadFactor(const Params& p, Real Fz_N) noexcept {
   switch (p.load_law) {
     case LoadLaw::kConstant: return Real(1);
     case LoadLaw::kLoadProportional: return r;
-    case LoadLaw::kExponential: return r * std::exp(-p.K_load * (r - Real(1)));
+    case LoadLaw::kExponential: return r * rmath::inl::Exp(-p.K_load * (r - Real(1)));
   }
   return Real(1);
 }
@@ -105,7 +106,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   }
   const Real g = LoadFactor(p, Fz);
   // tan(alpha) is finite for |alpha| <= pi/2 in floating point (sanitised bound).
-  const Real s_alpha = p.use_tan_alpha ? std::tan(in.alpha_rad) : in.alpha_rad;
+  const Real s_alpha = p.use_tan_alpha ? rmath::inl::Tan(in.alpha_rad) : in.alpha_rad;
   out.Fx_N = g * p.Ckappa_N * in.kappa + p.Fx0_N;
   out.Fy_N = -g * (p.Calpha_Nprad * s_alpha + p.Cgamma_Nprad * in.gamma_rad) + p.Fy0_N;
   out.Mz_Nm = g * (p.CMalpha_Nmprad * s_alpha + p.CMgamma_Nmprad * in.gamma_rad);
