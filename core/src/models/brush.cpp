@@ -6,12 +6,13 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "../rmath_inline.h"
 
 namespace rtire::brush {
 namespace {
 
 constexpr tir::Dim kForcePerArea{-2, 1, 0, 0, 0, 0};  // N/m per m of contact
-// 1 + kappa is floored here: at and beyond the locked wheel the theoretical slips are huge
+// 1 + kappa_r is floored here: at and beyond the locked wheel the theoretical slips are huge
 // (everything slides) but finite and keep their direction.
 constexpr Real kRollEps = Real(1e-6);
 // Tolerance (in xi = x/a and in the normalised deflection) of the single-row event tests.
@@ -276,13 +277,29 @@ Normalized SingleRowLateral(Real s, Real p) noexcept {
   return n;
 }
 
+Real RunningDirection(Real vx_mps) noexcept {
+  return laws::Sign0(vx_mps) * laws::SmoothStep01(std::abs(vx_mps) / laws::kRollingBlend_mps);
+}
+
+// The brush's slips are per distance rolled by the tread base, V_r = omega R_e = V_x (1 + kappa_r)
+// with kappa_r = -V_sx/V_x the slip in the running direction (-1: locked, both ways):
+//     sigma_x = -V_sx/|V_r| = kappa/(1 + kappa_r),  sigma_y = V_sy/|V_r| = tan(alpha)/(1 + kappa_r)
+//     sigma_phi = -(psi_dot - (1 - eps) Omega sin(gamma))/V_r = d phi_t/(1 + kappa_r) - (1 - eps) sin(gamma)/R_e
+// kappa, alpha and phi_t = -psi_dot/|V_x| arrive in ISO; d = sign(V_x) and kappa_r = d kappa.
+// So the x and y slips divide by |V_r| and the spin by the signed V_r: the antiphase reverse
+// (half a turn about z: kappa, alpha, gamma change sign, psi_dot and kappa_r do not) flips all
+// three theoretical slips, and with them F_x, F_y and M_z (the forward-running moment).
+// d is blended to 0 over kRollingBlend_mps, so the law is continuous through V_x = 0: a held
+// wheel's V_x jitters around zero while its deflection slip carries the load (at V_x = 0,
+// sigma = kappa: nothing rolls).
 TheoreticalSlip Slips(const Params& p, const SlipInput& in, Real Re_m) noexcept {
-  const Real opk = std::max(Real(1) + in.kappa, kRollEps);
+  const Real d = RunningDirection(in.vx_mps);
+  const Real opk = std::max(Real(1) + d * in.kappa, kRollEps);
   TheoreticalSlip s;
   s.sx = in.kappa / opk;
-  s.sy = std::tan(in.alpha_rad) / opk;
-  const Real camber = Re_m > 0 ? (Real(1) - p.eps_gamma) * std::sin(in.gamma_rad) / Re_m : Real(0);
-  s.sphi_1pm = in.phit_1pm / opk - camber;
+  s.sy = rmath::inl::Tan(in.alpha_rad) / opk;
+  const Real camber = Re_m > 0 ? (Real(1) - p.eps_gamma) * rmath::inl::Sin(in.gamma_rad) / Re_m : Real(0);
+  s.sphi_1pm = d * in.phit_1pm / opk - camber;
   return s;
 }
 
@@ -370,21 +387,16 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
+  const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
-  const Real Rl = p.R0_m - rho;
+  const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
   const Real a = HalfLength(p, Fz);
   const Real mu = p.mu * in.mu_road;
   const Real muFz = mu * Fz;
-  out.Fz_N = Fz;
   ModelExtras& x = out.extras;
-  x.rho_m = rho;
-  x.Rl_m = Rl;
-  x.Re_m = Rl;
   x.contact_length_m = Real(2) * a;
   x.contact_width_m = Real(2) * p.b_m;
-  x.Cz_Npm = p.Kz_Npm;
   x.mu_x = mu;
   x.mu_y = mu;
   const Real a2 = a * a;
@@ -407,7 +419,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   const Real th_y = Real(2) * p.cpy_Npm2 * a2 / (Real(3) * muFz);
   const Real sx_sl = Real(1) / th_x;
   x.kappa_sat = sx_sl < 1 ? sx_sl / (Real(1) - sx_sl) : Real(1);
-  x.alpha_sat_rad = std::atan(Real(1) / th_y);
+  x.alpha_sat_rad = rmath::inl::Atan(Real(1) / th_y);
 
   const TheoreticalSlip s = Slips(p, in, Rl);
   const bool spin = std::abs(s.sphi_1pm) > 0;

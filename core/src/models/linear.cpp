@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "../rmath_inline.h"
 
 namespace rtire::linear {
 namespace {
@@ -81,25 +82,20 @@ Real LoadFactor(const Params& p, Real Fz_N) noexcept {
   switch (p.load_law) {
     case LoadLaw::kConstant: return Real(1);
     case LoadLaw::kLoadProportional: return r;
-    case LoadLaw::kExponential: return r * std::exp(-p.K_load * (r - Real(1)));
+    case LoadLaw::kExponential: return r * rmath::inl::Exp(-p.K_load * (r - Real(1)));
   }
   return Real(1);
 }
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ForceOutput out;
-  const SlipInput in = laws::ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
+  const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
-  const Real Rl = p.R0_m - rho;
-  out.Fz_N = Fz;
+  const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
   ModelExtras& x = out.extras;
-  x.rho_m = rho;
-  x.Rl_m = Rl;
-  x.Re_m = Rl;
   x.contact_length_m = laws::ContactLength(p.R0_m, rho);
   x.contact_width_m = p.width_m;
-  x.Cz_Npm = p.Kz_Npm;
   x.sigma_x_m = p.sigma_x_m;
   x.sigma_y_m = p.sigma_y_m;
   x.kappa_sat = Real(1);            // no saturation: the slip limit of the definition
@@ -110,7 +106,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   }
   const Real g = LoadFactor(p, Fz);
   // tan(alpha) is finite for |alpha| <= pi/2 in floating point (sanitised bound).
-  const Real s_alpha = p.use_tan_alpha ? std::tan(in.alpha_rad) : in.alpha_rad;
+  const Real s_alpha = p.use_tan_alpha ? rmath::inl::Tan(in.alpha_rad) : in.alpha_rad;
   out.Fx_N = g * p.Ckappa_N * in.kappa + p.Fx0_N;
   out.Fy_N = -g * (p.Calpha_Nprad * s_alpha + p.Cgamma_Nprad * in.gamma_rad) + p.Fy0_N;
   out.Mz_Nm = g * (p.CMalpha_Nmprad * s_alpha + p.CMgamma_Nmprad * in.gamma_rad);
