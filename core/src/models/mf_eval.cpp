@@ -122,7 +122,7 @@ struct Fy0Out {
 // sin(PKY4 atan(x)), the shape of Kya over load; 2x/(1 + x^2) when PKY4 = 2 (the usual value:
 // the same function without the two library calls).
 inline Real KyaShape(const Params& p, Real x) noexcept {
-  if (p.pky4_is_two) return std::abs(x) < Real(1e150) ? 2 * x / (1 + x * x) : 2 / x;
+  if (p.pky4_is_two) return std::abs(x) < Real(1e18) ? 2 * x / (1 + x * x) : 2 / x;  // (x^2 finite)
   return rm::Sin(p.PKY4 * rm::Atan(x));
 }
 
