@@ -71,7 +71,8 @@ rtire_add_test(test_runtime
   runtime/test_tire.cpp
   runtime/test_corner.cpp
   runtime/test_geometry_regimes.cpp
-  runtime/test_mf_runtime.cpp)
+  runtime/test_mf_runtime.cpp
+  runtime/test_runtime_properties.cpp)
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_replay
     replay/test_replay.cpp)

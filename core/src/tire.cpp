@@ -53,20 +53,6 @@ struct Evaluated {
   bool limited = false;
 };
 
-// Probe: the law at zero slip with this load, for the extras the runtime needs.
-ModelExtras Probe(const Model& m, Real Fz_N, Real gamma_rad, Real vx_mps, Real omega_radps,
-                  Real p_pa, Real mu_road) noexcept {
-  SlipInput s;
-  s.Fz_N = Fz_N;
-  s.gamma_rad = gamma_rad;
-  s.vx_mps = vx_mps;
-  s.omega_radps = omega_radps;
-  s.omega_given = true;
-  s.p_pa = p_pa;
-  s.mu_road = mu_road;
-  return Evaluate(m, MakeSteadyState(s)).extras;
-}
-
 }  // namespace
 
 Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noexcept {
@@ -161,7 +147,7 @@ Real VerticalLoad(const Model& m, bool continuous, Real rho_m, Real rho_dot_mps)
 // Transient slip, low-speed fade and damping, and the law (§5).
 Evaluated EvaluateTransient(const Model& m, const TireConfig& cfg, Real v_low_mps, Real dt_s,
                             const Deflection& defl, const ContactState& c,
-                            const ModelExtras& x) noexcept {
+                            const RuntimeProperties& x) noexcept {
   Evaluated e;
   e.w = LowSpeedWeight(c.vx_mps, v_low_mps);
 
@@ -384,7 +370,7 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   c.omega_radps = in.omega_radps;
   c.p_pa = in.p_pa;
   c.mu_road = road.mu_scale;
-  const ModelExtras x = Probe(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  const RuntimeProperties x = ZeroSlipProperties(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
   const KinematicSlip ks = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m,
                                        config_.v_eps_mps);
@@ -463,7 +449,7 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   c.omega_radps = in.omega_radps;
   c.p_pa = in.p_pa;
   c.mu_road = in.mu_road;
-  const ModelExtras x = Probe(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  const RuntimeProperties x = ZeroSlipProperties(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
   c.Re_m = x.Re_m;
   const Real abs_vx = std::abs(in.vx_mps);
   c.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;

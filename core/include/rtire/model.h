@@ -68,6 +68,32 @@ struct ModelExtras {
   Real alpha_sat_rad = 0;     ///< |alpha| beyond which F_y no longer grows, rad
 };
 
+/// What the tyre runtime needs from a law before the step's evaluation (runtime.md §5): the
+/// effective rolling radius, relaxation lengths, zero-slip stiffnesses and saturation slips at
+/// the present load. Each is the value the law reports in ModelExtras when evaluated at zero slip
+/// with the same load, camber, speed, spin, pressure and friction (tested bit for bit), obtained
+/// without evaluating forces (models.h ZeroSlipProperties).
+struct RuntimeProperties {
+  Real Re_m = 0;           ///< effective rolling radius, m (ModelExtras::Re_m)
+  Real sigma_x_m = 0;      ///< longitudinal relaxation length, m (< 1e-4: no lag)
+  Real sigma_y_m = 0;      ///< lateral relaxation length, m (< 1e-4: no lag)
+  Real Kxk_N = 0;          ///< longitudinal slip stiffness at zero slip, N
+  Real Kya_Nprad = 0;      ///< cornering stiffness at zero slip, N/rad (< 0 normal tyre)
+  Real kappa_sat = 0;      ///< |kappa| beyond which F_x no longer grows (-)
+  Real alpha_sat_rad = 0;  ///< |alpha| beyond which F_y no longer grows, rad
+};
+
+/// The operating point of ZeroSlipProperties: a zero-slip SlipInput's remaining fields, already
+/// sanitised as SanitizeSlipInput would (models.cpp does it once for every law).
+struct ZeroSlipPoint {
+  Real Fz_N = 0;         ///< vertical load, N, in [0, Fz_max]
+  Real gamma_rad = 0;    ///< inclination, rad
+  Real vx_mps = 0;       ///< contact-point longitudinal speed, m/s
+  Real omega_radps = 0;  ///< spin rate, rad/s (given: omega_given = true)
+  Real p_pa = 0;         ///< inflation pressure, Pa (<= 0: nominal)
+  Real mu_road = 1;      ///< road friction scale (-)
+};
+
 /// Forces and moments at the contact point, ISO-W, plus extras and health.
 struct ForceOutput {
   Real Fx_N = 0;   ///< longitudinal force, N (> 0 forward)

@@ -72,6 +72,15 @@ ModelKind DetectModel(const tir::Document& doc) noexcept;
 /// Steady-state force law of any model, after SanitizeSlipInput.
 ForceOutput Evaluate(const Model& m, const SlipInput& in) noexcept;
 
+/// The law's runtime properties at zero slip (R_e, relaxation lengths, slip stiffnesses,
+/// saturation slips) without evaluating forces: equal, bit for bit, to
+/// Evaluate(m, MakeSteadyState(s)).extras for a SlipInput s with zero slips and these fields
+/// (omega_given = true). The inputs are sanitised as SanitizeSlipInput does. A few
+/// multiplications for Harty and the simple laws; the Magic Formula uses its own R_e, K and sigma
+/// equations (mf::ZeroSlipProperties). kNone: all zero.
+RuntimeProperties ZeroSlipProperties(const Model& m, Real Fz_N, Real gamma_rad, Real vx_mps,
+                                     Real omega_radps, Real p_pa, Real mu_road) noexcept;
+
 /// Vertical law of any model: load from penetration (m, > 0 in contact) and its rate (m/s,
 /// > 0 compressing), N, >= 0. Slip-dependent terms (MF 6.2) use `in` where the law has them.
 Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept;

@@ -46,6 +46,20 @@ Vec3 RoadNormal(const RoadPlane& road) noexcept;
 /// x_E_m, the plane's normal, zero surface velocity, the plane's friction scale. Pure.
 RoadSample SampleRoad(const RoadPlane& road, const Vec3& x_E_m) noexcept;
 
+/// A RoadPlane with its trigonometry done once (the Tire prepares its built-in road at
+/// Configure): sampling it costs a few multiplications instead of a sin, a cos and a tan.
+struct PreparedRoad {
+  RoadPlane plane{};
+  Real cos_heading = 1;           ///< cos(heading_rad)
+  Real sin_heading = 0;           ///< sin(heading_rad)
+  Real tan_grade = 0;             ///< tan(grade_rad)
+  Vec3 normal_E = Vec3::UnitZ();  ///< RoadNormal(plane), normalised (unit to rounding)
+};
+PreparedRoad PrepareRoad(const RoadPlane& road) noexcept;
+
+/// As SampleRoad(road.plane, x_E_m), from the prepared values; the normal is the normalised one.
+RoadSample SampleRoad(const PreparedRoad& road, const Vec3& x_E_m) noexcept;
+
 /// Tolerance on |normal| - 1 for a host-supplied road sample (the runtime normalises within it).
 inline constexpr Real kRoadNormalTolerance = Real(1e-3);
 

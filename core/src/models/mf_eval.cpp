@@ -655,6 +655,101 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   return out;
 }
 
+// Evaluate's path at zero slip (kappa = alpha = phit = 0, omega given), stopped at the extras the
+// runtime needs: the same expressions in the same order, so the values are bit-identical
+// (tests/models/test_runtime_properties.cpp). Kept next to Evaluate: change both together.
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, const Options& opt) noexcept {
+  RuntimeProperties r;
+  const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
+  Point c;
+  c.limits = opt.limits_and_low_speed;
+  c.star = opt.alpha_star;
+  c.v52 = p.version == Version::kMf52;
+  c.turn = opt.turn_slip && !c.v52;
+  const Real uFz = z.Fz_N;
+  const Real vx = z.vx_mps;
+  c.vx = vx;
+  Real Fz = uFz, kappa = 0, alpha = 0, gamma = z.gamma_rad;
+  Real pres = z.p_pa > 0 ? z.p_pa : p.INFLPRES;
+  if (c.limits) {
+    c.low_speed = opt.low_speed_model && std::abs(vx) <= p.VXLOW;
+    if (c.low_speed) c.smooth = 1 - Real(0.5) * (1 + std::cos(kPi * (vx / p.VXLOW)));
+    alpha = std::clamp(alpha, p.ALPMIN, p.ALPMAX);
+    gamma = std::clamp(gamma, p.CAMMIN, p.CAMMAX);
+    if (Fz > p.FZMAX) Fz = p.FZMAX;
+    pres = std::clamp(pres, p.PRESMIN, p.PRESMAX);
+    kappa = std::clamp(kappa, p.KPUMIN, p.KPUMAX);
+  }
+  const Real tan_alpha = std::tan(alpha);
+  c.Fz = Fz;
+  c.kappa = kappa;
+  c.alpha = alpha;
+  c.gamma = gamma;
+  c.dpi = (pres - p.NOMPRES) / p.NOMPRES;
+
+  const bool omega_given = !IsZero(z.omega_radps);
+  Real R_omega = 0, omega = 0;
+  r.Re_m = EffectiveRadius(p, uFz, Real(0), vx, c.dpi, omega_given, z.omega_radps, R_omega, omega);
+  const Real omega_phi = omega_given ? z.omega_radps : omega;
+
+  const Real Fz0p = p.Fz0_prime_N;
+  c.dfz = (Fz - Fz0p) / Fz0p;
+  if (c.turn) {
+    const Real vsy_t = -tan_alpha * std::abs(vx);
+    const Real V = std::sqrt(vx * vx + vsy_t * vsy_t);
+    c.eps_gamma = p.PECP1 * (1 + p.PECP2 * c.dfz);
+    const Real vc = std::abs(vx) < p.VXLOW ? p.VXLOW * Sgn1(vx) : V;
+    const Real phit = c.limits && vx < 0 ? -Real(0) : Real(0);  // Evaluate: phit = -phit for vx < 0
+    const Real psi_dot = -phit * vc;
+    c.phi = (1 / vc) * (psi_dot - (1 - c.eps_gamma) * omega_phi * std::sin(gamma));
+  }
+  c.alpha_s = c.star ? tan_alpha * Sgn0(vx) : alpha;
+  c.tan_alpha = tan_alpha;
+  c.gamma_s = c.star ? std::sin(gamma) : gamma;
+  c.lmux = p.LMUX * z.mu_road;
+  c.lmuy = p.LMUY * z.mu_road;
+  const Real gs = c.gamma_s;
+
+  Real zeta1 = 1;
+  if (c.turn) {
+    const Real Bxp = p.PDXP1 * (1 + p.PDXP2 * c.dfz) * CosAtan(p.PDXP3 * kappa);
+    zeta1 = CosAtan(Bxp * R0 * c.phi);
+  }
+  const Real Cx = p.PCX1 * p.LCX;
+  Real mux = (p.PDX1 + p.PDX2 * c.dfz) * (1 + p.PPX3 * c.dpi + p.PPX4 * c.dpi * c.dpi) *
+             (1 - p.PDX3 * gamma * gamma) * c.lmux;
+  if (!(Fz > 0)) mux = 0;
+  const Real Dx = mux * Fz * zeta1;
+  const Real Kxk = Fz * (p.PKX1 + p.PKX2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : std::exp(p.PKX3 * c.dfz)) *
+                   (1 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi) * p.LKX;
+  const Real Bx = Kxk / (Cx * Dx + kEps * Sgn1(Dx));
+  const Fy0Out fy = PureLateral(p, c, gs, c.turn, std::numeric_limits<Real>::quiet_NaN());
+
+  r.Kxk_N = Kxk;
+  r.Kya_Nprad = fy.Kya;
+  if (c.v52) {
+    r.sigma_x_m = (p.PTX1 + p.PTX2 * c.dfz) * std::exp(-p.PTX3 * c.dfz) * p.LSGKP * R0 * Fz / Fz0;
+    r.sigma_y_m = p.PTY1 * std::sin(2 * std::atan(SafeDiv(Fz, p.PTY2 * Fz0p, kTiny))) *
+                  (1 - p.PKY3 * std::abs(gamma)) * R0 * p.LFZO * p.LSGAL;
+  } else {
+    const Real Cx_Npm = p.LONGITUDINAL_STIFFNESS * (1 + p.PCFX1 * c.dfz + p.PCFX2 * c.dfz * c.dfz) *
+                        (1 + p.PCFX3 * c.dpi);
+    const Real Cy_Npm = p.LATERAL_STIFFNESS * (1 + p.PCFY1 * c.dfz + p.PCFY2 * c.dfz * c.dfz) *
+                        (1 + p.PCFY3 * c.dpi);
+    r.sigma_x_m = std::abs(SafeDiv(Kxk, Cx_Npm, kTiny));
+    r.sigma_y_m = std::abs(SafeDiv(fy.Kya, Cy_Npm, kTiny));
+  }
+  r.kappa_sat = p.peak_x > 0 && std::abs(Bx) > 0 ? std::min(Real(1), p.peak_x / std::abs(Bx)) : Real(1);
+  r.alpha_sat_rad = p.peak_y > 0 && std::abs(fy.By) > 0 ? std::min(Real(1.5), p.peak_y / std::abs(fy.By))
+                                                       : Real(1.5);
+  // Evaluate's safety net: a non-finite extra becomes 0.
+  Real* const all[] = {&r.Re_m, &r.sigma_x_m, &r.sigma_y_m, &r.Kxk_N, &r.Kya_Nprad, &r.kappa_sat,
+                       &r.alpha_sat_rad};
+  for (Real* v : all)
+    if (!std::isfinite(*v)) *v = 0;
+  return r;
+}
+
 Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept {
   if (!(pen_m > 0) || !std::isfinite(pen_m)) return Real(0);
   const Real R0 = p.UNLOADED_RADIUS;

@@ -213,6 +213,11 @@ void Finalize(Params& p) noexcept;
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
 ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt) noexcept;
 
+/// The runtime's zero-slip properties (R_e, K_xk, K_ya, sigma_x, sigma_y, saturation slips) as
+/// Evaluate(p, zero-slip input, opt) reports them in its extras, without the forces. The point is
+/// sanitised (models.h ZeroSlipProperties); omega is taken as given.
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, const Options& opt) noexcept;
+
 /// MF vertical law (6.1 polynomial, or the 6.2 model with camber) from a deflection pen_m (> 0 in
 /// contact) plus VERTICAL_DAMPING * pen_rate; lateral/longitudinal force terms taken as 0.
 /// in supplies gamma, omega (if given) and pressure. N, >= 0.
