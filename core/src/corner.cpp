@@ -25,7 +25,9 @@ Status Corner::Configure(const Model& model, const TireConfig& config, const Cor
   if (!finite || !(p.spin_inertia_kgm2 > 0) || p.susp_stiffness_Npm < 0 ||
       p.susp_damping_Nspm < 0 || p.gravity_mps2 < 0 || (p.vertical_dof && !(p.mass_kg > 0)))
     return Status::kInvalidArgument;
-  const Status s = tire_.Configure(model, config, dt);
+  TireConfig tire_config = config;
+  tire_config.linearise_spin = true;  // the semi-implicit spin step needs dF_x/domega
+  const Status s = tire_.Configure(model, tire_config, dt);
   if (s != Status::kOk) return s;
   params_ = p;
   dt_s_ = dt.s();

@@ -386,7 +386,7 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
 
   // dF_x/domega by a forward difference of the law along the slips' dependence on omega.
   const Real gain = std::max(std::abs(e.dkappa_domega), std::abs(e.dkappa_t_domega));
-  if (gain > 0) {
+  if (config_.linearise_spin && gain > 0) {  // only when asked (Corner): a second law call
     const Real h_radps = kFdSlip / gain;
     SlipInput s2 = e.in;
     s2.kappa += e.dkappa_domega * h_radps;

@@ -129,6 +129,7 @@ std::string ConfigLine(const TireConfig& c) {
   add("road_grade_rad", HexDouble(c.road.grade_rad));
   add("road_heading_rad", HexDouble(c.road.heading_rad));
   add("road_mu", HexDouble(c.road.mu_scale));
+  add("linearise_spin", c.linearise_spin ? "1" : "0");
   return s;
 }
 
@@ -153,6 +154,7 @@ bool ParseConfig(const std::vector<std::string>& w, TireConfig& c, std::string& 
     else if (k == "road_grade_rad") c.road.grade_rad = v;
     else if (k == "road_heading_rad") c.road.heading_rad = v;
     else if (k == "road_mu") c.road.mu_scale = v;
+    else if (k == "linearise_spin") c.linearise_spin = v > 0.5;
     else {
       error = "unknown config key " + k;
       return false;
@@ -252,7 +254,11 @@ bool RecordScenario(const std::string& name, const std::string& tyre_spec, Dt dt
     Manoeuvre(tyre.model, dt, out.inputs);
     return true;
   }
-  if (name == "drop_stop") return DropStop(tyre.model, out.header.config, dt, out.inputs, error);
+  if (name == "drop_stop") {
+    // The Corner's tyre computes dF_x/domega; the log's re-run does the same.
+    out.header.config.linearise_spin = true;
+    return DropStop(tyre.model, out.header.config, dt, out.inputs, error);
+  }
   error = "unknown scenario '" + name + "'";
   return false;
 }

@@ -49,6 +49,10 @@ struct TireConfig {
   Real lowspeed_damping_Nspm = 0;  ///< > 0: fixed low-speed damping k_low, N s/m (overrides zeta)
   Real v_eps_mps = Real(1e-3);  ///< denominator floor of the kinematic slips, m/s (> 0)
   Real gravity_mps2 = Real(9.80665);  ///< g for the carried mass F_z/g of the default damping, m/s^2
+  /// true: fill StepOutput::dFx_domega_Nsprad (wheel level) for a host that integrates the spin
+  /// semi-implicitly; it costs a second law call per step (a finite difference). Corner sets it
+  /// on its tyre. false (default): dFx_domega_Nsprad is 0 and the step calls the law once.
+  bool linearise_spin = false;
   RoadPlane road{};             ///< built-in road, used when WheelInput::road_given is false
   InputLimits slip_limits{};    ///< absurd bounds of slip-level inputs (and what the law sees)
   WheelInputLimits wheel_limits{};  ///< absurd bounds of wheel-level inputs
@@ -112,7 +116,8 @@ struct StepOutput {
   /// Linearisation for wheel-spin integrators: dF_x/d(omega) at this step, N s/rad (>= 0): the
   /// larger of the local slope (finite difference of the law along the slips' dependence on
   /// omega) and the secant |F_x|/|kappa| dkappa/domega, so that a linearised implicit spin step
-  /// never jumps across the friction peak. Zero at slip level.
+  /// never jumps across the friction peak. Only with TireConfig::linearise_spin (Corner sets
+  /// it); zero otherwise and at slip level.
   Real dFx_domega_Nsprad = 0;
   Health health{};           ///< runtime bits merged with the law's bits
 };
