@@ -1,7 +1,8 @@
-// The tyre runtime (runtime.md §1-§8). One accepted step: kinematics -> vertical load -> probe
-// of the law's extras (R_e, relaxation lengths, slip stiffnesses) -> deflection update (ZOH) ->
-// low-speed fade and damping -> the law -> wrench at the centre. A rejected sample (non-finite
-// or absurd) is never applied: the held wrench is returned, the state is untouched.
+// The tyre runtime (runtime.md §1-§8). One accepted step: kinematics -> vertical load -> the law's
+// zero-slip properties (R_e, relaxation lengths, slip stiffnesses; ZeroSlipProperties, no law
+// call) -> deflection update (ZOH) -> low-speed fade and damping -> the law (once) -> wrench at
+// the centre. A rejected sample (non-finite or absurd) is never applied: the held wrench is
+// returned, the state is untouched.
 #include "rtire/tire.h"
 
 #include <algorithm>
@@ -22,8 +23,25 @@ constexpr Real kMaxSatAngle_rad = Real(1.5);  // alpha_sat cap below pi/2 (tan s
 bool Finite(Real v) noexcept { return std::isfinite(v); }
 bool Within(Real v, Real bound) noexcept { return std::abs(v) <= bound; }
 
+// v * 0 is 0 for a finite v and NaN for NaN or +-Inf, and NaN survives a sum: a sum of these is
+// finite exactly when every value is. One test for many values instead of a branch per value.
+Real Z(Real v) noexcept { return v * Real(0); }
+Real Z(const Vec3& v) noexcept { return Z(v.x()) + Z(v.y()) + Z(v.z()); }
+Real Z(const Mat33& m) noexcept { return Z(Vec3(m.col(0))) + Z(Vec3(m.col(1))) + Z(Vec3(m.col(2))); }
+bool WithinNorm(const Vec3& v, Real bound) noexcept { return v.squaredNorm() <= bound * bound; }
+
+// |R^T R - I| <= tol entrywise, from the six distinct column dot products.
+bool Orthonormal(const Mat33& R, Real tol) noexcept {
+  const Vec3 a = R.col(0), b = R.col(1), c = R.col(2);
+  return std::abs(a.dot(a) - Real(1)) <= tol && std::abs(b.dot(b) - Real(1)) <= tol &&
+         std::abs(c.dot(c) - Real(1)) <= tol && std::abs(a.dot(b)) <= tol &&
+         std::abs(a.dot(c)) <= tol && std::abs(b.dot(c)) <= tol;
+}
+
+}  // namespace
+
 // The common part of both input levels, after the load is known.
-struct ContactState {
+struct Tire::ContactState {
   Real Fz_N = 0;
   Real pen_rate_mps = 0;
   Real gamma_rad = 0;
@@ -40,9 +58,10 @@ struct ContactState {
   Real Re_m = 0;
 };
 
+namespace {
+
 struct Evaluated {
-  ForceOutput f{};
-  SlipInput in{};
+  SlipInput in{};            // what the law was given
   Deflection next{};
   Real w = 0;
   Real k_low_x_Nspm = 0;
@@ -52,56 +71,6 @@ struct Evaluated {
   Real kappa_t_iso = 0;      // kappa_t given to the law, ISO sign
   bool limited = false;
 };
-
-}  // namespace
-
-Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noexcept {
-  configured_ = false;
-  if (dt.ns <= 0) return Status::kInvalidArgument;
-  if (model.kind == ModelKind::kNone) return Status::kUnsupported;
-  const bool finite_cfg = Finite(config.crown_radius_m) && Finite(config.v_low_mps) &&
-                          Finite(config.lowspeed_zeta) && Finite(config.lowspeed_damping_Nspm) &&
-                          Finite(config.v_eps_mps) && Finite(config.gravity_mps2) &&
-                          Finite(config.road.height_m) && Finite(config.road.grade_rad) &&
-                          Finite(config.road.heading_rad) && Finite(config.road.mu_scale);
-  if (!finite_cfg) return Status::kInvalidArgument;
-  if (config.lowspeed_zeta < 0 || config.lowspeed_damping_Nspm < 0 || !(config.v_eps_mps > 0) ||
-      !(config.gravity_mps2 > 0) || config.road.mu_scale < 0 ||
-      !(std::abs(config.road.grade_rad) < Real(1.5)))
-    return Status::kInvalidArgument;
-  const ModelGeometry g = Geometry(model);
-  if (!(g.R0_m > 0) || !Finite(g.R0_m)) return Status::kInvalidParameter;
-  ContactGeometry geo;
-  geo.shape = config.shape;
-  geo.R0_m = g.R0_m;
-  if (config.shape == ContactShape::kToroidal) {
-    Real rc = config.crown_radius_m > 0 ? config.crown_radius_m
-              : g.crown_radius_m > 0    ? g.crown_radius_m
-                                        : g.width_m / Real(2);
-    if (!(rc > 0) || rc > g.R0_m) return Status::kInvalidParameter;
-    geo.crown_radius_m = rc;
-  }
-  model_ = model;
-  // The runtime's deflection states and low-speed damping replace MFeval's low-speed scaling
-  // (which takes all force away at standstill, so a braked wheel could not hold on a slope).
-  if (model_.kind == ModelKind::kMagicFormula) model_.mf.options.low_speed_model = false;
-  config_ = config;
-  dt_ = dt;
-  dt_s_ = dt.s();
-  geo_ = geo;
-  v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
-  configured_ = true;
-  Reset();
-  return Status::kOk;
-}
-
-void Tire::Reset() noexcept { state_ = TireState{}; }
-
-Real Tire::time_s() const noexcept {
-  return static_cast<Real>(static_cast<double>(state_.tick) * static_cast<double>(dt_.ns) * 1e-9);
-}
-
-namespace {
 
 // Rejected sample: the held wrench, nothing else; the state is not touched.
 void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
@@ -144,20 +113,298 @@ Real VerticalLoad(const Model& m, bool continuous, Real rho_m, Real rho_dot_mps)
   return spring_N + damp_N;
 }
 
-// Transient slip, low-speed fade and damping, and the law (§5).
-Evaluated EvaluateTransient(const Model& m, const TireConfig& cfg, Real v_low_mps, Real dt_s,
-                            const Deflection& defl, const ContactState& c,
-                            const RuntimeProperties& x) noexcept {
+bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
+  const CarrierMotion& m = in.carrier;
+  Real z = Z(m.centre_pos_E_m) + Z(m.centre_vel_E_mps) + Z(m.R_EC) + Z(m.carrier_angvel_E_radps) +
+           Z(in.omega_radps) + Z(in.p_pa);
+  if (in.road_given)
+    z += Z(in.road.point_E_m) + Z(in.road.normal_E) + Z(in.road.velocity_E_mps) + Z(in.road.mu_scale);
+  if (!Finite(z)) {
+    why.Raise(Health::kNonFiniteInput);
+    return false;
+  }
+  const bool sane = WithinNorm(m.centre_pos_E_m, lim.pos_max_m) &&
+                    WithinNorm(m.centre_vel_E_mps, lim.vel_max_mps) &&
+                    WithinNorm(m.carrier_angvel_E_radps, lim.angvel_max_radps) &&
+                    Within(in.omega_radps, lim.omega_max_radps) && Within(in.p_pa, lim.p_max_pa) &&
+                    Orthonormal(m.R_EC, lim.orthonormal_tol) &&
+                    (!in.road_given ||
+                     RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
+  if (!sane) {
+    why.Raise(Health::kInputClamped);
+    return false;
+  }
+  return true;
+}
+
+bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_m, Health& why) noexcept {
+  const Real z = Z(in.Fz_N) + Z(in.pen_m) + Z(in.pen_rate_mps) + Z(in.kappa) + Z(in.alpha_rad) +
+                 Z(in.gamma_rad) + Z(in.phit_1pm) + Z(in.vx_mps) + Z(in.omega_radps) + Z(in.p_pa) +
+                 Z(in.mu_road) + Z(in.vsx_mps) + Z(in.vsy_mps);
+  if (!Finite(z)) {
+    why.Raise(Health::kNonFiniteInput);
+    return false;
+  }
+  const bool sane = Within(in.Fz_N, lim.Fz_max_N) && Within(in.pen_m, pos_max_m) &&
+                    Within(in.pen_rate_mps, lim.pen_rate_max_mps) && Within(in.kappa, lim.kappa_max) &&
+                    std::abs(in.alpha_rad) < lim.alpha_max_rad &&
+                    Within(in.gamma_rad, lim.gamma_max_rad) && Within(in.phit_1pm, lim.phit_max_1pm) &&
+                    Within(in.vx_mps, lim.vx_max_mps) && Within(in.omega_radps, lim.omega_max_radps) &&
+                    Within(in.p_pa, lim.p_max_pa) && in.mu_road >= 0 && in.mu_road <= lim.mu_road_max &&
+                    Within(in.vsx_mps, lim.vx_max_mps) && Within(in.vsy_mps, lim.vx_max_mps);
+  if (!sane) {
+    why.Raise(Health::kInputClamped);
+    return false;
+  }
+  return true;
+}
+
+// Last line of defence: a law or geometry bug must never reach the host or the state. A step
+// whose wrench or new deflection is not finite is treated as rejected (kUnstable).
+bool Committable(const StepOutput& o, const Deflection& next) noexcept {
+  const ForceOutput& c = o.contact;
+  const Real z = Z(c.Fx_N) + Z(c.Fy_N) + Z(c.Fz_N) + Z(c.Mx_Nm) + Z(c.My_Nm) + Z(c.Mz_Nm) +
+                 Z(o.centre.F_E_N) + Z(o.centre.M_E_Nm) + Z(next.u_m) + Z(next.v_m) +
+                 Z(o.dFx_domega_Nsprad) + Z(o.kappa) + Z(o.alpha_rad) + Z(o.kappa_t) + Z(o.alpha_t_rad);
+  return Finite(z);
+}
+
+// Out of contact (airborne or degenerate): zero wrench, deflections reset, state advanced.
+void NoContact(TireState& st, Health::Bit why, StepOutput& out) noexcept {
+  out.contact = ForceOutput{};
+  out.centre = Wrench{};
+  out.health.Raise(why);
+  st.defl = Deflection{};
+  st.in_contact = 0;
+  st.held = HeldWrench{};
+  st.tick += 1;
+}
+
+// The geometry outputs of the wheel level.
+void SetGeometry(const ContactKinematics& k, StepOutput& out) noexcept {
+  out.P_E_m = k.P_E_m;
+  out.R_EW = k.R_EW;
+  out.rho_m = k.rho_m;
+  out.rho_dot_mps = k.rho_dot_mps;
+  out.Rl_m = k.Rl_m;
+  out.gamma_rad = k.gamma_rad;
+  out.vx_mps = k.vx_mps;
+  out.vy_mps = k.vy_mps;
+}
+
+// The geometry outputs the slip level has.
+void SetSlipLevelGeometry(const SlipLevelInput& in, StepOutput& out) noexcept {
+  out.rho_m = in.use_penetration ? in.pen_m : Real(0);
+  out.rho_dot_mps = in.use_penetration ? in.pen_rate_mps : Real(0);
+  out.gamma_rad = in.gamma_rad;
+  out.vx_mps = in.vx_mps;
+}
+
+}  // namespace
+
+Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noexcept {
+  configured_ = false;
+  if (dt.ns <= 0) return Status::kInvalidArgument;
+  if (model.kind == ModelKind::kNone) return Status::kUnsupported;
+  const bool finite_cfg = Finite(config.crown_radius_m) && Finite(config.v_low_mps) &&
+                          Finite(config.lowspeed_zeta) && Finite(config.lowspeed_damping_Nspm) &&
+                          Finite(config.v_eps_mps) && Finite(config.gravity_mps2) &&
+                          Finite(config.road.height_m) && Finite(config.road.grade_rad) &&
+                          Finite(config.road.heading_rad) && Finite(config.road.mu_scale);
+  if (!finite_cfg) return Status::kInvalidArgument;
+  if (config.lowspeed_zeta < 0 || config.lowspeed_damping_Nspm < 0 || !(config.v_eps_mps > 0) ||
+      !(config.gravity_mps2 > 0) || config.road.mu_scale < 0 ||
+      !(std::abs(config.road.grade_rad) < Real(1.5)))
+    return Status::kInvalidArgument;
+  const ModelGeometry g = Geometry(model);
+  if (!(g.R0_m > 0) || !Finite(g.R0_m)) return Status::kInvalidParameter;
+  ContactGeometry geo;
+  geo.shape = config.shape;
+  geo.R0_m = g.R0_m;
+  if (config.shape == ContactShape::kToroidal) {
+    Real rc = config.crown_radius_m > 0 ? config.crown_radius_m
+              : g.crown_radius_m > 0    ? g.crown_radius_m
+                                        : g.width_m / Real(2);
+    if (!(rc > 0) || rc > g.R0_m) return Status::kInvalidParameter;
+    geo.crown_radius_m = rc;
+  }
+  model_ = model;
+  // The runtime's deflection states and low-speed damping replace MFeval's low-speed scaling
+  // (which takes all force away at standstill, so a braked wheel could not hold on a slope).
+  if (model_.kind == ModelKind::kMagicFormula) model_.mf.options.low_speed_model = false;
+  config_ = config;
+  road_ = PrepareRoad(config.road);  // the built-in road's sin/cos/tan, once
+  dt_ = dt;
+  dt_s_ = dt.s();
+  geo_ = geo;
+  v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
+  tan_sat_.alpha_rad = -1;
+  configured_ = true;
+  Reset();
+  return Status::kOk;
+}
+
+void Tire::Reset() noexcept { state_ = TireState{}; }
+
+Real Tire::time_s() const noexcept {
+  return static_cast<Real>(static_cast<double>(state_.tick) * static_cast<double>(dt_.ns) * 1e-9);
+}
+
+const StepOutput& Tire::Step(const WheelInput& in) noexcept {
+  Step(in, out_);
+  return out_;
+}
+
+const StepOutput& Tire::StepSlip(const SlipLevelInput& in) noexcept {
+  StepSlip(in, out_);
+  return out_;
+}
+
+void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
+  Health why;
+  if (!configured_) {
+    out = StepOutput{};
+    out.health.Raise(Health::kAirborne);
+    return;
+  }
+  if (!WheelInputOk(in, config_.wheel_limits, why)) {
+    HeldOutput(state_, why, out);
+    return;
+  }
+
+  RoadSample road;
+  if (in.road_given) {
+    road = in.road;
+    road.normal_E.normalize();  // within kRoadNormalTolerance of unit (checked)
+  } else {
+    road = SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal normalised at Configure
+  }
+  const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
+  if (k.degenerate) {
+    out = StepOutput{};
+    SetGeometry(k, out);
+    NoContact(state_, Health::kDegenerateGeometry, out);
+    return;
+  }
+  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
+  bool clamped = false;
+  if (Fz_N > config_.slip_limits.Fz_max_N) {
+    Fz_N = config_.slip_limits.Fz_max_N;
+    clamped = true;
+  }
+  if (!(Fz_N > 0)) {
+    out = StepOutput{};
+    SetGeometry(k, out);
+    NoContact(state_, Health::kAirborne, out);
+    return;
+  }
+
+  // Every output field is written below (no zeroing of the whole StepOutput first).
+  out.health = Health{};
+  if (clamped) out.health.Raise(Health::kInputClamped);
+  SetGeometry(k, out);
+  ContactState c;
+  c.Fz_N = Fz_N;
+  c.pen_rate_mps = k.rho_dot_mps;
+  c.gamma_rad = k.gamma_rad;
+  c.vx_mps = k.vx_mps;
+  c.omega_radps = in.omega_radps;
+  c.p_pa = in.p_pa;
+  c.mu_road = road.mu_scale;
+  const RuntimeProperties x =
+      ZeroSlipProperties(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
+  const KinematicSlip ks = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m,
+                                       config_.v_eps_mps);
+  c.vsx_mps = ks.vsx_mps;
+  c.vsy_mps = ks.vsy_mps;
+  c.kappa_kin = ks.kappa;
+  c.alpha_kin_rad = ks.alpha_rad;
+  c.phit_kin_1pm = ks.phit_1pm;
+  c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
+  Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
+}
+
+void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
+  Health why;
+  if (!configured_) {
+    out = StepOutput{};
+    out.health.Raise(Health::kAirborne);
+    return;
+  }
+  if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
+    HeldOutput(state_, why, out);
+    return;
+  }
+  Real Fz_N = in.Fz_N;
+  bool clamped = false;
+  if (in.use_penetration) {
+    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
+    if (Fz_N > config_.slip_limits.Fz_max_N) {
+      Fz_N = config_.slip_limits.Fz_max_N;
+      clamped = true;
+    }
+  }
+  if (!(Fz_N > 0)) {
+    out = StepOutput{};
+    SetSlipLevelGeometry(in, out);
+    NoContact(state_, Health::kAirborne, out);
+    return;
+  }
+  // Every output field is written (the wheel-level geometry is zero at slip level).
+  out.health = Health{};
+  if (clamped) out.health.Raise(Health::kInputClamped);
+  out.P_E_m.setZero();
+  out.R_EW.setIdentity();
+  out.Rl_m = 0;
+  out.vy_mps = 0;
+  SetSlipLevelGeometry(in, out);
+
+  ContactState c;
+  c.Fz_N = Fz_N;
+  c.pen_rate_mps = in.pen_rate_mps;
+  c.gamma_rad = in.gamma_rad;
+  c.vx_mps = in.vx_mps;
+  c.omega_radps = in.omega_radps;
+  c.p_pa = in.p_pa;
+  c.mu_road = in.mu_road;
+  const RuntimeProperties x =
+      ZeroSlipProperties(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  c.Re_m = x.Re_m;
+  const Real abs_vx = std::abs(in.vx_mps);
+  c.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
+  c.vsy_mps = in.slip_velocity_given ? in.vsy_mps : std::tan(in.alpha_rad) * abs_vx;
+  c.kappa_kin = in.kappa;
+  c.alpha_kin_rad = in.alpha_rad;
+  c.phit_kin_1pm = in.phit_1pm;
+  c.den_mps = std::max(abs_vx, config_.v_eps_mps);
+  out.vy_mps = c.vsy_mps;
+  Advance(c, x, nullptr, Vec3::Zero(), out);
+}
+
+// Transient slip, low-speed fade and damping, the law (once), the outputs and the commit; shared
+// by both levels. k: the wheel-level kinematics (nullptr at slip level: no centre wrench, no
+// dF_x/domega, R_l from the law).
+void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
+                   const Vec3& centre_E_m, StepOutput& out) noexcept {
+  const TireConfig& cfg = config_;
   Evaluated e;
-  e.w = LowSpeedWeight(c.vx_mps, v_low_mps);
+  e.w = LowSpeedWeight(c.vx_mps, v_low_mps_);
 
   RelaxationParams rp;
   rp.sigma_x_m = cfg.transient ? x.sigma_x_m : Real(0);
   rp.sigma_y_m = cfg.transient ? x.sigma_y_m : Real(0);
   rp.kappa_sat = std::max(x.kappa_sat, kMinSatSlip);
   rp.alpha_sat_rad = std::clamp(x.alpha_sat_rad, kMinSatSlip, kMaxSatAngle_rad);
-  rp.v_low_mps = v_low_mps;
-  const DeflectionStep ds = AdvanceDeflection(defl, rp, c.vx_mps, c.vsx_mps, c.vsy_mps, dt_s);
+  rp.v_low_mps = v_low_mps_;
+  // tan(alpha_sat), kept while alpha_sat is unchanged (constant for Harty and the linear law):
+  // a pure function of its key, so it is not state (snapshot/restore need not copy it).
+  if (!(tan_sat_.alpha_rad >= rp.alpha_sat_rad && tan_sat_.alpha_rad <= rp.alpha_sat_rad)) {
+    tan_sat_.alpha_rad = rp.alpha_sat_rad;
+    tan_sat_.tan = std::tan(rp.alpha_sat_rad);
+  }
+  rp.tan_alpha_sat = tan_sat_.tan;
+  const DeflectionStep ds = AdvanceDeflection(state_.defl, rp, c.vx_mps, c.vsx_mps, c.vsy_mps, dt_s_);
   e.next = ds.next;
   e.limited = ds.limited;
   const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
@@ -211,258 +458,53 @@ Evaluated EvaluateTransient(const Model& m, const TireConfig& cfg, Real v_low_mp
   s.pen_rate_mps = c.pen_rate_mps;
   e.kappa_iso = s.kappa;
   e.kappa_t_iso = s.kappa_t;
-  const Real sgn = KappaSignForLaw(m.kind, c.vx_mps);  // models.h: the law's slip convention
+  const Real sgn = KappaSignForLaw(model_.kind, c.vx_mps);  // models.h: the law's slip convention
   s.kappa *= sgn;
   s.kappa_t *= sgn;
   e.dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);
   e.dkappa_domega = sgn * (fade * c.Re_m / c.den_mps + e.w * (dkdef_domega + ddk_domega));
-  e.f = Evaluate(m, s);
-  return e;
-}
 
-// Fills the common outputs of an evaluated contact.
-void FillContact(const Evaluated& e, const ContactState& c, StepOutput& out) noexcept {
-  out.contact = e.f;
+  // The law, once.
+  out.contact = Evaluate(model_, s);
+  const ForceOutput& f = out.contact;
   out.Re_m = c.Re_m;
-  out.gamma_rad = c.gamma_rad;
   out.vsx_mps = c.vsx_mps;
   out.vsy_mps = c.vsy_mps;
   out.kappa = e.kappa_iso;
-  out.alpha_rad = e.in.alpha_rad;
-  out.phit_1pm = e.in.phit_1pm;
+  out.alpha_rad = s.alpha_rad;
+  out.phit_1pm = s.phit_1pm;
   out.kappa_t = e.kappa_t_iso;
-  out.alpha_t_rad = e.in.alpha_t_rad;
+  out.alpha_t_rad = s.alpha_t_rad;
   out.low_speed_weight = e.w;
   out.k_low_Nspm = e.k_low_x_Nspm;
-  out.health.Merge(e.f.health);
+  out.health.Merge(f.health);
   if (e.w > 0) out.health.Raise(Health::kLowSpeed);
   if (e.limited) out.health.Raise(Health::kSaturated);
-}
 
-bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
-  const CarrierMotion& m = in.carrier;
-  const bool finite = m.centre_pos_E_m.allFinite() && m.centre_vel_E_mps.allFinite() &&
-                      m.R_EC.allFinite() && m.carrier_angvel_E_radps.allFinite() &&
-                      Finite(in.omega_radps) && Finite(in.p_pa) &&
-                      (!in.road_given ||
-                       (in.road.point_E_m.allFinite() && in.road.normal_E.allFinite() &&
-                        in.road.velocity_E_mps.allFinite() && Finite(in.road.mu_scale)));
-  if (!finite) {
-    why.Raise(Health::kNonFiniteInput);
-    return false;
-  }
-  const Mat33 RtR = m.R_EC.transpose() * m.R_EC;
-  const Real ortho_err = (RtR - Mat33::Identity()).cwiseAbs().maxCoeff();
-  const bool sane = m.centre_pos_E_m.norm() <= lim.pos_max_m &&
-                    m.centre_vel_E_mps.norm() <= lim.vel_max_mps &&
-                    m.carrier_angvel_E_radps.norm() <= lim.angvel_max_radps &&
-                    Within(in.omega_radps, lim.omega_max_radps) && ortho_err <= lim.orthonormal_tol &&
-                    Within(in.p_pa, lim.p_max_pa) &&
-                    (!in.road_given ||
-                     RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
-  if (!sane) {
-    why.Raise(Health::kInputClamped);
-    return false;
-  }
-  return true;
-}
-
-bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_m, Health& why) noexcept {
-  const bool finite = Finite(in.Fz_N) && Finite(in.pen_m) && Finite(in.pen_rate_mps) &&
-                      Finite(in.kappa) && Finite(in.alpha_rad) && Finite(in.gamma_rad) &&
-                      Finite(in.phit_1pm) && Finite(in.vx_mps) && Finite(in.omega_radps) &&
-                      Finite(in.p_pa) && Finite(in.mu_road) && Finite(in.vsx_mps) &&
-                      Finite(in.vsy_mps);
-  if (!finite) {
-    why.Raise(Health::kNonFiniteInput);
-    return false;
-  }
-  const bool sane = Within(in.Fz_N, lim.Fz_max_N) && Within(in.pen_m, pos_max_m) &&
-                    Within(in.pen_rate_mps, lim.pen_rate_max_mps) && Within(in.kappa, lim.kappa_max) &&
-                    std::abs(in.alpha_rad) < lim.alpha_max_rad &&
-                    Within(in.gamma_rad, lim.gamma_max_rad) && Within(in.phit_1pm, lim.phit_max_1pm) &&
-                    Within(in.vx_mps, lim.vx_max_mps) && Within(in.omega_radps, lim.omega_max_radps) &&
-                    Within(in.p_pa, lim.p_max_pa) && in.mu_road >= 0 && in.mu_road <= lim.mu_road_max &&
-                    Within(in.vsx_mps, lim.vx_max_mps) && Within(in.vsy_mps, lim.vx_max_mps);
-  if (!sane) {
-    why.Raise(Health::kInputClamped);
-    return false;
-  }
-  return true;
-}
-
-// Last line of defence: a law or geometry bug must never reach the host or the state. A step
-// whose wrench or new deflection is not finite is treated as rejected (kUnstable).
-bool Committable(const StepOutput& o, const Deflection& next) noexcept {
-  const ForceOutput& c = o.contact;
-  return Finite(c.Fx_N) && Finite(c.Fy_N) && Finite(c.Fz_N) && Finite(c.Mx_Nm) && Finite(c.My_Nm) &&
-         Finite(c.Mz_Nm) && o.centre.F_E_N.allFinite() && o.centre.M_E_Nm.allFinite() &&
-         Finite(next.u_m) && Finite(next.v_m) && Finite(o.dFx_domega_Nsprad) && Finite(o.kappa) &&
-         Finite(o.alpha_rad) && Finite(o.kappa_t) && Finite(o.alpha_t_rad);
-}
-
-// Out of contact (airborne or degenerate): zero wrench, deflections reset, state advanced.
-void NoContact(TireState& st, Health::Bit why, StepOutput& out) noexcept {
-  out.contact = ForceOutput{};
-  out.centre = Wrench{};
-  out.health.Raise(why);
-  st.defl = Deflection{};
-  st.in_contact = 0;
-  st.held = HeldWrench{};
-  st.tick += 1;
-}
-
-}  // namespace
-
-const StepOutput& Tire::Step(const WheelInput& in) noexcept {
-  Step(in, out_);
-  return out_;
-}
-
-const StepOutput& Tire::StepSlip(const SlipLevelInput& in) noexcept {
-  StepSlip(in, out_);
-  return out_;
-}
-
-void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
-  Health why;
-  if (!configured_) {
-    out = StepOutput{};
-    out.health.Raise(Health::kAirborne);
-    return;
-  }
-  if (!WheelInputOk(in, config_.wheel_limits, why)) {
-    HeldOutput(state_, why, out);
-    return;
-  }
-  out = StepOutput{};
-
-  RoadSample road = in.road_given ? in.road : SampleRoad(config_.road, in.carrier.centre_pos_E_m);
-  road.normal_E.normalize();  // within kRoadNormalTolerance of unit (checked)
-  const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
-  out.P_E_m = k.P_E_m;
-  out.R_EW = k.R_EW;
-  out.rho_m = k.rho_m;
-  out.rho_dot_mps = k.rho_dot_mps;
-  out.Rl_m = k.Rl_m;
-  out.gamma_rad = k.gamma_rad;
-  out.vx_mps = k.vx_mps;
-  out.vy_mps = k.vy_mps;
-  if (k.degenerate) {
-    NoContact(state_, Health::kDegenerateGeometry, out);
-    return;
-  }
-  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
-  if (Fz_N > config_.slip_limits.Fz_max_N) {
-    Fz_N = config_.slip_limits.Fz_max_N;
-    out.health.Raise(Health::kInputClamped);
-  }
-  if (!(Fz_N > 0)) {
-    NoContact(state_, Health::kAirborne, out);
-    return;
-  }
-
-  ContactState c;
-  c.Fz_N = Fz_N;
-  c.pen_rate_mps = k.rho_dot_mps;
-  c.gamma_rad = k.gamma_rad;
-  c.vx_mps = k.vx_mps;
-  c.omega_radps = in.omega_radps;
-  c.p_pa = in.p_pa;
-  c.mu_road = road.mu_scale;
-  const RuntimeProperties x = ZeroSlipProperties(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
-  c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
-  const KinematicSlip ks = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m,
-                                       config_.v_eps_mps);
-  c.vsx_mps = ks.vsx_mps;
-  c.vsy_mps = ks.vsy_mps;
-  c.kappa_kin = ks.kappa;
-  c.alpha_kin_rad = ks.alpha_rad;
-  c.phit_kin_1pm = ks.phit_1pm;
-  c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
-
-  const Evaluated e = EvaluateTransient(model_, config_, v_low_mps_, dt_s_, state_.defl, c, x);
-  FillContact(e, c, out);
-
-  // dF_x/domega by a forward difference of the law along the slips' dependence on omega.
-  const Real gain = std::max(std::abs(e.dkappa_domega), std::abs(e.dkappa_t_domega));
-  if (config_.linearise_spin && gain > 0) {  // only when asked (Corner): a second law call
-    const Real h_radps = kFdSlip / gain;
-    SlipInput s2 = e.in;
-    s2.kappa += e.dkappa_domega * h_radps;
-    s2.kappa_t += e.dkappa_t_domega * h_radps;
-    const Real slope = (Evaluate(model_, s2).Fx_N - e.f.Fx_N) / h_radps;
-    // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local slope
-    // is ~0 and a spin integrator linearised with it would jump across the peak (limit cycle at
-    // low speed); the secant keeps each linearised step short of the equilibrium.
-    const Real secant = std::abs(e.f.Fx_N) * std::abs(e.dkappa_domega) /
-                        std::max(std::abs(e.kappa_iso), kSecantSlipFloor);
-    out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
-  }
-
-  out.centre = WrenchAtCentre(k.R_EW, k.P_E_m, in.carrier.centre_pos_E_m,
-                              Vec3(e.f.Fx_N, e.f.Fy_N, e.f.Fz_N), Vec3(e.f.Mx_Nm, e.f.My_Nm, e.f.Mz_Nm));
-  if (!Committable(out, e.next)) {
-    HeldOutput(state_, Health{Health::kUnstable}, out);
-    return;
-  }
-  state_.defl = e.next;
-  state_.in_contact = 1;
-  Hold(out, state_.held);
-  state_.tick += 1;
-}
-
-void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
-  Health why;
-  if (!configured_) {
-    out = StepOutput{};
-    out.health.Raise(Health::kAirborne);
-    return;
-  }
-  if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
-    HeldOutput(state_, why, out);
-    return;
-  }
-  out = StepOutput{};
-  out.gamma_rad = in.gamma_rad;
-  out.vx_mps = in.vx_mps;
-  Real Fz_N = in.Fz_N;
-  if (in.use_penetration) {
-    out.rho_m = in.pen_m;
-    out.rho_dot_mps = in.pen_rate_mps;
-    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
-    if (Fz_N > config_.slip_limits.Fz_max_N) {
-      Fz_N = config_.slip_limits.Fz_max_N;
-      out.health.Raise(Health::kInputClamped);
+  out.dFx_domega_Nsprad = 0;
+  if (k != nullptr) {
+    // dF_x/domega (only when asked: Corner) by a forward difference of the law along the slips'
+    // dependence on omega: a second law call.
+    const Real gain = std::max(std::abs(e.dkappa_domega), std::abs(e.dkappa_t_domega));
+    if (cfg.linearise_spin && gain > 0) {
+      const Real h_radps = kFdSlip / gain;
+      SlipInput s2 = s;
+      s2.kappa += e.dkappa_domega * h_radps;
+      s2.kappa_t += e.dkappa_t_domega * h_radps;
+      const Real slope = (Evaluate(model_, s2).Fx_N - f.Fx_N) / h_radps;
+      // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local
+      // slope is ~0 and a spin integrator linearised with it would jump across the peak (limit
+      // cycle at low speed); the secant keeps each linearised step short of the equilibrium.
+      const Real secant = std::abs(f.Fx_N) * std::abs(e.dkappa_domega) /
+                          std::max(std::abs(e.kappa_iso), kSecantSlipFloor);
+      out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
     }
+    out.centre = WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
+                                Vec3(f.Mx_Nm, f.My_Nm, f.Mz_Nm));
+  } else {
+    out.centre = Wrench{};
+    out.Rl_m = f.extras.Rl_m;
   }
-  if (!(Fz_N > 0)) {
-    NoContact(state_, Health::kAirborne, out);
-    return;
-  }
-
-  ContactState c;
-  c.Fz_N = Fz_N;
-  c.pen_rate_mps = in.pen_rate_mps;
-  c.gamma_rad = in.gamma_rad;
-  c.vx_mps = in.vx_mps;
-  c.omega_radps = in.omega_radps;
-  c.p_pa = in.p_pa;
-  c.mu_road = in.mu_road;
-  const RuntimeProperties x = ZeroSlipProperties(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
-  c.Re_m = x.Re_m;
-  const Real abs_vx = std::abs(in.vx_mps);
-  c.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
-  c.vsy_mps = in.slip_velocity_given ? in.vsy_mps : std::tan(in.alpha_rad) * abs_vx;
-  c.kappa_kin = in.kappa;
-  c.alpha_kin_rad = in.alpha_rad;
-  c.phit_kin_1pm = in.phit_1pm;
-  c.den_mps = std::max(abs_vx, config_.v_eps_mps);
-  out.vy_mps = c.vsy_mps;
-
-  const Evaluated e = EvaluateTransient(model_, config_, v_low_mps_, dt_s_, state_.defl, c, x);
-  FillContact(e, c, out);
-  out.Rl_m = e.f.extras.Rl_m;
   if (!Committable(out, e.next)) {
     HeldOutput(state_, Health{Health::kUnstable}, out);
     return;

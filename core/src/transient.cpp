@@ -10,14 +10,38 @@ namespace {
 constexpr Real kPi = Real(3.141592653589793);
 }  // namespace
 
-Real ZohStep(Real x, Real drive, Real lambda_ps, Real dt_s, Real& phi_s) noexcept {
+namespace {
+
+// The ZOH gains of one step: e^(-lambda dt) - 1 and phi = -expm1(-lambda dt)/lambda (phi = dt
+// as lambda -> 0). Both directions share them when sigma_x = sigma_y (one expm1 per step).
+struct ZohGains {
+  Real em1 = 0;          // e^(-lambda dt) - 1
+  Real phi_s = 0;        // sensitivity of x+ to the drive, s
+  bool decays = false;   // lambda > 0
+};
+
+ZohGains Gains(Real lambda_ps, Real dt_s) noexcept {
+  ZohGains g;
   if (!(lambda_ps > 0)) {
-    phi_s = dt_s;  // the lambda -> 0 limit: pure integration
-    return x + drive * dt_s;
+    g.phi_s = dt_s;  // the lambda -> 0 limit: pure integration
+    return g;
   }
-  const Real em1 = std::expm1(-lambda_ps * dt_s);  // e^(-lambda dt) - 1, accurate for small steps
-  phi_s = -em1 / lambda_ps;
-  return x + em1 * x + drive * phi_s;
+  g.em1 = std::expm1(-lambda_ps * dt_s);  // e^(-lambda dt) - 1, accurate for small steps
+  g.phi_s = -g.em1 / lambda_ps;
+  g.decays = true;
+  return g;
+}
+
+Real Apply(Real x, Real drive, const ZohGains& g) noexcept {
+  return g.decays ? x + g.em1 * x + drive * g.phi_s : x + drive * g.phi_s;
+}
+
+}  // namespace
+
+Real ZohStep(Real x, Real drive, Real lambda_ps, Real dt_s, Real& phi_s) noexcept {
+  const ZohGains g = Gains(lambda_ps, dt_s);
+  phi_s = g.phi_s;
+  return Apply(x, drive, g);
 }
 
 Real LowSpeedWeight(Real vx_mps, Real v_low_mps) noexcept {
@@ -33,15 +57,11 @@ Real DeflectionLimit(Real sigma_m, Real slip_sat, Real vs_mps, Real vx_mps, Real
 
 namespace {
 
-// One direction: ZOH then the wind-up clamp. Returns the new deflection.
-Real AdvanceOne(Real x, Real drive, Real sigma_m, Real sat, Real vs_mps, Real vx_mps,
-                Real v_low_mps, Real dt_s, Real& phi_s, bool& limited) noexcept {
-  if (sigma_m < kNoLagSigma_m) {
-    phi_s = 0;
-    return 0;  // no lag: the caller uses the kinematic slip
-  }
-  const Real lambda_ps = std::abs(vx_mps) / sigma_m;
-  const Real next = ZohStep(x, drive, lambda_ps, dt_s, phi_s);
+// One direction: ZOH (gains g) then the wind-up clamp. Returns the new deflection.
+Real AdvanceOne(Real x, Real drive, const ZohGains& g, Real sigma_m, Real sat, Real vs_mps,
+                Real vx_mps, Real v_low_mps, Real& phi_s, bool& limited) noexcept {
+  const Real next = Apply(x, drive, g);
+  phi_s = g.phi_s;
   const Real lim = DeflectionLimit(sigma_m, sat, vs_mps, vx_mps, v_low_mps);
   if (next > lim) {
     limited = true;
@@ -56,15 +76,28 @@ Real AdvanceOne(Real x, Real drive, Real sigma_m, Real sat, Real vs_mps, Real vx
   return next;
 }
 
+bool SameLength(Real a, Real b) noexcept { return !(a < b) && !(a > b); }
+
 }  // namespace
 
 DeflectionStep AdvanceDeflection(const Deflection& d, const RelaxationParams& p, Real vx_mps,
                                  Real vsx_mps, Real vsy_mps, Real dt_s) noexcept {
   DeflectionStep s;
-  s.next.u_m = AdvanceOne(d.u_m, -vsx_mps, p.sigma_x_m, p.kappa_sat, vsx_mps, vx_mps, p.v_low_mps,
-                          dt_s, s.phi_x_s, s.limited);
-  s.next.v_m = AdvanceOne(d.v_m, vsy_mps, p.sigma_y_m, std::tan(p.alpha_sat_rad), vsy_mps, vx_mps,
-                          p.v_low_mps, dt_s, s.phi_y_s, s.limited);
+  const bool lag_x = p.sigma_x_m >= kNoLagSigma_m;
+  const bool lag_y = p.sigma_y_m >= kNoLagSigma_m;
+  const Real abs_vx = std::abs(vx_mps);
+  ZohGains gx, gy;
+  if (lag_x) gx = Gains(abs_vx / p.sigma_x_m, dt_s);
+  if (lag_y) gy = lag_x && SameLength(p.sigma_x_m, p.sigma_y_m) ? gx : Gains(abs_vx / p.sigma_y_m, dt_s);
+  // No lag: deflection 0 and phi 0 (the caller uses the kinematic slip).
+  if (lag_x)
+    s.next.u_m = AdvanceOne(d.u_m, -vsx_mps, gx, p.sigma_x_m, p.kappa_sat, vsx_mps, vx_mps,
+                            p.v_low_mps, s.phi_x_s, s.limited);
+  if (lag_y) {
+    const Real tan_sat = p.tan_alpha_sat >= 0 ? p.tan_alpha_sat : std::tan(p.alpha_sat_rad);
+    s.next.v_m = AdvanceOne(d.v_m, vsy_mps, gy, p.sigma_y_m, tan_sat, vsy_mps, vx_mps, p.v_low_mps,
+                            s.phi_y_s, s.limited);
+  }
   return s;
 }
 

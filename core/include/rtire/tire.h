@@ -175,12 +175,24 @@ class Tire {
   const StepOutput& output() const noexcept { return out_; }
 
  private:
+  struct ContactState;  // the step's load, speeds and slips (tire.cpp)
+  // Transient slip, the law, the outputs and the commit: the part both levels share.
+  void Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
+               const Vec3& centre_E_m, StepOutput& out) noexcept;
+
   Model model_{};
   TireConfig config_{};
   Dt dt_{};
   Real dt_s_ = 0;
   Real v_low_mps_ = 1;
   ContactGeometry geo_{};
+  PreparedRoad road_{};  ///< config_.road with its trigonometry done at Configure
+  /// tan(alpha_sat) for the wind-up limit, recomputed only when alpha_sat changes: a pure
+  /// function of its key, not state.
+  struct TanMemo {
+    Real alpha_rad = -1;
+    Real tan = 0;
+  } tan_sat_{};
   bool configured_ = false;
   TireState state_{};
   StepOutput out_{};

@@ -30,6 +30,9 @@ struct RelaxationParams {
   Real kappa_sat = 0;      ///< |kappa| at which the model's F_x saturates (wind-up limit), > 0
   Real alpha_sat_rad = 0;  ///< |alpha| at which the model's F_y saturates, rad, in (0, pi/2)
   Real v_low_mps = 1;      ///< low-speed threshold V_low, m/s (> 0)
+  /// tan(alpha_sat_rad) when the caller has it already (>= 0; the Tire keeps it while alpha_sat
+  /// does not change), < 0: computed here.
+  Real tan_alpha_sat = -1;
 };
 
 /// Exact ZOH update of dx/dt = drive - lambda x over dt_s with drive and lambda >= 0 held:
