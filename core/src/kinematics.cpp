@@ -4,7 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+
 namespace rtire {
+namespace {
+namespace rm = rmath::inl;
+constexpr Real kCosMaxInclination = Real(0x1.1df0b2b89dd37p-6);  // cos(kMaxInclination_rad)
+constexpr Real kHalfPi = Real(1.5707963267948966);
+}  // namespace
 
 ContactKinematics ComputeContact(const ContactGeometry& geo, const CarrierMotion& m,
                                  const RoadSample& road) noexcept {
@@ -16,9 +23,11 @@ ContactKinematics ComputeContact(const ContactGeometry& geo, const CarrierMotion
   // x_W = normalise(y_C × n); |y_C × n| = cos(gamma).
   const Vec3 x_raw = y_C.cross(n);
   const Real cos_g = x_raw.norm();
-  const Real sin_g = std::clamp(y_C.dot(n), Real(-1), Real(1));
-  k.gamma_rad = std::asin(sin_g);
-  if (!(cos_g > std::cos(kMaxInclination_rad))) {
+  const Real sin_g = y_C.dot(n);
+  // gamma = atan2(sin_g, cos_g) (y_C and n are unit, so sin_g^2 + cos_g^2 = 1): as asin(sin_g),
+  // but well conditioned near +-90 degrees, and rmath's Atan gives the same bits everywhere.
+  k.gamma_rad = cos_g > 0 ? rm::Atan(sin_g / cos_g) : std::copysign(kHalfPi, sin_g);
+  if (!(cos_g > kCosMaxInclination)) {
     k.degenerate = true;  // spin axis within 1 degree of the normal: no contact frame
     k.rho_m = 0;
     k.P_E_m = m.centre_pos_E_m;
@@ -63,7 +72,7 @@ KinematicSlip ComputeSlip(Real vx_mps, Real vy_mps, Real yaw_rate_radps, Real om
   s.vsy_mps = vy_mps;
   const Real den_mps = std::max(std::abs(vx_mps), v_eps_mps);  // named floor, never a bare 1/|V_x|
   s.kappa = -s.vsx_mps / den_mps;
-  s.alpha_rad = std::atan(s.vsy_mps / den_mps);
+  s.alpha_rad = rm::Atan(s.vsy_mps / den_mps);
   s.phit_1pm = -yaw_rate_radps / den_mps;
   return s;
 }

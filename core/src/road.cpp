@@ -2,19 +2,21 @@
 
 #include <cmath>
 
+#include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+
 namespace rtire {
 
 Vec3 RoadNormal(const RoadPlane& road) noexcept {
-  const Real sg = std::sin(road.grade_rad);
-  return Vec3(-sg * std::cos(road.heading_rad), -sg * std::sin(road.heading_rad),
-              std::cos(road.grade_rad));
+  const Real sg = rmath::inl::Sin(road.grade_rad);
+  return Vec3(-sg * rmath::inl::Cos(road.heading_rad), -sg * rmath::inl::Sin(road.heading_rad),
+              rmath::inl::Cos(road.grade_rad));
 }
 
 RoadSample SampleRoad(const RoadPlane& road, const Vec3& x_E_m) noexcept {
   // z(x, y) = height + tan(grade) * (x cos(heading) + y sin(heading)).
-  const Real along_m = x_E_m.x() * std::cos(road.heading_rad) + x_E_m.y() * std::sin(road.heading_rad);
+  const Real along_m = x_E_m.x() * rmath::inl::Cos(road.heading_rad) + x_E_m.y() * rmath::inl::Sin(road.heading_rad);
   RoadSample s;
-  s.point_E_m = Vec3(x_E_m.x(), x_E_m.y(), road.height_m + std::tan(road.grade_rad) * along_m);
+  s.point_E_m = Vec3(x_E_m.x(), x_E_m.y(), road.height_m + rmath::inl::Tan(road.grade_rad) * along_m);
   s.normal_E = RoadNormal(road);
   s.velocity_E_mps = Vec3::Zero();
   s.mu_scale = road.mu_scale;
@@ -24,9 +26,9 @@ RoadSample SampleRoad(const RoadPlane& road, const Vec3& x_E_m) noexcept {
 PreparedRoad PrepareRoad(const RoadPlane& road) noexcept {
   PreparedRoad r;
   r.plane = road;
-  r.cos_heading = std::cos(road.heading_rad);
-  r.sin_heading = std::sin(road.heading_rad);
-  r.tan_grade = std::tan(road.grade_rad);
+  r.cos_heading = rmath::inl::Cos(road.heading_rad);
+  r.sin_heading = rmath::inl::Sin(road.heading_rad);
+  r.tan_grade = rmath::inl::Tan(road.grade_rad);
   r.normal_E = RoadNormal(road).normalized();
   return r;
 }

@@ -129,11 +129,14 @@ RuntimeProperties ZeroSlipProperties(const Model& m, Real Fz_N, Real gamma_rad, 
   constexpr InputLimits lim{};  // every law sanitises with the default limits
   ZeroSlipPoint z;
   z.Fz_N = Clean(Fz_N, Real(0), Real(0), lim.Fz_max_N);
-  z.gamma_rad = Clean(gamma_rad, Real(0), -lim.gamma_max_rad, lim.gamma_max_rad);
-  z.vx_mps = Clean(vx_mps, Real(0), -lim.vx_max_mps, lim.vx_max_mps);
-  z.omega_radps = Clean(omega_radps, Real(0), -lim.omega_max_radps, lim.omega_max_radps);
-  z.p_pa = Clean(p_pa, Real(0), -lim.p_max_pa, lim.p_max_pa);
   z.mu_road = Clean(mu_road, Real(1), Real(0), lim.mu_road_max);
+  // Only the Magic Formula's properties depend on camber, speed, spin and pressure.
+  if (m.kind == ModelKind::kMagicFormula) {
+    z.gamma_rad = Clean(gamma_rad, Real(0), -lim.gamma_max_rad, lim.gamma_max_rad);
+    z.vx_mps = Clean(vx_mps, Real(0), -lim.vx_max_mps, lim.vx_max_mps);
+    z.omega_radps = Clean(omega_radps, Real(0), -lim.omega_max_radps, lim.omega_max_radps);
+    z.p_pa = Clean(p_pa, Real(0), -lim.p_max_pa, lim.p_max_pa);
+  }
   switch (m.kind) {
     case ModelKind::kHarty: return Harty(m.harty, z);
     case ModelKind::kMagicFormula: return mf::ZeroSlipProperties(m.mf, z, m.mf.options);

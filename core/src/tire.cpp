@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "rtire core must be compiled with -fno-exceptions (runtime.md §9 item 9)"
 #endif
@@ -105,7 +107,7 @@ void Hold(const StepOutput& out, HeldWrench& h) noexcept {
 // limiting the damping part to ±(spring part).
 Real VerticalLoad(const Model& m, bool continuous, Real rho_m, Real rho_dot_mps) noexcept {
   if (!(rho_m > 0)) return Real(0);
-  const SlipInput none{};
+  static constexpr SlipInput none{};  // the laws' vertical force ignores the slips
   const Real full_N = VerticalForce(m, rho_m, rho_dot_mps, none);
   if (!continuous) return full_N;
   const Real spring_N = VerticalForce(m, rho_m, Real(0), none);
@@ -373,7 +375,7 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   c.Re_m = x.Re_m;
   const Real abs_vx = std::abs(in.vx_mps);
   c.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
-  c.vsy_mps = in.slip_velocity_given ? in.vsy_mps : std::tan(in.alpha_rad) * abs_vx;
+  c.vsy_mps = in.slip_velocity_given ? in.vsy_mps : rmath::inl::Tan(in.alpha_rad) * abs_vx;
   c.kappa_kin = in.kappa;
   c.alpha_kin_rad = in.alpha_rad;
   c.phit_kin_1pm = in.phit_1pm;
@@ -401,7 +403,7 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   // a pure function of its key, so it is not state (snapshot/restore need not copy it).
   if (!(tan_sat_.alpha_rad >= rp.alpha_sat_rad && tan_sat_.alpha_rad <= rp.alpha_sat_rad)) {
     tan_sat_.alpha_rad = rp.alpha_sat_rad;
-    tan_sat_.tan = std::tan(rp.alpha_sat_rad);
+    tan_sat_.tan = rmath::inl::Tan(rp.alpha_sat_rad);
   }
   rp.tan_alpha_sat = tan_sat_.tan;
   const DeflectionStep ds = AdvanceDeflection(state_.defl, rp, c.vx_mps, c.vsx_mps, c.vsy_mps, dt_s_);
@@ -414,7 +416,7 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   // at standstill: there only the damping acts).
   const Real fade = Real(1) - e.w;
   const Real kappa_def = lag_x ? e.next.u_m / rp.sigma_x_m : fade * c.kappa_kin;
-  const Real alpha_def = lag_y ? std::atan(e.next.v_m / rp.sigma_y_m) : fade * c.alpha_kin_rad;
+  const Real alpha_def = lag_y ? rmath::inl::Atan(e.next.v_m / rp.sigma_y_m) : fade * c.alpha_kin_rad;
   const Real dkdef_domega = lag_x ? ds.phi_x_s * c.Re_m / rp.sigma_x_m : fade * c.Re_m / c.den_mps;
 
   // Low-speed damping (Pacejka's k_Vlow): a force -k_low w V_s, applied through the slips with

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+
 namespace rtire {
 
 namespace {
@@ -26,7 +28,7 @@ ZohGains Gains(Real lambda_ps, Real dt_s) noexcept {
     g.phi_s = dt_s;  // the lambda -> 0 limit: pure integration
     return g;
   }
-  g.em1 = std::expm1(-lambda_ps * dt_s);  // e^(-lambda dt) - 1, accurate for small steps
+  g.em1 = rmath::inl::Expm1(-lambda_ps * dt_s);  // e^(-lambda dt) - 1, accurate for small steps
   g.phi_s = -g.em1 / lambda_ps;
   g.decays = true;
   return g;
@@ -47,7 +49,7 @@ Real ZohStep(Real x, Real drive, Real lambda_ps, Real dt_s, Real& phi_s) noexcep
 Real LowSpeedWeight(Real vx_mps, Real v_low_mps) noexcept {
   const Real a = std::abs(vx_mps);
   if (!(a < v_low_mps)) return Real(0);
-  return Real(0.5) * (Real(1) + std::cos(kPi * a / v_low_mps));
+  return Real(0.5) * (Real(1) + rmath::inl::Cos(kPi * a / v_low_mps));
 }
 
 Real DeflectionLimit(Real sigma_m, Real slip_sat, Real vs_mps, Real vx_mps, Real v_low_mps) noexcept {
@@ -94,7 +96,7 @@ DeflectionStep AdvanceDeflection(const Deflection& d, const RelaxationParams& p,
     s.next.u_m = AdvanceOne(d.u_m, -vsx_mps, gx, p.sigma_x_m, p.kappa_sat, vsx_mps, vx_mps,
                             p.v_low_mps, s.phi_x_s, s.limited);
   if (lag_y) {
-    const Real tan_sat = p.tan_alpha_sat >= 0 ? p.tan_alpha_sat : std::tan(p.alpha_sat_rad);
+    const Real tan_sat = p.tan_alpha_sat >= 0 ? p.tan_alpha_sat : rmath::inl::Tan(p.alpha_sat_rad);
     s.next.v_m = AdvanceOne(d.v_m, vsy_mps, gy, p.sigma_y_m, tan_sat, vsy_mps, vx_mps, p.v_low_mps,
                             s.phi_y_s, s.limited);
   }
