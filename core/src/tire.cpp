@@ -62,18 +62,6 @@ struct Tire::ContactState {
 
 namespace {
 
-struct Evaluated {
-  SlipInput in{};            // what the law was given
-  Deflection next{};
-  Real w = 0;
-  Real k_low_x_Nspm = 0;
-  Real dkappa_domega = 0;    // d(kappa given to the law)/d(omega), s/rad
-  Real dkappa_t_domega = 0;  // d(kappa_t)/d(omega), s/rad
-  Real kappa_iso = 0;        // kappa given to the law, ISO sign (before KappaSignForLaw)
-  Real kappa_t_iso = 0;      // kappa_t given to the law, ISO sign
-  bool limited = false;
-};
-
 // Rejected sample: the held wrench, nothing else; the state is not touched.
 void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
   out = StepOutput{};
@@ -390,8 +378,7 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
 void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
                    const Vec3& centre_E_m, StepOutput& out) noexcept {
   const TireConfig& cfg = config_;
-  Evaluated e;
-  e.w = LowSpeedWeight(c.vx_mps, v_low_mps_);
+  const Real w = LowSpeedWeight(c.vx_mps, v_low_mps_);
 
   RelaxationParams rp;
   rp.sigma_x_m = cfg.transient ? x.sigma_x_m : Real(0);
@@ -407,17 +394,14 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   }
   rp.tan_alpha_sat = tan_sat_.tan;
   const DeflectionStep ds = AdvanceDeflection(state_.defl, rp, c.vx_mps, c.vsx_mps, c.vsy_mps, dt_s_);
-  e.next = ds.next;
-  e.limited = ds.limited;
   const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
   const bool lag_y = rp.sigma_y_m >= kNoLagSigma_m;
 
   // Deflection slips; without lag the kinematic slip, faded out below V_low (it is not defined
   // at standstill: there only the damping acts).
-  const Real fade = Real(1) - e.w;
-  const Real kappa_def = lag_x ? e.next.u_m / rp.sigma_x_m : fade * c.kappa_kin;
-  const Real alpha_def = lag_y ? rmath::inl::Atan(e.next.v_m / rp.sigma_y_m) : fade * c.alpha_kin_rad;
-  const Real dkdef_domega = lag_x ? ds.phi_x_s * c.Re_m / rp.sigma_x_m : fade * c.Re_m / c.den_mps;
+  const Real fade = Real(1) - w;
+  const Real kappa_def = lag_x ? ds.next.u_m / rp.sigma_x_m : fade * c.kappa_kin;
+  const Real alpha_def = lag_y ? rmath::inl::Atan(ds.next.v_m / rp.sigma_y_m) : fade * c.alpha_kin_rad;
 
   // Low-speed damping (Pacejka's k_Vlow): a force -k_low w V_s, applied through the slips with
   // the zero-slip stiffnesses. Default k_low: zeta times critical damping of the deflection
@@ -433,21 +417,19 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   const Real ky = cfg.lowspeed_damping_Nspm > 0
                       ? cfg.lowspeed_damping_Nspm
                       : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Ky_N / sy_m);
-  e.k_low_x_Nspm = kx;
-  Real dkappa = 0, dalpha = 0, ddk_domega = 0;
-  if (e.w > 0 && Kx_N > 0) {
-    dkappa = -e.w * kx * c.vsx_mps / Kx_N;
-    ddk_domega = e.w * kx * c.Re_m / Kx_N;
-  }
+  Real dkappa = 0, dalpha = 0;
+  if (w > 0 && Kx_N > 0) dkappa = -w * kx * c.vsx_mps / Kx_N;
   // Kya < 0 for a normal tyre: F_y ~ Kya alpha, so -k v_sy needs alpha += k v_sy / |Kya|.
-  if (e.w > 0 && Ky_N > 0) dalpha = e.w * ky * c.vsy_mps / Ky_N;
+  if (w > 0 && Ky_N > 0) dalpha = w * ky * c.vsy_mps / Ky_N;
 
   const Real kappa_t = kappa_def + dkappa;
   const Real alpha_t = alpha_def + dalpha;
-  SlipInput& s = e.in;
+  const Real kappa_iso = fade * c.kappa_kin + w * kappa_t;  // ISO sign (before KappaSignForLaw)
+  const Real sgn = KappaSignForLaw(model_.kind, c.vx_mps);  // models.h: the law's slip convention
+  SlipInput s;
   s.Fz_N = c.Fz_N;
-  s.kappa = fade * c.kappa_kin + e.w * kappa_t;
-  s.alpha_rad = fade * c.alpha_kin_rad + e.w * alpha_t;
+  s.kappa = sgn * kappa_iso;
+  s.alpha_rad = fade * c.alpha_kin_rad + w * alpha_t;
   s.gamma_rad = c.gamma_rad;
   s.phit_1pm = fade * c.phit_kin_1pm;
   s.vx_mps = c.vx_mps;
@@ -455,16 +437,9 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   s.omega_given = true;
   s.p_pa = c.p_pa;
   s.mu_road = c.mu_road;
-  s.kappa_t = kappa_t;
+  s.kappa_t = sgn * kappa_t;
   s.alpha_t_rad = alpha_t;
   s.pen_rate_mps = c.pen_rate_mps;
-  e.kappa_iso = s.kappa;
-  e.kappa_t_iso = s.kappa_t;
-  const Real sgn = KappaSignForLaw(model_.kind, c.vx_mps);  // models.h: the law's slip convention
-  s.kappa *= sgn;
-  s.kappa_t *= sgn;
-  e.dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);
-  e.dkappa_domega = sgn * (fade * c.Re_m / c.den_mps + e.w * (dkdef_domega + ddk_domega));
 
   // The law, once.
   out.contact = Evaluate(model_, s);
@@ -472,34 +447,42 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   out.Re_m = c.Re_m;
   out.vsx_mps = c.vsx_mps;
   out.vsy_mps = c.vsy_mps;
-  out.kappa = e.kappa_iso;
+  out.kappa = kappa_iso;
   out.alpha_rad = s.alpha_rad;
   out.phit_1pm = s.phit_1pm;
-  out.kappa_t = e.kappa_t_iso;
+  out.kappa_t = kappa_t;
   out.alpha_t_rad = s.alpha_t_rad;
-  out.low_speed_weight = e.w;
-  out.k_low_Nspm = e.k_low_x_Nspm;
+  out.low_speed_weight = w;
+  out.k_low_Nspm = kx;
   out.health.Merge(f.health);
-  if (e.w > 0) out.health.Raise(Health::kLowSpeed);
-  if (e.limited) out.health.Raise(Health::kSaturated);
+  if (w > 0) out.health.Raise(Health::kLowSpeed);
+  if (ds.limited) out.health.Raise(Health::kSaturated);
 
   out.dFx_domega_Nsprad = 0;
   if (k != nullptr) {
-    // dF_x/domega (only when asked: Corner) by a forward difference of the law along the slips'
-    // dependence on omega: a second law call.
-    const Real gain = std::max(std::abs(e.dkappa_domega), std::abs(e.dkappa_t_domega));
-    if (cfg.linearise_spin && gain > 0) {
-      const Real h_radps = kFdSlip / gain;
-      SlipInput s2 = s;
-      s2.kappa += e.dkappa_domega * h_radps;
-      s2.kappa_t += e.dkappa_t_domega * h_radps;
-      const Real slope = (Evaluate(model_, s2).Fx_N - f.Fx_N) / h_radps;
-      // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local
-      // slope is ~0 and a spin integrator linearised with it would jump across the peak (limit
-      // cycle at low speed); the secant keeps each linearised step short of the equilibrium.
-      const Real secant = std::abs(f.Fx_N) * std::abs(e.dkappa_domega) /
-                          std::max(std::abs(e.kappa_iso), kSecantSlipFloor);
-      out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
+    if (cfg.linearise_spin) {
+      // dF_x/domega (only when asked: Corner) by a forward difference of the law along the
+      // slips' dependence on omega: a second law call. d(kappa)/d(omega) through the kinematic
+      // slip (Re/den), the deflection (phi Re/sigma) and the low-speed damping (w k Re/K).
+      const Real dkdef_domega = lag_x ? ds.phi_x_s * c.Re_m / rp.sigma_x_m : fade * c.Re_m / c.den_mps;
+      const Real ddk_domega = w > 0 && Kx_N > 0 ? w * kx * c.Re_m / Kx_N : Real(0);
+      const Real dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);
+      const Real dkappa_domega = sgn * (fade * c.Re_m / c.den_mps + w * (dkdef_domega + ddk_domega));
+      const Real gain = std::max(std::abs(dkappa_domega), std::abs(dkappa_t_domega));
+      if (gain > 0) {
+        const Real h_radps = kFdSlip / gain;
+        SlipInput s2 = s;
+        s2.kappa += dkappa_domega * h_radps;
+        s2.kappa_t += dkappa_t_domega * h_radps;
+        const Real slope = (Evaluate(model_, s2).Fx_N - f.Fx_N) / h_radps;
+        // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local
+        // slope is ~0 and a spin integrator linearised with it would jump across the peak
+        // (limit cycle at low speed); the secant keeps each linearised step short of the
+        // equilibrium.
+        const Real secant = std::abs(f.Fx_N) * std::abs(dkappa_domega) /
+                            std::max(std::abs(kappa_iso), kSecantSlipFloor);
+        out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
+      }
     }
     out.centre = WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
                                 Vec3(f.Mx_Nm, f.My_Nm, f.Mz_Nm));
@@ -507,11 +490,11 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
     out.centre = Wrench{};
     out.Rl_m = f.extras.Rl_m;
   }
-  if (!Committable(out, e.next)) {
+  if (!Committable(out, ds.next)) {
     HeldOutput(state_, Health{Health::kUnstable}, out);
     return;
   }
-  state_.defl = e.next;
+  state_.defl = ds.next;
   state_.in_contact = 1;
   Hold(out, state_.held);
   state_.tick += 1;
