@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
 
@@ -21,6 +22,8 @@ constexpr Real kFdSlip = Real(1e-6);  // slip step of the dF_x/domega finite dif
 constexpr Real kSecantSlipFloor = Real(1e-3);  // |kappa| floor of the secant slope (-)
 constexpr Real kMinSatSlip = Real(1e-3);  // wind-up limit floor when a law reports no saturation
 constexpr Real kMaxSatAngle_rad = Real(1.5);  // alpha_sat cap below pi/2 (tan stays finite)
+
+static_assert(std::is_trivially_destructible_v<ForceOutput>, "Advance constructs it in place");
 
 bool Finite(Real v) noexcept { return std::isfinite(v); }
 bool Within(Real v, Real bound) noexcept { return std::abs(v) <= bound; }
@@ -103,50 +106,46 @@ Real VerticalLoad(const Model& m, bool continuous, Real rho_m, Real rho_dot_mps)
   return spring_N + damp_N;
 }
 
+// Absurd-input bounds on the accepted path: every test is false for NaN and +-Inf as well, so a
+// non-finite sample never passes; which bit to raise is worked out only for a rejected sample.
+bool WheelInputSane(const WheelInput& in, const WheelInputLimits& lim) noexcept {
+  const CarrierMotion& m = in.carrier;
+  return WithinNorm(m.centre_pos_E_m, lim.pos_max_m) &&
+         WithinNorm(m.centre_vel_E_mps, lim.vel_max_mps) &&
+         WithinNorm(m.carrier_angvel_E_radps, lim.angvel_max_radps) &&
+         Within(in.omega_radps, lim.omega_max_radps) && Within(in.p_pa, lim.p_max_pa) &&
+         Orthonormal(m.R_EC, lim.orthonormal_tol) &&
+         (!in.road_given || RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
+}
+
 bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
+  if (WheelInputSane(in, lim)) return true;
   const CarrierMotion& m = in.carrier;
   Real z = Z(m.centre_pos_E_m) + Z(m.centre_vel_E_mps) + Z(m.R_EC) + Z(m.carrier_angvel_E_radps) +
            Z(in.omega_radps) + Z(in.p_pa);
   if (in.road_given)
     z += Z(in.road.point_E_m) + Z(in.road.normal_E) + Z(in.road.velocity_E_mps) + Z(in.road.mu_scale);
-  if (!Finite(z)) {
-    why.Raise(Health::kNonFiniteInput);
-    return false;
-  }
-  const bool sane = WithinNorm(m.centre_pos_E_m, lim.pos_max_m) &&
-                    WithinNorm(m.centre_vel_E_mps, lim.vel_max_mps) &&
-                    WithinNorm(m.carrier_angvel_E_radps, lim.angvel_max_radps) &&
-                    Within(in.omega_radps, lim.omega_max_radps) && Within(in.p_pa, lim.p_max_pa) &&
-                    Orthonormal(m.R_EC, lim.orthonormal_tol) &&
-                    (!in.road_given ||
-                     RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
-  if (!sane) {
-    why.Raise(Health::kInputClamped);
-    return false;
-  }
-  return true;
+  why.Raise(Finite(z) ? Health::kInputClamped : Health::kNonFiniteInput);
+  return false;
+}
+
+bool SlipInputSane(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_m) noexcept {
+  return Within(in.Fz_N, lim.Fz_max_N) && Within(in.pen_m, pos_max_m) &&
+         Within(in.pen_rate_mps, lim.pen_rate_max_mps) && Within(in.kappa, lim.kappa_max) &&
+         std::abs(in.alpha_rad) < lim.alpha_max_rad && Within(in.gamma_rad, lim.gamma_max_rad) &&
+         Within(in.phit_1pm, lim.phit_max_1pm) && Within(in.vx_mps, lim.vx_max_mps) &&
+         Within(in.omega_radps, lim.omega_max_radps) && Within(in.p_pa, lim.p_max_pa) &&
+         in.mu_road >= 0 && in.mu_road <= lim.mu_road_max && Within(in.vsx_mps, lim.vx_max_mps) &&
+         Within(in.vsy_mps, lim.vx_max_mps);
 }
 
 bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_m, Health& why) noexcept {
+  if (SlipInputSane(in, lim, pos_max_m)) return true;
   const Real z = Z(in.Fz_N) + Z(in.pen_m) + Z(in.pen_rate_mps) + Z(in.kappa) + Z(in.alpha_rad) +
                  Z(in.gamma_rad) + Z(in.phit_1pm) + Z(in.vx_mps) + Z(in.omega_radps) + Z(in.p_pa) +
                  Z(in.mu_road) + Z(in.vsx_mps) + Z(in.vsy_mps);
-  if (!Finite(z)) {
-    why.Raise(Health::kNonFiniteInput);
-    return false;
-  }
-  const bool sane = Within(in.Fz_N, lim.Fz_max_N) && Within(in.pen_m, pos_max_m) &&
-                    Within(in.pen_rate_mps, lim.pen_rate_max_mps) && Within(in.kappa, lim.kappa_max) &&
-                    std::abs(in.alpha_rad) < lim.alpha_max_rad &&
-                    Within(in.gamma_rad, lim.gamma_max_rad) && Within(in.phit_1pm, lim.phit_max_1pm) &&
-                    Within(in.vx_mps, lim.vx_max_mps) && Within(in.omega_radps, lim.omega_max_radps) &&
-                    Within(in.p_pa, lim.p_max_pa) && in.mu_road >= 0 && in.mu_road <= lim.mu_road_max &&
-                    Within(in.vsx_mps, lim.vx_max_mps) && Within(in.vsy_mps, lim.vx_max_mps);
-  if (!sane) {
-    why.Raise(Health::kInputClamped);
-    return false;
-  }
-  return true;
+  why.Raise(Finite(z) ? Health::kInputClamped : Health::kNonFiniteInput);
+  return false;
 }
 
 // Last line of defence: a law or geometry bug must never reach the host or the state. A step
@@ -441,8 +440,9 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   s.alpha_t_rad = alpha_t;
   s.pen_rate_mps = c.pen_rate_mps;
 
-  // The law, once.
-  out.contact = Evaluate(model_, s);
+  // The law, once, constructed in place: the 200-byte ForceOutput is the law's return slot
+  // (guaranteed elision through both returns), not a temporary copied into out.contact.
+  ::new (static_cast<void*>(&out.contact)) ForceOutput(Evaluate(model_, s));
   const ForceOutput& f = out.contact;
   out.Re_m = c.Re_m;
   out.vsx_mps = c.vsx_mps;
