@@ -418,5 +418,49 @@ TEST(SlipLevel, AgreesWithTheWheelLevelInSteadyState) {
   EXPECT_NEAR(ob.contact.Fx_N, oa.contact.Fx_N, 1e-8 * std::abs(oa.contact.Fx_N));
 }
 
+// ---- dF_x/domega only when asked (TireConfig::linearise_spin) ---------------------------------
+
+TEST(SpinLinearisation, OnlyWhenAskedAndTheForcesDoNotDependOnIt) {
+  // GIVEN the Harty car tyre rolling at 20 m/s with a mild driving slip, once with and once
+  // without linearise_spin
+  const Model m = HartyCar();
+  TireConfig lin;
+  lin.linearise_spin = true;
+  Tire a = MakeTire(m, lin);
+  Tire b = MakeTire(m);
+  const WheelInput in = RollingInput(m, Rolling{20, 0.02, 0.01, 0.0, 4000});
+  StepOutput oa, ob;
+  for (int i = 0; i < 500; ++i) {
+    a.Step(in, oa);
+    b.Step(in, ob);
+  }
+  // THEN the forces, moments and states are bit-identical; only the linearised tyre reports
+  // dF_x/domega
+  EXPECT_TRUE(BitEqual(oa.contact.Fx_N, ob.contact.Fx_N));
+  EXPECT_TRUE(BitEqual(oa.contact.Fy_N, ob.contact.Fy_N));
+  EXPECT_TRUE(BitEqual(oa.contact.Mz_Nm, ob.contact.Mz_Nm));
+  EXPECT_TRUE(BitEqual(a.state(), b.state()));
+  EXPECT_EQ(ob.dFx_domega_Nsprad, 0.0);
+  EXPECT_GT(oa.dFx_domega_Nsprad, 0.0);
+
+  // AND it is the larger of the local slope (a central difference of two steps from the same
+  // state with omega +- h) and the secant |F_x| (dkappa/domega) / |kappa|, dkappa/domega = R_e/|V_x|
+  const TireState s0 = a.state();
+  a.Step(in, oa);
+  const double h = 1e-3;
+  WheelInput up = in, down = in;
+  up.omega_radps += h;
+  down.omega_radps -= h;
+  StepOutput ou, od;
+  a.Restore(s0);
+  a.Step(up, ou);
+  a.Restore(s0);
+  a.Step(down, od);
+  const double slope = (ou.contact.Fx_N - od.contact.Fx_N) / (2 * h);
+  const double secant = std::abs(oa.contact.Fx_N) * (oa.Re_m / std::abs(oa.vx_mps)) /
+                        std::max(std::abs(oa.kappa), 1e-3);
+  EXPECT_NEAR(oa.dFx_domega_Nsprad, std::max(slope, secant), 1e-4 * std::max(slope, secant));
+}
+
 }  // namespace
 }  // namespace rtire::test
