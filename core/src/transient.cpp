@@ -59,12 +59,11 @@ Real DeflectionLimit(Real sigma_m, Real slip_sat, Real vs_mps, Real vx_mps, Real
 
 namespace {
 
-// One direction: ZOH (gains g) then the wind-up clamp. Returns the new deflection.
-Real AdvanceOne(Real x, Real drive, const ZohGains& g, Real sigma_m, Real sat, Real vs_mps,
-                Real vx_mps, Real v_low_mps, Real& phi_s, bool& limited) noexcept {
+// One direction: ZOH (gains g) then the wind-up clamp at +-lim. Returns the new deflection.
+inline Real AdvanceOne(Real x, Real drive, const ZohGains& g, Real lim, Real& phi_s,
+                       bool& limited) noexcept {
   const Real next = Apply(x, drive, g);
   phi_s = g.phi_s;
-  const Real lim = DeflectionLimit(sigma_m, sat, vs_mps, vx_mps, v_low_mps);
   if (next > lim) {
     limited = true;
     phi_s = 0;  // clamped: no longer sensitive to the drive
@@ -92,13 +91,14 @@ DeflectionStep AdvanceDeflection(const Deflection& d, const RelaxationParams& p,
   if (lag_x) gx = Gains(abs_vx / p.sigma_x_m, dt_s);
   if (lag_y) gy = lag_x && SameLength(p.sigma_x_m, p.sigma_y_m) ? gx : Gains(abs_vx / p.sigma_y_m, dt_s);
   // No lag: deflection 0 and phi 0 (the caller uses the kinematic slip).
-  if (lag_x)
-    s.next.u_m = AdvanceOne(d.u_m, -vsx_mps, gx, p.sigma_x_m, p.kappa_sat, vsx_mps, vx_mps,
-                            p.v_low_mps, s.phi_x_s, s.limited);
+  if (lag_x) {
+    const Real lim = DeflectionLimit(p.sigma_x_m, p.kappa_sat, vsx_mps, vx_mps, p.v_low_mps);
+    s.next.u_m = AdvanceOne(d.u_m, -vsx_mps, gx, lim, s.phi_x_s, s.limited);
+  }
   if (lag_y) {
     const Real tan_sat = p.tan_alpha_sat >= 0 ? p.tan_alpha_sat : rmath::inl::Tan(p.alpha_sat_rad);
-    s.next.v_m = AdvanceOne(d.v_m, vsy_mps, gy, p.sigma_y_m, tan_sat, vsy_mps, vx_mps, p.v_low_mps,
-                            s.phi_y_s, s.limited);
+    const Real lim = DeflectionLimit(p.sigma_y_m, tan_sat, vsy_mps, vx_mps, p.v_low_mps);
+    s.next.v_m = AdvanceOne(d.v_m, vsy_mps, gy, lim, s.phi_y_s, s.limited);
   }
   return s;
 }
