@@ -22,21 +22,30 @@ Real Clean(Real v, Real safe, Real lo, Real hi) noexcept {
 }
 
 // Harty (core/src/models/harty.cpp, "Extras"): the loaded radius as R_e, constant lengths and
-// saturation slips, stiffnesses proportional to the load (B: the lateral scale, floored).
-RuntimeProperties Harty(const harty::Params& p, const ZeroSlipPoint& z) noexcept {
+// saturation slips, stiffnesses proportional to the load (B: the lateral scale, floored), from
+// the constants Prepare derives at load.
+RuntimeProperties HartyPrepared(const harty::Params& p, const ZeroSlipPoint& z) noexcept {
+  const harty::Params::Derived& k = p.derived;
   RuntimeProperties r;
   const Real absFZ = std::abs(-z.Fz_N);
-  const Real defl = std::min(absFZ / p.Kz_Npm, p.R0_m);
+  const Real defl = std::min(absFZ * k.inv_Kz, p.R0_m);
   r.Re_m = p.R0_m - defl;
   Real B = p.B0 + (absFZ - p.Fr_N) * p.kB_pN;
   if (B < p.B_min) B = p.B_min;
-  r.Kxk_N = z.mu_road * p.mu_max * absFZ * p.Ax * Real(100) / p.sc_pct;
-  r.Kya_Nprad = -z.mu_road * p.mu_max * B * absFZ * p.Ay * harty::kDegPerRad / p.alpha_c_deg;
+  r.Kxk_N = z.mu_road * absFZ * k.Kxk_per_load;
+  r.Kya_Nprad = z.mu_road * B * absFZ * k.Kya_per_load;
   r.sigma_x_m = p.sigma_m;
   r.sigma_y_m = p.sigma_m;
-  r.kappa_sat = p.sc_pct / Real(100);
-  r.alpha_sat_rad = p.alpha_c_deg / harty::kDegPerRad;
+  r.kappa_sat = k.kappa_sat;
+  r.alpha_sat_rad = k.alpha_sat_rad;
   return r;
+}
+
+RuntimeProperties Harty(const harty::Params& p, const ZeroSlipPoint& z) noexcept {
+  if (p.derived.ready) return HartyPrepared(p, z);
+  harty::Params q = p;  // hand-built parameters: prepared on a copy, as harty::Evaluate does
+  harty::Prepare(q);
+  return HartyPrepared(q, z);
 }
 
 RuntimeProperties Linear(const linear::Params& p, const ZeroSlipPoint& z) noexcept {
