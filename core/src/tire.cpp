@@ -61,6 +61,19 @@ struct Tire::ContactState {
   Real phit_kin_1pm = 0;
   Real den_mps = 1;        // max(|V_x|, v_eps): d(kappa_kin)/d(omega) = Re/den
   Real Re_m = 0;
+
+  // Sets the operating point (both levels) and returns the law's properties there.
+  RuntimeProperties Start(const Model& m, Real Fz, Real pen_rate, Real gamma, Real vx, Real omega,
+                          Real p, Real mu) noexcept {
+    Fz_N = Fz;
+    pen_rate_mps = pen_rate;
+    gamma_rad = gamma;
+    vx_mps = vx;
+    omega_radps = omega;
+    p_pa = p;
+    mu_road = mu;
+    return ZeroSlipProperties(m, Fz, gamma, vx, omega, p, mu);
+  }
 };
 
 namespace {
@@ -293,15 +306,8 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   if (clamped) out.health.Raise(Health::kInputClamped);
   SetGeometry(k, out);
   ContactState c;
-  c.Fz_N = Fz_N;
-  c.pen_rate_mps = k.rho_dot_mps;
-  c.gamma_rad = k.gamma_rad;
-  c.vx_mps = k.vx_mps;
-  c.omega_radps = in.omega_radps;
-  c.p_pa = in.p_pa;
-  c.mu_road = road.mu_scale;
-  const RuntimeProperties x =
-      ZeroSlipProperties(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
+                                      in.omega_radps, in.p_pa, road.mu_scale);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
   const KinematicSlip ks = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m,
                                        config_.v_eps_mps);
@@ -350,15 +356,8 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   SetSlipLevelGeometry(in, out);
 
   ContactState c;
-  c.Fz_N = Fz_N;
-  c.pen_rate_mps = in.pen_rate_mps;
-  c.gamma_rad = in.gamma_rad;
-  c.vx_mps = in.vx_mps;
-  c.omega_radps = in.omega_radps;
-  c.p_pa = in.p_pa;
-  c.mu_road = in.mu_road;
-  const RuntimeProperties x =
-      ZeroSlipProperties(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
+                                      in.omega_radps, in.p_pa, in.mu_road);
   c.Re_m = x.Re_m;
   const Real abs_vx = std::abs(in.vx_mps);
   c.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
