@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "models/law_common.h"
+#include "rmath_inline.h"
 #include "rtire/models.h"
 
 namespace rtire {
@@ -73,7 +74,7 @@ RuntimeProperties Hsri(const hsri::Params& p, const ZeroSlipPoint& z) noexcept {
   r.sigma_x_m = p.sigma_x_m;
   r.sigma_y_m = p.sigma_y_given ? p.sigma_y_m : Ca / p.cy_Npm;
   r.kappa_sat = Real(2) * muFz / (p.Ckappa_N + Real(2) * muFz);
-  r.alpha_sat_rad = Ca > 0 ? std::atan(Real(2) * muFz / Ca) : laws::kHalfPi;
+  r.alpha_sat_rad = Ca > 0 ? rmath::inl::Atan(Real(2) * muFz / Ca) : laws::kHalfPi;
   return r;
 }
 
@@ -88,7 +89,7 @@ RuntimeProperties Fiala(const fiala::Params& p, const ZeroSlipPoint& z) noexcept
   if (U < 0) U = 0;
   r.Kxk_N = p.Cslip_N;
   r.Kya_Nprad = -p.Calpha_Nprad;
-  r.alpha_sat_rad = std::atan(Real(3) * (U * Fz) / p.Calpha_Nprad);
+  r.alpha_sat_rad = rmath::inl::Atan(Real(3) * (U * Fz) / p.Calpha_Nprad);
   return r;
 }
 
@@ -104,7 +105,7 @@ RuntimeProperties Foundation(const foundation::Params& p, const ZeroSlipPoint& z
   r.sigma_x_m = p.sigma_given ? p.sigma_x_m : Real(0.5) * l;
   r.sigma_y_m = p.sigma_given ? p.sigma_y_m : Real(0.5) * l;
   r.kappa_sat = l2 > 0 ? Real(4) * muFz / (p.cx_Npm2 * l2) : Real(1);
-  r.alpha_sat_rad = l2 > 0 ? std::atan(Real(4) * muFz / (p.cy_Npm2 * l2)) : laws::kHalfPi;
+  r.alpha_sat_rad = l2 > 0 ? rmath::inl::Atan(Real(4) * muFz / (p.cy_Npm2 * l2)) : laws::kHalfPi;
   if (r.kappa_sat > 1) r.kappa_sat = 1;
   return r;
 }
@@ -127,7 +128,7 @@ RuntimeProperties Brush(const brush::Params& p, const ZeroSlipPoint& z) noexcept
   const Real th_y = Real(2) * p.cpy_Npm2 * a2 / (Real(3) * muFz);
   const Real sx_sl = Real(1) / th_x;
   r.kappa_sat = sx_sl < 1 ? sx_sl / (Real(1) - sx_sl) : Real(1);
-  r.alpha_sat_rad = std::atan(Real(1) / th_y);
+  r.alpha_sat_rad = rmath::inl::Atan(Real(1) / th_y);
   return r;
 }
 
