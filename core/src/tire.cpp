@@ -1,11 +1,15 @@
-// The tyre runtime (runtime.md §1-§8). One accepted step: kinematics -> vertical load -> probe
-// of the law's extras (R_e, relaxation lengths, slip stiffnesses) -> deflection update (ZOH) ->
-// low-speed fade and damping -> the law -> wrench at the centre. A rejected sample (non-finite
-// or absurd) is never applied: the held wrench is returned, the state is untouched.
+// The tyre runtime (runtime.md §1-§8). One accepted step: kinematics -> vertical load -> the law's
+// zero-slip properties (R_e, relaxation lengths, slip stiffnesses; ZeroSlipProperties, no law
+// call) -> deflection update (ZOH) -> low-speed fade and damping -> the law (once) -> wrench at
+// the centre. A rejected sample (non-finite or absurd) is never applied: the held wrench is
+// returned, the state is untouched.
 #include "rtire/tire.h"
 
 #include <algorithm>
 #include <cmath>
+#include <new>
+
+#include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "rtire core must be compiled with -fno-exceptions (runtime.md §9 item 9)"
@@ -19,11 +23,30 @@ constexpr Real kSecantSlipFloor = Real(1e-3);  // |kappa| floor of the secant sl
 constexpr Real kMinSatSlip = Real(1e-3);  // wind-up limit floor when a law reports no saturation
 constexpr Real kMaxSatAngle_rad = Real(1.5);  // alpha_sat cap below pi/2 (tan stays finite)
 
+static_assert(std::is_trivially_destructible_v<ForceOutput>, "Advance constructs it in place");
+
 bool Finite(Real v) noexcept { return std::isfinite(v); }
 bool Within(Real v, Real bound) noexcept { return std::abs(v) <= bound; }
 
+// v * 0 is 0 for a finite v and NaN for NaN or +-Inf, and NaN survives a sum: a sum of these is
+// finite exactly when every value is. One test for many values instead of a branch per value.
+Real Z(Real v) noexcept { return v * Real(0); }
+Real Z(const Vec3& v) noexcept { return Z(v.x()) + Z(v.y()) + Z(v.z()); }
+Real Z(const Mat33& m) noexcept { return Z(Vec3(m.col(0))) + Z(Vec3(m.col(1))) + Z(Vec3(m.col(2))); }
+bool WithinNorm(const Vec3& v, Real bound) noexcept { return v.squaredNorm() <= bound * bound; }
+
+// |R^T R - I| <= tol entrywise, from the six distinct column dot products.
+bool Orthonormal(const Mat33& R, Real tol) noexcept {
+  const Vec3 a = R.col(0), b = R.col(1), c = R.col(2);
+  return std::abs(a.dot(a) - Real(1)) <= tol && std::abs(b.dot(b) - Real(1)) <= tol &&
+         std::abs(c.dot(c) - Real(1)) <= tol && std::abs(a.dot(b)) <= tol &&
+         std::abs(a.dot(c)) <= tol && std::abs(b.dot(c)) <= tol;
+}
+
+}  // namespace
+
 // The common part of both input levels, after the load is known.
-struct ContactState {
+struct Tire::ContactState {
   Real Fz_N = 0;
   Real pen_rate_mps = 0;
   Real gamma_rad = 0;
@@ -38,82 +61,20 @@ struct ContactState {
   Real phit_kin_1pm = 0;
   Real den_mps = 1;        // max(|V_x|, v_eps): d(kappa_kin)/d(omega) = Re/den
   Real Re_m = 0;
-};
 
-struct Evaluated {
-  ForceOutput f{};
-  SlipInput in{};
-  Deflection next{};
-  Real w = 0;
-  Real k_low_x_Nspm = 0;
-  Real dkappa_domega = 0;    // d(kappa given to the law)/d(omega), s/rad
-  Real dkappa_t_domega = 0;  // d(kappa_t)/d(omega), s/rad
-  Real kappa_iso = 0;        // kappa given to the law, ISO sign (before KappaSignForLaw)
-  Real kappa_t_iso = 0;      // kappa_t given to the law, ISO sign
-  bool limited = false;
-};
-
-// Probe: the law at zero slip with this load, for the extras the runtime needs.
-ModelExtras Probe(const Model& m, Real Fz_N, Real gamma_rad, Real vx_mps, Real omega_radps,
-                  Real p_pa, Real mu_road) noexcept {
-  SlipInput s;
-  s.Fz_N = Fz_N;
-  s.gamma_rad = gamma_rad;
-  s.vx_mps = vx_mps;
-  s.omega_radps = omega_radps;
-  s.omega_given = true;
-  s.p_pa = p_pa;
-  s.mu_road = mu_road;
-  return Evaluate(m, MakeSteadyState(s)).extras;
-}
-
-}  // namespace
-
-Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noexcept {
-  configured_ = false;
-  if (dt.ns <= 0) return Status::kInvalidArgument;
-  if (model.kind == ModelKind::kNone) return Status::kUnsupported;
-  const bool finite_cfg = Finite(config.crown_radius_m) && Finite(config.v_low_mps) &&
-                          Finite(config.lowspeed_zeta) && Finite(config.lowspeed_damping_Nspm) &&
-                          Finite(config.v_eps_mps) && Finite(config.gravity_mps2) &&
-                          Finite(config.road.height_m) && Finite(config.road.grade_rad) &&
-                          Finite(config.road.heading_rad) && Finite(config.road.mu_scale);
-  if (!finite_cfg) return Status::kInvalidArgument;
-  if (config.lowspeed_zeta < 0 || config.lowspeed_damping_Nspm < 0 || !(config.v_eps_mps > 0) ||
-      !(config.gravity_mps2 > 0) || config.road.mu_scale < 0 ||
-      !(std::abs(config.road.grade_rad) < Real(1.5)))
-    return Status::kInvalidArgument;
-  const ModelGeometry g = Geometry(model);
-  if (!(g.R0_m > 0) || !Finite(g.R0_m)) return Status::kInvalidParameter;
-  ContactGeometry geo;
-  geo.shape = config.shape;
-  geo.R0_m = g.R0_m;
-  if (config.shape == ContactShape::kToroidal) {
-    Real rc = config.crown_radius_m > 0 ? config.crown_radius_m
-              : g.crown_radius_m > 0    ? g.crown_radius_m
-                                        : g.width_m / Real(2);
-    if (!(rc > 0) || rc > g.R0_m) return Status::kInvalidParameter;
-    geo.crown_radius_m = rc;
+  // Sets the operating point (both levels) and returns the law's properties there.
+  RuntimeProperties Start(const Model& m, Real Fz, Real pen_rate, Real gamma, Real vx, Real omega,
+                          Real p, Real mu) noexcept {
+    Fz_N = Fz;
+    pen_rate_mps = pen_rate;
+    gamma_rad = gamma;
+    vx_mps = vx;
+    omega_radps = omega;
+    p_pa = p;
+    mu_road = mu;
+    return ZeroSlipProperties(m, Fz, gamma, vx, omega, p, mu);
   }
-  model_ = model;
-  // The runtime's deflection states and low-speed damping replace MFeval's low-speed scaling
-  // (which takes all force away at standstill, so a braked wheel could not hold on a slope).
-  if (model_.kind == ModelKind::kMagicFormula) model_.mf.options.low_speed_model = false;
-  config_ = config;
-  dt_ = dt;
-  dt_s_ = dt.s();
-  geo_ = geo;
-  v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
-  configured_ = true;
-  Reset();
-  return Status::kOk;
-}
-
-void Tire::Reset() noexcept { state_ = TireState{}; }
-
-Real Tire::time_s() const noexcept {
-  return static_cast<Real>(static_cast<double>(state_.tick) * static_cast<double>(dt_.ns) * 1e-9);
-}
+};
 
 namespace {
 
@@ -150,7 +111,7 @@ void Hold(const StepOutput& out, HeldWrench& h) noexcept {
 // limiting the damping part to ±(spring part).
 Real VerticalLoad(const Model& m, bool continuous, Real rho_m, Real rho_dot_mps) noexcept {
   if (!(rho_m > 0)) return Real(0);
-  const SlipInput none{};
+  static constexpr SlipInput none{};  // the laws' vertical force ignores the slips
   const Real full_N = VerticalForce(m, rho_m, rho_dot_mps, none);
   if (!continuous) return full_N;
   const Real spring_N = VerticalForce(m, rho_m, Real(0), none);
@@ -158,161 +119,56 @@ Real VerticalLoad(const Model& m, bool continuous, Real rho_m, Real rho_dot_mps)
   return spring_N + damp_N;
 }
 
-// Transient slip, low-speed fade and damping, and the law (§5).
-Evaluated EvaluateTransient(const Model& m, const TireConfig& cfg, Real v_low_mps, Real dt_s,
-                            const Deflection& defl, const ContactState& c,
-                            const ModelExtras& x) noexcept {
-  Evaluated e;
-  e.w = LowSpeedWeight(c.vx_mps, v_low_mps);
-
-  RelaxationParams rp;
-  rp.sigma_x_m = cfg.transient ? x.sigma_x_m : Real(0);
-  rp.sigma_y_m = cfg.transient ? x.sigma_y_m : Real(0);
-  rp.kappa_sat = std::max(x.kappa_sat, kMinSatSlip);
-  rp.alpha_sat_rad = std::clamp(x.alpha_sat_rad, kMinSatSlip, kMaxSatAngle_rad);
-  rp.v_low_mps = v_low_mps;
-  const DeflectionStep ds = AdvanceDeflection(defl, rp, c.vx_mps, c.vsx_mps, c.vsy_mps, dt_s);
-  e.next = ds.next;
-  e.limited = ds.limited;
-  const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
-  const bool lag_y = rp.sigma_y_m >= kNoLagSigma_m;
-
-  // Deflection slips; without lag the kinematic slip, faded out below V_low (it is not defined
-  // at standstill: there only the damping acts).
-  const Real fade = Real(1) - e.w;
-  const Real kappa_def = lag_x ? e.next.u_m / rp.sigma_x_m : fade * c.kappa_kin;
-  const Real alpha_def = lag_y ? std::atan(e.next.v_m / rp.sigma_y_m) : fade * c.alpha_kin_rad;
-  const Real dkdef_domega = lag_x ? ds.phi_x_s * c.Re_m / rp.sigma_x_m : fade * c.Re_m / c.den_mps;
-
-  // Low-speed damping (Pacejka's k_Vlow): a force -k_low w V_s, applied through the slips with
-  // the zero-slip stiffnesses. Default k_low: zeta times critical damping of the deflection
-  // spring C/sigma against the carried mass F_z/g.
-  const Real mass_kg = c.Fz_N / cfg.gravity_mps2;
-  const Real sx_m = std::max(lag_x ? rp.sigma_x_m : Real(0), kNoLagSigma_m);
-  const Real sy_m = std::max(lag_y ? rp.sigma_y_m : Real(0), kNoLagSigma_m);
-  const Real Kx_N = std::abs(x.Kxk_N);
-  const Real Ky_N = std::abs(x.Kya_Nprad);
-  const Real kx = cfg.lowspeed_damping_Nspm > 0
-                      ? cfg.lowspeed_damping_Nspm
-                      : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Kx_N / sx_m);
-  const Real ky = cfg.lowspeed_damping_Nspm > 0
-                      ? cfg.lowspeed_damping_Nspm
-                      : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Ky_N / sy_m);
-  e.k_low_x_Nspm = kx;
-  Real dkappa = 0, dalpha = 0, ddk_domega = 0;
-  if (e.w > 0 && Kx_N > 0) {
-    dkappa = -e.w * kx * c.vsx_mps / Kx_N;
-    ddk_domega = e.w * kx * c.Re_m / Kx_N;
-  }
-  // Kya < 0 for a normal tyre: F_y ~ Kya alpha, so -k v_sy needs alpha += k v_sy / |Kya|.
-  if (e.w > 0 && Ky_N > 0) dalpha = e.w * ky * c.vsy_mps / Ky_N;
-
-  const Real kappa_t = kappa_def + dkappa;
-  const Real alpha_t = alpha_def + dalpha;
-  SlipInput& s = e.in;
-  s.Fz_N = c.Fz_N;
-  s.kappa = fade * c.kappa_kin + e.w * kappa_t;
-  s.alpha_rad = fade * c.alpha_kin_rad + e.w * alpha_t;
-  s.gamma_rad = c.gamma_rad;
-  s.phit_1pm = fade * c.phit_kin_1pm;
-  s.vx_mps = c.vx_mps;
-  s.omega_radps = c.omega_radps;
-  s.omega_given = true;
-  s.p_pa = c.p_pa;
-  s.mu_road = c.mu_road;
-  s.kappa_t = kappa_t;
-  s.alpha_t_rad = alpha_t;
-  s.pen_rate_mps = c.pen_rate_mps;
-  e.kappa_iso = s.kappa;
-  e.kappa_t_iso = s.kappa_t;
-  const Real sgn = KappaSignForLaw(m.kind, c.vx_mps);  // models.h: the law's slip convention
-  s.kappa *= sgn;
-  s.kappa_t *= sgn;
-  e.dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);
-  e.dkappa_domega = sgn * (fade * c.Re_m / c.den_mps + e.w * (dkdef_domega + ddk_domega));
-  e.f = Evaluate(m, s);
-  return e;
-}
-
-// Fills the common outputs of an evaluated contact.
-void FillContact(const Evaluated& e, const ContactState& c, StepOutput& out) noexcept {
-  out.contact = e.f;
-  out.Re_m = c.Re_m;
-  out.gamma_rad = c.gamma_rad;
-  out.vsx_mps = c.vsx_mps;
-  out.vsy_mps = c.vsy_mps;
-  out.kappa = e.kappa_iso;
-  out.alpha_rad = e.in.alpha_rad;
-  out.phit_1pm = e.in.phit_1pm;
-  out.kappa_t = e.kappa_t_iso;
-  out.alpha_t_rad = e.in.alpha_t_rad;
-  out.low_speed_weight = e.w;
-  out.k_low_Nspm = e.k_low_x_Nspm;
-  out.health.Merge(e.f.health);
-  if (e.w > 0) out.health.Raise(Health::kLowSpeed);
-  if (e.limited) out.health.Raise(Health::kSaturated);
+// Absurd-input bounds on the accepted path: every test is false for NaN and +-Inf as well, so a
+// non-finite sample never passes; which bit to raise is worked out only for a rejected sample.
+bool WheelInputSane(const WheelInput& in, const WheelInputLimits& lim) noexcept {
+  const CarrierMotion& m = in.carrier;
+  return WithinNorm(m.centre_pos_E_m, lim.pos_max_m) &&
+         WithinNorm(m.centre_vel_E_mps, lim.vel_max_mps) &&
+         WithinNorm(m.carrier_angvel_E_radps, lim.angvel_max_radps) &&
+         Within(in.omega_radps, lim.omega_max_radps) && Within(in.p_pa, lim.p_max_pa) &&
+         Orthonormal(m.R_EC, lim.orthonormal_tol) &&
+         (!in.road_given || RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
 }
 
 bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
+  if (WheelInputSane(in, lim)) return true;
   const CarrierMotion& m = in.carrier;
-  const bool finite = m.centre_pos_E_m.allFinite() && m.centre_vel_E_mps.allFinite() &&
-                      m.R_EC.allFinite() && m.carrier_angvel_E_radps.allFinite() &&
-                      Finite(in.omega_radps) && Finite(in.p_pa) &&
-                      (!in.road_given ||
-                       (in.road.point_E_m.allFinite() && in.road.normal_E.allFinite() &&
-                        in.road.velocity_E_mps.allFinite() && Finite(in.road.mu_scale)));
-  if (!finite) {
-    why.Raise(Health::kNonFiniteInput);
-    return false;
-  }
-  const Mat33 RtR = m.R_EC.transpose() * m.R_EC;
-  const Real ortho_err = (RtR - Mat33::Identity()).cwiseAbs().maxCoeff();
-  const bool sane = m.centre_pos_E_m.norm() <= lim.pos_max_m &&
-                    m.centre_vel_E_mps.norm() <= lim.vel_max_mps &&
-                    m.carrier_angvel_E_radps.norm() <= lim.angvel_max_radps &&
-                    Within(in.omega_radps, lim.omega_max_radps) && ortho_err <= lim.orthonormal_tol &&
-                    Within(in.p_pa, lim.p_max_pa) &&
-                    (!in.road_given ||
-                     RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
-  if (!sane) {
-    why.Raise(Health::kInputClamped);
-    return false;
-  }
-  return true;
+  Real z = Z(m.centre_pos_E_m) + Z(m.centre_vel_E_mps) + Z(m.R_EC) + Z(m.carrier_angvel_E_radps) +
+           Z(in.omega_radps) + Z(in.p_pa);
+  if (in.road_given)
+    z += Z(in.road.point_E_m) + Z(in.road.normal_E) + Z(in.road.velocity_E_mps) + Z(in.road.mu_scale);
+  why.Raise(Finite(z) ? Health::kInputClamped : Health::kNonFiniteInput);
+  return false;
+}
+
+bool SlipInputSane(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_m) noexcept {
+  return Within(in.Fz_N, lim.Fz_max_N) && Within(in.pen_m, pos_max_m) &&
+         Within(in.pen_rate_mps, lim.pen_rate_max_mps) && Within(in.kappa, lim.kappa_max) &&
+         std::abs(in.alpha_rad) < lim.alpha_max_rad && Within(in.gamma_rad, lim.gamma_max_rad) &&
+         Within(in.phit_1pm, lim.phit_max_1pm) && Within(in.vx_mps, lim.vx_max_mps) &&
+         Within(in.omega_radps, lim.omega_max_radps) && Within(in.p_pa, lim.p_max_pa) &&
+         in.mu_road >= 0 && in.mu_road <= lim.mu_road_max && Within(in.vsx_mps, lim.vx_max_mps) &&
+         Within(in.vsy_mps, lim.vx_max_mps);
 }
 
 bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_m, Health& why) noexcept {
-  const bool finite = Finite(in.Fz_N) && Finite(in.pen_m) && Finite(in.pen_rate_mps) &&
-                      Finite(in.kappa) && Finite(in.alpha_rad) && Finite(in.gamma_rad) &&
-                      Finite(in.phit_1pm) && Finite(in.vx_mps) && Finite(in.omega_radps) &&
-                      Finite(in.p_pa) && Finite(in.mu_road) && Finite(in.vsx_mps) &&
-                      Finite(in.vsy_mps);
-  if (!finite) {
-    why.Raise(Health::kNonFiniteInput);
-    return false;
-  }
-  const bool sane = Within(in.Fz_N, lim.Fz_max_N) && Within(in.pen_m, pos_max_m) &&
-                    Within(in.pen_rate_mps, lim.pen_rate_max_mps) && Within(in.kappa, lim.kappa_max) &&
-                    std::abs(in.alpha_rad) < lim.alpha_max_rad &&
-                    Within(in.gamma_rad, lim.gamma_max_rad) && Within(in.phit_1pm, lim.phit_max_1pm) &&
-                    Within(in.vx_mps, lim.vx_max_mps) && Within(in.omega_radps, lim.omega_max_radps) &&
-                    Within(in.p_pa, lim.p_max_pa) && in.mu_road >= 0 && in.mu_road <= lim.mu_road_max &&
-                    Within(in.vsx_mps, lim.vx_max_mps) && Within(in.vsy_mps, lim.vx_max_mps);
-  if (!sane) {
-    why.Raise(Health::kInputClamped);
-    return false;
-  }
-  return true;
+  if (SlipInputSane(in, lim, pos_max_m)) return true;
+  const Real z = Z(in.Fz_N) + Z(in.pen_m) + Z(in.pen_rate_mps) + Z(in.kappa) + Z(in.alpha_rad) +
+                 Z(in.gamma_rad) + Z(in.phit_1pm) + Z(in.vx_mps) + Z(in.omega_radps) + Z(in.p_pa) +
+                 Z(in.mu_road) + Z(in.vsx_mps) + Z(in.vsy_mps);
+  why.Raise(Finite(z) ? Health::kInputClamped : Health::kNonFiniteInput);
+  return false;
 }
 
 // Last line of defence: a law or geometry bug must never reach the host or the state. A step
 // whose wrench or new deflection is not finite is treated as rejected (kUnstable).
 bool Committable(const StepOutput& o, const Deflection& next) noexcept {
   const ForceOutput& c = o.contact;
-  return Finite(c.Fx_N) && Finite(c.Fy_N) && Finite(c.Fz_N) && Finite(c.Mx_Nm) && Finite(c.My_Nm) &&
-         Finite(c.Mz_Nm) && o.centre.F_E_N.allFinite() && o.centre.M_E_Nm.allFinite() &&
-         Finite(next.u_m) && Finite(next.v_m) && Finite(o.dFx_domega_Nsprad) && Finite(o.kappa) &&
-         Finite(o.alpha_rad) && Finite(o.kappa_t) && Finite(o.alpha_t_rad);
+  const Real z = Z(c.Fx_N) + Z(c.Fy_N) + Z(c.Fz_N) + Z(c.Mx_Nm) + Z(c.My_Nm) + Z(c.Mz_Nm) +
+                 Z(o.centre.F_E_N) + Z(o.centre.M_E_Nm) + Z(next.u_m) + Z(next.v_m) +
+                 Z(o.dFx_domega_Nsprad) + Z(o.kappa) + Z(o.alpha_rad) + Z(o.kappa_t) + Z(o.alpha_t_rad);
+  return Finite(z);
 }
 
 // Out of contact (airborne or degenerate): zero wrench, deflections reset, state advanced.
@@ -326,7 +182,75 @@ void NoContact(TireState& st, Health::Bit why, StepOutput& out) noexcept {
   st.tick += 1;
 }
 
+// The geometry outputs of the wheel level.
+void SetGeometry(const ContactKinematics& k, StepOutput& out) noexcept {
+  out.P_E_m = k.P_E_m;
+  out.R_EW = k.R_EW;
+  out.rho_m = k.rho_m;
+  out.rho_dot_mps = k.rho_dot_mps;
+  out.Rl_m = k.Rl_m;
+  out.gamma_rad = k.gamma_rad;
+  out.vx_mps = k.vx_mps;
+  out.vy_mps = k.vy_mps;
+}
+
+// The geometry outputs the slip level has.
+void SetSlipLevelGeometry(const SlipLevelInput& in, StepOutput& out) noexcept {
+  out.rho_m = in.use_penetration ? in.pen_m : Real(0);
+  out.rho_dot_mps = in.use_penetration ? in.pen_rate_mps : Real(0);
+  out.gamma_rad = in.gamma_rad;
+  out.vx_mps = in.vx_mps;
+}
+
 }  // namespace
+
+Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noexcept {
+  configured_ = false;
+  if (dt.ns <= 0) return Status::kInvalidArgument;
+  if (model.kind == ModelKind::kNone) return Status::kUnsupported;
+  const bool finite_cfg = Finite(config.crown_radius_m) && Finite(config.v_low_mps) &&
+                          Finite(config.lowspeed_zeta) && Finite(config.lowspeed_damping_Nspm) &&
+                          Finite(config.v_eps_mps) && Finite(config.gravity_mps2) &&
+                          Finite(config.road.height_m) && Finite(config.road.grade_rad) &&
+                          Finite(config.road.heading_rad) && Finite(config.road.mu_scale);
+  if (!finite_cfg) return Status::kInvalidArgument;
+  if (config.lowspeed_zeta < 0 || config.lowspeed_damping_Nspm < 0 || !(config.v_eps_mps > 0) ||
+      !(config.gravity_mps2 > 0) || config.road.mu_scale < 0 ||
+      !(std::abs(config.road.grade_rad) < Real(1.5)))
+    return Status::kInvalidArgument;
+  const ModelGeometry g = Geometry(model);
+  if (!(g.R0_m > 0) || !Finite(g.R0_m)) return Status::kInvalidParameter;
+  ContactGeometry geo;
+  geo.shape = config.shape;
+  geo.R0_m = g.R0_m;
+  if (config.shape == ContactShape::kToroidal) {
+    Real rc = config.crown_radius_m > 0 ? config.crown_radius_m
+              : g.crown_radius_m > 0    ? g.crown_radius_m
+                                        : g.width_m / Real(2);
+    if (!(rc > 0) || rc > g.R0_m) return Status::kInvalidParameter;
+    geo.crown_radius_m = rc;
+  }
+  model_ = model;
+  // The runtime's deflection states and low-speed damping replace MFeval's low-speed scaling
+  // (which takes all force away at standstill, so a braked wheel could not hold on a slope).
+  if (model_.kind == ModelKind::kMagicFormula) model_.mf.options.low_speed_model = false;
+  config_ = config;
+  road_ = PrepareRoad(config.road);  // the built-in road's sin/cos/tan, once
+  dt_ = dt;
+  dt_s_ = dt.s();
+  geo_ = geo;
+  v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
+  tan_sat_.alpha_rad = -1;
+  configured_ = true;
+  Reset();
+  return Status::kOk;
+}
+
+void Tire::Reset() noexcept { state_ = TireState{}; }
+
+Real Tire::time_s() const noexcept {
+  return static_cast<Real>(static_cast<double>(state_.tick) * static_cast<double>(dt_.ns) * 1e-9);
+}
 
 const StepOutput& Tire::Step(const WheelInput& in) noexcept {
   Step(in, out_);
@@ -349,42 +273,41 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
     HeldOutput(state_, why, out);
     return;
   }
-  out = StepOutput{};
 
-  RoadSample road = in.road_given ? in.road : SampleRoad(config_.road, in.carrier.centre_pos_E_m);
-  road.normal_E.normalize();  // within kRoadNormalTolerance of unit (checked)
+  RoadSample road;
+  if (in.road_given) {
+    road = in.road;
+    road.normal_E.normalize();  // within kRoadNormalTolerance of unit (checked)
+  } else {
+    road = SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal normalised at Configure
+  }
   const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
-  out.P_E_m = k.P_E_m;
-  out.R_EW = k.R_EW;
-  out.rho_m = k.rho_m;
-  out.rho_dot_mps = k.rho_dot_mps;
-  out.Rl_m = k.Rl_m;
-  out.gamma_rad = k.gamma_rad;
-  out.vx_mps = k.vx_mps;
-  out.vy_mps = k.vy_mps;
   if (k.degenerate) {
+    out = StepOutput{};
+    SetGeometry(k, out);
     NoContact(state_, Health::kDegenerateGeometry, out);
     return;
   }
   Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
+  bool clamped = false;
   if (Fz_N > config_.slip_limits.Fz_max_N) {
     Fz_N = config_.slip_limits.Fz_max_N;
-    out.health.Raise(Health::kInputClamped);
+    clamped = true;
   }
   if (!(Fz_N > 0)) {
+    out = StepOutput{};
+    SetGeometry(k, out);
     NoContact(state_, Health::kAirborne, out);
     return;
   }
 
+  // Every output field is written below (no zeroing of the whole StepOutput first).
+  out.health = Health{};
+  if (clamped) out.health.Raise(Health::kInputClamped);
+  SetGeometry(k, out);
   ContactState c;
-  c.Fz_N = Fz_N;
-  c.pen_rate_mps = k.rho_dot_mps;
-  c.gamma_rad = k.gamma_rad;
-  c.vx_mps = k.vx_mps;
-  c.omega_radps = in.omega_radps;
-  c.p_pa = in.p_pa;
-  c.mu_road = road.mu_scale;
-  const ModelExtras x = Probe(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
+                                      in.omega_radps, in.p_pa, road.mu_scale);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
   const KinematicSlip ks = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m,
                                        config_.v_eps_mps);
@@ -394,36 +317,7 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   c.alpha_kin_rad = ks.alpha_rad;
   c.phit_kin_1pm = ks.phit_1pm;
   c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
-
-  const Evaluated e = EvaluateTransient(model_, config_, v_low_mps_, dt_s_, state_.defl, c, x);
-  FillContact(e, c, out);
-
-  // dF_x/domega by a forward difference of the law along the slips' dependence on omega.
-  const Real gain = std::max(std::abs(e.dkappa_domega), std::abs(e.dkappa_t_domega));
-  if (gain > 0) {
-    const Real h_radps = kFdSlip / gain;
-    SlipInput s2 = e.in;
-    s2.kappa += e.dkappa_domega * h_radps;
-    s2.kappa_t += e.dkappa_t_domega * h_radps;
-    const Real slope = (Evaluate(model_, s2).Fx_N - e.f.Fx_N) / h_radps;
-    // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local slope
-    // is ~0 and a spin integrator linearised with it would jump across the peak (limit cycle at
-    // low speed); the secant keeps each linearised step short of the equilibrium.
-    const Real secant = std::abs(e.f.Fx_N) * std::abs(e.dkappa_domega) /
-                        std::max(std::abs(e.kappa_iso), kSecantSlipFloor);
-    out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
-  }
-
-  out.centre = WrenchAtCentre(k.R_EW, k.P_E_m, in.carrier.centre_pos_E_m,
-                              Vec3(e.f.Fx_N, e.f.Fy_N, e.f.Fz_N), Vec3(e.f.Mx_Nm, e.f.My_Nm, e.f.Mz_Nm));
-  if (!Committable(out, e.next)) {
-    HeldOutput(state_, Health{Health::kUnstable}, out);
-    return;
-  }
-  state_.defl = e.next;
-  state_.in_contact = 1;
-  Hold(out, state_.held);
-  state_.tick += 1;
+  Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
 }
 
 void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
@@ -437,51 +331,169 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
     HeldOutput(state_, why, out);
     return;
   }
-  out = StepOutput{};
-  out.gamma_rad = in.gamma_rad;
-  out.vx_mps = in.vx_mps;
   Real Fz_N = in.Fz_N;
+  bool clamped = false;
   if (in.use_penetration) {
-    out.rho_m = in.pen_m;
-    out.rho_dot_mps = in.pen_rate_mps;
     Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
     if (Fz_N > config_.slip_limits.Fz_max_N) {
       Fz_N = config_.slip_limits.Fz_max_N;
-      out.health.Raise(Health::kInputClamped);
+      clamped = true;
     }
   }
   if (!(Fz_N > 0)) {
+    out = StepOutput{};
+    SetSlipLevelGeometry(in, out);
     NoContact(state_, Health::kAirborne, out);
     return;
   }
+  // Every output field is written (the wheel-level geometry is zero at slip level).
+  out.health = Health{};
+  if (clamped) out.health.Raise(Health::kInputClamped);
+  out.P_E_m.setZero();
+  out.R_EW.setIdentity();
+  out.Rl_m = 0;
+  out.vy_mps = 0;
+  SetSlipLevelGeometry(in, out);
 
   ContactState c;
-  c.Fz_N = Fz_N;
-  c.pen_rate_mps = in.pen_rate_mps;
-  c.gamma_rad = in.gamma_rad;
-  c.vx_mps = in.vx_mps;
-  c.omega_radps = in.omega_radps;
-  c.p_pa = in.p_pa;
-  c.mu_road = in.mu_road;
-  const ModelExtras x = Probe(model_, Fz_N, c.gamma_rad, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road);
+  const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
+                                      in.omega_radps, in.p_pa, in.mu_road);
   c.Re_m = x.Re_m;
   const Real abs_vx = std::abs(in.vx_mps);
   c.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
-  c.vsy_mps = in.slip_velocity_given ? in.vsy_mps : std::tan(in.alpha_rad) * abs_vx;
+  c.vsy_mps = in.slip_velocity_given ? in.vsy_mps : rmath::inl::Tan(in.alpha_rad) * abs_vx;
   c.kappa_kin = in.kappa;
   c.alpha_kin_rad = in.alpha_rad;
   c.phit_kin_1pm = in.phit_1pm;
   c.den_mps = std::max(abs_vx, config_.v_eps_mps);
   out.vy_mps = c.vsy_mps;
+  Advance(c, x, nullptr, Vec3::Zero(), out);
+}
 
-  const Evaluated e = EvaluateTransient(model_, config_, v_low_mps_, dt_s_, state_.defl, c, x);
-  FillContact(e, c, out);
-  out.Rl_m = e.f.extras.Rl_m;
-  if (!Committable(out, e.next)) {
+// Transient slip, low-speed fade and damping, the law (once), the outputs and the commit; shared
+// by both levels. k: the wheel-level kinematics (nullptr at slip level: no centre wrench, no
+// dF_x/domega, R_l from the law).
+void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
+                   const Vec3& centre_E_m, StepOutput& out) noexcept {
+  const TireConfig& cfg = config_;
+  const Real w = LowSpeedWeight(c.vx_mps, v_low_mps_);
+
+  RelaxationParams rp;
+  rp.sigma_x_m = cfg.transient ? x.sigma_x_m : Real(0);
+  rp.sigma_y_m = cfg.transient ? x.sigma_y_m : Real(0);
+  rp.kappa_sat = std::max(x.kappa_sat, kMinSatSlip);
+  rp.alpha_sat_rad = std::clamp(x.alpha_sat_rad, kMinSatSlip, kMaxSatAngle_rad);
+  rp.v_low_mps = v_low_mps_;
+  // tan(alpha_sat), kept while alpha_sat is unchanged (constant for Harty and the linear law):
+  // a pure function of its key, so it is not state (snapshot/restore need not copy it).
+  if (!(tan_sat_.alpha_rad >= rp.alpha_sat_rad && tan_sat_.alpha_rad <= rp.alpha_sat_rad)) {
+    tan_sat_.alpha_rad = rp.alpha_sat_rad;
+    tan_sat_.tan = rmath::inl::Tan(rp.alpha_sat_rad);
+  }
+  rp.tan_alpha_sat = tan_sat_.tan;
+  const DeflectionStep ds = AdvanceDeflection(state_.defl, rp, c.vx_mps, c.vsx_mps, c.vsy_mps, dt_s_);
+  const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
+  const bool lag_y = rp.sigma_y_m >= kNoLagSigma_m;
+
+  // Deflection slips; without lag the kinematic slip, faded out below V_low (it is not defined
+  // at standstill: there only the damping acts).
+  const Real fade = Real(1) - w;
+  const Real kappa_def = lag_x ? ds.next.u_m / rp.sigma_x_m : fade * c.kappa_kin;
+  const Real alpha_def = lag_y ? rmath::inl::Atan(ds.next.v_m / rp.sigma_y_m) : fade * c.alpha_kin_rad;
+
+  // Low-speed damping (Pacejka's k_Vlow): a force -k_low w V_s, applied through the slips with
+  // the zero-slip stiffnesses. Default k_low: zeta times critical damping of the deflection
+  // spring C/sigma against the carried mass F_z/g.
+  const Real mass_kg = c.Fz_N / cfg.gravity_mps2;
+  const Real sx_m = std::max(lag_x ? rp.sigma_x_m : Real(0), kNoLagSigma_m);
+  const Real sy_m = std::max(lag_y ? rp.sigma_y_m : Real(0), kNoLagSigma_m);
+  const Real Kx_N = std::abs(x.Kxk_N);
+  const Real Ky_N = std::abs(x.Kya_Nprad);
+  const Real kx = cfg.lowspeed_damping_Nspm > 0
+                      ? cfg.lowspeed_damping_Nspm
+                      : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Kx_N / sx_m);
+  const Real ky = cfg.lowspeed_damping_Nspm > 0
+                      ? cfg.lowspeed_damping_Nspm
+                      : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Ky_N / sy_m);
+  Real dkappa = 0, dalpha = 0;
+  if (w > 0 && Kx_N > 0) dkappa = -w * kx * c.vsx_mps / Kx_N;
+  // Kya < 0 for a normal tyre: F_y ~ Kya alpha, so -k v_sy needs alpha += k v_sy / |Kya|.
+  if (w > 0 && Ky_N > 0) dalpha = w * ky * c.vsy_mps / Ky_N;
+
+  const Real kappa_t = kappa_def + dkappa;
+  const Real alpha_t = alpha_def + dalpha;
+  const Real kappa_iso = fade * c.kappa_kin + w * kappa_t;  // ISO sign (before KappaSignForLaw)
+  const Real sgn = KappaSignForLaw(model_.kind, c.vx_mps);  // models.h: the law's slip convention
+  SlipInput s;
+  s.Fz_N = c.Fz_N;
+  s.kappa = sgn * kappa_iso;
+  s.alpha_rad = fade * c.alpha_kin_rad + w * alpha_t;
+  s.gamma_rad = c.gamma_rad;
+  s.phit_1pm = fade * c.phit_kin_1pm;
+  s.vx_mps = c.vx_mps;
+  s.omega_radps = c.omega_radps;
+  s.omega_given = true;
+  s.p_pa = c.p_pa;
+  s.mu_road = c.mu_road;
+  s.kappa_t = sgn * kappa_t;
+  s.alpha_t_rad = alpha_t;
+  s.pen_rate_mps = c.pen_rate_mps;
+
+  // The law, once, constructed in place: the 200-byte ForceOutput is the law's return slot
+  // (guaranteed elision through both returns), not a temporary copied into out.contact.
+  ::new (static_cast<void*>(&out.contact)) ForceOutput(Evaluate(model_, s));
+  const ForceOutput& f = out.contact;
+  out.Re_m = c.Re_m;
+  out.vsx_mps = c.vsx_mps;
+  out.vsy_mps = c.vsy_mps;
+  out.kappa = kappa_iso;
+  out.alpha_rad = s.alpha_rad;
+  out.phit_1pm = s.phit_1pm;
+  out.kappa_t = kappa_t;
+  out.alpha_t_rad = s.alpha_t_rad;
+  out.low_speed_weight = w;
+  out.k_low_Nspm = kx;
+  out.health.Merge(f.health);
+  if (w > 0) out.health.Raise(Health::kLowSpeed);
+  if (ds.limited) out.health.Raise(Health::kSaturated);
+
+  out.dFx_domega_Nsprad = 0;
+  if (k != nullptr) {
+    if (cfg.linearise_spin) {
+      // dF_x/domega (only when asked: Corner) by a forward difference of the law along the
+      // slips' dependence on omega: a second law call. d(kappa)/d(omega) through the kinematic
+      // slip (Re/den), the deflection (phi Re/sigma) and the low-speed damping (w k Re/K).
+      const Real dkdef_domega = lag_x ? ds.phi_x_s * c.Re_m / rp.sigma_x_m : fade * c.Re_m / c.den_mps;
+      const Real ddk_domega = w > 0 && Kx_N > 0 ? w * kx * c.Re_m / Kx_N : Real(0);
+      const Real dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);
+      const Real dkappa_domega = sgn * (fade * c.Re_m / c.den_mps + w * (dkdef_domega + ddk_domega));
+      const Real gain = std::max(std::abs(dkappa_domega), std::abs(dkappa_t_domega));
+      if (gain > 0) {
+        const Real h_radps = kFdSlip / gain;
+        SlipInput s2 = s;
+        s2.kappa += dkappa_domega * h_radps;
+        s2.kappa_t += dkappa_t_domega * h_radps;
+        const Real slope = (Evaluate(model_, s2).Fx_N - f.Fx_N) / h_radps;
+        // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local
+        // slope is ~0 and a spin integrator linearised with it would jump across the peak
+        // (limit cycle at low speed); the secant keeps each linearised step short of the
+        // equilibrium.
+        const Real secant = std::abs(f.Fx_N) * std::abs(dkappa_domega) /
+                            std::max(std::abs(kappa_iso), kSecantSlipFloor);
+        out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
+      }
+    }
+    out.centre = WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
+                                Vec3(f.Mx_Nm, f.My_Nm, f.Mz_Nm));
+  } else {
+    out.centre = Wrench{};
+    out.Rl_m = f.extras.Rl_m;
+  }
+  if (!Committable(out, ds.next)) {
     HeldOutput(state_, Health{Health::kUnstable}, out);
     return;
   }
-  state_.defl = e.next;
+  state_.defl = ds.next;
   state_.in_contact = 1;
   Hold(out, state_.held);
   state_.tick += 1;
