@@ -833,19 +833,29 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
   Real pres = z.p_pa > 0 ? z.p_pa : p.INFLPRES;
   if (c.limits) {
     c.low_speed = opt.low_speed_model && std::abs(vx) <= p.VXLOW;
-    if (c.low_speed) c.smooth = 1 - Real(0.5) * (1 + std::cos(kPi * (vx / p.VXLOW)));
+    if (c.low_speed) c.smooth = 1 - Real(0.5) * (1 + rm::Cos(kPi * (vx / p.VXLOW)));
     alpha = std::clamp(alpha, p.ALPMIN, p.ALPMAX);
     gamma = std::clamp(gamma, p.CAMMIN, p.CAMMAX);
     if (Fz > p.FZMAX) Fz = p.FZMAX;
     pres = std::clamp(pres, p.PRESMIN, p.PRESMAX);
     kappa = std::clamp(kappa, p.KPUMIN, p.KPUMAX);
   }
-  const Real tan_alpha = std::tan(alpha);
+  // As Evaluate (same operations, so the same bits as its zero-slip extras).
+  Real sin_alpha = 0, cos_alpha = 1;
+  rm::SinCos(alpha, sin_alpha, cos_alpha);
+  const Real tan_alpha = sin_alpha / cos_alpha;
   c.Fz = Fz;
   c.kappa = kappa;
   c.alpha = alpha;
   c.gamma = gamma;
-  c.dpi = (pres - p.NOMPRES) / p.NOMPRES;
+  PressureFactors pf_call;
+  if (pres < p.INFLPRES || pres > p.INFLPRES) {
+    pf_call = PressureFactorsAt(p, pres);
+    c.pf = &pf_call;
+  } else {
+    c.pf = &p.at_inflpres;
+  }
+  c.dpi = c.pf->dpi;
 
   const bool omega_given = !IsZero(z.omega_radps);
   Real R_omega = 0, omega = 0;
@@ -861,11 +871,11 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
     const Real vc = std::abs(vx) < p.VXLOW ? p.VXLOW * Sgn1(vx) : V;
     const Real phit = c.limits && vx < 0 ? -Real(0) : Real(0);  // Evaluate: phit = -phit for vx < 0
     const Real psi_dot = -phit * vc;
-    c.phi = (1 / vc) * (psi_dot - (1 - c.eps_gamma) * omega_phi * std::sin(gamma));
+    c.phi = (1 / vc) * (psi_dot - (1 - c.eps_gamma) * omega_phi * rm::Sin(gamma));
   }
   c.alpha_s = c.star ? tan_alpha * Sgn0(vx) : alpha;
   c.tan_alpha = tan_alpha;
-  c.gamma_s = c.star ? std::sin(gamma) : gamma;
+  c.gamma_s = c.star ? rm::Sin(gamma) : gamma;
   c.lmux = p.LMUX * z.mu_road;
   c.lmuy = p.LMUY * z.mu_road;
   const Real gs = c.gamma_s;
@@ -875,27 +885,28 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
     const Real Bxp = p.PDXP1 * (1 + p.PDXP2 * c.dfz) * CosAtan(p.PDXP3 * kappa);
     zeta1 = CosAtan(Bxp * R0 * c.phi);
   }
-  const Real Cx = p.PCX1 * p.LCX;
-  Real mux = (p.PDX1 + p.PDX2 * c.dfz) * (1 + p.PPX3 * c.dpi + p.PPX4 * c.dpi * c.dpi) *
+  const Real Cx = p.Cx;
+  Real mux = (p.PDX1 + p.PDX2 * c.dfz) * c.pf->mux *
              (1 - p.PDX3 * gamma * gamma) * c.lmux;
   if (!(Fz > 0)) mux = 0;
   const Real Dx = mux * Fz * zeta1;
-  const Real Kxk = Fz * (p.PKX1 + p.PKX2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : std::exp(p.PKX3 * c.dfz)) *
-                   (1 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi) * p.LKX;
+  const Real Kxk = Fz * (p.Kx1 + p.Kx2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
+                   c.pf->Kxk;
   const Real Bx = Kxk / (Cx * Dx + kEps * Sgn1(Dx));
-  const Fy0Out fy = PureLateral(p, c, gs, c.turn, std::numeric_limits<Real>::quiet_NaN());
+  const LateralCommon lat = LateralWithoutCamber(p, c);
+  const Fy0Out fy = PureLateral(p, c, lat, gs, std::numeric_limits<Real>::quiet_NaN());
 
   r.Kxk_N = Kxk;
   r.Kya_Nprad = fy.Kya;
   if (c.v52) {
-    r.sigma_x_m = (p.PTX1 + p.PTX2 * c.dfz) * std::exp(-p.PTX3 * c.dfz) * p.LSGKP * R0 * Fz / Fz0;
-    r.sigma_y_m = p.PTY1 * std::sin(2 * std::atan(SafeDiv(Fz, p.PTY2 * Fz0p, kTiny))) *
+    r.sigma_x_m = (p.PTX1 + p.PTX2 * c.dfz) * rm::Exp(-p.PTX3 * c.dfz) * p.LSGKP * R0 * Fz / Fz0;
+    r.sigma_y_m = p.PTY1 * rm::Sin(2 * rm::Atan(SafeDiv(Fz, p.PTY2 * Fz0p, kTiny))) *
                   (1 - p.PKY3 * std::abs(gamma)) * R0 * p.LFZO * p.LSGAL;
   } else {
     const Real Cx_Npm = p.LONGITUDINAL_STIFFNESS * (1 + p.PCFX1 * c.dfz + p.PCFX2 * c.dfz * c.dfz) *
-                        (1 + p.PCFX3 * c.dpi);
+                        c.pf->Cx;
     const Real Cy_Npm = p.LATERAL_STIFFNESS * (1 + p.PCFY1 * c.dfz + p.PCFY2 * c.dfz * c.dfz) *
-                        (1 + p.PCFY3 * c.dpi);
+                        c.pf->Cy;
     r.sigma_x_m = std::abs(SafeDiv(Kxk, Cx_Npm, kTiny));
     r.sigma_y_m = std::abs(SafeDiv(fy.Kya, Cy_Npm, kTiny));
   }
