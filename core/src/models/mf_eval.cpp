@@ -143,8 +143,9 @@ struct LateralCommon {
   Real SHyp = 0;       // turn slip: the spin part of SHy (zeta4 = 1 + SHyp - SVyg/Kya')
 };
 
-// 4.E19-4.E30 without gamma*, with MFeval's turn slip (4.77-4.89).
-LateralCommon LateralWithoutCamber(const Params& p, const Point& c) noexcept {
+// 4.E19-4.E30 without gamma*, with MFeval's turn slip (4.77-4.89). Always inlined: it has two
+// callers (Evaluate, ZeroSlipProperties), and a call costs Evaluate ~25 instructions.
+RTIRE_RMATH_INLINE LateralCommon LateralWithoutCamber(const Params& p, const Point& c) noexcept {
   LateralCommon l;
   const Real Fz0p = p.Fz0_prime_N;
   Real zeta3 = 1;
@@ -246,8 +247,10 @@ Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zet
 }
 
 // MFeval's Re fixed point (or the given omega). Returns Re; sets R_omega and omega.
-Real EffectiveRadius(const Params& p, Real uFz, Real ukappa, Real uvx, Real dpi, bool omega_given,
-                     Real omega_in, Real& R_omega, Real& omega) noexcept {
+// Always inlined, as LateralWithoutCamber (two callers).
+RTIRE_RMATH_INLINE Real EffectiveRadius(const Params& p, Real uFz, Real ukappa, Real uvx, Real dpi,
+                                        bool omega_given, Real omega_in, Real& R_omega,
+                                        Real& omega) noexcept {
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
   const Real Cz = p.VERTICAL_STIFFNESS * (1 + p.PFZ1 * dpi);
   const Real load_term = (Fz0 / Cz) * (p.DREFF * rm::Atan(p.BREFF * (uFz / Fz0)) + p.FREFF * (uFz / Fz0));
@@ -840,10 +843,9 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
     pres = std::clamp(pres, p.PRESMIN, p.PRESMAX);
     kappa = std::clamp(kappa, p.KPUMIN, p.KPUMAX);
   }
-  // As Evaluate (same operations, so the same bits as its zero-slip extras).
-  Real sin_alpha = 0, cos_alpha = 1;
-  rm::SinCos(alpha, sin_alpha, cos_alpha);
-  const Real tan_alpha = sin_alpha / cos_alpha;
+  // As Evaluate (same operations, so the same bits as its zero-slip extras; rm::Tan is
+  // bit-identical to the sin/cos quotient of rm::SinCos that Evaluate forms).
+  const Real tan_alpha = rm::Tan(alpha);
   c.Fz = Fz;
   c.kappa = kappa;
   c.alpha = alpha;
