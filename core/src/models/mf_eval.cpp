@@ -451,6 +451,63 @@ PressureFactors PressureFactorsAt(const Params& p, Real p_pa) noexcept {
   return f;
 }
 
+// ---- Shared by Evaluate and ZeroSlipProperties (the same operations, so the same bits) ----
+
+// The pressure factors of the call: those of INFLPRES (computed at load) unless `pres` differs,
+// then computed into `storage`.
+RTIRE_RMATH_INLINE void SelectPressureFactors(const Params& p, Real pres, PressureFactors& storage,
+                                              Point& c) noexcept {
+  if (pres < p.INFLPRES || pres > p.INFLPRES) {
+    storage = PressureFactorsAt(p, pres);
+    c.pf = &storage;
+  } else {
+    c.pf = &p.at_inflpres;
+  }
+  c.dpi = c.pf->dpi;
+}
+
+// Turn-slip spin phi (4.E76-4.E77) and the camber reduction eps_gamma, for c.turn.
+RTIRE_RMATH_INLINE void TurnSlipSpin(const Params& p, Real vx, Real tan_alpha, Real phit,
+                                     Real omega_phi, Real gamma, Point& c) noexcept {
+  const Real vsy_t = -tan_alpha * std::abs(vx);
+  const Real V = std::sqrt(vx * vx + vsy_t * vsy_t);
+  c.eps_gamma = p.PECP1 * (1 + p.PECP2 * c.dfz);
+  const Real vc = std::abs(vx) < p.VXLOW ? p.VXLOW * Sgn1(vx) : V;  // singularity protection
+  const Real psi_dot = -phit * vc;
+  c.phi = (1 / vc) * (psi_dot - (1 - c.eps_gamma) * omega_phi * rm::Sin(gamma));
+}
+
+// alpha*, gamma* (the use mode's definition) and the friction scales with the road's.
+RTIRE_RMATH_INLINE void SlipScales(const Params& p, Real vx, Real alpha, Real tan_alpha, Real gamma,
+                                   Real mu_road, Point& c) noexcept {
+  c.alpha_s = c.star ? tan_alpha * Sgn0(vx) : alpha;
+  c.tan_alpha = tan_alpha;
+  c.gamma_s = c.star ? rm::Sin(gamma) : gamma;
+  c.lmux = p.LMUX * mu_road;
+  c.lmuy = p.LMUY * mu_road;
+}
+
+// Pure longitudinal peak, stiffness and B (4.E9-4.E18 up to B_x).
+struct LongitudinalPeak {
+  Real zeta1 = 1, mux = 0, Dx = 0, Kxk = 0, Bx = 0;
+};
+
+RTIRE_RMATH_INLINE LongitudinalPeak PureLongitudinalPeak(const Params& p, const Point& c, Real kappa,
+                                                         Real gamma, Real Fz, Real R0) noexcept {
+  LongitudinalPeak l;
+  if (c.turn) {
+    const Real Bxp = p.PDXP1 * (1 + p.PDXP2 * c.dfz) * CosAtan(p.PDXP3 * kappa);
+    l.zeta1 = CosAtan(Bxp * R0 * c.phi);
+  }
+  l.mux = (p.PDX1 + p.PDX2 * c.dfz) * c.pf->mux * (1 - p.PDX3 * gamma * gamma) * c.lmux;
+  if (!(Fz > 0)) l.mux = 0;
+  l.Dx = l.mux * Fz * l.zeta1;
+  l.Kxk = Fz * (p.Kx1 + p.Kx2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
+          c.pf->Kxk;
+  l.Bx = l.Kxk / (p.Cx * l.Dx + kEps * Sgn1(l.Dx));
+  return l;
+}
+
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) noexcept {
@@ -517,13 +574,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
   c.gamma = gamma;
   // The pressure factors: those of INFLPRES (computed at load) unless the call's pressure differs.
   PressureFactors pf_call;
-  if (pres < p.INFLPRES || pres > p.INFLPRES) {
-    pf_call = PressureFactorsAt(p, pres);
-    c.pf = &pf_call;
-  } else {
-    c.pf = &p.at_inflpres;
-  }
-  c.dpi = c.pf->dpi;
+  SelectPressureFactors(p, pres, pf_call, c);
 
   // ---- Spin and effective rolling radius (MFeval calculateRe, used for phi and the extras) ----
   const bool omega_given = in.omega_given && !IsZero(in.omega_radps);
@@ -533,41 +584,19 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) 
 
   const Real Fz0p = p.Fz0_prime_N;
   c.dfz = (Fz - Fz0p) / Fz0p;
-  if (c.turn) {
-    const Real vsy_t = -tan_alpha * std::abs(vx);
-    const Real V = std::sqrt(vx * vx + vsy_t * vsy_t);
-    c.eps_gamma = p.PECP1 * (1 + p.PECP2 * c.dfz);
-    const Real vc = std::abs(vx) < p.VXLOW ? p.VXLOW * Sgn1(vx) : V;  // singularity protection
-    const Real psi_dot = -phit * vc;
-    c.phi = (1 / vc) * (psi_dot - (1 - c.eps_gamma) * omega_phi * rm::Sin(gamma));
-  }
+  if (c.turn) TurnSlipSpin(p, vx, tan_alpha, phit, omega_phi, gamma, c);
   c.phit = phit;
 
   // ---- Basic quantities (calculateBasic) ----
   const Real vsy = tan_alpha * std::abs(vx);
   const Real Vc = std::sqrt(vx * vx + vsy * vsy);
   const Real cos_alpha_p = vx / (Vc + kEps * Sgn1(Vc));  // cos(acos(Vcx/Vc')) (4.E6)
-  c.alpha_s = c.star ? tan_alpha * Sgn0(vx) : alpha;
-  c.tan_alpha = tan_alpha;
-  c.gamma_s = c.star ? rm::Sin(gamma) : gamma;
-  c.lmux = p.LMUX * in.mu_road;
-  c.lmuy = p.LMUY * in.mu_road;
+  SlipScales(p, vx, alpha, tan_alpha, gamma, in.mu_road, c);
   const Real gs = c.gamma_s;
 
   // ---- Pure longitudinal (4.E9-4.E18) ----
-  Real zeta1 = 1;
-  if (c.turn) {
-    const Real Bxp = p.PDXP1 * (1 + p.PDXP2 * c.dfz) * CosAtan(p.PDXP3 * kappa);
-    zeta1 = CosAtan(Bxp * R0 * c.phi);
-  }
-  const Real Cx = p.Cx;
-  Real mux = (p.PDX1 + p.PDX2 * c.dfz) * c.pf->mux *
-             (1 - p.PDX3 * gamma * gamma) * c.lmux;
-  if (!(Fz > 0)) mux = 0;
-  const Real Dx = mux * Fz * zeta1;
-  const Real Kxk = Fz * (p.Kx1 + p.Kx2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
-                   c.pf->Kxk;
-  const Real Bx = Kxk / (Cx * Dx + kEps * Sgn1(Dx));
+  const LongitudinalPeak lp = PureLongitudinalPeak(p, c, kappa, gamma, Fz, R0);
+  const Real zeta1 = lp.zeta1, Cx = p.Cx, mux = lp.mux, Dx = lp.Dx, Kxk = lp.Kxk, Bx = lp.Bx;
   Real SHx = p.SHx1 + p.SHx2 * c.dfz;
   Real SVx = Fz * (p.SVx1 + p.SVx2 * c.dfz) * c.lmux * zeta1;
   if (c.low_speed) {
@@ -851,13 +880,7 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
   c.alpha = alpha;
   c.gamma = gamma;
   PressureFactors pf_call;
-  if (pres < p.INFLPRES || pres > p.INFLPRES) {
-    pf_call = PressureFactorsAt(p, pres);
-    c.pf = &pf_call;
-  } else {
-    c.pf = &p.at_inflpres;
-  }
-  c.dpi = c.pf->dpi;
+  SelectPressureFactors(p, pres, pf_call, c);
 
   const bool omega_given = !IsZero(z.omega_radps);
   Real R_omega = 0, omega = 0;
@@ -867,34 +890,14 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
   const Real Fz0p = p.Fz0_prime_N;
   c.dfz = (Fz - Fz0p) / Fz0p;
   if (c.turn) {
-    const Real vsy_t = -tan_alpha * std::abs(vx);
-    const Real V = std::sqrt(vx * vx + vsy_t * vsy_t);
-    c.eps_gamma = p.PECP1 * (1 + p.PECP2 * c.dfz);
-    const Real vc = std::abs(vx) < p.VXLOW ? p.VXLOW * Sgn1(vx) : V;
     const Real phit = c.limits && vx < 0 ? -Real(0) : Real(0);  // Evaluate: phit = -phit for vx < 0
-    const Real psi_dot = -phit * vc;
-    c.phi = (1 / vc) * (psi_dot - (1 - c.eps_gamma) * omega_phi * rm::Sin(gamma));
+    TurnSlipSpin(p, vx, tan_alpha, phit, omega_phi, gamma, c);
   }
-  c.alpha_s = c.star ? tan_alpha * Sgn0(vx) : alpha;
-  c.tan_alpha = tan_alpha;
-  c.gamma_s = c.star ? rm::Sin(gamma) : gamma;
-  c.lmux = p.LMUX * z.mu_road;
-  c.lmuy = p.LMUY * z.mu_road;
+  SlipScales(p, vx, alpha, tan_alpha, gamma, z.mu_road, c);
   const Real gs = c.gamma_s;
 
-  Real zeta1 = 1;
-  if (c.turn) {
-    const Real Bxp = p.PDXP1 * (1 + p.PDXP2 * c.dfz) * CosAtan(p.PDXP3 * kappa);
-    zeta1 = CosAtan(Bxp * R0 * c.phi);
-  }
-  const Real Cx = p.Cx;
-  Real mux = (p.PDX1 + p.PDX2 * c.dfz) * c.pf->mux *
-             (1 - p.PDX3 * gamma * gamma) * c.lmux;
-  if (!(Fz > 0)) mux = 0;
-  const Real Dx = mux * Fz * zeta1;
-  const Real Kxk = Fz * (p.Kx1 + p.Kx2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
-                   c.pf->Kxk;
-  const Real Bx = Kxk / (Cx * Dx + kEps * Sgn1(Dx));
+  const LongitudinalPeak lp = PureLongitudinalPeak(p, c, kappa, gamma, Fz, R0);
+  const Real Kxk = lp.Kxk, Bx = lp.Bx;
   const LateralCommon lat = LateralWithoutCamber(p, c);
   const Fy0Out fy = PureLateral(p, c, lat, gs, std::numeric_limits<Real>::quiet_NaN());
 
