@@ -86,10 +86,10 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
   return s;
 }
 
-ForceOutput Evaluate(const Model& m, const SlipInput& in) noexcept {
+ForceOutput Evaluate(const Model& m, const SlipInput& in, Outputs outputs) noexcept {
   switch (m.kind) {
-    case ModelKind::kHarty: return harty::Evaluate(m.harty, in);
-    case ModelKind::kMagicFormula: return mf::Evaluate(m.mf, in);
+    case ModelKind::kHarty: return harty::Evaluate(m.harty, in, outputs);
+    case ModelKind::kMagicFormula: return mf::Evaluate(m.mf, in, m.mf.options, outputs);
     case ModelKind::kLinear: return linear::Evaluate(m.linear, in);
     case ModelKind::kHsri: return hsri::Evaluate(m.hsri, in);
     case ModelKind::kFiala: return fiala::Evaluate(m.fiala, in);

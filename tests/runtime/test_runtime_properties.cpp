@@ -1,6 +1,7 @@
 // ZeroSlipProperties (models.h): the runtime's R_e, relaxation lengths, slip stiffnesses and
 // saturation slips without a law call must equal, bit for bit, what the law reports in its
 // extras at zero slip (what the runtime used to get from a full zero-slip evaluation).
+#include <cstdint>
 #include <cstring>
 #include <dirent.h>
 #include <string>
@@ -113,6 +114,60 @@ TEST(ZeroSlipProperties, EqualTheZeroSlipExtrasOfTheReferenceMagicFormulaFiles) 
     }
   }
   EXPECT_GE(loaded, 5);
+}
+
+// A deterministic input over the wide envelope (splitmix64 -> [lo, hi)).
+struct Stream {
+  std::uint64_t s;
+  Real Uniform(Real lo, Real hi) {
+    std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    return lo + (hi - lo) * static_cast<Real>(static_cast<double>(z >> 11) * 0x1p-53);
+  }
+};
+
+TEST(Outputs, WrenchOnlyGivesTheSameWrenchHealthAndRadiiAsAll) {
+  // GIVEN every shipped tyre and wide random inputs (airborne, deep slip, camber clip, reverse)
+  const std::vector<std::string> files = TirFiles(std::string(RTIRE_SOURCE_DIR) + "/data/tyres");
+  ASSERT_GE(files.size(), 8u);
+  for (const std::string& f : files) {
+    const auto t = LoadTyreFile(f);
+    ASSERT_EQ(t->status, Status::kOk) << f;
+    const Model& m = t->model;
+    const Real Fz_ref = Geometry(m).Kz_Npm * Real(0.02);
+    Stream rng{0x5eed};
+    for (int i = 0; i < 2000; ++i) {
+      SlipInput s;
+      s.Fz_N = i % 10 == 0 ? Real(0) : rng.Uniform(0, 3 * Fz_ref);
+      s.kappa = rng.Uniform(Real(-1.5), Real(1.5));
+      s.alpha_rad = rng.Uniform(Real(-0.6), Real(0.6));
+      s.gamma_rad = rng.Uniform(Real(-1.2), Real(1.2));
+      s.phit_1pm = rng.Uniform(Real(-0.2), Real(0.2));
+      s.vx_mps = rng.Uniform(Real(-40), Real(40));
+      s.mu_road = rng.Uniform(Real(0.2), Real(1.2));
+      s = MakeSteadyState(s);
+      // WHEN evaluated with every output and with the wrench only
+      const ForceOutput all = Evaluate(m, s, Outputs::kAll);
+      const ForceOutput wrench = Evaluate(m, s, Outputs::kWrench);
+      // THEN the wrench, health and radii are the same bits
+      const std::string at = f + " input " + std::to_string(i);
+      for (const auto field : {&ForceOutput::Fx_N, &ForceOutput::Fy_N, &ForceOutput::Fz_N,
+                               &ForceOutput::Mx_Nm, &ForceOutput::My_Nm, &ForceOutput::Mz_Nm})
+        ASSERT_TRUE(SameBits(all.*field, wrench.*field)) << at;
+      ASSERT_EQ(all.health.bits, wrench.health.bits) << at;
+      ASSERT_TRUE(SameBits(all.extras.Re_m, wrench.extras.Re_m)) << at;
+      ASSERT_TRUE(SameBits(all.extras.Rl_m, wrench.extras.Rl_m)) << at;
+      // AND Harty skips the rest (the point of the option)
+      if (m.kind == ModelKind::kHarty) {
+        ASSERT_EQ(wrench.extras.sigma_x_m, 0) << at;
+        ASSERT_EQ(wrench.extras.Kya_Nprad, 0) << at;
+        ASSERT_EQ(wrench.extras.contact_length_m, 0) << at;
+        ASSERT_EQ(wrench.extras.mu_x, 0) << at;
+      }
+    }
+  }
 }
 
 TEST(ZeroSlipProperties, NoneModelGivesZeros) {

@@ -107,6 +107,15 @@ struct ForceOutput {
   Health health{};
 };
 
+/// What a law call computes beside the wrench, F_z and health. The extras cost a law 10-25 % of
+/// its call; a real-time step that does not read them skips them (TireConfig::law_extras).
+enum class Outputs : std::uint8_t {
+  kAll = 0,     ///< wrench, health and every ModelExtras field (the default)
+  /// Wrench, health, ModelExtras::Re_m and Rl_m. Harty and the Magic Formula leave the other
+  /// extras 0; the simple laws (linear, HSRI, Fiala, foundation, brush) compute them anyway.
+  kWrench = 1,
+};
+
 /// Bounds beyond which an input is "absurd": clamped and flagged before any law sees it.
 struct InputLimits {
   Real Fz_max_N = Real(1e6);

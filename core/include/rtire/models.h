@@ -69,8 +69,9 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err,
 /// Detects the law from [MODEL] keys (FUNCTION_NAME, PROPERTY_FILE_FORMAT, FITTYP).
 ModelKind DetectModel(const tir::Document& doc) noexcept;
 
-/// Steady-state force law of any model, after SanitizeSlipInput.
-ForceOutput Evaluate(const Model& m, const SlipInput& in) noexcept;
+/// Steady-state force law of any model, after SanitizeSlipInput. `outputs` selects whether the
+/// extras are computed (model.h Outputs).
+ForceOutput Evaluate(const Model& m, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept;
 
 /// The law's runtime properties at zero slip (R_e, relaxation lengths, slip stiffnesses,
 /// saturation slips) without evaluating forces: equal, bit for bit, to

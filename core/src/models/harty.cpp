@@ -222,7 +222,7 @@ Real ContactLength(const Params& p, const Params::Derived& k, Real defl) noexcep
 }
 
 // The law on a sanitised input; `out` holds the sanitiser's health bits.
-void EvaluateSane(const Params& p, const SlipInput& in, ForceOutput& out) noexcept {
+void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOutput& out) noexcept {
   const Params::Derived& k = p.derived;
   const Real d = in.vx_mps >= 0 ? Real(1) : Real(-1);  // Q21: exactly 0 (and -0) is forward
 
@@ -327,9 +327,10 @@ void EvaluateSane(const Params& p, const SlipInput& in, ForceOutput& out) noexce
 
   // Extras.
   ModelExtras& x = out.extras;
-  x.rho_m = defl;
   x.Rl_m = p.R0_m - defl;
   x.Re_m = x.Rl_m;  // Harty 2013 (ACTCLC) forms kappa with the loaded radius
+  if (outputs == Outputs::kWrench) return;
+  x.rho_m = defl;
   x.contact_length_m = L;
   x.contact_width_m = p.width_m;
   x.trail_m = std::abs(FYs) > 0 ? TZt / FYs : Real(0);
@@ -346,16 +347,16 @@ void EvaluateSane(const Params& p, const SlipInput& in, ForceOutput& out) noexce
 
 }  // namespace
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
   ForceOutput out;
   if (!p.derived.ready) {  // hand-built parameters: prepare a copy (correct, slower)
     Params q = p;
     Prepare(q);
-    EvaluateSane(q, SanitizeSlipInput(raw, kLimits, out.health), out);
+    EvaluateSane(q, SanitizeSlipInput(raw, kLimits, out.health), outputs, out);
   } else if (SlipInputWithin(raw, kLimits)) {
-    EvaluateSane(p, raw, out);  // the common case: no copy of the input
+    EvaluateSane(p, raw, outputs, out);  // the common case: no copy of the input
   } else {
-    EvaluateSane(p, SanitizeSlipInput(raw, kLimits, out.health), out);
+    EvaluateSane(p, SanitizeSlipInput(raw, kLimits, out.health), outputs, out);
   }
   return out;
 }

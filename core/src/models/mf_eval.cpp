@@ -510,7 +510,8 @@ RTIRE_RMATH_INLINE LongitudinalPeak PureLongitudinalPeak(const Params& p, const 
 
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt) noexcept {
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, Outputs outputs) noexcept {
+  (void)outputs;  // every extra is computed for now
   ForceOutput out;
   Health& health = out.health;
   const SlipInput in = SanitizeSlipInput(raw, kLimits, health);

@@ -96,7 +96,8 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept;
 /// in.kappa/alpha (kinematic) and in.kappa_t/alpha_t (lagged) as the original does: friction and
 /// lateral force/trail use the lagged slips, F_x and the deep-slip blend the kinematic kappa.
 /// Running direction d = +1 if vx >= 0 (incl. -0), else -1, applied to F_x and M_y.
-ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
+/// Outputs::kWrench leaves the extras other than Re_m and Rl_m at 0.
+ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept;
 
 /// The original's relaxation derivatives (spec §3 D), ISO signs: d(kappa_t)/dt, d(alpha_t)/dt.
 /// Zero when sigma < 1e-4 m. Used to check the reference; the runtime uses deflection states.

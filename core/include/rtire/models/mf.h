@@ -255,7 +255,8 @@ void Finalize(Params& p) noexcept;
 /// as MFeval does, from Vx(1+kappa)/Re). The slips used are the transient ones, in.kappa_t and
 /// in.alpha_t_rad (equal to kappa/alpha_rad after MakeSteadyState); in.mu_road scales LMUX/LMUY.
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
-ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt) noexcept;
+ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt,
+                     Outputs outputs = Outputs::kAll) noexcept;
 
 /// The runtime's zero-slip properties (R_e, K_xk, K_ya, sigma_x, sigma_y, saturation slips) as
 /// Evaluate(p, zero-slip input, opt) reports them in its extras, without the forces. The point is
