@@ -10,7 +10,8 @@
 // requests are no-ops and the driver just runs.
 //
 // Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct]
-//        [--list-modes]
+//        [--outputs all|wrench] [--list-modes]
+// --outputs: what the law modes ask for (model.h Outputs; default all: wrench and extras).
 // mf-direct: mf::Evaluate on each shipped MF tyre and, for each MF 6.1 one, its MF 6.2 variant
 // (Mf62BenchVariant, named <tyre>_as62): the loaded-radius Newton solve included.
 // Tyre-step modes: one Tire (default TireConfig, dt 1 ms) per tyre, reset at each regime, stepping
@@ -36,12 +37,14 @@ namespace {
 
 enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect };
 
+Outputs g_outputs = Outputs::kAll;  // --outputs, read by CallLaw
+
 // noinline: callgrind toggles on these functions' callees only via the patterns in the script;
 // keeping the call sites out of line keeps the driver's loop out of the counted region.
 [[gnu::noinline]] ForceOutput CallLaw(Mode mode, const Model& m, const SlipInput& in) {
-  if (mode == Mode::kHartyDirect) return harty::Evaluate(m.harty, in);
-  if (mode == Mode::kMfDirect) return mf::Evaluate(m.mf, in, m.mf.options);
-  return Evaluate(m, in);
+  if (mode == Mode::kHartyDirect) return harty::Evaluate(m.harty, in, g_outputs);
+  if (mode == Mode::kMfDirect) return mf::Evaluate(m.mf, in, m.mf.options, g_outputs);
+  return Evaluate(m, in, g_outputs);
 }
 
 void Dump(const std::string& label) { CALLGRIND_DUMP_STATS_AT(label.c_str()); }
@@ -129,11 +132,21 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "unknown mode %s\n", m);
         return 2;
       }
+    } else if (std::strcmp(argv[i], "--outputs") == 0 && i + 1 < argc) {
+      const char* o = argv[++i];
+      if (std::strcmp(o, "all") == 0) {
+        g_outputs = rtire::Outputs::kAll;
+      } else if (std::strcmp(o, "wrench") == 0) {
+        g_outputs = rtire::Outputs::kWrench;
+      } else {
+        std::fprintf(stderr, "unknown outputs %s (all|wrench)\n", o);
+        return 2;
+      }
     } else if (std::strcmp(argv[i], "--list-modes") == 0) {
       std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\n");
       return 0;
     } else {
-      std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode M] [--list-modes]\n");
+      std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode M] [--outputs all|wrench] [--list-modes]\n");
       return 2;
     }
   }

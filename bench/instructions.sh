@@ -33,7 +33,7 @@ runs=(
 )
 # The Magic Formula called directly (MF 6.1 file and its MF 6.2 variant with the loaded radius).
 if "$driver" --list-modes 2>/dev/null | grep -q '^mf-direct$'; then
-  runs+=("mf_direct|mf-direct|rtire::mf::Evaluate(rtire::mf::Params const&, rtire::SlipInput const&, rtire::mf::Options const&)")
+  runs+=("mf_direct|mf-direct|rtire::mf::Evaluate(rtire::mf::Params const&, rtire::SlipInput const&, rtire::mf::Options const&, rtire::Outputs)")
 fi
 # The tyre step (wheel level: kinematics + vertical + transient + law; slip level: from slips).
 # The out-parameter overloads are the ones that do the work (the others forward to them).
