@@ -441,7 +441,8 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
 
   // The law, once, constructed in place: the 200-byte ForceOutput is the law's return slot
   // (guaranteed elision through both returns), not a temporary copied into out.contact.
-  ::new (static_cast<void*>(&out.contact)) ForceOutput(Evaluate(model_, s));
+  const Outputs wanted = cfg.law_extras ? Outputs::kAll : Outputs::kWrench;
+  ::new (static_cast<void*>(&out.contact)) ForceOutput(Evaluate(model_, s, wanted));
   const ForceOutput& f = out.contact;
   out.Re_m = c.Re_m;
   out.vsx_mps = c.vsx_mps;
@@ -473,7 +474,7 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
         SlipInput s2 = s;
         s2.kappa += dkappa_domega * h_radps;
         s2.kappa_t += dkappa_t_domega * h_radps;
-        const Real slope = (Evaluate(model_, s2).Fx_N - f.Fx_N) / h_radps;
+        const Real slope = (Evaluate(model_, s2, Outputs::kWrench).Fx_N - f.Fx_N) / h_radps;
         // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local
         // slope is ~0 and a spin integrator linearised with it would jump across the peak
         // (limit cycle at low speed); the secant keeps each linearised step short of the

@@ -23,7 +23,9 @@ TEST(MfRuntime, SettlesAndRunsBackwardsWithTheRunningDirectionSlip) {
   for (const double kappa : {-0.1, 0.05}) {
     for (const double alpha : {-0.05, 0.03}) {
       // GIVEN the same slips forward and backward (ISO kappa flips with V_sx)
-      Tire fwd = MakeTire(m), rev = MakeTire(m);
+      TireConfig cfg;
+      cfg.law_extras = true;  // the relaxation lengths are read from the extras below
+      Tire fwd = MakeTire(m, cfg), rev = MakeTire(m, cfg);
       const WheelInput in_f = RollingInput(m, {15, kappa, alpha, 0.0, 4000});
       const WheelInput in_r = RollingInput(m, {-15, -kappa, alpha, 0.0, 4000});
       StepOutput f, r;

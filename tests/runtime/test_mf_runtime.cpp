@@ -21,7 +21,9 @@ TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {
                                                 std::tuple{-0.1, -0.06, 0.03, 15.0},
                                                 std::tuple{0.02, 0.1, -0.02, -10.0}}) {
     // GIVEN constant slips at 4 kN
-    Tire t = MakeTire(m);
+    TireConfig cfg;
+    cfg.law_extras = true;  // sigma is read from the step's extras below
+    Tire t = MakeTire(m, cfg);
     SlipLevelInput s;
     s.Fz_N = 4000;
     s.kappa = kappa;

@@ -427,5 +427,95 @@ TEST(SpinLinearisation, OnlyWhenAskedAndTheForcesDoNotDependOnIt) {
   EXPECT_NEAR(oa.dFx_domega_Nsprad, std::max(slope, secant), 1e-4 * std::max(slope, secant));
 }
 
+// ---- the law's extras only when asked (TireConfig::law_extras) --------------------------------
+
+// Every StepOutput field except contact.extras, bit for bit.
+bool SameStepBesidesExtras(const StepOutput& a, const StepOutput& b) {
+  const ForceOutput &x = a.contact, &y = b.contact;
+  bool eq = BitEqual(x.Fx_N, y.Fx_N) && BitEqual(x.Fy_N, y.Fy_N) && BitEqual(x.Fz_N, y.Fz_N) &&
+            BitEqual(x.Mx_Nm, y.Mx_Nm) && BitEqual(x.My_Nm, y.My_Nm) && BitEqual(x.Mz_Nm, y.Mz_Nm) &&
+            x.health.bits == y.health.bits && a.health.bits == b.health.bits;
+  for (int i = 0; i < 3; ++i) {
+    eq = eq && BitEqual(a.centre.F_E_N[i], b.centre.F_E_N[i]) &&
+         BitEqual(a.centre.M_E_Nm[i], b.centre.M_E_Nm[i]) && BitEqual(a.P_E_m[i], b.P_E_m[i]);
+    for (int j = 0; j < 3; ++j) eq = eq && BitEqual(a.R_EW(i, j), b.R_EW(i, j));
+  }
+  for (const auto& [u, v] :
+       {std::pair{a.rho_m, b.rho_m}, std::pair{a.rho_dot_mps, b.rho_dot_mps}, std::pair{a.Rl_m, b.Rl_m},
+        std::pair{a.Re_m, b.Re_m}, std::pair{a.gamma_rad, b.gamma_rad}, std::pair{a.vx_mps, b.vx_mps},
+        std::pair{a.vy_mps, b.vy_mps}, std::pair{a.vsx_mps, b.vsx_mps}, std::pair{a.vsy_mps, b.vsy_mps},
+        std::pair{a.kappa, b.kappa}, std::pair{a.alpha_rad, b.alpha_rad}, std::pair{a.phit_1pm, b.phit_1pm},
+        std::pair{a.kappa_t, b.kappa_t}, std::pair{a.alpha_t_rad, b.alpha_t_rad},
+        std::pair{a.low_speed_weight, b.low_speed_weight}, std::pair{a.k_low_Nspm, b.k_low_Nspm},
+        std::pair{a.dFx_domega_Nsprad, b.dFx_domega_Nsprad}})
+    eq = eq && BitEqual(u, v);
+  return eq;
+}
+
+TEST(LawExtras, OnlyWhenAskedAndTheStepDoesNotDependOnThem) {
+  // GIVEN the Harty car tyre over rolling states with slip, camber and a low-speed one, once
+  // with law_extras and once without (the default)
+  const Model m = HartyCar();
+  TireConfig with;
+  with.law_extras = true;
+  Tire a = MakeTire(m, with);
+  Tire b = MakeTire(m);
+  EXPECT_FALSE(TireConfig{}.law_extras);
+  for (const Rolling& r : {Rolling{20, 0.02, 0.01, 0.0, 4000}, Rolling{15, -0.3, 0.2, 0.04, 6000},
+                           Rolling{-8, 0.05, -0.05, -0.02, 3000}, Rolling{0.3, 0.0, 0.02, 0.0, 4000}}) {
+    const WheelInput in = RollingInput(m, r);
+    StepOutput oa, ob;
+    for (int i = 0; i < 300; ++i) {
+      a.Step(in, oa);
+      b.Step(in, ob);
+      // THEN every output but the extras and the state are bit-identical at every step
+      ASSERT_TRUE(SameStepBesidesExtras(oa, ob)) << "V " << r.V_mps << " step " << i;
+      ASSERT_TRUE(BitEqual(a.state(), b.state())) << "V " << r.V_mps << " step " << i;
+    }
+    // AND without law_extras Harty reports only R_e and R_l among the extras; with them it
+    // reports its friction, contact length and the zero-slip properties the runtime uses
+    const ModelExtras& xa = oa.contact.extras;
+    const ModelExtras& xb = ob.contact.extras;
+    EXPECT_TRUE(BitEqual(xa.Re_m, xb.Re_m));
+    EXPECT_TRUE(BitEqual(xa.Rl_m, xb.Rl_m));
+    EXPECT_GT(xb.Rl_m, 0.0);
+    for (const double zero : {xb.rho_m, xb.contact_length_m, xb.contact_width_m, xb.trail_m, xb.mu_x,
+                              xb.mu_y, xb.Cz_Npm, xb.Kxk_N, xb.Kya_Nprad, xb.sigma_x_m, xb.sigma_y_m,
+                              xb.kappa_sat, xb.alpha_sat_rad})
+      EXPECT_EQ(zero, 0.0) << "V " << r.V_mps;
+    EXPECT_GT(xa.mu_x, 0.0);
+    EXPECT_GT(xa.mu_y, 0.0);
+    EXPECT_GT(xa.contact_length_m, 0.0);
+    EXPECT_EQ(xa.Cz_Npm, m.harty.Kz_Npm);
+    EXPECT_EQ(xa.sigma_x_m, m.harty.sigma_m);
+    const RuntimeProperties zp = ZeroSlipProperties(m, oa.contact.Fz_N, oa.gamma_rad, oa.vx_mps,
+                                                    in.omega_radps, in.p_pa, Real(1));
+    EXPECT_TRUE(BitEqual(xa.Kxk_N, zp.Kxk_N)) << xa.Kxk_N << " vs " << zp.Kxk_N;
+    EXPECT_TRUE(BitEqual(xa.Kya_Nprad, zp.Kya_Nprad)) << xa.Kya_Nprad << " vs " << zp.Kya_Nprad;
+  }
+}
+
+TEST(LawExtras, SlipLevelLoadedRadiusComesFromTheLawEitherWay) {
+  // GIVEN the Harty car tyre at slip level, with and without law_extras
+  const Model m = HartyCar();
+  TireConfig with;
+  with.law_extras = true;
+  Tire a = MakeTire(m, with);
+  Tire b = MakeTire(m);
+  SlipLevelInput s;
+  s.Fz_N = 4000;
+  s.kappa = 0.05;
+  s.alpha_rad = 0.03;
+  s.vx_mps = 20;
+  s.omega_radps = 20 * 1.05 / 0.3;
+  StepOutput oa, ob;
+  for (int i = 0; i < 100; ++i) a.StepSlip(s, oa), b.StepSlip(s, ob);
+  // THEN the outputs are bit-identical and R_l (from the law's extras) is there in both
+  EXPECT_TRUE(SameStepBesidesExtras(oa, ob));
+  EXPECT_GT(ob.Rl_m, 0.0);
+  EXPECT_EQ(ob.contact.extras.mu_x, 0.0);
+  EXPECT_GT(oa.contact.extras.mu_x, 0.0);
+}
+
 }  // namespace
 }  // namespace rtire::test

@@ -68,7 +68,9 @@ Status Rig::Configure(const TyreSetup& tyre, const RigSetup& setup, Dt dt) noexc
   cp.spin_inertia_kgm2 = setup.spin_inertia_kgm2;
   cp.vertical_dof = false;  // the rig integrates its own guide (with the anti angle)
   cp.gravity_mps2 = setup.gravity_mps2;
-  const Status s = corner_.Configure(tyre.model, tyre.config, cp, dt);
+  TireConfig tire_config = tyre.config;
+  tire_config.law_extras = true;  // the samples record extras.mu_x and mu_y
+  const Status s = corner_.Configure(tyre.model, tire_config, cp, dt);
   if (s != Status::kOk) return s;
   setup_ = setup;
   dt_ = dt;

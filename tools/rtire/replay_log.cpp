@@ -130,6 +130,7 @@ std::string ConfigLine(const TireConfig& c) {
   add("road_heading_rad", HexDouble(c.road.heading_rad));
   add("road_mu", HexDouble(c.road.mu_scale));
   add("linearise_spin", c.linearise_spin ? "1" : "0");
+  add("law_extras", c.law_extras ? "1" : "0");
   return s;
 }
 
@@ -155,6 +156,7 @@ bool ParseConfig(const std::vector<std::string>& w, TireConfig& c, std::string& 
     else if (k == "road_heading_rad") c.road.heading_rad = v;
     else if (k == "road_mu") c.road.mu_scale = v;
     else if (k == "linearise_spin") c.linearise_spin = v > 0.5;
+    else if (k == "law_extras") c.law_extras = v > 0.5;
     else {
       error = "unknown config key " + k;
       return false;

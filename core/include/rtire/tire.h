@@ -53,6 +53,13 @@ struct TireConfig {
   /// semi-implicitly; it costs a second law call per step (a finite difference). Corner sets it
   /// on its tyre. false (default): dFx_domega_Nsprad is 0 and the step calls the law once.
   bool linearise_spin = false;
+  /// true: the law computes every ModelExtras field, so StepOutput::contact.extras is complete
+  /// (mu_x, mu_y, trail, contact length, stiffnesses, relaxation lengths, ...) for a host that
+  /// reads them (the rig, a logger). false (default): the step asks the law for
+  /// Outputs::kWrench (model.h): wrench, F_z, health, extras.Re_m and extras.Rl_m; Harty and the
+  /// Magic Formula leave the other extras 0 (the simple laws fill them anyway). The extras cost a
+  /// law 10-25 % of its call and the step itself never reads them.
+  bool law_extras = false;
   RoadPlane road{};             ///< built-in road, used when WheelInput::road_given is false
   InputLimits slip_limits{};    ///< absurd bounds of slip-level inputs (and what the law sees)
   WheelInputLimits wheel_limits{};  ///< absurd bounds of wheel-level inputs
