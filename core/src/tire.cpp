@@ -241,6 +241,7 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
   geo_ = geo;
   v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
   tan_sat_.alpha_rad = -1;
+  law_takes_running_kappa_ = TakesRunningDirectionKappa(model_.kind);
   configured_ = true;
   Reset();
   return Status::kOk;
@@ -412,18 +413,21 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   const Real kx = cfg.lowspeed_damping_Nspm > 0
                       ? cfg.lowspeed_damping_Nspm
                       : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Kx_N / sx_m);
-  const Real ky = cfg.lowspeed_damping_Nspm > 0
-                      ? cfg.lowspeed_damping_Nspm
-                      : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Ky_N / sy_m);
   Real dkappa = 0, dalpha = 0;
   if (w > 0 && Kx_N > 0) dkappa = -w * kx * c.vsx_mps / Kx_N;
   // Kya < 0 for a normal tyre: F_y ~ Kya alpha, so -k v_sy needs alpha += k v_sy / |Kya|.
-  if (w > 0 && Ky_N > 0) dalpha = w * ky * c.vsy_mps / Ky_N;
+  if (w > 0 && Ky_N > 0) {
+    const Real ky = cfg.lowspeed_damping_Nspm > 0
+                        ? cfg.lowspeed_damping_Nspm
+                        : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Ky_N / sy_m);
+    dalpha = w * ky * c.vsy_mps / Ky_N;
+  }
 
   const Real kappa_t = kappa_def + dkappa;
   const Real alpha_t = alpha_def + dalpha;
   const Real kappa_iso = fade * c.kappa_kin + w * kappa_t;  // ISO sign (before KappaSignForLaw)
-  const Real sgn = KappaSignForLaw(model_.kind, c.vx_mps);  // models.h: the law's slip convention
+  // models.h KappaSignForLaw, with the law's convention looked up once at Configure.
+  const Real sgn = law_takes_running_kappa_ && c.vx_mps < 0 ? Real(-1) : Real(1);
   SlipInput s;
   s.Fz_N = c.Fz_N;
   s.kappa = sgn * kappa_iso;

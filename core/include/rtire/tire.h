@@ -200,6 +200,7 @@ class Tire {
     Real alpha_rad = -1;
     Real tan = 0;
   } tan_sat_{};
+  bool law_takes_running_kappa_ = false;  ///< TakesRunningDirectionKappa(model kind), at Configure
   bool configured_ = false;
   TireState state_{};
   StepOutput out_{};
