@@ -54,11 +54,7 @@ struct Tire::ContactState {
   Real omega_radps = 0;
   Real p_pa = 0;
   Real mu_road = 1;
-  Real vsx_mps = 0;
-  Real vsy_mps = 0;
-  Real kappa_kin = 0;
-  Real alpha_kin_rad = 0;
-  Real phit_kin_1pm = 0;
+  KinematicSlip kin{};     // slip velocities and kinematic slips (ComputeSlip, or given)
   Real den_mps = 1;        // max(|V_x|, v_eps): d(kappa_kin)/d(omega) = Re/den
   Real Re_m = 0;
 
@@ -101,10 +97,9 @@ void Hold(const StepOutput& out, HeldWrench& h) noexcept {
   h.Mx_Nm = out.contact.Mx_Nm;
   h.My_Nm = out.contact.My_Nm;
   h.Mz_Nm = out.contact.Mz_Nm;
-  for (int i = 0; i < 3; ++i) {
-    h.F_E_N[i] = out.centre.F_E_N[i];
-    h.M_E_Nm[i] = out.centre.M_E_Nm[i];
-  }
+  const Wrench& w = out.centre;
+  h.F_E_N[0] = w.F_E_N.x(), h.F_E_N[1] = w.F_E_N.y(), h.F_E_N[2] = w.F_E_N.z();
+  h.M_E_Nm[0] = w.M_E_Nm.x(), h.M_E_Nm[1] = w.M_E_Nm.y(), h.M_E_Nm[2] = w.M_E_Nm.z();
 }
 
 // Vertical load from penetration and rate (§4): the law's, with the continuous-touchdown option
@@ -310,13 +305,7 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
                                       in.omega_radps, in.p_pa, road.mu_scale);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
-  const KinematicSlip ks = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m,
-                                       config_.v_eps_mps);
-  c.vsx_mps = ks.vsx_mps;
-  c.vsy_mps = ks.vsy_mps;
-  c.kappa_kin = ks.kappa;
-  c.alpha_kin_rad = ks.alpha_rad;
-  c.phit_kin_1pm = ks.phit_1pm;
+  c.kin = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
   c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
   Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
 }
@@ -361,13 +350,13 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
                                       in.omega_radps, in.p_pa, in.mu_road);
   c.Re_m = x.Re_m;
   const Real abs_vx = std::abs(in.vx_mps);
-  c.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
-  c.vsy_mps = in.slip_velocity_given ? in.vsy_mps : rmath::inl::Tan(in.alpha_rad) * abs_vx;
-  c.kappa_kin = in.kappa;
-  c.alpha_kin_rad = in.alpha_rad;
-  c.phit_kin_1pm = in.phit_1pm;
+  c.kin.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
+  c.kin.vsy_mps = in.slip_velocity_given ? in.vsy_mps : rmath::inl::Tan(in.alpha_rad) * abs_vx;
+  c.kin.kappa = in.kappa;
+  c.kin.alpha_rad = in.alpha_rad;
+  c.kin.phit_1pm = in.phit_1pm;
   c.den_mps = std::max(abs_vx, config_.v_eps_mps);
-  out.vy_mps = c.vsy_mps;
+  out.vy_mps = c.kin.vsy_mps;
   Advance(c, x, nullptr, Vec3::Zero(), out);
 }
 
@@ -392,15 +381,15 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
     tan_sat_.tan = rmath::inl::Tan(rp.alpha_sat_rad);
   }
   rp.tan_alpha_sat = tan_sat_.tan;
-  const DeflectionStep ds = AdvanceDeflection(state_.defl, rp, c.vx_mps, c.vsx_mps, c.vsy_mps, dt_s_);
+  const DeflectionStep ds = AdvanceDeflection(state_.defl, rp, c.vx_mps, c.kin.vsx_mps, c.kin.vsy_mps, dt_s_);
   const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
   const bool lag_y = rp.sigma_y_m >= kNoLagSigma_m;
 
   // Deflection slips; without lag the kinematic slip, faded out below V_low (it is not defined
   // at standstill: there only the damping acts).
   const Real fade = Real(1) - w;
-  const Real kappa_def = lag_x ? ds.next.u_m / rp.sigma_x_m : fade * c.kappa_kin;
-  const Real alpha_def = lag_y ? rmath::inl::Atan(ds.next.v_m / rp.sigma_y_m) : fade * c.alpha_kin_rad;
+  const Real kappa_def = lag_x ? ds.next.u_m / rp.sigma_x_m : fade * c.kin.kappa;
+  const Real alpha_def = lag_y ? rmath::inl::Atan(ds.next.v_m / rp.sigma_y_m) : fade * c.kin.alpha_rad;
 
   // Low-speed damping (Pacejka's k_Vlow): a force -k_low w V_s, applied through the slips with
   // the zero-slip stiffnesses. Default k_low: zeta times critical damping of the deflection
@@ -414,26 +403,26 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
                       ? cfg.lowspeed_damping_Nspm
                       : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Kx_N / sx_m);
   Real dkappa = 0, dalpha = 0;
-  if (w > 0 && Kx_N > 0) dkappa = -w * kx * c.vsx_mps / Kx_N;
+  if (w > 0 && Kx_N > 0) dkappa = -w * kx * c.kin.vsx_mps / Kx_N;
   // Kya < 0 for a normal tyre: F_y ~ Kya alpha, so -k v_sy needs alpha += k v_sy / |Kya|.
   if (w > 0 && Ky_N > 0) {
     const Real ky = cfg.lowspeed_damping_Nspm > 0
                         ? cfg.lowspeed_damping_Nspm
                         : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Ky_N / sy_m);
-    dalpha = w * ky * c.vsy_mps / Ky_N;
+    dalpha = w * ky * c.kin.vsy_mps / Ky_N;
   }
 
   const Real kappa_t = kappa_def + dkappa;
   const Real alpha_t = alpha_def + dalpha;
-  const Real kappa_iso = fade * c.kappa_kin + w * kappa_t;  // ISO sign (before KappaSignForLaw)
+  const Real kappa_iso = fade * c.kin.kappa + w * kappa_t;  // ISO sign (before KappaSignForLaw)
   // models.h KappaSignForLaw, with the law's convention looked up once at Configure.
   const Real sgn = law_takes_running_kappa_ && c.vx_mps < 0 ? Real(-1) : Real(1);
   SlipInput s;
   s.Fz_N = c.Fz_N;
   s.kappa = sgn * kappa_iso;
-  s.alpha_rad = fade * c.alpha_kin_rad + w * alpha_t;
+  s.alpha_rad = fade * c.kin.alpha_rad + w * alpha_t;
   s.gamma_rad = c.gamma_rad;
-  s.phit_1pm = fade * c.phit_kin_1pm;
+  s.phit_1pm = fade * c.kin.phit_1pm;
   s.vx_mps = c.vx_mps;
   s.omega_radps = c.omega_radps;
   s.omega_given = true;
@@ -449,8 +438,8 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   ::new (static_cast<void*>(&out.contact)) ForceOutput(Evaluate(model_, s, wanted));
   const ForceOutput& f = out.contact;
   out.Re_m = c.Re_m;
-  out.vsx_mps = c.vsx_mps;
-  out.vsy_mps = c.vsy_mps;
+  out.vsx_mps = c.kin.vsx_mps;
+  out.vsy_mps = c.kin.vsy_mps;
   out.kappa = kappa_iso;
   out.alpha_rad = s.alpha_rad;
   out.phit_1pm = s.phit_1pm;
