@@ -30,6 +30,17 @@ if(RTIRE_BUILD_TESTS)
     --benchmark_min_time=0.01)
   add_test(NAME bench_smoke_count_driver COMMAND count_driver --per-call 2)
   add_test(NAME bench_smoke_hil_loop COMMAND hil_loop --rates 1000 --tyres 4 --seconds 0.05 --no-rt)
+  # Instruction-count regression guard: deterministic counts (callgrind), not timings. The limits
+  # in instruction_limits.csv are GCC's at RelWithDebInfo, so only that build checks them.
+  find_program(RTIRE_VALGRIND valgrind)
+  if(RTIRE_VALGRIND AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CROSSCOMPILING
+     AND CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
+    add_test(NAME bench_instruction_limits
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instructions.sh ${CMAKE_BINARY_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/instructions.csv)
+    set_tests_properties(bench_instruction_limits PROPERTIES TIMEOUT 900
+      ENVIRONMENT "RTIRE_IR_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/instruction_limits.csv")
+  endif()
 endif()
 
 # The Magic Formula's own benchmark (mf branch): MF 6.1/6.2 combined slip, loaded-radius solve.

@@ -13,8 +13,11 @@
 # Targets (issue 5): Harty force law <= 250 instructions per call on wide_random,
 # max/min over regimes <= 2; full tyre step with Harty <= 600. Issue 7: MF 6.1 combined slip
 # <= 2,500 (mf_direct mf61_car), MF 6.2 with its loaded radius <= 4,000 (mf_direct mf61_car_as62).
-# Regression guard (CI): RTIRE_MAX_LAW_IR=N and/or RTIRE_MAX_STEP_IR=N make the script exit 1
-# when any regime's mean for a law run (harty_direct, law_dispatch) / a step run exceeds N.
+# Regression guard (CI): RTIRE_IR_LIMITS=FILE (bench/instruction_limits.csv: run,tyre,limit) makes
+# the script exit 1 when a (run, tyre)'s worst regime mean exceeds its limit, or when a listed
+# (run, tyre) was not measured. RTIRE_MAX_LAW_IR=N / RTIRE_MAX_STEP_IR=N: one limit for every law
+# run (harty_direct, law_dispatch, mf_direct) / step run. RTIRE_IR_LIMITS_WRITE=FILE writes FILE
+# anew from this run: each (run, tyre)'s worst regime mean + 5 %, rounded up to 10.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-$here/../build/gcc}"
@@ -32,9 +35,13 @@ runs=(
   "law_dispatch|law|rtire::Evaluate(rtire::Model const&*"
 )
 # The Magic Formula called directly (MF 6.1 file and its MF 6.2 variant with the loaded radius).
+mf_fn="rtire::mf::Evaluate(rtire::mf::Params const&, rtire::SlipInput const&, rtire::mf::Options const&, rtire::Outputs)"
 if "$driver" --list-modes 2>/dev/null | grep -q '^mf-direct$'; then
-  runs+=("mf_direct|mf-direct|rtire::mf::Evaluate(rtire::mf::Params const&, rtire::SlipInput const&, rtire::mf::Options const&, rtire::Outputs)")
+  runs+=("mf_direct|mf-direct|$mf_fn")
 fi
+# The same laws asked for the wrench only (model.h Outputs::kWrench: what the tyre step asks for).
+runs+=("harty_direct_wrench|harty-direct --outputs wrench|rtire::harty::Evaluate(*")
+runs+=("mf_direct_wrench|mf-direct --outputs wrench|$mf_fn")
 # The tyre step (wheel level: kinematics + vertical + transient + law; slip level: from slips).
 # The out-parameter overloads are the ones that do the work (the others forward to them).
 if "$driver" --list-modes 2>/dev/null | grep -q '^tire-wheel$'; then
@@ -43,11 +50,11 @@ if "$driver" --list-modes 2>/dev/null | grep -q '^tire-wheel$'; then
 fi
 
 for r in "${runs[@]}"; do
-  IFS='|' read -r name mode fn <<<"$r"
+  IFS='|' read -r name mode fn <<<"$r"  # mode: the driver's mode and options (word-split)
   mkdir -p "$tmp/$name"
   # LD_BIND_NOW: resolve libm symbols at start, not on the first (counted) call.
   LD_BIND_NOW=1 valgrind --tool=callgrind --collect-atstart=no "--toggle-collect=$fn" \
-    --callgrind-out-file="$tmp/$name/cg.out" "$driver" --mode "$mode" --per-call 64 \
+    --callgrind-out-file="$tmp/$name/cg.out" "$driver" --mode $mode --per-call 64 \
     >"$tmp/$name/log" 2>&1 || { cat "$tmp/$name/log" >&2; exit 1; }
 done
 
@@ -104,6 +111,46 @@ for r in rows:
     lim = limits["step" if r[0].startswith("step_") else "law"]
     if lim and r[3] > float(lim):
         bad.append("%s %s %s: %.1f > %s" % (r[0], r[1], r[2], r[3], lim))
+def worst_means():
+    worst = collections.defaultdict(float)
+    for r in rows:
+        worst[(r[0], r[1])] = max(worst[(r[0], r[1])], r[3])
+    return worst
+
+new_table = os.environ.get("RTIRE_IR_LIMITS_WRITE")
+if new_table:
+    import math
+    head = [
+        "# rtire: instruction-count regression limits, checked by ctest (bench_instruction_limits) with",
+        "# bench/instructions.sh on the gcc preset (Debian 12 GCC 12, RelWithDebInfo; the counts depend on",
+        "# the compiler). limit = the worst regime mean of (run, tyre), instructions per call, measured",
+        "# plus 5 % headroom. Lower a limit when an optimisation lands; raise one only with a reason in",
+        "# the commit message. Regenerate: RTIRE_IR_LIMITS_WRITE=bench/instruction_limits.csv",
+        "# bash bench/instructions.sh. Targets (issues 5, 7) are in bench/README.md, not here.",
+        "run,tyre,limit"]
+    with open(new_table, "w") as fh:
+        fh.write("\n".join(head) + "\n")
+        for (run, tyre), w in sorted(worst_means().items()):
+            fh.write("%s,%s,%d\n" % (run, tyre, int(math.ceil(w * 1.05 / 10) * 10)))
+    print("limits written to " + new_table)
+table = os.environ.get("RTIRE_IR_LIMITS")
+if table:
+    worst = worst_means()
+    checked = 0
+    with open(table) as fh:
+        for line in fh:
+            line = line.strip()
+            if not line or line.startswith("#") or line.startswith("run,"):
+                continue
+            run, tyre, lim = [x.strip() for x in line.split(",")[:3]]
+            checked += 1
+            if (run, tyre) not in worst:
+                bad.append("%s %s: listed in %s but not measured" % (run, tyre, table))
+            elif worst[(run, tyre)] > float(lim):
+                bad.append("%s %s: worst regime mean %.1f > limit %s" % (run, tyre, worst[(run, tyre)], lim))
+            else:
+                print("limit ok: %s %s worst regime mean %.1f <= %s" % (run, tyre, worst[(run, tyre)], lim))
+    print("%d limits checked from %s" % (checked, table))
 if bad:
     print("instruction-count limit exceeded:\n  " + "\n  ".join(bad))
     sys.exit(1)
