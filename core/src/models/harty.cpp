@@ -313,16 +313,21 @@ void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOu
   Real TZ = TZt - FX * e_used;  // Q32: the unflipped model F_X, as the original
   TZ = TZ + FYg * p.lgamma_m;
 
-  // Optional MSC-template fade (spec §6), off by default.
-  const Real fade = p.offground_fade ? StepWeight(absFZ, Real(0), kOffGroundFz_N) : Real(1);
-
   // §1.3 to ISO-W: F_x = d F_X, F_y = -F_Y, F_z = -F_Z, M_x = T_X, M_y = d T_Y, M_z = -T_Z.
-  out.Fx_N = fade * d * FX;
-  out.Fy_N = fade * -FY;
+  out.Fx_N = d * FX;
+  out.Fy_N = -FY;
   out.Fz_N = absFZ;
-  out.Mx_Nm = fade * TX;
-  out.My_Nm = fade * d * TY;
-  out.Mz_Nm = fade * -TZ;
+  out.Mx_Nm = TX;
+  out.My_Nm = d * TY;
+  out.Mz_Nm = -TZ;
+  if (p.offground_fade) {  // optional MSC-template fade (spec §6), off by default
+    const Real fade = StepWeight(absFZ, Real(0), kOffGroundFz_N);
+    out.Fx_N *= fade;
+    out.Fy_N *= fade;
+    out.Mx_Nm *= fade;
+    out.My_Nm *= fade;
+    out.Mz_Nm *= fade;
+  }
   if (absFZ <= 0) out.health.Raise(Health::kAirborne);
 
   // Extras.
