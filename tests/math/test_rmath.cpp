@@ -57,7 +57,7 @@ double MaxUlp(const std::vector<double>& xs, F f, R ref, double* worst_x = nullp
 
 constexpr double kMaxUlp = 2.0;        // rmath.h's claim: exp, expm1, log, atan
 constexpr double kMaxUlpSinCos = 2.5;  // sin, cos (|x| <= 1e6)
-constexpr double kMaxUlpTan = 4.0;     // tan = sin/cos: both errors and the division's
+constexpr double kMaxUlpTan = 4.0;     // tan: the reduction error, amplified near the poles (measured 3.8)
 
 TEST(Rmath, ExpWithinTwoUlpOverItsWholeRange) {
   // GIVEN e^x on [-745, 709.7] (subnormal results excluded from the ulp measure) and near 0
@@ -221,7 +221,7 @@ TEST(Rmath, BitsAreTheSameOnEveryPlatform) {
     mix(Exp(x * 50));
     mix(Log(std::fabs(x) + 1e-3));
   }
-  EXPECT_EQ(h, 0x2eb3bdb90105e026ULL) << std::hex << "checksum 0x" << h;
+  EXPECT_EQ(h, 0xd01ca632f0388d55ULL) << std::hex << "checksum 0x" << h;
 }
 
 }  // namespace
