@@ -37,6 +37,29 @@ fit("log: (atanh(s)/s - 1)/s^2 in z = s^2, |s| <= 3 - 2 sqrt 2",
     lambda z: (mp.atanh(mp.sqrt(z)) / mp.sqrt(z) - 1) / z if z != 0 else mp.mpf(1) / 3, 0, s2, s2)
 
 
+def tan_pade():
+    """tan r = r P(z)/Q(z), z = r^2, |r| <= pi/4: the [4/4] Pade approximant of tan(r)/r in z.
+    Prints P and Q (highest degree first, the order of rmath_inline.h's Horner steps) and the
+    error of the rounded coefficients over [0, (pi/4)^2]."""
+    tc = mp.taylor(mp.tan, 0, 21)
+    p, q = mp.pade([tc[2 * k + 1] for k in range(10)], 4, 4)
+    pd, qd = [float(x) for x in p], [float(x) for x in q]
+    z_max = (mp.pi / 4) ** 2
+
+    def rel_err(z):
+        num = mp.polyval([mp.mpf(a) for a in reversed(pd)], z)
+        den = mp.polyval([mp.mpf(a) for a in reversed(qd)], z)
+        return abs(num / den / (mp.tan(mp.sqrt(z)) / mp.sqrt(z)) - 1)
+
+    err = max(rel_err(z) for z in mp.linspace(mp.mpf(1e-30), z_max, 2000))
+    print(f"tan: [4/4] Pade in z, rounded-coefficient error {mp.nstr(err, 3)}")
+    print("  P: " + ", ".join(x.hex() for x in reversed(pd)))
+    print("  Q: " + ", ".join(x.hex() for x in reversed(qd)))
+
+
+tan_pade()
+
+
 def split(v, bits):
     e = mp.floor(mp.log(abs(v), 2))
     scale = mp.mpf(2) ** (bits - 1 - e)
