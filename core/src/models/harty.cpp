@@ -235,7 +235,6 @@ void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOu
   const Real gamma = in.gamma_rad;                    // same in SAE and ISO
   const Real absFZ = std::abs(FZ);
   const Real defl = std::min(absFZ * k.inv_Kz, p.R0_m);  // Q10
-  const Real L = ContactLength(p, k, defl);
 
   // (M) friction; rtire floors it at zero (Q1/Q2: the original changes sign and runs away).
   const Real ta_L = rmath::inl::Tan(alpha_L);
@@ -267,7 +266,10 @@ void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOu
       const bool rising = abs_a <= p.alpha_c_deg;
       const Real shape_y = rising ? -rmath::inl::Expm1(-k.Ay_per_ac * abs_a) : k.shape_y_sat;
       FYs = Sgn(a) * mu * B * FZ * shape_y;
-      if (rising) TZt = -FYs * (L / Real(6)) * (Real(1) - abs_a * k.inv_ac) * p.tp;
+      if (rising) {  // the contact length only where it is used (saves a sqrt otherwise)
+        const Real L = ContactLength(p, k, defl);
+        TZt = -FYs * (L / Real(6)) * (Real(1) - abs_a * k.inv_ac) * p.tp;
+      }
     }
 
     // (C) camber force; total lateral force before truncation.
@@ -336,7 +338,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOu
   x.Re_m = x.Rl_m;  // Harty 2013 (ACTCLC) forms kappa with the loaded radius
   if (outputs == Outputs::kWrench) return;
   x.rho_m = defl;
-  x.contact_length_m = L;
+  x.contact_length_m = ContactLength(p, k, defl);
   x.contact_width_m = p.width_m;
   x.trail_m = std::abs(FYs) > 0 ? TZt / FYs : Real(0);
   x.mu_x = mu;
