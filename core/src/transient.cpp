@@ -22,7 +22,9 @@ struct ZohGains {
   bool decays = false;   // lambda > 0
 };
 
-ZohGains Gains(Real lambda_ps, Real dt_s) noexcept {
+// Inlined into AdvanceDeflection's two call sites (one of them runs per step: Harty's lengths
+// are equal), so the gains stay in registers instead of a struct returned through memory.
+RTIRE_RMATH_INLINE ZohGains Gains(Real lambda_ps, Real dt_s) noexcept {
   ZohGains g;
   if (!(lambda_ps > 0)) {
     g.phi_s = dt_s;  // the lambda -> 0 limit: pure integration
