@@ -161,12 +161,16 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
 }
 
 // Last line of defence: a law or geometry bug must never reach the host or the state. A step
-// whose wrench or new deflection is not finite is treated as rejected (kUnstable).
-bool Committable(const StepOutput& o, const Deflection& next) noexcept {
+// whose wrench or new deflection is not finite is treated as rejected (kUnstable). At wheel
+// level the centre wrench R_EW F_W, R_EW M_W + r x F holds every contact component in each of
+// its components, and NaN and +-Inf survive a product (even by 0) and a sum: it is finite only
+// if the contact wrench is, so testing it covers both.
+bool Committable(const StepOutput& o, const Deflection& next, bool wheel_level) noexcept {
   const ForceOutput& c = o.contact;
-  const Real z = Z(c.Fx_N) + Z(c.Fy_N) + Z(c.Fz_N) + Z(c.Mx_Nm) + Z(c.My_Nm) + Z(c.Mz_Nm) +
-                 Z(o.centre.F_E_N) + Z(o.centre.M_E_Nm) + Z(next.u_m) + Z(next.v_m) +
-                 Z(o.dFx_domega_Nsprad) + Z(o.kappa) + Z(o.alpha_rad) + Z(o.kappa_t) + Z(o.alpha_t_rad);
+  const Real wrench = wheel_level ? Z(o.centre.F_E_N) + Z(o.centre.M_E_Nm)
+                                  : Z(c.Fx_N) + Z(c.Fy_N) + Z(c.Fz_N) + Z(c.Mx_Nm) + Z(c.My_Nm) + Z(c.Mz_Nm);
+  const Real z = wrench + Z(next.u_m) + Z(next.v_m) + Z(o.dFx_domega_Nsprad) + Z(o.kappa) +
+                 Z(o.alpha_rad) + Z(o.kappa_t) + Z(o.alpha_t_rad);
   return Finite(z);
 }
 
@@ -487,7 +491,7 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
     out.centre = Wrench{};
     out.Rl_m = f.extras.Rl_m;
   }
-  if (!Committable(out, ds.next)) {
+  if (!Committable(out, ds.next, k != nullptr)) {
     HeldOutput(state_, Health{Health::kUnstable}, out);
     return;
   }

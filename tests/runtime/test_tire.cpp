@@ -1,6 +1,7 @@
 // The tyre runtime with the Harty law: steady-state convergence, step-size robustness, reverse,
 // airborne, bad input, no allocation, snapshot/restore (runtime.md §9 items 1, 2, 5, 6, 8, 9).
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "runtime_fixture.h"
@@ -515,6 +516,45 @@ TEST(LawExtras, SlipLevelLoadedRadiusComesFromTheLawEitherWay) {
   EXPECT_GT(ob.Rl_m, 0.0);
   EXPECT_EQ(ob.contact.extras.mu_x, 0.0);
   EXPECT_GT(oa.contact.extras.mu_x, 0.0);
+}
+
+// ---- the commit guard (a non-finite law wrench never reaches the host or the state) -----------
+
+TEST(CommitGuard, ANonFiniteLawWrenchIsRejectedAtBothLevels) {
+  const std::unique_ptr<LoadedTyre> tyre = LoadTyreFile(ProjectTyre("linear_car.tir"));
+  ASSERT_EQ(tyre->status, Status::kOk);
+  const Model good = tyre->model;
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    // GIVEN a rolling tyre's state and a law (hand-built, never loadable) whose F_x offset is
+    // not finite, in one contact component only
+    Model broken = good;
+    broken.linear.Fx0_N = bad;
+    Tire ref = MakeTire(good);
+    const WheelInput in = RollingInput(good, Rolling{20, 0.02, 0.01, 0.0, 4000});
+    StepOutput o;
+    for (int i = 0; i < 100; ++i) ref.Step(in, o);
+    const TireState s0 = ref.state();
+    Tire t = MakeTire(broken);
+    // WHEN it steps at wheel level and at slip level
+    t.Restore(s0);
+    t.Step(in, o);
+    // THEN the step is rejected (kUnstable), the output is finite and holds the last good
+    // wrench, the state is untouched
+    EXPECT_TRUE(o.health.Has(Health::kUnstable)) << bad;
+    EXPECT_TRUE(OutputFinite(o)) << bad;
+    EXPECT_TRUE(BitEqual(o.contact.Fx_N, s0.held.Fx_N)) << bad;
+    EXPECT_TRUE(BitEqual(o.centre.F_E_N.x(), s0.held.F_E_N[0])) << bad;
+    EXPECT_TRUE(BitEqual(t.state(), s0)) << bad;
+    SlipLevelInput sl;
+    sl.Fz_N = 4000;
+    sl.kappa = 0.02;
+    sl.vx_mps = 20;
+    sl.omega_radps = 20 * 1.02 / 0.3;
+    t.StepSlip(sl, o);
+    EXPECT_TRUE(o.health.Has(Health::kUnstable)) << bad;
+    EXPECT_TRUE(OutputFinite(o)) << bad;
+    EXPECT_TRUE(BitEqual(t.state(), s0)) << bad;
+  }
 }
 
 }  // namespace
