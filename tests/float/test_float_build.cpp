@@ -8,7 +8,6 @@
 #include <string>
 #include <type_traits>
 
-#include <dirent.h>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -66,19 +65,6 @@ TEST(FloatBuild, HartyTablesToFloatAccuracy) {
   std::printf("float build: worst error %.3g of Fz\n", worst);
 }
 
-std::vector<std::string> ShippedTyres() {
-  std::vector<std::string> out;
-  const std::string dir = std::string(RTIRE_SOURCE_DIR) + "/data/tyres";
-  if (DIR* d = opendir(dir.c_str())) {
-    while (const dirent* e = readdir(d)) {
-      const std::string n = e->d_name;
-      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".tir") == 0) out.push_back(dir + "/" + n);
-    }
-    closedir(d);
-  }
-  return out;
-}
-
 TEST(FloatBuild, MagicFormulaTablesToFloatAccuracy) {
   RTIRE_REQUIRE_SHARED_DATA();
   // GIVEN the MFeval 4.0 tables of MF 5.2, 6.1 and 6.2 (double reference values)
@@ -113,7 +99,7 @@ TEST(FloatBuild, MagicFormulaTablesToFloatAccuracy) {
 
 TEST(FloatBuild, EveryShippedTyreFiniteAndFlaggedForAnyInput) {
   // GIVEN every shipped tyre (all seven laws) and wide random inputs with NaN and Inf injected
-  const std::vector<std::string> files = ShippedTyres();
+  const std::vector<std::string> files = ShippedTyreFiles();
   ASSERT_GE(files.size(), 8u);
   for (const std::string& f : files) {
     const auto t = LoadTyreFile(f);
@@ -170,7 +156,7 @@ TEST(FloatBuild, TyreStepSettlesToTheHartyLaw) {
 
 TEST(FloatBuild, TyreStepFiniteForEveryShippedTyreThroughAManoeuvre) {
   // GIVEN every shipped tyre WHEN the float step runs the combined-slip manoeuvre (2 s, 1 kHz)
-  for (const std::string& f : ShippedTyres()) {
+  for (const std::string& f : ShippedTyreFiles()) {
     const auto t = LoadTyreFile(f);
     ASSERT_EQ(t->status, Status::kOk) << f;
     const Trace tr = RunManoeuvre(t->model, 2.0, 1'000'000, 10);

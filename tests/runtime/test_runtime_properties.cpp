@@ -3,7 +3,6 @@
 // extras at zero slip (what the runtime used to get from a full zero-slip evaluation).
 #include <cstdint>
 #include <cstring>
-#include <dirent.h>
 #include <string>
 #include <vector>
 
@@ -15,18 +14,6 @@
 
 namespace rtire::test {
 namespace {
-
-std::vector<std::string> TirFiles(const std::string& dir) {
-  std::vector<std::string> out;
-  if (DIR* d = opendir(dir.c_str())) {
-    while (const dirent* e = readdir(d)) {
-      const std::string n = e->d_name;
-      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".tir") == 0) out.push_back(dir + "/" + n);
-    }
-    closedir(d);
-  }
-  return out;
-}
 
 bool SameBits(Real a, Real b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -74,7 +61,7 @@ int CompareOverGrid(const Model& m, const std::string& what) {
 
 TEST(ZeroSlipProperties, EqualTheZeroSlipExtrasOfEveryShippedTyre) {
   // GIVEN every property file in data/tyres (all seven laws)
-  const std::vector<std::string> files = TirFiles(std::string(RTIRE_SOURCE_DIR) + "/data/tyres");
+  const std::vector<std::string> files = ShippedTyreFiles();
   ASSERT_GE(files.size(), 8u);
   for (const std::string& f : files) {
     const auto t = LoadTyreFile(f);
@@ -130,7 +117,7 @@ struct Stream {
 
 TEST(Outputs, WrenchOnlyGivesTheSameWrenchHealthAndRadiiAsAll) {
   // GIVEN every shipped tyre and wide random inputs (airborne, deep slip, camber clip, reverse)
-  const std::vector<std::string> files = TirFiles(std::string(RTIRE_SOURCE_DIR) + "/data/tyres");
+  const std::vector<std::string> files = ShippedTyreFiles();
   ASSERT_GE(files.size(), 8u);
   for (const std::string& f : files) {
     const auto t = LoadTyreFile(f);

@@ -1,5 +1,9 @@
 #include "tyres.h"
 
+#include <dirent.h>
+
+#include <algorithm>
+
 #include "csv.h"
 
 namespace rtire::test {
@@ -25,6 +29,19 @@ std::unique_ptr<LoadedTyre> LoadTyreFile(const std::string& path, ModelKind kind
     return t;
   }
   return LoadTyreText(std::move(text), kind);
+}
+
+std::vector<std::string> TirFiles(const std::string& dir) {
+  std::vector<std::string> out;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (const dirent* e = readdir(d)) {
+      const std::string n = e->d_name;
+      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".tir") == 0) out.push_back(dir + "/" + n);
+    }
+    closedir(d);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace rtire::test

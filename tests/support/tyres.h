@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "rtire/models.h"
 #include "rtire/tir.h"
@@ -22,5 +23,13 @@ struct LoadedTyre {
 std::unique_ptr<LoadedTyre> LoadTyreFile(const std::string& path, ModelKind kind = ModelKind::kNone);
 /// Same from text.
 std::unique_ptr<LoadedTyre> LoadTyreText(std::string text, ModelKind kind = ModelKind::kNone);
+
+/// The paths of the .tir files in `dir`, sorted (empty if it cannot be read).
+std::vector<std::string> TirFiles(const std::string& dir);
+
+/// The project's own property files, data/tyres/*.tir (every law; no shared data needed).
+inline std::vector<std::string> ShippedTyreFiles() {
+  return TirFiles(std::string(RTIRE_SOURCE_DIR) + "/data/tyres");
+}
 
 }  // namespace rtire::test
