@@ -159,8 +159,8 @@ TEST(Outputs, WrenchOnlyGivesTheSameWrenchHealthAndRadiiAsAll) {
       ASSERT_EQ(all.health.bits, wrench.health.bits) << at;
       ASSERT_TRUE(SameBits(all.extras.Re_m, wrench.extras.Re_m)) << at;
       ASSERT_TRUE(SameBits(all.extras.Rl_m, wrench.extras.Rl_m)) << at;
-      // AND Harty skips the rest (the point of the option)
-      if (m.kind == ModelKind::kHarty) {
+      // AND Harty and the Magic Formula skip the rest (the point of the option)
+      if (m.kind == ModelKind::kHarty || m.kind == ModelKind::kMagicFormula) {
         ASSERT_EQ(wrench.extras.sigma_x_m, 0) << at;
         ASSERT_EQ(wrench.extras.Kya_Nprad, 0) << at;
         ASSERT_EQ(wrench.extras.contact_length_m, 0) << at;

@@ -508,13 +508,43 @@ RTIRE_RMATH_INLINE LongitudinalPeak PureLongitudinalPeak(const Params& p, const 
   return l;
 }
 
+// Safety net (never reached on the tested domain): a non-finite result becomes 0 and is flagged.
+// Evaluate calls it only when a plain sum of the values is not finite (NaN and Inf propagate; an
+// overflow of the sum only sends finite values here), so the common case costs a few additions.
+template <std::size_t N>
+void ZeroNonFinite(Real* const (&values)[N], Health& health) noexcept {
+  for (Real* v : values) {
+    if (!std::isfinite(*v)) {
+      *v = 0;
+      health.Raise(Health::kUnstable);
+    }
+  }
+}
+
+// Contact length and width (MFeval's bottoming clamp of the load), into e.
+RTIRE_RMATH_INLINE void ContactPatch(const Params& p, const Point& c, Real uFz, ModelExtras& e) noexcept {
+  const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
+  const Real NCz = p.VERTICAL_STIFFNESS * c.pf->Cz;
+  Real Fz_cp = uFz;
+  if (R0 - Fz_cp / NCz - (p.RIM_RADIUS + p.BOTTOM_OFFST) < 0) Fz_cp = (R0 - p.RIM_RADIUS - p.BOTTOM_OFFST) * NCz;
+  Fz_cp = std::max(Fz_cp, Real(0));
+  if (c.v52) {
+    e.contact_length_m = 2 * R0 * (p.Q_A2_eff * (Fz_cp / Fz0) + p.Q_A1_eff * std::sqrt(Fz_cp / Fz0));
+    e.contact_width_m = p.WIDTH;
+  } else {
+    const Real z = Fz_cp / (NCz * R0);
+    e.contact_length_m = 2 * R0 * (p.Q_RA2 * z + p.Q_RA1 * std::sqrt(z));
+    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * CbrtNonNeg(z));
+  }
+}
+
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, Outputs outputs) noexcept {
-  (void)outputs;  // every extra is computed for now
   ForceOutput out;
   Health& health = out.health;
-  const SlipInput in = SanitizeSlipInput(raw, kLimits, health);
+  SlipInput scratch;
+  const SlipInput& in = SanitizedView(raw, kLimits, scratch, health);  // no copy in the common case
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
 
   Point c;
@@ -773,30 +803,37 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
     Mz = -t * (Gyk * Fy0_g0) + Mzr + s * Fx;
   }
 
-  // ---- Extras (doExtras) ----
+  // ---- Wrench, health and radii (what Outputs::kWrench computes) ----
   ModelExtras& e = out.extras;
   e.Re_m = Re;
   Real rho = 0;
   const Real Fz_rl = p.version == Version::kMf61 ? (c.limits ? Fz_low : Fz) : Fz;
   e.Rl_m = LoadedRadius(p, Fz_rl, Fx, Fy, gamma, omega, c.dpi, R_omega, rho);
+  if (mux * Fz > 0 && std::abs(Fx) >= std::abs(mux * Fz)) health.Raise(Health::kSaturated);
+  out.Fx_N = Fx;
+  out.Fy_N = Fy;
+  out.Fz_N = uFz;
+  out.Mx_Nm = Mx;
+  out.My_Nm = My;
+  out.Mz_Nm = Mz;
+  const Real wrench_sum = Fx + Fy + Mx + My + Mz + e.Re_m + e.Rl_m;
+  if (outputs == Outputs::kWrench) {
+    // (An extra that were non-finite would flag kUnstable in kAll only; none is on the tested
+    // domain, and the test checks the same health bits in both.)
+    if (!std::isfinite(wrench_sum)) {
+      Real* const wrench[] = {&out.Fx_N, &out.Fy_N, &out.Mx_Nm, &out.My_Nm, &out.Mz_Nm, &e.Re_m, &e.Rl_m};
+      ZeroNonFinite(wrench, health);
+    }
+    return out;
+  }
+
+  // ---- The other extras (doExtras) ----
   if (!(Fz_rl > 0)) rho = kRhoAtZeroLoad_m;
   e.rho_m = rho;
   // Cz = Fz/rho (MFeval). rtire: when a load so small that rho rounds to 0 (MFeval: Fz/0 = Inf),
   // the initial slope Q_FZ1 Fz0/R0 (1 + PFZ1 dpi) of the load-deflection law.
   e.Cz_Npm = rho > 0 ? Fz_rl / rho : p.Q_FZ1 * Fz0 / R0 * c.pf->Cz;
-  // Contact patch (MFeval's bottoming clamp of the load).
-  const Real NCz = p.VERTICAL_STIFFNESS * c.pf->Cz;
-  Real Fz_cp = uFz;
-  if (R0 - Fz_cp / NCz - (p.RIM_RADIUS + p.BOTTOM_OFFST) < 0) Fz_cp = (R0 - p.RIM_RADIUS - p.BOTTOM_OFFST) * NCz;
-  Fz_cp = std::max(Fz_cp, Real(0));
-  if (c.v52) {
-    e.contact_length_m = 2 * R0 * (p.Q_A2_eff * (Fz_cp / Fz0) + p.Q_A1_eff * std::sqrt(Fz_cp / Fz0));
-    e.contact_width_m = p.WIDTH;
-  } else {
-    const Real z = Fz_cp / (NCz * R0);
-    e.contact_length_m = 2 * R0 * (p.Q_RA2 * z + p.Q_RA1 * std::sqrt(z));
-    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * CbrtNonNeg(z));
-  }
+  ContactPatch(p, c, uFz, e);
   e.trail_m = t;
   e.Mzr_Nm = Mzr;
   e.mu_x = mux;
@@ -816,34 +853,15 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
   e.kappa_sat = p.peak_x > 0 && std::abs(Bx) > 0 ? std::min(Real(1), p.peak_x / std::abs(Bx)) : Real(1);
   e.alpha_sat_rad = p.peak_y > 0 && std::abs(fy.By) > 0 ? std::min(Real(1.5), p.peak_y / std::abs(fy.By))
                                                        : Real(1.5);
-  if (mux * Fz > 0 && std::abs(Fx) >= std::abs(mux * Fz)) health.Raise(Health::kSaturated);
-
-  out.Fx_N = Fx;
-  out.Fy_N = Fy;
-  out.Fz_N = uFz;
-  out.Mx_Nm = Mx;
-  out.My_Nm = My;
-  out.Mz_Nm = Mz;
-
-  // Safety net (never reached on the tested domain): a non-finite result becomes 0 and is flagged.
-  // One plain sum tells whether any value is non-finite (NaN and Inf propagate; an overflow of
-  // the sum only sends finite values through the slow check), so the common case costs a few
-  // additions.
-  const Real sum = out.Fx_N + out.Fy_N + out.Mx_Nm + out.My_Nm + out.Mz_Nm + e.Re_m + e.Rl_m + e.rho_m +
-                   e.contact_length_m + e.contact_width_m + e.trail_m + e.Mzr_Nm + e.mu_x + e.mu_y +
-                   e.Cx_Npm + e.Cy_Npm + e.Cz_Npm + e.Kxk_N + e.Kya_Nprad + e.sigma_x_m + e.sigma_y_m +
-                   e.kappa_sat + e.alpha_sat_rad;
+  const Real sum = wrench_sum + e.rho_m + e.contact_length_m + e.contact_width_m + e.trail_m + e.Mzr_Nm +
+                   e.mu_x + e.mu_y + e.Cx_Npm + e.Cy_Npm + e.Cz_Npm + e.Kxk_N + e.Kya_Nprad + e.sigma_x_m +
+                   e.sigma_y_m + e.kappa_sat + e.alpha_sat_rad;
   if (!std::isfinite(sum)) {
     Real* const all[] = {&out.Fx_N, &out.Fy_N, &out.Mx_Nm, &out.My_Nm, &out.Mz_Nm, &e.Re_m, &e.Rl_m,
                          &e.rho_m, &e.contact_length_m, &e.contact_width_m, &e.trail_m, &e.Mzr_Nm,
                          &e.mu_x, &e.mu_y, &e.Cx_Npm, &e.Cy_Npm, &e.Cz_Npm, &e.Kxk_N, &e.Kya_Nprad,
                          &e.sigma_x_m, &e.sigma_y_m, &e.kappa_sat, &e.alpha_sat_rad};
-    for (Real* v : all) {
-      if (!std::isfinite(*v)) {
-        *v = 0;
-        health.Raise(Health::kUnstable);
-      }
-    }
+    ZeroNonFinite(all, health);
   }
   return out;
 }
