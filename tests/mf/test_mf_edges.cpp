@@ -175,6 +175,46 @@ TEST(MfDifferences, LoadedRadiusSolvesTheVerticalLawOnThePhysicalBranch) {
   }
 }
 
+// The Newton solve stops after a step below 1e-6 m: quadratic convergence leaves an error of
+// about |F''/2F'| (1e-6 m)^2, |F''/2F'| ~ 1/rho. Checked against a bisection to rounding over
+// loads from 5 N to 3 Fz0, camber, Fx, Fy and spin (the table limit is 2e-6 m).
+TEST(MfDifferences, LoadedRadiusNewtonStopIsWithin1e8mOfTheExactRoot) {
+  RTIRE_REQUIRE_SHARED_DATA();
+  for (const char* folder : {"mf62", "mf52"}) {
+    auto tyre = Load(folder);
+    const mf::Params& p = tyre->model.mf;
+    double worst = 0;
+    int solved = 0;
+    for (const double load : {0.00125, 0.01, 0.1, 0.5, 1.0, 1.5, 2.0})
+      for (const double gamma : {-0.1, 0.0, 0.05, 0.1})
+        for (const double fx : {-0.8, 0.0, 0.5})
+          for (const double fy : {-0.8, 0.0, 0.8})
+            for (const double omega : {0.0, 50.0, 120.0}) {
+              const double Fz = load * p.FNOMIN, Fx = fx * Fz, Fy = fy * Fz;
+              const double R_omega = mf::FreeRadius(p, omega);
+              double rho = 0;
+              // WHEN the loaded radius is solved
+              const double Rl = mf::LoadedRadius(p, Fz, Fx, Fy, gamma, omega, 0, R_omega, rho);
+              // THEN it is the bisection root of Fz62(Rl) = Fz (where one exists below R_omega)
+              if (mf::LoadFromRadius(p, R_omega, gamma, omega, 0, Fx, Fy) >= Fz) continue;
+              double lo = R_omega - p.UNLOADED_RADIUS * 0.2, hi = R_omega;
+              // (no root on the bracket: a load beyond what this Fx, Fy leave of the law)
+              if (!(mf::LoadFromRadius(p, lo, gamma, omega, 0, Fx, Fy) > Fz)) continue;
+              for (int i = 0; i < 200 && hi - lo > 0; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                if (mid <= lo || mid >= hi) break;
+                (mf::LoadFromRadius(p, mid, gamma, omega, 0, Fx, Fy) > Fz ? lo : hi) = mid;
+              }
+              worst = std::max(worst, std::abs(Rl - 0.5 * (lo + hi)));
+              EXPECT_NEAR(Rl, 0.5 * (lo + hi), 1e-8) << folder << " Fz " << Fz << " gamma " << gamma
+                                                     << " Fx " << Fx << " Fy " << Fy << " omega " << omega;
+              ++solved;
+            }
+    std::printf("%s: %d solves, max |Rl - root| = %.3g m\n", folder, solved, worst);
+    EXPECT_GT(solved, 300);
+  }
+}
+
 // ---- Finite output for any finite input; the safety net never fires ----
 TEST(MfRobustness, FiniteForAnyFiniteInput) {
   RTIRE_REQUIRE_SHARED_DATA();

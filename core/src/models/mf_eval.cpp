@@ -28,7 +28,7 @@ constexpr Real kDoubleEps = Real(2.220446049250313e-16);  // MATLAB eps added to
 constexpr int kReMaxIter = 12;             // bound of MFeval's Re fixed point (|dRe| < 1e-9)
 constexpr Real kReTol_m = Real(1e-9);
 constexpr int kRlNewtonSteps = 5;          // bound of the MF 6.2 loaded-radius Newton solve
-constexpr Real kRlStepTol_m = Real(1e-9);  // a Newton step below this ends the solve (error ~1e-17 m)
+constexpr Real kRlStepTol_m = Real(1e-6);  // a Newton step below this ends the solve (error < 1e-8 m: below)
 constexpr Real kMuScaleFloor = Real(1e-6);  // rtire: lambda*_muy floor where it divides (Bt, Br)
 constexpr InputLimits kLimits{};           // sanitising limits, built once, not per call
 
