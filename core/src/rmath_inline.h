@@ -237,9 +237,9 @@ inline double Tan(double x) noexcept {
 }
 
 inline double Atan(double x) noexcept {
-  if (std::isnan(x)) return x;
   const double a = std::fabs(x);
   const bool inverted = a > 1.0;  // atan a = pi/2 - atan(1/a)
+  if (!inverted && !(a <= 1.0)) return x;  // NaN (one compare of a instead of a separate isnan)
   const double t = inverted ? 1.0 / a : a;  // in [0, 1]
   const double i = (t * 8.0 + kRound) - kRound;
   const double c = i * 0.125;
