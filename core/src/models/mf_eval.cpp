@@ -540,11 +540,12 @@ RTIRE_RMATH_INLINE void ContactPatch(const Params& p, const Point& c, Real uFz, 
 
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, Outputs outputs) noexcept {
-  ForceOutput out;
+namespace {
+
+// The law on a sanitised input; `out` holds the sanitiser's health bits.
+void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outputs outputs,
+                  ForceOutput& out) noexcept {
   Health& health = out.health;
-  SlipInput scratch;
-  const SlipInput& in = SanitizedView(raw, kLimits, scratch, health);  // no copy in the common case
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
 
   Point c;
@@ -824,7 +825,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
       Real* const wrench[] = {&out.Fx_N, &out.Fy_N, &out.Mx_Nm, &out.My_Nm, &out.Mz_Nm, &e.Re_m, &e.Rl_m};
       ZeroNonFinite(wrench, health);
     }
-    return out;
+    return;
   }
 
   // ---- The other extras (doExtras) ----
@@ -862,6 +863,17 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
                          &e.mu_x, &e.mu_y, &e.Cx_Npm, &e.Cy_Npm, &e.Cz_Npm, &e.Kxk_N, &e.Kya_Nprad,
                          &e.sigma_x_m, &e.sigma_y_m, &e.kappa_sat, &e.alpha_sat_rad};
     ZeroNonFinite(all, health);
+  }
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, Outputs outputs) noexcept {
+  ForceOutput out;
+  if (SlipInputWithin(raw, kLimits)) {
+    EvaluateSane(p, raw, opt, outputs, out);  // the common case: no copy of the input
+  } else {
+    EvaluateSane(p, SanitizeSlipInput(raw, kLimits, out.health), opt, outputs, out);
   }
   return out;
 }
