@@ -197,7 +197,7 @@ inline double Log(double x) noexcept {
   return ed * kLn2Hi + (log_m + ed * kLn2Lo);
 }
 
-inline double Sin(double x) noexcept {
+RTIRE_RMATH_INLINE double Sin(double x) noexcept {
   const Quadrant q = ReducePio2(x);
   switch (q.n) {
     case 0: return SinReduced(q.r);
@@ -207,7 +207,7 @@ inline double Sin(double x) noexcept {
   }
 }
 
-inline double Cos(double x) noexcept {
+RTIRE_RMATH_INLINE double Cos(double x) noexcept {
   const Quadrant q = ReducePio2(x);
   switch (q.n) {
     case 0: return CosReduced(q.r);
