@@ -294,7 +294,7 @@ struct Fz62Setup {
   Real pe = 0;                   // 1 + PFZ1 dpi
 };
 
-Fz62Setup MakeFz62Setup(const Params& p, Real gamma, Real omega, Real dpi, Real R_omega, Real Fx,
+RTIRE_RMATH_INLINE Fz62Setup MakeFz62Setup(const Params& p, Real gamma, Real omega, Real dpi, Real R_omega, Real Fx,
                         Real Fy) noexcept {
   Fz62Setup s;
   s.R_omega = R_omega;
@@ -338,7 +338,7 @@ inline Real Rho62(const Params& p, const Fz62Setup& s, Real u, Real& drho) noexc
 
 // MF 6.2 vertical force as a function of the loaded radius u (MF-Tyre 6.2 manual, as MFeval's
 // calculateFz62), with its analytic derivative for the Newton solve.
-Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noexcept {
+RTIRE_RMATH_INLINE Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noexcept {
   Fz62Out o;
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
   Real drho = 0;
