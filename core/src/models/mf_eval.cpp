@@ -188,7 +188,7 @@ RTIRE_RMATH_INLINE LateralCommon LateralWithoutCamber(const Params& p, const Poi
 
 // Pure lateral force at gamma* = gs (4.E19-4.E30 with MFeval's MF 5.2 branch and turn slip).
 // kya_shape: KyaShape of the same atan argument from a previous call, or NaN.
-Fy0Out PureLateral(const Params& p, const Point& c, const LateralCommon& l, Real gs,
+RTIRE_RMATH_INLINE Fy0Out PureLateral(const Params& p, const Point& c, const LateralCommon& l, Real gs,
                    Real kya_shape) noexcept {
   Fy0Out o;
   const Real gs2 = gs * gs;
@@ -225,7 +225,7 @@ Fy0Out PureLateral(const Params& p, const Point& c, const LateralCommon& l, Real
 }
 
 // Combined-slip weighting of Fy (4.E59-4.E65).
-Real LateralWeight(const Params& p, const Point& c, Real gs) noexcept {
+RTIRE_RMATH_INLINE Real LateralWeight(const Params& p, const Point& c, Real gs) noexcept {
   const Real SHyk = p.RHY1 + p.RHY2 * c.dfz;
   Real Eyk = p.REY1 + p.REY2 * c.dfz;
   if (c.limits && Eyk > 1) Eyk = 1;
@@ -237,7 +237,7 @@ Real LateralWeight(const Params& p, const Point& c, Real gs) noexcept {
 }
 
 // kappa-induced ply-steer force SVyk (4.E66-4.E67), low-speed smoothed.
-Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zeta2) noexcept {
+RTIRE_RMATH_INLINE Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zeta2) noexcept {
   const Real dv = p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * gs;
   if (IsZero(dv)) return 0;  // no ply-steer force (saves the library calls)
   const Real DVyk = muy * c.Fz * dv * CosAtan(p.RVY4 * c.alpha_s) * zeta2;
