@@ -39,11 +39,11 @@ inline Real Sgn1(Real x) noexcept { return x < 0 ? Real(-1) : Real(1); }
 inline bool IsZero(Real x) noexcept { return !(x < 0) && !(x > 0); }
 
 // sin/cos Magic Formula shapes: D sin(C atan(Bx - E(Bx - atan Bx))) without D.
-inline Real SinShape(Real B, Real C, Real E, Real x) noexcept {
+RTIRE_RMATH_INLINE Real SinShape(Real B, Real C, Real E, Real x) noexcept {
   const Real bx = B * x;
   return rm::Sin(C * rm::Atan(bx - E * (bx - rm::Atan(bx))));
 }
-inline Real CosShape(Real B, Real C, Real E, Real x) noexcept {
+RTIRE_RMATH_INLINE Real CosShape(Real B, Real C, Real E, Real x) noexcept {
   if (IsZero(x)) return 1;  // cos(C atan(0)) (saves the library calls at zero shifts)
   const Real bx = B * x;
   return rm::Cos(C * rm::Atan(bx - E * (bx - rm::Atan(bx))));
