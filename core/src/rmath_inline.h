@@ -135,7 +135,7 @@ inline Quadrant ReducePio2(double x) noexcept {
   return {r, static_cast<unsigned>(static_cast<std::int64_t>(n) & 3)};
 }
 
-inline double Exp(double x) noexcept {
+RTIRE_RMATH_INLINE double Exp(double x) noexcept {
   if (std::isnan(x)) return x;
   if (x > kExpOverflow) return kInf;
   if (x < kExpUnderflow) return 0.0;
@@ -158,7 +158,7 @@ RTIRE_RMATH_INLINE double Expm1(double x) noexcept {
   return two_k * Expm1Reduced(t.r) + (two_k - 1.0);
 }
 
-inline double Log(double x) noexcept {
+RTIRE_RMATH_INLINE double Log(double x) noexcept {
   if (std::isnan(x)) return x;
   if (x < 0) return kNaN;
   if (!(x > 0)) return -kInf;
@@ -256,7 +256,7 @@ inline double Atan(double x) noexcept {
   return std::copysign(y, x);
 }
 
-inline double PowPos(double x, double y) noexcept {
+RTIRE_RMATH_INLINE double PowPos(double x, double y) noexcept {
   if (x > 0) return Exp(y * Log(x));
   if (std::isnan(x) || std::isnan(y) || x < 0) return kNaN;
   // x == 0 (either sign)

@@ -52,7 +52,7 @@ RTIRE_RMATH_INLINE Real CosShape(Real B, Real C, Real E, Real x) noexcept {
 inline Real CosAtan(Real x) noexcept { return 1 / std::sqrt(1 + x * x); }
 
 // x^y for the MF's real exponents (x >= 0): rmath's Exp(y Log x); 0^y = 0 for y > 0, inf for y < 0.
-inline Real PowPos(Real x, Real y) noexcept { return rm::PowPos(x, y); }
+RTIRE_RMATH_INLINE Real PowPos(Real x, Real y) noexcept { return rm::PowPos(x, y); }
 
 // Cube root of z >= 0 (rmath has none; Exp(Log(z)/3) costs twice as much): a bit-level first
 // guess (the exponent divided by 3, within 3.3 %) and three Halley steps (cubic convergence:
