@@ -97,7 +97,7 @@ inline Ln2Reduced ReduceLn2(double x) noexcept {  // |x| <= 746
 }
 
 // sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), for |r| <= pi/4.
-inline double SinReduced(double r) noexcept {
+RTIRE_RMATH_INLINE double SinReduced(double r) noexcept {
   if (std::fabs(r) < 0x1p-27) return r;  // sin r rounds to r (and -0 stays -0)
   const double z = r * r;
   double p = 0x1.5e0b19f8b1451p-33;
@@ -109,7 +109,7 @@ inline double SinReduced(double r) noexcept {
   return r + (r * z) * p;
 }
 
-inline double CosReduced(double r) noexcept {
+RTIRE_RMATH_INLINE double CosReduced(double r) noexcept {
   const double z = r * r;
   double p = -0x1.907da367a37cbp-37;
   p = p * z + 0x1.1eeb68e93b64cp-29;
@@ -125,7 +125,7 @@ struct Quadrant {
   unsigned n;     // n mod 4
 };
 
-inline Quadrant ReducePio2(double x) noexcept {
+RTIRE_RMATH_INLINE Quadrant ReducePio2(double x) noexcept {
   if (!(std::fabs(x) <= kTrigDirectMax)) {
     if (!std::isfinite(x)) return {kNaN, 0};
     x = std::fmod(x, kTwoPi);  // exact operation: the same result everywhere
@@ -217,7 +217,7 @@ RTIRE_RMATH_INLINE double Cos(double x) noexcept {
   }
 }
 
-inline void SinCos(double x, double& sin_x, double& cos_x) noexcept {
+RTIRE_RMATH_INLINE void SinCos(double x, double& sin_x, double& cos_x) noexcept {
   const Quadrant q = ReducePio2(x);
   const double s = SinReduced(q.r);
   const double c = CosReduced(q.r);
@@ -236,7 +236,7 @@ inline double Tan(double x) noexcept {
   return (q.n & 1u) != 0 ? -c / s : s / c;
 }
 
-inline double Atan(double x) noexcept {
+RTIRE_RMATH_INLINE double Atan(double x) noexcept {
   const double a = std::fabs(x);
   const bool inverted = a > 1.0;  // atan a = pi/2 - atan(1/a)
   if (!inverted && !(a <= 1.0)) return x;  // NaN (one compare of a instead of a separate isnan)
