@@ -121,7 +121,7 @@ struct Fy0Out {
 
 // sin(PKY4 atan(x)), the shape of Kya over load; 2x/(1 + x^2) when PKY4 = 2 (the usual value:
 // the same function without the two library calls).
-inline Real KyaShape(const Params& p, Real x) noexcept {
+RTIRE_RMATH_INLINE Real KyaShape(const Params& p, Real x) noexcept {
   if (p.pky4_is_two) return std::abs(x) < Real(1e18) ? 2 * x / (1 + x * x) : 2 / x;  // (x^2 finite)
   return rm::Sin(p.PKY4 * rm::Atan(x));
 }
@@ -363,17 +363,16 @@ RTIRE_RMATH_INLINE Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noe
 }
 
 // Positive root x of Q_FZ2 x^2 + Q_FZ1 x - f = 0 (f >= 0), the MF 6.1 deflection / R0.
-Real QuadraticDeflection(const Params& p, Real f) noexcept {
+RTIRE_RMATH_INLINE Real QuadraticDeflection(const Params& p, Real f) noexcept {
   const Real A = p.Q_FZ2, B = p.Q_FZ1, C = -f;
   if (!(A > 0)) return B > 0 ? f / B : Real(0);  // rtire: linear law (MFeval: 0/0 for Q_FZ2 = 0)
   const Real disc = B * B - 4 * A * C;
   return (-B + std::sqrt(disc > 0 ? disc : Real(0))) / (2 * A);
 }
 
-}  // namespace
-
-Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad, Real omega_radps,
-                  Real dpi, Real R_omega_m, Real& rho_m) noexcept {
+// LoadedRadius's body, always inlined into Evaluate (an out-of-line call spills its live values).
+RTIRE_RMATH_INLINE Real SolveLoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad,
+                                          Real omega_radps, Real dpi, Real R_omega_m, Real& rho_m) noexcept {
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
   const Real fxe = p.Q_FCX * Fx_N / Fz0, fye = p.Q_FCY * Fy_N / Fz0;
   const Real ext = (1 + p.Q_V2 * (R0 / p.LONGVL) * std::abs(omega_radps) - fxe * fxe - fye * fye) *
@@ -411,6 +410,13 @@ Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_r
   Real drho = 0;
   rho_m = Rho62(p, setup, u, drho);
   return u;
+}
+
+}  // namespace
+
+Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad, Real omega_radps,
+                  Real dpi, Real R_omega_m, Real& rho_m) noexcept {
+  return SolveLoadedRadius(p, Fz_N, Fx_N, Fy_N, gamma_rad, omega_radps, dpi, R_omega_m, rho_m);
 }
 
 Real FreeRadius(const Params& p, Real omega_radps) noexcept {
@@ -809,7 +815,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
   e.Re_m = Re;
   Real rho = 0;
   const Real Fz_rl = p.version == Version::kMf61 ? (c.limits ? Fz_low : Fz) : Fz;
-  e.Rl_m = LoadedRadius(p, Fz_rl, Fx, Fy, gamma, omega, c.dpi, R_omega, rho);
+  e.Rl_m = SolveLoadedRadius(p, Fz_rl, Fx, Fy, gamma, omega, c.dpi, R_omega, rho);
   if (mux * Fz > 0 && std::abs(Fx) >= std::abs(mux * Fz)) health.Raise(Health::kSaturated);
   out.Fx_N = Fx;
   out.Fy_N = Fy;
