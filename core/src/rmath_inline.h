@@ -97,7 +97,7 @@ inline Ln2Reduced ReduceLn2(double x) noexcept {  // |x| <= 746
 }
 
 // sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), for |r| <= pi/4.
-RTIRE_RMATH_INLINE double SinReduced(double r) noexcept {
+inline double SinReduced(double r) noexcept {
   if (std::fabs(r) < 0x1p-27) return r;  // sin r rounds to r (and -0 stays -0)
   const double z = r * r;
   double p = 0x1.5e0b19f8b1451p-33;
@@ -109,7 +109,7 @@ RTIRE_RMATH_INLINE double SinReduced(double r) noexcept {
   return r + (r * z) * p;
 }
 
-RTIRE_RMATH_INLINE double CosReduced(double r) noexcept {
+inline double CosReduced(double r) noexcept {
   const double z = r * r;
   double p = -0x1.907da367a37cbp-37;
   p = p * z + 0x1.1eeb68e93b64cp-29;
@@ -125,7 +125,7 @@ struct Quadrant {
   unsigned n;     // n mod 4
 };
 
-RTIRE_RMATH_INLINE Quadrant ReducePio2(double x) noexcept {
+inline Quadrant ReducePio2(double x) noexcept {
   if (!(std::fabs(x) <= kTrigDirectMax)) {
     if (!std::isfinite(x)) return {kNaN, 0};
     x = std::fmod(x, kTwoPi);  // exact operation: the same result everywhere
@@ -135,7 +135,7 @@ RTIRE_RMATH_INLINE Quadrant ReducePio2(double x) noexcept {
   return {r, static_cast<unsigned>(static_cast<std::int64_t>(n) & 3)};
 }
 
-RTIRE_RMATH_INLINE double Exp(double x) noexcept {
+inline double Exp(double x) noexcept {
   if (std::isnan(x)) return x;
   if (x > kExpOverflow) return kInf;
   if (x < kExpUnderflow) return 0.0;
@@ -158,7 +158,7 @@ RTIRE_RMATH_INLINE double Expm1(double x) noexcept {
   return two_k * Expm1Reduced(t.r) + (two_k - 1.0);
 }
 
-RTIRE_RMATH_INLINE double Log(double x) noexcept {
+inline double Log(double x) noexcept {
   if (std::isnan(x)) return x;
   if (x < 0) return kNaN;
   if (!(x > 0)) return -kInf;
@@ -197,7 +197,7 @@ RTIRE_RMATH_INLINE double Log(double x) noexcept {
   return ed * kLn2Hi + (log_m + ed * kLn2Lo);
 }
 
-RTIRE_RMATH_INLINE double Sin(double x) noexcept {
+inline double Sin(double x) noexcept {
   const Quadrant q = ReducePio2(x);
   switch (q.n) {
     case 0: return SinReduced(q.r);
@@ -207,7 +207,7 @@ RTIRE_RMATH_INLINE double Sin(double x) noexcept {
   }
 }
 
-RTIRE_RMATH_INLINE double Cos(double x) noexcept {
+inline double Cos(double x) noexcept {
   const Quadrant q = ReducePio2(x);
   switch (q.n) {
     case 0: return CosReduced(q.r);
@@ -217,7 +217,7 @@ RTIRE_RMATH_INLINE double Cos(double x) noexcept {
   }
 }
 
-RTIRE_RMATH_INLINE void SinCos(double x, double& sin_x, double& cos_x) noexcept {
+inline void SinCos(double x, double& sin_x, double& cos_x) noexcept {
   const Quadrant q = ReducePio2(x);
   const double s = SinReduced(q.r);
   const double c = CosReduced(q.r);
@@ -250,11 +250,14 @@ inline double Tan(double x) noexcept {
   return (q.n & 1u) != 0 ? -d / rp : rp / d;
 }
 
-RTIRE_RMATH_INLINE double Atan(double x) noexcept {
+inline double Atan(double x) noexcept {
   const double a = std::fabs(x);
   const bool inverted = a > 1.0;  // atan a = pi/2 - atan(1/a)
-  if (!inverted && !(a <= 1.0)) return x;  // NaN (one compare of a instead of a separate isnan)
-  const double t = inverted ? 1.0 / a : a;  // in [0, 1]
+  double t = a;  // in [0, 1]
+  if (!(a <= 1.0)) {  // the NaN test only off the common |x| <= 1 path
+    if (std::isnan(x)) return x;
+    t = 1.0 / a;
+  }
   const double i = (t * 8.0 + kRound) - kRound;
   const double c = i * 0.125;
   // atan t = atan c + atan u, u = (t - c)/(1 + t c), |u| <= 1/16; t - c is exact (Sterbenz).
@@ -270,7 +273,7 @@ RTIRE_RMATH_INLINE double Atan(double x) noexcept {
   return std::copysign(y, x);
 }
 
-RTIRE_RMATH_INLINE double PowPos(double x, double y) noexcept {
+inline double PowPos(double x, double y) noexcept {
   if (x > 0) return Exp(y * Log(x));
   if (std::isnan(x) || std::isnan(y) || x < 0) return kNaN;
   // x == 0 (either sign)

@@ -548,7 +548,12 @@ ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Eva
 
 namespace {
 
-// The law on a sanitised input; `out` holds the sanitiser's health bits.
+// The law on a sanitised input; `out` holds the sanitiser's health bits. Flattened: every call in
+// it is inlined (rmath's kernels included), since an out-of-line call makes GCC spill the law's
+// live SSE registers around it (measured: ~-250 instructions per call for MF 6.1).
+#if defined(__GNUC__)
+__attribute__((flatten))
+#endif
 void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outputs outputs,
                   ForceOutput& out) noexcept {
   Health& health = out.health;
