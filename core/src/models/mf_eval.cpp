@@ -914,8 +914,9 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
     pres = std::clamp(pres, p.PRESMIN, p.PRESMAX);
     kappa = std::clamp(kappa, p.KPUMIN, p.KPUMAX);
   }
-  // As Evaluate (same operations, so the same bits as its zero-slip extras; rm::Tan is
-  // bit-identical to the sin/cos quotient of rm::SinCos that Evaluate forms).
+  // As Evaluate (same operations, so the same bits as its zero-slip extras). Evaluate forms
+  // tan alpha as the rm::SinCos quotient, which since main's Pade rm::Tan is no longer the same
+  // function; at zero slip alpha is 0 (unless ALPMIN > 0) and both give exactly 0.
   const Real tan_alpha = rm::Tan(alpha);
   c.Fz = Fz;
   c.kappa = kappa;
