@@ -251,10 +251,13 @@ inline double Tan(double x) noexcept {
 }
 
 inline double Atan(double x) noexcept {
-  if (std::isnan(x)) return x;
   const double a = std::fabs(x);
   const bool inverted = a > 1.0;  // atan a = pi/2 - atan(1/a)
-  const double t = inverted ? 1.0 / a : a;  // in [0, 1]
+  double t = a;  // in [0, 1]
+  if (!(a <= 1.0)) {  // the NaN test only off the common |x| <= 1 path
+    if (std::isnan(x)) return x;
+    t = 1.0 / a;
+  }
   const double i = (t * 8.0 + kRound) - kRound;
   const double c = i * 0.125;
   // atan t = atan c + atan u, u = (t - c)/(1 + t c), |u| <= 1/16; t - c is exact (Sterbenz).

@@ -28,7 +28,7 @@ constexpr Real kDoubleEps = Real(2.220446049250313e-16);  // MATLAB eps added to
 constexpr int kReMaxIter = 12;             // bound of MFeval's Re fixed point (|dRe| < 1e-9)
 constexpr Real kReTol_m = Real(1e-9);
 constexpr int kRlNewtonSteps = 5;          // bound of the MF 6.2 loaded-radius Newton solve
-constexpr Real kRlStepTol_m = Real(1e-9);  // a Newton step below this ends the solve (error ~1e-17 m)
+constexpr Real kRlStepTol_m = Real(1e-6);  // a Newton step below this ends the solve (error < 1e-8 m: below)
 constexpr Real kMuScaleFloor = Real(1e-6);  // rtire: lambda*_muy floor where it divides (Bt, Br)
 constexpr InputLimits kLimits{};           // sanitising limits, built once, not per call
 
@@ -39,11 +39,11 @@ inline Real Sgn1(Real x) noexcept { return x < 0 ? Real(-1) : Real(1); }
 inline bool IsZero(Real x) noexcept { return !(x < 0) && !(x > 0); }
 
 // sin/cos Magic Formula shapes: D sin(C atan(Bx - E(Bx - atan Bx))) without D.
-inline Real SinShape(Real B, Real C, Real E, Real x) noexcept {
+RTIRE_RMATH_INLINE Real SinShape(Real B, Real C, Real E, Real x) noexcept {
   const Real bx = B * x;
   return rm::Sin(C * rm::Atan(bx - E * (bx - rm::Atan(bx))));
 }
-inline Real CosShape(Real B, Real C, Real E, Real x) noexcept {
+RTIRE_RMATH_INLINE Real CosShape(Real B, Real C, Real E, Real x) noexcept {
   if (IsZero(x)) return 1;  // cos(C atan(0)) (saves the library calls at zero shifts)
   const Real bx = B * x;
   return rm::Cos(C * rm::Atan(bx - E * (bx - rm::Atan(bx))));
@@ -52,7 +52,7 @@ inline Real CosShape(Real B, Real C, Real E, Real x) noexcept {
 inline Real CosAtan(Real x) noexcept { return 1 / std::sqrt(1 + x * x); }
 
 // x^y for the MF's real exponents (x >= 0): rmath's Exp(y Log x); 0^y = 0 for y > 0, inf for y < 0.
-inline Real PowPos(Real x, Real y) noexcept { return rm::PowPos(x, y); }
+RTIRE_RMATH_INLINE Real PowPos(Real x, Real y) noexcept { return rm::PowPos(x, y); }
 
 // Cube root of z >= 0 (rmath has none; Exp(Log(z)/3) costs twice as much): a bit-level first
 // guess (the exponent divided by 3, within 3.3 %) and three Halley steps (cubic convergence:
@@ -121,7 +121,7 @@ struct Fy0Out {
 
 // sin(PKY4 atan(x)), the shape of Kya over load; 2x/(1 + x^2) when PKY4 = 2 (the usual value:
 // the same function without the two library calls).
-inline Real KyaShape(const Params& p, Real x) noexcept {
+RTIRE_RMATH_INLINE Real KyaShape(const Params& p, Real x) noexcept {
   if (p.pky4_is_two) return std::abs(x) < Real(1e18) ? 2 * x / (1 + x * x) : 2 / x;  // (x^2 finite)
   return rm::Sin(p.PKY4 * rm::Atan(x));
 }
@@ -188,7 +188,7 @@ RTIRE_RMATH_INLINE LateralCommon LateralWithoutCamber(const Params& p, const Poi
 
 // Pure lateral force at gamma* = gs (4.E19-4.E30 with MFeval's MF 5.2 branch and turn slip).
 // kya_shape: KyaShape of the same atan argument from a previous call, or NaN.
-Fy0Out PureLateral(const Params& p, const Point& c, const LateralCommon& l, Real gs,
+RTIRE_RMATH_INLINE Fy0Out PureLateral(const Params& p, const Point& c, const LateralCommon& l, Real gs,
                    Real kya_shape) noexcept {
   Fy0Out o;
   const Real gs2 = gs * gs;
@@ -225,7 +225,7 @@ Fy0Out PureLateral(const Params& p, const Point& c, const LateralCommon& l, Real
 }
 
 // Combined-slip weighting of Fy (4.E59-4.E65).
-Real LateralWeight(const Params& p, const Point& c, Real gs) noexcept {
+RTIRE_RMATH_INLINE Real LateralWeight(const Params& p, const Point& c, Real gs) noexcept {
   const Real SHyk = p.RHY1 + p.RHY2 * c.dfz;
   Real Eyk = p.REY1 + p.REY2 * c.dfz;
   if (c.limits && Eyk > 1) Eyk = 1;
@@ -237,7 +237,7 @@ Real LateralWeight(const Params& p, const Point& c, Real gs) noexcept {
 }
 
 // kappa-induced ply-steer force SVyk (4.E66-4.E67), low-speed smoothed.
-Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zeta2) noexcept {
+RTIRE_RMATH_INLINE Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zeta2) noexcept {
   const Real dv = p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * gs;
   if (IsZero(dv)) return 0;  // no ply-steer force (saves the library calls)
   const Real DVyk = muy * c.Fz * dv * CosAtan(p.RVY4 * c.alpha_s) * zeta2;
@@ -294,7 +294,7 @@ struct Fz62Setup {
   Real pe = 0;                   // 1 + PFZ1 dpi
 };
 
-Fz62Setup MakeFz62Setup(const Params& p, Real gamma, Real omega, Real dpi, Real R_omega, Real Fx,
+RTIRE_RMATH_INLINE Fz62Setup MakeFz62Setup(const Params& p, Real gamma, Real omega, Real dpi, Real R_omega, Real Fx,
                         Real Fy) noexcept {
   Fz62Setup s;
   s.R_omega = R_omega;
@@ -338,7 +338,7 @@ inline Real Rho62(const Params& p, const Fz62Setup& s, Real u, Real& drho) noexc
 
 // MF 6.2 vertical force as a function of the loaded radius u (MF-Tyre 6.2 manual, as MFeval's
 // calculateFz62), with its analytic derivative for the Newton solve.
-Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noexcept {
+RTIRE_RMATH_INLINE Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noexcept {
   Fz62Out o;
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
   Real drho = 0;
@@ -363,17 +363,16 @@ Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noexcept {
 }
 
 // Positive root x of Q_FZ2 x^2 + Q_FZ1 x - f = 0 (f >= 0), the MF 6.1 deflection / R0.
-Real QuadraticDeflection(const Params& p, Real f) noexcept {
+RTIRE_RMATH_INLINE Real QuadraticDeflection(const Params& p, Real f) noexcept {
   const Real A = p.Q_FZ2, B = p.Q_FZ1, C = -f;
   if (!(A > 0)) return B > 0 ? f / B : Real(0);  // rtire: linear law (MFeval: 0/0 for Q_FZ2 = 0)
   const Real disc = B * B - 4 * A * C;
   return (-B + std::sqrt(disc > 0 ? disc : Real(0))) / (2 * A);
 }
 
-}  // namespace
-
-Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad, Real omega_radps,
-                  Real dpi, Real R_omega_m, Real& rho_m) noexcept {
+// LoadedRadius's body, always inlined into Evaluate (an out-of-line call spills its live values).
+RTIRE_RMATH_INLINE Real SolveLoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad,
+                                          Real omega_radps, Real dpi, Real R_omega_m, Real& rho_m) noexcept {
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
   const Real fxe = p.Q_FCX * Fx_N / Fz0, fye = p.Q_FCY * Fy_N / Fz0;
   const Real ext = (1 + p.Q_V2 * (R0 / p.LONGVL) * std::abs(omega_radps) - fxe * fxe - fye * fye) *
@@ -411,6 +410,13 @@ Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_r
   Real drho = 0;
   rho_m = Rho62(p, setup, u, drho);
   return u;
+}
+
+}  // namespace
+
+Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad, Real omega_radps,
+                  Real dpi, Real R_omega_m, Real& rho_m) noexcept {
+  return SolveLoadedRadius(p, Fz_N, Fx_N, Fy_N, gamma_rad, omega_radps, dpi, R_omega_m, rho_m);
 }
 
 Real FreeRadius(const Params& p, Real omega_radps) noexcept {
@@ -508,13 +514,49 @@ RTIRE_RMATH_INLINE LongitudinalPeak PureLongitudinalPeak(const Params& p, const 
   return l;
 }
 
+// Safety net (never reached on the tested domain): a non-finite result becomes 0 and is flagged.
+// Evaluate calls it only when a plain sum of the values is not finite (NaN and Inf propagate; an
+// overflow of the sum only sends finite values here), so the common case costs a few additions.
+template <std::size_t N>
+void ZeroNonFinite(Real* const (&values)[N], Health& health) noexcept {
+  for (Real* v : values) {
+    if (!std::isfinite(*v)) {
+      *v = 0;
+      health.Raise(Health::kUnstable);
+    }
+  }
+}
+
+// Contact length and width (MFeval's bottoming clamp of the load), into e.
+RTIRE_RMATH_INLINE void ContactPatch(const Params& p, const Point& c, Real uFz, ModelExtras& e) noexcept {
+  const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
+  const Real NCz = p.VERTICAL_STIFFNESS * c.pf->Cz;
+  Real Fz_cp = uFz;
+  if (R0 - Fz_cp / NCz - (p.RIM_RADIUS + p.BOTTOM_OFFST) < 0) Fz_cp = (R0 - p.RIM_RADIUS - p.BOTTOM_OFFST) * NCz;
+  Fz_cp = std::max(Fz_cp, Real(0));
+  if (c.v52) {
+    e.contact_length_m = 2 * R0 * (p.Q_A2_eff * (Fz_cp / Fz0) + p.Q_A1_eff * std::sqrt(Fz_cp / Fz0));
+    e.contact_width_m = p.WIDTH;
+  } else {
+    const Real z = Fz_cp / (NCz * R0);
+    e.contact_length_m = 2 * R0 * (p.Q_RA2 * z + p.Q_RA1 * std::sqrt(z));
+    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * CbrtNonNeg(z));
+  }
+}
+
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Evaluate(p, in, p.options); }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, Outputs outputs) noexcept {
-  (void)outputs;  // every extra is computed for now
-  ForceOutput out;
+namespace {
+
+// The law on a sanitised input; `out` holds the sanitiser's health bits. Flattened: every call in
+// it is inlined (rmath's kernels included), since an out-of-line call makes GCC spill the law's
+// live SSE registers around it (measured: ~-250 instructions per call for MF 6.1).
+#if defined(__GNUC__)
+__attribute__((flatten))
+#endif
+void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outputs outputs,
+                  ForceOutput& out) noexcept {
   Health& health = out.health;
-  const SlipInput in = SanitizeSlipInput(raw, kLimits, health);
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
 
   Point c;
@@ -773,30 +815,37 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
     Mz = -t * (Gyk * Fy0_g0) + Mzr + s * Fx;
   }
 
-  // ---- Extras (doExtras) ----
+  // ---- Wrench, health and radii (what Outputs::kWrench computes) ----
   ModelExtras& e = out.extras;
   e.Re_m = Re;
   Real rho = 0;
   const Real Fz_rl = p.version == Version::kMf61 ? (c.limits ? Fz_low : Fz) : Fz;
-  e.Rl_m = LoadedRadius(p, Fz_rl, Fx, Fy, gamma, omega, c.dpi, R_omega, rho);
+  e.Rl_m = SolveLoadedRadius(p, Fz_rl, Fx, Fy, gamma, omega, c.dpi, R_omega, rho);
+  if (mux * Fz > 0 && std::abs(Fx) >= std::abs(mux * Fz)) health.Raise(Health::kSaturated);
+  out.Fx_N = Fx;
+  out.Fy_N = Fy;
+  out.Fz_N = uFz;
+  out.Mx_Nm = Mx;
+  out.My_Nm = My;
+  out.Mz_Nm = Mz;
+  const Real wrench_sum = Fx + Fy + Mx + My + Mz + e.Re_m + e.Rl_m;
+  if (outputs == Outputs::kWrench) {
+    // (An extra that were non-finite would flag kUnstable in kAll only; none is on the tested
+    // domain, and the test checks the same health bits in both.)
+    if (!std::isfinite(wrench_sum)) {
+      Real* const wrench[] = {&out.Fx_N, &out.Fy_N, &out.Mx_Nm, &out.My_Nm, &out.Mz_Nm, &e.Re_m, &e.Rl_m};
+      ZeroNonFinite(wrench, health);
+    }
+    return;
+  }
+
+  // ---- The other extras (doExtras) ----
   if (!(Fz_rl > 0)) rho = kRhoAtZeroLoad_m;
   e.rho_m = rho;
   // Cz = Fz/rho (MFeval). rtire: when a load so small that rho rounds to 0 (MFeval: Fz/0 = Inf),
   // the initial slope Q_FZ1 Fz0/R0 (1 + PFZ1 dpi) of the load-deflection law.
   e.Cz_Npm = rho > 0 ? Fz_rl / rho : p.Q_FZ1 * Fz0 / R0 * c.pf->Cz;
-  // Contact patch (MFeval's bottoming clamp of the load).
-  const Real NCz = p.VERTICAL_STIFFNESS * c.pf->Cz;
-  Real Fz_cp = uFz;
-  if (R0 - Fz_cp / NCz - (p.RIM_RADIUS + p.BOTTOM_OFFST) < 0) Fz_cp = (R0 - p.RIM_RADIUS - p.BOTTOM_OFFST) * NCz;
-  Fz_cp = std::max(Fz_cp, Real(0));
-  if (c.v52) {
-    e.contact_length_m = 2 * R0 * (p.Q_A2_eff * (Fz_cp / Fz0) + p.Q_A1_eff * std::sqrt(Fz_cp / Fz0));
-    e.contact_width_m = p.WIDTH;
-  } else {
-    const Real z = Fz_cp / (NCz * R0);
-    e.contact_length_m = 2 * R0 * (p.Q_RA2 * z + p.Q_RA1 * std::sqrt(z));
-    e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * CbrtNonNeg(z));
-  }
+  ContactPatch(p, c, uFz, e);
   e.trail_m = t;
   e.Mzr_Nm = Mzr;
   e.mu_x = mux;
@@ -816,34 +865,26 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
   e.kappa_sat = p.peak_x > 0 && std::abs(Bx) > 0 ? std::min(Real(1), p.peak_x / std::abs(Bx)) : Real(1);
   e.alpha_sat_rad = p.peak_y > 0 && std::abs(fy.By) > 0 ? std::min(Real(1.5), p.peak_y / std::abs(fy.By))
                                                        : Real(1.5);
-  if (mux * Fz > 0 && std::abs(Fx) >= std::abs(mux * Fz)) health.Raise(Health::kSaturated);
-
-  out.Fx_N = Fx;
-  out.Fy_N = Fy;
-  out.Fz_N = uFz;
-  out.Mx_Nm = Mx;
-  out.My_Nm = My;
-  out.Mz_Nm = Mz;
-
-  // Safety net (never reached on the tested domain): a non-finite result becomes 0 and is flagged.
-  // One plain sum tells whether any value is non-finite (NaN and Inf propagate; an overflow of
-  // the sum only sends finite values through the slow check), so the common case costs a few
-  // additions.
-  const Real sum = out.Fx_N + out.Fy_N + out.Mx_Nm + out.My_Nm + out.Mz_Nm + e.Re_m + e.Rl_m + e.rho_m +
-                   e.contact_length_m + e.contact_width_m + e.trail_m + e.Mzr_Nm + e.mu_x + e.mu_y +
-                   e.Cx_Npm + e.Cy_Npm + e.Cz_Npm + e.Kxk_N + e.Kya_Nprad + e.sigma_x_m + e.sigma_y_m +
-                   e.kappa_sat + e.alpha_sat_rad;
+  const Real sum = wrench_sum + e.rho_m + e.contact_length_m + e.contact_width_m + e.trail_m + e.Mzr_Nm +
+                   e.mu_x + e.mu_y + e.Cx_Npm + e.Cy_Npm + e.Cz_Npm + e.Kxk_N + e.Kya_Nprad + e.sigma_x_m +
+                   e.sigma_y_m + e.kappa_sat + e.alpha_sat_rad;
   if (!std::isfinite(sum)) {
     Real* const all[] = {&out.Fx_N, &out.Fy_N, &out.Mx_Nm, &out.My_Nm, &out.Mz_Nm, &e.Re_m, &e.Rl_m,
                          &e.rho_m, &e.contact_length_m, &e.contact_width_m, &e.trail_m, &e.Mzr_Nm,
                          &e.mu_x, &e.mu_y, &e.Cx_Npm, &e.Cy_Npm, &e.Cz_Npm, &e.Kxk_N, &e.Kya_Nprad,
                          &e.sigma_x_m, &e.sigma_y_m, &e.kappa_sat, &e.alpha_sat_rad};
-    for (Real* v : all) {
-      if (!std::isfinite(*v)) {
-        *v = 0;
-        health.Raise(Health::kUnstable);
-      }
-    }
+    ZeroNonFinite(all, health);
+  }
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, Outputs outputs) noexcept {
+  ForceOutput out;
+  if (SlipInputWithin(raw, kLimits)) {
+    EvaluateSane(p, raw, opt, outputs, out);  // the common case: no copy of the input
+  } else {
+    EvaluateSane(p, SanitizeSlipInput(raw, kLimits, out.health), opt, outputs, out);
   }
   return out;
 }
@@ -873,8 +914,9 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
     pres = std::clamp(pres, p.PRESMIN, p.PRESMAX);
     kappa = std::clamp(kappa, p.KPUMIN, p.KPUMAX);
   }
-  // As Evaluate (same operations, so the same bits as its zero-slip extras; rm::Tan is
-  // bit-identical to the sin/cos quotient of rm::SinCos that Evaluate forms).
+  // As Evaluate (same operations, so the same bits as its zero-slip extras). Evaluate forms
+  // tan alpha as the rm::SinCos quotient, which since main's Pade rm::Tan is no longer the same
+  // function; at zero slip alpha is 0 (unless ALPMIN > 0) and both give exactly 0.
   const Real tan_alpha = rm::Tan(alpha);
   c.Fz = Fz;
   c.kappa = kappa;
