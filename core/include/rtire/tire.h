@@ -99,7 +99,8 @@ struct SlipLevelInput {
 /// Everything one step produces. On a rejected (non-finite / absurd) input the forces and
 /// wrench repeat the last accepted step, everything else is zero, and the health says why.
 struct StepOutput {
-  ForceOutput contact{};     ///< forces/moments at P in W, the law's extras and health
+  ForceOutput contact{};     ///< forces/moments at P in W, health and the law's extras (complete
+                             ///< only with TireConfig::law_extras, else just Re_m and Rl_m)
   Wrench centre{};           ///< the same wrench at the wheel centre, E (wheel level; zero at slip level)
   Vec3 P_E_m = Vec3::Zero();       ///< contact point, E, m (wheel level)
   Mat33 R_EW = Mat33::Identity();  ///< contact frame, columns x_W y_W z_W in E (wheel level)
