@@ -114,6 +114,17 @@ struct Point {
   bool v52 = false;
 };
 
+// A Point with the call's switches (use mode and version) set; Evaluate and ZeroSlipProperties
+// fill the rest.
+Point PointWithSwitches(const Params& p, const Options& opt) noexcept {
+  Point c;
+  c.limits = opt.limits_and_low_speed;
+  c.star = opt.alpha_star;
+  c.v52 = p.version == Version::kMf52;
+  c.turn = opt.turn_slip && !c.v52;
+  return c;
+}
+
 struct Fy0Out {
   Real Fy0 = 0, muy = 0, Kya = 0, SHy = 0, SVy = 0, By = 0;
   Real kya_shape = 0;  // KyaShape of this call's atan argument
@@ -559,11 +570,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
   Health& health = out.health;
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
 
-  Point c;
-  c.limits = opt.limits_and_low_speed;
-  c.star = opt.alpha_star;
-  c.v52 = p.version == Version::kMf52;
-  c.turn = opt.turn_slip && !c.v52;
+  Point c = PointWithSwitches(p, opt);
   const Real uFz = in.Fz_N;  // >= 0 after sanitising (MFeval: Fz < 0 -> 0)
   const Real ukappa = in.kappa_t;
   const Real vx = in.vx_mps;
@@ -895,11 +902,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, const Options& opt) noexcept {
   RuntimeProperties r;
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
-  Point c;
-  c.limits = opt.limits_and_low_speed;
-  c.star = opt.alpha_star;
-  c.v52 = p.version == Version::kMf52;
-  c.turn = opt.turn_slip && !c.v52;
+  Point c = PointWithSwitches(p, opt);
   const Real uFz = z.Fz_N;
   const Real vx = z.vx_mps;
   c.vx = vx;
