@@ -162,6 +162,15 @@ void Finalize(Params& p) noexcept {
   p.Mx_scale_m = R0 * p.LMX;
   p.My_scale_Nm = -R0 * p.FNOMIN * p.LMY;
   p.s_scale_m = R0 * p.LS;
+  const auto zero = [](Real v) { return !(v < 0) && !(v > 0); };
+  p.no_PKX3 = zero(p.PKX3);
+  p.no_PKY5 = zero(p.PKY5);
+  p.no_SHyk = zero(p.RHY1) && zero(p.RHY2);
+  p.no_SHxa = zero(p.RHX1);
+  p.no_ply_steer = zero(p.RVY1) && zero(p.RVY2) && zero(p.RVY3);
+  p.no_Mx_mixed = zero(p.QSX4);
+  p.no_Mx_load = zero(p.QSX10);
+  p.no_Q_FCY2 = zero(p.Q_FCY2);
   p.at_inflpres = PressureFactorsAt(p, p.INFLPRES);
   p.Q_A1_eff = p.Q_A1;
   p.Q_A2_eff = p.Q_A2;

@@ -37,6 +37,10 @@ inline Real Sgn0(Real x) noexcept { return x > 0 ? Real(1) : (x < 0 ? Real(-1) :
 // MFeval's guarded sign: sign(0) := 1.
 inline Real Sgn1(Real x) noexcept { return x < 0 ? Real(-1) : Real(1); }
 inline bool IsZero(Real x) noexcept { return !(x < 0) && !(x > 0); }
+// x + eps Sgn1(s), MFeval's guarded denominators (4.E6a; s = x or, for C D, D): the same sum
+// without the product.
+inline Real PlusEps(Real x, Real s, Real eps) noexcept { return x + (s < 0 ? -eps : eps); }
+inline Real PlusEps(Real x, Real eps) noexcept { return PlusEps(x, x, eps); }
 
 // sin/cos Magic Formula shapes: D sin(C atan(Bx - E(Bx - atan Bx))) without D.
 RTIRE_RMATH_INLINE Real SinShape(Real B, Real C, Real E, Real x) noexcept {
@@ -213,10 +217,10 @@ RTIRE_RMATH_INLINE Fy0Out PureLateral(const Params& p, const Point& c, const Lat
   if (c.v52) {
     o.SHy = l.SHy0 + p.PHY3 * gs * p.LKYC;
   } else if (c.turn) {
-    const Real zeta4 = 1 + l.SHyp - SVyg / (o.Kya + kEps * Sgn1(o.Kya));
+    const Real zeta4 = 1 + l.SHyp - SVyg / PlusEps(o.Kya, kEps);
     o.SHy = l.SHy0 + zeta4 - 1;  // zeta0 = 0: no camber term
   } else {
-    o.SHy = l.SHy0 + (l.Kyg0 * gs - SVyg) / (o.Kya + kEps * Sgn1(o.Kya));
+    o.SHy = l.SHy0 + (l.Kyg0 * gs - SVyg) / PlusEps(o.Kya, kEps);
   }
   o.SVy = l.SVy0 + SVyg;
   if (c.low_speed) {
@@ -226,9 +230,11 @@ RTIRE_RMATH_INLINE Fy0Out PureLateral(const Params& p, const Point& c, const Lat
   const Real alphay = c.alpha_s + o.SHy;
   o.muy = l.muy0 * (1 - p.PDY3 * gs2);
   const Real Dy = o.muy * c.Fz * l.zeta2;
-  Real Ey = l.Ey0 * (1 + p.PEY5 * gs2 - (p.PEY3 + p.PEY4 * gs) * Sgn1(alphay));
+  // 1 + PEY5 gs^2 - (PEY3 + PEY4 gs) Sgn1(alphay), the sign taken as a branch (same sum).
+  const Real ey_even = 1 + p.PEY5 * gs2, ey_odd = p.PEY3 + p.PEY4 * gs;
+  Real Ey = l.Ey0 * (alphay < 0 ? ey_even + ey_odd : ey_even - ey_odd);
   if (c.limits && Ey > 1) Ey = 1;
-  o.By = o.Kya / (l.Cy * Dy + kEps * Sgn1(Dy));
+  o.By = o.Kya / PlusEps(l.Cy * Dy, Dy, kEps);
   o.Fy0 = Dy * SinShape(o.By, l.Cy, Ey, alphay) + o.SVy;
   if (c.star && c.vx < 0) o.Fy0 = -o.Fy0;
   if (!(c.Fz > 0)) o.muy = 0;
@@ -242,6 +248,7 @@ RTIRE_RMATH_INLINE Real LateralWeight(const Params& p, const Point& c, Real gs) 
   if (c.limits && Eyk > 1) Eyk = 1;
   const Real Cyk = p.RCY1;
   const Real Byk = (p.RBY1 + p.RBY4 * gs * gs) * CosAtan(p.RBY2 * (c.alpha_s - p.RBY3)) * p.LYKA;
+  if (p.no_SHyk) return CosShape(Byk, Cyk, Eyk, c.kappa);  // G_yk0 = 1 (and x/1 = x)
   const Real kappas = c.kappa + SHyk;
   const Real Gyk0 = CosShape(Byk, Cyk, Eyk, SHyk);
   return CosShape(Byk, Cyk, Eyk, kappas) / FloorMagnitude(Gyk0, kEpsWeight);
@@ -249,6 +256,7 @@ RTIRE_RMATH_INLINE Real LateralWeight(const Params& p, const Point& c, Real gs) 
 
 // kappa-induced ply-steer force SVyk (4.E66-4.E67), low-speed smoothed.
 RTIRE_RMATH_INLINE Real KappaInducedFy(const Params& p, const Point& c, Real gs, Real muy, Real zeta2) noexcept {
+  if (p.no_ply_steer) return 0;
   const Real dv = p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * gs;
   if (IsZero(dv)) return 0;  // no ply-steer force (saves the library calls)
   const Real DVyk = muy * c.Fz * dv * CosAtan(p.RVY4 * c.alpha_s) * zeta2;
@@ -359,7 +367,7 @@ RTIRE_RMATH_INLINE Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noe
   const Real Sfyg = s.fys1 + s.fys2 * r + s.fys3 * r * r;
   const Real dSfyg = (s.fys2 + 2 * s.fys3 * r) * s.inv_R_omega;
   const Real x = o.rho / R0;
-  const Real pw = IsZero(p.Q_FCY2) ? Real(1) : PowPos(x, p.Q_FCY2);
+  const Real pw = p.no_Q_FCY2 ? Real(1) : PowPos(x, p.Q_FCY2);
   const Real hy = p.Q_FCY * (s.Fy - Sfyg) / Fz0;
   const Real w = pw * hy;
   const Real fcorr = (s.base - w * w) * s.pe;
@@ -519,9 +527,9 @@ RTIRE_RMATH_INLINE LongitudinalPeak PureLongitudinalPeak(const Params& p, const 
   l.mux = (p.PDX1 + p.PDX2 * c.dfz) * c.pf->mux * (1 - p.PDX3 * gamma * gamma) * c.lmux;
   if (!(Fz > 0)) l.mux = 0;
   l.Dx = l.mux * Fz * l.zeta1;
-  l.Kxk = Fz * (p.Kx1 + p.Kx2 * c.dfz) * (IsZero(p.PKX3) ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
+  l.Kxk = Fz * (p.Kx1 + p.Kx2 * c.dfz) * (p.no_PKX3 ? Real(1) : rm::Exp(p.PKX3 * c.dfz)) *
           c.pf->Kxk;
-  l.Bx = l.Kxk / (p.Cx * l.Dx + kEps * Sgn1(l.Dx));
+  l.Bx = l.Kxk / PlusEps(p.Cx * l.Dx, l.Dx, kEps);
   return l;
 }
 
@@ -640,7 +648,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
   // ---- Basic quantities (calculateBasic) ----
   const Real vsy = tan_alpha * std::abs(vx);
   const Real Vc = std::sqrt(vx * vx + vsy * vsy);
-  const Real cos_alpha_p = vx / (Vc + kEps * Sgn1(Vc));  // cos(acos(Vcx/Vc')) (4.E6)
+  const Real cos_alpha_p = vx / PlusEps(Vc, kEps);  // cos(acos(Vcx/Vc')) (4.E6)
   SlipScales(p, vx, alpha, tan_alpha, gamma, in.mu_road, c);
   const Real gs = c.gamma_s;
 
@@ -667,7 +675,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
   // ---- Aligning-moment coefficients (calculateMz0) ----
   const Real Fz_M = c.Fz_M;
   const Real SHt = p.QHZ1 + p.QHZ2 * c.dfz + (p.QHZ3 + p.QHZ4 * c.dfz) * gs;
-  const Real Kya_p = fy.Kya + kEps * Sgn1(fy.Kya);
+  const Real Kya_p = PlusEps(fy.Kya, kEps);
   const Real alphar = c.alpha_s + fy.SHy + fy.SVy / Kya_p;
   const Real alphat = c.alpha_s + SHt;
   const Real zeta5 = c.turn ? CosAtan(p.QDTP1 * R0 * c.phi) : Real(1);
@@ -729,8 +737,9 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
   const Real SHxa = p.RHX1;
   const Real Bxa = (p.RBX1 + p.RBX3 * gs * gs) * CosAtan(p.RBX2 * kappa) * p.LXAL;
   const Real alphas = c.alpha_s + SHxa;
-  const Real Gxa0 = CosShape(Bxa, Cxa, Exa, SHxa);
-  const Real Gxa = CosShape(Bxa, Cxa, Exa, alphas) / FloorMagnitude(Gxa0, kEpsWeight);
+  const Real Gxa = p.no_SHxa ? CosShape(Bxa, Cxa, Exa, c.alpha_s)  // G_xa0 = 1 (and x/1 = x)
+                             : CosShape(Bxa, Cxa, Exa, alphas) /
+                                   FloorMagnitude(CosShape(Bxa, Cxa, Exa, SHxa), kEpsWeight);
   // Uncombined (USE_MODE 3): G = 1. (Gyk above is still computed: the turn-slip zeta7 uses it,
   // as MFeval's calculateMz0 does.)
   const Real Fx = opt.combined_slip ? Gxa * Fx0 : Fx0;
@@ -743,10 +752,10 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
   Real Fz_x = Fz;
   if (Fz < p.FZMIN) Fz_x = Fz * (Fz / p.FZMIN) * (Fz / p.FZMIN);  // MFeval's low-load taper
   // The QSX4 and QSX10 terms are skipped when their coefficient is 0 (exactly the same sum).
-  const Real mx_mixed = IsZero(p.QSX4) ? Real(0)
+  const Real mx_mixed = p.no_Mx_mixed ? Real(0)
                         : p.QSX4 * rm::Cos(p.QSX5 * rm::Atan((p.QSX6 * Fz_x / Fz0) * (p.QSX6 * Fz_x / Fz0))) *
                               rm::Sin(p.QSX7 * gamma + p.QSX8 * rm::Atan(p.QSX9 * Fy / Fz0));
-  const Real mx_load = IsZero(p.QSX10) ? Real(0) : p.QSX10 * rm::Atan(p.QSX11 * Fz_x / Fz0) * gamma;
+  const Real mx_load = p.no_Mx_load ? Real(0) : p.QSX10 * rm::Atan(p.QSX11 * Fz_x / Fz0) * gamma;
   const Real Mx = p.Mx_scale_m * Fz_x *
                       (p.QSX1 * p.LVMX - p.QSX2 * gamma * c.pf->Mx - p.QSX12 * gamma * std::abs(gamma) +
                        p.QSX3 * Fy / Fz0 + mx_mixed + mx_load) +
@@ -810,7 +819,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
     const bool same = IsZero(gs) && !c.turn;
     const Real Fy0_g0 =
         same ? fy.Fy0
-             : PureLateral(p, c0, lat0, Real(0), IsZero(p.PKY5) && !c.turn ? fy.kya_shape : kNoShape).Fy0;
+             : PureLateral(p, c0, lat0, Real(0), p.no_PKY5 && !c.turn ? fy.kya_shape : kNoShape).Fy0;
     Mz = -t * Fy0_g0 + Mzr;
   } else if (c.v52) {
     const Real muy_g0 = c.Fz > 0 ? lat.muy0 : Real(0);
@@ -818,7 +827,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
     Mz = -t * (Fy - SVyk0) + Mzr + s * Fx;
   } else {
     const Real Fy0_g0 =
-        IsZero(gs) ? fy.Fy0 : PureLateral(p, c, lat, Real(0), IsZero(p.PKY5) ? fy.kya_shape : kNoShape).Fy0;
+        IsZero(gs) ? fy.Fy0 : PureLateral(p, c, lat, Real(0), p.no_PKY5 ? fy.kya_shape : kNoShape).Fy0;
     Mz = -t * (Gyk * Fy0_g0) + Mzr + s * Fx;
   }
 

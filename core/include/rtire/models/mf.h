@@ -215,6 +215,18 @@ struct Params {
   Real Mx_scale_m = 0;   ///< R0 LMX, m
   Real My_scale_Nm = 0;  ///< -R0 Fz0 LMY (MF 6.x), N m
   Real s_scale_m = 0;    ///< R0 LS, m
+  // Coefficients that are exactly 0 in the file, found once (Finalize) instead of testing the
+  // parameter on every call. Where a flag is set, Evaluate skips a term that is then exactly 0
+  // (or a factor exactly 1), so the results are bit-identical to evaluating it. false = evaluate
+  // the term (right for any value: the state of a Params not yet finalised).
+  bool no_PKX3 = false;        ///< PKX3 == 0: exp(PKX3 dfz) = 1 in K_xk (no library call)
+  bool no_PKY5 = false;        ///< PKY5 == 0: K_ya's atan argument does not depend on gamma*
+  bool no_SHyk = false;        ///< RHY1 == RHY2 == 0: S_Hyk = 0, so G_yk0 = cos(C atan 0) = 1
+  bool no_SHxa = false;        ///< RHX1 == 0: S_Hxa = 0, so G_xa0 = 1
+  bool no_ply_steer = false;   ///< RVY1 == RVY2 == RVY3 == 0: the kappa-induced S_Vyk is 0
+  bool no_Mx_mixed = false;    ///< QSX4 == 0: no cos(QSX5 atan(.)) sin(.) term in M_x
+  bool no_Mx_load = false;     ///< QSX10 == 0: no QSX10 atan(QSX11 Fz/Fz0) gamma term in M_x
+  bool no_Q_FCY2 = false;      ///< Q_FCY2 == 0: (rho/R0)^Q_FCY2 = 1 in the MF 6.2 vertical law
   PressureFactors at_inflpres{};  ///< the pressure factors at INFLPRES
 };
 
