@@ -162,6 +162,15 @@ void Finalize(Params& p) noexcept {
   p.Mx_scale_m = R0 * p.LMX;
   p.My_scale_Nm = -R0 * p.FNOMIN * p.LMY;
   p.s_scale_m = R0 * p.LS;
+  p.Mx_offset = p.QSX1 * p.LVMX;
+  p.Br_mu_scale = p.QBZ9 * p.LKY;
+  p.Ex_kappa_pos = 1 - p.PEX4;
+  p.Ex_kappa_neg = 1 + p.PEX4;
+  p.Fz_speed_s = p.Q_V2 * (R0 / p.LONGVL);
+  p.Rl_force_floor_N = Real(1e-3) * p.FNOMIN;
+  p.Q_FZ1_sq = p.Q_FZ1 * p.Q_FZ1;
+  p.Q_FZ2_x4 = 4 * p.Q_FZ2;
+  p.Q_FZ2_x2 = 2 * p.Q_FZ2;
   const auto zero = [](Real v) { return !(v < 0) && !(v > 0); };
   p.no_PKX3 = zero(p.PKX3);
   p.no_PKY5 = zero(p.PKY5);
@@ -171,6 +180,8 @@ void Finalize(Params& p) noexcept {
   p.no_Mx_mixed = zero(p.QSX4);
   p.no_Mx_load = zero(p.QSX10);
   p.no_Q_FCY2 = zero(p.Q_FCY2);
+  p.no_Q_FCX = zero(p.Q_FCX);
+  p.no_Q_FCY = zero(p.Q_FCY);
   p.at_inflpres = PressureFactorsAt(p, p.INFLPRES);
   p.Q_A1_eff = p.Q_A1;
   p.Q_A2_eff = p.Q_A2;

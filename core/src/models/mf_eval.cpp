@@ -39,8 +39,18 @@ inline Real Sgn1(Real x) noexcept { return x < 0 ? Real(-1) : Real(1); }
 inline bool IsZero(Real x) noexcept { return !(x < 0) && !(x > 0); }
 // x + eps Sgn1(s), MFeval's guarded denominators (4.E6a; s = x or, for C D, D): the same sum
 // without the product.
-inline Real PlusEps(Real x, Real s, Real eps) noexcept { return x + (s < 0 ? -eps : eps); }
+inline Real PlusEps(Real x, Real s, Real eps) noexcept {
+  if (s < 0) return x - eps;  // = x + (-eps); a branch, not a select of two constants
+  return x + eps;
+}
 inline Real PlusEps(Real x, Real eps) noexcept { return PlusEps(x, x, eps); }
+// a Sgn0(s), MATLAB's sign (0 at 0), as a branch: the same value as the product (a * 0 keeps
+// the product's signed zero).
+inline Real MulSgn0(Real a, Real s) noexcept {
+  if (s > 0) return a;
+  if (s < 0) return -a;
+  return a * Real(0);
+}
 
 // sin/cos Magic Formula shapes: D sin(C atan(Bx - E(Bx - atan Bx))) without D.
 RTIRE_RMATH_INLINE Real SinShape(Real B, Real C, Real E, Real x) noexcept {
@@ -186,7 +196,7 @@ RTIRE_RMATH_INLINE LateralCommon LateralWithoutCamber(const Params& p, const Poi
     const Real Kya0 = l.Kya_scale * KyaShape(p, SafeDiv(l.load, p.PKY2 * l.kden_p, kTiny));
     const Real Kya0_p = Kya0 + kEps * Sgn1(Kya0);
     const Real CHyp = p.PHYP1;
-    const Real DHyp = (p.PHYP2 + p.PHYP3 * c.dfz) * Sgn0(c.vx);
+    const Real DHyp = MulSgn0(p.PHYP2 + p.PHYP3 * c.dfz, c.vx);
     Real EHyp = p.PHYP4;
     if (c.limits && EHyp > 1) EHyp = 1;
     const Real KyRp0 = l.Kyg0 / (1 - c.eps_gamma);
@@ -195,7 +205,7 @@ RTIRE_RMATH_INLINE LateralCommon LateralWithoutCamber(const Params& p, const Poi
     // B x is formed as (KyRp0 R0 phi)/den so that phi = 0 gives 0, never Inf*0.
     if (!IsZero(den)) {
       const Real bx = KyRp0 * p.UNLOADED_RADIUS * c.phi / den;
-      l.SHyp = DHyp * rm::Sin(CHyp * rm::Atan(bx - EHyp * (bx - rm::Atan(bx)))) * Sgn0(c.vx);
+      l.SHyp = MulSgn0(DHyp * rm::Sin(CHyp * rm::Atan(bx - EHyp * (bx - rm::Atan(bx)))), c.vx);
     }
   }
   return l;
@@ -267,12 +277,11 @@ RTIRE_RMATH_INLINE Real KappaInducedFy(const Params& p, const Point& c, Real gs,
 
 // MFeval's Re fixed point (or the given omega). Returns Re; sets R_omega and omega.
 // Always inlined, as LateralWithoutCamber (two callers).
-RTIRE_RMATH_INLINE Real EffectiveRadius(const Params& p, Real uFz, Real ukappa, Real uvx, Real dpi,
-                                        bool omega_given, Real omega_in, Real& R_omega,
-                                        Real& omega) noexcept {
+RTIRE_RMATH_INLINE Real EffectiveRadius(const Params& p, Real uFz, Real ukappa, Real uvx,
+                                        const PressureFactors& pf, bool omega_given, Real omega_in,
+                                        Real& R_omega, Real& omega) noexcept {
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
-  const Real Cz = p.VERTICAL_STIFFNESS * (1 + p.PFZ1 * dpi);
-  const Real load_term = (Fz0 / Cz) * (p.DREFF * rm::Atan(p.BREFF * (uFz / Fz0)) + p.FREFF * (uFz / Fz0));
+  const Real load_term = pf.Re_defl_m * (p.DREFF * rm::Atan(p.BREFF * (uFz / Fz0)) + p.FREFF * (uFz / Fz0));
   if (omega_given) {
     omega = omega_in + kDoubleEps;
     R_omega = p.re_a_m + p.re_b_m * omega * omega;
@@ -332,7 +341,7 @@ RTIRE_RMATH_INLINE Fz62Setup MakeFz62Setup(const Params& p, Real gamma, Real ome
   }
   s.Fy = Fy;
   const Real fx = p.Q_FCX * Fx / p.FNOMIN;
-  s.base = 1 + p.Q_V2 * (p.UNLOADED_RADIUS / p.LONGVL) * std::abs(omega) - fx * fx;
+  s.base = 1 + p.Fz_speed_s * std::abs(omega) - fx * fx;
   s.pe = 1 + p.PFZ1 * dpi;
   return s;
 }
@@ -385,20 +394,29 @@ RTIRE_RMATH_INLINE Fz62Out Fz62(const Params& p, const Fz62Setup& s, Real u) noe
 RTIRE_RMATH_INLINE Real QuadraticDeflection(const Params& p, Real f) noexcept {
   const Real A = p.Q_FZ2, B = p.Q_FZ1, C = -f;
   if (!(A > 0)) return B > 0 ? f / B : Real(0);  // rtire: linear law (MFeval: 0/0 for Q_FZ2 = 0)
-  const Real disc = B * B - 4 * A * C;
-  return (-B + std::sqrt(disc > 0 ? disc : Real(0))) / (2 * A);
+  const Real disc = p.Q_FZ1_sq - p.Q_FZ2_x4 * C;  // B^2 - 4 A C
+  return (-B + std::sqrt(disc > 0 ? disc : Real(0))) / p.Q_FZ2_x2;
 }
 
 // LoadedRadius's body, always inlined into Evaluate (an out-of-line call spills its live values).
 RTIRE_RMATH_INLINE Real SolveLoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad,
                                           Real omega_radps, Real dpi, Real R_omega_m, Real& rho_m) noexcept {
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
-  const Real fxe = p.Q_FCX * Fx_N / Fz0, fye = p.Q_FCY * Fy_N / Fz0;
-  const Real ext = (1 + p.Q_V2 * (R0 / p.LONGVL) * std::abs(omega_radps) - fxe * fxe - fye * fye) *
-                   (1 + p.PFZ1 * dpi) * Fz0;
+  // 1 + Q_V2 (R0/V0)|omega| - (Q_FCX Fx/Fz0)^2 - (Q_FCY Fy/Fz0)^2; a zero coefficient's term is
+  // skipped (x - 0 = x).
+  Real force_factor = 1 + p.Fz_speed_s * std::abs(omega_radps);
+  if (!p.no_Q_FCX) {
+    const Real fxe = p.Q_FCX * Fx_N / Fz0;
+    force_factor -= fxe * fxe;
+  }
+  if (!p.no_Q_FCY) {
+    const Real fye = p.Q_FCY * Fy_N / Fz0;
+    force_factor -= fye * fye;
+  }
+  const Real ext = force_factor * (1 + p.PFZ1 * dpi) * Fz0;
   // rtire: the force factor is floored (MFeval: Fz/0 or a negative stiffness for |Fx|, |Fy| far
   // beyond the file's range).
-  const Real x0 = QuadraticDeflection(p, Fz_N / std::max(ext, Real(1e-3) * Fz0));
+  const Real x0 = QuadraticDeflection(p, Fz_N / std::max(ext, p.Rl_force_floor_N));
   const Real rho61 = x0 * R0 > 0 ? x0 * R0 : Real(0);
   if (p.version == Version::kMf61) {
     rho_m = rho61;
@@ -450,7 +468,7 @@ Real LoadFromRadius(const Params& p, Real Rl_m, Real gamma_rad, Real omega_radps
     const Real rho = std::max(R_omega - Rl_m, Real(0));
     const Real x = rho / p.UNLOADED_RADIUS;
     const Real fxe = p.Q_FCX * Fx_N / p.FNOMIN, fye = p.Q_FCY * Fy_N / p.FNOMIN;
-    return (1 + p.Q_V2 * (p.UNLOADED_RADIUS / p.LONGVL) * std::abs(omega_radps) - fxe * fxe - fye * fye) *
+    return (1 + p.Fz_speed_s * std::abs(omega_radps) - fxe * fxe - fye * fye) *
            (1 + p.PFZ1 * dpi) * (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
   }
   return Fz62(p, MakeFz62Setup(p, gamma_rad, omega_radps, dpi, R_omega, Fx_N, Fy_N), Rl_m).Fz;
@@ -470,6 +488,7 @@ PressureFactors PressureFactorsAt(const Params& p, Real p_pa) noexcept {
   f.Dr = 1 + p.PPZ2 * dpi;
   f.Mx = 1 + p.PPMX1 * dpi;
   f.Cz = 1 + p.PFZ1 * dpi;
+  f.Re_defl_m = p.FNOMIN / (p.VERTICAL_STIFFNESS * f.Cz);
   f.Cx = 1 + p.PCFX3 * dpi;
   f.Cy = 1 + p.PCFY3 * dpi;
   f.My = IsZero(dpi) ? Real(1) : PowPos(p_pa / p.NOMPRES, p.QSY8);
@@ -505,7 +524,7 @@ RTIRE_RMATH_INLINE void TurnSlipSpin(const Params& p, Real vx, Real tan_alpha, R
 // alpha*, gamma* (the use mode's definition) and the friction scales with the road's.
 RTIRE_RMATH_INLINE void SlipScales(const Params& p, Real vx, Real alpha, Real tan_alpha, Real gamma,
                                    Real mu_road, Point& c) noexcept {
-  c.alpha_s = c.star ? tan_alpha * Sgn0(vx) : alpha;
+  c.alpha_s = c.star ? MulSgn0(tan_alpha, vx) : alpha;
   c.tan_alpha = tan_alpha;
   c.gamma_s = c.star ? rm::Sin(gamma) : gamma;
   c.lmux = p.LMUX * mu_road;
@@ -637,7 +656,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
   // ---- Spin and effective rolling radius (MFeval calculateRe, used for phi and the extras) ----
   const bool omega_given = in.omega_given && !IsZero(in.omega_radps);
   Real R_omega = 0, omega = 0;
-  const Real Re = EffectiveRadius(p, uFz, ukappa, vx, c.dpi, omega_given, in.omega_radps, R_omega, omega);
+  const Real Re = EffectiveRadius(p, uFz, ukappa, vx, *c.pf, omega_given, in.omega_radps, R_omega, omega);
   const Real omega_phi = omega_given ? in.omega_radps : omega;  // MFeval: no eps in phi
 
   const Real Fz0p = p.Fz0_prime_N;
@@ -662,7 +681,9 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
     SHx *= c.smooth;
   }
   const Real kappax = kappa + SHx;
-  Real Ex = (p.PEX1 + p.PEX2 * c.dfz + p.PEX3 * c.dfz * c.dfz) * (1 - p.PEX4 * Sgn0(kappax)) * p.LEX;
+  // (1 - PEX4 sgn kappa_x): 1 - PEX4, 1 + PEX4 (= 1 - (-PEX4)) or 1, formed at load.
+  const Real ex_asym = kappax > 0 ? p.Ex_kappa_pos : (kappax < 0 ? p.Ex_kappa_neg : Real(1));
+  Real Ex = (p.PEX1 + p.PEX2 * c.dfz + p.PEX3 * c.dfz * c.dfz) * ex_asym * p.LEX;
   if (c.limits && Ex > 1) Ex = 1;
   Real Fx0 = Dx * SinShape(Bx, Cx, Ex, kappax) + SVx;
   if (vx < 0) Fx0 = -Fx0;
@@ -721,13 +742,15 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
     zeta7 = (2 / kPi) * AcosUnit(ratio);
     zeta8 = 1 + Drp;
   }
-  const Real Dr = Fz_M * R0 *
-                      ((p.QDZ6 + p.QDZ7 * c.dfz) * p.LRES * zeta2 +
-                       ((p.QDZ8 + p.QDZ9 * c.dfz) * c.pf->Dr + (p.QDZ10 + p.QDZ11 * c.dfz) * std::abs(gs)) *
-                           gs * p.LKZC * zeta0) *
-                      c.lmuy * Sgn0(vx) * (c.star ? rm::Cos(c.alpha_s) : cos_alpha) +
+  const Real Dr = MulSgn0(Fz_M * R0 *
+                              ((p.QDZ6 + p.QDZ7 * c.dfz) * p.LRES * zeta2 +
+                               ((p.QDZ8 + p.QDZ9 * c.dfz) * c.pf->Dr + (p.QDZ10 + p.QDZ11 * c.dfz) * std::abs(gs)) *
+                                   gs * p.LKZC * zeta0) *
+                                  c.lmuy,
+                              vx) *
+                          (c.star ? rm::Cos(c.alpha_s) : cos_alpha) +
                   zeta8 - 1;
-  const Real Br = (p.QBZ9 * p.LKY / FloorMagnitude(c.lmuy, kMuScaleFloor) + p.QBZ10 * fy.By * lat.Cy) * zeta6;
+  const Real Br = (p.Br_mu_scale / FloorMagnitude(c.lmuy, kMuScaleFloor) + p.QBZ10 * fy.By * lat.Cy) * zeta6;
   const Real Cr = zeta7;
 
   // ---- Combined longitudinal (4.E50-4.E57) ----
@@ -757,7 +780,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
                               rm::Sin(p.QSX7 * gamma + p.QSX8 * rm::Atan(p.QSX9 * Fy / Fz0));
   const Real mx_load = p.no_Mx_load ? Real(0) : p.QSX10 * rm::Atan(p.QSX11 * Fz_x / Fz0) * gamma;
   const Real Mx = p.Mx_scale_m * Fz_x *
-                      (p.QSX1 * p.LVMX - p.QSX2 * gamma * c.pf->Mx - p.QSX12 * gamma * std::abs(gamma) +
+                      (p.Mx_offset - p.QSX2 * gamma * c.pf->Mx - p.QSX12 * gamma * std::abs(gamma) +
                        p.QSX3 * Fy / Fz0 + mx_mixed + mx_load) +
                   p.Mx_scale_m * Fy * (p.QSX13 + p.QSX14 * std::abs(gamma));
 
@@ -791,8 +814,8 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
   // at gamma = 0 without turn slip.
   const Real kr = opt.combined_slip ? (Kxk / Kya_p) * (Kxk / Kya_p) * kappa * kappa : Real(0);
   const Real tr = rm::Tan(alphar), tt = rm::Tan(alphat);
-  const Real alphar_eq = rm::Atan(std::sqrt(tr * tr + kr)) * Sgn0(alphar);
-  const Real alphat_eq = rm::Atan(std::sqrt(tt * tt + kr)) * Sgn0(alphat);
+  const Real alphar_eq = MulSgn0(rm::Atan(std::sqrt(tr * tr + kr)), alphar);
+  const Real alphat_eq = MulSgn0(rm::Atan(std::sqrt(tt * tt + kr)), alphat);
   const Real s = p.s_scale_m * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gamma);
   // Cr = 1 without turn slip: cos(atan(x)) = 1/sqrt(1 + x^2).
   const Real ar = opt.combined_slip ? alphar_eq : alphar;
@@ -939,7 +962,7 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
 
   const bool omega_given = !IsZero(z.omega_radps);
   Real R_omega = 0, omega = 0;
-  r.Re_m = EffectiveRadius(p, uFz, Real(0), vx, c.dpi, omega_given, z.omega_radps, R_omega, omega);
+  r.Re_m = EffectiveRadius(p, uFz, Real(0), vx, *c.pf, omega_given, z.omega_radps, R_omega, omega);
   const Real omega_phi = omega_given ? z.omega_radps : omega;
 
   const Real Fz0p = p.Fz0_prime_N;
@@ -993,7 +1016,7 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInp
   Real Fz = 0;
   if (p.version == Version::kMf61) {
     const Real x = pen_m / R0;
-    Fz = (1 + p.Q_V2 * (R0 / p.LONGVL) * std::abs(omega)) * (1 + p.PFZ1 * dpi) *
+    Fz = (1 + p.Fz_speed_s * std::abs(omega)) * (1 + p.PFZ1 * dpi) *
          (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * p.FNOMIN;
   } else {
     Fz = Fz62(p, MakeFz62Setup(p, gamma, omega, dpi, R_omega, Real(0), Real(0)), R_omega - pen_m).Fz;

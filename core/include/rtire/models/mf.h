@@ -181,6 +181,9 @@ struct PressureFactors {
   Real Cx = 1;        ///< 1 + PCFX3 dpi
   Real Cy = 1;        ///< 1 + PCFY3 dpi
   Real My = 1;        ///< (p/NOMPRES)^QSY8 (exactly 1 at dpi = 0)
+  /// FNOMIN/(VERTICAL_STIFFNESS Cz), m: the deflection scale of the effective rolling radius
+  /// (MFeval calculateRe), formed here so that the call does not divide again.
+  Real Re_defl_m = 0;
 };
 
 /// Effective SI parameters plus values derived once at load.
@@ -215,6 +218,15 @@ struct Params {
   Real Mx_scale_m = 0;   ///< R0 LMX, m
   Real My_scale_Nm = 0;  ///< -R0 Fz0 LMY (MF 6.x), N m
   Real s_scale_m = 0;    ///< R0 LS, m
+  Real Mx_offset = 0;    ///< QSX1 LVMX (-): the constant term of M_x/(R0 Fz LMX)
+  Real Br_mu_scale = 0;  ///< QBZ9 LKY (-): B_r's first term before the division by lambda*_muy
+  Real Ex_kappa_pos = 1;  ///< 1 - PEX4: E_x's asymmetry factor (1 - PEX4 sgn kappa_x) for kappa_x > 0
+  Real Ex_kappa_neg = 1;  ///< 1 + PEX4: the same for kappa_x < 0 (1 at kappa_x = 0)
+  Real Fz_speed_s = 0;   ///< Q_V2 (R0/V0), s: the vertical law's speed term per rad/s of |omega|
+  Real Rl_force_floor_N = 0;  ///< 1e-3 FNOMIN, N: floor of the MF 6.1 loaded radius' force factor
+  Real Q_FZ1_sq = 0;     ///< Q_FZ1^2 (-): the MF 6.1 deflection's quadratic, B^2
+  Real Q_FZ2_x4 = 0;     ///< 4 Q_FZ2 (-): 4 A of the same quadratic
+  Real Q_FZ2_x2 = 0;     ///< 2 Q_FZ2 (-): 2 A, its root's denominator
   // Coefficients that are exactly 0 in the file, found once (Finalize) instead of testing the
   // parameter on every call. Where a flag is set, Evaluate skips a term that is then exactly 0
   // (or a factor exactly 1), so the results are bit-identical to evaluating it. false = evaluate
@@ -227,6 +239,8 @@ struct Params {
   bool no_Mx_mixed = false;    ///< QSX4 == 0: no cos(QSX5 atan(.)) sin(.) term in M_x
   bool no_Mx_load = false;     ///< QSX10 == 0: no QSX10 atan(QSX11 Fz/Fz0) gamma term in M_x
   bool no_Q_FCY2 = false;      ///< Q_FCY2 == 0: (rho/R0)^Q_FCY2 = 1 in the MF 6.2 vertical law
+  bool no_Q_FCX = false;       ///< Q_FCX == 0: no F_x term in the loaded radius' force factor
+  bool no_Q_FCY = false;       ///< Q_FCY == 0: no F_y term there
   PressureFactors at_inflpres{};  ///< the pressure factors at INFLPRES
 };
 
