@@ -586,18 +586,41 @@ ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept { return Eva
 
 namespace {
 
+// MFeval useMode 111 (limits, TNO alpha and gamma, no turn slip) with combined slip, MF 6.x: the
+// mode of the runtime and of most callers. The low-speed model stays a run-time switch.
+constexpr Options CommonMode(bool low_speed_model) noexcept {
+  Options o;
+  o.limits_and_low_speed = true;
+  o.alpha_star = false;
+  o.turn_slip = false;
+  o.low_speed_model = low_speed_model;
+  o.combined_slip = true;
+  return o;
+}
+inline bool IsCommonMode(const Params& p, const Options& o) noexcept {
+  return o.limits_and_low_speed && !o.alpha_star && !o.turn_slip && o.combined_slip &&
+         p.version != Version::kMf52;
+}
+
 // The law on a sanitised input; `out` holds the sanitiser's health bits. Flattened: every call in
 // it is inlined (rmath's kernels included), since an out-of-line call makes GCC spill the law's
 // live SSE registers around it (measured: ~-250 instructions per call for MF 6.1).
+// kCommon: the use mode nearly every caller runs (IsCommonMode), with its switches as constants,
+// so that the compiler drops their tests and the turn-slip factors (zeta = 1); the same
+// operations otherwise, so the same bits as the general instance.
+template <bool kCommon>
 #if defined(__GNUC__)
 __attribute__((flatten))
 #endif
-void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outputs outputs,
+void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt_in, Outputs outputs,
                   ForceOutput& out) noexcept {
   Health& health = out.health;
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
 
+  const Options opt = kCommon ? CommonMode(opt_in.low_speed_model) : opt_in;
   Point c = PointWithSwitches(p, opt);
+  if (kCommon) c.v52 = false;  // IsCommonMode: MF 6.x
+  if (kCommon) c.turn = false;
   const Real uFz = in.Fz_N;  // >= 0 after sanitising (MFeval: Fz < 0 -> 0)
   const Real ukappa = in.kappa_t;
   const Real vx = in.vx_mps;
@@ -920,10 +943,12 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt, Outp
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, Outputs outputs) noexcept {
   ForceOutput out;
-  if (SlipInputWithin(raw, kLimits)) {
-    EvaluateSane(p, raw, opt, outputs, out);  // the common case: no copy of the input
+  if (!SlipInputWithin(raw, kLimits)) {
+    EvaluateSane<false>(p, SanitizeSlipInput(raw, kLimits, out.health), opt, outputs, out);
+  } else if (IsCommonMode(p, opt)) {
+    EvaluateSane<true>(p, raw, opt, outputs, out);  // the common case: no copy of the input
   } else {
-    EvaluateSane(p, SanitizeSlipInput(raw, kLimits, out.health), opt, outputs, out);
+    EvaluateSane<false>(p, raw, opt, outputs, out);
   }
   return out;
 }
