@@ -287,18 +287,23 @@ RTIRE_RMATH_INLINE Real EffectiveRadius(const Params& p, Real uFz, Real ukappa, 
     R_omega = p.re_a_m + p.re_b_m * omega * omega;
     return R_omega - load_term;
   }
-  Real Re = R0 * Real(0.965), Re_old = R0;
-  omega = 0;
-  R_omega = p.re_a_m;
+  const Real a = p.re_a_m, b = p.re_b_m;
   const Real v_roll = ukappa * uvx + uvx;  // Vx (1 + kappa)
+  Real Re = R0 * Real(0.965), w = 0, Rw = a;
   // Bounded: MFeval iterates until |dRe| <= 1e-9 (a contraction with factor ~Q_V1); rtire stops
   // at the same point or after kReMaxIter steps.
-  for (int i = 0; i < kReMaxIter && std::abs(Re_old - Re) > kReTol_m; ++i) {
-    Re_old = Re;
-    omega = v_roll / Re;
-    R_omega = p.re_a_m + p.re_b_m * omega * omega;
-    Re = R_omega - load_term;
+  if (std::abs(R0 - Re) > kReTol_m) {
+    for (int i = 0; i < kReMaxIter; ++i) {
+      w = v_roll / Re;
+      Rw = a + b * w * w;
+      const Real Re_next = Rw - load_term;
+      const bool converged = !(std::abs(Re - Re_next) > kReTol_m);
+      Re = Re_next;
+      if (converged) break;
+    }
   }
+  omega = w;
+  R_omega = Rw;
   return Re;
 }
 
