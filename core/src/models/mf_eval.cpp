@@ -213,16 +213,20 @@ RTIRE_RMATH_INLINE LateralCommon LateralWithoutCamber(const Params& p, const Poi
 
 // Pure lateral force at gamma* = gs (4.E19-4.E30 with MFeval's MF 5.2 branch and turn slip).
 // kya_shape: KyaShape of the same atan argument from a previous call, or NaN.
+// kZeroCamber (gs = 0, the aligning moment's Fy0): the camber factors that are then exactly 1
+// (1 - x 0 = 1) or exactly the coefficient (PEY3 + PEY4 0: only its sign of zero can differ, and
+// 1 -/+ it is 1 either way) are not formed; the same bits as with gs = 0.
+template <bool kZeroCamber = false>
 RTIRE_RMATH_INLINE Fy0Out PureLateral(const Params& p, const Point& c, const LateralCommon& l, Real gs,
                    Real kya_shape) noexcept {
   Fy0Out o;
-  const Real gs2 = gs * gs;
+  const Real gs2 = kZeroCamber ? Real(0) : gs * gs;
   // rtire: the atan argument's denominator is floored (MFeval: 0/0 at Fz = 0 with PKY2 = 0).
   const Real shape = std::isnan(kya_shape)
                          ? KyaShape(p, SafeDiv(l.load, (p.PKY2 + p.PKY5 * gs2) * l.kden_p, kTiny))
                          : kya_shape;
   o.kya_shape = shape;
-  o.Kya = l.Kya_scale * (1 - p.PKY3 * std::abs(gs)) * shape;
+  o.Kya = kZeroCamber ? l.Kya_scale * shape : l.Kya_scale * (1 - p.PKY3 * std::abs(gs)) * shape;
   const Real SVyg = l.SVyg_unit * gs;
   if (c.v52) {
     o.SHy = l.SHy0 + p.PHY3 * gs * p.LKYC;
@@ -238,10 +242,11 @@ RTIRE_RMATH_INLINE Fy0Out PureLateral(const Params& p, const Point& c, const Lat
     o.SHy *= c.smooth;
   }
   const Real alphay = c.alpha_s + o.SHy;
-  o.muy = l.muy0 * (1 - p.PDY3 * gs2);
+  o.muy = kZeroCamber ? l.muy0 : l.muy0 * (1 - p.PDY3 * gs2);
   const Real Dy = o.muy * c.Fz * l.zeta2;
   // 1 + PEY5 gs^2 - (PEY3 + PEY4 gs) Sgn1(alphay), the sign taken as a branch (same sum).
-  const Real ey_even = 1 + p.PEY5 * gs2, ey_odd = p.PEY3 + p.PEY4 * gs;
+  const Real ey_even = kZeroCamber ? Real(1) : 1 + p.PEY5 * gs2;
+  const Real ey_odd = kZeroCamber ? p.PEY3 : p.PEY3 + p.PEY4 * gs;
   Real Ey = l.Ey0 * (alphay < 0 ? ey_even + ey_odd : ey_even - ey_odd);
   if (c.limits && Ey > 1) Ey = 1;
   o.By = o.Kya / PlusEps(l.Cy * Dy, Dy, kEps);
@@ -870,7 +875,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt_in, O
     const bool same = IsZero(gs) && !c.turn;
     const Real Fy0_g0 =
         same ? fy.Fy0
-             : PureLateral(p, c0, lat0, Real(0), p.no_PKY5 && !c.turn ? fy.kya_shape : kNoShape).Fy0;
+             : PureLateral<true>(p, c0, lat0, Real(0), p.no_PKY5 && !c.turn ? fy.kya_shape : kNoShape).Fy0;
     Mz = -t * Fy0_g0 + Mzr;
   } else if (c.v52) {
     const Real muy_g0 = c.Fz > 0 ? lat.muy0 : Real(0);
@@ -878,7 +883,7 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt_in, O
     Mz = -t * (Fy - SVyk0) + Mzr + s * Fx;
   } else {
     const Real Fy0_g0 =
-        IsZero(gs) ? fy.Fy0 : PureLateral(p, c, lat, Real(0), p.no_PKY5 ? fy.kya_shape : kNoShape).Fy0;
+        IsZero(gs) ? fy.Fy0 : PureLateral<true>(p, c, lat, Real(0), p.no_PKY5 ? fy.kya_shape : kNoShape).Fy0;
     Mz = -t * (Gyk * Fy0_g0) + Mzr + s * Fx;
   }
 
