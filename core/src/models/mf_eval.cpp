@@ -507,6 +507,14 @@ PressureFactors PressureFactorsAt(const Params& p, Real p_pa) noexcept {
 
 // ---- Shared by Evaluate and ZeroSlipProperties (the same operations, so the same bits) ----
 
+// Room for a call's own pressure factors, left unset: most calls use Params::at_inflpres, and
+// PressureFactors' default values would cost ~12 stores per call for nothing. SelectPressureFactors
+// assigns all of `f` before anything reads it (a trivial type: the assignment starts its life).
+union PressureStorage {
+  PressureFactors f;
+  PressureStorage() noexcept {}
+};
+
 // The pressure factors of the call: those of INFLPRES (computed at load) unless `pres` differs,
 // then computed into `storage`.
 RTIRE_RMATH_INLINE void SelectPressureFactors(const Params& p, Real pres, PressureFactors& storage,
@@ -683,8 +691,8 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt_in, O
   c.alpha = alpha;
   c.gamma = gamma;
   // The pressure factors: those of INFLPRES (computed at load) unless the call's pressure differs.
-  PressureFactors pf_call;
-  SelectPressureFactors(p, pres, pf_call, c);
+  PressureStorage pf_call;
+  SelectPressureFactors(p, pres, pf_call.f, c);
 
   // ---- Spin and effective rolling radius (MFeval calculateRe, used for phi and the extras) ----
   const bool omega_given = in.omega_given && !IsZero(in.omega_radps);
