@@ -171,6 +171,8 @@ void Finalize(Params& p) noexcept {
   p.Q_FZ1_sq = p.Q_FZ1 * p.Q_FZ1;
   p.Q_FZ2_x4 = 4 * p.Q_FZ2;
   p.Q_FZ2_x2 = 2 * p.Q_FZ2;
+  p.rim_bottom_m = p.RIM_RADIUS + p.BOTTOM_OFFST;
+  p.bottom_defl_m = R0 - p.RIM_RADIUS - p.BOTTOM_OFFST;
   const auto zero = [](Real v) { return !(v < 0) && !(v > 0); };
   p.no_PKX3 = zero(p.PKX3);
   p.no_PKY5 = zero(p.PKY5);

@@ -499,6 +499,8 @@ PressureFactors PressureFactorsAt(const Params& p, Real p_pa) noexcept {
   f.Mx = 1 + p.PPMX1 * dpi;
   f.Cz = 1 + p.PFZ1 * dpi;
   f.Re_defl_m = p.FNOMIN / (p.VERTICAL_STIFFNESS * f.Cz);
+  f.NCz_Npm = p.VERTICAL_STIFFNESS * f.Cz;
+  f.NCz_R0_N = f.NCz_Npm * p.UNLOADED_RADIUS;
   f.Cx = 1 + p.PCFX3 * dpi;
   f.Cy = 1 + p.PCFY3 * dpi;
   f.My = IsZero(dpi) ? Real(1) : PowPos(p_pa / p.NOMPRES, p.QSY8);
@@ -586,15 +588,15 @@ void ZeroNonFinite(Real* const (&values)[N], Health& health) noexcept {
 // Contact length and width (MFeval's bottoming clamp of the load), into e.
 RTIRE_RMATH_INLINE void ContactPatch(const Params& p, const Point& c, Real uFz, ModelExtras& e) noexcept {
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
-  const Real NCz = p.VERTICAL_STIFFNESS * c.pf->Cz;
+  const Real NCz = c.pf->NCz_Npm;
   Real Fz_cp = uFz;
-  if (R0 - Fz_cp / NCz - (p.RIM_RADIUS + p.BOTTOM_OFFST) < 0) Fz_cp = (R0 - p.RIM_RADIUS - p.BOTTOM_OFFST) * NCz;
+  if (R0 - Fz_cp / NCz - p.rim_bottom_m < 0) Fz_cp = p.bottom_defl_m * NCz;
   Fz_cp = std::max(Fz_cp, Real(0));
   if (c.v52) {
     e.contact_length_m = 2 * R0 * (p.Q_A2_eff * (Fz_cp / Fz0) + p.Q_A1_eff * std::sqrt(Fz_cp / Fz0));
     e.contact_width_m = p.WIDTH;
   } else {
-    const Real z = Fz_cp / (NCz * R0);
+    const Real z = Fz_cp / c.pf->NCz_R0_N;
     e.contact_length_m = 2 * R0 * (p.Q_RA2 * z + p.Q_RA1 * std::sqrt(z));
     e.contact_width_m = 2 * p.WIDTH * (p.Q_RB2 * z + p.Q_RB1 * CbrtNonNeg(z));
   }

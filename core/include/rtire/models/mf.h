@@ -184,6 +184,8 @@ struct PressureFactors {
   /// FNOMIN/(VERTICAL_STIFFNESS Cz), m: the deflection scale of the effective rolling radius
   /// (MFeval calculateRe), formed here so that the call does not divide again.
   Real Re_defl_m = 0;
+  Real NCz_Npm = 0;    ///< VERTICAL_STIFFNESS Cz, N/m: the contact patch's vertical stiffness
+  Real NCz_R0_N = 0;   ///< NCz_Npm R0, N: the contact patch's load scale
 };
 
 /// Effective SI parameters plus values derived once at load.
@@ -227,6 +229,8 @@ struct Params {
   Real Q_FZ1_sq = 0;     ///< Q_FZ1^2 (-): the MF 6.1 deflection's quadratic, B^2
   Real Q_FZ2_x4 = 0;     ///< 4 Q_FZ2 (-): 4 A of the same quadratic
   Real Q_FZ2_x2 = 0;     ///< 2 Q_FZ2 (-): 2 A, its root's denominator
+  Real rim_bottom_m = 0;  ///< RIM_RADIUS + BOTTOM_OFFST, m: the contact patch's bottoming radius
+  Real bottom_defl_m = 0;  ///< R0 - RIM_RADIUS - BOTTOM_OFFST, m: the deflection at bottoming
   // Coefficients that are exactly 0 in the file, found once (Finalize) instead of testing the
   // parameter on every call. Where a flag is set, Evaluate skips a term that is then exactly 0
   // (or a factor exactly 1), so the results are bit-identical to evaluating it. false = evaluate
