@@ -32,15 +32,13 @@ bool Within(Real v, Real bound) noexcept { return std::abs(v) <= bound; }
 // finite exactly when every value is. One test for many values instead of a branch per value.
 Real Z(Real v) noexcept { return v * Real(0); }
 Real Z(const Vec3& v) noexcept { return Z(v.x()) + Z(v.y()) + Z(v.z()); }
-Real Z(const Mat33& m) noexcept { return Z(Vec3(m.col(0))) + Z(Vec3(m.col(1))) + Z(Vec3(m.col(2))); }
 bool WithinNorm(const Vec3& v, Real bound) noexcept { return v.squaredNorm() <= bound * bound; }
 
-// |R^T R - I| <= tol entrywise, from the six distinct column dot products.
-bool Orthonormal(const Mat33& R, Real tol) noexcept {
-  const Vec3 a = R.col(0), b = R.col(1), c = R.col(2);
-  return std::abs(a.dot(a) - Real(1)) <= tol && std::abs(b.dot(b) - Real(1)) <= tol &&
-         std::abs(c.dot(c) - Real(1)) <= tol && std::abs(a.dot(b)) <= tol &&
-         std::abs(a.dot(c)) <= tol && std::abs(b.dot(c)) <= tol;
+// The spin axis y_C = R_EC.col(1) is the only part of R_EC the kinematics read (W comes from
+// y_C and the road normal), so it is the only part checked: unit length within tol. False for
+// NaN and +-Inf too. The entry (1, 1) of R^T R - I, the rest of which the step never needs.
+bool SpinAxisUnit(const Mat33& R_EC, Real tol) noexcept {
+  return std::abs(Vec3(R_EC.col(1)).squaredNorm() - Real(1)) <= tol;
 }
 
 }  // namespace
@@ -126,15 +124,16 @@ bool WheelInputSane(const WheelInput& in, const WheelInputLimits& lim) noexcept 
          WithinNorm(m.centre_vel_E_mps, lim.vel_max_mps) &&
          WithinNorm(m.carrier_angvel_E_radps, lim.angvel_max_radps) &&
          Within(in.omega_radps, lim.omega_max_radps) && Within(in.p_pa, lim.p_max_pa) &&
-         Orthonormal(m.R_EC, lim.orthonormal_tol) &&
+         SpinAxisUnit(m.R_EC, lim.spin_axis_tol) &&
          (!in.road_given || RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
 }
 
 bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
   if (WheelInputSane(in, lim)) return true;
   const CarrierMotion& m = in.carrier;
-  Real z = Z(m.centre_pos_E_m) + Z(m.centre_vel_E_mps) + Z(m.R_EC) + Z(m.carrier_angvel_E_radps) +
-           Z(in.omega_radps) + Z(in.p_pa);
+  // Only the values the step reads (x_C and z_C of R_EC are not: tire.h WheelInput).
+  Real z = Z(m.centre_pos_E_m) + Z(m.centre_vel_E_mps) + Z(Vec3(m.R_EC.col(1))) +
+           Z(m.carrier_angvel_E_radps) + Z(in.omega_radps) + Z(in.p_pa);
   if (in.road_given)
     z += Z(in.road.point_E_m) + Z(in.road.normal_E) + Z(in.road.velocity_E_mps) + Z(in.road.mu_scale);
   why.Raise(Finite(z) ? Health::kInputClamped : Health::kNonFiniteInput);

@@ -172,7 +172,8 @@ const Field kFields[] = {
     {"vel.y", [](WheelInput& w, double v) { w.carrier.centre_vel_E_mps.y() = v; }},
     {"vel.z", [](WheelInput& w, double v) { w.carrier.centre_vel_E_mps.z() = v; }},
     {"R_EC(1,1)", [](WheelInput& w, double v) { w.carrier.R_EC(1, 1) = v; }},
-    {"R_EC(2,0)", [](WheelInput& w, double v) { w.carrier.R_EC(2, 0) = v; }},
+    {"R_EC(0,1)", [](WheelInput& w, double v) { w.carrier.R_EC(0, 1) = v; }},
+    {"R_EC(2,1)", [](WheelInput& w, double v) { w.carrier.R_EC(2, 1) = v; }},
     {"angvel.z", [](WheelInput& w, double v) { w.carrier.carrier_angvel_E_radps.z() = v; }},
     {"omega", [](WheelInput& w, double v) { w.omega_radps = v; }},
     {"p_pa", [](WheelInput& w, double v) { w.p_pa = v; }},
@@ -516,6 +517,60 @@ TEST(LawExtras, SlipLevelLoadedRadiusComesFromTheLawEitherWay) {
   EXPECT_GT(ob.Rl_m, 0.0);
   EXPECT_EQ(ob.contact.extras.mu_x, 0.0);
   EXPECT_GT(oa.contact.extras.mu_x, 0.0);
+}
+
+// ---- what of R_EC the step reads (tire.h WheelInput) -----------------------------------------
+
+TEST(CarrierRotation, OnlyTheSpinAxisColumnIsReadTheOtherColumnsCannotChangeTheStep) {
+  // GIVEN a reference run of the manoeuvre with proper rotations
+  const Model m = HartyCar();
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  Tire ref = MakeTire(m);
+  std::vector<StepOutput> ref_out(200);
+  for (int i = 0; i < 200; ++i) ref.Step(ManoeuvreInput(m, i), ref_out[static_cast<std::size_t>(i)]);
+  for (const double bad : {nan, inf, -inf, 1e30, 0.0, 0.5}) {
+    // WHEN every step carries x_C and z_C (columns 0 and 2) replaced by garbage: non-finite,
+    // absurd, zero, or finite but not orthogonal to y_C
+    Tire t = MakeTire(m);
+    StepOutput o;
+    for (int i = 0; i < 200; ++i) {
+      WheelInput w = ManoeuvreInput(m, i);
+      w.carrier.R_EC.col(0).setConstant(bad);
+      w.carrier.R_EC.col(2).setConstant(bad);
+      t.Step(w, o);
+      // THEN every output (health included) is bit-identical to the reference run's
+      ASSERT_TRUE(SameStepBesidesExtras(o, ref_out[static_cast<std::size_t>(i)])) << bad << " step " << i;
+    }
+    EXPECT_TRUE(BitEqual(t.state(), ref.state())) << bad;
+  }
+}
+
+TEST(CarrierRotation, ASpinAxisThatIsNotUnitIsRejectedWithinTheToleranceAccepted) {
+  const Model m = HartyCar();
+  const double tol = WheelInputLimits{}.spin_axis_tol;
+  for (const double scale : {1 + tol, 1 - tol, 10.0, 0.0, 1 + 0.4 * tol, 1 - 0.4 * tol}) {
+    // GIVEN a tyre 150 steps into the manoeuvre
+    Tire t = MakeTire(m);
+    StepOutput o;
+    for (int i = 0; i < 150; ++i) t.Step(ManoeuvreInput(m, i), o);
+    const TireState before = t.state();
+    const double Fy_before = o.contact.Fy_N;
+    // WHEN the next sample's spin axis y_C is scaled: |y_C|^2 - 1 ~ 2 (scale - 1)
+    WheelInput w = ManoeuvreInput(m, 150);
+    w.carrier.R_EC.col(1) *= scale;
+    t.Step(w, o);
+    EXPECT_TRUE(OutputFinite(o)) << scale;
+    if (std::abs(scale * scale - 1) > tol) {
+      // THEN beyond the tolerance the sample is rejected: flagged, held wrench, state untouched
+      EXPECT_TRUE(o.health.Has(Health::kInputClamped)) << scale;
+      EXPECT_EQ(o.contact.Fy_N, Fy_before) << scale;
+      EXPECT_TRUE(BitEqual(t.state(), before)) << scale;
+    } else {
+      // AND within it the sample is used (the kinematics normalise y_C)
+      EXPECT_FALSE(o.health.Has(Health::kInputClamped)) << scale;
+      EXPECT_EQ(t.state().tick, before.tick + 1) << scale;
+    }
+  }
 }
 
 // ---- the commit guard (a non-finite law wrench never reaches the host or the state) -----------

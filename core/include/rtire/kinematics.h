@@ -38,7 +38,7 @@ struct ContactGeometry {
 struct CarrierMotion {
   Vec3 centre_pos_E_m = Vec3::Zero();        ///< wheel-centre position, E, m
   Vec3 centre_vel_E_mps = Vec3::Zero();      ///< wheel-centre velocity, E, m/s
-  Mat33 R_EC = Mat33::Identity();            ///< carrier orientation: columns x_C, y_C, z_C in E (orthonormal)
+  Mat33 R_EC = Mat33::Identity();            ///< carrier orientation: columns x_C, y_C, z_C in E; only y_C is read
   Vec3 carrier_angvel_E_radps = Vec3::Zero();  ///< carrier angular velocity (no spin), E, rad/s
 };
 
@@ -66,7 +66,8 @@ inline constexpr Real kMaxInclination_rad = Real(1.5533430342749532);  // 89 deg
 ///  Toroidal: crown centre c = centre + (R0 - r_c) d; rho = r_c - (h - (R0 - r_c) cos(gamma));
 ///            P = c - r_c n (nearest crown point to the road, below the crown centre).
 /// V_c = v_centre + omega_C × (P - centre) - v_road; V_x = V_c · x_W, V_y = V_c · y_W.
-/// `R_EC` must be orthonormal (the Tire checks it); `road.normal_E` must be unit.
+/// Of `R_EC` only the spin axis y_C = R_EC.col(1) is read (normalised here; the Tire checks it is
+/// unit within WheelInputLimits::spin_axis_tol); `road.normal_E` must be unit.
 ContactKinematics ComputeContact(const ContactGeometry& geo, const CarrierMotion& motion,
                                  const RoadSample& road) noexcept;
 

@@ -32,7 +32,8 @@ struct WheelInputLimits {
   Real vel_max_mps = Real(1e3);        ///< |wheel-centre / road velocity| bound, m/s
   Real angvel_max_radps = Real(1e3);   ///< |carrier angular velocity| bound, rad/s
   Real omega_max_radps = Real(1e4);    ///< |spin rate| bound, rad/s
-  Real orthonormal_tol = Real(1e-6);   ///< max |R^T R - I| entry of the carrier rotation (-)
+  /// max ||y_C|^2 - 1| of the spin axis y_C = R_EC.col(1) (-): the one column the step reads
+  Real spin_axis_tol = Real(1e-6);
   Real p_max_pa = Real(1e8);           ///< pressure bound, Pa
   Real mu_max = Real(10);              ///< road friction scale bound (-)
 };
@@ -68,7 +69,7 @@ struct TireConfig {
 /// Level (a): wheel motion. The host gives the carrier pose and motion, the spin rate and either
 /// a road sample or nothing (the configured RoadPlane is sampled under the wheel centre).
 struct WheelInput {
-  CarrierMotion carrier{};   ///< wheel-centre position/velocity, carrier rotation R_EC, angular velocity (E)
+  CarrierMotion carrier{};   ///< wheel-centre position/velocity, R_EC (only y_C read), angular velocity (E)
   Real omega_radps = 0;      ///< spin rate about +y_C, rad/s (> 0 forward rolling)
   Real p_pa = 0;             ///< inflation pressure, Pa (<= 0: the model's nominal)
   bool road_given = false;   ///< true: use `road`; false: sample TireConfig::road
