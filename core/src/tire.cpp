@@ -72,6 +72,14 @@ struct Tire::ContactState {
 
 namespace {
 
+// A host's road sample with its normal normalised (it is within kRoadNormalTolerance of unit:
+// checked with the input).
+RoadSample HostRoad(const RoadSample& given) noexcept {
+  RoadSample r = given;
+  r.normal_E.normalize();
+  return r;
+}
+
 // Rejected sample: the held wrench, nothing else; the state is not touched.
 void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
   out = StepOutput{};
@@ -88,16 +96,20 @@ void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
   if (!(h.Fz_N > 0)) out.health.Raise(Health::kAirborne);
 }
 
-void Hold(const StepOutput& out, HeldWrench& h) noexcept {
-  h.Fx_N = out.contact.Fx_N;
-  h.Fy_N = out.contact.Fy_N;
-  h.Fz_N = out.contact.Fz_N;
-  h.Mx_Nm = out.contact.Mx_Nm;
-  h.My_Nm = out.contact.My_Nm;
-  h.Mz_Nm = out.contact.Mz_Nm;
+// Built as a value and assigned whole: out and the state may alias as far as the compiler
+// knows, so field-by-field stores would be 12 ordered scalar copies; this is 6 paired ones.
+void Hold(const StepOutput& out, HeldWrench& held) noexcept {
+  const ForceOutput& c = out.contact;
   const Wrench& w = out.centre;
-  h.F_E_N[0] = w.F_E_N.x(), h.F_E_N[1] = w.F_E_N.y(), h.F_E_N[2] = w.F_E_N.z();
-  h.M_E_Nm[0] = w.M_E_Nm.x(), h.M_E_Nm[1] = w.M_E_Nm.y(), h.M_E_Nm[2] = w.M_E_Nm.z();
+  const HeldWrench h{c.Fx_N,
+                     c.Fy_N,
+                     c.Fz_N,
+                     c.Mx_Nm,
+                     c.My_Nm,
+                     c.Mz_Nm,
+                     {w.F_E_N.x(), w.F_E_N.y(), w.F_E_N.z()},
+                     {w.M_E_Nm.x(), w.M_E_Nm.y(), w.M_E_Nm.z()}};
+  held = h;
 }
 
 // RTIRE_RMATH_INLINE (rmath_inline.h: always_inline on GCC/Clang) on the small helpers the step
@@ -277,13 +289,9 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
     return;
   }
 
-  RoadSample road;
-  if (in.road_given) {
-    road = in.road;
-    road.normal_E.normalize();  // within kRoadNormalTolerance of unit (checked)
-  } else {
-    road = SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal normalised at Configure
-  }
+  // One initialisation, no copy of a sample built elsewhere.
+  const RoadSample road = in.road_given ? HostRoad(in.road)
+                                        : SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal unit at Configure
   const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
   if (k.degenerate) {
     out = StepOutput{};
