@@ -93,15 +93,8 @@ struct Wrench {
 
 /// Moves the contact wrench (F_W_N, M_W_Nm in the contact frame W at P) to the wheel centre,
 /// expressed in E:  F = R_EW F_W,  M = R_EW M_W + (P - centre) × F.  Pure; the one function that
-/// does this transfer (tested against a force applied at P). Inline: the step's one call then
-/// writes the result straight into its output instead of through a returned temporary.
-inline Wrench WrenchAtCentre(const Mat33& R_EW, const Vec3& P_E_m, const Vec3& centre_pos_E_m,
-                             const Vec3& F_W_N, const Vec3& M_W_Nm) noexcept {
-  Wrench w;
-  w.F_E_N = R_EW * F_W_N;
-  const Vec3 r = P_E_m - centre_pos_E_m;
-  w.M_E_Nm = R_EW * M_W_Nm + r.cross(w.F_E_N);
-  return w;
-}
+/// does this transfer (tested against a force applied at P).
+Wrench WrenchAtCentre(const Mat33& R_EW, const Vec3& P_E_m, const Vec3& centre_pos_E_m,
+                      const Vec3& F_W_N, const Vec3& M_W_Nm) noexcept;
 
 }  // namespace rtire
