@@ -277,108 +277,12 @@ const StepOutput& Tire::StepSlip(const SlipLevelInput& in) noexcept {
   return out_;
 }
 
-void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
-  Health why;
-  if (!configured_) {
-    out = StepOutput{};
-    out.health.Raise(Health::kAirborne);
-    return;
-  }
-  if (!WheelInputOk(in, config_.wheel_limits, why)) {
-    HeldOutput(state_, why, out);
-    return;
-  }
-
-  // One initialisation, no copy of a sample built elsewhere.
-  const RoadSample road = in.road_given ? HostRoad(in.road)
-                                        : SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal unit at Configure
-  const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
-  if (k.degenerate) {
-    out = StepOutput{};
-    SetGeometry(k, out);
-    NoContact(state_, Health::kDegenerateGeometry, out);
-    return;
-  }
-  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
-  bool clamped = false;
-  if (Fz_N > config_.slip_limits.Fz_max_N) {
-    Fz_N = config_.slip_limits.Fz_max_N;
-    clamped = true;
-  }
-  if (!(Fz_N > 0)) {
-    out = StepOutput{};
-    SetGeometry(k, out);
-    NoContact(state_, Health::kAirborne, out);
-    return;
-  }
-
-  // Every output field is written below (no zeroing of the whole StepOutput first).
-  out.health = Health{};
-  if (clamped) out.health.Raise(Health::kInputClamped);
-  SetGeometry(k, out);
-  ContactState c;
-  const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
-                                      in.omega_radps, in.p_pa, road.mu_scale);
-  c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
-  c.kin = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
-  c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
-  Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
-}
-
-void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
-  Health why;
-  if (!configured_) {
-    out = StepOutput{};
-    out.health.Raise(Health::kAirborne);
-    return;
-  }
-  if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
-    HeldOutput(state_, why, out);
-    return;
-  }
-  Real Fz_N = in.Fz_N;
-  bool clamped = false;
-  if (in.use_penetration) {
-    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
-    if (Fz_N > config_.slip_limits.Fz_max_N) {
-      Fz_N = config_.slip_limits.Fz_max_N;
-      clamped = true;
-    }
-  }
-  if (!(Fz_N > 0)) {
-    out = StepOutput{};
-    SetSlipLevelGeometry(in, out);
-    NoContact(state_, Health::kAirborne, out);
-    return;
-  }
-  // Every output field is written (the wheel-level geometry is zero at slip level).
-  out.health = Health{};
-  if (clamped) out.health.Raise(Health::kInputClamped);
-  out.P_E_m.setZero();
-  out.R_EW.setIdentity();
-  out.Rl_m = 0;
-  out.vy_mps = 0;
-  SetSlipLevelGeometry(in, out);
-
-  ContactState c;
-  const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
-                                      in.omega_radps, in.p_pa, in.mu_road);
-  c.Re_m = x.Re_m;
-  const Real abs_vx = std::abs(in.vx_mps);
-  c.kin.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
-  c.kin.vsy_mps = in.slip_velocity_given ? in.vsy_mps : rmath::inl::Tan(in.alpha_rad) * abs_vx;
-  c.kin.kappa = in.kappa;
-  c.kin.alpha_rad = in.alpha_rad;
-  c.kin.phit_1pm = in.phit_1pm;
-  c.den_mps = std::max(abs_vx, config_.v_eps_mps);
-  out.vy_mps = c.kin.vsy_mps;
-  Advance(c, x, nullptr, Vec3::Zero(), out);
-}
-
 // Transient slip, low-speed fade and damping, the law (once), the outputs and the commit; shared
 // by both levels. k: the wheel-level kinematics (nullptr at slip level: no centre wrench, no
-// dF_x/domega, R_l from the law).
-void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
+// dF_x/domega, R_l from the law). Inlined into both (defined before them for that): the
+// operating point and the properties then pass in registers, not through memory and a call
+// (measured -16 instructions per step).
+RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
                    const Vec3& centre_E_m, StepOutput& out) noexcept {
   const TireConfig& cfg = config_;
   const Real w = LowSpeedWeight(c.vx_mps, v_low_mps_);
@@ -506,6 +410,104 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   state_.in_contact = 1;
   Hold(out, state_.held);
   state_.tick += 1;
+}
+
+void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
+  Health why;
+  if (!configured_) {
+    out = StepOutput{};
+    out.health.Raise(Health::kAirborne);
+    return;
+  }
+  if (!WheelInputOk(in, config_.wheel_limits, why)) {
+    HeldOutput(state_, why, out);
+    return;
+  }
+
+  // One initialisation, no copy of a sample built elsewhere.
+  const RoadSample road = in.road_given ? HostRoad(in.road)
+                                        : SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal unit at Configure
+  const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
+  if (k.degenerate) {
+    out = StepOutput{};
+    SetGeometry(k, out);
+    NoContact(state_, Health::kDegenerateGeometry, out);
+    return;
+  }
+  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
+  bool clamped = false;
+  if (Fz_N > config_.slip_limits.Fz_max_N) {
+    Fz_N = config_.slip_limits.Fz_max_N;
+    clamped = true;
+  }
+  if (!(Fz_N > 0)) {
+    out = StepOutput{};
+    SetGeometry(k, out);
+    NoContact(state_, Health::kAirborne, out);
+    return;
+  }
+
+  // Every output field is written below (no zeroing of the whole StepOutput first).
+  out.health = Health{};
+  if (clamped) out.health.Raise(Health::kInputClamped);
+  SetGeometry(k, out);
+  ContactState c;
+  const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
+                                      in.omega_radps, in.p_pa, road.mu_scale);
+  c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
+  c.kin = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
+  c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
+  Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
+}
+
+void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
+  Health why;
+  if (!configured_) {
+    out = StepOutput{};
+    out.health.Raise(Health::kAirborne);
+    return;
+  }
+  if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
+    HeldOutput(state_, why, out);
+    return;
+  }
+  Real Fz_N = in.Fz_N;
+  bool clamped = false;
+  if (in.use_penetration) {
+    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
+    if (Fz_N > config_.slip_limits.Fz_max_N) {
+      Fz_N = config_.slip_limits.Fz_max_N;
+      clamped = true;
+    }
+  }
+  if (!(Fz_N > 0)) {
+    out = StepOutput{};
+    SetSlipLevelGeometry(in, out);
+    NoContact(state_, Health::kAirborne, out);
+    return;
+  }
+  // Every output field is written (the wheel-level geometry is zero at slip level).
+  out.health = Health{};
+  if (clamped) out.health.Raise(Health::kInputClamped);
+  out.P_E_m.setZero();
+  out.R_EW.setIdentity();
+  out.Rl_m = 0;
+  out.vy_mps = 0;
+  SetSlipLevelGeometry(in, out);
+
+  ContactState c;
+  const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
+                                      in.omega_radps, in.p_pa, in.mu_road);
+  c.Re_m = x.Re_m;
+  const Real abs_vx = std::abs(in.vx_mps);
+  c.kin.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
+  c.kin.vsy_mps = in.slip_velocity_given ? in.vsy_mps : rmath::inl::Tan(in.alpha_rad) * abs_vx;
+  c.kin.kappa = in.kappa;
+  c.kin.alpha_rad = in.alpha_rad;
+  c.kin.phit_1pm = in.phit_1pm;
+  c.den_mps = std::max(abs_vx, config_.v_eps_mps);
+  out.vy_mps = c.kin.vsy_mps;
+  Advance(c, x, nullptr, Vec3::Zero(), out);
 }
 
 }  // namespace rtire
