@@ -175,8 +175,9 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
 // whose wrench or new deflection is not finite is treated as rejected (kUnstable). At wheel
 // level the centre wrench R_EW F_W, R_EW M_W + r x F holds every contact component in each of
 // its components, and NaN and +-Inf survive a product (even by 0) and a sum: it is finite only
-// if the contact wrench is, so testing it covers both.
-bool Committable(const StepOutput& o, const Deflection& next, bool wheel_level) noexcept {
+// if the contact wrench is, so testing it covers both. Inlined: with Advance in both levels GCC
+// made it an out-of-line clone (a call and a reload of every value, +9 per step).
+RTIRE_RMATH_INLINE bool Committable(const StepOutput& o, const Deflection& next, bool wheel_level) noexcept {
   const ForceOutput& c = o.contact;
   const Real wrench = wheel_level ? Z(o.centre.F_E_N) + Z(o.centre.M_E_Nm)
                                   : Z(c.Fx_N) + Z(c.Fy_N) + Z(c.Fz_N) + Z(c.Mx_Nm) + Z(c.My_Nm) + Z(c.Mz_Nm);
