@@ -45,6 +45,7 @@ constexpr double kPio2_1 = 0x1.921fb54400000p+0;
 constexpr double kPio2_2 = 0x1.0b4611a600000p-34;
 constexpr double kPio2_3 = 0x1.3198a2e037073p-69;
 constexpr double kTrigDirectMax = 1e6;
+constexpr double kTrigNoReduce = 0.78;  // < pi/4 with margin: x 2/pi rounds to n = 0 below it
 constexpr double kTwoPi = 0x1.921fb54442d18p+2;
 constexpr double kPio2 = 0x1.921fb54442d18p+0;
 constexpr double kPio2Lo = 0x1.1a62633145c07p-54;  // pi/2 - kPio2
@@ -126,6 +127,9 @@ struct Quadrant {
 };
 
 inline Quadrant ReducePio2(double x) noexcept {
+  // |x| < kTrigNoReduce: n is 0 and r is x, bit for bit, without the reduction's ~20 instructions
+  // (slip angles, camber and most shape-function arguments are that small).
+  if (std::fabs(x) < kTrigNoReduce) return {x, 0};
   if (!(std::fabs(x) <= kTrigDirectMax)) {
     if (!std::isfinite(x)) return {kNaN, 0};
     x = std::fmod(x, kTwoPi);  // exact operation: the same result everywhere
