@@ -10,6 +10,8 @@
 #include <cstring>
 #include <limits>
 
+#include "rmath_atan_table.h"
+
 static_assert(std::numeric_limits<double>::is_iec559, "rmath needs IEEE-754 double");
 static_assert(FLT_EVAL_METHOD == 0, "rmath needs double arithmetic without excess precision");
 
@@ -50,19 +52,6 @@ constexpr double kTwoPi = 0x1.921fb54442d18p+2;
 constexpr double kPio2 = 0x1.921fb54442d18p+0;
 constexpr double kPio2Lo = 0x1.1a62633145c07p-54;  // pi/2 - kPio2
 constexpr double kSqrt2 = 0x1.6a09e667f3bcdp+0;
-
-// atan(i/8), i = 0..8.
-constexpr double kAtanEighths[9] = {
-    0.0,
-    0x1.fd5ba9aac2f6ep-4,
-    0x1.f5b75f92c80ddp-3,
-    0x1.6f61941e4def1p-2,
-    0x1.dac670561bb4fp-2,
-    0x1.1e00babdefeb4p-1,
-    0x1.4978fa3269ee1p-1,
-    0x1.700a7c5784634p-1,
-    0x1.921fb54442d18p-1,
-};
 
 inline double Pow2(int k) noexcept {  // 2^k for -1022 <= k <= 1023, exact
   const std::uint64_t bits = static_cast<std::uint64_t>(k + 1023) << 52;
@@ -254,27 +243,38 @@ inline double Tan(double x) noexcept {
   return (q.n & 1u) != 0 ? -d / rp : rp / d;
 }
 
-inline double Atan(double x) noexcept {
-  const double a = std::fabs(x);
-  const bool inverted = a > 1.0;  // atan a = pi/2 - atan(1/a)
-  double t = a;  // in [0, 1]
-  if (!(a <= 1.0)) {  // the NaN test only off the common |x| <= 1 path
-    if (std::isnan(x)) return x;
-    t = 1.0 / a;
-  }
-  const double i = (t * 8.0 + kRound) - kRound;
-  const double c = i * 0.125;
-  // atan t = atan c + atan u, u = (t - c)/(1 + t c), |u| <= 1/16; t - c is exact (Sterbenz).
-  const double u = (t - c) / (1.0 + t * c);
+// atan u = u + u^3 A(u^2) for |u| <= 1/33 (fit error 4.6e-19 relative).
+RTIRE_RMATH_INLINE double AtanReduced(double u) noexcept {
   const double z = u * u;
-  double p = -0x1.714da24e2f3a8p-4;
-  p = p * z + 0x1.c719c5628982cp-4;
-  p = p * z - 0x1.249248aa71337p-3;
-  p = p * z + 0x1.999999998a567p-3;
-  p = p * z - 0x1.5555555555553p-2;
-  double y = kAtanEighths[static_cast<int>(i)] + (u + (u * z) * p);
-  if (inverted) y = (kPio2 - y) + kPio2Lo;
-  return std::copysign(y, x);
+  double p = 0x1.c66d8b7817cfep-4;
+  p = p * z - 0x1.24923c4c1f87dp-3;
+  p = p * z + 0x1.99999998feff1p-3;
+  p = p * z - 0x1.555555555554cp-2;
+  return u + (u * z) * p;
+}
+
+// The bucket key of |x|: its biased exponent and first three mantissa bits (IEEE binary64 layout).
+constexpr std::uint64_t kAtanKeyOf2m5 = (1023u - 5u) << 3;    // key of 2^-5, the first bucket
+constexpr std::uint64_t kAtanKeyOf2m27 = (1023u - 27u) << 3;  // below 2^-27: atan x rounds to x
+constexpr std::uint64_t kAtanBuckets = 120;                   // up to 2^10 (rmath_atan_table.h)
+
+// atan x = atan c + atan u, u = (x - c)/(1 + x c), with c the centre of x's bucket (signed, so no
+// sign juggling: both terms are odd in x, exactly). x - c is exact (c/2 <= x <= 2c, Sterbenz).
+// The bucket comes from x's bits, not from a division or a rounding: 34 instructions per call
+// instead of 52 for the earlier atan(i/8) reduction (bench/README.md), and within 1.5 ulp.
+inline double Atan(double x) noexcept {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  const std::uint64_t key = (bits >> 49) & 0x3fffu;
+  const std::uint64_t bucket = key - kAtanKeyOf2m5;  // wraps to a huge value below 2^-5
+  if (bucket < kAtanBuckets) {
+    const AtanPoint& pt = kAtanPoints[2u * bucket + (bits >> 63)];
+    return pt.atan_c + (AtanReduced((x - pt.c) / (1.0 + x * pt.c)) + pt.atan_c_lo);
+  }
+  if (key < kAtanKeyOf2m5) return key < kAtanKeyOf2m27 ? x : AtanReduced(x);  // keeps -0
+  if (std::isnan(x)) return x;
+  // |x| >= 2^10: atan |x| = pi/2 - atan(1/|x|), 1/|x| <= 2^-10.
+  return std::copysign((kPio2 - AtanReduced(1.0 / std::fabs(x))) + kPio2Lo, x);
 }
 
 inline double PowPos(double x, double y) noexcept {

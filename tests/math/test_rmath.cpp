@@ -129,6 +129,26 @@ TEST(Rmath, AtanWithinTwoUlpOverTheRealLine) {
       << "at x = " << wx;
 }
 
+TEST(Rmath, AtanIsAccurateAndMonotoneAcrossItsReductionBuckets) {
+  // GIVEN the edges of Atan's branches: 2^-27, the 120 buckets of |x| in [2^-5, 2^10) (exponent and
+  // first three mantissa bits), 2^10; WHEN x steps ulp by ulp through 64 doubles on either side
+  // THEN the result stays within the ulp claim and never decreases (no seam at any edge).
+  std::vector<double> edges = {0x1p-27, 0x1p10};
+  for (int e = -5; e < 10; ++e)
+    for (int j = 0; j < 8; ++j) edges.push_back(std::ldexp(1.0 + j / 8.0, e));
+  for (const double edge : edges) {
+    double x = edge;
+    for (int i = 0; i < 64; ++i) x = std::nextafter(x, 0.0);
+    std::vector<double> xs;
+    for (int i = 0; i < 128; ++i, x = std::nextafter(x, kInf)) xs.push_back(x);
+    double wx = 0;
+    EXPECT_LE(MaxUlp(xs, [](double v) { return Atan(v); }, [](long double v) { return std::atan(v); }, &wx),
+              kMaxUlp)
+        << "edge " << edge << " at x = " << wx;
+    for (std::size_t i = 1; i < xs.size(); ++i) EXPECT_GE(Atan(xs[i]), Atan(xs[i - 1])) << xs[i];
+  }
+}
+
 TEST(Rmath, SymmetriesHoldExactly) {
   // odd: sin, tan, atan; even: cos (the reduction rounds ties to even symmetrically)
   for (const double x : Grid(0, 50, 20001)) {
@@ -221,7 +241,7 @@ TEST(Rmath, BitsAreTheSameOnEveryPlatform) {
     mix(Exp(x * 50));
     mix(Log(std::fabs(x) + 1e-3));
   }
-  EXPECT_EQ(h, 0xd01ca632f0388d55ULL) << std::hex << "checksum 0x" << h;
+  EXPECT_EQ(h, 0x475c059ad647b433ULL) << std::hex << "checksum 0x" << h;
 }
 
 }  // namespace
