@@ -261,7 +261,7 @@ constexpr std::uint64_t kAtanBuckets = 120;                   // up to 2^10 (rma
 // atan x = atan c + atan u, u = (x - c)/(1 + x c), with c the centre of x's bucket (signed, so no
 // sign juggling: both terms are odd in x, exactly). x - c is exact (c/2 <= x <= 2c, Sterbenz).
 // The bucket comes from x's bits, not from a division or a rounding: 34 instructions per call
-// instead of 52 for the earlier atan(i/8) reduction (bench/README.md), and within 1.5 ulp.
+// instead of 52 for the earlier atan(i/8) reduction, and within 0.78 ulp (tests/math).
 inline double Atan(double x) noexcept {
   std::uint64_t bits = 0;
   std::memcpy(&bits, &x, sizeof bits);

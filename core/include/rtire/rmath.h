@@ -9,9 +9,10 @@
 // instructions each instead of glibc's 80-150 with its slow paths (bench/README.md).
 //
 // Method: Cody-Waite range reduction (pi/2 in three parts, ln 2 in two), near-minimax polynomials
-// (Chebyshev fits, tools/rmath_coefficients.py), atan with a 9-point table of atan(i/8).
+// (Chebyshev fits, tools/rmath_coefficients.py), tan as a Pade approximant, atan reduced by a
+// table of 120 points chosen from the bits of |x| (core/src/rmath_atan_table.h).
 // Accuracy (tests/math/test_rmath.cpp, against long double libm over dense grids): exp, expm1,
-// log, atan within 2 ulp; sin, cos within 2.5 ulp and tan within 4 ulp for |x| <= 1e6 (beyond,
+// log, atan within 2 ulp (atan measured 0.78); sin, cos within 2.5 ulp and tan within 4 ulp for |x| <= 1e6 (beyond,
 // the argument is first reduced by fmod 2 pi: finite, deterministic, absolute error ~1e-16 |x|).
 // Special values: NaN in -> NaN out; Exp(+inf) = inf, Exp(-inf) = 0, Expm1(-inf) = -1,
 // Atan(+-inf) = +-pi/2, Log(0) = -inf, Log(x < 0) = NaN; sin/cos/tan(+-inf) = NaN.
