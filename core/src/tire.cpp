@@ -10,6 +10,7 @@
 #include <new>
 
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+#include "transient_inline.h"  // AdvanceDeflection and LowSpeedWeight, inlined
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "rtire core must be compiled with -fno-exceptions (runtime.md §9 item 9)"
@@ -286,7 +287,7 @@ const StepOutput& Tire::StepSlip(const SlipLevelInput& in) noexcept {
 RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
                    const Vec3& centre_E_m, StepOutput& out) noexcept {
   const TireConfig& cfg = config_;
-  const Real w = LowSpeedWeight(c.vx_mps, v_low_mps_);
+  const Real w = detail::LowSpeedWeight(c.vx_mps, v_low_mps_);
 
   RelaxationParams rp;
   rp.sigma_x_m = cfg.transient ? x.sigma_x_m : Real(0);
@@ -301,7 +302,7 @@ RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProper
     tan_sat_.tan = rmath::inl::Tan(rp.alpha_sat_rad);
   }
   rp.tan_alpha_sat = tan_sat_.tan;
-  const DeflectionStep ds = AdvanceDeflection(state_.defl, rp, c.vx_mps, c.kin.vsx_mps, c.kin.vsy_mps, dt_s_);
+  const DeflectionStep ds = detail::AdvanceDeflection(state_.defl, rp, c.vx_mps, c.kin.vsx_mps, c.kin.vsy_mps, dt_s_);
   const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
   const bool lag_y = rp.sigma_y_m >= kNoLagSigma_m;
 
