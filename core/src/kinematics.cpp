@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinematics_inline.h"
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
 
 namespace rtire {
@@ -67,14 +68,7 @@ ContactKinematics ComputeContact(const ContactGeometry& geo, const CarrierMotion
 
 KinematicSlip ComputeSlip(Real vx_mps, Real vy_mps, Real yaw_rate_radps, Real omega_radps,
                           Real Re_m, Real v_eps_mps) noexcept {
-  KinematicSlip s;
-  s.vsx_mps = vx_mps - Re_m * omega_radps;
-  s.vsy_mps = vy_mps;
-  const Real den_mps = std::max(std::abs(vx_mps), v_eps_mps);  // named floor, never a bare 1/|V_x|
-  s.kappa = -s.vsx_mps / den_mps;
-  s.alpha_rad = rm::Atan(s.vsy_mps / den_mps);
-  s.phit_1pm = -yaw_rate_radps / den_mps;
-  return s;
+  return detail::ComputeSlip(vx_mps, vy_mps, yaw_rate_radps, omega_radps, Re_m, v_eps_mps);
 }
 
 Wrench WrenchAtCentre(const Mat33& R_EW, const Vec3& P_E_m, const Vec3& centre_pos_E_m,

@@ -10,6 +10,7 @@
 #include <new>
 
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+#include "kinematics_inline.h"  // ComputeSlip, inlined
 #include "transient_inline.h"  // AdvanceDeflection and LowSpeedWeight, inlined
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
@@ -457,7 +458,7 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
                                       in.omega_radps, in.p_pa, road.mu_scale);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
-  c.kin = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
+  c.kin = detail::ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
   c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
   Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
 }
