@@ -73,11 +73,7 @@ KinematicSlip ComputeSlip(Real vx_mps, Real vy_mps, Real yaw_rate_radps, Real om
 
 Wrench WrenchAtCentre(const Mat33& R_EW, const Vec3& P_E_m, const Vec3& centre_pos_E_m,
                       const Vec3& F_W_N, const Vec3& M_W_Nm) noexcept {
-  Wrench w;
-  w.F_E_N = R_EW * F_W_N;
-  const Vec3 r = P_E_m - centre_pos_E_m;
-  w.M_E_Nm = R_EW * M_W_Nm + r.cross(w.F_E_N);
-  return w;
+  return detail::WrenchAtCentre(R_EW, P_E_m, centre_pos_E_m, F_W_N, M_W_Nm);
 }
 
 }  // namespace rtire

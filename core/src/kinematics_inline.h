@@ -1,7 +1,8 @@
-// The body of rtire/kinematics.h's ComputeSlip, always inlined into the tyre step: the slips then
-// reach the step in registers instead of through a returned struct and a call across translation
-// units (measured -13 instructions per step). kinematics.cpp's ComputeSlip calls this, so there
-// is one body. (ComputeContact inlined the same way saved only 5 more: not done.)
+// The bodies of rtire/kinematics.h's ComputeSlip and WrenchAtCentre, always inlined into the tyre
+// step: the slips reach the step, and the contact wrench the centre output, in registers instead
+// of through vectors on the stack, returned structs and calls across translation units (measured
+// -13 and -31 instructions per step). kinematics.cpp's public functions call these, so each has
+// one body. (ComputeContact inlined the same way saved only 5 more: not done.)
 #pragma once
 
 #include <algorithm>
@@ -22,6 +23,15 @@ RTIRE_RMATH_INLINE KinematicSlip ComputeSlip(Real vx_mps, Real vy_mps, Real yaw_
   s.alpha_rad = rmath::inl::Atan(s.vsy_mps / den_mps);
   s.phit_1pm = -yaw_rate_radps / den_mps;
   return s;
+}
+
+RTIRE_RMATH_INLINE Wrench WrenchAtCentre(const Mat33& R_EW, const Vec3& P_E_m, const Vec3& centre_pos_E_m,
+                                         const Vec3& F_W_N, const Vec3& M_W_Nm) noexcept {
+  Wrench w;
+  w.F_E_N = R_EW * F_W_N;
+  const Vec3 r = P_E_m - centre_pos_E_m;
+  w.M_E_Nm = R_EW * M_W_Nm + r.cross(w.F_E_N);
+  return w;
 }
 
 }  // namespace rtire::detail

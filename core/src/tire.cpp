@@ -10,7 +10,7 @@
 #include <new>
 
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
-#include "kinematics_inline.h"  // ComputeSlip, inlined
+#include "kinematics_inline.h"  // ComputeSlip and WrenchAtCentre, inlined
 #include "transient_inline.h"  // AdvanceDeflection and LowSpeedWeight, inlined
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
@@ -399,7 +399,7 @@ RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProper
         out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
       }
     }
-    out.centre = WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
+    out.centre = detail::WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
                                 Vec3(f.Mx_Nm, f.My_Nm, f.Mz_Nm));
   } else {
     out.centre = Wrench{};
