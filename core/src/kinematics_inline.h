@@ -2,7 +2,7 @@
 // step: the slips reach the step, and the contact wrench the centre output, in registers instead
 // of through vectors on the stack, returned structs and calls across translation units (measured
 // -13 and -31 instructions per step). kinematics.cpp's public functions call these, so each has
-// one body. (ComputeContact inlined the same way saved only 5 more: not done.)
+// one body. (ComputeContact inlined the same way counted 7 more, from spills: not done.)
 #pragma once
 
 #include <algorithm>

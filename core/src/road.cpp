@@ -33,17 +33,6 @@ PreparedRoad PrepareRoad(const RoadPlane& road) noexcept {
   return r;
 }
 
-RoadSample SampleRoad(const PreparedRoad& road, const Vec3& x_E_m) noexcept {
-  // The same expressions as SampleRoad(RoadPlane): the same bits.
-  const Real along_m = x_E_m.x() * road.cos_heading + x_E_m.y() * road.sin_heading;
-  RoadSample s;
-  s.point_E_m = Vec3(x_E_m.x(), x_E_m.y(), road.plane.height_m + road.tan_grade * along_m);
-  s.normal_E = road.normal_E;
-  s.velocity_E_mps = Vec3::Zero();
-  s.mu_scale = road.plane.mu_scale;
-  return s;
-}
-
 bool RoadSampleValid(const RoadSample& s, Real mu_max, Real pos_max_m, Real vel_max_mps) noexcept {
   if (!s.point_E_m.allFinite() || !s.normal_E.allFinite() || !s.velocity_E_mps.allFinite() ||
       !std::isfinite(s.mu_scale))

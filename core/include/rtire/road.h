@@ -58,7 +58,17 @@ struct PreparedRoad {
 PreparedRoad PrepareRoad(const RoadPlane& road) noexcept;
 
 /// As SampleRoad(road.plane, x_E_m), from the prepared values; the normal is the normalised one.
-RoadSample SampleRoad(const PreparedRoad& road, const Vec3& x_E_m) noexcept;
+/// Inline (a few multiplications, called once per step): the same expressions as
+/// SampleRoad(RoadPlane), so the same bits.
+inline RoadSample SampleRoad(const PreparedRoad& road, const Vec3& x_E_m) noexcept {
+  const Real along_m = x_E_m.x() * road.cos_heading + x_E_m.y() * road.sin_heading;
+  RoadSample s;
+  s.point_E_m = Vec3(x_E_m.x(), x_E_m.y(), road.plane.height_m + road.tan_grade * along_m);
+  s.normal_E = road.normal_E;
+  s.velocity_E_mps = Vec3::Zero();
+  s.mu_scale = road.plane.mu_scale;
+  return s;
+}
 
 /// Tolerance on |normal| - 1 for a host-supplied road sample (the runtime normalises within it).
 inline constexpr Real kRoadNormalTolerance = Real(1e-3);
