@@ -205,5 +205,27 @@ TEST(InclinedRoad, ContactFrameFromTheNormalAndWrenchOnATenDegreeSlope) {
               -(g.R0_m - rho) * o.contact.Fx_N, 1e-9);
 }
 
+TEST(Road, PreparedPlaneSamplesBitForBitAsThePlane) {
+  // GIVEN inclined planes in several headings and their prepared forms (the Tire's built-in road)
+  for (const RoadPlane& plane : {FlatRoad(0.1, 0.8), InclinedRoad(std::atan(0.2)), InclinedRoad(0.3, 2.0, -0.5, 1.2),
+                                 InclinedRoad(-0.1, -1.0)}) {
+    const PreparedRoad prepared = PrepareRoad(plane);
+    for (const Vec3& x : {Vec3(0, 0, 0), Vec3(12.5, -3.25, 0.3), Vec3(-1e3, 7e2, 1)}) {
+      // WHEN both are sampled at the same point
+      const RoadSample a = SampleRoad(plane, x);
+      const RoadSample b = SampleRoad(prepared, x);
+      // THEN the point, surface velocity and friction are the same bits; the normal is the
+      // plane's, normalised (unit to rounding)
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(BitEqual(a.point_E_m[i], b.point_E_m[i])) << i;
+        EXPECT_TRUE(BitEqual(a.velocity_E_mps[i], b.velocity_E_mps[i])) << i;
+        EXPECT_NEAR(a.normal_E[i], b.normal_E[i], 1e-15) << i;
+      }
+      EXPECT_NEAR(b.normal_E.norm(), 1.0, 1e-15);
+      EXPECT_TRUE(BitEqual(a.mu_scale, b.mu_scale));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rtire::test
