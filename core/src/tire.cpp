@@ -10,6 +10,8 @@
 #include <new>
 
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+#include "kinematics_inline.h"  // ComputeSlip and WrenchAtCentre, inlined
+#include "transient_inline.h"  // AdvanceDeflection and LowSpeedWeight, inlined
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "rtire core must be compiled with -fno-exceptions (runtime.md §9 item 9)"
@@ -32,15 +34,13 @@ bool Within(Real v, Real bound) noexcept { return std::abs(v) <= bound; }
 // finite exactly when every value is. One test for many values instead of a branch per value.
 Real Z(Real v) noexcept { return v * Real(0); }
 Real Z(const Vec3& v) noexcept { return Z(v.x()) + Z(v.y()) + Z(v.z()); }
-Real Z(const Mat33& m) noexcept { return Z(Vec3(m.col(0))) + Z(Vec3(m.col(1))) + Z(Vec3(m.col(2))); }
 bool WithinNorm(const Vec3& v, Real bound) noexcept { return v.squaredNorm() <= bound * bound; }
 
-// |R^T R - I| <= tol entrywise, from the six distinct column dot products.
-bool Orthonormal(const Mat33& R, Real tol) noexcept {
-  const Vec3 a = R.col(0), b = R.col(1), c = R.col(2);
-  return std::abs(a.dot(a) - Real(1)) <= tol && std::abs(b.dot(b) - Real(1)) <= tol &&
-         std::abs(c.dot(c) - Real(1)) <= tol && std::abs(a.dot(b)) <= tol &&
-         std::abs(a.dot(c)) <= tol && std::abs(b.dot(c)) <= tol;
+// The spin axis y_C = R_EC.col(1) is the only part of R_EC the kinematics read (W comes from
+// y_C and the road normal), so it is the only part checked: unit length within tol. False for
+// NaN and +-Inf too. The entry (1, 1) of R^T R - I, the rest of which the step never needs.
+bool SpinAxisUnit(const Mat33& R_EC, Real tol) noexcept {
+  return std::abs(Vec3(R_EC.col(1)).squaredNorm() - Real(1)) <= tol;
 }
 
 }  // namespace
@@ -74,6 +74,14 @@ struct Tire::ContactState {
 
 namespace {
 
+// A host's road sample with its normal normalised (it is within kRoadNormalTolerance of unit:
+// checked with the input).
+RoadSample HostRoad(const RoadSample& given) noexcept {
+  RoadSample r = given;
+  r.normal_E.normalize();
+  return r;
+}
+
 // Rejected sample: the held wrench, nothing else; the state is not touched.
 void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
   out = StepOutput{};
@@ -90,16 +98,20 @@ void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
   if (!(h.Fz_N > 0)) out.health.Raise(Health::kAirborne);
 }
 
-void Hold(const StepOutput& out, HeldWrench& h) noexcept {
-  h.Fx_N = out.contact.Fx_N;
-  h.Fy_N = out.contact.Fy_N;
-  h.Fz_N = out.contact.Fz_N;
-  h.Mx_Nm = out.contact.Mx_Nm;
-  h.My_Nm = out.contact.My_Nm;
-  h.Mz_Nm = out.contact.Mz_Nm;
+// Built as a value and assigned whole: out and the state may alias as far as the compiler
+// knows, so field-by-field stores would be 12 ordered scalar copies; this is 6 paired ones.
+void Hold(const StepOutput& out, HeldWrench& held) noexcept {
+  const ForceOutput& c = out.contact;
   const Wrench& w = out.centre;
-  h.F_E_N[0] = w.F_E_N.x(), h.F_E_N[1] = w.F_E_N.y(), h.F_E_N[2] = w.F_E_N.z();
-  h.M_E_Nm[0] = w.M_E_Nm.x(), h.M_E_Nm[1] = w.M_E_Nm.y(), h.M_E_Nm[2] = w.M_E_Nm.z();
+  const HeldWrench h{c.Fx_N,
+                     c.Fy_N,
+                     c.Fz_N,
+                     c.Mx_Nm,
+                     c.My_Nm,
+                     c.Mz_Nm,
+                     {w.F_E_N.x(), w.F_E_N.y(), w.F_E_N.z()},
+                     {w.M_E_Nm.x(), w.M_E_Nm.y(), w.M_E_Nm.z()}};
+  held = h;
 }
 
 // RTIRE_RMATH_INLINE (rmath_inline.h: always_inline on GCC/Clang) on the small helpers the step
@@ -126,15 +138,16 @@ bool WheelInputSane(const WheelInput& in, const WheelInputLimits& lim) noexcept 
          WithinNorm(m.centre_vel_E_mps, lim.vel_max_mps) &&
          WithinNorm(m.carrier_angvel_E_radps, lim.angvel_max_radps) &&
          Within(in.omega_radps, lim.omega_max_radps) && Within(in.p_pa, lim.p_max_pa) &&
-         Orthonormal(m.R_EC, lim.orthonormal_tol) &&
+         SpinAxisUnit(m.R_EC, lim.spin_axis_tol) &&
          (!in.road_given || RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
 }
 
 bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
   if (WheelInputSane(in, lim)) return true;
   const CarrierMotion& m = in.carrier;
-  Real z = Z(m.centre_pos_E_m) + Z(m.centre_vel_E_mps) + Z(m.R_EC) + Z(m.carrier_angvel_E_radps) +
-           Z(in.omega_radps) + Z(in.p_pa);
+  // Only the values the step reads (x_C and z_C of R_EC are not: tire.h WheelInput).
+  Real z = Z(m.centre_pos_E_m) + Z(m.centre_vel_E_mps) + Z(Vec3(m.R_EC.col(1))) +
+           Z(m.carrier_angvel_E_radps) + Z(in.omega_radps) + Z(in.p_pa);
   if (in.road_given)
     z += Z(in.road.point_E_m) + Z(in.road.normal_E) + Z(in.road.velocity_E_mps) + Z(in.road.mu_scale);
   why.Raise(Finite(z) ? Health::kInputClamped : Health::kNonFiniteInput);
@@ -164,8 +177,9 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
 // whose wrench or new deflection is not finite is treated as rejected (kUnstable). At wheel
 // level the centre wrench R_EW F_W, R_EW M_W + r x F holds every contact component in each of
 // its components, and NaN and +-Inf survive a product (even by 0) and a sum: it is finite only
-// if the contact wrench is, so testing it covers both.
-bool Committable(const StepOutput& o, const Deflection& next, bool wheel_level) noexcept {
+// if the contact wrench is, so testing it covers both. Inlined: with Advance in both levels GCC
+// made it an out-of-line clone (a call and a reload of every value, +9 per step).
+RTIRE_RMATH_INLINE bool Committable(const StepOutput& o, const Deflection& next, bool wheel_level) noexcept {
   const ForceOutput& c = o.contact;
   const Real wrench = wheel_level ? Z(o.centre.F_E_N) + Z(o.centre.M_E_Nm)
                                   : Z(c.Fx_N) + Z(c.Fy_N) + Z(c.Fz_N) + Z(c.Mx_Nm) + Z(c.My_Nm) + Z(c.Mz_Nm);
@@ -266,115 +280,15 @@ const StepOutput& Tire::StepSlip(const SlipLevelInput& in) noexcept {
   return out_;
 }
 
-void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
-  Health why;
-  if (!configured_) {
-    out = StepOutput{};
-    out.health.Raise(Health::kAirborne);
-    return;
-  }
-  if (!WheelInputOk(in, config_.wheel_limits, why)) {
-    HeldOutput(state_, why, out);
-    return;
-  }
-
-  RoadSample road;
-  if (in.road_given) {
-    road = in.road;
-    road.normal_E.normalize();  // within kRoadNormalTolerance of unit (checked)
-  } else {
-    road = SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal normalised at Configure
-  }
-  const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
-  if (k.degenerate) {
-    out = StepOutput{};
-    SetGeometry(k, out);
-    NoContact(state_, Health::kDegenerateGeometry, out);
-    return;
-  }
-  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
-  bool clamped = false;
-  if (Fz_N > config_.slip_limits.Fz_max_N) {
-    Fz_N = config_.slip_limits.Fz_max_N;
-    clamped = true;
-  }
-  if (!(Fz_N > 0)) {
-    out = StepOutput{};
-    SetGeometry(k, out);
-    NoContact(state_, Health::kAirborne, out);
-    return;
-  }
-
-  // Every output field is written below (no zeroing of the whole StepOutput first).
-  out.health = Health{};
-  if (clamped) out.health.Raise(Health::kInputClamped);
-  SetGeometry(k, out);
-  ContactState c;
-  const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
-                                      in.omega_radps, in.p_pa, road.mu_scale);
-  c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
-  c.kin = ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
-  c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
-  Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
-}
-
-void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
-  Health why;
-  if (!configured_) {
-    out = StepOutput{};
-    out.health.Raise(Health::kAirborne);
-    return;
-  }
-  if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
-    HeldOutput(state_, why, out);
-    return;
-  }
-  Real Fz_N = in.Fz_N;
-  bool clamped = false;
-  if (in.use_penetration) {
-    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
-    if (Fz_N > config_.slip_limits.Fz_max_N) {
-      Fz_N = config_.slip_limits.Fz_max_N;
-      clamped = true;
-    }
-  }
-  if (!(Fz_N > 0)) {
-    out = StepOutput{};
-    SetSlipLevelGeometry(in, out);
-    NoContact(state_, Health::kAirborne, out);
-    return;
-  }
-  // Every output field is written (the wheel-level geometry is zero at slip level).
-  out.health = Health{};
-  if (clamped) out.health.Raise(Health::kInputClamped);
-  out.P_E_m.setZero();
-  out.R_EW.setIdentity();
-  out.Rl_m = 0;
-  out.vy_mps = 0;
-  SetSlipLevelGeometry(in, out);
-
-  ContactState c;
-  const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
-                                      in.omega_radps, in.p_pa, in.mu_road);
-  c.Re_m = x.Re_m;
-  const Real abs_vx = std::abs(in.vx_mps);
-  c.kin.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
-  c.kin.vsy_mps = in.slip_velocity_given ? in.vsy_mps : rmath::inl::Tan(in.alpha_rad) * abs_vx;
-  c.kin.kappa = in.kappa;
-  c.kin.alpha_rad = in.alpha_rad;
-  c.kin.phit_1pm = in.phit_1pm;
-  c.den_mps = std::max(abs_vx, config_.v_eps_mps);
-  out.vy_mps = c.kin.vsy_mps;
-  Advance(c, x, nullptr, Vec3::Zero(), out);
-}
-
 // Transient slip, low-speed fade and damping, the law (once), the outputs and the commit; shared
 // by both levels. k: the wheel-level kinematics (nullptr at slip level: no centre wrench, no
-// dF_x/domega, R_l from the law).
-void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
+// dF_x/domega, R_l from the law). Inlined into both (defined before them for that): the
+// operating point and the properties then pass in registers, not through memory and a call
+// (measured -16 instructions per step).
+RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
                    const Vec3& centre_E_m, StepOutput& out) noexcept {
   const TireConfig& cfg = config_;
-  const Real w = LowSpeedWeight(c.vx_mps, v_low_mps_);
+  const Real w = detail::LowSpeedWeight(c.vx_mps, v_low_mps_);
 
   RelaxationParams rp;
   rp.sigma_x_m = cfg.transient ? x.sigma_x_m : Real(0);
@@ -389,7 +303,7 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
     tan_sat_.tan = rmath::inl::Tan(rp.alpha_sat_rad);
   }
   rp.tan_alpha_sat = tan_sat_.tan;
-  const DeflectionStep ds = AdvanceDeflection(state_.defl, rp, c.vx_mps, c.kin.vsx_mps, c.kin.vsy_mps, dt_s_);
+  const DeflectionStep ds = detail::AdvanceDeflection(state_.defl, rp, c.vx_mps, c.kin.vsx_mps, c.kin.vsy_mps, dt_s_);
   const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
   const bool lag_y = rp.sigma_y_m >= kNoLagSigma_m;
 
@@ -485,7 +399,7 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
         out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
       }
     }
-    out.centre = WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
+    out.centre = detail::WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
                                 Vec3(f.Mx_Nm, f.My_Nm, f.Mz_Nm));
   } else {
     out.centre = Wrench{};
@@ -499,6 +413,104 @@ void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const Cont
   state_.in_contact = 1;
   Hold(out, state_.held);
   state_.tick += 1;
+}
+
+void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
+  Health why;
+  if (!configured_) {
+    out = StepOutput{};
+    out.health.Raise(Health::kAirborne);
+    return;
+  }
+  if (!WheelInputOk(in, config_.wheel_limits, why)) {
+    HeldOutput(state_, why, out);
+    return;
+  }
+
+  // One initialisation, no copy of a sample built elsewhere.
+  const RoadSample road = in.road_given ? HostRoad(in.road)
+                                        : SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal unit at Configure
+  const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
+  if (k.degenerate) {
+    out = StepOutput{};
+    SetGeometry(k, out);
+    NoContact(state_, Health::kDegenerateGeometry, out);
+    return;
+  }
+  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
+  bool clamped = false;
+  if (Fz_N > config_.slip_limits.Fz_max_N) {
+    Fz_N = config_.slip_limits.Fz_max_N;
+    clamped = true;
+  }
+  if (!(Fz_N > 0)) {
+    out = StepOutput{};
+    SetGeometry(k, out);
+    NoContact(state_, Health::kAirborne, out);
+    return;
+  }
+
+  // Every output field is written below (no zeroing of the whole StepOutput first).
+  out.health = Health{};
+  if (clamped) out.health.Raise(Health::kInputClamped);
+  SetGeometry(k, out);
+  ContactState c;
+  const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
+                                      in.omega_radps, in.p_pa, road.mu_scale);
+  c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
+  c.kin = detail::ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
+  c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
+  Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
+}
+
+void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
+  Health why;
+  if (!configured_) {
+    out = StepOutput{};
+    out.health.Raise(Health::kAirborne);
+    return;
+  }
+  if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
+    HeldOutput(state_, why, out);
+    return;
+  }
+  Real Fz_N = in.Fz_N;
+  bool clamped = false;
+  if (in.use_penetration) {
+    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
+    if (Fz_N > config_.slip_limits.Fz_max_N) {
+      Fz_N = config_.slip_limits.Fz_max_N;
+      clamped = true;
+    }
+  }
+  if (!(Fz_N > 0)) {
+    out = StepOutput{};
+    SetSlipLevelGeometry(in, out);
+    NoContact(state_, Health::kAirborne, out);
+    return;
+  }
+  // Every output field is written (the wheel-level geometry is zero at slip level).
+  out.health = Health{};
+  if (clamped) out.health.Raise(Health::kInputClamped);
+  out.P_E_m.setZero();
+  out.R_EW.setIdentity();
+  out.Rl_m = 0;
+  out.vy_mps = 0;
+  SetSlipLevelGeometry(in, out);
+
+  ContactState c;
+  const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
+                                      in.omega_radps, in.p_pa, in.mu_road);
+  c.Re_m = x.Re_m;
+  const Real abs_vx = std::abs(in.vx_mps);
+  c.kin.vsx_mps = in.slip_velocity_given ? in.vsx_mps : -in.kappa * abs_vx;
+  c.kin.vsy_mps = in.slip_velocity_given ? in.vsy_mps : rmath::inl::Tan(in.alpha_rad) * abs_vx;
+  c.kin.kappa = in.kappa;
+  c.kin.alpha_rad = in.alpha_rad;
+  c.kin.phit_1pm = in.phit_1pm;
+  c.den_mps = std::max(abs_vx, config_.v_eps_mps);
+  out.vy_mps = c.kin.vsy_mps;
+  Advance(c, x, nullptr, Vec3::Zero(), out);
 }
 
 }  // namespace rtire

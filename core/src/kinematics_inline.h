@@ -1,0 +1,37 @@
+// The bodies of rtire/kinematics.h's ComputeSlip and WrenchAtCentre, always inlined into the tyre
+// step: the slips reach the step, and the contact wrench the centre output, in registers instead
+// of through vectors on the stack, returned structs and calls across translation units (measured
+// -13 and -31 instructions per step). kinematics.cpp's public functions call these, so each has
+// one body. (ComputeContact inlined the same way counted 7 more, from spills: not done.)
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+#include "rtire/kinematics.h"
+
+namespace rtire::detail {
+
+RTIRE_RMATH_INLINE KinematicSlip ComputeSlip(Real vx_mps, Real vy_mps, Real yaw_rate_radps, Real omega_radps,
+                                             Real Re_m, Real v_eps_mps) noexcept {
+  KinematicSlip s;
+  s.vsx_mps = vx_mps - Re_m * omega_radps;
+  s.vsy_mps = vy_mps;
+  const Real den_mps = std::max(std::abs(vx_mps), v_eps_mps);  // named floor, never a bare 1/|V_x|
+  s.kappa = -s.vsx_mps / den_mps;
+  s.alpha_rad = rmath::inl::Atan(s.vsy_mps / den_mps);
+  s.phit_1pm = -yaw_rate_radps / den_mps;
+  return s;
+}
+
+RTIRE_RMATH_INLINE Wrench WrenchAtCentre(const Mat33& R_EW, const Vec3& P_E_m, const Vec3& centre_pos_E_m,
+                                         const Vec3& F_W_N, const Vec3& M_W_Nm) noexcept {
+  Wrench w;
+  w.F_E_N = R_EW * F_W_N;
+  const Vec3 r = P_E_m - centre_pos_E_m;
+  w.M_E_Nm = R_EW * M_W_Nm + r.cross(w.F_E_N);
+  return w;
+}
+
+}  // namespace rtire::detail
