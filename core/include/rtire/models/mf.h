@@ -276,8 +276,10 @@ Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt = {
 /// coefficients: that is CheckCoefficients.
 Status Validate(const Params& p, LoadError& err) noexcept;
 
-/// Recomputes the derived fields (Q_FZ1, Fz0', MF 5.2 contact-length defaults). Load calls it;
-/// call it after editing a Params by hand.
+/// Recomputes the derived fields (Q_FZ1, Fz0', the parameter products and zero-coefficient flags
+/// Evaluate uses, the pressure factors at INFLPRES, MF 5.2 contact-length defaults). Load calls
+/// it; call it after editing a Params by hand (Evaluate reads the derived fields, not the keys
+/// they come from).
 void Finalize(Params& p) noexcept;
 
 /// Steady-state combined slip with p.options. Inputs: in.Fz_N, kappa, alpha_rad, gamma_rad,
