@@ -32,8 +32,6 @@ constexpr Real kRlStepTol_m = Real(1e-6);  // a Newton step below this ends the 
 constexpr Real kMuScaleFloor = Real(1e-6);  // rtire: lambda*_muy floor where it divides (Bt, Br)
 constexpr InputLimits kLimits{};           // sanitising limits, built once, not per call
 
-// MATLAB sign(): 0 at 0.
-inline Real Sgn0(Real x) noexcept { return x > 0 ? Real(1) : (x < 0 ? Real(-1) : Real(0)); }
 // MFeval's guarded sign: sign(0) := 1.
 inline Real Sgn1(Real x) noexcept { return x < 0 ? Real(-1) : Real(1); }
 inline bool IsZero(Real x) noexcept { return !(x < 0) && !(x > 0); }
@@ -44,8 +42,8 @@ inline Real PlusEps(Real x, Real s, Real eps) noexcept {
   return x + eps;
 }
 inline Real PlusEps(Real x, Real eps) noexcept { return PlusEps(x, x, eps); }
-// a Sgn0(s), MATLAB's sign (0 at 0), as a branch: the same value as the product (a * 0 keeps
-// the product's signed zero).
+// a sign(s) with MATLAB's sign() (0 at 0), as a branch: the same value as the product (a * 0
+// keeps the product's signed zero; only a NaN's sign bit can differ, and NaN is zeroed anyway).
 inline Real MulSgn0(Real a, Real s) noexcept {
   if (s > 0) return a;
   if (s < 0) return -a;
