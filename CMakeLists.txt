@@ -29,6 +29,14 @@ target_compile_options(rtire_flags INTERFACE
 add_library(rtire_core_flags INTERFACE)
 target_link_libraries(rtire_core_flags INTERFACE rtire_flags)
 target_compile_options(rtire_core_flags INTERFACE -fno-exceptions -fno-rtti -Wfloat-equal)
+# GCC on x86-64 zeroes each law call's 200-byte ForceOutput with `rep stos`, which is microcoded:
+# about 15 ns of start-up per call on the benchmark machine (bench/README.md: the linear law
+# 47 -> 31 ns per call). SSE stores instead, up to 512 bytes: a store strategy, not arithmetic,
+# so the results are the same bits.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(rtire_core_flags INTERFACE
+    -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
+endif()
 
 add_subdirectory(port)
 add_subdirectory(core)
