@@ -130,6 +130,14 @@ RTIRE_RMATH_INLINE Real VerticalLoad(const Model& m, bool continuous, Real rho_m
   return spring_N + damp_N;
 }
 
+// The load limited to the laws' input bound F_z,max; true when the limit acted (the step then
+// raises kInputClamped).
+RTIRE_RMATH_INLINE bool ClampLoad(Real& Fz_N, Real Fz_max_N) noexcept {
+  if (!(Fz_N > Fz_max_N)) return false;
+  Fz_N = Fz_max_N;
+  return true;
+}
+
 // Absurd-input bounds on the accepted path: every test is false for NaN and +-Inf as well, so a
 // non-finite sample never passes; which bit to raise is worked out only for a rejected sample.
 bool WheelInputSane(const WheelInput& in, const WheelInputLimits& lim) noexcept {
@@ -438,11 +446,7 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
     return;
   }
   Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
-  bool clamped = false;
-  if (Fz_N > config_.slip_limits.Fz_max_N) {
-    Fz_N = config_.slip_limits.Fz_max_N;
-    clamped = true;
-  }
+  const bool clamped = ClampLoad(Fz_N, config_.slip_limits.Fz_max_N);
   if (!(Fz_N > 0)) {
     out = StepOutput{};
     SetGeometry(k, out);
@@ -478,10 +482,7 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   bool clamped = false;
   if (in.use_penetration) {
     Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
-    if (Fz_N > config_.slip_limits.Fz_max_N) {
-      Fz_N = config_.slip_limits.Fz_max_N;
-      clamped = true;
-    }
+    clamped = ClampLoad(Fz_N, config_.slip_limits.Fz_max_N);
   }
   if (!(Fz_N > 0)) {
     out = StepOutput{};
