@@ -33,15 +33,10 @@ bool LoadTyre(const std::string& spec, ModelKind kind, LoadedTyre& out, std::str
   out.name = spec;
   const std::string prefix = "builtin:";
   if (spec.rfind(prefix, 0) == 0) {
-    const std::string name = spec.substr(prefix.size());
-    bool found = false;
-    for (std::size_t i = 0; i < kBuiltinTyreCount; ++i) {
-      if (name == kBuiltinTyres[i].name) {
-        out.text = kBuiltinTyres[i].text;
-        found = true;
-      }
-    }
-    if (!found) {
+    const BuiltinTyre* builtin = FindBuiltinTyre(std::string_view(spec).substr(prefix.size()));
+    if (builtin != nullptr) {
+      out.text = builtin->text;
+    } else {
       error = spec + ": error: no such built-in tyre (have " + BuiltinList() + ")";
       return false;
     }
