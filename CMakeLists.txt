@@ -1,7 +1,7 @@
 # rtire: real-time tyre models. Top-level build.
 # Layout: core/ (portable, pure), port/ (platform), tools/ (rtire CLI), tests/, bench/.
 cmake_minimum_required(VERSION 3.25)
-project(rtire VERSION 0.1.0 LANGUAGES CXX)
+project(rtire VERSION 0.1.0 LANGUAGES C CXX)
 
 option(RTIRE_BUILD_TESTS "Build the googletest suite" ON)
 option(RTIRE_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -17,6 +17,12 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# Every library is position-independent (the C ABI's shared library carries the core inside it)
+# and exports nothing by default: librtire.so's only public names are rtire_* (port/capi).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
 # The one place the project's flags live. Determinism: no FMA contraction, no fast-math,
 # so GCC, Clang and aarch64 builds agree bit for bit on the same inputs.
 add_library(rtire_flags INTERFACE)
@@ -24,7 +30,9 @@ target_compile_features(rtire_flags INTERFACE cxx_std_17)
 target_compile_options(rtire_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
   -Wnon-virtual-dtor -Wold-style-cast -Werror
-  -ffp-contract=off -fno-fast-math -fno-associative-math)
+  -ffp-contract=off -fno-fast-math -fno-associative-math
+  # PIC without symbol interposition: calls inside the library inline and bind as in an executable.
+  -fno-semantic-interposition)
 # Core only: no exceptions, no RTTI, Eigen may never allocate.
 add_library(rtire_core_flags INTERFACE)
 target_link_libraries(rtire_core_flags INTERFACE rtire_flags)
@@ -38,8 +46,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
     -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(port)
 add_subdirectory(core)
+add_subdirectory(data)
 if(RTIRE_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
@@ -50,3 +60,4 @@ endif()
 if(RTIRE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/install.cmake)

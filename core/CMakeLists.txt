@@ -23,9 +23,11 @@ add_library(rtire_core
   src/runtime_properties.cpp
 )
 add_library(rtire::core ALIAS rtire_core)
-target_include_directories(rtire_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(rtire_core PROPERTIES EXPORT_NAME core)
+target_include_directories(rtire_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Eigen's config is PUBLIC so every TU (including a host simulator's) sees the same layout.
-target_link_libraries(rtire_core PUBLIC Eigen3::Eigen PRIVATE rtire_core_flags)
+target_link_libraries(rtire_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:rtire_core_flags>)
 target_compile_definitions(rtire_core PUBLIC EIGEN_RUNTIME_NO_MALLOC
   $<$<STREQUAL:${RTIRE_REAL},float>:RTIRE_REAL_IS_FLOAT>)
 target_compile_features(rtire_core PUBLIC cxx_std_17)

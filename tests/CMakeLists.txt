@@ -98,3 +98,21 @@ rtire_add_test(test_models
   models/test_fiala.cpp
   models/test_simple_laws.cpp
   models/test_laws_runtime.cpp)
+
+# The C ABI: C code (capi/capi_host.c, compiled as strict C99) drives librtire.so; the C++ side
+# compares with the C++ API, checks the layout in C and C++, misuse, state blobs and threads.
+if(TARGET rtire_c_shared AND TARGET rtire_tools_lib)
+  add_library(rtire_capi_host OBJECT capi/capi_host.c)
+  set_target_properties(rtire_capi_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(rtire_capi_host PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_link_libraries(rtire_capi_host PRIVATE rtire::c)
+  rtire_add_test(test_capi capi/test_capi.cpp $<TARGET_OBJECTS:rtire_capi_host>)
+  target_link_libraries(test_capi PRIVATE rtire::c rtire_tools_lib)
+endif()
+
+# The installed package used from outside (tests/downstream/run.sh): host builds only.
+option(RTIRE_TEST_DOWNSTREAM "Test the installed package with the examples (needs cc, pkg-config, python3)" ON)
+if(RTIRE_TEST_DOWNSTREAM AND TARGET rtire_c_shared AND TARGET rtire AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME downstream_install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/downstream/run.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(downstream_install PROPERTIES TIMEOUT 900)
+endif()

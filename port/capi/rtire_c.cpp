@@ -1,0 +1,581 @@
+// rtire C ABI (rtire/rtire.h) over the C++ runtime. The tyre lives in caller memory; the
+// output struct is layout-identical to rtire::StepOutput (checked below), so a step writes the
+// caller's rtire_output directly and the C call costs only the input's copy.
+#include "rtire/rtire.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <string_view>
+#include <type_traits>
+
+#include "rtire/builtin_tyres.h"
+#include "rtire/models.h"
+#include "rtire/port/file.h"
+#include "rtire/status.h"
+#include "rtire/tir.h"
+#include "rtire/tire.h"
+
+#ifndef RTIRE_VERSION_STRING
+#error "RTIRE_VERSION_STRING is set by port/CMakeLists.txt"
+#endif
+
+namespace {
+
+using rtire::Real;
+static_assert(std::is_same_v<Real, double>, "the C ABI is double: build it on the double core");
+
+constexpr std::uint64_t kLiveMagic = 0x72746972'6554594Bull;  // "rtireTYK"
+constexpr std::uint32_t kStateMagic = 0x54535452u;              // "RTST"
+constexpr std::uint32_t kStateVersion = 1;
+constexpr double kMaxDt_s = 1.0;
+
+}  // namespace
+
+/// The object behind the opaque handle.
+struct rtire_tyre {
+  std::uint64_t magic = 0;         ///< kLiveMagic once constructed
+  rtire::Tire tire{};
+  rtire::WheelInput wheel{};       ///< reused: only the fields the step reads are written
+  rtire::SlipLevelInput slip{};
+  std::uint64_t tag = 0;           ///< hash of the property text, the law and dt (state blobs)
+  bool heap = false;               ///< from rtire_tyre_create
+};
+
+namespace {
+
+// ---- layout: rtire_output is rtire::StepOutput, rtire_force_output is rtire::ForceOutput -----
+#define RTIRE_SAME_OFFSET(C, Cpp, c_field, cpp_field) \
+  static_assert(offsetof(C, c_field) == offsetof(Cpp, cpp_field), #c_field " moved")
+RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, Re_m, Re_m);
+RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, Kxk_N, Kxk_N);
+RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, alpha_sat_rad, alpha_sat_rad);
+static_assert(sizeof(rtire_extras) == sizeof(rtire::ModelExtras), "extras size");
+RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, Fx_N, Fx_N);
+RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, Mz_Nm, Mz_Nm);
+RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, extras, extras);
+RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, health, health);
+static_assert(sizeof(rtire_force_output) == sizeof(rtire::ForceOutput), "force output size");
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, contact, contact);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, F_E_N, centre.F_E_N);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, M_E_Nm, centre.M_E_Nm);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, P_E_m, P_E_m);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, R_EW, R_EW);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, rho_m, rho_m);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, rho_dot_mps, rho_dot_mps);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, Rl_m, Rl_m);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, Re_m, Re_m);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, gamma_rad, gamma_rad);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vx_mps, vx_mps);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vy_mps, vy_mps);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vsx_mps, vsx_mps);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vsy_mps, vsy_mps);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, kappa, kappa);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, alpha_rad, alpha_rad);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, phit_1pm, phit_1pm);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, kappa_t, kappa_t);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, alpha_t_rad, alpha_t_rad);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, low_speed_weight, low_speed_weight);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, k_low_Nspm, k_low_Nspm);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, dFx_domega_Nsprad, dFx_domega_Nsprad);
+RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, health, health);
+static_assert(sizeof(rtire_output) == sizeof(rtire::StepOutput), "step output size");
+static_assert(alignof(rtire_output) == alignof(rtire::StepOutput), "step output alignment");
+static_assert(sizeof(rtire::Health) == sizeof(std::uint32_t), "health is a uint32_t");
+#undef RTIRE_SAME_OFFSET
+
+// The caller's rtire_output is written as the StepOutput it is laid out as (asserted above):
+// plain doubles and one uint32_t, no constructor run, no copy.
+rtire::StepOutput& AsStepOutput(rtire_output* out) noexcept {
+  return *std::launder(reinterpret_cast<rtire::StepOutput*>(out));
+}
+rtire::ForceOutput& AsForceOutput(rtire_force_output* out) noexcept {
+  return *std::launder(reinterpret_cast<rtire::ForceOutput*>(out));
+}
+
+// ---- errors ----------------------------------------------------------------------------------
+void CopyText(char* dst, std::size_t cap, std::string_view src) noexcept {
+  const std::size_t n = src.size() < cap - 1 ? src.size() : cap - 1;
+  if (n > 0) std::memcpy(dst, src.data(), n);
+  dst[n] = '\0';
+}
+
+rtire_status Fail(rtire_error* err, rtire_status status, std::string_view message,
+                  std::int32_t line = 0, std::int32_t column = 0,
+                  std::string_view key = {}) noexcept {
+  if (err != nullptr) {
+    err->status = status;
+    err->line = line;
+    err->column = column;
+    err->reserved = 0;
+    CopyText(err->key, sizeof(err->key), key);
+    CopyText(err->message, sizeof(err->message), message);
+  }
+  return status;
+}
+
+rtire_status Succeed(rtire_error* err) noexcept {
+  if (err != nullptr) std::memset(err, 0, sizeof(*err));
+  return RTIRE_OK;
+}
+
+rtire_status ToCStatus(rtire::Status s) noexcept {
+  return static_cast<rtire_status>(static_cast<std::uint8_t>(s));
+}
+
+// ---- configuration ---------------------------------------------------------------------------
+rtire_slip_limits ToC(const rtire::InputLimits& l) noexcept {
+  return {l.Fz_max_N,     l.kappa_max,       l.alpha_max_rad, l.gamma_max_rad, l.phit_max_1pm,
+          l.vx_max_mps,   l.omega_max_radps, l.p_max_pa,      l.mu_road_max,   l.pen_rate_max_mps};
+}
+rtire_wheel_limits ToC(const rtire::WheelInputLimits& l) noexcept {
+  return {l.pos_max_m,       l.vel_max_mps,   l.angvel_max_radps, l.omega_max_radps,
+          l.spin_axis_tol,   l.p_max_pa,      l.mu_max};
+}
+rtire::InputLimits FromC(const rtire_slip_limits& l) noexcept {
+  rtire::InputLimits o;
+  o.Fz_max_N = l.Fz_max_N;
+  o.kappa_max = l.kappa_max;
+  o.alpha_max_rad = l.alpha_max_rad;
+  o.gamma_max_rad = l.gamma_max_rad;
+  o.phit_max_1pm = l.phit_max_1pm;
+  o.vx_max_mps = l.vx_max_mps;
+  o.omega_max_radps = l.omega_max_radps;
+  o.p_max_pa = l.p_max_pa;
+  o.mu_road_max = l.mu_road_max;
+  o.pen_rate_max_mps = l.pen_rate_max_mps;
+  return o;
+}
+rtire::WheelInputLimits FromC(const rtire_wheel_limits& l) noexcept {
+  rtire::WheelInputLimits o;
+  o.pos_max_m = l.pos_max_m;
+  o.vel_max_mps = l.vel_max_mps;
+  o.angvel_max_radps = l.angvel_max_radps;
+  o.omega_max_radps = l.omega_max_radps;
+  o.spin_axis_tol = l.spin_axis_tol;
+  o.p_max_pa = l.p_max_pa;
+  o.mu_max = l.mu_max;
+  return o;
+}
+
+bool IsFlag(std::int32_t v) noexcept { return v == 0 || v == 1; }
+
+/// The C++ configuration of a C one; false (with the field's name) for an enum or flag out of
+/// range. Value domains are Tire::Configure's to check.
+bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) noexcept {
+  if (c.shape != RTIRE_SHAPE_DISC && c.shape != RTIRE_SHAPE_TOROIDAL) return bad_field = "shape", false;
+  if (!IsFlag(c.transient)) return bad_field = "transient", false;
+  if (!IsFlag(c.continuous_touchdown)) return bad_field = "continuous_touchdown", false;
+  if (!IsFlag(c.linearise_spin)) return bad_field = "linearise_spin", false;
+  if (!IsFlag(c.law_extras)) return bad_field = "law_extras", false;
+  o.shape = c.shape == RTIRE_SHAPE_DISC ? rtire::ContactShape::kDisc : rtire::ContactShape::kToroidal;
+  o.transient = c.transient == 1;
+  o.continuous_touchdown = c.continuous_touchdown == 1;
+  o.linearise_spin = c.linearise_spin == 1;
+  o.law_extras = c.law_extras == 1;
+  o.crown_radius_m = c.crown_radius_m;
+  o.v_low_mps = c.v_low_mps;
+  o.lowspeed_zeta = c.lowspeed_zeta;
+  o.lowspeed_damping_Nspm = c.lowspeed_damping_Nspm;
+  o.v_eps_mps = c.v_eps_mps;
+  o.gravity_mps2 = c.gravity_mps2;
+  o.road = rtire::RoadPlane{c.road_height_m, c.road_grade_rad, c.road_heading_rad, c.road_mu_scale};
+  o.slip_limits = FromC(c.slip_limits);
+  o.wheel_limits = FromC(c.wheel_limits);
+  return true;
+}
+
+/// dt in whole nanoseconds; false unless finite, > 0 and <= 1 s.
+bool DtFromSeconds(double dt_s, rtire::Dt& dt) noexcept {
+  if (!(dt_s > 0.0) || !(dt_s <= kMaxDt_s)) return false;
+  const double ns = dt_s * 1e9;
+  const auto whole = static_cast<std::int64_t>(ns + 0.5);
+  if (whole < 1) return false;
+  dt.ns = whole;
+  return true;
+}
+
+// ---- the state blob's tag and checksum: FNV-1a 64 (every single-byte change alters it) -------
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;
+std::uint64_t Fnv1a(const void* data, std::size_t n, std::uint64_t h = kFnvOffset) noexcept {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+std::uint64_t TyreTag(std::string_view text, rtire::ModelKind kind, rtire::Dt dt) noexcept {
+  std::uint64_t h = Fnv1a(text.data(), text.size());
+  const auto k = static_cast<std::uint8_t>(kind);
+  h = Fnv1a(&k, sizeof k, h);
+  return Fnv1a(&dt.ns, sizeof dt.ns, h);
+}
+
+struct StateBlob {
+  std::uint32_t magic;     ///< kStateMagic
+  std::uint32_t version;   ///< kStateVersion
+  std::uint64_t size;      ///< sizeof(StateBlob)
+  std::uint64_t tag;       ///< rtire_tyre::tag of the tyre it came from
+  rtire::TireState state;
+  std::uint64_t checksum;  ///< Fnv1a of every byte before it
+};
+static_assert(std::is_trivially_copyable_v<StateBlob>, "the blob is copied as bytes");
+// No padding anywhere (the checksum covers every byte, so none may be indeterminate).
+static_assert(sizeof(rtire::TireState) == sizeof(std::int64_t) + sizeof(rtire::Deflection) +
+                                              sizeof(rtire::HeldWrench) + 2 * sizeof(std::uint32_t),
+              "TireState has padding");
+static_assert(sizeof(StateBlob) == 4 + 4 + 8 + 8 + sizeof(rtire::TireState) + 8, "StateBlob has padding");
+constexpr std::size_t kChecksummed = offsetof(StateBlob, checksum);
+
+bool Live(const rtire_tyre* t) noexcept { return t != nullptr && t->magic == kLiveMagic; }
+
+bool Aligned(const void* p, std::size_t align) noexcept {
+  return reinterpret_cast<std::uintptr_t>(p) % align == 0u;
+}
+
+/// Parses, loads and configures into the constructed tyre `t`, with `doc` as scratch.
+rtire_status Build(rtire_tyre& t, std::string_view text, const rtire_config* config, double dt_s,
+                   rtire::tir::Document& doc, rtire_error* err) noexcept {
+  const rtire_config cfg_c = config != nullptr ? *config : rtire_config_default();
+  rtire::TireConfig cfg;
+  const char* bad_field = "";
+  if (!FromC(cfg_c, cfg, bad_field)) {
+    return Fail(err, RTIRE_INVALID_ARGUMENT, "config field out of range", 0, 0, bad_field);
+  }
+  rtire::Dt dt;
+  if (!DtFromSeconds(dt_s, dt)) {
+    return Fail(err, RTIRE_INVALID_ARGUMENT, "dt_s must be finite, > 0 and <= 1 s", 0, 0, "dt_s");
+  }
+  const rtire::tir::ParseError pe = doc.Parse(text);
+  if (pe.status != rtire::Status::kOk) {
+    return Fail(err, ToCStatus(pe.status), pe.message, pe.line, pe.column, pe.key);
+  }
+  rtire::Model model;
+  rtire::LoadError le;
+  const rtire::Status ls = rtire::LoadModel(doc, model, le);
+  if (ls != rtire::Status::kOk) return Fail(err, ToCStatus(ls), le.message, le.line, 0, le.key);
+  const rtire::Status cs = t.tire.Configure(model, cfg, dt);
+  if (cs != rtire::Status::kOk) {
+    return Fail(err, ToCStatus(cs), "the runtime rejected the configuration or the law's geometry");
+  }
+  t.tag = TyreTag(text, model.kind, dt);
+  return Succeed(err);
+}
+
+// The input's copy into the reused C++ input: only the fields the step reads. x_C and z_C of
+// R_EC are not read by the step (tire.h WheelInput), so only y_C (column 1, row-major elements
+// 1, 4, 7) is copied.
+void Copy3(rtire::Vec3& to, const double* from) noexcept { std::memcpy(to.data(), from, 3 * sizeof(double)); }
+
+void CopyWheelInput(const rtire_wheel_input& in, rtire::WheelInput& w) noexcept {
+  Copy3(w.carrier.centre_pos_E_m, in.centre_pos_E_m);
+  Copy3(w.carrier.centre_vel_E_mps, in.centre_vel_E_mps);
+  w.carrier.R_EC.col(1) = rtire::Vec3(in.R_EC[1], in.R_EC[4], in.R_EC[7]);
+  Copy3(w.carrier.carrier_angvel_E_radps, in.carrier_angvel_E_radps);
+  w.omega_radps = in.omega_radps;
+  w.p_pa = in.p_pa;
+  w.road_given = in.road_given != 0;
+  if (w.road_given) {
+    Copy3(w.road.point_E_m, in.road_point_E_m);
+    Copy3(w.road.normal_E, in.road_normal_E);
+    Copy3(w.road.velocity_E_mps, in.road_velocity_E_mps);
+    w.road.mu_scale = in.road_mu_scale;
+  }
+}
+
+static_assert(offsetof(rtire_slip_level_input, mu_road) - offsetof(rtire_slip_level_input, Fz_N) ==
+                  offsetof(rtire::SlipLevelInput, mu_road) - offsetof(rtire::SlipLevelInput, Fz_N) &&
+                  offsetof(rtire_slip_level_input, mu_road) - offsetof(rtire_slip_level_input, Fz_N) == 10 * sizeof(double) &&
+                  offsetof(rtire_slip_level_input, vsy_mps) == offsetof(rtire_slip_level_input, vsx_mps) + 8 &&
+                  offsetof(rtire::SlipLevelInput, vsy_mps) == offsetof(rtire::SlipLevelInput, vsx_mps) + 8,
+              "Fz..mu_road and vsx, vsy are blocks in both layouts");
+void CopySlipInput(const rtire_slip_level_input& in, rtire::SlipLevelInput& s) noexcept {
+  s.use_penetration = in.use_penetration != 0;
+  std::memcpy(&s.Fz_N, &in.Fz_N, 11 * sizeof(double));  // Fz, pen, pen rate, slips, vx, omega, p, mu
+  s.slip_velocity_given = in.slip_velocity_given != 0;
+  std::memcpy(&s.vsx_mps, &in.vsx_mps, 2 * sizeof(double));
+}
+
+/// What a step did, from the tick: an accepted step (contact or not) advances it.
+rtire_step_result ResultOf(const rtire_tyre& t, std::int64_t tick_before) noexcept {
+  if (!t.tire.configured()) return RTIRE_STEP_NOT_CONFIGURED;
+  return t.tire.state().tick == tick_before ? RTIRE_STEP_REJECTED_HELD : RTIRE_STEP_ACCEPTED;
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* rtire_version(void) { return RTIRE_VERSION_STRING; }
+
+int32_t rtire_abi_version(void) { return RTIRE_ABI_VERSION; }
+
+const char* rtire_status_name(rtire_status status) {
+  switch (status) {
+    case RTIRE_OK: return "ok";
+    case RTIRE_INVALID_ARGUMENT: return "invalid argument";
+    case RTIRE_PARSE_ERROR: return "parse error";
+    case RTIRE_MISSING_KEY: return "missing key";
+    case RTIRE_INVALID_PARAMETER: return "invalid parameter";
+    case RTIRE_UNSUPPORTED: return "unsupported";
+    case RTIRE_CAPACITY_EXCEEDED: return "capacity exceeded";
+    case RTIRE_NON_FINITE: return "non-finite value";
+    case RTIRE_NULL_ARGUMENT: return "null argument";
+    case RTIRE_BUFFER_TOO_SMALL: return "buffer too small";
+    case RTIRE_MISALIGNED: return "misaligned storage";
+    case RTIRE_FILE_ERROR: return "file error";
+    case RTIRE_OUT_OF_MEMORY: return "out of memory";
+    case RTIRE_STATE_VERSION: return "state of another version";
+    case RTIRE_STATE_MODEL: return "state of another tyre";
+    case RTIRE_STATE_CORRUPT: return "corrupt state";
+    case RTIRE_NOT_CONFIGURED: return "not configured";
+    default: return "unknown status";
+  }
+}
+
+const char* rtire_health_bit_name(uint32_t bit) {
+  switch (bit) {
+    case RTIRE_HEALTH_NONFINITE_INPUT: return "nonfinite_input";
+    case RTIRE_HEALTH_INPUT_CLAMPED: return "input_clamped";
+    case RTIRE_HEALTH_AIRBORNE: return "airborne";
+    case RTIRE_HEALTH_LOW_SPEED: return "low_speed";
+    case RTIRE_HEALTH_SATURATED: return "saturated";
+    case RTIRE_HEALTH_FRICTION_FLOORED: return "friction_floored";
+    case RTIRE_HEALTH_DEGENERATE_GEOMETRY: return "degenerate_geometry";
+    case RTIRE_HEALTH_UNSTABLE: return "unstable";
+    default: return "";
+  }
+}
+
+const char* rtire_step_result_name(rtire_step_result result) {
+  switch (result) {
+    case RTIRE_STEP_ACCEPTED: return "accepted";
+    case RTIRE_STEP_REJECTED_HELD: return "rejected-held";
+    case RTIRE_STEP_NOT_CONFIGURED: return "not-configured";
+    case RTIRE_STEP_BAD_ARGUMENT: return "bad-argument";
+    default: return "unknown";
+  }
+}
+
+rtire_config rtire_config_default(void) {
+  const rtire::TireConfig d{};
+  rtire_config c{};
+  c.shape = d.shape == rtire::ContactShape::kDisc ? RTIRE_SHAPE_DISC : RTIRE_SHAPE_TOROIDAL;
+  c.transient = d.transient ? 1 : 0;
+  c.continuous_touchdown = d.continuous_touchdown ? 1 : 0;
+  c.linearise_spin = d.linearise_spin ? 1 : 0;
+  c.law_extras = d.law_extras ? 1 : 0;
+  c.crown_radius_m = d.crown_radius_m;
+  c.v_low_mps = d.v_low_mps;
+  c.lowspeed_zeta = d.lowspeed_zeta;
+  c.lowspeed_damping_Nspm = d.lowspeed_damping_Nspm;
+  c.v_eps_mps = d.v_eps_mps;
+  c.gravity_mps2 = d.gravity_mps2;
+  c.road_height_m = d.road.height_m;
+  c.road_grade_rad = d.road.grade_rad;
+  c.road_heading_rad = d.road.heading_rad;
+  c.road_mu_scale = d.road.mu_scale;
+  c.slip_limits = ToC(d.slip_limits);
+  c.wheel_limits = ToC(d.wheel_limits);
+  return c;
+}
+
+size_t rtire_tyre_storage_size(void) { return sizeof(rtire_tyre); }
+size_t rtire_tyre_storage_align(void) { return alignof(rtire_tyre); }
+size_t rtire_parse_workspace_size(void) { return sizeof(rtire::tir::Document) + alignof(rtire::tir::Document); }
+
+rtire_status rtire_tyre_init(void* storage, size_t storage_size, const char* tir, size_t tir_len,
+                             const rtire_config* config, double dt_s, void* workspace,
+                             size_t workspace_size, rtire_tyre** out_tyre, rtire_error* error) {
+  if (out_tyre != nullptr) *out_tyre = nullptr;
+  if (storage == nullptr || tir == nullptr || workspace == nullptr || out_tyre == nullptr) {
+    return Fail(error, RTIRE_NULL_ARGUMENT, "storage, tir, workspace and out_tyre must not be NULL");
+  }
+  if (storage_size < sizeof(rtire_tyre)) {
+    return Fail(error, RTIRE_BUFFER_TOO_SMALL, "storage smaller than rtire_tyre_storage_size()");
+  }
+  if (!Aligned(storage, alignof(rtire_tyre))) {
+    return Fail(error, RTIRE_MISALIGNED, "storage not aligned to rtire_tyre_storage_align()");
+  }
+  // The workspace need not be aligned: the Document is placed at its first aligned address.
+  const std::size_t doc_align = alignof(rtire::tir::Document);
+  const std::size_t skip = (doc_align - reinterpret_cast<std::uintptr_t>(workspace) % doc_align) % doc_align;
+  if (workspace_size < skip + sizeof(rtire::tir::Document)) {
+    return Fail(error, RTIRE_BUFFER_TOO_SMALL, "workspace smaller than rtire_parse_workspace_size()");
+  }
+  auto* t = new (storage) rtire_tyre{};
+  t->magic = kLiveMagic;
+  auto* doc = new (static_cast<char*>(workspace) + skip) rtire::tir::Document{};
+  const rtire_status s = Build(*t, std::string_view(tir, tir_len), config, dt_s, *doc, error);
+  doc->~Document();
+  if (s == RTIRE_OK) *out_tyre = t;
+  return s;
+}
+
+rtire_status rtire_tyre_create(const char* spec, const rtire_config* config, double dt_s,
+                               rtire_tyre** out_tyre, rtire_error* error) {
+  if (out_tyre != nullptr) *out_tyre = nullptr;
+  if (spec == nullptr || out_tyre == nullptr) {
+    return Fail(error, RTIRE_NULL_ARGUMENT, "spec and out_tyre must not be NULL");
+  }
+  // The text: a built-in's static string, or the file read into a temporary buffer.
+  constexpr std::string_view kBuiltin = "builtin:";
+  constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
+  const std::string_view spec_view(spec);
+  std::string_view text;
+  char* file_buf = nullptr;
+  if (spec_view.substr(0, kBuiltin.size()) == kBuiltin) {
+    const rtire::BuiltinTyre* b = rtire::FindBuiltinTyre(spec_view.substr(kBuiltin.size()));
+    if (b == nullptr) return Fail(error, RTIRE_FILE_ERROR, "no such built-in tyre", 0, 0, spec_view);
+    text = b->text;
+  } else {
+    std::size_t size = 0;
+    rtire::port::FileStatus fs = rtire::port::FileStatus::kTooLarge;
+    for (std::size_t cap = std::size_t{1} << 16; fs == rtire::port::FileStatus::kTooLarge && cap <= kMaxFileBytes; cap <<= 2) {
+      std::free(file_buf);
+      file_buf = static_cast<char*>(std::malloc(cap));
+      if (file_buf == nullptr) return Fail(error, RTIRE_OUT_OF_MEMORY, "cannot allocate the file buffer");
+      fs = rtire::port::ReadFile(spec, file_buf, cap, size);
+    }
+    if (fs != rtire::port::FileStatus::kOk) {
+      std::free(file_buf);
+      return Fail(error, RTIRE_FILE_ERROR, rtire::port::ToString(fs), 0, 0, spec_view);
+    }
+    text = std::string_view(file_buf, size);
+  }
+  void* storage = std::aligned_alloc(alignof(rtire_tyre), (sizeof(rtire_tyre) + alignof(rtire_tyre) - 1) /
+                                                              alignof(rtire_tyre) * alignof(rtire_tyre));
+  const std::size_t ws_size = rtire_parse_workspace_size();
+  void* workspace = std::malloc(ws_size);
+  rtire_status s = RTIRE_OUT_OF_MEMORY;
+  rtire_tyre* t = nullptr;
+  if (storage == nullptr || workspace == nullptr) {
+    Fail(error, s, "cannot allocate the tyre");
+  } else {
+    s = rtire_tyre_init(storage, sizeof(rtire_tyre), text.data(), text.size(), config, dt_s,
+                        workspace, ws_size, &t, error);
+  }
+  std::free(workspace);
+  std::free(file_buf);
+  if (s != RTIRE_OK) {
+    if (storage != nullptr && Live(static_cast<rtire_tyre*>(storage))) {
+      static_cast<rtire_tyre*>(storage)->~rtire_tyre();
+    }
+    std::free(storage);
+    return s;
+  }
+  t->heap = true;
+  *out_tyre = t;
+  return RTIRE_OK;
+}
+
+void rtire_tyre_destroy(rtire_tyre* tyre) {
+  if (!Live(tyre) || !tyre->heap) return;
+  tyre->magic = 0;
+  tyre->~rtire_tyre();
+  std::free(tyre);
+}
+
+size_t rtire_builtin_count(void) { return rtire::kBuiltinTyreCount; }
+
+const char* rtire_builtin_name(size_t i) {
+  return i < rtire::kBuiltinTyreCount ? rtire::kBuiltinTyres[i].name : nullptr;
+}
+
+const char* rtire_tyre_model_name(const rtire_tyre* tyre) {
+  if (!Live(tyre) || !tyre->tire.configured()) return "none";
+  return rtire::ModelName(tyre->tire.model().kind);
+}
+
+double rtire_tyre_dt(const rtire_tyre* tyre) {
+  return Live(tyre) && tyre->tire.configured() ? static_cast<double>(tyre->tire.dt().ns) * 1e-9 : 0.0;
+}
+
+double rtire_tyre_time(const rtire_tyre* tyre) {
+  return Live(tyre) && tyre->tire.configured() ? tyre->tire.time_s() : 0.0;
+}
+
+rtire_status rtire_tyre_reset(rtire_tyre* tyre) {
+  if (!Live(tyre)) return RTIRE_NULL_ARGUMENT;
+  if (!tyre->tire.configured()) return RTIRE_NOT_CONFIGURED;
+  tyre->tire.Reset();
+  return RTIRE_OK;
+}
+
+rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
+  if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
+  CopyWheelInput(*in, tyre->wheel);
+  const std::int64_t tick = tyre->tire.state().tick;
+  tyre->tire.Step(tyre->wheel, AsStepOutput(out));
+  return ResultOf(*tyre, tick);
+}
+
+rtire_step_result rtire_tyre_step_slip(rtire_tyre* tyre, const rtire_slip_level_input* in,
+                                       rtire_output* out) {
+  if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
+  CopySlipInput(*in, tyre->slip);
+  const std::int64_t tick = tyre->tire.state().tick;
+  tyre->tire.StepSlip(tyre->slip, AsStepOutput(out));
+  return ResultOf(*tyre, tick);
+}
+
+rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, rtire_force_output* out) {
+  if (!Live(tyre) || in == nullptr || out == nullptr) return RTIRE_NULL_ARGUMENT;
+  if (!tyre->tire.configured()) return RTIRE_NOT_CONFIGURED;
+  const rtire::Model& m = tyre->tire.model();
+  rtire::SlipInput s;
+  s.Fz_N = in->Fz_N;
+  // The C ABI's kappa is the ISO slip for every law; the law's own convention here.
+  s.kappa = rtire::KappaSignForLaw(m.kind, in->vx_mps) * in->kappa;
+  s.alpha_rad = in->alpha_rad;
+  s.gamma_rad = in->gamma_rad;
+  s.phit_1pm = in->phit_1pm;
+  s.vx_mps = in->vx_mps;
+  s.omega_radps = in->omega_radps;
+  s.p_pa = in->p_pa;
+  s.mu_road = in->mu_road;
+  s.pen_rate_mps = in->pen_rate_mps;
+  s.omega_given = in->omega_given != 0;
+  const rtire::Outputs what = tyre->tire.config().law_extras ? rtire::Outputs::kAll : rtire::Outputs::kWrench;
+  AsForceOutput(out) = rtire::Evaluate(m, rtire::MakeSteadyState(s), what);
+  return RTIRE_OK;
+}
+
+size_t rtire_tyre_state_size(void) { return sizeof(StateBlob); }
+
+rtire_status rtire_tyre_get_state(const rtire_tyre* tyre, void* buf, size_t buf_size) {
+  if (!Live(tyre) || buf == nullptr) return RTIRE_NULL_ARGUMENT;
+  if (!tyre->tire.configured()) return RTIRE_NOT_CONFIGURED;
+  if (buf_size < sizeof(StateBlob)) return RTIRE_BUFFER_TOO_SMALL;
+  StateBlob b;
+  b.magic = kStateMagic;
+  b.version = kStateVersion;
+  b.size = sizeof(StateBlob);
+  b.tag = tyre->tag;
+  b.state = tyre->tire.state();
+  b.checksum = Fnv1a(&b, kChecksummed);
+  std::memcpy(buf, &b, sizeof b);
+  return RTIRE_OK;
+}
+
+rtire_status rtire_tyre_set_state(rtire_tyre* tyre, const void* buf, size_t buf_size) {
+  if (!Live(tyre) || buf == nullptr) return RTIRE_NULL_ARGUMENT;
+  if (!tyre->tire.configured()) return RTIRE_NOT_CONFIGURED;
+  if (buf_size < sizeof(StateBlob)) return RTIRE_STATE_CORRUPT;  // truncated
+  StateBlob b;
+  std::memcpy(&b, buf, sizeof b);
+  if (b.magic != kStateMagic) return RTIRE_STATE_CORRUPT;
+  if (b.version != kStateVersion) return RTIRE_STATE_VERSION;
+  if (b.size != sizeof(StateBlob)) return RTIRE_STATE_CORRUPT;
+  if (b.checksum != Fnv1a(&b, kChecksummed)) return RTIRE_STATE_CORRUPT;
+  if (b.tag != tyre->tag) return RTIRE_STATE_MODEL;
+  if (b.state.tick < 0) return RTIRE_STATE_CORRUPT;
+  tyre->tire.Restore(b.state);
+  return RTIRE_OK;
+}
+
+}  // extern "C"

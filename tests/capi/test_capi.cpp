@@ -1,0 +1,702 @@
+// The C ABI (rtire/rtire.h): bit-identity with the C++ API (the stepping done by C code,
+// capi_host.c), the struct layout in C and C++, every misuse giving its status with the tyre
+// untouched, the state blob's checks, and independence of tyres across threads.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "capi/capi_host.h"
+#include "capi/capi_layout.h"
+#include "rtire/builtin_tyres.h"
+#include "rtire/replay_log.h"
+#include "rtire/rtire.h"
+#include "rtire/tire.h"
+#include "support/alloc_guard.h"
+#include "support/tyres.h"
+
+namespace rtire {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::uint64_t Bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+rtire_config ToC(const TireConfig& t) {
+  rtire_config c = rtire_config_default();
+  c.shape = t.shape == ContactShape::kDisc ? RTIRE_SHAPE_DISC : RTIRE_SHAPE_TOROIDAL;
+  c.transient = t.transient ? 1 : 0;
+  c.continuous_touchdown = t.continuous_touchdown ? 1 : 0;
+  c.linearise_spin = t.linearise_spin ? 1 : 0;
+  c.law_extras = t.law_extras ? 1 : 0;
+  c.crown_radius_m = t.crown_radius_m;
+  c.v_low_mps = t.v_low_mps;
+  c.lowspeed_zeta = t.lowspeed_zeta;
+  c.lowspeed_damping_Nspm = t.lowspeed_damping_Nspm;
+  c.v_eps_mps = t.v_eps_mps;
+  c.gravity_mps2 = t.gravity_mps2;
+  c.road_height_m = t.road.height_m;
+  c.road_grade_rad = t.road.grade_rad;
+  c.road_heading_rad = t.road.heading_rad;
+  c.road_mu_scale = t.road.mu_scale;
+  return c;
+}
+
+rtire_wheel_input ToC(const WheelInput& w) {
+  rtire_wheel_input c{};
+  for (int i = 0; i < 3; ++i) {
+    c.centre_pos_E_m[i] = w.carrier.centre_pos_E_m[i];
+    c.centre_vel_E_mps[i] = w.carrier.centre_vel_E_mps[i];
+    c.carrier_angvel_E_radps[i] = w.carrier.carrier_angvel_E_radps[i];
+    c.road_point_E_m[i] = w.road.point_E_m[i];
+    c.road_normal_E[i] = w.road.normal_E[i];
+    c.road_velocity_E_mps[i] = w.road.velocity_E_mps[i];
+    for (int j = 0; j < 3; ++j) c.R_EC[3 * i + j] = w.carrier.R_EC(i, j);  // row-major
+  }
+  c.omega_radps = w.omega_radps;
+  c.p_pa = w.p_pa;
+  c.road_given = w.road_given ? 1 : 0;
+  c.road_mu_scale = w.road.mu_scale;
+  return c;
+}
+
+/// Every double of a C output against the C++ one, bit for bit; "" when equal, else the first
+/// differing field.
+std::string FirstDifference(const StepOutput& cpp, const rtire_output& c) {
+  const auto cmp = [](const char* name, double a, double b) -> std::string {
+    return Bits(a) == Bits(b) ? "" : std::string(name) + ": C++ " + std::to_string(a) + ", C " + std::to_string(b);
+  };
+  std::string d;
+  const auto check = [&](const char* name, double a, double b) {
+    if (d.empty()) d = cmp(name, a, b);
+  };
+  check("Fx_N", cpp.contact.Fx_N, c.contact.Fx_N);
+  check("Fy_N", cpp.contact.Fy_N, c.contact.Fy_N);
+  check("Fz_N", cpp.contact.Fz_N, c.contact.Fz_N);
+  check("Mx_Nm", cpp.contact.Mx_Nm, c.contact.Mx_Nm);
+  check("My_Nm", cpp.contact.My_Nm, c.contact.My_Nm);
+  check("Mz_Nm", cpp.contact.Mz_Nm, c.contact.Mz_Nm);
+  check("extras.Re_m", cpp.contact.extras.Re_m, c.contact.extras.Re_m);
+  check("extras.Rl_m", cpp.contact.extras.Rl_m, c.contact.extras.Rl_m);
+  check("extras.Kya_Nprad", cpp.contact.extras.Kya_Nprad, c.contact.extras.Kya_Nprad);
+  for (int i = 0; i < 3; ++i) {
+    check("F_E_N", cpp.centre.F_E_N[i], c.F_E_N[i]);
+    check("M_E_Nm", cpp.centre.M_E_Nm[i], c.M_E_Nm[i]);
+    check("P_E_m", cpp.P_E_m[i], c.P_E_m[i]);
+    for (int j = 0; j < 3; ++j) check("R_EW", cpp.R_EW(i, j), c.R_EW[3 * j + i]);  // column-major
+  }
+  check("rho_m", cpp.rho_m, c.rho_m);
+  check("rho_dot_mps", cpp.rho_dot_mps, c.rho_dot_mps);
+  check("Rl_m", cpp.Rl_m, c.Rl_m);
+  check("Re_m", cpp.Re_m, c.Re_m);
+  check("gamma_rad", cpp.gamma_rad, c.gamma_rad);
+  check("vx_mps", cpp.vx_mps, c.vx_mps);
+  check("vy_mps", cpp.vy_mps, c.vy_mps);
+  check("vsx_mps", cpp.vsx_mps, c.vsx_mps);
+  check("vsy_mps", cpp.vsy_mps, c.vsy_mps);
+  check("kappa", cpp.kappa, c.kappa);
+  check("alpha_rad", cpp.alpha_rad, c.alpha_rad);
+  check("phit_1pm", cpp.phit_1pm, c.phit_1pm);
+  check("kappa_t", cpp.kappa_t, c.kappa_t);
+  check("alpha_t_rad", cpp.alpha_t_rad, c.alpha_t_rad);
+  check("low_speed_weight", cpp.low_speed_weight, c.low_speed_weight);
+  check("k_low_Nspm", cpp.k_low_Nspm, c.k_low_Nspm);
+  check("dFx_domega_Nsprad", cpp.dFx_domega_Nsprad, c.dFx_domega_Nsprad);
+  if (d.empty() && cpp.health.bits != c.health) d = "health";
+  if (d.empty() && cpp.contact.health.bits != c.contact.health) d = "contact.health";
+  return d;
+}
+
+/// Two C outputs equal in every field (padding excluded), bit for bit.
+bool SameOutput(const rtire_output& a, const rtire_output& b) {
+  const auto* pa = reinterpret_cast<const unsigned char*>(&a);
+  const auto* pb = reinterpret_cast<const unsigned char*>(&b);
+  const std::size_t h1 = offsetof(rtire_output, contact) + offsetof(rtire_force_output, health);
+  const std::size_t d2 = offsetof(rtire_output, F_E_N);
+  const std::size_t h2 = offsetof(rtire_output, health);
+  return std::memcmp(pa, pb, h1 + sizeof(std::uint32_t)) == 0 && std::memcmp(pa + d2, pb + d2, h2 - d2) == 0 &&
+         a.health == b.health;
+}
+
+std::uint64_t Fnv1a(const unsigned char* p, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  return h;
+}
+
+std::vector<std::string> BuiltinNames() {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < rtire_builtin_count(); ++i) names.emplace_back(rtire_builtin_name(i));
+  return names;
+}
+
+// ---- bit identity with the C++ API, every built-in tyre x every replay scenario -------------
+
+struct Case {
+  std::string tyre, scenario;
+};
+std::vector<Case> ReplayCases() {
+  std::vector<Case> cases;
+  for (const std::string& t : BuiltinNames()) {
+    for (const std::string& s : tools::ReplayScenarioNames()) cases.push_back({t, s});
+  }
+  return cases;
+}
+
+class CReplay : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CReplay, CSteppingEqualsTheCppApiBitForBit) {
+  const Case& k = GetParam();
+  tools::ReplayRecording rec;
+  std::string error;
+  ASSERT_TRUE(tools::RecordScenario(k.scenario, "builtin:" + k.tyre, Dt{}, rec, error)) << error;
+  ASSERT_FALSE(rec.inputs.empty());
+  const BuiltinTyre* b = FindBuiltinTyre(k.tyre);
+  ASSERT_NE(b, nullptr);
+
+  std::vector<rtire_wheel_input> in;
+  for (const WheelInput& w : rec.inputs) in.push_back(ToC(w));
+  // Two rejected samples in the middle: the C result says so and the outputs still agree.
+  in[in.size() / 2].centre_vel_E_mps[0] = kNaN;
+  in[in.size() / 3].omega_radps = 1e30;
+  std::vector<rtire_output> out(in.size());
+  std::vector<rtire_step_result> results(in.size());
+  const rtire_config cfg = ToC(rec.header.config);
+  const double dt_s = static_cast<double>(rec.header.dt.ns) * 1e-9;
+  ASSERT_EQ(capi_replay(b->text, std::strlen(b->text), &cfg, dt_s, in.data(), in.size(), out.data(),
+                        results.data()),
+            RTIRE_OK);
+
+  auto loaded = test::LoadTyreText(b->text);
+  ASSERT_EQ(loaded->status, Status::kOk);
+  Tire tire;
+  ASSERT_EQ(tire.Configure(loaded->model, rec.header.config, rec.header.dt), Status::kOk);
+  std::size_t rejected = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    WheelInput w = rec.inputs[i];
+    w.carrier.centre_vel_E_mps[0] = in[i].centre_vel_E_mps[0];
+    w.omega_radps = in[i].omega_radps;
+    const std::int64_t tick = tire.state().tick;
+    StepOutput cpp;
+    tire.Step(w, cpp);
+    const bool accepted = tire.state().tick != tick;
+    rejected += accepted ? 0u : 1u;
+    ASSERT_EQ(results[i], accepted ? RTIRE_STEP_ACCEPTED : RTIRE_STEP_REJECTED_HELD) << "step " << i;
+    const std::string diff = FirstDifference(cpp, out[i]);
+    ASSERT_TRUE(diff.empty()) << k.tyre << " " << k.scenario << " step " << i << ": " << diff;
+  }
+  EXPECT_GE(rejected, 2u);  // the two above, and any the scenario itself contains
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinTyres, CReplay, ::testing::ValuesIn(ReplayCases()),
+                         [](const ::testing::TestParamInfo<Case>& i) {
+                           return i.param.tyre + "_" + i.param.scenario;
+                         });
+
+class CSlipLevel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CSlipLevel, CSteppingEqualsTheCppApiBitForBit) {
+  // A combined-slip sweep through standstill and reverse, with a NaN and an absurd sample.
+  std::vector<rtire_slip_level_input> in;
+  std::vector<SlipLevelInput> cpp_in;
+  for (int i = 0; i < 600; ++i) {
+    const double t = i * 1e-3;
+    SlipLevelInput s;
+    s.Fz_N = 3000 + 1500 * std::sin(7 * t);
+    s.kappa = 0.2 * std::sin(11 * t);
+    s.alpha_rad = 0.15 * std::sin(5 * t);
+    s.gamma_rad = 0.03;
+    s.vx_mps = 20 * std::cos(3 * t);
+    s.omega_radps = s.vx_mps / 0.3;
+    if (i == 100) s.kappa = kNaN;
+    if (i == 200) s.Fz_N = 1e12;
+    cpp_in.push_back(s);
+    rtire_slip_level_input c{};
+    c.use_penetration = 0;
+    c.Fz_N = s.Fz_N;
+    c.kappa = s.kappa;
+    c.alpha_rad = s.alpha_rad;
+    c.gamma_rad = s.gamma_rad;
+    c.vx_mps = s.vx_mps;
+    c.omega_radps = s.omega_radps;
+    c.mu_road = s.mu_road;
+    in.push_back(c);
+  }
+  std::vector<rtire_output> out(in.size());
+  std::vector<rtire_step_result> results(in.size());
+  const rtire_config cfg = rtire_config_default();
+  ASSERT_EQ(capi_replay_slip(("builtin:" + GetParam()).c_str(), &cfg, 1e-3, in.data(), in.size(),
+                             out.data(), results.data()),
+            RTIRE_OK);
+  auto loaded = test::LoadTyreText(FindBuiltinTyre(GetParam())->text);
+  Tire tire;
+  ASSERT_EQ(tire.Configure(loaded->model, TireConfig{}, Dt{}), Status::kOk);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    StepOutput cpp;
+    tire.StepSlip(cpp_in[i], cpp);
+    const std::string diff = FirstDifference(cpp, out[i]);
+    ASSERT_TRUE(diff.empty()) << GetParam() << " step " << i << ": " << diff;
+  }
+  EXPECT_EQ(results[100], RTIRE_STEP_REJECTED_HELD);
+  EXPECT_EQ(results[101], RTIRE_STEP_ACCEPTED);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinTyres, CSlipLevel, ::testing::ValuesIn(BuiltinNames()));
+
+// ---- layout ---------------------------------------------------------------------------------
+
+TEST(CLayout, CAndCppAgreeOnEveryStructAndField) {
+  std::vector<capi_layout_entry> c(512);
+  const std::size_t n = capi_layout(c.data(), c.size());
+  ASSERT_LE(n, c.size());
+  std::vector<capi_layout_entry> cpp;
+#define CPP_STRUCT(s) cpp.push_back({#s, sizeof(s)});
+#define CPP_FIELD(s, f) cpp.push_back({#s "." #f, offsetof(s, f)});
+  RTIRE_CAPI_STRUCTS(CPP_STRUCT)
+  RTIRE_CAPI_FIELDS(CPP_FIELD)
+#undef CPP_STRUCT
+#undef CPP_FIELD
+  ASSERT_EQ(n, cpp.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_STREQ(c[i].name, cpp[i].name);
+    EXPECT_EQ(c[i].value, cpp[i].value) << cpp[i].name;
+  }
+}
+
+TEST(CLayout, SizesAreTheAbiOfThisVersion) {
+  // RTIRE_ABI_VERSION 1. A change here is an ABI change: bump RTIRE_ABI_VERSION with it.
+  ASSERT_EQ(RTIRE_ABI_VERSION, 1);
+  EXPECT_EQ(rtire_abi_version(), RTIRE_ABI_VERSION);
+  const std::map<std::string, std::size_t> expected = {
+      {"rtire_error", 272},       {"rtire_slip_limits", 80},       {"rtire_wheel_limits", 56},
+      {"rtire_config", 240},      {"rtire_wheel_input", 248},      {"rtire_slip_level_input", 112},
+      {"rtire_slip_input", 88},   {"rtire_extras", 144},           {"rtire_force_output", 200},
+      {"rtire_output", 488},
+  };
+  std::vector<capi_layout_entry> c(512);
+  const std::size_t n = capi_layout(c.data(), c.size());
+  std::size_t structs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = expected.find(c[i].name);
+    if (it == expected.end()) continue;
+    ++structs;
+    EXPECT_EQ(c[i].value, it->second) << c[i].name;
+  }
+  EXPECT_EQ(structs, expected.size());
+  // The output is written in place as the C++ StepOutput: same size (offsets: static_asserts in
+  // port/capi/rtire_c.cpp).
+  EXPECT_EQ(sizeof(rtire_output), sizeof(StepOutput));
+  EXPECT_EQ(sizeof(rtire_force_output), sizeof(ForceOutput));
+}
+
+// ---- misuse: a status, never a crash, and the tyre untouched ----------------------------------
+
+/// A tyre in test-owned memory.
+struct OwnedTyre {
+  std::vector<unsigned char> storage = std::vector<unsigned char>(rtire_tyre_storage_size() + 64);
+  std::vector<unsigned char> workspace = std::vector<unsigned char>(rtire_parse_workspace_size());
+  rtire_tyre* tyre = nullptr;
+  void* Aligned() {
+    const std::size_t a = rtire_tyre_storage_align();
+    auto p = reinterpret_cast<std::uintptr_t>(storage.data());
+    return reinterpret_cast<void*>((p + a - 1) / a * a);
+  }
+  rtire_status Init(const std::string& text, rtire_error* err = nullptr) {
+    return rtire_tyre_init(Aligned(), rtire_tyre_storage_size(), text.data(), text.size(), nullptr, 1e-3,
+                           workspace.data(), workspace.size(), &tyre, err);
+  }
+};
+
+rtire_wheel_input Rolling(double t) {
+  rtire_wheel_input in{};
+  const double R_EC[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::memcpy(in.R_EC, R_EC, sizeof R_EC);
+  in.centre_pos_E_m[0] = 20 * t;
+  in.centre_pos_E_m[2] = 0.30;
+  in.centre_vel_E_mps[0] = 20;
+  in.centre_vel_E_mps[1] = 0.5 * std::sin(9 * t);
+  in.omega_radps = 20 / 0.31;
+  in.road_mu_scale = 1;
+  return in;
+}
+
+std::vector<unsigned char> StateOf(const rtire_tyre* t) {
+  std::vector<unsigned char> s(rtire_tyre_state_size());
+  EXPECT_EQ(rtire_tyre_get_state(t, s.data(), s.size()), RTIRE_OK);
+  return s;
+}
+
+std::string MfText() { return FindBuiltinTyre("mf61_car")->text; }
+std::string HartyText() { return FindBuiltinTyre("harty_car")->text; }
+
+TEST(CMisuse, NullArgumentsGiveAStatus) {
+  rtire_error err{};
+  rtire_tyre* t = nullptr;
+  OwnedTyre o;
+  const std::string text = MfText();
+  EXPECT_EQ(rtire_tyre_init(nullptr, 1 << 20, text.data(), text.size(), nullptr, 1e-3, o.workspace.data(),
+                            o.workspace.size(), &t, &err),
+            RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(err.status, RTIRE_NULL_ARGUMENT);
+  EXPECT_GT(std::strlen(err.message), 0u);
+  EXPECT_EQ(rtire_tyre_init(o.Aligned(), rtire_tyre_storage_size(), nullptr, 0, nullptr, 1e-3,
+                            o.workspace.data(), o.workspace.size(), &t, &err),
+            RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_init(o.Aligned(), rtire_tyre_storage_size(), text.data(), text.size(), nullptr, 1e-3,
+                            nullptr, 0, &t, &err),
+            RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_init(o.Aligned(), rtire_tyre_storage_size(), text.data(), text.size(), nullptr, 1e-3,
+                            o.workspace.data(), o.workspace.size(), nullptr, &err),
+            RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_create(nullptr, nullptr, 1e-3, &t, &err), RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_create("builtin:mf61_car", nullptr, 1e-3, nullptr, &err), RTIRE_NULL_ARGUMENT);
+
+  ASSERT_EQ(o.Init(text), RTIRE_OK);
+  rtire_output out{};
+  const rtire_wheel_input in = Rolling(0);
+  EXPECT_EQ(rtire_tyre_step(nullptr, &in, &out), RTIRE_STEP_BAD_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_step(o.tyre, nullptr, &out), RTIRE_STEP_BAD_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_step(o.tyre, &in, nullptr), RTIRE_STEP_BAD_ARGUMENT);
+  rtire_slip_level_input sin{};
+  EXPECT_EQ(rtire_tyre_step_slip(nullptr, &sin, &out), RTIRE_STEP_BAD_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_step_slip(o.tyre, nullptr, &out), RTIRE_STEP_BAD_ARGUMENT);
+  rtire_slip_input ev{};
+  rtire_force_output fo{};
+  EXPECT_EQ(rtire_evaluate(nullptr, &ev, &fo), RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_evaluate(o.tyre, nullptr, &fo), RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_evaluate(o.tyre, &ev, nullptr), RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_get_state(nullptr, out.R_EW, sizeof out), RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_get_state(o.tyre, nullptr, 1024), RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_set_state(nullptr, out.R_EW, sizeof out), RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_set_state(o.tyre, nullptr, 1024), RTIRE_NULL_ARGUMENT);
+  EXPECT_EQ(rtire_tyre_reset(nullptr), RTIRE_NULL_ARGUMENT);
+  EXPECT_STREQ(rtire_tyre_model_name(nullptr), "none");
+  EXPECT_EQ(rtire_tyre_dt(nullptr), 0.0);
+  EXPECT_EQ(rtire_tyre_time(nullptr), 0.0);
+  rtire_tyre_destroy(nullptr);        // nothing
+  rtire_tyre_destroy(o.tyre);         // not from create: nothing
+  EXPECT_EQ(rtire_tyre_step(o.tyre, &in, &out), RTIRE_STEP_ACCEPTED);  // still alive
+}
+
+TEST(CMisuse, SmallOrMisalignedMemoryGivesAStatus) {
+  OwnedTyre o;
+  const std::string text = MfText();
+  rtire_error err{};
+  rtire_tyre* t = nullptr;
+  EXPECT_EQ(rtire_tyre_init(o.Aligned(), rtire_tyre_storage_size() - 1, text.data(), text.size(), nullptr,
+                            1e-3, o.workspace.data(), o.workspace.size(), &t, &err),
+            RTIRE_BUFFER_TOO_SMALL);
+  EXPECT_EQ(t, nullptr);
+  EXPECT_EQ(rtire_tyre_init(static_cast<char*>(o.Aligned()) + 1, rtire_tyre_storage_size(), text.data(),
+                            text.size(), nullptr, 1e-3, o.workspace.data(), o.workspace.size(), &t, &err),
+            RTIRE_MISALIGNED);
+  EXPECT_EQ(rtire_tyre_init(o.Aligned(), rtire_tyre_storage_size(), text.data(), text.size(), nullptr, 1e-3,
+                            o.workspace.data(), 1000, &t, &err),
+            RTIRE_BUFFER_TOO_SMALL);
+  EXPECT_EQ(err.status, RTIRE_BUFFER_TOO_SMALL);
+  ASSERT_EQ(o.Init(text), RTIRE_OK);
+  std::vector<unsigned char> small(rtire_tyre_state_size() - 1);
+  EXPECT_EQ(rtire_tyre_get_state(o.tyre, small.data(), small.size()), RTIRE_BUFFER_TOO_SMALL);
+}
+
+TEST(CMisuse, BadConfigurationIsRejectedWithTheField) {
+  OwnedTyre o;
+  rtire_error err{};
+  rtire_config cfg = rtire_config_default();
+  cfg.shape = 7;
+  rtire_tyre* t = nullptr;
+  const std::string text = MfText();
+  EXPECT_EQ(rtire_tyre_init(o.Aligned(), rtire_tyre_storage_size(), text.data(), text.size(), &cfg, 1e-3,
+                            o.workspace.data(), o.workspace.size(), &t, &err),
+            RTIRE_INVALID_ARGUMENT);
+  EXPECT_STREQ(err.key, "shape");
+  cfg = rtire_config_default();
+  for (double dt : {0.0, -1e-3, 2.0, kNaN, std::numeric_limits<double>::infinity()}) {
+    EXPECT_EQ(rtire_tyre_init(o.Aligned(), rtire_tyre_storage_size(), text.data(), text.size(), &cfg, dt,
+                              o.workspace.data(), o.workspace.size(), &t, &err),
+              RTIRE_INVALID_ARGUMENT)
+        << dt;
+    EXPECT_STREQ(err.key, "dt_s");
+  }
+  cfg.v_eps_mps = -1;  // Configure's domain check
+  EXPECT_EQ(rtire_tyre_init(o.Aligned(), rtire_tyre_storage_size(), text.data(), text.size(), &cfg, 1e-3,
+                            o.workspace.data(), o.workspace.size(), &t, &err),
+            RTIRE_INVALID_ARGUMENT);
+  EXPECT_EQ(t, nullptr);
+  // The storage holds an unconfigured tyre now: stepping it says so.
+  auto* unconfigured = static_cast<rtire_tyre*>(o.Aligned());
+  rtire_output out{};
+  const rtire_wheel_input in = Rolling(0);
+  EXPECT_EQ(rtire_tyre_step(unconfigured, &in, &out), RTIRE_STEP_NOT_CONFIGURED);
+  EXPECT_EQ(rtire_tyre_reset(unconfigured), RTIRE_NOT_CONFIGURED);
+}
+
+TEST(CMisuse, MalformedPropertyTextNamesLineAndKey) {
+  OwnedTyre o;
+  rtire_error err{};
+  // A parse error: an unterminated block name on line 3.
+  EXPECT_EQ(o.Init("[MODEL]\nPROPERTY_FILE_FORMAT = 'HARTY'\n[DIMENSION\n", &err), RTIRE_PARSE_ERROR);
+  EXPECT_EQ(err.line, 3);
+  EXPECT_GT(std::strlen(err.message), 0u);
+  // An invalid parameter: the key and its line.
+  std::string text = HartyText();
+  const std::size_t at = text.find("UNLOADED_RADIUS");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t eq = text.find('=', at);
+  const std::size_t eol = text.find('\n', eq);
+  text.replace(eq + 1, eol - eq - 1, " -0.3");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  EXPECT_EQ(o.Init(text, &err), RTIRE_INVALID_PARAMETER);
+  EXPECT_STREQ(err.key, "UNLOADED_RADIUS");
+  EXPECT_EQ(err.line, line);
+  // A file that is not there; a built-in that does not exist.
+  rtire_tyre* t = nullptr;
+  EXPECT_EQ(rtire_tyre_create("/nonexistent/x.tir", nullptr, 1e-3, &t, &err), RTIRE_FILE_ERROR);
+  EXPECT_STREQ(err.key, "/nonexistent/x.tir");
+  EXPECT_EQ(rtire_tyre_create("builtin:nope", nullptr, 1e-3, &t, &err), RTIRE_FILE_ERROR);
+  EXPECT_EQ(t, nullptr);
+}
+
+TEST(CMisuse, CreateFromAFileEqualsCreateFromTheBuiltin) {
+  rtire_tyre* a = nullptr;
+  rtire_tyre* b = nullptr;
+  ASSERT_EQ(rtire_tyre_create("builtin:harty_car", nullptr, 1e-3, &a, nullptr), RTIRE_OK);
+  ASSERT_EQ(rtire_tyre_create((std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_car.tir").c_str(), nullptr,
+                              1e-3, &b, nullptr),
+            RTIRE_OK);
+  EXPECT_STREQ(rtire_tyre_model_name(a), "harty");
+  EXPECT_DOUBLE_EQ(rtire_tyre_dt(a), 1e-3);
+  for (int i = 0; i < 200; ++i) {
+    const rtire_wheel_input in = Rolling(i * 1e-3);
+    rtire_output oa{}, ob{};
+    ASSERT_EQ(rtire_tyre_step(a, &in, &oa), RTIRE_STEP_ACCEPTED);
+    ASSERT_EQ(rtire_tyre_step(b, &in, &ob), RTIRE_STEP_ACCEPTED);
+    ASSERT_EQ(Bits(oa.contact.Fy_N), Bits(ob.contact.Fy_N));
+    ASSERT_EQ(Bits(oa.M_E_Nm[2]), Bits(ob.M_E_Nm[2]));
+  }
+  // Same text, same law, same dt: the state blobs are interchangeable.
+  EXPECT_EQ(rtire_tyre_set_state(b, StateOf(a).data(), rtire_tyre_state_size()), RTIRE_OK);
+  EXPECT_NEAR(rtire_tyre_time(a), 0.2, 1e-12);
+  rtire_tyre_destroy(a);
+  rtire_tyre_destroy(b);
+}
+
+// ---- state blob ---------------------------------------------------------------------------
+
+/// Steps `n` times from the present state; the last output.
+rtire_output RunSteps(rtire_tyre* t, int from, int n) {
+  rtire_output out{};
+  for (int i = from; i < from + n; ++i) {
+    const rtire_wheel_input in = Rolling(i * 1e-3);
+    EXPECT_EQ(rtire_tyre_step(t, &in, &out), RTIRE_STEP_ACCEPTED);
+  }
+  return out;
+}
+
+TEST(CState, RestoreReplaysBitForBit) {
+  OwnedTyre o;
+  ASSERT_EQ(o.Init(MfText()), RTIRE_OK);
+  RunSteps(o.tyre, 0, 300);
+  const std::vector<unsigned char> mid = StateOf(o.tyre);
+  const rtire_output first = RunSteps(o.tyre, 300, 200);
+  ASSERT_EQ(rtire_tyre_set_state(o.tyre, mid.data(), mid.size()), RTIRE_OK);
+  const rtire_output again = RunSteps(o.tyre, 300, 200);
+  EXPECT_TRUE(SameOutput(first, again));
+  EXPECT_NE(first.contact.Fy_N, 0.0);
+}
+
+TEST(CState, EveryFlippedBitTruncationAndForeignBlobIsRejectedAndTheTyreUntouched) {
+  OwnedTyre o, other;
+  ASSERT_EQ(o.Init(MfText()), RTIRE_OK);
+  ASSERT_EQ(other.Init(HartyText()), RTIRE_OK);
+  RunSteps(o.tyre, 0, 100);
+  RunSteps(other.tyre, 0, 100);
+  const std::vector<unsigned char> good = StateOf(o.tyre);
+  RunSteps(o.tyre, 100, 50);
+  const std::vector<unsigned char> before = StateOf(o.tyre);
+
+  std::size_t rejected = 0;
+  for (std::size_t byte = 0; byte < good.size(); ++byte) {
+    for (int bit = 0; bit < 8; ++bit) {
+      std::vector<unsigned char> bad = good;
+      bad[byte] = static_cast<unsigned char>(bad[byte] ^ (1u << bit));
+      const rtire_status s = rtire_tyre_set_state(o.tyre, bad.data(), bad.size());
+      ASSERT_NE(s, RTIRE_OK) << "byte " << byte << " bit " << bit;
+      ++rejected;
+    }
+  }
+  EXPECT_EQ(rejected, good.size() * 8);
+  EXPECT_EQ(rtire_tyre_set_state(o.tyre, good.data(), good.size() - 1), RTIRE_STATE_CORRUPT);
+  EXPECT_EQ(rtire_tyre_set_state(o.tyre, good.data(), 8), RTIRE_STATE_CORRUPT);
+  // A blob of another tyre (another law and text).
+  EXPECT_EQ(rtire_tyre_set_state(o.tyre, StateOf(other.tyre).data(), good.size()), RTIRE_STATE_MODEL);
+  // A blob of another version, its checksum made consistent: refused for its version.
+  std::vector<unsigned char> future = good;
+  future[4] = static_cast<unsigned char>(future[4] + 1);  // the version field follows the magic
+  const std::uint64_t sum = Fnv1a(future.data(), future.size() - 8);
+  std::memcpy(future.data() + future.size() - 8, &sum, 8);
+  EXPECT_EQ(rtire_tyre_set_state(o.tyre, future.data(), future.size()), RTIRE_STATE_VERSION);
+  EXPECT_EQ(StateOf(o.tyre), before) << "no rejected blob changed the tyre";
+  // The untouched tyre steps on exactly like a twin that never saw a bad blob.
+  OwnedTyre twin;
+  ASSERT_EQ(twin.Init(MfText()), RTIRE_OK);
+  RunSteps(twin.tyre, 0, 150);
+  const rtire_output a = RunSteps(o.tyre, 150, 20);
+  const rtire_output b = RunSteps(twin.tyre, 150, 20);
+  EXPECT_TRUE(SameOutput(a, b));
+}
+
+TEST(CState, ADifferentStepIsAnotherTyre) {
+  rtire_tyre* a = nullptr;
+  rtire_tyre* b = nullptr;
+  ASSERT_EQ(rtire_tyre_create("builtin:linear_car", nullptr, 1e-3, &a, nullptr), RTIRE_OK);
+  ASSERT_EQ(rtire_tyre_create("builtin:linear_car", nullptr, 5e-4, &b, nullptr), RTIRE_OK);
+  EXPECT_EQ(rtire_tyre_set_state(b, StateOf(a).data(), rtire_tyre_state_size()), RTIRE_STATE_MODEL);
+  rtire_tyre_destroy(a);
+  rtire_tyre_destroy(b);
+}
+
+// ---- evaluate, names, no allocation ---------------------------------------------------------
+
+TEST(CEvaluate, EqualsTheLawWithTheIsoSlipForEveryBuiltin) {
+  for (const std::string& name : BuiltinNames()) {
+    OwnedTyre o;
+    ASSERT_EQ(o.Init(FindBuiltinTyre(name)->text), RTIRE_OK) << name;
+    auto loaded = test::LoadTyreText(FindBuiltinTyre(name)->text);
+    for (double vx : {15.0, -15.0}) {
+      rtire_slip_input in{};
+      in.Fz_N = 3000;
+      in.kappa = 0.05;
+      in.alpha_rad = 0.04;
+      in.gamma_rad = 0.01;
+      in.vx_mps = vx;
+      in.mu_road = 1;
+      rtire_force_output out{};
+      ASSERT_EQ(rtire_evaluate(o.tyre, &in, &out), RTIRE_OK);
+      SlipInput s;
+      s.Fz_N = 3000;
+      s.kappa = KappaSignForLaw(loaded->model.kind, vx) * 0.05;
+      s.alpha_rad = 0.04;
+      s.gamma_rad = 0.01;
+      s.vx_mps = vx;
+      const ForceOutput f = Evaluate(loaded->model, MakeSteadyState(s), Outputs::kWrench);
+      EXPECT_EQ(Bits(out.Fx_N), Bits(f.Fx_N)) << name << " vx " << vx;
+      EXPECT_EQ(Bits(out.Fy_N), Bits(f.Fy_N)) << name;
+      EXPECT_EQ(Bits(out.Mz_Nm), Bits(f.Mz_Nm)) << name;
+      // ISO slip: a positive kappa drives forward in either running direction.
+      EXPECT_GT(out.Fx_N, 0.0) << name << " vx " << vx;
+    }
+    rtire_slip_input bad{};
+    bad.Fz_N = kNaN;
+    bad.vx_mps = 10;
+    rtire_force_output out{};
+    ASSERT_EQ(rtire_evaluate(o.tyre, &bad, &out), RTIRE_OK);
+    EXPECT_TRUE(std::isfinite(out.Fx_N) && std::isfinite(out.Fy_N) && std::isfinite(out.Mz_Nm));
+    EXPECT_NE(out.health & RTIRE_HEALTH_NONFINITE_INPUT, 0u) << name;
+  }
+}
+
+TEST(CNames, StatusHealthAndResultNames) {
+  EXPECT_STREQ(rtire_status_name(RTIRE_OK), "ok");
+  EXPECT_STREQ(rtire_status_name(RTIRE_PARSE_ERROR), "parse error");
+  EXPECT_STREQ(rtire_status_name(RTIRE_STATE_MODEL), "state of another tyre");
+  EXPECT_STREQ(rtire_status_name(12345), "unknown status");
+  for (std::uint32_t bit = 1; bit <= RTIRE_HEALTH_UNSTABLE; bit <<= 1) {
+    EXPECT_GT(std::strlen(rtire_health_bit_name(bit)), 0u) << bit;
+    char cpp[64];
+    FormatHealth(Health{bit}, cpp, sizeof cpp);
+    EXPECT_STREQ(rtire_health_bit_name(bit), cpp);
+  }
+  EXPECT_STREQ(rtire_health_bit_name(3u), "");
+  EXPECT_STREQ(rtire_step_result_name(RTIRE_STEP_REJECTED_HELD), "rejected-held");
+  EXPECT_STREQ(rtire_version(), "0.1.0");
+}
+
+TEST(CNoAllocation, StepsEvaluateAndStateNeverAllocate) {
+  OwnedTyre o;
+  ASSERT_EQ(o.Init(MfText()), RTIRE_OK);
+  std::vector<unsigned char> blob(rtire_tyre_state_size());
+  rtire_output out{};
+  rtire_force_output fo{};
+  rtire_slip_input ev{};
+  ev.Fz_N = 3000;
+  ev.vx_mps = 10;
+  rtire_slip_level_input sl{};
+  sl.Fz_N = 3000;
+  sl.vx_mps = 10;
+  test::AllocGuard guard;
+  for (int i = 0; i < 500; ++i) {
+    rtire_wheel_input in = Rolling(i * 1e-3);
+    if (i % 97 == 0) in.omega_radps = kNaN;
+    (void)rtire_tyre_step(o.tyre, &in, &out);
+    (void)rtire_tyre_step_slip(o.tyre, &sl, &out);
+    (void)rtire_evaluate(o.tyre, &ev, &fo);
+    (void)rtire_tyre_get_state(o.tyre, blob.data(), blob.size());
+    (void)rtire_tyre_set_state(o.tyre, blob.data(), blob.size());
+  }
+  EXPECT_EQ(guard.allocations(), 0);
+}
+
+// ---- threads -----------------------------------------------------------------------------------
+
+/// Runs 8 tyres (every built-in, cycled) for `steps` steps; the outputs of the last step each.
+void RunEight(std::vector<rtire_tyre*> tyres, int steps, rtire_output* last) {
+  for (std::size_t k = 0; k < tyres.size(); ++k) {
+    for (int i = 0; i < steps; ++i) {
+      rtire_wheel_input in = Rolling(i * 1e-3);
+      in.centre_vel_E_mps[1] += 0.1 * static_cast<double>(k);
+      (void)rtire_tyre_step(tyres[k], &in, &last[k]);
+    }
+  }
+}
+
+TEST(CThreads, TwoThreadsOfEightTyresEqualTheSerialRunBitForBit) {
+  const std::vector<std::string> names = BuiltinNames();
+  const auto make = [&](std::vector<rtire_tyre*>& v) {
+    for (int k = 0; k < 8; ++k) {
+      rtire_tyre* t = nullptr;
+      rtire_config cfg = rtire_config_default();
+      if (names[static_cast<std::size_t>(k) % names.size()] == "harty_tg2") cfg.shape = RTIRE_SHAPE_TOROIDAL;
+      ASSERT_EQ(rtire_tyre_create(("builtin:" + names[static_cast<std::size_t>(k) % names.size()]).c_str(),
+                                  &cfg, 1e-3, &t, nullptr),
+                RTIRE_OK);
+      v.push_back(t);
+    }
+  };
+  std::vector<rtire_tyre*> serial_a, serial_b, par_a, par_b;
+  make(serial_a);
+  make(serial_b);
+  make(par_a);
+  make(par_b);
+  constexpr int kSteps = 2000;
+  rtire_output s_a[8], s_b[8], p_a[8], p_b[8];
+  RunEight(serial_a, kSteps, s_a);
+  RunEight(serial_b, kSteps, s_b);
+  std::thread ta(RunEight, par_a, kSteps, p_a);
+  std::thread tb(RunEight, par_b, kSteps, p_b);
+  ta.join();
+  tb.join();
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_TRUE(SameOutput(s_a[k], p_a[k])) << k;
+    EXPECT_TRUE(SameOutput(s_b[k], p_b[k])) << k;
+    EXPECT_TRUE(std::isfinite(p_a[k].contact.Fy_N));
+  }
+  for (auto* v : {&serial_a, &serial_b, &par_a, &par_b}) {
+    for (rtire_tyre* t : *v) rtire_tyre_destroy(t);
+  }
+}
+
+}  // namespace
+}  // namespace rtire
