@@ -1,0 +1,40 @@
+# `cmake --install BUILD --prefix P`: headers, libraries, the CMake package (find_package(rtire):
+# rtire::core, rtire::port, rtire::builtin, rtire::c, rtire::c_static), rtire.pc for pkg-config,
+# the rtire tool and the built-in property files.
+include(CMakePackageConfigHelpers)
+set(RTIRE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rtire)
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/rtire ${PROJECT_SOURCE_DIR}/port/include/rtire
+                  ${PROJECT_SOURCE_DIR}/data/include/rtire
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/tyres/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rtire/tyres
+        FILES_MATCHING PATTERN "*.tir")
+
+set(_rtire_targets rtire_core rtire_port rtire_builtin)
+if(TARGET rtire_c_shared)
+  list(APPEND _rtire_targets rtire_c_shared rtire_c_static)
+endif()
+install(TARGETS ${_rtire_targets} EXPORT rtireTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(TARGET rtire)
+  install(TARGETS rtire RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(EXPORT rtireTargets NAMESPACE rtire:: DESTINATION ${RTIRE_CMAKE_DIR})
+
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/rtireConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/rtireConfig.cmake INSTALL_DESTINATION ${RTIRE_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rtireConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtireConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rtireConfigVersion.cmake
+        DESTINATION ${RTIRE_CMAKE_DIR})
+
+if(TARGET rtire_c_shared)
+  # pkg-config: `pkg-config --cflags --libs rtire` links the shared C library;
+  # `--static` adds what librtire.a needs.
+  string(REGEX REPLACE "[^/]+" ".." RTIRE_PC_UP "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+  configure_file(${CMAKE_CURRENT_LIST_DIR}/rtire.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rtire.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtire.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()
