@@ -17,6 +17,9 @@ target_link_libraries(bench_laws PRIVATE rtire_bench_support benchmark::benchmar
 # Driver for bench/instructions.sh (callgrind instruction counts); no Google Benchmark.
 add_executable(count_driver count_driver.cpp)
 target_link_libraries(count_driver PRIVATE rtire_bench_support)
+if(TARGET rtire_c_shared)
+  target_link_libraries(count_driver PRIVATE rtire::c)  # the C ABI's modes (c-wheel, c-slip)
+endif()
 
 # Fixed-rate HIL loop on two pinned cores (SCHED_FIFO/mlockall when allowed): hil_loop.cpp.
 add_executable(hil_loop hil_loop.cpp)

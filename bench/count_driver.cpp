@@ -9,7 +9,7 @@
 // step), so the driver's own loop and the dumps are not counted. Without valgrind the client
 // requests are no-ops and the driver just runs.
 //
-// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct]
+// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct|c-wheel|c-slip]
 //        [--outputs all|wrench] [--list-modes]
 // --outputs: what the law modes ask for (model.h Outputs; default all: wrench and extras).
 // mf-direct: mf::Evaluate on each shipped MF tyre and, for each MF 6.1 one, its MF 6.2 variant
@@ -31,11 +31,12 @@
 
 #include "inputs.h"
 #include "rtire/models.h"
+#include "rtire/rtire.h"
 
 namespace rtire::bench {
 namespace {
 
-enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect };
+enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect, kCWheel, kCSlip };
 
 Outputs g_outputs = Outputs::kAll;  // --outputs, read by CallLaw
 
@@ -58,6 +59,87 @@ void Dump(const std::string& label) { CALLGRIND_DUMP_STATS_AT(label.c_str()); }
     t.StepSlip(*s, out);
   }
   return static_cast<double>(out.contact.Fx_N);
+}
+
+// The same steps through the C ABI (rtire/rtire.h): what a C host pays over the C++ call.
+[[gnu::noinline]] double CallCStep(rtire_tyre* t, const rtire_wheel_input* w, const rtire_slip_level_input* s,
+                                   rtire_output& out) {
+  if (w != nullptr) {
+    (void)rtire_tyre_step(t, w, &out);
+  } else {
+    (void)rtire_tyre_step_slip(t, s, &out);
+  }
+  return out.contact.Fx_N;
+}
+
+rtire_wheel_input ToC(const WheelInput& w) {
+  rtire_wheel_input c{};
+  for (int i = 0; i < 3; ++i) {
+    c.centre_pos_E_m[i] = w.carrier.centre_pos_E_m[i];
+    c.centre_vel_E_mps[i] = w.carrier.centre_vel_E_mps[i];
+    c.carrier_angvel_E_radps[i] = w.carrier.carrier_angvel_E_radps[i];
+    c.road_point_E_m[i] = w.road.point_E_m[i];
+    c.road_normal_E[i] = w.road.normal_E[i];
+    c.road_velocity_E_mps[i] = w.road.velocity_E_mps[i];
+    for (int j = 0; j < 3; ++j) c.R_EC[3 * i + j] = w.carrier.R_EC(i, j);  // row-major
+  }
+  c.omega_radps = w.omega_radps;
+  c.p_pa = w.p_pa;
+  c.road_given = w.road_given ? 1 : 0;
+  c.road_mu_scale = w.road.mu_scale;
+  return c;
+}
+
+rtire_slip_level_input ToC(const SlipLevelInput& s) {
+  rtire_slip_level_input c{};
+  c.use_penetration = s.use_penetration ? 1 : 0;
+  c.slip_velocity_given = s.slip_velocity_given ? 1 : 0;
+  c.Fz_N = s.Fz_N;
+  c.pen_m = s.pen_m;
+  c.pen_rate_mps = s.pen_rate_mps;
+  c.kappa = s.kappa;
+  c.alpha_rad = s.alpha_rad;
+  c.gamma_rad = s.gamma_rad;
+  c.phit_1pm = s.phit_1pm;
+  c.vx_mps = s.vx_mps;
+  c.omega_radps = s.omega_radps;
+  c.p_pa = s.p_pa;
+  c.mu_road = s.mu_road;
+  c.vsx_mps = s.vsx_mps;
+  c.vsy_mps = s.vsy_mps;
+  return c;
+}
+
+double RunCStep(Mode mode, const std::string& tyre, const std::string& path, const Model& m, int per_call) {
+  double sink = 0;
+  rtire_tyre* t = nullptr;
+  if (rtire_tyre_create(path.c_str(), nullptr, 1e-3, &t, nullptr) != RTIRE_OK) {
+    std::fprintf(stderr, "rtire_tyre_create(%s) failed\n", path.c_str());
+    std::exit(2);
+  }
+  auto out = std::make_unique<rtire_output>();
+  const bool wheel = mode == Mode::kCWheel;
+  for (const Regime r : kAllRegimes) {
+    const InputSet set = MakeInputSet(r, ScalesOf(m));
+    std::vector<rtire_wheel_input> wi;
+    std::vector<rtire_slip_level_input> si;
+    for (const WheelInput& w : ToWheelInputs(set, m)) wi.push_back(ToC(w));
+    for (const SlipLevelInput& s : ToSlipLevelInputs(set)) si.push_back(ToC(s));
+    auto step = [&](std::size_t i) {
+      return CallCStep(t, wheel ? &wi[i] : nullptr, wheel ? nullptr : &si[i], *out);
+    };
+    (void)rtire_tyre_reset(t);
+    for (std::size_t i = 0; i < set.inputs.size(); ++i) sink += step(i);
+    Dump("warmup");
+    for (std::size_t i = 0; i < set.inputs.size(); ++i) sink += step(i);
+    Dump("batch " + tyre + " " + set.name + " " + std::to_string(set.inputs.size()));
+    for (int i = 0; i < per_call && static_cast<std::size_t>(i) < set.inputs.size(); ++i) {
+      sink += step(static_cast<std::size_t>(i));
+      Dump("call " + tyre + " " + set.name + " " + std::to_string(i));
+    }
+  }
+  rtire_tyre_destroy(t);
+  return sink;
 }
 
 double RunStep(Mode mode, const std::string& tyre, const Model& m, int per_call) {
@@ -122,6 +204,10 @@ int main(int argc, char** argv) {
         mode = Mode::kLaw;
       } else if (std::strcmp(m, "harty-direct") == 0) {
         mode = Mode::kHartyDirect;
+      } else if (std::strcmp(m, "c-wheel") == 0) {
+        mode = Mode::kCWheel;
+      } else if (std::strcmp(m, "c-slip") == 0) {
+        mode = Mode::kCSlip;
       } else if (std::strcmp(m, "tire-wheel") == 0) {
         mode = Mode::kTireWheel;
       } else if (std::strcmp(m, "tire-slip") == 0) {
@@ -143,7 +229,7 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else if (std::strcmp(argv[i], "--list-modes") == 0) {
-      std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\n");
+      std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\nc-wheel\nc-slip\n");
       return 0;
     } else {
       std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode M] [--outputs all|wrench] [--list-modes]\n");
@@ -160,6 +246,10 @@ int main(int argc, char** argv) {
     }
     if (mode == Mode::kHartyDirect && m.kind != rtire::ModelKind::kHarty) continue;
     if (mode == Mode::kMfDirect && m.kind != rtire::ModelKind::kMagicFormula) continue;
+    if (mode == Mode::kCWheel || mode == Mode::kCSlip) {
+      sink += RunCStep(mode, name, path, m, per_call);
+      continue;
+    }
     sink += Run(mode, name, m, per_call);
     if (mode == Mode::kMfDirect && m.mf.version == rtire::mf::Version::kMf61) {
       m.mf = Mf62BenchVariant(m.mf);

@@ -48,6 +48,11 @@ if "$driver" --list-modes 2>/dev/null | grep -q '^tire-wheel$'; then
   runs+=("step_wheel|tire-wheel|rtire::Tire::Step(rtire::WheelInput const&, rtire::StepOutput&)")
   runs+=("step_slip|tire-slip|rtire::Tire::StepSlip(rtire::SlipLevelInput const&, rtire::StepOutput&)")
 fi
+# The same steps through the C ABI (librtire.so): the C call's cost over the C++ one.
+if "$driver" --list-modes 2>/dev/null | grep -q '^c-wheel$'; then
+  runs+=("c_step_wheel|c-wheel|rtire_tyre_step")
+  runs+=("c_step_slip|c-slip|rtire_tyre_step_slip")
+fi
 
 for r in "${runs[@]}"; do
   IFS='|' read -r name mode fn <<<"$r"  # mode: the driver's mode and options (word-split)
@@ -151,6 +156,23 @@ if table:
             else:
                 print("limit ok: %s %s worst regime mean %.1f <= %s" % (run, tyre, worst[(run, tyre)], lim))
     print("%d limits checked from %s" % (checked, table))
+# The C ABI's overhead: the C step minus the C++ step on the same inputs and states, per regime.
+c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "30"))
+means = {(r[0], r[1], r[2]): r[3] for r in rows}
+pairs = [("c_step_wheel", "step_wheel"), ("c_step_slip", "step_slip")]
+overhead = [(c, t, g, means[(c, t, g)] - means[(cpp, t, g)]) for c, cpp in pairs
+            for (run, t, g) in sorted(means) if run == c and (cpp, t, g) in means]
+if overhead:
+    print("| C ABI run | tyre | worst regime: C minus C++ (Ir/call) |")
+    print("|---|---|---:|")
+    worst_c = collections.defaultdict(lambda: float("-inf"))
+    for c, t, g, d in overhead:
+        worst_c[(c, t)] = max(worst_c[(c, t)], d)
+    for (c, t), d in sorted(worst_c.items()):
+        print("| %s | %s | %.1f |" % (c, t, d))
+        if d > c_max:
+            bad.append("%s %s: the C step costs %.1f more than the C++ step (> %g)" % (c, t, d, c_max))
+    print("C ABI overhead: worst %.1f instructions per step (limit %g)" % (max(worst_c.values()), c_max))
 if bad:
     print("instruction-count limit exceeded:\n  " + "\n  ".join(bad))
     sys.exit(1)
