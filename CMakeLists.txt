@@ -32,7 +32,10 @@ target_compile_options(rtire_flags INTERFACE
   -Wnon-virtual-dtor -Wold-style-cast -Werror
   -ffp-contract=off -fno-fast-math -fno-associative-math
   # PIC without symbol interposition: calls inside the library inline and bind as in an executable.
-  -fno-semantic-interposition)
+  -fno-semantic-interposition
+  # GCC writes each function's frame and direct calls (*.ci beside the objects): the stack bound
+  # of a step (tools/stack_usage.py, ctest stack_usage_step). Information only; same code.
+  $<$<CXX_COMPILER_ID:GNU>:-fcallgraph-info=su>)
 # Core only: no exceptions, no RTTI, Eigen may never allocate.
 add_library(rtire_core_flags INTERFACE)
 target_link_libraries(rtire_core_flags INTERFACE rtire_flags)

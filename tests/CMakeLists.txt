@@ -116,3 +116,9 @@ if(RTIRE_TEST_DOWNSTREAM AND TARGET rtire_c_shared AND TARGET rtire AND NOT CMAK
   add_test(NAME downstream_install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/downstream/run.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(downstream_install PROPERTIES TIMEOUT 900)
 endif()
+
+# Worst-case stack of a step through the C ABI, from GCC's call-graph info (docs/embedding.md).
+if(TARGET rtire_c_shared AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME stack_usage_step COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/stack_usage.py ${CMAKE_BINARY_DIR}
+           rtire_tyre_step rtire_tyre_step_slip --max 3200 --chain)
+endif()

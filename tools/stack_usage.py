@@ -7,7 +7,7 @@ function is its frame plus the deepest of its callees. Functions without a node 
 0 and are listed; a cycle (recursion) or a dynamic frame makes the bound unknown and is an error.
 
 Usage: stack_usage.py BUILD_DIR ROOT [ROOT ...] [--max BYTES] [--chain]
-ROOT is a symbol's demangled name prefix, e.g. 'rtire_tyre_step' or 'rtire::Tire::Step('.
+ROOT is a C function's name ('rtire_tyre_step') or a C++ signature's prefix ('rtire::Tire::Step(').
 Exit 1 when a root's depth exceeds --max, is unbounded, or the root is not found.
 """
 import argparse
@@ -45,9 +45,9 @@ def depth(sym, frames, kinds, edges, memo, stack, problems):
         return memo[sym]
     if sym in stack:
         problems.add("recursion through " + sym)
-        return 0
+        return (0, None)
     if sym not in frames:
-        return 0  # external (libc/libm) or inlined away
+        return (0, None)  # external (libc/libm) or inlined away
     if kinds[sym] == "dynamic":
         problems.add("dynamic frame in " + sym)
     stack.add(sym)
@@ -76,7 +76,9 @@ def main():
                                                text=True).stdout.split("\n")))
     failed = False
     for root in args.roots:
-        matches = sorted(s for s in frames if demangled.get(s, s).startswith(root))
+        # A name without '(' is a C function (exact); with it, a C++ signature prefix.
+        matches = sorted(s for s in frames if demangled.get(s, s) == root or
+                         ("(" in root and demangled.get(s, s).startswith(root)))
         if not matches:
             print("stack_usage.py: no function named %s" % root)
             failed = True
