@@ -145,11 +145,9 @@ struct StepCall {
   const std::vector<SlipLevelInput>* slip;   // else slip level
   StepOutput* out;
   void operator()(std::size_t i) const {
-    if (wheel != nullptr) {
-      tire->Step((*wheel)[i & (wheel->size() - 1)], *out);
-    } else {
-      tire->StepSlip((*slip)[i & (slip->size() - 1)], *out);
-    }
+    const StepStatus status = wheel != nullptr ? tire->Step((*wheel)[i & (wheel->size() - 1)], *out)
+                                               : tire->StepSlip((*slip)[i & (slip->size() - 1)], *out);
+    benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(*out);
   }
 };

@@ -71,10 +71,12 @@ void BM_TireStep(benchmark::State& st) {
   rtire::WheelInput in[1000];
   for (int i = 0; i < 1000; ++i) in[i] = Rolling(i);
   rtire::StepOutput out;
-  for (int i = 0; i < 5000; ++i) tire.Step(in[i % 1000], out);  // hot start
+  for (int i = 0; i < 5000; ++i)  // hot start
+    if (tire.Step(in[i % 1000], out) != rtire::StepStatus::kAccepted) std::abort();
   int i = 0;
   for (auto _ : st) {
-    tire.Step(in[i], out);
+    const rtire::StepStatus status = tire.Step(in[i], out);
+    benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(out.contact.Fy_N);
     i = (i + 1) % 1000;
   }
@@ -93,7 +95,8 @@ void BM_TireStepSlip(benchmark::State& st) {
   for (auto _ : st) {
     in.alpha_rad = 0.05 * std::sin(0.001 * i);
     in.kappa = 0.03;
-    tire.StepSlip(in, out);
+    const rtire::StepStatus status = tire.StepSlip(in, out);
+    benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(out.contact.Fy_N);
     ++i;
   }
@@ -109,8 +112,9 @@ void BM_CornerStep(benchmark::State& st) {
   in.wheel = Rolling(0);
   in.drive_torque_Nm = 100;
   for (auto _ : st) {
-    const rtire::CornerOutput& o = c.Step(in);
-    benchmark::DoNotOptimize(o.omega_radps);
+    const rtire::StepStatus status = c.Step(in);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(c.output().omega_radps);
   }
 }
 BENCHMARK(BM_CornerStep);

@@ -52,12 +52,8 @@ void Dump(const std::string& label) { CALLGRIND_DUMP_STATS_AT(label.c_str()); }
 // The tyre step: one configured Tire per regime stepping through the set (state evolves).
 [[gnu::noinline]] double CallStep(Tire& t, const WheelInput* w, const SlipLevelInput* s,
                                   StepOutput& out) {
-  if (w != nullptr) {
-    t.Step(*w, out);
-  } else {
-    t.StepSlip(*s, out);
-  }
-  return static_cast<double>(out.contact.Fx_N);
+  const StepStatus status = w != nullptr ? t.Step(*w, out) : t.StepSlip(*s, out);
+  return static_cast<double>(out.contact.Fx_N) + static_cast<double>(status);
 }
 
 double RunStep(Mode mode, const std::string& tyre, const Model& m, int per_call) {

@@ -111,7 +111,8 @@ std::vector<SlipInput> MakeManoeuvre() {
 
 // The tyre step: Tire::Step on the manoeuvre's wheel motion. RT-safe (noexcept, no allocation).
 inline void StepTire(TyreSlot& t, const std::vector<WheelInput>& man, std::int64_t k) {
-  t.tire.Step(man[(static_cast<std::size_t>(k) + t.phase) & (kManoeuvreSteps - 1)], t.step_out);
+  // The manoeuvre is valid wheel motion (every step accepted); the status is not the measurement.
+  (void)t.tire.Step(man[(static_cast<std::size_t>(k) + t.phase) & (kManoeuvreSteps - 1)], t.step_out);
 }
 
 // The stand-in tyre step (--work standin): one force-law call and the lag update. RT-safe.

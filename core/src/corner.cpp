@@ -60,25 +60,20 @@ void Corner::Restore(const CornerState& s) noexcept {
   vz_mps_ = s.vz_mps;
 }
 
-const CornerOutput& Corner::Step(const CornerInput& in) noexcept {
-  Step(in, out_);
-  return out_;
-}
+StepStatus Corner::Step(const CornerInput& in) noexcept { return Step(in, out_); }
 
-void Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
+StepStatus Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
   out = CornerOutput{};
   out.omega_radps = omega_radps_;
   out.z_m = z_m_;
   out.vz_mps = vz_mps_;
-  if (!configured_) {
-    out.health.Raise(Health::kAirborne);
-    return;
-  }
+  if (!configured_) return StepStatus::kUnconfigured;
   const bool finite = Finite(in.drive_torque_Nm) && Finite(in.brake_torque_Nm) && Finite(in.susp_force_N);
   if (!finite || std::abs(in.drive_torque_Nm) > kTorqueMax_Nm ||
       std::abs(in.brake_torque_Nm) > kTorqueMax_Nm || std::abs(in.susp_force_N) > kForceMax_N) {
-    out.health.Raise(finite ? Health::kInputClamped : Health::kNonFiniteInput);
-    return;  // nothing applied: state untouched
+    HeldStepOutput(tire_.state(), finite ? Health{} : Health{Health::kNonFiniteInput}, out.tire);
+    out.health = out.tire.health;
+    return StepStatus::kRejectedHeld;  // nothing applied: state untouched
   }
 
   WheelInput w = in.wheel;
@@ -90,11 +85,11 @@ void Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
     w.carrier.centre_vel_E_mps.z() = vz_mps_;
   }
   out.tire_input = w;
-  const std::int64_t tick_before = tire_.state().tick;
-  const StepOutput& t = tire_.Step(w);
-  out.tire = t;
+  const TireState tire_before = tire_.state();  // restored if the spin or height diverges
+  const StepStatus tyre_status = tire_.Step(w, out.tire);
+  const StepOutput& t = out.tire;
   out.health = t.health;
-  if (tire_.state().tick == tick_before) return;  // the tyre rejected the sample: nothing moves
+  if (tyre_status != StepStatus::kAccepted) return tyre_status;  // nothing moves
 
   // Spin: I domega/dt = T_drive + T_tyre - T_friction. T_tyre is the tyre's moment about +y_C
   // at the centre without the rolling-resistance part; M_y acts as Coulomb resistance.
@@ -135,8 +130,14 @@ void Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
     z_next = z_m_ + dt_s_ * vz_next;
   }
   if (!Finite(omega_next) || !Finite(z_next) || !Finite(vz_next)) {
-    out.health.Raise(Health::kUnstable);  // keep spin and height: never store a non-finite value
-    return;
+    // Never store a non-finite value: spin, height and the tyre's state stay as they were.
+    tire_.Restore(tire_before);
+    HeldStepOutput(tire_before, Health{Health::kUnstable}, out.tire);
+    out.health = out.tire.health;
+    out.brake_torque_Nm = 0;
+    out.holding = false;
+    out.tyre_torque_Nm = 0;
+    return StepStatus::kRejectedHeld;
   }
   omega_radps_ = omega_next;
   z_m_ = z_next;
@@ -144,6 +145,7 @@ void Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
   out.omega_radps = omega_next;
   out.z_m = z_next;
   out.vz_mps = vz_next;
+  return StepStatus::kAccepted;
 }
 
 }  // namespace rtire

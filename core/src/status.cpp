@@ -18,6 +18,15 @@ const char* ToString(Status s) noexcept {
   return "unknown status";
 }
 
+const char* ToString(StepStatus s) noexcept {
+  switch (s) {
+    case StepStatus::kAccepted: return "accepted";
+    case StepStatus::kRejectedHeld: return "rejected (held)";
+    case StepStatus::kUnconfigured: return "not configured";
+  }
+  return "unknown step status";
+}
+
 void FormatHealth(Health h, char* buf, std::uint32_t buf_size) noexcept {
   if (buf == nullptr || buf_size == 0u) return;
   struct Name {
@@ -29,6 +38,7 @@ void FormatHealth(Health h, char* buf, std::uint32_t buf_size) noexcept {
       {Health::kAirborne, "airborne"},              {Health::kLowSpeed, "low_speed"},
       {Health::kSaturated, "saturated"},            {Health::kFrictionFloored, "friction_floored"},
       {Health::kDegenerateGeometry, "degenerate_geometry"}, {Health::kUnstable, "unstable"},
+      {Health::kRejected, "rejected"},
   };
   std::uint32_t n = 0;
   for (const Name& name : kNames) {

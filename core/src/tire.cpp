@@ -82,8 +82,9 @@ RoadSample HostRoad(const RoadSample& given) noexcept {
   return r;
 }
 
-// Rejected sample: the held wrench, nothing else; the state is not touched.
-void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
+}  // namespace
+
+void HeldStepOutput(const TireState& st, Health why, StepOutput& out) noexcept {
   out = StepOutput{};
   const HeldWrench& h = st.held;
   out.contact.Fx_N = h.Fx_N;
@@ -95,8 +96,11 @@ void HeldOutput(const TireState& st, Health why, StepOutput& out) noexcept {
   out.centre.F_E_N = Vec3(h.F_E_N[0], h.F_E_N[1], h.F_E_N[2]);
   out.centre.M_E_Nm = Vec3(h.M_E_Nm[0], h.M_E_Nm[1], h.M_E_Nm[2]);
   out.health = why;
+  out.health.Raise(Health::kRejected);
   if (!(h.Fz_N > 0)) out.health.Raise(Health::kAirborne);
 }
+
+namespace {
 
 // Built as a value and assigned whole: out and the state may alias as far as the compiler
 // knows, so field-by-field stores would be 12 ordered scalar copies; this is 6 paired ones.
@@ -131,7 +135,7 @@ RTIRE_RMATH_INLINE Real VerticalLoad(const Model& m, bool continuous, Real rho_m
 }
 
 // The load limited to the laws' input bound F_z,max; true when the limit acted (the step then
-// raises kInputClamped).
+// raises kInputClamped: clamped and used).
 RTIRE_RMATH_INLINE bool ClampLoad(Real& Fz_N, Real Fz_max_N) noexcept {
   if (!(Fz_N > Fz_max_N)) return false;
   Fz_N = Fz_max_N;
@@ -139,7 +143,8 @@ RTIRE_RMATH_INLINE bool ClampLoad(Real& Fz_N, Real Fz_max_N) noexcept {
 }
 
 // Absurd-input bounds on the accepted path: every test is false for NaN and +-Inf as well, so a
-// non-finite sample never passes; which bit to raise is worked out only for a rejected sample.
+// non-finite sample never passes; whether to add kNonFiniteInput to kRejected is worked out only
+// for a rejected sample.
 bool WheelInputSane(const WheelInput& in, const WheelInputLimits& lim) noexcept {
   const CarrierMotion& m = in.carrier;
   return WithinNorm(m.centre_pos_E_m, lim.pos_max_m) &&
@@ -158,7 +163,7 @@ bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why
            Z(m.carrier_angvel_E_radps) + Z(in.omega_radps) + Z(in.p_pa);
   if (in.road_given)
     z += Z(in.road.point_E_m) + Z(in.road.normal_E) + Z(in.road.velocity_E_mps) + Z(in.road.mu_scale);
-  why.Raise(Finite(z) ? Health::kInputClamped : Health::kNonFiniteInput);
+  if (!Finite(z)) why.Raise(Health::kNonFiniteInput);
   return false;
 }
 
@@ -177,12 +182,12 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
   const Real z = Z(in.Fz_N) + Z(in.pen_m) + Z(in.pen_rate_mps) + Z(in.kappa) + Z(in.alpha_rad) +
                  Z(in.gamma_rad) + Z(in.phit_1pm) + Z(in.vx_mps) + Z(in.omega_radps) + Z(in.p_pa) +
                  Z(in.mu_road) + Z(in.vsx_mps) + Z(in.vsy_mps);
-  why.Raise(Finite(z) ? Health::kInputClamped : Health::kNonFiniteInput);
+  if (!Finite(z)) why.Raise(Health::kNonFiniteInput);
   return false;
 }
 
 // Last line of defence: a law or geometry bug must never reach the host or the state. A step
-// whose wrench or new deflection is not finite is treated as rejected (kUnstable). At wheel
+// whose wrench or new deflection is not finite is treated as rejected (kUnstable, kRejected). At wheel
 // level the centre wrench R_EW F_W, R_EW M_W + r x F holds every contact component in each of
 // its components, and NaN and +-Inf survive a product (even by 0) and a sum: it is finite only
 // if the contact wrench is, so testing it covers both. Inlined: with Advance in both levels GCC
@@ -227,6 +232,21 @@ void SetSlipLevelGeometry(const SlipLevelInput& in, StepOutput& out) noexcept {
   out.vx_mps = in.vx_mps;
 }
 
+// Every absurd-input bound finite and > 0 (false for NaN), and the angle bounds in order: |alpha|
+// below pi/2 (tan beyond is meaningless), |gamma| up to pi, the spin-axis tolerance below 1.
+bool Positive(Real v) noexcept { return v > 0 && Finite(v); }
+
+bool LimitsValid(const InputLimits& s, const WheelInputLimits& w) noexcept {
+  const bool positive = Positive(s.Fz_max_N) && Positive(s.kappa_max) && Positive(s.alpha_max_rad) &&
+                        Positive(s.gamma_max_rad) && Positive(s.phit_max_1pm) && Positive(s.vx_max_mps) &&
+                        Positive(s.omega_max_radps) && Positive(s.p_max_pa) && Positive(s.mu_road_max) &&
+                        Positive(s.pen_rate_max_mps) && Positive(w.pos_max_m) && Positive(w.vel_max_mps) &&
+                        Positive(w.angvel_max_radps) && Positive(w.omega_max_radps) &&
+                        Positive(w.spin_axis_tol) && Positive(w.p_max_pa) && Positive(w.mu_max);
+  return positive && s.alpha_max_rad <= InputLimits{}.alpha_max_rad &&
+         s.gamma_max_rad <= InputLimits{}.gamma_max_rad && w.spin_axis_tol < Real(1);
+}
+
 }  // namespace
 
 Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noexcept {
@@ -238,7 +258,7 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
                           Finite(config.v_eps_mps) && Finite(config.gravity_mps2) &&
                           Finite(config.road.height_m) && Finite(config.road.grade_rad) &&
                           Finite(config.road.heading_rad) && Finite(config.road.mu_scale);
-  if (!finite_cfg) return Status::kInvalidArgument;
+  if (!finite_cfg || !LimitsValid(config.slip_limits, config.wheel_limits)) return Status::kInvalidArgument;
   if (config.lowspeed_zeta < 0 || config.lowspeed_damping_Nspm < 0 || !(config.v_eps_mps > 0) ||
       !(config.gravity_mps2 > 0) || config.road.mu_scale < 0 ||
       !(std::abs(config.road.grade_rad) < Real(1.5)))
@@ -258,7 +278,8 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
   model_ = model;
   // The runtime's deflection states and low-speed damping replace MFeval's low-speed scaling
   // (which takes all force away at standstill, so a braked wheel could not hold on a slope).
-  if (model_.kind == ModelKind::kMagicFormula) model_.mf.options.low_speed_model = false;
+  law_ = model;
+  if (law_.kind == ModelKind::kMagicFormula) law_.mf.options.low_speed_model = false;
   config_ = config;
   road_ = PrepareRoad(config.road);  // the built-in road's sin/cos/tan, once
   dt_ = dt;
@@ -266,7 +287,7 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
   geo_ = geo;
   v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
   tan_sat_.alpha_rad = -1;
-  law_takes_running_kappa_ = TakesRunningDirectionKappa(model_.kind);
+  law_takes_running_kappa_ = TakesRunningDirectionKappa(law_.kind);
   configured_ = true;
   Reset();
   return Status::kOk;
@@ -278,23 +299,17 @@ Real Tire::time_s() const noexcept {
   return static_cast<Real>(static_cast<double>(state_.tick) * static_cast<double>(dt_.ns) * 1e-9);
 }
 
-const StepOutput& Tire::Step(const WheelInput& in) noexcept {
-  Step(in, out_);
-  return out_;
-}
+StepStatus Tire::Step(const WheelInput& in) noexcept { return Step(in, out_); }
 
-const StepOutput& Tire::StepSlip(const SlipLevelInput& in) noexcept {
-  StepSlip(in, out_);
-  return out_;
-}
+StepStatus Tire::StepSlip(const SlipLevelInput& in) noexcept { return StepSlip(in, out_); }
 
 // Transient slip, low-speed fade and damping, the law (once), the outputs and the commit; shared
 // by both levels. k: the wheel-level kinematics (nullptr at slip level: no centre wrench, no
 // dF_x/domega, R_l from the law). Inlined into both (defined before them for that): the
 // operating point and the properties then pass in registers, not through memory and a call
 // (measured -16 instructions per step).
-RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
-                   const Vec3& centre_E_m, StepOutput& out) noexcept {
+RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
+                                            const Vec3& centre_E_m, StepOutput& out) noexcept {
   const TireConfig& cfg = config_;
   const Real w = detail::LowSpeedWeight(c.vx_mps, v_low_mps_);
 
@@ -365,7 +380,7 @@ RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProper
   // The law, once, constructed in place: the 200-byte ForceOutput is the law's return slot
   // (guaranteed elision through both returns), not a temporary copied into out.contact.
   const Outputs wanted = cfg.law_extras ? Outputs::kAll : Outputs::kWrench;
-  ::new (static_cast<void*>(&out.contact)) ForceOutput(Evaluate(model_, s, wanted));
+  ::new (static_cast<void*>(&out.contact)) ForceOutput(Evaluate(law_, s, wanted));
   const ForceOutput& f = out.contact;
   out.Re_m = c.Re_m;
   out.vsx_mps = c.kin.vsx_mps;
@@ -397,7 +412,7 @@ RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProper
         SlipInput s2 = s;
         s2.kappa += dkappa_domega * h_radps;
         s2.kappa_t += dkappa_t_domega * h_radps;
-        const Real slope = (Evaluate(model_, s2, Outputs::kWrench).Fx_N - f.Fx_N) / h_radps;
+        const Real slope = (Evaluate(law_, s2, Outputs::kWrench).Fx_N - f.Fx_N) / h_radps;
         // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local
         // slope is ~0 and a spin integrator linearised with it would jump across the peak
         // (limit cycle at low speed); the secant keeps each linearised step short of the
@@ -414,25 +429,25 @@ RTIRE_RMATH_INLINE void Tire::Advance(const ContactState& c, const RuntimeProper
     out.Rl_m = f.extras.Rl_m;
   }
   if (!Committable(out, ds.next, k != nullptr)) {
-    HeldOutput(state_, Health{Health::kUnstable}, out);
-    return;
+    HeldStepOutput(state_, Health{Health::kUnstable}, out);
+    return StepStatus::kRejectedHeld;
   }
   state_.defl = ds.next;
   state_.in_contact = 1;
   Hold(out, state_.held);
   state_.tick += 1;
+  return StepStatus::kAccepted;
 }
 
-void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
+StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   Health why;
   if (!configured_) {
     out = StepOutput{};
-    out.health.Raise(Health::kAirborne);
-    return;
+    return StepStatus::kUnconfigured;
   }
   if (!WheelInputOk(in, config_.wheel_limits, why)) {
-    HeldOutput(state_, why, out);
-    return;
+    HeldStepOutput(state_, why, out);
+    return StepStatus::kRejectedHeld;
   }
 
   // One initialisation, no copy of a sample built elsewhere.
@@ -443,15 +458,15 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
     out = StepOutput{};
     SetGeometry(k, out);
     NoContact(state_, Health::kDegenerateGeometry, out);
-    return;
+    return StepStatus::kAccepted;
   }
-  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
+  Real Fz_N = VerticalLoad(law_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
   const bool clamped = ClampLoad(Fz_N, config_.slip_limits.Fz_max_N);
   if (!(Fz_N > 0)) {
     out = StepOutput{};
     SetGeometry(k, out);
     NoContact(state_, Health::kAirborne, out);
-    return;
+    return StepStatus::kAccepted;
   }
 
   // Every output field is written below (no zeroing of the whole StepOutput first).
@@ -459,36 +474,35 @@ void Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   if (clamped) out.health.Raise(Health::kInputClamped);
   SetGeometry(k, out);
   ContactState c;
-  const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
+  const RuntimeProperties x = c.Start(law_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
                                       in.omega_radps, in.p_pa, road.mu_scale);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
   c.kin = detail::ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
   c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
-  Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
+  return Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
 }
 
-void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
+StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   Health why;
   if (!configured_) {
     out = StepOutput{};
-    out.health.Raise(Health::kAirborne);
-    return;
+    return StepStatus::kUnconfigured;
   }
   if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
-    HeldOutput(state_, why, out);
-    return;
+    HeldStepOutput(state_, why, out);
+    return StepStatus::kRejectedHeld;
   }
   Real Fz_N = in.Fz_N;
   bool clamped = false;
   if (in.use_penetration) {
-    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
+    Fz_N = VerticalLoad(law_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
     clamped = ClampLoad(Fz_N, config_.slip_limits.Fz_max_N);
   }
   if (!(Fz_N > 0)) {
     out = StepOutput{};
     SetSlipLevelGeometry(in, out);
     NoContact(state_, Health::kAirborne, out);
-    return;
+    return StepStatus::kAccepted;
   }
   // Every output field is written (the wheel-level geometry is zero at slip level).
   out.health = Health{};
@@ -500,7 +514,7 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   SetSlipLevelGeometry(in, out);
 
   ContactState c;
-  const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
+  const RuntimeProperties x = c.Start(law_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
                                       in.omega_radps, in.p_pa, in.mu_road);
   c.Re_m = x.Re_m;
   const Real abs_vx = std::abs(in.vx_mps);
@@ -511,7 +525,7 @@ void Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   c.kin.phit_1pm = in.phit_1pm;
   c.den_mps = std::max(abs_vx, config_.v_eps_mps);
   out.vy_mps = c.kin.vsy_mps;
-  Advance(c, x, nullptr, Vec3::Zero(), out);
+  return Advance(c, x, nullptr, Vec3::Zero(), out);
 }
 
 }  // namespace rtire

@@ -30,7 +30,7 @@ TEST(MfRuntime, SettlesAndRunsBackwardsWithTheRunningDirectionSlip) {
       const WheelInput in_r = RollingInput(m, {-15, -kappa, alpha, 0.0, 4000});
       StepOutput f, r;
       const AllocGuard guard;
-      for (int i = 0; i < 2000; ++i) fwd.Step(in_f, f), rev.Step(in_r, r);
+      for (int i = 0; i < 2000; ++i) { EXPECT_EQ(fwd.Step(in_f, f), StepStatus::kAccepted); EXPECT_EQ(rev.Step(in_r, r), StepStatus::kAccepted); }
       EXPECT_EQ(guard.allocations(), 0);
       // THEN the law receives the running-direction slip, so F_x opposes sliding both ways
       ASSERT_TRUE(std::isfinite(f.contact.Fx_N) && std::isfinite(r.contact.Fx_N));

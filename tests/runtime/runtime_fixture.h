@@ -107,7 +107,7 @@ inline Trace RunManoeuvre(const Model& m, double duration_s, std::int64_t dt_ns,
   for (int i = 0; i < n; ++i) {
     const double time = i * dt;
     Rolling r{20, 0.1 * std::sin(2 * kPi * time + 1), 5 * kPi / 180 * std::sin(2 * kPi * time), 0, 4000};
-    tire.Step(RollingInput(m, r), o);
+    EXPECT_EQ(tire.Step(RollingInput(m, r), o), StepStatus::kAccepted);
     if (i % every == 0) {
       t.Fx.push_back(o.contact.Fx_N);
       t.Fy.push_back(o.contact.Fy_N);
@@ -189,7 +189,8 @@ struct PointMassCorner {
     }
     in.drive_torque_Nm = drive_Nm;
     in.brake_torque_Nm = brake_Nm;
-    const CornerOutput out = corner.Step(in);
+    EXPECT_EQ(corner.Step(in), StepStatus::kAccepted);
+    const CornerOutput out = corner.output();
     const Vec3 F = out.tire.centre.F_E_N + Vec3(0, 0, -mass_kg * g_mps2);
     vel_E_mps += dt_s * F / mass_kg;
     pos_E_m += dt_s * vel_E_mps;

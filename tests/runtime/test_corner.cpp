@@ -132,7 +132,7 @@ TEST(Spin, StableAtEverySpeedAtOneKilohertz) {
     CornerOutput o;
     double late_min = 1e300, late_max = -1e300;
     for (int i = 0; i < 5000; ++i) {
-      o = c.Step(in);
+      ASSERT_EQ(c.Step(in, o), StepStatus::kAccepted);
       ASSERT_TRUE(std::isfinite(o.omega_radps));
       if (i >= 4000) late_min = std::min(late_min, o.tire.contact.Fx_N), late_max = std::max(late_max, o.tire.contact.Fx_N);
     }
@@ -171,7 +171,7 @@ TEST(Drop, FromFiftyMillimetresNoNanZeroForcesInFlightNoJumpAtTouchdown) {
     int flight_steps = 0;
     bool in_flight = true;
     for (int i = 0; i < 3000; ++i) {
-      o = c.Step(in);
+      ASSERT_EQ(c.Step(in, o), StepStatus::kAccepted);
       ASSERT_TRUE(OutputFinite(o.tire)) << i;
       const double Fz = o.tire.contact.Fz_N;
       if (in_flight && Fz > 0) {
@@ -215,20 +215,53 @@ TEST(Corner, RejectedInputLeavesTheCornerStateUntouched) {
   a.Reset(50);
   b.Reset(50);
   in.drive_torque_Nm = 100;
-  for (int i = 0; i < 100; ++i) (void)a.Step(in), (void)b.Step(in);
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_EQ(a.Step(in), StepStatus::kAccepted);
+    ASSERT_EQ(b.Step(in), StepStatus::kAccepted);
+  }
+  const CornerOutput last = b.output();
+  ASSERT_GT(last.tire.contact.Fz_N, 0.0);
+  // WHEN a non-finite torque, a non-finite wheel input and an absurd torque come
   CornerInput bad = in;
   bad.drive_torque_Nm = std::nan("");
-  EXPECT_TRUE(b.Step(bad).health.Has(Health::kNonFiniteInput));
+  EXPECT_EQ(b.Step(bad), StepStatus::kRejectedHeld);
+  EXPECT_TRUE(b.output().health.Has(Health::kNonFiniteInput));
+  EXPECT_TRUE(b.output().health.Has(Health::kRejected));
   bad = in;
   bad.wheel.omega_radps = 0;
   bad.wheel.carrier.centre_vel_E_mps.x() = std::nan("");
-  EXPECT_TRUE(b.Step(bad).health.Has(Health::kNonFiniteInput));
+  EXPECT_EQ(b.Step(bad), StepStatus::kRejectedHeld);
+  EXPECT_TRUE(b.output().health.Has(Health::kNonFiniteInput));
+  EXPECT_TRUE(b.output().health.Has(Health::kRejected));
   bad = in;
   bad.brake_torque_Nm = 1e30;
-  EXPECT_TRUE(b.Step(bad).health.Has(Health::kInputClamped));
-  for (int i = 0; i < 100; ++i) (void)a.Step(in), (void)b.Step(in);
+  EXPECT_EQ(b.Step(bad), StepStatus::kRejectedHeld);
+  // THEN each is flagged rejected, not clamped, and repeats the last accepted wrench
+  const CornerOutput& held = b.output();
+  EXPECT_TRUE(held.health.Has(Health::kRejected));
+  EXPECT_FALSE(held.health.Has(Health::kInputClamped));
+  EXPECT_FALSE(held.health.Has(Health::kNonFiniteInput));
+  EXPECT_TRUE(BitEqual(held.tire.contact.Fx_N, last.tire.contact.Fx_N));
+  EXPECT_TRUE(BitEqual(held.tire.contact.Fz_N, last.tire.contact.Fz_N));
+  EXPECT_TRUE(BitEqual(held.tire.centre.F_E_N.z(), last.tire.centre.F_E_N.z()));
+  EXPECT_TRUE(BitEqual(held.omega_radps, last.omega_radps));
+  // and the next good steps continue as if the bad ones never came
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_EQ(a.Step(in), StepStatus::kAccepted);
+    ASSERT_EQ(b.Step(in), StepStatus::kAccepted);
+  }
   EXPECT_TRUE(BitEqual(a.state().omega_radps, b.state().omega_radps));
   EXPECT_TRUE(BitEqual(a.state().tire, b.state().tire));
+}
+
+TEST(Corner, UnconfiguredSaysSoAndIsNotAirborne) {
+  Corner c;
+  CornerOutput o;
+  CornerInput in;
+  in.wheel = RollingInput(HartyCar(), {15, 0, 0.03, 0, 4000});
+  EXPECT_EQ(c.Step(in, o), StepStatus::kUnconfigured);
+  EXPECT_EQ(o.health.bits, 0u);
+  EXPECT_EQ(o.tire.contact.Fz_N, 0.0);
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ TEST(Toroidal, LeanedMotorcycleTyreKeepsItsLoadAndGivesCamberForce) {
   in.carrier.centre_vel_E_mps = Vec3(15, 0, 0);
   StepOutput o;
   in.omega_radps = 15 / (R0 - rho);  // free rolling on Harty's R_e = R0 - F_z/K_z
-  for (int i = 0; i < 500; ++i) tire.Step(in, o);
+  for (int i = 0; i < 500; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
   // THEN the penetration is measured on the crown (10 mm at any lean: a disc would lose contact),
   EXPECT_NEAR(o.rho_m, rho, 1e-12);
   EXPECT_NEAR(o.contact.Fz_N, m.harty.Kz_Npm * rho, 1e-6);
@@ -33,7 +33,8 @@ TEST(Toroidal, LeanedMotorcycleTyreKeepsItsLoadAndGivesCamberForce) {
   // the same wheel as a disc would be far above the road
   TireConfig disc;
   Tire d = MakeTire(m, disc);
-  EXPECT_TRUE(d.Step(in).health.Has(Health::kAirborne));
+  EXPECT_EQ(d.Step(in), StepStatus::kAccepted);  // airborne is an accepted step
+  EXPECT_TRUE(d.output().health.Has(Health::kAirborne));
 }
 
 TEST(Continuity, SteadyOutputIsContinuousAcrossVlow) {
@@ -46,7 +47,8 @@ TEST(Continuity, SteadyOutputIsContinuousAcrossVlow) {
   for (int i = 0; i <= 400; ++i) {
     const double V = 0.9 + 0.2 * i / 400.0;
     Tire t = MakeTire(m, cfg);
-    const StepOutput& o = t.Step(RollingInput(m, {V, 0.05, 0.04, 0, 4000}));
+    ASSERT_EQ(t.Step(RollingInput(m, {V, 0.05, 0.04, 0, 4000})), StepStatus::kAccepted);
+    const StepOutput& o = t.output();
     if (i > 0) max_jump = std::max(max_jump, std::abs(o.contact.Fy_N - prev));
     prev = o.contact.Fy_N;
   }
@@ -65,7 +67,8 @@ TEST(Continuity, LongitudinalForceIsContinuousThroughZeroSpeed) {
     WheelInput in = RollingInput(m, {1, 0, 0, 0, 4000});
     in.carrier.centre_vel_E_mps = Vec3(V, 0, 0);
     in.omega_radps = 0;
-    const StepOutput& o = t.Step(in);
+    ASSERT_EQ(t.Step(in), StepStatus::kAccepted);
+    const StepOutput& o = t.output();
     ASSERT_TRUE(OutputFinite(o));
     if (i > 0) max_jump = std::max(max_jump, std::abs(o.contact.Fx_N - prev));
     prev = o.contact.Fx_N;

@@ -1,6 +1,7 @@
 // The runtime over the Magic Formula law (data/tyres/mf61_car.tir): steady-state convergence at
 // the slip level and standstill on a 20 % slope (runtime.md §9 items 1 and 3 for a second law).
 #include <cmath>
+#include <cstring>
 #include <tuple>
 
 #include "runtime_fixture.h"
@@ -12,6 +13,19 @@ Model Mf61Car() {
   static const std::unique_ptr<LoadedTyre> t = LoadTyreFile(ProjectTyre("mf61_car.tir"));
   EXPECT_EQ(t->status, Status::kOk) << "data/tyres/mf61_car.tir: " << t->load.key;
   return t->model;
+}
+
+TEST(Configure, KeepsTheModelTheCallerGave) {
+  // GIVEN a Magic Formula tyre with its low-speed scaling on
+  const Model mf = Mf61Car();
+  ASSERT_TRUE(mf.mf.options.low_speed_model);
+  Tire t;
+  ASSERT_EQ(t.Configure(mf, TireConfig{}, Dt{}), Status::kOk);
+  // THEN model() is the caller's, bit for bit; the prepared copy the step evaluates is the one
+  // with the scaling off
+  EXPECT_EQ(std::memcmp(&t.model(), &mf, sizeof(Model)), 0);
+  EXPECT_TRUE(t.model().mf.options.low_speed_model);
+  EXPECT_FALSE(t.prepared_model().mf.options.low_speed_model);
 }
 
 TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {
@@ -32,12 +46,13 @@ TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {
     s.vx_mps = vx;
     s.omega_radps = (vx + kappa * std::abs(vx)) / 0.3;
     // WHEN run for 30 of the law's relaxation lengths
-    const StepOutput& first = t.StepSlip(s);
+    ASSERT_EQ(t.StepSlip(s), StepStatus::kAccepted);
+    const StepOutput& first = t.output();
     const double sigma = std::max(first.contact.extras.sigma_x_m, first.contact.extras.sigma_y_m);
     ASSERT_GT(sigma, 1e-3) << "the MF file gives relaxation lengths";
     const int n = static_cast<int>(30 * sigma / (std::abs(vx) * 1e-3)) + 1;
     StepOutput o;
-    for (int i = 0; i < n; ++i) t.StepSlip(s, o);
+    for (int i = 0; i < n; ++i) EXPECT_EQ(t.StepSlip(s, o), StepStatus::kAccepted);
     // THEN the forces equal the law's steady state within 1e-9 relative
     SlipInput ref;
     ref.Fz_N = 4000;

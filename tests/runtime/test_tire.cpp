@@ -1,6 +1,7 @@
 // The tyre runtime with the Harty law: steady-state convergence, step-size robustness, reverse,
 // airborne, bad input, no allocation, snapshot/restore (runtime.md §9 items 1, 2, 5, 6, 8, 9).
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -32,7 +33,7 @@ TEST_P(SteadyState, ConvergesToTheForceLaw) {
   const double sigma_m = m.harty.sigma_m;
   const int steps = static_cast<int>(std::ceil(30 * sigma_m / (std::abs(c.V_mps) * 1e-3)));
   StepOutput o;
-  for (int i = 0; i < steps; ++i) tire.Step(in, o);
+  for (int i = 0; i < steps; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
   // THEN every output equals the law's steady state within 1e-9 relative (scale max(1, |ref|))
   const ForceOutput ref = SteadyLaw(m, r);
   EXPECT_LT(RelErr(o.contact.Fz_N, ref.Fz_N), 1e-9);
@@ -86,7 +87,7 @@ TEST(Reverse, RunningBackwardsMirrorsTheForces) {
       // mirrored motion: V_x and V_sx reversed, so the ISO slip -V_sx/|V_x| changes sign
       const WheelInput in_r = RollingInput(m, {-15, -kappa, alpha, 0.02, 4000});
       StepOutput f, r;
-      for (int i = 0; i < 1000; ++i) fwd.Step(in_f, f), rev.Step(in_r, r);
+      for (int i = 0; i < 1000; ++i) { EXPECT_EQ(fwd.Step(in_f, f), StepStatus::kAccepted); EXPECT_EQ(rev.Step(in_r, r), StepStatus::kAccepted); }
       // THEN (Harty's definition, harty.md §1.3): F_x and M_y flip with the running direction,
       // F_y, M_x and M_z stay; the deflections mirror the same way
       EXPECT_NEAR(r.contact.Fx_N, -f.contact.Fx_N, 1e-9 * std::max(1.0, std::abs(f.contact.Fx_N)));
@@ -112,11 +113,11 @@ TEST(Airborne, LiftOffGivesZeroWrenchAndResetsTheDeflections) {
   Tire tire = MakeTire(m);
   WheelInput in = RollingInput(m, {20, 0.05, 0.05, 0, 4000});
   StepOutput o;
-  for (int i = 0; i < 200; ++i) tire.Step(in, o);
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
   ASSERT_GT(std::abs(tire.state().defl.v_m), 1e-3);
   // WHEN the wheel leaves the road
   in.carrier.centre_pos_E_m.z() = Geometry(m).R0_m + 0.01;
-  tire.Step(in, o);
+  EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
   // THEN all forces are exactly zero, flagged, the deflections are reset
   EXPECT_TRUE(o.health.Has(Health::kAirborne));
   EXPECT_EQ(o.contact.Fx_N, 0.0);
@@ -142,7 +143,8 @@ TEST(Airborne, ContinuousTouchdownLimitsTheDampingPart) {
     WheelInput in = RollingInput(m, {10, 0, 0, 0, 0});
     in.carrier.centre_vel_E_mps.z() = -2;
     in.carrier.centre_pos_E_m.z() = m.harty.R0_m - 0.0005;  // 0.5 mm into the road
-    const StepOutput& o = tire.Step(in);
+    ASSERT_EQ(tire.Step(in), StepStatus::kAccepted);
+    const StepOutput& o = tire.output();
     const double spring_N = m.harty.Kz_Npm * 0.0005;  // 105 N
     // THEN with the option the load is at most twice the spring part; without it the damper
     // adds C_z * 2 m/s = 10 kN at once
@@ -190,26 +192,30 @@ TEST(BadInput, EveryWheelFieldNonFiniteOrAbsurdLeavesTheStateUntouched) {
   Tire ref = MakeTire(m);
   std::vector<StepOutput> ref_out(300);
   std::vector<TireState> ref_state(300);
-  for (std::size_t i = 0; i < 300; ++i)
-    ref.Step(ManoeuvreInput(m, static_cast<int>(i)), ref_out[i]), ref_state[i] = ref.state();
+  for (std::size_t i = 0; i < 300; ++i) {
+    EXPECT_EQ(ref.Step(ManoeuvreInput(m, static_cast<int>(i)), ref_out[i]), StepStatus::kAccepted);
+    ref_state[i] = ref.state();
+  }
   for (const Field& f : kFields) {
     for (const double bad : {nan, inf, -inf, 1e30, -1e30}) {
       // WHEN step 150 carries the bad value in one field (and is then sent again, good)
       Tire t = MakeTire(m);
       StepOutput o;
-      for (int i = 0; i < 150; ++i) t.Step(ManoeuvreInput(m, i), o);
+      for (int i = 0; i < 150; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o), StepStatus::kAccepted);
       WheelInput w = ManoeuvreInput(m, 150);
       f.set(w, bad);
-      t.Step(w, o);
-      // THEN the output is finite, flagged, holds the last good wrench, the state is unchanged
       const std::string what = std::string(f.name) + " = " + std::to_string(bad);
+      EXPECT_EQ(t.Step(w, o), StepStatus::kRejectedHeld) << what;
+      // THEN the output is finite, flagged rejected (and non-finite for NaN/Inf, never
+      // "clamped": nothing was used), holds the last good wrench, the state is unchanged
       EXPECT_TRUE(OutputFinite(o)) << what;
-      const Health::Bit bit = std::isfinite(bad) ? Health::kInputClamped : Health::kNonFiniteInput;
-      EXPECT_TRUE(o.health.Has(bit)) << what;
+      EXPECT_TRUE(o.health.Has(Health::kRejected)) << what;
+      EXPECT_EQ(o.health.Has(Health::kNonFiniteInput), !std::isfinite(bad)) << what;
+      EXPECT_FALSE(o.health.Has(Health::kInputClamped)) << what;
       EXPECT_EQ(o.contact.Fy_N, ref_out[149].contact.Fy_N) << what;
       EXPECT_TRUE(BitEqual(t.state(), ref_state[149])) << what;
       // and the run continues bit-identical to the one that never saw the bad sample
-      for (int i = 150; i < 300; ++i) t.Step(ManoeuvreInput(m, i), o);
+      for (int i = 150; i < 300; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o), StepStatus::kAccepted);
       EXPECT_TRUE(BitEqual(t.state(), ref_state[299])) << what;
       EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref_out[299].contact.Fx_N)) << what;
       EXPECT_TRUE(BitEqual(o.contact.Mz_Nm, ref_out[299].contact.Mz_Nm)) << what;
@@ -254,27 +260,54 @@ TEST(BadInput, EverySlipLevelFieldNonFiniteOrAbsurdLeavesTheStateUntouched) {
   const double nan = std::nan(""), inf = HUGE_VAL;
   Tire ref = MakeTire(m);
   StepOutput ro;
-  for (int i = 0; i < 300; ++i) ref.StepSlip(SlipManoeuvre(i), ro);
+  for (int i = 0; i < 300; ++i) EXPECT_EQ(ref.StepSlip(SlipManoeuvre(i), ro), StepStatus::kAccepted);
   for (const SlipField& f : kSlipFields) {
     for (const double bad : {nan, inf, -inf, 1e30, -1e30}) {
       Tire t = MakeTire(m);
       StepOutput o;
-      for (int i = 0; i < 150; ++i) t.StepSlip(SlipManoeuvre(i), o);
+      for (int i = 0; i < 150; ++i) EXPECT_EQ(t.StepSlip(SlipManoeuvre(i), o), StepStatus::kAccepted);
       const TireState before = t.state();
       const double Fy_before = o.contact.Fy_N;
       SlipLevelInput s = SlipManoeuvre(150);
       f.set(s, bad);
-      t.StepSlip(s, o);
       const std::string what = std::string(f.name) + " = " + std::to_string(bad);
+      EXPECT_EQ(t.StepSlip(s, o), StepStatus::kRejectedHeld) << what;
       EXPECT_TRUE(OutputFinite(o)) << what;
-      EXPECT_TRUE(o.health.Has(std::isfinite(bad) ? Health::kInputClamped : Health::kNonFiniteInput)) << what;
+      EXPECT_TRUE(o.health.Has(Health::kRejected)) << what;
+      EXPECT_EQ(o.health.Has(Health::kNonFiniteInput), !std::isfinite(bad)) << what;
+      EXPECT_FALSE(o.health.Has(Health::kInputClamped)) << what;
       EXPECT_EQ(o.contact.Fy_N, Fy_before) << what;
       EXPECT_TRUE(BitEqual(t.state(), before)) << what;
-      for (int i = 150; i < 300; ++i) t.StepSlip(SlipManoeuvre(i), o);
+      for (int i = 150; i < 300; ++i) EXPECT_EQ(t.StepSlip(SlipManoeuvre(i), o), StepStatus::kAccepted);
       EXPECT_TRUE(BitEqual(t.state(), ref.state())) << what;
       EXPECT_TRUE(BitEqual(o.contact.Fy_N, ro.contact.Fy_N)) << what;
     }
   }
+}
+
+TEST(BadInput, ALoadAboveItsBoundIsClampedAndUsedNotRejected) {
+  // GIVEN a slip_limits load bound of 3 kN and a penetration that gives about 4 kN
+  const Model m = HartyCar();
+  TireConfig cfg;
+  cfg.slip_limits.Fz_max_N = 3000;
+  Tire t = MakeTire(m, cfg);
+  Tire ts = MakeTire(m, cfg);
+  SlipLevelInput sl = SlipManoeuvre(0);
+  sl.Fz_N = 0;  // unused with a penetration (it is checked against the bound all the same)
+  sl.use_penetration = true;
+  sl.pen_m = 4000 / m.harty.Kz_Npm;
+  StepOutput o, os;
+  // WHEN it steps at both levels
+  EXPECT_EQ(t.Step(RollingInput(m, {20, 0.02, 0.01, 0, 4000}), o), StepStatus::kAccepted);
+  EXPECT_EQ(ts.StepSlip(sl, os), StepStatus::kAccepted);
+  // THEN the load is the bound, flagged clamped (and not rejected), and the state advanced
+  for (const StepOutput* out : {&o, &os}) {
+    EXPECT_EQ(out->contact.Fz_N, 3000.0);
+    EXPECT_TRUE(out->health.Has(Health::kInputClamped));
+    EXPECT_FALSE(out->health.Has(Health::kRejected));
+  }
+  EXPECT_EQ(t.state().tick, 1);
+  EXPECT_EQ(ts.state().tick, 1);
 }
 
 TEST(BadInput, ExtremeButValidInputsGiveFiniteOutput) {
@@ -292,7 +325,7 @@ TEST(BadInput, ExtremeButValidInputsGiveFiniteOutput) {
           w.carrier.centre_pos_E_m = Vec3(0, 0, z);
           w.carrier.centre_vel_E_mps = Vec3(vx, 3, -1);
           w.omega_radps = omega;
-          t.Step(w, o);
+          EXPECT_EQ(t.Step(w, o), StepStatus::kAccepted);
           EXPECT_TRUE(OutputFinite(o)) << vx << " " << omega << " " << z << " " << g;
           EXPECT_GE(o.contact.Fz_N, 0.0);
         }
@@ -315,14 +348,16 @@ TEST(RealTime, StepDoesNotAllocate) {
   StepOutput o;
   CornerInput ci;
   const AllocGuard guard;
+  int rejected = 0;
   for (const WheelInput& w : inputs) {
-    t.Step(w, o);
-    t.StepSlip(SlipManoeuvre(3), o);
+    rejected += t.Step(w, o) == StepStatus::kRejectedHeld ? 1 : 0;
+    EXPECT_EQ(t.StepSlip(SlipManoeuvre(3), o), StepStatus::kAccepted);
     ci.wheel = w;
     ci.brake_torque_Nm = 100;
-    (void)c.Step(ci);
+    rejected += c.Step(ci) == StepStatus::kRejectedHeld ? 1 : 0;
   }
   EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_EQ(rejected, 1);  // the NaN spin rate at the tyre (the corner steps with its own spin)
 }
 
 TEST(RealTime, StateIsTriviallyCopyableAndRestoreReplaysBitForBit) {
@@ -331,12 +366,18 @@ TEST(RealTime, StateIsTriviallyCopyableAndRestoreReplaysBitForBit) {
   const Model m = HartyCar();
   Tire t = MakeTire(m);
   StepOutput o;
-  for (int i = 0; i < 100; ++i) t.Step(ManoeuvreInput(m, i), o);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o), StepStatus::kAccepted);
   const TireState snap = t.state();
   std::vector<double> first;
-  for (int i = 100; i < 200; ++i) first.push_back(t.Step(ManoeuvreInput(m, i)).contact.Fy_N);
+  for (int i = 100; i < 200; ++i) {
+    EXPECT_EQ(t.Step(ManoeuvreInput(m, i)), StepStatus::kAccepted);
+    first.push_back(t.output().contact.Fy_N);
+  }
   t.Restore(snap);
-  for (int i = 100; i < 200; ++i) EXPECT_TRUE(BitEqual(t.Step(ManoeuvreInput(m, i)).contact.Fy_N, first[static_cast<std::size_t>(i - 100)]));
+  for (int i = 100; i < 200; ++i) {
+    EXPECT_EQ(t.Step(ManoeuvreInput(m, i)), StepStatus::kAccepted);
+    EXPECT_TRUE(BitEqual(t.output().contact.Fy_N, first[static_cast<std::size_t>(i - 100)]));
+  }
   // time is tick * dt
   EXPECT_EQ(t.state().tick, 200);
   EXPECT_DOUBLE_EQ(t.time_s(), 0.2);
@@ -358,12 +399,70 @@ TEST(Configure, RejectsBadArguments) {
   bad.crown_radius_m = 1.0;  // larger than R0
   EXPECT_EQ(t.Configure(m, bad, Dt{}), Status::kInvalidParameter);
   EXPECT_FALSE(t.configured());
-  const StepOutput& o = t.Step(RollingInput(m, {}));
+  // an unconfigured tyre says so: zero outputs, no health bit (it is not airborne)
+  StepOutput o;
+  o.contact.Fz_N = 123;
+  EXPECT_EQ(t.Step(RollingInput(m, {20, 0.05, 0, 0, 4000}), o), StepStatus::kUnconfigured);
   EXPECT_EQ(o.contact.Fz_N, 0.0);
-  EXPECT_TRUE(o.health.Has(Health::kAirborne));
+  EXPECT_EQ(o.health.bits, 0u);
+  SlipLevelInput sl;
+  sl.Fz_N = 4000;
+  sl.vx_mps = 20;
+  EXPECT_EQ(t.StepSlip(sl, o), StepStatus::kUnconfigured);
+  EXPECT_EQ(o.health.bits, 0u);
+  EXPECT_EQ(t.state().tick, 0);
   bad.crown_radius_m = 0;  // default: width / 2
   EXPECT_EQ(t.Configure(m, bad, Dt{}), Status::kOk);
   EXPECT_NEAR(t.geometry().crown_radius_m, m.harty.width_m / 2, 1e-15);
+}
+
+TEST(Configure, RejectsLimitsThatAreNotFinitePositiveAndOrdered) {
+  const Model m = HartyCar();
+  // every slip_limits and wheel_limits bound: 0, negative, NaN and +Inf are refused
+  using SlipBound = Real InputLimits::*;
+  using WheelBound = Real WheelInputLimits::*;
+  const SlipBound slip_bounds[] = {&InputLimits::Fz_max_N,     &InputLimits::kappa_max,
+                                   &InputLimits::alpha_max_rad, &InputLimits::gamma_max_rad,
+                                   &InputLimits::phit_max_1pm, &InputLimits::vx_max_mps,
+                                   &InputLimits::omega_max_radps, &InputLimits::p_max_pa,
+                                   &InputLimits::mu_road_max,  &InputLimits::pen_rate_max_mps};
+  const WheelBound wheel_bounds[] = {&WheelInputLimits::pos_max_m,       &WheelInputLimits::vel_max_mps,
+                                     &WheelInputLimits::angvel_max_radps, &WheelInputLimits::omega_max_radps,
+                                     &WheelInputLimits::spin_axis_tol,   &WheelInputLimits::p_max_pa,
+                                     &WheelInputLimits::mu_max};
+  const Real bad_values[] = {0, -1, std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity()};
+  for (const Real v : bad_values) {
+    for (const SlipBound b : slip_bounds) {
+      TireConfig cfg;
+      cfg.slip_limits.*b = v;
+      Tire t;
+      EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kInvalidArgument) << v;
+      EXPECT_FALSE(t.configured());
+    }
+    for (const WheelBound b : wheel_bounds) {
+      TireConfig cfg;
+      cfg.wheel_limits.*b = v;
+      Tire t;
+      EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kInvalidArgument) << v;
+    }
+  }
+  // out of order: |alpha| bound above pi/2, |gamma| bound above pi, spin-axis tolerance >= 1
+  TireConfig cfg;
+  cfg.slip_limits.alpha_max_rad = Real(1.6);
+  Tire t;
+  EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kInvalidArgument);
+  cfg = TireConfig{};
+  cfg.slip_limits.gamma_max_rad = Real(3.2);
+  EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kInvalidArgument);
+  cfg = TireConfig{};
+  cfg.wheel_limits.spin_axis_tol = Real(1);
+  EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kInvalidArgument);
+  // tighter, positive, ordered bounds are accepted
+  cfg = TireConfig{};
+  cfg.slip_limits.kappa_max = Real(2);
+  cfg.slip_limits.alpha_max_rad = Real(1);
+  cfg.wheel_limits.vel_max_mps = Real(100);
+  EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kOk);
 }
 
 TEST(SlipLevel, AgreesWithTheWheelLevelInSteadyState) {
@@ -380,7 +479,7 @@ TEST(SlipLevel, AgreesWithTheWheelLevelInSteadyState) {
   s.vx_mps = r.V_mps * std::cos(r.alpha_rad);
   s.omega_radps = w.omega_radps;
   StepOutput oa, ob;
-  for (int i = 0; i < 1000; ++i) a.Step(w, oa), b.StepSlip(s, ob);
+  for (int i = 0; i < 1000; ++i) { EXPECT_EQ(a.Step(w, oa), StepStatus::kAccepted); EXPECT_EQ(b.StepSlip(s, ob), StepStatus::kAccepted); }
   EXPECT_NEAR(ob.contact.Fy_N, oa.contact.Fy_N, 1e-8 * std::abs(oa.contact.Fy_N));
   EXPECT_NEAR(ob.contact.Fx_N, oa.contact.Fx_N, 1e-8 * std::abs(oa.contact.Fx_N));
 }
@@ -398,8 +497,8 @@ TEST(SpinLinearisation, OnlyWhenAskedAndTheForcesDoNotDependOnIt) {
   const WheelInput in = RollingInput(m, Rolling{20, 0.02, 0.01, 0.0, 4000});
   StepOutput oa, ob;
   for (int i = 0; i < 500; ++i) {
-    a.Step(in, oa);
-    b.Step(in, ob);
+    EXPECT_EQ(a.Step(in, oa), StepStatus::kAccepted);
+    EXPECT_EQ(b.Step(in, ob), StepStatus::kAccepted);
   }
   // THEN the forces, moments and states are bit-identical; only the linearised tyre reports
   // dF_x/domega
@@ -413,16 +512,16 @@ TEST(SpinLinearisation, OnlyWhenAskedAndTheForcesDoNotDependOnIt) {
   // AND it is the larger of the local slope (a central difference of two steps from the same
   // state with omega +- h) and the secant |F_x| (dkappa/domega) / |kappa|, dkappa/domega = R_e/|V_x|
   const TireState s0 = a.state();
-  a.Step(in, oa);
+  EXPECT_EQ(a.Step(in, oa), StepStatus::kAccepted);
   const double h = 1e-3;
   WheelInput up = in, down = in;
   up.omega_radps += h;
   down.omega_radps -= h;
   StepOutput ou, od;
   a.Restore(s0);
-  a.Step(up, ou);
+  EXPECT_EQ(a.Step(up, ou), StepStatus::kAccepted);
   a.Restore(s0);
-  a.Step(down, od);
+  EXPECT_EQ(a.Step(down, od), StepStatus::kAccepted);
   const double slope = (ou.contact.Fx_N - od.contact.Fx_N) / (2 * h);
   const double secant = std::abs(oa.contact.Fx_N) * (oa.Re_m / std::abs(oa.vx_mps)) /
                         std::max(std::abs(oa.kappa), 1e-3);
@@ -468,8 +567,8 @@ TEST(LawExtras, OnlyWhenAskedAndTheStepDoesNotDependOnThem) {
     const WheelInput in = RollingInput(m, r);
     StepOutput oa, ob;
     for (int i = 0; i < 300; ++i) {
-      a.Step(in, oa);
-      b.Step(in, ob);
+      EXPECT_EQ(a.Step(in, oa), StepStatus::kAccepted);
+      EXPECT_EQ(b.Step(in, ob), StepStatus::kAccepted);
       // THEN every output but the extras and the state are bit-identical at every step
       ASSERT_TRUE(SameStepBesidesExtras(oa, ob)) << "V " << r.V_mps << " step " << i;
       ASSERT_TRUE(BitEqual(a.state(), b.state())) << "V " << r.V_mps << " step " << i;
@@ -511,7 +610,7 @@ TEST(LawExtras, SlipLevelLoadedRadiusComesFromTheLawEitherWay) {
   s.vx_mps = 20;
   s.omega_radps = 20 * 1.05 / 0.3;
   StepOutput oa, ob;
-  for (int i = 0; i < 100; ++i) a.StepSlip(s, oa), b.StepSlip(s, ob);
+  for (int i = 0; i < 100; ++i) { EXPECT_EQ(a.StepSlip(s, oa), StepStatus::kAccepted); EXPECT_EQ(b.StepSlip(s, ob), StepStatus::kAccepted); }
   // THEN the outputs are bit-identical and R_l (from the law's extras) is there in both
   EXPECT_TRUE(SameStepBesidesExtras(oa, ob));
   EXPECT_GT(ob.Rl_m, 0.0);
@@ -527,7 +626,7 @@ TEST(CarrierRotation, OnlyTheSpinAxisColumnIsReadTheOtherColumnsCannotChangeTheS
   const double nan = std::nan(""), inf = HUGE_VAL;
   Tire ref = MakeTire(m);
   std::vector<StepOutput> ref_out(200);
-  for (int i = 0; i < 200; ++i) ref.Step(ManoeuvreInput(m, i), ref_out[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(ref.Step(ManoeuvreInput(m, i), ref_out[static_cast<std::size_t>(i)]), StepStatus::kAccepted);
   for (const double bad : {nan, inf, -inf, 1e30, 0.0, 0.5}) {
     // WHEN every step carries x_C and z_C (columns 0 and 2) replaced by garbage: non-finite,
     // absurd, zero, or finite but not orthogonal to y_C
@@ -537,7 +636,7 @@ TEST(CarrierRotation, OnlyTheSpinAxisColumnIsReadTheOtherColumnsCannotChangeTheS
       WheelInput w = ManoeuvreInput(m, i);
       w.carrier.R_EC.col(0).setConstant(bad);
       w.carrier.R_EC.col(2).setConstant(bad);
-      t.Step(w, o);
+      EXPECT_EQ(t.Step(w, o), StepStatus::kAccepted);
       // THEN every output (health included) is bit-identical to the reference run's
       ASSERT_TRUE(SameStepBesidesExtras(o, ref_out[static_cast<std::size_t>(i)])) << bad << " step " << i;
     }
@@ -552,22 +651,24 @@ TEST(CarrierRotation, ASpinAxisThatIsNotUnitIsRejectedWithinTheToleranceAccepted
     // GIVEN a tyre 150 steps into the manoeuvre
     Tire t = MakeTire(m);
     StepOutput o;
-    for (int i = 0; i < 150; ++i) t.Step(ManoeuvreInput(m, i), o);
+    for (int i = 0; i < 150; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o), StepStatus::kAccepted);
     const TireState before = t.state();
     const double Fy_before = o.contact.Fy_N;
     // WHEN the next sample's spin axis y_C is scaled: |y_C|^2 - 1 ~ 2 (scale - 1)
     WheelInput w = ManoeuvreInput(m, 150);
     w.carrier.R_EC.col(1) *= scale;
-    t.Step(w, o);
+    const StepStatus status = t.Step(w, o);
     EXPECT_TRUE(OutputFinite(o)) << scale;
     if (std::abs(scale * scale - 1) > tol) {
       // THEN beyond the tolerance the sample is rejected: flagged, held wrench, state untouched
-      EXPECT_TRUE(o.health.Has(Health::kInputClamped)) << scale;
+      EXPECT_EQ(status, StepStatus::kRejectedHeld) << scale;
+      EXPECT_TRUE(o.health.Has(Health::kRejected)) << scale;
       EXPECT_EQ(o.contact.Fy_N, Fy_before) << scale;
       EXPECT_TRUE(BitEqual(t.state(), before)) << scale;
     } else {
       // AND within it the sample is used (the kinematics normalise y_C)
-      EXPECT_FALSE(o.health.Has(Health::kInputClamped)) << scale;
+      EXPECT_EQ(status, StepStatus::kAccepted) << scale;
+      EXPECT_FALSE(o.health.Has(Health::kRejected)) << scale;
       EXPECT_EQ(t.state().tick, before.tick + 1) << scale;
     }
   }
@@ -587,15 +688,16 @@ TEST(CommitGuard, ANonFiniteLawWrenchIsRejectedAtBothLevels) {
     Tire ref = MakeTire(good);
     const WheelInput in = RollingInput(good, Rolling{20, 0.02, 0.01, 0.0, 4000});
     StepOutput o;
-    for (int i = 0; i < 100; ++i) ref.Step(in, o);
+    for (int i = 0; i < 100; ++i) EXPECT_EQ(ref.Step(in, o), StepStatus::kAccepted);
     const TireState s0 = ref.state();
     Tire t = MakeTire(broken);
     // WHEN it steps at wheel level and at slip level
     t.Restore(s0);
-    t.Step(in, o);
-    // THEN the step is rejected (kUnstable), the output is finite and holds the last good
-    // wrench, the state is untouched
+    EXPECT_EQ(t.Step(in, o), StepStatus::kRejectedHeld);
+    // THEN the step is rejected (kUnstable, kRejected), the output is finite and holds the last
+    // good wrench, the state is untouched
     EXPECT_TRUE(o.health.Has(Health::kUnstable)) << bad;
+    EXPECT_TRUE(o.health.Has(Health::kRejected)) << bad;
     EXPECT_TRUE(OutputFinite(o)) << bad;
     EXPECT_TRUE(BitEqual(o.contact.Fx_N, s0.held.Fx_N)) << bad;
     EXPECT_TRUE(BitEqual(o.centre.F_E_N.x(), s0.held.F_E_N[0])) << bad;
@@ -605,11 +707,25 @@ TEST(CommitGuard, ANonFiniteLawWrenchIsRejectedAtBothLevels) {
     sl.kappa = 0.02;
     sl.vx_mps = 20;
     sl.omega_radps = 20 * 1.02 / 0.3;
-    t.StepSlip(sl, o);
+    EXPECT_EQ(t.StepSlip(sl, o), StepStatus::kRejectedHeld);
     EXPECT_TRUE(o.health.Has(Health::kUnstable)) << bad;
+    EXPECT_TRUE(o.health.Has(Health::kRejected)) << bad;
     EXPECT_TRUE(OutputFinite(o)) << bad;
     EXPECT_TRUE(BitEqual(t.state(), s0)) << bad;
   }
+}
+
+TEST(StepStatus, NamesAndTheRejectedBitsName) {
+  EXPECT_STREQ(ToString(StepStatus::kAccepted), "accepted");
+  EXPECT_STREQ(ToString(StepStatus::kRejectedHeld), "rejected (held)");
+  EXPECT_STREQ(ToString(StepStatus::kUnconfigured), "not configured");
+  EXPECT_EQ(static_cast<int>(StepStatus::kAccepted), 0);
+  EXPECT_EQ(static_cast<int>(StepStatus::kRejectedHeld), 1);
+  EXPECT_EQ(static_cast<int>(StepStatus::kUnconfigured), 2);
+  EXPECT_EQ(static_cast<std::uint32_t>(Health::kRejected), 256u);
+  char buf[64];
+  FormatHealth(Health{Health::kNonFiniteInput | Health::kRejected}, buf, sizeof buf);
+  EXPECT_STREQ(buf, "nonfinite_input|rejected");
 }
 
 }  // namespace

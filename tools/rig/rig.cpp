@@ -169,7 +169,8 @@ bool Rig::Step(Sample& out) noexcept {
     }
   }
   const Real omega_before = corner_.state().omega_radps;
-  const CornerOutput& co = corner_.Step(in);
+  const StepStatus step = corner_.Step(in);  // the rig's own inputs: a rejection is a divergence
+  const CornerOutput& co = corner_.output();
   const StepOutput& to = co.tire;
   const bool prescribed = setup_.spin == SpinMode::kOverspeed || setup_.spin == SpinMode::kStationary;
 
@@ -212,7 +213,7 @@ bool Rig::Step(Sample& out) noexcept {
                       Finite(smp.Mz_Nm) && Finite(smp.omega_radps);
   const bool runaway = smp.Fz_N > setup_.unstable_load_factor * dead_load_N() ||
                        std::abs(s_next - s_static_m_) > setup_.unstable_travel_m;
-  if (!finite || runaway || co.health.Has(Health::kUnstable)) {
+  if (!finite || runaway || step != StepStatus::kAccepted) {
     h.Raise(Health::kUnstable);
     unstable_ = true;
     if (!finite) smp = last_;  // keep the record finite

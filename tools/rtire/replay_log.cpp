@@ -226,7 +226,11 @@ bool DropStop(const Model& m, const TireConfig& cfg, Dt dt, std::vector<WheelInp
     in.wheel.carrier.centre_pos_E_m = Vec3(x_m, 0, 0);
     in.wheel.carrier.centre_vel_E_mps = Vec3(vx_mps, 0.05, 0);
     in.brake_torque_Nm = i * dt_s > 0.15 ? 1500 : 0;
-    const CornerOutput& o = c.Step(in);
+    if (c.Step(in) == StepStatus::kUnconfigured) {
+      error = "Corner not configured";
+      return false;
+    }
+    const CornerOutput& o = c.output();  // a rejected step is recorded as such (its health)
     out.push_back(o.tire_input);
     vx_mps += dt_s * o.tire.centre.F_E_N.x() / 400;
     x_m += dt_s * vx_mps;
@@ -285,7 +289,7 @@ bool FormatLog(const ReplayRecording& rec, std::string& text, std::string& error
   for (const WheelInput& in : rec.inputs) {
     v.clear();
     AppendInputs(in, v);
-    tire.Step(in, o);
+    (void)tire.Step(in, o);  // configured above; the health column records a rejection
     s += "r";
     for (const double x : v) s += " " + HexDouble(x);
     for (const std::string& f : OutputFields(o, tire.state())) s += " " + f;
@@ -351,7 +355,7 @@ bool CheckLog(const std::string& text, ReplayCheck& result, std::string& error) 
           return false;
         }
       }
-      tire.Step(InputsFrom(v), o);
+      (void)tire.Step(InputsFrom(v), o);  // configured above; health compared as a column
       const std::vector<std::string> got = OutputFields(o, tire.state());
       bool row_ok = true;
       for (std::size_t i = 0; i < kNumOutputs; ++i) {

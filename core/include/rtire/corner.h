@@ -60,7 +60,7 @@ struct CornerOutput {
   Real tyre_torque_Nm = 0;     ///< tyre moment about -y_C on the wheel (≈ R_l F_x), N m
   Real z_m = 0;                ///< wheel-centre world z after the step (vertical DOF), m
   Real vz_mps = 0;             ///< wheel-centre world z velocity after the step, m/s
-  Health health{};             ///< tyre bits plus kUnstable/kNonFiniteInput of the corner
+  Health health{};             ///< tyre bits plus the corner's kRejected/kUnstable/kNonFiniteInput
 };
 
 class Corner {
@@ -70,9 +70,13 @@ class Corner {
                    Dt dt) noexcept;
   /// Tyre state reset, spin rate and (vertical DOF) height and velocity set.
   void Reset(Real omega_radps = 0, Real z_m = 0, Real vz_mps = 0) noexcept;
-  /// One fixed step. RT-safe, O(1). A rejected input leaves the state untouched.
-  const CornerOutput& Step(const CornerInput& in) noexcept;
-  void Step(const CornerInput& in, CornerOutput& out) noexcept;
+  /// One fixed step. RT-safe, O(1). kRejectedHeld: the input (a non-finite or absurd torque or
+  /// force, or a sample the tyre rejected) or the result (a non-finite spin or height,
+  /// kUnstable) was rejected; out.tire holds the tyre's held wrench, spin and height are the
+  /// state's, and the state (the tyre's included) is untouched. kUnconfigured: zero outputs.
+  StepStatus Step(const CornerInput& in, CornerOutput& out) noexcept;
+  /// The same, into the corner's own output (read it with output()).
+  StepStatus Step(const CornerInput& in) noexcept;
 
   CornerState state() const noexcept;
   void Restore(const CornerState& s) noexcept;

@@ -20,18 +20,35 @@ enum class [[nodiscard]] Status : std::uint8_t {
 /// Human-readable name of a status (static storage).
 const char* ToString(Status s) noexcept;
 
+/// Result of one runtime step (Tire::Step, Tire::StepSlip, Corner::Step).
+enum class [[nodiscard]] StepStatus : std::uint8_t {
+  kAccepted = 0,      ///< the input was used: state advanced, outputs are this step's
+  kRejectedHeld = 1,  ///< the input was rejected (Health::kRejected): outputs repeat the last
+                      ///< accepted step's wrench, state untouched
+  kUnconfigured = 2,  ///< Configure has not succeeded: zero outputs, no health bit, no state
+};
+
+/// Human-readable name of a step status (static storage).
+const char* ToString(StepStatus s) noexcept;
+
 /// Health of one evaluation or step: data, not failure. A degraded but valid evaluation returns
 /// finite outputs and raises bits here.
 struct Health {
   enum Bit : std::uint32_t {
-    kNonFiniteInput = 1u << 0,      ///< an input was NaN/Inf: replaced by a safe value, state untouched
-    kInputClamped = 1u << 1,        ///< an input lay outside the model's valid/absurd range and was clamped
+    /// an input was NaN/Inf: a law replaces it by a safe value; a step rejects the sample
+    /// (with kRejected)
+    kNonFiniteInput = 1u << 0,
+    kInputClamped = 1u << 1,        ///< an input lay outside its valid range: clamped, and used
     kAirborne = 1u << 2,            ///< no contact: all forces zero
     kLowSpeed = 1u << 3,            ///< low-speed regularisation/damping active
     kSaturated = 1u << 4,           ///< friction limit reached (ellipse/deep-slip/sliding branch)
     kFrictionFloored = 1u << 5,     ///< model friction would have gone negative; floored at zero
     kDegenerateGeometry = 1u << 6,  ///< wheel geometry degenerate (spin axis ~ road normal)
     kUnstable = 1u << 7,            ///< a host-level divergence was detected (rig, corner)
+    /// the input was rejected: outputs repeat the last accepted step, state untouched (with
+    /// kNonFiniteInput for a NaN/Inf input, kUnstable for a non-finite result, alone for an
+    /// input beyond its absurd bound); the step returned StepStatus::kRejectedHeld
+    kRejected = 1u << 8,
   };
   std::uint32_t bits = 0;
   constexpr void Raise(Bit b) noexcept { bits |= b; }

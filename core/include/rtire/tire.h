@@ -25,8 +25,9 @@
 
 namespace rtire {
 
-/// Bounds beyond which a wheel-level input is absurd: the sample is rejected (kInputClamped), the
-/// output repeats the last accepted step, the state is untouched.
+/// Bounds beyond which a wheel-level input is absurd: the sample is rejected (Health::kRejected,
+/// StepStatus::kRejectedHeld), the output repeats the last accepted step, the state is untouched.
+/// Every bound must be finite and > 0 (Configure checks).
 struct WheelInputLimits {
   Real pos_max_m = Real(1e6);          ///< |wheel-centre position| bound, m
   Real vel_max_mps = Real(1e3);        ///< |wheel-centre / road velocity| bound, m/s
@@ -98,7 +99,8 @@ struct SlipLevelInput {
 };
 
 /// Everything one step produces. On a rejected (non-finite / absurd) input the forces and
-/// wrench repeat the last accepted step, everything else is zero, and the health says why.
+/// wrench repeat the last accepted step, everything else is zero, and the health says why
+/// (HeldStepOutput).
 struct StepOutput {
   ForceOutput contact{};     ///< forces/moments at P in W, health and the law's extras (complete
                              ///< only with TireConfig::law_extras, else just Re_m and Rl_m)
@@ -149,22 +151,39 @@ struct TireState {
 };
 static_assert(std::is_trivially_copyable_v<TireState>, "snapshot/replay copy the state");
 
+/// The output of a rejected step: the wrench held in `st` (contact and centre), every other field
+/// zero, health = `why` plus kRejected (and kAirborne when the held load is zero). What Step and
+/// StepSlip write on StepStatus::kRejectedHeld; Corner uses it for its own rejections.
+void HeldStepOutput(const TireState& st, Health why, StepOutput& out) noexcept;
+
 /// The tyre runtime for one wheel over any force law.
 class Tire {
  public:
   /// Validates and stores the model, configuration and step; resets the state. Errors:
-  /// kInvalidArgument (dt <= 0, a config value out of domain or non-finite), kUnsupported
-  /// (model kind none), kInvalidParameter (model geometry unusable: R0 <= 0, crown radius > R0).
-  /// On failure the tire stays unconfigured (Step gives zero forces, flagged kAirborne).
+  /// kInvalidArgument (dt <= 0, a config value out of domain or non-finite, a slip_limits or
+  /// wheel_limits bound not finite and > 0, or out of order: alpha_max_rad above pi/2,
+  /// gamma_max_rad above pi, spin_axis_tol not below 1), kUnsupported (model kind none),
+  /// kInvalidParameter (model geometry unusable: R0 <= 0, crown radius > R0). On failure the
+  /// tire stays unconfigured (Step returns StepStatus::kUnconfigured).
+  ///
+  /// model() returns `model` as given. The step evaluates prepared_model(): the same model with
+  /// the Magic Formula's low-speed scaling switched off (the runtime's deflection states and
+  /// low-speed damping replace it: MFeval's scaling takes all force away at standstill, so a
+  /// braked wheel could not hold on a slope).
   Status Configure(const Model& model, const TireConfig& config, Dt dt) noexcept;
 
-  /// Wheel-level step: kinematics, load, transient slip, law. RT-safe, O(1).
-  const StepOutput& Step(const WheelInput& in) noexcept;
-  void Step(const WheelInput& in, StepOutput& out) noexcept;
+  /// Wheel-level step: kinematics, load, transient slip, law. RT-safe, O(1). Writes `out` on
+  /// every status: this step's outputs (kAccepted), the held wrench (kRejectedHeld), or zeros
+  /// with no health bit (kUnconfigured).
+  StepStatus Step(const WheelInput& in, StepOutput& out) noexcept;
+  /// The same, into the tyre's own output (read it with output()).
+  StepStatus Step(const WheelInput& in) noexcept;
 
   /// Slip-level step: load (given or from penetration), transient slip, law. RT-safe, O(1).
-  const StepOutput& StepSlip(const SlipLevelInput& in) noexcept;
-  void StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept;
+  /// Writes `out` as Step does.
+  StepStatus StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept;
+  /// The same, into the tyre's own output (read it with output()).
+  StepStatus StepSlip(const SlipLevelInput& in) noexcept;
 
   /// Zero deflections, tick 0, no held wrench.
   void Reset() noexcept;
@@ -175,21 +194,25 @@ class Tire {
   Real time_s() const noexcept;
   Dt dt() const noexcept { return dt_; }
   bool configured() const noexcept { return configured_; }
+  /// The model given to Configure, unchanged.
   const Model& model() const noexcept { return model_; }
+  /// The model the step evaluates (Configure's documentation says how it differs).
+  const Model& prepared_model() const noexcept { return law_; }
   const TireConfig& config() const noexcept { return config_; }
   /// Effective V_low, m/s, and contact geometry after Configure's defaults.
   Real v_low_mps() const noexcept { return v_low_mps_; }
   const ContactGeometry& geometry() const noexcept { return geo_; }
-  /// The output of the last Step/StepSlip through the returning overloads.
+  /// The output of the last Step/StepSlip without an output argument.
   const StepOutput& output() const noexcept { return out_; }
 
  private:
   struct ContactState;  // the step's load, speeds and slips (tire.cpp)
   // Transient slip, the law, the outputs and the commit: the part both levels share.
-  void Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
-               const Vec3& centre_E_m, StepOutput& out) noexcept;
+  StepStatus Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
+                     const Vec3& centre_E_m, StepOutput& out) noexcept;
 
-  Model model_{};
+  Model model_{};  ///< as given to Configure
+  Model law_{};    ///< the prepared copy the step evaluates
   TireConfig config_{};
   Dt dt_{};
   Real dt_s_ = 0;
