@@ -4,6 +4,7 @@
 // does not allocate; the command line writes what it promises.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -41,6 +42,61 @@ const rig::ScenarioDef& Find(const std::string& name) {
     if (d.name == name) return d;
   ADD_FAILURE() << "no scenario " << name;
   return rig::Scenarios().front();
+}
+
+// FNV-1a 64 of a run's CSV (every number exact, health included).
+std::uint64_t Fnv1a(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+TEST(RigOutput, EveryShippedTyreGivesTheSameBitsForwardAndReverse) {
+  // GIVEN every shipped tyre on the rig, forward and reverse, under a drive-to-brake torque sweep
+  // with a slip-angle ramp and camber (so that kappa, alpha and gamma all vary and F_x changes
+  // sign in both running directions)
+  // WHEN run for 1.5 s at 1 kHz
+  // THEN the whole time history is byte for byte the one recorded with the law-dependent slip
+  // convention (Harty and MF given sign(V_x) kappa by the runtime), before every law took the ISO
+  // slip: the conversion inside Harty and the Magic Formula changes no bit (reverse: kappa's sign
+  // flip is exact)
+  struct Expected {
+    const char* file;
+    std::uint64_t forward, reverse;
+  };
+  const Expected kExpected[] = {
+      {"harty_car.tir", 0xbef3f7954aa882efull, 0x454abdd03f1ae49full},
+      {"harty_tg2.tir", 0x09a22eb74e0f50f7ull, 0x40708764f9c33d7eull},
+      {"mf61_car.tir", 0x0bdc98b7410996c7ull, 0x1baf023c8059c9aaull},
+      {"linear_car.tir", 0x6c65a12d28a42f88ull, 0x7564a03e6d200affull},
+      {"hsri_car.tir", 0x2f44fcac3d765b08ull, 0xc289acb0799bb7fdull},
+      {"fiala_car.tir", 0x355f6dd42b430154ull, 0xcd6a30b538306a2dull},
+      {"foundation_car.tir", 0x5389bec5b66e9bfaull, 0xc25853fd4c93e0daull},
+      {"brush_car.tir", 0x6000186e1bb8f0dcull, 0x5ce78c1ca6373b35ull},
+  };
+  for (const Expected& e : kExpected) {
+    const ContactShape shape =
+        std::string(e.file) == "harty_tg2.tir" ? ContactShape::kToroidal : ContactShape::kDisc;
+    const rig::TyreSetup tyre = LoadSetup(TyreCase{e.file, shape});
+    for (const Real V : {Real(10), Real(-10)}) {
+      rig::RigSetup s;
+      s.speed_mps = V;
+      s.mass_kg = 350;
+      s.spin = rig::SpinMode::kTorque;
+      s.torque_Nm = rig::Ramp{400, -600, 0.2, 1.4};
+      s.slip_angle_rad = rig::Ramp{0, 0.08, 0.1, 1.2};
+      s.camber_rad = rig::Const(Real(0.03));
+      const rig::RunResult r = rig::Run(tyre, s, Dt{1'000'000}, Real(1.5));
+      ASSERT_EQ(r.status, rig::RunStatus::kOk) << e.file << " V " << V << ": " << r.message;
+      const std::uint64_t h = Fnv1a(rig::ToCsv(r));
+      std::printf("%s V %+.0f: 0x%016llx\n", e.file, static_cast<double>(V),
+                  static_cast<unsigned long long>(h));
+      EXPECT_EQ(h, V > 0 ? e.forward : e.reverse) << e.file << " V " << V;
+    }
+  }
 }
 
 class RigMatrix : public ::testing::TestWithParam<TyreCase> {};
