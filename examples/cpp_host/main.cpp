@@ -85,9 +85,7 @@ int main(int argc, char** argv) {
       in.carrier.R_EC << c, -s, 0, s, c, 0, 0, 0, 1;
       in.carrier.carrier_angvel_E_radps = {0.0, 0.0, yaw_rate_radps};
       in.omega_radps = (c * in.carrier.centre_vel_E_mps.x() + s * in.carrier.centre_vel_E_mps.y()) / rolling_radius_m;
-      const std::int64_t tick = tyres[k].state().tick;
-      tyres[k].Step(in, out);
-      if (tyres[k].state().tick == tick) {
+      if (tyres[k].Step(in, out) != rtire::StepStatus::kAccepted) {
         std::fprintf(stderr, "cpp_host: step rejected at t = %.3f s\n", t_s);
         return 1;
       }

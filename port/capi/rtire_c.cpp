@@ -300,11 +300,23 @@ void CopySlipInput(const rtire_slip_level_input& in, rtire::SlipLevelInput& s) n
   std::memcpy(&s.vsx_mps, &in.vsx_mps, 2 * sizeof(double));
 }
 
-/// What a step did, from the tick: an accepted step (contact or not) advances it.
-rtire_step_result ResultOf(const rtire_tyre& t, std::int64_t tick_before) noexcept {
-  if (!t.tire.configured()) return RTIRE_STEP_NOT_CONFIGURED;
-  return t.tire.state().tick == tick_before ? RTIRE_STEP_REJECTED_HELD : RTIRE_STEP_ACCEPTED;
-}
+// The step's result is the C++ StepStatus, value for value.
+static_assert(RTIRE_STEP_ACCEPTED == static_cast<int>(rtire::StepStatus::kAccepted) &&
+                  RTIRE_STEP_REJECTED_HELD == static_cast<int>(rtire::StepStatus::kRejectedHeld) &&
+                  RTIRE_STEP_NOT_CONFIGURED == static_cast<int>(rtire::StepStatus::kUnconfigured),
+              "rtire_step_result mirrors rtire::StepStatus");
+constexpr bool SameBit(std::uint32_t c, rtire::Health::Bit cpp) { return c == static_cast<std::uint32_t>(cpp); }
+static_assert(SameBit(RTIRE_HEALTH_NONFINITE_INPUT, rtire::Health::kNonFiniteInput) &&
+                  SameBit(RTIRE_HEALTH_INPUT_CLAMPED, rtire::Health::kInputClamped) &&
+                  SameBit(RTIRE_HEALTH_AIRBORNE, rtire::Health::kAirborne) &&
+                  SameBit(RTIRE_HEALTH_LOW_SPEED, rtire::Health::kLowSpeed) &&
+                  SameBit(RTIRE_HEALTH_SATURATED, rtire::Health::kSaturated) &&
+                  SameBit(RTIRE_HEALTH_FRICTION_FLOORED, rtire::Health::kFrictionFloored) &&
+                  SameBit(RTIRE_HEALTH_DEGENERATE_GEOMETRY, rtire::Health::kDegenerateGeometry) &&
+                  SameBit(RTIRE_HEALTH_UNSTABLE, rtire::Health::kUnstable) &&
+                  SameBit(RTIRE_HEALTH_REJECTED, rtire::Health::kRejected),
+              "the health bits are the C++ ones");
+rtire_step_result ToC(rtire::StepStatus s) noexcept { return static_cast<rtire_step_result>(s); }
 
 }  // namespace
 
@@ -347,6 +359,7 @@ const char* rtire_health_bit_name(uint32_t bit) {
     case RTIRE_HEALTH_FRICTION_FLOORED: return "friction_floored";
     case RTIRE_HEALTH_DEGENERATE_GEOMETRY: return "degenerate_geometry";
     case RTIRE_HEALTH_UNSTABLE: return "unstable";
+    case RTIRE_HEALTH_REJECTED: return "rejected";
     default: return "";
   }
 }
@@ -509,18 +522,14 @@ rtire_status rtire_tyre_reset(rtire_tyre* tyre) {
 rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
   CopyWheelInput(*in, tyre->wheel);
-  const std::int64_t tick = tyre->tire.state().tick;
-  tyre->tire.Step(tyre->wheel, AsStepOutput(out));
-  return ResultOf(*tyre, tick);
+  return ToC(tyre->tire.Step(tyre->wheel, AsStepOutput(out)));
 }
 
 rtire_step_result rtire_tyre_step_slip(rtire_tyre* tyre, const rtire_slip_level_input* in,
                                        rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
   CopySlipInput(*in, tyre->slip);
-  const std::int64_t tick = tyre->tire.state().tick;
-  tyre->tire.StepSlip(tyre->slip, AsStepOutput(out));
-  return ResultOf(*tyre, tick);
+  return ToC(tyre->tire.StepSlip(tyre->slip, AsStepOutput(out)));
 }
 
 rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, rtire_force_output* out) {

@@ -188,12 +188,10 @@ TEST_P(CReplay, CSteppingEqualsTheCppApiBitForBit) {
     WheelInput w = rec.inputs[i];
     w.carrier.centre_vel_E_mps[0] = in[i].centre_vel_E_mps[0];
     w.omega_radps = in[i].omega_radps;
-    const std::int64_t tick = tire.state().tick;
     StepOutput cpp;
-    tire.Step(w, cpp);
-    const bool accepted = tire.state().tick != tick;
-    rejected += accepted ? 0u : 1u;
-    ASSERT_EQ(results[i], accepted ? RTIRE_STEP_ACCEPTED : RTIRE_STEP_REJECTED_HELD) << "step " << i;
+    const StepStatus status = tire.Step(w, cpp);
+    rejected += status == StepStatus::kRejectedHeld ? 1u : 0u;
+    ASSERT_EQ(results[i], static_cast<rtire_step_result>(status)) << "step " << i;
     const std::string diff = FirstDifference(cpp, out[i]);
     ASSERT_TRUE(diff.empty()) << k.tyre << " " << k.scenario << " step " << i << ": " << diff;
   }
@@ -245,7 +243,7 @@ TEST_P(CSlipLevel, CSteppingEqualsTheCppApiBitForBit) {
   ASSERT_EQ(tire.Configure(loaded->model, TireConfig{}, Dt{}), Status::kOk);
   for (std::size_t i = 0; i < in.size(); ++i) {
     StepOutput cpp;
-    tire.StepSlip(cpp_in[i], cpp);
+    ASSERT_EQ(static_cast<rtire_step_result>(tire.StepSlip(cpp_in[i], cpp)), results[i]) << i;
     const std::string diff = FirstDifference(cpp, out[i]);
     ASSERT_TRUE(diff.empty()) << GetParam() << " step " << i << ": " << diff;
   }
@@ -613,7 +611,7 @@ TEST(CNames, StatusHealthAndResultNames) {
   EXPECT_STREQ(rtire_status_name(RTIRE_PARSE_ERROR), "parse error");
   EXPECT_STREQ(rtire_status_name(RTIRE_STATE_MODEL), "state of another tyre");
   EXPECT_STREQ(rtire_status_name(12345), "unknown status");
-  for (std::uint32_t bit = 1; bit <= RTIRE_HEALTH_UNSTABLE; bit <<= 1) {
+  for (std::uint32_t bit = 1; bit <= RTIRE_HEALTH_REJECTED; bit <<= 1) {
     EXPECT_GT(std::strlen(rtire_health_bit_name(bit)), 0u) << bit;
     char cpp[64];
     FormatHealth(Health{bit}, cpp, sizeof cpp);

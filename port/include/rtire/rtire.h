@@ -72,13 +72,14 @@ enum {
 /** Health bits of a step or an evaluation (rtire_output.health): data, not failure. */
 enum {
   RTIRE_HEALTH_NONFINITE_INPUT = 1u << 0,     /**< an input was NaN/Inf */
-  RTIRE_HEALTH_INPUT_CLAMPED = 1u << 1,       /**< an input outside its valid range was clamped */
+  RTIRE_HEALTH_INPUT_CLAMPED = 1u << 1,       /**< an input outside its valid range was clamped and used */
   RTIRE_HEALTH_AIRBORNE = 1u << 2,            /**< no contact: forces zero */
   RTIRE_HEALTH_LOW_SPEED = 1u << 3,           /**< low-speed regularisation active */
   RTIRE_HEALTH_SATURATED = 1u << 4,           /**< friction limit reached */
   RTIRE_HEALTH_FRICTION_FLOORED = 1u << 5,    /**< model friction floored at zero */
   RTIRE_HEALTH_DEGENERATE_GEOMETRY = 1u << 6, /**< spin axis nearly along the road normal */
-  RTIRE_HEALTH_UNSTABLE = 1u << 7             /**< a host-level divergence was detected */
+  RTIRE_HEALTH_UNSTABLE = 1u << 7,            /**< a host-level divergence was detected */
+  RTIRE_HEALTH_REJECTED = 1u << 8             /**< the input was rejected: outputs held, state untouched */
 };
 
 /** Filled on every failure (and cleared on success) by the functions that take one. */
