@@ -1,4 +1,4 @@
-# The rtire command-line tool: eval, tir check (and the rig / replay commands).
+# The rtire command-line tool: eval, tir check, rig, replay, report.
 # The built-in default tyres: every data/tyres/*.tir compiled in as text.
 file(GLOB RTIRE_BUILTIN_TIRS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/tyres/*.tir)
 set(RTIRE_BUILTIN_CPP ${CMAKE_CURRENT_BINARY_DIR}/builtin_tyres_data.cpp)
@@ -18,12 +18,26 @@ add_library(rtire_tools_lib STATIC
   rtire/replay_log.cpp
   rtire/replay_cmd.cpp
   rtire/rig_cmd.cpp
+  rtire/report_cmd.cpp
+  report/characteristics.cpp
+  report/curves.cpp
+  report/peak.cpp
+  report/seed002.cpp
+  report/writers.cpp
   rig/rig.cpp
   rig/scenarios.cpp
   rig/law_traits.cpp
   rig/svg.cpp
   ${RTIRE_BUILTIN_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# CLI11 (Debian libcli11-dev, header-only) parses the command lines. Its headers sit in
+# /usr/include, which a cross compiler must not search (the host's C library headers are there):
+# only its CLI/ directory is exposed, through a link in the build tree.
+find_path(RTIRE_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)
+set(RTIRE_CLI11_LINK_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli11-include)
+file(MAKE_DIRECTORY ${RTIRE_CLI11_LINK_DIR})
+file(CREATE_LINK ${RTIRE_CLI11_INCLUDE}/CLI ${RTIRE_CLI11_LINK_DIR}/CLI SYMBOLIC)
+target_include_directories(rtire_tools_lib SYSTEM PRIVATE ${RTIRE_CLI11_LINK_DIR})
 target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port PRIVATE rtire_flags)
 
 add_executable(rtire rtire/main.cpp)

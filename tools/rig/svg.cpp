@@ -65,6 +65,29 @@ void Range(const Panel& p, bool xaxis, double& lo, double& hi) {
   }
 }
 
+// The stroke-dasharray attribute of a series ("" for a solid line).
+std::string DashAttr(const Series& s) {
+  if (!s.dash.empty()) return " stroke-dasharray=\"" + s.dash + "\"";
+  return s.dashed ? " stroke-dasharray=\"5,3\"" : "";
+}
+
+// Width a legend entry takes, px (about 7 px per character of the label).
+int LegendEntryWidth(const Series& s) { return 60 + static_cast<int>(s.label.size()) * 7; }
+
+// Number of legend lines the first panel's series need in a figure `width_px` wide.
+int LegendLines(const Figure& f, int width_px) {
+  if (f.panels.empty()) return 1;
+  int lines = 1, lx = 12;
+  for (const Series& s : f.panels[0].series) {
+    if (lx > 12 && lx + LegendEntryWidth(s) > width_px) {
+      ++lines;
+      lx = 12;
+    }
+    lx += LegendEntryWidth(s);
+  }
+  return lines;
+}
+
 void RenderPanel(const Panel& p, const std::string& x_label, int ox, int oy, std::string& o) {
   const int w = kPanelW - kMarginL - kMarginR, h = kPanelH - kMarginT - kMarginB;
   const int x0 = ox + kMarginL, y0 = oy + kMarginT;
@@ -105,8 +128,8 @@ void RenderPanel(const Panel& p, const std::string& x_label, int ox, int oy, std
     // Decimate to about one point per pixel column so files stay small (deterministic).
     const std::size_t n = std::min(s.x.size(), s.y.size());
     const std::size_t stride = std::max<std::size_t>(1, n / static_cast<std::size_t>(w));
-    o += "<polyline fill=\"none\" stroke=\"" + s.colour + "\" stroke-width=\"1.4\"" +
-         (s.dashed ? " stroke-dasharray=\"5,3\"" : "") + " points=\"";
+    o += "<polyline fill=\"none\" stroke=\"" + s.colour + "\" stroke-width=\"1.4\"" + DashAttr(s) +
+         " points=\"";
     for (std::size_t i = 0; i < n; i += stride) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       o += Num(X(s.x[i])) + "," + Num(Y(s.y[i])) + " ";
@@ -120,9 +143,12 @@ void RenderPanel(const Panel& p, const std::string& x_label, int ox, int oy, std
 }  // namespace
 
 std::string Render(const Figure& f) {
+  constexpr int kLegendLineH = 18;  // px per extra legend line
   const int cols = std::max(1, f.columns);
   const int rows = static_cast<int>((f.panels.size() + static_cast<std::size_t>(cols) - 1) / static_cast<std::size_t>(cols));
-  const int W = cols * kPanelW, H = kHeaderH + rows * kPanelH;
+  const int W = cols * kPanelW;
+  const int header_h = kHeaderH + (LegendLines(f, W) - 1) * kLegendLineH;
+  const int H = header_h + rows * kPanelH;
   std::string o;
   o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(W) + "\" height=\"" +
@@ -131,20 +157,24 @@ std::string Render(const Figure& f) {
   o += "<rect width=\"100%\" height=\"100%\" fill=\"#fafafa\"/>\n";
   o += "<text x=\"12\" y=\"22\" font-size=\"16\" font-weight=\"bold\">" + Esc(f.title) + "</text>\n";
   o += "<text x=\"12\" y=\"40\" font-size=\"12\">" + Esc(f.subtitle) + "</text>\n";
-  // Legend from the first panel's series.
+  // Legend from the first panel's series, wrapped onto as many lines as it needs.
   if (!f.panels.empty()) {
-    int lx = 12;
+    int lx = 12, ly = 56;
     for (const Series& s : f.panels[0].series) {
-      o += "<line x1=\"" + std::to_string(lx) + "\" y1=\"56\" x2=\"" + std::to_string(lx + 30) +
-           "\" y2=\"56\" stroke=\"" + s.colour + "\" stroke-width=\"2\"" +
-           (s.dashed ? " stroke-dasharray=\"5,3\"" : "") + "/>\n";
-      o += "<text x=\"" + std::to_string(lx + 36) + "\" y=\"60\" font-size=\"12\">" + Esc(s.label) + "</text>\n";
-      lx += 60 + static_cast<int>(s.label.size()) * 7;
+      if (lx > 12 && lx + LegendEntryWidth(s) > W) {
+        lx = 12;
+        ly += kLegendLineH;
+      }
+      const std::string y = std::to_string(ly), ty = std::to_string(ly + 4);
+      o += "<line x1=\"" + std::to_string(lx) + "\" y1=\"" + y + "\" x2=\"" + std::to_string(lx + 30) +
+           "\" y2=\"" + y + "\" stroke=\"" + s.colour + "\" stroke-width=\"2\"" + DashAttr(s) + "/>\n";
+      o += "<text x=\"" + std::to_string(lx + 36) + "\" y=\"" + ty + "\" font-size=\"12\">" + Esc(s.label) + "</text>\n";
+      lx += LegendEntryWidth(s);
     }
   }
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
     const int c = static_cast<int>(i) % cols, r = static_cast<int>(i) / cols;
-    RenderPanel(f.panels[i], f.x_label, c * kPanelW, kHeaderH + r * kPanelH, o);
+    RenderPanel(f.panels[i], f.x_label, c * kPanelW, header_h + r * kPanelH, o);
   }
   o += "</svg>\n";
   return o;

@@ -1,5 +1,6 @@
-// A small SVG writer for the rig's time-history plots: a grid of panels, each with axes,
-// nice ticks, a y label with units and any number of line series. No dependencies.
+// A small SVG writer for the rig's time histories and the report's characteristic curves: a
+// grid of panels, each with axes, nice ticks, a y label with units and any number of line
+// series; the legend wraps onto more lines when it is wider than the figure. No dependencies.
 #pragma once
 
 #include <string>
@@ -11,6 +12,7 @@ struct Series {
   std::string label;          ///< legend text
   std::string colour;         ///< CSS colour
   bool dashed = false;
+  std::string dash;           ///< SVG stroke-dasharray (e.g. "2,2"); overrides `dashed` when set
   std::vector<double> x, y;   ///< same length
 };
 
