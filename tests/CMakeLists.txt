@@ -53,8 +53,17 @@ rtire_add_test(test_tir
 
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_tools
-    tools/test_eval.cpp)
+    tools/test_eval.cpp
+    tools/test_report.cpp)
   target_link_libraries(test_tools PRIVATE rtire_tools_lib)
+  # tinyxml2 (Debian libtinyxml2-dev) checks that the report's SVGs are well-formed XML. Not
+  # installed for a cross target: there the test checks the files without parsing them.
+  find_path(RTIRE_TINYXML2_INCLUDE tinyxml2.h)
+  find_library(RTIRE_TINYXML2_LIB tinyxml2)
+  if(RTIRE_TINYXML2_INCLUDE AND RTIRE_TINYXML2_LIB AND NOT CMAKE_CROSSCOMPILING)
+    target_link_libraries(test_tools PRIVATE ${RTIRE_TINYXML2_LIB})
+    target_compile_definitions(test_tools PRIVATE RTIRE_HAVE_TINYXML2=1)
+  endif()
 endif()
 
 # Every public header compiles on its own, with the core's flags.

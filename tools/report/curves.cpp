@@ -146,6 +146,8 @@ rig::svg::Figure MakeFigure(std::string title, const std::vector<TyreCurves>& ty
   f.subtitle = TyreNames(tyres) + "; steady state, forward running, ISO-W" + note;
   f.x_label = std::move(x_label);
   f.columns = static_cast<int>(std::min<std::size_t>(2, panels.size()));
+  f.panel_width_px = panels.size() == 1 ? 640 : 460;
+  f.panel_height_px = 320;
   f.panels = std::move(panels);
   return f;
 }
@@ -155,7 +157,8 @@ rig::svg::Figure EllipseFigure(const std::vector<TyreCurves>& tyres) {
   for (std::size_t t = 0; t < tyres.size(); ++t)
     for (std::size_t i = 0; i < tyres[t].ellipse.size(); ++i) {
       const EllipseCurve& e = tyres[t].ellipse[i];
-      p.series.push_back(Line(e.fx_fy, tyres[t].name + Format(" κ %.2f", e.kappa), kLoadColours[i % 8], t));
+      p.series.push_back(Line(e.fx_fy, Format("κ = %.2f", e.kappa), kLoadColours[i % 8], t));
+      p.series.back().in_legend = t == 0;  // the colours are the same kappas for every tyre
     }
   const std::string at = Format(" at F_z = %.0f N", tyres.empty() ? 0.0 : tyres[0].ellipse_Fz_N);
   return MakeFigure("Combined slip: friction ellipse", tyres, "F_y (N)", at, {p});

@@ -31,6 +31,7 @@ std::string SourceCell(const TyreReport& t, const Field& f) {
 std::string NoteCell(const TyreReport& t, const Field& f, const Typical& typ) {
   std::string notes;
   for (const LoadCharacteristics& l : t.loads) {
+    if ((l.*f.member).source == Source::kSweepEnd) continue;  // no peak: nothing to compare
     const std::string n = OutsideNote(typ, (l.*f.member).v);
     if (!n.empty()) notes += (notes.empty() ? "" : "; ") + Format("%.0f N: ", l.Fz_N) + n;
   }
@@ -113,7 +114,11 @@ std::string InlineSvg(const std::string& svg) {
 
 }  // namespace
 
-std::string FormatValue(const Field& f, const Value& v) { return Format(f.format, v.v); }
+std::string FormatValue(const Field& f, const Value& v) {
+  const std::string s = Format(f.format, v.v);
+  // A difference that is zero to rounding (-1e-13) prints as "-0.000": show it as 0.
+  return s.find_first_not_of("-0.") == std::string::npos && s[0] == '-' ? s.substr(1) : s;
+}
 
 std::string RenderMarkdown(const std::vector<TyreReport>& tyres, const std::vector<NamedFigure>& figures) {
   std::string s = "# Tyre characteristics\n\nWritten by `rtire report` (docs/report.md).\n\n";

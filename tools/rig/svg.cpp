@@ -7,7 +7,6 @@
 namespace rtire::rig::svg {
 namespace {
 
-constexpr int kPanelW = 360, kPanelH = 230;      // px per panel
 constexpr int kMarginL = 70, kMarginR = 15, kMarginT = 30, kMarginB = 42;
 constexpr int kHeaderH = 70;
 
@@ -79,6 +78,7 @@ int LegendLines(const Figure& f, int width_px) {
   if (f.panels.empty()) return 1;
   int lines = 1, lx = 12;
   for (const Series& s : f.panels[0].series) {
+    if (!s.in_legend) continue;
     if (lx > 12 && lx + LegendEntryWidth(s) > width_px) {
       ++lines;
       lx = 12;
@@ -88,8 +88,9 @@ int LegendLines(const Figure& f, int width_px) {
   return lines;
 }
 
-void RenderPanel(const Panel& p, const std::string& x_label, int ox, int oy, std::string& o) {
-  const int w = kPanelW - kMarginL - kMarginR, h = kPanelH - kMarginT - kMarginB;
+void RenderPanel(const Panel& p, const Figure& f, int ox, int oy, std::string& o) {
+  const std::string& x_label = f.x_label;
+  const int w = f.panel_width_px - kMarginL - kMarginR, h = f.panel_height_px - kMarginT - kMarginB;
   const int x0 = ox + kMarginL, y0 = oy + kMarginT;
   double xl, xh, yl, yh;
   Range(p, true, xl, xh);
@@ -146,9 +147,9 @@ std::string Render(const Figure& f) {
   constexpr int kLegendLineH = 18;  // px per extra legend line
   const int cols = std::max(1, f.columns);
   const int rows = static_cast<int>((f.panels.size() + static_cast<std::size_t>(cols) - 1) / static_cast<std::size_t>(cols));
-  const int W = cols * kPanelW;
+  const int W = cols * f.panel_width_px;
   const int header_h = kHeaderH + (LegendLines(f, W) - 1) * kLegendLineH;
-  const int H = header_h + rows * kPanelH;
+  const int H = header_h + rows * f.panel_height_px;
   std::string o;
   o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(W) + "\" height=\"" +
@@ -161,6 +162,7 @@ std::string Render(const Figure& f) {
   if (!f.panels.empty()) {
     int lx = 12, ly = 56;
     for (const Series& s : f.panels[0].series) {
+      if (!s.in_legend) continue;
       if (lx > 12 && lx + LegendEntryWidth(s) > W) {
         lx = 12;
         ly += kLegendLineH;
@@ -174,7 +176,7 @@ std::string Render(const Figure& f) {
   }
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
     const int c = static_cast<int>(i) % cols, r = static_cast<int>(i) / cols;
-    RenderPanel(f.panels[i], f.x_label, c * kPanelW, header_h + r * kPanelH, o);
+    RenderPanel(f.panels[i], f, c * f.panel_width_px, header_h + r * f.panel_height_px, o);
   }
   o += "</svg>\n";
   return o;

@@ -13,6 +13,7 @@ struct Series {
   std::string colour;         ///< CSS colour
   bool dashed = false;
   std::string dash;           ///< SVG stroke-dasharray (e.g. "2,2"); overrides `dashed` when set
+  bool in_legend = true;      ///< listed in the figure's legend (first panel's series only)
   std::vector<double> x, y;   ///< same length
 };
 
@@ -27,6 +28,8 @@ struct Figure {
   std::string subtitle;       ///< second line (tyre, speed, ...)
   std::string x_label = "time (s)";
   int columns = 3;
+  int panel_width_px = 360;   ///< size of one panel, px
+  int panel_height_px = 230;
   std::vector<Panel> panels;
 };
 

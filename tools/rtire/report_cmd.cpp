@@ -42,6 +42,7 @@ int ParseArgs(int argc, char** argv, Options& o) {
   app.add_option("--tir", o.tirs, "tyre property file or builtin:NAME (repeat to overlay)")->required();
   app.add_option("--loads", o.loads_N, "loads, N, comma separated (default 0.5,1,1.5 x nominal)")
       ->delimiter(',')
+      ->check(CLI::Number)
       ->check(CLI::Range(1.0, 1e6));
   app.add_option("--out", o.out, "output directory")->capture_default_str();
   app.add_option("--camber", o.camber_deg, "camber of the second F_y(alpha) plot, deg")
