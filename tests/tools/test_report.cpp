@@ -165,6 +165,15 @@ TEST(Report, Mf61AgreesWithAnIndependentEvaluation) {
     const double Ck = (rig.At(Fz, h, 0).Fx_N - rig.At(Fz, -h, 0).Fx_N) / (2 * h);
     ExpectRel(r.Calpha_Nprad.v, Ca, 1e-6, "C_alpha");
     ExpectRel(r.Ckappa_N.v, Ck, 1e-6, "C_kappa");
+    const double hg = 1e-6;  // C_gamma: the report's central difference (step 2^-16) vs a smaller step
+    SlipInput in;
+    in.Fz_N = Fz;
+    in.vx_mps = c.vx_mps;
+    in.gamma_rad = hg;
+    const double fy_pos = Evaluate(tyre->model, MakeSteadyState(in)).Fy_N;
+    in.gamma_rad = -hg;
+    const double fy_neg = Evaluate(tyre->model, MakeSteadyState(in)).Fy_N;
+    ExpectRel(r.Cgamma_Nprad.v, -(fy_pos - fy_neg) / (2 * hg), 1e-6, "C_gamma");
     const auto mux = IndependentPeak([&](double k) { return rig.At(Fz, k, 0).Fx_N / Fz; }, 0, 1);
     const auto muy = IndependentPeak([&](double a) { return -rig.At(Fz, 0, a).Fy_N / Fz; }, 0, 30 * kRadPerDeg);
     const auto mz = IndependentPeak([&](double a) { return rig.At(Fz, 0, a).Mz_Nm; }, 0, 30 * kRadPerDeg);
@@ -203,6 +212,7 @@ TEST(Report, EveryBuiltinTyreGivesACompleteFiniteReport) {
       for (const report::Field& f : report::Fields()) EXPECT_TRUE(std::isfinite((l.*f.member).v)) << f.key;
     for (const report::LoadCharacteristics& l : t.loads) {
       EXPECT_GT(l.Calpha_Nprad.v, 0) << "a normal tyre: F_y < 0 for alpha > 0";
+      EXPECT_EQ(l.Calpha_Nprad.source, report::Source::kLaw) << "every law reports Kya_Nprad";
       EXPECT_GT(l.Ckappa_N.v, 0);
       EXPECT_GT(l.Re_m.v, 0);
       EXPECT_GT(l.Kz_Npm.v, 0);
@@ -321,6 +331,28 @@ TEST(ReportCommand, BadUsageAndMalformedFilesExitWithStatus2AndAMessage) {
   testing::internal::CaptureStdout();
   EXPECT_EQ(Report({"--help"}), 0);
   EXPECT_NE(testing::internal::GetCapturedStdout().find("--loads"), std::string::npos);
+}
+
+// ---- docs/report.md: the committed example is what the command writes ----
+
+TEST(ReportDocs, ExampleIsTheCommandsOutput) {
+  const std::string dir = TempDir("docs");
+  ASSERT_EQ(Report({"--tir", "builtin:mf61_car", "--out", dir}), 0);
+  const std::string docs = std::string(RTIRE_SOURCE_DIR) + "/docs/";
+  const char* const regenerate = "docs/report/ is out of date: rtire report --tir builtin:mf61_car --out docs/report";
+  for (const char* f : {"report.md", "fy_alpha.svg", "fx_kappa.svg", "mz_alpha.svg", "friction_ellipse.svg",
+                        "cornering_stiffness.svg", "peak_friction.svg", "vertical.svg"})
+    EXPECT_TRUE(ReadAll(dir + "/" + f) == ReadAll(docs + "report/" + f)) << f << ": " << regenerate;
+  // docs/report.md quotes the table: every row of it, as the command writes it.
+  const std::string page = ReadAll(docs + "report.md"), md = ReadAll(dir + "/report.md");
+  std::istringstream rows(md);
+  int quoted = 0;
+  for (std::string line; std::getline(rows, line);)
+    if (line.rfind("| ", 0) == 0) {
+      EXPECT_NE(page.find(line + "\n"), std::string::npos) << "docs/report.md lacks: " << line;
+      ++quoted;
+    }
+  EXPECT_EQ(quoted, 26);  // the header, the "| --- |" separator and 24 rows
 }
 
 }  // namespace

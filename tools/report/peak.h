@@ -15,7 +15,8 @@ struct PeakResult {
 
 /// Maximum of f on [lo, hi]: `samples` (>= 3) equally spaced samples, then golden-section search
 /// on the bracket around the best one until it is narrower than x_tol. With the best sample at an
-/// end, that end (interior = false).
+/// end, or the end of the interval as high as it (to 1e-9 relative: a saturating curve), the
+/// end (interior = false).
 PeakResult FindPeak(const std::function<double(double)>& f, double lo, double hi, int samples,
                     double x_tol = 1e-12);
 

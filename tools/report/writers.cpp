@@ -73,7 +73,8 @@ const char* const kConventions[] = {
     "C_z; the Magic Formula's C_z is MFeval's secant F_z/ρ); \"central difference\" a symmetric "
     "difference of the steady-state law with step 2^-16 (slip, rad) or F_z/256 (KCSFV); peaks are "
     "the best of 401 samples (κ in [0, 1], α in [0, 30°]) refined by golden-section search; \"no peak\" "
-    "means the force still rises at the end of the sweep and the value there is shown.",
+    "means the curve still rises at the end of the sweep, or saturates (stays at its maximum to 1e-9), "
+    "and the value at the end is shown.",
     "KCSFV is seed 002 eq. 9's load sensitivity, as the local slope -(F_nom/CS) dCS/dF_z at each "
     "load: for CS = CS_1 exp(-KCSFV (F_z/F_nom - 1)) it is KCSFV at every load.",
 };
