@@ -13,6 +13,7 @@ constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 // gives its coefficient exactly; small enough that the MF's curvature error is below 1e-8.
 constexpr double kSlipStep = 1.0 / 65536.0;       // kappa (-), alpha and gamma (rad)
 constexpr double kLoadStepRel = 1.0 / 256.0;      // F_z step of KCSFV, relative to the load
+constexpr double kDeflectionStepRel = 1.0 / 256.0;  // rho step of the vertical stiffness, relative
 constexpr int kPeakSamples = 401;                 // dense sweep of each peak search
 
 double CentralDifference(const std::function<double(double)>& f, double h) {
@@ -69,7 +70,7 @@ Value VerticalStiffness(const Model& m, const Conditions& c, const ModelExtras& 
   SlipInput in;
   in.Fz_N = Fz_N;
   in.vx_mps = c.vx_mps;
-  const double rho = DeflectionAtLoad(m, c, Fz_N), h = std::max(rho, 1e-3) * kLoadStepRel;
+  const double rho = DeflectionAtLoad(m, c, Fz_N), h = std::max(rho, 1e-3) * kDeflectionStepRel;
   const double dF = VerticalForce(m, rho + h, 0, in) - VerticalForce(m, std::max(rho - h, 0.0), 0, in);
   return {dF / (rho + h - std::max(rho - h, 0.0)), Source::kDifference};
 }

@@ -60,8 +60,8 @@ EllipseCurve Ellipse(const Model& m, const Conditions& c, double Fz_N, double ka
   return e;
 }
 
-void LoadSweeps(const Model& m, const Conditions& c, double Fz_max_N, TyreCurves& t) {
-  for (const double Fz : Linspace(0.25 * Fz_max_N / 1.5, 2 * Fz_max_N / 1.5, kLoadSweepSamples)) {
+void LoadSweeps(const Model& m, const Conditions& c, double Fz_lo_N, double Fz_hi_N, TyreCurves& t) {
+  for (const double Fz : Linspace(Fz_lo_N, Fz_hi_N, kLoadSweepSamples)) {
     const double Ca_Npdeg = CorneringStiffness(m, c, Fz).v * kRadPerDeg;
     t.Calpha_Fz.x.push_back(Fz);
     t.Calpha_Fz.y.push_back(Ca_Npdeg);
@@ -79,11 +79,11 @@ void LoadSweeps(const Model& m, const Conditions& c, double Fz_max_N, TyreCurves
   }
 }
 
-Curve LoadDeflection(const Model& m, const Conditions& c, double Fz_max_N) {
+Curve LoadDeflection(const Model& m, const Conditions& c, double Fz_hi_N) {
   Curve r;
   SlipInput in;
   in.vx_mps = c.vx_mps;
-  const double rho_max = DeflectionAtLoad(m, c, 2 * Fz_max_N / 1.5);
+  const double rho_max = DeflectionAtLoad(m, c, Fz_hi_N);
   for (const double rho : Linspace(0, rho_max, 101)) {
     in.Fz_N = VerticalForce(m, rho, 0, in);
     r.x.push_back(rho * 1e3);
@@ -160,7 +160,9 @@ rig::svg::Figure EllipseFigure(const std::vector<TyreCurves>& tyres) {
       p.series.push_back(Line(e.fx_fy, Format("κ = %.2f", e.kappa), kLoadColours[i % 8], t));
       p.series.back().in_legend = t == 0;  // the colours are the same kappas for every tyre
     }
-  const std::string at = Format(" at F_z = %.0f N", tyres.empty() ? 0.0 : tyres[0].ellipse_Fz_N);
+  std::string at = " at the nominal load";
+  for (std::size_t t = 0; t < tyres.size(); ++t)
+    at += (t == 0 ? " (" : ", ") + tyres[t].name + Format(" %.0f N", tyres[t].ellipse_Fz_N) + (t + 1 == tyres.size() ? ")" : "");
   return MakeFigure("Combined slip: friction ellipse", tyres, "F_y (N)", at, {p});
 }
 
@@ -174,9 +176,11 @@ TyreCurves ComputeCurves(const std::string& name, const Model& m, const Conditio
   t.ellipse_Fz_N = Fz_nom_N;
   for (const double Fz : loads) t.loads.push_back(CurvesAtLoad(m, c, Fz, camber_rad));
   for (const double k : kEllipseKappas) t.ellipse.push_back(Ellipse(m, c, Fz_nom_N, k));
+  // F_z sweeps: 0.25 to 2 x nominal, stretched to the largest load asked for.
   const double Fz_max = loads.empty() ? Fz_nom_N : *std::max_element(loads.begin(), loads.end());
-  LoadSweeps(m, c, Fz_max, t);
-  t.Fz_defl = LoadDeflection(m, c, Fz_max);
+  const double Fz_hi = std::max(2 * Fz_nom_N, Fz_max);
+  LoadSweeps(m, c, 0.25 * Fz_nom_N, Fz_hi, t);
+  t.Fz_defl = LoadDeflection(m, c, Fz_hi);
   return t;
 }
 

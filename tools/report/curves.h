@@ -45,7 +45,7 @@ struct TyreCurves {
 };
 
 /// Every curve of one tyre: at `loads` (N), the ellipse at `Fz_nom_N`, the F_z sweeps from 0.25
-/// to 2 x the largest of them.
+/// to 2 x Fz_nom_N (or to the largest of `loads` when that is higher).
 TyreCurves ComputeCurves(const std::string& name, const Model& m, const Conditions& c,
                          const std::vector<double>& loads, double Fz_nom_N, double camber_rad);
 
