@@ -8,7 +8,6 @@
 namespace rtire::report {
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 // Central-difference steps: powers of two, so that a law linear in the slip (the linear law)
 // gives its coefficient exactly; small enough that the MF's curvature error is below 1e-8.
 constexpr double kSlipStep = 1.0 / 65536.0;       // kappa (-), alpha and gamma (rad)

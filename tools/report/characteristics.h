@@ -21,6 +21,8 @@
 
 namespace rtire::report {
 
+inline constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;  ///< rad per degree
+
 /// Where a number comes from (the table says it beside the number).
 enum class Source : std::uint8_t {
   kLaw,         ///< the law's own extras (ModelExtras) at zero slip

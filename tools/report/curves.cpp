@@ -7,7 +7,6 @@
 namespace rtire::report {
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 constexpr double kAlphaPlotDeg = 15;   // F_y, M_z plots: alpha in [-15, 15] deg
 constexpr double kKappaPlot = 0.5;     // F_x plot: kappa in [-0.5, 0.5]
 constexpr int kPlotSamples = 241;

@@ -21,8 +21,6 @@
 namespace rtire::tools {
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
-
 struct Options {
   std::vector<std::string> tirs;
   std::vector<double> loads_N;  ///< empty: 0.5, 1, 1.5 x each tyre's nominal load
@@ -100,7 +98,7 @@ bool WriteReport(const Options& o, const std::vector<LoadedTyre>& tyres) {
     const std::vector<double> loads = LoadsFor(o, r.nominal.Fz_N);
     for (const double Fz : loads) r.loads.push_back(report::Characterise(t.model, r.conditions, Fz, r.nominal.Fz_N));
     curves.push_back(report::ComputeCurves(ShortName(t.name), t.model, r.conditions, loads, r.nominal.Fz_N,
-                                           o.camber_deg * kRadPerDeg));
+                                           o.camber_deg * report::kRadPerDeg));
     reports.push_back(std::move(r));
   }
   const std::vector<report::NamedFigure> figures = report::BuildFigures(curves);
