@@ -21,7 +21,6 @@
 #include "report/characteristics.h"
 #include "report/curves.h"
 #include "report/writers.h"
-#include "rtire/builtin_tyres.h"
 #include "rtire/models.h"
 #include "rtire/report_cmd.h"
 #include "support/tyres.h"
@@ -194,11 +193,12 @@ TEST(Report, Mf61AgreesWithAnIndependentEvaluation) {
 // ---- Every built-in tyre: a complete, finite report ----
 
 TEST(Report, EveryBuiltinTyreGivesACompleteFiniteReport) {
-  ASSERT_GE(tools::kBuiltinTyreCount, 8u);
-  for (std::size_t i = 0; i < tools::kBuiltinTyreCount; ++i) {
-    const std::string name = tools::kBuiltinTyres[i].name;
+  const std::vector<std::string> files = ShippedTyreFiles();  // data/tyres/*.tir: the builtin:NAME tyres
+  ASSERT_GE(files.size(), 8u);
+  for (const std::string& file : files) {
+    const std::string name = file.substr(file.rfind('/') + 1);
     SCOPED_TRACE(name);
-    const auto tyre = LoadTyreText(tools::kBuiltinTyres[i].text);
+    const auto tyre = LoadTyreFile(file);
     ASSERT_EQ(tyre->status, Status::kOk);
     report::TyreReport t;
     t.name = name;
