@@ -4,6 +4,7 @@
 // finite coordinates; usage and input errors exit with status 2 and a message.
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -292,6 +293,7 @@ TEST(ReportCommand, WritesReportFilesAndWellFormedSvgs) {
     EXPECT_GE(unit_labels, 2u) << "x and y axes labelled with units";
 #endif
   }
+  std::filesystem::remove_all(dir);
 #if !defined(RTIRE_HAVE_TINYXML2)
   GTEST_SKIP() << "tinyxml2 is not available for this target (cross build): files written, XML not parsed";
 #endif
@@ -302,6 +304,7 @@ TEST(ReportCommand, LoadsOptionSetsTheTableColumns) {
   ASSERT_EQ(Report({"--tir", "builtin:hsri_car", "--loads", "1500,3000", "--out", dir}), 0);
   const std::string md = ReadAll(dir + "/report.md");
   EXPECT_NE(md.find("| F_z = 1500 N | F_z = 3000 N | source"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ReportCommand, BadUsageAndMalformedFilesExitWithStatus2AndAMessage) {
@@ -328,6 +331,7 @@ TEST(ReportCommand, BadUsageAndMalformedFilesExitWithStatus2AndAMessage) {
     EXPECT_EQ(status, 2);
     EXPECT_NE(err.find(c.message), std::string::npos) << err;
   }
+  std::filesystem::remove(bad);
   testing::internal::CaptureStdout();
   EXPECT_EQ(Report({"--help"}), 0);
   EXPECT_NE(testing::internal::GetCapturedStdout().find("--loads"), std::string::npos);
@@ -352,7 +356,8 @@ TEST(ReportDocs, ExampleIsTheCommandsOutput) {
       EXPECT_NE(page.find(line + "\n"), std::string::npos) << "docs/report.md lacks: " << line;
       ++quoted;
     }
-  EXPECT_EQ(quoted, 26);  // the header, the "| --- |" separator and 24 rows
+  EXPECT_EQ(quoted, 26);
+  std::filesystem::remove_all(dir);  // the header, the "| --- |" separator and 24 rows
 }
 
 }  // namespace
