@@ -64,20 +64,21 @@ std::vector<std::string> ConditionLines(const TyreReport& t) {
 }
 
 const char* const kConventions[] = {
-    "Axes and signs: ISO 8855 / TYDEX-W at the contact point (x forward, y left, z up); α > 0 gives "
-    "F_y < 0, γ > 0 leans the top of the wheel to -y. The stiffnesses are positive magnitudes: "
-    "C_α = -dF_y/dα, C_γ = -dF_y/dγ, C_κ = dF_x/dκ, C_Mα = dM_z/dα, at zero slip and camber.",
-    "Slip: everything here runs forward (V_x > 0), where the ISO slip -V_sx/|V_x| and the "
-    "running-direction slip -V_sx/V_x (the one Harty and the Magic Formula take, model.h "
-    "SlipInput::kappa) are the same number: every κ here is the ISO slip.",
-    "Sources: \"law\" is the law's own extra (ModelExtras: Kya_Nprad, Kxk_N, relaxation lengths, radii, "
-    "C_z; the Magic Formula's C_z is MFeval's secant F_z/ρ); \"central difference\" a symmetric "
-    "difference of the steady-state law with step 2^-16 (slip, rad) or F_z/256 (KCSFV); peaks are "
-    "the best of 401 samples (κ in [0, 1], α in [0, 30°]) refined by golden-section search; \"no peak\" "
-    "means the curve still rises at the end of the sweep, or saturates (stays at its maximum to 1e-9), "
-    "and the value at the end is shown.",
-    "KCSFV is seed 002 eq. 9's load sensitivity, as the local slope -(F_nom/CS) dCS/dF_z at each "
-    "load: for CS = CS_1 exp(-KCSFV (F_z/F_nom - 1)) it is KCSFV at every load.",
+    // Each element in parentheses: one paragraph from several literals (clang -Wstring-concatenation).
+    ("Axes and signs: ISO 8855 / TYDEX-W at the contact point (x forward, y left, z up); α > 0 gives "
+     "F_y < 0, γ > 0 leans the top of the wheel to -y. The stiffnesses are positive magnitudes: "
+     "C_α = -dF_y/dα, C_γ = -dF_y/dγ, C_κ = dF_x/dκ, C_Mα = dM_z/dα, at zero slip and camber."),
+    ("Slip: everything here runs forward (V_x > 0), where the ISO slip -V_sx/|V_x| and the "
+     "running-direction slip -V_sx/V_x (the one Harty and the Magic Formula take, model.h "
+     "SlipInput::kappa) are the same number: every κ here is the ISO slip."),
+    ("Sources: \"law\" is the law's own extra (ModelExtras: Kya_Nprad, Kxk_N, relaxation lengths, radii, "
+     "C_z; the Magic Formula's C_z is MFeval's secant F_z/ρ); \"central difference\" a symmetric "
+     "difference of the steady-state law with step 2^-16 (slip, rad) or F_z/256 (KCSFV); peaks are "
+     "the best of 401 samples (κ in [0, 1], α in [0, 30°]) refined by golden-section search; \"no peak\" "
+     "means the curve still rises at the end of the sweep, or saturates (stays at its maximum to 1e-9), "
+     "and the value at the end is shown."),
+    ("KCSFV is seed 002 eq. 9's load sensitivity, as the local slope -(F_nom/CS) dCS/dF_z at each "
+     "load: for CS = CS_1 exp(-KCSFV (F_z/F_nom - 1)) it is KCSFV at every load."),
 };
 
 std::string MdRow(const std::vector<std::string>& cells) {
