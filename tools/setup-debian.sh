@@ -4,7 +4,7 @@
 set -euo pipefail
 want=${1:-all}
 pkgs=(cmake ninja-build g++ clang libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
-      pkg-config python3)
+      pkg-config python3 libcli11-dev libtinyxml2-dev)
 if [ "$want" = all ]; then
   pkgs+=(g++-aarch64-linux-gnu qemu-user valgrind)
 fi
