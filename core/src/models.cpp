@@ -169,8 +169,4 @@ ModelGeometry Geometry(const Model& m) noexcept {
   return g;
 }
 
-bool TakesRunningDirectionKappa(ModelKind k) noexcept {
-  return k == ModelKind::kHarty || k == ModelKind::kMagicFormula;
-}
-
 }  // namespace rtire

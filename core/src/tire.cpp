@@ -287,7 +287,6 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
   geo_ = geo;
   v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
   tan_sat_.alpha_rad = -1;
-  law_takes_running_kappa_ = TakesRunningDirectionKappa(law_.kind);
   configured_ = true;
   Reset();
   return Status::kOk;
@@ -359,12 +358,10 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
 
   const Real kappa_t = kappa_def + dkappa;
   const Real alpha_t = alpha_def + dalpha;
-  const Real kappa_iso = fade * c.kin.kappa + w * kappa_t;  // ISO sign (before KappaSignForLaw)
-  // models.h KappaSignForLaw, with the law's convention looked up once at Configure.
-  const Real sgn = law_takes_running_kappa_ && c.vx_mps < 0 ? Real(-1) : Real(1);
-  SlipInput s;
+  const Real kappa_iso = fade * c.kin.kappa + w * kappa_t;
+  SlipInput s;  // ISO slips for every law (model.h SlipInput)
   s.Fz_N = c.Fz_N;
-  s.kappa = sgn * kappa_iso;
+  s.kappa = kappa_iso;
   s.alpha_rad = fade * c.kin.alpha_rad + w * alpha_t;
   s.gamma_rad = c.gamma_rad;
   s.phit_1pm = fade * c.kin.phit_1pm;
@@ -373,7 +370,7 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   s.omega_given = true;
   s.p_pa = c.p_pa;
   s.mu_road = c.mu_road;
-  s.kappa_t = sgn * kappa_t;
+  s.kappa_t = kappa_t;
   s.alpha_t_rad = alpha_t;
   s.pen_rate_mps = c.pen_rate_mps;
 
@@ -404,8 +401,8 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
       // slip (Re/den), the deflection (phi Re/sigma) and the low-speed damping (w k Re/K).
       const Real dkdef_domega = lag_x ? ds.phi_x_s * c.Re_m / rp.sigma_x_m : fade * c.Re_m / c.den_mps;
       const Real ddk_domega = w > 0 && Kx_N > 0 ? w * kx * c.Re_m / Kx_N : Real(0);
-      const Real dkappa_t_domega = sgn * (dkdef_domega + ddk_domega);
-      const Real dkappa_domega = sgn * (fade * c.Re_m / c.den_mps + w * (dkdef_domega + ddk_domega));
+      const Real dkappa_t_domega = dkdef_domega + ddk_domega;
+      const Real dkappa_domega = fade * c.Re_m / c.den_mps + w * (dkdef_domega + ddk_domega);
       const Real gain = std::max(std::abs(dkappa_domega), std::abs(dkappa_t_domega));
       if (gain > 0) {
         const Real h_radps = kFdSlip / gain;

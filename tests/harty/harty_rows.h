@@ -42,8 +42,9 @@ struct HartyRow {
   double pen_m = 0;
 };
 
-/// The table's inputs as an rtire SlipInput: the table's alpha is SAE (negated to ISO), the load
-/// comes from the model's vertical law, and dir gives the running direction.
+/// The table's inputs as an rtire SlipInput: the table's alpha is SAE (negated to ISO), its
+/// kappa is the original's running-direction slip (times dir: ISO), the load comes from the
+/// model's vertical law, and dir gives the running direction.
 inline HartyRow ReadHartyRow(const CsvTable& t, std::size_t i, bool relax) {
   HartyRow r;
   r.set = t.Str(i, "set");
@@ -54,9 +55,10 @@ inline HartyRow ReadHartyRow(const CsvTable& t, std::size_t i, bool relax) {
   in.mu_road = t.Num(i, "surf");
   const double dir = t.Num(i, "dir");
   in.vx_mps = dir > 0 ? 1.0 : -1.0;
+  in.kappa *= dir > 0 ? 1.0 : -1.0;
   in = MakeSteadyState(in);
   if (relax) {
-    in.kappa_t = t.Num(i, "kappa_state");
+    in.kappa_t = (dir > 0 ? 1.0 : -1.0) * t.Num(i, "kappa_state");
     in.alpha_t_rad = -t.Num(i, "alpha_state_rad");
     const double v = std::abs(t.Num(i, "vlon_mps"));
     in.vx_mps = dir > 0 ? v : -(v > 0 ? v : 1e-300);

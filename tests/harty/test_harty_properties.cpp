@@ -175,11 +175,13 @@ TEST_P(HartyProps, EllipseBoundaryContinuousBelowHalfSlipAndJumpsAbove) {
 }
 
 TEST_P(HartyProps, ReverseFlipsFxAndMyOnly) {
+  // The mirrored motion: V_x and V_sx reversed, so the ISO slip -V_sx/|V_x| changes sign and the
+  // original's running-direction slip -V_sx/V_x (formed inside) is the same both ways.
   for (const double kappa : {-0.5, -0.1, 0.0, 0.1, 0.5}) {
     for (const double alpha : {-0.2, 0.0, 0.05, 0.3}) {
       for (const double gamma : {-0.3, 0.0, 0.2}) {
         const ForceOutput f = harty::Evaluate(p, Slip(3000.0, kappa, alpha, gamma, 10.0));
-        const ForceOutput r = harty::Evaluate(p, Slip(3000.0, kappa, alpha, gamma, -10.0));
+        const ForceOutput r = harty::Evaluate(p, Slip(3000.0, -kappa, alpha, gamma, -10.0));
         EXPECT_EQ(r.Fx_N, -f.Fx_N);
         EXPECT_EQ(r.My_Nm, -f.My_Nm);
         EXPECT_EQ(r.Fy_N, f.Fy_N);

@@ -34,7 +34,7 @@ TEST_P(HartyTable, ReproducesEveryRow) {
     ExpectNearRef(out, row.ref, where);
     if (relax) {
       const harty::LagRates r = harty::LaggedSlipRates(p, row.in);
-      const double dk = t.Num(i, "dkappa_state_dt");
+      const double dk = (row.in.vx_mps < 0 ? -1.0 : 1.0) * t.Num(i, "dkappa_state_dt");  // to ISO
       const double da = -t.Num(i, "dalpha_state_dt");  // SAE -> ISO
       EXPECT_NEAR(r.dkappa_t_ps, dk, 1e-9 * std::max(1.0, std::abs(dk))) << where;
       EXPECT_NEAR(r.dalpha_t_radps, da, 1e-9 * std::max(1.0, std::abs(da))) << where;

@@ -38,6 +38,7 @@ inline MfRow ReadMfRow(const CsvTable& t, std::size_t i) {
   in.gamma_rad = t.Num(i, "gamma_in");
   in.phit_1pm = t.Num(i, "phit_in");
   in.vx_mps = t.Num(i, "Vx_in");
+  if (in.vx_mps < 0) in.kappa = -in.kappa;  // MFeval's running-direction slip, as ISO
   in.p_pa = t.Num(i, "P_in");
   in.omega_radps = t.Num(i, "omega_in");
   in.omega_given = in.omega_radps != 0.0;

@@ -32,7 +32,8 @@ TEST(MfRuntime, SettlesAndRunsBackwardsWithTheRunningDirectionSlip) {
       const AllocGuard guard;
       for (int i = 0; i < 2000; ++i) { EXPECT_EQ(fwd.Step(in_f, f), StepStatus::kAccepted); EXPECT_EQ(rev.Step(in_r, r), StepStatus::kAccepted); }
       EXPECT_EQ(guard.allocations(), 0);
-      // THEN the law receives the running-direction slip, so F_x opposes sliding both ways
+      // THEN the law forms its running-direction slip from the ISO one, so F_x opposes sliding
+      // both ways
       ASSERT_TRUE(std::isfinite(f.contact.Fx_N) && std::isfinite(r.contact.Fx_N));
       EXPECT_NEAR(r.contact.Fx_N, -f.contact.Fx_N, 1e-6 * std::max(1.0, std::abs(f.contact.Fx_N)));
       EXPECT_NEAR(r.contact.Fy_N, f.contact.Fy_N, 1e-6 * std::max(1.0, std::abs(f.contact.Fy_N)));

@@ -83,10 +83,7 @@ inline ForceOutput SteadyLaw(const Model& m, const Rolling& r) {
   s.gamma_rad = r.gamma_rad;
   s.vx_mps = r.V_mps * std::cos(r.alpha_rad);
   s.omega_radps = (s.vx_mps + r.kappa * std::abs(s.vx_mps)) / (g.R0_m - r.Fz_N / g.Kz_Npm);
-  s.omega_given = true;
-  // Harty and the MF take the slip in the running direction (-V_sx/V_x): the runtime's ISO
-  // kappa times sign(V_x) (models.h, KappaSignForLaw).
-  s.kappa *= KappaSignForLaw(m.kind, s.vx_mps);
+  s.omega_given = true;  // every law takes the ISO slip, as the runtime gives it
   return Evaluate(m, MakeSteadyState(s));
 }
 

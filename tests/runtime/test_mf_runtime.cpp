@@ -56,7 +56,7 @@ TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {
     // THEN the forces equal the law's steady state within 1e-9 relative
     SlipInput ref;
     ref.Fz_N = 4000;
-    ref.kappa = vx < 0 ? -kappa : kappa;  // MFeval's slip is in the running direction (tire.cpp)
+    ref.kappa = kappa;  // ISO, as the step gives it (the law forms MFeval's running-direction slip)
     ref.alpha_rad = alpha;
     ref.gamma_rad = gamma;
     ref.vx_mps = vx;

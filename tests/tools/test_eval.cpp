@@ -49,7 +49,7 @@ TEST(Eval, OutputRoundTripsExactlyAndMatchesTheLaw) {
   EXPECT_EQ(t.Num(0, "fx_n"), f.Fx_N);  // bit-exact through the text
   EXPECT_EQ(t.Num(0, "fy_n"), f.Fy_N);
   EXPECT_EQ(t.Num(0, "mz_nm"), f.Mz_Nm);
-  EXPECT_LT(t.Num(0, "fx_n"), 0.0) << "driving slip in reverse pushes backwards";
+  EXPECT_GT(t.Num(0, "fx_n"), 0.0) << "ISO: kappa > 0 gives F_x > 0 in either direction";
   EXPECT_EQ(t.Str(1, "flags"), "saturated");
 }
 
@@ -108,6 +108,36 @@ TEST(Eval, UseModeSelectsMfevalSwitchesForMagicFormulaOnly) {
   EXPECT_NE(ta.Num(0, "mz_nm"), tb.Num(0, "mz_nm")) << "turn slip on changes M_z";
   EXPECT_EQ(Eval({"--in", in, "--out", a, "--use-mode", "111"}), 2) << "Harty has no use modes";
   EXPECT_EQ(Eval({"--tir", "builtin:mf61_car", "--in", in, "--use-mode", "333"}), 2);
+}
+
+TEST(Eval, KappaRunningTakesReferenceTablesInTheAdamsAndMfevalConvention) {
+  // GIVEN rows forward and reverse with the same kappa column
+  const std::string in = TempPath("kr.csv"), iso = TempPath("kr_iso.csv"), run = TempPath("kr_run.csv"),
+                    neg = TempPath("kr_neg.csv"), negin = TempPath("kr_negin.csv");
+  Write(in, "fz_n,kappa,alpha_rad,vx_mps\n3000,0.08,0.02,15\n3000,0.08,0.02,-15\n");
+  Write(negin, "fz_n,kappa,alpha_rad,vx_mps\n3000,0.08,0.02,15\n3000,-0.08,0.02,-15\n");
+  for (const char* tyre : {"builtin:harty_car", "builtin:mf61_car", "builtin:fiala_car"}) {
+    ASSERT_EQ(Eval({"--tir", tyre, "--in", in, "--out", iso}), 0);
+    ASSERT_EQ(Eval({"--tir", tyre, "--in", in, "--out", run, "--kappa", "running"}), 0);
+    ASSERT_EQ(Eval({"--tir", tyre, "--in", negin, "--out", neg, "--kappa", "iso"}), 0);
+    CsvTable ti, tr, tn;
+    ASSERT_TRUE(ReadCsv(iso, ti));
+    ASSERT_TRUE(ReadCsv(run, tr));
+    ASSERT_TRUE(ReadCsv(neg, tn));
+    // THEN forward the conventions agree to the bit; in reverse "running" is the ISO row with
+    // kappa negated, to the bit
+    EXPECT_EQ(tr.Num(0, "fx_n"), ti.Num(0, "fx_n")) << tyre;
+    EXPECT_EQ(tr.Num(1, "fx_n"), tn.Num(1, "fx_n")) << tyre;
+    EXPECT_EQ(tr.Num(1, "mz_nm"), tn.Num(1, "mz_nm")) << tyre;
+    // a driving running-direction slip pushes along the motion (backwards), the ISO one forwards
+    EXPECT_LT(tr.Num(1, "fx_n"), 0.0) << tyre;
+    EXPECT_GT(ti.Num(1, "fx_n"), 0.0) << tyre;
+  }
+  // AND a bad value or an unknown option is an error with exit status 2
+  EXPECT_EQ(Eval({"--in", in, "--kappa", "sae"}), 2);
+  EXPECT_EQ(Eval({"--in", in, "--kappa"}), 2);
+  EXPECT_EQ(Eval({"--in", in, "--use-mode", "11x"}), 2);
+  EXPECT_EQ(Eval({"--in", in, "--frobnicate"}), 2);
 }
 
 }  // namespace

@@ -1,14 +1,16 @@
 // rtire eval: one CSV row in, one CSV row of ISO-W forces and moments out. See docs/eval.md.
 #include "rtire/eval_cmd.h"
 
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "rtire/builtin_tyres.h"
 #include "rtire/csv_io.h"
@@ -20,14 +22,15 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: rtire eval [--tir FILE|builtin:NAME] [--model NAME] [--in FILE] [--out FILE] [--extras]\n"
-    "                  [--use-mode N]\n"
+    "                  [--use-mode N] [--kappa iso|running]\n"
     "\n"
     "Steady-state evaluation of a tyre force law, one CSV row per operating point.\n"
     "Input columns (any order; missing ones take the default; unknown ones are an error):\n"
     "  fz_n          vertical load, N (>= 0)                          (or pen_m)\n"
     "  pen_m         penetration, m (> 0 in contact); load from the model's vertical law\n"
     "  pen_rate_mps  penetration rate, m/s, positive compressing       default 0\n"
-    "  kappa         longitudinal slip (-), > 0 driving, -1 locked      default 0\n"
+    "  kappa         longitudinal slip (-), ISO -V_sx/|V_x|: > 0 gives F_x > 0, -1 locked\n"
+    "                running forward (see --kappa)                        default 0\n"
     "  alpha_rad     slip angle, rad, ISO: alpha > 0 gives F_y < 0       default 0\n"
     "  gamma_rad     inclination, rad, > 0 top leaning to -y (right)     default 0\n"
     "  phit_1pm      turn slip, 1/m                                      default 0\n"
@@ -43,6 +46,9 @@ constexpr const char* kHelp =
     "--use-mode N: MFeval's use-mode digits for Magic Formula tyres (hundreds: 1 limits and\n"
     "low-speed model on, 2 off; tens: 1 alpha/gamma as TNO, 2 alpha*/gamma* as the book; units:\n"
     "1 no turn slip, 2 turn slip). Default 111.\n"
+    "--kappa iso|running: the convention of the kappa and kappa_t columns. iso (default): the ISO\n"
+    "slip -V_sx/|V_x| every law takes. running: the running-direction slip -V_sx/V_x of ADAMS and\n"
+    "MFeval reference tables (> 0 driving, -1 locked, in either direction); negated for vx < 0.\n"
     "Default tyre: builtin:" "harty_tg2" "; built-in tyres: ";
 
 enum Column {
@@ -55,7 +61,9 @@ constexpr double kDefaultVx_mps = 10.0;
 
 struct Options {
   std::string tir = std::string("builtin:") + kDefaultTyre;
-  std::string model, in, out, use_mode;
+  std::string model, in, out;
+  int use_mode = 0;            ///< 0: not given
+  std::string kappa = "iso";   ///< the kappa columns' convention: "iso" or "running"
   bool extras = false;
 };
 
@@ -63,33 +71,26 @@ std::string Where(const std::string& file, int line, int col) {
   return file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: ";
 }
 
+// CLI11 (Debian libcli11-dev, header-only); its own help is off: --help prints kHelp (RunEval).
 bool ParseArgs(int argc, char** argv, Options& o, std::string& err) {
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string& dst) {
-      if (i + 1 >= argc) {
-        err = "rtire eval: " + a + " needs a value";
-        return false;
-      }
-      dst = argv[++i];
-      return true;
-    };
-    if (a == "--tir") {
-      if (!value(o.tir)) return false;
-    } else if (a == "--model") {
-      if (!value(o.model)) return false;
-    } else if (a == "--in") {
-      if (!value(o.in)) return false;
-    } else if (a == "--out") {
-      if (!value(o.out)) return false;
-    } else if (a == "--use-mode") {
-      if (!value(o.use_mode)) return false;
-    } else if (a == "--extras") {
-      o.extras = true;
-    } else {
-      err = "rtire eval: unknown option '" + a + "' (see rtire eval --help)";
-      return false;
-    }
+  CLI::App app{"rtire eval", "rtire eval"};
+  app.set_help_flag();
+  app.allow_extras(false);
+  app.add_option("--tir", o.tir);
+  app.add_option("--model", o.model);
+  app.add_option("--in", o.in);
+  app.add_option("--out", o.out);
+  app.add_option("--use-mode", o.use_mode)
+      ->check(CLI::IsMember({111, 112, 121, 122, 211, 212, 221, 222}));
+  app.add_option("--kappa", o.kappa)->check(CLI::IsMember({"running", "iso"}));
+  app.add_flag("--extras", o.extras);
+  std::vector<std::string> args(argv, argv + argc);
+  std::reverse(args.begin(), args.end());  // CLI11's vector form takes the arguments last first
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    err = std::string("rtire eval: ") + e.what() + " (see rtire eval --help)";
+    return false;
   }
   return true;
 }
@@ -127,10 +128,9 @@ int RunEval(int argc, char** argv) {
   }
   LoadedTyre tyre;
   if (!LoadCommandTyre("rtire eval", o.tir, o.model, tyre)) return 2;
-  if (!o.use_mode.empty()) {
-    const int mode = std::atoi(o.use_mode.c_str());
+  if (o.use_mode != 0) {
     if (tyre.model.kind != ModelKind::kMagicFormula ||
-        !mf::OptionsFromUseMode(mode, tyre.model.mf.options)) {
+        !mf::OptionsFromUseMode(o.use_mode, tyre.model.mf.options)) {
       std::cerr << "rtire eval: --use-mode takes MFeval's digits (111, 112, 121, 122, 211, 212, "
                    "221, 222) and applies to Magic Formula tyres only\n";
       return 2;
@@ -148,6 +148,7 @@ int RunEval(int argc, char** argv) {
   }
   std::istream& in = o.in.empty() ? std::cin : file;
 
+  const bool running_kappa = o.kappa == "running";
   std::string line;
   int line_no = 0;
   std::vector<int> map;  // input column -> Column
@@ -215,6 +216,10 @@ int RunEval(int argc, char** argv) {
     s = MakeSteadyState(s);
     if (have[kKappaT]) s.kappa_t = v[kKappaT];
     if (have[kAlphaT]) s.alpha_t_rad = v[kAlphaT];
+    if (running_kappa && s.vx_mps < 0) {  // -V_sx/V_x to the ISO -V_sx/|V_x| every law takes
+      s.kappa = -s.kappa;
+      s.kappa_t = -s.kappa_t;
+    }
     s.Fz_N = have[kFz] ? v[kFz] : VerticalForce(tyre.model, v[kPen], v[kPenRate], s);
     AppendRow(result, Evaluate(tyre.model, s), o.extras);
   }

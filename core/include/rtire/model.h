@@ -21,11 +21,10 @@ namespace rtire {
 /// kinematic ones (use MakeSteadyState). In the runtime they come from the deflection states.
 struct SlipInput {
   Real Fz_N = 0;           ///< vertical load, N, >= 0 (compression)
-  /// Longitudinal slip (-), in the convention of the law (models.h KappaSignForLaw): Harty and
-  /// the Magic Formula take it in the running direction, -V_sx/V_x (ADAMS, MFeval: > 0 driving,
-  /// -1 locked, in either direction) and flip F_x with sign(V_x) themselves; the other laws take
-  /// the ISO slip -V_sx/|V_x| (its sign is the sign of F_x). Forward running: the same number.
-  /// The runtime forms the ISO slip and converts; `rtire eval` passes the column as given.
+  /// Longitudinal slip, ISO: -V_sx/|V_x| (-), for every law: > 0 driving, -1 a locked wheel
+  /// running forward, +1 a locked wheel running backwards. Harty and the Magic Formula convert to
+  /// their running-direction slip -V_sx/V_x (ADAMS, MFeval) inside. Forward running: the same
+  /// number; reverse: the sign flipped (`rtire eval --kappa running` converts a table).
   Real kappa = 0;
   Real alpha_rad = 0;      ///< slip angle, rad: tan(alpha) = V_sy/|V_x|; alpha > 0 gives F_y < 0
   Real gamma_rad = 0;      ///< inclination, rad: > 0 when the wheel top leans to -y (right)
@@ -34,7 +33,7 @@ struct SlipInput {
   Real omega_radps = 0;    ///< wheel spin rate about +y_C, rad/s (> 0 forward rolling); see omega_given
   Real p_pa = 0;           ///< inflation pressure, Pa; <= 0 means the model's nominal pressure
   Real mu_road = 1;        ///< road friction scale (-)
-  Real kappa_t = 0;        ///< transient (lagged) longitudinal slip (-), same convention as kappa
+  Real kappa_t = 0;        ///< transient (lagged) longitudinal slip (-), ISO as kappa
   Real alpha_t_rad = 0;    ///< transient (lagged) slip angle, rad
   Real pen_rate_mps = 0;   ///< penetration rate, m/s (> 0 compressing); for models whose moments use it
   bool omega_given = false;  ///< omega_radps is meaningful (else the model assumes free rolling)

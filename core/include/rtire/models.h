@@ -88,17 +88,4 @@ Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInpu
 
 ModelGeometry Geometry(const Model& m) noexcept;
 
-/// True for the laws that take kappa in the running direction, -V_sx/V_x (Harty as ADAMS'
-/// ACTCLC, the Magic Formula as MFeval, whose F_x0 is negated for V_x < 0); false for the laws
-/// that take the ISO slip -V_sx/|V_x| (linear, HSRI, Fiala, foundation, brush; the brush forms
-/// its running-direction 1 + kappa_r = V_r/V_x from the ISO slip and V_x itself, brush.h).
-bool TakesRunningDirectionKappa(ModelKind k) noexcept;
-
-/// The factor that turns the ISO slip -V_sx/|V_x| into the slip law k expects: sign(V_x) (V_x = 0
-/// counts as forward) for running-direction laws, else 1. With an odd F_x(kappa) this gives the
-/// same ISO F_x from every law, continuous through V_x = 0.
-inline Real KappaSignForLaw(ModelKind k, Real vx_mps) noexcept {
-  return TakesRunningDirectionKappa(k) && vx_mps < 0 ? Real(-1) : Real(1);
-}
-
 }  // namespace rtire

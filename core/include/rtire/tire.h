@@ -116,8 +116,7 @@ struct StepOutput {
   Real vy_mps = 0;           ///< contact-point V_y, m/s
   Real vsx_mps = 0;          ///< slip velocity V_x - R_e omega, m/s
   Real vsy_mps = 0;          ///< slip velocity V_y, m/s
-  Real kappa = 0;            ///< kinematic slip given to the law (low-speed faded), ISO -V_sx/|V_x| (-);
-                             ///< laws in the running-direction convention (Harty, MF) receive sign(V_x) kappa
+  Real kappa = 0;            ///< kinematic slip given to the law (low-speed faded), ISO -V_sx/|V_x| (-)
   Real alpha_rad = 0;        ///< kinematic slip angle as given to the law (low-speed faded), rad
   Real phit_1pm = 0;         ///< turn slip as given to the law, 1/m
   Real kappa_t = 0;          ///< transient slip u/sigma_x (+ low-speed damping), ISO sign (-)
@@ -225,7 +224,6 @@ class Tire {
     Real alpha_rad = -1;
     Real tan = 0;
   } tan_sat_{};
-  bool law_takes_running_kappa_ = false;  ///< TakesRunningDirectionKappa(model kind), at Configure
   bool configured_ = false;
   TireState state_{};
   StepOutput out_{};

@@ -226,11 +226,12 @@ void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOu
   const Params::Derived& k = p.derived;
   const Real d = in.vx_mps >= 0 ? Real(1) : Real(-1);  // Q21: exactly 0 (and -0) is forward
 
-  // Inputs in the original's SAE frame.
+  // Inputs in the original's SAE frame; its slip is the running-direction one, -V_sx/V_x = d
+  // times the ISO slip -V_sx/|V_x| the law is given (ADAMS' ACTCLC).
   const Real FZ = -in.Fz_N;                           // <= 0
-  const Real kappa = in.kappa;                        // unlagged
+  const Real kappa = d * in.kappa;                    // unlagged
   const bool lag = p.sigma_m >= kNoLagSigma_m;        // (D)
-  const Real kappa_L = lag ? in.kappa_t : kappa;
+  const Real kappa_L = lag ? d * in.kappa_t : kappa;
   const Real alpha_L = lag ? -in.alpha_t_rad : -in.alpha_rad;  // SAE slip angle, lagged
   const Real gamma = in.gamma_rad;                    // same in SAE and ISO
   const Real absFZ = std::abs(FZ);

@@ -640,10 +640,12 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt_in, O
   if (kCommon) c.v52 = false;  // IsCommonMode: MF 6.x
   if (kCommon) c.turn = false;
   const Real uFz = in.Fz_N;  // >= 0 after sanitising (MFeval: Fz < 0 -> 0)
-  const Real ukappa = in.kappa_t;
   const Real vx = in.vx_mps;
+  // MFeval's slip is the running-direction one, -V_sx/V_x: sign(V_x) times the ISO slip the law
+  // is given (V_x = 0 and -0 count as forward).
+  const Real ukappa = vx < 0 ? -in.kappa_t : in.kappa_t;
   c.vx = vx;
-  Real Fz = uFz, kappa = in.kappa_t, alpha = in.alpha_t_rad, gamma = in.gamma_rad;
+  Real Fz = uFz, kappa = ukappa, alpha = in.alpha_t_rad, gamma = in.gamma_rad;
   Real phit = in.phit_1pm;
   Real pres = in.p_pa > 0 ? in.p_pa : p.INFLPRES;
   Real Fz_low = Fz;

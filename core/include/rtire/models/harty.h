@@ -95,11 +95,13 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept;
 /// Steady-state (or lagged-slip) force law, ISO-W outputs at the contact point. Uses
 /// in.kappa/alpha (kinematic) and in.kappa_t/alpha_t (lagged) as the original does: friction and
 /// lateral force/trail use the lagged slips, F_x and the deep-slip blend the kinematic kappa.
-/// Running direction d = +1 if vx >= 0 (incl. -0), else -1, applied to F_x and M_y.
+/// Running direction d = +1 if vx >= 0 (incl. -0), else -1, applied to F_x and M_y; kappa and
+/// kappa_t are ISO (model.h), the original's running-direction slip is d kappa, formed here.
 /// Outputs::kWrench leaves the extras other than Re_m and Rl_m at 0.
 ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept;
 
-/// The original's relaxation derivatives (spec §3 D), ISO signs: d(kappa_t)/dt, d(alpha_t)/dt.
+/// The original's relaxation derivatives (spec §3 D), ISO signs (kappa's rate is the ISO slip's,
+/// sign(V_x) times the original's): d(kappa_t)/dt, d(alpha_t)/dt.
 /// Zero when sigma < 1e-4 m. Used to check the reference; the runtime uses deflection states.
 struct LagRates {
   Real dkappa_t_ps = 0;     ///< 1/s

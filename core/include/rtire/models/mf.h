@@ -284,7 +284,8 @@ void Finalize(Params& p) noexcept;
 
 /// Steady-state combined slip with p.options. Inputs: in.Fz_N, kappa, alpha_rad, gamma_rad,
 /// phit_1pm, vx_mps, p_pa (<= 0: INFLPRES), omega_radps if omega_given (else omega is estimated
-/// as MFeval does, from Vx(1+kappa)/Re). The slips used are the transient ones, in.kappa_t and
+/// as MFeval does, from Vx(1+kappa)/Re). kappa is the ISO slip (model.h); MFeval's
+/// running-direction slip is sign(vx) kappa, formed here. The slips used are the transient ones, in.kappa_t and
 /// in.alpha_t_rad (equal to kappa/alpha_rad after MakeSteadyState); in.mu_road scales LMUX/LMUY.
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
 ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt,
