@@ -538,8 +538,7 @@ rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, 
   const rtire::Model& m = tyre->tire.model();
   rtire::SlipInput s;
   s.Fz_N = in->Fz_N;
-  // The C ABI's kappa is the ISO slip for every law; the law's own convention here.
-  s.kappa = rtire::KappaSignForLaw(m.kind, in->vx_mps) * in->kappa;
+  s.kappa = in->kappa;  // the ISO slip, as every law takes it
   s.alpha_rad = in->alpha_rad;
   s.gamma_rad = in->gamma_rad;
   s.phit_1pm = in->phit_1pm;

@@ -585,7 +585,7 @@ TEST(CEvaluate, EqualsTheLawWithTheIsoSlipForEveryBuiltin) {
       ASSERT_EQ(rtire_evaluate(o.tyre, &in, &out), RTIRE_OK);
       SlipInput s;
       s.Fz_N = 3000;
-      s.kappa = KappaSignForLaw(loaded->model.kind, vx) * 0.05;
+      s.kappa = 0.05;
       s.alpha_rad = 0.04;
       s.gamma_rad = 0.01;
       s.vx_mps = vx;

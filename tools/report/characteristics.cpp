@@ -144,7 +144,7 @@ ForceOutput SteadyState(const Model& m, const Conditions& c, double Fz_N, double
                         double alpha_rad, double gamma_rad) {
   SlipInput in;
   in.Fz_N = Fz_N;
-  in.kappa = kappa;  // V_x > 0: the ISO slip and the running-direction slip are one number
+  in.kappa = kappa;  // the ISO slip
   in.alpha_rad = alpha_rad;
   in.gamma_rad = gamma_rad;
   in.vx_mps = c.vx_mps;

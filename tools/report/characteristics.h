@@ -8,9 +8,8 @@
 // (gamma > 0 leans the top to -y and pushes the tyre to -y), C_kappa = dF_x/dkappa,
 // C_Malpha = dM_z/dalpha, all at zero slip and zero camber.
 //
-// Slip convention: every evaluation here runs forward (V_x > 0), where the ISO slip -V_sx/|V_x|
-// and the running-direction slip -V_sx/V_x (Harty's and the Magic Formula's SlipInput::kappa,
-// model.h) are the same number, so every kappa here is the ISO slip.
+// Slip convention: kappa is the ISO slip -V_sx/|V_x| (SlipInput::kappa of every law, model.h);
+// every evaluation here runs forward (V_x > 0).
 #pragma once
 
 #include <cstdint>
