@@ -98,3 +98,13 @@ rtire_add_test(test_models
   models/test_fiala.cpp
   models/test_simple_laws.cpp
   models/test_laws_runtime.cpp)
+
+# The FMU (port/fmi): the importer's checks (tools/fmu_check) and the exported symbols.
+if(TARGET fmu_check)
+  add_test(NAME fmu_check COMMAND fmu_check --fmu ${RTIRE_FMU_FILE}
+    --work ${CMAKE_CURRENT_BINARY_DIR}/fmu_check_work)
+endif()
+if(TARGET rtire_fmu)
+  add_test(NAME fmu_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_fmu>
+    -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
+endif()

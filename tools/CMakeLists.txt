@@ -28,3 +28,6 @@ target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port PRIVATE rti
 
 add_executable(rtire rtire/main.cpp)
 target_link_libraries(rtire PRIVATE rtire_tools_lib rtire_flags)
+
+# fmu_check: the FMI 2.0 importer that checks rtire_tyre.fmu (port/fmi).
+add_subdirectory(fmu_check)

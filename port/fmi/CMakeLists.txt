@@ -1,0 +1,60 @@
+# rtire_tyre.fmu: rtire as an FMI 2.0 co-simulation FMU (docs/fmu.md). The FMU's code wraps only
+# the C ABI (rtire::c_static, linked in); modelDescription.xml and the GUID are generated from
+# variables.def, the one variable table the code is compiled from too.
+# Lives in port/ because it is a platform binding: a shared object loaded by a host, host
+# callbacks for memory and logging, property files read from the FMU's resources directory.
+include(GNUInstallDirs)
+include(${CMAKE_CURRENT_SOURCE_DIR}/model_description.cmake)
+
+set(RTIRE_FMU_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
+rtire_fmi_model_description(${CMAKE_CURRENT_SOURCE_DIR}/variables.def
+  ${RTIRE_FMU_GEN}/modelDescription.xml ${RTIRE_FMU_GEN}/fmi_guid.h)
+
+# FMI 2.0 names the 64-bit Linux platform linux64; other Linux processors get <cpu>-linux.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  set(RTIRE_FMU_PLATFORM linux64)
+else()
+  set(RTIRE_FMU_PLATFORM ${CMAKE_SYSTEM_PROCESSOR}-linux)
+endif()
+set(RTIRE_FMU_PLATFORM ${RTIRE_FMU_PLATFORM} PARENT_SCOPE)
+
+# The binary: only fmi2* exported (fmi2.map); the C++ runtime linked statically so the FMU loads
+# in hosts that ship an older libstdc++ of their own (MATLAB does).
+add_library(rtire_fmu MODULE rtire_fmu.cpp)
+target_include_directories(rtire_fmu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR} ${RTIRE_FMU_GEN})
+target_link_libraries(rtire_fmu PRIVATE rtire_c_static rtire_flags)
+target_compile_options(rtire_fmu PRIVATE -fno-exceptions -fno-rtti)
+target_link_options(rtire_fmu PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map
+  -Wl,--no-undefined -static-libstdc++ -static-libgcc)
+set_target_properties(rtire_fmu PROPERTIES OUTPUT_NAME rtire_tyre PREFIX "" SUFFIX ".so"
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map)
+
+# The archive: modelDescription.xml, binaries/<platform>/rtire_tyre.so, resources/ (the built-in
+# property files, data/tyres/*.tir), documentation/index.html.
+file(GLOB RTIRE_FMU_TIRS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/tyres/*.tir)
+set(stage ${CMAKE_CURRENT_BINARY_DIR}/rtire_tyre)
+set(RTIRE_FMU_FILE ${CMAKE_BINARY_DIR}/rtire_tyre.fmu)
+add_custom_command(OUTPUT ${RTIRE_FMU_FILE}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/binaries/${RTIRE_FMU_PLATFORM}
+    ${stage}/resources ${stage}/documentation
+  COMMAND ${CMAKE_COMMAND} -E copy ${RTIRE_FMU_GEN}/modelDescription.xml ${stage}/
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:rtire_fmu>
+    ${stage}/binaries/${RTIRE_FMU_PLATFORM}/rtire_tyre.so
+  COMMAND ${CMAKE_COMMAND} -E copy ${RTIRE_FMU_TIRS} ${stage}/resources/
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
+    ${stage}/documentation/
+  COMMAND ${CMAKE_COMMAND} -E rm -f ${RTIRE_FMU_FILE}
+  COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${RTIRE_FMU_FILE}
+    --format=zip "--mtime=2020-01-01 00:00:00 UTC"
+    modelDescription.xml binaries resources documentation
+  DEPENDS rtire_fmu ${RTIRE_FMU_GEN}/modelDescription.xml ${RTIRE_FMU_TIRS}
+    ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
+  COMMENT "Packing rtire_tyre.fmu"
+  VERBATIM)
+add_custom_target(rtire_tyre_fmu ALL DEPENDS ${RTIRE_FMU_FILE})
+set(RTIRE_FMU_FILE ${RTIRE_FMU_FILE} PARENT_SCOPE)
+
+install(FILES ${RTIRE_FMU_FILE} DESTINATION ${CMAKE_INSTALL_DATADIR}/rtire/fmu)
