@@ -35,6 +35,14 @@ set_target_properties(rtire_fmu PROPERTIES OUTPUT_NAME rtire_tyre PREFIX "" SUFF
 # property files, data/tyres/*.tir), documentation/index.html.
 file(GLOB RTIRE_FMU_TIRS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/tyres/*.tir)
 set(stage ${CMAKE_CURRENT_BINARY_DIR}/rtire_tyre)
+# The archived copy loses its debug information and local symbols (the build tree's keeps them
+# for profiling): the fmi2 functions are the dynamic symbols and stay.
+if(CMAKE_STRIP)
+  set(strip_command ${CMAKE_STRIP} --strip-unneeded
+    ${stage}/binaries/${RTIRE_FMU_PLATFORM}/rtire_tyre.so)
+else()
+  set(strip_command ${CMAKE_COMMAND} -E true)
+endif()
 set(RTIRE_FMU_FILE ${CMAKE_BINARY_DIR}/rtire_tyre.fmu)
 add_custom_command(OUTPUT ${RTIRE_FMU_FILE}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}
@@ -43,6 +51,7 @@ add_custom_command(OUTPUT ${RTIRE_FMU_FILE}
   COMMAND ${CMAKE_COMMAND} -E copy ${RTIRE_FMU_GEN}/modelDescription.xml ${stage}/
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:rtire_fmu>
     ${stage}/binaries/${RTIRE_FMU_PLATFORM}/rtire_tyre.so
+  COMMAND ${strip_command}
   COMMAND ${CMAKE_COMMAND} -E copy ${RTIRE_FMU_TIRS} ${stage}/resources/
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
     ${stage}/documentation/

@@ -492,8 +492,11 @@ bool InitTyre(Instance& s) {
   s.release(text);
   if (status != RTIRE_OK) {
     FreeTyre(s);
-    Fail(s, "tir '%s' (file '%s'): line %d, column %d, key '%s': %s [%s]", s.tir, path,
-         error.line, error.column, error.key, error.message, rtire_status_name(status));
+    // The file as the user named it, and where it resolved to when that differs.
+    const bool same = std::strcmp(s.tir, path) == 0;
+    Fail(s, "tir '%s'%s%s%s: line %d, column %d, key '%s': %s [%s]", s.tir,
+         same ? "" : " (file '", same ? "" : path, same ? "" : "')", error.line, error.column,
+         error.key, error.message, rtire_status_name(status));
     return false;
   }
   Log(s, kLogEvents, "tir '%s' (file '%s'): law %s, fixed step %.17g s", s.tir, path,

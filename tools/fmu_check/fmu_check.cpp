@@ -89,14 +89,16 @@ bool LogHas(const std::string& text) {
   return false;
 }
 
-std::string LastLog() { return g_log.empty() ? std::string("(nothing logged)") : g_log.back(); }
+/// As Check's detail: the last logger message at the time Check runs (after its condition).
+const char* const kLastLog = "\x01last log";
 
 // ---- checks -----------------------------------------------------------------------------------
 
 int g_passed = 0;
 int g_failed = 0;
 
-bool Check(bool ok, const std::string& what, const std::string& detail = "") {
+bool Check(bool ok, const std::string& what, std::string detail = "") {
+  if (detail == kLastLog) detail = g_log.empty() ? "" : g_log.back();
   std::cout << (ok ? "ok    " : "FAIL  ") << what;
   if (!detail.empty()) std::cout << ": " << detail;
   std::cout << "\n";
@@ -455,7 +457,7 @@ void CheckStartState(const Fmu& fmu) {
   g_log.clear();
   fmi2Component c = fmu.Instantiate("start");
   if (!Check(c != nullptr && fmu.Start(c) == fmi2OK, "start values: initialisation succeeds",
-             LastLog())) {
+             kLastLog)) {
     return;
   }
   const double z_m = fmu.GetReal(c, "pos[3]");
@@ -487,7 +489,7 @@ void CheckRun(const Fmu& fmu) {
   const long blocks_before = g_live_blocks;
   fmi2Component c = fmu.Instantiate("run");
   if (!Check(c != nullptr && fmu.Start(c) == fmi2OK, "full run: instantiate, setupExperiment, "
-             "enter/exit initialisation", LastLog())) {
+             "enter/exit initialisation", kLastLog)) {
     return;
   }
   const double z_m = fmu.GetReal(c, "pos[3]");
@@ -504,7 +506,7 @@ void CheckRun(const Fmu& fmu) {
   Check(ran && got.size() == static_cast<std::size_t>(n),
         "full run: " + std::to_string(n) + " fmi2DoStep of " + Num(kCommStep_s) + " s (" +
             std::to_string(n * kStepsPerCall) + " fixed steps): roll at 15 m/s, steer ramp, brake, stop",
-        LastLog());
+        kLastLog);
   int first_diff = -1;
   for (std::size_t k = 0; ref_ok && k < got.size() && k < ref.size(); ++k) {
     if (!SameBits(got[k], ref[k])) {
@@ -550,7 +552,7 @@ void CheckRun(const Fmu& fmu) {
   Check(same && std::fabs(t_restored - k_save * kCommStep_s) < 1e-9,
         "get/set FMU state at t = " + Num(k_save * kCommStep_s) + " s: " +
             std::to_string(k_replay - k_save) + " steps replay bit for bit",
-        LastLog());
+        kLastLog);
 
   // Serialize, free, deserialize (into this instance and into a second one), replay.
   std::size_t size = 0;
@@ -570,7 +572,7 @@ void CheckRun(const Fmu& fmu) {
     ser_ok = SameBits(replay[static_cast<std::size_t>(k - k_save)], got[static_cast<std::size_t>(k)]);
   }
   Check(ser_ok, "serialize / free / deserialize / set FMU state (" + std::to_string(size) +
-                    " bytes): replay bit for bit", LastLog());
+                    " bytes): replay bit for bit", kLastLog);
   fmu.api.FreeFMUstate(c, &restored);
   Check(g_allocations == allocations_after_init,
         "no allocateMemory after fmi2ExitInitializationMode (doStep, get/set/serialize state)",
@@ -587,7 +589,7 @@ void CheckRun(const Fmu& fmu) {
     other_ok = SameBits(replay[static_cast<std::size_t>(k - k_save)], got[static_cast<std::size_t>(k)]);
   }
   Check(other_ok, "a serialized state restored into a second instance replays bit for bit",
-        LastLog());
+        kLastLog);
   if (c2 != nullptr) {
     fmu.api.FreeFMUstate(c2, &in_c2);
     fmu.api.Terminate(c2);
@@ -619,7 +621,7 @@ void CheckBadInit(const Fmu& fmu, const std::string& what,
   bool logged = true;
   for (const std::string& e : expect) logged = logged && LogHas(e);
   Check(c != nullptr && st == fmi2Error && logged,
-        what + ": fmi2ExitInitializationMode gives fmi2Error, logged", LastLog());
+        what + ": fmi2ExitInitializationMode gives fmi2Error, logged", kLastLog);
   if (c != nullptr) {
     // The instance stays usable: reset, initialise with the defaults, step.
     const bool recovered = fmu.api.Reset(c) == fmi2OK && fmu.Start(c) == fmi2OK &&
@@ -635,10 +637,10 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
     g_log.clear();
     const fmi2Status odd = fmu.DoStep(c, 0.0, 0.0105);
     Check(odd == fmi2Error && LogHas("not a whole number"),
-          "fmi2DoStep of 0.0105 s (10.5 fixed steps): fmi2Error, logged", LastLog());
+          "fmi2DoStep of 0.0105 s (10.5 fixed steps): fmi2Error, logged", kLastLog);
     g_log.clear();
     Check(fmu.DoStep(c, 0.0, 0.0) == fmi2Error && !g_log.empty(),
-          "fmi2DoStep of 0 s: fmi2Error, logged", LastLog());
+          "fmi2DoStep of 0 s: fmi2Error, logged", kLastLog);
     Check(fmu.DoStep(c, 0.0, 0.01 + 5e-13) == fmi2OK,
           "fmi2DoStep of 0.01 s + 5e-13 s (within 1e-12 s of 10 fixed steps): accepted");
     Check(fmu.DoStep(c, 0.01, 0.01 + 1e-11) == fmi2Error,
@@ -647,7 +649,7 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
     g_log.clear();
     Check(fmu.SetReal(c, "fixed_step", 0.002) == fmi2Error && !g_log.empty(),
           "setting the fixed parameter fixed_step after initialisation: fmi2Error, logged",
-          LastLog());
+          kLastLog);
     Check(fmu.SetReal(c, "Fz", 1.0) == fmi2Error, "setting the output Fz: fmi2Error");
     const fmi2ValueReference nobody = 999999;
     double v = 0;
@@ -697,7 +699,7 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
       g_log.clear();
       Check(fmu.api.DeSerializeFMUstate(c, bytes.data(), size, &bad) == fmi2Error && bad == nullptr &&
                 LogHas("checksum"),
-            "a corrupted serialized state: fmi2DeSerializeFMUstate gives fmi2Error, logged", LastLog());
+            "a corrupted serialized state: fmi2DeSerializeFMUstate gives fmi2Error, logged", kLastLog);
       Check(fmu.api.DeSerializeFMUstate(c, bytes.data(), size - 1, &bad) == fmi2Error,
             "a truncated serialized state: fmi2Error");
     } else {
@@ -728,7 +730,7 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
       fmu.api.FreeFMUstate(a, &st);
     }
     Check(refused, "a state of builtin:mf61_car set into a builtin:harty_car instance: fmi2Error",
-          LastLog());
+          kLastLog);
     if (a != nullptr) fmu.api.FreeInstance(a);
     if (b != nullptr) fmu.api.FreeInstance(b);
   }
@@ -736,15 +738,15 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
   g_log.clear();
   Check(fmu.Instantiate("guid", "{00000000-0000-0000-0000-000000000000}") == nullptr &&
             LogHas("GUID"),
-        "fmi2Instantiate with another GUID: NULL, logged", LastLog());
+        "fmi2Instantiate with another GUID: NULL, logged", kLastLog);
   g_log.clear();
   Check(fmu.Instantiate("me", nullptr, fmi2ModelExchange) == nullptr && LogHas("model exchange"),
-        "fmi2Instantiate for model exchange: NULL, logged", LastLog());
+        "fmi2Instantiate for model exchange: NULL, logged", kLastLog);
   // Before initialisation nothing steps.
   if (fmi2Component c = fmu.Instantiate("early")) {
     g_log.clear();
     Check(fmu.DoStep(c, 0.0, kCommStep_s) == fmi2Error && !g_log.empty(),
-          "fmi2DoStep before initialisation: fmi2Error, logged", LastLog());
+          "fmi2DoStep before initialisation: fmi2Error, logged", kLastLog);
     fmu.api.FreeInstance(c);
   }
 
@@ -776,6 +778,7 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
 
   // resources:FILE.tir resolves against fmuResourceLocation: the same tyre, the same bits.
   {
+    g_log.clear();
     fmi2Component a = Started(fmu, "builtin");
     fmi2Component b = fmu.Instantiate("resources");
     const bool b_ok = b != nullptr && fmu.Start(b, [&](fmi2Component cc) {
@@ -786,7 +789,7 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
     bool same = a != nullptr && b_ok && fmu.Run(a, 0, 150, 0.2964479142971852, sa) &&
                 fmu.Run(b, 0, 150, 0.2964479142971852, sb);
     for (std::size_t k = 0; same && k < sa.size(); ++k) same = SameBits(sa[k], sb[k]);
-    Check(same, "tir = resources:mf61_car.tir gives the bits of builtin:mf61_car", LastLog());
+    Check(same, "tir = resources:mf61_car.tir gives the bits of builtin:mf61_car", kLastLog);
     if (a != nullptr) fmu.api.FreeInstance(a);
     if (b != nullptr) fmu.api.FreeInstance(b);
   }
