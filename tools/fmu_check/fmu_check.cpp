@@ -705,6 +705,19 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
     } else {
       Check(false, "fmi2GetFMUstate / fmi2SerializedFMUstateSize for the corruption check");
     }
+    // Eight states at once (docs/fmu.md); a ninth is refused until one is freed.
+    std::vector<fmi2FMUstate> held(8, nullptr);
+    int taken = 0;
+    for (fmi2FMUstate& h : held) taken += fmu.api.GetFMUstate(c, &h) == fmi2OK ? 1 : 0;
+    fmi2FMUstate ninth = nullptr;
+    g_log.clear();
+    const bool refused = fmu.api.GetFMUstate(c, &ninth) == fmi2Error && LogHas("in use");
+    fmu.api.FreeFMUstate(c, &held[3]);
+    const bool after_free = fmu.api.GetFMUstate(c, &ninth) == fmi2OK;
+    fmu.api.FreeFMUstate(c, &ninth);
+    for (fmi2FMUstate& h : held) fmu.api.FreeFMUstate(c, &h);
+    Check(taken == 8 && refused && after_free,
+          "8 FMU states held at once; a 9th gives fmi2Error (logged) until one is freed", kLastLog);
     fmu.api.FreeInstance(c);
   }
   // A state of another tyre is refused by the C ABI's tag.
@@ -753,6 +766,10 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
   // Parameters outside their domain; bad property files: file, line and key logged.
   CheckBadInit(fmu, "fixed_step = -0.001", [&](fmi2Component c) { fmu.SetReal(c, "fixed_step", -0.001); },
                {"fixed_step"});
+  CheckBadInit(fmu, "fixed_step = 1.5 s", [&](fmi2Component c) { fmu.SetReal(c, "fixed_step", 1.5); },
+               {"fixed_step"});
+  CheckBadInit(fmu, "road_mu = 10.5", [&](fmi2Component c) { fmu.SetReal(c, "road_mu", 10.5); },
+               {"road_mu"});
   CheckBadInit(fmu, "shape = 7", [&](fmi2Component c) { fmu.SetInteger(c, "shape", 7); }, {"shape"});
   CheckBadInit(fmu, "road_mu = NaN", [&](fmi2Component c) { fmu.SetReal(c, "road_mu", std::nan("")); },
                {"road_mu"});
