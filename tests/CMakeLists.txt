@@ -105,6 +105,8 @@ if(TARGET fmu_check)
     --work ${CMAKE_CURRENT_BINARY_DIR}/fmu_check_work)
 endif()
 if(TARGET rtire_fmu)
+  add_test(NAME fmu_guid COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/port/fmi
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fmu_guid -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_guid.cmake)
   add_test(NAME fmu_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_fmu>
     -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
 endif()
