@@ -261,21 +261,22 @@ struct Fmu {
   }
 
   /// fmi2DoStep, counting the fixed steps of the calls that succeed (for the cost per step).
-  fmi2Status DoStep(fmi2Component c, double t_s, double h_s) const {
+  fmi2Status DoStep(fmi2Component c, double t_s, double h_s, double dt_s = kFixedStep_s) const {
     const fmi2Status st = api.DoStep(c, t_s, h_s, fmi2True);
     if (st == fmi2OK) {
       ++g_dostep_calls;
-      g_fixed_steps += std::lround(h_s / kFixedStep_s);
+      g_fixed_steps += std::lround(h_s / dt_s);
     }
     return st;
   }
 
   /// Communication steps k0 .. k1-1 of the manoeuvre; false at the first failing call.
-  bool Run(fmi2Component c, int k0, int k1, double z_m, std::vector<Sample>& out) const {
+  bool Run(fmi2Component c, int k0, int k1, double z_m, std::vector<Sample>& out,
+           double dt_s = kFixedStep_s) const {
     for (int k = k0; k < k1; ++k) {
       const double t_s = k * kCommStep_s;
       if (SetInputs(c, Manoeuvre(t_s, z_m)) != fmi2OK) return false;
-      if (DoStep(c, t_s, kCommStep_s) != fmi2OK) return false;
+      if (DoStep(c, t_s, kCommStep_s, dt_s) != fmi2OK) return false;
       out.push_back(Outputs(c));
     }
     return true;
@@ -284,18 +285,34 @@ struct Fmu {
 
 // ---- the C ABI reference -------------------------------------------------------------------------
 
-/// The same inputs through rtire.h: kStepsPerCall fixed steps per communication step.
-bool ReferenceRun(int k0, int k1, double z_m, std::vector<Sample>& out, std::string& error) {
+/// The FMU's parameters and road inputs, as the reference sets them through rtire.h.
+struct Setup {
+  const char* tir = "builtin:mf61_car";
+  int transient = 1;
+  int shape = RTIRE_SHAPE_DISC;
+  double road_mu = 1.0;
+  double fixed_step_s = kFixedStep_s;
+  bool road_given = false;
+  double road_height_m = 0.0;
+  double road_normal_E[3] = {0.0, 0.0, 1.0};
+  double road_mu_in = 1.0;
+};
+
+/// The same inputs through rtire.h: communication steps k0 .. k1-1 of the manoeuvre, each a
+/// whole number of fixed steps with the inputs held.
+bool ReferenceRun(const Setup& setup, int k0, int k1, double z_m, std::vector<Sample>& out,
+                  std::string& error) {
   rtire_config config = rtire_config_default();
-  config.shape = RTIRE_SHAPE_DISC;
-  config.transient = 1;
-  config.road_mu_scale = 1.0;
+  config.shape = setup.shape;
+  config.transient = setup.transient;
+  config.road_mu_scale = setup.road_mu;
   rtire_tyre* tyre = nullptr;
   rtire_error err{};
-  if (rtire_tyre_create("builtin:mf61_car", &config, kFixedStep_s, &tyre, &err) != RTIRE_OK) {
+  if (rtire_tyre_create(setup.tir, &config, setup.fixed_step_s, &tyre, &err) != RTIRE_OK) {
     error = err.message;
     return false;
   }
+  const long steps_per_call = std::lround(kCommStep_s / setup.fixed_step_s);
   rtire_output o{};
   for (int k = 0; k < k1; ++k) {
     const Kinematics kin = Manoeuvre(k * kCommStep_s, z_m);
@@ -305,14 +322,17 @@ bool ReferenceRun(int k0, int k1, double z_m, std::vector<Sample>& out, std::str
     std::memcpy(in.R_EC, kin.R_EC, sizeof in.R_EC);
     std::memcpy(in.carrier_angvel_E_radps, kin.angvel_E_radps, sizeof in.carrier_angvel_E_radps);
     in.omega_radps = kin.omega_radps;
-    in.road_given = 0;  // as the FMU with road_given false: the sample fields at their starts
+    // The road sample as docs/fmu.md defines it: the plane through (pos[1], pos[2],
+    // road_height) with road_normal (its fields are passed even when road_given is false).
+    in.road_given = setup.road_given ? 1 : 0;
     in.road_point_E_m[0] = kin.pos_E_m[0];
     in.road_point_E_m[1] = kin.pos_E_m[1];
-    in.road_normal_E[2] = 1.0;
-    in.road_mu_scale = 1.0;
+    in.road_point_E_m[2] = setup.road_height_m;
+    std::memcpy(in.road_normal_E, setup.road_normal_E, sizeof in.road_normal_E);
+    in.road_mu_scale = setup.road_mu_in;
     std::uint32_t health = 0;
     rtire_step_result r = RTIRE_STEP_ACCEPTED;
-    for (int i = 0; i < kStepsPerCall; ++i) {
+    for (long i = 0; i < steps_per_call; ++i) {
       r = rtire_tyre_step(tyre, &in, &o);
       health |= o.health;
     }
@@ -330,6 +350,15 @@ bool ReferenceRun(int k0, int k1, double z_m, std::vector<Sample>& out, std::str
   }
   rtire_tyre_destroy(tyre);
   return true;
+}
+
+/// The index of the first sample that differs in any bit, -1 if none (sizes must agree).
+int FirstDifference(const std::vector<Sample>& a, const std::vector<Sample>& b) {
+  if (a.size() != b.size()) return 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (!SameBits(a[k], b[k])) return static_cast<int>(k);
+  }
+  return -1;
 }
 
 // ---- unpacking --------------------------------------------------------------------------------
@@ -502,7 +531,7 @@ void CheckRun(const Fmu& fmu) {
   const bool ran = ran_first && fmu.Run(c, k_save, n, z_m, got);
   std::vector<Sample> ref;
   std::string error;
-  const bool ref_ok = ReferenceRun(0, n, z_m, ref, error);
+  const bool ref_ok = ReferenceRun(Setup{}, 0, n, z_m, ref, error);
   Check(ran && got.size() == static_cast<std::size_t>(n),
         "full run: " + std::to_string(n) + " fmi2DoStep of " + Num(kCommStep_s) + " s (" +
             std::to_string(n * kStepsPerCall) + " fixed steps): roll at 15 m/s, steer ramp, brake, stop",
@@ -599,6 +628,71 @@ void CheckRun(const Fmu& fmu) {
   fmu.api.FreeInstance(c);
   Check(g_live_blocks == blocks_before, "fmi2FreeInstance returns every block to freeMemory",
         std::to_string(g_live_blocks - blocks_before) + " blocks left");
+}
+
+/// Parameters and road inputs reach the tyre as the C ABI takes them: each setup run through
+/// the FMU and through rtire.h, 200 communication steps (roll, steer), compared bit for bit.
+void CheckSetups(const Fmu& fmu) {
+  struct Case {
+    std::string what;
+    Setup setup;
+  };
+  Setup no_transient;
+  no_transient.transient = 0;
+  no_transient.shape = RTIRE_SHAPE_TOROIDAL;
+  no_transient.road_mu = 0.6;
+  no_transient.fixed_step_s = 0.0005;
+  Setup road;
+  road.road_given = true;
+  road.road_height_m = 0.01;
+  road.road_normal_E[1] = std::sin(0.02);
+  road.road_normal_E[2] = std::cos(0.02);
+  road.road_mu_in = 0.8;
+  Setup harty;
+  harty.tir = "builtin:harty_car";
+  const std::vector<Case> cases = {
+      {"transient=false shape=1 road_mu=0.6 fixed_step=0.0005", no_transient},
+      {"road_given=true road_height=0.01 road_normal tilted 0.02 rad road_mu_in=0.8", road},
+      {"tir=builtin:harty_car", harty}};
+  const int n = 200;
+  for (const Case& cs : cases) {
+    g_log.clear();
+    const Setup& su = cs.setup;
+    fmi2Component c = fmu.Instantiate("setup");
+    const bool started = c != nullptr && fmu.Start(c, [&](fmi2Component cc) {
+      fmu.SetString(cc, "tir", su.tir);
+      const fmi2ValueReference transient = fmu.Vr("transient");
+      const fmi2ValueReference road_given = fmu.Vr("road_given");
+      const fmi2Boolean b_transient = su.transient != 0 ? fmi2True : fmi2False;
+      const fmi2Boolean b_road = su.road_given ? fmi2True : fmi2False;
+      fmu.api.SetBoolean(cc, &transient, 1, &b_transient);
+      fmu.api.SetBoolean(cc, &road_given, 1, &b_road);
+      fmu.SetInteger(cc, "shape", su.shape);
+      fmu.SetReal(cc, "road_mu", su.road_mu);
+      fmu.SetReal(cc, "fixed_step", su.fixed_step_s);
+      fmu.SetReal(cc, "road_height", su.road_height_m);
+      fmu.SetReal(cc, "road_normal[1]", su.road_normal_E[0]);
+      fmu.SetReal(cc, "road_normal[2]", su.road_normal_E[1]);
+      fmu.SetReal(cc, "road_normal[3]", su.road_normal_E[2]);
+      fmu.SetReal(cc, "road_mu_in", su.road_mu_in);
+    }) == fmi2OK;
+    const double z_m = started ? fmu.GetReal(c, "pos[3]") : 0.0;
+    std::vector<Sample> got;
+    std::vector<Sample> ref;
+    std::string error;
+    const bool ran = started && fmu.Run(c, 0, n, z_m, got, su.fixed_step_s);
+    const bool ref_ok = ReferenceRun(su, 0, n, z_m, ref, error);
+    const int diff = ran && ref_ok ? FirstDifference(got, ref) : 0;
+    bool finite = true;
+    for (const Sample& x : got) finite = finite && Finite(x);
+    Check(ran && ref_ok && diff < 0 && finite && !got.empty() && got.back().real[8] > 0.0,
+          cs.what + ": " + std::to_string(n) + " steps equal the C ABI bit for bit",
+          !ran ? std::string(g_log.empty() ? "run failed" : g_log.back())
+               : !ref_ok ? error
+                         : diff >= 0 ? "first difference at step " + std::to_string(diff)
+                                     : "Fz = " + Num(got.back().real[8]) + " N");
+    if (c != nullptr) fmu.api.FreeInstance(c);
+  }
 }
 
 /// A started instance (defaults, optionally a tir), for one error path.
@@ -803,8 +897,8 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
     }) == fmi2OK;
     std::vector<Sample> sa;
     std::vector<Sample> sb;
-    bool same = a != nullptr && b_ok && fmu.Run(a, 0, 150, 0.2964479142971852, sa) &&
-                fmu.Run(b, 0, 150, 0.2964479142971852, sb);
+    const double z_m = a != nullptr ? fmu.GetReal(a, "pos[3]") : 0.0;
+    bool same = a != nullptr && b_ok && fmu.Run(a, 0, 150, z_m, sa) && fmu.Run(b, 0, 150, z_m, sb);
     for (std::size_t k = 0; same && k < sa.size(); ++k) same = SameBits(sa[k], sb[k]);
     Check(same, "tir = resources:mf61_car.tir gives the bits of builtin:mf61_car", kLastLog);
     if (a != nullptr) fmu.api.FreeInstance(a);
@@ -891,6 +985,7 @@ int main(int argc, char** argv) {
   const Fmu fmu{api, md, FileUri(root / "resources")};
   CheckStartState(fmu);
   CheckRun(fmu);
+  CheckSetups(fmu);
   CheckErrors(fmu, work, root);
 
   std::cout << "fmu_check: " << g_dostep_calls << " successful fmi2DoStep calls took "
