@@ -5,10 +5,10 @@
 //   replays from saved and from serialized FMU states, and drives the error paths.
 // Usage: fmu_check --fmu rtire_tyre.fmu [--work DIR] [--cmake PATH]
 // Exit status: 0 every check passed, 1 a check failed, 2 bad command line.
-#include <CLI/CLI.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
@@ -43,12 +43,12 @@ namespace {
 // builtin:mf61_car, the FMU's default tyre: FNOMIN of data/tyres/mf61_car.tir. The inputs'
 // start values put the wheel at rest at the height where it carries this load.
 constexpr double kDefaultFnomin_N = 4500.0;
-constexpr double kFixedStep_s = 0.001;   // the FMU's default fixed_step
-constexpr int kStepsPerCall = 10;        // fixed steps per communication step
+constexpr double kFixedStep_s = 0.001;  // the FMU's default fixed_step
+constexpr int kStepsPerCall = 10;       // fixed steps per communication step
 constexpr double kCommStep_s = kStepsPerCall * kFixedStep_s;
 constexpr double kManoeuvreEnd_s = 5.0;
 
-// ---- the host side: logger and memory ---------------------------------------------------------
+// ---- the host side: logger and memory -----------------------------------------------------------
 
 std::vector<std::string> g_log;  // every logger message, "category: text"
 long g_allocations = 0;          // allocateMemory calls
@@ -92,7 +92,7 @@ bool LogHas(const std::string& text) {
 /// As Check's detail: the last logger message at the time Check runs (after its condition).
 const char* const kLastLog = "\x01last log";
 
-// ---- checks -----------------------------------------------------------------------------------
+// ---- checks -------------------------------------------------------------------------------------
 
 int g_passed = 0;
 int g_failed = 0;
@@ -130,9 +130,9 @@ const char* const kInputNames[] = {"pos[1]",    "pos[2]",    "pos[3]",    "vel[1
 constexpr std::size_t kInputCount = sizeof kInputNames / sizeof kInputNames[0];
 static_assert(kInputCount * sizeof(double) == sizeof(Kinematics), "one name per input");
 
-const char* const kRealOutputNames[] = {"F[1]", "F[2]", "F[3]", "M[1]",  "M[2]",  "M[3]",
-                                        "Fx",   "Fy",   "Fz",   "Mx",    "My",    "Mz",
-                                        "kappa", "alpha", "gamma", "Rl", "Re"};
+const char* const kRealOutputNames[] = {"F[1]",  "F[2]",  "F[3]",  "M[1]", "M[2]", "M[3]",
+                                        "Fx",    "Fy",    "Fz",    "Mx",   "My",   "Mz",
+                                        "kappa", "alpha", "gamma", "Rl",   "Re"};
 constexpr std::size_t kRealOutputCount = sizeof kRealOutputNames / sizeof kRealOutputNames[0];
 
 /// The outputs after one communication step.
@@ -194,7 +194,7 @@ Kinematics Manoeuvre(double t_s, double z_m) {
   return k;
 }
 
-// ---- the FMU as the importer drives it ---------------------------------------------------------
+// ---- the FMU as the importer drives it ----------------------------------------------------------
 
 struct Fmu {
   const Fmi2Api& api;
@@ -283,7 +283,7 @@ struct Fmu {
   }
 };
 
-// ---- the C ABI reference -------------------------------------------------------------------------
+// ---- the C ABI reference ------------------------------------------------------------------------
 
 /// The FMU's parameters and road inputs, as the reference sets them through rtire.h.
 struct Setup {
@@ -338,10 +338,10 @@ bool ReferenceRun(const Setup& setup, int k0, int k1, double z_m, std::vector<Sa
     }
     if (k < k0) continue;
     const double real[kRealOutputCount] = {
-        o.F_E_N[0],       o.F_E_N[1],       o.F_E_N[2],       o.M_E_Nm[0],       o.M_E_Nm[1],
-        o.M_E_Nm[2],      o.contact.Fx_N,   o.contact.Fy_N,   o.contact.Fz_N,    o.contact.Mx_Nm,
-        o.contact.My_Nm,  o.contact.Mz_Nm,  o.kappa,          o.alpha_rad,       o.gamma_rad,
-        o.Rl_m,           o.Re_m};
+        o.F_E_N[0],      o.F_E_N[1],      o.F_E_N[2],     o.M_E_Nm[0],    o.M_E_Nm[1],
+        o.M_E_Nm[2],     o.contact.Fx_N,  o.contact.Fy_N, o.contact.Fz_N, o.contact.Mx_Nm,
+        o.contact.My_Nm, o.contact.Mz_Nm, o.kappa,        o.alpha_rad,    o.gamma_rad,
+        o.Rl_m,          o.Re_m};
     Sample s{};
     std::memcpy(s.real, real, sizeof real);
     s.health = static_cast<int>(health);
@@ -361,7 +361,7 @@ int FirstDifference(const std::vector<Sample>& a, const std::vector<Sample>& b) 
   return -1;
 }
 
-// ---- unpacking --------------------------------------------------------------------------------
+// ---- unpacking ----------------------------------------------------------------------------------
 
 /// Runs `cmake -E tar xf fmu` in dir (no shell). True if it exited 0.
 bool Unpack(const std::string& cmake, const fs::path& fmu, const fs::path& dir) {
@@ -383,7 +383,8 @@ std::string FileUri(const fs::path& p) {
   for (const char c : p.string()) {
     if (c == '%' || c == ' ' || c == '#' || c == '?') {
       char buf[4];
-      std::snprintf(buf, sizeof buf, "%%%02X", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      std::snprintf(buf, sizeof buf, "%%%02X",
+                    static_cast<unsigned>(static_cast<unsigned char>(c)));
       uri += buf;
     } else {
       uri += c;
@@ -420,13 +421,13 @@ std::string ReplaceKey(const std::string& text, const std::string& key, const st
   return out.str();
 }
 
-// ---- the checks, in order ----------------------------------------------------------------------
+// ---- the checks, in order -----------------------------------------------------------------------
 
 void CheckArchive(const fs::path& root) {
   const fs::path so = root / "binaries" / RTIRE_FMU_PLATFORM / "rtire_tyre.so";
   Check(fs::is_regular_file(root / "modelDescription.xml"), "archive holds modelDescription.xml");
-  Check(fs::is_regular_file(so), std::string("archive holds binaries/") + RTIRE_FMU_PLATFORM +
-                                     "/rtire_tyre.so");
+  Check(fs::is_regular_file(so),
+        std::string("archive holds binaries/") + RTIRE_FMU_PLATFORM + "/rtire_tyre.so");
   int tirs = 0;
   if (fs::is_directory(root / "resources")) {
     for (const auto& e : fs::directory_iterator(root / "resources")) {
@@ -447,19 +448,14 @@ void CheckInterface(const ModelDescription& md) {
     const char* type;
     const char* causality;
   };
-  std::vector<Want> want = {{"tir", "String", "parameter"},
-                            {"fixed_step", "Real", "parameter"},
-                            {"transient", "Boolean", "parameter"},
-                            {"shape", "Integer", "parameter"},
-                            {"road_mu", "Real", "parameter"},
-                            {"road_height", "Real", "input"},
-                            {"road_normal[1]", "Real", "input"},
-                            {"road_normal[2]", "Real", "input"},
-                            {"road_normal[3]", "Real", "input"},
-                            {"road_mu_in", "Real", "input"},
-                            {"road_given", "Boolean", "input"},
-                            {"health", "Integer", "output"},
-                            {"rejected", "Boolean", "output"}};
+  std::vector<Want> want = {
+      {"tir", "String", "parameter"},        {"fixed_step", "Real", "parameter"},
+      {"transient", "Boolean", "parameter"}, {"shape", "Integer", "parameter"},
+      {"road_mu", "Real", "parameter"},      {"road_height", "Real", "input"},
+      {"road_normal[1]", "Real", "input"},   {"road_normal[2]", "Real", "input"},
+      {"road_normal[3]", "Real", "input"},   {"road_mu_in", "Real", "input"},
+      {"road_given", "Boolean", "input"},    {"health", "Integer", "output"},
+      {"rejected", "Boolean", "output"}};
   for (const char* n : kInputNames) want.push_back({n, "Real", "input"});
   for (const char* n : kRealOutputNames) want.push_back({n, "Real", "output"});
   std::string bad;
@@ -469,13 +465,15 @@ void CheckInterface(const ModelDescription& md) {
       bad += std::string(bad.empty() ? "" : ", ") + w.name;
     }
   }
-  Check(bad.empty(), "model description has the " + std::to_string(want.size()) +
-                         " variables of the interface (name, type, causality)",
+  Check(bad.empty(),
+        "model description has the " + std::to_string(want.size()) +
+            " variables of the interface (name, type, causality)",
         bad.empty() ? "" : "wrong or missing: " + bad);
   std::string no_unit;
   for (const rtire::fmu_check::Variable& v : md.variables) {
-    const bool dimensionless = v.name.rfind("R_EC", 0) == 0 || v.name.rfind("road_normal", 0) == 0 ||
-                               v.name == "kappa" || v.name == "road_mu" || v.name == "road_mu_in";
+    const bool dimensionless = v.name.rfind("R_EC", 0) == 0 ||
+                               v.name.rfind("road_normal", 0) == 0 || v.name == "kappa" ||
+                               v.name == "road_mu" || v.name == "road_mu_in";
     if (v.type == "Real" && v.unit.empty() && !dimensionless) no_unit += " " + v.name;
   }
   Check(no_unit.empty() && !md.units.empty(),
@@ -517,8 +515,10 @@ void CheckRun(const Fmu& fmu) {
   g_log.clear();
   const long blocks_before = g_live_blocks;
   fmi2Component c = fmu.Instantiate("run");
-  if (!Check(c != nullptr && fmu.Start(c) == fmi2OK, "full run: instantiate, setupExperiment, "
-             "enter/exit initialisation", kLastLog)) {
+  if (!Check(c != nullptr && fmu.Start(c) == fmi2OK,
+             "full run: instantiate, setupExperiment, "
+             "enter/exit initialisation",
+             kLastLog)) {
     return;
   }
   const double z_m = fmu.GetReal(c, "pos[3]");
@@ -534,7 +534,8 @@ void CheckRun(const Fmu& fmu) {
   const bool ref_ok = ReferenceRun(Setup{}, 0, n, z_m, ref, error);
   Check(ran && got.size() == static_cast<std::size_t>(n),
         "full run: " + std::to_string(n) + " fmi2DoStep of " + Num(kCommStep_s) + " s (" +
-            std::to_string(n * kStepsPerCall) + " fixed steps): roll at 15 m/s, steer ramp, brake, stop",
+            std::to_string(n * kStepsPerCall) +
+            " fixed steps): roll at 15 m/s, steer ramp, brake, stop",
         kLastLog);
   int first_diff = -1;
   for (std::size_t k = 0; ref_ok && k < got.size() && k < ref.size(); ++k) {
@@ -551,8 +552,8 @@ void CheckRun(const Fmu& fmu) {
 
   // What the manoeuvre must show (signs as docs/fmu.md): Fy > 0 steering left, Fx < 0 braking.
   if (got.size() == static_cast<std::size_t>(n)) {
-    const Sample& steer = got[static_cast<std::size_t>(n) * 19 / 50];   // t = 1.9 s
-    const Sample& brake = got[static_cast<std::size_t>(n) * 30 / 50];   // t = 3.0 s
+    const Sample& steer = got[static_cast<std::size_t>(n) * 19 / 50];  // t = 1.9 s
+    const Sample& brake = got[static_cast<std::size_t>(n) * 30 / 50];  // t = 3.0 s
     const Sample& stop = got.back();
     bool finite = true;
     for (const Sample& s : got) finite = finite && Finite(s);
@@ -579,8 +580,8 @@ void CheckRun(const Fmu& fmu) {
     same = SameBits(replay[static_cast<std::size_t>(k - k_save)], got[static_cast<std::size_t>(k)]);
   }
   Check(same && std::fabs(t_restored - k_save * kCommStep_s) < 1e-9,
-        "get/set FMU state at t = " + Num(k_save * kCommStep_s) + " s: " +
-            std::to_string(k_replay - k_save) + " steps replay bit for bit",
+        "get/set FMU state at t = " + Num(k_save * kCommStep_s) +
+            " s: " + std::to_string(k_replay - k_save) + " steps replay bit for bit",
         kLastLog);
 
   // Serialize, free, deserialize (into this instance and into a second one), replay.
@@ -598,10 +599,13 @@ void CheckRun(const Fmu& fmu) {
   replay.clear();
   ser_ok = ser_ok && fmu.Run(c, k_save, k_replay, z_m, replay);
   for (int k = k_save; ser_ok && k < k_replay; ++k) {
-    ser_ok = SameBits(replay[static_cast<std::size_t>(k - k_save)], got[static_cast<std::size_t>(k)]);
+    ser_ok =
+        SameBits(replay[static_cast<std::size_t>(k - k_save)], got[static_cast<std::size_t>(k)]);
   }
-  Check(ser_ok, "serialize / free / deserialize / set FMU state (" + std::to_string(size) +
-                    " bytes): replay bit for bit", kLastLog);
+  Check(ser_ok,
+        "serialize / free / deserialize / set FMU state (" + std::to_string(size) +
+            " bytes): replay bit for bit",
+        kLastLog);
   fmu.api.FreeFMUstate(c, &restored);
   Check(g_allocations == allocations_after_init,
         "no allocateMemory after fmi2ExitInitializationMode (doStep, get/set/serialize state)",
@@ -615,7 +619,8 @@ void CheckRun(const Fmu& fmu) {
   replay.clear();
   other_ok = other_ok && fmu.Run(c2, k_save, k_replay, z_m, replay);
   for (int k = k_save; other_ok && k < k_replay; ++k) {
-    other_ok = SameBits(replay[static_cast<std::size_t>(k - k_save)], got[static_cast<std::size_t>(k)]);
+    other_ok =
+        SameBits(replay[static_cast<std::size_t>(k - k_save)], got[static_cast<std::size_t>(k)]);
   }
   Check(other_ok, "a serialized state restored into a second instance replays bit for bit",
         kLastLog);
@@ -687,10 +692,10 @@ void CheckSetups(const Fmu& fmu) {
     for (const Sample& x : got) finite = finite && Finite(x);
     Check(ran && ref_ok && diff < 0 && finite && !got.empty() && got.back().real[8] > 0.0,
           cs.what + ": " + std::to_string(n) + " steps equal the C ABI bit for bit",
-          !ran ? std::string(g_log.empty() ? "run failed" : g_log.back())
-               : !ref_ok ? error
-                         : diff >= 0 ? "first difference at step " + std::to_string(diff)
-                                     : "Fz = " + Num(got.back().real[8]) + " N");
+          !ran        ? std::string(g_log.empty() ? "run failed" : g_log.back())
+          : !ref_ok   ? error
+          : diff >= 0 ? "first difference at step " + std::to_string(diff)
+                      : "Fz = " + Num(got.back().real[8]) + " N");
     if (c != nullptr) fmu.api.FreeInstance(c);
   }
 }
@@ -784,16 +789,18 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
     fmi2FMUstate st = nullptr;
     std::size_t size = 0;
     std::vector<fmi2Byte> bytes;
-    if (fmu.api.GetFMUstate(c, &st) == fmi2OK && fmu.api.SerializedFMUstateSize(c, st, &size) == fmi2OK) {
+    if (fmu.api.GetFMUstate(c, &st) == fmi2OK &&
+        fmu.api.SerializedFMUstateSize(c, st, &size) == fmi2OK) {
       bytes.resize(size);
       fmu.api.SerializeFMUstate(c, st, bytes.data(), size);
       fmu.api.FreeFMUstate(c, &st);
       bytes[size / 2] = static_cast<fmi2Byte>(bytes[size / 2] ^ 0x5a);
       fmi2FMUstate bad = nullptr;
       g_log.clear();
-      Check(fmu.api.DeSerializeFMUstate(c, bytes.data(), size, &bad) == fmi2Error && bad == nullptr &&
-                LogHas("checksum"),
-            "a corrupted serialized state: fmi2DeSerializeFMUstate gives fmi2Error, logged", kLastLog);
+      Check(fmu.api.DeSerializeFMUstate(c, bytes.data(), size, &bad) == fmi2Error &&
+                bad == nullptr && LogHas("checksum"),
+            "a corrupted serialized state: fmi2DeSerializeFMUstate gives fmi2Error, logged",
+            kLastLog);
       Check(fmu.api.DeSerializeFMUstate(c, bytes.data(), size - 1, &bad) == fmi2Error,
             "a truncated serialized state: fmi2Error");
     } else {
@@ -858,15 +865,16 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
   }
 
   // Parameters outside their domain; bad property files: file, line and key logged.
-  CheckBadInit(fmu, "fixed_step = -0.001", [&](fmi2Component c) { fmu.SetReal(c, "fixed_step", -0.001); },
-               {"fixed_step"});
-  CheckBadInit(fmu, "fixed_step = 1.5 s", [&](fmi2Component c) { fmu.SetReal(c, "fixed_step", 1.5); },
-               {"fixed_step"});
+  CheckBadInit(fmu, "fixed_step = -0.001",
+               [&](fmi2Component c) { fmu.SetReal(c, "fixed_step", -0.001); }, {"fixed_step"});
+  CheckBadInit(fmu, "fixed_step = 1.5 s",
+               [&](fmi2Component c) { fmu.SetReal(c, "fixed_step", 1.5); }, {"fixed_step"});
   CheckBadInit(fmu, "road_mu = 10.5", [&](fmi2Component c) { fmu.SetReal(c, "road_mu", 10.5); },
                {"road_mu"});
-  CheckBadInit(fmu, "shape = 7", [&](fmi2Component c) { fmu.SetInteger(c, "shape", 7); }, {"shape"});
-  CheckBadInit(fmu, "road_mu = NaN", [&](fmi2Component c) { fmu.SetReal(c, "road_mu", std::nan("")); },
-               {"road_mu"});
+  CheckBadInit(fmu, "shape = 7", [&](fmi2Component c) { fmu.SetInteger(c, "shape", 7); },
+               {"shape"});
+  CheckBadInit(fmu, "road_mu = NaN",
+               [&](fmi2Component c) { fmu.SetReal(c, "road_mu", std::nan("")); }, {"road_mu"});
   const fs::path missing = work / "no_such_tyre.tir";
   CheckBadInit(fmu, "tir = a file that does not exist",
                [&](fmi2Component c) { fmu.SetString(c, "tir", missing.string()); },
@@ -962,7 +970,8 @@ int main(int argc, char** argv) {
             md.model_identifier == "rtire_tyre" && md.can_get_and_set_fmu_state &&
             md.can_serialize_fmu_state,
         "CoSimulation modelIdentifier=\"rtire_tyre\", canGetAndSetFMUstate and "
-        "canSerializeFMUstate true, no ModelExchange", "guid " + md.guid);
+        "canSerializeFMUstate true, no ModelExchange",
+        "guid " + md.guid);
   CheckInterface(md);
 
   Fmi2Api api;
@@ -974,8 +983,9 @@ int main(int argc, char** argv) {
   }
   std::string missing_list;
   for (const std::string& m : missing) missing_list += " " + m;
-  if (!Check(missing.empty(), "all " + std::to_string(api.function_count) +
-                                  " fmi2 functions resolve (dlsym)", missing_list)) {
+  if (!Check(missing.empty(),
+             "all " + std::to_string(api.function_count) + " fmi2 functions resolve (dlsym)",
+             missing_list)) {
     return 1;
   }
   Check(std::strcmp(api.GetVersion(), "2.0") == 0 &&

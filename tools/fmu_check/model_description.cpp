@@ -127,7 +127,8 @@ std::vector<std::string> CheckModelDescription(const ModelDescription& md) {
   const std::set<std::string> units(md.units.begin(), md.units.end());
   for (const Variable& v : md.variables) {
     const std::string who = "variable " + std::to_string(v.index) + " '" + v.name + "'";
-    if (v.name.empty() || !names.insert(v.name).second) bad.push_back(who + ": name empty or repeated");
+    if (v.name.empty() || !names.insert(v.name).second)
+      bad.push_back(who + ": name empty or repeated");
     if (v.value_reference == 0xffffffffu) bad.push_back(who + ": no valueReference");
     // FMI 2.0: value references are unique per base type (Enumeration counts as Integer).
     const std::string base = v.type == "Enumeration" ? "Integer" : v.type;
