@@ -495,6 +495,9 @@ void CheckStartState(const Fmu& fmu) {
         "start values: a wheel at rest at its loaded height carries FNOMIN",
         "pos[3] = " + Num(z_m) + " m, Fz = " + Num(Fz) + " N, Fx = " + Num(s0.real[6]) +
             " N, Fy = " + Num(s0.real[7]) + " N");
+  double t0_s = -1.0;
+  fmu.api.GetRealStatus(c, fmi2LastSuccessfulTime, &t0_s);
+  Check(t0_s == 0.0, "initial outputs leave the time at the start (0 s)", Num(t0_s) + " s");
   bool ok = true;
   for (int k = 0; k < 100 && ok; ++k) ok = fmu.DoStep(c, k * kCommStep_s, kCommStep_s) == fmi2OK;
   const Sample s1 = fmu.Outputs(c);
@@ -761,6 +764,37 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
     Check(s.rejected == fmi2True && (s.health & RTIRE_HEALTH_NONFINITE_INPUT) != 0 && Finite(s),
           "a NaN input: rejected, health bit 'non-finite input', every output finite",
           "health = " + std::to_string(s.health));
+    fmu.api.FreeInstance(c);
+    c = nullptr;
+  }
+  // A rejected step leaves the state untouched: a run with one NaN communication step in the
+  // middle continues as the run without it. Time starts at 10 s (fmi2SetupExperiment).
+  {
+    fmi2Component a = fmu.Instantiate("with-nan");
+    fmi2Component b = Started(fmu, "without-nan");
+    const bool a_ok = a != nullptr &&
+                      fmu.api.SetupExperiment(a, fmi2False, 0.0, 10.0, fmi2False, 0.0) == fmi2OK &&
+                      fmu.api.EnterInitializationMode(a) == fmi2OK &&
+                      fmu.api.ExitInitializationMode(a) == fmi2OK;
+    const double z_m = a_ok ? fmu.GetReal(a, "pos[3]") : 0.0;
+    std::vector<Sample> sa;
+    std::vector<Sample> sb;
+    bool ok = a_ok && b != nullptr && fmu.Run(a, 0, 100, z_m, sa) && fmu.Run(b, 0, 150, z_m, sb);
+    ok = ok && fmu.SetReal(a, "omega", std::nan("")) == fmi2OK &&
+         fmu.DoStep(a, 11.0, kCommStep_s) == fmi2OK && fmu.Outputs(a).rejected == fmi2True;
+    sa.clear();
+    ok = ok && fmu.Run(a, 100, 150, z_m, sa);
+    for (std::size_t k = 0; ok && k < sa.size(); ++k) ok = SameBits(sa[k], sb[100 + k]);
+    double t_s = 0.0;
+    fmu.api.GetRealStatus(a, fmi2LastSuccessfulTime, &t_s);
+    Check(ok && std::fabs(t_s - (10.0 + 151 * kCommStep_s)) < 1e-9,
+          "a rejected (NaN) step leaves the state untouched: the run continues bit for bit as "
+          "without it; time from startTime 10 s",
+          "time " + Num(t_s) + " s");
+    if (a != nullptr) fmu.api.FreeInstance(a);
+    if (b != nullptr) fmu.api.FreeInstance(b);
+  }
+  if (fmi2Component c = Started(fmu, "model-exchange")) {
     // Model exchange only: fmi2Error, logged.
     int me_ok = 0;
     fmi2Real x[1] = {0};
