@@ -4,7 +4,8 @@
 set -euo pipefail
 want=${1:-all}
 pkgs=(cmake ninja-build g++ clang libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
-  libtinyxml2-dev libcli11-dev)  # tinyxml2, CLI11: tools/fmu_check (the FMU importer)
+      pkg-config python3
+      libtinyxml2-dev libcli11-dev)  # tinyxml2, CLI11: tools/fmu_check (the FMU importer)
 if [ "$want" = all ]; then
   pkgs+=(g++-aarch64-linux-gnu qemu-user valgrind)
 fi
