@@ -761,8 +761,10 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
               fmu.DoStep(c, 0.02, kCommStep_s) == fmi2OK,
           "a NaN input: fmi2DoStep returns fmi2OK");
     const Sample s = fmu.Outputs(c);
-    Check(s.rejected == fmi2True && (s.health & RTIRE_HEALTH_NONFINITE_INPUT) != 0 && Finite(s),
-          "a NaN input: rejected, health bit 'non-finite input', every output finite",
+    Check(s.rejected == fmi2True && (s.health & RTIRE_HEALTH_NONFINITE_INPUT) != 0 &&
+              (s.health & RTIRE_HEALTH_REJECTED) != 0 && Finite(s),
+          "a NaN input: rejected, health bits 'non-finite input' and 'rejected', every output "
+          "finite",
           "health = " + std::to_string(s.health));
     fmu.api.FreeInstance(c);
     c = nullptr;
