@@ -125,6 +125,11 @@ endif()
 
 # The FMU (port/fmi): the importer's checks (tools/fmu_check) and the exported symbols.
 if(TARGET fmu_check)
+  find_package(tinyxml2 CONFIG REQUIRED)  # imported targets are per directory: again here
+  rtire_add_test(test_fmu_model_description fmu/test_model_description.cpp
+    ${PROJECT_SOURCE_DIR}/tools/fmu_check/model_description.cpp)
+  target_include_directories(test_fmu_model_description PRIVATE ${PROJECT_SOURCE_DIR}/tools/fmu_check)
+  target_link_libraries(test_fmu_model_description PRIVATE tinyxml2::tinyxml2)
   add_test(NAME fmu_check COMMAND fmu_check --fmu ${RTIRE_FMU_FILE}
     --work ${CMAKE_CURRENT_BINARY_DIR}/fmu_check_work)
 endif()
