@@ -131,3 +131,20 @@ if(TARGET rtire_c_shared AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_
   add_test(NAME stack_usage_step COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/stack_usage.py ${CMAKE_BINARY_DIR}
            rtire_tyre_step rtire_tyre_step_slip --max 3200 --chain)
 endif()
+
+# The FMU (port/fmi): the importer's checks (tools/fmu_check) and the exported symbols.
+if(TARGET fmu_check)
+  find_package(tinyxml2 CONFIG REQUIRED)  # imported targets are per directory: again here
+  rtire_add_test(test_fmu_model_description fmu/test_model_description.cpp
+    ${PROJECT_SOURCE_DIR}/tools/fmu_check/model_description.cpp)
+  target_include_directories(test_fmu_model_description PRIVATE ${PROJECT_SOURCE_DIR}/tools/fmu_check)
+  target_link_libraries(test_fmu_model_description PRIVATE tinyxml2::tinyxml2)
+  add_test(NAME fmu_check COMMAND fmu_check --fmu ${RTIRE_FMU_FILE}
+    --work ${CMAKE_CURRENT_BINARY_DIR}/fmu_check_work)
+endif()
+if(TARGET rtire_fmu)
+  add_test(NAME fmu_guid COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/port/fmi
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fmu_guid -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_guid.cmake)
+  add_test(NAME fmu_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_fmu>
+    -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
+endif()
