@@ -21,7 +21,7 @@ foreign=$(grep -v '^rtire_' <<<"$exported" || true)
 echo "librtire.so: SONAME $soname, $(wc -l <<<"$exported") symbols exported, all rtire_*"
 for f in include/rtire/rtire.h include/rtire/tire.h lib/librtire.a lib/librtire_core.a \
          lib/cmake/rtire/rtireConfig.cmake lib/cmake/rtire/rtireConfigVersion.cmake \
-         lib/pkgconfig/rtire.pc bin/rtire share/rtire/tyres/mf61_car.tir; do
+         lib/pkgconfig/rtire.pc bin/rtire share/rtire/tyres/mf61_car.tir share/rtire/fmu/rtire_tyre.fmu; do
   [ -e "$prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 "$prefix/bin/rtire" --help >/dev/null
