@@ -3,12 +3,19 @@
 cmake_minimum_required(VERSION 3.25)
 project(rtire VERSION 0.1.0 LANGUAGES CXX)
 
-option(RTIRE_BUILD_TESTS "Build the googletest suite" ON)
-option(RTIRE_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(RTIRE_BUILD_TOOLS "Build the rtire command-line tool" ON)
+set(RTIRE_PORT "posix" CACHE STRING "Platform backend under port/")
+# Bare metal (toolchains/arm-none-eabi-*.cmake): no OS for the rtire tool, Google Benchmark or
+# googletest; RTIRE_BUILD_TESTS builds the target tests of tests/target/ instead.
+if(RTIRE_PORT STREQUAL "baremetal")
+  set(_rtire_host_parts OFF)
+else()
+  set(_rtire_host_parts ON)
+endif()
+option(RTIRE_BUILD_TESTS "Build the tests (googletest on hosts, tests/target/ on bare metal)" ON)
+option(RTIRE_BUILD_BENCH "Build the Google Benchmark programs" ${_rtire_host_parts})
+option(RTIRE_BUILD_TOOLS "Build the rtire command-line tool" ${_rtire_host_parts})
 set(RTIRE_REAL "double" CACHE STRING "Scalar type of the core (double is the reference; float builds too)")
 set_property(CACHE RTIRE_REAL PROPERTY STRINGS double float)
-set(RTIRE_PORT "posix" CACHE STRING "Platform backend under port/")
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -1,4 +1,8 @@
 # rtire::port: what touches a platform (files, clocks). One backend per RTIRE_PORT.
+if(RTIRE_PORT STREQUAL "baremetal")
+  add_subdirectory(baremetal)  # startup, linker scripts, semihosting, no-heap link rules
+  return()
+endif()
 file(GLOB RTIRE_PORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${RTIRE_PORT}/*.cpp)
 add_library(rtire_port ${RTIRE_PORT_SOURCES})
 add_library(rtire::port ALIAS rtire_port)

@@ -1,4 +1,9 @@
 # Tests: googletest, run by ctest. Tests reading ../shared/data skip with a message when absent.
+# Bare metal has no googletest: the target harness of tests/target/ runs under qemu-system-arm.
+if(RTIRE_PORT STREQUAL "baremetal")
+  add_subdirectory(target)
+  return()
+endif()
 if(RTIRE_GTEST_FROM_SOURCE)
   # Cross builds: Debian's googletest source package, built for the target.
   set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
