@@ -42,6 +42,9 @@ if(RTIRE_REAL STREQUAL "float")
   rtire_add_test(test_float float/test_float_build.cpp)
   target_compile_options(test_float PRIVATE -Wno-conversion -Wno-double-promotion -Wno-float-conversion)
   target_compile_options(rtire_test_support PRIVATE -Wno-conversion -Wno-double-promotion -Wno-float-conversion)
+  # The float goldens of the Cortex-M4F replay, written and checked with the target's replay code.
+  rtire_add_test(test_float_replay float/test_float_replay.cpp
+    target/replay.cpp target/hexfloat.cpp target/harness.cpp)
   return()
 endif()
 

@@ -15,8 +15,8 @@
 namespace rtire::test {
 namespace {
 
-std::string GoldenPath(const std::string& name) {
-  return std::string(RTIRE_SOURCE_DIR) + "/tests/replay/golden/" + name + "_harty_car_1khz.log";
+std::string GoldenPath(const std::string& name, const std::string& tyre = "harty_car") {
+  return std::string(RTIRE_SOURCE_DIR) + "/tests/replay/golden/" + name + "_" + tyre + "_1khz.log";
 }
 
 std::string Slurp(const std::string& path) {
@@ -26,12 +26,22 @@ std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
-class Golden : public ::testing::TestWithParam<const char*> {};
+// A scenario on a built-in tyre (the Harty, Magic Formula 6.1 and linear laws; the bare-metal
+// targets replay the same logs, tests/target/).
+struct Trace {
+  const char* scenario;
+  const char* tyre;
+};
+
+class Golden : public ::testing::TestWithParam<Trace> {
+ protected:
+  std::string Path() const { return GoldenPath(GetParam().scenario, GetParam().tyre); }
+};
 
 TEST_P(Golden, ReplaysBitForBit) {
   // GIVEN the committed log
-  const std::string text = Slurp(GoldenPath(GetParam()));
-  ASSERT_FALSE(text.empty()) << GoldenPath(GetParam());
+  const std::string text = Slurp(Path());
+  ASSERT_FALSE(text.empty()) << Path();
   // WHEN its inputs are run through a fresh Tire
   tools::ReplayCheck r;
   std::string error;
@@ -44,17 +54,26 @@ TEST_P(Golden, ReplaysBitForBit) {
 TEST_P(Golden, RecordingTheScenarioReproducesTheLog) {
   tools::ReplayRecording rec;
   std::string text, error;
-  ASSERT_TRUE(tools::RecordScenario(GetParam(), "builtin:harty_car", Dt{}, rec, error)) << error;
+  ASSERT_TRUE(tools::RecordScenario(GetParam().scenario, std::string("builtin:") + GetParam().tyre,
+                                    Dt{}, rec, error))
+      << error;
   ASSERT_TRUE(tools::FormatLog(rec, text, error)) << error;
   if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
-    std::ofstream(GoldenPath(GetParam()), std::ios::binary) << text;
-    GTEST_SKIP() << "golden rewritten: " << GoldenPath(GetParam());
+    std::ofstream(Path(), std::ios::binary) << text;
+    GTEST_SKIP() << "golden rewritten: " << Path();
   }
-  EXPECT_TRUE(text == Slurp(GoldenPath(GetParam())))
+  EXPECT_TRUE(text == Slurp(Path()))
       << "numeric change: rerun with RTIRE_UPDATE_GOLDEN=1 and commit the new golden";
 }
 
-INSTANTIATE_TEST_SUITE_P(Traces, Golden, ::testing::Values("manoeuvre", "drop_stop"));
+INSTANTIATE_TEST_SUITE_P(
+    Traces, Golden,
+    ::testing::Values(Trace{"manoeuvre", "harty_car"}, Trace{"drop_stop", "harty_car"},
+                      Trace{"manoeuvre", "mf61_car"}, Trace{"drop_stop", "mf61_car"},
+                      Trace{"manoeuvre", "linear_car"}, Trace{"drop_stop", "linear_car"}),
+    [](const ::testing::TestParamInfo<Trace>& trace) {
+      return std::string(trace.param.scenario) + "_" + trace.param.tyre;
+    });
 
 TEST(ReplayCheck, DetectsAOneBitChange) {
   // GIVEN the manoeuvre log with the last hex digit of one F_y value changed

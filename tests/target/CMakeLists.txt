@@ -79,3 +79,11 @@ foreach(tyre harty_car mf61_car linear_car)
   endforeach()
   rtire_target_program(target_replay_${tyre} SOURCES test_replay.cpp BLOBS ${blobs})
 endforeach()
+
+# NaN/Inf/absurd inputs, on the manoeuvre inputs of each golden tyre.
+set(blobs "")
+foreach(tyre harty_car mf61_car linear_car)
+  list(APPEND blobs ${tyre}.tir ${RTIRE_TYRES}/${tyre}.tir
+       golden/manoeuvre_${tyre}_1khz.log ${PROJECT_SOURCE_DIR}/tests/replay/golden/manoeuvre_${tyre}_1khz.log)
+endforeach()
+rtire_target_program(target_bad_input SOURCES test_bad_input.cpp BLOBS ${blobs})
