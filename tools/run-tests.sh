@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # Sets up (installs missing Debian packages), builds and runs the whole test suite on every
-# toolchain: host GCC (reference), host Clang, the float build, and aarch64 under qemu.
+# toolchain: host GCC (reference), host Clang, the float build, aarch64 under qemu-user, and the
+# bare-metal Cortex-M7 (double) and Cortex-M4F (float) builds under qemu-system-arm.
 # Also checks that GCC and Clang produce the same golden bits (the replay tests compare both
 # against the same committed golden files).
-# Usage: tools/run-tests.sh [preset ...]   (default: gcc clang float aarch64)
+# Usage: tools/run-tests.sh [preset ...]   (default: gcc clang float aarch64 cortex-m7 cortex-m4f)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@")
-[ ${#presets[@]} -gt 0 ] || presets=(gcc clang float aarch64)
+[ ${#presets[@]} -gt 0 ] || presets=(gcc clang float aarch64 cortex-m7 cortex-m4f)
 need=host
-for p in "${presets[@]}"; do [ "$p" = aarch64 ] && need=all; done
+for p in "${presets[@]}"; do
+  case "$p" in
+    aarch64) need=all ;;
+    cortex-*) [ "$need" = all ] || need=embedded ;;
+  esac
+done
 bash tools/setup-debian.sh "$need"
 jobs=$(nproc 2>/dev/null || echo 2)
 for p in "${presets[@]}"; do

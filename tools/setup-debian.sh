@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
 # Installs what rtire's build needs on Debian 12, only what is missing. Uses sudo when not root.
-# Usage: tools/setup-debian.sh [host|all]   (host: native build only; all: + aarch64 cross, qemu)
+# Usage: tools/setup-debian.sh [host|embedded|all]
+#   host: native build only; embedded: + the bare-metal Cortex-M cross (arm-none-eabi, newlib,
+#   qemu-system-arm); all: + the aarch64 cross and qemu-user as well.
 set -euo pipefail
 want=${1:-all}
 pkgs=(cmake ninja-build g++ clang libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev)
-if [ "$want" = all ]; then
-  pkgs+=(g++-aarch64-linux-gnu qemu-user valgrind)
-fi
+embedded=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+case "$want" in
+  host) ;;
+  embedded) pkgs+=("${embedded[@]}") ;;
+  all) pkgs+=(g++-aarch64-linux-gnu qemu-user valgrind "${embedded[@]}") ;;
+  *) echo "setup: unknown mode '$want' (host, embedded or all)" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -87,3 +87,27 @@ foreach(tyre harty_car mf61_car linear_car)
        golden/manoeuvre_${tyre}_1khz.log ${PROJECT_SOURCE_DIR}/tests/replay/golden/manoeuvre_${tyre}_1khz.log)
 endforeach()
 rtire_target_program(target_bad_input SOURCES test_bad_input.cpp BLOBS ${blobs})
+
+# No heap, no exceptions, no printf, proven by the linker: each probe program makes one
+# forbidden reference and its link must fail with the wrapped symbol undefined. The probes are
+# not built by default; the ctest test builds one (serialised: one build tree).
+foreach(probe malloc:__wrap_malloc new:__wrap__Znwj throw:__wrap___cxa_allocate_exception printf:__wrap_snprintf)
+  string(REPLACE ":" ";" probe ${probe})
+  list(GET probe 0 what)
+  list(GET probe 1 symbol)
+  string(TOUPPER ${what} WHAT)
+  set(name target_probe_${what})
+  add_executable(${name} EXCLUDE_FROM_ALL target_main.cpp probe_heap.cpp)
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf")
+  target_compile_definitions(${name} PRIVATE RTIRE_PROBE_${WHAT})
+  if(what STREQUAL "throw")
+    target_link_libraries(${name} PRIVATE rtire_target_harness rtire_flags)
+  else()
+    target_link_libraries(${name} PRIVATE rtire_target_harness rtire_target_flags)
+  endif()
+  add_test(NAME link_rejects_${what}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${name})
+  set_tests_properties(link_rejects_${what} PROPERTIES
+    PASS_REGULAR_EXPRESSION "undefined reference to `${symbol}'"
+    RESOURCE_LOCK rtire_build_tree TIMEOUT 300)
+endforeach()
