@@ -111,3 +111,14 @@ foreach(probe malloc:__wrap_malloc new:__wrap__Znwj throw:__wrap___cxa_allocate_
     PASS_REGULAR_EXPRESSION "undefined reference to `${symbol}'"
     RESOURCE_LOCK rtire_build_tree TIMEOUT 300)
 endforeach()
+
+# Budgets: instructions per step, stack, sizes (test_budget.cpp) and flash (map file), checked
+# against budget_limits.csv by budget_check.cmake.
+set(blobs "")
+foreach(tyre harty_car mf61_car linear_car hsri_car fiala_car foundation_car brush_car)
+  list(APPEND blobs ${tyre}.tir ${RTIRE_TYRES}/${tyre}.tir)
+endforeach()
+foreach(tyre harty_car mf61_car linear_car)
+  list(APPEND blobs golden/manoeuvre_${tyre}_1khz.log ${PROJECT_SOURCE_DIR}/tests/replay/golden/manoeuvre_${tyre}_1khz.log)
+endforeach()
+rtire_target_program(target_budget SOURCES test_budget.cpp BLOBS ${blobs})

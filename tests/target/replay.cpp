@@ -134,7 +134,8 @@ struct Header {
 };
 
 // Reads header lines up to and including "columns"; configures ws.tire.
-bool ReadHeader(Lines& lines, TyreTextLookup tyres, ReplayWorkspace& ws, const char*& error) noexcept {
+bool ReadHeader(Lines& lines, TyreTextLookup tyres, ReplayWorkspace& ws, const char*& error,
+                LogSetup* setup = nullptr) noexcept {
   Header h;
   std::string_view line, word;
   while (lines.Next(line)) {
@@ -166,6 +167,7 @@ bool ReadHeader(Lines& lines, TyreTextLookup tyres, ReplayWorkspace& ws, const c
       if (!LoadTyreText(text, ws, error)) return false;
       if (ws.tire.Configure(ws.model, h.config, h.dt) != Status::kOk)
         return (error = "Tire::Configure failed"), false;
+      if (setup != nullptr) *setup = LogSetup{h.config, h.dt};
       return true;
     } else {
       return (error = "unknown header line"), false;
@@ -266,10 +268,11 @@ bool Replay(std::string_view log, TyreTextLookup tyres, ReplayWorkspace& ws, Rep
 }
 
 bool LoadInputs(std::string_view log, TyreTextLookup tyres, ReplayWorkspace& ws, WheelInput* inputs,
-                std::size_t capacity, std::size_t& count, const char*& error) noexcept {
+                std::size_t capacity, std::size_t& count, const char*& error,
+                LogSetup* setup) noexcept {
   count = 0;
   Lines lines(log);
-  if (!ReadHeader(lines, tyres, ws, error)) return false;
+  if (!ReadHeader(lines, tyres, ws, error, setup)) return false;
   std::string_view line, word;
   while (count < capacity && lines.Next(line)) {
     Words words(line);

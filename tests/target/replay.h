@@ -47,11 +47,17 @@ using RowCallback = void (*)(void* context, std::string_view inputs_text, const 
 bool Replay(std::string_view log, TyreTextLookup tyres, ReplayWorkspace& ws, ReplayResult& result,
             bool compare = true, RowCallback callback = nullptr, void* context = nullptr) noexcept;
 
-/// Configures ws.tire from the log's header and parses up to `capacity` rows' inputs (for
-/// timing the steps alone); false with `error` on a malformed log.
+/// The header of a log: the Tire's configuration and step.
+struct LogSetup {
+  TireConfig config{};
+  Dt dt{};
+};
+
+/// Configures ws.tire from the log's header (also returned in `setup`) and parses up to
+/// `capacity` rows' inputs (for timing the steps alone); false with `error` on a malformed log.
 bool LoadInputs(std::string_view log, TyreTextLookup tyres, ReplayWorkspace& ws,
                 WheelInput* inputs, std::size_t capacity, std::size_t& count,
-                const char*& error) noexcept;
+                const char*& error, LogSetup* setup = nullptr) noexcept;
 
 /// The output columns of a step in log order as doubles (integers exactly).
 void OutputValues(const StepOutput& out, const TireState& state, double (&values)[kLogOutputs]) noexcept;
