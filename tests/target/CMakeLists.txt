@@ -122,3 +122,16 @@ foreach(tyre harty_car mf61_car linear_car)
   list(APPEND blobs golden/manoeuvre_${tyre}_1khz.log ${PROJECT_SOURCE_DIR}/tests/replay/golden/manoeuvre_${tyre}_1khz.log)
 endforeach()
 rtire_target_program(target_budget SOURCES test_budget.cpp BLOBS ${blobs})
+set(RTIRE_BUDGET_BUILD ${RTIRE_QEMU_CPU}_${RTIRE_REAL})
+set(RTIRE_BUDGET_ARGS
+  -DELF=$<TARGET_FILE:target_budget> -DMAP=$<TARGET_FILE_DIR:target_budget>/target_budget.map
+  -DBOARD=${RTIRE_BAREMETAL_BOARD} -DCPU=${RTIRE_QEMU_CPU} -DBUILD=${RTIRE_BUDGET_BUILD}
+  -DLIMITS=${CMAKE_CURRENT_SOURCE_DIR}/budget_limits.csv -DBUDGET_OUT=${CMAKE_BINARY_DIR}/budget.txt)
+add_test(NAME target_budget_limits
+         COMMAND ${CMAKE_COMMAND} ${RTIRE_BUDGET_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_check.cmake)
+set_tests_properties(target_budget_limits PROPERTIES TIMEOUT 600)
+# Regenerates this build's rows of budget_limits.csv (measured + 5 %).
+add_custom_target(target_budget_write_limits
+  COMMAND ${CMAKE_COMMAND} ${RTIRE_BUDGET_ARGS} -DWRITE_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/budget_limits.csv
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_check.cmake
+  DEPENDS target_budget VERBATIM)
