@@ -229,7 +229,8 @@ bool Replay(std::string_view log, TyreTextLookup tyres, ReplayWorkspace& ws, Rep
       }
       return true;
     }
-    const std::string_view inputs_start = words.rest();
+    std::string_view inputs_start = words.rest();
+    while (!inputs_start.empty() && inputs_start.front() == ' ') inputs_start.remove_prefix(1);
     if (word != "r" || !ParseInputs(words, in)) {
       r.error = "malformed row";
       r.error_line = lines.number();
