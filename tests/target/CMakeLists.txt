@@ -135,3 +135,18 @@ add_custom_target(target_budget_write_limits
   COMMAND ${CMAKE_COMMAND} ${RTIRE_BUDGET_ARGS} -DWRITE_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/budget_limits.csv
           -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_check.cmake
   DEPENDS target_budget VERBATIM)
+
+# A subset of the reference rows of ../shared/data (reference_rows.cmake). Without the data the
+# test is skipped, and fails under CI=true (as the host suites).
+include(reference_rows.cmake)
+if(RTIRE_REFERENCE_ROWS_CPP)
+  rtire_target_program(target_reference SOURCES test_reference.cpp ${RTIRE_REFERENCE_ROWS_CPP}
+    BLOBS harty_car_205_60R15.tir ${RTIRE_TARGET_SHARED_DATA}/harty/harty_car_205_60R15.tir
+          harty_tg2_motorcycle.tir ${RTIRE_TARGET_SHARED_DATA}/harty/harty_tg2_motorcycle.tir
+          MagicFormula61_Parameters.tir ${RTIRE_MF61_TIR})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RTIRE_HARTY_TIRS} ${RTIRE_MF61_TIR})
+else()
+  add_test(NAME target_reference
+           COMMAND ${CMAKE_COMMAND} -DDATA=${RTIRE_TARGET_SHARED_DATA} -P ${CMAKE_CURRENT_SOURCE_DIR}/missing_data.cmake)
+  set_tests_properties(target_reference PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: reference data absent")
+endif()
