@@ -10,7 +10,9 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 # One section per function and object: the linker drops what is unused and the map file gives
 # the size of each law.
 set(CMAKE_C_FLAGS_INIT "${RTIRE_CPU_FLAGS} -ffunction-sections -fdata-sections")
-set(CMAKE_CXX_FLAGS_INIT "${RTIRE_CPU_FLAGS} -ffunction-sections -fdata-sections")
+# -fcallgraph-info: each object's call graph with frame sizes (.ci files), for the static
+# worst-case stack of Tire::Step (tests/target/stack_callgraph.py).
+set(CMAKE_CXX_FLAGS_INIT "${RTIRE_CPU_FLAGS} -ffunction-sections -fdata-sections -fcallgraph-info=su,da")
 set(CMAKE_ASM_FLAGS_INIT "${RTIRE_CPU_FLAGS}")
 # Eigen is header-only: the host's headers and CMake package are used as they are.
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)

@@ -150,3 +150,13 @@ else()
            COMMAND ${CMAKE_COMMAND} -DDATA=${RTIRE_TARGET_SHARED_DATA} -P ${CMAKE_CURRENT_SOURCE_DIR}/missing_data.cmake)
   set_tests_properties(target_reference PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: reference data absent")
 endif()
+
+# The static worst case of Tire::Step's stack per law (-fcallgraph-info along the call graph)
+# must cover what stack painting measured on the target (target_budget_limits writes budget.txt).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME target_stack_static_covers_painted
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stack_callgraph.py
+                   ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/budget.txt)
+  set_tests_properties(target_stack_static_covers_painted PROPERTIES DEPENDS target_budget_limits)
+endif()
