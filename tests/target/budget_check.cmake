@@ -2,8 +2,8 @@
 # link map) against budget_limits.csv. Writes the table to BUDGET_OUT.
 # cmake -DELF=x.elf -DMAP=x.map -DBOARD=mps2-an500 -DCPU=cortex-m7 -DBUILD=cortex-m7_double
 #       -DLIMITS=budget_limits.csv -DBUDGET_OUT=budget.txt [-DWRITE_LIMITS=file] -P budget_check.cmake
-# WRITE_LIMITS rewrites the rows of this BUILD with the measured values plus 5 % (a regeneration,
-# for a commit that changes the numbers on purpose).
+# WRITE_LIMITS rewrites the rows of this BUILD with the measured values plus 5 % (sizes: exactly
+# the measured values), a regeneration for a commit that changes the numbers on purpose.
 cmake_minimum_required(VERSION 3.25)
 
 execute_process(
@@ -149,6 +149,8 @@ if(DEFINED WRITE_LIMITS)
     if(k MATCHES "^(step_instructions|step_stack_bytes|startup_stack_bytes|flash_bytes)")
       math(EXPR limit "(${value_${k}} * 105 + 99) / 100")
       string(APPEND text "${BUILD},${k},${limit}\n")
+    elseif(k MATCHES "^sizeof_")
+      string(APPEND text "${BUILD},${k},${value_${k}}\n")
     endif()
   endforeach()
   file(WRITE ${WRITE_LIMITS} "${text}")

@@ -61,7 +61,7 @@ void HartyRows() {
       ok = ok && Within(o.Fz_N, r.Fz_N, r.Fz_N, tol) && Within(o.My_Nm, r.My_Nm, r.Fz_N, tol);
     if (!ok) ++bad;
   }
-  TARGET_EXPECT(kHartyRowCount >= 100);
+  TARGET_EXPECT(kHartyRowCount == 253);  // docs/embedded.md
   TARGET_EXPECT(bad == 0);
   Print("Harty: ");
   PrintUnsigned(kHartyRowCount);
@@ -98,7 +98,7 @@ void MfRows() {
                     Within(o.Mz_Nm, r.Mz_Nm, r.Fz_N, tol);
     if (!ok) ++bad;
   }
-  TARGET_EXPECT(kMfRowCount >= 100);
+  TARGET_EXPECT(kMfRowCount == 202);  // docs/embedded.md
   TARGET_EXPECT(bad == 0);
   Print("MF 6.1: ");
   PrintUnsigned(kMfRowCount);
