@@ -8,8 +8,10 @@ endif()
 
 add_library(rtire_port STATIC startup.cpp semihosting.cpp counters.cpp)
 add_library(rtire::port ALIAS rtire_port)
-target_include_directories(rtire_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
-target_link_libraries(rtire_port PRIVATE rtire_core_flags)
+set_target_properties(rtire_port PROPERTIES EXPORT_NAME port)
+target_include_directories(rtire_port PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(rtire_port PRIVATE $<BUILD_INTERFACE:rtire_core_flags>)
 
 # The symbols no program may reference. Each is wrapped (--wrap=S sends every reference to
 # __wrap_S) and no __wrap_S exists, so a reference from the core, Eigen, libstdc++ or the test

@@ -34,6 +34,7 @@ SECTIONS
     . = ALIGN(4);
     __data_start = .;
     *(.data .data.*)
+    *(.got .got.*)   /* only position-independent code has one; copied with .data */
     . = ALIGN(4);
     __data_end = .;
   } > RAM AT > FLASH

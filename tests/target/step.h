@@ -7,7 +7,7 @@
 namespace rtire::target {
 
 inline void StepTire(Tire& tire, const WheelInput& in, StepOutput& out) noexcept {
-  tire.Step(in, out);
+  static_cast<void>(tire.Step(in, out));
 }
 
 }  // namespace rtire::target
