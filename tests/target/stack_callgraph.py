@@ -13,7 +13,8 @@ import os
 import re
 import sys
 
-ROOT = "void rtire::Tire::Step(const rtire::WheelInput&, rtire::StepOutput&)"
+# The signature without its return type (void, or a status).
+ROOT = "rtire::Tire::Step(const rtire::WheelInput&, rtire::StepOutput&)"
 LAWS = {"harty_car": "harty", "mf61_car": "mf", "linear_car": "linear", "hsri_car": "hsri",
         "fiala_car": "fiala", "foundation_car": "foundation", "brush_car": "brush"}
 NODE = re.compile(r'^node: \{ title: "([^"]*)" label: "([^"]*)"')
@@ -75,7 +76,7 @@ def main():
     ap.add_argument("--allowance", type=int, default=256)
     a = ap.parse_args()
     nodes, edges, exported = load(a.build_dir)
-    roots = [t for t, (name, _) in nodes.items() if name == ROOT]
+    roots = [t for t, (name, _) in nodes.items() if name.endswith(" " + ROOT)]
     if len(roots) != 1:
         sys.exit("no unique %s in the call graph (build with -fcallgraph-info=su,da)" % ROOT)
     painted = {}
