@@ -3,13 +3,20 @@
 cmake_minimum_required(VERSION 3.25)
 project(rtire VERSION 0.1.0 LANGUAGES C CXX)
 
-option(RTIRE_BUILD_TESTS "Build the googletest suite" ON)
-option(RTIRE_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(RTIRE_BUILD_TOOLS "Build the rtire command-line tool" ON)
-option(RTIRE_BUILD_FMU "Build rtire_tyre.fmu (FMI 2.0 co-simulation) and its importer check" ON)
+set(RTIRE_PORT "posix" CACHE STRING "Platform backend under port/")
+# Bare metal (toolchains/arm-none-eabi-*.cmake): no OS for the rtire tool, Google Benchmark or
+# googletest; RTIRE_BUILD_TESTS builds the target tests of tests/target/ instead.
+if(RTIRE_PORT STREQUAL "baremetal")
+  set(_rtire_host_parts OFF)
+else()
+  set(_rtire_host_parts ON)
+endif()
+option(RTIRE_BUILD_TESTS "Build the tests (googletest on hosts, tests/target/ on bare metal)" ON)
+option(RTIRE_BUILD_BENCH "Build the Google Benchmark programs" ${_rtire_host_parts})
+option(RTIRE_BUILD_TOOLS "Build the rtire command-line tool" ${_rtire_host_parts})
+option(RTIRE_BUILD_FMU "Build rtire_tyre.fmu (FMI 2.0 co-simulation) and its importer check" ${_rtire_host_parts})
 set(RTIRE_REAL "double" CACHE STRING "Scalar type of the core (double is the reference; float builds too)")
 set_property(CACHE RTIRE_REAL PROPERTY STRINGS double float)
-set(RTIRE_PORT "posix" CACHE STRING "Platform backend under port/")
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -20,7 +27,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Every library is position-independent (the C ABI's shared library carries the core inside it)
 # and exports nothing by default: librtire.so's only public names are rtire_* (port/capi).
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT RTIRE_PORT STREQUAL "baremetal")  # bare metal links statically, at fixed addresses
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 

@@ -1,0 +1,13 @@
+// The one place the target tests call Tire::Step: adapting to a change of its signature is a
+// change here only.
+#pragma once
+
+#include "rtire/tire.h"
+
+namespace rtire::target {
+
+inline StepStatus StepTire(Tire& tire, const WheelInput& in, StepOutput& out) noexcept {
+  return tire.Step(in, out);
+}
+
+}  // namespace rtire::target
