@@ -32,6 +32,11 @@ function(rtire_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
 endfunction()
 
+# Determinism: no core object calls an inexact platform libm function (rmath.h).
+add_test(NAME CoreObjects.NoInexactLibmSymbols
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:rtire_core>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_libm_symbols.cmake)
+
 if(RTIRE_REAL STREQUAL "float")
   # The float build runs its own checks (float accuracy); the reference suites are double-only.
   rtire_add_test(test_float float/test_float_build.cpp)
@@ -98,3 +103,4 @@ rtire_add_test(test_models
   models/test_fiala.cpp
   models/test_simple_laws.cpp
   models/test_laws_runtime.cpp)
+

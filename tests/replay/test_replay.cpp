@@ -1,22 +1,33 @@
-// Golden replay traces (runtime.md §7, §9 item 10): the committed logs replay bit for bit in
-// this build (GCC and Clang builds both check the same files), recording the scenarios again
-// reproduces them byte for byte, and a one-bit change in a log is caught.
-// To regenerate after an intended numeric change: RTIRE_UPDATE_GOLDEN=1 ctest -R Replay, and
-// commit the new logs with the change.
+// Golden replay traces (runtime.md §7, §9 item 10): for every built-in tyre (data/tyres/*.tir)
+// and every replay scenario, the committed log replays bit for bit in this build (the gcc, clang
+// and aarch64 presets all check the same files; the float preset has its own), recording the
+// scenario again reproduces it byte for byte, and a one-bit change in a log is caught.
+// To regenerate every golden after an intended numeric change: tools/update-goldens.sh (see
+// docs/verification.md), and commit the new logs with the reason.
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "rtire/builtin_tyres.h"
 #include "rtire/replay_log.h"
+#include "support/alloc_guard.h"
 
 namespace rtire::test {
 namespace {
 
-std::string GoldenPath(const std::string& name) {
-  return std::string(RTIRE_SOURCE_DIR) + "/tests/replay/golden/" + name + "_harty_car_1khz.log";
+#if defined(RTIRE_REAL_IS_FLOAT)
+constexpr const char* kGoldenDir = "/tests/replay/golden/float/";
+#else
+constexpr const char* kGoldenDir = "/tests/replay/golden/";
+#endif
+
+std::string GoldenPath(const std::string& scenario, const std::string& tyre = "harty_car") {
+  return std::string(RTIRE_SOURCE_DIR) + kGoldenDir + scenario + "_" + tyre + "_1khz.log";
 }
 
 std::string Slurp(const std::string& path) {
@@ -26,35 +37,60 @@ std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
-class Golden : public ::testing::TestWithParam<const char*> {};
+std::vector<std::string> BuiltinNames() {
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < tools::kBuiltinTyreCount; ++i) v.emplace_back(tools::kBuiltinTyres[i].name);
+  return v;
+}
+
+using GoldenCase = std::tuple<std::string, std::string>;  // scenario, built-in tyre
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {
+ protected:
+  std::string scenario() const { return std::get<0>(GetParam()); }
+  std::string tyre() const { return std::get<1>(GetParam()); }
+  std::string path() const { return GoldenPath(scenario(), tyre()); }
+};
 
 TEST_P(Golden, ReplaysBitForBit) {
   // GIVEN the committed log
-  const std::string text = Slurp(GoldenPath(GetParam()));
-  ASSERT_FALSE(text.empty()) << GoldenPath(GetParam());
+  const std::string text = Slurp(path());
+  ASSERT_FALSE(text.empty()) << path() << " missing: run tools/update-goldens.sh";
   // WHEN its inputs are run through a fresh Tire
   tools::ReplayCheck r;
   std::string error;
   ASSERT_TRUE(tools::CheckLog(text, r, error)) << error;
   // THEN every output of every row is identical to the last bit
   EXPECT_GE(r.rows, 400u);
-  EXPECT_EQ(r.mismatches, 0u) << r.first;
+  EXPECT_EQ(r.mismatches, 0u) << path() << ": " << r.first;
 }
 
 TEST_P(Golden, RecordingTheScenarioReproducesTheLog) {
   tools::ReplayRecording rec;
   std::string text, error;
-  ASSERT_TRUE(tools::RecordScenario(GetParam(), "builtin:harty_car", Dt{}, rec, error)) << error;
+  ASSERT_TRUE(tools::RecordScenario(scenario(), "builtin:" + tyre(), Dt{}, rec, error)) << error;
   ASSERT_TRUE(tools::FormatLog(rec, text, error)) << error;
   if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
-    std::ofstream(GoldenPath(GetParam()), std::ios::binary) << text;
-    GTEST_SKIP() << "golden rewritten: " << GoldenPath(GetParam());
+    std::ofstream(path(), std::ios::binary) << text;
+    GTEST_SKIP() << "golden rewritten: " << path();
   }
-  EXPECT_TRUE(text == Slurp(GoldenPath(GetParam())))
-      << "numeric change: rerun with RTIRE_UPDATE_GOLDEN=1 and commit the new golden";
+  EXPECT_TRUE(text == Slurp(path()))
+      << path() << ": numeric change: run tools/update-goldens.sh and commit the new goldens";
 }
 
-INSTANTIATE_TEST_SUITE_P(Traces, Golden, ::testing::Values("manoeuvre", "drop_stop"));
+INSTANTIATE_TEST_SUITE_P(Traces, Golden,
+                         ::testing::Combine(::testing::ValuesIn(tools::ReplayScenarioNames()),
+                                            ::testing::ValuesIn(BuiltinNames())),
+                         [](const ::testing::TestParamInfo<GoldenCase>& param_info) {
+                           return std::get<0>(param_info.param) + "_" + std::get<1>(param_info.param);
+                         });
+
+TEST(Golden, EveryBuiltinTyreAndScenarioIsCovered) {
+  // The parameter lists come from the tool's own tables, so a new tyre or scenario is covered
+  // (and fails until its golden is committed); here: both lists are the expected size.
+  EXPECT_GE(BuiltinNames().size(), 8u);
+  EXPECT_GE(tools::ReplayScenarioNames().size(), 2u);
+}
 
 TEST(ReplayCheck, DetectsAOneBitChange) {
   // GIVEN the manoeuvre log with the last hex digit of one F_y value changed
