@@ -10,6 +10,9 @@ namespace rtire::rmath {
 double Exp(double x) noexcept { return inl::Exp(x); }
 double Expm1(double x) noexcept { return inl::Expm1(x); }
 double Log(double x) noexcept { return inl::Log(x); }
+double Log1p(double x) noexcept { return inl::Log1p(x); }
+double Hypot(double x, double y) noexcept { return inl::Hypot(x, y); }
+float Hypot(float x, float y) noexcept { return inl::Hypot(x, y); }
 double Sin(double x) noexcept { return inl::Sin(x); }
 double Cos(double x) noexcept { return inl::Cos(x); }
 double Tan(double x) noexcept { return inl::Tan(x); }

@@ -190,6 +190,40 @@ inline double Log(double x) noexcept {
   return ed * kLn2Hi + (log_m + ed * kLn2Lo);
 }
 
+// log(1 + x): u = 1 + x rounded, plus the rounding's residual c = (1 + x) - u (exact, as in
+// fdlibm's log1p), so log1p x = log u + c/u to first order in c/u (|c/u| <= 2^-53).
+inline double Log1p(double x) noexcept {
+  if (std::isnan(x)) return x;
+  if (x < -1.0) return kNaN;
+  if (!(x > -1.0)) return -kInf;
+  if (x > DBL_MAX) return x;
+  if (std::fabs(x) < 0x1p-54) return x;  // log(1 + x) rounds to x (and -0 stays -0)
+  const double u = 1.0 + x;
+  // u - 1 is exact for u in [1/2, 2] (Sterbenz), u - x for x >= 1; below u = 1/2, u is exact.
+  const double c = x >= 1.0 ? 1.0 - (u - x) : x - (u - 1.0);
+  return Log(u) + c / u;
+}
+
+// sqrt(x^2 + y^2) without overflow or underflow of the squares: the larger magnitude is scaled
+// to [2^-1, 2^1) by an exact power of two when it is outside [2^-450, 2^450]. sqrt is correctly
+// rounded (IEEE-754), so the result is the same on every platform.
+inline double Hypot(double x, double y) noexcept {
+  double ax = std::fabs(x), ay = std::fabs(y);
+  if (ax > DBL_MAX || ay > DBL_MAX) return kInf;  // inf wins over NaN, as C's hypot
+  if (std::isnan(ax) || std::isnan(ay)) return kNaN;
+  if (ay > ax) {
+    const double t = ax;
+    ax = ay;
+    ay = t;
+  }
+  if (ax > 0x1p450) return Hypot(ax * 0x1p-600, ay * 0x1p-600) * 0x1p600;
+  if (ax < 0x1p-450) {
+    if (!(ax > 0)) return 0.0;
+    return std::sqrt((ax * 0x1p600) * (ax * 0x1p600) + (ay * 0x1p600) * (ay * 0x1p600)) * 0x1p-600;
+  }
+  return std::sqrt(ax * ax + ay * ay);
+}
+
 inline double Sin(double x) noexcept {
   const Quadrant q = ReducePio2(x);
   switch (q.n) {
@@ -290,6 +324,11 @@ inline double PowPos(double x, double y) noexcept {
 inline float Exp(float x) noexcept { return static_cast<float>(Exp(static_cast<double>(x))); }
 inline float Expm1(float x) noexcept { return static_cast<float>(Expm1(static_cast<double>(x))); }
 inline float Log(float x) noexcept { return static_cast<float>(Log(static_cast<double>(x))); }
+inline float Log1p(float x) noexcept { return static_cast<float>(Log1p(static_cast<double>(x))); }
+inline float Hypot(float x, float y) noexcept {  // exact squares and sum in double: one rounding less
+  const double dx = static_cast<double>(x), dy = static_cast<double>(y);
+  return static_cast<float>(std::sqrt(dx * dx + dy * dy));
+}
 inline float Sin(float x) noexcept { return static_cast<float>(Sin(static_cast<double>(x))); }
 inline float Cos(float x) noexcept { return static_cast<float>(Cos(static_cast<double>(x))); }
 inline float Tan(float x) noexcept { return static_cast<float>(Tan(static_cast<double>(x))); }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -17,7 +18,9 @@ using rtire::rmath::Atan;
 using rtire::rmath::Cos;
 using rtire::rmath::Exp;
 using rtire::rmath::Expm1;
+using rtire::rmath::Hypot;
 using rtire::rmath::Log;
+using rtire::rmath::Log1p;
 using rtire::rmath::PowPos;
 using rtire::rmath::Sin;
 using rtire::rmath::SinCos;
@@ -55,8 +58,9 @@ double MaxUlp(const std::vector<double>& xs, F f, R ref, double* worst_x = nullp
   return worst;
 }
 
-constexpr double kMaxUlp = 2.0;        // rmath.h's claim: exp, expm1, log, atan
+constexpr double kMaxUlp = 2.0;        // rmath.h's claim: exp, expm1, log, log1p, atan
 constexpr double kMaxUlpSinCos = 2.5;  // sin, cos (|x| <= 1e6)
+constexpr double kMaxUlpHypot = 1.25;  // hypot: sqrt of a twice-rounded sum (measured 1.18)
 constexpr double kMaxUlpTan = 4.0;     // tan: the reduction error, amplified near the poles (measured 3.8)
 
 TEST(Rmath, ExpWithinTwoUlpOverItsWholeRange) {
@@ -92,6 +96,50 @@ TEST(Rmath, LogWithinTwoUlpFromSubnormalToHuge) {
   EXPECT_LE(MaxUlp(xs, [](double x) { return Log(x); }, [](long double x) { return std::log(x); }, &wx),
             kMaxUlp)
       << "at x = " << wx;
+}
+
+TEST(Rmath, Log1pWithinTwoUlpFromNearMinusOneToHuge) {
+  // GIVEN log(1 + x) near -1, around 0 (where log(1 + x) ~ x), on [-0.5, 3] and out to 1e308
+  std::vector<double> xs = Grid(-0.5, 3.0, 200001);
+  for (const double x : Grid(-1e-6, 1e-6, 20001)) xs.push_back(x);
+  for (double x = 1e-300; x < 1e308; x *= 1.0137) {
+    xs.push_back(x);
+    if (x < 1) xs.push_back(-x);
+  }
+  for (double d = 1e-300; d < 0.5; d *= 1.0173) xs.push_back(-1.0 + d);  // rounds to -1 + d
+  double wx = 0;
+  const double worst = MaxUlp(xs, [](double x) { return Log1p(x); },
+                              [](long double x) { return std::log1p(x); }, &wx);
+  // THEN within 2 ulp
+  EXPECT_LE(worst, kMaxUlp) << "at x = " << wx;
+  std::printf("log1p max error %.3g ulp\n", worst);
+}
+
+TEST(Rmath, HypotWithinOneAndAQuarterUlpWithoutOverflowOrUnderflow) {
+  // GIVEN pairs over ratios y/x in [0, 1] and magnitudes from subnormal to near DBL_MAX
+  double worst = 0, wx = 0, wy = 0;
+  const auto check = [&](double x, double y) {
+    const long double ref = std::sqrt(static_cast<long double>(x) * x + static_cast<long double>(y) * y);
+    const double e = UlpError(Hypot(x, y), ref);
+    if (e > worst) {
+      worst = e;
+      wx = x;
+      wy = y;
+    }
+  };
+  for (const double t : Grid(0, 1, 2001))
+    for (double s = 1e-310; s < 1e307; s *= 1.73) check(s, s * t);
+  for (const double x : Grid(-3, 3, 401))
+    for (const double y : Grid(-3, 3, 401)) check(x, y);
+  // THEN within 1.25 ulp, for (x, y) and every sign and order of the pair alike
+  EXPECT_LE(worst, kMaxUlpHypot) << "at (" << wx << ", " << wy << ")";
+  for (const double x : Grid(-5, 5, 1001)) {
+    const double y = 0.37 * x + 0.1;
+    EXPECT_EQ(Hypot(x, y), Hypot(y, x));
+    EXPECT_EQ(Hypot(x, y), Hypot(-x, y));
+    EXPECT_EQ(Hypot(x, y), Hypot(x, -y));
+  }
+  std::printf("hypot max error %.3g ulp\n", worst);
 }
 
 TEST(Rmath, SinCosTanWithinTwoUlpUpToOneMillion) {
@@ -187,6 +235,21 @@ TEST(Rmath, SpecialValues) {
   EXPECT_EQ(Log(0.0), -kInf);
   EXPECT_TRUE(std::isnan(Log(-1.0)));
   EXPECT_EQ(Log(kInf), kInf);
+  EXPECT_EQ(Log1p(0.0), 0.0);
+  EXPECT_TRUE(std::signbit(Log1p(-0.0)));
+  EXPECT_EQ(Log1p(-1.0), -kInf);
+  EXPECT_TRUE(std::isnan(Log1p(-1.5)));
+  EXPECT_TRUE(std::isnan(Log1p(nan)));
+  EXPECT_EQ(Log1p(kInf), kInf);
+  EXPECT_EQ(Log1p(1e-300), 1e-300);
+  EXPECT_EQ(Hypot(3.0, 4.0), 5.0);
+  EXPECT_EQ(Hypot(0.0, 0.0), 0.0);
+  EXPECT_EQ(Hypot(-0.0, 2.5), 2.5);
+  EXPECT_EQ(Hypot(kInf, nan), kInf);
+  EXPECT_EQ(Hypot(nan, -kInf), kInf);
+  EXPECT_TRUE(std::isnan(Hypot(nan, 1.0)));
+  EXPECT_EQ(Hypot(1e308, 1e308), std::hypot(1e308, 1e308));  // no overflow of the squares
+  EXPECT_EQ(Hypot(3e-320, 4e-320), std::hypot(3e-320, 4e-320));  // no underflow
   EXPECT_TRUE(std::isnan(Sin(kInf)));
   EXPECT_TRUE(std::isnan(Cos(-kInf)));
   EXPECT_TRUE(std::isnan(Tan(nan)));
@@ -217,6 +280,10 @@ TEST(Rmath, FloatOverloadsRoundTheDoubleResultOnce) {
     EXPECT_EQ(Sin(xf), static_cast<float>(Sin(static_cast<double>(xf))));
     EXPECT_EQ(Atan(xf), static_cast<float>(Atan(static_cast<double>(xf))));
     EXPECT_EQ(Expm1(xf), static_cast<float>(Expm1(static_cast<double>(xf))));
+    EXPECT_EQ(Log1p(xf + 3.5f), static_cast<float>(Log1p(static_cast<double>(xf + 3.5f))));
+    const float yf = 0.5f * xf - 0.25f;
+    const double dx = static_cast<double>(xf), dy = static_cast<double>(yf);
+    EXPECT_EQ(Hypot(xf, yf), static_cast<float>(std::sqrt(dx * dx + dy * dy)));
   }
 }
 
@@ -242,6 +309,27 @@ TEST(Rmath, BitsAreTheSameOnEveryPlatform) {
     mix(Log(std::fabs(x) + 1e-3));
   }
   EXPECT_EQ(h, 0x475c059ad647b433ULL) << std::hex << "checksum 0x" << h;
+}
+
+// The same for log1p and hypot (the elastic-foundation, HSRI and brush laws' calls).
+TEST(Rmath, Log1pAndHypotBitsAreTheSameOnEveryPlatform) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](double v) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    for (int i = 0; i < 8; ++i) {
+      h ^= (b >> (8 * i)) & 0xffu;
+      h *= 1099511628211ULL;
+    }
+  };
+  for (const double x : Grid(-12, 12, 20001)) {
+    mix(Log1p(std::fabs(x) * 0.083 - 0.999));
+    mix(Log1p(x * 1e-9));
+    mix(Hypot(x, 0.7 * x - 1.3));
+    mix(Hypot(x * 1e200, 3e199));
+    mix(Hypot(x * 1e-310, 1e-311));
+  }
+  EXPECT_EQ(h, 0x899a2ff11b670655ULL) << std::hex << "checksum 0x" << h;
 }
 
 }  // namespace

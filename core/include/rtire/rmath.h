@@ -12,10 +12,12 @@
 // (Chebyshev fits, tools/rmath_coefficients.py), tan as a Pade approximant, atan reduced by a
 // table of 120 points chosen from the bits of |x| (core/src/rmath_atan_table.h).
 // Accuracy (tests/math/test_rmath.cpp, against long double libm over dense grids): exp, expm1,
-// log, atan within 2 ulp (atan measured 0.78); sin, cos within 2.5 ulp and tan within 4 ulp for |x| <= 1e6 (beyond,
+// log, log1p, atan within 2 ulp (atan measured 0.78), hypot within 1.25 ulp; sin, cos within 2.5 ulp
+// and tan within 4 ulp for |x| <= 1e6 (beyond,
 // the argument is first reduced by fmod 2 pi: finite, deterministic, absolute error ~1e-16 |x|).
 // Special values: NaN in -> NaN out; Exp(+inf) = inf, Exp(-inf) = 0, Expm1(-inf) = -1,
-// Atan(+-inf) = +-pi/2, Log(0) = -inf, Log(x < 0) = NaN; sin/cos/tan(+-inf) = NaN.
+// Atan(+-inf) = +-pi/2, Log(0) = -inf, Log(x < 0) = NaN, Log1p(-1) = -inf, Log1p(x < -1) = NaN,
+// Hypot(+-inf, any, NaN included) = inf; sin/cos/tan(+-inf) = NaN.
 // The laws sanitise their inputs first, so none of these reach them.
 //
 // The float overloads evaluate in double and round once (the float build's numbers stay within
@@ -27,6 +29,9 @@ namespace rtire::rmath {
 double Exp(double x) noexcept;    ///< e^x
 double Expm1(double x) noexcept;  ///< e^x - 1, accurate for small |x|
 double Log(double x) noexcept;    ///< natural logarithm, x > 0
+double Log1p(double x) noexcept;  ///< log(1 + x), accurate for small |x|, x > -1
+/// sqrt(x^2 + y^2) without intermediate overflow or underflow; inf if either is inf.
+double Hypot(double x, double y) noexcept;
 double Sin(double x) noexcept;    ///< sin x, x in rad
 double Cos(double x) noexcept;    ///< cos x, x in rad
 double Tan(double x) noexcept;    ///< tan x, x in rad (large, never inf, near odd multiples of pi/2)
@@ -40,6 +45,8 @@ double PowPos(double x, double y) noexcept;
 inline float Exp(float x) noexcept { return static_cast<float>(Exp(static_cast<double>(x))); }
 inline float Expm1(float x) noexcept { return static_cast<float>(Expm1(static_cast<double>(x))); }
 inline float Log(float x) noexcept { return static_cast<float>(Log(static_cast<double>(x))); }
+inline float Log1p(float x) noexcept { return static_cast<float>(Log1p(static_cast<double>(x))); }
+float Hypot(float x, float y) noexcept;  ///< in double (exact squares and sum), rounded once
 inline float Sin(float x) noexcept { return static_cast<float>(Sin(static_cast<double>(x))); }
 inline float Cos(float x) noexcept { return static_cast<float>(Cos(static_cast<double>(x))); }
 inline float Tan(float x) noexcept { return static_cast<float>(Tan(static_cast<double>(x))); }

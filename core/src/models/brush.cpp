@@ -177,7 +177,7 @@ Normalized PureSlip(Real lambda) noexcept {
 }
 
 Normalized CombinedSlip(Real tx, Real ty) noexcept {
-  const Real lambda = std::hypot(tx, ty);
+  const Real lambda = rmath::inl::Hypot(tx, ty);
   const Normalized m = PureSlip(lambda);
   Normalized n;
   n.full_sliding = m.full_sliding;
@@ -342,7 +342,7 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
       const Real f2 = fx * fx + fy * fy;
       if (f2 > q * q) {
         // hypot only where the squares overflow (absurd slips in a float build)
-        const Real f = std::isfinite(f2) ? std::sqrt(f2) : std::hypot(fx, fy);
+        const Real f = std::isfinite(f2) ? std::sqrt(f2) : rmath::inl::Hypot(fx, fy);
         // Sliding: return the tip onto the friction circle; it slides against its force.
         if (iso) {
           const Real k = q / f;
@@ -363,7 +363,7 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
           }
           u /= (Real(1) + lam * cx);
           v /= (Real(1) + lam * cy);
-          const Real f_new = std::hypot(cx * u, cy * v);
+          const Real f_new = rmath::inl::Hypot(cx * u, cy * v);
           if (f_new > 0) {
             u *= q / f_new;
             v *= q / f_new;

@@ -118,7 +118,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   const Real Sx = p.cx_Npm2 * l2 * in.kappa;
   const Real Sa = p.cy_Npm2 * l2 * tan_a;
   const Real Sy = Sa + Real(2) * p.CC_prad * Fz * in.gamma_rad;
-  const Real S = std::hypot(Sx, Sy);
+  const Real S = rmath::inl::Hypot(Sx, Sy);
   const Magnitudes m = Law(S, l, muFz);
   if (S > 0) {
     out.Fx_N = m.F_N * Sx / S;

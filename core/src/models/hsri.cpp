@@ -105,7 +105,7 @@ Real DeflectionAt(const Params& p, Real Fz_N) noexcept {
   if (p.s1_m > 0) {
     const Real e = rmath::inl::Exp(kMaxExponent);
     const Real F_cap = p.c1_Npm * p.s1_m * (e - Real(1));
-    rho = Fz_N <= F_cap ? p.s1_m * std::log1p(Fz_N / (p.c1_Npm * p.s1_m))
+    rho = Fz_N <= F_cap ? p.s1_m * rmath::inl::Log1p(Fz_N / (p.c1_Npm * p.s1_m))
                         : p.s1_m * kMaxExponent + (Fz_N - F_cap) / (p.c1_Npm * e);
   }
   return rho < p.R0_m ? rho : p.R0_m;
@@ -155,7 +155,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   const Real Sx = p.Ckappa_N * kappa;
   const Real Sa = Ca * tan_a;
   const Real Sy = Sa + p.Cgamma_Nprad * in.gamma_rad * om;
-  const Real N = std::hypot(Sx, Sy);
+  const Real N = rmath::inl::Hypot(Sx, Sy);
   const Real D = muFz * om;  // mu F_z (1 - |kappa|): the sticking limit
   Real r = Real(2);          // 1/s_R; sticking for r >= 2
   if (N <= Real(0.5) * D && D > 0) {

@@ -5,6 +5,8 @@
 
 #include "rtire/models/mf.h"
 
+#include "../rmath_inline.h"
+
 namespace rtire::mf {
 namespace {
 
@@ -143,8 +145,8 @@ void Finalize(Params& p) noexcept {
   p.Fz0_prime_N = p.LFZO * p.FNOMIN;
   const Real kHalfPi = Real(1.5707963267948966);
   const Real Cx = p.PCX1 * p.LCX, Cy = p.PCY1 * p.LCY;
-  p.peak_x = Cx > 1 ? std::tan(kHalfPi / Cx) : Real(0);
-  p.peak_y = Cy > 1 ? std::tan(kHalfPi / Cy) : Real(0);
+  p.peak_x = Cx > 1 ? rmath::inl::Tan(kHalfPi / Cx) : Real(0);
+  p.peak_y = Cy > 1 ? rmath::inl::Tan(kHalfPi / Cy) : Real(0);
   p.pky4_is_two = !(p.PKY4 < 2) && !(p.PKY4 > 2);
   const Real R0 = p.UNLOADED_RADIUS, r_v = p.UNLOADED_RADIUS / p.LONGVL;
   p.re_a_m = R0 * p.Q_RE0;
@@ -190,7 +192,7 @@ void Finalize(Params& p) noexcept {
   const Real ratio = p.UNLOADED_RADIUS * (p.VERTICAL_STIFFNESS / p.FNOMIN);
   if (!(std::abs(p.Q_A1) > 0) && !(std::abs(p.Q_A2) > 0) && ratio > 0) {
     // MFeval's empirical MF 5.2 default ("empirically discovered") for files without Q_A1/Q_A2.
-    const Real y = std::log10(ratio);
+    const Real y = rmath::inl::Log(ratio) / Real(2.302585092994046);  // log10
     p.Q_A1_eff = Real(-0.0388) * y * y * y + Real(0.2509) * y * y + Real(-0.6283) * y + Real(0.6279);
     p.Q_A2_eff = Real(1.693) * p.Q_A1_eff * p.Q_A1_eff;
   }

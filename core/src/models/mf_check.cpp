@@ -7,6 +7,8 @@
 
 #include "rtire/models/mf.h"
 
+#include "../rmath_inline.h"
+
 namespace rtire::mf {
 namespace {
 
@@ -61,7 +63,7 @@ inline Real Grid(Real lo, Real hi, int i, int n) noexcept {
 
 inline Real CosShape(Real B, Real C, Real E, Real x) noexcept {
   const Real bx = B * x;
-  return std::cos(C * std::atan(bx - E * (bx - std::atan(bx))));
+  return rmath::inl::Cos(C * rmath::inl::Atan(bx - E * (bx - rmath::inl::Atan(bx))));
 }
 
 }  // namespace
@@ -142,7 +144,7 @@ Status CheckCoefficients(const Params& p, CheckReport& report) noexcept {
       const Real pres = v52 ? p.NOMPRES : Grid(p.PRESMIN, p.PRESMAX, ip, kPressures);
       const Real dpi = (pres - p.NOMPRES) / p.NOMPRES;
       w = Where{Fz, 0, 0, 0, pres};
-      kxk.Add(Fz * (p.PKX1 + p.PKX2 * dfz) * std::exp(p.PKX3 * dfz) * (1 + p.PPX1 * dpi + p.PPX2 * dpi * dpi) * p.LKX, w);
+      kxk.Add(Fz * (p.PKX1 + p.PKX2 * dfz) * rmath::inl::Exp(p.PKX3 * dfz) * (1 + p.PPX1 * dpi + p.PPX2 * dpi * dpi) * p.LKX, w);
       for (int ig = 0; ig < kCambers; ++ig) {
         const Real g = Grid(p.CAMMIN, p.CAMMAX, ig, kCambers);
         w.gamma_rad = g;
@@ -154,7 +156,7 @@ Status CheckCoefficients(const Params& p, CheckReport& report) noexcept {
         const Real muy = (p.PDY1 + p.PDY2 * dfz) * (1 + p.PPY3 * dpi + p.PPY4 * dpi * dpi) * (1 - p.PDY3 * g * g) * p.LMUY;
         dy.Add(muy * Fz, w);
         const Real ka = p.PKY1 * Fz0p * (1 + p.PPY1 * dpi) * (1 - p.PKY3 * std::abs(g)) *
-                        std::sin(p.PKY4 * std::atan((Fz / Fz0p) / ((p.PKY2 + p.PKY5 * g * g) * (1 + p.PPY2 * dpi)))) * p.LKY;
+                        rmath::inl::Sin(p.PKY4 * rmath::inl::Atan((Fz / Fz0p) / ((p.PKY2 + p.PKY5 * g * g) * (1 + p.PPY2 * dpi)))) * p.LKY;
         kya.Add(ka, w);
         for (const Real sa : {Real(-1), Real(1)}) {
           w.alpha_rad = sa;
@@ -172,18 +174,18 @@ Status CheckCoefficients(const Params& p, CheckReport& report) noexcept {
           w.alpha_rad = a;
           w.kappa = 0;
           et.Add((p.QEZ1 + p.QEZ2 * dfz + p.QEZ3 * dfz * dfz) *
-                     (1 + (p.QEZ4 + p.QEZ5 * g) * (2 / kPi) * std::atan(Bt * p.QCZ1 * (a + SHt))), w);
+                     (1 + (p.QEZ4 + p.QEZ5 * g) * (2 / kPi) * rmath::inl::Atan(Bt * p.QCZ1 * (a + SHt))), w);
           for (int jk = 0; jk < kSlips; jk += 5) {
             const Real kk = Grid(p.KPUMIN, p.KPUMAX, jk, kSlips);
             w.kappa = kk;
-            const Real Bxa = (p.RBX1 + p.RBX3 * g * g) * std::cos(std::atan(p.RBX2 * kk)) * p.LXAL;
+            const Real Bxa = (p.RBX1 + p.RBX3 * g * g) * rmath::inl::Cos(rmath::inl::Atan(p.RBX2 * kk)) * p.LXAL;
             gxa.Add(CosShape(Bxa, p.RCX1, Exa, a + p.RHX1) / CosShape(Bxa, p.RCX1, Exa, p.RHX1), w);
           }
           w.kappa = k;
           for (int ja = 0; ja < kSlips; ja += 5) {
             const Real aa = Grid(p.ALPMIN, p.ALPMAX, ja, kSlips);
             w.alpha_rad = aa;
-            const Real Byk = (p.RBY1 + p.RBY4 * g * g) * std::cos(std::atan(p.RBY2 * (aa - p.RBY3))) * p.LYKA;
+            const Real Byk = (p.RBY1 + p.RBY4 * g * g) * rmath::inl::Cos(rmath::inl::Atan(p.RBY2 * (aa - p.RBY3))) * p.LYKA;
             gyk.Add(CosShape(Byk, p.RCY1, Eyk, k + SHyk) / CosShape(Byk, p.RCY1, Eyk, SHyk), w);
           }
         }
