@@ -12,10 +12,25 @@ need=host
 for p in "${presets[@]}"; do [ "$p" = aarch64 ] && need=all; done
 bash tools/setup-debian.sh "$need"
 jobs=$(nproc 2>/dev/null || echo 2)
+# Each reference test appends "<suite> <values compared>" to this file (tests/support/shared_data.h).
+counts_line=""
 for p in "${presets[@]}"; do
   echo "=== preset $p: configure, build, test"
   cmake --preset "$p" >/dev/null
   cmake --build --preset "$p" -j "$jobs"
-  ctest --preset "$p" -j "$jobs"
+  counts="$PWD/build/$p/reference_counts.txt"
+  rm -f "$counts"
+  RTIRE_REFERENCE_COUNTS="$counts" ctest --preset "$p" -j "$jobs"
+  per_suite=$( (awk '{n[$1] += $2} END {for (s in n) print s, n[s]}' "$counts" 2>/dev/null || true) |
+              sort | awk '{printf "%s%s %d", (NR > 1 ? ", " : ""), $1, $2}')
+  if [ -z "$per_suite" ]; then
+    per_suite="none"
+    if [ "${CI:-}" = true ]; then
+      echo "preset $p compared no reference values under CI=true" >&2
+      exit 1
+    fi
+  fi
+  counts_line+="${counts_line:+; }$p: $per_suite"
 done
 echo "=== all presets passed: ${presets[*]}"
+echo "reference values compared per suite: $counts_line"

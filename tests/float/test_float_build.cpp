@@ -38,6 +38,7 @@ TEST(FloatBuild, HartyTablesToFloatAccuracy) {
   ASSERT_EQ(tg2->status, Status::kOk);
   ASSERT_EQ(car->status, Status::kOk);
   double worst = 0.0;
+  std::size_t rows = 0, values = 0;
   for (const char* f : {"harty/sweep_alpha.csv", "harty/sweep_kappa.csv", "harty/sweep_camber.csv",
                         "harty/combined_drive_alpha.csv"}) {
     CsvTable t;
@@ -58,18 +59,22 @@ TEST(FloatBuild, HartyTablesToFloatAccuracy) {
                                      {o.Mz_Nm, "Mz_Nm"}, {o.Mx_Nm, "Mx_Nm"}}) {
         const double err = std::abs(static_cast<double>(got) - t.Num(i, col)) / scale;
         worst = std::max(worst, err);
+        ++values;
         ASSERT_LT(err, 1e-4) << f << " row " << i + 2 << " " << col;
       }
+      ++rows;
     }
   }
-  std::printf("float build: worst error %.3g of Fz\n", worst);
+  ReportReference("float-harty-fortran", "4 tables", rows, values, worst, "of max(1, F_z)");
+  // docs/conventions.md claims about 3e-7 of F_z: asserted <= 1e-6.
+  EXPECT_LE(worst, 1e-6);
 }
 
 TEST(FloatBuild, MagicFormulaTablesToFloatAccuracy) {
   RTIRE_REQUIRE_SHARED_DATA();
   // GIVEN the MFeval 4.0 tables of MF 5.2, 6.1 and 6.2 (double reference values)
   double worst = 0.0;
-  std::size_t rows = 0;
+  std::size_t rows = 0, values = 0;
   for (const char* folder : {"mf52", "mf61", "mf62"}) {
     const auto tyre = LoadTyreFile(MfTirPath(folder));
     ASSERT_EQ(tyre->status, Status::kOk) << folder;
@@ -87,14 +92,17 @@ TEST(FloatBuild, MagicFormulaTablesToFloatAccuracy) {
                                        {o.Mx_Nm, "Mx"}, {o.My_Nm, "My"}, {o.Mz_Nm, "Mz"}}) {
           const double err = std::abs(static_cast<double>(got) - t.Num(i, col)) / scale;
           worst = std::max(worst, err);
+          ++values;
           ASSERT_LT(err, 1e-5) << folder << "/" << file << " line " << i + 2 << " " << col;
         }
         ++rows;
       }
     }
   }
-  std::printf("float build, Magic Formula: %zu rows, worst error %.3g of Fz\n", rows, worst);
+  ReportReference("float-mfeval", "mf52, mf61, mf62: 4 tables each", rows, values, worst, "of max(1, F_z)");
   EXPECT_GT(rows, 100u);
+  // docs/conventions.md claims about 1e-6 of F_z for the Magic Formula: asserted <= 2e-6.
+  EXPECT_LE(worst, 2e-6);
 }
 
 TEST(FloatBuild, EveryShippedTyreFiniteAndFlaggedForAnyInput) {

@@ -78,6 +78,14 @@ inline bool NearRel(double got, double ref, double tol = 1e-9) {
   return std::abs(got - ref) <= tol * std::max(1.0, std::abs(ref));
 }
 
+inline double HartyRelErr(double got, double ref) { return std::abs(got - ref) / std::max(1.0, std::abs(ref)); }
+
+/// Worst relative error (scale max(1, |ref|)) of the six channels.
+inline double WorstRelErr(const ForceOutput& o, const HartyRef& r) {
+  return std::max({HartyRelErr(o.Fx_N, r.Fx), HartyRelErr(o.Fy_N, r.Fy), HartyRelErr(o.Fz_N, r.Fz),
+                   HartyRelErr(o.Mx_Nm, r.Mx), HartyRelErr(o.My_Nm, r.My), HartyRelErr(o.Mz_Nm, r.Mz)});
+}
+
 inline void ExpectNearRef(const ForceOutput& o, const HartyRef& r, const std::string& where) {
   EXPECT_TRUE(NearRel(o.Fx_N, r.Fx)) << where << " Fx " << o.Fx_N << " vs " << r.Fx;
   EXPECT_TRUE(NearRel(o.Fy_N, r.Fy)) << where << " Fy " << o.Fy_N << " vs " << r.Fy;

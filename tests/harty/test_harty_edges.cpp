@@ -1,6 +1,7 @@
 // edge_cases.csv: rows where the original is finite are reproduced; rows where it is NaN or runs
 // away (friction changes sign, Q1/Q2; zero load in contact, Q3; deflection > 2 R0, Q10) get
 // rtire's documented behaviour (docs/harty.md "Deviations"), asserted row by row.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -23,6 +24,8 @@ TEST(HartyEdgeCases, FiniteRowsReproducedAndSingularRowsDocumented) {
   CsvTable t;
   ASSERT_TRUE(ReadCsv(SharedData("harty/edge_cases.csv"), t));
   int reproduced = 0, friction_floored = 0, zero_load = 0, deep_deflection = 0;
+  std::size_t values = 0;
+  double worst = 0;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     HartyRow row = ReadHartyRow(t, i, false);
     const harty::Params& p = sets.Get(row.set);
@@ -41,6 +44,8 @@ TEST(HartyEdgeCases, FiniteRowsReproducedAndSingularRowsDocumented) {
       EXPECT_EQ(o.Mz_Nm, 0.0) << where;
       EXPECT_TRUE(NearRel(o.Fz_N, row.ref.Fz)) << where;
       EXPECT_TRUE(NearRel(o.My_Nm, row.ref.My)) << where;
+      worst = std::max({worst, HartyRelErr(o.Fz_N, row.ref.Fz), HartyRelErr(o.My_Nm, row.ref.My)});
+      values += 2;
       if (mu_raw < 0) {
         EXPECT_TRUE(o.health.Has(Health::kFrictionFloored)) << where;
       }
@@ -60,13 +65,20 @@ TEST(HartyEdgeCases, FiniteRowsReproducedAndSingularRowsDocumented) {
       const double a_deg = std::abs(row.in.alpha_rad) * harty::kDegPerRad;
       const double trail = a_deg <= p.alpha_c_deg ? (p.R0_m / 3.0) * (1.0 - a_deg / p.alpha_c_deg) * p.tp : 0.0;
       EXPECT_NEAR(o.Mz_Nm, -o.Fy_N * trail, 1e-9 * std::abs(o.Fy_N)) << where;
+      worst = std::max({worst, HartyRelErr(o.Fx_N, row.ref.Fx), HartyRelErr(o.Fy_N, row.ref.Fy),
+                        HartyRelErr(o.Fz_N, row.ref.Fz), HartyRelErr(o.My_Nm, row.ref.My)});
+      values += 4;
       if (std::isfinite(row.ref.Mz)) {
         EXPECT_TRUE(NearRel(o.Mz_Nm, row.ref.Mz)) << where;
+        worst = std::max(worst, HartyRelErr(o.Mz_Nm, row.ref.Mz));
+        ++values;
       }
       ++deep_deflection;
     } else {
       ASSERT_FALSE(AnyNonFinite(row.ref)) << where << ": a NaN row outside the documented classes";
       ExpectNearRef(o, row.ref, where);
+      worst = std::max(worst, WorstRelErr(o, row.ref));
+      values += 6;
       ++reproduced;
     }
   }
@@ -75,6 +87,9 @@ TEST(HartyEdgeCases, FiniteRowsReproducedAndSingularRowsDocumented) {
   EXPECT_GE(friction_floored, 7);
   EXPECT_GE(zero_load, 5);
   EXPECT_EQ(deep_deflection, 2);
+  ReportReference("harty-fortran", "edge_cases.csv", t.rows.size(), values, worst,
+                  "relative, scale max(1,|ref|), finite reference values");
+  EXPECT_LE(worst, 1e-12) << "docs/harty.md claims a worst relative error of 4.8e-13";
 }
 
 }  // namespace

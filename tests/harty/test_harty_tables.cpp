@@ -1,7 +1,8 @@
 // The Harty reference tables (../shared/data/harty, from the original Fortran) reproduced to
 // <= 1e-9 relative (scale max(1, |ref|)) on every finite row, both parameter sets, forward and
-// reverse. Rows where the original is not finite or runs away are checked against rtire's
+// reverse; and every table's worst error is at most 1e-12 (docs/harty.md claims 4.8e-13). Rows where the original is not finite or runs away are checked against rtire's
 // documented behaviour (docs/harty.md) in test_harty_edges.cpp.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -24,7 +25,8 @@ TEST_P(HartyTable, ReproducesEveryRow) {
   ASSERT_TRUE(ReadCsv(SharedData(std::string("harty/") + GetParam()), t)) << GetParam();
   ASSERT_GT(t.rows.size(), 10u);
   const bool relax = t.Col("kappa_state") >= 0;
-  std::size_t compared = 0;
+  std::size_t compared = 0, values = 0;
+  double worst = 0;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     HartyRow row = ReadHartyRow(t, i, relax);
     const harty::Params& p = sets.Get(row.set);
@@ -32,16 +34,22 @@ TEST_P(HartyTable, ReproducesEveryRow) {
     const ForceOutput out = harty::Evaluate(p, row.in);
     const std::string where = std::string(GetParam()) + " row " + std::to_string(i + 2);
     ExpectNearRef(out, row.ref, where);
+    worst = std::max(worst, WorstRelErr(out, row.ref));
+    values += 6;
     if (relax) {
       const harty::LagRates r = harty::LaggedSlipRates(p, row.in);
       const double dk = t.Num(i, "dkappa_state_dt");
       const double da = -t.Num(i, "dalpha_state_dt");  // SAE -> ISO
       EXPECT_NEAR(r.dkappa_t_ps, dk, 1e-9 * std::max(1.0, std::abs(dk))) << where;
       EXPECT_NEAR(r.dalpha_t_radps, da, 1e-9 * std::max(1.0, std::abs(da))) << where;
+      worst = std::max({worst, HartyRelErr(r.dkappa_t_ps, dk), HartyRelErr(r.dalpha_t_radps, da)});
+      values += 2;
     }
     ++compared;
   }
   EXPECT_EQ(compared, t.rows.size());
+  ReportReference("harty-fortran", GetParam(), compared, values, worst, "relative, scale max(1,|ref|)");
+  EXPECT_LE(worst, 1e-12) << "docs/harty.md claims a worst relative error of 4.8e-13";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTables, HartyTable,

@@ -3,6 +3,7 @@
 // 1e-3 relative where MFeval's Rl is an fminsearch result (MF 6.2, MF 5.2). The rows where MFeval
 // is not finite or lands on an artefact are excluded here by rule and tested on their own in
 // test_mf_edges.cpp (docs/magic-formula.md, "Differences from MFeval").
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -72,7 +73,7 @@ TEST_P(MfTable, ReproducesMfeval) {
   constexpr std::size_t kCols = sizeof(cols) / sizeof(cols[0]);
   std::vector<double> worst(kCols, 0.0);
   std::vector<std::size_t> worst_row(kCols, 0);
-  std::size_t compared = 0, skipped = 0, failures = 0, plateau_rows = 0;
+  std::size_t compared = 0, skipped = 0, failures = 0, plateau_rows = 0, values = 0;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const MfRow row = ReadMfRow(t, i);
     const ForceOutput out = mf::Evaluate(p, row.in, row.opt);
@@ -90,6 +91,7 @@ TEST_P(MfTable, ReproducesMfeval) {
       const double got = cols[c].force != nullptr ? static_cast<double>(out.*cols[c].force)
                                                   : static_cast<double>(out.extras.*cols[c].extra);
       const double err = cols[c].absolute ? std::abs(got - ref) : RelErr(got, ref);
+      ++values;
       if (!(err <= worst[c])) {
         worst[c] = err;
         worst_row[c] = i + 2;
@@ -113,6 +115,24 @@ TEST_P(MfTable, ReproducesMfeval) {
   RecordProperty("summary", summary);
   EXPECT_EQ(compared, t.rows.size());
   (void)skipped;
+  // The documented worst errors (docs/magic-formula.md "Acceptance"), each with a stated margin:
+  // forces and moments 1.3e-11 (6.x) / 1.4e-13 (5.2) asserted <= 2e-11 / 2e-13; other extras
+  // 1.9e-15 asserted <= 5e-15; Re 3.3e-7 m asserted <= 5e-7 m; Rl 4.6e-7 m asserted <= 1e-6 m;
+  // Cz 6.5e-5 asserted <= 1e-4.
+  const bool v52 = folder == "mf52";
+  double wrench = 0, extras = 0;
+  for (std::size_t c = 0; c < kCols; ++c) {
+    const std::string name = cols[c].name;
+    if (cols[c].force != nullptr) wrench = std::max(wrench, worst[c]);
+    else if (name != "Re" && name != "Rl" && name != "rho" && name != "Cz") extras = std::max(extras, worst[c]);
+  }
+  EXPECT_LE(wrench, v52 ? 2e-13 : 2e-11) << "forces and moments";
+  EXPECT_LE(extras, 5e-15) << "extras other than Re, Rl, rho, Cz";
+  EXPECT_LE(worst[5], 5e-7) << "Re (m)";
+  EXPECT_LE(worst[6], 1e-6) << "Rl (m)";
+  EXPECT_LE(worst[8], 1e-4) << "Cz (relative)";
+  ReportReference("mfeval", std::string(cs.folder) + "/" + cs.file, compared, values, wrench,
+                  "forces and moments, relative, scale max(1,|ref|)");
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,6 +1,8 @@
-// Locating ../shared/data (CI has it beside the clone; a user's clone may not).
+// Locating ../shared/data (CI has it beside the clone; a user's clone may not), and reporting
+// what each reference test compared.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -11,15 +13,34 @@ namespace rtire::test {
 /// the build-time default <source>/../shared/data.
 std::string SharedDataDir();
 
+/// The directory SharedDataDir() looks in (for messages).
+std::string SharedDataCandidate();
+
 /// Path below the shared data directory.
 inline std::string SharedData(const std::string& rel) { return SharedDataDir() + "/" + rel; }
 
+/// True when the environment says CI (CI set and not "false" or "0"): reference data must exist.
+bool UnderCi();
+
+/// One reference test's tally: prints "[reference] <suite> <what>: N rows, M values, worst error E
+/// (<unit>)" and, when RTIRE_REFERENCE_COUNTS names a file, appends "<suite> <values>" to it
+/// (tools/run-tests.sh sums the file per suite after each preset's ctest).
+void ReportReference(const std::string& suite, const std::string& what, std::size_t rows,
+                     std::size_t values, double worst_error, const std::string& unit);
+
 }  // namespace rtire::test
 
-/// Skips the current test with a clear message when ../shared/data is absent.
-#define RTIRE_REQUIRE_SHARED_DATA()                                                      \
-  do {                                                                                   \
-    if (::rtire::test::SharedDataDir().empty())                                          \
-      GTEST_SKIP() << "reference data ../shared/data not found (set RTIRE_SHARED_DATA); " \
-                      "this test needs the project's shared reference tables";           \
+/// Without ../shared/data: fails under CI=true (a reference test must not vanish in CI), and
+/// skips with a clear message in a user's clone.
+#define RTIRE_REQUIRE_SHARED_DATA()                                                            \
+  do {                                                                                         \
+    if (::rtire::test::SharedDataDir().empty()) {                                              \
+      if (::rtire::test::UnderCi())                                                            \
+        FAIL() << "CI is set and the reference data is missing (looked in "                    \
+               << ::rtire::test::SharedDataCandidate()                                         \
+               << "; set RTIRE_SHARED_DATA): reference tests must not skip in CI";             \
+      GTEST_SKIP() << "reference data not found in " << ::rtire::test::SharedDataCandidate()   \
+                   << " (set RTIRE_SHARED_DATA); this test needs the project's shared "        \
+                      "reference tables";                                                      \
+    }                                                                                          \
   } while (0)
