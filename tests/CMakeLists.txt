@@ -24,12 +24,30 @@ target_compile_definitions(rtire_test_support PRIVATE
   RTIRE_SHARED_DATA_DEFAULT="${RTIRE_SHARED_DATA_DEFAULT}")
 target_compile_definitions(rtire_test_support PUBLIC
   RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Eigen's checks live in the test translation units despite NDEBUG: support/alloc_guard.h, included
+# first in every test TU, defines eigen_assert to count a failed check (the no-malloc one
+# included) in the allocation guard.
+target_compile_options(rtire_test_support PUBLIC
+  -include ${CMAKE_CURRENT_SOURCE_DIR}/support/alloc_guard.h)
 
-# One test binary per area; alloc_guard.cpp replaces operator new in each binary that links it.
+# One test binary per area; alloc_guard.cpp interposes the C allocator and replaces every
+# operator new/delete in each binary that links it.
 function(rtire_add_test name)
   add_executable(${name} ${ARGN} support/alloc_guard.cpp)
   target_link_libraries(${name} PRIVATE rtire_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
+  set_property(GLOBAL APPEND PROPERTY RTIRE_TEST_BINARIES "$<TARGET_FILE:${name}>")
+endfunction()
+
+# docs/verification.md: every test its claims table names exists in this build (call last).
+function(rtire_add_verification_doc_test mode)
+  get_property(bins GLOBAL PROPERTY RTIRE_TEST_BINARIES)
+  string(REPLACE ";" "," bins "${bins}")
+  string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  add_test(NAME Docs.VerificationTableNamesExistingTests
+    COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md -DMODE=${mode}
+            -DBINARIES=${bins} -DEMULATOR=${emulator}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_verification_doc.cmake)
 endfunction()
 
 # Determinism: no core object calls an inexact platform libm function (rmath.h).
@@ -42,6 +60,7 @@ if(RTIRE_REAL STREQUAL "float")
   rtire_add_test(test_float float/test_float_build.cpp)
   target_compile_options(test_float PRIVATE -Wno-conversion -Wno-double-promotion -Wno-float-conversion)
   target_compile_options(rtire_test_support PRIVATE -Wno-conversion -Wno-double-promotion -Wno-float-conversion)
+  rtire_add_verification_doc_test(float)
   return()
 endif()
 
@@ -74,6 +93,7 @@ endforeach()
 target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
 
 rtire_add_test(test_runtime
+  support/test_alloc_guard.cpp
   runtime/test_kinematics.cpp
   runtime/test_tire.cpp
   runtime/test_corner.cpp
@@ -104,3 +124,4 @@ rtire_add_test(test_models
   models/test_simple_laws.cpp
   models/test_laws_runtime.cpp)
 
+rtire_add_verification_doc_test(double)

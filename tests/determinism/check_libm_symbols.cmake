@@ -3,6 +3,7 @@
 # bit-level functions to give one result everywhere); every other elementary function must come
 # from rtire::rmath, because platform libms differ in the last bits (rmath.h).
 # Usage: cmake -DNM=<nm> -DLIB=<librtire_core.a> -P check_libm_symbols.cmake
+cmake_minimum_required(VERSION 3.25)
 if(NOT NM OR NOT LIB)
   message(FATAL_ERROR "usage: -DNM=<nm> -DLIB=<librtire_core.a>")
 endif()

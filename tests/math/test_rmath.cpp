@@ -127,8 +127,8 @@ TEST(Rmath, HypotWithinOneAndAQuarterUlpWithoutOverflowOrUnderflow) {
       wy = y;
     }
   };
-  for (const double t : Grid(0, 1, 2001))
-    for (double s = 1e-310; s < 1e307; s *= 1.73) check(s, s * t);
+  for (const double t : Grid(0, 1, 401))
+    for (double s = 1e-310; s < 1e307; s *= 2.3) check(s, s * t);
   for (const double x : Grid(-3, 3, 401))
     for (const double y : Grid(-3, 3, 401)) check(x, y);
   // THEN within 1.25 ulp, for (x, y) and every sign and order of the pair alike

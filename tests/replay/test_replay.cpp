@@ -15,6 +15,7 @@
 
 #include "rtire/builtin_tyres.h"
 #include "rtire/replay_log.h"
+#include "rtire/tyre_source.h"
 #include "support/alloc_guard.h"
 
 namespace rtire::test {
@@ -76,6 +77,24 @@ TEST_P(Golden, RecordingTheScenarioReproducesTheLog) {
   }
   EXPECT_TRUE(text == Slurp(path()))
       << path() << ": numeric change: run tools/update-goldens.sh and commit the new goldens";
+}
+
+TEST_P(Golden, ReplayStepsDoNotAllocate) {
+  // GIVEN the scenario's logged inputs and a fresh Tire built as `rtire replay check` builds it
+  tools::ReplayRecording rec;
+  std::string error;
+  ASSERT_TRUE(tools::RecordScenario(scenario(), "builtin:" + tyre(), Dt{}, rec, error)) << error;
+  tools::LoadedTyre loaded;
+  ASSERT_TRUE(tools::LoadTyre(rec.header.tyre, ModelKind::kNone, loaded, error)) << error;
+  Tire tire;
+  ASSERT_EQ(tire.Configure(loaded.model, rec.header.config, rec.header.dt), Status::kOk);
+  StepOutput o;
+  // WHEN the replay's step loop runs under the guard
+  const AllocGuard guard;
+  for (const WheelInput& in : rec.inputs) tire.Step(in, o);
+  // THEN it makes no heap call
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_EQ(guard.calls(HeapCall::kEigenNoMallocCheck), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Traces, Golden,

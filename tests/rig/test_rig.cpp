@@ -15,6 +15,7 @@
 
 #include "rig/rig.h"
 #include "rig/scenarios.h"
+#include "rtire/models/hsri.h"
 #include "rtire/rig_cmd.h"
 #include "support/alloc_guard.h"
 #include "support/tyres.h"
@@ -147,9 +148,11 @@ TEST(Rig, MagicFormulaWheelLandsAndRollsBothWays) {
   for (const char* name : {"free_landing", "drive_overspeed", "brake_stationary"}) {
     const rig::ScenarioResult r = rig::RunScenario(tyre, Find(name), {});
     // THEN the landing drags back, the wheel spins up the right way and rolls (it once ran away
-    // to 1768 rad/s in reverse), drive and brake push the right way, and reverse mirrors
+    // to 1768 rad/s in reverse), drive and brake push the right way, and reverse mirrors (the
+    // channels the file exempts are n/a, not passes)
     for (const rig::CheckResult& c : r.checks)
-      EXPECT_TRUE(c.pass) << name << ": " << rig::CheckName(c.kind) << ": " << c.detail;
+      EXPECT_EQ(c.pass, c.applicable) << name << ": " << rig::CheckName(c.kind) << ": " << c.detail;
+    EXPECT_TRUE(r.pass) << name;
   }
 }
 
@@ -285,9 +288,12 @@ TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
       ADD_FAILURE() << stem << ": " << line;
     }
     const rig::LawTraits law = rig::TraitsOf(LoadSetup({(stem + ".tir").c_str(), ContactShape::kDisc}).model);
-    const bool whole_check_na = !law.camber_force || law.bound == rig::FrictionBound::kNone;
+    const bool whole_check_na = !law.camber_force || law.bound == rig::FrictionBound::kNone ||
+                                !law.lateral_mirrors || !law.mz_mirrors;
     EXPECT_EQ(md.find(": n/a (") != std::string::npos, whole_check_na) << stem;
-    EXPECT_EQ(md.find("F_y, M_x, M_z n/a (") != std::string::npos, !law.lateral_mirrors) << stem;
+    EXPECT_EQ(md.find("exempt channels: n/a (F_y, M_x, M_z: ") != std::string::npos, !law.lateral_mirrors) << stem;
+    EXPECT_EQ(md.find("exempt channels: n/a (M_z: ") != std::string::npos, law.lateral_mirrors && !law.mz_mirrors)
+        << stem;
   }
   std::filesystem::remove_all(dir);
 }
@@ -326,6 +332,133 @@ TEST(RigLaws, ApplicableChecksPassAndTheOthersAreNotApplicable) {
   }
 }
 
+// The largest deviation of channel `field` from the mirror (reverse = sign * forward) over a
+// scenario, as a fraction of the channel's forward peak.
+double MirrorDeviation(const rig::ScenarioResult& r, Real rig::Sample::*field, double sign) {
+  double peak = 0, dev = 0;
+  const std::size_t n = std::min(r.fwd.samples.size(), r.rev.samples.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = r.fwd.samples[i].*field, b = r.rev.samples[i].*field;
+    peak = std::max(peak, std::abs(a));
+    dev = std::max(dev, std::abs(a - sign * b));
+  }
+  return dev / std::max(peak, 1e-9);
+}
+
+std::string WithZeroKey(std::string text, const std::string& key) {
+  const std::size_t at = text.find("\n" + key + " ");
+  EXPECT_NE(at, std::string::npos) << key;
+  const std::size_t eq = text.find('=', at), eol = text.find('\n', at + 1);
+  return text.substr(0, eq + 1) + " 0" + text.substr(eol);
+}
+
+TEST(RigLaws, MagicFormulaMirrorExemptionIsExactlyThePey3AndQez4Asymmetry) {
+  // The rig exempts F_y, M_x, M_z of an MF file with PEY3 or QEZ4 != 0 from the mirror because
+  // those two coefficients make the fitted tyre asymmetric in the sign of the slip angle, and M_z
+  // of every MF file because its camber residual torque changes sign in reverse while its trail
+  // term does not (law_traits.cpp, docs/rig.md). GIVEN mf61_car (PEY3 = 0.05, QEZ4 = 0.2) and the
+  // same file with both set to 0
+  std::FILE* f = std::fopen((std::string(RTIRE_SOURCE_DIR) + "/data/tyres/mf61_car.tir").c_str(), "rb");
+  ASSERT_NE(f, nullptr);
+  std::string text;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  std::fclose(f);
+  const auto asym = LoadTyreText(text);
+  const auto sym = LoadTyreText(WithZeroKey(WithZeroKey(text, "PEY3"), "QEZ4"));
+  ASSERT_EQ(asym->status, Status::kOk);
+  ASSERT_EQ(sym->status, Status::kOk);
+  rig::TyreSetup ta, ts;
+  ta.model = asym->model;
+  ts.model = sym->model;
+  ASSERT_FALSE(rig::TraitsOf(ta.model).lateral_mirrors);
+  ASSERT_TRUE(rig::TraitsOf(ts.model).lateral_mirrors);
+  ASSERT_FALSE(rig::TraitsOf(ts.model).mz_mirrors);
+  double asym_mz = 0, asym_fy = 0, sym_mz_camber = 0, sym_mz_plain = 0;
+  for (const rig::ScenarioDef& d : rig::Scenarios()) {
+    if (std::find(d.checks.begin(), d.checks.end(), rig::CheckKind::kMirror) == d.checks.end()) continue;
+    // WHEN each mirrored scenario runs on both
+    const rig::ScenarioResult rs = rig::RunScenario(ts, d, {});
+    const rig::ScenarioResult ra = rig::RunScenario(ta, d, {});
+    // THEN without PEY3/QEZ4 the mirror check passes comparing F_y and M_x too
+    const rig::CheckResult* c = FindCheck(rs, rig::CheckKind::kMirror);
+    ASSERT_NE(c, nullptr) << d.name;
+    EXPECT_TRUE(c->pass) << d.name << ": " << c->detail;
+    EXPECT_EQ(c->detail.find("F_y, M_x, M_z: see"), std::string::npos) << c->detail;
+    // and both report the exempt channels as n/a, never as a pass
+    for (const rig::ScenarioResult* r : {&rs, &ra}) {
+      const rig::CheckResult* e = FindCheck(*r, rig::CheckKind::kMirrorExempt);
+      ASSERT_NE(e, nullptr) << d.name;
+      EXPECT_FALSE(e->applicable);
+      EXPECT_FALSE(e->pass);
+    }
+    const bool camber = d.setup.camber_rad.v0 != 0 || d.setup.camber_rad.v1 != 0;
+    double& sym_mz = camber ? sym_mz_camber : sym_mz_plain;
+    sym_mz = std::max(sym_mz, MirrorDeviation(rs, &rig::Sample::Mz_Nm, 1.0));
+    asym_mz = std::max(asym_mz, MirrorDeviation(ra, &rig::Sample::Mz_Nm, 1.0));
+    asym_fy = std::max(asym_fy, MirrorDeviation(ra, &rig::Sample::Fy_N, -1.0));
+  }
+  std::printf("mf61_car mirror deviation: M_z %.3g, F_y %.3g of the peak; PEY3 = QEZ4 = 0: M_z %.3g "
+              "with camber, %.3g without\n", asym_mz, asym_fy, sym_mz_camber, sym_mz_plain);
+  // AND with PEY3/QEZ4 the reverse really is not the mirror (M_z 13 %, F_y 0.2 % of the peak),
+  EXPECT_GT(asym_mz, 0.05);
+  EXPECT_GT(asym_fy, 1e-3);
+  // without them M_z mirrors to 1e-6 unless there is camber, and with camber it does not
+  EXPECT_LT(sym_mz_plain, 1e-6);
+  EXPECT_GT(sym_mz_camber, 1e-3);
+}
+
+TEST(RigLaws, HsriMzExemptionIsTheFxYcTermThatKeepsItsSign) {
+  // The rig exempts HSRI's M_z from the mirror: M_z = -F_y n_y - F_x y_c + C_Mgamma gamma, and in
+  // the antiphase reverse the law sees (-kappa, -alpha, -gamma), so the trail and camber terms
+  // change sign while -F_x y_c (two odd factors) keeps it (law_traits.cpp, docs/rig.md).
+  const rig::TyreSetup tyre = LoadSetup({"hsri_car.tir", ContactShape::kDisc});
+  const hsri::Params& p = tyre.model.hsri;
+  // GIVEN the rig's drive_slip run: its reverse gives the law the negated slips
+  const rig::ScenarioResult ds = rig::RunScenario(tyre, Find("drive_slip"), {});
+  ASSERT_FALSE(ds.fwd.samples.empty());
+  ASSERT_FALSE(ds.rev.samples.empty());
+  const rig::Sample& sf = ds.fwd.samples.back();
+  const rig::Sample& sr = ds.rev.samples.back();
+  EXPECT_NEAR(sr.kappa, -sf.kappa, 1e-9);
+  EXPECT_NEAR(sr.alpha_rad, -sf.alpha_rad, 1e-9);
+  EXPECT_NEAR(sr.gamma_rad, -sf.gamma_rad, 1e-12);
+  // WHEN the law is evaluated at (kappa, alpha, gamma) and (-kappa, -alpha, -gamma) over a grid
+  double worst_odd = 0, worst_even = 0, largest_even = 0;
+  for (const double kappa : {0.0, 0.02, -0.05, 0.1, 0.4})
+    for (const double alpha : {0.01, -0.05, 0.1, 0.2})
+      for (const double gamma : {0.0, 0.03, -0.05}) {
+        SlipInput in;
+        in.Fz_N = 4000;
+        in.kappa = kappa;
+        in.alpha_rad = alpha;
+        in.gamma_rad = gamma;
+        in.vx_mps = 10;
+        SlipInput neg = in;
+        neg.kappa = -kappa;
+        neg.alpha_rad = -alpha;
+        neg.gamma_rad = -gamma;
+        const ForceOutput a = hsri::Evaluate(p, MakeSteadyState(in));
+        const ForceOutput b = hsri::Evaluate(p, MakeSteadyState(neg));
+        const double ta = -a.Fy_N * a.extras.trail_m + p.CMgamma_Nmprad * gamma;
+        const double tb = -b.Fy_N * b.extras.trail_m - p.CMgamma_Nmprad * gamma;
+        const double scale = std::max(1.0, std::abs(a.Mz_Nm));
+        // THEN the trail and camber part changes sign, the rest (-F_x y_c) keeps it,
+        worst_odd = std::max(worst_odd, std::abs(ta + tb) / scale);
+        worst_even = std::max(worst_even, std::abs((a.Mz_Nm - ta) - (b.Mz_Nm - tb)) / scale);
+        // and that rest vanishes with F_x (so M_z mirrors exactly at kappa = 0)
+        if (kappa == 0.0) {
+          EXPECT_NEAR(a.Mz_Nm, -b.Mz_Nm, 1e-12 * scale) << alpha << " " << gamma;
+        } else {
+          largest_even = std::max(largest_even, std::abs(a.Mz_Nm - ta) / scale);
+        }
+      }
+  EXPECT_LT(worst_odd, 1e-12);
+  EXPECT_LT(worst_even, 1e-12);
+  // AND once F_x != 0 the kept part is a sizeable share of M_z: no single mirror sign exists
+  EXPECT_GT(largest_even, 0.1);
+}
+
 TEST(RigLaws, TraitsTable) {
   // GIVEN the laws WHEN their traits are asked THEN they say what docs/models.md says
   Model m;
@@ -342,6 +475,7 @@ TEST(RigLaws, TraitsTable) {
   m.kind = ModelKind::kMagicFormula;
   EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, 1);
   EXPECT_TRUE(rig::TraitsOf(m).lateral_mirrors);  // symmetric coefficients (all zero)
+  EXPECT_FALSE(rig::TraitsOf(m).mz_mirrors);      // the camber residual torque (docs/rig.md)
   m.mf.QEZ4 = 0.2;
   EXPECT_FALSE(rig::TraitsOf(m).lateral_mirrors);
   m.kind = ModelKind::kHsri;

@@ -58,6 +58,10 @@ TEST(Standstill, BrakedCornerOnTwentyPercentSlopeHoldsWithoutCreepOrOscillation)
   EXPECT_LT(Fx_max - Fx_min, 0.01 * load_N);
   EXPECT_LT(Fz_max - Fz_min, 0.01 * load_N);
   EXPECT_LT(settle_m, 0.01) << "the deflection spring takes up a few millimetres";
+  // docs/runtime.md's figures: creep < 1e-14 m over 60 s, F_x and F_z peak-to-peak < 1e-10 N
+  EXPECT_LT(creep_m, 1e-14);
+  EXPECT_LT(Fx_max - Fx_min, 1e-10);
+  EXPECT_LT(Fz_max - Fz_min, 1e-10);
 }
 
 TEST(StopAndGo, BrakingToRestHasNoChatterAndRestartIsSmooth) {
@@ -94,7 +98,7 @@ TEST(StopAndGo, BrakingToRestHasNoChatterAndRestartIsSmooth) {
   // THEN F_x changes sign at most twice after the stop and the corner stays put
   std::printf("stopped after %d steps, F_x sign changes after stop %d, max |v| %.3e m/s, F_x end %.3e N\n",
               stop_step, sign_changes, max_v_after, o.tire.contact.Fx_N);
-  EXPECT_LE(sign_changes, 2);
+  EXPECT_EQ(sign_changes, 0);  // docs/runtime.md: 0
   EXPECT_LT(std::abs(o.tire.contact.Fx_N), 5.0);
   EXPECT_LT(max_v_after, 0.05);
   // AND restarting from rest is smooth: force rises without step-to-step jumps or sign flips
@@ -112,6 +116,7 @@ TEST(StopAndGo, BrakingToRestHasNoChatterAndRestartIsSmooth) {
   std::printf("restart: max |dF_x| per step %.3e N, v after 3 s %.3f m/s\n", max_jump, pc.vel_E_mps.x());
   EXPECT_EQ(flips, 0);
   EXPECT_LT(max_jump, 0.01 * 400 * 9.80665);  // nominal 1.36 kN / 500 steps = 2.7 N per step
+  EXPECT_LE(max_jump, 3.0);  // docs/runtime.md: at most 2.6 N per step
   EXPECT_GT(pc.vel_E_mps.x(), 1.0);
   EXPECT_NEAR(o.tire.contact.Fx_N, 400 / o.tire.Rl_m, 0.1 * 400 / o.tire.Rl_m);
 }

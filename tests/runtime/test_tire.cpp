@@ -304,25 +304,35 @@ TEST(BadInput, ExtremeButValidInputsGiveFiniteOutput) {
 // ---- 9. Real time ----------------------------------------------------------------------------
 
 TEST(RealTime, StepDoesNotAllocate) {
-  const Model m = HartyCar();
-  Tire t = MakeTire(m);
-  Corner c;
-  ASSERT_EQ(c.Configure(m, TireConfig{}, CornerParams{}, Dt{}), Status::kOk);
-  std::vector<WheelInput> inputs;
-  for (int i = 0; i < 2000; ++i) inputs.push_back(ManoeuvreInput(m, i));
-  inputs[500].omega_radps = std::nan("");
-  inputs[600].carrier.centre_pos_E_m.z() = 1;  // airborne
-  StepOutput o;
-  CornerInput ci;
-  const AllocGuard guard;
-  for (const WheelInput& w : inputs) {
-    t.Step(w, o);
-    t.StepSlip(SlipManoeuvre(3), o);
-    ci.wheel = w;
-    ci.brake_torque_Nm = 100;
-    (void)c.Step(ci);
+  // GIVEN every shipped tyre (all seven laws), with bad, airborne and slip-level samples mixed in
+  const std::vector<std::string> files = ShippedTyreFiles();
+  ASSERT_GE(files.size(), 8u);
+  for (const std::string& f : files) {
+    const auto tyre = LoadTyreFile(f);
+    ASSERT_EQ(tyre->status, Status::kOk) << f;
+    const Model m = tyre->model;
+    Tire t = MakeTire(m);
+    Corner c;
+    ASSERT_EQ(c.Configure(m, TireConfig{}, CornerParams{}, Dt{}), Status::kOk) << f;
+    std::vector<WheelInput> inputs;
+    for (int i = 0; i < 2000; ++i) inputs.push_back(ManoeuvreInput(m, i));
+    inputs[500].omega_radps = std::nan("");
+    inputs[600].carrier.centre_pos_E_m.z() = 1;  // airborne
+    StepOutput o;
+    CornerInput ci;
+    // WHEN Tire::Step, Tire::StepSlip and Corner::Step run under the guard
+    const AllocGuard guard;
+    for (const WheelInput& w : inputs) {
+      t.Step(w, o);
+      t.StepSlip(SlipManoeuvre(3), o);
+      ci.wheel = w;
+      ci.brake_torque_Nm = 100;
+      (void)c.Step(ci);
+    }
+    // THEN no heap call of any kind, and Eigen's check never fired
+    EXPECT_EQ(guard.allocations(), 0) << f;
+    EXPECT_EQ(guard.calls(HeapCall::kEigenNoMallocCheck), 0) << f;
   }
-  EXPECT_EQ(guard.allocations(), 0);
 }
 
 TEST(RealTime, StateIsTriviallyCopyableAndRestoreReplaysBitForBit) {

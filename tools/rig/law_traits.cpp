@@ -35,6 +35,13 @@ LawTraits TraitsOf(const Model& m) noexcept {
       // mirrors to 1e-6.
       t.mz_mirror_sign = 1;
       t.mz_why = "the MF's trail follows the running direction (MFeval's cos alpha'): M_z kept";
+      // With camber, M_z also carries the residual torque's camber terms, which change sign with
+      // gamma in the antiphase reverse while the trail term keeps its sign: no single mirror sign
+      // (tests/rig: RigLaws.MagicFormulaMirrorExemptionIsExactlyThePey3AndQez4Asymmetry measures
+      // up to 2.8e-2 of the M_z peak with PEY3 = QEZ4 = 0 in camber_slip, 0 without camber).
+      t.mz_mirrors = false;
+      t.no_mz_mirror_why =
+          "the MF's trail term keeps its sign in reverse, its camber residual torque does not; docs/rig.md";
       if (m.mf.PEY3 < 0 || m.mf.PEY3 > 0 || m.mf.QEZ4 < 0 || m.mf.QEZ4 > 0) {
         t.lateral_mirrors = false;
         t.no_lateral_mirror_why =

@@ -249,9 +249,15 @@ Verdict Mirror(const RunResult& f, const RunResult& r, const LawTraits& law) {
     }
   }
   std::string d = "largest mirror deviation " + Fmt("%.2e", worst_rel) + " of the peak (" + worst_name + ")";
-  if (skip_lat) d += std::string("; F_y, M_x, M_z n/a (") + law.no_lateral_mirror_why + ")";
-  if (!law.mz_mirrors) d += std::string("; M_z n/a (") + law.no_mz_mirror_why + ")";
+  if (skip_lat) d += "; compared F_x, F_z, M_y, omega, z (F_y, M_x, M_z: see the n/a line)";
+  else if (!law.mz_mirrors) d += "; compared every channel but M_z (see the n/a line)";
   return {ok, d};
+}
+
+// "n/a (F_y, M_x, M_z: why)" or "n/a (M_z: why)": the channels the law exempts from the mirror.
+std::string MirrorExemptDetail(const LawTraits& law) {
+  if (!law.lateral_mirrors) return std::string("n/a (F_y, M_x, M_z: ") + law.no_lateral_mirror_why + ")";
+  return std::string("n/a (M_z: ") + law.no_mz_mirror_why + ")";
 }
 
 Verdict SteadyConverged(const RunResult& r) {
@@ -436,6 +442,7 @@ const char* CheckName(CheckKind k) noexcept {
     case CheckKind::kLateralFollowsCamber: return "lateral force sign at partial slip";
     case CheckKind::kEllipse: return "combined-slip truncation";
     case CheckKind::kMirror: return "forward/reverse mirrored";
+    case CheckKind::kMirrorExempt: return "forward/reverse mirrored, exempt channels";
     case CheckKind::kReverseUnstable: return "reverse instability detected";
     case CheckKind::kAsymmetry: return "anti-geometry asymmetry";
     case CheckKind::kSteadyConverged: return "steady state reached";
@@ -541,6 +548,10 @@ ScenarioResult RunScenario(const TyreSetup& tyre, const ScenarioDef& def, const 
         }
         break;
       case CheckKind::kSteadyConverged: both(SteadyConverged); break;
+      case CheckKind::kMirrorExempt:  // added after kMirror below, not listed by scenarios
+        c.applicable = false;
+        c.detail = MirrorExemptDetail(law);
+        break;
       case CheckKind::kMirror: {
         const Verdict v = Mirror(res.fwd, res.rev, law);
         c.pass = v.pass;
@@ -590,6 +601,16 @@ ScenarioResult RunScenario(const TyreSetup& tyre, const ScenarioDef& def, const 
     }
     if (c.applicable && !c.pass) res.pass = false;
     res.checks.push_back(std::move(c));
+    // Channels the law exempts from the mirror are a check of their own that does not apply:
+    // reported as n/a with the reason, never counted with the mirror's pass.
+    if (k == CheckKind::kMirror && (!law.lateral_mirrors || !law.mz_mirrors)) {
+      CheckResult e;
+      e.kind = CheckKind::kMirrorExempt;
+      e.applicable = false;
+      e.pass = false;
+      e.detail = MirrorExemptDetail(law);
+      res.checks.push_back(std::move(e));
+    }
   }
   return res;
 }

@@ -32,7 +32,8 @@ enum class CheckKind {
   kBrakeForce,           ///< steady F_x against the running direction (braking)
   kLateralFollowsCamber, ///< steady F_y opposite to gamma (camber force wins) at partial slip
   kEllipse,              ///< combined force inside the friction ellipse; truncation reached
-  kMirror,               ///< reverse = mirrored forward (sign map, tolerance)
+  kMirror,               ///< reverse = mirrored forward (sign map, tolerance), compared channels
+  kMirrorExempt,         ///< the channels the law exempts from the mirror (always n/a, with why)
   kReverseUnstable,      ///< reverse divergence detected and reported (never NaN); forward fine
   kAsymmetry,            ///< forward and reverse steady loads differ (anti geometry visible)
   kSteadyConverged,      ///< the last part of the run is steady (forward and reverse)
