@@ -1,6 +1,7 @@
 // TeimOrbit parser: lexical rules, units, errors with line and column, no allocation.
 #include <cstring>
 #include <memory>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -203,6 +204,14 @@ TEST(Tir, ParseAndLoadDoNotAllocate) {
     ASSERT_EQ(LoadModel(doc, m, le), Status::kOk);
   }
   EXPECT_EQ(guard.allocations(), 0);
+}
+
+TEST(TirDocument, SizeIsTheDocumentedOneHundredThirtyKilobytes) {
+  // README.md and tir.h: "~130 KB, no heap: give it static or host storage"
+  const double kb = static_cast<double>(sizeof(tir::Document)) / 1024.0;
+  std::printf("sizeof(tir::Document) = %.1f KB\n", kb);
+  EXPECT_GE(kb, 120.0);
+  EXPECT_LE(kb, 140.0);
 }
 
 }  // namespace
