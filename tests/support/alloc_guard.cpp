@@ -43,7 +43,7 @@ extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile
 namespace {
 void AsanMallocHook(const volatile void*, std::size_t) { Count(HeapCall::kMalloc); }
 void AsanFreeHook(const volatile void*) { Count(HeapCall::kFree); }
-const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(AsanMallocHook, AsanFreeHook);
+[[maybe_unused]] const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(AsanMallocHook, AsanFreeHook);
 }  // namespace
 #define RTIRE_RAW_MALLOC(n) std::malloc(n)
 #define RTIRE_RAW_FREE(p) std::free(p)
