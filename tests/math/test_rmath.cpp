@@ -119,7 +119,8 @@ TEST(Rmath, HypotWithinOneAndAQuarterUlpWithoutOverflowOrUnderflow) {
   // GIVEN pairs over ratios y/x in [0, 1] and magnitudes from subnormal to near DBL_MAX
   double worst = 0, wx = 0, wy = 0;
   const auto check = [&](double x, double y) {
-    const long double ref = std::sqrt(static_cast<long double>(x) * x + static_cast<long double>(y) * y);
+    const long double lx = static_cast<long double>(x), ly = static_cast<long double>(y);
+    const long double ref = std::sqrt(lx * lx + ly * ly);
     const double e = UlpError(Hypot(x, y), ref);
     if (e > worst) {
       worst = e;
