@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every replay golden (tests/replay/golden/<scenario>_<tyre>_1khz.log: every built-in
-# tyre x every replay scenario) with the reference build (gcc preset), then checks that they replay
-# bit for bit. Run it after an intended numeric change and commit the logs with the reason and the
+# tyre x every replay scenario) with the reference build (gcc preset) and the float build's own
+# goldens (tests/replay/golden/float/manoeuvre_hashes.txt, float preset), then checks them. Run it after an intended numeric change and commit the logs with the reason and the
 # size of the change in the message; the clang and aarch64 presets check the same files.
 # Usage: tools/update-goldens.sh
 set -euo pipefail
@@ -10,4 +10,8 @@ cmake --preset gcc >/dev/null
 cmake --build --preset gcc --target test_replay -j "$(nproc 2>/dev/null || echo 2)"
 RTIRE_UPDATE_GOLDEN=1 build/gcc/tests/test_replay --gtest_filter='Traces/Golden.Recording*' >/dev/null
 build/gcc/tests/test_replay --gtest_brief=1
+cmake --preset float >/dev/null
+cmake --build --preset float --target test_float -j "$(nproc 2>/dev/null || echo 2)"
+RTIRE_UPDATE_GOLDEN=1 build/float/tests/test_float --gtest_filter='FloatBuild.ManoeuvreBitsMatchTheFloatGoldens' >/dev/null
+build/float/tests/test_float --gtest_brief=1
 git status --short tests/replay/golden

@@ -3,6 +3,13 @@
 // (Harty, Magic Formula) and the law's steady state (tyre step) to float accuracy. The double build is the
 // reference; this build is checked for being usable, not for 1e-9 agreement.
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <limits>
 #include <random>
 #include <string>
@@ -192,6 +199,56 @@ TEST(FloatBuild, FiniteForAnyInput) {
     ASSERT_TRUE(std::isfinite(o.Fx_N) && std::isfinite(o.Fy_N) && std::isfinite(o.Mz_Nm) &&
                 std::isfinite(o.Mx_Nm) && std::isfinite(o.My_Nm)) << i;
   }
+}
+
+// The float build's own goldens (the replay logs are the double build's): for every shipped tyre,
+// an FNV-1a hash of the bits of F_x, F_y, M_z of the combined-slip manoeuvre (2 s at 1 kHz, every
+// step), committed in tests/replay/golden/float/manoeuvre_hashes.txt. tools/update-goldens.sh
+// rewrites the file (RTIRE_UPDATE_GOLDEN=1).
+std::uint64_t TraceHash(const Trace& tr) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const std::vector<double>* v : {&tr.Fx, &tr.Fy, &tr.Mz})
+    for (const double d : *v) {
+      std::uint64_t b = 0;
+      std::memcpy(&b, &d, sizeof b);
+      for (int i = 0; i < 8; ++i) {
+        h ^= (b >> (8 * i)) & 0xffu;
+        h *= 1099511628211ULL;
+      }
+    }
+  return h;
+}
+
+TEST(FloatBuild, ManoeuvreBitsMatchTheFloatGoldens) {
+  const std::string path = std::string(RTIRE_SOURCE_DIR) + "/tests/replay/golden/float/manoeuvre_hashes.txt";
+  std::map<std::string, std::string> now;
+  for (const std::string& f : ShippedTyreFiles()) {
+    const auto t = LoadTyreFile(f);
+    ASSERT_EQ(t->status, Status::kOk) << f;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(TraceHash(RunManoeuvre(t->model, 2.0, 1'000'000, 1))));
+    now[f.substr(f.rfind('/') + 1)] = buf;
+  }
+  ASSERT_GE(now.size(), 8u);
+  if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
+    std::ofstream out(path);
+    out << "# tyre  FNV-1a of the bits of F_x, F_y, M_z over the float build's 2 s manoeuvre (test_float_build.cpp)\n";
+    for (const auto& [tyre, hash] : now) out << tyre << " " << hash << "\n";
+    GTEST_SKIP() << "float goldens rewritten: " << path;
+  }
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path << " missing: run tools/update-goldens.sh";
+  std::map<std::string, std::string> golden;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string tyre, hash;
+    ls >> tyre >> hash;
+    golden[tyre] = hash;
+  }
+  for (const auto& [tyre, hash] : now)
+    EXPECT_EQ(hash, golden[tyre]) << tyre << ": numeric change in the float build: run tools/update-goldens.sh";
+  EXPECT_EQ(golden.size(), now.size());
 }
 
 }  // namespace

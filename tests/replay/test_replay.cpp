@@ -1,6 +1,7 @@
 // Golden replay traces (runtime.md §7, §9 item 10): for every built-in tyre (data/tyres/*.tir)
 // and every replay scenario, the committed log replays bit for bit in this build (the gcc, clang
-// and aarch64 presets all check the same files; the float preset has its own), recording the
+// and aarch64 presets all check the same files; the float preset checks its own hashes,
+// tests/float/test_float_build.cpp), recording the
 // scenario again reproduces it byte for byte, and a one-bit change in a log is caught.
 // To regenerate every golden after an intended numeric change: tools/update-goldens.sh (see
 // docs/verification.md), and commit the new logs with the reason.
@@ -21,11 +22,7 @@
 namespace rtire::test {
 namespace {
 
-#if defined(RTIRE_REAL_IS_FLOAT)
-constexpr const char* kGoldenDir = "/tests/replay/golden/float/";
-#else
 constexpr const char* kGoldenDir = "/tests/replay/golden/";
-#endif
 
 std::string GoldenPath(const std::string& scenario, const std::string& tyre = "harty_car") {
   return std::string(RTIRE_SOURCE_DIR) + kGoldenDir + scenario + "_" + tyre + "_1khz.log";
