@@ -1,4 +1,5 @@
-# Tests: googletest, run by ctest. Tests reading ../shared/data skip with a message when absent.
+# Tests: googletest, run by ctest. Tests reading ../shared/data skip with a message when absent (a
+# user's clone) and fail under CI=true (support/shared_data.h).
 if(RTIRE_GTEST_FROM_SOURCE)
   # Cross builds: Debian's googletest source package, built for the target.
   set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
