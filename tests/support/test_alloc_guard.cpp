@@ -68,13 +68,21 @@ TEST(AllocGuard, CountsEveryOperatorNewAndDeleteForm) {
   using NewAlignedFn = void* (*)(std::size_t, std::align_val_t);
   using NewAlignedNothrowFn = void* (*)(std::size_t, std::align_val_t, const std::nothrow_t&) noexcept;
   using DeleteFn = void (*)(void*) noexcept;
+#if defined(__cpp_sized_deallocation)
   using DeleteSizedFn = void (*)(void*, std::size_t) noexcept;
+#endif
   using DeleteAlignedFn = void (*)(void*, std::align_val_t) noexcept;
   const std::align_val_t al{64};
   Opaque<DeleteFn>(&::operator delete)(Opaque<NewFn>(&::operator new)(16));
   Opaque<DeleteFn>(&::operator delete[])(Opaque<NewFn>(&::operator new[])(16));
+#if defined(__cpp_sized_deallocation)
   Opaque<DeleteSizedFn>(&::operator delete)(Opaque<NewNothrowFn>(&::operator new)(16, std::nothrow), 16);
   Opaque<DeleteSizedFn>(&::operator delete[])(Opaque<NewNothrowFn>(&::operator new[])(16, std::nothrow), 16);
+#else  // clang before 19 declares the sized forms only with -fsized-deallocation
+  using DeleteNothrowFn = void (*)(void*, const std::nothrow_t&) noexcept;
+  Opaque<DeleteNothrowFn>(&::operator delete)(Opaque<NewNothrowFn>(&::operator new)(16, std::nothrow), std::nothrow);
+  Opaque<DeleteNothrowFn>(&::operator delete[])(Opaque<NewNothrowFn>(&::operator new[])(16, std::nothrow), std::nothrow);
+#endif
   Opaque<DeleteAlignedFn>(&::operator delete)(Opaque<NewAlignedFn>(&::operator new)(64, al), al);
   Opaque<DeleteAlignedFn>(&::operator delete[])(Opaque<NewAlignedFn>(&::operator new[])(64, al), al);
   Opaque<DeleteAlignedFn>(&::operator delete)(Opaque<NewAlignedNothrowFn>(&::operator new)(64, al, std::nothrow), al);
