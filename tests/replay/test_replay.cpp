@@ -88,7 +88,7 @@ TEST_P(Golden, ReplayStepsDoNotAllocate) {
   StepOutput o;
   // WHEN the replay's step loop runs under the guard
   const AllocGuard guard;
-  for (const WheelInput& in : rec.inputs) tire.Step(in, o);
+  for (const WheelInput& in : rec.inputs) (void)tire.Step(in, o);  // outputs: ReplaysBitForBit
   // THEN it makes no heap call
   EXPECT_EQ(guard.allocations(), 0);
   EXPECT_EQ(guard.calls(HeapCall::kEigenNoMallocCheck), 0);
