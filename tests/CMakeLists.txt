@@ -1,4 +1,5 @@
-# Tests: googletest, run by ctest. Tests reading ../shared/data skip with a message when absent.
+# Tests: googletest, run by ctest. Tests reading ../shared/data skip with a message when absent (a
+# user's clone) and fail under CI=true (support/shared_data.h).
 # Bare metal has no googletest: the target harness of tests/target/ runs under qemu-system-arm.
 if(RTIRE_PORT STREQUAL "baremetal")
   add_subdirectory(target)
@@ -29,13 +30,36 @@ target_compile_definitions(rtire_test_support PRIVATE
   RTIRE_SHARED_DATA_DEFAULT="${RTIRE_SHARED_DATA_DEFAULT}")
 target_compile_definitions(rtire_test_support PUBLIC
   RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Eigen's checks live in the test translation units despite NDEBUG: support/alloc_guard.h, included
+# first in every test TU, defines eigen_assert to count a failed check (the no-malloc one
+# included) in the allocation guard.
+target_compile_options(rtire_test_support PUBLIC
+  -include ${CMAKE_CURRENT_SOURCE_DIR}/support/alloc_guard.h)
 
-# One test binary per area; alloc_guard.cpp replaces operator new in each binary that links it.
+# One test binary per area; alloc_guard.cpp interposes the C allocator and replaces every
+# operator new/delete in each binary that links it.
 function(rtire_add_test name)
   add_executable(${name} ${ARGN} support/alloc_guard.cpp)
   target_link_libraries(${name} PRIVATE rtire_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
+  set_property(GLOBAL APPEND PROPERTY RTIRE_TEST_BINARIES "$<TARGET_FILE:${name}>")
 endfunction()
+
+# docs/verification.md: every test its claims table names exists in this build (call last).
+function(rtire_add_verification_doc_test mode)
+  get_property(bins GLOBAL PROPERTY RTIRE_TEST_BINARIES)
+  string(REPLACE ";" "," bins "${bins}")
+  string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  add_test(NAME Docs.VerificationTableNamesExistingTests
+    COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md -DMODE=${mode}
+            -DBINARIES=${bins} -DEMULATOR=${emulator}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_verification_doc.cmake)
+endfunction()
+
+# Determinism: no core object calls an inexact platform libm function (rmath.h).
+add_test(NAME CoreObjects.NoInexactLibmSymbols
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:rtire_core>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_libm_symbols.cmake)
 
 if(RTIRE_REAL STREQUAL "float")
   # The float build runs its own checks (float accuracy); the reference suites are double-only.
@@ -45,6 +69,7 @@ if(RTIRE_REAL STREQUAL "float")
   # The float goldens of the Cortex-M4F replay, written and checked with the target's replay code.
   rtire_add_test(test_float_replay float/test_float_replay.cpp
     target/replay.cpp target/hexfloat.cpp target/harness.cpp)
+  rtire_add_verification_doc_test(float)
   return()
 endif()
 
@@ -86,6 +111,7 @@ endforeach()
 target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
 
 rtire_add_test(test_runtime
+  support/test_alloc_guard.cpp
   runtime/test_kinematics.cpp
   runtime/test_tire.cpp
   runtime/test_corner.cpp
@@ -156,3 +182,4 @@ if(TARGET rtire_fmu)
   add_test(NAME fmu_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_fmu>
     -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
 endif()
+rtire_add_verification_doc_test(double)

@@ -1,22 +1,31 @@
-// Golden replay traces (runtime.md §7, §9 item 10): the committed logs replay bit for bit in
-// this build (GCC and Clang builds both check the same files), recording the scenarios again
-// reproduces them byte for byte, and a one-bit change in a log is caught.
-// To regenerate after an intended numeric change: RTIRE_UPDATE_GOLDEN=1 ctest -R Replay, and
-// commit the new logs with the change.
+// Golden replay traces (runtime.md §7, §9 item 10): for every built-in tyre (data/tyres/*.tir)
+// and every replay scenario, the committed log replays bit for bit in this build (the gcc, clang
+// and aarch64 presets all check the same files; the float preset checks its own hashes,
+// tests/float/test_float_build.cpp), recording the
+// scenario again reproduces it byte for byte, and a one-bit change in a log is caught.
+// To regenerate every golden after an intended numeric change: tools/update-goldens.sh (see
+// docs/verification.md), and commit the new logs with the reason.
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "rtire/builtin_tyres.h"
 #include "rtire/replay_log.h"
+#include "rtire/tyre_source.h"
+#include "support/alloc_guard.h"
 
 namespace rtire::test {
 namespace {
 
-std::string GoldenPath(const std::string& name, const std::string& tyre = "harty_car") {
-  return std::string(RTIRE_SOURCE_DIR) + "/tests/replay/golden/" + name + "_" + tyre + "_1khz.log";
+constexpr const char* kGoldenDir = "/tests/replay/golden/";
+
+std::string GoldenPath(const std::string& scenario, const std::string& tyre = "harty_car") {
+  return std::string(RTIRE_SOURCE_DIR) + kGoldenDir + scenario + "_" + tyre + "_1khz.log";
 }
 
 std::string Slurp(const std::string& path) {
@@ -26,54 +35,78 @@ std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
-// A scenario on a built-in tyre (the Harty, Magic Formula 6.1 and linear laws; the bare-metal
-// targets replay the same logs, tests/target/).
-struct Trace {
-  const char* scenario;
-  const char* tyre;
-};
+std::vector<std::string> BuiltinNames() {
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < kBuiltinTyreCount; ++i) v.emplace_back(kBuiltinTyres[i].name);
+  return v;
+}
 
-class Golden : public ::testing::TestWithParam<Trace> {
+using GoldenCase = std::tuple<std::string, std::string>;  // scenario, built-in tyre
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {
  protected:
-  std::string Path() const { return GoldenPath(GetParam().scenario, GetParam().tyre); }
+  std::string scenario() const { return std::get<0>(GetParam()); }
+  std::string tyre() const { return std::get<1>(GetParam()); }
+  std::string path() const { return GoldenPath(scenario(), tyre()); }
 };
 
 TEST_P(Golden, ReplaysBitForBit) {
   // GIVEN the committed log
-  const std::string text = Slurp(Path());
-  ASSERT_FALSE(text.empty()) << Path();
+  const std::string text = Slurp(path());
+  ASSERT_FALSE(text.empty()) << path() << " missing: run tools/update-goldens.sh";
   // WHEN its inputs are run through a fresh Tire
   tools::ReplayCheck r;
   std::string error;
   ASSERT_TRUE(tools::CheckLog(text, r, error)) << error;
   // THEN every output of every row is identical to the last bit
   EXPECT_GE(r.rows, 400u);
-  EXPECT_EQ(r.mismatches, 0u) << r.first;
+  EXPECT_EQ(r.mismatches, 0u) << path() << ": " << r.first;
 }
 
 TEST_P(Golden, RecordingTheScenarioReproducesTheLog) {
   tools::ReplayRecording rec;
   std::string text, error;
-  ASSERT_TRUE(tools::RecordScenario(GetParam().scenario, std::string("builtin:") + GetParam().tyre,
-                                    Dt{}, rec, error))
-      << error;
+  ASSERT_TRUE(tools::RecordScenario(scenario(), "builtin:" + tyre(), Dt{}, rec, error)) << error;
   ASSERT_TRUE(tools::FormatLog(rec, text, error)) << error;
   if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
-    std::ofstream(Path(), std::ios::binary) << text;
-    GTEST_SKIP() << "golden rewritten: " << Path();
+    std::ofstream(path(), std::ios::binary) << text;
+    GTEST_SKIP() << "golden rewritten: " << path();
   }
-  EXPECT_TRUE(text == Slurp(Path()))
-      << "numeric change: rerun with RTIRE_UPDATE_GOLDEN=1 and commit the new golden";
+  EXPECT_TRUE(text == Slurp(path()))
+      << path() << ": numeric change: run tools/update-goldens.sh and commit the new goldens";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Traces, Golden,
-    ::testing::Values(Trace{"manoeuvre", "harty_car"}, Trace{"drop_stop", "harty_car"},
-                      Trace{"manoeuvre", "mf61_car"}, Trace{"drop_stop", "mf61_car"},
-                      Trace{"manoeuvre", "linear_car"}, Trace{"drop_stop", "linear_car"}),
-    [](const ::testing::TestParamInfo<Trace>& trace) {
-      return std::string(trace.param.scenario) + "_" + trace.param.tyre;
-    });
+TEST_P(Golden, ReplayStepsDoNotAllocate) {
+  // GIVEN the scenario's logged inputs and a fresh Tire built as `rtire replay check` builds it
+  tools::ReplayRecording rec;
+  std::string error;
+  ASSERT_TRUE(tools::RecordScenario(scenario(), "builtin:" + tyre(), Dt{}, rec, error)) << error;
+  tools::LoadedTyre loaded;
+  ASSERT_TRUE(tools::LoadTyre(rec.header.tyre, ModelKind::kNone, loaded, error)) << error;
+  Tire tire;
+  ASSERT_EQ(tire.Configure(loaded.model, rec.header.config, rec.header.dt), Status::kOk);
+  StepOutput o;
+  // WHEN the replay's step loop runs under the guard
+  const AllocGuard guard;
+  for (const WheelInput& in : rec.inputs) (void)tire.Step(in, o);  // outputs: ReplaysBitForBit
+  // THEN it makes no heap call
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_EQ(guard.calls(HeapCall::kEigenNoMallocCheck), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Traces, Golden,
+                         ::testing::Combine(::testing::ValuesIn(tools::ReplayScenarioNames()),
+                                            ::testing::ValuesIn(BuiltinNames())),
+                         [](const ::testing::TestParamInfo<GoldenCase>& param_info) {
+                           return std::get<0>(param_info.param) + "_" + std::get<1>(param_info.param);
+                         });
+
+TEST(Golden, EveryBuiltinTyreAndScenarioIsCovered) {
+  // The parameter lists come from the tool's own tables, so a new tyre or scenario is covered
+  // (and fails until its golden is committed); here: both lists are the expected size.
+  EXPECT_GE(BuiltinNames().size(), 8u);
+  EXPECT_GE(tools::ReplayScenarioNames().size(), 2u);
+}
 
 TEST(ReplayCheck, DetectsAOneBitChange) {
   // GIVEN the manoeuvre log with the last hex digit of one F_y value changed

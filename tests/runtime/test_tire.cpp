@@ -337,27 +337,37 @@ TEST(BadInput, ExtremeButValidInputsGiveFiniteOutput) {
 // ---- 9. Real time ----------------------------------------------------------------------------
 
 TEST(RealTime, StepDoesNotAllocate) {
-  const Model m = HartyCar();
-  Tire t = MakeTire(m);
-  Corner c;
-  ASSERT_EQ(c.Configure(m, TireConfig{}, CornerParams{}, Dt{}), Status::kOk);
-  std::vector<WheelInput> inputs;
-  for (int i = 0; i < 2000; ++i) inputs.push_back(ManoeuvreInput(m, i));
-  inputs[500].omega_radps = std::nan("");
-  inputs[600].carrier.centre_pos_E_m.z() = 1;  // airborne
-  StepOutput o;
-  CornerInput ci;
-  const AllocGuard guard;
-  int rejected = 0;
-  for (const WheelInput& w : inputs) {
-    rejected += t.Step(w, o) == StepStatus::kRejectedHeld ? 1 : 0;
-    EXPECT_EQ(t.StepSlip(SlipManoeuvre(3), o), StepStatus::kAccepted);
-    ci.wheel = w;
-    ci.brake_torque_Nm = 100;
-    rejected += c.Step(ci) == StepStatus::kRejectedHeld ? 1 : 0;
+  // GIVEN every shipped tyre (all seven laws), with bad, airborne and slip-level samples mixed in
+  const std::vector<std::string> files = ShippedTyreFiles();
+  ASSERT_GE(files.size(), 8u);
+  for (const std::string& f : files) {
+    const auto tyre = LoadTyreFile(f);
+    ASSERT_EQ(tyre->status, Status::kOk) << f;
+    const Model m = tyre->model;
+    Tire t = MakeTire(m);
+    Corner c;
+    ASSERT_EQ(c.Configure(m, TireConfig{}, CornerParams{}, Dt{}), Status::kOk) << f;
+    std::vector<WheelInput> inputs;
+    for (int i = 0; i < 2000; ++i) inputs.push_back(ManoeuvreInput(m, i));
+    inputs[500].omega_radps = std::nan("");
+    inputs[600].carrier.centre_pos_E_m.z() = 1;  // airborne
+    StepOutput o;
+    CornerInput ci;
+    // WHEN Tire::Step, Tire::StepSlip and Corner::Step run under the guard
+    const AllocGuard guard;
+    int rejected = 0;
+    for (const WheelInput& w : inputs) {
+      rejected += t.Step(w, o) == StepStatus::kRejectedHeld ? 1 : 0;
+      EXPECT_EQ(t.StepSlip(SlipManoeuvre(3), o), StepStatus::kAccepted) << f;
+      ci.wheel = w;
+      ci.brake_torque_Nm = 100;
+      rejected += c.Step(ci) == StepStatus::kRejectedHeld ? 1 : 0;
+    }
+    // THEN no heap call of any kind, and Eigen's check never fired
+    EXPECT_EQ(guard.allocations(), 0) << f;
+    EXPECT_EQ(guard.calls(HeapCall::kEigenNoMallocCheck), 0) << f;
+    EXPECT_EQ(rejected, 1) << f;  // the NaN spin rate at the tyre (the corner steps with its own spin)
   }
-  EXPECT_EQ(guard.allocations(), 0);
-  EXPECT_EQ(rejected, 1);  // the NaN spin rate at the tyre (the corner steps with its own spin)
 }
 
 TEST(RealTime, StateIsTriviallyCopyableAndRestoreReplaysBitForBit) {
