@@ -11,7 +11,10 @@ cmake --build --preset gcc --target test_replay -j "$(nproc 2>/dev/null || echo 
 RTIRE_UPDATE_GOLDEN=1 build/gcc/tests/test_replay --gtest_filter='Traces/Golden.Recording*' >/dev/null
 build/gcc/tests/test_replay --gtest_brief=1
 cmake --preset float >/dev/null
-cmake --build --preset float --target test_float -j "$(nproc 2>/dev/null || echo 2)"
+cmake --build --preset float --target test_float test_float_replay -j "$(nproc 2>/dev/null || echo 2)"
 RTIRE_UPDATE_GOLDEN=1 build/float/tests/test_float --gtest_filter='FloatBuild.ManoeuvreBitsMatchTheFloatGoldens' >/dev/null
 build/float/tests/test_float --gtest_brief=1
+# The float replay logs the Cortex-M4F target checks (tests/replay/golden/float/*.log).
+RTIRE_UPDATE_GOLDEN=1 build/float/tests/test_float_replay >/dev/null
+build/float/tests/test_float_replay
 git status --short tests/replay/golden
