@@ -98,3 +98,10 @@ rtire_add_test(test_models
   models/test_fiala.cpp
   models/test_simple_laws.cpp
   models/test_laws_runtime.cpp)
+
+if(TARGET rtire_tools_lib)
+  rtire_add_test(test_vehicle
+    vehicle/test_single_track.cpp
+    vehicle/test_vehicle_file.cpp)
+  target_link_libraries(test_vehicle PRIVATE rtire_tools_lib)
+endif()

@@ -10,6 +10,17 @@ foreach(f IN LISTS RTIRE_BUILTIN_TIRS)
 endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/rtire/builtin_tyres_data.cpp.in ${RTIRE_BUILTIN_CPP} @ONLY)
 
+# The built-in vehicles of `rtire drive`: every data/vehicles/*.tir compiled in as text.
+file(GLOB RTIRE_BUILTIN_VEHICLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/vehicles/*.tir)
+set(RTIRE_BUILTIN_VEHICLES_CPP ${CMAKE_CURRENT_BINARY_DIR}/builtin_vehicles_data.cpp)
+set(_entries "")
+foreach(f IN LISTS RTIRE_BUILTIN_VEHICLES)
+  get_filename_component(stem ${f} NAME_WE)
+  file(READ ${f} body)
+  string(APPEND _entries "    {\"${stem}\", R\"rtire_tir(${body})rtire_tir\"},\n")
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/vehicle/builtin_vehicles_data.cpp.in ${RTIRE_BUILTIN_VEHICLES_CPP} @ONLY)
+
 add_library(rtire_tools_lib STATIC
   rtire/tyre_source.cpp
   rtire/csv_io.cpp
@@ -22,7 +33,10 @@ add_library(rtire_tools_lib STATIC
   rig/scenarios.cpp
   rig/law_traits.cpp
   rig/svg.cpp
-  ${RTIRE_BUILTIN_CPP})
+  vehicle/vehicle.cpp
+  vehicle/single_track.cpp
+  ${RTIRE_BUILTIN_CPP}
+  ${RTIRE_BUILTIN_VEHICLES_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port PRIVATE rtire_flags)
 
