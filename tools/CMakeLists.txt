@@ -29,12 +29,14 @@ add_library(rtire_tools_lib STATIC
   rtire/replay_log.cpp
   rtire/replay_cmd.cpp
   rtire/rig_cmd.cpp
+  rtire/drive_cmd.cpp
   rig/rig.cpp
   rig/scenarios.cpp
   rig/law_traits.cpp
   rig/svg.cpp
   vehicle/vehicle.cpp
   vehicle/single_track.cpp
+  vehicle/drive.cpp
   ${RTIRE_BUILTIN_CPP}
   ${RTIRE_BUILTIN_VEHICLES_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

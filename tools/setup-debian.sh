@@ -3,7 +3,7 @@
 # Usage: tools/setup-debian.sh [host|all]   (host: native build only; all: + aarch64 cross, qemu)
 set -euo pipefail
 want=${1:-all}
-pkgs=(cmake ninja-build g++ clang libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev)
+pkgs=(cmake ninja-build g++ clang libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev)
 if [ "$want" = all ]; then
   pkgs+=(g++-aarch64-linux-gnu qemu-user valgrind)
 fi

@@ -2,6 +2,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "rtire/drive_cmd.h"
 #include "rtire/eval_cmd.h"
 #include "rtire/replay_cmd.h"
 #include "rtire/rig_cmd.h"
@@ -16,6 +17,7 @@ constexpr const char* kUsage =
     "  tir      property-file tools: rtire tir check FILE\n"
     "  replay   runtime replay logs: rtire replay record|check|list\n"
     "  rig      virtual tyre test rig: the verification matrix, forward and reverse\n"
+    "  drive    a vehicle on rtire's tyres: step steer, ... (CSV, SVG, checks; replay)\n"
     "Run 'rtire <command> --help' for the options of a command.\n";
 
 }  // namespace
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
   if (std::strcmp(cmd, "tir") == 0) return rtire::tools::RunTir(argc - 2, argv + 2);
   if (std::strcmp(cmd, "replay") == 0) return rtire::tools::RunReplay(argc - 2, argv + 2);
   if (std::strcmp(cmd, "rig") == 0) return rtire::tools::RunRig(argc - 2, argv + 2);
+  if (std::strcmp(cmd, "drive") == 0) return rtire::tools::RunDrive(argc - 1, argv + 1);
   std::cerr << "rtire: unknown command '" << cmd << "'\n" << kUsage;
   return 2;
 }

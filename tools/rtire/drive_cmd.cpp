@@ -1,0 +1,381 @@
+// rtire drive: runs a manoeuvre on a vehicle model and writes DIR/NAME.csv (every step), NAME.svg
+// and summary.md (the checks), like the rig; --record / --check for whole-vehicle replay.
+#include "rtire/drive_cmd.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rig/svg.h"
+#include "rtire/csv_io.h"
+#include "rtire/replay_log.h"
+#include "rtire/tyre_source.h"
+#include "vehicle/drive.h"
+#include "vehicle/vehicle.h"
+
+namespace rtire::tools {
+namespace {
+
+using vehicle::DriveOptions;
+using vehicle::DriveResult;
+using vehicle::ModelType;
+using vehicle::Row;
+
+constexpr int kLogVersion = 1;
+
+struct Cli {
+  std::string vehicle = "builtin:small_car";
+  std::string model;  // "" = the manoeuvre's default
+  std::string out = "drive-out";
+  std::string record, check;
+  DriveOptions o;
+};
+
+bool ParseModel(const std::string& s, ModelType& m) {
+  if (s == "single-track") m = ModelType::kSingleTrack;
+  else if (s == "two-track") m = ModelType::kTwoTrack;
+  else if (s == "quarter-car") m = ModelType::kQuarterCar;
+  else return false;
+  return true;
+}
+
+bool WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  return static_cast<bool>(f);
+}
+
+std::string Num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+std::string ToCsv(const DriveResult& r) {
+  std::string s = "t_s,x_m,y_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,ax_mps2,ay_mps2,steer_rad";
+  const char* fields[] = {"fz", "fx", "fy", "kappa", "alpha", "omega"};
+  const char* units[] = {"_N", "_N", "_N", "", "_rad", "_radps"};
+  for (int f = 0; f < 6; ++f)
+    for (int w = 0; w < vehicle::kWheels; ++w) s += std::string(",") + fields[f] + "_" + vehicle::kWheelNames[w] + units[f];
+  s += ",drive_torque_Nm,brake_front_Nm,brake_rear_Nm,z_body_m,z_upright_m,road_z_m,health\n";
+  for (const Row& row : r.rows) {
+    const vehicle::Pose& p = row.pose;
+    const double head[] = {row.t_s, p.x_m, p.y_m, p.yaw_rad, p.vx_mps, p.vy_mps, p.yaw_rate_radps,
+                           row.out.ax_mps2, row.out.ay_mps2, row.out.steer_rad};
+    std::string line;
+    for (double v : head) line += (line.empty() ? "" : ",") + Num(v);
+    for (int f = 0; f < 6; ++f)
+      for (const vehicle::WheelSample& w : row.out.wheel) line += "," + Num((&w.fz_N)[f]);
+    const double tail[] = {row.in.drive_torque_Nm, row.in.brake_front_Nm, row.in.brake_rear_Nm, p.z_m, p.z_upright_m,
+                           row.in.road_z_m};
+    for (double v : tail) line += "," + Num(v);
+    s += line + "," + std::to_string(row.out.health.bits) + "\n";
+  }
+  return s;
+}
+
+rig::svg::Series Line(const DriveResult& r, const char* label, const char* colour, bool dashed,
+                      double (*get)(const Row&, int), int arg) {
+  rig::svg::Series s;
+  s.label = label;
+  s.colour = colour;
+  s.dashed = dashed;
+  // At most ~2000 points per line: the plot, not the data (the CSV has every step).
+  const std::size_t stride = r.rows.size() / 2000 + 1;
+  for (std::size_t i = 0; i < r.rows.size(); i += stride) {
+    s.x.push_back(r.rows[i].t_s);
+    s.y.push_back(get(r.rows[i], arg));
+  }
+  return s;
+}
+
+constexpr double kRad2Deg = 57.29577951308232;
+
+std::string Plot(const DriveResult& r, const std::string& vehicle_name, const std::string& model, bool pass) {
+  rig::svg::Figure f;
+  f.title = r.title;
+  f.subtitle = vehicle_name + ", " + model + " model; " + (pass ? "all checks pass" : "A CHECK FAILED");
+  using G = double (*)(const Row&, int);
+  auto panel = [&](const char* title, const char* ylabel, std::vector<rig::svg::Series> series) {
+    rig::svg::Panel p;
+    p.title = title;
+    p.y_label = ylabel;
+    p.series = std::move(series);
+    f.panels.push_back(std::move(p));
+  };
+  const char* colours[] = {"#1f5fbf", "#d0402a", "#2a9d4a", "#8a4fbf"};
+  auto per_wheel = [&](G g) {
+    std::vector<rig::svg::Series> v;
+    for (int w = 0; w < vehicle::kWheels; ++w) v.push_back(Line(r, vehicle::kWheelNames[w], colours[w], w % 2 == 1, g, w));
+    return v;
+  };
+  panel("road-wheel steer", "delta (deg)", {Line(r, "delta", colours[0], false, [](const Row& x, int) { return x.out.steer_rad * kRad2Deg; }, 0)});
+  panel("yaw rate", "r (deg/s)", {Line(r, "r", colours[0], false, [](const Row& x, int) { return x.pose.yaw_rate_radps * kRad2Deg; }, 0)});
+  panel("lateral acceleration", "a_y (m/s^2)", {Line(r, "a_y", colours[0], false, [](const Row& x, int) { return x.out.ay_mps2; }, 0)});
+  panel("speed", "v (m/s)", {Line(r, "v_x", colours[0], false, [](const Row& x, int) { return x.pose.vx_mps; }, 0),
+                             Line(r, "v_y", colours[1], true, [](const Row& x, int) { return x.pose.vy_mps; }, 0)});
+  panel("longitudinal acceleration", "a_x (m/s^2)", {Line(r, "a_x", colours[0], false, [](const Row& x, int) { return x.out.ax_mps2; }, 0)});
+  panel("lateral position", "y (m)", {Line(r, "y", colours[0], false, [](const Row& x, int) { return x.pose.y_m; }, 0)});
+  panel("vertical load", "F_z (N)", per_wheel([](const Row& x, int w) { return x.out.wheel[w].fz_N; }));
+  panel("lateral force", "F_y (N)", per_wheel([](const Row& x, int w) { return x.out.wheel[w].fy_N; }));
+  panel("longitudinal force", "F_x (N)", per_wheel([](const Row& x, int w) { return x.out.wheel[w].fx_N; }));
+  panel("slip angle", "alpha (deg)", per_wheel([](const Row& x, int w) { return x.out.wheel[w].alpha_rad * kRad2Deg; }));
+  panel("longitudinal slip", "kappa (-)", per_wheel([](const Row& x, int w) { return x.out.wheel[w].kappa; }));
+  panel("wheel spin", "omega (rad/s)", per_wheel([](const Row& x, int w) { return x.out.wheel[w].omega_radps; }));
+  f.columns = 3;
+  return rig::svg::Render(f);
+}
+
+std::string Summary(const DriveResult& r, const Cli& c, const std::string& model, const std::string& tyres) {
+  const bool pass = r.all_pass();
+  std::string m = "# rtire drive: " + c.o.manoeuvre + "\n\n";
+  m += "Vehicle `" + c.vehicle + "` (tyres " + tyres + "), " + model + " model, dt = " + FormatExact(c.o.dt_s) +
+       " s" + (c.o.linear_slip ? ", linearised slips (--linear-slip)" : "") + ". " + r.title +
+       ". The model and the checks are explained in docs/vehicle.md.\n\n";
+  m += std::string("**Result: ") + (pass ? "every check passed" : "A CHECK FAILED") + ".**\n\n";
+  m += "| check | result | detail |\n|---|---|---|\n";
+  for (const vehicle::Check& k : r.checks) {
+    std::string detail;
+    for (char ch : k.detail) detail += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    m += "| " + k.name + " | " + (k.pass ? "pass" : "**FAIL**") + " | " + detail + " |\n";
+  }
+  m += "\n";
+  for (const std::string& n : r.notes) m += "- " + n + "\n";
+  char b[256];
+  std::snprintf(b, sizeof b, "- per-step compute time of the model: p50 %.2f us, p99.9 %.2f us, max %.2f us%s\n",
+                r.timing.p50_us, r.timing.p999_us, r.timing.max_us, c.o.realtime ? "" : " (not paced)");
+  m += b;
+  if (c.o.realtime) m += "- real time: " + std::to_string(r.timing.overruns) + " overruns; " + r.timing.rt_setup + "\n";
+  m += "\n![" + c.o.manoeuvre + "](" + c.o.manoeuvre + ".svg)\n";
+  return m;
+}
+
+// ---- replay log -----------------------------------------------------------------------------
+
+std::string Hex(const std::string& bytes) {
+  static const char* d = "0123456789abcdef";
+  std::string s;
+  s.reserve(bytes.size() * 2);
+  for (const char c : bytes) {
+    const auto ch = static_cast<unsigned char>(c);
+    s += d[ch >> 4];
+    s += d[ch & 15];
+  }
+  return s;
+}
+
+std::string FormatLog(const Cli& c, ModelType model, const DriveResult& r) {
+  std::string s = "rtire-drive " + std::to_string(kLogVersion) + "\n";
+  s += "# whole-vehicle replay log: the driver inputs of every step (C99 hex floats) and the model's whole state\n";
+  s += "# after the step (its bytes in hex). rtire drive --check LOG re-runs the inputs and compares the states.\n";
+  s += "vehicle " + c.vehicle + "\nmodel " + vehicle::ModelTypeName(model) + "\nmanoeuvre " + c.o.manoeuvre + "\n";
+  s += "options " + HexDouble(c.o.speed_mps) + " " + HexDouble(c.o.steer_rad) + " " + HexDouble(c.o.step_time_s) + " " +
+       HexDouble(c.o.duration_s) + " " + HexDouble(c.o.dt_s) + " " + (c.o.linear_slip ? "1" : "0") + "\n";
+  s += "columns steer_rad ax_mps2 drive_torque_Nm brake_front_Nm brake_rear_Nm road_z_m road_vz_mps state\n";
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    const vehicle::DriverInput& in = r.rows[i].in;
+    s += "r " + HexDouble(in.steer_rad) + " " + HexDouble(in.ax_mps2) + " " + HexDouble(in.drive_torque_Nm) + " " +
+         HexDouble(in.brake_front_Nm) + " " + HexDouble(in.brake_rear_Nm) + " " + HexDouble(in.road_z_m) + " " +
+         HexDouble(in.road_vz_mps) + " " + Hex(r.states[i]) + "\n";
+  }
+  s += "end " + std::to_string(r.rows.size()) + "\n";
+  return s;
+}
+
+bool ParseHexDouble(const std::string& t, double& v) {
+  char* end = nullptr;
+  v = std::strtod(t.c_str(), &end);
+  return end != t.c_str() && *end == '\0';
+}
+
+struct LoadedVehicle {
+  vehicle::VehicleFile file;
+  LoadedTyre front, rear;
+};
+
+bool LoadAll(const std::string& spec, LoadedVehicle& v) {
+  std::string err;
+  if (!vehicle::LoadVehicle(spec, v.file, err)) {
+    std::cerr << err << "\n";
+    return false;
+  }
+  std::cerr << v.file.warnings;
+  return LoadCommandTyre("rtire drive", v.file.front_tyre, "", v.front) &&
+         LoadCommandTyre("rtire drive", v.file.rear_tyre, "", v.rear);
+}
+
+int CheckLog(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    std::cerr << path << ": error: cannot open file\n";
+    return 2;
+  }
+  Cli c;
+  std::string line, model_name, version;
+  std::vector<vehicle::DriverInput> inputs;
+  std::vector<std::string> states;
+  int line_no = 0;
+  auto bad = [&](const std::string& why) {
+    std::cerr << path << ":" << line_no << ": error: " << why << "\n";
+    return 2;
+  };
+  while (std::getline(f, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::string tag;
+    ss >> tag;
+    if (tag == "rtire-drive") {
+      ss >> version;
+      if (version != std::to_string(kLogVersion)) return bad("unsupported log version '" + version + "'");
+    } else if (tag == "vehicle") {
+      ss >> c.vehicle;
+    } else if (tag == "model") {
+      ss >> model_name;
+    } else if (tag == "manoeuvre") {
+      ss >> c.o.manoeuvre;
+    } else if (tag == "options") {
+      std::string t[6];
+      for (std::string& x : t) ss >> x;
+      if (!ParseHexDouble(t[0], c.o.speed_mps) || !ParseHexDouble(t[1], c.o.steer_rad) ||
+          !ParseHexDouble(t[2], c.o.step_time_s) || !ParseHexDouble(t[3], c.o.duration_s) ||
+          !ParseHexDouble(t[4], c.o.dt_s) || (t[5] != "0" && t[5] != "1"))
+        return bad("malformed options line");
+      c.o.linear_slip = t[5] == "1";
+    } else if (tag == "columns" || tag == "end") {
+      continue;
+    } else if (tag == "r") {
+      std::string t[8];
+      for (std::string& x : t) ss >> x;
+      vehicle::DriverInput in;
+      double* fields[] = {&in.steer_rad, &in.ax_mps2, &in.drive_torque_Nm, &in.brake_front_Nm,
+                          &in.brake_rear_Nm, &in.road_z_m, &in.road_vz_mps};
+      for (int k = 0; k < 7; ++k)
+        if (!ParseHexDouble(t[k], *fields[k])) return bad("malformed number '" + t[k] + "'");
+      inputs.push_back(in);
+      states.push_back(t[7]);
+    } else {
+      return bad("unknown line '" + tag + "'");
+    }
+  }
+  if (version.empty() || !ParseModel(model_name, c.o.model)) return bad("not an rtire drive log (header)");
+  LoadedVehicle v;
+  if (!LoadAll(c.vehicle, v)) return 2;
+  // The run's initial state comes from the same options as the recording's.
+  std::string err;
+  std::unique_ptr<vehicle::Sim> sim = vehicle::MakeSim(c.o.model, v.file.params, v.front.model, v.rear.model, c.o, err);
+  if (!sim) {
+    std::cerr << "rtire drive --check: " << err << "\n";
+    return 2;
+  }
+  std::size_t mismatches = 0, first = 0;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    (void)sim->Step(inputs[i]);
+    if (Hex(sim->StateBytes()) != states[i]) {
+      if (mismatches == 0) first = i;
+      ++mismatches;
+    }
+  }
+  if (mismatches != 0) {
+    std::printf("rtire drive --check: %zu of %zu rows differ; first at row %zu\n", mismatches, inputs.size(), first + 1);
+    return 1;
+  }
+  std::printf("rtire drive --check: %zu rows identical bit for bit (%s, %s, %s)\n", inputs.size(), c.vehicle.c_str(),
+              model_name.c_str(), c.o.manoeuvre.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int RunDrive(int argc, char** argv) {
+  Cli c;
+  CLI::App app{"rtire drive: a vehicle on rtire's tyres through a manoeuvre (docs/vehicle.md). Writes DIR/NAME.csv "
+               "(every step), DIR/NAME.svg and DIR/summary.md. Exit status: 0 every check passed, 1 a check failed, "
+               "2 bad usage or input.",
+               "rtire drive"};
+  std::string manoeuvres;
+  for (const std::string& n : vehicle::ManoeuvreNames()) manoeuvres += (manoeuvres.empty() ? "" : "|") + n;
+  app.add_option("--vehicle", c.vehicle, "vehicle file or builtin:NAME (" + vehicle::BuiltinVehicleList() + ")");
+  app.add_option("--model", c.model, "single-track|two-track|quarter-car (default: the manoeuvre's)");
+  app.add_option("--manoeuvre", c.o.manoeuvre, manoeuvres);
+  app.add_option("--speed", c.o.speed_mps, "speed, m/s (default: the manoeuvre's)")->check(CLI::Range(0.1, 100.0));
+  app.add_option("--steer-rad", c.o.steer_rad, "road-wheel steer (amplitude), rad (default: the manoeuvre's)")
+      ->check(CLI::Range(0.0, 0.6));
+  app.add_option("--step-time", c.o.step_time_s, "start of the steer input, s")->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--duration", c.o.duration_s, "run length, s")->check(CLI::Range(0.01, 1000.0));
+  app.add_option("--dt", c.o.dt_s, "fixed step, s (default 0.001)")->check(CLI::Range(1e-5, 0.01));
+  app.add_flag("--linear-slip", c.o.linear_slip, "linearised axle slip angles (single-track)");
+  app.add_flag("--realtime", c.o.realtime, "pace the loop at the wall clock; print p50/p99.9/max and overruns");
+  app.add_option("--record", c.record, "write a whole-vehicle replay log");
+  app.add_option("--check", c.check, "re-run a replay log and compare every state bit for bit");
+  app.add_option("--out", c.out, "output directory (default drive-out)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  if (!c.check.empty()) return CheckLog(c.check);
+  if (c.model.empty()) {
+    if (!vehicle::DefaultModel(c.o.manoeuvre, c.o.model)) {
+      std::cerr << "rtire drive: unknown manoeuvre '" << c.o.manoeuvre << "' (have " << manoeuvres << ")\n";
+      return 2;
+    }
+  } else if (!ParseModel(c.model, c.o.model)) {
+    std::cerr << "rtire drive: --model: unknown model '" << c.model << "'\n";
+    return 2;
+  }
+  std::string err;
+  if (!vehicle::ResolveDefaults(c.o, err)) {
+    std::cerr << "rtire drive: " << err << "\n";
+    return 2;
+  }
+  LoadedVehicle v;
+  if (!LoadAll(c.vehicle, v)) return 2;
+  DriveResult r;
+  r.record_states = !c.record.empty();
+  if (!vehicle::RunManoeuvre(v.file.params, v.front.model, v.rear.model, c.o, r, err)) {
+    std::cerr << "rtire drive: " << err << "\n";
+    return 2;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(c.out, ec);
+  if (ec) {
+    std::cerr << c.out << ": error: cannot create directory: " << ec.message() << "\n";
+    return 2;
+  }
+  const std::string model = vehicle::ModelTypeName(c.o.model);
+  const std::string tyres = v.file.front_tyre + (v.file.rear_tyre == v.file.front_tyre ? "" : " / " + v.file.rear_tyre);
+  const std::string base = c.out + "/" + c.o.manoeuvre;
+  bool io_ok = WriteFile(base + ".csv", ToCsv(r));
+  io_ok = WriteFile(base + ".svg", Plot(r, c.vehicle, model, r.all_pass())) && io_ok;
+  io_ok = WriteFile(c.out + "/summary.md", Summary(r, c, model, tyres)) && io_ok;
+  if (!c.record.empty()) io_ok = WriteFile(c.record, FormatLog(c, c.o.model, r)) && io_ok;
+  if (!io_ok) {
+    std::cerr << c.out << ": error: cannot write the output files\n";
+    return 2;
+  }
+  std::printf("rtire drive: %s, %s model, %s: %zu steps\n", c.vehicle.c_str(), model.c_str(), c.o.manoeuvre.c_str(),
+              r.rows.size());
+  for (const vehicle::Check& k : r.checks) std::printf("  %s %s: %s\n", k.pass ? "pass" : "FAIL", k.name.c_str(), k.detail.c_str());
+  for (const std::string& n : r.notes) std::printf("  %s\n", n.c_str());
+  std::printf("  compute per step: p50 %.2f us, p99.9 %.2f us, max %.2f us", r.timing.p50_us, r.timing.p999_us,
+              r.timing.max_us);
+  if (c.o.realtime) std::printf("; %" PRId64 " overruns; %s", r.timing.overruns, r.timing.rt_setup.c_str());
+  std::printf("\n%s. Wrote %s.csv, %s.svg, %s/summary.md%s\n", r.all_pass() ? "Every check passed" : "SOME CHECKS FAILED",
+              base.c_str(), base.c_str(), c.out.c_str(), c.record.empty() ? "" : (", " + c.record).c_str());
+  return r.all_pass() ? 0 : 1;
+}
+
+}  // namespace rtire::tools

@@ -1,0 +1,386 @@
+#include "vehicle/drive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "rtire/port/clock.h"
+#include "rtire/port/rt.h"
+#include "rtire/rmath.h"
+#include "vehicle/single_track.h"
+
+namespace rtire::vehicle {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.80665;
+
+std::string Fmt(const char* f, double a) {
+  char b[160];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+std::string Fmt(const char* f, double a, double b2) {
+  char b[200];
+  std::snprintf(b, sizeof b, f, a, b2);
+  return b;
+}
+std::string Fmt(const char* f, double a, double b2, double c) {
+  char b[240];
+  std::snprintf(b, sizeof b, f, a, b2, c);
+  return b;
+}
+
+template <typename S>
+std::string Bytes(const S& s) {
+  static_assert(std::is_trivially_copyable_v<S>, "state bytes of a trivially copyable value");
+  std::string b(sizeof(S), '\0');
+  std::memcpy(b.data(), &s, sizeof(S));
+  return b;
+}
+
+class SingleTrackSim final : public Sim {
+ public:
+  Status Configure(const VehicleParams& p, const Model& f, const Model& r, const SingleTrackConfig& c, Dt dt) {
+    return m_.Configure(p, f, r, c, dt);
+  }
+  const VehicleOutput& Step(const DriverInput& in) noexcept override {
+    return m_.Step(SingleTrackInput{in.steer_rad, in.ax_mps2});
+  }
+  Pose pose() const noexcept override {
+    const SingleTrackState& s = m_.state();
+    Pose p;
+    p.x_m = s.x_m;
+    p.y_m = s.y_m;
+    p.yaw_rad = s.yaw_rad;
+    p.vx_mps = s.vx_mps;
+    p.vy_mps = s.vy_mps;
+    p.yaw_rate_radps = s.yaw_rate_radps;
+    return p;
+  }
+  double time_s() const noexcept override { return m_.time_s(); }
+  std::string StateBytes() const override { return Bytes(m_.state()); }
+
+ private:
+  SingleTrack m_;
+};
+
+// ---- the loop --------------------------------------------------------------------------------
+
+double Percentile(std::vector<std::int64_t> v, double q) {
+  if (v.empty()) return 0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return static_cast<double>(v[k]);
+}
+
+// Runs `sim` for `duration_s`; `driver(t, pose, last_output)` gives each step's input.
+template <typename Driver>
+void Loop(Sim& sim, double duration_s, double dt_s, bool realtime, Driver&& driver, DriveResult& out) {
+  const auto n = static_cast<std::size_t>(std::llround(duration_s / dt_s));
+  out.rows.clear();
+  out.rows.reserve(n + 1);
+  std::vector<std::int64_t> compute_ns;
+  compute_ns.reserve(n + 1);
+  const auto dt_ns = static_cast<std::int64_t>(std::llround(dt_s * 1e9));
+  std::int64_t deadline_ns = 0;
+  if (realtime) {
+    const port::RtResult lock = port::LockAllMemory();
+    const port::RtResult fifo = port::SetThisThreadFifo(80);
+    out.timing.rt_setup = std::string("mlockall ") + (lock.ok() ? "ok" : "refused (errno " + std::to_string(lock.error) + ")") +
+                          ", SCHED_FIFO 80 " + (fifo.ok() ? "ok" : "refused (errno " + std::to_string(fifo.error) + ")");
+    deadline_ns = port::MonotonicNs() + dt_ns;
+  }
+  VehicleOutput last{};
+  for (std::size_t i = 0; i <= n; ++i) {
+    Row row;
+    row.t_s = sim.time_s();
+    row.pose = sim.pose();
+    row.in = driver(row.t_s, row.pose, last);
+    const std::int64_t t0 = port::MonotonicNs();
+    last = sim.Step(row.in);
+    const std::int64_t t1 = port::MonotonicNs();
+    compute_ns.push_back(t1 - t0);
+    row.out = last;
+    out.rows.push_back(row);
+    if (out.record_states) out.states.push_back(sim.StateBytes());
+    if (realtime) {
+      if (t1 > deadline_ns) ++out.timing.overruns;
+      port::SleepUntilNs(deadline_ns);
+      deadline_ns += dt_ns;
+    }
+  }
+  out.timing.p50_us = Percentile(compute_ns, 0.5) * 1e-3;
+  out.timing.p999_us = Percentile(compute_ns, 0.999) * 1e-3;
+  out.timing.max_us = Percentile(compute_ns, 1.0) * 1e-3;
+}
+
+// ---- shared checks ---------------------------------------------------------------------------
+
+bool RowFinite(const Row& r) {
+  const double* p = &r.pose.x_m;
+  for (std::size_t k = 0; k < sizeof(Pose) / sizeof(double); ++k)
+    if (!std::isfinite(p[k])) return false;
+  if (!std::isfinite(r.out.ax_mps2) || !std::isfinite(r.out.ay_mps2)) return false;
+  for (const WheelSample& w : r.out.wheel) {
+    const double* q = &w.fz_N;
+    for (std::size_t k = 0; k < sizeof(WheelSample) / sizeof(double); ++k)
+      if (!std::isfinite(q[k])) return false;
+  }
+  return true;
+}
+
+void CommonChecks(DriveResult& res) {
+  std::size_t bad = 0, rejected = 0;
+  for (const Row& r : res.rows) {
+    bad += RowFinite(r) ? 0u : 1u;
+    rejected += r.out.health.Has(Health::kNonFiniteInput) || r.out.health.Has(Health::kUnstable) ? 1u : 0u;
+  }
+  res.checks.push_back({"finite", bad == 0, std::to_string(bad) + " of " + std::to_string(res.rows.size()) +
+                                                " steps with a non-finite output (limit 0)"});
+  res.checks.push_back({"no rejected tyre step", rejected == 0,
+                        std::to_string(rejected) + " steps with kNonFiniteInput or kUnstable (limit 0)"});
+}
+
+const Row& RowAt(const DriveResult& res, double t_s) {
+  for (const Row& r : res.rows)
+    if (r.t_s >= t_s - 1e-9) return r;
+  return res.rows.back();
+}
+
+// The linear single-track's understeer gradient K (s^2/m) from the tyres' cornering stiffness
+// at the static load (two tyres per axle at half the axle load), and r/delta = V/(L + K V^2).
+struct LinearRef {
+  double Cf_Nprad, Cr_Nprad, K_s2pm;
+  double gain(double V, double L) const { return V / (L + K_s2pm * V * V); }
+};
+LinearRef Linearise(const VehicleParams& p, const Model& front, const Model& rear, double V) {
+  const double L = p.wheelbase_m, a = p.cg_to_front_m, b = p.cg_to_rear_m();
+  const double Fzf = 0.5 * p.mass_kg * kG * b / L, Fzr = 0.5 * p.mass_kg * kG * a / L;
+  const double Cf = 2 * std::fabs(ZeroSlipProperties(front, Fzf, 0, V, V / Geometry(front).R0_m, 0, 1).Kya_Nprad);
+  const double Cr = 2 * std::fabs(ZeroSlipProperties(rear, Fzr, 0, V, V / Geometry(rear).R0_m, 0, 1).Kya_Nprad);
+  return LinearRef{Cf, Cr, p.mass_kg / L * (b / Cf - a / Cr)};
+}
+
+// ---- manoeuvres ------------------------------------------------------------------------------
+
+struct Defaults {
+  double speed_mps, steer_rad, step_time_s, duration_s;
+};
+double Or(double v, double fallback) { return v < 0 ? fallback : v; }
+
+void StepSteer(Sim& sim, const VehicleParams& p, const Model& f, const Model& r, const DriveOptions& o,
+               const Defaults& d, DriveResult& res) {
+  const double V = Or(o.speed_mps, d.speed_mps), delta = Or(o.steer_rad, d.steer_rad);
+  const double t_step = Or(o.step_time_s, d.step_time_s), T = Or(o.duration_s, d.duration_s);
+  res.title = Fmt("step steer: %.4g rad road-wheel steer at t = %.3g s", delta, t_step) + Fmt(", V = %.4g m/s", V);
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double t, const Pose&, const VehicleOutput&) {
+         DriverInput in;
+         in.steer_rad = t >= t_step - 1e-9 ? delta : 0.0;
+         return in;
+       },
+       res);
+  CommonChecks(res);
+  const double r0 = RowAt(res, t_step).pose.yaw_rate_radps;
+  const Row& end = res.rows.back();
+  const double r_end = end.pose.yaw_rate_radps, dr = r_end - r0;
+  const double r_1s = RowAt(res, end.t_s - 1.0).pose.yaw_rate_radps;
+  double r_peak = r0, t90 = -1;
+  for (const Row& row : res.rows) {
+    if (row.t_s < t_step) continue;
+    if (std::fabs(row.pose.yaw_rate_radps - r0) > std::fabs(r_peak - r0)) r_peak = row.pose.yaw_rate_radps;
+    if (t90 < 0 && std::fabs(row.pose.yaw_rate_radps - r0) >= 0.9 * std::fabs(dr)) t90 = row.t_s - t_step;
+  }
+  const LinearRef lin = Linearise(p, f, r, V);
+  const double gain = dr / delta, gain_lin = lin.gain(V, p.wheelbase_m);
+  const double settle = std::fabs(r_end - r_1s) / std::fmax(std::fabs(dr), 1e-12);
+  res.checks.push_back({"settled", settle < 0.005,
+                        Fmt("|r(T) - r(T - 1 s)| = %.3g %% of the yaw-rate change (limit 0.5 %%)", 100 * settle)});
+  res.checks.push_back({"yaw-rate sign", delta * dr > 0, Fmt("delta %.4g rad gives dr %.4g rad/s (same sign)", delta, dr)});
+  const double gain_err = gain / gain_lin - 1;
+  res.checks.push_back(
+      {"steady yaw-rate gain", std::fabs(gain_err) < 0.03,
+       Fmt("r/delta %.4f 1/s vs the linear single-track V/(L + K V^2) = %.4f 1/s with the tyres' cornering stiffness "
+           "at the static load (K = %.4g s^2/m): ",
+           gain, gain_lin, lin.K_s2pm) +
+           Fmt("%+.2f %% (limit 3 %%)", 100 * gain_err)});
+  const double ay_err = std::fabs(end.out.ay_mps2 - end.pose.vx_mps * r_end) / std::fmax(std::fabs(end.out.ay_mps2), 1e-12);
+  res.checks.push_back({"steady a_y = V r", ay_err < 0.005,
+                        Fmt("a_y %.4f m/s^2 vs V r %.4f m/s^2 (limit 0.5 %%)", end.out.ay_mps2, end.pose.vx_mps * r_end)});
+  res.notes.push_back(Fmt("yaw rate before the step %.3g rad/s, at the end %.5f rad/s, peak %.5f rad/s", r0, r_end, r_peak) +
+                      Fmt(" (overshoot %.2f %%)", 100 * (std::fabs(r_peak - r0) / std::fabs(dr) - 1)));
+  res.notes.push_back(Fmt("90 %% yaw-rate rise time %.3f s; steady a_y %.3f m/s^2", t90, end.out.ay_mps2));
+  res.notes.push_back(Fmt("linear reference: C_f %.0f N/rad, C_r %.0f N/rad per axle", lin.Cf_Nprad, lin.Cr_Nprad));
+}
+
+void RampSteer(Sim& sim, const VehicleParams& p, const Model& f, const Model& r, const DriveOptions& o,
+               const Defaults& d, DriveResult& res) {
+  const double V = Or(o.speed_mps, d.speed_mps), delta_max = Or(o.steer_rad, d.steer_rad);
+  const double t0 = Or(o.step_time_s, d.step_time_s), T = Or(o.duration_s, d.duration_s);
+  const double rate = delta_max / (T - t0);
+  res.title = Fmt("ramp steer at constant speed V = %.4g m/s: 0 to %.4g rad road-wheel steer", V, delta_max) +
+              Fmt(" from t = %.3g s to %.3g s", t0, T);
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double t, const Pose&, const VehicleOutput&) {
+         DriverInput in;
+         in.steer_rad = t > t0 ? rate * (t - t0) : 0.0;
+         return in;
+       },
+       res);
+  CommonChecks(res);
+  // Understeer gradient: slope of delta - L r / V against a_y (least squares) for a_y in [0.5, 2] m/s^2.
+  const double L = p.wheelbase_m;
+  const double r_ref = RowAt(res, t0).pose.yaw_rate_radps;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0, ay_max = 0;
+  for (const Row& row : res.rows) {
+    const double ay = row.out.ay_mps2;
+    ay_max = std::fmax(ay_max, std::fabs(ay));
+    if (row.t_s <= t0 || std::fabs(ay) < 0.5 || std::fabs(ay) > 2.0) continue;
+    const double y = row.in.steer_rad - L * (row.pose.yaw_rate_radps - r_ref) / row.pose.vx_mps;
+    sx += ay, sy += y, sxx += ay * ay, sxy += ay * y, n += 1;
+  }
+  const double K_sim = n > 2 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : std::nan("");
+  const LinearRef lin = Linearise(p, f, r, V);
+  const double err = K_sim / lin.K_s2pm - 1;
+  res.checks.push_back({"understeer gradient", std::isfinite(K_sim) && std::fabs(err) < 0.10,
+                        Fmt("K = %.4g s^2/m (%.3f deg/g) from a_y 0.5-2 m/s^2", K_sim, K_sim * kG * 180 / kPi) +
+                            Fmt(" vs the linear %.4g s^2/m: %+.1f %% (limit 10 %%)", lin.K_s2pm, 100 * err)});
+  res.notes.push_back(Fmt("largest |a_y| %.3f m/s^2 (%.3f g)", ay_max, ay_max / kG));
+}
+
+void SineDwell(Sim& sim, const DriveOptions& o, const Defaults& d, DriveResult& res) {
+  const double V = Or(o.speed_mps, d.speed_mps), A = Or(o.steer_rad, d.steer_rad);
+  const double t0 = Or(o.step_time_s, d.step_time_s), T = Or(o.duration_s, d.duration_s);
+  const double f_Hz = 0.7, period = 1 / f_Hz, dwell = 0.5;
+  const double t_complete = t0 + period + dwell;
+  res.title = Fmt("sine with dwell (FMVSS 126): 0.7 Hz, amplitude %.4g rad road-wheel steer, 0.5 s dwell, V = %.4g m/s", A, V);
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double t, const Pose&, const VehicleOutput&) {
+         DriverInput in;
+         const double tau = t - t0;
+         if (tau <= 0 || t >= t_complete) {
+           in.steer_rad = 0;
+         } else if (tau < 0.75 * period) {
+           in.steer_rad = A * rmath::Sin(2 * kPi * f_Hz * tau);
+         } else if (tau < 0.75 * period + dwell) {
+           in.steer_rad = -A;
+         } else {
+           in.steer_rad = A * rmath::Sin(2 * kPi * f_Hz * (tau - dwell));
+         }
+         return in;
+       },
+       res);
+  CommonChecks(res);
+  double r_peak = 0;  // the yaw-rate peak of the steer reversal (sign opposite to A)
+  for (const Row& row : res.rows)
+    if (row.t_s > t0 && row.pose.yaw_rate_radps * A < 0 && std::fabs(row.pose.yaw_rate_radps) > std::fabs(r_peak))
+      r_peak = row.pose.yaw_rate_radps;
+  const double r1 = RowAt(res, t_complete + 1.0).pose.yaw_rate_radps;
+  const double r175 = RowAt(res, t_complete + 1.75).pose.yaw_rate_radps;
+  const double y107 = RowAt(res, t0 + 1.07).pose.y_m - RowAt(res, t0).pose.y_m;
+  res.checks.push_back({"yaw rate 1.0 s after the steer", std::fabs(r1) <= 0.35 * std::fabs(r_peak),
+                        Fmt("%.4f rad/s = %.1f %% of the peak %.4f rad/s (limit 35 %%)", r1, 100 * std::fabs(r1 / r_peak), r_peak)});
+  res.checks.push_back({"yaw rate 1.75 s after the steer", std::fabs(r175) <= 0.20 * std::fabs(r_peak),
+                        Fmt("%.4f rad/s = %.1f %% of the peak (limit 20 %%)", r175, 100 * std::fabs(r175 / r_peak))});
+  res.checks.push_back({"lateral displacement at 1.07 s", std::fabs(y107) >= 1.83,
+                        Fmt("%.3f m (FMVSS 126 responsiveness: >= 1.83 m)", std::fabs(y107))});
+}
+
+}  // namespace
+
+const char* ModelTypeName(ModelType m) noexcept {
+  switch (m) {
+    case ModelType::kSingleTrack: return "single-track";
+    case ModelType::kTwoTrack: return "two-track";
+    case ModelType::kQuarterCar: return "quarter-car";
+  }
+  return "?";
+}
+
+bool DriveResult::all_pass() const {
+  for (const Check& c : checks)
+    if (!c.pass) return false;
+  return !checks.empty();
+}
+
+std::vector<std::string> ManoeuvreNames() { return {"step-steer", "ramp-steer", "sine-dwell"}; }
+
+bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
+  if (manoeuvre == "step-steer" || manoeuvre == "ramp-steer" || manoeuvre == "sine-dwell") {
+    out = ModelType::kSingleTrack;
+    return true;
+  }
+  return false;
+}
+
+std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model& front, const Model& rear,
+                             const DriveOptions& o, std::string& error) {
+  const Dt dt{static_cast<std::int64_t>(std::llround(o.dt_s * 1e9))};
+  if (type == ModelType::kSingleTrack) {
+    auto s = std::make_unique<SingleTrackSim>();
+    SingleTrackConfig c;
+    c.linear_slip = o.linear_slip;
+    c.speed_mps = o.speed_mps;
+    if (const Status st = s->Configure(p, front, rear, c, dt); st != Status::kOk) {
+      error = std::string("single-track: configure failed: ") + ToString(st);
+      return nullptr;
+    }
+    return s;
+  }
+  error = std::string(ModelTypeName(type)) + ": not available";
+  return nullptr;
+}
+
+namespace {
+struct ManoeuvreEntry {
+  const char* name;
+  Defaults d;
+};
+const ManoeuvreEntry kManoeuvres[] = {
+    {"step-steer", {25, 0.01, 2, 10}},   // seed 004 §4: 10 s, the step at 2 s
+    {"ramp-steer", {25, 0.06, 1, 31}},
+    {"sine-dwell", {22.2, 0.07, 1, 6}},  // 80 km/h; 4 x delta at 0.3 g of the small car
+};
+const ManoeuvreEntry* FindManoeuvre(const std::string& name) {
+  for (const ManoeuvreEntry& x : kManoeuvres)
+    if (name == x.name) return &x;
+  return nullptr;
+}
+}  // namespace
+
+bool ResolveDefaults(DriveOptions& o, std::string& error) {
+  const ManoeuvreEntry* e = FindManoeuvre(o.manoeuvre);
+  if (e == nullptr) {
+    error = "unknown manoeuvre '" + o.manoeuvre + "'";
+    return false;
+  }
+  o.speed_mps = Or(o.speed_mps, e->d.speed_mps);
+  o.steer_rad = Or(o.steer_rad, e->d.steer_rad);
+  o.step_time_s = Or(o.step_time_s, e->d.step_time_s);
+  o.duration_s = Or(o.duration_s, e->d.duration_s);
+  return true;
+}
+
+bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& given,
+                  DriveResult& out, std::string& error) {
+  DriveOptions o = given;
+  if (!ResolveDefaults(o, error)) return false;
+  const ManoeuvreEntry* e = FindManoeuvre(o.manoeuvre);
+  if (o.model != ModelType::kSingleTrack) {
+    error = std::string("manoeuvre ") + e->name + " runs on the single-track model";
+    return false;
+  }
+  std::unique_ptr<Sim> sim = MakeSim(o.model, p, front, rear, o, error);
+  if (!sim) return false;
+  const bool record = out.record_states;
+  out = DriveResult{};
+  out.record_states = record;
+  if (o.manoeuvre == "step-steer") StepSteer(*sim, p, front, rear, o, e->d, out);
+  if (o.manoeuvre == "ramp-steer") RampSteer(*sim, p, front, rear, o, e->d, out);
+  if (o.manoeuvre == "sine-dwell") SineDwell(*sim, o, e->d, out);
+  return true;
+}
+
+}  // namespace rtire::vehicle

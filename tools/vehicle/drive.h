@@ -1,0 +1,118 @@
+// rtire drive: the manoeuvres of docs/vehicle.md on the vehicle models, their time histories and
+// their checks. Tool-side: the runner allocates (the history); the models' Step does not.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rtire/models.h"
+#include "rtire/types.h"
+#include "vehicle/vehicle.h"
+#include "vehicle/vehicle_output.h"
+
+namespace rtire::vehicle {
+
+enum class ModelType : std::uint8_t { kSingleTrack, kTwoTrack, kQuarterCar };
+const char* ModelTypeName(ModelType m) noexcept;
+
+/// The driver's (and the road's) inputs of one step: what a replay log records.
+struct DriverInput {
+  double steer_rad = 0;         ///< road-wheel steer angle, rad (> 0 to the left)
+  double ax_mps2 = 0;           ///< single-track: prescribed dv_x/dt, m/s^2
+  double drive_torque_Nm = 0;   ///< two-track: total drive torque at the driven wheels, N m
+  double brake_front_Nm = 0;    ///< two-track: brake torque capacity per front wheel, N m (>= 0)
+  double brake_rear_Nm = 0;     ///< two-track: brake torque capacity per rear wheel, N m (>= 0)
+  double road_z_m = 0;          ///< quarter car: road height under the tyre, m
+  double road_vz_mps = 0;       ///< quarter car: its rate, m/s
+};
+
+/// Body pose and velocities (earth position and heading, body-frame velocities).
+struct Pose {
+  double x_m = 0, y_m = 0, z_m = 0;  ///< CG position, earth frame, m (z: quarter-car body)
+  double yaw_rad = 0;
+  double vx_mps = 0, vy_mps = 0;    ///< body-frame CG velocity, m/s
+  double yaw_rate_radps = 0;
+  double z_upright_m = 0;           ///< quarter car: upright displacement from static, m
+};
+
+/// A vehicle model behind one interface for the runner, the replay log and the real-time loop.
+class Sim {
+ public:
+  virtual ~Sim() = default;
+  /// One fixed step. Does not allocate.
+  virtual const VehicleOutput& Step(const DriverInput& in) noexcept = 0;
+  virtual Pose pose() const noexcept = 0;
+  virtual double time_s() const noexcept = 0;
+  /// The whole state as bytes (one trivially copyable value), for the replay check.
+  virtual std::string StateBytes() const = 0;
+};
+
+struct DriveOptions {
+  ModelType model = ModelType::kSingleTrack;
+  std::string manoeuvre = "step-steer";
+  double speed_mps = -1;     ///< < 0: the manoeuvre's default
+  double steer_rad = -1;     ///< < 0: the manoeuvre's default (an amplitude)
+  double step_time_s = -1;   ///< < 0: the manoeuvre's default
+  double duration_s = -1;    ///< < 0: the manoeuvre's default
+  double dt_s = 0.001;
+  bool linear_slip = false;
+  bool realtime = false;     ///< pace each step at the wall clock (absolute deadlines)
+};
+
+/// One step of the history (the CSV row).
+struct Row {
+  double t_s = 0;
+  Pose pose{};
+  VehicleOutput out{};
+  DriverInput in{};
+};
+
+struct Check {
+  std::string name;
+  bool pass = false;
+  std::string detail;  ///< value against the limit
+};
+
+/// Per-step compute time (the model's Step alone) and, with --realtime, the pacing.
+struct Timing {
+  double p50_us = 0, p999_us = 0, max_us = 0;
+  std::int64_t overruns = 0;        ///< steps whose end passed their deadline (realtime)
+  std::string rt_setup;             ///< what the system allowed (SCHED_FIFO, mlockall)
+};
+
+struct DriveResult {
+  std::vector<Row> rows;
+  std::vector<Check> checks;
+  std::vector<std::string> notes;   ///< key numbers for the summary
+  std::string title;                ///< one-line description of the manoeuvre
+  Timing timing{};
+  bool record_states = false;       ///< set before the run: keep the state after every step
+  std::vector<std::string> states;  ///< Sim::StateBytes() after each step (record_states)
+  bool all_pass() const;
+  // Bode data (ride): frequency, simulated and analytic gain and phase of body and upright.
+  struct Bode {
+    double f_Hz, body_gain, body_gain_ref, body_phase_deg, body_phase_ref_deg, upright_gain, upright_gain_ref,
+        upright_phase_deg, upright_phase_ref_deg;
+  };
+  std::vector<Bode> bode;
+};
+
+/// Names of the manoeuvres, and each one's default model.
+std::vector<std::string> ManoeuvreNames();
+bool DefaultModel(const std::string& manoeuvre, ModelType& out);
+
+/// Fills the options left < 0 with the manoeuvre's defaults; false with `error` if the name is unknown.
+bool ResolveDefaults(DriveOptions& o, std::string& error);
+
+/// A configured model for the vehicle and its two tyre models, in the initial state of the
+/// (resolved) options' manoeuvre; nullptr with `error`.
+std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model& front, const Model& rear,
+                             const DriveOptions& o, std::string& error);
+
+/// Runs a manoeuvre; false with `error` on bad options (unknown name, model that cannot run it).
+bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& o,
+                  DriveResult& out, std::string& error);
+
+}  // namespace rtire::vehicle
