@@ -36,6 +36,7 @@ add_library(rtire_tools_lib STATIC
   rig/svg.cpp
   vehicle/vehicle.cpp
   vehicle/single_track.cpp
+  vehicle/quarter_car.cpp
   vehicle/drive.cpp
   ${RTIRE_BUILTIN_CPP}
   ${RTIRE_BUILTIN_VEHICLES_CPP})

@@ -135,6 +135,54 @@ std::string Plot(const DriveResult& r, const std::string& vehicle_name, const st
   return rig::svg::Render(f);
 }
 
+std::string BodeCsv(const DriveResult& r) {
+  std::string s =
+      "f_Hz,body_gain,body_gain_ref,body_phase_deg,body_phase_ref_deg,upright_gain,upright_gain_ref,upright_phase_deg,"
+      "upright_phase_ref_deg\n";
+  for (const DriveResult::Bode& b : r.bode) {
+    const double v[] = {b.f_Hz, b.body_gain, b.body_gain_ref, b.body_phase_deg, b.body_phase_ref_deg,
+                        b.upright_gain, b.upright_gain_ref, b.upright_phase_deg, b.upright_phase_ref_deg};
+    std::string line;
+    for (double x : v) line += (line.empty() ? "" : ",") + Num(x);
+    s += line + "\n";
+  }
+  return s;
+}
+
+std::string BodePlot(const DriveResult& r, const std::string& vehicle_name, bool pass) {
+  rig::svg::Figure f;
+  f.title = r.title;
+  f.subtitle = vehicle_name + ", quarter-car model; simulated solid, analytic 2-DoF dashed; " +
+               (pass ? "all checks pass" : "A CHECK FAILED");
+  f.x_label = "frequency (Hz)";
+  using F = double DriveResult::Bode::*;
+  auto series = [&](const char* label, const char* colour, bool dashed, F field) {
+    rig::svg::Series s;
+    s.label = label;
+    s.colour = colour;
+    s.dashed = dashed;
+    for (const DriveResult::Bode& b : r.bode) {
+      s.x.push_back(b.f_Hz);
+      s.y.push_back(r.bode.empty() ? 0 : b.*field);
+    }
+    return s;
+  };
+  using B = DriveResult::Bode;
+  f.panels.push_back({"body gain z_s/z_r", "gain (-)",
+                      {series("simulated", "#1f5fbf", false, &B::body_gain), series("analytic", "#d0402a", true, &B::body_gain_ref)}});
+  f.panels.push_back({"body phase", "phase (deg)",
+                      {series("simulated", "#1f5fbf", false, &B::body_phase_deg),
+                       series("analytic", "#d0402a", true, &B::body_phase_ref_deg)}});
+  f.panels.push_back({"upright gain z_u/z_r", "gain (-)",
+                      {series("simulated", "#1f5fbf", false, &B::upright_gain),
+                       series("analytic", "#d0402a", true, &B::upright_gain_ref)}});
+  f.panels.push_back({"upright phase", "phase (deg)",
+                      {series("simulated", "#1f5fbf", false, &B::upright_phase_deg),
+                       series("analytic", "#d0402a", true, &B::upright_phase_ref_deg)}});
+  f.columns = 2;
+  return rig::svg::Render(f);
+}
+
 std::string Summary(const DriveResult& r, const Cli& c, const std::string& model, const std::string& tyres) {
   const bool pass = r.all_pass();
   std::string m = "# rtire drive: " + c.o.manoeuvre + "\n\n";
@@ -150,6 +198,7 @@ std::string Summary(const DriveResult& r, const Cli& c, const std::string& model
   }
   m += "\n";
   for (const std::string& n : r.notes) m += "- " + n + "\n";
+  if (!r.bode.empty()) return m + "\n![" + c.o.manoeuvre + "](" + c.o.manoeuvre + ".svg)\n";
   char b[256];
   std::snprintf(b, sizeof b, "- per-step compute time of the model: p50 %.2f us, p99.9 %.2f us, max %.2f us%s\n",
                 r.timing.p50_us, r.timing.p999_us, r.timing.max_us, c.o.realtime ? "" : " (not paced)");
@@ -312,7 +361,7 @@ int RunDrive(int argc, char** argv) {
       ->check(CLI::Range(0.0, 0.6));
   app.add_option("--step-time", c.o.step_time_s, "start of the steer input, s")->check(CLI::Range(0.0, 1000.0));
   app.add_option("--duration", c.o.duration_s, "run length, s")->check(CLI::Range(0.01, 1000.0));
-  app.add_option("--dt", c.o.dt_s, "fixed step, s (default 0.001)")->check(CLI::Range(1e-5, 0.01));
+  app.add_option("--dt", c.o.dt_s, "fixed step, s (default 0.001; ride 0.0001)")->check(CLI::Range(1e-5, 0.01));
   app.add_flag("--linear-slip", c.o.linear_slip, "linearised axle slip angles (single-track)");
   app.add_flag("--realtime", c.o.realtime, "pace the loop at the wall clock; print p50/p99.9/max and overruns");
   app.add_option("--record", c.record, "write a whole-vehicle replay log");
@@ -341,6 +390,10 @@ int RunDrive(int argc, char** argv) {
     std::cerr << "rtire drive: " << err << "\n";
     return 2;
   }
+  if (c.o.manoeuvre == "ride" && (c.o.realtime || !c.record.empty())) {
+    std::cerr << "rtire drive: ride is a frequency sweep: --realtime and --record apply to the driving manoeuvres\n";
+    return 2;
+  }
   LoadedVehicle v;
   if (!LoadAll(c.vehicle, v)) return 2;
   DriveResult r;
@@ -358,8 +411,9 @@ int RunDrive(int argc, char** argv) {
   const std::string model = vehicle::ModelTypeName(c.o.model);
   const std::string tyres = v.file.front_tyre + (v.file.rear_tyre == v.file.front_tyre ? "" : " / " + v.file.rear_tyre);
   const std::string base = c.out + "/" + c.o.manoeuvre;
-  bool io_ok = WriteFile(base + ".csv", ToCsv(r));
-  io_ok = WriteFile(base + ".svg", Plot(r, c.vehicle, model, r.all_pass())) && io_ok;
+  const bool ride = !r.bode.empty();
+  bool io_ok = WriteFile(base + ".csv", ride ? BodeCsv(r) : ToCsv(r));
+  io_ok = WriteFile(base + ".svg", ride ? BodePlot(r, c.vehicle, r.all_pass()) : Plot(r, c.vehicle, model, r.all_pass())) && io_ok;
   io_ok = WriteFile(c.out + "/summary.md", Summary(r, c, model, tyres)) && io_ok;
   if (!c.record.empty()) io_ok = WriteFile(c.record, FormatLog(c, c.o.model, r)) && io_ok;
   if (!io_ok) {
@@ -367,13 +421,14 @@ int RunDrive(int argc, char** argv) {
     return 2;
   }
   std::printf("rtire drive: %s, %s model, %s: %zu steps\n", c.vehicle.c_str(), model.c_str(), c.o.manoeuvre.c_str(),
-              r.rows.size());
+              ride ? r.bode.size() : r.rows.size());
   for (const vehicle::Check& k : r.checks) std::printf("  %s %s: %s\n", k.pass ? "pass" : "FAIL", k.name.c_str(), k.detail.c_str());
   for (const std::string& n : r.notes) std::printf("  %s\n", n.c_str());
-  std::printf("  compute per step: p50 %.2f us, p99.9 %.2f us, max %.2f us", r.timing.p50_us, r.timing.p999_us,
+  if (!ride) std::printf("  compute per step: p50 %.2f us, p99.9 %.2f us, max %.2f us", r.timing.p50_us, r.timing.p999_us,
               r.timing.max_us);
   if (c.o.realtime) std::printf("; %" PRId64 " overruns; %s", r.timing.overruns, r.timing.rt_setup.c_str());
-  std::printf("\n%s. Wrote %s.csv, %s.svg, %s/summary.md%s\n", r.all_pass() ? "Every check passed" : "SOME CHECKS FAILED",
+  if (!ride) std::printf("\n");
+  std::printf("%s. Wrote %s.csv, %s.svg, %s/summary.md%s\n", r.all_pass() ? "Every check passed" : "SOME CHECKS FAILED",
               base.c_str(), base.c_str(), c.out.c_str(), c.record.empty() ? "" : (", " + c.record).c_str());
   return r.all_pass() ? 0 : 1;
 }

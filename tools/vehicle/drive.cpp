@@ -8,6 +8,7 @@
 #include "rtire/port/clock.h"
 #include "rtire/port/rt.h"
 #include "rtire/rmath.h"
+#include "vehicle/quarter_car.h"
 #include "vehicle/single_track.h"
 
 namespace rtire::vehicle {
@@ -288,6 +289,66 @@ void SineDwell(Sim& sim, const DriveOptions& o, const Defaults& d, DriveResult& 
                         Fmt("%.3f m (FMVSS 126 responsiveness: >= 1.83 m)", std::fabs(y107))});
 }
 
+// Stepped sines 0.5-25 Hz over the quarter car: at each frequency the response settles, then the
+// body and upright displacements are correlated with the road over whole periods.
+void Ride(const VehicleParams& p, const Model& tyre, const DriveOptions& o, const Defaults& d, DriveResult& res,
+          std::string& error) {
+  const double amplitude_m = 0.005;
+  const double T_settle = Or(o.duration_s, d.duration_s);
+  res.title = Fmt("ride: quarter car over a %.3g mm road sine, stepped 0.5-25 Hz (Bode), dt = %.3g s", 1e3 * amplitude_m,
+                  o.dt_s);
+  const Dt dt{static_cast<std::int64_t>(std::llround(o.dt_s * 1e9))};
+  QuarterCar qc;
+  if (qc.Configure(p, tyre, dt) != Status::kOk) {
+    error = "quarter-car: the vehicle needs a [SUSPENSION] block and a tyre that carries the static load";
+    return;
+  }
+  const int n_freq = 19;
+  std::size_t non_finite = 0;
+  double gain_err = 0, phase_err = 0;
+  for (int i = 0; i < n_freq; ++i) {
+    const double f_Hz = 0.5 * std::pow(50.0, static_cast<double>(i) / (n_freq - 1));
+    const double w = 2 * kPi * f_Hz;
+    qc.Reset();
+    const double periods = std::ceil(2.0 * f_Hz);
+    const auto n_settle = static_cast<std::int64_t>(std::llround(std::ceil(T_settle * f_Hz) / f_Hz / o.dt_s));
+    const auto n_meas = static_cast<std::int64_t>(std::llround(periods / f_Hz / o.dt_s));
+    std::complex<double> zr_acc = 0, zs_acc = 0, zu_acc = 0;
+    for (std::int64_t k = 0; k < n_settle + n_meas; ++k) {
+      const double t = static_cast<double>(k) * o.dt_s;
+      double sn, cs;
+      rmath::SinCos(w * t, sn, cs);
+      if (k >= n_settle) {
+        const std::complex<double> e(cs, -sn);
+        zr_acc += amplitude_m * sn * e;
+        zs_acc += qc.state().zs_m * e;
+        zu_acc += qc.state().zu_m * e;
+      }
+      const VehicleOutput& out = qc.Step(amplitude_m * sn, amplitude_m * w * cs);
+      non_finite += std::isfinite(out.wheel[kFL].fz_N) && std::isfinite(qc.state().zs_m) ? 0u : 1u;
+    }
+    const std::complex<double> hs = zs_acc / zr_acc, hu = zu_acc / zr_acc;
+    const QuarterCarResponse ref = QuarterCarTransfer(p.sprung_mass_kg, p.unsprung_mass_kg, p.spring_Npm, p.damper_Nspm,
+                                                      qc.tyre_stiffness_Npm(), qc.tyre_damping_Nspm(), w);
+    const double deg = 180 / kPi;
+    DriveResult::Bode b{f_Hz, std::abs(hs), std::abs(ref.body), std::arg(hs) * deg, std::arg(ref.body) * deg,
+                        std::abs(hu), std::abs(ref.upright), std::arg(hu) * deg, std::arg(ref.upright) * deg};
+    res.bode.push_back(b);
+    auto wrap = [](double x) { return std::remainder(x, 360.0); };
+    gain_err = std::fmax(gain_err, std::fmax(std::fabs(b.body_gain / b.body_gain_ref - 1),
+                                             std::fabs(b.upright_gain / b.upright_gain_ref - 1)));
+    phase_err = std::fmax(phase_err, std::fmax(std::fabs(wrap(b.body_phase_deg - b.body_phase_ref_deg)),
+                                               std::fabs(wrap(b.upright_phase_deg - b.upright_phase_ref_deg))));
+  }
+  res.checks.push_back({"finite", non_finite == 0, std::to_string(non_finite) + " steps with a non-finite output (limit 0)"});
+  res.checks.push_back({"gain vs the analytic 2-DoF", gain_err < 0.01,
+                        Fmt("largest |H_sim/H - 1| of body and upright %.3f %% over 0.5-25 Hz (limit 1 %%)", 100 * gain_err)});
+  res.checks.push_back({"phase vs the analytic 2-DoF", phase_err < 2,
+                        Fmt("largest phase difference %.3f deg over 0.5-25 Hz (limit 2 deg)", phase_err)});
+  res.notes.push_back(Fmt("tyre at the static load %.0f N: vertical stiffness %.0f N/m, damping %.0f N s/m",
+                          qc.static_load_N(), qc.tyre_stiffness_Npm(), qc.tyre_damping_Nspm()));
+}
+
 }  // namespace
 
 const char* ModelTypeName(ModelType m) noexcept {
@@ -305,11 +366,15 @@ bool DriveResult::all_pass() const {
   return !checks.empty();
 }
 
-std::vector<std::string> ManoeuvreNames() { return {"step-steer", "ramp-steer", "sine-dwell"}; }
+std::vector<std::string> ManoeuvreNames() { return {"step-steer", "ramp-steer", "sine-dwell", "ride"}; }
 
 bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
   if (manoeuvre == "step-steer" || manoeuvre == "ramp-steer" || manoeuvre == "sine-dwell") {
     out = ModelType::kSingleTrack;
+    return true;
+  }
+  if (manoeuvre == "ride") {
+    out = ModelType::kQuarterCar;
     return true;
   }
   return false;
@@ -342,6 +407,7 @@ const ManoeuvreEntry kManoeuvres[] = {
     {"step-steer", {25, 0.01, 2, 10}},   // seed 004 §4: 10 s, the step at 2 s
     {"ramp-steer", {25, 0.06, 1, 31}},
     {"sine-dwell", {22.2, 0.07, 1, 6}},  // 80 km/h; 4 x delta at 0.3 g of the small car
+    {"ride", {20, 0, 0, 3}},             // duration: the settling time at each frequency
 };
 const ManoeuvreEntry* FindManoeuvre(const std::string& name) {
   for (const ManoeuvreEntry& x : kManoeuvres)
@@ -360,6 +426,7 @@ bool ResolveDefaults(DriveOptions& o, std::string& error) {
   o.steer_rad = Or(o.steer_rad, e->d.steer_rad);
   o.step_time_s = Or(o.step_time_s, e->d.step_time_s);
   o.duration_s = Or(o.duration_s, e->d.duration_s);
+  o.dt_s = Or(o.dt_s, o.manoeuvre == "ride" ? 1e-4 : 1e-3);
   return true;
 }
 
@@ -368,6 +435,15 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
   DriveOptions o = given;
   if (!ResolveDefaults(o, error)) return false;
   const ManoeuvreEntry* e = FindManoeuvre(o.manoeuvre);
+  if (o.manoeuvre == "ride") {
+    if (o.model != ModelType::kQuarterCar) {
+      error = "manoeuvre ride runs on the quarter-car model";
+      return false;
+    }
+    out = DriveResult{};
+    Ride(p, front, o, e->d, out, error);
+    return error.empty();
+  }
   if (o.model != ModelType::kSingleTrack) {
     error = std::string("manoeuvre ") + e->name + " runs on the single-track model";
     return false;

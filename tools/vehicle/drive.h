@@ -56,7 +56,7 @@ struct DriveOptions {
   double steer_rad = -1;     ///< < 0: the manoeuvre's default (an amplitude)
   double step_time_s = -1;   ///< < 0: the manoeuvre's default
   double duration_s = -1;    ///< < 0: the manoeuvre's default
-  double dt_s = 0.001;
+  double dt_s = -1;          ///< < 0: 0.001 s, ride 0.0001 s
   bool linear_slip = false;
   bool realtime = false;     ///< pace each step at the wall clock (absolute deadlines)
 };
