@@ -37,6 +37,7 @@ add_library(rtire_tools_lib STATIC
   vehicle/vehicle.cpp
   vehicle/single_track.cpp
   vehicle/quarter_car.cpp
+  vehicle/two_track.cpp
   vehicle/drive.cpp
   ${RTIRE_BUILTIN_CPP}
   ${RTIRE_BUILTIN_VEHICLES_CPP})

@@ -10,6 +10,7 @@
 #include "rtire/rmath.h"
 #include "vehicle/quarter_car.h"
 #include "vehicle/single_track.h"
+#include "vehicle/two_track.h"
 
 namespace rtire::vehicle {
 namespace {
@@ -65,6 +66,44 @@ class SingleTrackSim final : public Sim {
 
  private:
   SingleTrack m_;
+};
+
+class TwoTrackSim final : public Sim {
+ public:
+  Status Configure(const VehicleParams& p, const Model& f, const Model& r, const TwoTrackConfig& c, Dt dt) {
+    return m_.Configure(p, f, r, c, dt);
+  }
+  const VehicleOutput& Step(const DriverInput& in) noexcept override {
+    return m_.Step(TwoTrackInput{in.steer_rad, in.drive_torque_Nm, in.brake_front_Nm, in.brake_rear_Nm});
+  }
+  Pose pose() const noexcept override {
+    const TwoTrackState& s = m_.state();
+    Pose p;
+    p.x_m = s.x_m;
+    p.y_m = s.y_m;
+    p.yaw_rad = s.yaw_rad;
+    p.vx_mps = s.vx_mps;
+    p.vy_mps = s.vy_mps;
+    p.yaw_rate_radps = s.yaw_rate_radps;
+    return p;
+  }
+  double time_s() const noexcept override { return m_.time_s(); }
+  std::string StateBytes() const override { return Bytes(m_.state()); }
+  const TwoTrack& model() const { return m_; }
+
+ private:
+  TwoTrack m_;
+};
+
+// Speed holding for the two-track car in the steering manoeuvres: drive torque from a
+// proportional speed controller (1/s gain) plus the drag and rolling-resistance feed-forward.
+struct Cruise {
+  bool on = false;
+  double V = 0, m = 0, R = 0.3, ff_N = 0, q_per_v2 = 0;
+  DriverInput operator()(DriverInput in, const Pose& pose) const {
+    if (on) in.drive_torque_Nm = R * (m * 2.0 * (V - pose.vx_mps) + ff_N + q_per_v2 * pose.vx_mps * std::fabs(pose.vx_mps));
+    return in;
+  }
 };
 
 // ---- the loop --------------------------------------------------------------------------------
@@ -172,15 +211,15 @@ struct Defaults {
 double Or(double v, double fallback) { return v < 0 ? fallback : v; }
 
 void StepSteer(Sim& sim, const VehicleParams& p, const Model& f, const Model& r, const DriveOptions& o,
-               const Defaults& d, DriveResult& res) {
+               const Defaults& d, DriveResult& res, const Cruise& cruise) {
   const double V = Or(o.speed_mps, d.speed_mps), delta = Or(o.steer_rad, d.steer_rad);
   const double t_step = Or(o.step_time_s, d.step_time_s), T = Or(o.duration_s, d.duration_s);
   res.title = Fmt("step steer: %.4g rad road-wheel steer at t = %.3g s", delta, t_step) + Fmt(", V = %.4g m/s", V);
   Loop(sim, T, o.dt_s, o.realtime,
-       [&](double t, const Pose&, const VehicleOutput&) {
+       [&](double t, const Pose& pose, const VehicleOutput&) {
          DriverInput in;
          in.steer_rad = t >= t_step - 1e-9 ? delta : 0.0;
-         return in;
+         return cruise(in, pose);
        },
        res);
   CommonChecks(res);
@@ -217,17 +256,17 @@ void StepSteer(Sim& sim, const VehicleParams& p, const Model& f, const Model& r,
 }
 
 void RampSteer(Sim& sim, const VehicleParams& p, const Model& f, const Model& r, const DriveOptions& o,
-               const Defaults& d, DriveResult& res) {
+               const Defaults& d, DriveResult& res, const Cruise& cruise) {
   const double V = Or(o.speed_mps, d.speed_mps), delta_max = Or(o.steer_rad, d.steer_rad);
   const double t0 = Or(o.step_time_s, d.step_time_s), T = Or(o.duration_s, d.duration_s);
   const double rate = delta_max / (T - t0);
   res.title = Fmt("ramp steer at constant speed V = %.4g m/s: 0 to %.4g rad road-wheel steer", V, delta_max) +
               Fmt(" from t = %.3g s to %.3g s", t0, T);
   Loop(sim, T, o.dt_s, o.realtime,
-       [&](double t, const Pose&, const VehicleOutput&) {
+       [&](double t, const Pose& pose, const VehicleOutput&) {
          DriverInput in;
          in.steer_rad = t > t0 ? rate * (t - t0) : 0.0;
-         return in;
+         return cruise(in, pose);
        },
        res);
   CommonChecks(res);
@@ -251,14 +290,14 @@ void RampSteer(Sim& sim, const VehicleParams& p, const Model& f, const Model& r,
   res.notes.push_back(Fmt("largest |a_y| %.3f m/s^2 (%.3f g)", ay_max, ay_max / kG));
 }
 
-void SineDwell(Sim& sim, const DriveOptions& o, const Defaults& d, DriveResult& res) {
+void SineDwell(Sim& sim, const DriveOptions& o, const Defaults& d, DriveResult& res, const Cruise& cruise) {
   const double V = Or(o.speed_mps, d.speed_mps), A = Or(o.steer_rad, d.steer_rad);
   const double t0 = Or(o.step_time_s, d.step_time_s), T = Or(o.duration_s, d.duration_s);
   const double f_Hz = 0.7, period = 1 / f_Hz, dwell = 0.5;
   const double t_complete = t0 + period + dwell;
   res.title = Fmt("sine with dwell (FMVSS 126): 0.7 Hz, amplitude %.4g rad road-wheel steer, 0.5 s dwell, V = %.4g m/s", A, V);
   Loop(sim, T, o.dt_s, o.realtime,
-       [&](double t, const Pose&, const VehicleOutput&) {
+       [&](double t, const Pose& pose, const VehicleOutput&) {
          DriverInput in;
          const double tau = t - t0;
          if (tau <= 0 || t >= t_complete) {
@@ -270,7 +309,7 @@ void SineDwell(Sim& sim, const DriveOptions& o, const Defaults& d, DriveResult& 
          } else {
            in.steer_rad = A * rmath::Sin(2 * kPi * f_Hz * (tau - dwell));
          }
-         return in;
+         return cruise(in, pose);
        },
        res);
   CommonChecks(res);
@@ -349,6 +388,160 @@ void Ride(const VehicleParams& p, const Model& tyre, const DriveOptions& o, cons
                           qc.static_load_N(), qc.tyre_stiffness_Npm(), qc.tyre_damping_Nspm()));
 }
 
+// ---- two-track manoeuvres ----------------------------------------------------------------------
+
+bool IsDriven(const VehicleParams& p, int wheel) {
+  return wheel < 2 ? p.driven != Driven::kRear : p.driven != Driven::kFront;
+}
+
+double FirstTime(const DriveResult& res, double after_s, bool (*pred)(const Row&)) {
+  for (const Row& r : res.rows)
+    if (r.t_s >= after_s && pred(r)) return r.t_s;
+  return -1;
+}
+
+// Full throttle from rest: the drive torque is min(MAX_WHEEL_TORQUE, MAX_POWER / omega) times a
+// traction-control factor (integral control of the largest driven-wheel slip to 0.1).
+void Accelerate(TwoTrackSim& sim, const VehicleParams& p, const DriveOptions& o, DriveResult& res) {
+  const double V_target = 100 / 3.6, T = o.duration_s, kappa_target = 0.1;
+  res.title = std::string("accelerate 0-100 km/h: full throttle from rest, ") + DrivenName(p.driven) +
+              Fmt("-wheel drive, traction control at kappa %.2g", kappa_target);
+  double tc = 1;
+  std::size_t grip_steps = 0, power_steps = 0, torque_steps = 0;
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double, const Pose& pose, const VehicleOutput& last) {
+         double w_sum = 0, k_max = 0;
+         int n = 0;
+         for (int i = 0; i < kWheels; ++i) {
+           if (!IsDriven(p, i)) continue;
+           w_sum += last.wheel[i].omega_radps;
+           k_max = std::fmax(k_max, last.wheel[i].kappa);
+           ++n;
+         }
+         const double w = w_sum / n;
+         const double T_power = p.max_power_W / std::fmax(w, 1e-3);
+         const double T_avail = std::fmin(p.max_wheel_torque_Nm, T_power);
+         tc = std::fmin(1.0, std::fmax(0.0, tc + o.dt_s * 20 * (kappa_target - k_max)));
+         DriverInput in;
+         in.drive_torque_Nm = pose.vx_mps < V_target + 2 ? T_avail * tc : 0.0;
+         if (pose.vx_mps < V_target) {
+           if (tc < 0.999) ++grip_steps;
+           else if (T_power < p.max_wheel_torque_Nm) ++power_steps;
+           else ++torque_steps;
+         }
+         return in;
+       },
+       res);
+  CommonChecks(res);
+  const double t100 = FirstTime(res, 0, [](const Row& r) { return r.pose.vx_mps >= 100 / 3.6; });
+  res.checks.push_back({"reaches 100 km/h", t100 > 0,
+                        t100 > 0 ? Fmt("0-100 km/h in %.3f s", t100) : Fmt("not within %.3g s", T)});
+  const double n = static_cast<double>(grip_steps + power_steps + torque_steps);
+  res.notes.push_back(Fmt("below 100 km/h: grip-limited (traction control acting) %.1f %% of the time, power-limited %.1f %%",
+                          100 * static_cast<double>(grip_steps) / n, 100 * static_cast<double>(power_steps) / n) +
+                      Fmt(", torque-limited %.1f %%", 100 * static_cast<double>(torque_steps) / n));
+  double x_left = std::fabs(res.rows.back().pose.y_m);
+  res.checks.push_back({"straight", x_left < 0.01, Fmt("lateral drift %.3g m (limit 0.01 m)", x_left)});
+}
+
+// Brakes on at the step time: a slip controller (integral control of the smallest slip to -0.1,
+// full torque below 2 m/s to stop and hold) against a run with locked wheels (full torque).
+void Brake(TwoTrackSim& sim, const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& o,
+           DriveResult& res) {
+  const double t_on = o.step_time_s, T = o.duration_s, kappa_target = -0.1;
+  res.title = Fmt("brake 100-0 km/h from t = %.3g s: slip controller at kappa %.2g", t_on, kappa_target) +
+              " (plotted) and locked wheels";
+  auto run = [&](Sim& s, bool controlled, DriveResult& r) {
+    double bc = 1;
+    Loop(s, T, o.dt_s, o.realtime,
+         [&](double t, const Pose& pose, const VehicleOutput& last) {
+           DriverInput in;
+           if (t < t_on) return in;
+           double k_min = 0;
+           for (const WheelSample& w : last.wheel) k_min = std::fmin(k_min, w.kappa);
+           if (controlled && pose.vx_mps > 2)
+             bc = std::fmin(1.0, std::fmax(0.0, bc + o.dt_s * 20 * (k_min - kappa_target)));
+           else
+             bc = 1;
+           in.brake_front_Nm = p.brake_front_Nm * bc;
+           in.brake_rear_Nm = p.brake_rear_Nm * bc;
+           return in;
+         },
+         r);
+  };
+  run(sim, true, res);
+  CommonChecks(res);
+  std::string err;
+  std::unique_ptr<Sim> locked_sim = MakeSim(ModelType::kTwoTrack, p, front, rear, o, err);
+  DriveResult locked;
+  run(*locked_sim, false, locked);
+  auto stop = [&](const DriveResult& r, double& t_stop, double& dist) {
+    t_stop = FirstTime(r, t_on, [](const Row& x) { return x.pose.vx_mps <= 0.01; });
+    dist = (t_stop > 0 ? RowAt(r, t_stop).pose.x_m : r.rows.back().pose.x_m) - RowAt(r, t_on).pose.x_m;
+  };
+  double ts_c, d_c, ts_l, d_l;
+  stop(res, ts_c, d_c);
+  stop(locked, ts_l, d_l);
+  res.checks.push_back({"stops (slip controller)", ts_c > 0, Fmt("in %.3f s over %.3f m", ts_c - t_on, d_c)});
+  res.checks.push_back({"stops (locked wheels)", ts_l > 0, Fmt("in %.3f s over %.3f m", ts_l - t_on, d_l)});
+  res.checks.push_back({"slip control shortens the stop", d_c < d_l,
+                        Fmt("%.3f m vs %.3f m locked (the tyre's peak friction exceeds its sliding friction)", d_c, d_l)});
+  const double v_end = res.rows.back().pose.vx_mps;
+  res.checks.push_back({"held at rest", std::fabs(v_end) < 1e-3, Fmt("|v_x| at the end %.3g m/s (limit 1e-3)", std::fabs(v_end))});
+  std::size_t bad = 0;
+  for (const Row& r : locked.rows) bad += RowFinite(r) ? 0u : 1u;
+  res.checks.push_back({"finite (locked wheels)", bad == 0, std::to_string(bad) + " non-finite steps (limit 0)"});
+  res.notes.push_back(Fmt("mean deceleration: slip controller %.3f m/s^2, locked %.3f m/s^2", (100 / 3.6) / (ts_c - t_on),
+                          (100 / 3.6) / (ts_l - t_on)));
+}
+
+// At rest on a 20 % slope (rising ahead), all four brakes at their full torque.
+void SlopeHold(TwoTrackSim& sim, const VehicleParams& p, const DriveOptions& o, DriveResult& res) {
+  const double T = o.duration_s, t_settle = 1;
+  res.title = Fmt("slope hold: at rest on a 20 %% slope, brakes held (%.0f N m front, %.0f N m rear per wheel)",
+                  p.brake_front_Nm, p.brake_rear_Nm) + Fmt(" for %.3g s", T);
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double, const Pose&, const VehicleOutput&) {
+         DriverInput in;
+         in.brake_front_Nm = p.brake_front_Nm;
+         in.brake_rear_Nm = p.brake_rear_Nm;
+         return in;
+       },
+       res);
+  CommonChecks(res);
+  const double x0 = res.rows.front().pose.x_m, x1 = RowAt(res, t_settle).pose.x_m, xe = res.rows.back().pose.x_m;
+  const double creep = std::fabs(xe - x1);
+  res.checks.push_back({"creep", creep < 1e-3,
+                        Fmt("|x(%.3g s) - x(1 s)| = %.3g mm (limit 1 mm)", res.rows.back().t_s, 1e3 * creep)});
+  res.notes.push_back(Fmt("settling in the first second (the tyres' deflection taking the slope force): %.3f mm", 1e3 * (x1 - x0)));
+  double held = 0;
+  for (const WheelSample& w : res.rows.back().out.wheel) held = std::fmax(held, std::fabs(w.omega_radps));
+  res.checks.push_back({"wheels held", held == 0, Fmt("largest |omega| at the end %.3g rad/s (limit 0)", held)});
+}
+
+// Reversing at 1 m/s (speed controller), a steer step at the step time: the low-speed yaw rate
+// is the kinematic V tan(delta) / L.
+void Reverse(TwoTrackSim& sim, const VehicleParams& p, const DriveOptions& o, DriveResult& res) {
+  const double V = -o.speed_mps, delta = o.steer_rad, t_step = o.step_time_s, T = o.duration_s;
+  res.title = Fmt("reverse at %.3g m/s, %.3g rad steer", V, delta) + Fmt(" from t = %.3g s", t_step);
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double t, const Pose& pose, const VehicleOutput&) {
+         DriverInput in;
+         in.steer_rad = t >= t_step ? delta : 0.0;
+         in.drive_torque_Nm = 0.3 * (p.mass_kg * 2.0 * (V - pose.vx_mps) - 0.01 * p.mass_kg * kG);
+         return in;
+       },
+       res);
+  CommonChecks(res);
+  const Row& end = res.rows.back();
+  const double r_kin = end.pose.vx_mps * std::tan(delta) / p.wheelbase_m;
+  const double err = end.pose.yaw_rate_radps / r_kin - 1;
+  res.checks.push_back({"yaw rate = V tan(delta)/L", std::fabs(err) < 0.05,
+                        Fmt("r %.5f rad/s vs kinematic %.5f rad/s: %+.2f %% (limit 5 %%)", end.pose.yaw_rate_radps, r_kin, 100 * err)});
+  res.checks.push_back({"reversing speed", std::fabs(end.pose.vx_mps - V) < 0.05,
+                        Fmt("v_x %.4f m/s vs %.3g m/s (limit 0.05 m/s)", end.pose.vx_mps, V)});
+}
+
 }  // namespace
 
 const char* ModelTypeName(ModelType m) noexcept {
@@ -366,7 +559,9 @@ bool DriveResult::all_pass() const {
   return !checks.empty();
 }
 
-std::vector<std::string> ManoeuvreNames() { return {"step-steer", "ramp-steer", "sine-dwell", "ride"}; }
+std::vector<std::string> ManoeuvreNames() {
+  return {"step-steer", "ramp-steer", "sine-dwell", "accelerate", "brake", "slope-hold", "reverse", "ride"};
+}
 
 bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
   if (manoeuvre == "step-steer" || manoeuvre == "ramp-steer" || manoeuvre == "sine-dwell") {
@@ -375,6 +570,10 @@ bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
   }
   if (manoeuvre == "ride") {
     out = ModelType::kQuarterCar;
+    return true;
+  }
+  if (manoeuvre == "accelerate" || manoeuvre == "brake" || manoeuvre == "slope-hold" || manoeuvre == "reverse") {
+    out = ModelType::kTwoTrack;
     return true;
   }
   return false;
@@ -394,6 +593,18 @@ std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model
     }
     return s;
   }
+  if (type == ModelType::kTwoTrack) {
+    auto s = std::make_unique<TwoTrackSim>();
+    TwoTrackConfig c;
+    c.speed_mps = o.manoeuvre == "reverse" ? -o.speed_mps : o.manoeuvre == "slope-hold" || o.manoeuvre == "accelerate" ? 0.0 : o.speed_mps;
+    c.grade_rad = o.manoeuvre == "slope-hold" ? std::atan(0.2) : 0.0;
+    c.ackermann = !o.parallel_steer;
+    if (const Status st = s->Configure(p, front, rear, c, dt); st != Status::kOk) {
+      error = std::string("two-track: configure failed: ") + ToString(st);
+      return nullptr;
+    }
+    return s;
+  }
   error = std::string(ModelTypeName(type)) + ": not available";
   return nullptr;
 }
@@ -407,7 +618,11 @@ const ManoeuvreEntry kManoeuvres[] = {
     {"step-steer", {25, 0.01, 2, 10}},   // seed 004 §4: 10 s, the step at 2 s
     {"ramp-steer", {25, 0.06, 1, 31}},
     {"sine-dwell", {22.2, 0.07, 1, 6}},  // 80 km/h; 4 x delta at 0.3 g of the small car
-    {"ride", {20, 0, 0, 3}},             // duration: the settling time at each frequency
+    {"ride", {20, 0, 0, 3}},
+    {"accelerate", {27.7777777777777778, 0, 0, 25}},  // 0-100 km/h
+    {"brake", {27.7777777777777778, 0, 0.5, 8}},      // 100-0 km/h, brakes on at 0.5 s
+    {"slope-hold", {0, 0, 0, 61}},                    // 20 %: 1 s to settle, then 60 s
+    {"reverse", {1, 0.3, 1, 8}},                      // 1 m/s backwards, steer at 1 s             // duration: the settling time at each frequency
 };
 const ManoeuvreEntry* FindManoeuvre(const std::string& name) {
   for (const ManoeuvreEntry& x : kManoeuvres)
@@ -444,8 +659,9 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
     Ride(p, front, o, e->d, out, error);
     return error.empty();
   }
-  if (o.model != ModelType::kSingleTrack) {
-    error = std::string("manoeuvre ") + e->name + " runs on the single-track model";
+  const bool steering = o.manoeuvre == "step-steer" || o.manoeuvre == "ramp-steer" || o.manoeuvre == "sine-dwell";
+  if (o.model == ModelType::kQuarterCar || (!steering && o.model != ModelType::kTwoTrack)) {
+    error = std::string("manoeuvre ") + e->name + (steering ? " runs on the single-track or two-track model" : " runs on the two-track model");
     return false;
   }
   std::unique_ptr<Sim> sim = MakeSim(o.model, p, front, rear, o, error);
@@ -453,9 +669,25 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
   const bool record = out.record_states;
   out = DriveResult{};
   out.record_states = record;
-  if (o.manoeuvre == "step-steer") StepSteer(*sim, p, front, rear, o, e->d, out);
-  if (o.manoeuvre == "ramp-steer") RampSteer(*sim, p, front, rear, o, e->d, out);
-  if (o.manoeuvre == "sine-dwell") SineDwell(*sim, o, e->d, out);
+  Cruise cruise;
+  if (o.model == ModelType::kTwoTrack) {
+    cruise.on = true;
+    cruise.V = o.speed_mps;
+    cruise.m = p.mass_kg;
+    cruise.R = Geometry(front).R0_m;
+    cruise.ff_N = 0.01 * p.mass_kg * kG;
+    cruise.q_per_v2 = 0.5 * p.air_density_kgpm3 * p.aero_area_m2 * p.cd;
+  }
+  if (o.manoeuvre == "step-steer") StepSteer(*sim, p, front, rear, o, e->d, out, cruise);
+  if (o.manoeuvre == "ramp-steer") RampSteer(*sim, p, front, rear, o, e->d, out, cruise);
+  if (o.manoeuvre == "sine-dwell") SineDwell(*sim, o, e->d, out, cruise);
+  if (!steering) {
+    auto& tt = static_cast<TwoTrackSim&>(*sim);
+    if (o.manoeuvre == "accelerate") Accelerate(tt, p, o, out);
+    if (o.manoeuvre == "brake") Brake(tt, p, front, rear, o, out);
+    if (o.manoeuvre == "slope-hold") SlopeHold(tt, p, o, out);
+    if (o.manoeuvre == "reverse") Reverse(tt, p, o, out);
+  }
   return true;
 }
 

@@ -58,6 +58,7 @@ struct DriveOptions {
   double duration_s = -1;    ///< < 0: the manoeuvre's default
   double dt_s = -1;          ///< < 0: 0.001 s, ride 0.0001 s
   bool linear_slip = false;
+  bool parallel_steer = false;  ///< two-track: parallel instead of Ackermann steering
   bool realtime = false;     ///< pace each step at the wall clock (absolute deadlines)
 };
 
