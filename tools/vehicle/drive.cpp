@@ -239,13 +239,15 @@ void StepSteer(Sim& sim, const VehicleParams& p, const Model& f, const Model& r,
   res.checks.push_back({"settled", settle < 0.005,
                         Fmt("|r(T) - r(T - 1 s)| = %.3g %% of the yaw-rate change (limit 0.5 %%)", 100 * settle)});
   res.checks.push_back({"yaw-rate sign", delta * dr > 0, Fmt("delta %.4g rad gives dr %.4g rad/s (same sign)", delta, dr)});
-  const double gain_err = gain / gain_lin - 1;
+  // The two-track car adds lateral load transfer (load-sensitive tyres), Ackermann and aligning
+  // moments to the linear single-track: a wider band.
+  const double gain_err = gain / gain_lin - 1, gain_tol = cruise.on ? 0.10 : 0.03;
   res.checks.push_back(
-      {"steady yaw-rate gain", std::fabs(gain_err) < 0.03,
+      {"steady yaw-rate gain", std::fabs(gain_err) < gain_tol,
        Fmt("r/delta %.4f 1/s vs the linear single-track V/(L + K V^2) = %.4f 1/s with the tyres' cornering stiffness "
            "at the static load (K = %.4g s^2/m): ",
            gain, gain_lin, lin.K_s2pm) +
-           Fmt("%+.2f %% (limit 3 %%)", 100 * gain_err)});
+           Fmt("%+.2f %%", 100 * gain_err) + Fmt(" (limit %.0f %%)", 100 * gain_tol)});
   const double ay_err = std::fabs(end.out.ay_mps2 - end.pose.vx_mps * r_end) / std::fmax(std::fabs(end.out.ay_mps2), 1e-12);
   res.checks.push_back({"steady a_y = V r", ay_err < 0.005,
                         Fmt("a_y %.4f m/s^2 vs V r %.4f m/s^2 (limit 0.5 %%)", end.out.ay_mps2, end.pose.vx_mps * r_end)});
@@ -444,27 +446,28 @@ void Accelerate(TwoTrackSim& sim, const VehicleParams& p, const DriveOptions& o,
   res.checks.push_back({"straight", x_left < 0.01, Fmt("lateral drift %.3g m (limit 0.01 m)", x_left)});
 }
 
-// Brakes on at the step time: a slip controller (integral control of the smallest slip to -0.1,
+// Brakes on at the step time: a slip controller (per axle, integral control of the axle's smaller slip to -0.12,
 // full torque below 2 m/s to stop and hold) against a run with locked wheels (full torque).
 void Brake(TwoTrackSim& sim, const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& o,
            DriveResult& res) {
-  const double t_on = o.step_time_s, T = o.duration_s, kappa_target = -0.1;
+  const double t_on = o.step_time_s, T = o.duration_s, kappa_target = -0.12;
   res.title = Fmt("brake 100-0 km/h from t = %.3g s: slip controller at kappa %.2g", t_on, kappa_target) +
               " (plotted) and locked wheels";
   auto run = [&](Sim& s, bool controlled, DriveResult& r) {
-    double bc = 1;
+    double bc[2] = {1, 1};  // per axle
     Loop(s, T, o.dt_s, o.realtime,
          [&](double t, const Pose& pose, const VehicleOutput& last) {
            DriverInput in;
            if (t < t_on) return in;
-           double k_min = 0;
-           for (const WheelSample& w : last.wheel) k_min = std::fmin(k_min, w.kappa);
-           if (controlled && pose.vx_mps > 2)
-             bc = std::fmin(1.0, std::fmax(0.0, bc + o.dt_s * 20 * (k_min - kappa_target)));
-           else
-             bc = 1;
-           in.brake_front_Nm = p.brake_front_Nm * bc;
-           in.brake_rear_Nm = p.brake_rear_Nm * bc;
+           for (int k = 0; k < 2; ++k) {
+             const double k_min = std::fmin(last.wheel[2 * k].kappa, last.wheel[2 * k + 1].kappa);
+             if (controlled && pose.vx_mps > 2)
+               bc[k] = std::fmin(1.0, std::fmax(0.0, bc[k] + o.dt_s * 20 * (k_min - kappa_target)));
+             else
+               bc[k] = 1;
+           }
+           in.brake_front_Nm = p.brake_front_Nm * bc[0];
+           in.brake_rear_Nm = p.brake_rear_Nm * bc[1];
            return in;
          },
          r);
