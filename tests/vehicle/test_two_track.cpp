@@ -139,3 +139,61 @@ TEST(TwoTrack, SlopeHoldCreepBelowOneMillimetre) {
 
 }  // namespace
 }  // namespace rtire::vehicle
+
+namespace rtire::vehicle {
+namespace {
+
+// accelerate, grip-limited (power and torque large enough that traction control acts all the way
+// to 100 km/h): the 20-100 km/h time matches seed 004 §2's hand calculation within 2 %.
+void ExpectHandCalc(const char* vehicle, const char* tyre, bool boost) {
+  VehicleFile v;
+  std::string err;
+  ASSERT_TRUE(LoadVehicle(vehicle, v, err)) << err;
+  if (boost) {
+    v.params.max_power_W = 2e6;
+    v.params.max_wheel_torque_Nm = 2e4;
+  }
+  tools::LoadedTyre t;
+  ASSERT_TRUE(tools::LoadTyre(tyre, ModelKind::kNone, t, err)) << err;
+  DriveOptions o;
+  o.manoeuvre = "accelerate";
+  o.model = ModelType::kTwoTrack;
+  DriveResult r;
+  ASSERT_TRUE(RunManoeuvre(v.params, t.model, t.model, o, r, err)) << err;
+  bool found = false;
+  for (const Check& c : r.checks) {
+    EXPECT_TRUE(c.pass) << vehicle << " " << tyre << ": " << c.name << ": " << c.detail;
+    if (c.name == "hand calculation (grip-limited)") {
+      found = true;
+      std::printf("%s on %s: %s\n", vehicle, tyre, c.detail.c_str());
+    }
+  }
+  EXPECT_TRUE(found) << "the run was not grip-limited";
+}
+
+TEST(Accelerate, HandCalculationGripLimited) {
+  ExpectHandCalc("builtin:small_car", "builtin:mf61_car", true);
+  ExpectHandCalc("builtin:small_car", "builtin:harty_car", true);
+  ExpectHandCalc("builtin:seed004_car", "builtin:mf61_car", false);
+}
+
+TEST(Accelerate, HandCalculationLimits) {
+  VehicleFile v;
+  std::string err;
+  ASSERT_TRUE(LoadVehicle("builtin:small_car", v, err)) << err;
+  VehicleParams p = v.params;
+  p.aero_area_m2 = 0;
+  p.max_power_W = 1e9;
+  p.max_wheel_torque_Nm = 1e9;
+  p.wheel_inertia_kgm2 = 1e-9;
+  p.cg_height_m = 0;
+  // No aero, no transfer, no inertia, no rolling resistance, a flat mu: a = mu g W_f / W.
+  tools::LoadedTyre t;
+  ASSERT_TRUE(tools::LoadTyre("builtin:harty_car", ModelKind::kNone, t, err)) << err;
+  const MuTable mu = MuTable::Of(t.model, 500, 10000);
+  const double a = mu.At(3000) * 9.80665 * p.cg_to_rear_m() / p.wheelbase_m;
+  EXPECT_NEAR(HandCalcAccelerate(p, mu, mu, 0, 0.3, 0, 20), 20 / a, 0.01 * 20 / a);
+}
+
+}  // namespace
+}  // namespace rtire::vehicle

@@ -11,6 +11,7 @@
 #include "vehicle/quarter_car.h"
 #include "vehicle/single_track.h"
 #include "vehicle/two_track.h"
+#include "vehicle/tyre_step.h"
 
 namespace rtire::vehicle {
 namespace {
@@ -403,31 +404,44 @@ double FirstTime(const DriveResult& res, double after_s, bool (*pred)(const Row&
 }
 
 // Full throttle from rest: the drive torque is min(MAX_WHEEL_TORQUE, MAX_POWER / omega) times a
-// traction-control factor (integral control of the largest driven-wheel slip to 0.1).
-void Accelerate(TwoTrackSim& sim, const VehicleParams& p, const DriveOptions& o, DriveResult& res) {
-  const double V_target = 100 / 3.6, T = o.duration_s, kappa_target = 0.1;
+// traction control that holds the driven wheels at the tyre's peak slip.
+void Accelerate(TwoTrackSim& sim, const VehicleParams& p, const Model& front, const Model& rear,
+                const DriveOptions& o, DriveResult& res) {
+  const double V_target = 100 / 3.6, T = o.duration_s;
+  // Traction control at the driven tyre's peak slip (at its static load).
+  const Model& driven_tyre = p.driven == Driven::kFront ? front : rear;
+  const double L = p.wheelbase_m;
+  const double Fz_driven = 0.5 * p.mass_kg * kG * (p.driven == Driven::kFront ? p.cg_to_rear_m() / L : p.cg_to_front_m / L);
+  double kappa_target, mu_peak;
+  PeakSlip(driven_tyre, Fz_driven, kappa_target, mu_peak);
   res.title = std::string("accelerate 0-100 km/h: full throttle from rest, ") + DrivenName(p.driven) +
-              Fmt("-wheel drive, traction control at kappa %.2g", kappa_target);
-  double tc = 1;
+              Fmt("-wheel drive, traction control at the tyre's peak slip kappa %.3g", kappa_target);
   std::size_t grip_steps = 0, power_steps = 0, torque_steps = 0;
+  const double Re = sim.model().rolling_radius_m(p.driven == Driven::kRear ? kRL : kFL);
+  double w_err_int = 0;  // the speed loop's integral (it carries the rolling-resistance moment)
   Loop(sim, T, o.dt_s, o.realtime,
        [&](double, const Pose& pose, const VehicleOutput& last) {
-         double w_sum = 0, k_max = 0;
+         double w_sum = 0, Fx_sum = 0;
          int n = 0;
          for (int i = 0; i < kWheels; ++i) {
            if (!IsDriven(p, i)) continue;
            w_sum += last.wheel[i].omega_radps;
-           k_max = std::fmax(k_max, last.wheel[i].kappa);
+           Fx_sum += last.wheel[i].fx_N;
            ++n;
          }
          const double w = w_sum / n;
          const double T_power = p.max_power_W / std::fmax(w, 1e-3);
          const double T_avail = std::fmin(p.max_wheel_torque_Nm, T_power);
-         tc = std::fmin(1.0, std::fmax(0.0, tc + o.dt_s * 20 * (kappa_target - k_max)));
+         // Traction control: the driven wheels' speed held at the peak slip, (1 + kappa) V / R_e
+         // (V at least 0.5 m/s), by the last tyre force's torque plus a PI speed loop.
+         const double w_target = (1 + kappa_target) * std::fmax(pose.vx_mps, 0.5) / Re;
+         const double err = w_target - w;
+         w_err_int += o.dt_s * err;
+         const double T_tc = Fx_sum * Re + n * p.wheel_inertia_kgm2 * (50 * err + 500 * w_err_int);
          DriverInput in;
-         in.drive_torque_Nm = pose.vx_mps < V_target + 2 ? T_avail * tc : 0.0;
+         in.drive_torque_Nm = pose.vx_mps < V_target + 2 ? std::fmax(0.0, std::fmin(T_avail, T_tc)) : 0.0;
          if (pose.vx_mps < V_target) {
-           if (tc < 0.999) ++grip_steps;
+           if (T_tc < T_avail) ++grip_steps;
            else if (T_power < p.max_wheel_torque_Nm) ++power_steps;
            else ++torque_steps;
          }
@@ -442,6 +456,38 @@ void Accelerate(TwoTrackSim& sim, const VehicleParams& p, const DriveOptions& o,
   res.notes.push_back(Fmt("below 100 km/h: grip-limited (traction control acting) %.1f %% of the time, power-limited %.1f %%",
                           100 * static_cast<double>(grip_steps) / n, 100 * static_cast<double>(power_steps) / n) +
                       Fmt(", torque-limited %.1f %%", 100 * static_cast<double>(torque_steps) / n));
+  // Seed 004 §2 hand calculation with the tyre's peak friction and rolling resistance (M_y / R).
+  double f_rr = 0;
+  {
+    const Model& other = p.driven == Driven::kFront ? rear : front;
+    Tire t;
+    TireConfig cfg;
+    cfg.transient = false;
+    if (t.Configure(other, cfg, Dt{}) == Status::kOk) {
+      SlipLevelInput in;
+      in.Fz_N = 3000;
+      in.vx_mps = 20;
+      in.omega_radps = 20 / Geometry(other).R0_m;
+      const StepOutput& so = StepTyreSlip(t, in);
+      f_rr = std::fabs(so.contact.My_Nm) / (in.Fz_N * static_cast<double>(Geometry(other).R0_m));
+    }
+  }
+  // From 20 km/h: the hand calculation knows nothing of the launch below the tyres' V_low.
+  const double R0 = static_cast<double>(Geometry(driven_tyre).R0_m), V20 = 20 / 3.6;
+  const MuTable mu_f = MuTable::Of(front, 500, 2.5 * Fz_driven), mu_r = MuTable::Of(rear, 500, 2.5 * Fz_driven);
+  const double t_hand0 = HandCalcAccelerate(p, mu_f, mu_r, f_rr, R0, 0, V_target);
+  const double t_hand = HandCalcAccelerate(p, mu_f, mu_r, f_rr, R0, V20, V_target);
+  const double t20 = FirstTime(res, 0, [](const Row& r) { return r.pose.vx_mps >= 20 / 3.6; });
+  const double t_sim = t100 - t20;
+  const bool grip_limited = static_cast<double>(grip_steps) >= 0.99 * n;
+  const std::string hand = Fmt("seed 004 §2 hand calculation (peak mu(F_z) of the tyre, %.4f at the static load; f_rr %.4f)", mu_peak, f_rr) +
+                           Fmt(": 20-100 km/h in %.3f s", t_hand) +
+                           Fmt(", simulated %.3f s (%+.2f %%)", t_sim, 100 * (t_sim / t_hand - 1)) +
+                           Fmt("; 0-100 km/h hand %.3f s, simulated %.3f s", t_hand0, t100);
+  if (grip_limited && t100 > 0)
+    res.checks.push_back({"hand calculation (grip-limited)", std::fabs(t_sim / t_hand - 1) < 0.02, hand + " (limit 2 %)"});
+  else
+    res.notes.push_back(hand + " (the run is not grip-limited throughout: the check applies to a grip-limited setting)");
   double x_left = std::fabs(res.rows.back().pose.y_m);
   res.checks.push_back({"straight", x_left < 0.01, Fmt("lateral drift %.3g m (limit 0.01 m)", x_left)});
 }
@@ -546,6 +592,85 @@ void Reverse(TwoTrackSim& sim, const VehicleParams& p, const DriveOptions& o, Dr
 }
 
 }  // namespace
+
+void PeakSlip(const Model& tyre, double Fz_N, double& kappa_peak, double& mu_peak) {
+  Tire t;
+  TireConfig tc;
+  tc.transient = false;
+  kappa_peak = 0;
+  mu_peak = 0;
+  if (t.Configure(tyre, tc, Dt{}) != Status::kOk) return;
+  double best = -1;
+  for (int i = 5; i <= 600; ++i) {
+    SlipLevelInput in;
+    in.Fz_N = Fz_N;
+    in.kappa = 0.001 * i;
+    in.vx_mps = 20;
+    in.omega_radps = 20 * (1 + in.kappa) / Geometry(tyre).R0_m;
+    const double Fx = StepTyreSlip(t, in).contact.Fx_N;
+    if (Fx > best) {
+      best = Fx;
+      kappa_peak = in.kappa;
+    }
+  }
+  mu_peak = best / Fz_N;
+}
+
+double MuTable::At(double Fz_N) const {
+  if (Fz_N <= Fz_N_[0]) return mu_[0];
+  for (int i = 1; i < kPoints; ++i)
+    if (Fz_N <= Fz_N_[i]) {
+      const double w = (Fz_N - Fz_N_[i - 1]) / (Fz_N_[i] - Fz_N_[i - 1]);
+      return mu_[i - 1] + w * (mu_[i] - mu_[i - 1]);
+    }
+  return mu_[kPoints - 1];
+}
+
+MuTable MuTable::Of(const Model& tyre, double Fz_lo_N, double Fz_hi_N) {
+  MuTable t;
+  for (int i = 0; i < kPoints; ++i) {
+    t.Fz_N_[i] = Fz_lo_N + (Fz_hi_N - Fz_lo_N) * i / (kPoints - 1);
+    double kappa;
+    PeakSlip(tyre, t.Fz_N_[i], kappa, t.mu_[i]);
+  }
+  return t;
+}
+
+double HandCalcAccelerate(const VehicleParams& p, const MuTable& mu_front, const MuTable& mu_rear, double f_rr,
+                          double R_m, double V_from_mps, double V_target_mps) {
+  const double m = p.mass_kg, W = m * kG, L = p.wheelbase_m, h = p.cg_height_m;
+  const double Wf = W * p.cg_to_rear_m() / L, Wr = W * p.cg_to_front_m / L;
+  const bool front = p.driven != Driven::kRear, rear = p.driven != Driven::kFront;
+  auto accel = [&](double V) {
+    const double q = 0.5 * p.air_density_kgpm3 * p.aero_area_m2 * V * V;
+    // Grip limit: each driven wheel at its peak friction mu(F_z) F_z, the axle loads with the
+    // weight transfer W_t = h F / L of the tractive force F itself (a fixed point).
+    double grip = 0, Ff = 0, Fr = 0;
+    for (int it = 0; it < 60; ++it) {
+      Ff = Wf + q * p.cl_front - h * grip / L;
+      Fr = Wr + q * p.cl_rear + h * grip / L;
+      grip = (front ? Ff * mu_front.At(0.5 * Ff) : 0.0) + (rear ? Fr * mu_rear.At(0.5 * Fr) : 0.0);
+    }
+    double F = std::fmin(grip, p.max_wheel_torque_Nm / R_m);
+    if (V > 0) F = std::fmin(F, p.max_power_W / V);
+    const double non_driven = (front ? 0.0 : Ff) + (rear ? 0.0 : Fr);
+    // The non-driven wheels' spin inertia as an equivalent mass (the driven wheels' is carried
+    // by the drive torque; their tyre force is the grip limit either way).
+    const double m_eff = m + (front ? 0 : 2) * p.wheel_inertia_kgm2 / (R_m * R_m) +
+                         (rear ? 0 : 2) * p.wheel_inertia_kgm2 / (R_m * R_m);
+    return (F - q * p.cd - f_rr * non_driven) / m_eff;
+  };
+  // t = integral of dV / a(V), Simpson's rule over 2000 intervals.
+  const int n = 2000;
+  const double dV = (V_target_mps - V_from_mps) / n;
+  double sum = 0;
+  for (int i = 0; i <= n; ++i) {
+    const double a = accel(V_from_mps + i * dV);
+    if (!(a > 0)) return -1;
+    sum += (i == 0 || i == n ? 1.0 : i % 2 == 1 ? 4.0 : 2.0) / a;
+  }
+  return sum * dV / 3;
+}
 
 const char* ModelTypeName(ModelType m) noexcept {
   switch (m) {
@@ -686,7 +811,7 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
   if (o.manoeuvre == "sine-dwell") SineDwell(*sim, o, e->d, out, cruise);
   if (!steering) {
     auto& tt = static_cast<TwoTrackSim&>(*sim);
-    if (o.manoeuvre == "accelerate") Accelerate(tt, p, o, out);
+    if (o.manoeuvre == "accelerate") Accelerate(tt, p, front, rear, o, out);
     if (o.manoeuvre == "brake") Brake(tt, p, front, rear, o, out);
     if (o.manoeuvre == "slope-hold") SlopeHold(tt, p, o, out);
     if (o.manoeuvre == "reverse") Reverse(tt, p, o, out);

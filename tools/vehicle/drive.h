@@ -112,6 +112,31 @@ bool ResolveDefaults(DriveOptions& o, std::string& error);
 std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model& front, const Model& rear,
                              const DriveOptions& o, std::string& error);
 
+/// The tyre's driving-slip peak at load Fz (steady state through the runtime, forward at 20 m/s):
+/// the slip of the largest F_x over kappa in [0.005, 0.6] and that F_x / F_z.
+void PeakSlip(const Model& tyre, double Fz_N, double& kappa_peak, double& mu_peak);
+
+/// The tyre's peak driving friction mu(F_z) (PeakSlip) at 16 loads, linear in between.
+class MuTable {
+ public:
+  static MuTable Of(const Model& tyre, double Fz_lo_N, double Fz_hi_N);
+  double At(double Fz_N) const;
+
+ private:
+  static constexpr int kPoints = 16;
+  double Fz_N_[kPoints]{}, mu_[kPoints]{};
+};
+
+/// Seed 004 §2's hand calculation of a straight-line run from V_from to V_target: at each speed the
+/// tractive force is the smallest of the grip limit (each driven wheel at mu(F_z) F_z, the axle
+/// loads static + aero downforce q CL + the weight transfer W_t = h F / L of the tractive force,
+/// q = rho A V^2 / 2), MAX_POWER / V and MAX_WHEEL_TORQUE / R; the resistances are the drag q CD
+/// and the rolling resistance f_rr times the non-driven axle's load; the non-driven wheels' spin
+/// inertia adds 2 I_w / R^2 per axle to the mass; t = integral dV / a.
+/// Returns the time, s (< 0 if the car cannot reach V_target).
+double HandCalcAccelerate(const VehicleParams& p, const MuTable& mu_front, const MuTable& mu_rear, double f_rr,
+                          double R_m, double V_from_mps, double V_target_mps);
+
 /// Runs a manoeuvre; false with `error` on bad options (unknown name, model that cannot run it).
 bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& o,
                   DriveResult& out, std::string& error);
