@@ -1,0 +1,107 @@
+// rtire drive end to end: the must-show run (small car, step steer) writes the CSV, SVG and a
+// summary with every check passing; bad options exit 2; --record / --check replay bit for bit;
+// the whole-vehicle state of a recorded run hashes to the same value on every build.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rtire/drive_cmd.h"
+#include "rtire/tyre_source.h"
+#include "vehicle/drive.h"
+#include "vehicle/vehicle.h"
+
+namespace rtire::vehicle {
+namespace {
+
+int Drive(std::vector<std::string> args) {
+  args.insert(args.begin(), "drive");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return tools::RunDrive(static_cast<int>(argv.size()), argv.data());
+}
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(DriveCommand, SmallCarStepSteerWritesEverythingAndPasses) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rtire_test_drive";
+  std::filesystem::remove_all(dir);
+  const std::string log = (dir / "ss.log").string();
+  std::filesystem::create_directories(dir);
+  ASSERT_EQ(Drive({"--vehicle", "builtin:small_car", "--manoeuvre", "step-steer", "--out", dir.string(), "--record", log}), 0);
+  const std::string csv = Slurp(dir / "step-steer.csv");
+  EXPECT_EQ(csv.rfind("t_s,x_m,y_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,ax_mps2,ay_mps2,steer_rad,fz_fl_N", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10002);  // header + 10 s at 1 kHz + the last sample
+  EXPECT_NE(Slurp(dir / "step-steer.svg").find("<svg"), std::string::npos);
+  const std::string summary = Slurp(dir / "summary.md");
+  EXPECT_NE(summary.find("**Result: every check passed.**"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("FAIL"), std::string::npos) << summary;
+  EXPECT_EQ(Drive({"--check", log}), 0);
+  // A log whose state was altered fails the check with status 1.
+  std::string text = Slurp(log);
+  const std::size_t row = text.find("\nr ", text.size() / 2);
+  ASSERT_NE(row, std::string::npos);
+  const std::size_t last = text.find('\n', row + 1) - 1;
+  text[last] = text[last] == '0' ? '1' : '0';
+  std::ofstream(dir / "bad.log", std::ios::binary) << text;
+  EXPECT_EQ(Drive({"--check", (dir / "bad.log").string()}), 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DriveCommand, BadUsageExitsTwo) {
+  EXPECT_EQ(Drive({"--bogus"}), 2);
+  EXPECT_EQ(Drive({"--dt", "abc"}), 2);
+  EXPECT_EQ(Drive({"--dt", "1"}), 2);
+  EXPECT_EQ(Drive({"--manoeuvre", "loop-the-loop"}), 2);
+  EXPECT_EQ(Drive({"--vehicle", "builtin:bus"}), 2);
+  EXPECT_EQ(Drive({"--manoeuvre", "brake", "--model", "single-track"}), 2);
+  EXPECT_EQ(Drive({"--check", "/nonexistent/log"}), 2);
+}
+
+std::uint64_t Fnv1a(const std::vector<std::string>& states) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const std::string& s : states)
+    for (const char c : s) {
+      h ^= static_cast<unsigned char>(c);
+      h *= 1099511628211ull;
+    }
+  return h;
+}
+
+// The whole-vehicle state after every step of a two-track run (MF 6.1, steer, drive and brake
+// torques, four corners) hashed: the same value on gcc, clang and aarch64 proves the same bits.
+// After an intended numeric change: the new value is printed; update kGolden in the same commit.
+TEST(DriveReplay, TwoTrackStateHashIsTheSameOnEveryBuild) {
+  VehicleFile v;
+  std::string err;
+  ASSERT_TRUE(LoadVehicle("builtin:small_car", v, err)) << err;
+  tools::LoadedTyre t;
+  ASSERT_TRUE(tools::LoadTyre("builtin:mf61_car", ModelKind::kNone, t, err)) << err;
+  DriveOptions o;
+  o.manoeuvre = "sine-dwell";
+  o.model = ModelType::kTwoTrack;
+  o.duration_s = 3;
+  DriveResult a, b;
+  a.record_states = b.record_states = true;
+  ASSERT_TRUE(RunManoeuvre(v.params, t.model, t.model, o, a, err)) << err;
+  ASSERT_TRUE(RunManoeuvre(v.params, t.model, t.model, o, b, err)) << err;
+  ASSERT_EQ(a.states.size(), 3001u);
+  EXPECT_EQ(a.states, b.states);
+  const std::uint64_t h = Fnv1a(a.states);
+  constexpr std::uint64_t kGolden = 0x2a8c81ed1f6c3507ull;
+  std::printf("two-track sine-dwell state hash: 0x%016llx\n", static_cast<unsigned long long>(h));
+  EXPECT_EQ(h, kGolden);
+}
+
+}  // namespace
+}  // namespace rtire::vehicle
