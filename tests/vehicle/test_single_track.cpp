@@ -139,6 +139,9 @@ TEST(SingleTrackClosedForm, Understeered) {
   const VehicleParams p = Car(1300, 1950, 1.04, 2.6);
   const Figures f = Compare("understeered", p, 100000, 110000, 25, 0.01, kDt);
   EXPECT_LT(f.zeta_cf, 1.0);
+  EXPECT_NEAR(f.gain_cf, 5.5304, 5e-4);  // the figures docs/vehicle.md quotes
+  EXPECT_NEAR(f.wn_cf, 9.0333, 5e-4);
+  EXPECT_NEAR(f.zeta_cf, 0.7844, 5e-4);
   EXPECT_GT(LinearBicycle({1300, 1950, 1.04, 1.56, 100000, 110000, 25}).K(), 1e-3);
   ExpectClose(f);
 }
@@ -146,6 +149,9 @@ TEST(SingleTrackClosedForm, Understeered) {
 TEST(SingleTrackClosedForm, NearNeutral) {
   const VehicleParams p = Car(1300, 1950, 1.29, 2.6);
   const Figures f = Compare("near-neutral", p, 100000, 100000, 30, 0.01, kDt);
+  EXPECT_NEAR(f.gain_cf, 11.1524, 5e-4);
+  EXPECT_NEAR(f.wn_cf, 5.5367, 5e-4);
+  EXPECT_NEAR(f.zeta_cf, 0.9849, 5e-4);
   EXPECT_LT(std::fabs(LinearBicycle({1300, 1950, 1.29, 1.31, 100000, 100000, 30}).K()), 2e-4);
   ExpectClose(f);
 }
@@ -155,6 +161,9 @@ TEST(SingleTrackClosedForm, Overdamped) {
   const VehicleParams p = Car(1300, 1200, 1.2, 2.6);
   const Figures f = Compare("overdamped", p, 100000, 110000, 8, 0.02, kDt);
   EXPECT_GT(f.zeta_cf, 1.0);
+  EXPECT_NEAR(f.gain_cf, 2.9642, 5e-4);
+  EXPECT_NEAR(f.wn_cf, 27.8051, 5e-4);
+  EXPECT_NEAR(f.zeta_cf, 1.0367, 5e-4);
   ExpectClose(f);
 }
 

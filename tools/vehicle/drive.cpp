@@ -337,8 +337,7 @@ void Ride(const VehicleParams& p, const Model& tyre, const DriveOptions& o, cons
           std::string& error) {
   const double amplitude_m = 0.005;
   const double T_settle = Or(o.duration_s, d.duration_s);
-  res.title = Fmt("ride: quarter car over a %.3g mm road sine, stepped 0.5-25 Hz (Bode), dt = %.3g s", 1e3 * amplitude_m,
-                  o.dt_s);
+  res.title = Fmt("ride: quarter car, %.3g mm road sine stepped 0.5-25 Hz", 1e3 * amplitude_m);
   const Dt dt{static_cast<std::int64_t>(std::llround(o.dt_s * 1e9))};
   QuarterCar qc;
   if (qc.Configure(p, tyre, dt) != Status::kOk) {
@@ -381,6 +380,14 @@ void Ride(const VehicleParams& p, const Model& tyre, const DriveOptions& o, cons
                                              std::fabs(b.upright_gain / b.upright_gain_ref - 1)));
     phase_err = std::fmax(phase_err, std::fmax(std::fabs(wrap(b.body_phase_deg - b.body_phase_ref_deg)),
                                                std::fabs(wrap(b.upright_phase_deg - b.upright_phase_ref_deg))));
+  }
+  // Phases unwrapped along the frequency axis (continuous lag), for the plot and the CSV.
+  for (std::size_t i = 1; i < res.bode.size(); ++i) {
+    DriveResult::Bode& b = res.bode[i];
+    const DriveResult::Bode& prev = res.bode[i - 1];
+    for (double DriveResult::Bode::*f : {&DriveResult::Bode::body_phase_deg, &DriveResult::Bode::body_phase_ref_deg,
+                                         &DriveResult::Bode::upright_phase_deg, &DriveResult::Bode::upright_phase_ref_deg})
+      b.*f = prev.*f + std::remainder(b.*f - prev.*f, 360.0);
   }
   res.checks.push_back({"finite", non_finite == 0, std::to_string(non_finite) + " steps with a non-finite output (limit 0)"});
   res.checks.push_back({"gain vs the analytic 2-DoF", gain_err < 0.01,
