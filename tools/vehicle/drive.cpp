@@ -287,9 +287,16 @@ void RampSteer(Sim& sim, const VehicleParams& p, const Model& f, const Model& r,
   const double K_sim = n > 2 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : std::nan("");
   const LinearRef lin = Linearise(p, f, r, V);
   const double err = K_sim / lin.K_s2pm - 1;
-  res.checks.push_back({"understeer gradient", std::isfinite(K_sim) && std::fabs(err) < 0.10,
-                        Fmt("K = %.4g s^2/m (%.3f deg/g) from a_y 0.5-2 m/s^2", K_sim, K_sim * kG * 180 / kPi) +
-                            Fmt(" vs the linear %.4g s^2/m: %+.1f %% (limit 10 %%)", lin.K_s2pm, 100 * err)});
+  const std::string figure = Fmt("K = %.4g s^2/m (%.3f deg/g) from a_y 0.5-2 m/s^2", K_sim, K_sim * kG * 180 / kPi) +
+                             Fmt(" vs the linear single-track %.4g s^2/m: %+.1f %%", lin.K_s2pm, 100 * err);
+  if (cruise.on) {
+    // The two-track car adds the understeer of lateral load transfer on load-sensitive tyres and
+    // of the aligning moments, which the linear single-track reference does not have.
+    res.checks.push_back({"understeer gradient", std::isfinite(K_sim) && K_sim > 0 && (lin.K_s2pm <= 0 || K_sim >= 0.9 * lin.K_s2pm),
+                          figure + " (two-track: finite, > 0 and at least 90 % of the linear value)"});
+  } else {
+    res.checks.push_back({"understeer gradient", std::isfinite(K_sim) && std::fabs(err) < 0.10, figure + " (limit 10 %)"});
+  }
   res.notes.push_back(Fmt("largest |a_y| %.3f m/s^2 (%.3f g)", ay_max, ay_max / kG));
 }
 

@@ -32,7 +32,6 @@ struct Key {
   const char* rule;  ///< the message when out of range
 };
 
-constexpr double kInf = 1e300;
 
 const Key kKeys[] = {
     {"VEHICLE", "MASS", dim::kMass, &VehicleParams::mass_kg, true, 0, true, 1e6, "must be > 0 kg"},
