@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <vector>
 
@@ -201,7 +202,7 @@ TEST(SingleTrack, NonFiniteInputGivesFiniteState) {
   SingleTrack st;
   ASSERT_EQ(st.Configure(Car(1300, 1950, 1.04, 2.6), LinearTyre(5e4), LinearTyre(5e4), SingleTrackConfig{}, Dt{}),
             Status::kOk);
-  for (int i = 0; i < 100; ++i) (void)st.Step(SingleTrackInput{std::nan(""), INFINITY});
+  for (int i = 0; i < 100; ++i) (void)st.Step(SingleTrackInput{std::nan(""), std::numeric_limits<double>::infinity()});
   EXPECT_TRUE(std::isfinite(st.state().vy_mps));
   EXPECT_EQ(st.state().yaw_rate_radps, 0.0);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "rtire/builtin_tyres.h"
@@ -89,7 +90,7 @@ TEST(TwoTrack, NonFiniteInputsGiveFiniteState) {
   TwoTrackConfig tc;
   tc.speed_mps = 10;
   ASSERT_EQ(tt.Configure(SmallCar(), LinearTyre(5e4), LinearTyre(5e4), tc, Dt{}), Status::kOk);
-  for (int i = 0; i < 100; ++i) (void)tt.Step(TwoTrackInput{std::nan(""), INFINITY, -INFINITY, std::nan("")});
+  for (int i = 0; i < 100; ++i) (void)tt.Step(TwoTrackInput{std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), std::nan("")});
   EXPECT_TRUE(std::isfinite(tt.state().vx_mps));
   EXPECT_TRUE(std::isfinite(tt.state().x_m));
 }

@@ -32,7 +32,6 @@ struct Key {
   const char* rule;  ///< the message when out of range
 };
 
-
 const Key kKeys[] = {
     {"VEHICLE", "MASS", dim::kMass, &VehicleParams::mass_kg, true, 0, true, 1e6, "must be > 0 kg"},
     {"VEHICLE", "IZZ", dim::kInertia, &VehicleParams::izz_kgm2, true, 0, true, 1e8, "must be > 0 kg m^2"},
