@@ -187,7 +187,8 @@ std::string Summary(const DriveResult& r, const Cli& c, const std::string& model
   const bool pass = r.all_pass();
   std::string m = "# rtire drive: " + c.o.manoeuvre + "\n\n";
   m += "Vehicle `" + c.vehicle + "` (tyres " + tyres + "), " + model + " model, dt = " + FormatExact(c.o.dt_s) +
-       " s" + (c.o.linear_slip ? ", linearised slips (--linear-slip)" : "") + ". " + r.title +
+       " s" + (c.o.linear_slip ? ", linearised slips (--linear-slip)" : "") +
+       (c.o.parallel_steer ? ", parallel steer" : "") + ". " + r.title +
        ". The model and the checks are explained in docs/vehicle.md.\n\n";
   m += std::string("**Result: ") + (pass ? "every check passed" : "A CHECK FAILED") + ".**\n\n";
   m += "| check | result | detail |\n|---|---|---|\n";
@@ -228,7 +229,8 @@ std::string FormatLog(const Cli& c, ModelType model, const DriveResult& r) {
   s += "# after the step (its bytes in hex). rtire drive --check LOG re-runs the inputs and compares the states.\n";
   s += "vehicle " + c.vehicle + "\nmodel " + vehicle::ModelTypeName(model) + "\nmanoeuvre " + c.o.manoeuvre + "\n";
   s += "options " + HexDouble(c.o.speed_mps) + " " + HexDouble(c.o.steer_rad) + " " + HexDouble(c.o.step_time_s) + " " +
-       HexDouble(c.o.duration_s) + " " + HexDouble(c.o.dt_s) + " " + (c.o.linear_slip ? "1" : "0") + "\n";
+       HexDouble(c.o.duration_s) + " " + HexDouble(c.o.dt_s) + " " + (c.o.linear_slip ? "1" : "0") + " " +
+       (c.o.parallel_steer ? "1" : "0") + "\n";
   s += "columns steer_rad ax_mps2 drive_torque_Nm brake_front_Nm brake_rear_Nm road_z_m road_vz_mps state\n";
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     const vehicle::DriverInput& in = r.rows[i].in;
@@ -293,13 +295,14 @@ int CheckLog(const std::string& path) {
     } else if (tag == "manoeuvre") {
       ss >> c.o.manoeuvre;
     } else if (tag == "options") {
-      std::string t[6];
+      std::string t[7];
       for (std::string& x : t) ss >> x;
       if (!ParseHexDouble(t[0], c.o.speed_mps) || !ParseHexDouble(t[1], c.o.steer_rad) ||
           !ParseHexDouble(t[2], c.o.step_time_s) || !ParseHexDouble(t[3], c.o.duration_s) ||
-          !ParseHexDouble(t[4], c.o.dt_s) || (t[5] != "0" && t[5] != "1"))
+          !ParseHexDouble(t[4], c.o.dt_s) || (t[5] != "0" && t[5] != "1") || (t[6] != "0" && t[6] != "1"))
         return bad("malformed options line");
       c.o.linear_slip = t[5] == "1";
+      c.o.parallel_steer = t[6] == "1";
     } else if (tag == "columns" || tag == "end") {
       continue;
     } else if (tag == "r") {
@@ -363,6 +366,7 @@ int RunDrive(int argc, char** argv) {
   app.add_option("--duration", c.o.duration_s, "run length, s")->check(CLI::Range(0.01, 1000.0));
   app.add_option("--dt", c.o.dt_s, "fixed step, s (default 0.001; ride 0.0001)")->check(CLI::Range(1e-5, 0.01));
   app.add_flag("--linear-slip", c.o.linear_slip, "linearised axle slip angles (single-track)");
+  app.add_flag("--parallel-steer", c.o.parallel_steer, "parallel instead of Ackermann steering (two-track)");
   app.add_flag("--realtime", c.o.realtime, "pace the loop at the wall clock; print p50/p99.9/max and overruns");
   app.add_option("--record", c.record, "write a whole-vehicle replay log");
   app.add_option("--check", c.check, "re-run a replay log and compare every state bit for bit");
