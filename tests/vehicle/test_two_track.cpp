@@ -95,7 +95,8 @@ TEST(TwoTrack, NonFiniteInputsGiveFiniteState) {
   EXPECT_TRUE(std::isfinite(tt.state().x_m));
 }
 
-// Every manoeuvre with every built-in tyre on the small car: finite outputs, no rejected step.
+// Every manoeuvre with every built-in tyre on the small car (the quarter car on it as its tyre):
+// finite outputs, no rejected step.
 TEST(TwoTrack, EveryManoeuvreEveryBuiltinTyreFinite) {
   VehicleParams p = SmallCar();
   for (std::size_t k = 0; k < tools::kBuiltinTyreCount; ++k) {
@@ -109,7 +110,7 @@ TEST(TwoTrack, EveryManoeuvreEveryBuiltinTyreFinite) {
       ASSERT_TRUE(DefaultModel(m, o.model));
       if (m == "slope-hold") o.duration_s = 5;  // the creep figure is the manoeuvre's own test
       if (m == "ramp-steer") o.duration_s = 11;
-      if (m == "ride") o.duration_s = 1;
+      if (m.rfind("ride", 0) == 0) o.duration_s = 1;
       DriveResult r;
       ASSERT_TRUE(RunManoeuvre(p, t.model, t.model, o, r, err)) << spec << " " << m << ": " << err;
       ASSERT_GE(r.checks.size(), 1u);

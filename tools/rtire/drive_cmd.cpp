@@ -113,6 +113,15 @@ std::string Plot(const DriveResult& r, const std::string& vehicle_name, const st
     f.panels.push_back(std::move(p));
   };
   const char* colours[] = {"#1f5fbf", "#d0402a", "#2a9d4a", "#8a4fbf"};
+  if (model == "quarter-car") {
+    panel("heights", "z (mm)",
+          {Line(r, "road", colours[2], false, [](const Row& x, int) { return 1e3 * x.in.road_z_m; }, 0),
+           Line(r, "upright", colours[1], true, [](const Row& x, int) { return 1e3 * x.pose.z_upright_m; }, 0),
+           Line(r, "body", colours[0], false, [](const Row& x, int) { return 1e3 * x.pose.z_m; }, 0)});
+    panel("tyre load", "F_z (N)", {Line(r, "F_z", colours[0], false, [](const Row& x, int) { return x.out.wheel[0].fz_N; }, 0)});
+    f.columns = 2;
+    return rig::svg::Render(f);
+  }
   auto per_wheel = [&](G g) {
     std::vector<rig::svg::Series> v;
     for (int w = 0; w < vehicle::kWheels; ++w) v.push_back(Line(r, vehicle::kWheelNames[w], colours[w], w % 2 == 1, g, w));

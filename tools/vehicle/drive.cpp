@@ -1,6 +1,7 @@
 #include "vehicle/drive.h"
 
 #include <algorithm>
+#include <cstdarg>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -19,19 +20,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = 9.80665;
 
-std::string Fmt(const char* f, double a) {
-  char b[160];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
-std::string Fmt(const char* f, double a, double b2) {
-  char b[200];
-  std::snprintf(b, sizeof b, f, a, b2);
-  return b;
-}
-std::string Fmt(const char* f, double a, double b2, double c) {
-  char b[240];
-  std::snprintf(b, sizeof b, f, a, b2, c);
+// printf into a string; the format attribute makes the compiler check every call's arguments.
+__attribute__((format(printf, 1, 2))) std::string Fmt(const char* f, ...) {
+  char b[320];
+  va_list args;
+  va_start(args, f);
+  std::vsnprintf(b, sizeof b, f, args);
+  va_end(args);
   return b;
 }
 
@@ -94,6 +89,30 @@ class TwoTrackSim final : public Sim {
 
  private:
   TwoTrack m_;
+};
+
+class QuarterCarSim final : public Sim {
+ public:
+  Status Configure(const VehicleParams& p, const Model& tyre, Dt dt, double speed_mps) {
+    speed_mps_ = speed_mps;
+    return m_.Configure(p, tyre, dt);
+  }
+  const VehicleOutput& Step(const DriverInput& in) noexcept override { return m_.Step(in.road_z_m, in.road_vz_mps); }
+  Pose pose() const noexcept override {
+    Pose p;
+    p.x_m = speed_mps_ * m_.time_s();
+    p.vx_mps = speed_mps_;
+    p.z_m = m_.state().zs_m;
+    p.z_upright_m = m_.state().zu_m;
+    return p;
+  }
+  double time_s() const noexcept override { return m_.time_s(); }
+  std::string StateBytes() const override { return Bytes(m_.state()); }
+  const QuarterCar& model() const { return m_; }
+
+ private:
+  QuarterCar m_;
+  double speed_mps_ = 0;
 };
 
 // Speed holding for the two-track car in the steering manoeuvres: drive torque from a
@@ -605,6 +624,92 @@ void Reverse(TwoTrackSim& sim, const VehicleParams& p, const DriveOptions& o, Dr
                         Fmt("v_x %.4f m/s vs %.3g m/s (limit 0.05 m/s)", end.pose.vx_mps, V)});
 }
 
+// The quarter car over a 10 mm road step with a 10 ms half-cosine rise.
+void RideStep(QuarterCarSim& sim, const DriveOptions& o, DriveResult& res) {
+  const double h_m = 0.01, t0 = o.step_time_s, rise = 0.01, T = o.duration_s;
+  res.title = Fmt("ride step: quarter car over a %.3g mm road step", 1e3 * h_m) + Fmt(" at %.3g s (10 ms rise)", t0);
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double t, const Pose&, const VehicleOutput&) {
+         DriverInput in;
+         if (t >= t0 + rise) {
+           in.road_z_m = h_m;
+         } else if (t > t0) {
+           double sn, cs;
+           rmath::SinCos(kPi * (t - t0) / rise, sn, cs);
+           in.road_z_m = 0.5 * h_m * (1 - cs);
+           in.road_vz_mps = 0.5 * h_m * kPi / rise * sn;
+         }
+         return in;
+       },
+       res);
+  CommonChecks(res);
+  const Row& end = res.rows.back();
+  double zs_max = 0, fz_min = 1e300, fz_max = 0;
+  for (const Row& r : res.rows) {
+    zs_max = std::fmax(zs_max, r.pose.z_m);
+    fz_min = std::fmin(fz_min, r.out.wheel[kFL].fz_N);
+    fz_max = std::fmax(fz_max, r.out.wheel[kFL].fz_N);
+  }
+  const double err = std::fmax(std::fabs(end.pose.z_m - h_m), std::fabs(end.pose.z_upright_m - h_m)) / h_m;
+  res.checks.push_back({"settles on the new level", err < 0.01,
+                        Fmt("body %.4f mm, upright %.4f mm after the step", 1e3 * end.pose.z_m, 1e3 * end.pose.z_upright_m) +
+                            Fmt(" vs %.3g mm (limit 1 %%)", 1e3 * h_m)});
+  res.checks.push_back({"tyre stays in contact", fz_min > 0, Fmt("smallest F_z %.0f N (limit > 0)", fz_min)});
+  res.notes.push_back(Fmt("body overshoot %.1f %%; tyre load %.0f-%.0f N", 100 * (zs_max / h_m - 1), fz_min, fz_max) +
+                      Fmt(" (static %.0f N)", sim.model().static_load_N()));
+}
+
+// A random road of ISO 8608 class B (G_d(n0) = 64e-6 m^3, n0 = 0.1 cycle/m, waviness 2) at the
+// speed: 200 sines from 0.011 to 2.83 cycles/m with phases from a fixed generator, so the road is
+// the same on every run and platform.
+void RideRandom(QuarterCarSim& sim, const DriveOptions& o, DriveResult& res) {
+  const double V = o.speed_mps, T = o.duration_s;
+  constexpr int kSines = 200;
+  double n_cpm[kSines], amp_m[kSines], phase[kSines];
+  const double n_lo = 0.011, n_hi = 2.83, Gd0 = 64e-6, n0 = 0.1;
+  std::uint64_t lcg = 0x9e3779b97f4a7c15ull;
+  for (int i = 0; i < kSines; ++i) {
+    const double f0 = n_lo * std::pow(n_hi / n_lo, static_cast<double>(i) / kSines);
+    const double f1 = n_lo * std::pow(n_hi / n_lo, static_cast<double>(i + 1) / kSines);
+    n_cpm[i] = 0.5 * (f0 + f1);
+    amp_m[i] = std::sqrt(2 * Gd0 * (n0 / n_cpm[i]) * (n0 / n_cpm[i]) * (f1 - f0));
+    lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+    phase[i] = 2 * kPi * static_cast<double>(lcg >> 11) / 9007199254740992.0;
+  }
+  res.title = Fmt("ride random: quarter car over an ISO 8608 class B road at %.3g m/s", V);
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double t, const Pose&, const VehicleOutput&) {
+         DriverInput in;
+         for (int i = 0; i < kSines; ++i) {
+           const double w = 2 * kPi * n_cpm[i] * V;
+           double sn, cs;
+           rmath::SinCos(w * t + phase[i], sn, cs);
+           in.road_z_m += amp_m[i] * sn;
+           in.road_vz_mps += amp_m[i] * w * cs;
+         }
+         return in;
+       },
+       res);
+  CommonChecks(res);
+  double fz_min = 1e300, zr2 = 0, fz2 = 0, acc2 = 0;
+  const double Fs = sim.model().static_load_N();
+  for (std::size_t i = 0; i < res.rows.size(); ++i) {
+    const Row& r = res.rows[i];
+    fz_min = std::fmin(fz_min, r.out.wheel[kFL].fz_N);
+    zr2 += r.in.road_z_m * r.in.road_z_m;
+    fz2 += (r.out.wheel[kFL].fz_N - Fs) * (r.out.wheel[kFL].fz_N - Fs);
+    if (i > 0 && i + 1 < res.rows.size()) {
+      const double a = (res.rows[i + 1].pose.z_m - 2 * r.pose.z_m + res.rows[i - 1].pose.z_m) / (o.dt_s * o.dt_s);
+      acc2 += a * a;
+    }
+  }
+  const double n = static_cast<double>(res.rows.size());
+  res.checks.push_back({"tyre stays in contact", fz_min > 0, Fmt("smallest F_z %.0f N (limit > 0)", fz_min)});
+  res.notes.push_back(Fmt("road rms %.2f mm; body acceleration rms %.3f m/s^2; tyre load variation rms %.0f N",
+                          1e3 * std::sqrt(zr2 / n), std::sqrt(acc2 / n), std::sqrt(fz2 / n)) +
+                      Fmt(" (%.1f %% of static)", 100 * std::sqrt(fz2 / n) / Fs));
+}
+
 }  // namespace
 
 void PeakSlip(const Model& tyre, double Fz_N, double& kappa_peak, double& mu_peak) {
@@ -702,7 +807,8 @@ bool DriveResult::all_pass() const {
 }
 
 std::vector<std::string> ManoeuvreNames() {
-  return {"step-steer", "ramp-steer", "sine-dwell", "accelerate", "brake", "slope-hold", "reverse", "ride"};
+  return {"step-steer", "ramp-steer", "sine-dwell", "accelerate", "brake", "slope-hold", "reverse",
+          "ride",       "ride-step",  "ride-random"};
 }
 
 bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
@@ -710,7 +816,7 @@ bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
     out = ModelType::kSingleTrack;
     return true;
   }
-  if (manoeuvre == "ride") {
+  if (manoeuvre == "ride" || manoeuvre == "ride-step" || manoeuvre == "ride-random") {
     out = ModelType::kQuarterCar;
     return true;
   }
@@ -747,6 +853,14 @@ std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model
     }
     return s;
   }
+  if (type == ModelType::kQuarterCar) {
+    auto s = std::make_unique<QuarterCarSim>();
+    if (s->Configure(p, front, dt, o.speed_mps) != Status::kOk) {
+      error = "quarter-car: the vehicle needs a [SUSPENSION] block and a tyre that carries the static load";
+      return nullptr;
+    }
+    return s;
+  }
   error = std::string(ModelTypeName(type)) + ": not available";
   return nullptr;
 }
@@ -764,7 +878,9 @@ const ManoeuvreEntry kManoeuvres[] = {
     {"accelerate", {27.7777777777777778, 0, 0, 25}},  // 0-100 km/h
     {"brake", {27.7777777777777778, 0, 0.5, 8}},      // 100-0 km/h, brakes on at 0.5 s
     {"slope-hold", {0, 0, 0, 61}},                    // 20 %: 1 s to settle, then 60 s
-    {"reverse", {1, 0.3, 1, 8}},                      // 1 m/s backwards, steer at 1 s             // duration: the settling time at each frequency
+    {"reverse", {1, 0.3, 1, 8}},                      // 1 m/s backwards, steer at 1 s
+    {"ride-step", {20, 0, 0.5, 3}},                   // 10 mm road step at 0.5 s
+    {"ride-random", {20, 0, 0, 10}},                  // ISO 8608 class B at 20 m/s             // duration: the settling time at each frequency
 };
 const ManoeuvreEntry* FindManoeuvre(const std::string& name) {
   for (const ManoeuvreEntry& x : kManoeuvres)
@@ -783,7 +899,7 @@ bool ResolveDefaults(DriveOptions& o, std::string& error) {
   o.steer_rad = Or(o.steer_rad, e->d.steer_rad);
   o.step_time_s = Or(o.step_time_s, e->d.step_time_s);
   o.duration_s = Or(o.duration_s, e->d.duration_s);
-  o.dt_s = Or(o.dt_s, o.manoeuvre == "ride" ? 1e-4 : 1e-3);
+  o.dt_s = Or(o.dt_s, o.manoeuvre.rfind("ride", 0) == 0 ? 1e-4 : 1e-3);
   return true;
 }
 
@@ -800,6 +916,21 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
     out = DriveResult{};
     Ride(p, front, o, e->d, out, error);
     return error.empty();
+  }
+  if (o.manoeuvre == "ride-step" || o.manoeuvre == "ride-random") {
+    if (o.model != ModelType::kQuarterCar) {
+      error = std::string("manoeuvre ") + e->name + " runs on the quarter-car model";
+      return false;
+    }
+    std::unique_ptr<Sim> qsim = MakeSim(o.model, p, front, rear, o, error);
+    if (!qsim) return false;
+    const bool record = out.record_states;
+    out = DriveResult{};
+    out.record_states = record;
+    auto& q = static_cast<QuarterCarSim&>(*qsim);
+    if (o.manoeuvre == "ride-step") RideStep(q, o, out);
+    if (o.manoeuvre == "ride-random") RideRandom(q, o, out);
+    return true;
   }
   const bool steering = o.manoeuvre == "step-steer" || o.manoeuvre == "ramp-steer" || o.manoeuvre == "sine-dwell";
   if (o.model == ModelType::kQuarterCar || (!steering && o.model != ModelType::kTwoTrack)) {
