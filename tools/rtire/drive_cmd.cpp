@@ -371,9 +371,9 @@ int RunDrive(int argc, char** argv) {
   app.add_option("--speed", c.o.speed_mps, "speed, m/s (default: the manoeuvre's)")->check(CLI::Range(0.1, 100.0));
   app.add_option("--steer-rad", c.o.steer_rad, "road-wheel steer (amplitude), rad (default: the manoeuvre's)")
       ->check(CLI::Range(0.0, 0.6));
-  app.add_option("--step-time", c.o.step_time_s, "start of the steer input, s")->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--step-time", c.o.step_time_s, "start of the input: steer, brakes or road step, s")->check(CLI::Range(0.0, 1000.0));
   app.add_option("--duration", c.o.duration_s, "run length, s")->check(CLI::Range(0.01, 1000.0));
-  app.add_option("--dt", c.o.dt_s, "fixed step, s (default 0.001; ride 0.0001)")->check(CLI::Range(1e-5, 0.01));
+  app.add_option("--dt", c.o.dt_s, "fixed step, s (default 0.001; quarter car 0.0001)")->check(CLI::Range(1e-5, 0.01));
   app.add_flag("--linear-slip", c.o.linear_slip, "linearised axle slip angles (single-track)");
   app.add_flag("--parallel-steer", c.o.parallel_steer, "parallel instead of Ackermann steering (two-track)");
   app.add_flag("--realtime", c.o.realtime, "pace the loop at the wall clock; print p50/p99.9/max and overruns");
