@@ -133,7 +133,7 @@ void ExpectClose(const Figures& f) {
   EXPECT_LT(f.max_err_of_peak, 0.002);
 }
 
-// 0.1 ms: explicit Euler's O(lambda dt) transient error is then < 0.1 % of the peak (at 1 ms it is 0.2-0.6 %).
+// 0.1 ms: explicit Euler's O(lambda dt) transient error is then < 0.1 % of the peak (at 1 ms it is 0.1-0.6 %).
 constexpr double kDt = 1e-4;
 
 TEST(SingleTrackClosedForm, Understeered) {
