@@ -105,3 +105,31 @@ TEST(DriveReplay, TwoTrackStateHashIsTheSameOnEveryBuild) {
 
 }  // namespace
 }  // namespace rtire::vehicle
+
+namespace rtire::vehicle {
+namespace {
+
+// The small car on the single-track model: stable at the default sine-dwell amplitude, but at
+// 6.5 x its steer for 0.3 g (0.113 rad) the yaw rate does not decay: both FMVSS 126 yaw-rate
+// checks fail while the responsiveness check passes.
+TEST(DriveManoeuvres, SineDwellAtTheFmvssMaximumFails) {
+  VehicleFile v;
+  std::string err;
+  ASSERT_TRUE(LoadVehicle("builtin:small_car", v, err)) << err;
+  tools::LoadedTyre t;
+  ASSERT_TRUE(tools::LoadTyre(v.front_tyre, ModelKind::kNone, t, err)) << err;
+  DriveOptions o;
+  o.manoeuvre = "sine-dwell";
+  DriveResult ok, hard;
+  ASSERT_TRUE(RunManoeuvre(v.params, t.model, t.model, o, ok, err)) << err;
+  EXPECT_TRUE(ok.all_pass());
+  o.steer_rad = 0.113;
+  ASSERT_TRUE(RunManoeuvre(v.params, t.model, t.model, o, hard, err)) << err;
+  for (const Check& c : hard.checks) {
+    const bool yaw = c.name.rfind("yaw rate", 0) == 0;
+    EXPECT_EQ(c.pass, !yaw) << c.name << ": " << c.detail;
+  }
+}
+
+}  // namespace
+}  // namespace rtire::vehicle
