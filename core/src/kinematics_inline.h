@@ -27,10 +27,17 @@ RTIRE_RMATH_INLINE KinematicSlip ComputeSlip(Real vx_mps, Real vy_mps, Real yaw_
 
 RTIRE_RMATH_INLINE Wrench WrenchAtCentre(const Mat33& R_EW, const Vec3& P_E_m, const Vec3& centre_pos_E_m,
                                          const Vec3& F_W_N, const Vec3& M_W_Nm) noexcept {
+  // The 3x3 products written out, each row summed in column order: Eigen's vectorised product
+  // uses fused multiply-adds in its NEON packets (aarch64) whatever -ffp-contract says, which
+  // changed the last bit of the centre wrench against x86-64 for a carrier that is not aligned
+  // with the world axes (a steered, yawing car).
   Wrench w;
-  w.F_E_N = R_EW * F_W_N;
+  for (int i = 0; i < 3; ++i)
+    w.F_E_N(i) = R_EW(i, 0) * F_W_N(0) + R_EW(i, 1) * F_W_N(1) + R_EW(i, 2) * F_W_N(2);
   const Vec3 r = P_E_m - centre_pos_E_m;
-  w.M_E_Nm = R_EW * M_W_Nm + r.cross(w.F_E_N);
+  const Vec3 r_x_F = r.cross(w.F_E_N);
+  for (int i = 0; i < 3; ++i)
+    w.M_E_Nm(i) = (R_EW(i, 0) * M_W_Nm(0) + R_EW(i, 1) * M_W_Nm(1) + R_EW(i, 2) * M_W_Nm(2)) + r_x_F(i);
   return w;
 }
 
