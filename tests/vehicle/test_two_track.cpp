@@ -108,9 +108,9 @@ TEST(TwoTrack, EveryManoeuvreEveryBuiltinTyreFinite) {
       DriveOptions o;
       o.manoeuvre = m;
       ASSERT_TRUE(DefaultModel(m, o.model));
-      if (m == "slope-hold") o.duration_s = 5;  // the creep figure is the manoeuvre's own test
-      if (m == "ramp-steer") o.duration_s = 11;
-      if (m.rfind("ride", 0) == 0) o.duration_s = 1;
+      // Short runs (the figures are the manoeuvres' own tests): each still passes its input's
+      // start (steer, brakes, road step) and the ride sweep covers every frequency.
+      o.duration_s = m == "ride" ? 0.3 : m.rfind("ride", 0) == 0 ? 1.0 : 3.0;
       DriveResult r;
       ASSERT_TRUE(RunManoeuvre(p, t.model, t.model, o, r, err)) << spec << " " << m << ": " << err;
       ASSERT_GE(r.checks.size(), 1u);
