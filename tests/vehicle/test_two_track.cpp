@@ -111,6 +111,7 @@ TEST(TwoTrack, EveryManoeuvreEveryBuiltinTyreFinite) {
       // Short runs (the figures are the manoeuvres' own tests): each still passes its input's
       // start (steer, brakes, road step) and the ride sweep covers every frequency.
       o.duration_s = m == "ride" ? 0.3 : m.rfind("ride", 0) == 0 ? 1.0 : 3.0;
+      o.dt_s = 1e-3;  // the quarter car too: finiteness, not the Bode accuracy (test_quarter_car)
       DriveResult r;
       ASSERT_TRUE(RunManoeuvre(p, t.model, t.model, o, r, err)) << spec << " " << m << ": " << err;
       ASSERT_GE(r.checks.size(), 1u);
