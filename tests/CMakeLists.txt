@@ -183,3 +183,12 @@ if(TARGET rtire_fmu)
     -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
 endif()
 rtire_add_verification_doc_test(double)
+if(TARGET rtire_tools_lib)
+  rtire_add_test(test_vehicle
+    vehicle/test_single_track.cpp
+    vehicle/test_vehicle_file.cpp
+    vehicle/test_quarter_car.cpp
+    vehicle/test_two_track.cpp
+    vehicle/test_drive_cmd.cpp)
+  target_link_libraries(test_vehicle PRIVATE rtire_tools_lib)
+endif()

@@ -1,4 +1,15 @@
-# The rtire command-line tool: eval, tir check, rig, replay, report.
+# The rtire command-line tool: eval, tir check, rig, replay, report, drive.
+# The built-in vehicles of `rtire drive`: every data/vehicles/*.tir compiled in as text.
+file(GLOB RTIRE_BUILTIN_VEHICLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/vehicles/*.tir)
+set(RTIRE_BUILTIN_VEHICLES_CPP ${CMAKE_CURRENT_BINARY_DIR}/builtin_vehicles_data.cpp)
+set(_entries "")
+foreach(f IN LISTS RTIRE_BUILTIN_VEHICLES)
+  get_filename_component(stem ${f} NAME_WE)
+  file(READ ${f} body)
+  string(APPEND _entries "    {\"${stem}\", R\"rtire_tir(${body})rtire_tir\"},\n")
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/vehicle/builtin_vehicles_data.cpp.in ${RTIRE_BUILTIN_VEHICLES_CPP} @ONLY)
+
 add_library(rtire_tools_lib STATIC
   rtire/tyre_source.cpp
   rtire/csv_io.cpp
@@ -8,6 +19,7 @@ add_library(rtire_tools_lib STATIC
   rtire/replay_cmd.cpp
   rtire/rig_cmd.cpp
   rtire/report_cmd.cpp
+  rtire/drive_cmd.cpp
   report/characteristics.cpp
   report/curves.cpp
   report/peak.cpp
@@ -16,7 +28,13 @@ add_library(rtire_tools_lib STATIC
   rig/rig.cpp
   rig/scenarios.cpp
   rig/law_traits.cpp
-  rig/svg.cpp)
+  rig/svg.cpp
+  vehicle/vehicle.cpp
+  vehicle/single_track.cpp
+  vehicle/quarter_car.cpp
+  vehicle/two_track.cpp
+  vehicle/drive.cpp
+  ${RTIRE_BUILTIN_VEHICLES_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # CLI11 (Debian libcli11-dev, header-only) parses the command lines. Its headers sit in
 # /usr/include, which a cross compiler must not search (the host's C library headers are there):

@@ -2,6 +2,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "rtire/drive_cmd.h"
 #include "rtire/eval_cmd.h"
 #include "rtire/replay_cmd.h"
 #include "rtire/report_cmd.h"
@@ -18,6 +19,7 @@ constexpr const char* kUsage =
     "  replay   runtime replay logs: rtire replay record|check|list\n"
     "  rig      virtual tyre test rig: the verification matrix, forward and reverse\n"
     "  report   a tyre's characteristics (stiffnesses, peaks, radii) as tables and plots\n"
+    "  drive    a vehicle on rtire's tyres: step steer, ... (CSV, SVG, checks; replay)\n"
     "Run 'rtire <command> --help' for the options of a command.\n";
 
 }  // namespace
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
   if (std::strcmp(cmd, "replay") == 0) return rtire::tools::RunReplay(argc - 2, argv + 2);
   if (std::strcmp(cmd, "rig") == 0) return rtire::tools::RunRig(argc - 2, argv + 2);
   if (std::strcmp(cmd, "report") == 0) return rtire::tools::RunReport(argc - 2, argv + 2);
+  if (std::strcmp(cmd, "drive") == 0) return rtire::tools::RunDrive(argc - 1, argv + 1);
   std::cerr << "rtire: unknown command '" << cmd << "'\n" << kUsage;
   return 2;
 }
