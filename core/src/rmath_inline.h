@@ -216,7 +216,10 @@ inline double Hypot(double x, double y) noexcept {
     ax = ay;
     ay = t;
   }
-  if (ax > 0x1p450) return Hypot(ax * 0x1p-600, ay * 0x1p-600) * 0x1p600;
+  if (ax > 0x1p450) {  // scaled down into the plain case below (no recursion: a bounded stack)
+    const double sx = ax * 0x1p-600, sy = ay * 0x1p-600;
+    return std::sqrt(sx * sx + sy * sy) * 0x1p600;
+  }
   if (ax < 0x1p-450) {
     if (!(ax > 0)) return 0.0;
     return std::sqrt((ax * 0x1p600) * (ax * 0x1p600) + (ay * 0x1p600) * (ay * 0x1p600)) * 0x1p-600;

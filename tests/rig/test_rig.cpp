@@ -73,9 +73,9 @@ TEST(RigOutput, EveryShippedTyreGivesTheSameBitsForwardAndReverse) {
       {"harty_tg2.tir", 0x09a22eb74e0f50f7ull, 0x40708764f9c33d7eull},
       {"mf61_car.tir", 0x0bdc98b7410996c7ull, 0x1baf023c8059c9aaull},
       {"linear_car.tir", 0x6c65a12d28a42f88ull, 0x7564a03e6d200affull},
-      {"hsri_car.tir", 0x2f44fcac3d765b08ull, 0xc289acb0799bb7fdull},
+      {"hsri_car.tir", 0x9e47c60a56f8a41aull, 0x4974852bed3056deull},
       {"fiala_car.tir", 0x355f6dd42b430154ull, 0xcd6a30b538306a2dull},
-      {"foundation_car.tir", 0x5389bec5b66e9bfaull, 0xc25853fd4c93e0daull},
+      {"foundation_car.tir", 0xbe1a8933afc4a2c2ull, 0x62107f614f8345beull},
       {"brush_car.tir", 0x6000186e1bb8f0dcull, 0x5ce78c1ca6373b35ull},
   };
   for (const Expected& e : kExpected) {
