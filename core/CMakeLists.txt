@@ -20,7 +20,6 @@ add_library(rtire_core
   src/models/fiala.cpp
   src/models/foundation.cpp
   src/models/brush.cpp
-  src/runtime_properties.cpp
 )
 add_library(rtire::core ALIAS rtire_core)
 target_include_directories(rtire_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

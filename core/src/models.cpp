@@ -1,5 +1,9 @@
 #include "rtire/models.h"
 
+#include <type_traits>
+
+#include "models/law_common.h"
+
 namespace rtire {
 namespace {
 
@@ -61,112 +65,78 @@ ModelKind DetectModel(const tir::Document& doc) noexcept {
   return ModelKind::kNone;
 }
 
+// The registry: the only place that knows which laws exist. VisitLaw's switch is the one
+// dispatch; every function below calls the law module's function of the same name (found by
+// argument-dependent lookup in the law's namespace: harty::Evaluate, linear::Geometry, ...).
+// Adding a law: its module (rtire/models/NAME.h + core/src/models/NAME.cpp with Load, Evaluate,
+// VerticalForce, Geometry, ZeroSlipProperties), its ModelKind and Model member (models.h), a
+// name in ModelName, a line in VisitLaw and in LoadModel's switch, and its detection in DetectModel.
+// M: Model or const Model; f(params) is called with the active law's parameters; R{} for kNone.
+template <class R, class M, class F>
+R VisitLaw(M& m, F&& f) noexcept {
+  switch (m.kind) {
+    case ModelKind::kHarty: return f(m.harty);
+    case ModelKind::kMagicFormula: return f(m.mf);
+    case ModelKind::kLinear: return f(m.linear);
+    case ModelKind::kHsri: return f(m.hsri);
+    case ModelKind::kFiala: return f(m.fiala);
+    case ModelKind::kFoundation: return f(m.foundation);
+    case ModelKind::kBrush: return f(m.brush);
+    case ModelKind::kNone: break;
+  }
+  return R{};
+}
+
 Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force_kind) noexcept {
   const ModelKind kind = force_kind != ModelKind::kNone ? force_kind : DetectModel(doc);
+  if (kind == ModelKind::kNone) {
+    const tir::Entry* e = doc.Find("MODEL", "PROPERTY_FILE_FORMAT");
+    err = LoadError{Status::kUnsupported, e != nullptr ? e->line : 0, "PROPERTY_FILE_FORMAT",
+                    "cannot tell the tyre model from [MODEL] (FUNCTION_NAME, "
+                    "PROPERTY_FILE_FORMAT, FITTYP); choose one with --model"};
+    return err.status;
+  }
   Model m;
   m.kind = kind;
-  Status s = Status::kUnsupported;
-  switch (kind) {
-    case ModelKind::kHarty: s = harty::Load(doc, m.harty, err); break;
-    case ModelKind::kMagicFormula: s = mf::Load(doc, m.mf, err); break;
-    case ModelKind::kLinear: m.linear = linear::Params{}; s = linear::Load(doc, m.linear, err); break;
-    case ModelKind::kHsri: m.hsri = hsri::Params{}; s = hsri::Load(doc, m.hsri, err); break;
-    case ModelKind::kFiala: m.fiala = fiala::Params{}; s = fiala::Load(doc, m.fiala, err); break;
-    case ModelKind::kFoundation: m.foundation = foundation::Params{}; s = foundation::Load(doc, m.foundation, err); break;
-    case ModelKind::kBrush: m.brush = brush::Params{}; s = brush::Load(doc, m.brush, err); break;
-    case ModelKind::kNone: {
-      const tir::Entry* e = doc.Find("MODEL", "PROPERTY_FILE_FORMAT");
-      err = LoadError{Status::kUnsupported, e != nullptr ? e->line : 0, "PROPERTY_FILE_FORMAT",
-                      "cannot tell the tyre model from [MODEL] (FUNCTION_NAME, "
-                      "PROPERTY_FILE_FORMAT, FITTYP); choose one with --model"};
-      return err.status;
-    }
-  }
+  // The law's Params made the union's active member with its defaults, then read (its Load).
+  const Status s = VisitLaw<Status>(m, [&doc, &err](auto& p) noexcept {
+    p = std::decay_t<decltype(p)>{};
+    return Load(doc, p, err);
+  });
   if (s == Status::kOk) out = m;
   return s;
 }
 
 ForceOutput Evaluate(const Model& m, const SlipInput& in, Outputs outputs) noexcept {
-  switch (m.kind) {
-    case ModelKind::kHarty: return harty::Evaluate(m.harty, in, outputs);
-    case ModelKind::kMagicFormula: return mf::Evaluate(m.mf, in, m.mf.options, outputs);
-    case ModelKind::kLinear: return linear::Evaluate(m.linear, in);
-    case ModelKind::kHsri: return hsri::Evaluate(m.hsri, in);
-    case ModelKind::kFiala: return fiala::Evaluate(m.fiala, in);
-    case ModelKind::kFoundation: return foundation::Evaluate(m.foundation, in);
-    case ModelKind::kBrush: return brush::Evaluate(m.brush, in);
-    case ModelKind::kNone: break;
+  if (m.kind == ModelKind::kNone) {
+    ForceOutput none;
+    none.health.Raise(Health::kAirborne);
+    return none;
   }
-  ForceOutput out;
-  out.health.Raise(Health::kAirborne);
-  return out;
+  return VisitLaw<ForceOutput>(m, [&in, outputs](const auto& p) noexcept { return Evaluate(p, in, outputs); });
 }
 
 Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept {
-  (void)in;
   if (!(pen_m > 0)) return Real(0);
-  switch (m.kind) {
-    case ModelKind::kHarty: return harty::VerticalForce(m.harty, pen_m, pen_rate_mps);
-    case ModelKind::kMagicFormula: return mf::VerticalForce(m.mf, pen_m, pen_rate_mps, in);
-    case ModelKind::kLinear: return linear::VerticalForce(m.linear, pen_m, pen_rate_mps);
-    case ModelKind::kHsri: return hsri::VerticalForce(m.hsri, pen_m, pen_rate_mps);
-    case ModelKind::kFiala: return fiala::VerticalForce(m.fiala, pen_m, pen_rate_mps);
-    case ModelKind::kFoundation: return foundation::VerticalForce(m.foundation, pen_m, pen_rate_mps);
-    case ModelKind::kBrush: return brush::VerticalForce(m.brush, pen_m, pen_rate_mps);
-    case ModelKind::kNone: break;
-  }
-  return Real(0);
+  return VisitLaw<Real>(m, [=, &in](const auto& p) noexcept { return VerticalForce(p, pen_m, pen_rate_mps, in); });
 }
 
 ModelGeometry Geometry(const Model& m) noexcept {
-  ModelGeometry g;
-  switch (m.kind) {
-    case ModelKind::kHarty:
-      g.R0_m = m.harty.R0_m;
-      g.width_m = m.harty.width_m;
-      g.Kz_Npm = m.harty.Kz_Npm;
-      g.Cz_Nspm = m.harty.Cz_Nspm;
-      break;
-    case ModelKind::kMagicFormula:
-      g.R0_m = m.mf.UNLOADED_RADIUS;
-      g.width_m = m.mf.WIDTH;
-      g.Kz_Npm = m.mf.VERTICAL_STIFFNESS;
-      g.Cz_Nspm = m.mf.VERTICAL_DAMPING;
-      g.vx_low_mps = m.mf.VXLOW;
-      break;
-    case ModelKind::kLinear:
-      g.R0_m = m.linear.R0_m;
-      g.width_m = m.linear.width_m;
-      g.Kz_Npm = m.linear.Kz_Npm;
-      g.Cz_Nspm = m.linear.Cz_Nspm;
-      break;
-    case ModelKind::kHsri:
-      g.R0_m = m.hsri.R0_m;
-      g.width_m = m.hsri.width_m;
-      g.Kz_Npm = m.hsri.c1_Npm;
-      g.Cz_Nspm = m.hsri.Cz_Nspm;
-      break;
-    case ModelKind::kFiala:
-      g.R0_m = m.fiala.R0_m;
-      g.width_m = m.fiala.width_m;
-      g.Kz_Npm = m.fiala.Kz_Npm;
-      g.Cz_Nspm = m.fiala.Cz_Nspm;
-      break;
-    case ModelKind::kFoundation:
-      g.R0_m = m.foundation.R0_m;
-      g.width_m = m.foundation.width_m;
-      g.Kz_Npm = m.foundation.Kz_Npm;
-      g.Cz_Nspm = m.foundation.Cz_Nspm;
-      break;
-    case ModelKind::kBrush:
-      g.R0_m = m.brush.R0_m;
-      g.width_m = m.brush.width_m;
-      g.Kz_Npm = m.brush.Kz_Npm;
-      g.Cz_Nspm = m.brush.Cz_Nspm;
-      break;
-    case ModelKind::kNone: break;
-  }
-  return g;
+  return VisitLaw<ModelGeometry>(m, [](const auto& p) noexcept { return Geometry(p); });
+}
+
+RuntimeProperties ZeroSlipProperties(const Model& m, Real Fz_N, Real gamma_rad, Real vx_mps,
+                                     Real omega_radps, Real p_pa, Real mu_road) noexcept {
+  constexpr InputLimits lim{};  // every law sanitises with the default limits
+  ZeroSlipPoint z;
+  z.Fz_N = laws::Clean(Fz_N, Real(0), Real(0), lim.Fz_max_N);
+  z.mu_road = laws::Clean(mu_road, Real(1), Real(0), lim.mu_road_max);
+  // Sanitised by the laws that use them (the Magic Formula).
+  z.gamma_rad = gamma_rad;
+  z.vx_mps = vx_mps;
+  z.omega_radps = omega_radps;
+  z.p_pa = p_pa;
+  return VisitLaw<RuntimeProperties>(m, [&z](const auto& p) noexcept { return ZeroSlipProperties(p, z); });
 }
 
 }  // namespace rtire

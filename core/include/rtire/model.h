@@ -94,6 +94,16 @@ struct ZeroSlipPoint {
   Real mu_road = 1;      ///< road friction scale (-)
 };
 
+/// Geometry and vertical properties the runtime needs from any law.
+struct ModelGeometry {
+  Real R0_m = 0;          ///< unloaded radius, m
+  Real width_m = 0;       ///< tread width, m
+  Real crown_radius_m = 0;  ///< toroidal crown radius, m (0: disc geometry)
+  Real Kz_Npm = 0;        ///< vertical stiffness at nominal load, N/m
+  Real Cz_Nspm = 0;       ///< vertical damping, N s/m
+  Real vx_low_mps = 1;    ///< low-speed threshold the law's file gives (VXLOW), m/s
+};
+
 /// Forces and moments at the contact point, ISO-W, plus extras and health.
 struct ForceOutput {
   Real Fx_N = 0;   ///< longitudinal force, N (> 0 forward)
@@ -111,7 +121,8 @@ struct ForceOutput {
 enum class Outputs : std::uint8_t {
   kAll = 0,     ///< wrench, health and every ModelExtras field (the default)
   /// Wrench, health, ModelExtras::Re_m and Rl_m. Harty and the Magic Formula leave the other
-  /// extras 0; the simple laws (linear, HSRI, Fiala, foundation, brush) compute them anyway.
+  /// extras 0; linear, HSRI and foundation leave the zero-slip ones (K_xk, K_ya, sigma, the
+  /// saturation slips) 0; Fiala and the brush compute them anyway.
   kWrench = 1,
 };
 

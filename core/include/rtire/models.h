@@ -1,7 +1,8 @@
 // rtire: every force law behind one value type. `Model` is a tagged union of the laws'
 // trivially copyable parameter structs (no heap, no virtual calls), so the runtime, the rig and
-// `rtire eval` work with any law. To add a law: a Kind, a union member, a case in each function
-// of core/src/models.cpp, and its Load in LoadModel's detection.
+// `rtire eval` work with any law. Each law is a module (rtire/models/NAME.h and
+// core/src/models/NAME.cpp); core/src/models.cpp is the registry, the one place that dispatches
+// on the kind. How to add a law: docs/conventions.md, "Adding a law".
 #pragma once
 
 #include <cstdint>
@@ -52,16 +53,6 @@ struct Model {
 };
 static_assert(std::is_trivially_copyable_v<Model>, "snapshot/replay copy models by value");
 
-/// Geometry and vertical properties the runtime needs from any law.
-struct ModelGeometry {
-  Real R0_m = 0;          ///< unloaded radius, m
-  Real width_m = 0;       ///< tread width, m
-  Real crown_radius_m = 0;  ///< toroidal crown radius, m (0: disc geometry)
-  Real Kz_Npm = 0;        ///< vertical stiffness at nominal load, N/m
-  Real Cz_Nspm = 0;       ///< vertical damping, N s/m
-  Real vx_low_mps = 1;    ///< low-speed threshold the law's file gives (VXLOW), m/s
-};
-
 /// Reads the model the file declares (or `force_kind` if not kNone). Errors name key and line.
 Status LoadModel(tir::Document& doc, Model& out, LoadError& err,
                  ModelKind force_kind = ModelKind::kNone) noexcept;
@@ -86,6 +77,7 @@ RuntimeProperties ZeroSlipProperties(const Model& m, Real Fz_N, Real gamma_rad, 
 /// > 0 compressing), N, >= 0. Slip-dependent terms (MF 6.2) use `in` where the law has them.
 Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept;
 
+/// The law's geometry and vertical properties (model.h ModelGeometry).
 ModelGeometry Geometry(const Model& m) noexcept;
 
 }  // namespace rtire

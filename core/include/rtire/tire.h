@@ -59,8 +59,8 @@ struct TireConfig {
   /// (mu_x, mu_y, trail, contact length, stiffnesses, relaxation lengths, ...) for a host that
   /// reads them (the rig, a logger). false (default): the step asks the law for
   /// Outputs::kWrench (model.h): wrench, F_z, health, extras.Re_m and extras.Rl_m; Harty and the
-  /// Magic Formula leave the other extras 0 (the simple laws fill them anyway). The extras cost a
-  /// law 10-25 % of its call and the step itself never reads them.
+  /// Magic Formula leave the other extras 0 (linear, HSRI and foundation their zero-slip ones).
+  /// The step itself never reads them.
   bool law_extras = false;
   RoadPlane road{};             ///< built-in road, used when WheelInput::road_given is false
   InputLimits slip_limits{};    ///< absurd bounds of slip-level inputs (and what the law sees)

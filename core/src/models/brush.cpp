@@ -454,4 +454,35 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   return out;
 }
 
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {
+  RuntimeProperties r;
+  const Real Fz = z.Fz_N;
+  r.Re_m = p.R0_m - laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
+  const Real a = HalfLength(p, Fz);
+  const Real muFz = p.mu * z.mu_road * Fz;
+  const Real a2 = a * a;
+  r.Kxk_N = Real(2) * p.cpx_Npm2 * a2;
+  r.Kya_Nprad = -Real(2) * p.cpy_Npm2 * a2;
+  r.sigma_x_m = p.sigma_given ? p.sigma_x_m : a;
+  r.sigma_y_m = p.sigma_given ? p.sigma_y_m : a;
+  r.kappa_sat = Real(1);
+  r.alpha_sat_rad = laws::kHalfPi;
+  if (!(Fz > 0) || !(a > 0) || !(muFz > 0)) return r;  // the law stops before its limits
+  const Real th_x = Real(2) * p.cpx_Npm2 * a2 / (Real(3) * muFz);
+  const Real th_y = Real(2) * p.cpy_Npm2 * a2 / (Real(3) * muFz);
+  const Real sx_sl = Real(1) / th_x;
+  r.kappa_sat = sx_sl < 1 ? sx_sl / (Real(1) - sx_sl) : Real(1);
+  r.alpha_sat_rad = rmath::inl::Atan(Real(1) / th_y);
+  return r;
+}
+
+ModelGeometry Geometry(const Params& p) noexcept {
+  ModelGeometry g;
+  g.R0_m = p.R0_m;
+  g.width_m = p.width_m;
+  g.Kz_Npm = p.Kz_Npm;
+  g.Cz_Nspm = p.Cz_Nspm;
+  return g;
+}
+
 }  // namespace rtire::brush

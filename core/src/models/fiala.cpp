@@ -171,4 +171,28 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   return out;
 }
 
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {
+  RuntimeProperties r;
+  const Real Fz = z.Fz_N;
+  r.Re_m = p.R0_m - laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
+  r.sigma_x_m = p.sigma_x_m;
+  r.sigma_y_m = p.sigma_y_m;
+  r.kappa_sat = Real(1);
+  Real U = Friction(p, Real(0), Real(0), z.mu_road);
+  if (U < 0) U = 0;
+  r.Kxk_N = p.Cslip_N;
+  r.Kya_Nprad = -p.Calpha_Nprad;
+  r.alpha_sat_rad = rmath::inl::Atan(Real(3) * (U * Fz) / p.Calpha_Nprad);
+  return r;
+}
+
+ModelGeometry Geometry(const Params& p) noexcept {
+  ModelGeometry g;
+  g.R0_m = p.R0_m;
+  g.width_m = p.width_m;
+  g.Kz_Npm = p.Kz_Npm;
+  g.Cz_Nspm = p.Cz_Nspm;
+  return g;
+}
+
 }  // namespace rtire::fiala

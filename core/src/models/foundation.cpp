@@ -87,7 +87,7 @@ Magnitudes Law(Real S_N, Real l_m, Real muFz_N) noexcept {
   return m;
 }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
   ForceOutput out;
   const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
@@ -102,14 +102,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   x.mu_x = mu;
   x.mu_y = mu;
   const Real l2 = l * l;
-  x.Kxk_N = Real(0.5) * p.cx_Npm2 * l2;
-  x.Kya_Nprad = -Real(0.5) * p.cy_Npm2 * l2;
-  x.sigma_x_m = p.sigma_given ? p.sigma_x_m : Real(0.5) * l;
-  x.sigma_y_m = p.sigma_given ? p.sigma_y_m : Real(0.5) * l;
-  // Slip where the pure-slip force reaches 7/8 of mu F_z (q = 1/4): the runtime's wind-up limit.
-  x.kappa_sat = l2 > 0 ? Real(4) * muFz / (p.cx_Npm2 * l2) : Real(1);
-  x.alpha_sat_rad = l2 > 0 ? rmath::inl::Atan(Real(4) * muFz / (p.cy_Npm2 * l2)) : laws::kHalfPi;
-  if (x.kappa_sat > 1) x.kappa_sat = 1;
+  if (outputs == Outputs::kAll) laws::SetZeroSlipExtras(ZeroSlipProperties(p, laws::PointAt(Fz, in.mu_road)), x);
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
     return out;
@@ -130,6 +123,33 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   }
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
   return out;
+}
+
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {
+  RuntimeProperties r;
+  const Real Fz = z.Fz_N;
+  r.Re_m = p.R0_m - laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
+  const Real l = ContactLength(p, Fz);
+  const Real muFz = p.mu * z.mu_road * Fz;
+  const Real l2 = l * l;
+  r.Kxk_N = Real(0.5) * p.cx_Npm2 * l2;
+  r.Kya_Nprad = -Real(0.5) * p.cy_Npm2 * l2;
+  r.sigma_x_m = p.sigma_given ? p.sigma_x_m : Real(0.5) * l;
+  r.sigma_y_m = p.sigma_given ? p.sigma_y_m : Real(0.5) * l;
+  // Slip where the pure-slip force reaches 7/8 of mu F_z (q = 1/4): the runtime's wind-up limit.
+  r.kappa_sat = l2 > 0 ? Real(4) * muFz / (p.cx_Npm2 * l2) : Real(1);
+  r.alpha_sat_rad = l2 > 0 ? rmath::inl::Atan(Real(4) * muFz / (p.cy_Npm2 * l2)) : laws::kHalfPi;
+  if (r.kappa_sat > 1) r.kappa_sat = 1;
+  return r;
+}
+
+ModelGeometry Geometry(const Params& p) noexcept {
+  ModelGeometry g;
+  g.R0_m = p.R0_m;
+  g.width_m = p.width_m;
+  g.Kz_Npm = p.Kz_Npm;
+  g.Cz_Nspm = p.Cz_Nspm;
+  return g;
 }
 
 }  // namespace rtire::foundation

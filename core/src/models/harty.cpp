@@ -221,6 +221,37 @@ Real ContactLength(const Params& p, const Params::Derived& k, Real defl) noexcep
   return Real(2) * std::sqrt(k.R0_sq - r * r);
 }
 
+// The runtime's properties at zero slip, which the extras report too: the loaded radius as R_e,
+// constant lengths and saturation slips, stiffnesses proportional to the load (B: the lateral
+// scale, floored), from the constants Prepare derives at load.
+RuntimeProperties HartyPrepared(const Params& p, const ZeroSlipPoint& z) noexcept {
+  const Params::Derived& k = p.derived;
+  RuntimeProperties r;
+  const Real absFZ = std::abs(-z.Fz_N);
+  const Real defl = std::min(absFZ * k.inv_Kz, p.R0_m);
+  r.Re_m = p.R0_m - defl;
+  Real B = p.B0 + (absFZ - p.Fr_N) * p.kB_pN;
+  if (B < p.B_min) B = p.B_min;
+  r.Kxk_N = z.mu_road * absFZ * k.Kxk_per_load;
+  r.Kya_Nprad = z.mu_road * B * absFZ * k.Kya_per_load;
+  r.sigma_x_m = p.sigma_m;
+  r.sigma_y_m = p.sigma_m;
+  r.kappa_sat = k.kappa_sat;
+  r.alpha_sat_rad = k.alpha_sat_rad;
+  return r;
+}
+
+}  // namespace
+
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {
+  if (p.derived.ready) return HartyPrepared(p, z);
+  Params q = p;  // hand-built parameters: prepared on a copy, as harty::Evaluate does
+  Prepare(q);
+  return HartyPrepared(q, z);
+}
+
+namespace {
+
 // The law on a sanitised input; `out` holds the sanitiser's health bits.
 void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOutput& out) noexcept {
   const Params::Derived& k = p.derived;
@@ -345,15 +376,28 @@ void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOu
   x.mu_x = mu;
   x.mu_y = mu * B;
   x.Cz_Npm = p.Kz_Npm;
-  x.Kxk_N = in.mu_road * absFZ * k.Kxk_per_load;
-  x.Kya_Nprad = in.mu_road * B * absFZ * k.Kya_per_load;
-  x.sigma_x_m = p.sigma_m;
-  x.sigma_y_m = p.sigma_m;
-  x.kappa_sat = k.kappa_sat;
-  x.alpha_sat_rad = k.alpha_sat_rad;
+  ZeroSlipPoint z;
+  z.Fz_N = in.Fz_N;
+  z.mu_road = in.mu_road;
+  const RuntimeProperties zp = HartyPrepared(p, z);  // the extras that equal them: one source
+  x.Kxk_N = zp.Kxk_N;
+  x.Kya_Nprad = zp.Kya_Nprad;
+  x.sigma_x_m = zp.sigma_x_m;
+  x.sigma_y_m = zp.sigma_y_m;
+  x.kappa_sat = zp.kappa_sat;
+  x.alpha_sat_rad = zp.alpha_sat_rad;
 }
 
 }  // namespace
+
+ModelGeometry Geometry(const Params& p) noexcept {
+  ModelGeometry g;
+  g.R0_m = p.R0_m;
+  g.width_m = p.width_m;
+  g.Kz_Npm = p.Kz_Npm;
+  g.Cz_Nspm = p.Cz_Nspm;
+  return g;
+}
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
   ForceOutput out;

@@ -117,7 +117,7 @@ Real CorneringStiffness(const Params& p, Real Fz_N) noexcept {
   return C > 0 ? C : Real(0);
 }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
   ForceOutput out;
   const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
@@ -132,14 +132,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   x.Cy_Npm = p.cy_Npm;
   x.mu_x = p.mu * in.mu_road;
   x.mu_y = x.mu_x;
-  x.Kxk_N = p.Ckappa_N;
-  x.Kya_Nprad = -Ca;
-  x.sigma_x_m = p.sigma_x_m;
-  x.sigma_y_m = p.sigma_y_given ? p.sigma_y_m : Ca / p.cy_Npm;
-  // Slips where the pure-slip force reaches 7/8 of mu F_z (s_R = 2): the law saturates only
-  // asymptotically, so this is the runtime's wind-up limit.
-  x.kappa_sat = Real(2) * muFz / (p.Ckappa_N + Real(2) * muFz);
-  x.alpha_sat_rad = Ca > 0 ? rmath::inl::Atan(Real(2) * muFz / Ca) : laws::kHalfPi;
+  if (outputs == Outputs::kAll) laws::SetZeroSlipExtras(ZeroSlipProperties(p, laws::PointAt(Fz, in.mu_road)), x);
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
     return out;
@@ -177,6 +170,32 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
   x.trail_m = n_y;
   return out;
+}
+
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {
+  RuntimeProperties r;
+  const Real Fz = z.Fz_N;
+  r.Re_m = p.R0_m - DeflectionAt(p, Fz);
+  const Real Ca = CorneringStiffness(p, Fz);
+  const Real muFz = p.mu * z.mu_road * Fz;
+  r.Kxk_N = p.Ckappa_N;
+  r.Kya_Nprad = -Ca;
+  r.sigma_x_m = p.sigma_x_m;
+  r.sigma_y_m = p.sigma_y_given ? p.sigma_y_m : Ca / p.cy_Npm;
+  // Slips where the pure-slip force reaches 7/8 of mu F_z (s_R = 2): the law saturates only
+  // asymptotically, so this is the runtime's wind-up limit.
+  r.kappa_sat = Real(2) * muFz / (p.Ckappa_N + Real(2) * muFz);
+  r.alpha_sat_rad = Ca > 0 ? rmath::inl::Atan(Real(2) * muFz / Ca) : laws::kHalfPi;
+  return r;
+}
+
+ModelGeometry Geometry(const Params& p) noexcept {
+  ModelGeometry g;
+  g.R0_m = p.R0_m;
+  g.width_m = p.width_m;
+  g.Kz_Npm = p.c1_Npm;
+  g.Cz_Nspm = p.Cz_Nspm;
+  return g;
 }
 
 }  // namespace rtire::hsri

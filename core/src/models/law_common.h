@@ -21,6 +21,34 @@ inline constexpr Real kRollingBlend_mps = Real(0.5);
 /// Loads below this carry no horizontal force (the laws divide by F_z), N.
 inline constexpr Real kFzEps_N = Real(1e-9);
 
+/// SanitizeSlipInput's per-field rule (model.cpp): in range as is, non-finite -> safe, else
+/// clamped. For values that are almost always finite and in range: two compares.
+inline Real Clean(Real v, Real safe, Real lo, Real hi) noexcept {
+  if (v >= lo && v <= hi) return v;
+  if (!std::isfinite(v)) return safe;
+  return v < lo ? lo : hi;
+}
+
+/// The extras that equal the law's zero-slip properties: one source for both (the law's
+/// ZeroSlipProperties), so they cannot drift apart.
+inline void SetZeroSlipExtras(const RuntimeProperties& r, ModelExtras& x) noexcept {
+  x.Kxk_N = r.Kxk_N;
+  x.Kya_Nprad = r.Kya_Nprad;
+  x.sigma_x_m = r.sigma_x_m;
+  x.sigma_y_m = r.sigma_y_m;
+  x.kappa_sat = r.kappa_sat;
+  x.alpha_sat_rad = r.alpha_sat_rad;
+}
+
+/// The zero-slip point of a law call at load Fz_N and road friction mu_road (the simple laws'
+/// properties depend on nothing else).
+inline ZeroSlipPoint PointAt(Real Fz_N, Real mu_road) noexcept {
+  ZeroSlipPoint z;
+  z.Fz_N = Fz_N;
+  z.mu_road = mu_road;
+  return z;
+}
+
 /// +1 for x >= +0, -1 for x <= -0 (keeps the sign of zero: odd symmetry at exactly 0 is moot).
 inline Real Sgn(Real x) noexcept { return std::copysign(Real(1), x); }
 /// -1, 0 or +1.

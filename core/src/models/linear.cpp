@@ -87,7 +87,7 @@ Real LoadFactor(const Params& p, Real Fz_N) noexcept {
   return Real(1);
 }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
   ForceOutput out;
   const SlipInput in = laws::BeginEvaluate(raw, out);
   const Real Fz = in.Fz_N;
@@ -96,10 +96,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   ModelExtras& x = out.extras;
   x.contact_length_m = laws::ContactLength(p.R0_m, rho);
   x.contact_width_m = p.width_m;
-  x.sigma_x_m = p.sigma_x_m;
-  x.sigma_y_m = p.sigma_y_m;
-  x.kappa_sat = Real(1);            // no saturation: the slip limit of the definition
-  x.alpha_sat_rad = laws::kHalfPi;  // no saturation
+  if (outputs == Outputs::kAll) laws::SetZeroSlipExtras(ZeroSlipProperties(p, laws::PointAt(Fz, in.mu_road)), x);
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
     return out;
@@ -111,12 +108,33 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   out.Fy_N = -g * (p.Calpha_Nprad * s_alpha + p.Cgamma_Nprad * in.gamma_rad) + p.Fy0_N;
   out.Mz_Nm = g * (p.CMalpha_Nmprad * s_alpha + p.CMgamma_Nmprad * in.gamma_rad);
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
-  x.Kxk_N = g * p.Ckappa_N;
-  x.Kya_Nprad = -g * p.Calpha_Nprad;
   x.trail_m = p.Calpha_Nprad > 0 ? p.CMalpha_Nmprad / p.Calpha_Nprad : Real(0);
   x.mu_x = in.mu_road;
   x.mu_y = in.mu_road;
   return out;
+}
+
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {
+  RuntimeProperties r;
+  r.Re_m = p.R0_m - laws::Deflection(z.Fz_N, p.Kz_Npm, p.R0_m);
+  r.sigma_x_m = p.sigma_x_m;
+  r.sigma_y_m = p.sigma_y_m;
+  r.kappa_sat = Real(1);            // no saturation: the slip limit of the definition
+  r.alpha_sat_rad = laws::kHalfPi;  // no saturation
+  if (!(z.Fz_N > 0)) return r;  // the law reports no stiffness without load
+  const Real g = LoadFactor(p, z.Fz_N);
+  r.Kxk_N = g * p.Ckappa_N;
+  r.Kya_Nprad = -g * p.Calpha_Nprad;
+  return r;
+}
+
+ModelGeometry Geometry(const Params& p) noexcept {
+  ModelGeometry g;
+  g.R0_m = p.R0_m;
+  g.width_m = p.width_m;
+  g.Kz_Npm = p.Kz_Npm;
+  g.Cz_Nspm = p.Cz_Nspm;
+  return g;
 }
 
 }  // namespace rtire::linear

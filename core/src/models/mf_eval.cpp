@@ -9,6 +9,8 @@
 #include <limits>
 
 #include "rtire/models/mf.h"
+
+#include "law_common.h"
 #include "../rmath_inline.h"
 
 namespace rtire::mf {
@@ -1047,6 +1049,26 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
   for (Real* v : all)
     if (!std::isfinite(*v)) *v = 0;
   return r;
+}
+
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& raw) noexcept {
+  constexpr InputLimits lim{};  // the law sanitises with the default limits
+  ZeroSlipPoint z = raw;
+  z.gamma_rad = laws::Clean(raw.gamma_rad, Real(0), -lim.gamma_max_rad, lim.gamma_max_rad);
+  z.vx_mps = laws::Clean(raw.vx_mps, Real(0), -lim.vx_max_mps, lim.vx_max_mps);
+  z.omega_radps = laws::Clean(raw.omega_radps, Real(0), -lim.omega_max_radps, lim.omega_max_radps);
+  z.p_pa = laws::Clean(raw.p_pa, Real(0), -lim.p_max_pa, lim.p_max_pa);
+  return ZeroSlipProperties(p, z, p.options);
+}
+
+ModelGeometry Geometry(const Params& p) noexcept {
+  ModelGeometry g;
+  g.R0_m = p.UNLOADED_RADIUS;
+  g.width_m = p.WIDTH;
+  g.Kz_Npm = p.VERTICAL_STIFFNESS;
+  g.Cz_Nspm = p.VERTICAL_DAMPING;
+  g.vx_low_mps = p.VXLOW;
+  return g;
 }
 
 Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept {

@@ -116,5 +116,16 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
                           std::int32_t rows) noexcept;
 
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
+/// The geometry and vertical properties the runtime needs (model.h ModelGeometry).
+ModelGeometry Geometry(const Params& p) noexcept;
+/// The runtime's zero-slip properties at z (model.h RuntimeProperties): the extras Evaluate
+/// reports at zero slip, bit for bit, without the forces.
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept;
+/// The vertical law in the registry's form (the slips are not used).
+inline Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput&) noexcept {
+  return VerticalForce(p, pen_m, pen_rate_mps);
+}
+/// Evaluate in the registry's form: this law computes its extras either way.
+inline ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs) noexcept { return Evaluate(p, in); }
 
 }  // namespace rtire::brush

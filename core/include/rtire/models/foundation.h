@@ -50,6 +50,17 @@ struct Magnitudes {
 };
 Magnitudes Law(Real S_N, Real l_m, Real muFz_N) noexcept;
 
-ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
+/// Outputs::kWrench leaves the extras that equal ZeroSlipProperties (K_xk, K_ya, sigma_x,
+/// sigma_y, the saturation slips) at 0; the others are computed either way.
+ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept;
+/// The geometry and vertical properties the runtime needs (model.h ModelGeometry).
+ModelGeometry Geometry(const Params& p) noexcept;
+/// The runtime's zero-slip properties at z (model.h RuntimeProperties): the extras Evaluate
+/// reports at zero slip, bit for bit, without the forces.
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept;
+/// The vertical law in the registry's form (the slips are not used).
+inline Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput&) noexcept {
+  return VerticalForce(p, pen_m, pen_rate_mps);
+}
 
 }  // namespace rtire::foundation

@@ -100,6 +100,16 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept;
 /// Outputs::kWrench leaves the extras other than Re_m and Rl_m at 0.
 ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept;
 
+/// The geometry and vertical properties the runtime needs (model.h ModelGeometry).
+ModelGeometry Geometry(const Params& p) noexcept;
+/// The runtime's zero-slip properties at z (model.h RuntimeProperties): the extras Evaluate
+/// reports at zero slip (the same function computes both), without the forces.
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept;
+/// The vertical law in the registry's form (the slips are not used).
+inline Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput&) noexcept {
+  return VerticalForce(p, pen_m, pen_rate_mps);
+}
+
 /// The original's relaxation derivatives (spec §3 D), ISO signs (kappa's rate is the ISO slip's,
 /// sign(V_x) times the original's): d(kappa_t)/dt, d(alpha_t)/dt.
 /// Zero when sigma < 1e-4 m. Used to check the reference; the runtime uses deflection states.

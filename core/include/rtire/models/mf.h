@@ -290,11 +290,21 @@ void Finalize(Params& p) noexcept;
 ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
 ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt,
                      Outputs outputs = Outputs::kAll) noexcept;
+/// The same with p.options (the registry's form).
+inline ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
+  return Evaluate(p, in, p.options, outputs);
+}
+
+/// The geometry and vertical properties the runtime needs (model.h ModelGeometry).
+ModelGeometry Geometry(const Params& p) noexcept;
 
 /// The runtime's zero-slip properties (R_e, K_xk, K_ya, sigma_x, sigma_y, saturation slips) as
 /// Evaluate(p, zero-slip input, opt) reports them in its extras, without the forces. The point is
 /// sanitised (models.h ZeroSlipProperties); omega is taken as given.
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, const Options& opt) noexcept;
+/// The same with p.options, after sanitising z's camber, speed, spin and pressure as
+/// SanitizeSlipInput would (the registry's form; the load and friction come sanitised).
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept;
 
 /// MF vertical law (6.1 polynomial, or the 6.2 model with camber) from a deflection pen_m (> 0 in
 /// contact) plus VERTICAL_DAMPING * pen_rate; lateral/longitudinal force terms taken as 0.
