@@ -50,6 +50,7 @@ TEST(FloatBuild, HartyTablesToFloatAccuracy) {
       in.gamma_rad = static_cast<float>(t.Num(i, "gamma_rad"));
       in.mu_road = static_cast<float>(t.Num(i, "surf"));
       in.vx_mps = t.Num(i, "dir") > 0 ? 1.0f : -1.0f;
+      in.kappa *= in.vx_mps;  // the table's running-direction slip, as the ISO slip the law takes
       in = MakeSteadyState(in);
       in.Fz_N = harty::VerticalForce(p, static_cast<float>(t.Num(i, "pen_m")), 0.0f);
       const ForceOutput o = harty::Evaluate(p, in);
