@@ -20,7 +20,6 @@ add_library(rtire_core
   src/models/fiala.cpp
   src/models/foundation.cpp
   src/models/brush.cpp
-  src/runtime_properties.cpp
 )
 add_library(rtire::core ALIAS rtire_core)
 set_target_properties(rtire_core PROPERTIES EXPORT_NAME core)
