@@ -163,7 +163,7 @@ endif()
 # Worst-case stack of a step through the C ABI, from GCC's call-graph info (docs/embedding.md).
 if(TARGET rtire_c_shared AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME stack_usage_step COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/stack_usage.py ${CMAKE_BINARY_DIR}
-           rtire_tyre_step rtire_tyre_step_slip --max 3200 --chain)
+           rtire_tyre_step rtire_tyre_step_slip --max 2900 --chain)
 endif()
 
 # The FMU (port/fmi): the importer's checks (tools/fmu_check) and the exported symbols.

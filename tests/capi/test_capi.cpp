@@ -293,6 +293,15 @@ TEST(CLayout, SizesAreTheAbiOfThisVersion) {
     EXPECT_EQ(c[i].value, it->second) << c[i].name;
   }
   EXPECT_EQ(structs, expected.size());
+  // The objects' memory as docs/embedding.md gives it (64-bit hosts).
+  if (sizeof(void*) == 8) {
+    EXPECT_EQ(rtire_tyre_storage_size(), 5976u);
+    EXPECT_EQ(rtire_tyre_storage_align(), 8u);
+    EXPECT_EQ(rtire_parse_workspace_size(), 128656u);
+    EXPECT_EQ(rtire_tyre_state_size(), 160u);
+    EXPECT_EQ(sizeof(Tire), 5584u);
+    EXPECT_EQ(sizeof(Model), 2288u);
+  }
   // The output is written in place as the C++ StepOutput: same size (offsets: static_asserts in
   // port/capi/rtire_c.cpp).
   EXPECT_EQ(sizeof(rtire_output), sizeof(StepOutput));
