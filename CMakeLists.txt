@@ -9,6 +9,8 @@ option(RTIRE_BUILD_TOOLS "Build the rtire command-line tool" ON)
 set(RTIRE_REAL "double" CACHE STRING "Scalar type of the core (double is the reference; float builds too)")
 set_property(CACHE RTIRE_REAL PROPERTY STRINGS double float)
 set(RTIRE_PORT "posix" CACHE STRING "Platform backend under port/")
+option(RTIRE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(RTIRE_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (Clang only)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -36,6 +38,21 @@ target_compile_options(rtire_core_flags INTERFACE -fno-exceptions -fno-rtti -Wfl
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(rtire_core_flags INTERFACE
     -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
+endif()
+
+# Sanitizers (the asan preset): every target, including the tests and tools, so a finding
+# anywhere stops the run (-fno-sanitize-recover=all: UBSan aborts instead of printing and going on).
+if(RTIRE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+# libFuzzer: every library is built with coverage instrumentation (fuzzer-no-link); only the
+# fuzz targets link the fuzzer's main (tests/fuzz/CMakeLists.txt).
+if(RTIRE_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RTIRE_BUILD_FUZZ needs Clang (libFuzzer): use the asan preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(port)

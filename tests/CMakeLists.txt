@@ -32,6 +32,10 @@ function(rtire_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
 endfunction()
 
+if(RTIRE_BUILD_FUZZ AND TARGET rtire_tools_lib)
+  add_subdirectory(fuzz)
+endif()
+
 if(RTIRE_REAL STREQUAL "float")
   # The float build runs its own checks (float accuracy); the reference suites are double-only.
   rtire_add_test(test_float float/test_float_build.cpp)
@@ -49,11 +53,13 @@ rtire_add_test(test_harty
   harty/test_harty_load.cpp)
 
 rtire_add_test(test_tir
-  tir/test_tir.cpp)
+  tir/test_tir.cpp
+  tir/test_tir_limits.cpp)
 
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_tools
-    tools/test_eval.cpp)
+    tools/test_eval.cpp
+    tools/test_input_limits.cpp)
   target_link_libraries(test_tools PRIVATE rtire_tools_lib)
 endif()
 

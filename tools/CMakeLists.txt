@@ -12,6 +12,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/rtire/builtin_tyres_data.cpp.in ${RTI
 
 add_library(rtire_tools_lib STATIC
   rtire/tyre_source.cpp
+  rtire/text_file.cpp
   rtire/csv_io.cpp
   rtire/eval_cmd.cpp
   rtire/tir_cmd.cpp

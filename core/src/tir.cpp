@@ -63,7 +63,7 @@ bool ValidName(std::string_view s) noexcept {
 }
 
 std::int32_t Column(std::string_view line, std::string_view part) noexcept {
-  return static_cast<std::int32_t>(part.data() - line.data()) + 1;
+  return SaturatedNumber(static_cast<std::size_t>(part.data() - line.data()) + 1);
 }
 
 ParseError Error(Status s, std::int32_t line, std::int32_t col, std::string_view key,
@@ -154,7 +154,10 @@ double ToSi(double raw, Dim d, const UnitFactors& u) noexcept {
 }
 
 bool Document::AddWarning(const Warning& w) noexcept {
-  if (warning_count_ >= kMaxWarnings) return false;
+  if (warning_count_ >= kMaxWarnings) {
+    ++dropped_warning_count_;
+    return false;
+  }
   warnings_[warning_count_++] = w;
   return true;
 }
@@ -184,19 +187,20 @@ bool Document::HasBlock(std::string_view block) const noexcept {
 
 ParseError Document::Parse(std::string_view text) noexcept {
   entry_count_ = table_count_ = table_value_count_ = block_count_ = warning_count_ = 0;
+  dropped_warning_count_ = 0;
   block_ = sub_block_ = {};
   open_table_ = nullptr;
   units_ = UnitFactors{};
   if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
       static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF)
     text.remove_prefix(3);
-  std::int32_t line_no = 0;
+  std::size_t line_count = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
     std::size_t end = pos;
     while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
-    ++line_no;
-    const ParseError e = ParseLine(text.substr(pos, end - pos), line_no);
+    ++line_count;
+    const ParseError e = ParseLine(text.substr(pos, end - pos), SaturatedNumber(line_count));
     if (e.status != Status::kOk) return e;
     // One line end: LF, CR or CRLF.
     if (end < text.size()) {
@@ -304,7 +308,7 @@ ParseError Document::ParseLine(std::string_view raw, std::int32_t line_no) noexc
   if (!ValidName(key))
     return Error(Status::kParseError, line_no, Column(raw, line), key, "invalid key name");
   if (value.empty())
-    return Error(Status::kParseError, line_no, Column(raw, line) + static_cast<std::int32_t>(eq) + 1, key,
+    return Error(Status::kParseError, line_no, Column(raw, line.substr(eq + 1)), key,
                  "missing value after '='");
   Entry e;
   e.block = block_;

@@ -13,6 +13,7 @@
 #include "rtire/builtin_tyres.h"
 #include "rtire/csv_io.h"
 #include "rtire/models.h"
+#include "rtire/text_file.h"
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
@@ -112,6 +113,86 @@ void AppendRow(std::string& out, const ForceOutput& f, bool extras) {
 
 }  // namespace
 
+bool EvalCsv(const Model& model, const std::string& text, const std::string& in_name, bool extras,
+             std::string& result, std::string& error) {
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  std::vector<int> map;  // input column -> Column
+  bool have[kColumnCount] = {};
+  result = "fx_n,fy_n,fz_n,mx_nm,my_nm,mz_nm,flags";
+  if (extras)
+    result += ",re_m,rl_m,rho_m,contact_length_m,contact_width_m,trail_m,mzr_nm,mu_x,mu_y,"
+              "cx_npm,cy_npm,cz_npm,kxk_n,kya_nprad,sigma_x_m,sigma_y_m";
+  result += "\n";
+  bool header_done = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const CsvRow row = SplitCsvLine(line, line_no);
+    if (!header_done) {
+      for (const CsvCell& c : row.cells) {
+        int col = -1;
+        for (int k = 0; k < kColumnCount; ++k)
+          if (c.text == kColumnNames[k]) col = k;
+        if (col < 0) {
+          error = Where(in_name, line_no, c.column) + "unknown column '" + c.text + "'";
+          return false;
+        }
+        if (have[col]) {
+          error = Where(in_name, line_no, c.column) + "duplicate column '" + c.text + "'";
+          return false;
+        }
+        have[col] = true;
+        map.push_back(col);
+      }
+      if (have[kFz] == have[kPen]) {
+        error = Where(in_name, line_no, 1) + "give exactly one of fz_n or pen_m";
+        return false;
+      }
+      header_done = true;
+      continue;
+    }
+    if (row.cells.size() != map.size()) {
+      error = Where(in_name, line_no, 1) + "expected " + std::to_string(map.size()) +
+              " values, found " + std::to_string(row.cells.size());
+      return false;
+    }
+    double v[kColumnCount] = {};
+    v[kVx] = kDefaultVx_mps;
+    v[kMu] = 1.0;
+    for (std::size_t i = 0; i < map.size(); ++i) {
+      if (!ParseCsvNumber(row.cells[i].text, v[map[i]])) {
+        error = Where(in_name, line_no, row.cells[i].column) + "malformed number '" +
+                row.cells[i].text + "' in column " + kColumnNames[map[i]];
+        return false;
+      }
+    }
+    SlipInput s;
+    s.kappa = v[kKappa];
+    s.alpha_rad = v[kAlpha];
+    s.gamma_rad = v[kGamma];
+    s.phit_1pm = v[kPhit];
+    s.vx_mps = v[kVx];
+    s.omega_radps = v[kOmega];
+    s.omega_given = have[kOmega];
+    s.p_pa = v[kP];
+    s.mu_road = v[kMu];
+    s.pen_rate_mps = v[kPenRate];
+    s = MakeSteadyState(s);
+    if (have[kKappaT]) s.kappa_t = v[kKappaT];
+    if (have[kAlphaT]) s.alpha_t_rad = v[kAlphaT];
+    s.Fz_N = have[kFz] ? v[kFz] : VerticalForce(model, v[kPen], v[kPenRate], s);
+    AppendRow(result, Evaluate(model, s), extras);
+  }
+  if (!header_done) {
+    error = in_name + ":1:1: error: no header line";
+    return false;
+  }
+  return true;
+}
+
 int RunEval(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
@@ -137,89 +218,17 @@ int RunEval(int argc, char** argv) {
     }
   }
 
-  std::ifstream file;
   const std::string in_name = o.in.empty() ? "<stdin>" : o.in;
-  if (!o.in.empty()) {
-    file.open(o.in);
-    if (!file) {
-      std::cerr << o.in << ": error: cannot open file\n";
-      return 2;
-    }
+  std::string text, read_error;
+  const bool read_ok = o.in.empty() ? ReadTextStream(std::cin, in_name, text, read_error)
+                                    : ReadTextFile(o.in, text, read_error);
+  if (!read_ok) {
+    std::cerr << read_error << "\n";
+    return 2;
   }
-  std::istream& in = o.in.empty() ? std::cin : file;
-
-  std::string line;
-  int line_no = 0;
-  std::vector<int> map;  // input column -> Column
-  bool have[kColumnCount] = {};
-  std::string result = "fx_n,fy_n,fz_n,mx_nm,my_nm,mz_nm,flags";
-  if (o.extras)
-    result += ",re_m,rl_m,rho_m,contact_length_m,contact_width_m,trail_m,mzr_nm,mu_x,mu_y,"
-              "cx_npm,cy_npm,cz_npm,kxk_n,kya_nprad,sigma_x_m,sigma_y_m";
-  result += "\n";
-  bool header_done = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    const CsvRow row = SplitCsvLine(line, line_no);
-    if (!header_done) {
-      for (const CsvCell& c : row.cells) {
-        int col = -1;
-        for (int k = 0; k < kColumnCount; ++k)
-          if (c.text == kColumnNames[k]) col = k;
-        if (col < 0) {
-          std::cerr << Where(in_name, line_no, c.column) << "unknown column '" << c.text << "'\n";
-          return 2;
-        }
-        if (have[col]) {
-          std::cerr << Where(in_name, line_no, c.column) << "duplicate column '" << c.text << "'\n";
-          return 2;
-        }
-        have[col] = true;
-        map.push_back(col);
-      }
-      if (have[kFz] == have[kPen]) {
-        std::cerr << Where(in_name, line_no, 1) << "give exactly one of fz_n or pen_m\n";
-        return 2;
-      }
-      header_done = true;
-      continue;
-    }
-    if (row.cells.size() != map.size()) {
-      std::cerr << Where(in_name, line_no, 1) << "expected " << map.size() << " values, found "
-                << row.cells.size() << "\n";
-      return 2;
-    }
-    double v[kColumnCount] = {};
-    v[kVx] = kDefaultVx_mps;
-    v[kMu] = 1.0;
-    for (std::size_t i = 0; i < map.size(); ++i) {
-      if (!ParseCsvNumber(row.cells[i].text, v[map[i]])) {
-        std::cerr << Where(in_name, line_no, row.cells[i].column) << "malformed number '"
-                  << row.cells[i].text << "' in column " << kColumnNames[map[i]] << "\n";
-        return 2;
-      }
-    }
-    SlipInput s;
-    s.kappa = v[kKappa];
-    s.alpha_rad = v[kAlpha];
-    s.gamma_rad = v[kGamma];
-    s.phit_1pm = v[kPhit];
-    s.vx_mps = v[kVx];
-    s.omega_radps = v[kOmega];
-    s.omega_given = have[kOmega];
-    s.p_pa = v[kP];
-    s.mu_road = v[kMu];
-    s.pen_rate_mps = v[kPenRate];
-    s = MakeSteadyState(s);
-    if (have[kKappaT]) s.kappa_t = v[kKappaT];
-    if (have[kAlphaT]) s.alpha_t_rad = v[kAlphaT];
-    s.Fz_N = have[kFz] ? v[kFz] : VerticalForce(tyre.model, v[kPen], v[kPenRate], s);
-    AppendRow(result, Evaluate(tyre.model, s), o.extras);
-  }
-  if (!header_done) {
-    std::cerr << in_name << ":1:1: error: no header line\n";
+  std::string result, error;
+  if (!EvalCsv(tyre.model, text, in_name, o.extras, result, error)) {
+    std::cerr << error << "\n";
     return 2;
   }
   // Nothing is written until every row has been evaluated: no partial output on error.

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "rtire/replay_log.h"
+#include "rtire/text_file.h"
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
@@ -83,16 +84,13 @@ int RunReplay(int argc, char** argv) {
       std::cerr << "rtire replay check: expected one LOG file\n";
       return 2;
     }
-    std::ifstream f(argv[1], std::ios::binary);
-    if (!f) {
-      std::cerr << "rtire replay check: cannot read " << argv[1] << "\n";
+    std::string text, error;
+    if (!ReadTextFile(argv[1], text, error)) {
+      std::cerr << "rtire replay check: " << error << "\n";
       return 2;
     }
-    std::ostringstream ss;
-    ss << f.rdbuf();
     ReplayCheck r;
-    std::string error;
-    if (!CheckLog(ss.str(), r, error)) {
+    if (!CheckLog(text, r, error)) {
       std::cerr << argv[1] << ": error: " << error << "\n";
       return 2;
     }

@@ -68,8 +68,8 @@ int RunTir(int argc, char** argv) {
   bool ok = true;
   if (t.model.kind == ModelKind::kMagicFormula) ok = CheckMf(name, t.model.mf);
   std::cout << name << ": " << (ok ? "ok" : "FAILED") << ": model " << ModelName(t.model.kind)
-            << ", " << t.doc->entry_count() << " entries, " << t.doc->warning_count()
-            << " warnings\n";
+            << ", " << t.doc->entry_count() << " entries, "
+            << t.doc->warning_count() + t.doc->dropped_warning_count() << " warnings\n";
   return ok ? 0 : 1;
 }
 

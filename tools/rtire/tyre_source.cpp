@@ -1,24 +1,11 @@
 #include "rtire/tyre_source.h"
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "rtire/builtin_tyres.h"
+#include "rtire/text_file.h"
 
 namespace rtire::tools {
-namespace {
-
-bool ReadWhole(const std::string& path, std::string& out) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return false;
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  out = ss.str();
-  return true;
-}
-
-}  // namespace
 
 std::string BuiltinList() {
   std::string s;
@@ -45,8 +32,7 @@ bool LoadTyre(const std::string& spec, ModelKind kind, LoadedTyre& out, std::str
       error = spec + ": error: no such built-in tyre (have " + BuiltinList() + ")";
       return false;
     }
-  } else if (!ReadWhole(spec, out.text)) {
-    error = spec + ": error: cannot open file";
+  } else if (!ReadTextFile(spec, out.text, error)) {
     return false;
   }
   out.doc = std::make_unique<tir::Document>();
@@ -92,6 +78,9 @@ std::string FormatWarnings(const LoadedTyre& t) {
     s += t.name + ":" + std::to_string(w.line) + ": warning: " + std::string(w.key) + ": " +
          w.message + "\n";
   }
+  if (t.doc->dropped_warning_count() > 0)
+    s += t.name + ": warning: and " + std::to_string(t.doc->dropped_warning_count()) +
+         " more warnings (the first " + std::to_string(t.doc->warning_count()) + " are shown)\n";
   return s;
 }
 

@@ -108,6 +108,12 @@ inline constexpr Dim kInertia{2, 0, 0, 1, 0, 0};
 /// in a fixed order (L, F, A, M, T, P) so results are reproducible.
 double ToSi(double raw, Dim d, const UnitFactors& u) noexcept;
 
+/// A 1-based line or column number from a count: counts beyond INT32_MAX (a buffer of more than
+/// 2 GiB) saturate at INT32_MAX instead of wrapping.
+constexpr std::int32_t SaturatedNumber(std::size_t n) noexcept {
+  return n > static_cast<std::size_t>(INT32_MAX) ? INT32_MAX : static_cast<std::int32_t>(n);
+}
+
 /// Case-insensitive ASCII comparison of names.
 bool NameEquals(std::string_view a, std::string_view b) noexcept;
 
@@ -119,6 +125,7 @@ class Document {
   static constexpr std::size_t kMaxTables = 32;
   static constexpr std::size_t kMaxTableValues = 4096;
   static constexpr std::size_t kMaxWarnings = 64;
+  static constexpr std::size_t kMaxBlocks = 64;
 
   /// Parses text (which must outlive the Document). On failure returns the error and the
   /// Document holds what was read before the failing line.
@@ -143,9 +150,13 @@ class Document {
   std::string_view block_name(std::size_t i) const noexcept { return blocks_[i].name; }
   std::int32_t block_line(std::size_t i) const noexcept { return blocks_[i].line; }
 
+  /// Warnings kept (at most kMaxWarnings), in the order raised.
   std::size_t warning_count() const noexcept { return warning_count_; }
   const Warning& warning(std::size_t i) const noexcept { return warnings_[i]; }
-  /// Adds a warning (loaders report unknown keys etc. here); false if the list is full.
+  /// Warnings raised after the list was full: counted, not kept (a reader reports "and N more").
+  std::size_t dropped_warning_count() const noexcept { return dropped_warning_count_; }
+  /// Adds a warning (loaders report unknown keys etc. here); false, and counted as dropped, if
+  /// the list is full.
   bool AddWarning(const Warning& w) noexcept;
 
  private:
@@ -153,7 +164,6 @@ class Document {
     std::string_view name;
     std::int32_t line = 0;
   };
-  static constexpr std::size_t kMaxBlocks = 64;
 
   ParseError ParseLine(std::string_view line, std::int32_t line_no) noexcept;
   ParseError ParseUnits() noexcept;
@@ -164,7 +174,7 @@ class Document {
   std::array<BlockInfo, kMaxBlocks> blocks_{};
   std::array<Warning, kMaxWarnings> warnings_{};
   std::size_t entry_count_ = 0, table_count_ = 0, table_value_count_ = 0, block_count_ = 0,
-              warning_count_ = 0;
+              warning_count_ = 0, dropped_warning_count_ = 0;
   std::string_view block_, sub_block_;
   Table* open_table_ = nullptr;
   UnitFactors units_{};

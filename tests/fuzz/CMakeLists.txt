@@ -1,0 +1,11 @@
+# libFuzzer targets (RTIRE_BUILD_FUZZ, the asan preset): see tests/fuzz/README.md. Each target
+# links the fuzzer's main; tests/fuzz/run.sh runs them.
+add_library(rtire_fuzz_support STATIC fuzz_common.cpp)
+target_include_directories(rtire_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rtire_fuzz_support PUBLIC rtire_tools_lib rtire::core rtire_flags)
+
+foreach(t tir eval_csv replay_log step)
+  add_executable(fuzz_${t} fuzz_${t}.cpp)
+  target_link_libraries(fuzz_${t} PRIVATE rtire_fuzz_support rtire_flags)
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -1,0 +1,45 @@
+// Shared parts of the libFuzzer targets (tests/fuzz/README.md): the runtime contract checks
+// every target applies to a tyre step, and the built-in tyres, loaded once.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "rtire/models.h"
+#include "rtire/tire.h"
+
+namespace rtire::fuzz {
+
+/// A contract violation: prints `what` and aborts, so libFuzzer keeps the input as a crash.
+[[noreturn]] void Fail(const char* what);
+inline void Check(bool ok, const char* what) {
+  if (!ok) Fail(what);
+}
+
+/// Every number of a law's output (wrench and extras) is finite.
+bool Finite(const ForceOutput& f);
+/// Every number of a step's output is finite.
+bool Finite(const StepOutput& o);
+
+/// The built-in tyres (data/tyres/*.tir), parsed and loaded once.
+std::size_t BuiltinCount();
+const Model& Builtin(std::size_t i);
+
+/// What the checks saw of one step.
+struct StepSeen {
+  bool accepted = false;  ///< the state advanced (tick + 1)
+};
+
+// The only places the targets call Tire::Step and Tire::StepSlip. Each checks the contract:
+// every output finite; the state either advanced by exactly one tick or, for a rejected
+// sample, is bit for bit what it was; a sample with a non-finite value the step reads is
+// rejected and flagged.
+StepSeen StepChecked(Tire& t, const WheelInput& in, StepOutput& out);
+StepSeen StepSlipChecked(Tire& t, const SlipLevelInput& in, StepOutput& out);
+
+/// A wheel rolling at v_mps along x_E on the default flat road, pressed in by pen_m, at time t_s,
+/// with slip angle alpha_rad and longitudinal slip kappa (the spin rate is set from them).
+WheelInput Rolling(const ModelGeometry& g, double v_mps, double pen_m, double t_s,
+                   double alpha_rad, double kappa);
+
+}  // namespace rtire::fuzz
