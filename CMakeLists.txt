@@ -9,7 +9,7 @@ option(RTIRE_BUILD_TOOLS "Build the rtire command-line tool" ON)
 set(RTIRE_REAL "double" CACHE STRING "Scalar type of the core (double is the reference; float builds too)")
 set_property(CACHE RTIRE_REAL PROPERTY STRINGS double float)
 set(RTIRE_PORT "posix" CACHE STRING "Platform backend under port/")
-option(RTIRE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+set(RTIRE_SANITIZE "" CACHE STRING "Sanitizers for every target, as -fsanitize= takes them (asan preset: address,undefined)")
 option(RTIRE_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (Clang only)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -43,8 +43,8 @@ endif()
 # Sanitizers (the asan preset): every target, including the tests and tools, so a finding
 # anywhere stops the run (-fno-sanitize-recover=all: UBSan aborts instead of printing and going on).
 if(RTIRE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=${RTIRE_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RTIRE_SANITIZE} -fno-sanitize-recover=all)
 endif()
 # libFuzzer: every library is built with coverage instrumentation (fuzzer-no-link); only the
 # fuzz targets link the fuzzer's main (tests/fuzz/CMakeLists.txt).

@@ -9,3 +9,10 @@ foreach(t tir eval_csv replay_log step)
   target_link_libraries(fuzz_${t} PRIVATE rtire_fuzz_support rtire_flags)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# Every in-tree input (seeds and the regression inputs of past findings) replayed once through
+# its target, under the preset's sanitizers.
+foreach(t tir eval_csv replay_log step)
+  file(GLOB inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}/*)
+  add_test(NAME fuzz_corpus_${t} COMMAND fuzz_${t} ${inputs})
+endforeach()

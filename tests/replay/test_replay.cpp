@@ -82,5 +82,27 @@ TEST(ReplayCheck, RejectsATruncatedLog) {
   EXPECT_FALSE(error.empty());
 }
 
+// Inputs the fuzzer target fuzz_replay_log checks (tests/fuzz/corpus/replay_log/regress_*):
+// each malformed header gives an error naming the line, never a crash or a silently wrong value.
+TEST(ReplayCheck, MalformedHeaderLinesAreErrors) {
+  const struct {
+    const char* text;
+    const char* error;
+  } cases[] = {
+      {"rtire-replay 1\n \t\r\n", "log has no end line (truncated?)"},  // blanks only: skipped
+      {"rtire-replay 1\ndt_ns 1ms\nend 0\n", "line 2: dt_ns is not an integer: 1ms"},
+      {"rtire-replay 1\ndt_ns 99999999999999999999\nend 0\n",
+       "line 2: dt_ns is not an integer: 99999999999999999999"},
+      {"rtire-replay 1\nconfig transient 1 road_mu\nend 0\n",
+       "line 2: config expects KEY VALUE pairs; road_mu has no value"},
+  };
+  for (const auto& c : cases) {
+    tools::ReplayCheck r;
+    std::string error;
+    EXPECT_FALSE(tools::CheckLog(c.text, r, error)) << c.text;
+    EXPECT_EQ(error, c.error) << c.text;
+  }
+}
+
 }  // namespace
 }  // namespace rtire::test

@@ -10,6 +10,8 @@
 // Lines starting with '#' are comments.
 #include "rtire/replay_log.h"
 
+#include <charconv>
+#include <system_error>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -105,6 +107,13 @@ bool ParseDouble(const std::string& s, double& v) {
   return end != s.c_str() && *end == '\0';
 }
 
+// A whole token as a decimal integer (from_chars: no locale, no silent 0 on garbage, no overflow).
+bool ParseInt64(const std::string& s, std::int64_t& v) {
+  const char* end = s.data() + s.size();
+  const std::from_chars_result r = std::from_chars(s.data(), end, v);
+  return r.ec == std::errc() && r.ptr == end;
+}
+
 std::vector<std::string> Split(const std::string& line) {
   std::vector<std::string> out;
   std::istringstream is(line);
@@ -135,6 +144,10 @@ std::string ConfigLine(const TireConfig& c) {
 }
 
 bool ParseConfig(const std::vector<std::string>& w, TireConfig& c, std::string& error) {
+  if (w.size() % 2 == 0) {
+    error = "config expects KEY VALUE pairs; " + w.back() + " has no value";
+    return false;
+  }
   for (std::size_t i = 1; i + 1 < w.size(); i += 2) {
     const std::string& k = w[i];
     double v = 0;
@@ -310,6 +323,7 @@ bool CheckLog(const std::string& text, ReplayCheck& result, std::string& error) 
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
     const std::vector<std::string> w = Split(line);
+    if (w.empty()) continue;  // blanks only (spaces, tabs, a CR)
     const std::string where = "line " + std::to_string(line_no) + ": ";
     if (w[0] == "rtire-replay") {
       if (w.size() != 2 || w[1] != std::to_string(kReplayFormatVersion)) {
@@ -322,7 +336,10 @@ bool CheckLog(const std::string& text, ReplayCheck& result, std::string& error) 
     } else if (w[0] == "scenario" && w.size() == 2) {
       h.scenario = w[1];
     } else if (w[0] == "dt_ns" && w.size() == 2) {
-      h.dt.ns = std::strtoll(w[1].c_str(), nullptr, 10);
+      if (!ParseInt64(w[1], h.dt.ns)) {
+        error = where + "dt_ns is not an integer: " + w[1];
+        return false;
+      }
     } else if (w[0] == "config") {
       if (!ParseConfig(w, h.config, error)) {
         error = where + error;

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target of tests/fuzz for SECONDS each (default 60), from the asan build
+# (ASan + UBSan: a sanitizer finding is a crash). CI (tools/run-tests.sh) calls it after the
+# asan preset's tests.
+# Usage: tests/fuzz/run.sh [SECONDS] [BUILD_DIR]       (BUILD_DIR default build/asan)
+#        RTIRE_FUZZ_RUNS=N tests/fuzz/run.sh 0 ...    (N inputs per target instead of a time)
+# Each target starts from its in-tree seed corpus (tests/fuzz/corpus/NAME; fuzz_tir also from
+# data/tyres) and grows a work corpus in BUILD_DIR/fuzz/corpus/NAME. A crash, a contract
+# violation, a leak, a timeout (10 s per input) or running out of memory (2.5 GB) leaves the
+# input in BUILD_DIR/fuzz/artifacts/ and fails the script. Every such input, once fixed, goes
+# into tests/fuzz/corpus/NAME as a regression input (ctest fuzz_corpus_NAME replays them).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds=${1:-60}
+build=${2:-build/asan}
+runs=${RTIRE_FUZZ_RUNS:-}
+out="$build/fuzz"
+mkdir -p "$out/artifacts"
+failed=()
+for name in tir eval_csv replay_log step; do
+  bin="$build/tests/fuzz/fuzz_$name"
+  [ -x "$bin" ] || { echo "fuzz: $bin missing (build the asan preset first)"; exit 2; }
+  work="$out/corpus/$name"
+  mkdir -p "$work"
+  seeds=(tests/fuzz/corpus/$name)
+  args=(-timeout=10 -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$out/artifacts/${name}-")
+  case $name in
+    tir) seeds+=(data/tyres); args+=(-dict=tests/fuzz/tir.dict -max_len=16384) ;;
+    eval_csv) args+=(-dict=tests/fuzz/csv.dict -max_len=4096) ;;
+    replay_log) args+=(-dict=tests/fuzz/replay.dict -max_len=16384) ;;
+    step) args+=(-max_len=2048) ;;
+  esac
+  if [ -n "$runs" ]; then args+=(-runs="$runs"); else args+=(-max_total_time="$seconds"); fi
+  log="$out/$name.log"
+  start=$(date +%s)
+  if "$bin" "${args[@]}" "$work" "${seeds[@]}" >"$log" 2>&1; then status=ok; else status=FAILED; failed+=("$name"); fi
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  echo "fuzz_$name: $status, ${execs:-?} inputs in $(( $(date +%s) - start )) s, corpus $(ls "$work" | wc -l) (log $log)"
+  [ "$status" = ok ] || tail -40 "$log"
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: findings in ${failed[*]}; inputs in $out/artifacts/"
+  exit 1
+fi
+echo "fuzz: all targets clean"
