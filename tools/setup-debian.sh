@@ -3,7 +3,8 @@
 # Usage: tools/setup-debian.sh [host|all]   (host: native build only; all: + aarch64 cross, qemu)
 set -euo pipefail
 want=${1:-all}
-pkgs=(cmake ninja-build g++ clang libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev)
+# libclang-rt-14-dev: Clang 14's ASan/UBSan runtimes and libFuzzer (the asan preset).
+pkgs=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev)
 if [ "$want" = all ]; then
   pkgs+=(g++-aarch64-linux-gnu qemu-user valgrind)
 fi

@@ -3,7 +3,9 @@
 # (ASan + UBSan: a sanitizer finding is a crash). CI (tools/run-tests.sh) calls it after the
 # asan preset's tests.
 # Usage: tests/fuzz/run.sh [SECONDS] [BUILD_DIR]       (BUILD_DIR default build/asan)
-#        RTIRE_FUZZ_RUNS=N tests/fuzz/run.sh 0 ...    (N inputs per target instead of a time)
+#        RTIRE_FUZZ_RUNS=N tests/fuzz/run.sh S ...    (N inputs per target, or S seconds if sooner;
+#                                                      S = 0: no time limit)
+#        RTIRE_FUZZ_TARGETS="tir step" ...            (only these targets)
 # Each target starts from its in-tree seed corpus (tests/fuzz/corpus/NAME; fuzz_tir also from
 # data/tyres) and grows a work corpus in BUILD_DIR/fuzz/corpus/NAME. A crash, a contract
 # violation, a leak, a timeout (10 s per input) or running out of memory (2.5 GB) leaves the
@@ -17,7 +19,7 @@ runs=${RTIRE_FUZZ_RUNS:-}
 out="$build/fuzz"
 mkdir -p "$out/artifacts"
 failed=()
-for name in tir eval_csv replay_log step; do
+for name in ${RTIRE_FUZZ_TARGETS:-tir eval_csv replay_log step}; do
   bin="$build/tests/fuzz/fuzz_$name"
   [ -x "$bin" ] || { echo "fuzz: $bin missing (build the asan preset first)"; exit 2; }
   work="$out/corpus/$name"
@@ -30,7 +32,8 @@ for name in tir eval_csv replay_log step; do
     replay_log) args+=(-dict=tests/fuzz/replay.dict -max_len=16384) ;;
     step) args+=(-max_len=2048) ;;
   esac
-  if [ -n "$runs" ]; then args+=(-runs="$runs"); else args+=(-max_total_time="$seconds"); fi
+  [ -z "$runs" ] || args+=(-runs="$runs")
+  [ "$seconds" -eq 0 ] || args+=(-max_total_time="$seconds")
   log="$out/$name.log"
   start=$(date +%s)
   if "$bin" "${args[@]}" "$work" "${seeds[@]}" >"$log" 2>&1; then status=ok; else status=FAILED; failed+=("$name"); fi
