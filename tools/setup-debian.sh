@@ -4,7 +4,7 @@
 set -euo pipefail
 want=${1:-all}
 # libclang-rt-14-dev: Clang 14's ASan/UBSan runtimes and libFuzzer (the asan preset).
-pkgs=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev)
+pkgs=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev)
 if [ "$want" = all ]; then
   pkgs+=(g++-aarch64-linux-gnu qemu-user valgrind)
 fi

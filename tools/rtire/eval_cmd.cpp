@@ -1,6 +1,7 @@
 // rtire eval: one CSV row in, one CSV row of ISO-W forces and moments out. See docs/eval.md.
 #include "rtire/eval_cmd.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "rtire/builtin_tyres.h"
 #include "rtire/csv_io.h"
@@ -56,7 +59,9 @@ constexpr double kDefaultVx_mps = 10.0;
 
 struct Options {
   std::string tir = std::string("builtin:") + kDefaultTyre;
-  std::string model, in, out, use_mode;
+  std::string model, in, out;
+  int use_mode = 111;  ///< MFeval use mode (with use_mode_given)
+  bool use_mode_given = false;
   bool extras = false;
 };
 
@@ -65,33 +70,23 @@ std::string Where(const std::string& file, int line, int col) {
 }
 
 bool ParseArgs(int argc, char** argv, Options& o, std::string& err) {
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string& dst) {
-      if (i + 1 >= argc) {
-        err = "rtire eval: " + a + " needs a value";
-        return false;
-      }
-      dst = argv[++i];
-      return true;
-    };
-    if (a == "--tir") {
-      if (!value(o.tir)) return false;
-    } else if (a == "--model") {
-      if (!value(o.model)) return false;
-    } else if (a == "--in") {
-      if (!value(o.in)) return false;
-    } else if (a == "--out") {
-      if (!value(o.out)) return false;
-    } else if (a == "--use-mode") {
-      if (!value(o.use_mode)) return false;
-    } else if (a == "--extras") {
-      o.extras = true;
-    } else {
-      err = "rtire eval: unknown option '" + a + "' (see rtire eval --help)";
-      return false;
-    }
+  CLI::App app("rtire eval", "rtire eval");
+  app.set_help_flag();  // RunEval prints kHelp itself
+  app.add_option("--tir", o.tir);
+  app.add_option("--model", o.model);
+  app.add_option("--in", o.in);
+  app.add_option("--out", o.out);
+  CLI::Option* use_mode = app.add_option("--use-mode", o.use_mode);
+  app.add_flag("--extras", o.extras);
+  std::vector<std::string> args(argv, argv + argc);
+  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    err = std::string("rtire eval: ") + e.what() + " (see rtire eval --help)";
+    return false;
   }
+  o.use_mode_given = use_mode->count() > 0;
   return true;
 }
 
@@ -208,10 +203,9 @@ int RunEval(int argc, char** argv) {
   }
   LoadedTyre tyre;
   if (!LoadCommandTyre("rtire eval", o.tir, o.model, tyre)) return 2;
-  if (!o.use_mode.empty()) {
-    const int mode = std::atoi(o.use_mode.c_str());
+  if (o.use_mode_given) {
     if (tyre.model.kind != ModelKind::kMagicFormula ||
-        !mf::OptionsFromUseMode(mode, tyre.model.mf.options)) {
+        !mf::OptionsFromUseMode(o.use_mode, tyre.model.mf.options)) {
       std::cerr << "rtire eval: --use-mode takes MFeval's digits (111, 112, 121, 122, 211, 212, "
                    "221, 222) and applies to Magic Formula tyres only\n";
       return 2;

@@ -1,11 +1,15 @@
 // rtire replay: record | check | list. Exit codes: 0 ok, 1 mismatch, 2 usage or I/O error.
 #include "rtire/replay_cmd.h"
 
-#include <cstdlib>
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "rtire/replay_log.h"
 #include "rtire/text_file.h"
@@ -26,6 +30,19 @@ constexpr const char* kHelp =
     "list    prints the scenario names.\n"
     "Default tyre builtin:harty_car, default dt 1000000 ns (1 kHz).\n";
 
+// Parses a subcommand's arguments (after its name); prints the error and usage on failure.
+bool Parse(CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> args(argv, argv + argc);
+  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << app.get_name() << ": " << e.what() << "\n" << kHelp;
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int RunReplay(int argc, char** argv) {
@@ -44,21 +61,16 @@ int RunReplay(int argc, char** argv) {
   }
   if (sub == "record") {
     std::string scenario, tyre = "builtin:harty_car", out;
-    long long dt_ns = 1'000'000;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const bool has_value = i + 1 < argc;
-      if (a == "--scenario" && has_value) scenario = argv[++i];
-      else if (a == "--tir" && has_value) tyre = argv[++i];
-      else if (a == "--out" && has_value) out = argv[++i];
-      else if (a == "--dt-ns" && has_value) dt_ns = std::strtoll(argv[++i], nullptr, 10);
-      else {
-        std::cerr << "rtire replay record: unknown or incomplete option '" << a << "'\n" << kHelp;
-        return 2;
-      }
-    }
-    if (scenario.empty() || dt_ns <= 0) {
-      std::cerr << "rtire replay record: --scenario is required and --dt-ns must be > 0\n";
+    std::int64_t dt_ns = 1'000'000;
+    CLI::App app("rtire replay record", "rtire replay record");
+    app.set_help_flag();
+    app.add_option("--scenario", scenario)->required();
+    app.add_option("--tir", tyre);
+    app.add_option("--out", out);
+    app.add_option("--dt-ns", dt_ns);
+    if (!Parse(app, argc - 1, argv + 1)) return 2;
+    if (dt_ns <= 0) {
+      std::cerr << "rtire replay record: --dt-ns must be > 0\n";
       return 2;
     }
     ReplayRecording rec;
@@ -80,25 +92,26 @@ int RunReplay(int argc, char** argv) {
     return 0;
   }
   if (sub == "check") {
-    if (argc != 2) {
-      std::cerr << "rtire replay check: expected one LOG file\n";
-      return 2;
-    }
+    std::string log;
+    CLI::App app("rtire replay check", "rtire replay check");
+    app.set_help_flag();
+    app.add_option("LOG", log)->required();
+    if (!Parse(app, argc - 1, argv + 1)) return 2;
     std::string text, error;
-    if (!ReadTextFile(argv[1], text, error)) {
+    if (!ReadTextFile(log, text, error)) {
       std::cerr << "rtire replay check: " << error << "\n";
       return 2;
     }
     ReplayCheck r;
     if (!CheckLog(text, r, error)) {
-      std::cerr << argv[1] << ": error: " << error << "\n";
+      std::cerr << log << ": error: " << error << "\n";
       return 2;
     }
     if (r.mismatches > 0) {
-      std::cout << argv[1] << ": " << r.mismatches << " of " << r.rows << " rows differ; first: " << r.first << "\n";
+      std::cout << log << ": " << r.mismatches << " of " << r.rows << " rows differ; first: " << r.first << "\n";
       return 1;
     }
-    std::cout << argv[1] << ": " << r.rows << " rows identical\n";
+    std::cout << log << ": " << r.rows << " rows identical\n";
     return 0;
   }
   std::cerr << "rtire replay: unknown subcommand '" << sub << "'\n" << kHelp;
