@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rtire/builtin_tyres.h"
 #include "rtire/eval_cmd.h"
 #include "rtire/replay_cmd.h"
 #include "rtire/text_file.h"
@@ -58,6 +59,30 @@ TEST(InputLimits, EveryToolRefusesAnEndlessFile) {
   EXPECT_EQ(RunCommand(tools::RunEval, {"--tir", "/dev/zero"}), 2);
   EXPECT_EQ(RunCommand(tools::RunEval, {"--in", "/dev/zero"}), 2);
   EXPECT_EQ(RunCommand(tools::RunReplay, {"check", "/dev/zero"}), 2);
+}
+
+TEST(InputLimits, WarningsPastTheDocumentCapacityAreReportedAsAndNMore) {
+  // A shipped tyre plus 80 repeats of one key: 79 duplicate-key warnings, more than the 64 kept.
+  std::string text;
+  for (std::size_t i = 0; i < tools::kBuiltinTyreCount; ++i)
+    if (std::string(tools::kBuiltinTyres[i].name) == "linear_car") text = tools::kBuiltinTyres[i].text;
+  ASSERT_FALSE(text.empty());
+  text += "\n[EXTRA_NOTES]\n";
+  for (int i = 0; i < 80; ++i) text += "NOTE = " + std::to_string(i) + "\n";
+  const std::string path = TempPath("many_warnings.tir");
+  std::ofstream(path, std::ios::binary) << text;
+  tools::LoadedTyre t;
+  std::string error;
+  ASSERT_TRUE(tools::LoadTyre(path, ModelKind::kNone, t, error)) << error;
+  std::remove(path.c_str());
+  ASSERT_EQ(t.doc->warning_count(), tir::Document::kMaxWarnings);
+  const std::size_t dropped = t.doc->dropped_warning_count();
+  EXPECT_GE(dropped, 79u - tir::Document::kMaxWarnings);
+  const std::string w = tools::FormatWarnings(t);
+  EXPECT_NE(w.find(path + ": warning: and " + std::to_string(dropped) +
+                   " more warnings (the first 64 are shown)\n"),
+            std::string::npos)
+      << w;
 }
 
 }  // namespace
