@@ -42,18 +42,31 @@ bool SlipInputFinite(const SlipLevelInput& in) {
                     in.vsy_mps});
 }
 
-StepSeen CheckStep(const Tire& t, const TireState& before, bool input_finite, const StepOutput& out) {
+StepSeen CheckStep(const Tire& t, const TireState& before, bool input_finite, StepStatus status,
+                   const StepOutput& out) {
   Check(Finite(out), "a step output is not finite");
   const TireState& after = t.state();
   StepSeen seen;
-  seen.accepted = after.tick != before.tick;
-  if (seen.accepted) {
-    Check(after.tick == before.tick + 1, "an accepted step advanced the tick by more than one");
-  } else {
-    Check(SameState(before, after), "a rejected step changed the state");
+  seen.accepted = status == StepStatus::kAccepted;
+  switch (status) {
+    case StepStatus::kAccepted:
+      Check(t.configured(), "an unconfigured tyre accepted a step");
+      Check(after.tick == before.tick + 1, "an accepted step did not advance the tick by one");
+      Check(!out.health.Has(Health::kRejected), "an accepted step is flagged kRejected");
+      break;
+    case StepStatus::kRejectedHeld:
+      Check(SameState(before, after), "a rejected step changed the state");
+      Check(out.health.Has(Health::kRejected), "a rejected step is not flagged kRejected");
+      break;
+    case StepStatus::kUnconfigured:
+      Check(!t.configured(), "a configured tyre answered kUnconfigured");
+      Check(SameState(before, after), "a step of an unconfigured tyre changed the state");
+      break;
+    default:
+      Fail("a step returned an unknown StepStatus");
   }
   if (!input_finite && t.configured()) {
-    Check(!seen.accepted, "a step with a non-finite input was accepted");
+    Check(status == StepStatus::kRejectedHeld, "a step with a non-finite input was not rejected");
     Check(out.health.Has(Health::kNonFiniteInput), "a non-finite input was not flagged");
   }
   return seen;
@@ -63,10 +76,10 @@ struct Builtins {
   std::vector<Model> models;
   Builtins() {
     const auto doc = std::make_unique<tir::Document>();
-    for (std::size_t i = 0; i < tools::kBuiltinTyreCount; ++i) {
+    for (std::size_t i = 0; i < kBuiltinTyreCount; ++i) {
       Model m;
       LoadError err;
-      if (doc->Parse(tools::kBuiltinTyres[i].text).status != Status::kOk ||
+      if (doc->Parse(kBuiltinTyres[i].text).status != Status::kOk ||
           LoadModel(*doc, m, err) != Status::kOk)
         Fail("a built-in tyre does not load");
       models.push_back(m);
@@ -109,14 +122,14 @@ const Model& Builtin(std::size_t i) { return TheBuiltins().models[i]; }
 
 StepSeen StepChecked(Tire& t, const WheelInput& in, StepOutput& out) {
   const TireState before = t.state();
-  t.Step(in, out);
-  return CheckStep(t, before, WheelInputFinite(in), out);
+  const StepStatus status = t.Step(in, out);
+  return CheckStep(t, before, WheelInputFinite(in), status, out);
 }
 
 StepSeen StepSlipChecked(Tire& t, const SlipLevelInput& in, StepOutput& out) {
   const TireState before = t.state();
-  t.StepSlip(in, out);
-  return CheckStep(t, before, SlipInputFinite(in), out);
+  const StepStatus status = t.StepSlip(in, out);
+  return CheckStep(t, before, SlipInputFinite(in), status, out);
 }
 
 WheelInput Rolling(const ModelGeometry& g, double v_mps, double pen_m, double t_s,

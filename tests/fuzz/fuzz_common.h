@@ -27,13 +27,13 @@ const Model& Builtin(std::size_t i);
 
 /// What the checks saw of one step.
 struct StepSeen {
-  bool accepted = false;  ///< the state advanced (tick + 1)
+  bool accepted = false;  ///< StepStatus::kAccepted: the state advanced (tick + 1)
 };
 
 // The only places the targets call Tire::Step and Tire::StepSlip. Each checks the contract:
-// every output finite; the state either advanced by exactly one tick or, for a rejected
-// sample, is bit for bit what it was; a sample with a non-finite value the step reads is
-// rejected and flagged.
+// every output finite; kAccepted advances the state by exactly one tick; kRejectedHeld (flagged
+// kRejected) and kUnconfigured leave it bit for bit; a sample with a non-finite value the step
+// reads is rejected and flagged kNonFiniteInput.
 StepSeen StepChecked(Tire& t, const WheelInput& in, StepOutput& out);
 StepSeen StepSlipChecked(Tire& t, const SlipLevelInput& in, StepOutput& out);
 

@@ -1,5 +1,5 @@
 // Fuzz target: the `rtire eval` CSV reader (tools/rtire/eval_cmd.h EvalCsv) on any text, with a
-// built-in tyre chosen by the first byte. Contract: no crash, no sanitizer finding; on success
+// built-in tyre, --extras and --kappa running chosen by the first byte. Contract: no crash, no sanitizer finding; on success
 // one output row per input row, every number in it finite (a bad operating point gives flags,
 // never NaN); on failure a "NAME:LINE:COL: error: " message.
 #include <cmath>
@@ -54,9 +54,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::size_t tyre = data[0] % fuzz::BuiltinCount();
   const bool extras = (data[0] & 0x80) != 0;
+  const bool running_kappa = (data[0] & 0x40) != 0;
   const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
   std::string result, error;
-  if (tools::EvalCsv(fuzz::Builtin(tyre), text, "fuzz.csv", extras, result, error)) {
+  if (tools::EvalCsv(fuzz::Builtin(tyre), text, "fuzz.csv", extras, running_kappa, result, error)) {
     fuzz::CheckOutput(result, extras, fuzz::DataRows(text));
   } else {
     fuzz::Check(error.rfind("fuzz.csv:", 0) == 0 && error.find(": error: ") != std::string::npos,

@@ -83,10 +83,7 @@ inline ForceOutput SteadyLaw(const Model& m, const Rolling& r) {
   s.gamma_rad = r.gamma_rad;
   s.vx_mps = r.V_mps * std::cos(r.alpha_rad);
   s.omega_radps = (s.vx_mps + r.kappa * std::abs(s.vx_mps)) / (g.R0_m - r.Fz_N / g.Kz_Npm);
-  s.omega_given = true;
-  // Harty and the MF take the slip in the running direction (-V_sx/V_x): the runtime's ISO
-  // kappa times sign(V_x) (models.h, KappaSignForLaw).
-  s.kappa *= KappaSignForLaw(m.kind, s.vx_mps);
+  s.omega_given = true;  // every law takes the ISO slip, as the runtime gives it
   return Evaluate(m, MakeSteadyState(s));
 }
 
@@ -107,7 +104,7 @@ inline Trace RunManoeuvre(const Model& m, double duration_s, std::int64_t dt_ns,
   for (int i = 0; i < n; ++i) {
     const double time = i * dt;
     Rolling r{20, 0.1 * std::sin(2 * kPi * time + 1), 5 * kPi / 180 * std::sin(2 * kPi * time), 0, 4000};
-    tire.Step(RollingInput(m, r), o);
+    EXPECT_EQ(tire.Step(RollingInput(m, r), o), StepStatus::kAccepted);
     if (i % every == 0) {
       t.Fx.push_back(o.contact.Fx_N);
       t.Fy.push_back(o.contact.Fy_N);
@@ -189,7 +186,8 @@ struct PointMassCorner {
     }
     in.drive_torque_Nm = drive_Nm;
     in.brake_torque_Nm = brake_Nm;
-    const CornerOutput out = corner.Step(in);
+    EXPECT_EQ(corner.Step(in), StepStatus::kAccepted);
+    const CornerOutput out = corner.output();
     const Vec3 F = out.tire.centre.F_E_N + Vec3(0, 0, -mass_kg * g_mps2);
     vel_E_mps += dt_s * F / mass_kg;
     pos_E_m += dt_s * vel_E_mps;

@@ -63,10 +63,9 @@ TEST(InputLimits, EveryToolRefusesAnEndlessFile) {
 
 TEST(InputLimits, WarningsPastTheDocumentCapacityAreReportedAsAndNMore) {
   // A shipped tyre plus 80 repeats of one key: 79 duplicate-key warnings, more than the 64 kept.
-  std::string text;
-  for (std::size_t i = 0; i < tools::kBuiltinTyreCount; ++i)
-    if (std::string(tools::kBuiltinTyres[i].name) == "linear_car") text = tools::kBuiltinTyres[i].text;
-  ASSERT_FALSE(text.empty());
+  const BuiltinTyre* linear = FindBuiltinTyre("linear_car");
+  ASSERT_NE(linear, nullptr);
+  std::string text = linear->text;
   text += "\n[EXTRA_NOTES]\n";
   for (int i = 0; i < 80; ++i) text += "NOTE = " + std::to_string(i) + "\n";
   const std::string path = TempPath("many_warnings.tir");

@@ -24,14 +24,15 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: rtire eval [--tir FILE|builtin:NAME] [--model NAME] [--in FILE] [--out FILE] [--extras]\n"
-    "                  [--use-mode N]\n"
+    "                  [--use-mode N] [--kappa iso|running]\n"
     "\n"
     "Steady-state evaluation of a tyre force law, one CSV row per operating point.\n"
     "Input columns (any order; missing ones take the default; unknown ones are an error):\n"
     "  fz_n          vertical load, N (>= 0)                          (or pen_m)\n"
     "  pen_m         penetration, m (> 0 in contact); load from the model's vertical law\n"
     "  pen_rate_mps  penetration rate, m/s, positive compressing       default 0\n"
-    "  kappa         longitudinal slip (-), > 0 driving, -1 locked      default 0\n"
+    "  kappa         longitudinal slip (-), ISO -V_sx/|V_x|: > 0 gives F_x > 0, -1 locked\n"
+    "                running forward (see --kappa)                        default 0\n"
     "  alpha_rad     slip angle, rad, ISO: alpha > 0 gives F_y < 0       default 0\n"
     "  gamma_rad     inclination, rad, > 0 top leaning to -y (right)     default 0\n"
     "  phit_1pm      turn slip, 1/m                                      default 0\n"
@@ -47,6 +48,9 @@ constexpr const char* kHelp =
     "--use-mode N: MFeval's use-mode digits for Magic Formula tyres (hundreds: 1 limits and\n"
     "low-speed model on, 2 off; tens: 1 alpha/gamma as TNO, 2 alpha*/gamma* as the book; units:\n"
     "1 no turn slip, 2 turn slip). Default 111.\n"
+    "--kappa iso|running: the convention of the kappa and kappa_t columns. iso (default): the ISO\n"
+    "slip -V_sx/|V_x| every law takes. running: the running-direction slip -V_sx/V_x of ADAMS and\n"
+    "MFeval reference tables (> 0 driving, -1 locked, in either direction); negated for vx < 0.\n"
     "Default tyre: builtin:" "harty_tg2" "; built-in tyres: ";
 
 enum Column {
@@ -60,8 +64,8 @@ constexpr double kDefaultVx_mps = 10.0;
 struct Options {
   std::string tir = std::string("builtin:") + kDefaultTyre;
   std::string model, in, out;
-  int use_mode = 111;  ///< MFeval use mode (with use_mode_given)
-  bool use_mode_given = false;
+  int use_mode = 0;            ///< 0: not given
+  std::string kappa = "iso";   ///< the kappa columns' convention: "iso" or "running"
   bool extras = false;
 };
 
@@ -69,24 +73,27 @@ std::string Where(const std::string& file, int line, int col) {
   return file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: ";
 }
 
+// CLI11 (Debian libcli11-dev, header-only); its own help is off: --help prints kHelp (RunEval).
 bool ParseArgs(int argc, char** argv, Options& o, std::string& err) {
-  CLI::App app("rtire eval", "rtire eval");
-  app.set_help_flag();  // RunEval prints kHelp itself
+  CLI::App app{"rtire eval", "rtire eval"};
+  app.set_help_flag();
+  app.allow_extras(false);
   app.add_option("--tir", o.tir);
   app.add_option("--model", o.model);
   app.add_option("--in", o.in);
   app.add_option("--out", o.out);
-  CLI::Option* use_mode = app.add_option("--use-mode", o.use_mode);
+  app.add_option("--use-mode", o.use_mode)
+      ->check(CLI::IsMember({111, 112, 121, 122, 211, 212, 221, 222}));
+  app.add_option("--kappa", o.kappa)->check(CLI::IsMember({"running", "iso"}));
   app.add_flag("--extras", o.extras);
   std::vector<std::string> args(argv, argv + argc);
-  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
+  std::reverse(args.begin(), args.end());  // CLI11's vector form takes the arguments last first
   try {
     app.parse(args);
   } catch (const CLI::ParseError& e) {
     err = std::string("rtire eval: ") + e.what() + " (see rtire eval --help)";
     return false;
   }
-  o.use_mode_given = use_mode->count() > 0;
   return true;
 }
 
@@ -109,7 +116,7 @@ void AppendRow(std::string& out, const ForceOutput& f, bool extras) {
 }  // namespace
 
 bool EvalCsv(const Model& model, const std::string& text, const std::string& in_name, bool extras,
-             std::string& result, std::string& error) {
+             bool running_kappa, std::string& result, std::string& error) {
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -178,6 +185,10 @@ bool EvalCsv(const Model& model, const std::string& text, const std::string& in_
     s = MakeSteadyState(s);
     if (have[kKappaT]) s.kappa_t = v[kKappaT];
     if (have[kAlphaT]) s.alpha_t_rad = v[kAlphaT];
+    if (running_kappa && s.vx_mps < 0) {  // -V_sx/V_x to the ISO -V_sx/|V_x| every law takes
+      s.kappa = -s.kappa;
+      s.kappa_t = -s.kappa_t;
+    }
     s.Fz_N = have[kFz] ? v[kFz] : VerticalForce(model, v[kPen], v[kPenRate], s);
     AppendRow(result, Evaluate(model, s), extras);
   }
@@ -203,7 +214,7 @@ int RunEval(int argc, char** argv) {
   }
   LoadedTyre tyre;
   if (!LoadCommandTyre("rtire eval", o.tir, o.model, tyre)) return 2;
-  if (o.use_mode_given) {
+  if (o.use_mode != 0) {
     if (tyre.model.kind != ModelKind::kMagicFormula ||
         !mf::OptionsFromUseMode(o.use_mode, tyre.model.mf.options)) {
       std::cerr << "rtire eval: --use-mode takes MFeval's digits (111, 112, 121, 122, 211, 212, "
@@ -221,7 +232,7 @@ int RunEval(int argc, char** argv) {
     return 2;
   }
   std::string result, error;
-  if (!EvalCsv(tyre.model, text, in_name, o.extras, result, error)) {
+  if (!EvalCsv(tyre.model, text, in_name, o.extras, o.kappa == "running", result, error)) {
     std::cerr << error << "\n";
     return 2;
   }
