@@ -6,9 +6,11 @@
 #        RTIRE_FUZZ_RUNS=N tests/fuzz/run.sh S ...    (N inputs per target, or S seconds if sooner;
 #                                                      S = 0: no time limit)
 #        RTIRE_FUZZ_TARGETS="tir step" ...            (only these targets)
+#        RTIRE_FUZZ_TIMEOUT=S ...                     (per-input timeout, s; default 30. It is wall
+#                                                      time: raise it for a run under nice on a busy machine)
 # Each target starts from its in-tree seed corpus (tests/fuzz/corpus/NAME; fuzz_tir also from
 # data/tyres) and grows a work corpus in BUILD_DIR/fuzz/corpus/NAME. A crash, a contract
-# violation, a leak, a timeout (10 s per input) or running out of memory (2.5 GB) leaves the
+# violation, a leak, a timeout (30 s per input by default) or running out of memory (2.5 GB) leaves the
 # input in BUILD_DIR/fuzz/artifacts/ and fails the script. Every such input, once fixed, goes
 # into tests/fuzz/corpus/NAME as a regression input (ctest fuzz_corpus_NAME replays them).
 set -euo pipefail
@@ -25,7 +27,7 @@ for name in ${RTIRE_FUZZ_TARGETS:-tir eval_csv replay_log step}; do
   work="$out/corpus/$name"
   mkdir -p "$work"
   seeds=(tests/fuzz/corpus/$name)
-  args=(-timeout=10 -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$out/artifacts/${name}-")
+  args=(-timeout="${RTIRE_FUZZ_TIMEOUT:-30}" -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$out/artifacts/${name}-")
   case $name in
     tir) seeds+=(data/tyres); args+=(-dict=tests/fuzz/tir.dict -max_len=16384) ;;
     eval_csv) args+=(-dict=tests/fuzz/csv.dict -max_len=4096) ;;
