@@ -66,6 +66,14 @@ if(RTIRE_BUILD_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# Shared libraries and the FMU are linked with --no-undefined, except in the sanitizer builds:
+# there the sanitizer runtimes come with the executable that loads the library, so the
+# library's references to them stay undefined until it is loaded.
+if(RTIRE_SANITIZE OR RTIRE_BUILD_FUZZ)
+  set(RTIRE_LINK_NO_UNDEFINED "")
+else()
+  set(RTIRE_LINK_NO_UNDEFINED "-Wl,--no-undefined")
+endif()
 
 include(GNUInstallDirs)
 add_subdirectory(port)

@@ -31,7 +31,7 @@ if(RTIRE_REAL STREQUAL "double")
   target_link_libraries(rtire_c_shared PRIVATE rtire_core rtire_port rtire_builtin
     $<BUILD_INTERFACE:rtire_core_flags>)
   target_link_options(rtire_c_shared PRIVATE
-    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/rtire.map -Wl,--no-undefined)
+    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/rtire.map ${RTIRE_LINK_NO_UNDEFINED})
   set_target_properties(rtire_c_shared PROPERTIES EXPORT_NAME c
     VERSION ${RTIRE_ABI_VERSION}.${PROJECT_VERSION_MINOR}.${PROJECT_VERSION_PATCH}
     SOVERSION ${RTIRE_ABI_VERSION} LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/rtire.map)

@@ -26,7 +26,7 @@ target_include_directories(rtire_fmu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(rtire_fmu PRIVATE rtire_c_static rtire_flags)
 target_compile_options(rtire_fmu PRIVATE -fno-exceptions -fno-rtti)
 target_link_options(rtire_fmu PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map
-  -Wl,--no-undefined -static-libstdc++ -static-libgcc)
+  ${RTIRE_LINK_NO_UNDEFINED} -static-libstdc++ -static-libgcc)
 set_target_properties(rtire_fmu PROPERTIES OUTPUT_NAME rtire_tyre PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map)
