@@ -25,8 +25,16 @@ target_include_directories(rtire_fmu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR} ${RTIRE_FMU_GEN})
 target_link_libraries(rtire_fmu PRIVATE rtire_c_static rtire_flags)
 target_compile_options(rtire_fmu PRIVATE -fno-exceptions -fno-rtti)
+# Sanitizer builds link the C++ runtime dynamically: a static copy inside the FMU allocates its
+# own exception pool (72704 bytes) that is never freed once the importer unloads the FMU, and
+# LeakSanitizer reports it.
+if(RTIRE_SANITIZE OR RTIRE_BUILD_FUZZ)
+  set(RTIRE_FMU_STATIC_RUNTIME "")
+else()
+  set(RTIRE_FMU_STATIC_RUNTIME -static-libstdc++ -static-libgcc)
+endif()
 target_link_options(rtire_fmu PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map
-  ${RTIRE_LINK_NO_UNDEFINED} -static-libstdc++ -static-libgcc)
+  ${RTIRE_LINK_NO_UNDEFINED} ${RTIRE_FMU_STATIC_RUNTIME})
 set_target_properties(rtire_fmu PROPERTIES OUTPUT_NAME rtire_tyre PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map)
