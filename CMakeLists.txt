@@ -17,6 +17,8 @@ option(RTIRE_BUILD_TOOLS "Build the rtire command-line tool" ${_rtire_host_parts
 option(RTIRE_BUILD_FMU "Build rtire_tyre.fmu (FMI 2.0 co-simulation) and its importer check" ${_rtire_host_parts})
 set(RTIRE_REAL "double" CACHE STRING "Scalar type of the core (double is the reference; float builds too)")
 set_property(CACHE RTIRE_REAL PROPERTY STRINGS double float)
+set(RTIRE_SANITIZE "" CACHE STRING "Sanitizers for every target, as -fsanitize= takes them (asan preset: address,undefined)")
+option(RTIRE_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (Clang only)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -57,6 +59,29 @@ target_compile_options(rtire_core_flags INTERFACE -fno-exceptions -fno-rtti -Wfl
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(rtire_core_flags INTERFACE
     -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
+endif()
+
+# Sanitizers (the asan preset): every target, including the tests and tools, so a finding
+# anywhere stops the run (-fno-sanitize-recover=all: UBSan aborts instead of printing and going on).
+if(RTIRE_SANITIZE)
+  add_compile_options(-fsanitize=${RTIRE_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RTIRE_SANITIZE} -fno-sanitize-recover=all)
+endif()
+# libFuzzer: every library is built with coverage instrumentation (fuzzer-no-link); only the
+# fuzz targets link the fuzzer's main (tests/fuzz/CMakeLists.txt).
+if(RTIRE_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RTIRE_BUILD_FUZZ needs Clang (libFuzzer): use the asan preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+# Shared libraries and the FMU are linked with --no-undefined, except in the sanitizer builds:
+# there the sanitizer runtimes come with the executable that loads the library, so the
+# library's references to them stay undefined until it is loaded.
+if(RTIRE_SANITIZE OR RTIRE_BUILD_FUZZ)
+  set(RTIRE_LINK_NO_UNDEFINED "")
+else()
+  set(RTIRE_LINK_NO_UNDEFINED "-Wl,--no-undefined")
 endif()
 
 include(GNUInstallDirs)

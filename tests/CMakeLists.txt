@@ -60,6 +60,9 @@ endfunction()
 add_test(NAME CoreObjects.NoInexactLibmSymbols
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:rtire_core>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_libm_symbols.cmake)
+if(RTIRE_BUILD_FUZZ AND TARGET rtire_tools_lib)
+  add_subdirectory(fuzz)
+endif()
 
 if(RTIRE_REAL STREQUAL "float")
   # The float build runs its own checks (float accuracy); the reference suites are double-only.
@@ -73,7 +76,7 @@ if(RTIRE_REAL STREQUAL "float")
   return()
 endif()
 
-rtire_add_test(test_rmath math/test_rmath.cpp)
+rtire_add_test(test_rmath math/test_rmath.cpp build/test_debug_checks.cpp)
 
 rtire_add_test(test_harty
   harty/test_harty_tables.cpp
@@ -82,12 +85,14 @@ rtire_add_test(test_harty
   harty/test_harty_load.cpp)
 
 rtire_add_test(test_tir
-  tir/test_tir.cpp)
+  tir/test_tir.cpp
+  tir/test_tir_limits.cpp)
 
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_tools
     tools/test_eval.cpp
-    tools/test_report.cpp)
+    tools/test_report.cpp
+    tools/test_input_limits.cpp)
   target_link_libraries(test_tools PRIVATE rtire_tools_lib)
   # tinyxml2 (Debian libtinyxml2-dev) checks that the report's SVGs are well-formed XML. Not
   # installed for a cross target: there the test checks the files without parsing them.

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Sets up (installs missing Debian packages), builds and runs the whole test suite on every
-# toolchain: host GCC (reference), host Clang, the float build, aarch64 under qemu-user, and the
-# bare-metal Cortex-M7 (double) and Cortex-M4F (float) builds under qemu-system-arm.
+# toolchain: host GCC (reference), host Clang, the float build, aarch64 under qemu-user, the
+# sanitizer build (asan: Clang Debug at -O1 with ASan + UBSan), after whose tests every libFuzzer
+# target runs for RTIRE_FUZZ_SECONDS (default 60) each (tests/fuzz/run.sh), and the bare-metal
+# Cortex-M7 (double) and Cortex-M4F (float) builds under qemu-system-arm.
 # Also checks that GCC and Clang produce the same golden bits (the replay tests compare both
 # against the same committed golden files).
-# Usage: tools/run-tests.sh [preset ...]   (default: gcc clang float aarch64 cortex-m7 cortex-m4f)
+# Usage: tools/run-tests.sh [preset ...]   (default: gcc clang float aarch64 asan cortex-m7 cortex-m4f)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@")
-[ ${#presets[@]} -gt 0 ] || presets=(gcc clang float aarch64 cortex-m7 cortex-m4f)
+[ ${#presets[@]} -gt 0 ] || presets=(gcc clang float aarch64 asan cortex-m7 cortex-m4f)
 need=host
 for p in "${presets[@]}"; do
   case "$p" in
@@ -31,12 +33,18 @@ for p in "${presets[@]}"; do
               sort | awk '{printf "%s%s %d", (NR > 1 ? ", " : ""), $1, $2}')
   if [ -z "$per_suite" ]; then
     per_suite="none"
-    if [ "${CI:-}" = true ]; then
+    # The googletest presets must compare reference values; the bare-metal ones check their
+    # subset of rows inside the target programs (tests/target/test_reference.cpp).
+    if [ "${CI:-}" = true ] && [[ "$p" != cortex-* ]]; then
       echo "preset $p compared no reference values under CI=true" >&2
       exit 1
     fi
   fi
   counts_line+="${counts_line:+; }$p: $per_suite"
+  if [ "$p" = asan ]; then
+    echo "=== preset asan: fuzz targets, ${RTIRE_FUZZ_SECONDS:-60} s each"
+    bash tests/fuzz/run.sh "${RTIRE_FUZZ_SECONDS:-60}" build/asan
+  fi
 done
 echo "=== all presets passed: ${presets[*]}"
 echo "reference values compared per suite: $counts_line"

@@ -5,7 +5,8 @@
 #   qemu-system-arm); all: + the aarch64 cross and qemu-user as well.
 set -euo pipefail
 want=${1:-all}
-pkgs=(cmake ninja-build g++ clang libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
+# libclang-rt-14-dev: Clang 14's ASan/UBSan runtimes and libFuzzer (the asan preset).
+pkgs=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
       pkg-config python3 libcli11-dev libtinyxml2-dev)
 embedded=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 case "$want" in
