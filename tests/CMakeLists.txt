@@ -76,7 +76,7 @@ if(RTIRE_REAL STREQUAL "float")
   return()
 endif()
 
-rtire_add_test(test_rmath math/test_rmath.cpp build/test_debug_checks.cpp)
+rtire_add_test(test_rmath math/test_rmath.cpp debug/test_debug_checks.cpp)
 
 rtire_add_test(test_harty
   harty/test_harty_tables.cpp

@@ -1,0 +1,33 @@
+// The Debug build (the asan preset: Debug at -O1, no NDEBUG) keeps assert and Eigen's own checks
+// live: index bounds and the EIGEN_RUNTIME_NO_MALLOC heap check. Release builds compile them out.
+#include <cassert>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include "rtire/types.h"
+
+namespace rtire::test {
+namespace {
+
+TEST(DebugChecks, AssertAndEigenChecksAreLive) {
+#ifdef NDEBUG
+  GTEST_SKIP() << "release build (NDEBUG): asserts are compiled out; the asan preset runs this";
+#else
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(assert(false && "assert is live"), "assert is live");
+  Vec3 v = Vec3::Zero();
+  volatile int i = 3;  // not a constant: the bound is checked at run time
+  EXPECT_DEATH(v(i) = 1, "index");
+  EXPECT_DEATH(
+      {
+        Eigen::internal::set_is_malloc_allowed(false);
+        Eigen::MatrixXd m(3, 3);
+        m.setZero();
+      },
+      "heap allocation is forbidden");
+#endif
+}
+
+}  // namespace
+}  // namespace rtire::test
