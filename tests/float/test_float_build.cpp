@@ -53,8 +53,7 @@ TEST(FloatBuild, HartyTablesToFloatAccuracy) {
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
       const harty::Params& p = t.Str(i, "set") == "car" ? car->model.harty : tg2->model.harty;
       SlipInput in;
-      // The table's kappa is the original's running-direction slip: times the direction, ISO.
-      in.kappa = static_cast<float>((t.Num(i, "dir") > 0 ? 1.0 : -1.0) * t.Num(i, "kappa"));
+      in.kappa = static_cast<float>(t.Num(i, "kappa"));
       in.alpha_rad = static_cast<float>(-t.Num(i, "alpha_rad"));
       in.gamma_rad = static_cast<float>(t.Num(i, "gamma_rad"));
       in.mu_road = static_cast<float>(t.Num(i, "surf"));
