@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "rtire/types.h"
+#include "support/alloc_guard.h"
 
 namespace rtire::test {
 namespace {
@@ -19,13 +20,14 @@ TEST(DebugChecks, AssertAndEigenChecksAreLive) {
   Vec3 v = Vec3::Zero();
   volatile int i = 3;  // not a constant: the bound is checked at run time
   EXPECT_DEATH(v(i) = 1, "index");
-  EXPECT_DEATH(
-      {
-        Eigen::internal::set_is_malloc_allowed(false);
-        Eigen::MatrixXd m(3, 3);
-        m.setZero();
-      },
-      "heap allocation is forbidden");
+  // Eigen's heap check fires: the test build routes it to the allocation guard's count
+  // (support/alloc_guard.h), which every allocation test reads.
+  {
+    const AllocGuard guard;  // switches Eigen's heap check on
+    Eigen::MatrixXd m(3, 3);
+    m.setZero();
+    EXPECT_GE(guard.calls(HeapCall::kEigenNoMallocCheck), 1);
+  }
 #endif
 }
 

@@ -12,6 +12,16 @@
 
 #include "support/alloc_guard.h"
 
+// ASan replaces the allocator: the guard counts through its hooks (alloc_guard.cpp). GCC says so
+// with __SANITIZE_ADDRESS__, Clang with __has_feature.
+#if defined(RTIRE_TEST_ASAN)
+#define RTIRE_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RTIRE_TEST_ASAN 1
+#endif
+#endif
+
 namespace rtire::test {
 namespace {
 
@@ -34,13 +44,13 @@ TEST(AllocGuard, CountsEveryCAllocatorFunction) {
   void* q = nullptr;
   ASSERT_EQ(Opaque(&posix_memalign)(&q, 64, 100), 0);
   Opaque(&std::free)(q);
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(RTIRE_TEST_ASAN)
   p = Opaque(&memalign)(32, 40);
   Opaque(&std::free)(p);
   p = Opaque(&valloc)(10);
   Opaque(&std::free)(p);
 #endif
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(RTIRE_TEST_ASAN)
   // ASan's hooks see allocations and releases, not which function made them.
   EXPECT_GE(guard.calls(HeapCall::kMalloc), 5);
   EXPECT_GE(guard.calls(HeapCall::kFree), 4);
