@@ -14,7 +14,7 @@
 
 // ASan replaces the allocator: the guard counts through its hooks (alloc_guard.cpp). GCC says so
 // with __SANITIZE_ADDRESS__, Clang with __has_feature.
-#if defined(RTIRE_TEST_ASAN)
+#if defined(__SANITIZE_ADDRESS__)
 #define RTIRE_TEST_ASAN 1
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
