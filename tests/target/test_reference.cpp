@@ -46,7 +46,8 @@ void HartyRows() {
     const HartyReferenceRow& r = kHartyRows[i];
     const harty::Params& p = g_harty[r.set > 0.5 ? 1 : 0].harty;
     SlipInput in;
-    in.kappa = static_cast<Real>(r.kappa);
+    // The table's kappa is the original's running-direction slip; the law takes the ISO slip.
+    in.kappa = static_cast<Real>((r.dir > 0 ? 1.0 : -1.0) * r.kappa);
     in.alpha_rad = static_cast<Real>(-r.alpha_rad_sae);  // SAE -> ISO
     in.gamma_rad = static_cast<Real>(r.gamma_rad);
     in.mu_road = static_cast<Real>(r.surf);
