@@ -2,6 +2,8 @@
 // broken rule: a small valid description passes, and each single break of it is reported.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -33,11 +35,16 @@ const char* const kValid = R"(<?xml version="1.0" encoding="UTF-8"?>
 )";
 
 std::vector<std::string> Problems(const std::string& xml) {
-  const std::string path = ::testing::TempDir() + "/fmu_md_test.xml";
+  // One file per process and call: ctest runs these cases in parallel processes.
+  static int calls = 0;
+  const std::string path = ::testing::TempDir() + "/fmu_md_test_" + std::to_string(::getpid()) + "_" +
+                           std::to_string(++calls) + ".xml";
   std::ofstream(path) << xml;
   ModelDescription md;
   std::string error;
-  if (!ReadModelDescription(path, md, error)) return {"unreadable: " + error};
+  const bool read = ReadModelDescription(path, md, error);
+  std::remove(path.c_str());
+  if (!read) return {"unreadable: " + error};
   return CheckModelDescription(md);
 }
 
