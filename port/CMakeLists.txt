@@ -18,6 +18,8 @@ target_link_libraries(rtire_port PUBLIC Threads::Threads)
 #   rtire::c         librtire.so, SONAME librtire.so.<RTIRE_ABI_VERSION>; only rtire_* exported
 #   rtire::c_static  librtire.a (the same functions; link rtire::core, port, builtin with it)
 if(RTIRE_REAL STREQUAL "double")
+  # Read at configure time (the SONAME): a changed rtire.h re-runs the configure.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/rtire/rtire.h)
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/rtire/rtire.h _abi REGEX "^#define RTIRE_ABI_VERSION [0-9]+")
   string(REGEX REPLACE "^#define RTIRE_ABI_VERSION ([0-9]+).*" "\\1" RTIRE_ABI_VERSION "${_abi}")
   set(RTIRE_ABI_VERSION ${RTIRE_ABI_VERSION} PARENT_SCOPE)

@@ -39,7 +39,7 @@ bool WithinNorm(const Vec3& v, Real bound) noexcept { return v.squaredNorm() <= 
 // The spin axis y_C = R_EC.col(1) is the only part of R_EC the kinematics read (W comes from
 // y_C and the road normal), so it is the only part checked: unit length within tol. False for
 // NaN and +-Inf too. The entry (1, 1) of R^T R - I, the rest of which the step never needs.
-bool SpinAxisUnit(const Mat33& R_EC, Real tol) noexcept {
+bool SpinAxisUnit(const Mat33RowMajor& R_EC, Real tol) noexcept {
   return std::abs(Vec3(R_EC.col(1)).squaredNorm() - Real(1)) <= tol;
 }
 

@@ -3,7 +3,7 @@
 at three loads, written as CSV; with python3-matplotlib installed, also a PNG.
 
 Usage: rtire_sweep.py [--lib PATH/librtire.so] [--tir FILE|builtin:NAME] [--out DIR]
-The library is found from --lib, else $RTIRE_LIB, else the system's loader path (librtire.so.1).
+The library is found from --lib, else $RTIRE_LIB, else the system's loader path (librtire.so.2).
 """
 import argparse
 import csv
@@ -22,7 +22,7 @@ class SlipInput(ctypes.Structure):
     """rtire_slip_input: SI units, ISO-W signs, ISO kappa."""
     _fields_ = [(n, ctypes.c_double) for n in ("Fz_N", "kappa", "alpha_rad", "gamma_rad", "phit_1pm", "vx_mps",
                                               "omega_radps", "p_pa", "mu_road", "pen_rate_mps")] + \
-               [("omega_given", ctypes.c_int32), ("reserved", ctypes.c_int32)]
+               [("omega_given", ctypes.c_bool)]
 
 
 class Extras(ctypes.Structure):
@@ -37,7 +37,7 @@ class ForceOutput(ctypes.Structure):
 
 
 def load_library(path):
-    lib = ctypes.CDLL(path or os.environ.get("RTIRE_LIB") or "librtire.so.1")
+    lib = ctypes.CDLL(path or os.environ.get("RTIRE_LIB") or "librtire.so.2")
     lib.rtire_version.restype = ctypes.c_char_p
     lib.rtire_abi_version.restype = ctypes.c_int32
     lib.rtire_status_name.restype = ctypes.c_char_p
@@ -50,8 +50,8 @@ def load_library(path):
     lib.rtire_tyre_model_name.argtypes = [ctypes.c_void_p]
     lib.rtire_evaluate.restype = ctypes.c_int32
     lib.rtire_evaluate.argtypes = [ctypes.c_void_p, ctypes.POINTER(SlipInput), ctypes.POINTER(ForceOutput)]
-    if lib.rtire_abi_version() != 1:
-        sys.exit("rtire_sweep.py: written for RTIRE_ABI_VERSION 1, library has %d" % lib.rtire_abi_version())
+    if lib.rtire_abi_version() != 2:
+        sys.exit("rtire_sweep.py: written for RTIRE_ABI_VERSION 2, library has %d" % lib.rtire_abi_version())
     return lib
 
 

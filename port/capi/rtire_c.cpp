@@ -1,6 +1,7 @@
 // rtire C ABI (rtire/rtire.h) over the C++ runtime. The tyre lives in caller memory; the
-// output struct is layout-identical to rtire::StepOutput (checked below), so a step writes the
-// caller's rtire_output directly and the C call costs only the input's copy.
+// step's input and output structs are layout-identical to rtire::WheelInput / SlipLevelInput and
+// rtire::StepOutput (checked below), so a step reads the caller's input and writes the caller's
+// rtire_output in place: no copy either way.
 #include "rtire/rtire.h"
 
 #include <cstddef>
@@ -38,8 +39,6 @@ constexpr double kMaxDt_s = 1.0;
 struct rtire_tyre {
   std::uint64_t magic = 0;         ///< kLiveMagic once constructed
   rtire::Tire tire{};
-  rtire::WheelInput wheel{};       ///< reused: only the fields the step reads are written
-  rtire::SlipLevelInput slip{};
   std::uint64_t tag = 0;           ///< hash of the property text, the law and dt (state blobs)
   bool heap = false;               ///< from rtire_tyre_create
 };
@@ -84,12 +83,55 @@ RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, health, health);
 static_assert(sizeof(rtire_output) == sizeof(rtire::StepOutput), "step output size");
 static_assert(alignof(rtire_output) == alignof(rtire::StepOutput), "step output alignment");
 static_assert(sizeof(rtire::Health) == sizeof(std::uint32_t), "health is a uint32_t");
+// The inputs: rtire_wheel_input is rtire::WheelInput, rtire_slip_level_input rtire::SlipLevelInput
+// (Vec3 = 3 doubles, R_EC row-major 3x3 = 9 doubles, C99 bool = C++ bool, one byte).
+static_assert(sizeof(bool) == 1 && sizeof(rtire::Vec3) == 3 * sizeof(double) &&
+                  sizeof(rtire::Mat33RowMajor) == 9 * sizeof(double),
+              "the C inputs' arrays and flags are the C++ types' bytes");
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, centre_pos_E_m, carrier.centre_pos_E_m);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, centre_vel_E_mps, carrier.centre_vel_E_mps);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, R_EC, carrier.R_EC);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, carrier_angvel_E_radps, carrier.carrier_angvel_E_radps);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, omega_radps, omega_radps);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, p_pa, p_pa);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_given, road_given);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_point_E_m, road.point_E_m);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_normal_E, road.normal_E);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_velocity_E_mps, road.velocity_E_mps);
+RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_mu_scale, road.mu_scale);
+static_assert(sizeof(rtire_wheel_input) == sizeof(rtire::WheelInput), "wheel input size");
+static_assert(alignof(rtire_wheel_input) == alignof(rtire::WheelInput), "wheel input alignment");
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, use_penetration, use_penetration);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, Fz_N, Fz_N);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, pen_m, pen_m);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, pen_rate_mps, pen_rate_mps);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, kappa, kappa);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, alpha_rad, alpha_rad);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, gamma_rad, gamma_rad);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, phit_1pm, phit_1pm);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vx_mps, vx_mps);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, omega_radps, omega_radps);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, p_pa, p_pa);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, mu_road, mu_road);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, slip_velocity_given, slip_velocity_given);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vsx_mps, vsx_mps);
+RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vsy_mps, vsy_mps);
+static_assert(sizeof(rtire_slip_level_input) == sizeof(rtire::SlipLevelInput), "slip input size");
+static_assert(alignof(rtire_slip_level_input) == alignof(rtire::SlipLevelInput), "slip input alignment");
 #undef RTIRE_SAME_OFFSET
 
 // The caller's rtire_output is written as the StepOutput it is laid out as (asserted above):
 // plain doubles and one uint32_t, no constructor run, no copy.
 rtire::StepOutput& AsStepOutput(rtire_output* out) noexcept {
   return *std::launder(reinterpret_cast<rtire::StepOutput*>(out));
+}
+// The caller's input is read as the C++ input it is laid out as (asserted above): the step
+// reads it in place, so a C step costs the pointer checks and the call, not a copy.
+const rtire::WheelInput& AsWheelInput(const rtire_wheel_input* in) noexcept {
+  return *std::launder(reinterpret_cast<const rtire::WheelInput*>(in));
+}
+const rtire::SlipLevelInput& AsSlipLevelInput(const rtire_slip_level_input* in) noexcept {
+  return *std::launder(reinterpret_cast<const rtire::SlipLevelInput*>(in));
 }
 rtire::ForceOutput& AsForceOutput(rtire_force_output* out) noexcept {
   return *std::launder(reinterpret_cast<rtire::ForceOutput*>(out));
@@ -160,21 +202,15 @@ rtire::WheelInputLimits FromC(const rtire_wheel_limits& l) noexcept {
   return o;
 }
 
-bool IsFlag(std::int32_t v) noexcept { return v == 0 || v == 1; }
-
-/// The C++ configuration of a C one; false (with the field's name) for an enum or flag out of
-/// range. Value domains are Tire::Configure's to check.
+/// The C++ configuration of a C one; false (with the field's name) for an enum out of range.
+/// Value domains are Tire::Configure's to check.
 bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) noexcept {
   if (c.shape != RTIRE_SHAPE_DISC && c.shape != RTIRE_SHAPE_TOROIDAL) return bad_field = "shape", false;
-  if (!IsFlag(c.transient)) return bad_field = "transient", false;
-  if (!IsFlag(c.continuous_touchdown)) return bad_field = "continuous_touchdown", false;
-  if (!IsFlag(c.linearise_spin)) return bad_field = "linearise_spin", false;
-  if (!IsFlag(c.law_extras)) return bad_field = "law_extras", false;
   o.shape = c.shape == RTIRE_SHAPE_DISC ? rtire::ContactShape::kDisc : rtire::ContactShape::kToroidal;
-  o.transient = c.transient == 1;
-  o.continuous_touchdown = c.continuous_touchdown == 1;
-  o.linearise_spin = c.linearise_spin == 1;
-  o.law_extras = c.law_extras == 1;
+  o.transient = c.transient;
+  o.continuous_touchdown = c.continuous_touchdown;
+  o.linearise_spin = c.linearise_spin;
+  o.law_extras = c.law_extras;
   o.crown_radius_m = c.crown_radius_m;
   o.v_low_mps = c.v_low_mps;
   o.lowspeed_zeta = c.lowspeed_zeta;
@@ -266,40 +302,6 @@ rtire_status Build(rtire_tyre& t, std::string_view text, const rtire_config* con
   return Succeed(err);
 }
 
-// The input's copy into the reused C++ input: only the fields the step reads. x_C and z_C of
-// R_EC are not read by the step (tire.h WheelInput), so only y_C (column 1, row-major elements
-// 1, 4, 7) is copied.
-void Copy3(rtire::Vec3& to, const double* from) noexcept { std::memcpy(to.data(), from, 3 * sizeof(double)); }
-
-void CopyWheelInput(const rtire_wheel_input& in, rtire::WheelInput& w) noexcept {
-  Copy3(w.carrier.centre_pos_E_m, in.centre_pos_E_m);
-  Copy3(w.carrier.centre_vel_E_mps, in.centre_vel_E_mps);
-  w.carrier.R_EC.col(1) = rtire::Vec3(in.R_EC[1], in.R_EC[4], in.R_EC[7]);
-  Copy3(w.carrier.carrier_angvel_E_radps, in.carrier_angvel_E_radps);
-  w.omega_radps = in.omega_radps;
-  w.p_pa = in.p_pa;
-  w.road_given = in.road_given != 0;
-  if (w.road_given) {
-    Copy3(w.road.point_E_m, in.road_point_E_m);
-    Copy3(w.road.normal_E, in.road_normal_E);
-    Copy3(w.road.velocity_E_mps, in.road_velocity_E_mps);
-    w.road.mu_scale = in.road_mu_scale;
-  }
-}
-
-static_assert(offsetof(rtire_slip_level_input, mu_road) - offsetof(rtire_slip_level_input, Fz_N) ==
-                  offsetof(rtire::SlipLevelInput, mu_road) - offsetof(rtire::SlipLevelInput, Fz_N) &&
-                  offsetof(rtire_slip_level_input, mu_road) - offsetof(rtire_slip_level_input, Fz_N) == 10 * sizeof(double) &&
-                  offsetof(rtire_slip_level_input, vsy_mps) == offsetof(rtire_slip_level_input, vsx_mps) + 8 &&
-                  offsetof(rtire::SlipLevelInput, vsy_mps) == offsetof(rtire::SlipLevelInput, vsx_mps) + 8,
-              "Fz..mu_road and vsx, vsy are blocks in both layouts");
-void CopySlipInput(const rtire_slip_level_input& in, rtire::SlipLevelInput& s) noexcept {
-  s.use_penetration = in.use_penetration != 0;
-  std::memcpy(&s.Fz_N, &in.Fz_N, 11 * sizeof(double));  // Fz, pen, pen rate, slips, vx, omega, p, mu
-  s.slip_velocity_given = in.slip_velocity_given != 0;
-  std::memcpy(&s.vsx_mps, &in.vsx_mps, 2 * sizeof(double));
-}
-
 // The step's result is the C++ StepStatus, value for value.
 static_assert(RTIRE_STEP_ACCEPTED == static_cast<int>(rtire::StepStatus::kAccepted) &&
                   RTIRE_STEP_REJECTED_HELD == static_cast<int>(rtire::StepStatus::kRejectedHeld) &&
@@ -378,10 +380,10 @@ rtire_config rtire_config_default(void) {
   const rtire::TireConfig d{};
   rtire_config c{};
   c.shape = d.shape == rtire::ContactShape::kDisc ? RTIRE_SHAPE_DISC : RTIRE_SHAPE_TOROIDAL;
-  c.transient = d.transient ? 1 : 0;
-  c.continuous_touchdown = d.continuous_touchdown ? 1 : 0;
-  c.linearise_spin = d.linearise_spin ? 1 : 0;
-  c.law_extras = d.law_extras ? 1 : 0;
+  c.transient = d.transient;
+  c.continuous_touchdown = d.continuous_touchdown;
+  c.linearise_spin = d.linearise_spin;
+  c.law_extras = d.law_extras;
   c.crown_radius_m = d.crown_radius_m;
   c.v_low_mps = d.v_low_mps;
   c.lowspeed_zeta = d.lowspeed_zeta;
@@ -521,15 +523,13 @@ rtire_status rtire_tyre_reset(rtire_tyre* tyre) {
 
 rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  CopyWheelInput(*in, tyre->wheel);
-  return ToC(tyre->tire.Step(tyre->wheel, AsStepOutput(out)));
+  return ToC(tyre->tire.Step(AsWheelInput(in), AsStepOutput(out)));
 }
 
 rtire_step_result rtire_tyre_step_slip(rtire_tyre* tyre, const rtire_slip_level_input* in,
                                        rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  CopySlipInput(*in, tyre->slip);
-  return ToC(tyre->tire.StepSlip(tyre->slip, AsStepOutput(out)));
+  return ToC(tyre->tire.StepSlip(AsSlipLevelInput(in), AsStepOutput(out)));
 }
 
 rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, rtire_force_output* out) {
@@ -547,7 +547,7 @@ rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, 
   s.p_pa = in->p_pa;
   s.mu_road = in->mu_road;
   s.pen_rate_mps = in->pen_rate_mps;
-  s.omega_given = in->omega_given != 0;
+  s.omega_given = in->omega_given;
   const rtire::Outputs what = tyre->tire.config().law_extras ? rtire::Outputs::kAll : rtire::Outputs::kWrench;
   AsForceOutput(out) = rtire::Evaluate(m, rtire::MakeSteadyState(s), what);
   return RTIRE_OK;

@@ -41,7 +41,6 @@
   X(rtire_config, continuous_touchdown) \
   X(rtire_config, linearise_spin) \
   X(rtire_config, law_extras) \
-  X(rtire_config, reserved) \
   X(rtire_config, crown_radius_m) \
   X(rtire_config, v_low_mps) \
   X(rtire_config, lowspeed_zeta) \
@@ -61,7 +60,6 @@
   X(rtire_wheel_input, omega_radps) \
   X(rtire_wheel_input, p_pa) \
   X(rtire_wheel_input, road_given) \
-  X(rtire_wheel_input, reserved) \
   X(rtire_wheel_input, road_point_E_m) \
   X(rtire_wheel_input, road_normal_E) \
   X(rtire_wheel_input, road_velocity_E_mps) \
@@ -92,7 +90,6 @@
   X(rtire_slip_input, mu_road) \
   X(rtire_slip_input, pen_rate_mps) \
   X(rtire_slip_input, omega_given) \
-  X(rtire_slip_input, reserved) \
   X(rtire_extras, Re_m) \
   X(rtire_extras, Rl_m) \
   X(rtire_extras, rho_m) \

@@ -274,12 +274,12 @@ TEST(CLayout, CAndCppAgreeOnEveryStructAndField) {
 }
 
 TEST(CLayout, SizesAreTheAbiOfThisVersion) {
-  // RTIRE_ABI_VERSION 1. A change here is an ABI change: bump RTIRE_ABI_VERSION with it.
-  ASSERT_EQ(RTIRE_ABI_VERSION, 1);
+  // RTIRE_ABI_VERSION 2. A change here is an ABI change: bump RTIRE_ABI_VERSION with it.
+  ASSERT_EQ(RTIRE_ABI_VERSION, 2);
   EXPECT_EQ(rtire_abi_version(), RTIRE_ABI_VERSION);
   const std::map<std::string, std::size_t> expected = {
       {"rtire_error", 272},       {"rtire_slip_limits", 80},       {"rtire_wheel_limits", 56},
-      {"rtire_config", 240},      {"rtire_wheel_input", 248},      {"rtire_slip_level_input", 112},
+      {"rtire_config", 224},      {"rtire_wheel_input", 248},      {"rtire_slip_level_input", 120},
       {"rtire_slip_input", 88},   {"rtire_extras", 144},           {"rtire_force_output", 200},
       {"rtire_output", 488},
   };
@@ -295,7 +295,7 @@ TEST(CLayout, SizesAreTheAbiOfThisVersion) {
   EXPECT_EQ(structs, expected.size());
   // The objects' memory as docs/embedding.md gives it (64-bit hosts).
   if (sizeof(void*) == 8) {
-    EXPECT_EQ(rtire_tyre_storage_size(), 5976u);
+    EXPECT_EQ(rtire_tyre_storage_size(), 5608u);
     EXPECT_EQ(rtire_tyre_storage_align(), 8u);
     EXPECT_EQ(rtire_parse_workspace_size(), 128664u);
     EXPECT_EQ(rtire_tyre_state_size(), 160u);

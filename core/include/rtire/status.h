@@ -21,7 +21,7 @@ enum class [[nodiscard]] Status : std::uint8_t {
 const char* ToString(Status s) noexcept;
 
 /// Result of one runtime step (Tire::Step, Tire::StepSlip, Corner::Step).
-enum class [[nodiscard]] StepStatus : std::uint8_t {
+enum class [[nodiscard]] StepStatus : std::int32_t {  // int: the C ABI returns it as is
   kAccepted = 0,      ///< the input was used: state advanced, outputs are this step's
   kRejectedHeld = 1,  ///< the input was rejected (Health::kRejected): outputs repeat the last
                       ///< accepted step's wrench, state untouched

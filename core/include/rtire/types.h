@@ -19,6 +19,8 @@ using Real = double;
 using Vec2 = Eigen::Matrix<Real, 2, 1>;
 using Vec3 = Eigen::Matrix<Real, 3, 1>;
 using Mat33 = Eigen::Matrix<Real, 3, 3>;
+/// A 3x3 matrix stored row by row (the C ABI's R_EC order); reads and writes as a Mat33 does.
+using Mat33RowMajor = Eigen::Matrix<Real, 3, 3, Eigen::RowMajor>;
 
 /// Fixed time step, held as integer nanoseconds so time = tick * dt is exact forever.
 struct Dt {

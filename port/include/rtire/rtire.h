@@ -18,6 +18,7 @@
 #ifndef RTIRE_RTIRE_H
 #define RTIRE_RTIRE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -34,7 +35,7 @@ extern "C" {
 #endif
 
 /** The ABI version: changes whenever a struct layout or a function's meaning changes. */
-#define RTIRE_ABI_VERSION 1
+#define RTIRE_ABI_VERSION 2
 
 /* ---- status -------------------------------------------------------------------------------- */
 
@@ -125,11 +126,10 @@ typedef struct rtire_wheel_limits {
 /** The runtime's user-facing configuration. Start from rtire_config_default(). */
 typedef struct rtire_config {
   int32_t shape;                 /**< RTIRE_SHAPE_DISC (car) or RTIRE_SHAPE_TOROIDAL (motorcycle) */
-  int32_t transient;             /**< 1: deflection (relaxation) states; 0: steady state */
-  int32_t continuous_touchdown;  /**< 1: damping part of F_z limited to +-(spring part) */
-  int32_t linearise_spin;        /**< 1: fill dFx_domega_Nsprad (a second law call) */
-  int32_t law_extras;            /**< 1: fill rtire_output.contact.extras completely */
-  int32_t reserved;              /**< 0 */
+  bool transient;                /**< true: deflection (relaxation) states; false: steady state */
+  bool continuous_touchdown;     /**< true: damping part of F_z limited to +-(spring part) */
+  bool linearise_spin;           /**< true: fill dFx_domega_Nsprad (a second law call) */
+  bool law_extras;               /**< true: fill rtire_output.contact.extras completely */
   double crown_radius_m;         /**< toroidal crown radius, m; <= 0: the law's, else width/2 */
   double v_low_mps;              /**< low-speed threshold, m/s; <= 0: the file's VXLOW, else 1 */
   double lowspeed_zeta;          /**< low-speed damping, fraction of critical (-) */
@@ -157,8 +157,8 @@ typedef struct rtire_wheel_input {
   double carrier_angvel_E_radps[3];  /**< carrier angular velocity (no spin), E, rad/s */
   double omega_radps;              /**< spin rate about +y_C, rad/s (> 0 rolling forward) */
   double p_pa;                     /**< inflation pressure, Pa (<= 0: the file's nominal) */
-  int32_t road_given;              /**< 1: use the road sample below; 0: the configured plane */
-  int32_t reserved;                /**< 0 */
+  bool road_given;                 /**< true: use the road sample below; false: the configured
+                                        plane (C99 bool: 1 byte, 0 or 1; then 7 padding bytes) */
   double road_point_E_m[3];        /**< a point of the road's tangent plane, E, m */
   double road_normal_E[3];         /**< its unit normal, up out of the road, E */
   double road_velocity_E_mps[3];   /**< the road surface's velocity (belt, platform), E, m/s */
@@ -167,8 +167,7 @@ typedef struct rtire_wheel_input {
 
 /** Slip-level input, for vehicle models that already have the slips (ISO-W signs). */
 typedef struct rtire_slip_level_input {
-  int32_t use_penetration;   /**< 0: Fz_N is the load; 1: load from pen_m and pen_rate_mps */
-  int32_t slip_velocity_given; /**< 1: vsx/vsy drive the deflections (needed at standstill) */
+  bool use_penetration;      /**< false: Fz_N is the load; true: load from pen_m and pen_rate_mps */
   double Fz_N;               /**< vertical load, N (>= 0) */
   double pen_m;              /**< penetration, m (> 0 in contact) */
   double pen_rate_mps;       /**< penetration rate, m/s (> 0 compressing) */
@@ -180,6 +179,7 @@ typedef struct rtire_slip_level_input {
   double omega_radps;        /**< spin rate, rad/s (> 0 forward) */
   double p_pa;               /**< inflation pressure, Pa (<= 0: nominal) */
   double mu_road;            /**< road friction scale (-) */
+  bool slip_velocity_given;  /**< true: vsx/vsy drive the deflections (needed at standstill) */
   double vsx_mps;            /**< longitudinal slip velocity V_x - R_e omega, m/s */
   double vsy_mps;            /**< lateral slip velocity V_y, m/s */
 } rtire_slip_level_input;
@@ -196,8 +196,7 @@ typedef struct rtire_slip_input {
   double p_pa;          /**< inflation pressure, Pa (<= 0: nominal) */
   double mu_road;       /**< road friction scale (-) */
   double pen_rate_mps;  /**< penetration rate, m/s (> 0 compressing) */
-  int32_t omega_given;  /**< 1: omega_radps is meaningful; 0: free rolling */
-  int32_t reserved;     /**< 0 */
+  bool omega_given;     /**< true: omega_radps is meaningful; false: free rolling */
 } rtire_slip_input;
 
 /** What a law reports beside the wrench (0 where it has no notion). */
