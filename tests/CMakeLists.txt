@@ -114,6 +114,15 @@ foreach(h IN LISTS RTIRE_PUBLIC_HEADERS)
   target_sources(rtire_header_check PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
 endforeach()
 target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
+# ... and the runtime's headers do not include the .tir parser (tests/header_check/).
+file(GLOB RTIRE_LAW_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/core/include
+  ${PROJECT_SOURCE_DIR}/core/include/rtire/models/*.h)
+set(RTIRE_RUNTIME_HEADERS rtire/tire.h rtire/corner.h rtire/models.h rtire/model.h ${RTIRE_LAW_HEADERS})
+add_test(NAME HeaderDeps.RuntimeHeadersDoNotIncludeTheParser
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+    "-DHEADERS=${RTIRE_RUNTIME_HEADERS}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/header_check/no_parser_in_runtime_headers.cmake)
 
 rtire_add_test(test_runtime
   support/test_alloc_guard.cpp

@@ -3,6 +3,8 @@
 #include <type_traits>
 
 #include "models/law_common.h"
+#include "rtire/param_reader.h"
+#include "rtire/tir.h"
 
 namespace rtire {
 namespace {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "report/peak.h"
+#include "rtire/tir.h"
 
 namespace rtire::report {
 namespace {

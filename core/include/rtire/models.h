@@ -9,6 +9,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "rtire/load_error.h"
 #include "rtire/model.h"
 #include "rtire/models/harty.h"
 #include "rtire/models/mf.h"
@@ -17,8 +18,6 @@
 #include "rtire/models/foundation.h"
 #include "rtire/models/hsri.h"
 #include "rtire/models/linear.h"
-#include "rtire/param_reader.h"
-#include "rtire/tir.h"
 
 namespace rtire {
 

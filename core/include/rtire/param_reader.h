@@ -8,18 +8,11 @@
 #include <cstdint>
 #include <string_view>
 
+#include "rtire/load_error.h"
 #include "rtire/status.h"
 #include "rtire/tir.h"
 
 namespace rtire {
-
-/// Why a property file was rejected: the key and its line (0 if the key is missing).
-struct LoadError {
-  Status status = Status::kOk;
-  std::int32_t line = 0;
-  std::string_view key;
-  const char* message = "";
-};
 
 class ParamReader {
  public:

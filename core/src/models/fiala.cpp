@@ -5,6 +5,8 @@
 
 #include "law_common.h"
 #include "../rmath_inline.h"
+#include "rtire/param_reader.h"
+#include "rtire/tir.h"
 
 namespace rtire::fiala {
 namespace {

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "../rmath_inline.h"
+#include "rtire/param_reader.h"
+#include "rtire/tir.h"
 
 namespace rtire::harty {
 namespace {

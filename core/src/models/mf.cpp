@@ -6,6 +6,8 @@
 #include "rtire/models/mf.h"
 
 #include "../rmath_inline.h"
+#include "rtire/param_reader.h"
+#include "rtire/tir.h"
 
 namespace rtire::mf {
 namespace {

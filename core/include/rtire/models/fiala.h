@@ -17,9 +17,8 @@
 
 #include <cstdint>
 
+#include "rtire/load_error.h"
 #include "rtire/model.h"
-#include "rtire/param_reader.h"
-#include "rtire/tir.h"
 
 namespace rtire::fiala {
 

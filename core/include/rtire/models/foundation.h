@@ -13,9 +13,8 @@
 // File: PROPERTY_FILE_FORMAT = 'RTIRE_FOUNDATION'.
 #pragma once
 
+#include "rtire/load_error.h"
 #include "rtire/model.h"
-#include "rtire/param_reader.h"
-#include "rtire/tir.h"
 
 namespace rtire::foundation {
 

@@ -7,9 +7,8 @@
 
 #include <cstdint>
 
+#include "rtire/load_error.h"
 #include "rtire/model.h"
-#include "rtire/param_reader.h"
-#include "rtire/tir.h"
 
 namespace rtire::harty {
 
@@ -119,7 +118,8 @@ struct LagRates {
 };
 LagRates LaggedSlipRates(const Params& p, const SlipInput& in) noexcept;
 
-/// The model's raw friction coefficient before rtire's floor (spec Q1), for tests and extras.
+/// The model's raw friction coefficient before rtire's floor (spec Q1): what the extras' mu
+/// report, and where the floor (Health::kFrictionFloored) applies.
 Real RawFriction(const Params& p, Real kappa_t, Real alpha_t_rad, Real mu_road) noexcept;
 
 /// Degree factor of the original: 45 / ATAN(1.0) with ATAN in REAL*4 (spec §1.2, Q12).

@@ -11,9 +11,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "rtire/load_error.h"
 #include "rtire/model.h"
-#include "rtire/param_reader.h"
-#include "rtire/tir.h"
 
 namespace rtire::mf {
 
@@ -311,8 +310,9 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) no
 /// in supplies gamma, omega (if given) and pressure. N, >= 0.
 Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept;
 
-/// Loaded radius from Fz (MF 6.1 closed form; 6.2/5.2 with a fixed 5-step Newton solve), exposed
-/// for tests. Fx, Fy: the call's forces. Returns Rl and sets rho (deflection, m).
+/// Loaded radius from Fz (MF 6.1 closed form; 6.2/5.2 with a fixed 5-step Newton solve), the
+/// radius part of Evaluate on its own. Fx, Fy: the call's forces. Returns Rl and sets rho
+/// (deflection, m).
 Real LoadedRadius(const Params& p, Real Fz_N, Real Fx_N, Real Fy_N, Real gamma_rad,
                   Real omega_radps, Real dpi, Real R_omega_m, Real& rho_m) noexcept;
 
