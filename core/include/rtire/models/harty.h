@@ -118,8 +118,8 @@ struct LagRates {
 };
 LagRates LaggedSlipRates(const Params& p, const SlipInput& in) noexcept;
 
-/// The model's raw friction coefficient before rtire's floor (spec Q1): what the extras' mu
-/// report, and where the floor (Health::kFrictionFloored) applies.
+/// The model's friction coefficient at the transient slips, before rtire's floor (spec Q1);
+/// Evaluate raises Health::kFrictionFloored when the floor applies.
 Real RawFriction(const Params& p, Real kappa_t, Real alpha_t_rad, Real mu_road) noexcept;
 
 /// Degree factor of the original: 45 / ATAN(1.0) with ATAN in REAL*4 (spec §1.2, Q12).
