@@ -1,8 +1,8 @@
 // The bodies of rtire/kinematics.h's ComputeSlip and WrenchAtCentre, always inlined into the tyre
 // step: the slips reach the step, and the contact wrench the centre output, in registers instead
-// of through vectors on the stack, returned structs and calls across translation units (measured
-// -13 and -31 instructions per step). kinematics.cpp's public functions call these, so each has
-// one body. (ComputeContact inlined the same way counted 7 more, from spills: not done.)
+// of through vectors on the stack, returned structs and calls across translation units.
+// kinematics.cpp's public functions call these, so each has one body. ComputeContact stays a
+// call: inlined, its many live values spill (bench/instructions.sh shows the difference).
 #pragma once
 
 #include <algorithm>

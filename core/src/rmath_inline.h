@@ -16,7 +16,7 @@ static_assert(std::numeric_limits<double>::is_iec559, "rmath needs IEEE-754 doub
 static_assert(FLT_EVAL_METHOD == 0, "rmath needs double arithmetic without excess precision");
 
 // The kernels are small; inlining them into a law removes the call and lets the compiler keep the
-// law's values in registers (measured: -10 instructions per expm1 call in the Harty law).
+// law's values in registers.
 #if defined(__GNUC__)
 #define RTIRE_RMATH_INLINE inline __attribute__((always_inline))
 #else
@@ -116,7 +116,7 @@ struct Quadrant {
 };
 
 inline Quadrant ReducePio2(double x) noexcept {
-  // |x| < kTrigNoReduce: n is 0 and r is x, bit for bit, without the reduction's ~20 instructions
+  // |x| < kTrigNoReduce: n is 0 and r is x, bit for bit, without the reduction's work
   // (slip angles, camber and most shape-function arguments are that small).
   if (std::fabs(x) < kTrigNoReduce) return {x, 0};
   if (!(std::fabs(x) <= kTrigDirectMax)) {
@@ -261,7 +261,7 @@ inline void SinCos(double x, double& sin_x, double& cos_x) noexcept {
 
 // tan r = r P(z)/Q(z), z = r^2, |r| <= pi/4: the [4/4] Pade approximant of tan(r)/r in z
 // (tools/rmath_coefficients.py; with these rounded coefficients its error is 1.4e-17, 0.13 ulp).
-// Half the work of sin r / cos r (measured: -12 instructions per tan).
+// Half the work of sin r / cos r.
 inline double Tan(double x) noexcept {
   const Quadrant q = ReducePio2(x);
   const double r = q.r;
@@ -297,8 +297,8 @@ constexpr std::uint64_t kAtanBuckets = 120;                   // up to 2^10 (rma
 
 // atan x = atan c + atan u, u = (x - c)/(1 + x c), with c the centre of x's bucket (signed, so no
 // sign juggling: both terms are odd in x, exactly). x - c is exact (c/2 <= x <= 2c, Sterbenz).
-// The bucket comes from x's bits, not from a division or a rounding: 34 instructions per call
-// instead of 52 for the earlier atan(i/8) reduction, and within 0.78 ulp (tests/math).
+// The bucket comes from x's bits, not from a division or a rounding; within 0.78 ulp
+// (tests/math).
 inline double Atan(double x) noexcept {
   std::uint64_t bits = 0;
   std::memcpy(&bits, &x, sizeof bits);

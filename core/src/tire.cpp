@@ -119,8 +119,7 @@ void Hold(const StepOutput& out, HeldWrench& held) noexcept {
 }
 
 // RTIRE_RMATH_INLINE (rmath_inline.h: always_inline on GCC/Clang) on the small helpers the step
-// calls from more than one place: inlined, their values stay in registers (measured -19
-// instructions per step for VerticalLoad and SetGeometry).
+// calls from more than one place: inlined, their values stay in registers.
 
 // Vertical load from penetration and rate (§4): the law's, with the continuous-touchdown option
 // limiting the damping part to ±(spring part).
@@ -305,8 +304,7 @@ StepStatus Tire::StepSlip(const SlipLevelInput& in) noexcept { return StepSlip(i
 // Transient slip, low-speed fade and damping, the law (once), the outputs and the commit; shared
 // by both levels. k: the wheel-level kinematics (nullptr at slip level: no centre wrench, no
 // dF_x/domega, R_l from the law). Inlined into both (defined before them for that): the
-// operating point and the properties then pass in registers, not through memory and a call
-// (measured -16 instructions per step).
+// operating point and the properties then pass in registers, not through memory and a call.
 RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
                                             const Vec3& centre_E_m, StepOutput& out) noexcept {
   const TireConfig& cfg = config_;

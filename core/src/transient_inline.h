@@ -1,7 +1,7 @@
 // The bodies of rtire/transient.h's AdvanceDeflection and LowSpeedWeight, always inlined into the
 // tyre step: the relaxation parameters and the result stay in registers instead of going through
-// memory and a call across translation units (measured -15 instructions per wheel-level step,
-// -25 at slip level). transient.cpp's public functions call these, so each has one body.
+// memory and a call across translation units. transient.cpp's public functions call these, so
+// each has one body.
 #pragma once
 
 #include <algorithm>

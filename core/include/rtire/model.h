@@ -146,7 +146,7 @@ SlipInput SanitizeSlipInput(const SlipInput& in, const InputLimits& lim, Health&
 
 /// True when every field is finite and within `lim` (NaN fails every comparison), i.e. when
 /// SanitizeSlipInput would return the input unchanged with no bit raised. The common case of a
-/// law call costs about three instructions per field (a compare and a branch).
+/// law call: a compare and a branch per field, no copy.
 inline bool SlipInputWithin(const SlipInput& s, const InputLimits& lim) noexcept {
   return s.Fz_N >= 0 && s.Fz_N <= lim.Fz_max_N && std::abs(s.kappa) <= lim.kappa_max &&
          std::abs(s.kappa_t) <= lim.kappa_max && std::abs(s.alpha_rad) <= lim.alpha_max_rad &&

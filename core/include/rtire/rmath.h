@@ -5,8 +5,8 @@
 // replay recorded on one platform would not repeat bit for bit on another. These are plain IEEE
 // double arithmetic (+ - * /, compiled with -ffp-contract=off in core/src/rmath.cpp), so every
 // IEEE-754 platform with round-to-nearest gives the same bits (tests/math: a checksum shared by
-// the x86-64 and aarch64 builds). (2) cost: bounded, branch-limited, no loops: a few dozen
-// instructions each instead of glibc's 80-150 with its slow paths (bench/README.md).
+// the x86-64 and aarch64 builds). (2) cost: bounded, branch-limited, no loops, no slow paths
+// (bench/README.md has their counts).
 //
 // Method: Cody-Waite range reduction (pi/2 in three parts, ln 2 in two), near-minimax polynomials
 // (Chebyshev fits, tools/rmath_coefficients.py), tan as a Pade approximant, atan reduced by a

@@ -169,7 +169,8 @@ struct LateralCommon {
 };
 
 // 4.E19-4.E30 without gamma*, with MFeval's turn slip (4.77-4.89). Always inlined: it has two
-// callers (Evaluate, ZeroSlipProperties), and a call costs Evaluate ~25 instructions.
+// callers (Evaluate, ZeroSlipProperties), and a call would make Evaluate pass its point through
+// memory.
 RTIRE_RMATH_INLINE LateralCommon LateralWithoutCamber(const Params& p, const Point& c) noexcept {
   LateralCommon l;
   const Real Fz0p = p.Fz0_prime_N;
@@ -624,7 +625,7 @@ inline bool IsCommonMode(const Params& p, const Options& o) noexcept {
 
 // The law on a sanitised input; `out` holds the sanitiser's health bits. Flattened: every call in
 // it is inlined (rmath's kernels included), since an out-of-line call makes GCC spill the law's
-// live SSE registers around it (measured: ~-250 instructions per call for MF 6.1).
+// live SSE registers around it.
 // kCommon: the use mode nearly every caller runs (IsCommonMode), with its switches as constants,
 // so that the compiler drops their tests and the turn-slip factors (zeta = 1); the same
 // operations otherwise, so the same bits as the general instance.
@@ -997,8 +998,8 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
     kappa = std::clamp(kappa, p.KPUMIN, p.KPUMAX);
   }
   // As Evaluate (same operations, so the same bits as its zero-slip extras). Evaluate forms
-  // tan alpha as the rm::SinCos quotient, which since main's Pade rm::Tan is no longer the same
-  // function; at zero slip alpha is 0 (unless ALPMIN > 0) and both give exactly 0.
+  // tan alpha as the rm::SinCos quotient, which is not rm::Tan's Pade approximant bit for bit;
+  // at zero slip alpha is 0 (unless ALPMIN > 0) and both give exactly 0.
   const Real tan_alpha = rm::Tan(alpha);
   c.Fz = Fz;
   c.kappa = kappa;
