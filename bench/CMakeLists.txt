@@ -17,6 +17,7 @@ target_link_libraries(bench_laws PRIVATE rtire_bench_support benchmark::benchmar
 # Driver for bench/instructions.sh (callgrind instruction counts); no Google Benchmark.
 add_executable(count_driver count_driver.cpp)
 target_link_libraries(count_driver PRIVATE rtire_bench_support)
+target_include_directories(count_driver PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/capi_convert.h
 if(TARGET rtire_c_shared)
   target_link_libraries(count_driver PRIVATE rtire::c)  # the C ABI's modes (c-wheel, c-slip)
 endif()

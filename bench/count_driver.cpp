@@ -32,6 +32,7 @@
 #include "inputs.h"
 #include "rtire/models.h"
 #include "rtire/rtire.h"
+#include "support/capi_convert.h"
 
 namespace rtire::bench {
 namespace {
@@ -68,43 +69,7 @@ void Dump(const std::string& label) { CALLGRIND_DUMP_STATS_AT(label.c_str()); }
   return out.contact.Fx_N;
 }
 
-rtire_wheel_input ToC(const WheelInput& w) {
-  rtire_wheel_input c{};
-  for (int i = 0; i < 3; ++i) {
-    c.centre_pos_E_m[i] = w.carrier.centre_pos_E_m[i];
-    c.centre_vel_E_mps[i] = w.carrier.centre_vel_E_mps[i];
-    c.carrier_angvel_E_radps[i] = w.carrier.carrier_angvel_E_radps[i];
-    c.road_point_E_m[i] = w.road.point_E_m[i];
-    c.road_normal_E[i] = w.road.normal_E[i];
-    c.road_velocity_E_mps[i] = w.road.velocity_E_mps[i];
-    for (int j = 0; j < 3; ++j) c.R_EC[3 * i + j] = w.carrier.R_EC(i, j);  // row-major
-  }
-  c.omega_radps = w.omega_radps;
-  c.p_pa = w.p_pa;
-  c.road_given = w.road_given ? 1 : 0;
-  c.road_mu_scale = w.road.mu_scale;
-  return c;
-}
-
-rtire_slip_level_input ToC(const SlipLevelInput& s) {
-  rtire_slip_level_input c{};
-  c.use_penetration = s.use_penetration ? 1 : 0;
-  c.slip_velocity_given = s.slip_velocity_given ? 1 : 0;
-  c.Fz_N = s.Fz_N;
-  c.pen_m = s.pen_m;
-  c.pen_rate_mps = s.pen_rate_mps;
-  c.kappa = s.kappa;
-  c.alpha_rad = s.alpha_rad;
-  c.gamma_rad = s.gamma_rad;
-  c.phit_1pm = s.phit_1pm;
-  c.vx_mps = s.vx_mps;
-  c.omega_radps = s.omega_radps;
-  c.p_pa = s.p_pa;
-  c.mu_road = s.mu_road;
-  c.vsx_mps = s.vsx_mps;
-  c.vsy_mps = s.vsy_mps;
-  return c;
-}
+using rtire::test_support::ToC;
 
 double RunCStep(Mode mode, const std::string& tyre, const std::string& path, const Model& m, int per_call) {
   double sink = 0;

@@ -21,9 +21,13 @@
 #include "rtire/rtire.h"
 #include "rtire/tire.h"
 #include "support/alloc_guard.h"
+#include "support/capi_convert.h"
 #include "support/tyres.h"
 
 namespace rtire {
+
+using test_support::ToC;
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -32,44 +36,6 @@ std::uint64_t Bits(double v) {
   std::uint64_t b;
   std::memcpy(&b, &v, sizeof b);
   return b;
-}
-
-rtire_config ToC(const TireConfig& t) {
-  rtire_config c = rtire_config_default();
-  c.shape = t.shape == ContactShape::kDisc ? RTIRE_SHAPE_DISC : RTIRE_SHAPE_TOROIDAL;
-  c.transient = t.transient ? 1 : 0;
-  c.continuous_touchdown = t.continuous_touchdown ? 1 : 0;
-  c.linearise_spin = t.linearise_spin ? 1 : 0;
-  c.law_extras = t.law_extras ? 1 : 0;
-  c.crown_radius_m = t.crown_radius_m;
-  c.v_low_mps = t.v_low_mps;
-  c.lowspeed_zeta = t.lowspeed_zeta;
-  c.lowspeed_damping_Nspm = t.lowspeed_damping_Nspm;
-  c.v_eps_mps = t.v_eps_mps;
-  c.gravity_mps2 = t.gravity_mps2;
-  c.road_height_m = t.road.height_m;
-  c.road_grade_rad = t.road.grade_rad;
-  c.road_heading_rad = t.road.heading_rad;
-  c.road_mu_scale = t.road.mu_scale;
-  return c;
-}
-
-rtire_wheel_input ToC(const WheelInput& w) {
-  rtire_wheel_input c{};
-  for (int i = 0; i < 3; ++i) {
-    c.centre_pos_E_m[i] = w.carrier.centre_pos_E_m[i];
-    c.centre_vel_E_mps[i] = w.carrier.centre_vel_E_mps[i];
-    c.carrier_angvel_E_radps[i] = w.carrier.carrier_angvel_E_radps[i];
-    c.road_point_E_m[i] = w.road.point_E_m[i];
-    c.road_normal_E[i] = w.road.normal_E[i];
-    c.road_velocity_E_mps[i] = w.road.velocity_E_mps[i];
-    for (int j = 0; j < 3; ++j) c.R_EC[3 * i + j] = w.carrier.R_EC(i, j);  // row-major
-  }
-  c.omega_radps = w.omega_radps;
-  c.p_pa = w.p_pa;
-  c.road_given = w.road_given ? 1 : 0;
-  c.road_mu_scale = w.road.mu_scale;
-  return c;
 }
 
 /// Every double of a C output against the C++ one, bit for bit; "" when equal, else the first
@@ -221,16 +187,7 @@ TEST_P(CSlipLevel, CSteppingEqualsTheCppApiBitForBit) {
     if (i == 100) s.kappa = kNaN;
     if (i == 200) s.Fz_N = 1e12;
     cpp_in.push_back(s);
-    rtire_slip_level_input c{};
-    c.use_penetration = 0;
-    c.Fz_N = s.Fz_N;
-    c.kappa = s.kappa;
-    c.alpha_rad = s.alpha_rad;
-    c.gamma_rad = s.gamma_rad;
-    c.vx_mps = s.vx_mps;
-    c.omega_radps = s.omega_radps;
-    c.mu_road = s.mu_road;
-    in.push_back(c);
+    in.push_back(ToC(s));
   }
   std::vector<rtire_output> out(in.size());
   std::vector<rtire_step_result> results(in.size());
