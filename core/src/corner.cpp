@@ -93,7 +93,7 @@ StepStatus Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
 
   // Spin: I domega/dt = T_drive + T_tyre - T_friction. T_tyre is the tyre's moment about +y_C
   // at the centre without the rolling-resistance part; M_y acts as Coulomb resistance.
-  const Vec3 y_C = Vec3(in.wheel.carrier.R_EC.col(1)).normalized();
+  const Vec3 y_C = in.wheel.carrier.R_EC.col(1).normalized();
   const Vec3 y_W = t.R_EW.col(1);
   const Real T_rr_Nm = t.contact.My_Nm * y_W.dot(y_C);
   const Real T_tyre_Nm = t.centre.M_E_Nm.dot(y_C) - T_rr_Nm;

@@ -18,7 +18,7 @@ ContactKinematics ComputeContact(const ContactGeometry& geo, const CarrierMotion
                                  const RoadSample& road) noexcept {
   ContactKinematics k;
   const Vec3 n = road.normal_E;
-  const Vec3 y_C = Vec3(m.R_EC.col(1)).normalized();
+  const Vec3 y_C = m.R_EC.col(1).normalized();
   k.h_m = (m.centre_pos_E_m - road.point_E_m).dot(n);
 
   // x_W = normalise(y_C × n); |y_C × n| = cos(gamma).
