@@ -296,10 +296,10 @@ Real RunningDirection(Real vx_mps) noexcept {
 // sigma = kappa: nothing rolls).
 TheoreticalSlip Slips(const Params& p, const SlipInput& in, Real Re_m) noexcept {
   const Real d = RunningDirection(in.vx_mps);
-  const Real opk = std::max(Real(1) + d * in.kappa, kRollEps);
+  const Real opk = std::max(Real(1) + d * in.kappa_t, kRollEps);
   TheoreticalSlip s;
-  s.sx = in.kappa / opk;
-  s.sy = rmath::inl::Tan(in.alpha_rad) / opk;
+  s.sx = in.kappa_t / opk;
+  s.sy = rmath::inl::Tan(in.alpha_t_rad) / opk;
   const Real camber = Re_m > 0 ? (Real(1) - p.eps_gamma) * rmath::inl::Sin(in.gamma_rad) / Re_m : Real(0);
   s.sphi_1pm = d * in.phit_1pm / opk - camber;
   return s;
@@ -387,9 +387,11 @@ NumericalResult Numerical(const Params& p, Real Fz_N, Real mu, Real a_m, Real b_
   return res;
 }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
-  ForceOutput out;
-  const SlipInput in = laws::BeginEvaluate(raw, out);
+namespace {
+
+// The law on a sane input (laws::EvaluateChecked): F_z already in out, out.health holding the
+// sanitiser's bits.
+void EvaluateSane(const Params& p, const SlipInput& in, ForceOutput& out) noexcept {
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
   const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
@@ -411,10 +413,10 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   x.alpha_sat_rad = laws::kHalfPi;
   if (!(Fz > 0) || !(a > 0)) {
     out.health.Raise(Health::kAirborne);
-    return out;
+    return;
   }
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
-  if (!(muFz > 0)) return out;  // no friction: no horizontal force
+  if (!(muFz > 0)) return;  // no friction: no horizontal force
 
   // theta = 2 c_p a²/(3 mu F_z) (parabolic pressure); adhesion limits sigma_sl = 1/theta.
   const Real th_x = Real(2) * p.cpx_Npm2 * a2 / (Real(3) * muFz);
@@ -453,7 +455,14 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   if (saturated) out.health.Raise(Health::kSaturated);
   const Real Fy_abs = std::abs(out.Fy_N);
   if (Fy_abs > 0) x.trail_m = out.Mz_Nm / -out.Fy_N;
-  return out;
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+  return laws::EvaluateChecked(raw, [&p](const SlipInput& in, ForceOutput& out) noexcept {
+    EvaluateSane(p, in, out);
+  });
 }
 
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {

@@ -116,9 +116,11 @@ Real Friction(const Params& p, Real kappa, Real alpha_rad, Real mu_road) noexcep
   return mu_road * (p.mu_max - (p.mu_max - p.mu_min) * S);
 }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
-  ForceOutput out;
-  const SlipInput in = laws::BeginEvaluate(raw, out);
+namespace {
+
+// The law on a sane input (laws::EvaluateChecked): F_z already in out, out.health holding the
+// sanitiser's bits.
+void EvaluateSane(const Params& p, const SlipInput& in, ForceOutput& out) noexcept {
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
   const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
@@ -129,7 +131,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   x.sigma_y_m = p.sigma_y_m;
   x.kappa_sat = Real(1);  // F_x keeps growing towards U F_z up to the locked wheel
 
-  Real U = Friction(p, in.kappa, in.alpha_rad, in.mu_road);
+  Real U = Friction(p, in.kappa_t, in.alpha_t_rad, in.mu_road);
   if (U < 0) {  // UMIN >= 0 is validated; mu_road >= 0 sanitised: defensive only
     out.health.Raise(Health::kFrictionFloored);
     U = 0;
@@ -142,23 +144,23 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   x.alpha_sat_rad = rmath::inl::Atan(Real(3) * UFz / p.Calpha_Nprad);
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
-    return out;
+    return;
   }
 
   // Longitudinal: linear up to S*, then the sliding branch (C1 at S*).
-  const Real abs_k = std::abs(in.kappa);
+  const Real abs_k = std::abs(in.kappa_t);
   const Real S_star = UFz / (Real(2) * p.Cslip_N);
   if (abs_k <= S_star) {
-    out.Fx_N = p.Cslip_N * in.kappa;
+    out.Fx_N = p.Cslip_N * in.kappa_t;
   } else {  // abs_k > S_star >= 0, so abs_k > 0
-    out.Fx_N = laws::Sgn(in.kappa) * (UFz - UFz * UFz / (Real(4) * abs_k * p.Cslip_N));
+    out.Fx_N = laws::Sgn(in.kappa_t) * (UFz - UFz * UFz / (Real(4) * abs_k * p.Cslip_N));
   }
 
   // Lateral and aligning moment: the parabolic brush law with C_Falpha = CALPHA, lever WIDTH.
-  const Real abs_a = std::abs(in.alpha_rad);
-  const Real sa = laws::Sign0(in.alpha_rad);
+  const Real abs_a = std::abs(in.alpha_t_rad);
+  const Real sa = laws::Sign0(in.alpha_t_rad);
   if (abs_a <= x.alpha_sat_rad && UFz > 0) {
-    const Real H = Real(1) - p.Calpha_Nprad * std::abs(rmath::inl::Tan(in.alpha_rad)) / (Real(3) * UFz);
+    const Real H = Real(1) - p.Calpha_Nprad * std::abs(rmath::inl::Tan(in.alpha_t_rad)) / (Real(3) * UFz);
     const Real H3 = H * H * H;
     out.Fy_N = -UFz * (Real(1) - H3) * sa;
     out.Mz_Nm = UFz * p.width_m * (Real(1) - H) * H3 * sa;
@@ -170,7 +172,14 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
     if (UFz > 0) out.health.Raise(Health::kSaturated);
   }
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
-  return out;
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
+  return laws::EvaluateChecked(raw, [&p](const SlipInput& in, ForceOutput& out) noexcept {
+    EvaluateSane(p, in, out);
+  });
 }
 
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {

@@ -89,9 +89,11 @@ Magnitudes Law(Real S_N, Real l_m, Real muFz_N) noexcept {
   return m;
 }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
-  ForceOutput out;
-  const SlipInput in = laws::BeginEvaluate(raw, out);
+namespace {
+
+// The law on a sane input (laws::EvaluateChecked): F_z already in out, out.health holding the
+// sanitiser's bits.
+void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOutput& out) noexcept {
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
   const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
@@ -107,10 +109,10 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noe
   if (outputs == Outputs::kAll) laws::SetZeroSlipExtras(ZeroSlipProperties(p, laws::PointAt(Fz, in.mu_road)), x);
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
-    return out;
+    return;
   }
-  const Real tan_a = rmath::inl::Tan(in.alpha_rad);
-  const Real Sx = p.cx_Npm2 * l2 * in.kappa;
+  const Real tan_a = rmath::inl::Tan(in.alpha_t_rad);
+  const Real Sx = p.cx_Npm2 * l2 * in.kappa_t;
   const Real Sa = p.cy_Npm2 * l2 * tan_a;
   const Real Sy = Sa + Real(2) * p.CC_prad * Fz * in.gamma_rad;
   const Real S = rmath::inl::Hypot(Sx, Sy);
@@ -124,7 +126,14 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noe
     x.trail_m = l / Real(6);
   }
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
-  return out;
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
+  return laws::EvaluateChecked(raw, [&p, outputs](const SlipInput& in, ForceOutput& out) noexcept {
+    EvaluateSane(p, in, outputs, out);
+  });
 }
 
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {

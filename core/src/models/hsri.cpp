@@ -119,9 +119,11 @@ Real CorneringStiffness(const Params& p, Real Fz_N) noexcept {
   return C > 0 ? C : Real(0);
 }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
-  ForceOutput out;
-  const SlipInput in = laws::BeginEvaluate(raw, out);
+namespace {
+
+// The law on a sane input (laws::EvaluateChecked): F_z already in out, out.health holding the
+// sanitiser's bits.
+void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOutput& out) noexcept {
   const Real Fz = in.Fz_N;
   const Real rho = DeflectionAt(p, Fz);
   const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.c1_Npm);
@@ -137,16 +139,16 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noe
   if (outputs == Outputs::kAll) laws::SetZeroSlipExtras(ZeroSlipProperties(p, laws::PointAt(Fz, in.mu_road)), x);
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
-    return out;
+    return;
   }
 
-  Real kappa = in.kappa;
+  Real kappa = in.kappa_t;
   if (std::abs(kappa) > 1) {  // the law is defined for |kappa| <= 1 (locked wheel)
     kappa = std::clamp(kappa, Real(-1), Real(1));
     out.health.Raise(Health::kInputClamped);
   }
   const Real om = Real(1) - std::abs(kappa);  // in [0, 1]
-  const Real tan_a = rmath::inl::Tan(in.alpha_rad);
+  const Real tan_a = rmath::inl::Tan(in.alpha_t_rad);
   const Real Sx = p.Ckappa_N * kappa;
   const Real Sa = Ca * tan_a;
   const Real Sy = Sa + p.Cgamma_Nprad * in.gamma_rad * om;
@@ -171,7 +173,14 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noe
   out.Mz_Nm = -out.Fy_N * n_y - out.Fx_N * y_c + p.CMgamma_Nmprad * in.gamma_rad;
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
   x.trail_m = n_y;
-  return out;
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
+  return laws::EvaluateChecked(raw, [&p, outputs](const SlipInput& in, ForceOutput& out) noexcept {
+    EvaluateSane(p, in, outputs, out);
+  });
 }
 
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {

@@ -88,21 +88,24 @@ inline Real RollingDirection(const SlipInput& in, Real R_m) noexcept {
   return Sign0(v) * SmoothStep01(std::abs(v) / kRollingBlend_mps);
 }
 
-/// The slips that generate force are the transient ones (kappa_t, alpha_t_rad: from the
-/// runtime's deflection states; equal to the kinematic ones in steady state, MakeSteadyState).
-/// Returns the sanitised input with kappa/alpha_rad replaced by them, so each law reads one pair.
-inline SlipInput ForceSlips(SlipInput in) noexcept {
-  in.kappa = in.kappa_t;
-  in.alpha_rad = in.alpha_t_rad;
-  return in;
-}
-
-/// The start of every law's Evaluate: the input sanitised (flags raised in out.health), with the
-/// transient slips as the force slips (ForceSlips), and F_z in the output.
-inline SlipInput BeginEvaluate(const SlipInput& raw, ForceOutput& out) noexcept {
-  const SlipInput in = ForceSlips(SanitizeSlipInput(raw, InputLimits{}, out.health));
-  out.Fz_N = in.Fz_N;
-  return in;
+/// Every simple law's Evaluate: the input is checked once; within the limits (the common case)
+/// the law's kernel reads it in place, else it reads the sanitised copy (flags raised in the
+/// output's health). kernel(in, out) is the law on a sane input. The slips that generate force
+/// are the transient ones: the kernels read kappa_t and alpha_t_rad (from the runtime's
+/// deflection states; equal to the kinematic ones in steady state, MakeSteadyState), never
+/// kappa and alpha_rad. F_z is set in the output before the kernel runs.
+template <class Kernel>
+ForceOutput EvaluateChecked(const SlipInput& raw, Kernel&& kernel) noexcept {
+  ForceOutput out;
+  if (SlipInputWithin(raw, InputLimits{})) {
+    out.Fz_N = raw.Fz_N;
+    kernel(raw, out);
+  } else {
+    const SlipInput in = SanitizeSlipInput(raw, InputLimits{}, out.health);
+    out.Fz_N = in.Fz_N;
+    kernel(in, out);
+  }
+  return out;
 }
 
 /// The vertical extras of a rigid-ring law: deflection rho, loaded radius R_l = R_0 - rho, which

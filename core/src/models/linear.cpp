@@ -89,9 +89,11 @@ Real LoadFactor(const Params& p, Real Fz_N) noexcept {
   return Real(1);
 }
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
-  ForceOutput out;
-  const SlipInput in = laws::BeginEvaluate(raw, out);
+namespace {
+
+// The law on a sane input (laws::EvaluateChecked): F_z already in out, out.health holding the
+// sanitiser's bits.
+void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOutput& out) noexcept {
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
   const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
@@ -101,19 +103,26 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noe
   if (outputs == Outputs::kAll) laws::SetZeroSlipExtras(ZeroSlipProperties(p, laws::PointAt(Fz, in.mu_road)), x);
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
-    return out;
+    return;
   }
   const Real g = LoadFactor(p, Fz);
   // tan(alpha) is finite for |alpha| <= pi/2 in floating point (sanitised bound).
-  const Real s_alpha = p.use_tan_alpha ? rmath::inl::Tan(in.alpha_rad) : in.alpha_rad;
-  out.Fx_N = g * p.Ckappa_N * in.kappa + p.Fx0_N;
+  const Real s_alpha = p.use_tan_alpha ? rmath::inl::Tan(in.alpha_t_rad) : in.alpha_t_rad;
+  out.Fx_N = g * p.Ckappa_N * in.kappa_t + p.Fx0_N;
   out.Fy_N = -g * (p.Calpha_Nprad * s_alpha + p.Cgamma_Nprad * in.gamma_rad) + p.Fy0_N;
   out.Mz_Nm = g * (p.CMalpha_Nmprad * s_alpha + p.CMgamma_Nmprad * in.gamma_rad);
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
   x.trail_m = p.Calpha_Nprad > 0 ? p.CMalpha_Nmprad / p.Calpha_Nprad : Real(0);
   x.mu_x = in.mu_road;
   x.mu_y = in.mu_road;
-  return out;
+}
+
+}  // namespace
+
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
+  return laws::EvaluateChecked(raw, [&p, outputs](const SlipInput& in, ForceOutput& out) noexcept {
+    EvaluateSane(p, in, outputs, out);
+  });
 }
 
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {
