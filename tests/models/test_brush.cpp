@@ -4,7 +4,9 @@
 // numerical model; continuity at the adhesion limits and spin regime switches; signs of
 // camber and turn slip; reverse running as the antiphase mirror (1 + kappa and the turn slip in
 // the running direction), continuity through standstill; the contact-width spin moment.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -168,6 +170,31 @@ TEST_P(BrushRegime, NumericalConvergesAsElementsGrow) {
 
 INSTANTIATE_TEST_SUITE_P(Regimes, BrushRegime, ::testing::ValuesIn(kRegimes),
                          [](const ::testing::TestParamInfo<Regime>& i) { return std::string(i.param.name); });
+
+TEST(BrushNumerical, WorstErrorOverTheRegimesAtEachElementCountIsTheDocumentedOne) {
+  // GIVEN the 15 regimes and the analytic solution of each
+  // WHEN the numerical model runs with 25 to 2000 elements
+  // THEN the worst error over the regimes (F_x, F_y in mu F_z, M_z in mu F_z a) is the one
+  // docs/models.md §5.2 gives, asserted within 25 % of its figure
+  struct Count {
+    int elements;
+    double documented;
+  };
+  const Count kCounts[] = {{25, 2.8e-3}, {50, 1.8e-3}, {100, 2.1e-4}, {200, 1.4e-4},
+                           {400, 2.7e-5}, {1000, 4.0e-6}, {2000, 7.0e-7}};
+  for (const Count& c : kCounts) {
+    double worst = 0;
+    for (const Regime& r : kRegimes) {
+      double Fx, Fy, Mz;
+      Analytic(r, Fx, Fy, Mz);
+      const brush::NumericalResult q = Num(SingleRow(), r.sx, r.sy, r.sphi, c.elements);
+      worst = std::max({worst, std::abs(q.Fx_N - Fx) / kFz, std::abs(q.Fy_N - Fy) / kFz,
+                        std::abs(q.Mz_Nm - Mz) / (kFz * 0.1)});
+    }
+    std::printf("%4d elements: worst error %.2e (documented %.1e)\n", c.elements, worst, c.documented);
+    EXPECT_LE(worst, 1.25 * c.documented) << c.elements << " elements";
+  }
+}
 
 TEST(BrushAnalytic, ContinuousAtTheAdhesionLimitAndSpinSwitches) {
   const double e = 1e-9;

@@ -57,8 +57,11 @@ TEST_P(LawInRuntime, StepSizeManoeuvreAgreesWithTheFineStepRun) {
     // 1 % up to 1 ms. At 2 ms the saturating laws (HSRI, Fiala, foundation) reach 1.2 % in
     // F_x with sigma_x = 0.25 m at 20 m/s (tau = 12.5 ms, dt/tau = 0.16): the runtime's
     // first-order deflection step, not the law (Harty's 0.4 m gives 0.08 %). Bound: 1.5 %.
-    // docs/models.md: <= 0.6 % at 1 ms (asserted 0.75 %), 1.2 % at 2 ms (asserted 1.5 %).
-    const double bound = dt_ns < 1'000'000 ? 0.01 : dt_ns == 1'000'000 ? 0.0075 : 0.015;
+    // docs/models.md: <= 0.61 % at 1 ms (asserted 0.75 %); at 2 ms 0.4-0.8 % for linear and
+    // brush (asserted 1 %), 1.21 % for the others (asserted 1.5 %).
+    const std::string file = GetParam();
+    const bool saturating_fx = file != "linear_car.tir" && file != "brush_car.tir";
+    const double bound = dt_ns < 1'000'000 ? 0.01 : dt_ns == 1'000'000 ? 0.0075 : saturating_fx ? 0.015 : 0.010;
     EXPECT_LT(ex, bound) << GetParam() << " dt " << dt_ns;
     EXPECT_LT(ey, bound) << GetParam() << " dt " << dt_ns;
     EXPECT_LT(ez, bound) << GetParam() << " dt " << dt_ns;
@@ -101,6 +104,7 @@ TEST_P(LawInRuntime, BrakedCornerStandsStillOnTwentyPercentSlope) {
   EXPECT_LT(creep_m, 1e-3);
   EXPECT_LT(Fx_max - Fx_min, 0.01 * o.tire.contact.Fz_N);
   EXPECT_LT(creep_m, 1e-15);  // docs/models.md: creep < 1e-15 m
+  EXPECT_LT(Fx_max - Fx_min, 1e-10);  // docs/models.md: F_x peak-to-peak < 1e-10 N (brush 3.2e-11 N)
 }
 
 INSTANTIATE_TEST_SUITE_P(DefaultTyres, LawInRuntime, ::testing::ValuesIn(kFiles),

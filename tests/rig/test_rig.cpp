@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -318,6 +320,44 @@ const rig::CheckResult* FindCheck(const rig::ScenarioResult& r, rig::CheckKind k
   return nullptr;
 }
 
+// docs/rig.md, "Results": per shipped tyre, the checks passed, applicable (the scenarios' and the
+// drive/brake cross check) and n/a.
+struct DocumentedTally {
+  const char* stem;
+  int passed, applicable, na;
+};
+const DocumentedTally kDocumentedTallies[] = {
+    {"harty_tg2", 81, 81, 0},  {"harty_car", 81, 81, 0},  {"mf61_car", 81, 81, 13},
+    {"linear_car", 77, 77, 4}, {"fiala_car", 76, 76, 5},  {"foundation_car", 81, 81, 0},
+    {"hsri_car", 81, 81, 13},  {"brush_car", 81, 81, 0},
+};
+
+struct MatrixTally {
+  int passed = 0, applicable = 0, na = 0;
+};
+
+// The sum of summary.md's scenario rows ("| name | group | fwd | rev | 3/3 pass, 1 n/a | ...") and
+// of its checks across scenarios ("- pass drive and brake symmetric: ...", always applicable).
+MatrixTally TallyOfSummary(const std::string& md) {
+  MatrixTally t;
+  const std::regex row(R"(\| (\d+)/(\d+) (?:pass|\*\*FAIL\*\*)(?:, (\d+) n/a)? \|)");
+  for (std::sregex_iterator it(md.begin(), md.end(), row), end; it != end; ++it) {
+    t.passed += std::stoi((*it)[1]);
+    t.applicable += std::stoi((*it)[2]);
+    if ((*it)[3].matched) t.na += std::stoi((*it)[3]);
+  }
+  const std::size_t across = md.find("## Across scenarios\n");
+  EXPECT_NE(across, std::string::npos) << "no cross-scenario checks in summary.md";
+  if (across == std::string::npos) return t;
+  const std::regex cross(R"(\n- (pass|\*\*FAIL\*\*) )");
+  for (std::sregex_iterator it(md.begin() + static_cast<std::ptrdiff_t>(across), md.end(), cross), end; it != end;
+       ++it) {
+    ++t.applicable;
+    t.passed += (*it)[1] == "pass" ? 1 : 0;
+  }
+  return t;
+}
+
 TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
   // GIVEN every data/tyres/*.tir, as the built-in tyre of the same name
   const std::vector<std::string> stems = ShippedTyres();
@@ -343,6 +383,16 @@ TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
       if (line.find(" | ") != std::string::npos) continue;  // the table row of a failed scenario
       ADD_FAILURE() << stem << ": " << line;
     }
+    // AND the scenario rows add up to docs/rig.md's results table (passed / applicable, n/a)
+    const MatrixTally tally = TallyOfSummary(md);
+    const auto expected = std::find_if(std::begin(kDocumentedTallies), std::end(kDocumentedTallies),
+                                       [&](const DocumentedTally& d) { return stem == d.stem; });
+    ASSERT_NE(expected, std::end(kDocumentedTallies)) << stem << ": not in docs/rig.md's results table";
+    std::printf("%s: %d / %d applicable checks passed, %d n/a\n", stem.c_str(), tally.passed, tally.applicable,
+                tally.na);
+    EXPECT_EQ(tally.passed, expected->passed) << stem;
+    EXPECT_EQ(tally.applicable, expected->applicable) << stem;
+    EXPECT_EQ(tally.na, expected->na) << stem;
     const rig::LawTraits law = rig::TraitsOf(LoadSetup({(stem + ".tir").c_str(), ContactShape::kDisc}).model);
     const bool whole_check_na = !law.camber_force || law.bound == rig::FrictionBound::kNone ||
                                 !law.lateral_mirrors || !law.mz_mirrors;
@@ -513,6 +563,58 @@ TEST(RigLaws, HsriMzExemptionIsTheFxYcTermThatKeepsItsSign) {
   EXPECT_LT(worst_even, 1e-12);
   // AND once F_x != 0 the kept part is a sizeable share of M_z: no single mirror sign exists
   EXPECT_GT(largest_even, 0.1);
+}
+
+TEST(RigLaws, BrushMirrorsInEveryMirroredScenarioAsDocumented) {
+  // GIVEN brush_car on the rig and docs/rig.md's table of its worst |forward + reverse| per
+  // channel, as a fraction of max(channel peak, 0.1 m g) (the rig's scale)
+  struct Row {
+    const char* scenario;
+    double Fx, Fy, Mz;  // documented; 0: bit-exact
+  };
+  const Row kRows[] = {
+      {"free_landing", 1.2e-11, 0, 4e-16},   {"slip_sweep", 2.7e-11, 1e-13, 2e-14},
+      {"camber_sweep", 0, 0, 0},             {"drive_overspeed", 0, 0, 0},
+      {"brake_stationary", 0, 0, 0},         {"drive_slip", 0, 0, 0},
+      {"brake_slip", 0, 0, 0},               {"drive_camber", 0, 0, 0},
+      {"brake_camber", 0, 0, 0},             {"drive_camber_partial", 0, 0, 0},
+      {"brake_camber_partial", 0, 0, 0},     {"camber_slip", 0, 0, 0},
+      {"all_almost_stationary", 0, 0, 0},
+  };
+  const rig::TyreSetup tyre = LoadSetup({"brush_car.tir", ContactShape::kDisc});
+  int mirrored = 0;
+  for (const rig::ScenarioDef& d : rig::Scenarios()) {
+    if (std::find(d.checks.begin(), d.checks.end(), rig::CheckKind::kMirror) == d.checks.end()) continue;
+    ++mirrored;
+    const Row* row = nullptr;
+    for (const Row& r : kRows)
+      if (d.name == r.scenario) row = &r;
+    ASSERT_NE(row, nullptr) << d.name << ": a mirrored scenario missing from docs/rig.md's brush table";
+    // WHEN the scenario runs forward and reverse
+    const rig::ScenarioResult r = rig::RunScenario(tyre, d, {});
+    ASSERT_EQ(r.fwd.samples.size(), r.rev.samples.size()) << d.name;
+    // THEN each channel mirrors as documented: exactly where the table says 0, else within 1e-10
+    const auto deviation = [&](Real rig::Sample::*field) {
+      double peak = 0, dev = 0;
+      for (std::size_t i = 0; i < r.fwd.samples.size(); ++i) {
+        const double a = r.fwd.samples[i].*field, b = r.rev.samples[i].*field;
+        peak = std::max(peak, std::abs(a));
+        dev = std::max(dev, std::abs(a + b));  // F_x, F_y and the brush's M_z change sign
+      }
+      return dev / std::max(peak, 0.1 * static_cast<double>(r.fwd.dead_load_N));
+    };
+    const double fx = deviation(&rig::Sample::Fx_N), fy = deviation(&rig::Sample::Fy_N),
+                 mz = deviation(&rig::Sample::Mz_Nm);
+    std::printf("%-22s F_x %.2g F_y %.2g M_z %.2g\n", d.name.c_str(), fx, fy, mz);
+    const auto expect = [&](double got, double documented, const char* ch) {
+      if (documented == 0) EXPECT_EQ(got, 0.0) << d.name << " " << ch;
+      else EXPECT_LE(got, 1e-10) << d.name << " " << ch;
+    };
+    expect(fx, row->Fx, "F_x");
+    expect(fy, row->Fy, "F_y");
+    expect(mz, row->Mz, "M_z");
+  }
+  EXPECT_EQ(mirrored, static_cast<int>(std::size(kRows)));
 }
 
 TEST(RigLaws, TraitsTable) {

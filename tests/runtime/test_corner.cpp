@@ -58,6 +58,8 @@ TEST(Standstill, BrakedCornerOnTwentyPercentSlopeHoldsWithoutCreepOrOscillation)
   EXPECT_LT(Fx_max - Fx_min, 0.01 * load_N);
   EXPECT_LT(Fz_max - Fz_min, 0.01 * load_N);
   EXPECT_LT(settle_m, 0.01) << "the deflection spring takes up a few millimetres";
+  // docs/runtime.md item 3: it settles by 2.55 mm (asserted 2.50 to 2.60 mm)
+  EXPECT_NEAR(settle_m, 2.55e-3, 0.05e-3);
   // docs/runtime.md's figures: creep < 1e-14 m over 60 s, F_x and F_z peak-to-peak < 1e-10 N
   EXPECT_LT(creep_m, 1e-14);
   EXPECT_LT(Fx_max - Fx_min, 1e-10);
@@ -197,13 +199,17 @@ TEST(Drop, FromFiftyMillimetresNoNanZeroForcesInFlightNoJumpAtTouchdown) {
     const double v_touch = std::sqrt(2 * 9.80665 * 0.05);
     std::printf("continuous=%d: flight %d steps, first F_z %.1f N, max dF_z/step %.1f N, final z %.5f\n",
                 continuous, flight_steps, first_Fz, max_dFz, c.state().z_m);
-    // THEN the fall takes ~ sqrt(2 h / g) = 101 ms in flight,
-    EXPECT_NEAR(flight_steps, 101, 2);
+    // THEN the fall takes sqrt(2 h / g) = 101 ms in flight: 101 steps (docs/runtime.md item 6),
+    EXPECT_EQ(flight_steps, 101);
     if (continuous) {
       // the load starts from (nearly) zero: at most twice the spring part Kz * v * dt
       EXPECT_LT(first_Fz, 2 * md.harty.Kz_Npm * v_touch * 1e-3 * 1.01);
+      // docs/runtime.md item 6: touchdown F_z 216 N, asserted within 1 %
+      EXPECT_NEAR(first_Fz, 216.0, 2.16);
     } else {
       EXPECT_GT(first_Fz, md.harty.Cz_Nspm * v_touch * 0.9);  // the damper's jump
+      // docs/runtime.md item 6: touchdown F_z 3.08 kN, asserted within 1 %
+      EXPECT_NEAR(first_Fz, 3080.0, 30.8);
     }
     // and the corner comes to rest on the tyre
     EXPECT_NEAR(o.tire.contact.Fz_N, 400 * 9.80665, 5.0);

@@ -57,21 +57,28 @@ INSTANTIATE_TEST_SUITE_P(
 
 // ---- 2. Step size ----------------------------------------------------------------------------
 
-TEST(StepSize, ManoeuvreAgreesWithinOnePercentRmsOfPeak) {
+TEST(StepSize, ManoeuvreAgreesWithTheFineStepRunAtTheDocumentedFigures) {
   // GIVEN the 5 s combined-slip manoeuvre, sampled every 2 ms
   const Model m = HartyCar();
   const Trace ref = RunManoeuvre(m, 5.0, 100'000, 20);  // 0.1 ms
-  for (const auto& [dt_ns, every] : {std::pair<std::int64_t, int>{500'000, 4}, {1'000'000, 2}, {2'000'000, 1}}) {
+  // docs/runtime.md item 2: the worst RMS error of F_x, F_y, M_z as a fraction of the peak is
+  // 0.16 %, 0.37 % and 0.77 % at 0.5, 1 and 2 ms; asserted with a margin of about 20 %
+  struct Case {
+    std::int64_t dt_ns;
+    int every;
+    double bound;
+  };
+  for (const Case& c : {Case{500'000, 4, 0.0020}, Case{1'000'000, 2, 0.0045}, Case{2'000'000, 1, 0.0090}}) {
     // WHEN it is run at 0.5, 1 and 2 ms
-    const Trace t = RunManoeuvre(m, 5.0, dt_ns, every);
+    const Trace t = RunManoeuvre(m, 5.0, c.dt_ns, c.every);
     ASSERT_EQ(t.Fy.size(), ref.Fy.size());
-    // THEN F_x, F_y and M_z agree with the 0.1 ms run within 1 % RMS of the peak
+    // THEN F_x, F_y and M_z agree with the 0.1 ms run within the documented RMS of the peak
     const double ex = RmsOfPeak(t.Fx, ref.Fx), ey = RmsOfPeak(t.Fy, ref.Fy), ez = RmsOfPeak(t.Mz, ref.Mz);
-    EXPECT_LT(ex, 0.01) << "dt " << dt_ns << " ns";
-    EXPECT_LT(ey, 0.01) << "dt " << dt_ns << " ns";
-    EXPECT_LT(ez, 0.01) << "dt " << dt_ns << " ns";
-    RecordProperty("rms_of_peak_dt" + std::to_string(dt_ns), std::to_string(std::max({ex, ey, ez})));
-    std::printf("dt %lld ns: RMS/peak Fx %.3e Fy %.3e Mz %.3e\n", static_cast<long long>(dt_ns), ex, ey, ez);
+    const double worst = std::max({ex, ey, ez});
+    EXPECT_LE(worst, c.bound) << "dt " << c.dt_ns << " ns";
+    RecordProperty("rms_of_peak_dt" + std::to_string(c.dt_ns), std::to_string(worst));
+    std::printf("dt %lld ns: RMS/peak Fx %.3e Fy %.3e Mz %.3e (bound %.2e)\n", static_cast<long long>(c.dt_ns),
+                ex, ey, ez, c.bound);
   }
 }
 
