@@ -11,6 +11,7 @@
 #include <iterator>
 #include <regex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -506,12 +507,30 @@ TEST(RigLaws, MagicFormulaMirrorExemptionIsExactlyThePey3AndQez4Asymmetry) {
   }
   std::printf("mf61_car mirror deviation: M_z %.3g, F_y %.3g of the peak; PEY3 = QEZ4 = 0: M_z %.3g "
               "with camber, %.3g without\n", asym_mz, asym_fy, sym_mz_camber, sym_mz_plain);
-  // AND with PEY3/QEZ4 the reverse really is not the mirror (M_z 13 %, F_y 0.2 % of the peak),
+  // AND with PEY3/QEZ4 the reverse really is not the mirror (M_z 13 %, F_y 0.23 % of the peak:
+  // docs/rig.md's figures, asserted to their rounding),
   EXPECT_GT(asym_mz, 0.05);
   EXPECT_GT(asym_fy, 1e-3);
-  // without them M_z mirrors to 1e-6 unless there is camber, and with camber it does not
+  EXPECT_NEAR(asym_mz, 0.13, 0.005);
+  EXPECT_NEAR(asym_fy, 0.0023, 0.0001);
+  // without them M_z mirrors to 1e-6 unless there is camber, and with camber it does not (up to
+  // 2.75e-2 of its peak)
   EXPECT_LT(sym_mz_plain, 1e-6);
   EXPECT_GT(sym_mz_camber, 1e-3);
+  EXPECT_NEAR(sym_mz_camber, 2.75e-2, 0.05e-2);
+  // AND QEZ4 is the M_z part: with PEY3 alone left, M_z deviates by 2e-3 of its peak
+  const auto pey3_only = LoadTyreText(WithZeroKey(text, "QEZ4"));
+  ASSERT_EQ(pey3_only->status, Status::kOk);
+  rig::TyreSetup tp;
+  tp.model = pey3_only->model;
+  double pey3_mz = 0;
+  for (const rig::ScenarioDef& d : rig::Scenarios()) {
+    const bool camber = d.setup.camber_rad.v0 != 0 || d.setup.camber_rad.v1 != 0;
+    if (camber || std::find(d.checks.begin(), d.checks.end(), rig::CheckKind::kMirror) == d.checks.end()) continue;
+    pey3_mz = std::max(pey3_mz, MirrorDeviation(rig::RunScenario(tp, d, {}), &rig::Sample::Mz_Nm, 1.0));
+  }
+  std::printf("PEY3 alone: M_z %.3g of the peak\n", pey3_mz);
+  EXPECT_NEAR(pey3_mz, 2e-3, 0.5e-3);
 }
 
 TEST(RigLaws, HsriMzExemptionIsTheFxYcTermThatKeepsItsSign) {
@@ -563,6 +582,18 @@ TEST(RigLaws, HsriMzExemptionIsTheFxYcTermThatKeepsItsSign) {
   EXPECT_LT(worst_even, 1e-12);
   // AND once F_x != 0 the kept part is a sizeable share of M_z: no single mirror sign exists
   EXPECT_GT(largest_even, 0.1);
+  // AND on the rig the M_z mirror deviation reaches 2.2 times the M_z peak in combined slip and
+  // 5 % in the slip sweep, where F_x is the rolling drag (docs/rig.md's figures)
+  double worst_mz = 0, sweep_mz = 0;
+  for (const rig::ScenarioDef& d : rig::Scenarios()) {
+    if (std::find(d.checks.begin(), d.checks.end(), rig::CheckKind::kMirror) == d.checks.end()) continue;
+    const double dev = MirrorDeviation(rig::RunScenario(tyre, d, {}), &rig::Sample::Mz_Nm, -1.0);
+    worst_mz = std::max(worst_mz, dev);
+    if (d.name == "slip_sweep") sweep_mz = dev;
+  }
+  std::printf("HSRI M_z mirror deviation: worst %.3g, slip_sweep %.3g of the peak\n", worst_mz, sweep_mz);
+  EXPECT_NEAR(worst_mz, 2.2, 0.05);
+  EXPECT_NEAR(sweep_mz, 0.05, 0.005);
 }
 
 TEST(RigLaws, BrushMirrorsInEveryMirroredScenarioAsDocumented) {
@@ -615,6 +646,137 @@ TEST(RigLaws, BrushMirrorsInEveryMirroredScenarioAsDocumented) {
     expect(mz, row->Mz, "M_z");
   }
   EXPECT_EQ(mirrored, static_cast<int>(std::size(kRows)));
+}
+
+// The mean of a channel over the last 10 % of a run (the rig's steady window).
+double SteadyMeanOf(const rig::RunResult& r, Real rig::Sample::*field) {
+  const std::size_t n = r.samples.size();
+  const std::size_t k0 = n - std::max<std::size_t>(1, n / 10);
+  double sum = 0;
+  for (std::size_t i = k0; i < n; ++i) sum += r.samples[i].*field;
+  return sum / static_cast<double>(n - k0);
+}
+
+// The number written right after `key` in a check's detail (NaN when the key is missing).
+double NumberAfter(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  EXPECT_NE(at, std::string::npos) << "'" << key << "' not in: " << text;
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(text.c_str() + at + key.size(), nullptr);
+}
+
+std::string DetailOf(const rig::ScenarioResult& r, rig::CheckKind k) {
+  const rig::CheckResult* c = FindCheck(r, k);
+  EXPECT_NE(c, nullptr) << r.def->name;
+  return c != nullptr ? c->detail : std::string();
+}
+
+// The largest mirror deviation of a run over every channel the rig compares, each on the rig's
+// scale (max(channel peak, 0.1 m g) for forces and moments), and whether every channel is
+// bit-exact. Harty's M_z changes sign in the antiphase reverse (docs/rig.md).
+struct MirrorOfRun {
+  bool exact = true;
+  double worst = 0;
+};
+MirrorOfRun HartyMirror(const rig::ScenarioResult& r) {
+  struct Ch {
+    Real rig::Sample::*field;
+    double sign;
+    bool wrench;
+  };
+  const Ch kChannels[] = {{&rig::Sample::Fx_N, -1, true},        {&rig::Sample::Fy_N, -1, true},
+                          {&rig::Sample::Fz_N, 1, true},         {&rig::Sample::Mx_Nm, -1, true},
+                          {&rig::Sample::My_Nm, -1, true},       {&rig::Sample::Mz_Nm, -1, true},
+                          {&rig::Sample::omega_radps, -1, false}, {&rig::Sample::z_m, 1, false}};
+  MirrorOfRun m;
+  for (const Ch& c : kChannels) {
+    double peak = 0, dev = 0;
+    for (std::size_t i = 0; i < r.fwd.samples.size(); ++i) {
+      const double a = r.fwd.samples[i].*c.field, b = r.rev.samples[i].*c.field;
+      peak = std::max(peak, std::abs(a));
+      dev = std::max(dev, std::abs(a - c.sign * b));
+    }
+    const double scale = c.wrench ? std::max(peak, 0.1 * static_cast<double>(r.fwd.dead_load_N)) : peak;
+    m.exact = m.exact && dev == 0;
+    m.worst = std::max(m.worst, dev / std::max(scale, 1e-300));
+  }
+  return m;
+}
+
+TEST(RigFigures, HartyTyresGiveTheNumbersDocsRigMdQuotes) {
+  // GIVEN the two Harty tyres (TG2 toroidal, the car set disc) and the MF 6.1 car file
+  const rig::TyreSetup tg2 = LoadSetup({"harty_tg2.tir", ContactShape::kToroidal});
+  const rig::TyreSetup car = LoadSetup({"harty_car.tir", ContactShape::kDisc});
+  const rig::TyreSetup mf = LoadSetup({"mf61_car.tir", ContactShape::kDisc});
+  // WHEN the scenarios docs/rig.md quotes run THEN they give its numbers, to their rounding:
+  // TG2 at 1 kN: drive at kappa = +1 and brake at kappa = -1 both 1294.69 N;
+  const rig::ScenarioResult drive = rig::RunScenario(tg2, Find("drive_overspeed"), {});
+  const rig::ScenarioResult brake = rig::RunScenario(tg2, Find("brake_stationary"), {});
+  const double fd = SteadyMeanOf(drive.fwd, &rig::Sample::Fx_N), fb = SteadyMeanOf(brake.fwd, &rig::Sample::Fx_N);
+  EXPECT_NEAR(static_cast<double>(drive.fwd.dead_load_N), 1000.0, 1.0);
+  EXPECT_NEAR(fd, 1294.69, 0.005);
+  EXPECT_NEAR(-fb, 1294.69, 0.005);
+  // the rolling-resistance drag of the free-rolling wheel: 177 N (0.18 F_z) for TG2 and
+  // 0.014 F_z for the car set;
+  const rig::ScenarioResult land_tg2 = rig::RunScenario(tg2, Find("free_landing"), {});
+  const rig::ScenarioResult land_car = rig::RunScenario(car, Find("free_landing"), {});
+  const double drag_tg2 = -SteadyMeanOf(land_tg2.fwd, &rig::Sample::Fx_N);
+  const double drag_car = -SteadyMeanOf(land_car.fwd, &rig::Sample::Fx_N) /
+                          SteadyMeanOf(land_car.fwd, &rig::Sample::Fz_N);
+  EXPECT_NEAR(drag_tg2, 177.0, 0.5);
+  EXPECT_NEAR(drag_car, 0.014, 0.0005);
+  // camber_slip_anti on the 45 degree guide: TG2's load 807 N forward, 1110 N reverse;
+  const rig::ScenarioResult anti = rig::RunScenario(tg2, Find("camber_slip_anti"), {});
+  const double zf = SteadyMeanOf(anti.fwd, &rig::Sample::Fz_N), zr = SteadyMeanOf(anti.rev, &rig::Sample::Fz_N);
+  EXPECT_NEAR(zf, 807.0, 0.5);
+  EXPECT_NEAR(zr, 1110.0, 0.5);
+  // all_stationary_anti: TG2 |F_x/F_z| tan(theta) = 1.294, stopped at 0.097 s; the car set
+  // 0.847, gain 6.55, stopped at 0.70 s; MF 6.1 0.792, gain 4.8, converges.
+  const std::string d_tg2 = DetailOf(rig::RunScenario(tg2, Find("all_stationary_anti"), {}), rig::CheckKind::kReverseUnstable);
+  const std::string d_car = DetailOf(rig::RunScenario(car, Find("all_stationary_anti"), {}), rig::CheckKind::kReverseUnstable);
+  const std::string d_mf = DetailOf(rig::RunScenario(mf, Find("all_stationary_anti"), {}), rig::CheckKind::kReverseUnstable);
+  std::printf("TG2 drive %.3f N, brake %.3f N, drag %.2f N; car drag %.4f F_z; anti loads %.1f N, %.1f N\n", fd, -fb,
+              drag_tg2, drag_car, zf, zr);
+  std::printf("all_stationary_anti:\n  TG2 %s\n  car %s\n  MF  %s\n", d_tg2.c_str(), d_car.c_str(), d_mf.c_str());
+  EXPECT_NEAR(NumberAfter(d_tg2, "tan(theta) = "), 1.294, 0.0005);
+  EXPECT_NEAR(NumberAfter(d_tg2, "stopped at t = "), 0.097, 0.0005);
+  EXPECT_NEAR(NumberAfter(d_car, "tan(theta) = "), 0.847, 0.0005);
+  EXPECT_NEAR(NumberAfter(d_car, "gain 1/(1 - that) = "), 6.55, 0.005);
+  EXPECT_NEAR(NumberAfter(d_car, "stopped at t = "), 0.70, 0.005);
+  EXPECT_NEAR(NumberAfter(d_mf, "tan(theta) = "), 0.792, 0.0005);
+  EXPECT_NEAR(NumberAfter(d_mf, "gain 1/(1 - that) = "), 4.8, 0.05);
+  EXPECT_NE(d_mf.find("reverse ok"), std::string::npos) << d_mf;
+  // AND on both Harty tyres the mirror is bit-exact in 24 of the 26 mirrored runs and within
+  // 1e-6 of the rig's scale in the other two (measured 7.8e-7)
+  int runs = 0, exact = 0;
+  double worst_inexact = 0;
+  for (const rig::TyreSetup* t : {&tg2, &car})
+    for (const rig::ScenarioDef& d : rig::Scenarios()) {
+      if (std::find(d.checks.begin(), d.checks.end(), rig::CheckKind::kMirror) == d.checks.end()) continue;
+      const MirrorOfRun m = HartyMirror(rig::RunScenario(*t, d, {}));
+      ++runs;
+      exact += m.exact ? 1 : 0;
+      if (!m.exact) worst_inexact = std::max(worst_inexact, m.worst);
+      if (!m.exact) std::printf("mirror not bit-exact: %s, %.2e\n", d.name.c_str(), m.worst);
+    }
+  EXPECT_EQ(runs, 26);
+  EXPECT_EQ(exact, 24);
+  EXPECT_LE(worst_inexact, 1e-6);
+  // AND the camber sweep run with a free wheel instead of the prescribed rolling speed: F_x
+  // forward and reverse differ by up to 78 % (TG2) and 107 % (car set) of its peak
+  const std::pair<const rig::TyreSetup*, double> kFreeCamber[] = {{&tg2, 0.78}, {&car, 1.07}};
+  for (const auto& [t, documented] : kFreeCamber) {
+    rig::ScenarioDef free_camber = Find("camber_sweep");
+    free_camber.setup.spin = rig::SpinMode::kFree;
+    const rig::ScenarioResult r = rig::RunScenario(*t, free_camber, {});
+    double peak = 0, dev = 0;
+    for (std::size_t i = 0; i < std::min(r.fwd.samples.size(), r.rev.samples.size()); ++i) {
+      peak = std::max(peak, std::abs(static_cast<double>(r.fwd.samples[i].Fx_N)));
+      dev = std::max(dev, std::abs(static_cast<double>(r.fwd.samples[i].Fx_N + r.rev.samples[i].Fx_N)));
+    }
+    std::printf("free-wheel camber sweep: F_x forward vs reverse %.3f of its peak\n", dev / peak);
+    EXPECT_NEAR(dev / peak, documented, 0.005);
+  }
 }
 
 TEST(RigLaws, TraitsTable) {
