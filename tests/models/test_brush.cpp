@@ -492,6 +492,29 @@ ROWS = 3
   const auto b4 = LoadTyreText(bad);
   EXPECT_EQ(b4->status, Status::kMissingKey);
   EXPECT_EQ(std::string(b4->load.key), "TREAD_STIFFNESS_Y");
+
+  // ELEMENTS in [2, 4000] and ROWS in [1, 16] (docs/models.md §5.2), each at its bounds and one
+  // beyond
+  struct Count {
+    const char* line;
+    const char* key;
+    bool ok;
+  };
+  const Count kCounts[] = {{"ELEMENTS = 2", "ELEMENTS", true},  {"ELEMENTS = 1", "ELEMENTS", false},
+                           {"ELEMENTS = 4000", "ELEMENTS", true}, {"ELEMENTS = 4001", "ELEMENTS", false},
+                           {"ROWS = 1", "ROWS", true},           {"ROWS = 0", "ROWS", false},
+                           {"ROWS = 16", "ROWS", true},          {"ROWS = 17", "ROWS", false}};
+  for (const Count& c : kCounts) {
+    bad = base;
+    const std::string old_line = std::string(c.key) == "ROWS" ? "ROWS = 3" : "ELEMENTS = 50";
+    bad.replace(bad.find(old_line), old_line.size(), c.line);
+    const auto b = LoadTyreText(bad);
+    EXPECT_EQ(b->status == Status::kOk, c.ok) << c.line << ": " << b->load.message;
+    if (!c.ok) {
+      EXPECT_EQ(b->status, Status::kInvalidParameter) << c.line;
+      EXPECT_EQ(std::string(b->load.key), c.key) << c.line;
+    }
+  }
 }
 
 }  // namespace
