@@ -87,6 +87,7 @@ TEST(HartyEdgeCases, FiniteRowsReproducedAndSingularRowsDocumented) {
   EXPECT_GE(friction_floored, 7);
   EXPECT_GE(zero_load, 5);
   EXPECT_EQ(deep_deflection, 2);
+  EXPECT_EQ(values, 267u);  // docs/harty.md's 53,395 values include these
   ReportReference("harty-fortran", "edge_cases.csv", t.rows.size(), values, worst,
                   "relative, scale max(1,|ref|), finite reference values");
   EXPECT_LE(worst, 1e-12) << "docs/harty.md claims a worst relative error of 4.8e-13";

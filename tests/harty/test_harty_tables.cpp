@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -48,6 +49,15 @@ TEST_P(HartyTable, ReproducesEveryRow) {
     ++compared;
   }
   EXPECT_EQ(compared, t.rows.size());
+  // docs/harty.md: 53,395 values compared, the edge cases' 267 and these tables' (no row lost)
+  const std::pair<const char*, std::size_t> kValues[] = {
+      {"sweep_alpha.csv", 8712},           {"sweep_kappa.csv", 14472},         {"sweep_camber.csv", 12060},
+      {"combined_alpha_camber.csv", 5856}, {"combined_drive_alpha.csv", 9168}, {"vertical.csv", 2460},
+      {"relaxation.csv", 400}};
+  for (const auto& [table, n] : kValues)
+    if (std::string(table) == GetParam()) {
+      EXPECT_EQ(values, n) << table;
+    }
   ReportReference("harty-fortran", GetParam(), compared, values, worst, "relative, scale max(1,|ref|)");
   EXPECT_LE(worst, 1e-12) << "docs/harty.md claims a worst relative error of 4.8e-13";
 }

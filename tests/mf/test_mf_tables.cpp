@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -131,6 +132,17 @@ TEST_P(MfTable, ReproducesMfeval) {
   EXPECT_LE(worst[5], 5e-7) << "Re (m)";
   EXPECT_LE(worst[6], 1e-6) << "Rl (m)";
   EXPECT_LE(worst[8], 1e-4) << "Cz (relative)";
+  // docs/magic-formula.md "Acceptance": 10,656 rows per 6.x folder, 7,928 for mf52 (no pressure
+  // table): these rows per table, every one compared
+  const std::pair<const char*, std::size_t> kRows[] = {{"pure_long.csv", 1590}, {"pure_lat.csv", 3015},
+                                                       {"camber.csv", 1722},    {"load.csv", 1010},
+                                                       {"pressure.csv", 1888},  {"low_speed.csv", 591},
+                                                       {"turn_slip.csv", 840}};
+  for (const auto& [file, n] : kRows) {
+    if (std::string(file) == cs.file) {
+      EXPECT_EQ(compared, n) << cs.folder << "/" << file;
+    }
+  }
   ReportReference("mfeval", std::string(cs.folder) + "/" + cs.file, compared, values, wrench,
                   "forces and moments, relative, scale max(1,|ref|)");
 }
