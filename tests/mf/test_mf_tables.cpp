@@ -117,7 +117,7 @@ TEST_P(MfTable, ReproducesMfeval) {
   EXPECT_EQ(compared, t.rows.size());
   (void)skipped;
   // The documented worst errors (docs/magic-formula.md "Acceptance"), each with a stated margin:
-  // forces and moments 1.3e-11 (6.x) / 1.4e-13 (5.2) asserted <= 2e-11 / 2e-13; other extras
+  // forces and moments 1.34e-11 (6.x) / 1.4e-13 (5.2) asserted <= 2e-11 / 2e-13; other extras
   // 1.9e-15 asserted <= 5e-15; Re 3.3e-7 m asserted <= 5e-7 m; Rl 4.6e-7 m asserted <= 1e-6 m;
   // Cz 6.5e-5 asserted <= 1e-4.
   const bool v52 = folder == "mf52";
