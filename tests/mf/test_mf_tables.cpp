@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -116,7 +117,7 @@ TEST_P(MfTable, ReproducesMfeval) {
   EXPECT_EQ(compared, t.rows.size());
   (void)skipped;
   // The documented worst errors (docs/magic-formula.md "Acceptance"), each with a stated margin:
-  // forces and moments 1.3e-11 (6.x) / 1.4e-13 (5.2) asserted <= 2e-11 / 2e-13; other extras
+  // forces and moments 1.34e-11 (6.x) / 1.4e-13 (5.2) asserted <= 2e-11 / 2e-13; other extras
   // 1.9e-15 asserted <= 5e-15; Re 3.3e-7 m asserted <= 5e-7 m; Rl 4.6e-7 m asserted <= 1e-6 m;
   // Cz 6.5e-5 asserted <= 1e-4.
   const bool v52 = folder == "mf52";
@@ -131,6 +132,17 @@ TEST_P(MfTable, ReproducesMfeval) {
   EXPECT_LE(worst[5], 5e-7) << "Re (m)";
   EXPECT_LE(worst[6], 1e-6) << "Rl (m)";
   EXPECT_LE(worst[8], 1e-4) << "Cz (relative)";
+  // docs/magic-formula.md "Acceptance": 10,656 rows per 6.x folder, 7,928 for mf52 (no pressure
+  // table): these rows per table, every one compared
+  const std::pair<const char*, std::size_t> kRows[] = {{"pure_long.csv", 1590}, {"pure_lat.csv", 3015},
+                                                       {"camber.csv", 1722},    {"load.csv", 1010},
+                                                       {"pressure.csv", 1888},  {"low_speed.csv", 591},
+                                                       {"turn_slip.csv", 840}};
+  for (const auto& [file, n] : kRows) {
+    if (std::string(file) == cs.file) {
+      EXPECT_EQ(compared, n) << cs.folder << "/" << file;
+    }
+  }
   ReportReference("mfeval", std::string(cs.folder) + "/" + cs.file, compared, values, wrench,
                   "forces and moments, relative, scale max(1,|ref|)");
 }
