@@ -92,6 +92,17 @@ add_subdirectory(data)
 if(RTIRE_BUILD_FMU AND RTIRE_REAL STREQUAL "double" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(port/fmi)
 endif()
+# CLI11 (Debian libcli11-dev, header-only) parses the command lines of tools/ and bench/. Its
+# headers sit in /usr/include, which a cross compiler must not search (the host's C library
+# headers are there): only its CLI/ directory is exposed, through a link in the build tree.
+if(RTIRE_BUILD_TOOLS OR RTIRE_BUILD_BENCH)
+  find_path(RTIRE_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)
+  set(RTIRE_CLI11_LINK_DIR ${CMAKE_BINARY_DIR}/cli11-include)
+  file(MAKE_DIRECTORY ${RTIRE_CLI11_LINK_DIR})
+  file(CREATE_LINK ${RTIRE_CLI11_INCLUDE}/CLI ${RTIRE_CLI11_LINK_DIR}/CLI SYMBOLIC)
+  add_library(rtire_cli11 INTERFACE)
+  target_include_directories(rtire_cli11 SYSTEM INTERFACE ${RTIRE_CLI11_LINK_DIR})
+endif()
 if(RTIRE_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

@@ -16,7 +16,7 @@ target_link_libraries(bench_laws PRIVATE rtire_bench_support benchmark::benchmar
 
 # Driver for bench/instructions.sh (callgrind instruction counts); no Google Benchmark.
 add_executable(count_driver count_driver.cpp)
-target_link_libraries(count_driver PRIVATE rtire_bench_support)
+target_link_libraries(count_driver PRIVATE rtire_bench_support rtire_cli11)
 target_include_directories(count_driver PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/capi_convert.h
 if(TARGET rtire_c_shared)
   target_link_libraries(count_driver PRIVATE rtire::c)  # the C ABI's modes (c-wheel, c-slip)
@@ -44,6 +44,11 @@ if(RTIRE_BUILD_TESTS)
               ${CMAKE_CURRENT_BINARY_DIR}/instructions.csv)
     set_tests_properties(bench_instruction_limits PROPERTIES TIMEOUT 900
       ENVIRONMENT "RTIRE_IR_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/instruction_limits.csv")
+    # The HIL period's worst instruction count (16 tyres at 10 kHz): the bound an isolated core holds.
+    add_test(NAME bench_hil_period_instructions
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hil_instructions.sh ${CMAKE_BINARY_DIR})
+    set_tests_properties(bench_hil_period_instructions PROPERTIES TIMEOUT 900
+      ENVIRONMENT "RTIRE_HIL_MAX_IR=${CMAKE_CURRENT_SOURCE_DIR}/hil_period_limits.csv")
   endif()
 endif()
 

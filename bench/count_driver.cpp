@@ -9,8 +9,12 @@
 // step), so the driver's own loop and the dumps are not counted. Without valgrind the client
 // requests are no-ops and the driver just runs.
 //
-// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct|c-wheel|c-slip]
-//        [--outputs all|wrench] [--list-modes]
+// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct|c-wheel|c-slip|hil-period]
+//        [--outputs all|wrench] [--list-modes] [--tyres N] [--rate-hz R]
+// hil-period: hil_loop's work under callgrind (bench/hil_instructions.sh): N tyres (default 16) of
+// harty_car and of mf61_car, each at its own phase of the HIL manoeuvre, Tire::Step at dt = 1/R
+// (default 10 kHz); one pass of the manoeuvre as warm-up, then one dump "period <tyre> <k>" per
+// period of the next pass: the instructions of one whole period, all tyres.
 // --outputs: what the law modes ask for (model.h Outputs; default all: wrench and extras).
 // mf-direct: mf::Evaluate on each shipped MF tyre and, for each MF 6.1 one, its MF 6.2 variant
 // (Mf62BenchVariant, named <tyre>_as62): the loaded-radius Newton solve included.
@@ -25,10 +29,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "CLI/CLI.hpp"
 #include "inputs.h"
 #include "rtire/models.h"
 #include "rtire/rtire.h"
@@ -37,7 +43,7 @@
 namespace rtire::bench {
 namespace {
 
-enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect, kCWheel, kCSlip };
+enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect, kCWheel, kCSlip, kHilPeriod };
 
 Outputs g_outputs = Outputs::kAll;  // --outputs, read by CallLaw
 
@@ -70,6 +76,42 @@ void Dump(const std::string& label) { CALLGRIND_DUMP_STATS_AT(label.c_str()); }
 }
 
 using rtire::test_support::ToC;
+
+// One period of the HIL loop: every tyre steps once (hil_loop's StepTire).
+[[gnu::noinline]] double CallPeriod(std::vector<Tire>& tyres, const std::vector<WheelInput>& man,
+                                    std::size_t k, StepOutput& out) {
+  double sink = 0;
+  for (std::size_t i = 0; i < tyres.size(); ++i) {
+    const std::size_t phase = i * (kHilManoeuvreSteps / tyres.size());
+    (void)tyres[i].Step(man[(k + phase) & (kHilManoeuvreSteps - 1)], out);
+    sink += static_cast<double>(out.contact.Fx_N);
+  }
+  return sink;
+}
+
+double RunHilPeriods(const std::string& tyre, const Model& m, std::size_t n_tyres, int rate_hz) {
+  InputSet set;
+  set.inputs = MakeHilManoeuvre();
+  const std::vector<WheelInput> man = ToWheelInputs(set, m);
+  std::vector<Tire> tyres(n_tyres);
+  Dt dt;
+  dt.ns = 1'000'000'000 / rate_hz;
+  for (Tire& t : tyres) {
+    if (t.Configure(m, TireConfig{}, dt) != Status::kOk) {
+      std::fprintf(stderr, "count_driver: Tire::Configure(%s) failed\n", tyre.c_str());
+      std::exit(2);
+    }
+  }
+  auto out = std::make_unique<StepOutput>();
+  double sink = 0;
+  for (std::size_t k = 0; k < kHilManoeuvreSteps; ++k) sink += CallPeriod(tyres, man, k, *out);
+  Dump("warmup");
+  for (std::size_t k = 0; k < kHilManoeuvreSteps; ++k) {
+    sink += CallPeriod(tyres, man, k, *out);
+    Dump("period " + tyre + " " + std::to_string(k));
+  }
+  return sink;
+}
 
 double RunCStep(Mode mode, const std::string& tyre, const std::string& path, const Model& m, int per_call) {
   double sink = 0;
@@ -156,46 +198,30 @@ int main(int argc, char** argv) {
   using namespace rtire::bench;
   int per_call = 64;
   Mode mode = Mode::kLaw;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--per-call") == 0 && i + 1 < argc) {
-      per_call = std::atoi(argv[++i]);
-    } else if (std::strcmp(argv[i], "--mode") == 0 && i + 1 < argc) {
-      const char* m = argv[++i];
-      if (std::strcmp(m, "law") == 0) {
-        mode = Mode::kLaw;
-      } else if (std::strcmp(m, "harty-direct") == 0) {
-        mode = Mode::kHartyDirect;
-      } else if (std::strcmp(m, "c-wheel") == 0) {
-        mode = Mode::kCWheel;
-      } else if (std::strcmp(m, "c-slip") == 0) {
-        mode = Mode::kCSlip;
-      } else if (std::strcmp(m, "tire-wheel") == 0) {
-        mode = Mode::kTireWheel;
-      } else if (std::strcmp(m, "tire-slip") == 0) {
-        mode = Mode::kTireSlip;
-      } else if (std::strcmp(m, "mf-direct") == 0) {
-        mode = Mode::kMfDirect;
-      } else {
-        std::fprintf(stderr, "unknown mode %s\n", m);
-        return 2;
-      }
-    } else if (std::strcmp(argv[i], "--outputs") == 0 && i + 1 < argc) {
-      const char* o = argv[++i];
-      if (std::strcmp(o, "all") == 0) {
-        g_outputs = rtire::Outputs::kAll;
-      } else if (std::strcmp(o, "wrench") == 0) {
-        g_outputs = rtire::Outputs::kWrench;
-      } else {
-        std::fprintf(stderr, "unknown outputs %s (all|wrench)\n", o);
-        return 2;
-      }
-    } else if (std::strcmp(argv[i], "--list-modes") == 0) {
-      std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\nc-wheel\nc-slip\n");
-      return 0;
-    } else {
-      std::fprintf(stderr, "usage: count_driver [--per-call K] [--mode M] [--outputs all|wrench] [--list-modes]\n");
-      return 2;
-    }
+  std::size_t hil_tyres = 16;
+  int rate_hz = 10000;
+  const std::map<std::string, Mode> modes = {
+      {"law", Mode::kLaw},           {"harty-direct", Mode::kHartyDirect}, {"tire-wheel", Mode::kTireWheel},
+      {"tire-slip", Mode::kTireSlip}, {"mf-direct", Mode::kMfDirect},      {"c-wheel", Mode::kCWheel},
+      {"c-slip", Mode::kCSlip},       {"hil-period", Mode::kHilPeriod}};
+  const std::map<std::string, rtire::Outputs> outputs = {{"all", rtire::Outputs::kAll},
+                                                         {"wrench", rtire::Outputs::kWrench}};
+  bool list_modes = false;
+  CLI::App app{"count_driver: the calls bench/instructions.sh counts under callgrind"};
+  app.add_option("--per-call", per_call, "single calls dumped one by one per regime")->check(CLI::NonNegativeNumber);
+  app.add_option("--mode", mode, "what is called")->transform(CLI::CheckedTransformer(modes));
+  app.add_option("--outputs", g_outputs, "what the law modes ask for")->transform(CLI::CheckedTransformer(outputs));
+  app.add_option("--tyres", hil_tyres, "hil-period: tyres per period")->check(CLI::Range(1, 1024));
+  app.add_option("--rate-hz", rate_hz, "hil-period: loop rate, Hz")->check(CLI::Range(1, 1000000));
+  app.add_flag("--list-modes", list_modes, "print the modes and exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (list_modes) {
+    std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\nc-wheel\nc-slip\nhil-period\n");
+    return 0;
   }
   // Every shipped tyre whose law this build has; harty-direct only the Harty ones.
   double sink = 0;
@@ -207,6 +233,10 @@ int main(int argc, char** argv) {
     }
     if (mode == Mode::kHartyDirect && m.kind != rtire::ModelKind::kHarty) continue;
     if (mode == Mode::kMfDirect && m.kind != rtire::ModelKind::kMagicFormula) continue;
+    if (mode == Mode::kHilPeriod) {
+      if (name == "harty_car" || name == "mf61_car") sink += RunHilPeriods(name, m, hil_tyres, rate_hz);
+      continue;
+    }
     if (mode == Mode::kCWheel || mode == Mode::kCSlip) {
       sink += RunCStep(mode, name, path, m, per_call);
       continue;

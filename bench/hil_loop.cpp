@@ -54,7 +54,7 @@ namespace rtire::bench {
 namespace {
 
 constexpr int kFifoPriority = 80;
-constexpr std::size_t kManoeuvreSteps = 4096;  // one pass of the manoeuvre table, power of two
+constexpr std::size_t kManoeuvreSteps = kHilManoeuvreSteps;  // one pass of the manoeuvre (inputs.h)
 
 enum class Work { kTire, kStandIn };
 
@@ -87,26 +87,6 @@ const char* WorkName(Work w) {
   return w == Work::kTire
              ? "rtire::Tire::Step (wheel level: kinematics + vertical + transient + Harty law), dt = period"
              : "stand-in: Harty force law + lagged-slip update (not the runtime)";
-}
-
-// A combined manoeuvre, sampled at kManoeuvreSteps points: slip angle +-8 deg, slip ratio
-// -0.25..+0.15 (braking and driving), load 4000 +- 1500 N, camber +-3 deg, 25 m/s. Each tyre starts
-// at a different phase so the branches mix within one period.
-std::vector<SlipInput> MakeManoeuvre() {
-  std::vector<SlipInput> m(kManoeuvreSteps);
-  const double two_pi = 6.283185307179586;
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    const double ph = two_pi * static_cast<double>(i) / static_cast<double>(m.size());
-    SlipInput in;
-    in.Fz_N = static_cast<Real>(4000 + 1500 * std::sin(3 * ph));
-    in.alpha_rad = static_cast<Real>(0.14 * std::sin(ph));
-    in.kappa = static_cast<Real>(-0.05 + 0.2 * std::sin(2 * ph + 0.5));
-    in.gamma_rad = static_cast<Real>(0.052 * std::cos(ph));
-    in.vx_mps = 25;
-    in.mu_road = 1;
-    m[i] = MakeSteadyState(in);
-  }
-  return m;
 }
 
 // The tyre step: Tire::Step on the manoeuvre's wheel motion. RT-safe (noexcept, no allocation).
@@ -433,7 +413,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   InputSet man_set;
-  man_set.inputs = MakeManoeuvre();
+  man_set.inputs = MakeHilManoeuvre();
   const std::vector<rtire::SlipInput>& man = man_set.inputs;
   const std::vector<rtire::WheelInput> man_wheel = ToWheelInputs(man_set, model);
 

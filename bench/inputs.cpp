@@ -163,6 +163,23 @@ HartyCoverage CoverageHarty(const harty::Params& p, const std::vector<SlipInput>
   return c;
 }
 
+std::vector<SlipInput> MakeHilManoeuvre() {
+  std::vector<SlipInput> m(kHilManoeuvreSteps);
+  const double two_pi = 6.283185307179586;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const double ph = two_pi * static_cast<double>(i) / static_cast<double>(m.size());
+    SlipInput in;
+    in.Fz_N = static_cast<Real>(4000 + 1500 * std::sin(3 * ph));
+    in.alpha_rad = static_cast<Real>(0.14 * std::sin(ph));
+    in.kappa = static_cast<Real>(-0.05 + 0.2 * std::sin(2 * ph + 0.5));
+    in.gamma_rad = static_cast<Real>(0.052 * std::cos(ph));
+    in.vx_mps = 25;
+    in.mu_road = 1;
+    m[i] = MakeSteadyState(in);
+  }
+  return m;
+}
+
 std::vector<WheelInput> ToWheelInputs(const InputSet& set, const Model& m) {
   const ModelGeometry g = Geometry(m);
   std::vector<WheelInput> out;

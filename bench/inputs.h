@@ -96,6 +96,12 @@ std::vector<WheelInput> ToWheelInputs(const InputSet& set, const Model& m);
 /// Slip level: the point as SlipLevelInput (load given, slip velocities from the slips).
 std::vector<SlipLevelInput> ToSlipLevelInputs(const InputSet& set);
 
+/// The HIL loop's manoeuvre (hil_loop, count_driver --mode hil-period), kHilManoeuvreSteps points:
+/// slip angle +-8 deg, slip ratio -0.25..+0.15 (braking and driving), load 4000 +- 1500 N, camber
+/// +-3 deg, 25 m/s, in steady state. Each tyre of the loop runs it at its own phase.
+inline constexpr std::size_t kHilManoeuvreSteps = 4096;  // a power of two
+std::vector<SlipInput> MakeHilManoeuvre();
+
 /// The runtime configured as the benchmarks use it: default TireConfig, dt = 1 ms.
 Status ConfigureBenchTire(Tire& t, const Model& m);
 

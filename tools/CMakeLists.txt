@@ -37,14 +37,7 @@ add_library(rtire_tools_lib STATIC
   vehicle/drive.cpp
   ${RTIRE_BUILTIN_VEHICLES_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# CLI11 (Debian libcli11-dev, header-only) parses the command lines. Its headers sit in
-# /usr/include, which a cross compiler must not search (the host's C library headers are there):
-# only its CLI/ directory is exposed, through a link in the build tree.
-find_path(RTIRE_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)
-set(RTIRE_CLI11_LINK_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli11-include)
-file(MAKE_DIRECTORY ${RTIRE_CLI11_LINK_DIR})
-file(CREATE_LINK ${RTIRE_CLI11_INCLUDE}/CLI ${RTIRE_CLI11_LINK_DIR}/CLI SYMBOLIC)
-target_include_directories(rtire_tools_lib SYSTEM PRIVATE ${RTIRE_CLI11_LINK_DIR})
+target_link_libraries(rtire_tools_lib PRIVATE rtire_cli11)
 target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port rtire::builtin PRIVATE rtire_flags)
 
 add_executable(rtire rtire/main.cpp)
