@@ -24,7 +24,7 @@ endif()
 
 # Fixed-rate HIL loop on two pinned cores (SCHED_FIFO/mlockall when allowed): hil_loop.cpp.
 add_executable(hil_loop hil_loop.cpp)
-target_link_libraries(hil_loop PRIVATE rtire_bench_support)
+target_link_libraries(hil_loop PRIVATE rtire_bench_support rtire_cli11)
 
 # Smoke tests (ctest): each bench program runs briefly and exits 0. They check that the programs
 # build and run, never a timing (timings belong in the benchmarks, not in tests).

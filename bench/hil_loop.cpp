@@ -9,6 +9,11 @@
 //   critical max over threads of compute         (the period's compute time)
 //   response t_k -> all tyres done               (wake + compute + hand-over); fraction = response/P
 //   overrun  response > P                        (forces not ready by the next period start)
+// Each overrun is attributed, in this order, to: an earlier overrun it carries over (the loop
+// never skips a period, so a late period starts the next one late); a stalled compute (the
+// period's compute above twice its median: the work of a period varies by about 1 % in
+// instructions, bench/hil_instructions.sh, so such a period lost the CPU, it was not given more
+// work); a late wake-up (woken later than P minus twice the median compute); else our compute.
 //
 // Work per tyre (--work): "tire" (default) is the full runtime step, rtire::Tire::Step at wheel
 // level (contact kinematics, vertical load, transient deflections, Harty law), one Tire per tyre
@@ -44,6 +49,7 @@
 #include <thread>
 #include <vector>
 
+#include "CLI/CLI.hpp"
 #include "inputs.h"
 #include "rtire/models.h"
 #include "rtire/port/clock.h"
@@ -240,6 +246,8 @@ struct Result {
   std::int64_t period_ns = 0, periods = 0;
   Stat wake, compute, critical, response;
   std::int64_t overruns = 0, overrun_events = 0, missed_wakeups = 0, sync_timeouts = 0;
+  // Overruns by cause (the header's rule): carried over, stalled compute, late wake-up, ours.
+  std::int64_t over_carried = 0, over_stalled = 0, over_late_wake = 0, over_ours = 0;
   int fifo_error = 0, pin_error = 0;
   double wall_s = 0;
 };
@@ -337,12 +345,23 @@ Result RunConfig(const Options& o, int rate_hz, int n_tyres, const Model& model,
     late = over;
   }
   for (const std::int32_t w : wake) res.missed_wakeups += w > res.period_ns ? 1 : 0;
+  res.critical = Summ(crit);
+  const double stalled_ns = 2 * res.critical.p50;
+  const std::vector<std::int32_t> wake0 = tail(s0.wake);
+  const std::vector<std::int32_t> wake1 = two ? tail(s1.wake) : wake0;
+  for (std::size_t k = 0; k < resp.size(); ++k) {
+    if (resp[k] <= res.period_ns) continue;
+    const double woke_ns = std::max(wake0[k], wake1[k]);
+    if (k > 0 && resp[k - 1] > res.period_ns) ++res.over_carried;
+    else if (crit[k] > stalled_ns) ++res.over_stalled;
+    else if (woke_ns > static_cast<double>(res.period_ns) - stalled_ns) ++res.over_late_wake;
+    else ++res.over_ours;
+  }
   res.hist_wake = Histogram(wake);
   res.hist_critical = Histogram(crit);
   res.hist_response = Histogram(resp);
   res.wake = Summ(wake);
   res.compute = Summ(comp);
-  res.critical = Summ(crit);
   res.response = Summ(resp);
   return res;
 }
@@ -355,48 +374,38 @@ std::string ReadFirstLine(const char* path, const char* prefix) {
   return "";
 }
 
-std::vector<int> ParseList(const char* s) {
-  std::vector<int> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(std::atoi(item.c_str()));
-  return v;
-}
-
 }  // namespace
 }  // namespace rtire::bench
 
 int main(int argc, char** argv) {
   using namespace rtire::bench;
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--rates") o.rates_hz = ParseList(next());
-    else if (a == "--tyres") o.tyres = ParseList(next());
-    else if (a == "--seconds") o.seconds = std::atof(next());
-    else if (a == "--periods") o.periods = std::atoll(next());
-    else if (a == "--threads") o.threads = std::atoi(next());
-    else if (a == "--load") o.busy = std::string(next()) == "busy";
-    else if (a == "--no-rt") o.rt = false;
-    else if (a == "--work") o.work = std::string(next()) == "standin" ? Work::kStandIn : Work::kTire;
-    else if (a == "--spin-us") o.spin_ns = static_cast<std::int64_t>(std::atof(next()) * 1e3);
-    else if (a == "--json") o.json = next();
-    else if (a == "--md") o.md = next();
-    else if (a == "--csv") o.csv = next();
-    else if (a == "--hist") o.hist = next();
-    else if (a == "--tyre") o.tyre = next();
-    else {
-      std::fprintf(stderr, "unknown option %s (see the header of bench/hil_loop.cpp)\n", a.c_str());
-      return 2;
-    }
+  std::string load = "idle", work = "tire";
+  double spin_us = 0;
+  CLI::App app{"hil_loop: a fixed-rate HIL-style loop stepping tyres on two pinned threads"};
+  app.add_option("--rates", o.rates_hz, "loop rates, Hz (comma-separated)")
+      ->delimiter(',')->check(CLI::Range(1, 1000000));
+  app.add_option("--tyres", o.tyres, "tyres per loop (comma-separated)")->delimiter(',')->check(CLI::Range(1, 1024));
+  app.add_option("--seconds", o.seconds, "measured time per run, s")->check(CLI::PositiveNumber);
+  app.add_option("--periods", o.periods, "measured periods per run (overrides --seconds)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", o.threads, "1 or 2")->check(CLI::IsMember({1, 2}));
+  app.add_option("--load", load, "idle or busy (a cache-thrashing thread per core)")->check(CLI::IsMember({"idle", "busy"}));
+  app.add_flag("!--no-rt", o.rt, "no SCHED_FIFO, no mlockall");
+  app.add_option("--work", work, "tire (the runtime step) or standin")->check(CLI::IsMember({"tire", "standin"}));
+  app.add_option("--spin-us", spin_us, "sleep to t_k - M us, then spin")->check(CLI::Range(0.0, 1e6));
+  app.add_option("--json", o.json, "write the runs as JSON");
+  app.add_option("--md", o.md, "write the runs as Markdown");
+  app.add_option("--csv", o.csv, "write the runs as CSV");
+  app.add_option("--hist", o.hist, "write the histograms as CSV");
+  app.add_option("--tyre", o.tyre, "property file of every tyre (default data/tyres/harty_car.tir)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
   }
+  o.busy = load == "busy";
+  o.work = work == "standin" ? Work::kStandIn : Work::kTire;
+  o.spin_ns = static_cast<std::int64_t>(spin_us * 1e3);
   if (o.threads != 1 && o.threads != 2) {
     std::fprintf(stderr, "--threads 1 or 2\n");
     return 2;
@@ -434,12 +443,14 @@ int main(int argc, char** argv) {
       const Result& r = results.back();
       std::printf("%6d Hz %3d tyres %d thr %-4s: critical p50 %6.0f p99.9 %6.0f max %7.0f ns | "
                   "wake p99.9 %6.0f max %7.0f ns | response max %7.0f ns (%.1f %% of P) | "
-                  "overruns %lld / %lld (%lld events)\n",
+                  "overruns %lld / %lld (%lld events; carried %lld, stalled %lld, late wake %lld, ours %lld)\n",
                   r.rate_hz, r.tyres, r.threads, r.busy ? "busy" : "idle", r.critical.p50,
                   r.critical.p999, r.critical.max, r.wake.p999, r.wake.max, r.response.max,
                   100.0 * r.response.max / static_cast<double>(r.period_ns),
                   static_cast<long long>(r.overruns), static_cast<long long>(r.periods),
-                  static_cast<long long>(r.overrun_events));
+                  static_cast<long long>(r.overrun_events), static_cast<long long>(r.over_carried),
+                  static_cast<long long>(r.over_stalled), static_cast<long long>(r.over_late_wake),
+                  static_cast<long long>(r.over_ours));
       std::fflush(stdout);
     }
 
@@ -472,6 +483,9 @@ int main(int argc, char** argv) {
         << (r.busy ? "busy" : "idle") << "\", \"periods\": " << r.periods
         << ", \"overruns\": " << r.overruns << ", \"overrun_events\": " << r.overrun_events
         << ", \"missed_wakeups\": " << r.missed_wakeups
+        << ", \"overruns_by_cause\": {\"carried_over\": " << r.over_carried << ", \"stalled_compute\": "
+        << r.over_stalled << ", \"late_wakeup\": " << r.over_late_wake << ", \"our_compute\": "
+        << r.over_ours << "}"
         << ", \"sync_timeouts\": " << r.sync_timeouts << ", \"wall_s\": " << r.wall_s
         << ",\n     \"wake\": " << StatJson(r.wake) << ",\n     \"compute_per_thread\": "
         << StatJson(r.compute) << ",\n     \"critical\": " << StatJson(r.critical)
@@ -503,6 +517,15 @@ int main(int argc, char** argv) {
                     100.0 * r.critical.p999 / static_cast<double>(r.period_ns), r.wake.p50 / 1e3,
                     r.wake.p999 / 1e3, r.wake.max / 1e3, r.response.max / 1e3,
                     static_cast<long long>(r.overruns), static_cast<long long>(r.overrun_events));
+      f << b;
+    }
+    f << "\nOverruns by cause (bench/hil_loop.cpp's header): carried over from an earlier overrun / "
+         "stalled compute (> 2 x the median) / late wake-up / our compute.\n\n";
+    for (const Result& r : results) {
+      std::snprintf(b, sizeof(b), "- %d Hz, %d tyres, %s: %lld = %lld / %lld / %lld / %lld\n", r.rate_hz,
+                    r.tyres, r.busy ? "busy" : "idle", static_cast<long long>(r.overruns),
+                    static_cast<long long>(r.over_carried), static_cast<long long>(r.over_stalled),
+                    static_cast<long long>(r.over_late_wake), static_cast<long long>(r.over_ours));
       f << b;
     }
   }
