@@ -6,6 +6,7 @@ add_library(rtire_core
   src/param_reader.cpp
   src/model.cpp
   src/models.cpp
+  src/model_blob.cpp
   src/models/harty.cpp
   src/road.cpp
   src/kinematics.cpp

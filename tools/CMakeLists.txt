@@ -16,6 +16,7 @@ add_library(rtire_tools_lib STATIC
   rtire/csv_io.cpp
   rtire/eval_cmd.cpp
   rtire/tir_cmd.cpp
+  rtire/export_model_cmd.cpp
   rtire/replay_log.cpp
   rtire/replay_cmd.cpp
   rtire/rig_cmd.cpp

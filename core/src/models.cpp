@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "models/law_common.h"
+#include "models/visit_law.h"
 
 namespace rtire {
 namespace {
@@ -65,28 +66,6 @@ ModelKind DetectModel(const tir::Document& doc) noexcept {
   return ModelKind::kNone;
 }
 
-// The registry: the only place that knows which laws exist. VisitLaw's switch is the one
-// dispatch; every function below calls the law module's function of the same name (found by
-// argument-dependent lookup in the law's namespace: harty::Evaluate, linear::Geometry, ...).
-// Adding a law: its module (rtire/models/NAME.h + core/src/models/NAME.cpp with Load, Evaluate,
-// VerticalForce, Geometry, ZeroSlipProperties), its ModelKind and Model member (models.h), a
-// name in ModelName, a line in VisitLaw and in LoadModel's switch, and its detection in DetectModel.
-// M: Model or const Model; f(params) is called with the active law's parameters; R{} for kNone.
-template <class R, class M, class F>
-R VisitLaw(M& m, F&& f) noexcept {
-  switch (m.kind) {
-    case ModelKind::kHarty: return f(m.harty);
-    case ModelKind::kMagicFormula: return f(m.mf);
-    case ModelKind::kLinear: return f(m.linear);
-    case ModelKind::kHsri: return f(m.hsri);
-    case ModelKind::kFiala: return f(m.fiala);
-    case ModelKind::kFoundation: return f(m.foundation);
-    case ModelKind::kBrush: return f(m.brush);
-    case ModelKind::kNone: break;
-  }
-  return R{};
-}
-
 Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force_kind) noexcept {
   const ModelKind kind = force_kind != ModelKind::kNone ? force_kind : DetectModel(doc);
   if (kind == ModelKind::kNone) {
@@ -105,6 +84,15 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
   });
   if (s == Status::kOk) out = m;
   return s;
+}
+
+Status ValidateModel(const Model& m, LoadError& err) noexcept {
+  const bool is_law = VisitLaw<bool>(m, [](const auto&) noexcept { return true; });
+  if (!is_law) {  // kNone, or a value that names no law
+    err = LoadError{Status::kUnsupported, 0, "", "the model kind names no law"};
+    return err.status;
+  }
+  return VisitLaw<Status>(m, [&err](const auto& p) noexcept { return Validate(p, err); });
 }
 
 ForceOutput Evaluate(const Model& m, const SlipInput& in, Outputs outputs) noexcept {

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "rtire/builtin_tyres.h"
+#include "rtire/fnv1a.h"
 #include "rtire/models.h"
 #include "rtire/port/file.h"
 #include "rtire/status.h"
@@ -197,22 +198,14 @@ bool DtFromSeconds(double dt_s, rtire::Dt& dt) noexcept {
   return true;
 }
 
-// ---- the state blob's tag and checksum: FNV-1a 64 (every single-byte change alters it) -------
-constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;
-std::uint64_t Fnv1a(const void* data, std::size_t n, std::uint64_t h = kFnvOffset) noexcept {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
+// ---- the state blob's tag and checksum: FNV-1a 64 (rtire/fnv1a.h) -------------------------
+using rtire::Fnv1a64;
 
 std::uint64_t TyreTag(std::string_view text, rtire::ModelKind kind, rtire::Dt dt) noexcept {
-  std::uint64_t h = Fnv1a(text.data(), text.size());
+  std::uint64_t h = Fnv1a64(text.data(), text.size());
   const auto k = static_cast<std::uint8_t>(kind);
-  h = Fnv1a(&k, sizeof k, h);
-  return Fnv1a(&dt.ns, sizeof dt.ns, h);
+  h = Fnv1a64(&k, sizeof k, h);
+  return Fnv1a64(&dt.ns, sizeof dt.ns, h);
 }
 
 struct StateBlob {
@@ -565,7 +558,7 @@ rtire_status rtire_tyre_get_state(const rtire_tyre* tyre, void* buf, size_t buf_
   b.size = sizeof(StateBlob);
   b.tag = tyre->tag;
   b.state = tyre->tire.state();
-  b.checksum = Fnv1a(&b, kChecksummed);
+  b.checksum = Fnv1a64(&b, kChecksummed);
   std::memcpy(buf, &b, sizeof b);
   return RTIRE_OK;
 }
@@ -579,7 +572,7 @@ rtire_status rtire_tyre_set_state(rtire_tyre* tyre, const void* buf, size_t buf_
   if (b.magic != kStateMagic) return RTIRE_STATE_CORRUPT;
   if (b.version != kStateVersion) return RTIRE_STATE_VERSION;
   if (b.size != sizeof(StateBlob)) return RTIRE_STATE_CORRUPT;
-  if (b.checksum != Fnv1a(&b, kChecksummed)) return RTIRE_STATE_CORRUPT;
+  if (b.checksum != Fnv1a64(&b, kChecksummed)) return RTIRE_STATE_CORRUPT;
   if (b.tag != tyre->tag) return RTIRE_STATE_MODEL;
   if (b.state.tick < 0) return RTIRE_STATE_CORRUPT;
   tyre->tire.Restore(b.state);

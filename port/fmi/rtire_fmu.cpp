@@ -19,6 +19,7 @@
 
 #include "fmi2Functions.h"
 #include "fmi_guid.h"
+#include "rtire/fnv1a.h"
 #include "rtire/rtire.h"
 
 namespace {
@@ -528,16 +529,10 @@ rtire_step_result StepN(Instance& s, std::int64_t n) {
 
 // ---- FMU states -----------------------------------------------------------------------------
 
-std::uint64_t Fnv1a(const unsigned char* p, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
-  return h;
-}
-
 constexpr std::size_t kChecksummed = offsetof(SavedHeader, checksum) + sizeof(std::uint64_t);
 
 std::uint64_t StateChecksum(const unsigned char* state, std::size_t size) {
-  return Fnv1a(state + kChecksummed, size - kChecksummed);
+  return rtire::Fnv1a64(state + kChecksummed, size - kChecksummed);
 }
 
 unsigned char* Slot(const Instance& s, std::size_t i) { return s.slots + i * s.slot_bytes; }

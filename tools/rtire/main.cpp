@@ -15,7 +15,7 @@ constexpr const char* kUsage =
     "usage: rtire <command> [options]\n"
     "commands:\n"
     "  eval     steady-state evaluation of a force law over a CSV of operating points\n"
-    "  tir      property-file tools: rtire tir check FILE\n"
+    "  tir      property-file tools: rtire tir check FILE, rtire tir export-model FILE -o OUT\n"
     "  replay   runtime replay logs: rtire replay record|check|list\n"
     "  rig      virtual tyre test rig: the verification matrix, forward and reverse\n"
     "  report   a tyre's characteristics (stiffnesses, peaks, radii) as tables and plots\n"

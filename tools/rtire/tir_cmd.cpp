@@ -1,5 +1,6 @@
 // rtire tir check FILE: parse, load, validate; print warnings; for the Magic Formula also the
-// coefficient check in the spirit of MFeval's (mf::CheckCoefficients).
+// coefficient check in the spirit of MFeval's (mf::CheckCoefficients). rtire tir export-model:
+// export_model_cmd.cpp.
 #include "rtire/tir_cmd.h"
 
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "rtire/export_model_cmd.h"
 #include "rtire/models.h"
 #include "rtire/tyre_source.h"
 
@@ -38,12 +40,15 @@ bool CheckMf(const std::string& name, const mf::Params& p) {
 }  // namespace
 
 int RunTir(int argc, char** argv) {
+  if (argc >= 1 && std::strcmp(argv[0], "export-model") == 0) return RunExportModel(argc - 1, argv + 1);
   if (argc < 2 || std::strcmp(argv[0], "check") != 0) {
     std::cerr << "usage: rtire tir check FILE|builtin:NAME [--model NAME]\n"
-                 "Parses and validates a property file; prints warnings (unknown keys and\n"
+                 "       rtire tir export-model FILE|builtin:NAME -o OUT [--format bin|c] [--name SYMBOL]\n"
+                 "check: parses and validates a property file; prints warnings (unknown keys and\n"
                  "blocks, suspicious values); for Magic Formula files also runs the coefficient\n"
                  "check (shape factors, curvatures, stiffnesses over a grid of loads, slips,\n"
-                 "cambers and pressures). Exits non-zero on any error or failed check.\n";
+                 "cambers and pressures). Exits non-zero on any error or failed check.\n"
+                 "export-model: writes the loaded model as a blob for a target (--help for more).\n";
     return argc >= 1 && std::strcmp(argv[0], "--help") == 0 ? 0 : 2;
   }
   ModelKind kind = ModelKind::kNone;

@@ -57,6 +57,10 @@ static_assert(std::is_trivially_copyable_v<Model>, "snapshot/replay copy models 
 Status LoadModel(tir::Document& doc, Model& out, LoadError& err,
                  ModelKind force_kind = ModelKind::kNone) noexcept;
 
+/// Checks the active law's parameters as loading does (the law's Validate: harty::Validate, ...),
+/// e.g. for a model that did not come from LoadModel (rtire/model_blob.h). kUnsupported for kNone.
+Status ValidateModel(const Model& m, LoadError& err) noexcept;
+
 /// Detects the law from [MODEL] keys (FUNCTION_NAME, PROPERTY_FILE_FORMAT, FITTYP).
 ModelKind DetectModel(const tir::Document& doc) noexcept;
 
