@@ -45,6 +45,23 @@ function(rtire_add_test name)
   set_property(GLOBAL APPEND PROPERTY RTIRE_TEST_BINARIES "$<TARGET_FILE:${name}>")
 endfunction()
 
+# The model blob (core/include/rtire/model_blob.h), in the double and the float build: with the
+# committed array of the target tests for this build's Real, compiled as C (its own flags: the
+# test flags are C++'s), and the C source writer of `rtire tir export-model --format c`.
+function(rtire_add_model_blob_test)
+  if(RTIRE_REAL STREQUAL "float")
+    set(array ${PROJECT_SOURCE_DIR}/tests/target/models/harty_car_float.c)
+  else()
+    set(array ${PROJECT_SOURCE_DIR}/tests/target/models/harty_car_double.c)
+  endif()
+  add_library(rtire_committed_model_array OBJECT ${array})
+  set_target_properties(rtire_committed_model_array PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(rtire_committed_model_array PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  rtire_add_test(test_model_blob models/test_model_blob.cpp
+    ${PROJECT_SOURCE_DIR}/tools/rtire/blob_c_source.cpp $<TARGET_OBJECTS:rtire_committed_model_array>)
+  target_include_directories(test_model_blob PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+endfunction()
+
 # docs/verification.md: every test its claims table names exists in this build (call last).
 function(rtire_add_verification_doc_test mode)
   get_property(bins GLOBAL PROPERTY RTIRE_TEST_BINARIES)
@@ -72,11 +89,13 @@ if(RTIRE_REAL STREQUAL "float")
   # The float goldens of the Cortex-M4F replay, written and checked with the target's replay code.
   rtire_add_test(test_float_replay float/test_float_replay.cpp
     target/replay.cpp target/hexfloat.cpp target/harness.cpp)
+  rtire_add_model_blob_test()
   rtire_add_verification_doc_test(float)
   return()
 endif()
 
 rtire_add_test(test_rmath math/test_rmath.cpp debug/test_debug_checks.cpp)
+rtire_add_model_blob_test()
 
 rtire_add_test(test_harty
   harty/test_harty_tables.cpp

@@ -17,6 +17,7 @@ add_library(rtire_tools_lib STATIC
   rtire/eval_cmd.cpp
   rtire/tir_cmd.cpp
   rtire/export_model_cmd.cpp
+  rtire/blob_c_source.cpp
   rtire/replay_log.cpp
   rtire/replay_cmd.cpp
   rtire/rig_cmd.cpp

@@ -3,19 +3,12 @@
 // bytes or as a C/C++ source holding the bytes, so that a target need not parse the file.
 #pragma once
 
-#include <cstddef>
 #include <string>
 
 namespace rtire::tools {
 
 /// Runs the subcommand (argv after "export-model"). 0 written, 2 bad use, load or I/O error.
 int RunExportModel(int argc, char** argv);
-
-/// The C/C++ source of `--format c`: `const unsigned char SYMBOL[N]` (8-byte aligned, external
-/// linkage, C linkage in C++) and `const size_t SYMBOL_size = N`; `source` names the input in
-/// the leading comment.
-std::string FormatBlobAsC(const unsigned char* blob, std::size_t size, const std::string& symbol,
-                          const std::string& source);
 
 /// True if `s` is a C identifier (letters, digits, '_', not starting with a digit).
 bool IsCIdentifier(const std::string& s);
