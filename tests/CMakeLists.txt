@@ -108,11 +108,33 @@ rtire_add_test(test_tir
   tir/test_tir_limits.cpp)
 
 if(TARGET rtire_tools_lib)
+  # `rtire tir export-model --format c` at build time, compiled as C11 into test_tools (the C
+  # source must compile; tools/test_export_model.cpp checks its bytes). Only where the tool can
+  # write blobs: GCC (WriteModelBlob needs __builtin_clear_padding; Clang 14 has none).
+  set(RTIRE_CLI_EXPORTED_C ${CMAKE_CURRENT_BINARY_DIR}/exported/harty_car_cli.c)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set(RTIRE_CLI_EXPORTED_C ${CMAKE_CURRENT_BINARY_DIR}/exported/no_cli_export.c)
+    file(WRITE ${RTIRE_CLI_EXPORTED_C} "/* this compiler's rtire tool cannot export model blobs */\ntypedef int rtire_no_cli_export;\n")
+  else()
+  add_custom_command(OUTPUT ${RTIRE_CLI_EXPORTED_C}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/exported
+    COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:rtire> tir export-model builtin:harty_car
+            --format c --name rtire_test_cli_harty_car -o ${RTIRE_CLI_EXPORTED_C}
+    DEPENDS rtire VERBATIM)
+  endif()
+  add_library(rtire_cli_exported_array OBJECT ${RTIRE_CLI_EXPORTED_C})
+  set_target_properties(rtire_cli_exported_array PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(rtire_cli_exported_array PRIVATE -Wall -Wextra -Wpedantic -Werror)
   rtire_add_test(test_tools
     tools/test_eval.cpp
     tools/test_report.cpp
-    tools/test_input_limits.cpp)
+    tools/test_input_limits.cpp
+    tools/test_export_model.cpp
+    $<TARGET_OBJECTS:rtire_cli_exported_array>)
   target_link_libraries(test_tools PRIVATE rtire_tools_lib)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_definitions(test_tools PRIVATE RTIRE_HAVE_CLI_EXPORT=1)
+  endif()
   # tinyxml2 (Debian libtinyxml2-dev) checks that the report's SVGs are well-formed XML. Not
   # installed for a cross target: there the test checks the files without parsing them.
   find_path(RTIRE_TINYXML2_INCLUDE tinyxml2.h)

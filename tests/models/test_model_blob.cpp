@@ -402,19 +402,23 @@ TEST(ModelBlob, EveryStatusHasADistinctName) {
 TEST(ModelBlob, CommittedTargetArrayIsTodaysExport) {
   auto t = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_car.tir");
   ASSERT_EQ(t->status, Status::kOk);
+  const std::string path = std::string(RTIRE_SOURCE_DIR) + "/" + kCommittedArray;
+  const bool writer = WriterAvailable();
+  Bytes today;
+  std::string text;
+  if (writer) {
+    today = Write(t->model);
+    text = tools::FormatBlobAsC(today.data(), today.size(), "rtire_model_harty_car", "builtin:harty_car");
+    if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
+      std::ofstream(path, std::ios::binary) << text;
+      GTEST_SKIP() << "rewrote " << path << ": rebuild and run again";
+    }
+  }
   const Bytes committed(rtire_model_harty_car, rtire_model_harty_car + rtire_model_harty_car_size);
   Model loaded;
   ASSERT_EQ(LoadModelBlob(committed.data(), committed.size(), loaded), BlobStatus::kOk);
   EXPECT_EQ(ExpectSameSteps(t->model, loaded, "committed harty_car array"), 400);
-  if (!WriterAvailable()) return;  // the bytes are checked where the writer exists (GCC)
-  const Bytes today = Write(t->model);
-  const std::string path = std::string(RTIRE_SOURCE_DIR) + "/" + kCommittedArray;
-  const std::string text = tools::FormatBlobAsC(today.data(), today.size(), "rtire_model_harty_car",
-                                                "builtin:harty_car");
-  if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
-    std::ofstream(path, std::ios::binary) << text;
-    GTEST_SKIP() << "rewrote " << path << ": rebuild and run again";
-  }
+  if (!writer) return;  // the bytes are checked where the writer exists (GCC)
   EXPECT_EQ(committed, today) << kCommittedArray << " is stale: RTIRE_UPDATE_GOLDEN=1 ctest -R ModelBlob";
   EXPECT_EQ(ReadFile(path), text) << kCommittedArray << " is not what export-model writes";
 }
