@@ -80,6 +80,29 @@ foreach(tyre harty_car mf61_car linear_car)
   rtire_target_program(target_replay_${tyre} SOURCES test_replay.cpp BLOBS ${blobs})
 endforeach()
 
+# A pre-parsed model (rtire/model_blob.h): the committed blob of harty_car for this build's Real
+# (tests/target/models/, written by `rtire tir export-model --format c`; the host test
+# ModelBlob.CommittedTargetArrayIsTodaysExport keeps it equal to today's export), compiled as C.
+if(RTIRE_REAL STREQUAL "float")
+  set(RTIRE_MODEL_ARRAY ${CMAKE_CURRENT_SOURCE_DIR}/models/harty_car_float.c)
+else()
+  set(RTIRE_MODEL_ARRAY ${CMAKE_CURRENT_SOURCE_DIR}/models/harty_car_double.c)
+endif()
+add_library(rtire_target_model_array OBJECT ${RTIRE_MODEL_ARRAY})
+set_target_properties(rtire_target_model_array PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(rtire_target_model_array PRIVATE -Wall -Wextra -Wpedantic -Werror)
+set(blobs "")
+foreach(scenario manoeuvre drop_stop)
+  list(APPEND blobs golden/${scenario}_harty_car_1khz.log ${RTIRE_GOLDEN}/${scenario}_harty_car_1khz.log)
+endforeach()
+rtire_target_program(target_model_blob SOURCES test_model_blob.cpp $<TARGET_OBJECTS:rtire_target_model_array>
+  BLOBS ${blobs})
+# The start-up in its two forms (startup_probe.cpp): parse + load, or load the blob. Their ELF
+# sizes give the flash and RAM the blob saves (budget_check.cmake).
+rtire_target_program(target_startup_tir SOURCES startup_probe.cpp BLOBS harty_car.tir ${RTIRE_TYRES}/harty_car.tir)
+target_compile_definitions(target_startup_tir PRIVATE RTIRE_PROBE_TIR)
+rtire_target_program(target_startup_blob SOURCES startup_probe.cpp $<TARGET_OBJECTS:rtire_target_model_array>)
+
 # NaN/Inf/absurd inputs, on the manoeuvre inputs of each golden tyre.
 set(blobs "")
 foreach(tyre harty_car mf61_car linear_car)
@@ -123,10 +146,13 @@ foreach(tyre harty_car mf61_car linear_car)
 endforeach()
 rtire_target_program(target_budget SOURCES test_budget.cpp BLOBS ${blobs})
 set(RTIRE_BUDGET_BUILD ${RTIRE_QEMU_CPU}_${RTIRE_REAL})
+find_program(RTIRE_ARM_SIZE arm-none-eabi-size REQUIRED)
 set(RTIRE_BUDGET_ARGS
   -DELF=$<TARGET_FILE:target_budget> -DMAP=$<TARGET_FILE_DIR:target_budget>/target_budget.map
   -DBOARD=${RTIRE_BAREMETAL_BOARD} -DCPU=${RTIRE_QEMU_CPU} -DBUILD=${RTIRE_BUDGET_BUILD}
-  -DLIMITS=${CMAKE_CURRENT_SOURCE_DIR}/budget_limits.csv -DBUDGET_OUT=${CMAKE_BINARY_DIR}/budget.txt)
+  -DLIMITS=${CMAKE_CURRENT_SOURCE_DIR}/budget_limits.csv -DBUDGET_OUT=${CMAKE_BINARY_DIR}/budget.txt
+  -DSIZE_TOOL=${RTIRE_ARM_SIZE}
+  "-DPROBES=tir=$<TARGET_FILE:target_startup_tir>|blob=$<TARGET_FILE:target_startup_blob>")
 add_test(NAME target_budget_limits
          COMMAND ${CMAKE_COMMAND} ${RTIRE_BUDGET_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_check.cmake)
 set_tests_properties(target_budget_limits PROPERTIES TIMEOUT 600)
@@ -134,7 +160,7 @@ set_tests_properties(target_budget_limits PROPERTIES TIMEOUT 600)
 add_custom_target(target_budget_write_limits
   COMMAND ${CMAKE_COMMAND} ${RTIRE_BUDGET_ARGS} -DWRITE_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/budget_limits.csv
           -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_check.cmake
-  DEPENDS target_budget VERBATIM)
+  DEPENDS target_budget target_startup_tir target_startup_blob VERBATIM)
 
 # A subset of the reference rows of ../shared/data (reference_rows.cmake). Without the data the
 # test is skipped, and fails under CI=true (as the host suites).

@@ -3,7 +3,8 @@
 # cmake -DELF=x.elf -DMAP=x.map -DBOARD=mps2-an500 -DCPU=cortex-m7 -DBUILD=cortex-m7_double
 #       -DLIMITS=budget_limits.csv -DBUDGET_OUT=budget.txt [-DWRITE_LIMITS=file] -P budget_check.cmake
 # WRITE_LIMITS rewrites the rows of this BUILD with the measured values plus 5 % (sizes: exactly
-# the measured values), a regeneration for a commit that changes the numbers on purpose.
+# the measured values; savings, which are lower bounds: minus 5 %), a regeneration for a commit
+# that changes the numbers on purpose.
 cmake_minimum_required(VERSION 3.25)
 
 execute_process(
@@ -26,6 +27,49 @@ foreach(l IN LISTS lines)
   set(value_${k} ${v})
   list(APPEND keys ${k})
 endforeach()
+
+# The start-up probes (PROBES="name=elf|name=elf", startup_probe.cpp): each program's whole
+# flash (text + data: code, constants, vector table, .data image) and RAM (data + bss, without
+# the stack) from SIZE_TOOL, and its start-up stack line; the difference of the tir and blob
+# programs is what shipping a model blob saves.
+if(DEFINED PROBES)
+  string(REPLACE "|" ";" probes "${PROBES}")
+  foreach(p IN LISTS probes)
+    string(REGEX MATCH "^([a-z]+)=(.+)$" m "${p}")
+    set(name ${CMAKE_MATCH_1})
+    set(elf ${CMAKE_MATCH_2})
+    execute_process(
+      COMMAND qemu-system-arm -M ${BOARD} -cpu ${CPU} -nographic
+              -semihosting-config enable=on,target=native -icount shift=0 -kernel ${elf}
+      OUTPUT_VARIABLE pout ERROR_VARIABLE perr RESULT_VARIABLE prc TIMEOUT 300)
+    message("${pout}${perr}")
+    if(NOT prc EQUAL 0)
+      message(FATAL_ERROR "start-up probe ${name} failed (exit ${prc})")
+    endif()
+    string(REGEX MATCHALL "budget [a-zA-Z0-9_]+ [0-9]+" plines "${pout}")
+    foreach(l IN LISTS plines)
+      string(REPLACE " " ";" f "${l}")
+      list(GET f 1 k)
+      list(GET f 2 v)
+      set(value_${k} ${v})
+      list(APPEND keys ${k})
+    endforeach()
+    execute_process(COMMAND ${SIZE_TOOL} ${elf} OUTPUT_VARIABLE sout RESULT_VARIABLE src)
+    if(NOT src EQUAL 0 OR NOT sout MATCHES "\n *([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)")
+      message(FATAL_ERROR "cannot read the size of ${elf}")
+    endif()
+    math(EXPR value_flash_bytes_startup_${name}_harty_car "${CMAKE_MATCH_1} + ${CMAKE_MATCH_2}")
+    math(EXPR value_ram_bytes_startup_${name}_harty_car "${CMAKE_MATCH_2} + ${CMAKE_MATCH_3}")
+    list(APPEND keys flash_bytes_startup_${name}_harty_car ram_bytes_startup_${name}_harty_car)
+  endforeach()
+  if(DEFINED value_flash_bytes_startup_tir_harty_car AND DEFINED value_flash_bytes_startup_blob_harty_car)
+    math(EXPR value_saved_flash_bytes_blob_harty_car
+         "${value_flash_bytes_startup_tir_harty_car} - ${value_flash_bytes_startup_blob_harty_car}")
+    math(EXPR value_saved_ram_bytes_blob_harty_car
+         "${value_ram_bytes_startup_tir_harty_car} - ${value_ram_bytes_startup_blob_harty_car}")
+    list(APPEND keys saved_flash_bytes_blob_harty_car saved_ram_bytes_blob_harty_car)
+  endif()
+endif()
 
 # Flash (.text, .rodata, .data load image) and RAM (.data, .bss) per object of the core, from the
 # map file's input sections after --gc-sections.
@@ -132,6 +176,10 @@ foreach(r IN LISTS rows)
   list(GET f 2 limit)
   if(NOT DEFINED value_${k})
     list(APPEND failed "${k}: not measured")
+  elseif(k MATCHES "^saved_")  # a saving is a lower bound
+    if(value_${k} LESS limit)
+      list(APPEND failed "${k}: ${value_${k}} < limit ${limit}")
+    endif()
   elseif(value_${k} GREATER limit)
     list(APPEND failed "${k}: ${value_${k}} > limit ${limit}")
   endif()
@@ -148,6 +196,9 @@ if(DEFINED WRITE_LIMITS)
   foreach(k IN LISTS keys)
     if(k MATCHES "^(step_instructions|step_stack_bytes|startup_stack_bytes|flash_bytes)")
       math(EXPR limit "(${value_${k}} * 105 + 99) / 100")
+      string(APPEND text "${BUILD},${k},${limit}\n")
+    elseif(k MATCHES "^saved_")
+      math(EXPR limit "${value_${k}} * 95 / 100")
       string(APPEND text "${BUILD},${k},${limit}\n")
     elseif(k MATCHES "^sizeof_")
       string(APPEND text "${BUILD},${k},${value_${k}}\n")

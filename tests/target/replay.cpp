@@ -162,9 +162,11 @@ bool ReadHeader(Lines& lines, TyreTextLookup tyres, ReplayWorkspace& ws, const c
       if (!h.have_version) return (error = "missing rtire-replay line"), false;
       const std::string_view prefix = "builtin:";
       if (h.tyre.substr(0, prefix.size()) != prefix) return (error = "tyre is not builtin:NAME"), false;
-      const char* text = tyres(h.tyre.substr(prefix.size()));
-      if (text == nullptr) return (error = "tyre not built in"), false;
-      if (!LoadTyreText(text, ws, error)) return false;
+      if (!ws.model_given) {
+        const char* text = tyres(h.tyre.substr(prefix.size()));
+        if (text == nullptr) return (error = "tyre not built in"), false;
+        if (!LoadTyreText(text, ws, error)) return false;
+      }
       if (ws.tire.Configure(ws.model, h.config, h.dt) != Status::kOk)
         return (error = "Tire::Configure failed"), false;
       if (setup != nullptr) *setup = LogSetup{h.config, h.dt};

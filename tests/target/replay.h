@@ -24,6 +24,9 @@ using TyreTextLookup = const char* (*)(std::string_view name);
 struct ReplayWorkspace {
   tir::Document doc;
   Model model;
+  /// true: replay with `model` as it is (loaded from a model blob, say) instead of loading the
+  /// log's tyre; the log's tyre name is then not looked up.
+  bool model_given = false;
   Tire tire;
   StepOutput out;
 };
