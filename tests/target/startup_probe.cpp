@@ -4,6 +4,7 @@
 // blob (LoadModelBlob), and neither the parser nor the Document is linked. Both then configure
 // a Tire and step it once. budget_check.cmake reads the ELF sizes and the stack line.
 #include <cstddef>
+#include <new>
 
 #include "harness.h"
 #include "rtire/port/baremetal.h"
@@ -27,7 +28,9 @@ namespace {
 
 #if defined(RTIRE_PROBE_TIR)
 constexpr const char* kProbe = "tir";
-tir::Document g_doc;
+// The Document constructed at start-up in zeroed storage (.bss): a `tir::Document g_doc;` would
+// be constant-initialised and put its 93 KiB image in .data, i.e. in flash too.
+alignas(tir::Document) unsigned char g_doc_storage[sizeof(tir::Document)];
 #else
 constexpr const char* kProbe = "blob";
 #endif
@@ -37,10 +40,11 @@ StepOutput g_out;
 
 __attribute__((noinline)) bool LoadAndConfigure() noexcept {
 #if defined(RTIRE_PROBE_TIR)
+  tir::Document& doc = *::new (static_cast<void*>(g_doc_storage)) tir::Document;
   const Blob* text = FindBlob("harty_car.tir");
-  if (text == nullptr || g_doc.Parse(text->data).status != Status::kOk) return false;
+  if (text == nullptr || doc.Parse(text->data).status != Status::kOk) return false;
   LoadError err;
-  if (LoadModel(g_doc, g_model, err) != Status::kOk) return false;
+  if (LoadModel(doc, g_model, err) != Status::kOk) return false;
 #else
   if (LoadModelBlob(rtire_model_harty_car, rtire_model_harty_car_size, g_model) != BlobStatus::kOk)
     return false;
