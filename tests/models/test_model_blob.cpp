@@ -173,6 +173,24 @@ TEST(ModelBlob, HeaderIsTheDocumentedLayout) {
   EXPECT_EQ(ModelBlobSize(static_cast<ModelKind>(200)), 0u);
 }
 
+// The blob sizes of docs/embedded.md ("The blob format"), per shipped tyre and Real.
+TEST(ModelBlob, SizesAreTheDocumentedOnes) {
+  struct Row {
+    const char* file;
+    std::size_t double_bytes, float_bytes;
+  };
+  const Row rows[] = {{"harty_car", 384, 220},  {"harty_tg2", 384, 220}, {"mf61_car", 2328, 1200},
+                      {"linear_car", 184, 116}, {"hsri_car", 216, 132},  {"fiala_car", 152, 104},
+                      {"foundation_car", 152, 100}, {"brush_car", 168, 112}};
+  for (const Row& r : rows) {
+    auto t = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/" + r.file + ".tir");
+    ASSERT_EQ(t->status, Status::kOk) << r.file;
+    EXPECT_EQ(ModelBlobSize(t->model.kind), sizeof(Real) == 8 ? r.double_bytes : r.float_bytes) << r.file;
+  }
+  EXPECT_EQ(sizeof(Model), sizeof(Real) == 8 ? 2288u : 1156u);
+  EXPECT_EQ(alignof(Model), sizeof(Real) == 8 ? 8u : 4u);
+}
+
 // Every shipped tyre: the writer's blob is the hand-built layout (header byte for byte), loads,
 // and the loaded model steps bit for bit like the parsed one; a blob built by hand (padding as
 // the loader left it) does the same on compilers without the writer.
