@@ -112,6 +112,13 @@ TEST(ExportModel, BadUseExitsTwo) {
   EXPECT_EQ(Tir({"export-model", "builtin:harty_car", "-o", out, "--model", "nonsense"}), 2);
   EXPECT_EQ(Tir({"export-model", "builtin:harty_car", "-o", "/nonexistent_dir/x.bin"}), 2);
   EXPECT_EQ(Tir({"export-model", "--help"}), 0);
+  // rtire tir check parses its command line with CLI11 too.
+  EXPECT_EQ(Tir({"check", "builtin:harty_car", "--model", "nonsense"}), 2);
+  EXPECT_EQ(Tir({"check", "builtin:harty_car", "--frobnicate"}), 2);
+  EXPECT_EQ(Tir({"check"}), 2);
+  EXPECT_EQ(Tir({"check", "builtin:harty_car", "--model", "harty"}), 0);
+  EXPECT_EQ(Tir({"frobnicate"}), 2);
+  EXPECT_EQ(Tir({"--help"}), 0);
   std::ifstream f(out);
   EXPECT_FALSE(f.good()) << "no output on bad use";
 }

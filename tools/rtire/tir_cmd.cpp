@@ -3,10 +3,14 @@
 // export_model_cmd.cpp.
 #include "rtire/tir_cmd.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "rtire/export_model_cmd.h"
 #include "rtire/models.h"
@@ -37,23 +41,48 @@ bool CheckMf(const std::string& name, const mf::Params& p) {
   return s == Status::kOk;
 }
 
+constexpr const char* kUsage =
+    "usage: rtire tir check FILE|builtin:NAME [--model NAME]\n"
+    "       rtire tir export-model FILE|builtin:NAME -o OUT [--format bin|c] [--name SYMBOL]\n"
+    "check: parses and validates a property file; prints warnings (unknown keys and\n"
+    "blocks, suspicious values); for Magic Formula files also runs the coefficient\n"
+    "check (shape factors, curvatures, stiffnesses over a grid of loads, slips,\n"
+    "cambers and pressures). Exits 1 on a failed check, 2 on any error.\n"
+    "export-model: writes the loaded model as a blob for a target (--help for more).\n";
+
 }  // namespace
 
 int RunTir(int argc, char** argv) {
   if (argc >= 1 && std::strcmp(argv[0], "export-model") == 0) return RunExportModel(argc - 1, argv + 1);
-  if (argc < 2 || std::strcmp(argv[0], "check") != 0) {
-    std::cerr << "usage: rtire tir check FILE|builtin:NAME [--model NAME]\n"
-                 "       rtire tir export-model FILE|builtin:NAME -o OUT [--format bin|c] [--name SYMBOL]\n"
-                 "check: parses and validates a property file; prints warnings (unknown keys and\n"
-                 "blocks, suspicious values); for Magic Formula files also runs the coefficient\n"
-                 "check (shape factors, curvatures, stiffnesses over a grid of loads, slips,\n"
-                 "cambers and pressures). Exits non-zero on any error or failed check.\n"
-                 "export-model: writes the loaded model as a blob for a target (--help for more).\n";
-    return argc >= 1 && std::strcmp(argv[0], "--help") == 0 ? 0 : 2;
+  if (argc < 1 || std::strcmp(argv[0], "check") != 0) {
+    const bool help = argc >= 1 && (std::strcmp(argv[0], "--help") == 0 || std::strcmp(argv[0], "-h") == 0);
+    if (!help && argc >= 1) std::cerr << "rtire tir: unknown subcommand '" << argv[0] << "'\n";
+    (help ? std::cout : std::cerr) << kUsage;
+    return help ? 0 : 2;
+  }
+  std::string name, model_name;
+  CLI::App app("rtire tir check", "rtire tir check");
+  app.add_option("FILE", name)->required();
+  app.add_option("--model", model_name);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
+  try {
+    app.parse(args);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << kUsage;
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "rtire tir check: " << e.what() << "\n" << kUsage;
+    return 2;
   }
   ModelKind kind = ModelKind::kNone;
-  if (argc >= 4 && std::strcmp(argv[2], "--model") == 0) kind = ModelFromName(argv[3]);
-  const std::string name = argv[1];
+  if (!model_name.empty()) {
+    kind = ModelFromName(model_name);
+    if (kind == ModelKind::kNone) {
+      std::cerr << "rtire tir check: unknown model '" << model_name << "'\n";
+      return 2;
+    }
+  }
   LoadedTyre t;
   std::string err;
   if (!LoadTyre(name, kind, t, err)) {
