@@ -34,26 +34,25 @@ std::uint64_t BlobChecksum(const ModelBlobHeader& h, const void* payload) noexce
 /// Copies the active law's Params of `m` to `out` with every padding byte 0: the padding of a
 /// loaded Params holds whatever the loader's stack held, which would make the blob vary from
 /// run to run.
-bool CopyCanonicalPayload(const Model& m, unsigned char* out) noexcept {
-  return VisitLaw<bool>(m, [out](const auto& p) noexcept {
 #if defined(__has_builtin)
 #if __has_builtin(__builtin_clear_padding)
+#define RTIRE_HAVE_CLEAR_PADDING 1
+#endif
+#endif
+#if defined(RTIRE_HAVE_CLEAR_PADDING)
+constexpr bool kCanClearPadding = true;
+bool CopyCanonicalPayload(const Model& m, unsigned char* out) noexcept {
+  return VisitLaw<bool>(m, [out](const auto& p) noexcept {
     auto canonical = p;
     __builtin_clear_padding(&canonical);
     std::memcpy(out, &canonical, sizeof canonical);
     return true;
-#else
-    (void)p;
-    (void)out;
-    return false;
-#endif
-#else
-    (void)p;
-    (void)out;
-    return false;
-#endif
   });
 }
+#else
+constexpr bool kCanClearPadding = false;
+bool CopyCanonicalPayload(const Model&, unsigned char*) noexcept { return false; }
+#endif
 
 /// Makes the law of kind `k` the active member of `m` and fills it from `payload`.
 void SetPayload(Model& m, ModelKind k, const unsigned char* payload) noexcept {
@@ -133,6 +132,7 @@ BlobStatus LoadModelBlob(const void* data, std::size_t size, Model& out) noexcep
 BlobStatus WriteModelBlob(const Model& m, void* out, std::size_t capacity,
                           std::size_t& written) noexcept {
   written = 0;
+  if (!kCanClearPadding) return BlobStatus::kUnsupported;
   const std::size_t payload_size = PayloadSize(m.kind);
   if (payload_size == 0) return BlobStatus::kUnknownKind;
   LoadError err;

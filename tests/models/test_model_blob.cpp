@@ -35,14 +35,11 @@ constexpr const char* kCommittedArray = "tests/target/models/harty_car_float.c";
 constexpr const char* kCommittedArray = "tests/target/models/harty_car_double.c";
 #endif
 
+// WriteModelBlob answers kUnsupported before looking at the model where it cannot write.
 bool WriterAvailable() {
-  Model m;
-  m.kind = ModelKind::kLinear;
-  m.linear = linear::Params{};
-  m.linear.R0_m = Real(0.3);
-  unsigned char buf[1024];
+  unsigned char buf[8];
   std::size_t n = 0;
-  return WriteModelBlob(m, buf, sizeof buf, n) != BlobStatus::kUnsupported;
+  return WriteModelBlob(Model{}, buf, sizeof buf, n) != BlobStatus::kUnsupported;
 }
 
 #define REQUIRE_WRITER()                                                                       \

@@ -86,9 +86,9 @@ BlobStatus LoadModelBlob(const void* data, std::size_t size, Model& out) noexcep
 
 /// Writes the blob of `m` to `out` (`capacity` bytes); `written` is the blob's size on kOk and 0
 /// otherwise. The bytes depend only on the model: padding inside the law's Params is written as 0
-/// (__builtin_clear_padding, GCC 11 and later; kUnsupported where the compiler lacks it), so the
-/// same property file gives the same blob every time. kUnknownKind for kNone; kInvalidParameter
-/// if the model fails validation.
+/// (__builtin_clear_padding, GCC 11 and later), so the same property file gives the same blob
+/// every time. Where the compiler lacks the builtin (Clang 14): kUnsupported, for any model. Else
+/// kUnknownKind for kNone, kInvalidParameter if the model fails validation, kBufferTooSmall.
 BlobStatus WriteModelBlob(const Model& m, void* out, std::size_t capacity,
                           std::size_t& written) noexcept;
 
