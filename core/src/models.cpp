@@ -2,8 +2,8 @@
 
 #include <type_traits>
 
+#include "models/visit_law.h"  // the registry's dispatch
 #include "models/law_common.h"
-#include "models/visit_law.h"
 
 namespace rtire {
 namespace {
