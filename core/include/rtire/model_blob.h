@@ -27,8 +27,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "rtire/models.h"
-#include "rtire/param_reader.h"
+#include "rtire/models.h"  // Model, ModelKind, LoadError
 
 namespace rtire {
 
