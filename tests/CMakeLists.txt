@@ -158,7 +158,8 @@ target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
 # ... and the runtime's headers do not include the .tir parser (tests/header_check/).
 file(GLOB RTIRE_LAW_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/core/include
   ${PROJECT_SOURCE_DIR}/core/include/rtire/models/*.h)
-set(RTIRE_RUNTIME_HEADERS rtire/tire.h rtire/corner.h rtire/models.h rtire/model.h ${RTIRE_LAW_HEADERS})
+set(RTIRE_RUNTIME_HEADERS rtire/tire.h rtire/corner.h rtire/models.h rtire/model.h rtire/model_blob.h
+  ${RTIRE_LAW_HEADERS})
 add_test(NAME HeaderDeps.RuntimeHeadersDoNotIncludeTheParser
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
     "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
