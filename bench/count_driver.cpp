@@ -82,8 +82,7 @@ using rtire::test_support::ToC;
                                     std::size_t k, StepOutput& out) {
   double sink = 0;
   for (std::size_t i = 0; i < tyres.size(); ++i) {
-    const std::size_t phase = i * (kHilManoeuvreSteps / tyres.size());
-    (void)tyres[i].Step(man[(k + phase) & (kHilManoeuvreSteps - 1)], out);
+    (void)tyres[i].Step(man[HilPoint(k, HilPhase(i, tyres.size()))], out);
     sink += static_cast<double>(out.contact.Fx_N);
   }
   return sink;

@@ -60,7 +60,6 @@ namespace rtire::bench {
 namespace {
 
 constexpr int kFifoPriority = 80;
-constexpr std::size_t kManoeuvreSteps = kHilManoeuvreSteps;  // one pass of the manoeuvre (inputs.h)
 
 enum class Work { kTire, kStandIn };
 
@@ -98,12 +97,12 @@ const char* WorkName(Work w) {
 // The tyre step: Tire::Step on the manoeuvre's wheel motion. RT-safe (noexcept, no allocation).
 inline void StepTire(TyreSlot& t, const std::vector<WheelInput>& man, std::int64_t k) {
   // The manoeuvre is valid wheel motion (every step accepted); the status is not the measurement.
-  (void)t.tire.Step(man[(static_cast<std::size_t>(k) + t.phase) & (kManoeuvreSteps - 1)], t.step_out);
+  (void)t.tire.Step(man[HilPoint(static_cast<std::size_t>(k), t.phase)], t.step_out);
 }
 
 // The stand-in tyre step (--work standin): one force-law call and the lag update. RT-safe.
 inline void StepTyre(TyreSlot& t, const std::vector<SlipInput>& man, std::int64_t k, Real dt_s) {
-  SlipInput in = man[(static_cast<std::size_t>(k) + t.phase) & (kManoeuvreSteps - 1)];
+  SlipInput in = man[HilPoint(static_cast<std::size_t>(k), t.phase)];
   in.kappa_t = t.kappa_t;
   in.alpha_t_rad = t.alpha_t_rad;
   t.out = Evaluate(t.model, in);
@@ -277,7 +276,7 @@ Result RunConfig(const Options& o, int rate_hz, int n_tyres, const Model& model,
   dt.ns = 1'000'000'000 / rate_hz;
   for (std::size_t i = 0; i < tyres.size(); ++i) {
     tyres[i].model = model;
-    tyres[i].phase = i * (kManoeuvreSteps / tyres.size());
+    tyres[i].phase = HilPhase(i, tyres.size());
     if (tyres[i].tire.Configure(model, TireConfig{}, dt) != Status::kOk) {
       std::fprintf(stderr, "Tire::Configure failed\n");
       std::exit(2);

@@ -101,6 +101,10 @@ std::vector<SlipLevelInput> ToSlipLevelInputs(const InputSet& set);
 /// +-3 deg, 25 m/s, in steady state. Each tyre of the loop runs it at its own phase.
 inline constexpr std::size_t kHilManoeuvreSteps = 4096;  // a power of two
 std::vector<SlipInput> MakeHilManoeuvre();
+/// Tyre i of n starts at manoeuvre point i kHilManoeuvreSteps / n; in period k it steps point
+/// (k + phase) mod kHilManoeuvreSteps.
+inline std::size_t HilPhase(std::size_t tyre, std::size_t tyres) { return tyre * (kHilManoeuvreSteps / tyres); }
+inline std::size_t HilPoint(std::size_t period, std::size_t phase) { return (period + phase) & (kHilManoeuvreSteps - 1); }
 
 /// The runtime configured as the benchmarks use it: default TireConfig, dt = 1 ms.
 Status ConfigureBenchTire(Tire& t, const Model& m);

@@ -155,12 +155,7 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) no
 }
 
 ModelGeometry Geometry(const Params& p) noexcept {
-  ModelGeometry g;
-  g.R0_m = p.R0_m;
-  g.width_m = p.width_m;
-  g.Kz_Npm = p.Kz_Npm;
-  g.Cz_Nspm = p.Cz_Nspm;
-  return g;
+  return laws::RigidRingGeometry(p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm);
 }
 
 }  // namespace rtire::foundation

@@ -108,6 +108,17 @@ ForceOutput EvaluateChecked(const SlipInput& raw, Kernel&& kernel) noexcept {
   return out;
 }
 
+/// The geometry of a rigid-ring law (every simple law's Geometry): unloaded radius, width,
+/// vertical stiffness and damping, as its file gives them.
+inline ModelGeometry RigidRingGeometry(Real R0_m, Real width_m, Real Kz_Npm, Real Cz_Nspm) noexcept {
+  ModelGeometry g;
+  g.R0_m = R0_m;
+  g.width_m = width_m;
+  g.Kz_Npm = Kz_Npm;
+  g.Cz_Nspm = Cz_Nspm;
+  return g;
+}
+
 /// The vertical extras of a rigid-ring law: deflection rho, loaded radius R_l = R_0 - rho, which
 /// is also reported as the rolling radius R_e (the radius the caller should use in kappa), and
 /// the vertical stiffness C_z. Returns R_l, m.
