@@ -6,12 +6,9 @@ const tir::Entry* ParamReader::Lookup(std::string_view block, std::string_view k
   const tir::Entry* e = doc_.Find(block, key);
   if (e != nullptr) used_[static_cast<std::size_t>(e - &doc_.entry(0))] = true;
   // Earlier duplicates of the same key are superseded, not unknown.
-  if (e != nullptr) {
-    for (std::size_t i = 0; i < doc_.entry_count(); ++i) {
-      const tir::Entry& d = doc_.entry(i);
-      if (tir::NameEquals(d.key, e->key) && tir::NameEquals(d.block, e->block)) used_[i] = true;
-    }
-  }
+  if (e != nullptr)
+    for (const tir::Entry* d = doc_.FindEarlier(*e); d != nullptr; d = doc_.FindEarlier(*d))
+      used_[static_cast<std::size_t>(d - &doc_.entry(0))] = true;
   return e;
 }
 

@@ -138,6 +138,15 @@ bool NameEquals(std::string_view a, std::string_view b) noexcept {
   return true;
 }
 
+std::uint32_t NameHash(std::string_view name) noexcept {
+  std::uint32_t h = 2166136261u;
+  for (const char c : name) {
+    h ^= static_cast<unsigned char>(Lower(c));
+    h *= 16777619u;
+  }
+  return h;
+}
+
 double ToSi(double raw, Dim d, const UnitFactors& u) noexcept {
   double v = raw;
   const auto apply = [&v](std::int8_t e, double f) {
@@ -162,11 +171,33 @@ bool Document::AddWarning(const Warning& w) noexcept {
   return true;
 }
 
+std::size_t Document::SlotOf(std::uint32_t hash) const noexcept {
+  std::size_t i = hash & (kIndexSlots - 1);
+  while (index_[i] != 0 && entries_[index_[i] - 1u].key_hash != hash) i = (i + 1) & (kIndexSlots - 1);
+  return i;
+}
+
+const Entry* Document::Newest(std::uint32_t hash) const noexcept {
+  const std::uint16_t slot = index_[SlotOf(hash)];
+  return slot == 0 ? nullptr : &entries_[slot - 1u];
+}
+
+void Document::Append(Entry e) noexcept {
+  std::uint16_t& slot = index_[SlotOf(e.key_hash)];
+  e.earlier = slot;
+  entries_[entry_count_] = e;
+  slot = static_cast<std::uint16_t>(++entry_count_);
+}
+
 const Entry* Document::Find(std::string_view block, std::string_view key) const noexcept {
-  for (std::size_t i = entry_count_; i > 0; --i) {
-    const Entry& e = entries_[i - 1];
-    if (NameEquals(e.key, key) && (block.empty() || NameEquals(e.block, block))) return &e;
-  }
+  for (const Entry* e = Newest(NameHash(key)); e != nullptr; e = Earlier(*e))
+    if (NameEquals(e->key, key) && (block.empty() || NameEquals(e->block, block))) return e;
+  return nullptr;
+}
+
+const Entry* Document::FindEarlier(const Entry& from) const noexcept {
+  for (const Entry* e = Earlier(from); e != nullptr; e = Earlier(*e))
+    if (NameEquals(e->key, from.key) && NameEquals(e->block, from.block)) return e;
   return nullptr;
 }
 
@@ -187,6 +218,7 @@ bool Document::HasBlock(std::string_view block) const noexcept {
 
 ParseError Document::Parse(std::string_view text) noexcept {
   entry_count_ = table_count_ = table_value_count_ = block_count_ = warning_count_ = 0;
+  index_.fill(0);
   dropped_warning_count_ = 0;
   block_ = sub_block_ = {};
   open_table_ = nullptr;
@@ -331,16 +363,16 @@ ParseError Document::ParseLine(std::string_view raw, std::int32_t line_no) noexc
     if (!ParseNumber(value, e.number))
       return Error(Status::kParseError, line_no, e.column, key, "value is not a number");
   }
-  for (std::size_t i = 0; i < entry_count_; ++i) {
-    if (NameEquals(entries_[i].key, key) && NameEquals(entries_[i].block, block_) &&
-        NameEquals(entries_[i].sub_block, sub_block_)) {
+  e.key_hash = NameHash(key);
+  for (const Entry* d = Newest(e.key_hash); d != nullptr; d = Earlier(*d)) {
+    if (NameEquals(d->key, key) && NameEquals(d->block, block_) && NameEquals(d->sub_block, sub_block_)) {
       (void)AddWarning(Warning{WarningCode::kDuplicateKey, line_no, key, "duplicate key: the last value wins"});
       break;
     }
   }
   if (entry_count_ >= kMaxEntries)
     return Error(Status::kCapacityExceeded, line_no, 1, key, "too many entries");
-  entries_[entry_count_++] = e;
+  Append(e);
   return {};
 }
 

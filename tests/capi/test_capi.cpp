@@ -254,7 +254,7 @@ TEST(CLayout, SizesAreTheAbiOfThisVersion) {
   if (sizeof(void*) == 8) {
     EXPECT_EQ(rtire_tyre_storage_size(), 5608u);
     EXPECT_EQ(rtire_tyre_storage_align(), 8u);
-    EXPECT_EQ(rtire_parse_workspace_size(), 128664u);
+    EXPECT_EQ(rtire_parse_workspace_size(), 132760u);
     EXPECT_EQ(rtire_tyre_state_size(), 160u);
     EXPECT_EQ(sizeof(Tire), 5584u);
     EXPECT_EQ(sizeof(Model), 2288u);

@@ -128,6 +128,31 @@ TEST(Tir, DuplicateKeyLastWinsWithWarning) {
   EXPECT_EQ(doc->warning(0).line, 3);
 }
 
+// K32728 and K261234 have the same NameHash (0x92c402be): the index keeps both, and a lookup
+// compares names where hashes agree. Earlier duplicates are found per key and block.
+TEST(Tir, KeysWithEqualHashesAndDuplicatesAcrossBlocks) {
+  ASSERT_EQ(tir::NameHash("K32728"), tir::NameHash("K261234"));
+  EXPECT_EQ(tir::NameHash("abc"), tir::NameHash("ABC"));
+  tir::ParseError err;
+  const auto parsed =
+      Parse("[A]\nK32728 = 1\nK261234 = 2\nX = 3\n[B]\nX = 4\nK261234 = 5\n[A]\nX = 6\n", err);
+  const tir::Document* doc = &parsed->doc;
+  ASSERT_EQ(err.status, Status::kOk);
+  EXPECT_EQ(doc->Find("A", "K32728")->number, 1.0);
+  EXPECT_EQ(doc->Find("A", "K261234")->number, 2.0);
+  EXPECT_EQ(doc->Find("B", "k261234")->number, 5.0);
+  EXPECT_EQ(doc->Find("", "K261234")->number, 5.0);  // the last in any block
+  EXPECT_EQ(doc->Find("B", "K32728"), nullptr);
+  const tir::Entry* x = doc->Find("A", "X");
+  ASSERT_NE(x, nullptr);
+  EXPECT_EQ(x->number, 6.0);
+  const tir::Entry* earlier = doc->FindEarlier(*x);  // skips [B] X
+  ASSERT_NE(earlier, nullptr);
+  EXPECT_EQ(earlier->number, 3.0);
+  EXPECT_EQ(doc->FindEarlier(*earlier), nullptr);
+  EXPECT_EQ(doc->FindEarlier(*doc->Find("B", "X")), nullptr);
+}
+
 TEST(Tir, UnitsArePerParameterDimensions) {
   tir::ParseError err;
   const auto parsed = Parse(

@@ -38,7 +38,14 @@ TEST(TirLimits, EntriesAtCapacityAndOneBeyond) {
   const auto full = Parse(Entries(Document::kMaxEntries));
   ASSERT_EQ(full->err.status, Status::kOk);
   EXPECT_EQ(full->doc.entry_count(), Document::kMaxEntries);
-  EXPECT_EQ(full->doc.Find("B", "K1023")->number, 1023.0);
+  // The key index finds every entry of a full document, and none that is not there.
+  for (std::size_t i = 0; i < Document::kMaxEntries; ++i) {
+    const tir::Entry* e = full->doc.Find("B", "k" + std::to_string(i));
+    ASSERT_NE(e, nullptr) << i;
+    EXPECT_EQ(e->number, static_cast<double>(i));
+  }
+  EXPECT_EQ(full->doc.Find("B", "K1024"), nullptr);
+  EXPECT_EQ(full->doc.Find("C", "K0"), nullptr);
   const auto over = Parse(Entries(Document::kMaxEntries + 1));
   EXPECT_EQ(over->err.status, Status::kCapacityExceeded);
   EXPECT_EQ(over->err.line, static_cast<std::int32_t>(Document::kMaxEntries) + 2);  // [B] is line 1

@@ -32,6 +32,8 @@ struct Entry {
   std::string_view key;        ///< key as written
   std::string_view text;       ///< value text: unquoted string contents, or the number's text
   ValueKind kind = ValueKind::kNumber;
+  std::uint16_t earlier = 0;   ///< 1 + index of the previous entry with this key_hash, 0 if none
+  std::uint32_t key_hash = 0;  ///< NameHash(key): lookups compare it before the names
   double number = 0.0;         ///< parsed value when kind == kNumber (raw file units)
   std::int32_t line = 0;       ///< 1-based line number
   std::int32_t column = 0;     ///< 1-based column of the value
@@ -116,6 +118,8 @@ constexpr std::int32_t SaturatedNumber(std::size_t n) noexcept {
 
 /// Case-insensitive ASCII comparison of names.
 bool NameEquals(std::string_view a, std::string_view b) noexcept;
+/// Case-insensitive FNV-1a 32 of a name: names equal under NameEquals have equal hashes.
+std::uint32_t NameHash(std::string_view name) noexcept;
 
 /// A parsed property file. Fixed capacity, no heap; ~130 KB, so give it static or host-owned
 /// storage on small targets.
@@ -133,6 +137,8 @@ class Document {
 
   /// Last entry with this key in this block (case-insensitive); block "" matches any block.
   const Entry* Find(std::string_view block, std::string_view key) const noexcept;
+  /// The entry before `e` with e's key and block (a superseded duplicate), or nullptr.
+  const Entry* FindEarlier(const Entry& e) const noexcept;
   /// First table in this block (and sub-block, if non-empty), or nullptr.
   const Table* FindTable(std::string_view block, std::string_view sub_block = {}) const noexcept;
   /// True if some [BLOCK] of this name appears.
@@ -168,11 +174,29 @@ class Document {
   ParseError ParseLine(std::string_view line, std::int32_t line_no) noexcept;
   ParseError ParseUnits() noexcept;
 
+  // Key lookups go through an open-addressed index of key hashes: a slot holds 1 + the index of
+  // the newest entry of one hash (0: empty), and each entry links to the previous entry of its
+  // hash (Entry::earlier). Twice kMaxEntries slots keep probes short and leave an empty slot.
+  static constexpr std::size_t kIndexSlots = 2048;
+  static_assert(kIndexSlots >= 2 * kMaxEntries && (kIndexSlots & (kIndexSlots - 1)) == 0);
+  static_assert(kMaxEntries < 65535, "Entry::earlier holds 1 + an entry index in 16 bits");
+  /// The slot of `hash`: the one holding its newest entry, or the empty one where it goes.
+  std::size_t SlotOf(std::uint32_t hash) const noexcept;
+  /// The newest entry whose key_hash is `hash`, or nullptr.
+  const Entry* Newest(std::uint32_t hash) const noexcept;
+  /// The previous entry with e's key_hash, or nullptr.
+  const Entry* Earlier(const Entry& e) const noexcept {
+    return e.earlier == 0 ? nullptr : &entries_[e.earlier - 1u];
+  }
+  /// Stores `e` (key_hash set) as the next entry and links it into the index.
+  void Append(Entry e) noexcept;
+
   std::array<Entry, kMaxEntries> entries_{};
   std::array<Table, kMaxTables> tables_{};
   std::array<double, kMaxTableValues> table_values_{};
   std::array<BlockInfo, kMaxBlocks> blocks_{};
   std::array<Warning, kMaxWarnings> warnings_{};
+  std::array<std::uint16_t, kIndexSlots> index_{};
   std::size_t entry_count_ = 0, table_count_ = 0, table_value_count_ = 0, block_count_ = 0,
               warning_count_ = 0, dropped_warning_count_ = 0;
   std::string_view block_, sub_block_;
