@@ -165,6 +165,10 @@ add_test(NAME HeaderDeps.RuntimeHeadersDoNotIncludeTheParser
     "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
     "-DHEADERS=${RTIRE_RUNTIME_HEADERS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_check/no_parser_in_runtime_headers.cmake)
+# ... and only the registry and the rig's traits dispatch on the law's kind.
+add_test(NAME Registry.OnlyTheRegistryDispatchesOnTheKind
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/header_check/kind_dispatch_in_registry.cmake)
 
 rtire_add_test(test_runtime
   support/test_alloc_guard.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -48,6 +49,18 @@ TEST_P(Law, DefaultFileLoadsAsItsKind) {
   const ModelGeometry g = Geometry(t->model);
   EXPECT_GT(g.R0_m, 0.2);
   EXPECT_GT(g.Kz_Npm, 1e4);
+  // and its rated load is the file's value under the key it names (SI), or 0 with no key
+  if (g.Fz_rated_N > 0) {
+    const tir::Entry* rated = t->doc->Find("", g.Fz_rated_key);
+    ASSERT_NE(rated, nullptr) << g.Fz_rated_key;
+    // Harty's RATED_LOAD is scaled by the file's mass unit, as TYR501 does (harty.cpp Q22)
+    const tir::UnitFactors& u = t->doc->units();
+    const double unit = std::string_view(g.Fz_rated_key) == "RATED_LOAD" ? u.mass : u.force;
+    EXPECT_NEAR(g.Fz_rated_N, rated->number * unit, 1e-12 * g.Fz_rated_N);
+  } else {
+    EXPECT_EQ(g.Fz_rated_N, 0.0);
+    EXPECT_STREQ(g.Fz_rated_key, "");
+  }
 }
 
 TEST_P(Law, FiniteForEveryFiniteInput) {

@@ -122,13 +122,8 @@ const std::vector<Field>& Fields() {
 }
 
 NominalLoad NominalLoadOf(const Model& m, const tir::Document* doc) {
-  switch (m.kind) {
-    case ModelKind::kMagicFormula: return {m.mf.FNOMIN, "FNOMIN"};
-    case ModelKind::kLinear: return {m.linear.Fz_nom_N, "FNOMIN"};
-    case ModelKind::kHsri: return {m.hsri.FzN_N, "FNOMIN"};
-    case ModelKind::kHarty: return {m.harty.Fr_N, "RATED_LOAD"};
-    default: break;
-  }
+  const ModelGeometry g = Geometry(m);
+  if (g.Fz_rated_N > 0) return {g.Fz_rated_N, g.Fz_rated_key};
   if (doc != nullptr) {
     const tir::Entry* e = doc->Find("VERTICAL", "FNOMIN");
     if (e != nullptr && e->kind == tir::ValueKind::kNumber && e->number > 0)

@@ -102,6 +102,8 @@ struct ModelGeometry {
   Real Kz_Npm = 0;        ///< vertical stiffness at nominal load, N/m
   Real Cz_Nspm = 0;       ///< vertical damping, N s/m
   Real vx_low_mps = 1;    ///< low-speed threshold the law's file gives (VXLOW), m/s
+  Real Fz_rated_N = 0;    ///< the law's nominal (rated) load, N; 0 if the law has none
+  const char* Fz_rated_key = "";  ///< its property-file key ("FNOMIN", "RATED_LOAD"), "" if none
 };
 
 /// Forces and moments at the contact point, ISO-W, plus extras and health.

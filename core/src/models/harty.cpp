@@ -398,6 +398,8 @@ ModelGeometry Geometry(const Params& p) noexcept {
   g.width_m = p.width_m;
   g.Kz_Npm = p.Kz_Npm;
   g.Cz_Nspm = p.Cz_Nspm;
+  g.Fz_rated_N = p.Fr_N;
+  g.Fz_rated_key = "RATED_LOAD";
   return g;
 }
 

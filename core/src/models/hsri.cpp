@@ -201,7 +201,10 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) no
 }
 
 ModelGeometry Geometry(const Params& p) noexcept {
-  return laws::RigidRingGeometry(p.R0_m, p.width_m, p.c1_Npm, p.Cz_Nspm);
+  ModelGeometry g = laws::RigidRingGeometry(p.R0_m, p.width_m, p.c1_Npm, p.Cz_Nspm);
+  g.Fz_rated_N = p.FzN_N;
+  g.Fz_rated_key = "FNOMIN";
+  return g;
 }
 
 }  // namespace rtire::hsri

@@ -140,7 +140,10 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) no
 }
 
 ModelGeometry Geometry(const Params& p) noexcept {
-  return laws::RigidRingGeometry(p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm);
+  ModelGeometry g = laws::RigidRingGeometry(p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm);
+  g.Fz_rated_N = p.Fz_nom_N;
+  g.Fz_rated_key = "FNOMIN";
+  return g;
 }
 
 }  // namespace rtire::linear

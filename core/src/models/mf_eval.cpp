@@ -1069,6 +1069,8 @@ ModelGeometry Geometry(const Params& p) noexcept {
   g.Kz_Npm = p.VERTICAL_STIFFNESS;
   g.Cz_Nspm = p.VERTICAL_DAMPING;
   g.vx_low_mps = p.VXLOW;
+  g.Fz_rated_N = p.FNOMIN;
+  g.Fz_rated_key = "FNOMIN";
   return g;
 }
 
