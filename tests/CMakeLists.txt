@@ -67,9 +67,11 @@ function(rtire_add_verification_doc_test mode)
   get_property(bins GLOBAL PROPERTY RTIRE_TEST_BINARIES)
   string(REPLACE ";" "," bins "${bins}")
   string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  get_property(ctests DIRECTORY PROPERTY TESTS)  # the script tests (HeaderDeps.*, Registry.*)
+  string(REPLACE ";" "," ctests "${ctests}")
   add_test(NAME Docs.VerificationTableNamesExistingTests
     COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md -DMODE=${mode}
-            -DBINARIES=${bins} -DEMULATOR=${emulator}
+            -DBINARIES=${bins} -DEMULATOR=${emulator} -DCTESTS=${ctests}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_verification_doc.cmake)
 endfunction()
 

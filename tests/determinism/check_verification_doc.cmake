@@ -1,9 +1,11 @@
 # ctest: every test named in docs/verification.md's claims table exists in this build's gtest
-# binaries. A table row is "| claim | figure | `Suite.Test` ... | bound | measured |"; every
-# `Suite.Test` in the third cell must be a test of one of the binaries (parameterised tests match
+# binaries or among the directory's ctest tests (-DCTESTS). A table row is
+# "| claim | figure | `Suite.Test` ... | bound | measured |"; every `Suite.Test` in the third cell
+# must be a test of one of the binaries or a ctest test (parameterised tests match
 # without their instantiation prefix and parameter). Rows of FloatBuild.* tests are checked by the
 # float build only, every other row by the double build.
-# Usage: cmake -DDOC=<md> -DMODE=double|float -DBINARIES=<a,b,...> [-DEMULATOR=<cmd,arg,...>] -P <this>
+# Usage: cmake -DDOC=<md> -DMODE=double|float -DBINARIES=<a,b,...> [-DEMULATOR=<cmd,arg,...>]
+#              [-DCTESTS=<a,b,...>] -P <this>
 cmake_minimum_required(VERSION 3.25)
 if(NOT DOC OR NOT MODE OR NOT BINARIES)
   message(FATAL_ERROR "usage: -DDOC=<md> -DMODE=double|float -DBINARIES=<list>")
@@ -27,6 +29,8 @@ foreach(bin IN LISTS BINARIES)
     endif()
   endforeach()
 endforeach()
+string(REPLACE "," ";" CTESTS "${CTESTS}")
+list(APPEND known ${CTESTS})  # ctest's own tests of this directory (scripts, not gtest)
 list(REMOVE_DUPLICATES known)
 file(STRINGS ${DOC} rows ENCODING UTF-8 REGEX "^\\|")
 set(checked 0)
