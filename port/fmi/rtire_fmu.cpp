@@ -211,65 +211,33 @@ struct VarRef {
   const char* name;
 };
 
-#define RTIRE_FMI_VAR(vr, type, causality, variability, initial, name, unit, start, desc, field) \
-  RTIRE_FMI_CASE_##type(vr, causality, name, field)
-#define RTIRE_FMI_CASE_Real(vr, causality, name, field)
-#define RTIRE_FMI_CASE_Integer(vr, causality, name, field)
-#define RTIRE_FMI_CASE_Boolean(vr, causality, name, field)
-#define RTIRE_FMI_CASE_String(vr, causality, name, field)
-#define RTIRE_FMI_CASE(vr, causality, name, field) \
-  case vr:                                         \
-    return {&s.field, Causality::causality, name};
+// The FMI types of variables.def, as tags: fmi2Integer and fmi2Boolean are both int.
+enum class FmiType { Real, Integer, Boolean, String };
+template <FmiType> struct FmiValue;
+template <> struct FmiValue<FmiType::Real> { using type = fmi2Real; };
+template <> struct FmiValue<FmiType::Integer> { using type = fmi2Integer; };
+template <> struct FmiValue<FmiType::Boolean> { using type = fmi2Boolean; };
+template <> struct FmiValue<FmiType::String> { using type = char[kTirCapacity]; };
 
-VarRef<fmi2Real> FindReal(Instance& s, fmi2ValueReference vr) {
+/// The variable of type K with value reference vr, or {nullptr, output, ""} if there is none
+/// (one switch over every variable; a reference of another type breaks out of it).
+template <FmiType K>
+VarRef<typename FmiValue<K>::type> Find(Instance& s, fmi2ValueReference vr) {
   switch (vr) {
-#undef RTIRE_FMI_CASE_Real
-#define RTIRE_FMI_CASE_Real RTIRE_FMI_CASE
+#define RTIRE_FMI_VAR(ref, type, causality, variability, initial, name, unit, start, desc, field) \
+  case ref:                                                                                      \
+    if constexpr (K == FmiType::type) return {&s.field, Causality::causality, name};             \
+    break;
 #include "variables.def"
-#undef RTIRE_FMI_CASE_Real
-#define RTIRE_FMI_CASE_Real(vr, causality, name, field)
-    default: return {nullptr, Causality::output, ""};
-  }
-}
-
-VarRef<fmi2Integer> FindInteger(Instance& s, fmi2ValueReference vr) {
-  switch (vr) {
-#undef RTIRE_FMI_CASE_Integer
-#define RTIRE_FMI_CASE_Integer RTIRE_FMI_CASE
-#include "variables.def"
-#undef RTIRE_FMI_CASE_Integer
-#define RTIRE_FMI_CASE_Integer(vr, causality, name, field)
-    default: return {nullptr, Causality::output, ""};
-  }
-}
-
-VarRef<fmi2Boolean> FindBoolean(Instance& s, fmi2ValueReference vr) {
-  switch (vr) {
-#undef RTIRE_FMI_CASE_Boolean
-#define RTIRE_FMI_CASE_Boolean RTIRE_FMI_CASE
-#include "variables.def"
-#undef RTIRE_FMI_CASE_Boolean
-#define RTIRE_FMI_CASE_Boolean(vr, causality, name, field)
-    default: return {nullptr, Causality::output, ""};
-  }
-}
-
-VarRef<char[kTirCapacity]> FindString(Instance& s, fmi2ValueReference vr) {
-  switch (vr) {
-#undef RTIRE_FMI_CASE_String
-#define RTIRE_FMI_CASE_String RTIRE_FMI_CASE
-#include "variables.def"
-#undef RTIRE_FMI_CASE_String
-#define RTIRE_FMI_CASE_String(vr, causality, name, field)
-    default: return {nullptr, Causality::output, ""};
-  }
-}
-#undef RTIRE_FMI_CASE
-#undef RTIRE_FMI_CASE_Real
-#undef RTIRE_FMI_CASE_Integer
-#undef RTIRE_FMI_CASE_Boolean
-#undef RTIRE_FMI_CASE_String
 #undef RTIRE_FMI_VAR
+    default: break;
+  }
+  return {nullptr, Causality::output, ""};
+}
+constexpr auto FindReal = Find<FmiType::Real>;
+constexpr auto FindInteger = Find<FmiType::Integer>;
+constexpr auto FindBoolean = Find<FmiType::Boolean>;
+constexpr auto FindString = Find<FmiType::String>;
 
 template <typename T>
 using Finder = VarRef<T> (*)(Instance&, fmi2ValueReference);
