@@ -38,6 +38,19 @@ std::string Bytes(const S& s) {
   return b;
 }
 
+/// The pose of a planar car's state (single track, two track: the same field names).
+template <class State>
+Pose PlanarPose(const State& s) noexcept {
+  Pose p;
+  p.x_m = s.x_m;
+  p.y_m = s.y_m;
+  p.yaw_rad = s.yaw_rad;
+  p.vx_mps = s.vx_mps;
+  p.vy_mps = s.vy_mps;
+  p.yaw_rate_radps = s.yaw_rate_radps;
+  return p;
+}
+
 class SingleTrackSim final : public Sim {
  public:
   Status Configure(const VehicleParams& p, const Model& f, const Model& r, const SingleTrackConfig& c, Dt dt) {
@@ -46,17 +59,7 @@ class SingleTrackSim final : public Sim {
   const VehicleOutput& Step(const DriverInput& in) noexcept override {
     return m_.Step(SingleTrackInput{in.steer_rad, in.ax_mps2});
   }
-  Pose pose() const noexcept override {
-    const SingleTrackState& s = m_.state();
-    Pose p;
-    p.x_m = s.x_m;
-    p.y_m = s.y_m;
-    p.yaw_rad = s.yaw_rad;
-    p.vx_mps = s.vx_mps;
-    p.vy_mps = s.vy_mps;
-    p.yaw_rate_radps = s.yaw_rate_radps;
-    return p;
-  }
+  Pose pose() const noexcept override { return PlanarPose(m_.state()); }
   double time_s() const noexcept override { return m_.time_s(); }
   std::string StateBytes() const override { return Bytes(m_.state()); }
 
@@ -72,17 +75,7 @@ class TwoTrackSim final : public Sim {
   const VehicleOutput& Step(const DriverInput& in) noexcept override {
     return m_.Step(TwoTrackInput{in.steer_rad, in.drive_torque_Nm, in.brake_front_Nm, in.brake_rear_Nm});
   }
-  Pose pose() const noexcept override {
-    const TwoTrackState& s = m_.state();
-    Pose p;
-    p.x_m = s.x_m;
-    p.y_m = s.y_m;
-    p.yaw_rad = s.yaw_rad;
-    p.vx_mps = s.vx_mps;
-    p.vy_mps = s.vy_mps;
-    p.yaw_rate_radps = s.yaw_rate_radps;
-    return p;
-  }
+  Pose pose() const noexcept override { return PlanarPose(m_.state()); }
   double time_s() const noexcept override { return m_.time_s(); }
   std::string StateBytes() const override { return Bytes(m_.state()); }
   const TwoTrack& model() const { return m_; }
