@@ -13,6 +13,7 @@
 
 #include "support/alloc_guard.h"
 #include "vehicle/linear_bicycle.h"
+#include "vehicle/linear_tyre.h"
 #include "vehicle/single_track.h"
 
 namespace rtire::vehicle {
@@ -20,20 +21,7 @@ namespace {
 
 using rtire::test::LinearBicycle;
 
-// A linear tyre with a constant cornering stiffness C (N/rad) and no lag.
-Model LinearTyre(double C_Nprad) {
-  Model m;
-  m.kind = ModelKind::kLinear;
-  m.linear = linear::Params{};
-  m.linear.R0_m = 0.3;
-  m.linear.width_m = 0.2;
-  m.linear.Kz_Npm = 2e5;
-  m.linear.Fz_nom_N = 4000;
-  m.linear.Ckappa_N = 8e4;
-  m.linear.Calpha_Nprad = C_Nprad;
-  m.linear.load_law = linear::LoadLaw::kConstant;
-  return m;
-}
+using rtire::test::LinearTyre;
 
 VehicleParams Car(double m, double izz, double a, double L) {
   VehicleParams p;

@@ -10,6 +10,7 @@
 #include "rtire/tyre_source.h"
 #include "support/alloc_guard.h"
 #include "vehicle/drive.h"
+#include "vehicle/linear_tyre.h"
 #include "vehicle/single_track.h"
 #include "vehicle/two_track.h"
 #include "vehicle/vehicle.h"
@@ -17,19 +18,7 @@
 namespace rtire::vehicle {
 namespace {
 
-Model LinearTyre(double C_Nprad) {
-  Model m;
-  m.kind = ModelKind::kLinear;
-  m.linear = linear::Params{};
-  m.linear.R0_m = 0.3;
-  m.linear.width_m = 0.2;
-  m.linear.Kz_Npm = 2e5;
-  m.linear.Fz_nom_N = 4000;
-  m.linear.Ckappa_N = 8e4;
-  m.linear.Calpha_Nprad = C_Nprad;
-  m.linear.load_law = linear::LoadLaw::kConstant;
-  return m;
-}
+using rtire::test::LinearTyre;
 
 VehicleParams SmallCar() {
   VehicleFile v;
