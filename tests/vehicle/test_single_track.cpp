@@ -20,7 +20,6 @@ namespace rtire::vehicle {
 namespace {
 
 using rtire::test::LinearBicycle;
-
 using rtire::test::LinearTyre;
 
 VehicleParams Car(double m, double izz, double a, double L) {
