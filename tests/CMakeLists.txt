@@ -199,6 +199,7 @@ endif()
 
 rtire_add_test(test_models
   models/test_laws_common.cpp
+  models/test_param_magnitude.cpp
   models/test_brush.cpp
   models/test_fiala.cpp
   models/test_simple_laws.cpp

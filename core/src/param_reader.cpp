@@ -1,5 +1,7 @@
 #include "rtire/param_reader.h"
 
+#include "rtire/model.h"  // ParamMagnitudeSane
+
 namespace rtire {
 
 const tir::Entry* ParamReader::Lookup(std::string_view block, std::string_view key) noexcept {
@@ -23,8 +25,7 @@ bool ParamReader::Required(std::string_view block, std::string_view key, tir::Di
     Fail(Status::kParseError, e->line, e->key, "expected a number, found a string");
     return false;
   }
-  out = tir::ToSi(e->number, d, doc_.units());
-  return true;
+  return Number(*e, d, out);
 }
 
 bool ParamReader::Optional(std::string_view block, std::string_view key, tir::Dim d, double& out,
@@ -38,8 +39,7 @@ bool ParamReader::Optional(std::string_view block, std::string_view key, tir::Di
     Fail(Status::kParseError, e->line, e->key, "expected a number, found a string");
     return false;
   }
-  out = tir::ToSi(e->number, d, doc_.units());
-  return true;
+  return Number(*e, d, out);
 }
 
 bool ParamReader::String(std::string_view block, std::string_view key, std::string_view& out,
@@ -55,6 +55,14 @@ bool ParamReader::String(std::string_view block, std::string_view key, std::stri
   }
   out = e->text;
   return true;
+}
+
+bool ParamReader::Number(const tir::Entry& e, tir::Dim d, double& out) noexcept {
+  out = tir::ToSi(e.number, d, doc_.units());
+  if (ParamMagnitudeSane(out)) return true;
+  Fail(Status::kInvalidParameter, e.line, e.key,
+       "magnitude outside 1e-20 to 1e20 (SI, 0 allowed): not a tyre parameter");
+  return false;
 }
 
 void ParamReader::Fail(Status s, std::int32_t line, std::string_view key,

@@ -128,6 +128,18 @@ enum class Outputs : std::uint8_t {
   kWrench = 1,
 };
 
+/// A law parameter (SI) is zero or has a magnitude in [kMinParamMagnitude, kMaxParamMagnitude].
+/// Beyond, a product with a load or a division by the value overflows (1e308 N/m, 1e-308 m):
+/// the .tir loaders (ParamReader) and every law's Validate reject such a value. Shipped and
+/// reference files use magnitudes from 1e-7 to 1e7.
+inline constexpr double kMaxParamMagnitude = 1e20;
+inline constexpr double kMinParamMagnitude = 1e-20;
+/// True for zero or a finite magnitude within the bounds above (false for NaN and infinities).
+inline bool ParamMagnitudeSane(double v) noexcept {
+  const double a = std::abs(v);
+  return a <= kMaxParamMagnitude && (!(a > 0) || a >= kMinParamMagnitude);
+}
+
 /// Bounds beyond which an input is "absurd": clamped and flagged before any law sees it.
 struct InputLimits {
   Real Fz_max_N = Real(1e6);

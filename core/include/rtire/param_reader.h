@@ -21,9 +21,10 @@ class ParamReader {
   /// The entry for block/key (block "" = any block), marked as used; nullptr if absent.
   const tir::Entry* Lookup(std::string_view block, std::string_view key) noexcept;
 
-  /// Mandatory number converted to SI with dimension d. Records kMissingKey / kParseError.
+  /// Mandatory number converted to SI with dimension d. Records kMissingKey / kParseError, and
+  /// kInvalidParameter for a magnitude outside model.h's ParamMagnitudeSane.
   bool Required(std::string_view block, std::string_view key, tir::Dim d, double& out) noexcept;
-  /// Optional number converted to SI; `fallback` (already SI) when absent.
+  /// Optional number converted to SI (checked as Required's); `fallback` (already SI) when absent.
   bool Optional(std::string_view block, std::string_view key, tir::Dim d, double& out,
                 double fallback) noexcept;
   /// Optional string value (unquoted); `fallback` when absent. A number where a string is
@@ -48,6 +49,9 @@ class ParamReader {
   const tir::Document& doc() const noexcept { return doc_; }
 
  private:
+  /// e's number in SI; false, with the error recorded, for an absurd magnitude.
+  bool Number(const tir::Entry& e, tir::Dim d, double& out) noexcept;
+
   tir::Document& doc_;
   std::array<bool, tir::Document::kMaxEntries> used_{};
   LoadError error_{};

@@ -95,7 +95,7 @@ Status Validate(const Params& p, LoadError& err) noexcept {
   err = LoadError{};
   const Real v[] = {p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm, p.cpx_Npm2, p.cpy_Npm2, p.mu,
                     p.a_m, p.b_m, p.eps_gamma, p.crr_m, p.sigma_x_m, p.sigma_y_m};
-  if (!laws::AllFinite(v)) return laws::Reject(err, "", "non-finite parameter");
+  if (!laws::AllSane(v)) return laws::Reject(err, "", laws::kInsaneParameter);
   if (!(p.R0_m > 0)) return laws::Reject(err, "UNLOADED_RADIUS", "must be > 0");
   if (!(p.width_m > 0)) return laws::Reject(err, "WIDTH", "must be > 0");
   if (!(p.Kz_Npm > 0)) return laws::Reject(err, "VERTICAL_STIFFNESS", "must be > 0");

@@ -51,7 +51,7 @@ Status Validate(const Params& p, LoadError& err) noexcept {
   err = LoadError{};
   const Real v[] = {p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm, p.crr_m, p.Cslip_N, p.Calpha_Nprad,
                     p.Cgamma_Nprad, p.mu_min, p.mu_max, p.sigma_x_m, p.sigma_y_m};
-  if (!laws::AllFinite(v)) return laws::Reject(err, "", "non-finite parameter");
+  if (!laws::AllSane(v)) return laws::Reject(err, "", laws::kInsaneParameter);
   const bool c = p.classic;
   if (!(p.R0_m > 0)) return laws::Reject(err, c ? "R1" : "UNLOADED_RADIUS", "must be > 0");
   if (!(p.width_m > 0)) return laws::Reject(err, c ? "R2" : "WIDTH", "must be > 0");

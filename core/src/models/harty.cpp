@@ -79,7 +79,8 @@ Status Validate(const Params& p, LoadError& err) noexcept {
                          p.mu_min, p.mu_max, p.sigma_m, p.alpha_c_deg, p.Ay, p.B0, p.Fr_N,
                          p.kB_pN, p.sc_pct, p.Ax, p.tp, p.lgamma_m, p.T};
   for (const Real v : fields)
-    if (!std::isfinite(v)) return Reject(err, "", "non-finite parameter");
+    if (!ParamMagnitudeSane(static_cast<double>(v)))
+      return Reject(err, "", "non-finite parameter, or magnitude outside 1e-20 to 1e20 (model.h ParamMagnitudeSane)");
   if (!(p.R0_m > 0)) return Reject(err, "UNLOADED_RADIUS", "must be > 0");
   if (!(p.width_m > 0)) return Reject(err, "WIDTH", "must be > 0");
   if (!(p.Kz_Npm > 0)) return Reject(err, "VERTICAL_STIFFNESS", "must be > 0");

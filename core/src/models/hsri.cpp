@@ -51,7 +51,7 @@ Status Validate(const Params& p, LoadError& err) noexcept {
                     p.Calpha_Nprad, p.calpha1_prad, p.calpha2_prad, p.FzN_N, p.Cgamma_Nprad,
                     p.CMgamma_Nmprad, p.nR0_m, p.Fz0_N, p.cy_Npm, p.C_kor, p.crr_m,
                     p.sigma_x_m, p.sigma_y_m};
-  if (!laws::AllFinite(v)) return laws::Reject(err, "", "non-finite parameter");
+  if (!laws::AllSane(v)) return laws::Reject(err, "", laws::kInsaneParameter);
   if (!(p.R0_m > 0)) return laws::Reject(err, "UNLOADED_RADIUS", "must be > 0");
   if (!(p.width_m > 0)) return laws::Reject(err, "WIDTH", "must be > 0");
   if (!(p.c1_Npm > 0)) return laws::Reject(err, "VERTICAL_STIFFNESS", "must be > 0");

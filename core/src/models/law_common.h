@@ -203,12 +203,16 @@ Status FinishLoad(tir::Document& doc, ParamReader& r, const P& p, P& out, LoadEr
   return Status::kOk;
 }
 
-/// True if every value is finite.
+/// True if every value is finite and of a sane magnitude (model.h ParamMagnitudeSane).
 template <std::size_t N>
-bool AllFinite(const Real (&v)[N]) noexcept {
+bool AllSane(const Real (&v)[N]) noexcept {
   for (const Real x : v)
-    if (!std::isfinite(x)) return false;
+    if (!ParamMagnitudeSane(static_cast<double>(x))) return false;
   return true;
 }
+
+/// What a law's Validate says of a value AllSane refuses.
+inline constexpr const char* kInsaneParameter =
+    "non-finite parameter, or magnitude outside 1e-20 to 1e20 (model.h ParamMagnitudeSane)";
 
 }  // namespace rtire::laws
