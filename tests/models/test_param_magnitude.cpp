@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "rtire/models.h"
+#include "laws_support.h"
 #include "rtire/tir.h"
 #include "support/tyres.h"
 
@@ -33,15 +34,6 @@ TEST(ParamMagnitude, BoundsAreInclusiveAndZeroIsSane) {
   EXPECT_FALSE(ParamMagnitudeSane(HUGE_VAL));
 }
 
-bool Finite(const ForceOutput& f) {
-  const double v[] = {f.Fx_N, f.Fy_N, f.Fz_N, f.Mx_Nm, f.My_Nm, f.Mz_Nm,
-                      f.extras.Re_m, f.extras.Rl_m, f.extras.trail_m, f.extras.mu_x,
-                      f.extras.mu_y, f.extras.Kxk_N, f.extras.Kya_Nprad};
-  for (const double x : v)
-    if (!std::isfinite(x)) return false;
-  return true;
-}
-
 // Evaluates m at the fuzz_tir points; true if every output is finite.
 bool FiniteAtTheFuzzPoints(const Model& m) {
   const double pts[][5] = {{4000, 0, 0, 0, 20},   {4000, 0.1, 0.05, 0.02, 20}, {8000, -1, -0.3, 0, 5},
@@ -54,7 +46,7 @@ bool FiniteAtTheFuzzPoints(const Model& m) {
     s.gamma_rad = p[3];
     s.vx_mps = p[4];
     s.phit_1pm = 0.01;
-    if (!Finite(Evaluate(m, MakeSteadyState(s)))) return false;
+    if (!AllFinite(Evaluate(m, MakeSteadyState(s)))) return false;
   }
   return true;
 }
