@@ -1,30 +1,32 @@
 // Fuzz target: the replay-log reader (tools/rtire/replay_log.h CheckLog) on any text. Contract:
 // no crash, no sanitizer finding; on success the rows compared are counted and the mismatches
-// are at most the rows; on failure an error message. A log names its tyre; the target only
-// lets built-in tyres through ("tyre builtin:NAME"), so it never opens a file.
-#include <cctype>
+// are at most the rows; on failure an error message. The target's resolver gives only built-in
+// tyres ("tyre builtin:NAME"), so it never opens a file, and loads each of them once: the .tir
+// parser and the loaders are fuzz_tir's subject, and re-parsing a built-in tyre on every input
+// would spend most of this target's time there.
 #include <cstddef>
 #include <cstdint>
-#include <sstream>
+#include <map>
+#include <memory>
 #include <string>
 
 #include "fuzz_common.h"
 #include "rtire/replay_log.h"
+#include "rtire/tyre_source.h"
 
 namespace {
 
-// True if every "tyre X" line (split as CheckLog splits: getline, then whitespace) names a
-// built-in tyre.
-bool OnlyBuiltinTyres(const std::string& text) {
-  std::istringstream lines(text);
-  std::string line;
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string first, second;
-    if (words >> first && first == "tyre" && words >> second && second.rfind("builtin:", 0) != 0)
-      return false;
+const rtire::Model* BuiltinOnly(const std::string& spec, std::string& error) {
+  static std::map<std::string, std::unique_ptr<rtire::tools::LoadedTyre>> loaded;
+  const auto found = loaded.find(spec);
+  if (found != loaded.end()) return &found->second->model;
+  if (spec.rfind("builtin:", 0) != 0) {
+    error = "the fuzz target reads built-in tyres only: " + spec;
+    return nullptr;
   }
-  return true;
+  auto tyre = std::make_unique<rtire::tools::LoadedTyre>();
+  if (!rtire::tools::LoadTyre(spec, rtire::ModelKind::kNone, *tyre, error)) return nullptr;
+  return &loaded.emplace(spec, std::move(tyre)).first->second->model;
 }
 
 }  // namespace
@@ -32,10 +34,9 @@ bool OnlyBuiltinTyres(const std::string& text) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rtire;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (!OnlyBuiltinTyres(text)) return 0;
   tools::ReplayCheck r;
   std::string error;
-  if (tools::CheckLog(text, r, error)) {
+  if (tools::CheckLog(text, BuiltinOnly, r, error)) {
     fuzz::Check(r.mismatches <= r.rows, "more mismatches than rows");
     fuzz::Check((r.mismatches == 0) == r.first.empty(), "a mismatch without its description");
   } else {

@@ -134,6 +134,37 @@ TEST(ReplayCheck, RejectsATruncatedLog) {
   EXPECT_FALSE(error.empty());
 }
 
+TEST(ReplayCheck, UsesTheCallersResolverForTheTyre) {
+  // GIVEN the manoeuvre log and a resolver that serves one model it loaded itself
+  const std::string text = Slurp(GoldenPath("manoeuvre"));
+  tools::LoadedTyre loaded;
+  std::string error;
+  ASSERT_TRUE(tools::LoadTyre("builtin:harty_car", ModelKind::kNone, loaded, error)) << error;
+  int calls = 0;
+  std::string asked;
+  const tools::TyreResolver serve = [&](const std::string& spec, std::string&) {
+    ++calls;
+    asked = spec;
+    return &loaded.model;
+  };
+  // WHEN the log is checked through it
+  tools::ReplayCheck r;
+  ASSERT_TRUE(tools::CheckLog(text, serve, r, error)) << error;
+  // THEN the resolver was asked once, for the log's tyre, and its model replays the log
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(asked, "builtin:harty_car");
+  EXPECT_GE(r.rows, 400u);
+  EXPECT_EQ(r.mismatches, 0u) << r.first;
+  // AND a resolver's refusal is the check's error, with the line of the columns line
+  const tools::TyreResolver refuse = [](const std::string&, std::string& why) -> const Model* {
+    why = "refused";
+    return nullptr;
+  };
+  EXPECT_FALSE(tools::CheckLog(text, refuse, r, error));
+  EXPECT_NE(error.find("refused"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind("line ", 0), 0u) << error;
+}
+
 // Inputs the fuzzer target fuzz_replay_log checks (tests/fuzz/corpus/replay_log/regress_*):
 // each malformed header gives an error naming the line, never a crash or a silently wrong value.
 TEST(ReplayCheck, MalformedHeaderLinesAreErrors) {

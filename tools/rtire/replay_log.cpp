@@ -178,9 +178,8 @@ bool ParseConfig(const std::vector<std::string>& w, TireConfig& c, std::string& 
   return true;
 }
 
-bool MakeTire(const ReplayHeader& h, LoadedTyre& tyre, Tire& tire, std::string& error) {
-  if (!LoadTyre(h.tyre, ModelKind::kNone, tyre, error)) return false;
-  const Status s = tire.Configure(tyre.model, h.config, h.dt);
+bool MakeTire(const ReplayHeader& h, const Model& model, Tire& tire, std::string& error) {
+  const Status s = tire.Configure(model, h.config, h.dt);
   if (s != Status::kOk) {
     error = std::string("Tire::Configure failed: ") + ToString(s);
     return false;
@@ -285,7 +284,9 @@ bool RecordScenario(const std::string& name, const std::string& tyre_spec, Dt dt
 bool FormatLog(const ReplayRecording& rec, std::string& text, std::string& error) {
   LoadedTyre tyre;
   Tire tire;
-  if (!MakeTire(rec.header, tyre, tire, error)) return false;
+  if (!LoadTyre(rec.header.tyre, ModelKind::kNone, tyre, error) ||
+      !MakeTire(rec.header, tyre.model, tire, error))
+    return false;
   std::string s;
   s += "# rtire replay log (docs/runtime.md, \"Replay log\"); doubles are C99 hex floats (%a)\n";
   s += "rtire-replay " + std::to_string(kReplayFormatVersion) + "\n";
@@ -314,12 +315,20 @@ bool FormatLog(const ReplayRecording& rec, std::string& text, std::string& error
 }
 
 bool CheckLog(const std::string& text, ReplayCheck& result, std::string& error) {
+  LoadedTyre tyre;
+  const TyreResolver load = [&tyre](const std::string& spec, std::string& why) -> const Model* {
+    return LoadTyre(spec, ModelKind::kNone, tyre, why) ? &tyre.model : nullptr;
+  };
+  return CheckLog(text, load, result, error);
+}
+
+bool CheckLog(const std::string& text, const TyreResolver& resolve, ReplayCheck& result,
+              std::string& error) {
   result = ReplayCheck{};
   std::istringstream is(text);
   std::string line;
   ReplayHeader h;
   bool have_version = false, have_columns = false, ended = false;
-  LoadedTyre tyre;
   Tire tire;
   StepOutput o;
   std::size_t line_no = 0;
@@ -354,8 +363,12 @@ bool CheckLog(const std::string& text, ReplayCheck& result, std::string& error) 
         error = where + "expected " + std::to_string(kNumInputs + kNumOutputs) + " columns";
         return false;
       }
-      if (!have_version || !MakeTire(h, tyre, tire, error)) {
-        if (!have_version) error = "missing rtire-replay line";
+      if (!have_version) {
+        error = where + "missing rtire-replay line";
+        return false;
+      }
+      const Model* model = resolve(h.tyre, error);
+      if (model == nullptr || !MakeTire(h, *model, tire, error)) {
         error = where + error;
         return false;
       }

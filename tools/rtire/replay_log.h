@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,14 @@ struct ReplayCheck {
 
 /// Parses a log and re-runs it; false with `error` on a malformed log or unloadable tyre.
 bool CheckLog(const std::string& text, ReplayCheck& result, std::string& error);
+
+/// Gives the model a log's `tyre` line names (a path or builtin:NAME), or nullptr with `error`.
+/// The model must outlive the check.
+using TyreResolver = std::function<const Model*(const std::string& spec, std::string& error)>;
+
+/// CheckLog with the caller's resolver in place of LoadTyre (e.g. one that refuses files).
+bool CheckLog(const std::string& text, const TyreResolver& resolve, ReplayCheck& result,
+              std::string& error);
 
 /// "%a" text of a double (what the log writes).
 std::string HexDouble(double v);
