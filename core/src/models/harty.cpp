@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "../rmath_inline.h"
+#include "law_common.h"  // AllSane, Reject
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
 
@@ -64,12 +65,7 @@ constexpr Reading kReadings[] = {
     {"PARAMETER", "LIMIT_CAMBER_ONSET_FRIC", tir::dim::kAngle, true, &Params::T},  // Q22
 };
 
-Status Reject(LoadError& err, const char* key, const char* message) noexcept {
-  err.status = Status::kInvalidParameter;
-  err.key = key;
-  err.message = message;
-  return err.status;
-}
+using laws::Reject;
 
 }  // namespace
 
@@ -78,9 +74,7 @@ Status Validate(const Params& p, LoadError& err) noexcept {
   const Real fields[] = {p.R0_m, p.width_m, p.Kz_Npm, p.Cz_Nspm, p.crr_m, p.Cmx, p.Cgamma,
                          p.mu_min, p.mu_max, p.sigma_m, p.alpha_c_deg, p.Ay, p.B0, p.Fr_N,
                          p.kB_pN, p.sc_pct, p.Ax, p.tp, p.lgamma_m, p.T};
-  for (const Real v : fields)
-    if (!ParamMagnitudeSane(static_cast<double>(v)))
-      return Reject(err, "", "non-finite parameter, or magnitude outside 1e-20 to 1e20 (model.h ParamMagnitudeSane)");
+  if (!laws::AllSane(fields)) return Reject(err, "", laws::kInsaneParameter);
   if (!(p.R0_m > 0)) return Reject(err, "UNLOADED_RADIUS", "must be > 0");
   if (!(p.width_m > 0)) return Reject(err, "WIDTH", "must be > 0");
   if (!(p.Kz_Npm > 0)) return Reject(err, "VERTICAL_STIFFNESS", "must be > 0");

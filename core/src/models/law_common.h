@@ -1,6 +1,7 @@
 // Private helpers shared by the simple and physical force laws (linear, HSRI, Fiala, elastic
 // foundation, brush): sign and blend functions, contact geometry, the rolling-resistance sign
-// through zero speed, and a table-driven property-file reader. Not a public header.
+// through zero speed, and a table-driven property-file reader; and the parameter sanity check
+// (AllSane) that Harty's Validate uses too. Not a public header.
 #pragma once
 
 #include <cmath>
