@@ -1,5 +1,7 @@
 #include "rtire/param_reader.h"
 
+#include <cstdint>
+
 #include "rtire/model.h"  // ParamMagnitudeSane
 
 namespace rtire {
@@ -91,21 +93,60 @@ void ParamReader::MarkBlockUsed(std::string_view block) noexcept {
     if (tir::NameEquals(doc_.entry(i).block, block)) used_[i] = true;
 }
 
-void ParamReader::ReportUnused() noexcept {
-  for (std::size_t b = 0; b < doc_.block_count(); ++b) {
-    const std::string_view name = doc_.block_name(b);
-    bool any_entry = false, any_used = false;
-    for (std::size_t i = 0; i < doc_.entry_count(); ++i) {
-      if (!tir::NameEquals(doc_.entry(i).block, name)) continue;
-      any_entry = true;
-      any_used = any_used || used_[i];
+namespace {
+
+// The index of each entry's [BLOCK] in the document's block list (kNoBlock before any block).
+// The entries of one [BLOCK] section are consecutive and view the same header text, so the name
+// lookup runs once per section, not once per entry and block.
+class EntryBlocks {
+ public:
+  static constexpr std::size_t kNoBlock = tir::Document::kMaxBlocks;
+  explicit EntryBlocks(const tir::Document& doc) noexcept : doc_(doc) {}
+
+  std::size_t Of(const tir::Entry& e) noexcept {
+    if (e.block.data() == last_.data() && e.block.size() == last_.size()) return last_index_;
+    last_ = e.block;
+    last_index_ = kNoBlock;
+    for (std::size_t b = 0; b < doc_.block_count(); ++b) {
+      if (tir::NameEquals(doc_.block_name(b), e.block)) {  // block names are unique (Parse)
+        last_index_ = b;
+        break;
+      }
     }
-    if ((any_entry && !any_used) || (!any_entry && doc_.FindTable(name) != nullptr)) {
+    return last_index_;
+  }
+
+ private:
+  const tir::Document& doc_;
+  std::string_view last_{};
+  std::size_t last_index_ = kNoBlock;
+};
+
+}  // namespace
+
+void ParamReader::ReportUnused() noexcept {
+  // One bit per block: which have entries, which have a read entry, which are reported unused.
+  static_assert(tir::Document::kMaxBlocks <= 64, "a block's flags are one bit of a uint64_t");
+  std::uint64_t has_entry = 0, has_read = 0, unused = 0;
+  EntryBlocks blocks(doc_);
+  for (std::size_t i = 0; i < doc_.entry_count(); ++i) {
+    const std::size_t b = blocks.Of(doc_.entry(i));
+    if (b == EntryBlocks::kNoBlock) continue;
+    has_entry |= std::uint64_t{1} << b;
+    if (used_[i]) has_read |= std::uint64_t{1} << b;
+  }
+  for (std::size_t b = 0; b < doc_.block_count(); ++b) {
+    const std::uint64_t bit = std::uint64_t{1} << b;
+    const std::string_view name = doc_.block_name(b);
+    if ((has_entry & bit) != 0 ? (has_read & bit) == 0 : doc_.FindTable(name) != nullptr) {
       (void)doc_.AddWarning(tir::Warning{tir::WarningCode::kUnknownBlock, doc_.block_line(b), name,
                                          "block not used by this model"});
-      for (std::size_t i = 0; i < doc_.entry_count(); ++i)
-        if (tir::NameEquals(doc_.entry(i).block, name)) used_[i] = true;
+      unused |= bit;
     }
+  }
+  for (std::size_t i = 0; i < doc_.entry_count(); ++i) {
+    const std::size_t b = blocks.Of(doc_.entry(i));
+    if (b != EntryBlocks::kNoBlock && ((unused >> b) & 1u) != 0) used_[i] = true;
   }
   for (std::size_t i = 0; i < doc_.entry_count(); ++i) {
     if (used_[i]) continue;

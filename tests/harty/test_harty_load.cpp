@@ -107,6 +107,37 @@ TEST(HartyLoad, UnknownKeysAndBlocksAreWarnings) {
   EXPECT_TRUE(key);
 }
 
+TEST(HartyLoad, UnusedBlocksAndKeysAcrossRepeatedSections) {
+  // GIVEN an unknown block in two sections (in two spellings) and a known block reopened in
+  // another spelling with one unknown key
+  const auto base = LoadTyreText(DefaultText());
+  ASSERT_EQ(base->status, Status::kOk);
+  const std::string text =
+      DefaultText() + "[vendor]\nFOO = 1\n[Parameter]\nEXTRA_KEY = 2\n[VENDOR]\nBAR = 3\n";
+  // WHEN it loads
+  const auto t = LoadTyreText(text);
+  ASSERT_EQ(t->status, Status::kOk);
+  // THEN exactly two warnings are added: the unknown block once (by its first spelling, at its
+  // first line, none for its keys) and the unknown key of the known block
+  ASSERT_EQ(t->doc->warning_count(), base->doc->warning_count() + 2);
+  int blocks = 0, keys = 0;
+  for (std::size_t i = 0; i < t->doc->warning_count(); ++i) {
+    const tir::Warning& w = t->doc->warning(i);
+    if (w.code == tir::WarningCode::kUnknownBlock) {
+      ++blocks;
+      EXPECT_EQ(w.key, "vendor");
+      EXPECT_EQ(w.line, LineOf(text, "[vendor]"));
+    }
+    if (w.code == tir::WarningCode::kUnknownKey) {
+      ++keys;
+      EXPECT_EQ(w.key, "EXTRA_KEY");
+      EXPECT_EQ(w.line, LineOf(text, "EXTRA_KEY"));
+    }
+  }
+  EXPECT_EQ(blocks, 1);
+  EXPECT_EQ(keys, 1);
+}
+
 TEST(HartyLoad, SignedScaleFactorOptionMakesBFallWithLoad) {
   const auto t = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_tg2.tir");
   ASSERT_EQ(t->status, Status::kOk);
