@@ -179,7 +179,8 @@ rtire_add_test(test_runtime
   runtime/test_corner.cpp
   runtime/test_geometry_regimes.cpp
   runtime/test_mf_runtime.cpp
-  runtime/test_runtime_properties.cpp)
+  runtime/test_runtime_properties.cpp
+  runtime/test_law_input.cpp)
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_replay
     replay/test_replay.cpp)

@@ -4,6 +4,7 @@
 
 #include "models/visit_law.h"  // the registry's dispatch
 #include "models/law_common.h"
+#include "models/within_limits.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
 
@@ -106,6 +107,11 @@ ForceOutput Evaluate(const Model& m, const SlipInput& in, Outputs outputs) noexc
   return VisitLaw<ForceOutput>(m, [&in, outputs](const auto& p) noexcept { return Evaluate(p, in, outputs); });
 }
 
+ForceOutput EvaluateWithinLimits(const Model& m, const SlipInput& in, Outputs outputs) noexcept {
+  if (m.kind == ModelKind::kNone) return Evaluate(m, in, outputs);
+  return VisitLaw<ForceOutput>(m, [&in, outputs](const auto& p) noexcept { return EvaluateWithinLimits(p, in, outputs); });
+}
+
 Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept {
   if (!(pen_m > 0)) return Real(0);
   return VisitLaw<Real>(m, [=, &in](const auto& p) noexcept { return VerticalForce(p, pen_m, pen_rate_mps, in); });
@@ -126,6 +132,10 @@ RuntimeProperties ZeroSlipProperties(const Model& m, Real Fz_N, Real gamma_rad, 
   z.vx_mps = vx_mps;
   z.omega_radps = omega_radps;
   z.p_pa = p_pa;
+  return ZeroSlipPropertiesWithinLimits(m, z);
+}
+
+RuntimeProperties ZeroSlipPropertiesWithinLimits(const Model& m, const ZeroSlipPoint& z) noexcept {
   return VisitLaw<RuntimeProperties>(m, [&z](const auto& p) noexcept { return ZeroSlipProperties(p, z); });
 }
 

@@ -12,6 +12,7 @@
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
 #include "kinematics_inline.h"  // ComputeSlip and WrenchAtCentre, inlined
 #include "transient_inline.h"  // AdvanceDeflection and LowSpeedWeight, inlined
+#include "models/within_limits.h"  // the laws' entries without their input check
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "rtire core must be compiled with -fno-exceptions (runtime.md §9 item 9)"
@@ -68,7 +69,14 @@ struct Tire::ContactState {
     omega_radps = omega;
     p_pa = p;
     mu_road = mu;
-    return ZeroSlipProperties(m, Fz, gamma, vx, omega, p, mu);
+    ZeroSlipPoint z;  // F_z and mu_road within the law's limits (Configure ties them: LawLimitsTied)
+    z.Fz_N = Fz;
+    z.gamma_rad = gamma;
+    z.vx_mps = vx;
+    z.omega_radps = omega;
+    z.p_pa = p;
+    z.mu_road = mu;
+    return ZeroSlipPropertiesWithinLimits(m, z);
   }
 };
 
@@ -185,6 +193,23 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
   return false;
 }
 
+// The law's input bounds (model.h InputLimits: the ones every law assumes). The step checks the
+// law's input here, once, and calls the law without its own check (within_limits.h). Configure
+// ties slip_limits, wheel_limits and the built-in road to these bounds (LawLimitsTied), so F_z,
+// gamma, omega, p and mu_road are within them already. The slips the step forms and the
+// contact-point speeds are not: |kappa| reaches 1e7 at standstill under a spinning wheel, the
+// damping terms push kappa_t and alpha_t beyond their bounds, V_x and the penetration rate of
+// the contact point add the carrier's rotation to the wheel-centre speed.
+constexpr InputLimits kLawLimits{};
+
+RTIRE_RMATH_INLINE bool FormedInputWithin(const SlipInput& s) noexcept {
+  return std::abs(s.kappa) <= kLawLimits.kappa_max && std::abs(s.kappa_t) <= kLawLimits.kappa_max &&
+         std::abs(s.alpha_rad) <= kLawLimits.alpha_max_rad &&
+         std::abs(s.alpha_t_rad) <= kLawLimits.alpha_max_rad &&
+         std::abs(s.phit_1pm) <= kLawLimits.phit_max_1pm && std::abs(s.vx_mps) <= kLawLimits.vx_max_mps &&
+         std::abs(s.pen_rate_mps) <= kLawLimits.pen_rate_max_mps;
+}
+
 // Last line of defence: a law or geometry bug must never reach the host or the state. A step
 // whose wrench or new deflection is not finite is treated as rejected (kUnstable, kRejected). At wheel
 // level the centre wrench R_EW F_W, R_EW M_W + r x F holds every contact component in each of
@@ -242,8 +267,22 @@ bool LimitsValid(const InputLimits& s, const WheelInputLimits& w) noexcept {
                         Positive(s.pen_rate_max_mps) && Positive(w.pos_max_m) && Positive(w.vel_max_mps) &&
                         Positive(w.angvel_max_radps) && Positive(w.omega_max_radps) &&
                         Positive(w.spin_axis_tol) && Positive(w.p_max_pa) && Positive(w.mu_max);
-  return positive && s.alpha_max_rad <= InputLimits{}.alpha_max_rad &&
-         s.gamma_max_rad <= InputLimits{}.gamma_max_rad && w.spin_axis_tol < Real(1);
+  return positive && w.spin_axis_tol < Real(1);
+}
+
+// The runtime's bounds within the law's (kLawLimits), so that what passed the step's input check
+// is within the law's limits without a second check: every slip_limits bound at most the law's;
+// the wheel level's spin rate, pressure and friction bounds at most the slip level's; the
+// built-in road's friction within the wheel level's bound.
+bool LawLimitsTied(const InputLimits& s, const WheelInputLimits& w, const RoadPlane& road) noexcept {
+  const InputLimits& law = kLawLimits;
+  return s.Fz_max_N <= law.Fz_max_N && s.kappa_max <= law.kappa_max &&
+         s.alpha_max_rad <= law.alpha_max_rad && s.gamma_max_rad <= law.gamma_max_rad &&
+         s.phit_max_1pm <= law.phit_max_1pm && s.vx_max_mps <= law.vx_max_mps &&
+         s.omega_max_radps <= law.omega_max_radps && s.p_max_pa <= law.p_max_pa &&
+         s.mu_road_max <= law.mu_road_max && s.pen_rate_max_mps <= law.pen_rate_max_mps &&
+         w.omega_max_radps <= s.omega_max_radps && w.p_max_pa <= s.p_max_pa &&
+         w.mu_max <= s.mu_road_max && road.mu_scale <= w.mu_max;
 }
 
 }  // namespace
@@ -257,7 +296,9 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
                           Finite(config.v_eps_mps) && Finite(config.gravity_mps2) &&
                           Finite(config.road.height_m) && Finite(config.road.grade_rad) &&
                           Finite(config.road.heading_rad) && Finite(config.road.mu_scale);
-  if (!finite_cfg || !LimitsValid(config.slip_limits, config.wheel_limits)) return Status::kInvalidArgument;
+  if (!finite_cfg || !LimitsValid(config.slip_limits, config.wheel_limits) ||
+      !LawLimitsTied(config.slip_limits, config.wheel_limits, config.road))
+    return Status::kInvalidArgument;
   if (config.lowspeed_zeta < 0 || config.lowspeed_damping_Nspm < 0 || !(config.v_eps_mps > 0) ||
       !(config.gravity_mps2 > 0) || config.road.mu_scale < 0 ||
       !(std::abs(config.road.grade_rad) < Real(1.5)))
@@ -357,7 +398,7 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   const Real kappa_t = kappa_def + dkappa;
   const Real alpha_t = alpha_def + dalpha;
   const Real kappa_iso = fade * c.kin.kappa + w * kappa_t;
-  SlipInput s;  // ISO slips for every law (model.h SlipInput)
+  SlipInput s;  // ISO slips for every law (model.h SlipInput), checked once below
   s.Fz_N = c.Fz_N;
   s.kappa = kappa_iso;
   s.alpha_rad = fade * c.kin.alpha_rad + w * alpha_t;
@@ -372,18 +413,23 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   s.alpha_t_rad = alpha_t;
   s.pen_rate_mps = c.pen_rate_mps;
 
-  // The law, once, constructed in place: the 200-byte ForceOutput is the law's return slot
-  // (guaranteed elision through both returns), not a temporary copied into out.contact.
+  // Out of the law's bounds: clamped (kInputClamped) as the law's own check would (the same
+  // values and bits), here instead of in the law.
+  if (!FormedInputWithin(s)) s = SanitizeSlipInput(s, kLawLimits, out.health);
+
+  // The law, once, without its input check, constructed in place: the 200-byte ForceOutput is
+  // the law's return slot (guaranteed elision through both returns), not a temporary copied
+  // into out.contact.
   const Outputs wanted = cfg.law_extras ? Outputs::kAll : Outputs::kWrench;
-  ::new (static_cast<void*>(&out.contact)) ForceOutput(Evaluate(law_, s, wanted));
+  ::new (static_cast<void*>(&out.contact)) ForceOutput(EvaluateWithinLimits(law_, s, wanted));
   const ForceOutput& f = out.contact;
   out.Re_m = c.Re_m;
   out.vsx_mps = c.kin.vsx_mps;
   out.vsy_mps = c.kin.vsy_mps;
-  out.kappa = kappa_iso;
+  out.kappa = s.kappa;
   out.alpha_rad = s.alpha_rad;
   out.phit_1pm = s.phit_1pm;
-  out.kappa_t = kappa_t;
+  out.kappa_t = s.kappa_t;
   out.alpha_t_rad = s.alpha_t_rad;
   out.low_speed_weight = w;
   out.k_low_Nspm = kx;
@@ -404,7 +450,7 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
       const Real gain = std::max(std::abs(dkappa_domega), std::abs(dkappa_t_domega));
       if (gain > 0) {
         const Real h_radps = kFdSlip / gain;
-        SlipInput s2 = s;
+        SlipInput s2 = s;  // may step past the kappa bound: the law's checked entry clamps it
         s2.kappa += dkappa_domega * h_radps;
         s2.kappa_t += dkappa_t_domega * h_radps;
         const Real slope = (Evaluate(law_, s2, Outputs::kWrench).Fx_N - f.Fx_N) / h_radps;

@@ -63,8 +63,12 @@ struct TireConfig {
   /// The step itself never reads them.
   bool law_extras = false;
   RoadPlane road{};             ///< built-in road, used when WheelInput::road_given is false
-  InputLimits slip_limits{};    ///< absurd bounds of slip-level inputs (and what the law sees)
-  WheelInputLimits wheel_limits{};  ///< absurd bounds of wheel-level inputs
+  /// Absurd bounds of slip-level inputs, each at most the law's (the InputLimits defaults): the
+  /// step checks the law's input once, so the laws' bounds are the widest the runtime accepts.
+  InputLimits slip_limits{};
+  /// Absurd bounds of wheel-level inputs; the spin rate, pressure and friction bounds at most
+  /// slip_limits' (and the built-in road's mu_scale at most mu_max).
+  WheelInputLimits wheel_limits{};
 };
 
 /// Level (a): wheel motion. The host gives the carrier pose and motion, the spin rate and either
@@ -116,10 +120,12 @@ struct StepOutput {
   Real vy_mps = 0;           ///< contact-point V_y, m/s
   Real vsx_mps = 0;          ///< slip velocity V_x - R_e omega, m/s
   Real vsy_mps = 0;          ///< slip velocity V_y, m/s
+  // The law's slip inputs as it was given them: within its InputLimits, clamped to them when
+  // beyond (Health::kInputClamped).
   Real kappa = 0;            ///< kinematic slip given to the law (low-speed faded), ISO -V_sx/|V_x| (-)
   Real alpha_rad = 0;        ///< kinematic slip angle as given to the law (low-speed faded), rad
   Real phit_1pm = 0;         ///< turn slip as given to the law, 1/m
-  Real kappa_t = 0;          ///< transient slip u/sigma_x (+ low-speed damping), ISO sign (-)
+  Real kappa_t = 0;          ///< transient slip u/sigma_x (+ low-speed damping) given to the law, ISO sign (-)
   Real alpha_t_rad = 0;      ///< transient slip angle atan(v/sigma_y) (+ damping) given to the law, rad
   Real low_speed_weight = 0;  ///< w in [0, 1]: 1 at standstill, 0 above V_low
   Real k_low_Nspm = 0;       ///< low-speed damping coefficient in use, N s/m
@@ -160,8 +166,9 @@ class Tire {
  public:
   /// Validates and stores the model, configuration and step; resets the state. Errors:
   /// kInvalidArgument (dt <= 0, a config value out of domain or non-finite, a slip_limits or
-  /// wheel_limits bound not finite and > 0, or out of order: alpha_max_rad above pi/2,
-  /// gamma_max_rad above pi, spin_axis_tol not below 1), kUnsupported (model kind none),
+  /// wheel_limits bound not finite and > 0, spin_axis_tol not below 1, a slip_limits bound above
+  /// the law's InputLimits default, a wheel_limits spin, pressure or friction bound above
+  /// slip_limits', the built-in road's mu_scale above wheel_limits.mu_max), kUnsupported (model kind none),
   /// kInvalidParameter (model geometry unusable: R0 <= 0, crown radius > R0). On failure the
   /// tire stays unconfigured (Step returns StepStatus::kUnconfigured).
   ///

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "within_limits.h"
 #include "../rmath_inline.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
@@ -180,6 +181,10 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   return laws::EvaluateChecked(raw, [&p](const SlipInput& in, ForceOutput& out) noexcept {
     EvaluateSane(p, in, out);
   });
+}
+
+ForceOutput EvaluateWithinLimits(const Params& p, const SlipInput& in, Outputs) noexcept {
+  return laws::EvaluateWithin(in, [&p](const SlipInput& s, ForceOutput& out) noexcept { EvaluateSane(p, s, out); });
 }
 
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {

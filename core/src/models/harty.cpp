@@ -8,6 +8,7 @@
 
 #include "../rmath_inline.h"
 #include "law_common.h"  // AllSane, Reject
+#include "within_limits.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
 
@@ -408,6 +409,16 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noe
     EvaluateSane(p, raw, outputs, out);  // the common case: no copy of the input
   } else {
     EvaluateSane(p, SanitizeSlipInput(raw, kLimits, out.health), outputs, out);
+  }
+  return out;
+}
+
+ForceOutput EvaluateWithinLimits(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
+  ForceOutput out;  // the one return value: built in the caller's slot, never copied
+  if (p.derived.ready) {
+    EvaluateSane(p, in, outputs, out);
+  } else {
+    out = Evaluate(p, in, outputs);  // hand-built parameters (rare, slower)
   }
   return out;
 }

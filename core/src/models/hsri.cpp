@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "law_common.h"
+#include "within_limits.h"
 #include "../rmath_inline.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
@@ -180,6 +181,12 @@ void EvaluateSane(const Params& p, const SlipInput& in, Outputs outputs, ForceOu
 ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
   return laws::EvaluateChecked(raw, [&p, outputs](const SlipInput& in, ForceOutput& out) noexcept {
     EvaluateSane(p, in, outputs, out);
+  });
+}
+
+ForceOutput EvaluateWithinLimits(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
+  return laws::EvaluateWithin(in, [&p, outputs](const SlipInput& s, ForceOutput& out) noexcept {
+    EvaluateSane(p, s, outputs, out);
   });
 }
 

@@ -109,6 +109,16 @@ ForceOutput EvaluateChecked(const SlipInput& raw, Kernel&& kernel) noexcept {
   return out;
 }
 
+/// Every simple law's EvaluateWithinLimits (within_limits.h): EvaluateChecked's common case for
+/// an input the caller has put within InputLimits{}, without the check.
+template <class Kernel>
+ForceOutput EvaluateWithin(const SlipInput& in, Kernel&& kernel) noexcept {
+  ForceOutput out;
+  out.Fz_N = in.Fz_N;
+  kernel(in, out);
+  return out;
+}
+
 /// The geometry of a rigid-ring law (every simple law's Geometry): unloaded radius, width,
 /// vertical stiffness and damping, as its file gives them.
 inline ModelGeometry RigidRingGeometry(Real R0_m, Real width_m, Real Kz_Npm, Real Cz_Nspm) noexcept {

@@ -11,6 +11,7 @@
 #include "rtire/models/mf.h"
 
 #include "law_common.h"
+#include "within_limits.h"
 #include "../rmath_inline.h"
 
 namespace rtire::mf {
@@ -972,6 +973,16 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
     EvaluateSane<true>(p, raw, opt, outputs, out);  // the common case: no copy of the input
   } else {
     EvaluateSane<false>(p, raw, opt, outputs, out);
+  }
+  return out;
+}
+
+ForceOutput EvaluateWithinLimits(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
+  ForceOutput out;
+  if (IsCommonMode(p, p.options)) {
+    EvaluateSane<true>(p, in, p.options, outputs, out);
+  } else {
+    EvaluateSane<false>(p, in, p.options, outputs, out);
   }
   return out;
 }
