@@ -228,7 +228,7 @@ endif()
 if(TARGET rtire_c_shared AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME stack_usage_step COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/stack_usage.py ${CMAKE_BINARY_DIR}
            rtire_tyre_step rtire_tyre_step_slip --max 2900 --chain)
-  # The laws alone (docs/embedding.md: Harty 912, MF 6.1 1,392, linear 504 bytes).
+  # The laws alone (docs/embedding.md: Harty 912, MF 6.1 1,392, linear 472 bytes).
   add_test(NAME stack_usage_laws COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/stack_usage.py ${CMAKE_BINARY_DIR}
            "rtire::harty::Evaluate(rtire::harty::Params const&, rtire::SlipInput const&, rtire::Outputs)"
            "rtire::mf::Evaluate(rtire::mf::Params const&, rtire::SlipInput const&, rtire::mf::Options const&, rtire::Outputs)"

@@ -4,7 +4,7 @@
 
 #include "models/visit_law.h"  // the registry's dispatch
 #include "models/law_common.h"
-#include "models/within_limits.h"
+#include "models/runtime_entries.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
 
@@ -98,18 +98,24 @@ Status ValidateModel(const Model& m, LoadError& err) noexcept {
   return VisitLaw<Status>(m, [&err](const auto& p) noexcept { return Validate(p, err); });
 }
 
+namespace {
+
+ForceOutput NoLaw() noexcept {  // the output of the kind none: no force, airborne
+  ForceOutput none;
+  none.health.Raise(Health::kAirborne);
+  return none;
+}
+
+}  // namespace
+
 ForceOutput Evaluate(const Model& m, const SlipInput& in, Outputs outputs) noexcept {
-  if (m.kind == ModelKind::kNone) {
-    ForceOutput none;
-    none.health.Raise(Health::kAirborne);
-    return none;
-  }
+  if (m.kind == ModelKind::kNone) return NoLaw();
   return VisitLaw<ForceOutput>(m, [&in, outputs](const auto& p) noexcept { return Evaluate(p, in, outputs); });
 }
 
-ForceOutput EvaluateWithinLimits(const Model& m, const SlipInput& in, Outputs outputs) noexcept {
-  if (m.kind == ModelKind::kNone) return Evaluate(m, in, outputs);
-  return VisitLaw<ForceOutput>(m, [&in, outputs](const auto& p) noexcept { return EvaluateWithinLimits(p, in, outputs); });
+ForceOutput EvaluateInRuntime(const Model& m, const SlipInput& in, Outputs outputs) noexcept {
+  if (m.kind == ModelKind::kNone) return NoLaw();
+  return VisitLaw<ForceOutput>(m, [&in, outputs](const auto& p) noexcept { return EvaluateInRuntime(p, in, outputs); });
 }
 
 Real VerticalForce(const Model& m, Real pen_m, Real pen_rate_mps, const SlipInput& in) noexcept {
@@ -132,11 +138,25 @@ RuntimeProperties ZeroSlipProperties(const Model& m, Real Fz_N, Real gamma_rad, 
   z.vx_mps = vx_mps;
   z.omega_radps = omega_radps;
   z.p_pa = p_pa;
-  return ZeroSlipPropertiesWithinLimits(m, z);
+  return VisitLaw<RuntimeProperties>(m, [&z](const auto& p) noexcept { return ZeroSlipProperties(p, z); });
 }
 
-RuntimeProperties ZeroSlipPropertiesWithinLimits(const Model& m, const ZeroSlipPoint& z) noexcept {
-  return VisitLaw<RuntimeProperties>(m, [&z](const auto& p) noexcept { return ZeroSlipProperties(p, z); });
+namespace {
+
+// A law's zero-slip properties in the runtime: its public ones, except where its runtime entry
+// differs (runtime_entries.h: the Magic Formula's, with its low-speed model off).
+template <class Params>
+RuntimeProperties ZeroSlipInRuntime(const Params& p, const ZeroSlipPoint& z) noexcept {
+  return ZeroSlipProperties(p, z);
+}
+RuntimeProperties ZeroSlipInRuntime(const mf::Params& p, const ZeroSlipPoint& z) noexcept {
+  return mf::ZeroSlipPropertiesInRuntime(p, z);
+}
+
+}  // namespace
+
+RuntimeProperties ZeroSlipPropertiesInRuntime(const Model& m, const ZeroSlipPoint& z) noexcept {
+  return VisitLaw<RuntimeProperties>(m, [&z](const auto& p) noexcept { return ZeroSlipInRuntime(p, z); });
 }
 
 }  // namespace rtire

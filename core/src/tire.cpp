@@ -12,7 +12,7 @@
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
 #include "kinematics_inline.h"  // ComputeSlip and WrenchAtCentre, inlined
 #include "transient_inline.h"  // AdvanceDeflection and LowSpeedWeight, inlined
-#include "models/within_limits.h"  // the laws' entries without their input check
+#include "models/runtime_entries.h"  // the laws' entries without their input check
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "rtire core must be compiled with -fno-exceptions (runtime.md §9 item 9)"
@@ -76,7 +76,7 @@ struct Tire::ContactState {
     z.omega_radps = omega;
     z.p_pa = p;
     z.mu_road = mu;
-    return ZeroSlipPropertiesWithinLimits(m, z);
+    return ZeroSlipPropertiesInRuntime(m, z);
   }
 };
 
@@ -194,7 +194,7 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
 }
 
 // The law's input bounds (model.h InputLimits: the ones every law assumes). The step checks the
-// law's input here, once, and calls the law without its own check (within_limits.h). Configure
+// law's input here, once, and calls the law without its own check (runtime_entries.h). Configure
 // ties slip_limits, wheel_limits and the built-in road to these bounds (LawLimitsTied), so F_z,
 // gamma, omega, p and mu_road are within them already. The slips the step forms and the
 // contact-point speeds are not: |kappa| reaches 1e7 at standstill under a spinning wheel, the
@@ -316,10 +316,6 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
     geo.crown_radius_m = rc;
   }
   model_ = model;
-  // The runtime's deflection states and low-speed damping replace MFeval's low-speed scaling
-  // (which takes all force away at standstill, so a braked wheel could not hold on a slope).
-  law_ = model;
-  if (law_.kind == ModelKind::kMagicFormula) law_.mf.options.low_speed_model = false;
   config_ = config;
   road_ = PrepareRoad(config.road);  // the built-in road's sin/cos/tan, once
   dt_ = dt;
@@ -417,11 +413,11 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   // values and bits), here instead of in the law.
   if (!FormedInputWithin(s)) s = SanitizeSlipInput(s, kLawLimits, out.health);
 
-  // The law, once, without its input check, constructed in place: the 200-byte ForceOutput is
-  // the law's return slot (guaranteed elision through both returns), not a temporary copied
-  // into out.contact.
+  // The law, once, through its runtime entry (no input check, its own low-speed model off:
+  // runtime_entries.h), constructed in place: the 200-byte ForceOutput is the law's return slot
+  // (guaranteed elision through both returns), not a temporary copied into out.contact.
   const Outputs wanted = cfg.law_extras ? Outputs::kAll : Outputs::kWrench;
-  ::new (static_cast<void*>(&out.contact)) ForceOutput(EvaluateWithinLimits(law_, s, wanted));
+  ::new (static_cast<void*>(&out.contact)) ForceOutput(EvaluateInRuntime(model_, s, wanted));
   const ForceOutput& f = out.contact;
   out.Re_m = c.Re_m;
   out.vsx_mps = c.kin.vsx_mps;
@@ -450,10 +446,12 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
       const Real gain = std::max(std::abs(dkappa_domega), std::abs(dkappa_t_domega));
       if (gain > 0) {
         const Real h_radps = kFdSlip / gain;
-        SlipInput s2 = s;  // may step past the kappa bound: the law's checked entry clamps it
+        SlipInput s2 = s;
         s2.kappa += dkappa_domega * h_radps;
         s2.kappa_t += dkappa_t_domega * h_radps;
-        const Real slope = (Evaluate(law_, s2, Outputs::kWrench).Fx_N - f.Fx_N) / h_radps;
+        Health probe;  // the probe's clamp at the slip bound is not this step's news
+        if (!FormedInputWithin(s2)) s2 = SanitizeSlipInput(s2, kLawLimits, probe);
+        const Real slope = (EvaluateInRuntime(model_, s2, Outputs::kWrench).Fx_N - f.Fx_N) / h_radps;
         // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local
         // slope is ~0 and a spin integrator linearised with it would jump across the peak
         // (limit cycle at low speed); the secant keeps each linearised step short of the
@@ -501,7 +499,7 @@ StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
     NoContact(state_, Health::kDegenerateGeometry, out);
     return StepStatus::kAccepted;
   }
-  Real Fz_N = VerticalLoad(law_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
+  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
   const bool clamped = ClampLoad(Fz_N, config_.slip_limits.Fz_max_N);
   if (!(Fz_N > 0)) {
     out = StepOutput{};
@@ -515,7 +513,7 @@ StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   if (clamped) out.health.Raise(Health::kInputClamped);
   SetGeometry(k, out);
   ContactState c;
-  const RuntimeProperties x = c.Start(law_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
+  const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
                                       in.omega_radps, in.p_pa, road.mu_scale);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
   c.kin = detail::ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
@@ -536,7 +534,7 @@ StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   Real Fz_N = in.Fz_N;
   bool clamped = false;
   if (in.use_penetration) {
-    Fz_N = VerticalLoad(law_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
+    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, in.pen_m, in.pen_rate_mps);
     clamped = ClampLoad(Fz_N, config_.slip_limits.Fz_max_N);
   }
   if (!(Fz_N > 0)) {
@@ -555,7 +553,7 @@ StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   SetSlipLevelGeometry(in, out);
 
   ContactState c;
-  const RuntimeProperties x = c.Start(law_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
+  const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
                                       in.omega_radps, in.p_pa, in.mu_road);
   c.Re_m = x.Re_m;
   const Real abs_vx = std::abs(in.vx_mps);

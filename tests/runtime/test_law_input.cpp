@@ -61,6 +61,13 @@ TEST(Configure, RejectsBoundsLooserThanTheLaws) {
   EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kOk);
 }
 
+// The model as the step evaluates it: the law's own low-speed model off (only the Magic
+// Formula has one; tire.h Configure).
+Model AsTheStepEvaluatesIt(Model m) {
+  if (m.kind == ModelKind::kMagicFormula) m.mf.options.low_speed_model = false;
+  return m;
+}
+
 // The law's input the step reports (StepOutput: as given to the law) with the operating point it
 // came from: what the law's checked entry is compared on.
 SlipInput LawInputOf(const WheelInput& in, const StepOutput& o) {
@@ -132,7 +139,7 @@ TEST(LawInput, IsWithinTheLawsLimitsAndGivesTheForcesOfTheCheckedEntry) {
         (at_bound ? clamped : within) += 1;
         // AND its forces are, bit for bit, those of the law's checked entry on the same input
         const SlipInput s = LawInputOf(in, o);
-        const ForceOutput ref = Evaluate(t.prepared_model(), s, Outputs::kWrench);
+        const ForceOutput ref = Evaluate(AsTheStepEvaluatesIt(t.model()), s, Outputs::kWrench);
         EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref.Fx_N)) << name << " step " << i << " " << o.contact.Fx_N << " " << ref.Fx_N;
         EXPECT_TRUE(BitEqual(o.contact.Fy_N, ref.Fy_N)) << name << " step " << i;
         EXPECT_TRUE(BitEqual(o.contact.Fz_N, ref.Fz_N)) << name << " step " << i;
@@ -166,7 +173,7 @@ TEST(LawInput, ASpinningWheelAtWalkingPaceGivesTheLawTheSlipBound) {
   EXPECT_TRUE(o.health.Has(Health::kInputClamped));
   // AND the force is the law's at that slip (Harty's F_x has fallen to 0 there), finite
   EXPECT_TRUE(std::isfinite(o.contact.Fx_N));
-  const ForceOutput ref = Evaluate(t.prepared_model(), LawInputOf(in, o), Outputs::kWrench);
+  const ForceOutput ref = Evaluate(t.model(), LawInputOf(in, o), Outputs::kWrench);
   EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref.Fx_N));
 }
 

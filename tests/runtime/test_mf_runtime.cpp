@@ -21,11 +21,46 @@ TEST(Configure, KeepsTheModelTheCallerGave) {
   ASSERT_TRUE(mf.mf.options.low_speed_model);
   Tire t;
   ASSERT_EQ(t.Configure(mf, TireConfig{}, Dt{}), Status::kOk);
-  // THEN model() is the caller's, bit for bit; the prepared copy the step evaluates is the one
-  // with the scaling off
+  // THEN model() is the caller's, bit for bit, and the tyre holds no second copy
   EXPECT_EQ(std::memcmp(&t.model(), &mf, sizeof(Model)), 0);
   EXPECT_TRUE(t.model().mf.options.low_speed_model);
-  EXPECT_FALSE(t.prepared_model().mf.options.low_speed_model);
+  EXPECT_LT(sizeof(Tire), 2 * sizeof(Model));
+}
+
+TEST(MfRuntime, TheStepEvaluatesTheLawWithItsLowSpeedModelOff) {
+  // GIVEN the MF 6.1 car tyre at 4 kN, slip level, steady state, below VXLOW (where MFeval's
+  // low-speed model would scale the slips down)
+  const Model m = Mf61Car();
+  TireConfig cfg;
+  cfg.transient = false;
+  Tire t = MakeTire(m, cfg);
+  SlipLevelInput s;
+  s.Fz_N = 4000;
+  s.kappa = 0.05;
+  s.alpha_rad = 0.04;
+  s.vx_mps = 0.5 * m.mf.VXLOW;
+  s.omega_radps = 3;
+  StepOutput o;
+  ASSERT_EQ(t.StepSlip(s, o), StepStatus::kAccepted);
+  // THEN the wrench is the law's on the step's input with the low-speed model off, bit for bit,
+  // and not the one with it on
+  Model off = m;
+  off.mf.options.low_speed_model = false;
+  SlipInput in;
+  in.Fz_N = o.contact.Fz_N;
+  in.kappa = o.kappa;
+  in.kappa_t = o.kappa_t;
+  in.alpha_rad = o.alpha_rad;
+  in.alpha_t_rad = o.alpha_t_rad;
+  in.vx_mps = s.vx_mps;
+  in.omega_radps = s.omega_radps;
+  in.omega_given = true;
+  const ForceOutput ref_off = Evaluate(off, in, Outputs::kWrench);
+  const ForceOutput ref_on = Evaluate(m, in, Outputs::kWrench);
+  EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref_off.Fx_N)) << o.contact.Fx_N << " vs " << ref_off.Fx_N;
+  EXPECT_TRUE(BitEqual(o.contact.Fy_N, ref_off.Fy_N));
+  EXPECT_TRUE(BitEqual(o.contact.Mz_Nm, ref_off.Mz_Nm));
+  EXPECT_GT(std::abs(o.contact.Fy_N - ref_on.Fy_N), 1.0) << "the low-speed model would have changed F_y";
 }
 
 TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {

@@ -172,10 +172,10 @@ class Tire {
   /// kInvalidParameter (model geometry unusable: R0 <= 0, crown radius > R0). On failure the
   /// tire stays unconfigured (Step returns StepStatus::kUnconfigured).
   ///
-  /// model() returns `model` as given. The step evaluates prepared_model(): the same model with
-  /// the Magic Formula's low-speed scaling switched off (the runtime's deflection states and
-  /// low-speed damping replace it: MFeval's scaling takes all force away at standstill, so a
-  /// braked wheel could not hold on a slope).
+  /// The tyre keeps one copy of `model`, as given (model()). The step evaluates it with the
+  /// law's own low-speed model off: the runtime's deflection states and low-speed damping replace
+  /// it (only the Magic Formula has one: MFeval's scaling takes all force away at standstill, so a
+  /// braked wheel could not hold on a slope; docs/runtime.md "Low speed").
   Status Configure(const Model& model, const TireConfig& config, Dt dt) noexcept;
 
   /// Wheel-level step: kinematics, load, transient slip, law. RT-safe, O(1). Writes `out` on
@@ -202,8 +202,6 @@ class Tire {
   bool configured() const noexcept { return configured_; }
   /// The model given to Configure, unchanged.
   const Model& model() const noexcept { return model_; }
-  /// The model the step evaluates (Configure's documentation says how it differs).
-  const Model& prepared_model() const noexcept { return law_; }
   const TireConfig& config() const noexcept { return config_; }
   /// Effective V_low, m/s, and contact geometry after Configure's defaults.
   Real v_low_mps() const noexcept { return v_low_mps_; }
@@ -218,7 +216,6 @@ class Tire {
                      const Vec3& centre_E_m, StepOutput& out) noexcept;
 
   Model model_{};  ///< as given to Configure
-  Model law_{};    ///< the prepared copy the step evaluates
   TireConfig config_{};
   Dt dt_{};
   Real dt_s_ = 0;

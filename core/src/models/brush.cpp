@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "law_common.h"
-#include "within_limits.h"
+#include "runtime_entries.h"
 #include "../rmath_inline.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
@@ -466,7 +466,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
   });
 }
 
-ForceOutput EvaluateWithinLimits(const Params& p, const SlipInput& in, Outputs) noexcept {
+ForceOutput EvaluateInRuntime(const Params& p, const SlipInput& in, Outputs) noexcept {
   return laws::EvaluateWithin(in, [&p](const SlipInput& s, ForceOutput& out) noexcept { EvaluateSane(p, s, out); });
 }
 

@@ -8,7 +8,7 @@
 
 #include "../rmath_inline.h"
 #include "law_common.h"  // AllSane, Reject
-#include "within_limits.h"
+#include "runtime_entries.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
 
@@ -413,7 +413,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noe
   return out;
 }
 
-ForceOutput EvaluateWithinLimits(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
+ForceOutput EvaluateInRuntime(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
   ForceOutput out;  // the one return value: built in the caller's slot, never copied
   if (p.derived.ready) {
     EvaluateSane(p, in, outputs, out);

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "law_common.h"
-#include "within_limits.h"
+#include "runtime_entries.h"
 #include "../rmath_inline.h"
 #include "rtire/param_reader.h"
 #include "rtire/tir.h"
@@ -184,7 +184,7 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noe
   });
 }
 
-ForceOutput EvaluateWithinLimits(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
+ForceOutput EvaluateInRuntime(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
   return laws::EvaluateWithin(in, [&p, outputs](const SlipInput& s, ForceOutput& out) noexcept {
     EvaluateSane(p, s, outputs, out);
   });

@@ -109,7 +109,7 @@ ForceOutput EvaluateChecked(const SlipInput& raw, Kernel&& kernel) noexcept {
   return out;
 }
 
-/// Every simple law's EvaluateWithinLimits (within_limits.h): EvaluateChecked's common case for
+/// Every simple law's EvaluateInRuntime (runtime_entries.h): EvaluateChecked's common case for
 /// an input the caller has put within InputLimits{}, without the check.
 template <class Kernel>
 ForceOutput EvaluateWithin(const SlipInput& in, Kernel&& kernel) noexcept {

@@ -11,7 +11,7 @@
 #include "rtire/models/mf.h"
 
 #include "law_common.h"
-#include "within_limits.h"
+#include "runtime_entries.h"
 #include "../rmath_inline.h"
 
 namespace rtire::mf {
@@ -977,12 +977,19 @@ ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, 
   return out;
 }
 
-ForceOutput EvaluateWithinLimits(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
+Options RuntimeOptions(const Params& p) noexcept {
+  Options o = p.options;
+  o.low_speed_model = false;  // the runtime's deflection states and damping replace it
+  return o;
+}
+
+ForceOutput EvaluateInRuntime(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
   ForceOutput out;
-  if (IsCommonMode(p, p.options)) {
-    EvaluateSane<true>(p, in, p.options, outputs, out);
+  const Options opt = RuntimeOptions(p);
+  if (IsCommonMode(p, opt)) {
+    EvaluateSane<true>(p, in, opt, outputs, out);
   } else {
-    EvaluateSane<false>(p, in, p.options, outputs, out);
+    EvaluateSane<false>(p, in, opt, outputs, out);
   }
   return out;
 }
@@ -1063,14 +1070,29 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, co
   return r;
 }
 
-RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& raw) noexcept {
-  constexpr InputLimits lim{};  // the law sanitises with the default limits
+namespace {
+
+// The point's fields that only the Magic Formula reads, sanitised with the default limits (the
+// registry cleans F_z and mu_road for every law). The runtime's V_x is the contact point's, which
+// the carrier's rotation can take past the bound.
+ZeroSlipPoint CleanPoint(const ZeroSlipPoint& raw) noexcept {
+  constexpr InputLimits lim{};
   ZeroSlipPoint z = raw;
   z.gamma_rad = laws::Clean(raw.gamma_rad, Real(0), -lim.gamma_max_rad, lim.gamma_max_rad);
   z.vx_mps = laws::Clean(raw.vx_mps, Real(0), -lim.vx_max_mps, lim.vx_max_mps);
   z.omega_radps = laws::Clean(raw.omega_radps, Real(0), -lim.omega_max_radps, lim.omega_max_radps);
   z.p_pa = laws::Clean(raw.p_pa, Real(0), -lim.p_max_pa, lim.p_max_pa);
-  return ZeroSlipProperties(p, z, p.options);
+  return z;
+}
+
+}  // namespace
+
+RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& raw) noexcept {
+  return ZeroSlipProperties(p, CleanPoint(raw), p.options);
+}
+
+RuntimeProperties ZeroSlipPropertiesInRuntime(const Params& p, const ZeroSlipPoint& raw) noexcept {
+  return ZeroSlipProperties(p, CleanPoint(raw), RuntimeOptions(p));
 }
 
 ModelGeometry Geometry(const Params& p) noexcept {
