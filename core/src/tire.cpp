@@ -214,8 +214,8 @@ RTIRE_RMATH_INLINE bool FormedInputWithin(const SlipInput& s) noexcept {
 // whose wrench or new deflection is not finite is treated as rejected (kUnstable, kRejected). At wheel
 // level the centre wrench R_EW F_W, R_EW M_W + r x F holds every contact component in each of
 // its components, and NaN and +-Inf survive a product (even by 0) and a sum: it is finite only
-// if the contact wrench is, so testing it covers both. Inlined: with Advance in both levels GCC
-// made it an out-of-line clone (a call and a reload of every value, +9 per step).
+// if the contact wrench is, so testing it covers both. Always inlined, so that its values stay in
+// registers.
 RTIRE_RMATH_INLINE bool Committable(const StepOutput& o, const Deflection& next, bool wheel_level) noexcept {
   const ForceOutput& c = o.contact;
   const Real wrench = wheel_level ? Z(o.centre.F_E_N) + Z(o.centre.M_E_Nm)
