@@ -98,7 +98,9 @@ typedef struct rtire_error {
 /** Contact shape (rtire_config.shape). */
 enum { RTIRE_SHAPE_DISC = 0, RTIRE_SHAPE_TOROIDAL = 1 };
 
-/** Bounds beyond which a slip-level input is absurd (clamped and flagged). */
+/** Bounds beyond which a slip-level input is absurd: the step is rejected and held. Each at most
+    its rtire_config_default() value (the laws' own bounds); a looser bound is
+    RTIRE_INVALID_ARGUMENT at configure. */
 typedef struct rtire_slip_limits {
   double Fz_max_N;           /**< vertical load bound, N */
   double kappa_max;          /**< |kappa| bound (-) */
@@ -112,7 +114,9 @@ typedef struct rtire_slip_limits {
   double pen_rate_max_mps;   /**< |penetration rate| bound, m/s */
 } rtire_slip_limits;
 
-/** Bounds beyond which a wheel-level input is absurd: the step is rejected and held. */
+/** Bounds beyond which a wheel-level input is absurd: the step is rejected and held. The spin
+    rate, pressure and friction bounds at most slip_limits' (and road_mu_scale at most mu_max),
+    else RTIRE_INVALID_ARGUMENT at configure. */
 typedef struct rtire_wheel_limits {
   double pos_max_m;          /**< |wheel-centre position| bound, m */
   double vel_max_mps;        /**< |wheel-centre / road velocity| bound, m/s */
