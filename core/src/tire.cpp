@@ -12,7 +12,7 @@
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
 #include "kinematics_inline.h"  // ComputeSlip and WrenchAtCentre, inlined
 #include "transient_inline.h"  // AdvanceDeflection and LowSpeedWeight, inlined
-#include "models/runtime_entries.h"  // the laws' entries without their input check
+#include "models/runtime_entries.h"  // the laws' entries for the runtime (no second input check)
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "rtire core must be compiled with -fno-exceptions (runtime.md §9 item 9)"
@@ -197,7 +197,7 @@ bool SlipInputOk(const SlipLevelInput& in, const InputLimits& lim, Real pos_max_
 // law's input here, once, and calls the law without its own check (runtime_entries.h). Configure
 // ties slip_limits, wheel_limits and the built-in road to these bounds (LawLimitsTied), so F_z,
 // gamma, omega, p and mu_road are within them already. The slips the step forms and the
-// contact-point speeds are not: |kappa| reaches 1e7 at standstill under a spinning wheel, the
+// contact-point speeds are not: |kappa| reaches millions at standstill under a spinning wheel, the
 // damping terms push kappa_t and alpha_t beyond their bounds, V_x and the penetration rate of
 // the contact point add the carrier's rotation to the wheel-centre speed.
 constexpr InputLimits kLawLimits{};
