@@ -69,14 +69,8 @@ struct Tire::ContactState {
     omega_radps = omega;
     p_pa = p;
     mu_road = mu;
-    ZeroSlipPoint z;  // F_z and mu_road within the law's limits (Configure ties them: LawLimitsTied)
-    z.Fz_N = Fz;
-    z.gamma_rad = gamma;
-    z.vx_mps = vx;
-    z.omega_radps = omega;
-    z.p_pa = p;
-    z.mu_road = mu;
-    return ZeroSlipPropertiesInRuntime(m, z);
+    // F_z and mu_road are within the law's limits (Configure ties them: LawLimitsTied).
+    return ZeroSlipPropertiesInRuntime(m, ZeroSlipPoint{Fz, gamma, vx, omega, p, mu});
   }
 };
 

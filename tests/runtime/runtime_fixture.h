@@ -124,6 +124,41 @@ inline double RmsOfPeak(const std::vector<double>& a, const std::vector<double>&
   return std::sqrt(se / static_cast<double>(ref.size())) / peak;
 }
 
+/// Every bound of InputLimits, for tests that go through them one by one.
+using SlipBound = Real InputLimits::*;
+inline constexpr SlipBound kSlipBounds[] = {
+    &InputLimits::Fz_max_N,        &InputLimits::kappa_max,   &InputLimits::alpha_max_rad,
+    &InputLimits::gamma_max_rad,   &InputLimits::phit_max_1pm, &InputLimits::vx_max_mps,
+    &InputLimits::omega_max_radps, &InputLimits::p_max_pa,    &InputLimits::mu_road_max,
+    &InputLimits::pen_rate_max_mps};
+
+/// The model as the step evaluates it: the law's own low-speed model off (only the Magic Formula
+/// has one; tire.h Configure).
+inline Model AsTheStepEvaluatesIt(Model m) {
+  if (m.kind == ModelKind::kMagicFormula) m.mf.options.low_speed_model = false;
+  return m;
+}
+
+/// The law's input a step reports (StepOutput: as given to the law), with the spin rate,
+/// pressure and road friction of the step's input: what the law's checked entry is compared on.
+inline SlipInput LawInputOf(const StepOutput& o, Real omega_radps, Real p_pa, Real mu_road) {
+  SlipInput s;
+  s.Fz_N = o.contact.Fz_N;
+  s.kappa = o.kappa;
+  s.alpha_rad = o.alpha_rad;
+  s.gamma_rad = o.gamma_rad;
+  s.phit_1pm = o.phit_1pm;
+  s.vx_mps = o.vx_mps;
+  s.omega_radps = omega_radps;
+  s.omega_given = true;
+  s.p_pa = p_pa;
+  s.mu_road = mu_road;
+  s.kappa_t = o.kappa_t;
+  s.alpha_t_rad = o.alpha_t_rad;
+  s.pen_rate_mps = o.rho_dot_mps;
+  return s;
+}
+
 inline bool BitEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 inline bool BitEqual(const TireState& a, const TireState& b) {

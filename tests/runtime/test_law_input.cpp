@@ -24,13 +24,7 @@ TEST(Configure, RejectsBoundsLooserThanTheLaws) {
   const Model m = HartyCar();
   Tire t;
   // every slip_limits bound above the law's (the InputLimits defaults) is refused
-  using SlipBound = Real InputLimits::*;
-  const SlipBound slip_bounds[] = {&InputLimits::Fz_max_N,     &InputLimits::kappa_max,
-                                   &InputLimits::alpha_max_rad, &InputLimits::gamma_max_rad,
-                                   &InputLimits::phit_max_1pm, &InputLimits::vx_max_mps,
-                                   &InputLimits::omega_max_radps, &InputLimits::p_max_pa,
-                                   &InputLimits::mu_road_max,  &InputLimits::pen_rate_max_mps};
-  for (const SlipBound b : slip_bounds) {
+  for (const SlipBound b : kSlipBounds) {
     TireConfig cfg;
     cfg.slip_limits.*b = InputLimits{}.*b * 1.0001;
     EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kInvalidArgument);
@@ -61,31 +55,9 @@ TEST(Configure, RejectsBoundsLooserThanTheLaws) {
   EXPECT_EQ(t.Configure(m, cfg, Dt{}), Status::kOk);
 }
 
-// The model as the step evaluates it: the law's own low-speed model off (only the Magic
-// Formula has one; tire.h Configure).
-Model AsTheStepEvaluatesIt(Model m) {
-  if (m.kind == ModelKind::kMagicFormula) m.mf.options.low_speed_model = false;
-  return m;
-}
-
-// The law's input the step reports (StepOutput: as given to the law) with the operating point it
-// came from: what the law's checked entry is compared on.
-SlipInput LawInputOf(const WheelInput& in, const StepOutput& o) {
-  SlipInput s;
-  s.Fz_N = o.contact.Fz_N;
-  s.kappa = o.kappa;
-  s.alpha_rad = o.alpha_rad;
-  s.gamma_rad = o.gamma_rad;
-  s.phit_1pm = o.phit_1pm;
-  s.vx_mps = o.vx_mps;
-  s.omega_radps = in.omega_radps;
-  s.omega_given = true;
-  s.p_pa = in.p_pa;
-  s.mu_road = TireConfig{}.road.mu_scale;
-  s.kappa_t = o.kappa_t;
-  s.alpha_t_rad = o.alpha_t_rad;
-  s.pen_rate_mps = o.rho_dot_mps;
-  return s;
+// The law's input of a wheel-level step on the built-in road.
+SlipInput WheelLawInputOf(const WheelInput& in, const StepOutput& o) {
+  return LawInputOf(o, in.omega_radps, in.p_pa, TireConfig{}.road.mu_scale);
 }
 
 // A wheel on the flat road z = 0 with a random load, speed, camber, yaw rate and spin; one in
@@ -138,7 +110,7 @@ TEST(LawInput, IsWithinTheLawsLimitsAndGivesTheForcesOfTheCheckedEntry) {
         }
         (at_bound ? clamped : within) += 1;
         // AND its forces are, bit for bit, those of the law's checked entry on the same input
-        const SlipInput s = LawInputOf(in, o);
+        const SlipInput s = WheelLawInputOf(in, o);
         const ForceOutput ref = Evaluate(AsTheStepEvaluatesIt(t.model()), s, Outputs::kWrench);
         EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref.Fx_N)) << name << " step " << i << " " << o.contact.Fx_N << " " << ref.Fx_N;
         EXPECT_TRUE(BitEqual(o.contact.Fy_N, ref.Fy_N)) << name << " step " << i;
@@ -173,7 +145,7 @@ TEST(LawInput, ASpinningWheelAtWalkingPaceGivesTheLawTheSlipBound) {
   EXPECT_TRUE(o.health.Has(Health::kInputClamped));
   // AND the force is the law's at that slip (Harty's F_x has fallen to 0 there), finite
   EXPECT_TRUE(std::isfinite(o.contact.Fx_N));
-  const ForceOutput ref = Evaluate(t.model(), LawInputOf(in, o), Outputs::kWrench);
+  const ForceOutput ref = Evaluate(t.model(), WheelLawInputOf(in, o), Outputs::kWrench);
   EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref.Fx_N));
 }
 

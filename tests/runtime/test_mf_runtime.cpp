@@ -44,17 +44,8 @@ TEST(MfRuntime, TheStepEvaluatesTheLawWithItsLowSpeedModelOff) {
   ASSERT_EQ(t.StepSlip(s, o), StepStatus::kAccepted);
   // THEN the wrench is the law's on the step's input with the low-speed model off, bit for bit,
   // and not the one with it on
-  Model off = m;
-  off.mf.options.low_speed_model = false;
-  SlipInput in;
-  in.Fz_N = o.contact.Fz_N;
-  in.kappa = o.kappa;
-  in.kappa_t = o.kappa_t;
-  in.alpha_rad = o.alpha_rad;
-  in.alpha_t_rad = o.alpha_t_rad;
-  in.vx_mps = s.vx_mps;
-  in.omega_radps = s.omega_radps;
-  in.omega_given = true;
+  const Model off = AsTheStepEvaluatesIt(m);
+  const SlipInput in = LawInputOf(o, s.omega_radps, s.p_pa, s.mu_road);
   const ForceOutput ref_off = Evaluate(off, in, Outputs::kWrench);
   const ForceOutput ref_on = Evaluate(m, in, Outputs::kWrench);
   EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref_off.Fx_N)) << o.contact.Fx_N << " vs " << ref_off.Fx_N;

@@ -436,20 +436,14 @@ TEST(Configure, RejectsBadArguments) {
 TEST(Configure, RejectsLimitsThatAreNotFinitePositiveAndOrdered) {
   const Model m = HartyCar();
   // every slip_limits and wheel_limits bound: 0, negative, NaN and +Inf are refused
-  using SlipBound = Real InputLimits::*;
   using WheelBound = Real WheelInputLimits::*;
-  const SlipBound slip_bounds[] = {&InputLimits::Fz_max_N,     &InputLimits::kappa_max,
-                                   &InputLimits::alpha_max_rad, &InputLimits::gamma_max_rad,
-                                   &InputLimits::phit_max_1pm, &InputLimits::vx_max_mps,
-                                   &InputLimits::omega_max_radps, &InputLimits::p_max_pa,
-                                   &InputLimits::mu_road_max,  &InputLimits::pen_rate_max_mps};
   const WheelBound wheel_bounds[] = {&WheelInputLimits::pos_max_m,       &WheelInputLimits::vel_max_mps,
                                      &WheelInputLimits::angvel_max_radps, &WheelInputLimits::omega_max_radps,
                                      &WheelInputLimits::spin_axis_tol,   &WheelInputLimits::p_max_pa,
                                      &WheelInputLimits::mu_max};
   const Real bad_values[] = {0, -1, std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity()};
   for (const Real v : bad_values) {
-    for (const SlipBound b : slip_bounds) {
+    for (const SlipBound b : kSlipBounds) {
       TireConfig cfg;
       cfg.slip_limits.*b = v;
       Tire t;

@@ -963,16 +963,24 @@ void EvaluateSane(const Params& p, const SlipInput& in, const Options& opt_in, O
   }
 }
 
+// The law on an input within the limits: the common use mode's instance, or the general one.
+void EvaluateWithin(const Params& p, const SlipInput& in, const Options& opt, Outputs outputs,
+                    ForceOutput& out) noexcept {
+  if (IsCommonMode(p, opt)) {
+    EvaluateSane<true>(p, in, opt, outputs, out);
+  } else {
+    EvaluateSane<false>(p, in, opt, outputs, out);
+  }
+}
+
 }  // namespace
 
 ForceOutput Evaluate(const Params& p, const SlipInput& raw, const Options& opt, Outputs outputs) noexcept {
   ForceOutput out;
-  if (!SlipInputWithin(raw, kLimits)) {
-    EvaluateSane<false>(p, SanitizeSlipInput(raw, kLimits, out.health), opt, outputs, out);
-  } else if (IsCommonMode(p, opt)) {
-    EvaluateSane<true>(p, raw, opt, outputs, out);  // the common case: no copy of the input
+  if (SlipInputWithin(raw, kLimits)) {
+    EvaluateWithin(p, raw, opt, outputs, out);  // the common case: no copy of the input
   } else {
-    EvaluateSane<false>(p, raw, opt, outputs, out);
+    EvaluateSane<false>(p, SanitizeSlipInput(raw, kLimits, out.health), opt, outputs, out);
   }
   return out;
 }
@@ -985,12 +993,7 @@ Options RuntimeOptions(const Params& p) noexcept {
 
 ForceOutput EvaluateInRuntime(const Params& p, const SlipInput& in, Outputs outputs) noexcept {
   ForceOutput out;
-  const Options opt = RuntimeOptions(p);
-  if (IsCommonMode(p, opt)) {
-    EvaluateSane<true>(p, in, opt, outputs, out);
-  } else {
-    EvaluateSane<false>(p, in, opt, outputs, out);
-  }
+  EvaluateWithin(p, in, RuntimeOptions(p), outputs, out);
   return out;
 }
 
