@@ -96,7 +96,7 @@ if(RTIRE_REAL STREQUAL "float")
   return()
 endif()
 
-rtire_add_test(test_rmath math/test_rmath.cpp debug/test_debug_checks.cpp)
+rtire_add_test(test_rmath math/test_rmath.cpp math/test_rmath_float.cpp debug/test_debug_checks.cpp)
 rtire_add_model_blob_test()
 
 rtire_add_test(test_harty

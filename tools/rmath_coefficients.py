@@ -5,7 +5,8 @@ Chebyshev fits (mpmath.chebyfit, 120-bit arithmetic) of the reduced kernels, pri
 floats (highest degree first, as the Horner loops in rmath.cpp use them). 'eff' is the fit error's
 effect on the result, relative; the smallest degree with eff < 2e-17 (0.2 ulp) is chosen.
 Needs python3-mpmath (Debian package).
-With --atan-table it prints core/src/rmath_atan_table.h instead.
+With --atan-table it prints core/src/rmath_atan_table.h instead, with --float the float kernels'
+coefficients and constants (rmath_inline.h, namespace f32).
 """
 import sys
 
@@ -49,8 +50,75 @@ def atan_table():
     print("\n}  // namespace rtire::rmath::inl")
 
 
+def float_kernels():
+    """The float kernels of rmath_inline.h (namespace f32): the same fits with coefficients rounded
+    to float, the smallest degree whose effect (fit and coefficient rounding, measured on 400
+    points) is below 6e-9 relative (0.1 float ulp); the [2/2] Pade approximant of tan; pi/2 in
+    three parts (16, 16, 24 bits) and ln 2 in two (16, 24 bits)."""
+    import struct
+
+    def f32(x):
+        return struct.unpack("f", struct.pack("f", float(x)))[0]
+
+    def ffit(name, f, a, b, scale, target=6e-9):
+        for n in range(1, 12):
+            c = mp.chebyfit(f, [a, b], n)
+            cf = [mp.mpf(f32(x)) for x in c]
+            err = max(abs(mp.polyval(cf, t) - f(t)) for t in mp.linspace(a, b, 400))
+            if err * scale < target:
+                print(f"{name}: {n} coefficients, eff {mp.nstr(err * scale, 3)}")
+                print("  " + ", ".join(float(f32(x)).hex() for x in c))
+                return
+        print(name, "no fit below the target")
+
+    hl2 = mp.log(2) / 2
+    ffit("expm1: (e^r - 1 - r)/r^2, |r| <= ln2/2", lambda r: (mp.expm1(r) - r) / r**2 if r != 0 else mp.mpf(1) / 2,
+         -hl2, hl2, 0.35)
+    q = (mp.pi / 4) ** 2
+    ffit("sin: (sin(r)/r - 1)/r^2 in z = r^2, |r| <= pi/4",
+         lambda z: (mp.sin(mp.sqrt(z)) / mp.sqrt(z) - 1) / z if z != 0 else -mp.mpf(1) / 6, 0, q, q)
+    ffit("cos: (cos r - 1 + r^2/2)/r^4 in z = r^2, |r| <= pi/4",
+         lambda z: (mp.cos(mp.sqrt(z)) - 1 + z / 2) / z**2 if z != 0 else mp.mpf(1) / 24, 0, q, q * q / 0.7)
+    h2 = mp.mpf(1) / 4 * 1.0001
+    ffit("atan: (atan(u)/u - 1)/u^2 in z = u^2, |u| <= 1/2",
+         lambda z: (mp.atan(mp.sqrt(z)) / mp.sqrt(z) - 1) / z if z != 0 else -mp.mpf(1) / 3, 0, h2, h2)
+    s2 = ((mp.sqrt(2) - 1) / (mp.sqrt(2) + 1)) ** 2 * 1.0001
+    ffit("log: (atanh(s)/s - 1)/s^2 in z = s^2, |s| <= 3 - 2 sqrt 2",
+         lambda z: (mp.atanh(mp.sqrt(z)) / mp.sqrt(z) - 1) / z if z != 0 else mp.mpf(1) / 3, 0, s2, s2)
+    tc = mp.taylor(mp.tan, 0, 21)
+    p, qq = mp.pade([tc[2 * k + 1] for k in range(10)], 2, 2)
+    pf, qf = [f32(x) for x in p], [f32(x) for x in qq]
+
+    def rel_err(z):
+        num = mp.polyval([mp.mpf(a) for a in reversed(pf)], z)
+        den = mp.polyval([mp.mpf(a) for a in reversed(qf)], z)
+        return abs(num / den / (mp.tan(mp.sqrt(z)) / mp.sqrt(z)) - 1)
+
+    err = max(rel_err(z) for z in mp.linspace(mp.mpf(1e-30), q, 800))
+    print(f"tan: [2/2] Pade in z, rounded-coefficient error {mp.nstr(err, 3)}")
+    print("  P: " + ", ".join(float(x).hex() for x in reversed(pf)))
+    print("  Q: " + ", ".join(float(x).hex() for x in reversed(qf)))
+    p1 = split(mp.pi / 2, 16)
+    p2 = split(mp.pi / 2 - p1, 16)
+    print("pi/2 in three parts:", float(p1).hex(), float(p2).hex(), float(f32(mp.pi / 2 - p1 - p2)).hex())
+    l1 = split(mp.log(2), 16)
+    print("ln 2 in two parts:", float(l1).hex(), float(f32(mp.log(2) - l1)).hex())
+    for name, v in (("pi/2", mp.pi / 2), ("pi/4", mp.pi / 4)):
+        hi = f32(v)
+        print(f"{name} = hi + lo:", float(hi).hex(), float(f32(v - mp.mpf(hi))).hex())
+
+
+def split(v, bits):
+    e = mp.floor(mp.log(abs(v), 2))
+    scale = mp.mpf(2) ** (bits - 1 - e)
+    return mp.floor(v * scale) / scale
+
+
 if "--atan-table" in sys.argv:
     atan_table()
+    sys.exit(0)
+if "--float" in sys.argv:
+    float_kernels()
     sys.exit(0)
 
 
@@ -92,12 +160,6 @@ def tan_pade():
 
 
 tan_pade()
-
-
-def split(v, bits):
-    e = mp.floor(mp.log(abs(v), 2))
-    scale = mp.mpf(2) ** (bits - 1 - e)
-    return mp.floor(v * scale) / scale
 
 
 pio2 = mp.pi / 2

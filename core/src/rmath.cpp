@@ -20,4 +20,15 @@ double Atan(double x) noexcept { return inl::Atan(x); }
 void SinCos(double x, double& sin_x, double& cos_x) noexcept { inl::SinCos(x, sin_x, cos_x); }
 double PowPos(double x, double y) noexcept { return inl::PowPos(x, y); }
 
+float Exp(float x) noexcept { return inl::Exp(x); }
+float Expm1(float x) noexcept { return inl::Expm1(x); }
+float Log(float x) noexcept { return inl::Log(x); }
+float Log1p(float x) noexcept { return inl::Log1p(x); }
+float Sin(float x) noexcept { return inl::Sin(x); }
+float Cos(float x) noexcept { return inl::Cos(x); }
+float Tan(float x) noexcept { return inl::Tan(x); }
+float Atan(float x) noexcept { return inl::Atan(x); }
+void SinCos(float x, float& sin_x, float& cos_x) noexcept { inl::SinCos(x, sin_x, cos_x); }
+float PowPos(float x, float y) noexcept { return inl::PowPos(x, y); }
+
 }  // namespace rtire::rmath

@@ -323,27 +323,288 @@ inline double PowPos(double x, double y) noexcept {
   return 1.0;
 }
 
-// The float build (RTIRE_REAL=float): evaluate in double, round once (rmath.h).
-inline float Exp(float x) noexcept { return static_cast<float>(Exp(static_cast<double>(x))); }
-inline float Expm1(float x) noexcept { return static_cast<float>(Expm1(static_cast<double>(x))); }
-inline float Log(float x) noexcept { return static_cast<float>(Log(static_cast<double>(x))); }
-inline float Log1p(float x) noexcept { return static_cast<float>(Log1p(static_cast<double>(x))); }
-inline float Hypot(float x, float y) noexcept {  // exact squares and sum in double: one rounding less
-  const double dx = static_cast<double>(x), dy = static_cast<double>(y);
-  return static_cast<float>(std::sqrt(dx * dx + dy * dy));
+// The float build's kernels (RTIRE_REAL=float), evaluated in float: a single-precision FPU
+// (Cortex-M4F) runs them in hardware, where the double kernels above would be software double.
+// The same method at float precision: Cody-Waite reduction (pi/2 in three parts of 16, 16 and 24
+// bits, ln 2 in two), Chebyshev fits and a [2/2] Pade approximant of tan (tools/rmath_coefficients.py
+// --float), atan reduced by the octant identities instead of a table. Plain IEEE single arithmetic,
+// so the same bits on every IEEE-754 platform. Accuracy: rmath.h.
+namespace f32 {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kRound = 0x1.8p23f;            // (v + kRound) - kRound rounds |v| < 2^22 to an integer
+constexpr float kInvLn2 = 0x1.715476p+0f;
+constexpr float kLn2Hi = 0x1.62e4p-1f;         // 16 significant bits: k kLn2Hi exact for |k| < 2^8
+constexpr float kLn2Lo = 0x1.7f7d1cp-20f;
+constexpr float kHalfLn2 = 0x1.62e430p-2f;
+constexpr float kExpOverflow = 0x1.62e42ep+6f;    // the largest float below ln(FLT_MAX) = 88.72
+constexpr float kExpUnderflow = -0x1.9fe368p+6f;  // -103.97 = ln(2^-150): below, e^x rounds to 0
+constexpr float kExpm1MinusOne = -17.5f;          // below, e^x < 2^-25 and e^x - 1 rounds to -1
+constexpr float kExpm1ViaExp = 16.5f;             // above, e^x > 2^23: e^x - 1 is Exp(x) - 1 exactly
+constexpr float kTwoOverPi = 0x1.45f306p-1f;
+constexpr float kPio2_1 = 0x1.921ep+0f;        // 16 significant bits: n kPio2_1 exact for |n| < 2^8
+constexpr float kPio2_2 = 0x1.b544p-16f;       // 16 significant bits
+constexpr float kPio2_3 = 0x1.0b4612p-34f;     // pi/2 - kPio2_1 - kPio2_2, rounded (residual 1e-18)
+constexpr float kTrigDirectMax = 256;          // above (|n| >= 2^8 possible): the double kernel
+constexpr float kTrigNoReduce = 0.78f;         // < pi/4: no reduction
+constexpr float kPio2 = 0x1.921fb6p+0f;        // pi/2 = kPio2 + kPio2Lo
+constexpr float kPio2Lo = -0x1.777a5cp-25f;
+constexpr float kPio4 = 0x1.921fb6p-1f;        // pi/4 = kPio4 + kPio4Lo
+constexpr float kPio4Lo = -0x1.777a5cp-26f;
+constexpr float kTan3Pio8 = 0x1.3504f4p+1f;    // tan(3 pi/8) = 1 + sqrt 2
+constexpr float kAtanMid = 0.5f;               // |x| in (kAtanMid, kTan3Pio8]: atan |x| = pi/4 + atan u
+constexpr float kSqrt2 = 0x1.6a09e6p+0f;
+
+inline float Pow2(int k) noexcept {  // 2^k for -126 <= k <= 127, exact
+  const std::uint32_t bits = static_cast<std::uint32_t>(k + 127) << 23;
+  float f = 0;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
 }
-inline float Sin(float x) noexcept { return static_cast<float>(Sin(static_cast<double>(x))); }
-inline float Cos(float x) noexcept { return static_cast<float>(Cos(static_cast<double>(x))); }
-inline float Tan(float x) noexcept { return static_cast<float>(Tan(static_cast<double>(x))); }
-inline float Atan(float x) noexcept { return static_cast<float>(Atan(static_cast<double>(x))); }
+
+// e^r - 1 = r + r^2 P(r) for |r| <= ln2/2 (effect of the fit on the result 1.4e-9 relative).
+RTIRE_RMATH_INLINE float Expm1Reduced(float r) noexcept {
+  float p = 0x1.a124e4p-13f;
+  p = p * r + 0x1.6d4316p-10f;
+  p = p * r + 0x1.1110e0p-7f;
+  p = p * r + 0x1.5554eap-5f;
+  p = p * r + 0x1.555556p-3f;
+  p = p * r + 0x1.0p-1f;
+  return r + (r * r) * p;
+}
+
+struct Ln2Reduced {
+  float r;  // x - k ln2, |r| <= ln2/2
+  int k;
+};
+
+inline Ln2Reduced ReduceLn2(float x) noexcept {  // |x| <= 104
+  const float k = (x * kInvLn2 + kRound) - kRound;
+  return {(x - k * kLn2Hi) - k * kLn2Lo, static_cast<int>(k)};
+}
+
+// sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), for |r| <= pi/4 (fit effects 3.1e-9 and
+// 1.4e-9).
+inline float SinReduced(float r) noexcept {
+  if (std::fabs(r) < 0x1p-12f) return r;  // sin r rounds to r (and -0 stays -0)
+  const float z = r * r;
+  float p = 0x1.6dbe08p-19f;
+  p = p * z - 0x1.a013a8p-13f;
+  p = p * z + 0x1.11110ep-7f;
+  p = p * z - 0x1.555556p-3f;
+  return r + (r * z) * p;
+}
+
+inline float CosReduced(float r) noexcept {
+  const float z = r * r;
+  float p = 0x1.9bd89cp-16f;
+  p = p * z - 0x1.6c12d2p-10f;
+  p = p * z + 0x1.555554p-5f;
+  return (1.0f - 0.5f * z) + (z * z) * p;
+}
+
+struct Quadrant {
+  float r;     // x - n pi/2, |r| <= pi/4 (to rounding)
+  unsigned n;  // n mod 4
+};
+
+inline Quadrant ReducePio2(float x) noexcept {  // |x| <= kTrigDirectMax
+  if (std::fabs(x) < kTrigNoReduce) return {x, 0};
+  const float n = (x * kTwoOverPi + kRound) - kRound;
+  const float r = ((x - n * kPio2_1) - n * kPio2_2) - n * kPio2_3;
+  return {r, static_cast<unsigned>(static_cast<std::int32_t>(n) & 3)};
+}
+
+// tan r = r P(z)/Q(z), z = r^2, |r| <= pi/4: the [2/2] Pade approximant of tan(r)/r in z (error of
+// the rounded coefficients 1.2e-8).
+inline float TanReduced(const Quadrant& q) noexcept {
+  const float z = q.r * q.r;
+  float p = 0x1.1566acp-10f;
+  p = p * z - 0x1.c71c72p-4f;
+  p = p * z + 1.0f;
+  float d = 0x1.041042p-6f;
+  d = d * z - 0x1.c71c72p-2f;
+  d = d * z + 1.0f;
+  const float rp = q.r * p;
+  return (q.n & 1u) != 0 ? -d / rp : rp / d;
+}
+
+// atan u = u + u^3 A(u^2) for |u| <= 1/2 (fit effect 4.6e-9 relative).
+RTIRE_RMATH_INLINE float AtanReduced(float u) noexcept {
+  const float z = u * u;
+  float p = 0x1.5a2626p-5f;
+  p = p * z - 0x1.515226p-4f;
+  p = p * z + 0x1.c2d73cp-4f;
+  p = p * z - 0x1.247346p-3f;
+  p = p * z + 0x1.9998f2p-3f;
+  p = p * z - 0x1.555556p-2f;
+  return u + (u * z) * p;
+}
+
+}  // namespace f32
+
+inline float Exp(float x) noexcept {
+  if (std::isnan(x)) return x;
+  if (x > f32::kExpOverflow) return f32::kInf;
+  if (x < f32::kExpUnderflow) return 0.0f;
+  const f32::Ln2Reduced t = f32::ReduceLn2(x);  // -150 <= k <= 128
+  const float y = 1.0f + f32::Expm1Reduced(t.r);
+  if (t.k > 127) return (y * 2.0f) * f32::Pow2(t.k - 1);
+  if (t.k < -125) return (y * f32::Pow2(t.k + 100)) * 0x1p-100f;  // subnormal result
+  return y * f32::Pow2(t.k);
+}
+
+RTIRE_RMATH_INLINE float Expm1(float x) noexcept {
+  if (std::isnan(x)) return x;
+  if (std::fabs(x) < 0x1p-25f) return x;  // e^x - 1 rounds to x (and -0 stays -0)
+  if (std::fabs(x) <= f32::kHalfLn2) return f32::Expm1Reduced(x);
+  if (x < f32::kExpm1MinusOne) return -1.0f;
+  if (x > f32::kExpm1ViaExp) return Exp(x) - 1.0f;
+  const f32::Ln2Reduced t = f32::ReduceLn2(x);  // -25 <= k <= 24
+  const float two_k = f32::Pow2(t.k);
+  // 2^k (1 + q) - 1 = 2^k q + (2^k - 1); 2^k - 1 is exact for -24 <= k <= 24.
+  return two_k * f32::Expm1Reduced(t.r) + (two_k - 1.0f);
+}
+
+inline float Log(float x) noexcept {
+  if (std::isnan(x)) return x;
+  if (x < 0) return f32::kNaN;
+  if (!(x > 0)) return -f32::kInf;
+  if (x > FLT_MAX) return x;
+  int e_adjust = 0;
+  if (x < FLT_MIN) {  // subnormal: scale into the normal range first
+    x *= 0x1p25f;
+    e_adjust = -25;
+  }
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  int e = static_cast<int>((bits >> 23) & 0xffu) - 127 + e_adjust;
+  bits = (bits & 0x007fffffu) | 0x3f800000u;
+  float m = 0;  // x = m 2^e, m in [1, 2)
+  std::memcpy(&m, &bits, sizeof m);
+  if (m > f32::kSqrt2) {
+    m *= 0.5f;
+    e += 1;
+  }
+  // log(1 + f) = f - (f^2/2 - s (f^2/2 + R)), s = f/(2 + f), R = 2 s^2 L(s^2), as the double Log.
+  const float f = m - 1.0f;
+  const float s = f / (2.0f + f);
+  const float z = s * s;
+  float p = 0x1.2ee656p-3f;
+  p = p * z + 0x1.997c2ep-3f;
+  p = p * z + 0x1.55555cp-2f;
+  const float R = 2.0f * z * p;
+  const float hfsq = 0.5f * f * f;
+  const float log_m = f - (hfsq - s * (hfsq + R));
+  const float ef = static_cast<float>(e);
+  return ef * f32::kLn2Hi + (log_m + ef * f32::kLn2Lo);
+}
+
+// log(1 + x) = log u + c/u, u = 1 + x rounded, c its rounding residual (as the double Log1p).
+inline float Log1p(float x) noexcept {
+  if (std::isnan(x)) return x;
+  if (x < -1.0f) return f32::kNaN;
+  if (!(x > -1.0f)) return -f32::kInf;
+  if (x > FLT_MAX) return x;
+  if (std::fabs(x) < 0x1p-25f) return x;  // log(1 + x) rounds to x (and -0 stays -0)
+  const float u = 1.0f + x;
+  const float c = x >= 1.0f ? 1.0f - (u - x) : x - (u - 1.0f);
+  return Log(u) + c / u;
+}
+
+// sqrt(x^2 + y^2) without overflow or underflow of the squares (float squares overflow above
+// 2^64): the larger magnitude is scaled by an exact power of two outside [2^-50, 2^50].
+inline float Hypot(float x, float y) noexcept {
+  float ax = std::fabs(x), ay = std::fabs(y);
+  if (ax > FLT_MAX || ay > FLT_MAX) return f32::kInf;  // inf wins over NaN, as C's hypot
+  if (std::isnan(ax) || std::isnan(ay)) return f32::kNaN;
+  if (ay > ax) {
+    const float t = ax;
+    ax = ay;
+    ay = t;
+  }
+  if (ax > 0x1p50f) {
+    const float sx = ax * 0x1p-70f, sy = ay * 0x1p-70f;
+    return std::sqrt(sx * sx + sy * sy) * 0x1p70f;
+  }
+  if (ax < 0x1p-50f) {
+    if (!(ax > 0)) return 0.0f;
+    const float sx = ax * 0x1p70f, sy = ay * 0x1p70f;
+    return std::sqrt(sx * sx + sy * sy) * 0x1p-70f;
+  }
+  return std::sqrt(ax * ax + ay * ay);
+}
+
+inline float Sin(float x) noexcept {
+  if (!(std::fabs(x) <= f32::kTrigDirectMax)) return static_cast<float>(Sin(static_cast<double>(x)));
+  const f32::Quadrant q = f32::ReducePio2(x);
+  switch (q.n) {
+    case 0: return f32::SinReduced(q.r);
+    case 1: return f32::CosReduced(q.r);
+    case 2: return -f32::SinReduced(q.r);
+    default: return -f32::CosReduced(q.r);
+  }
+}
+
+inline float Cos(float x) noexcept {
+  if (!(std::fabs(x) <= f32::kTrigDirectMax)) return static_cast<float>(Cos(static_cast<double>(x)));
+  const f32::Quadrant q = f32::ReducePio2(x);
+  switch (q.n) {
+    case 0: return f32::CosReduced(q.r);
+    case 1: return -f32::SinReduced(q.r);
+    case 2: return -f32::CosReduced(q.r);
+    default: return f32::SinReduced(q.r);
+  }
+}
+
 inline void SinCos(float x, float& sin_x, float& cos_x) noexcept {
-  double s = 0, c = 0;
-  SinCos(static_cast<double>(x), s, c);
-  sin_x = static_cast<float>(s);
-  cos_x = static_cast<float>(c);
+  if (!(std::fabs(x) <= f32::kTrigDirectMax)) {
+    double s = 0, c = 0;
+    SinCos(static_cast<double>(x), s, c);
+    sin_x = static_cast<float>(s);
+    cos_x = static_cast<float>(c);
+    return;
+  }
+  const f32::Quadrant q = f32::ReducePio2(x);
+  const float s = f32::SinReduced(q.r);
+  const float c = f32::CosReduced(q.r);
+  switch (q.n) {
+    case 0: sin_x = s; cos_x = c; break;
+    case 1: sin_x = c; cos_x = -s; break;
+    case 2: sin_x = -s; cos_x = -c; break;
+    default: sin_x = -c; cos_x = s; break;
+  }
 }
+
+inline float Tan(float x) noexcept {
+  if (!(std::fabs(x) <= f32::kTrigDirectMax)) return static_cast<float>(Tan(static_cast<double>(x)));
+  return f32::TanReduced(f32::ReducePio2(x));
+}
+
+// atan |x| = atan |x| (|x| <= 1/2), pi/4 + atan((|x| - 1)/(|x| + 1)) (up to tan 3pi/8; |x| - 1 is
+// exact there), pi/2 - atan(1/|x|) (beyond), each reduced argument within 1/2; the sign last.
+inline float Atan(float x) noexcept {
+  const float ax = std::fabs(x);
+  float base = 0, base_lo = 0, u = ax;
+  if (ax > f32::kTan3Pio8) {
+    base = f32::kPio2;
+    base_lo = f32::kPio2Lo;
+    u = -1.0f / ax;
+  } else if (ax > f32::kAtanMid) {
+    base = f32::kPio4;
+    base_lo = f32::kPio4Lo;
+    u = (ax - 1.0f) / (ax + 1.0f);
+  }
+  return std::copysign(base + (f32::AtanReduced(u) + base_lo), x);  // NaN stays NaN
+}
+
 inline float PowPos(float x, float y) noexcept {
-  return static_cast<float>(PowPos(static_cast<double>(x), static_cast<double>(y)));
+  if (x > 0) return Exp(y * Log(x));
+  if (std::isnan(x) || std::isnan(y) || x < 0) return f32::kNaN;
+  if (y > 0) return 0.0f;  // x == 0 (either sign)
+  if (y < 0) return f32::kInf;
+  return 1.0f;
 }
 
 }  // namespace rtire::rmath::inl

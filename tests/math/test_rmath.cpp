@@ -275,19 +275,6 @@ TEST(Rmath, SpecialValues) {
   EXPECT_TRUE(std::isnan(PowPos(-1.0, 0.5)));
 }
 
-TEST(Rmath, FloatOverloadsRoundTheDoubleResultOnce) {
-  for (const double x : Grid(-3, 3, 601)) {
-    const float xf = static_cast<float>(x);
-    EXPECT_EQ(Sin(xf), static_cast<float>(Sin(static_cast<double>(xf))));
-    EXPECT_EQ(Atan(xf), static_cast<float>(Atan(static_cast<double>(xf))));
-    EXPECT_EQ(Expm1(xf), static_cast<float>(Expm1(static_cast<double>(xf))));
-    EXPECT_EQ(Log1p(xf + 3.5f), static_cast<float>(Log1p(static_cast<double>(xf + 3.5f))));
-    const float yf = 0.5f * xf - 0.25f;
-    const double dx = static_cast<double>(xf), dy = static_cast<double>(yf);
-    EXPECT_EQ(Hypot(xf, yf), static_cast<float>(std::sqrt(dx * dx + dy * dy)));
-  }
-}
-
 // FNV-1a over the bits of every result on a fixed grid. The constant was produced by the x86-64
 // gcc build; clang and the aarch64 build (qemu) must give the same bits: rmath's determinism.
 TEST(Rmath, BitsAreTheSameOnEveryPlatform) {

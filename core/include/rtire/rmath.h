@@ -20,8 +20,13 @@
 // Hypot(+-inf, any, NaN included) = inf; sin/cos/tan(+-inf) = NaN.
 // The laws sanitise their inputs first, so none of these reach them.
 //
-// The float overloads evaluate in double and round once (the float build's numbers stay within
-// one float ulp of the double build's).
+// The float overloads (the float build's kernels, RTIRE_REAL=float) are the same method in single
+// precision, evaluated in float, so that a single-precision FPU (Cortex-M4F) runs them in
+// hardware: pi/2 in three parts of 16, 16 and 24 bits, ln 2 in two, float Chebyshev fits, tan as
+// a [2/2] Pade approximant, atan reduced by the octant identities (pi/4, pi/2) instead of the table.
+// Accuracy in float ulp (tests/math/test_rmath_float.cpp): exp, expm1, log, log1p, atan within 2,
+// hypot within 1.25, sin and cos within 2.5, tan within 4, for |x| <= 256; beyond 256, sin, cos
+// and tan are the double kernels' results rounded to float. Special values as for double.
 #pragma once
 
 namespace rtire::rmath {
@@ -42,23 +47,17 @@ void SinCos(double x, double& sin_x, double& cos_x) noexcept;
 /// 1 for y == 0; NaN otherwise (x < 0, or 0^y with y < 0).
 double PowPos(double x, double y) noexcept;
 
-inline float Exp(float x) noexcept { return static_cast<float>(Exp(static_cast<double>(x))); }
-inline float Expm1(float x) noexcept { return static_cast<float>(Expm1(static_cast<double>(x))); }
-inline float Log(float x) noexcept { return static_cast<float>(Log(static_cast<double>(x))); }
-inline float Log1p(float x) noexcept { return static_cast<float>(Log1p(static_cast<double>(x))); }
-float Hypot(float x, float y) noexcept;  ///< in double (exact squares and sum), rounded once
-inline float Sin(float x) noexcept { return static_cast<float>(Sin(static_cast<double>(x))); }
-inline float Cos(float x) noexcept { return static_cast<float>(Cos(static_cast<double>(x))); }
-inline float Tan(float x) noexcept { return static_cast<float>(Tan(static_cast<double>(x))); }
-inline float Atan(float x) noexcept { return static_cast<float>(Atan(static_cast<double>(x))); }
-inline void SinCos(float x, float& sin_x, float& cos_x) noexcept {
-  double s = 0, c = 0;
-  SinCos(static_cast<double>(x), s, c);
-  sin_x = static_cast<float>(s);
-  cos_x = static_cast<float>(c);
-}
-inline float PowPos(float x, float y) noexcept {
-  return static_cast<float>(PowPos(static_cast<double>(x), static_cast<double>(y)));
-}
+// The same functions in float, evaluated in float (above).
+float Exp(float x) noexcept;
+float Expm1(float x) noexcept;
+float Log(float x) noexcept;
+float Log1p(float x) noexcept;
+float Hypot(float x, float y) noexcept;
+float Sin(float x) noexcept;
+float Cos(float x) noexcept;
+float Tan(float x) noexcept;
+float Atan(float x) noexcept;
+void SinCos(float x, float& sin_x, float& cos_x) noexcept;
+float PowPos(float x, float y) noexcept;
 
 }  // namespace rtire::rmath
