@@ -341,7 +341,7 @@ constexpr float kHalfLn2 = 0x1.62e430p-2f;
 constexpr float kExpOverflow = 0x1.62e42ep+6f;    // the largest float below ln(FLT_MAX) = 88.72
 constexpr float kExpUnderflow = -0x1.9fe368p+6f;  // -103.97 = ln(2^-150): below, e^x rounds to 0
 constexpr float kExpm1MinusOne = -17.5f;          // below, e^x < 2^-25 and e^x - 1 rounds to -1
-constexpr float kExpm1ViaExp = 16.5f;             // above, e^x > 2^23: e^x - 1 is Exp(x) - 1 exactly
+constexpr float kExpm1ViaExp = 16.5f;             // above, Exp(x) - 1 (e^x > 2^23: one rounding at most)
 constexpr float kTwoOverPi = 0x1.45f306p-1f;
 constexpr float kPio2_1 = 0x1.921ep+0f;        // 16 significant bits: n kPio2_1 exact for |n| < 2^8
 constexpr float kPio2_2 = 0x1.b544p-16f;       // 16 significant bits
