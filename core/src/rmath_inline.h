@@ -346,7 +346,7 @@ constexpr float kTwoOverPi = 0x1.45f306p-1f;
 constexpr float kPio2_1 = 0x1.921ep+0f;        // 16 significant bits: n kPio2_1 exact for |n| < 2^8
 constexpr float kPio2_2 = 0x1.b544p-16f;       // 16 significant bits
 constexpr float kPio2_3 = 0x1.0b4612p-34f;     // pi/2 - kPio2_1 - kPio2_2, rounded (residual 1e-18)
-constexpr float kTrigDirectMax = 256;          // above (|n| >= 2^8 possible): the double kernel
+constexpr float kTrigDirectMax = 256;          // above, the double kernel (below, |n| <= 163 < 2^8)
 constexpr float kTrigNoReduce = 0.78f;         // < pi/4: no reduction
 constexpr float kPio2 = 0x1.921fb6p+0f;        // pi/2 = kPio2 + kPio2Lo
 constexpr float kPio2Lo = -0x1.777a5cp-25f;
