@@ -15,9 +15,15 @@ import mpmath as mp
 mp.mp.prec = 120
 
 
-def fit(name, f, a, b, scale, target=2e-17):
-    for n in range(2, 16):
+def fit(name, f, a, b, scale, target=2e-17, rounding=None):
+    """The smallest Chebyshev fit of f on [a, b] whose effect on the result (error x scale) is
+    below target. With rounding (a function rounding a coefficient, e.g. to float), the error is
+    that of the rounded coefficients, measured on 400 points, and those are printed."""
+    for n in range(1 if rounding else 2, 16):
         c, err = mp.chebyfit(f, [a, b], n, error=True)
+        if rounding:
+            c = [rounding(x) for x in c]
+            err = max(abs(mp.polyval([mp.mpf(x) for x in c], t) - f(t)) for t in mp.linspace(a, b, 400))
         if err * scale < target:
             print(f"{name}: {n} coefficients, fit error {mp.nstr(err, 3)}, eff {mp.nstr(err * scale, 3)}")
             print("  " + ", ".join(float(x).hex() for x in c))
@@ -60,16 +66,8 @@ def float_kernels():
     def f32(x):
         return struct.unpack("f", struct.pack("f", float(x)))[0]
 
-    def ffit(name, f, a, b, scale, target=6e-9):
-        for n in range(1, 12):
-            c = mp.chebyfit(f, [a, b], n)
-            cf = [mp.mpf(f32(x)) for x in c]
-            err = max(abs(mp.polyval(cf, t) - f(t)) for t in mp.linspace(a, b, 400))
-            if err * scale < target:
-                print(f"{name}: {n} coefficients, eff {mp.nstr(err * scale, 3)}")
-                print("  " + ", ".join(float(f32(x)).hex() for x in c))
-                return
-        print(name, "no fit below the target")
+    def ffit(name, f, a, b, scale):
+        fit(name, f, a, b, scale, target=6e-9, rounding=f32)
 
     hl2 = mp.log(2) / 2
     ffit("expm1: (e^r - 1 - r)/r^2, |r| <= ln2/2", lambda r: (mp.expm1(r) - r) / r**2 if r != 0 else mp.mpf(1) / 2,
