@@ -288,6 +288,7 @@ ParseError Document::ParseLine(std::string_view raw, std::int32_t line_no) noexc
     open_table_ = &t;
     return {};
   }
+  if (first == '\'' || first == '"') return ParseStringRow(raw, line, line_no);
   const std::size_t eq = line.find('=');
   if (eq == std::string_view::npos) {
     // Some MF_05/PAC2002 writers omit the {radial width} header of [SHAPE]: a row of numbers
@@ -311,6 +312,9 @@ ParseError Document::ParseLine(std::string_view raw, std::int32_t line_no) noexc
     if (open_table_ == nullptr)
       return Error(Status::kParseError, line_no, Column(raw, line), {},
                    "expected 'KEY = value', a [block], a (sub-block) or a {table}");
+    if (open_table_->rows > 0 && open_table_->cols == 0)
+      return Error(Status::kParseError, line_no, Column(raw, line), line,
+                   "a table of quoted strings has a row that is not a quoted string");
     // A table row: whitespace-separated numbers (quoted strings are not stored).
     std::uint32_t cols = 0;
     std::string_view rest = line;
@@ -373,6 +377,42 @@ ParseError Document::ParseLine(std::string_view raw, std::int32_t line_no) noexc
   if (entry_count_ >= kMaxEntries)
     return Error(Status::kCapacityExceeded, line_no, 1, key, "too many entries");
   Append(e);
+  return {};
+}
+
+// A row of quoted strings: a `{comment_string}` table of ADAMS/TYR501 files (or quoted lines
+// right after a (COMMENTS) sub-block header). The strings are comments: the row is counted
+// (Table::rows, with cols == 0 marking a string table) and its text stays in the caller's buffer
+// at the table's line + row.
+ParseError Document::ParseStringRow(std::string_view raw, std::string_view line,
+                                    std::int32_t line_no) noexcept {
+  if (open_table_ == nullptr && NameEquals(sub_block_, "COMMENTS")) {
+    if (table_count_ >= kMaxTables) return Error(Status::kCapacityExceeded, line_no, 1, block_, "too many tables");
+    Table& t = tables_[table_count_++];
+    t = Table{};
+    t.block = block_;
+    t.sub_block = sub_block_;
+    t.line = line_no - 1;  // the row below the (absent) header line
+    t.first = static_cast<std::uint32_t>(table_value_count_);
+    open_table_ = &t;
+  }
+  if (open_table_ == nullptr)
+    return Error(Status::kParseError, line_no, Column(raw, line), line,
+                 "a quoted string outside a {table} (a comment table needs a header such as {comment_string})");
+  if (open_table_->cols > 0)
+    return Error(Status::kParseError, line_no, Column(raw, line), line, "table value is not a number");
+  std::string_view rest = line;
+  while (!rest.empty()) {
+    const char quote = rest.front();
+    const std::size_t close = quote == '\'' || quote == '"' ? rest.find(quote, 1) : std::string_view::npos;
+    if (close == std::string_view::npos)
+      return Error(Status::kParseError, line_no, Column(raw, rest), rest,
+                   quote == '\'' || quote == '"' ? "string without closing quote"
+                                                  : "a table of quoted strings has a value that is not quoted");
+    rest.remove_prefix(close + 1);
+    while (!rest.empty() && (IsSpace(rest.front()) || rest.front() == ',')) rest.remove_prefix(1);
+  }
+  ++open_table_->rows;
   return {};
 }
 

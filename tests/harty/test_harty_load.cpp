@@ -53,6 +53,46 @@ TEST(HartyLoad, DefaultFilesLoadWithTheOriginalReaderFactors) {
   EXPECT_EQ(p.use_mode, 2);
 }
 
+// The original TYR501 distribution writes its files with a (COMMENTS) sub-block holding a
+// {comment_string} table of quoted lines, lengths in mm and tabs before '='. A file of rtire's
+// own in that layout (tests/tir/files/harty_original_layout.tir, the TG2 values of
+// data/tyres/harty_tg2.tir) loads and gives the built-in tyre's forces bit for bit.
+TEST(HartyLoad, OriginalDistributionLayoutLoadsAndMatchesTheBuiltInTg2) {
+  const auto orig = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/tests/tir/files/harty_original_layout.tir");
+  ASSERT_EQ(orig->status, Status::kOk) << orig->parse.message << " line " << orig->parse.line << "; "
+                                       << orig->load.message;
+  const tir::Table* comments = orig->doc->FindTable("MDI_HEADER", "COMMENTS");
+  ASSERT_NE(comments, nullptr);
+  EXPECT_EQ(comments->cols, 0u) << "a table of quoted strings stores no values";
+  EXPECT_EQ(comments->rows, 4u);
+  EXPECT_EQ(comments->line, 7);
+  const auto own = LoadTyreText(DefaultText());
+  ASSERT_EQ(own->status, Status::kOk);
+  EXPECT_EQ(orig->model.harty.R0_m, own->model.harty.R0_m);
+  EXPECT_EQ(orig->model.harty.Kz_Npm, own->model.harty.Kz_Npm);
+  int compared = 0;
+  for (const double fz : {300.0, 1000.0, 2500.0})
+    for (const double kappa : {-0.6, -0.05, 0.0, 0.1, 1.0})
+      for (const double alpha : {-0.2, 0.0, 0.05})
+        for (const double gamma : {-0.5, 0.0, 0.3}) {
+          SlipInput in;
+          in.Fz_N = fz;
+          in.kappa = kappa;
+          in.alpha_rad = alpha;
+          in.gamma_rad = gamma;
+          in.vx_mps = 10;
+          const ForceOutput a = Evaluate(orig->model, MakeSteadyState(in));
+          const ForceOutput b = Evaluate(own->model, MakeSteadyState(in));
+          ASSERT_EQ(a.Fx_N, b.Fx_N);
+          ASSERT_EQ(a.Fy_N, b.Fy_N);
+          ASSERT_EQ(a.Mx_Nm, b.Mx_Nm);
+          ASSERT_EQ(a.My_Nm, b.My_Nm);
+          ASSERT_EQ(a.Mz_Nm, b.Mz_Nm);
+          ++compared;
+        }
+  EXPECT_EQ(compared, 135);
+}
+
 struct Bad {
   const char* key;
   const char* value;

@@ -241,3 +241,57 @@ TEST(TirDocument, SizeIsTheDocumentedOneHundredThirtyKilobytes) {
 
 }  // namespace
 }  // namespace rtire::test
+
+namespace rtire::tir {
+namespace {
+
+// ADAMS/TYR501 files carry comments as a table of quoted strings: read, counted, not stored.
+TEST(TirStringTables, CommentStringTablesAreReadAsComments) {
+  static Document doc;
+  const char* text =
+      "[MDI_HEADER]\nFILE_TYPE = 'tir'\n(COMMENTS)\n{comment_string}\n'Tyre - X'\n"
+      "'Pressure = 2 bar $ not a comment'  \"second\"\n\t'tabbed'\n[UNITS]\nLENGTH = 'mm'\n";
+  const ParseError e = doc.Parse(text);
+  ASSERT_EQ(e.status, Status::kOk) << e.message << " at line " << e.line;
+  const Table* t = doc.FindTable("MDI_HEADER", "COMMENTS");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->rows, 3u);
+  EXPECT_EQ(t->cols, 0u);
+  EXPECT_EQ(t->header, "comment_string");
+  EXPECT_DOUBLE_EQ(doc.units().length, 0.001);
+  ASSERT_NE(doc.Find("MDI_HEADER", "FILE_TYPE"), nullptr);
+}
+
+TEST(TirStringTables, QuotedLinesRightAfterACommentsSubBlockNeedNoHeader) {
+  static Document doc;
+  const ParseError e = doc.Parse("[MDI_HEADER]\n(COMMENTS)\n'one'\n'two'\n[UNITS]\nLENGTH = 'meter'\n");
+  ASSERT_EQ(e.status, Status::kOk) << e.message;
+  const Table* t = doc.FindTable("MDI_HEADER", "COMMENTS");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->rows, 2u);
+}
+
+TEST(TirStringTables, MalformedStringRowsAreErrorsWithTheLine) {
+  static Document doc;
+  struct Case {
+    const char* text;
+    std::int32_t line;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"[A]\n{comment_string}\n'unclosed\n", 3, "string without closing quote"},
+      {"[A]\n{comment_string}\n'ok' bare\n", 3, "a table of quoted strings has a value that is not quoted"},
+      {"[A]\n{comment_string}\n'ok'\n1 2\n", 4, "a table of quoted strings has a row that is not a quoted string"},
+      {"[A]\n{x y}\n1 2\n'text'\n", 4, "table value is not a number"},
+      {"[A]\n'stray'\n", 2, "a quoted string outside a {table} (a comment table needs a header such as {comment_string})"},
+  };
+  for (const Case& c : cases) {
+    const ParseError e = doc.Parse(c.text);
+    EXPECT_EQ(e.status, Status::kParseError) << c.text;
+    EXPECT_EQ(e.line, c.line) << c.text;
+    EXPECT_STREQ(e.message, c.message) << c.text;
+  }
+}
+
+}  // namespace
+}  // namespace rtire::tir

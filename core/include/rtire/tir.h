@@ -5,7 +5,7 @@
 // Grammar handled (ecosystem-notes.md §2, magic-formula.md §12):
 //   [BLOCK]            opens a block (names case-insensitive)
 //   (SUB_BLOCK)        opens a sub-block inside the current block
-//   {col col ...}      opens a table (numbers, one row per line) ended by a blank line, comment,
+//   {col col ...}      opens a table (numbers, or quoted strings: one row per line) ended by a blank line, comment,
 //                      block, sub-block, another table or EOF; in [SHAPE] the header may be
 //                      missing (rows of numbers right after [SHAPE]: an unlabelled table)
 //   KEY = value        number, 'single' or "double" quoted string; keys case-insensitive
@@ -39,7 +39,9 @@ struct Entry {
   std::int32_t column = 0;     ///< 1-based column of the value
 };
 
-/// One `{...}` table: rows x cols numbers stored contiguously in Document::table_values().
+/// One `{...}` table: rows x cols numbers stored contiguously in Document::table_values(). A table
+/// of quoted strings (`{comment_string}` in ADAMS/TYR501 files) has cols == 0: its rows are
+/// counted, their text is comment and is not stored (it is in the buffer at lines line + 1 ...).
 struct Table {
   std::string_view block;
   std::string_view sub_block;
@@ -172,6 +174,7 @@ class Document {
   };
 
   ParseError ParseLine(std::string_view line, std::int32_t line_no) noexcept;
+  ParseError ParseStringRow(std::string_view raw, std::string_view line, std::int32_t line_no) noexcept;
   ParseError ParseUnits() noexcept;
 
   // Key lookups go through an open-addressed index of key hashes: a slot holds 1 + the index of
