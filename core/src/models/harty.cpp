@@ -80,6 +80,7 @@ Status Validate(const Params& p, LoadError& err) noexcept {
   if (!(p.width_m > 0)) return Reject(err, "WIDTH", "must be > 0");
   if (!(p.Kz_Npm > 0)) return Reject(err, "VERTICAL_STIFFNESS", "must be > 0");
   if (!(p.Cz_Nspm >= 0)) return Reject(err, "VERTICAL_DAMPING", "must be >= 0");
+  if (!(p.sigma_m >= 0)) return Reject(err, "RELAXATION_LENGTH", "must be >= 0 (0: no lag)");
   if (!(p.mu_max > 0)) return Reject(err, "UMAX", "must be > 0");
   if (!(p.mu_min >= 0)) return Reject(err, "UMIN", "must be >= 0");
   if (!(p.Cgamma >= 0)) return Reject(err, "CGAMMA", "must be >= 0");
@@ -101,6 +102,7 @@ Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt) no
   for (const Reading& rd : kReadings) {
     double v = 0.0;
     if (!r.Required(rd.block, rd.key, rd.dim, v)) break;
+    if (rd.abs && v < 0.0) r.Warn(rd.block, rd.key, "negative value loaded as ABS() like the original reader");
     p.*rd.field = static_cast<Real>(rd.abs ? std::abs(v) : v);
   }
   double kB = 0.0, use_mode = 0.0;

@@ -84,7 +84,7 @@ struct LoadOptions {
 /// and line; warnings (negative SCALE_FACTOR_DIM, unknown keys) go to the document.
 Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt = {}) noexcept;
 
-/// Validates parameters (spec §10): T > 0, T*Cgamma < 1, s_c > 0, alpha_c > 0, R0 > 0, Kz > 0,
+/// Validates parameters (spec §10): sigma >= 0, T > 0, T*Cgamma < 1, s_c > 0, alpha_c > 0, R0 > 0, Kz > 0,
 /// UMAX > 0, UMIN >= 0, B > 0 at zero load, width > 0, Cgamma >= 0, Cz >= 0. Sets err.key.
 Status Validate(const Params& p, LoadError& err) noexcept;
 
