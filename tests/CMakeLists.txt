@@ -196,6 +196,12 @@ if(TARGET rtire_tools_lib)
   rtire_add_test(test_rig
     rig/test_rig.cpp)
   target_link_libraries(test_rig PRIVATE rtire_tools_lib)
+  # The whole matrix over every public property file (about 25 s at -O2): on the native,
+  # unsanitised hosts only (gcc, clang); the sanitizer and emulated builds run test_rig.
+  if(NOT RTIRE_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+    rtire_add_test(test_rig_files rig/test_rig_files.cpp)
+    target_link_libraries(test_rig_files PRIVATE rtire_tools_lib)
+  endif()
 endif()
 
 rtire_add_test(test_models

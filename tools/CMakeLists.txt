@@ -22,6 +22,7 @@ add_library(rtire_tools_lib STATIC
   rtire/replay_cmd.cpp
   rtire/rig_cmd.cpp
   rtire/report_cmd.cpp
+  rtire/cli_parse.cpp
   rtire/drive_cmd.cpp
   report/characteristics.cpp
   report/curves.cpp
@@ -31,6 +32,7 @@ add_library(rtire_tools_lib STATIC
   rig/rig.cpp
   rig/scenarios.cpp
   rig/law_traits.cpp
+  rig/law_reference.cpp
   rig/svg.cpp
   vehicle/vehicle.cpp
   vehicle/single_track.cpp

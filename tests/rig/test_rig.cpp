@@ -118,7 +118,7 @@ TEST_P(RigMatrix, EveryCheckPassesForwardAndReverse) {
       EXPECT_TRUE(c.pass) << GetParam().file << " " << d.name << ": " << rig::CheckName(c.kind) << ": " << c.detail;
     EXPECT_TRUE(results.back().pass) << d.name;
   }
-  const std::vector<rig::CheckResult> cross = rig::CrossChecks(results);
+  const std::vector<rig::CheckResult> cross = rig::CrossChecks(tyre, results);
   ASSERT_EQ(cross.size(), 1u) << "drive/brake symmetry check expected";
   EXPECT_TRUE(cross[0].pass) << cross[0].detail;
 }
@@ -328,9 +328,9 @@ struct DocumentedTally {
   int passed, applicable, na;
 };
 const DocumentedTally kDocumentedTallies[] = {
-    {"harty_tg2", 81, 81, 0},  {"harty_car", 81, 81, 0},  {"mf61_car", 81, 81, 13},
-    {"linear_car", 77, 77, 4}, {"fiala_car", 76, 76, 5},  {"foundation_car", 81, 81, 0},
-    {"hsri_car", 81, 81, 13},  {"brush_car", 81, 81, 0},
+    {"harty_tg2", 89, 89, 0},  {"harty_car", 89, 89, 0},  {"mf61_car", 87, 87, 2},
+    {"linear_car", 85, 85, 4}, {"fiala_car", 84, 84, 5},  {"foundation_car", 87, 87, 2},
+    {"hsri_car", 87, 87, 2},   {"brush_car", 88, 88, 1},
 };
 
 struct MatrixTally {
@@ -341,7 +341,7 @@ struct MatrixTally {
 // of its checks across scenarios ("- pass drive and brake symmetric: ...", always applicable).
 MatrixTally TallyOfSummary(const std::string& md) {
   MatrixTally t;
-  const std::regex row(R"(\| (\d+)/(\d+) (?:pass|\*\*FAIL\*\*)(?:, (\d+) n/a)? \|)");
+  const std::regex row(R"(\| (\d+)/(\d+) (?:pass|\*\*FAIL\*\*)(?:, (\d+) n/a)?(?:, [^|]*)? \|)");
   for (std::sregex_iterator it(md.begin(), md.end(), row), end; it != end; ++it) {
     t.passed += std::stoi((*it)[1]);
     t.applicable += std::stoi((*it)[2]);
@@ -350,7 +350,7 @@ MatrixTally TallyOfSummary(const std::string& md) {
   const std::size_t across = md.find("## Across scenarios\n");
   EXPECT_NE(across, std::string::npos) << "no cross-scenario checks in summary.md";
   if (across == std::string::npos) return t;
-  const std::regex cross(R"(\n- (pass|\*\*FAIL\*\*) )");
+  const std::regex cross(R"(\n- (pass|\*\*FAIL\*\*|\*\*DEFECT\*\*) )");
   for (std::sregex_iterator it(md.begin() + static_cast<std::ptrdiff_t>(across), md.end(), cross), end; it != end;
        ++it) {
     ++t.applicable;
@@ -394,13 +394,9 @@ TEST(RigLaws, EveryShippedTyreRunsTheWholeMatrixWithExitZero) {
     EXPECT_EQ(tally.passed, expected->passed) << stem;
     EXPECT_EQ(tally.applicable, expected->applicable) << stem;
     EXPECT_EQ(tally.na, expected->na) << stem;
-    const rig::LawTraits law = rig::TraitsOf(LoadSetup({(stem + ".tir").c_str(), ContactShape::kDisc}).model);
-    const bool whole_check_na = !law.camber_force || law.bound == rig::FrictionBound::kNone ||
-                                !law.lateral_mirrors || !law.mz_mirrors;
-    EXPECT_EQ(md.find(": n/a (") != std::string::npos, whole_check_na) << stem;
-    EXPECT_EQ(md.find("exempt channels: n/a (F_y, M_x, M_z: ") != std::string::npos, !law.lateral_mirrors) << stem;
-    EXPECT_EQ(md.find("exempt channels: n/a (M_z: ") != std::string::npos, law.lateral_mirrors && !law.mz_mirrors)
-        << stem;
+    // AND no more than a quarter of its checks are n/a, and no defect is reported on its own tyres
+    EXPECT_LE(4 * tally.na, tally.applicable + tally.na) << stem;
+    EXPECT_EQ(md.find("**DEFECT**"), std::string::npos) << stem;
   }
   std::filesystem::remove_all(dir);
 }
@@ -452,6 +448,12 @@ double MirrorDeviation(const rig::ScenarioResult& r, Real rig::Sample::*field, d
   return dev / std::max(peak, 1e-9);
 }
 
+std::string DetailOfMirror(const rig::ScenarioResult& r) {
+  for (const rig::CheckResult& c : r.checks)
+    if (c.kind == rig::CheckKind::kMirror) return c.detail;
+  return "";
+}
+
 std::string WithZeroKey(std::string text, const std::string& key) {
   const std::size_t at = text.find("\n" + key + " ");
   EXPECT_NE(at, std::string::npos) << key;
@@ -459,12 +461,11 @@ std::string WithZeroKey(std::string text, const std::string& key) {
   return text.substr(0, eq + 1) + " 0" + text.substr(eol);
 }
 
-TEST(RigLaws, MagicFormulaMirrorExemptionIsExactlyThePey3AndQez4Asymmetry) {
-  // The rig exempts F_y, M_x, M_z of an MF file with PEY3 or QEZ4 != 0 from the mirror because
-  // those two coefficients make the fitted tyre asymmetric in the sign of the slip angle, and M_z
-  // of every MF file because its camber residual torque changes sign in reverse while its trail
-  // term does not (law_traits.cpp, docs/rig.md). GIVEN mf61_car (PEY3 = 0.05, QEZ4 = 0.2) and the
-  // same file with both set to 0
+TEST(RigLaws, MagicFormulaMirrorIsTheLawsOwnAsymmetry) {
+  // An MF file with PEY3 or QEZ4 != 0 describes a tyre asymmetric in the sign of the slip angle,
+  // and every MF's camber residual torque changes sign in reverse while its trail term does not
+  // (docs/rig.md). The rig judges the mirror against the law's own asymmetry at the runtime's
+  // inputs. GIVEN mf61_car (PEY3 = 0.05, QEZ4 = 0.2) and the same file with both set to 0
   std::FILE* f = std::fopen((std::string(RTIRE_SOURCE_DIR) + "/data/tyres/mf61_car.tir").c_str(), "rb");
   ASSERT_NE(f, nullptr);
   std::string text;
@@ -478,28 +479,29 @@ TEST(RigLaws, MagicFormulaMirrorExemptionIsExactlyThePey3AndQez4Asymmetry) {
   rig::TyreSetup ta, ts;
   ta.model = asym->model;
   ts.model = sym->model;
-  ASSERT_FALSE(rig::TraitsOf(ta.model).lateral_mirrors);
-  ASSERT_TRUE(rig::TraitsOf(ts.model).lateral_mirrors);
-  ASSERT_FALSE(rig::TraitsOf(ts.model).mz_mirrors);
   double asym_mz = 0, asym_fy = 0, sym_mz_camber = 0, sym_mz_plain = 0;
   for (const rig::ScenarioDef& d : rig::Scenarios()) {
     if (std::find(d.checks.begin(), d.checks.end(), rig::CheckKind::kMirror) == d.checks.end()) continue;
     // WHEN each mirrored scenario runs on both
     const rig::ScenarioResult rs = rig::RunScenario(ts, d, {});
     const rig::ScenarioResult ra = rig::RunScenario(ta, d, {});
-    // THEN without PEY3/QEZ4 the mirror check passes comparing F_y and M_x too
-    const rig::CheckResult* c = FindCheck(rs, rig::CheckKind::kMirror);
-    ASSERT_NE(c, nullptr) << d.name;
-    EXPECT_TRUE(c->pass) << d.name << ": " << c->detail;
-    EXPECT_EQ(c->detail.find("F_y, M_x, M_z: see"), std::string::npos) << c->detail;
-    // and both report the exempt channels as n/a, never as a pass
-    for (const rig::ScenarioResult* r : {&rs, &ra}) {
-      const rig::CheckResult* e = FindCheck(*r, rig::CheckKind::kMirrorExempt);
-      ASSERT_NE(e, nullptr) << d.name;
-      EXPECT_FALSE(e->applicable);
-      EXPECT_FALSE(e->pass);
-    }
     const bool camber = d.setup.camber_rad.v0 != 0 || d.setup.camber_rad.v1 != 0;
+    // THEN both pass the mirror check, every channel compared with the law's own difference; the
+    // asymmetric file is reported asymmetric wherever there is a slip angle, and the symmetric one
+    // mirrors every channel without camber
+    for (const rig::ScenarioResult* r : {&rs, &ra}) {
+      const rig::CheckResult* c = FindCheck(*r, rig::CheckKind::kMirror);
+      ASSERT_NE(c, nullptr) << d.name;
+      EXPECT_TRUE(c->applicable);
+      EXPECT_TRUE(c->pass) << d.name << ": " << c->detail;
+    }
+    const bool slip_angle = d.setup.slip_angle_rad.v0 != 0 || d.setup.slip_angle_rad.v1 != 0;
+    if (slip_angle) {
+      EXPECT_NE(DetailOfMirror(ra).find("the law itself is asymmetric"), std::string::npos) << d.name;
+    }
+    if (!camber) {
+      EXPECT_NE(DetailOfMirror(rs).find("the law mirrors every channel"), std::string::npos) << d.name;
+    }
     double& sym_mz = camber ? sym_mz_camber : sym_mz_plain;
     sym_mz = std::max(sym_mz, MirrorDeviation(rs, &rig::Sample::Mz_Nm, 1.0));
     asym_mz = std::max(asym_mz, MirrorDeviation(ra, &rig::Sample::Mz_Nm, 1.0));
@@ -507,18 +509,18 @@ TEST(RigLaws, MagicFormulaMirrorExemptionIsExactlyThePey3AndQez4Asymmetry) {
   }
   std::printf("mf61_car mirror deviation: M_z %.3g, F_y %.3g of the peak; PEY3 = QEZ4 = 0: M_z %.3g "
               "with camber, %.3g without\n", asym_mz, asym_fy, sym_mz_camber, sym_mz_plain);
-  // AND with PEY3/QEZ4 the reverse really is not the mirror (M_z 13 %, F_y 0.23 % of the peak:
+  // AND with PEY3/QEZ4 the reverse really is not the mirror (M_z 13 %, F_y 0.30 % of the peak:
   // docs/rig.md's figures, asserted to their rounding),
   EXPECT_GT(asym_mz, 0.05);
   EXPECT_GT(asym_fy, 1e-3);
   EXPECT_NEAR(asym_mz, 0.13, 0.005);
-  EXPECT_NEAR(asym_fy, 0.0023, 0.0001);
+  EXPECT_NEAR(asym_fy, 0.0030, 0.0001);
   // without them M_z mirrors to 1e-6 unless there is camber, and with camber it does not (up to
-  // 2.75e-2 of its peak)
+  // 3.4e-2 of its peak)
   EXPECT_LT(sym_mz_plain, 1e-6);
   EXPECT_GT(sym_mz_camber, 1e-3);
-  EXPECT_NEAR(sym_mz_camber, 2.75e-2, 0.05e-2);
-  // AND QEZ4 is the M_z part: with PEY3 alone left, M_z deviates by 2e-3 of its peak
+  EXPECT_NEAR(sym_mz_camber, 3.4e-2, 0.05e-2);
+  // AND QEZ4 is the M_z part: with PEY3 alone left, M_z deviates by 2.8e-3 of its peak
   const auto pey3_only = LoadTyreText(WithZeroKey(text, "QEZ4"));
   ASSERT_EQ(pey3_only->status, Status::kOk);
   rig::TyreSetup tp;
@@ -530,7 +532,7 @@ TEST(RigLaws, MagicFormulaMirrorExemptionIsExactlyThePey3AndQez4Asymmetry) {
     pey3_mz = std::max(pey3_mz, MirrorDeviation(rig::RunScenario(tp, d, {}), &rig::Sample::Mz_Nm, 1.0));
   }
   std::printf("PEY3 alone: M_z %.3g of the peak\n", pey3_mz);
-  EXPECT_NEAR(pey3_mz, 2e-3, 0.5e-3);
+  EXPECT_NEAR(pey3_mz, 2.8e-3, 0.05e-3);
 }
 
 TEST(RigLaws, HsriMzExemptionIsTheFxYcTermThatKeepsItsSign) {
@@ -582,8 +584,8 @@ TEST(RigLaws, HsriMzExemptionIsTheFxYcTermThatKeepsItsSign) {
   EXPECT_LT(worst_even, 1e-12);
   // AND once F_x != 0 the kept part is a sizeable share of M_z: no single mirror sign exists
   EXPECT_GT(largest_even, 0.1);
-  // AND on the rig the M_z mirror deviation reaches 2.2 times the M_z peak in combined slip and
-  // 5 % in the slip sweep, where F_x is the rolling drag (docs/rig.md's figures)
+  // AND on the rig the M_z mirror deviation reaches 2.27 times the M_z peak in combined slip and
+  // 6.2 % in the slip sweep, where F_x is the rolling drag (docs/rig.md's figures)
   double worst_mz = 0, sweep_mz = 0;
   for (const rig::ScenarioDef& d : rig::Scenarios()) {
     if (std::find(d.checks.begin(), d.checks.end(), rig::CheckKind::kMirror) == d.checks.end()) continue;
@@ -592,8 +594,8 @@ TEST(RigLaws, HsriMzExemptionIsTheFxYcTermThatKeepsItsSign) {
     if (d.name == "slip_sweep") sweep_mz = dev;
   }
   std::printf("HSRI M_z mirror deviation: worst %.3g, slip_sweep %.3g of the peak\n", worst_mz, sweep_mz);
-  EXPECT_NEAR(worst_mz, 2.2, 0.05);
-  EXPECT_NEAR(sweep_mz, 0.05, 0.005);
+  EXPECT_NEAR(worst_mz, 2.27, 0.005);
+  EXPECT_NEAR(sweep_mz, 0.062, 0.0005);
 }
 
 TEST(RigLaws, BrushMirrorsInEveryMirroredScenarioAsDocumented) {
@@ -731,7 +733,7 @@ TEST(RigFigures, HartyTyresGiveTheNumbersDocsRigMdQuotes) {
   EXPECT_NEAR(zf, 807.0, 0.5);
   EXPECT_NEAR(zr, 1110.0, 0.5);
   // all_stationary_anti: TG2 |F_x/F_z| tan(theta) = 1.294, stopped at 0.097 s; the car set
-  // 0.847, gain 6.55, stopped at 0.70 s; MF 6.1 0.792, gain 4.8, converges.
+  // 0.847, gain 6.55, stopped at 0.70 s; MF 6.1 0.784, gain 4.64, converges.
   const std::string d_tg2 = DetailOf(rig::RunScenario(tg2, Find("all_stationary_anti"), {}), rig::CheckKind::kReverseUnstable);
   const std::string d_car = DetailOf(rig::RunScenario(car, Find("all_stationary_anti"), {}), rig::CheckKind::kReverseUnstable);
   const std::string d_mf = DetailOf(rig::RunScenario(mf, Find("all_stationary_anti"), {}), rig::CheckKind::kReverseUnstable);
@@ -743,8 +745,8 @@ TEST(RigFigures, HartyTyresGiveTheNumbersDocsRigMdQuotes) {
   EXPECT_NEAR(NumberAfter(d_car, "tan(theta) = "), 0.847, 0.0005);
   EXPECT_NEAR(NumberAfter(d_car, "gain 1/(1 - that) = "), 6.55, 0.005);
   EXPECT_NEAR(NumberAfter(d_car, "stopped at t = "), 0.70, 0.005);
-  EXPECT_NEAR(NumberAfter(d_mf, "tan(theta) = "), 0.792, 0.0005);
-  EXPECT_NEAR(NumberAfter(d_mf, "gain 1/(1 - that) = "), 4.8, 0.05);
+  EXPECT_NEAR(NumberAfter(d_mf, "tan(theta) = "), 0.784, 0.0005);
+  EXPECT_NEAR(NumberAfter(d_mf, "gain 1/(1 - that) = "), 4.64, 0.005);
   EXPECT_NE(d_mf.find("reverse ok"), std::string::npos) << d_mf;
   // AND on both Harty tyres the mirror is bit-exact in 24 of the 26 mirrored runs and within
   // 1e-6 of the rig's scale in the other two (measured 7.8e-7)
@@ -794,12 +796,7 @@ TEST(RigLaws, TraitsTable) {
   m.mf = mf::Params{};
   m.kind = ModelKind::kMagicFormula;
   EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, 1);
-  EXPECT_TRUE(rig::TraitsOf(m).lateral_mirrors);  // symmetric coefficients (all zero)
-  EXPECT_FALSE(rig::TraitsOf(m).mz_mirrors);      // the camber residual torque (docs/rig.md)
-  m.mf.QEZ4 = 0.2;
-  EXPECT_FALSE(rig::TraitsOf(m).lateral_mirrors);
-  m.kind = ModelKind::kHsri;
-  EXPECT_FALSE(rig::TraitsOf(m).mz_mirrors);  // -F_x y_c keeps its sign, the trail term does not
+  EXPECT_EQ(rig::TraitsOf(m).bound, rig::FrictionBound::kWeighting);  // not an ellipse: G_xa, G_yk <= 1
   for (const ModelKind k : {ModelKind::kHsri, ModelKind::kFoundation, ModelKind::kBrush}) {
     m.kind = k;
     EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, -1) << ModelName(k);

@@ -1,7 +1,9 @@
 // Which physical properties each force law has, for the rig's checks (docs/rig.md, "Which checks
 // apply to which law"). One table, one place: a check whose property the law does not have is
 // reported "n/a (reason)", never dropped and never counted as a pass; a check that applies stays
-// as strict as for the Harty law. The reasons quote docs/models.md and docs/magic-formula.md.
+// as strict as for the Harty law. What a law mirrors between forward and reverse is not a trait:
+// the rig measures it on the law itself (law_reference.h). The reasons quote docs/models.md and
+// docs/magic-formula.md.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +18,8 @@ enum class FrictionBound : std::uint8_t {
   kNone = 0,  ///< no bound: the force grows without limit (linear law)
   kEllipse,   ///< (F_x/mu_x F_z)^2 + (F_y/mu_y F_z)^2 <= 1 (a circle when mu_x = mu_y)
   kPerAxis,   ///< |F_x| <= mu_x F_z and |F_y| <= mu_y F_z separately (Fiala: resultant up to sqrt 2)
+  kWeighting, ///< the Magic Formula's: weighting functions G_xa, G_yk <= 1, each combined force
+              ///< within its pure-slip force (|F_x| <= |F_x0|, |F_y - S_Vyk| <= |F_y0|)
 };
 
 struct LawTraits {
@@ -29,11 +33,6 @@ struct LawTraits {
   Real mz_mirror_sign = 1;         ///< reverse M_z = sign * forward M_z; -1: the law keeps its
                                    ///< trail in the wheel's frame, +1: the trail follows the motion
   const char* mz_why = "";         ///< why M_z mirrors with that sign
-  bool mz_mirrors = true;          ///< M_z mirrors with one sign (false: not compared)
-  const char* no_mz_mirror_why = "";
-  bool lateral_mirrors = true;     ///< F_y, M_x, M_z mirror (false: the parameters are asymmetric
-                                   ///< in the sign of the slip angle, so they are not compared)
-  const char* no_lateral_mirror_why = "";
 };
 
 /// The traits of the law `m` runs (pure; from the kind and, where it matters, the parameters).

@@ -183,6 +183,7 @@ bool Rig::Step(Sample& out) noexcept {
   Sample smp;
   smp.t_s = t;
   smp.speed_mps = V;
+  smp.vx_mps = to.vx_mps;
   smp.yaw_rad = psi;
   smp.camber_rad = gamma;
   smp.overspeed = overspeed;
@@ -190,6 +191,10 @@ bool Rig::Step(Sample& out) noexcept {
   smp.kappa = to.kappa;
   smp.alpha_rad = to.alpha_rad;
   smp.gamma_rad = to.gamma_rad;
+  smp.kappa_t = to.kappa_t;
+  smp.alpha_t_rad = to.alpha_t_rad;
+  smp.phit_1pm = to.phit_1pm;
+  smp.pen_rate_mps = to.rho_dot_mps;
   smp.Fx_N = to.contact.Fx_N;
   smp.Fy_N = to.contact.Fy_N;
   smp.Fz_N = to.contact.Fz_N;

@@ -70,6 +70,7 @@ struct RigSetup {
 struct Sample {
   Real t_s = 0;
   Real speed_mps = 0;       ///< carriage speed
+  Real vx_mps = 0;          ///< contact-point longitudinal speed the law was given, m/s
   Real yaw_rad = 0;         ///< rig yaw psi
   Real camber_rad = 0;      ///< rig roll gamma
   Real overspeed = 0;       ///< commanded s (kOverspeed), else 0
@@ -77,6 +78,10 @@ struct Sample {
   Real kappa = 0;           ///< kinematic slip given to the law
   Real alpha_rad = 0;       ///< kinematic slip angle given to the law
   Real gamma_rad = 0;       ///< inclination seen by the tyre
+  Real kappa_t = 0;         ///< transient slip given to the law (ISO, as kappa) (-)
+  Real alpha_t_rad = 0;     ///< transient slip angle given to the law, rad
+  Real phit_1pm = 0;        ///< turn slip given to the law, 1/m
+  Real pen_rate_mps = 0;    ///< penetration rate given to the law, m/s (> 0 compressing)
   Real Fx_N = 0, Fy_N = 0, Fz_N = 0, Mx_Nm = 0, My_Nm = 0, Mz_Nm = 0;  ///< contact, ISO-W
   Real Mx_centre_Nm = 0;    ///< moment about x_C at the wheel centre (overturning, hub), N m
   Real spin_torque_Nm = 0;  ///< tyre moment on the wheel about +y_C (without rolling resistance), N m

@@ -33,10 +33,11 @@ enum class CheckKind {
   kLateralFollowsCamber, ///< steady F_y opposite to gamma (camber force wins) at partial slip
   kEllipse,              ///< combined force inside the friction ellipse; truncation reached
   kMirror,               ///< reverse = mirrored forward (sign map, tolerance), compared channels
-  kMirrorExempt,         ///< the channels the law exempts from the mirror (always n/a, with why)
   kReverseUnstable,      ///< reverse divergence detected and reported (never NaN); forward fine
   kAsymmetry,            ///< forward and reverse steady loads differ (anti geometry visible)
   kSteadyConverged,      ///< the last part of the run is steady (forward and reverse)
+  kLawSteadyState,       ///< settled, the runtime gives the law's steady state at the same slips
+  kDriveBrakeSymmetry,   ///< (across scenarios) drive and brake |F_x| differ as the law's do
 };
 const char* CheckName(CheckKind k) noexcept;
 
@@ -56,19 +57,27 @@ const std::vector<ScenarioDef>& Scenarios();
 /// Reverse inputs: the antiphase mirror of a forward setup (see the file comment).
 RigSetup ReverseOf(const RigSetup& fwd);
 
+/// A check's verdict (docs/rig.md, "How a check is judged"): pass; FAIL, the runtime (or the rig)
+/// disagrees with what the tyre's own law predicts; DEFECT, the law itself, as the file sets it,
+/// lacks the property inside the declared ranges (named: quantity, where, by how much); finding,
+/// the rig's own prediction was not borne out (reported, not a failure); n/a with the reason.
 struct CheckResult {
   CheckKind kind{};
   bool applicable = true;  ///< false: the law lacks the property (law_traits.h); pass stays false
   bool pass = false;       ///< meaningful only when applicable
+  bool defect = false;     ///< !pass because of the tyre's own law (else the runtime's failure)
+  bool finding = false;    ///< pass, with a prediction of the rig's criterion not borne out
   std::string detail;      ///< numbers behind the verdict, or "n/a (reason)"
 };
 
-/// "pass", "FAIL" or "n/a" for a check.
+/// "pass", "finding", "FAIL", "DEFECT" or "n/a" for a check.
 const char* VerdictName(const CheckResult& c) noexcept;
 
 struct ScenarioResult {
   const ScenarioDef* def = nullptr;
   RunResult fwd, rev;
+  std::vector<std::string> clipped;  ///< how the setup was clipped to the file's ranges ("camber 45 deg -> 6 deg: CAMMAX")
+  bool drive_declared = true;        ///< the file declares driving slip (KPUMAX > 0)
   std::vector<CheckResult> checks;
   bool pass = false;  ///< every applicable check passed
 };
@@ -80,13 +89,19 @@ struct RunOptions {
   Real mass_kg = 0;        ///< > 0 overrides the rig mass (dead load m g)
 };
 
-/// Runs one scenario forward and reverse and evaluates its checks.
+/// Runs one scenario forward and reverse, its setup clipped to the file's declared ranges
+/// (law_reference.h), and judges it (JudgeScenario).
 ScenarioResult RunScenario(const TyreSetup& tyre, const ScenarioDef& def, const RunOptions& opt);
 
-/// Checks across scenarios (drive/brake symmetry): appended to the summary.
-std::vector<CheckResult> CrossChecks(const std::vector<ScenarioResult>& results);
+/// Evaluates res.def's checks on res.fwd and res.rev against the law `model` (fills res.checks
+/// and res.pass). Separate from running so that a test can judge a run it has altered.
+void JudgeScenario(const Model& model, ScenarioResult& res);
 
-/// Rig mass that gives a tyre a sensible dead load: the model's rated load when it has one.
+/// Checks across scenarios (drive/brake as the law has them): appended to the summary.
+std::vector<CheckResult> CrossChecks(const TyreSetup& tyre, const std::vector<ScenarioResult>& results);
+
+/// Rig mass that gives a tyre a sensible dead load: the model's rated load (FNOMIN, RATED_LOAD)
+/// when it has one, inside the file's [FZMIN, FZMAX]; else 300 kg.
 Real DefaultMassKg(const Model& m);
 
 }  // namespace rtire::rig

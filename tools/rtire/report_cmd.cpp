@@ -3,7 +3,6 @@
 // docs/report.md.
 #include "rtire/report_cmd.h"
 
-#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "report/curves.h"
 #include "report/writers.h"
 #include "rig/svg.h"
+#include "rtire/cli_parse.h"
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
@@ -48,17 +48,7 @@ int ParseArgs(int argc, char** argv, Options& o) {
       ->check(CLI::Range(-60.0, 60.0));
   app.add_option("--speed", o.speed_mps, "forward speed, m/s (default: the MF file's LONGVL, else 20)")
       ->check(CLI::Range(0.5, 100.0));
-  std::vector<const char*> args = {"rtire report"};
-  for (int i = 0; i < argc; ++i) args.push_back(argv[i]);
-  try {
-    app.parse(static_cast<int>(args.size()), args.data());
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "rtire report: " << e.what() << " (see rtire report --help)\n";
-    return 2;
-  }
+  if (const int status = ParseCommandLine(app, "rtire report", argc, argv); status >= 0) return status;
   for (const double v : o.loads_N)
     if (!std::isfinite(v)) {
       std::cerr << "rtire report: --loads: not a finite load\n";

@@ -12,9 +12,11 @@
 #include <string>
 #include <vector>
 
+
 #include "rig/scenarios.h"
 #include "rig/svg.h"
 #include "rtire/builtin_tyres.h"
+#include "rtire/cli_parse.h"
 #include "rtire/csv_io.h"
 #include "rtire/tyre_source.h"
 
@@ -26,30 +28,6 @@ using rig::Sample;
 using rig::ScenarioDef;
 using rig::ScenarioResult;
 
-constexpr const char* kHelp =
-    "usage: rtire rig [--tir FILE|builtin:NAME] [--model NAME] [--scenario NAME|all] [--out DIR]\n"
-    "                 [--dt SECONDS] [--speed M/S] [--duration-scale X] [--shape auto|disc|toroidal]\n"
-    "                 [--list] [--help]\n"
-    "\n"
-    "The virtual tyre test rig: a carriage runs at constant speed over a flat road, the wheel\n"
-    "hangs on a guide with a dead load, the rig yaws (slip angle) and rolls (camber) it and\n"
-    "spins it free, at a prescribed overspeed, stationary or under torque. Every scenario of the\n"
-    "Harty verification plan runs forward and reverse (the reverse run is the antiphase mirror:\n"
-    "same rig yaw, camber negated) and is checked; see docs/rig.md.\n"
-    "\n"
-    "  --tir FILE|builtin:NAME  tyre property file (default builtin:harty_tg2)\n"
-    "  --model NAME             force the law (default: detected from the file)\n"
-    "  --scenario NAME|all      run one scenario (see --list) or all (default all)\n"
-    "  --out DIR                output directory (default rig-out/): per scenario NAME_forward.csv,\n"
-    "                           NAME_reverse.csv (every step, exact numbers) and NAME.svg; summary.md\n"
-    "  --dt SECONDS             fixed step (default 0.001)\n"
-    "  --speed M/S              carriage speed |V| (default 10)\n"
-    "  --duration-scale X       multiply every scenario's duration (default 1; >= 0.5)\n"
-    "  --shape auto|disc|toroidal  contact shape (auto: toroidal for builtin:harty_tg2, else disc)\n"
-    "  --list                   list the scenarios and exit\n"
-    "Exit status: 0 every check passed, 1 a check failed, 2 bad usage or input.\n"
-    "Built-in tyres: ";
-
 struct Options {
   std::string tir = std::string("builtin:") + kDefaultTyre;
   std::string model, scenario = "all", out = "rig-out", shape = "auto";
@@ -57,57 +35,36 @@ struct Options {
   bool list = false;
 };
 
-bool ParseNumber(const std::string& a, const std::string& v, double& out, std::string& err) {
-  if (!ParseCsvNumber(v, out) || !std::isfinite(out)) {
-    err = "rtire rig: " + a + ": not a number: '" + v + "'";
-    return false;
-  }
-  return true;
-}
-
-bool ParseArgs(int argc, char** argv, Options& o, std::string& err) {
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    std::string v;
-    auto value = [&]() {
-      if (i + 1 >= argc) {
-        err = "rtire rig: " + a + " needs a value";
-        return false;
-      }
-      v = argv[++i];
-      return true;
-    };
-    if (a == "--list") {
-      o.list = true;
-    } else if (a == "--tir" || a == "--model" || a == "--scenario" || a == "--out" || a == "--shape") {
-      if (!value()) return false;
-      (a == "--tir" ? o.tir : a == "--model" ? o.model : a == "--scenario" ? o.scenario : a == "--out" ? o.out : o.shape) = v;
-    } else if (a == "--dt" || a == "--speed" || a == "--duration-scale") {
-      if (!value()) return false;
-      double& dst = a == "--dt" ? o.dt_s : a == "--speed" ? o.speed : o.scale;
-      if (!ParseNumber(a, v, dst, err)) return false;
-    } else {
-      err = "rtire rig: unknown option '" + a + "' (see rtire rig --help)";
-      return false;
-    }
-  }
-  if (!(o.dt_s >= 1e-5 && o.dt_s <= 0.01)) {
-    err = "rtire rig: --dt must be in [1e-5, 0.01] s";
-    return false;
-  }
-  if (!(o.speed >= 1 && o.speed <= 100)) {
-    err = "rtire rig: --speed must be in [1, 100] m/s";
-    return false;
-  }
-  if (!(o.scale >= 0.5 && o.scale <= 20)) {
-    err = "rtire rig: --duration-scale must be in [0.5, 20]";
-    return false;
-  }
-  if (o.shape != "auto" && o.shape != "disc" && o.shape != "toroidal") {
-    err = "rtire rig: --shape must be auto, disc or toroidal";
-    return false;
-  }
-  return true;
+// Parses the command line into `o`. Returns -1 to go on, else the exit status (0 for --help).
+int ParseArgs(int argc, char** argv, Options& o) {
+  CLI::App app{
+      "rtire rig: the virtual tyre test rig. A carriage runs at constant speed over a flat road, the\n"
+      "wheel hangs on a guide with a dead load, the rig yaws (slip angle) and rolls (camber) it and\n"
+      "spins it free, at a prescribed overspeed, stationary or under torque. Every scenario of the\n"
+      "Harty verification plan runs forward and reverse (the reverse run is the antiphase mirror:\n"
+      "same rig yaw, camber negated). Every check is judged by the tyre's own law: FAIL, the runtime\n"
+      "disagrees with the law; DEFECT, the file's law itself lacks the property (named); n/a, the law\n"
+      "lacks it by definition. Magic Formula files run inside their declared slip, camber and load\n"
+      "ranges (each clipping stated). Per scenario NAME_forward.csv, NAME_reverse.csv (every step,\n"
+      "exact numbers) and NAME.svg; summary.md. See docs/rig.md.\n"
+      "Exit status: 0 every check passed, 1 a check failed (FAIL or DEFECT), 2 bad usage or input.\n"
+      "Built-in tyres: " + BuiltinList(),
+      "rtire rig"};
+  app.add_option("--tir", o.tir, "tyre property file or builtin:NAME")->capture_default_str();
+  app.add_option("--model", o.model, "force the law (default: detected from the file)");
+  app.add_option("--scenario", o.scenario, "one scenario (see --list) or all")->capture_default_str();
+  app.add_option("--out", o.out, "output directory")->capture_default_str();
+  app.add_option("--dt", o.dt_s, "fixed step, s")->capture_default_str()->check(CLI::Range(1e-5, 0.01));
+  app.add_option("--speed", o.speed, "carriage speed |V|, m/s")->capture_default_str()->check(CLI::Range(1.0, 100.0));
+  app.add_option("--duration-scale", o.scale, "multiply every scenario's duration")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 20.0));
+  app.add_option("--shape", o.shape, "contact shape (auto: toroidal for builtin:harty_tg2, else disc)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "disc", "toroidal"}));
+  app.add_flag("--list", o.list, "list the scenarios and exit");
+  if (const int status = ParseCommandLine(app, "rtire rig", argc, argv); status >= 0) return status;
+  return -1;
 }
 
 bool WriteFile(const std::string& path, const std::string& text) {
@@ -195,49 +152,82 @@ std::string KeyNumbers(const RunResult& r) {
   return b;
 }
 
-// "n/m" over the applicable checks, with ", k n/a" when some do not apply to the law.
+// "n/m" over the applicable checks, with ", k n/a", ", k defects", ", k findings" when there are.
 struct Tally {
-  int passed = 0, applicable = 0, na = 0;
+  int passed = 0, applicable = 0, na = 0, defects = 0, findings = 0;
+  void Add(const rig::CheckResult& c) {
+    if (!c.applicable) {
+      ++na;
+      return;
+    }
+    ++applicable;
+    passed += c.pass ? 1 : 0;
+    defects += !c.pass && c.defect ? 1 : 0;
+    findings += c.pass && c.finding ? 1 : 0;
+  }
 };
 Tally Count(const std::vector<rig::CheckResult>& checks) {
   Tally t;
-  for (const rig::CheckResult& c : checks) {
-    if (!c.applicable) {
-      ++t.na;
-      continue;
-    }
-    ++t.applicable;
-    t.passed += c.pass ? 1 : 0;
-  }
+  for (const rig::CheckResult& c : checks) t.Add(c);
   return t;
 }
-std::string NaSuffix(const Tally& t) { return t.na > 0 ? ", " + std::to_string(t.na) + " n/a" : std::string(); }
+std::string NaSuffix(const Tally& t) {
+  std::string s;
+  if (t.na > 0) s += ", " + std::to_string(t.na) + " n/a";
+  if (t.defects > 0) s += ", " + std::to_string(t.defects) + " tyre defect" + (t.defects > 1 ? "s" : "");
+  if (t.findings > 0) s += ", " + std::to_string(t.findings) + " finding" + (t.findings > 1 ? "s" : "");
+  return s;
+}
 
-// One check as a line: "pass NAME: detail", "**FAIL** NAME: detail" or "NAME: n/a (reason)".
+// One check as a line: "pass NAME: detail", "**FAIL** NAME: detail", "**DEFECT** NAME: ...",
+// "finding NAME: ..." or "NAME: n/a (reason)".
 std::string CheckLine(const rig::CheckResult& c, bool markdown) {
   if (!c.applicable) return std::string(rig::CheckName(c.kind)) + ": " + c.detail;
-  return std::string(c.pass ? "pass" : (markdown ? "**FAIL**" : "FAIL")) + " " + rig::CheckName(c.kind) + ": " + c.detail;
+  const std::string v = rig::VerdictName(c);
+  const bool loud = !c.pass;
+  return (loud && markdown ? "**" + v + "**" : v) + " " + rig::CheckName(c.kind) + ": " + c.detail;
+}
+
+// Which side the rig mounts the tyre on: the file as written (a Magic Formula file's TYRESIDE).
+std::string MountedSide(const Model& m) {
+  if (m.kind != ModelKind::kMagicFormula) return "the law has no sides";
+  return std::string("mounted as the file is written, TYRESIDE ") +
+         (m.mf.file_side == mf::Side::kRight ? "RIGHT" : "LEFT");
 }
 
 std::string Summary(const std::vector<ScenarioResult>& results, const std::vector<rig::CheckResult>& cross,
-                    const std::string& tyre, const Options& o, bool all_pass) {
+                    const std::string& tyre, const Model& model, const Options& o, bool all_pass) {
   std::string m;
   m += "# rtire rig: verification matrix\n\n";
-  m += "Tyre `" + tyre + "`, |V| = " + FormatExact(o.speed) + " m/s, dt = " + FormatExact(o.dt_s) +
+  m += "Tyre `" + tyre + "` (" + ModelName(model.kind) + ", " + MountedSide(model) + "), |V| = " +
+       FormatExact(o.speed) + " m/s, dt = " + FormatExact(o.dt_s) +
        " s. Every scenario runs forward (V > 0) and reverse (V < 0, the antiphase mirror: same rig yaw, "
        "camber negated). Scenarios and checks are explained in docs/rig.md.\n\n";
   m += std::string("**Result: ") + (all_pass ? "every check passed" : "A CHECK FAILED") + ".**\n\n";
   Tally all;
-  for (const ScenarioResult& r : results) {
-    const Tally t = Count(r.checks);
-    all.passed += t.passed;
-    all.applicable += t.applicable;
-    all.na += t.na;
-  }
+  for (const ScenarioResult& r : results)
+    for (const rig::CheckResult& c : r.checks) all.Add(c);
+  for (const rig::CheckResult& c : cross) all.Add(c);
+  m += "Checks: " + std::to_string(all.passed) + " of " + std::to_string(all.applicable) + " applicable passed";
+  if (all.defects > 0)
+    m += "; " + std::to_string(all.defects) +
+         " failed because of the tyre's own law (DEFECT: the file's law itself lacks the property inside its declared "
+         "ranges)";
+  if (all.findings > 0) m += "; " + std::to_string(all.findings) + " findings about the rig's own predictions";
   if (all.na > 0)
-    m += "Checks: " + std::to_string(all.passed) + " of " + std::to_string(all.applicable) +
-         " applicable passed; " + std::to_string(all.na) +
-         " n/a (the law lacks the property, see docs/rig.md \"Which checks apply to which law\").\n\n";
+    m += "; " + std::to_string(all.na) +
+         " n/a (the law lacks the property, see docs/rig.md \"Which checks apply to which law\")";
+  m += ". Every check is judged against what the tyre's own law predicts in steady state for the same slips "
+       "(docs/rig.md, \"How a check is judged\").\n\n";
+  std::vector<std::string> clips;
+  for (const ScenarioResult& r : results)
+    for (const std::string& c : r.clipped) clips.push_back(r.def->name + ": " + c);
+  if (!clips.empty()) {
+    m += "Scenarios clipped to the file's declared ranges ([SLIP_ANGLE_RANGE], [INCLINATION_ANGLE_RANGE], "
+         "[LONG_SLIP_RANGE]):\n\n";
+    for (const std::string& c : clips) m += "- " + c + "\n";
+    m += "\n";
+  }
   m += "| scenario | group | forward | reverse | checks | plot |\n|---|---|---|---|---|---|\n";
   for (const ScenarioResult& r : results) {
     const Tally t = Count(r.checks);
@@ -249,6 +239,8 @@ std::string Summary(const std::vector<ScenarioResult>& results, const std::vecto
   for (const ScenarioResult& r : results) {
     m += "## " + r.def->name + " (" + r.def->group + ")\n\n";
     m += r.def->title + ". Seed: " + r.def->seed + ".\n\n";
+    for (const std::string& c : r.clipped) m += "Clipped to the file's range: " + c + ".  \n";
+    if (!r.clipped.empty()) m += "\n";
     m += "Forward: " + Status(r.fwd) + "; " + KeyNumbers(r.fwd) + ".  \nReverse: " + Status(r.rev) + "; " +
          KeyNumbers(r.rev) + ".\n\n";
     for (const rig::CheckResult& c : r.checks) m += "- " + CheckLine(c, true) + "\n";
@@ -256,8 +248,7 @@ std::string Summary(const std::vector<ScenarioResult>& results, const std::vecto
   }
   if (!cross.empty()) {
     m += "## Across scenarios\n\n";
-    for (const rig::CheckResult& c : cross)
-      m += std::string("- ") + (c.pass ? "pass" : "**FAIL**") + " " + c.detail + "\n";
+    for (const rig::CheckResult& c : cross) m += "- " + CheckLine(c, true) + "\n";
     m += "\n";
   }
   return m;
@@ -266,18 +257,8 @@ std::string Summary(const std::vector<ScenarioResult>& results, const std::vecto
 }  // namespace
 
 int RunRig(int argc, char** argv) {
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::cout << kHelp << BuiltinList() << "\n";
-      return 0;
-    }
-  }
   Options o;
-  std::string err;
-  if (!ParseArgs(argc, argv, o, err)) {
-    std::cerr << err << "\n";
-    return 2;
-  }
+  if (const int status = ParseArgs(argc, argv, o); status >= 0) return status;
   const std::vector<ScenarioDef>& all = rig::Scenarios();
   if (o.list) {
     for (const ScenarioDef& d : all)
@@ -309,8 +290,9 @@ int RunRig(int argc, char** argv) {
     std::cerr << o.out << ": error: cannot create directory: " << ec.message() << "\n";
     return 2;
   }
-  std::printf("rtire rig: %s (%s contact), |V| = %g m/s, dt = %g s, %zu scenarios forward and reverse\n",
-              o.tir.c_str(), toroidal ? "toroidal" : "disc", o.speed, o.dt_s, run.size());
+  std::printf("rtire rig: %s (%s, %s; %s contact), |V| = %g m/s, dt = %g s, %zu scenarios forward and reverse\n",
+              o.tir.c_str(), ModelName(ts.model.kind), MountedSide(ts.model).c_str(), toroidal ? "toroidal" : "disc",
+              o.speed, o.dt_s, run.size());
   std::vector<ScenarioResult> results;
   bool all_pass = true, io_ok = true;
   for (std::size_t i = 0; i < run.size(); ++i) {
@@ -326,21 +308,22 @@ int RunRig(int argc, char** argv) {
     std::printf("[%2zu/%zu] %-22s fwd %-16s rev %-16s %d/%d checks %s%s  (%.2f s)\n", i + 1, run.size(),
                 run[i]->name.c_str(), Status(r.fwd).c_str(), Status(r.rev).c_str(), t.passed, t.applicable,
                 r.pass ? "pass" : "FAIL", NaSuffix(t).c_str(), wall);
+    for (const std::string& c : r.clipped) std::printf("        clipped to the file's range: %s\n", c.c_str());
     for (const rig::CheckResult& c : r.checks)
-      if (!c.applicable || !c.pass) std::printf("        %s\n", CheckLine(c, false).c_str());
+      if (!c.applicable || !c.pass || c.finding) std::printf("        %s\n", CheckLine(c, false).c_str());
     std::fflush(stdout);
     all_pass = all_pass && r.pass;
     results.push_back(std::move(r));
   }
-  const std::vector<rig::CheckResult> cross = rig::CrossChecks(results);
-  for (const rig::CheckResult& c : cross) all_pass = all_pass && c.pass;
+  const std::vector<rig::CheckResult> cross = rig::CrossChecks(ts, results);
+  for (const rig::CheckResult& c : cross) all_pass = all_pass && (c.pass || !c.applicable);
 
   std::printf("\n%-22s %-22s %-16s %-16s %s\n", "scenario", "group", "forward", "reverse", "result");
   for (const ScenarioResult& r : results)
     std::printf("%-22s %-22s %-16s %-16s %s%s\n", r.def->name.c_str(), r.def->group.c_str(),
                 Status(r.fwd).c_str(), Status(r.rev).c_str(), r.pass ? "pass" : "FAIL", NaSuffix(Count(r.checks)).c_str());
-  for (const rig::CheckResult& c : cross) std::printf("%s %s\n", c.pass ? "pass" : "FAIL", c.detail.c_str());
-  io_ok = WriteFile(o.out + "/summary.md", Summary(results, cross, o.tir, o, all_pass)) && io_ok;
+  for (const rig::CheckResult& c : cross) std::printf("%s\n", CheckLine(c, false).c_str());
+  io_ok = WriteFile(o.out + "/summary.md", Summary(results, cross, o.tir, ts.model, o, all_pass)) && io_ok;
   if (!io_ok) {
     std::cerr << o.out << ": error: cannot write the output files\n";
     return 2;
