@@ -89,6 +89,23 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
   return s;
 }
 
+bool MountOnSide(Model& m, mf::Side side) noexcept {
+  return m.kind == ModelKind::kMagicFormula && mf::Mount(m.mf, side);
+}
+
+mf::Side MountedSide(const Model& m) noexcept {
+  return m.kind == ModelKind::kMagicFormula ? mf::MountedSide(m.mf) : mf::Side::kAsFile;
+}
+
+const char* SideName(mf::Side side) noexcept {
+  switch (side) {
+    case mf::Side::kLeft: return "left";
+    case mf::Side::kRight: return "right";
+    case mf::Side::kAsFile: break;
+  }
+  return "as file";
+}
+
 Status ValidateModel(const Model& m, LoadError& err) noexcept {
   const bool is_law = VisitLaw<bool>(m, [](const auto&) noexcept { return true; });
   if (!is_law) {  // kNone, or a value that names no law

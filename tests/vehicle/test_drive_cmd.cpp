@@ -98,7 +98,7 @@ TEST(DriveReplay, TwoTrackStateHashIsTheSameOnEveryBuild) {
   ASSERT_EQ(a.states.size(), 3001u);
   EXPECT_EQ(a.states, b.states);
   const std::uint64_t h = Fnv1a(a.states);
-  constexpr std::uint64_t kGolden = 0x2a8c81ed1f6c3507ull;
+  constexpr std::uint64_t kGolden = 0xbf3725f3f94f302dull;  // the right corners mounted mirrored (mf61_car is a LEFT file)
   std::printf("two-track sine-dwell state hash: 0x%016llx\n", static_cast<unsigned long long>(h));
   EXPECT_EQ(h, kGolden);
 }
@@ -117,7 +117,7 @@ TEST(DriveManoeuvres, SineDwellAtTheFmvssMaximumFails) {
   std::string err;
   ASSERT_TRUE(LoadVehicle("builtin:small_car", v, err)) << err;
   tools::LoadedTyre t;
-  ASSERT_TRUE(tools::LoadTyre(v.front_tyre, ModelKind::kNone, t, err)) << err;
+  ASSERT_TRUE(tools::LoadTyre(v.tyre[vehicle::kFL], ModelKind::kNone, t, err)) << err;
   DriveOptions o;
   o.manoeuvre = "sine-dwell";
   DriveResult ok, hard;

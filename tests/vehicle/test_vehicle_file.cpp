@@ -37,7 +37,7 @@ TEST(VehicleFile, BuiltinsLoad) {
   EXPECT_EQ(v.params.cg_to_front_m, 1.04);
   EXPECT_EQ(v.params.driven, Driven::kFront);
   EXPECT_TRUE(v.params.has_suspension);
-  EXPECT_EQ(v.front_tyre, "builtin:mf61_car");
+  EXPECT_EQ(v.tyre[kFL], "builtin:mf61_car");
   EXPECT_EQ(v.warnings, "");
   ASSERT_TRUE(LoadVehicle("builtin:seed004_car", v, err)) << err;
   EXPECT_EQ(v.params.mass_kg, 950);
@@ -93,7 +93,34 @@ TEST(VehicleFile, MissingKeyAndUnknownKey) {
   ASSERT_TRUE(ReadVehicleText("cars/car.tir", Replace(good, "FRONT = 'builtin:mf61_car'", "FRONT = 'tyres/f.tir'"),
                               "cars", v, err))
       << err;
-  EXPECT_EQ(v.front_tyre, "cars/tyres/f.tir");
+  EXPECT_EQ(v.tyre[kFL], "cars/tyres/f.tir");
+}
+
+TEST(VehicleFile, TyresNameAnAxleOrEachCorner) {
+  const std::string good = BuiltinText("small_car");
+  VehicleFile v;
+  std::string err;
+  ASSERT_TRUE(ReadVehicleText("car.tir", good, "", v, err)) << err;
+  for (const std::string& t : v.tyre) EXPECT_EQ(t, "builtin:mf61_car");
+  // A corner key replaces the axle's file on that side only.
+  ASSERT_TRUE(ReadVehicleText("car.tir", Replace(good, "REAR  = 'builtin:mf61_car'",
+                                                 "REAR  = 'builtin:mf61_car'\nREAR_RIGHT = 'r.tir'"),
+                              "cars", v, err))
+      << err;
+  EXPECT_EQ(v.tyre[kRL], "builtin:mf61_car");
+  EXPECT_EQ(v.tyre[kRR], "cars/r.tir");
+  EXPECT_EQ(v.tyre[kFR], "builtin:mf61_car");
+  // Without the axle key both corners are named, each its own file.
+  ASSERT_TRUE(ReadVehicleText("car.tir", Replace(good, "FRONT = 'builtin:mf61_car'",
+                                                 "FRONT_LEFT = 'l.tir'\nFRONT_RIGHT = 'r.tir'"),
+                              "", v, err))
+      << err;
+  EXPECT_EQ(v.tyre[kFL], "l.tir");
+  EXPECT_EQ(v.tyre[kFR], "r.tir");
+  // ... and a missing one is an error naming it.
+  EXPECT_FALSE(ReadVehicleText("car.tir", Replace(good, "FRONT = 'builtin:mf61_car'", "FRONT_LEFT = 'l.tir'"), "", v,
+                               err));
+  EXPECT_NE(err.find("FRONT_RIGHT"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -259,9 +259,11 @@ bool ParseHexDouble(const std::string& t, double& v) {
 
 struct LoadedVehicle {
   vehicle::VehicleFile file;
-  LoadedTyre front, rear;
+  vehicle::CornerTyres tyres;  ///< each corner's tyre, mounted on its side
 };
 
+// Loads each distinct tyre file once (its warnings printed once) and mounts it on every corner
+// that names it.
 bool LoadAll(const std::string& spec, LoadedVehicle& v) {
   std::string err;
   if (!vehicle::LoadVehicle(spec, v.file, err)) {
@@ -269,8 +271,30 @@ bool LoadAll(const std::string& spec, LoadedVehicle& v) {
     return false;
   }
   std::cerr << v.file.warnings;
-  return LoadCommandTyre("rtire drive", v.file.front_tyre, "", v.front) &&
-         LoadCommandTyre("rtire drive", v.file.rear_tyre, "", v.rear);
+  Model models[vehicle::kWheels];
+  for (int w = 0; w < vehicle::kWheels; ++w) {
+    int first = 0;
+    while (v.file.tyre[first] != v.file.tyre[w]) ++first;
+    if (first < w) {
+      models[w] = models[first];
+      continue;
+    }
+    LoadedTyre t;
+    if (!LoadCommandTyre("rtire drive", v.file.tyre[w], "", t)) return false;
+    models[w] = t.model;
+  }
+  v.tyres = vehicle::MountCorners(models[vehicle::kFL], models[vehicle::kFR], models[vehicle::kRL], models[vehicle::kRR]);
+  return true;
+}
+
+// "FILE" when every corner has the same file, else "fl FILE, fr FILE, ...".
+std::string TyreNames(const vehicle::VehicleFile& f) {
+  bool same = true;
+  for (const std::string& t : f.tyre) same = same && t == f.tyre[0];
+  if (same) return f.tyre[0];
+  std::string s;
+  for (int w = 0; w < vehicle::kWheels; ++w) s += std::string(w == 0 ? "" : ", ") + vehicle::kWheelNames[w] + " " + f.tyre[w];
+  return s;
 }
 
 int CheckLog(const std::string& path) {
@@ -333,7 +357,7 @@ int CheckLog(const std::string& path) {
   if (!LoadAll(c.vehicle, v)) return 2;
   // The run's initial state comes from the same options as the recording's.
   std::string err;
-  std::unique_ptr<vehicle::Sim> sim = vehicle::MakeSim(c.o.model, v.file.params, v.front.model, v.rear.model, c.o, err);
+  std::unique_ptr<vehicle::Sim> sim = vehicle::MakeSim(c.o.model, v.file.params, v.tyres, c.o, err);
   if (!sim) {
     std::cerr << "rtire drive --check: " << err << "\n";
     return 2;
@@ -411,7 +435,7 @@ int RunDrive(int argc, char** argv) {
   if (!LoadAll(c.vehicle, v)) return 2;
   DriveResult r;
   r.record_states = !c.record.empty();
-  if (!vehicle::RunManoeuvre(v.file.params, v.front.model, v.rear.model, c.o, r, err)) {
+  if (!vehicle::RunManoeuvre(v.file.params, v.tyres, c.o, r, err)) {
     std::cerr << "rtire drive: " << err << "\n";
     return 2;
   }
@@ -422,7 +446,7 @@ int RunDrive(int argc, char** argv) {
     return 2;
   }
   const std::string model = vehicle::ModelTypeName(c.o.model);
-  const std::string tyres = v.file.front_tyre + (v.file.rear_tyre == v.file.front_tyre ? "" : " / " + v.file.rear_tyre);
+  const std::string tyres = TyreNames(v.file);
   const std::string base = c.out + "/" + c.o.manoeuvre;
   const bool ride = !r.bode.empty();
   bool io_ok = WriteFile(base + ".csv", ride ? BodeCsv(r) : ToCsv(r));

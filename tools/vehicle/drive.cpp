@@ -53,8 +53,8 @@ Pose PlanarPose(const State& s) noexcept {
 
 class SingleTrackSim final : public Sim {
  public:
-  Status Configure(const VehicleParams& p, const Model& f, const Model& r, const SingleTrackConfig& c, Dt dt) {
-    return m_.Configure(p, f, r, c, dt);
+  Status Configure(const VehicleParams& p, const CornerTyres& t, const SingleTrackConfig& c, Dt dt) {
+    return m_.Configure(p, t, c, dt);
   }
   const VehicleOutput& Step(const DriverInput& in) noexcept override {
     return m_.Step(SingleTrackInput{in.steer_rad, in.ax_mps2});
@@ -69,8 +69,8 @@ class SingleTrackSim final : public Sim {
 
 class TwoTrackSim final : public Sim {
  public:
-  Status Configure(const VehicleParams& p, const Model& f, const Model& r, const TwoTrackConfig& c, Dt dt) {
-    return m_.Configure(p, f, r, c, dt);
+  Status Configure(const VehicleParams& p, const CornerTyres& t, const TwoTrackConfig& c, Dt dt) {
+    return m_.Configure(p, t, c, dt);
   }
   const VehicleOutput& Step(const DriverInput& in) noexcept override {
     return m_.Step(TwoTrackInput{in.steer_rad, in.drive_torque_Nm, in.brake_front_Nm, in.brake_rear_Nm});
@@ -520,7 +520,7 @@ void Accelerate(TwoTrackSim& sim, const VehicleParams& p, const Model& front, co
 
 // Brakes on at the step time: a slip controller (per axle, integral control of the axle's smaller slip to -0.12,
 // full torque below 2 m/s to stop and hold) against a run with locked wheels (full torque).
-void Brake(TwoTrackSim& sim, const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& o,
+void Brake(TwoTrackSim& sim, const VehicleParams& p, const CornerTyres& tyres, const DriveOptions& o,
            DriveResult& res) {
   const double t_on = o.step_time_s, T = o.duration_s, kappa_target = -0.12;
   res.title = Fmt("brake 100-0 km/h from t = %.3g s: slip controller at kappa %.2g", t_on, kappa_target) +
@@ -547,7 +547,7 @@ void Brake(TwoTrackSim& sim, const VehicleParams& p, const Model& front, const M
   run(sim, true, res);
   CommonChecks(res);
   std::string err;
-  std::unique_ptr<Sim> locked_sim = MakeSim(ModelType::kTwoTrack, p, front, rear, o, err);
+  std::unique_ptr<Sim> locked_sim = MakeSim(ModelType::kTwoTrack, p, tyres, o, err);
   DriveResult locked;
   run(*locked_sim, false, locked);
   auto stop = [&](const DriveResult& r, double& t_stop, double& dist) {
@@ -820,15 +820,15 @@ bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
   return false;
 }
 
-std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model& front, const Model& rear,
-                             const DriveOptions& o, std::string& error) {
+std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const CornerTyres& tyres, const DriveOptions& o,
+                             std::string& error) {
   const Dt dt{static_cast<std::int64_t>(std::llround(o.dt_s * 1e9))};
   if (type == ModelType::kSingleTrack) {
     auto s = std::make_unique<SingleTrackSim>();
     SingleTrackConfig c;
     c.linear_slip = o.linear_slip;
     c.speed_mps = o.speed_mps;
-    if (const Status st = s->Configure(p, front, rear, c, dt); st != Status::kOk) {
+    if (const Status st = s->Configure(p, tyres, c, dt); st != Status::kOk) {
       error = std::string("single-track: configure failed: ") + ToString(st);
       return nullptr;
     }
@@ -840,7 +840,7 @@ std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model
     c.speed_mps = o.manoeuvre == "reverse" ? -o.speed_mps : o.manoeuvre == "slope-hold" || o.manoeuvre == "accelerate" ? 0.0 : o.speed_mps;
     c.grade_rad = o.manoeuvre == "slope-hold" ? std::atan(0.2) : 0.0;
     c.ackermann = !o.parallel_steer;
-    if (const Status st = s->Configure(p, front, rear, c, dt); st != Status::kOk) {
+    if (const Status st = s->Configure(p, tyres, c, dt); st != Status::kOk) {
       error = std::string("two-track: configure failed: ") + ToString(st);
       return nullptr;
     }
@@ -848,7 +848,7 @@ std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model
   }
   if (type == ModelType::kQuarterCar) {
     auto s = std::make_unique<QuarterCarSim>();
-    if (s->Configure(p, front, dt, o.speed_mps) != Status::kOk) {
+    if (s->Configure(p, tyres.front(), dt, o.speed_mps) != Status::kOk) {
       error = "quarter-car: the vehicle needs a [SUSPENSION] block and a tyre that carries the static load";
       return nullptr;
     }
@@ -896,8 +896,34 @@ bool ResolveDefaults(DriveOptions& o, std::string& error) {
   return true;
 }
 
-bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& given,
-                  DriveResult& out, std::string& error) {
+namespace {
+
+std::string MountingNote(const CornerTyres& tyres, ModelType model) {
+  if (model == ModelType::kQuarterCar) {
+    const Model& m = tyres.front();
+    return std::string("tyre mounting: the quarter car mounts its tyre as the front-left corner's (") +
+           (MountedSide(m) == mf::Side::kAsFile ? std::string("the law has no side: as the file")
+                                                 : std::string("left") + (m.kind == ModelKind::kMagicFormula && m.mf.mirrored
+                                                                              ? ", mirrored from the file's TYRESIDE"
+                                                                              : ", the file's TYRESIDE")) +
+           "); its vertical law has no side";
+  }
+  std::string s = "tyre mounting (each corner on its own side, docs/vehicle.md):";
+  for (int w = 0; w < kWheels; ++w) {
+    const Model& m = tyres.wheel[w];
+    const mf::Side side = MountedSide(m);
+    s += std::string(w == 0 ? " " : ", ") + kWheelNames[w] + " ";
+    if (side == mf::Side::kAsFile) s += "as the file (the law has no side)";
+    else s += std::string(SideName(side)) + (m.kind == ModelKind::kMagicFormula && m.mf.mirrored ? " (mirrored from the file's TYRESIDE)" : "");
+  }
+  return s;
+}
+
+bool RunManoeuvreOn(const VehicleParams& p, const CornerTyres& tyres, const DriveOptions& given,
+                    DriveResult& out, std::string& error) {
+  // every manoeuvre on the vehicle's tyres, each corner's mounted on its side
+  const Model& front = tyres.front();
+  const Model& rear = tyres.rear();
   DriveOptions o = given;
   if (!ResolveDefaults(o, error)) return false;
   const ManoeuvreEntry* e = FindManoeuvre(o.manoeuvre);
@@ -907,7 +933,7 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
       return false;
     }
     out = DriveResult{};
-    Ride(p, front, o, e->d, out, error);
+    Ride(p, front, o, e->d, out, error);  // the quarter car mounts it as the front-left's
     return error.empty();
   }
   if (o.manoeuvre == "ride-step" || o.manoeuvre == "ride-random") {
@@ -915,7 +941,7 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
       error = std::string("manoeuvre ") + e->name + " runs on the quarter-car model";
       return false;
     }
-    std::unique_ptr<Sim> qsim = MakeSim(o.model, p, front, rear, o, error);
+    std::unique_ptr<Sim> qsim = MakeSim(o.model, p, tyres, o, error);
     if (!qsim) return false;
     const bool record = out.record_states;
     out = DriveResult{};
@@ -930,7 +956,7 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
     error = std::string("manoeuvre ") + e->name + (steering ? " runs on the single-track or two-track model" : " runs on the two-track model");
     return false;
   }
-  std::unique_ptr<Sim> sim = MakeSim(o.model, p, front, rear, o, error);
+  std::unique_ptr<Sim> sim = MakeSim(o.model, p, tyres, o, error);
   if (!sim) return false;
   const bool record = out.record_states;
   out = DriveResult{};
@@ -950,11 +976,20 @@ bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear,
   if (!steering) {
     auto& tt = static_cast<TwoTrackSim&>(*sim);
     if (o.manoeuvre == "accelerate") Accelerate(tt, p, front, rear, o, out);
-    if (o.manoeuvre == "brake") Brake(tt, p, front, rear, o, out);
+    if (o.manoeuvre == "brake") Brake(tt, p, tyres, o, out);
     if (o.manoeuvre == "slope-hold") SlopeHold(tt, p, o, out);
     if (o.manoeuvre == "reverse") Reverse(tt, p, o, out);
   }
   return true;
+}
+
+}  // namespace
+
+bool RunManoeuvre(const VehicleParams& p, const CornerTyres& tyres, const DriveOptions& given, DriveResult& out,
+                  std::string& error) {
+  const bool ok = RunManoeuvreOn(p, tyres, given, out, error);
+  if (ok) out.notes.push_back(MountingNote(tyres, given.model));
+  return ok;
 }
 
 }  // namespace rtire::vehicle

@@ -9,6 +9,7 @@
 
 #include "rtire/models.h"
 #include "rtire/types.h"
+#include "vehicle/corner_tyres.h"
 #include "vehicle/vehicle.h"
 #include "vehicle/vehicle_output.h"
 
@@ -107,10 +108,16 @@ bool DefaultModel(const std::string& manoeuvre, ModelType& out);
 /// Fills the options left < 0 with the manoeuvre's defaults; false with `error` if the name is unknown.
 bool ResolveDefaults(DriveOptions& o, std::string& error);
 
-/// A configured model for the vehicle and its two tyre models, in the initial state of the
-/// (resolved) options' manoeuvre; nullptr with `error`.
-std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model& front, const Model& rear,
-                             const DriveOptions& o, std::string& error);
+/// A configured model for the vehicle and its corners' tyres (each mounted on its side; the
+/// quarter car takes the front-left's), in the initial state of the (resolved) options'
+/// manoeuvre; nullptr with `error`.
+std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const CornerTyres& tyres, const DriveOptions& o,
+                             std::string& error);
+/// One file per axle, on both sides: MakeSim(type, p, MountCorners(front, rear), o, error).
+inline std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Model& front, const Model& rear,
+                                    const DriveOptions& o, std::string& error) {
+  return MakeSim(type, p, MountCorners(front, rear), o, error);
+}
 
 /// The tyre's driving-slip peak at load Fz (steady state through the runtime, forward at 20 m/s):
 /// the slip of the largest F_x over kappa in [0.005, 0.6] and that F_x / F_z.
@@ -138,7 +145,14 @@ double HandCalcAccelerate(const VehicleParams& p, const MuTable& mu_front, const
                           double R_m, double V_from_mps, double V_target_mps);
 
 /// Runs a manoeuvre; false with `error` on bad options (unknown name, model that cannot run it).
-bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& o,
-                  DriveResult& out, std::string& error);
+/// The hand calculations and the traction control use the left tyres (CornerTyres::front(),
+/// rear()); a note in `out` says how each corner's tyre is mounted.
+bool RunManoeuvre(const VehicleParams& p, const CornerTyres& tyres, const DriveOptions& o, DriveResult& out,
+                  std::string& error);
+/// One file per axle, on both sides: RunManoeuvre(p, MountCorners(front, rear), o, out, error).
+inline bool RunManoeuvre(const VehicleParams& p, const Model& front, const Model& rear, const DriveOptions& o,
+                         DriveResult& out, std::string& error) {
+  return RunManoeuvre(p, MountCorners(front, rear), o, out, error);
+}
 
 }  // namespace rtire::vehicle

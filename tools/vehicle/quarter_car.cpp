@@ -14,10 +14,12 @@ double Load(const Model& m, double pen_m, double pen_rate_mps) {
 
 }  // namespace
 
-Status QuarterCar::Configure(const VehicleParams& p, const Model& tyre, Dt dt, double gravity_mps2) noexcept {
+Status QuarterCar::Configure(const VehicleParams& p, const Model& file_tyre, Dt dt, double gravity_mps2) noexcept {
   if (!p.has_suspension) return Status::kInvalidArgument;
   p_ = p;
   dt_s_ = static_cast<double>(dt.ns) * 1e-9;
+  Model tyre = file_tyre;
+  (void)MountOnSide(tyre, kSide);
   TireConfig tc;
   tc.transient = false;
   if (const Status st = tyre_.Configure(tyre, tc, dt); st != Status::kOk) return st;

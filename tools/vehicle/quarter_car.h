@@ -8,7 +8,8 @@
 //   m_u z_u'' = -k (z_u - z_s) - c (z_u' - z_s') + F_z - F_z,static
 // F_z = the runtime's vertical load at the penetration rho_0 + z_r - z_u and its rate z_r' - z_u'
 // (rho_0: the static penetration under (m_s + m_u) g, solved at Configure). Semi-implicit Euler;
-// Step() does not allocate.
+// Step() does not allocate. The tyre is mounted as a left corner's (kSide; corner_tyres.h): the
+// vertical law has no side, so a right mounting gives the same run.
 #pragma once
 
 #include <complex>
@@ -32,6 +33,8 @@ static_assert(std::is_trivially_copyable_v<QuarterCarState>, "replay copies the 
 
 class QuarterCar {
  public:
+  /// The side the quarter car mounts its tyre on (the front-left corner's).
+  static constexpr mf::Side kSide = mf::Side::kLeft;
   /// Needs p.has_suspension; kInvalidArgument otherwise or when no static penetration exists.
   Status Configure(const VehicleParams& p, const Model& tyre, Dt dt, double gravity_mps2 = 9.80665) noexcept;
   void Reset() noexcept;

@@ -7,8 +7,8 @@
 
 namespace rtire::vehicle {
 
-Status SingleTrack::Configure(const VehicleParams& p, const Model& front, const Model& rear,
-                              const SingleTrackConfig& c, Dt dt) noexcept {
+Status SingleTrack::Configure(const VehicleParams& p, const CornerTyres& tyres, const SingleTrackConfig& c,
+                              Dt dt) noexcept {
   if (!(c.speed_mps > 0) || !(p.mass_kg > 0) || !(p.wheelbase_m > p.cg_to_front_m) || !(p.cg_to_front_m > 0))
     return Status::kInvalidArgument;
   p_ = p;
@@ -19,7 +19,8 @@ Status SingleTrack::Configure(const VehicleParams& p, const Model& front, const 
   const double L = p.wheelbase_m;
   for (int i = 0; i < kWheels; ++i) {
     const bool is_front = i < 2;
-    const Model& m = is_front ? front : rear;
+    Model m = tyres.wheel[i];
+    (void)MountOnSide(m, WheelSide(i));  // already mounted by MountCorners; idempotent
     if (const Status st = tyre_[i].Configure(m, tc, dt); st != Status::kOk) return st;
     const double axle_share = is_front ? p.cg_to_rear_m() / L : p.cg_to_front_m / L;
     const double Fz_N = 0.5 * p.mass_kg * c.gravity_mps2 * axle_share;

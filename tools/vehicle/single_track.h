@@ -19,6 +19,7 @@
 #include <type_traits>
 
 #include "rtire/models.h"
+#include "vehicle/corner_tyres.h"
 #include "rtire/tire.h"
 #include "vehicle/vehicle.h"
 #include "vehicle/vehicle_output.h"
@@ -51,9 +52,13 @@ static_assert(std::is_trivially_copyable_v<SingleTrackState>, "replay copies the
 
 class SingleTrack {
  public:
-  /// Configures the four tyres (front model on FL/FR, rear on RL/RR); false with a message.
+  /// Configures the four tyres, each mounted on its side (corner_tyres.h).
+  Status Configure(const VehicleParams& p, const CornerTyres& tyres, const SingleTrackConfig& c, Dt dt) noexcept;
+  /// One file per axle on both sides: Configure(p, MountCorners(front, rear), c, dt).
   Status Configure(const VehicleParams& p, const Model& front, const Model& rear,
-                   const SingleTrackConfig& c, Dt dt) noexcept;
+                   const SingleTrackConfig& c, Dt dt) noexcept {
+    return Configure(p, MountCorners(front, rear), c, dt);
+  }
   void Reset() noexcept;
   /// One fixed step. RT-safe, no allocation.
   const VehicleOutput& Step(const SingleTrackInput& in) noexcept;

@@ -15,7 +15,7 @@ double Load(const Model& m, double pen_m) {
 
 }  // namespace
 
-Status TwoTrack::Configure(const VehicleParams& p, const Model& front, const Model& rear, const TwoTrackConfig& c,
+Status TwoTrack::Configure(const VehicleParams& p, const CornerTyres& tyres, const TwoTrackConfig& c,
                            Dt dt) noexcept {
   if (!(p.mass_kg > 0) || !(p.wheelbase_m > p.cg_to_front_m) || !(p.cg_to_front_m > 0) || !std::isfinite(c.speed_mps) ||
       !(std::fabs(c.grade_rad) < 1))
@@ -35,7 +35,8 @@ Status TwoTrack::Configure(const VehicleParams& p, const Model& front, const Mod
   for (int i = 0; i < kWheels; ++i) {
     pos_x_m_[i] = xs[i];
     pos_y_m_[i] = ys[i];
-    model_[i] = i < 2 ? front : rear;
+    model_[i] = tyres.wheel[i];
+    (void)MountOnSide(model_[i], WheelSide(i));  // already mounted by MountCorners; idempotent
     if (const Status st = corner_[i].Configure(model_[i], tc, cp, dt); st != Status::kOk) return st;
   }
   Reset();

@@ -23,6 +23,7 @@
 
 #include "rtire/corner.h"
 #include "rtire/models.h"
+#include "vehicle/corner_tyres.h"
 #include "vehicle/vehicle.h"
 #include "vehicle/vehicle_output.h"
 
@@ -56,8 +57,13 @@ static_assert(std::is_trivially_copyable_v<TwoTrackState>, "replay copies the st
 
 class TwoTrack {
  public:
+  /// The four corners' tyres, each mounted on its side (corner_tyres.h).
+  Status Configure(const VehicleParams& p, const CornerTyres& tyres, const TwoTrackConfig& c, Dt dt) noexcept;
+  /// One file per axle, mounted on both sides: Configure(p, MountCorners(front, rear), c, dt).
   Status Configure(const VehicleParams& p, const Model& front, const Model& rear, const TwoTrackConfig& c,
-                   Dt dt) noexcept;
+                   Dt dt) noexcept {
+    return Configure(p, MountCorners(front, rear), c, dt);
+  }
   void Reset() noexcept;
   const VehicleOutput& Step(const TwoTrackInput& in) noexcept;
 

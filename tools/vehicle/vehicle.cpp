@@ -98,6 +98,18 @@ bool ReadTyreSpec(ParamReader& r, const char* key, const std::string& base_dir, 
   return true;
 }
 
+// One axle's two corners: the axle key (FRONT, REAR) for both, a corner key (FRONT_LEFT, ...)
+// for one side; without the axle key both corner keys are required.
+bool ReadAxleTyres(ParamReader& r, const char* axle, const char* left_key, const char* right_key,
+                   const std::string& base_dir, std::string& left, std::string& right) {
+  const bool has_axle = r.doc().Find("TYRES", axle) != nullptr;
+  if (has_axle && !ReadTyreSpec(r, axle, base_dir, left)) return false;
+  right = left;
+  if ((!has_axle || r.doc().Find("TYRES", left_key) != nullptr) && !ReadTyreSpec(r, left_key, base_dir, left))
+    return false;
+  return (has_axle && r.doc().Find("TYRES", right_key) == nullptr) || ReadTyreSpec(r, right_key, base_dir, right);
+}
+
 std::string FormatError(const std::string& name, const LoadError& e) {
   return name + ":" + std::to_string(e.line) + ": error: " + (e.key.empty() ? "" : std::string(e.key) + ": ") +
          e.message + " [" + ToString(e.status) + "]";
@@ -152,8 +164,10 @@ bool ReadVehicleText(const std::string& name, const std::string& text, const std
     for (const Key& k : kSuspensionKeys)
       if (!ReadKey(r, k, p)) break;
   }
-  std::string front, rear;
-  if (r.ok()) (void)(ReadTyreSpec(r, "FRONT", base_dir, front) && ReadTyreSpec(r, "REAR", base_dir, rear));
+  std::string tyre[kWheels];
+  if (r.ok())
+    (void)(ReadAxleTyres(r, "FRONT", "FRONT_LEFT", "FRONT_RIGHT", base_dir, tyre[kFL], tyre[kFR]) &&
+           ReadAxleTyres(r, "REAR", "REAR_LEFT", "REAR_RIGHT", base_dir, tyre[kRL], tyre[kRR]));
   if (!r.ok()) {
     error = FormatError(name, r.error());
     return false;
@@ -161,8 +175,7 @@ bool ReadVehicleText(const std::string& name, const std::string& text, const std
   r.ReportUnused();
   out.name = name;
   out.params = p;
-  out.front_tyre = front;
-  out.rear_tyre = rear;
+  for (int w = 0; w < kWheels; ++w) out.tyre[w] = tyre[w];
   out.warnings.clear();
   for (std::size_t i = 0; i < doc->warning_count(); ++i) {
     const tir::Warning& w = doc->warning(i);

@@ -5,7 +5,11 @@
 // for tyre files. Blocks and keys (SI after [UNITS]):
 //   [VEHICLE]     MASS, IZZ, CG_TO_FRONT_AXLE, WHEELBASE, TRACK_FRONT, TRACK_REAR, CG_HEIGHT,
 //                 WHEEL_INERTIA, ROLL_STIFFNESS_FRONT_SHARE
-//   [TYRES]       FRONT, REAR: a property-file path relative to the vehicle file, or builtin:NAME
+//   [TYRES]       FRONT, REAR: a property-file path relative to the vehicle file, or builtin:NAME,
+//                 for both corners of the axle; FRONT_LEFT, FRONT_RIGHT, REAR_LEFT, REAR_RIGHT
+//                 name one corner's file (replacing the axle's there; without the axle key both
+//                 corners are required). Each corner mounts its tyre on its own side
+//                 (corner_tyres.h).
 //   [AERO]        AREA, CD, CL_FRONT, CL_REAR, AIR_DENSITY (optional block; default no aero)
 //   [POWERTRAIN]  MAX_POWER, MAX_WHEEL_TORQUE, DRIVEN ('front' | 'rear' | 'all')
 //   [BRAKES]      MAX_TORQUE_FRONT, MAX_TORQUE_REAR
@@ -18,6 +22,8 @@
 #include <cstdint>
 #include <string>
 #include <type_traits>
+
+#include "vehicle/vehicle_output.h"
 
 namespace rtire::vehicle {
 
@@ -65,8 +71,7 @@ static_assert(std::is_trivially_copyable_v<VehicleParams>, "models copy the para
 struct VehicleFile {
   std::string name;        ///< as given (path or builtin:NAME)
   VehicleParams params{};
-  std::string front_tyre;  ///< tyre spec for LoadTyre
-  std::string rear_tyre;
+  std::string tyre[kWheels];  ///< each corner's tyre spec for LoadTyre (kFL, kFR, kRL, kRR)
   std::string warnings;    ///< "NAME:LINE: warning: KEY: message" lines (unknown keys, ...)
 };
 

@@ -56,6 +56,17 @@ static_assert(std::is_trivially_copyable_v<Model>, "snapshot/replay copy models 
 Status LoadModel(tir::Document& doc, Model& out, LoadError& err,
                  ModelKind force_kind = ModelKind::kNone) noexcept;
 
+/// Mounts the tyre on one side of a vehicle (left corners mf::Side::kLeft, right kRight): a law
+/// whose file is handed (the Magic Formula's TYRESIDE LEFT or RIGHT) is mirrored from the file's
+/// side as ADAMS does (mf::Mount); kAsFile gives the file's own orientation. Laws without
+/// sidedness (Harty, linear, HSRI, Fiala, foundation, brush, and MF files with TYRESIDE
+/// 'UNKNOWN' or 'SYMMETRIC') are unchanged. Idempotent. True when the law is handed.
+bool MountOnSide(Model& m, mf::Side side) noexcept;
+/// The side the model describes now (mf::MountedSide); kAsFile for a law without sidedness.
+mf::Side MountedSide(const Model& m) noexcept;
+/// "left", "right" or "as file" (static storage).
+const char* SideName(mf::Side side) noexcept;
+
 /// Checks the active law's parameters as loading does (the law's Validate: harty::Validate, ...),
 /// e.g. for a model that did not come from LoadModel (rtire/model_blob.h). kUnsupported for kNone.
 Status ValidateModel(const Model& m, LoadError& err) noexcept;

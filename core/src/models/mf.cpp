@@ -61,6 +61,13 @@ Real Params::*const kMirrored[] = {
     &Params::RVY1, &Params::RVY2, &Params::RHX1, &Params::QSX1, &Params::QHZ1, &Params::QHZ2,
     &Params::QDZ3, &Params::QBZ4, &Params::QEZ4, &Params::QDZ6, &Params::QDZ7, &Params::SSZ1};
 
+// Mirrors the tyre (y -> -y): flips the asymmetric coefficients and the `mirrored` flag. The
+// derived fields are stale afterwards: Finalize.
+void MirrorCoefficients(Params& p) noexcept {
+  for (Real Params::*f : kMirrored) p.*f = -(p.*f);
+  p.mirrored = !p.mirrored;
+}
+
 bool Fail(LoadError& err, Status s, const tir::Entry* e, const char* key, const char* msg) noexcept {
   err.status = s;
   err.line = e != nullptr ? e->line : 0;
@@ -138,6 +145,21 @@ bool DetectVersion(const tir::Document& doc, Version& v, std::int32_t& fittyp, c
   }
   why = "no FITTYP and no MF PROPERTY_FILE_FORMAT ('PAC2002', 'MF_05'): not a Magic Formula file";
   return false;
+}
+
+bool Mount(Params& p, Side side) noexcept {
+  if (p.file_side == Side::kAsFile) return false;  // no handedness: nothing to mirror
+  const bool mirror = side != Side::kAsFile && side != p.file_side;
+  if (mirror != p.mirrored) {
+    MirrorCoefficients(p);
+    Finalize(p);
+  }
+  return true;
+}
+
+Side MountedSide(const Params& p) noexcept {
+  if (p.file_side == Side::kAsFile || !p.mirrored) return p.file_side;
+  return p.file_side == Side::kLeft ? Side::kRight : Side::kLeft;
 }
 
 void Finalize(Params& p) noexcept {
@@ -313,8 +335,7 @@ Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt) no
   p.file_side = SideFromText(side_text);
   if (opt.mount_side != Side::kAsFile && p.file_side != Side::kAsFile &&
       opt.mount_side != p.file_side) {
-    for (Real Params::*f : kMirrored) p.*f = -(p.*f);
-    p.mirrored = true;
+    MirrorCoefficients(p);
   } else if (opt.mount_side != Side::kAsFile && p.file_side == Side::kAsFile) {
     r.Warn("", "TYRESIDE", "mount side given but the file's TYRESIDE is not LEFT/RIGHT: not mirrored");
   }

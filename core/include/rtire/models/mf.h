@@ -195,7 +195,7 @@ struct Params {
   Version version = Version::kMf61;
   Options options{};             ///< use mode used by Evaluate(params, in) (default 111)
   Side file_side = Side::kLeft;  ///< TYRESIDE of the file (LEFT if absent/unknown)
-  bool mirrored = false;         ///< asymmetric coefficients were mirrored at load
+  bool mirrored = false;         ///< asymmetric coefficients mirrored (at load, or by Mount)
   std::int32_t fittyp = 61;      ///< FITTYP as read (or implied by PROPERTY_FILE_FORMAT)
   std::int32_t use_mode_file = 4;  ///< USE_MODE of the file (informative; see docs)
   // Derived at load (Finalize):
@@ -269,6 +269,16 @@ bool DetectVersion(const tir::Document& doc, Version& v, std::int32_t& fittyp, c
 /// Reads and validates an MF property file. Returns kOk or the first error with key and line
 /// (unsupported FITTYP / USE_MODE: kUnsupported). Warnings go to the document.
 Status Load(tir::Document& doc, Params& out, LoadError& err, LoadOptions opt = {}) noexcept;
+
+/// Mounts the tyre on `side` of a vehicle, as ADAMS does with TYRESIDE: when the side differs
+/// from the file's TYRESIDE the asymmetric coefficients are mirrored (y -> -y, the same list as
+/// LoadOptions::mount_side), when it is the file's side (or kAsFile) they are as in the file;
+/// then Finalize. Idempotent and reversible (a second Mount on the other side restores the
+/// first). False, p unchanged, when the file has no side (TYRESIDE 'UNKNOWN', 'SYMMETRIC').
+bool Mount(Params& p, Side side) noexcept;
+/// The side the parameters describe now: the file's TYRESIDE, or the other one when mirrored;
+/// kAsFile when the file has no side.
+Side MountedSide(const Params& p) noexcept;
 
 /// Validates parameters: finite, R0, FNOMIN, LFZO, VERTICAL_STIFFNESS, NOMPRES, LONGVL, WIDTH > 0,
 /// (Cz0 R0/Fz0)^2 > 4 Q_FZ2, ordered ranges, VXLOW > 0. Sets err.key. Does not judge the curve
