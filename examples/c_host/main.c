@@ -3,7 +3,11 @@
  * The car's motion is prescribed (this is an embedding example, not a vehicle model: see
  * `rtire drive`): 20 m/s straight for 1 s, then a steady left turn of 50 m radius. Every step
  * gives each wheel centre's position, velocity and orientation in the world frame E, and the
- * spin rate of a free-rolling wheel; the tyres return the wheel loads and forces.
+ * spin rate of a free-rolling wheel; the tyres return the wheel loads and forces. Each tyre is
+ * mounted on its own side (left wheels RTIRE_SIDE_LEFT, right RTIRE_SIDE_RIGHT), and the wheel
+ * centres ride at the loaded radius of the file's own nominal load (rtire_tyre_geometry, then
+ * rtire_tyre_loaded_radius: the runtime's vertical law solved for that load), so any property
+ * file carries its nominal load; a law without one gets 4000 N.
  *
  * Usage: c_host [PROPERTY_FILE | builtin:NAME]   (default builtin:mf61_car) */
 #include <math.h>
@@ -17,10 +21,12 @@ static const char* const kNames[kWheels] = {"FL", "FR", "RL", "RR"};
 /* Wheel-centre positions in the body frame (x forward, y left), m. */
 static const double kBodyX[kWheels] = {1.3, 1.3, -1.4, -1.4};
 static const double kBodyY[kWheels] = {0.8, -0.8, 0.8, -0.8};
+static const int32_t kSide[kWheels] = {RTIRE_SIDE_LEFT, RTIRE_SIDE_RIGHT, RTIRE_SIDE_LEFT, RTIRE_SIDE_RIGHT};
 
 int main(int argc, char** argv) {
   const char* spec = argc > 1 ? argv[1] : "builtin:mf61_car";
-  const double dt_s = 1e-3, speed_mps = 20.0, radius_m = 50.0, centre_height_m = 0.30;
+  const double dt_s = 1e-3, speed_mps = 20.0, radius_m = 50.0;
+  double centre_height_m = 0, nominal_load_N = 0;
   rtire_tyre* tyres[kWheels] = {NULL, NULL, NULL, NULL};
   rtire_error err;
   double x_m = 0, y_m = 0, yaw_rad = 0, rolling_radius_m = 0;
@@ -32,24 +38,33 @@ int main(int argc, char** argv) {
   }
   /* Outside the loop: parse, validate, configure (the only allocation). */
   for (w = 0; w < kWheels; ++w) {
-    if (rtire_tyre_create(spec, NULL, dt_s, &tyres[w], &err) != RTIRE_OK) {
+    rtire_config config = rtire_config_default();
+    config.side = kSide[w];
+    if (rtire_tyre_create(spec, &config, dt_s, &tyres[w], &err) != RTIRE_OK) {
       fprintf(stderr, "c_host: %s:%d:%d: %s: %s (%s)\n", spec, (int)err.line, (int)err.column,
               rtire_status_name(err.status), err.message, err.key);
       return 2;
     }
   }
-  { /* The effective rolling radius at a typical load, for the free-rolling spin rate below. */
+  { /* The file's nominal load; at it the loaded radius (the wheel-centre height) and the
+       effective rolling radius (for the free-rolling spin rate below). */
+    rtire_geometry geometry;
     rtire_slip_input probe;
     rtire_force_output law;
+    if (rtire_tyre_geometry(tyres[0], &geometry) != RTIRE_OK) return 1;
+    nominal_load_N = geometry.Fz_nominal_N > 0 ? geometry.Fz_nominal_N : 4000.0;
     memset(&probe, 0, sizeof probe);
-    probe.Fz_N = 3500;
+    probe.Fz_N = nominal_load_N;
     probe.vx_mps = speed_mps;
     probe.mu_road = 1;
     if (rtire_evaluate(tyres[0], &probe, &law) != RTIRE_OK || !(law.extras.Re_m > 0)) return 1;
     rolling_radius_m = law.extras.Re_m;
+    if (rtire_tyre_loaded_radius(tyres[0], nominal_load_N, &centre_height_m) != RTIRE_OK) return 1;
   }
   printf("rtire %s, %s law, dt %.4f s, R_e %.4f m\n", rtire_version(), rtire_tyre_model_name(tyres[0]),
          dt_s, rolling_radius_m);
+  printf("wheel centres at R_l %.4f m, the loaded radius at the nominal load F_z %.1f N\n", centre_height_m,
+         nominal_load_N);
   printf("%6s %5s %9s %9s %9s\n", "t_s", "wheel", "Fz_N", "Fx_N", "Fy_N");
 
   /* Inside the loop: one step per tyre per tick, no allocation. */

@@ -1,5 +1,8 @@
 // rtire C++ host: the C host's loop (a car's four tyres at 1 kHz, prescribed motion) with the
-// C++ API: rtire::Tire over a Model loaded from a property file.
+// C++ API: rtire::Tire over a Model loaded from a property file, each wheel's copy mounted on its
+// side (rtire::MountOnSide), the wheel centres at the loaded radius of the file's nominal load
+// (Geometry(model).Fz_rated_N; 4000 N for a law without one): the model's vertical law solved for
+// that load, as the C host's rtire_tyre_loaded_radius does.
 //
 // Usage: cpp_host [PROPERTY_FILE | builtin:NAME]   (default builtin:mf61_car)
 #include <array>
@@ -22,6 +25,23 @@ constexpr int kWheels = 4;
 constexpr std::array<const char*, kWheels> kNames = {"FL", "FR", "RL", "RR"};
 constexpr std::array<double, kWheels> kBodyX_m = {1.3, 1.3, -1.4, -1.4};  // body x forward
 constexpr std::array<double, kWheels> kBodyY_m = {0.8, -0.8, 0.8, -0.8};  // body y left
+constexpr std::array<rtire::mf::Side, kWheels> kSide = {rtire::mf::Side::kLeft, rtire::mf::Side::kRight,
+                                                        rtire::mf::Side::kLeft, rtire::mf::Side::kRight};
+
+/// The loaded radius at which the vertical law carries Fz_N at rest (the runtime's vertical load:
+/// no spin, camber or rate), by bisection on the penetration; 0 if the law does not reach Fz_N.
+double LoadedRadius(const rtire::Model& m, double Fz_N) {
+  const double R0 = rtire::Geometry(m).R0_m;
+  const rtire::SlipInput rest{};
+  auto load = [&](double pen_m) { return static_cast<double>(rtire::VerticalForce(m, pen_m, 0, rest)); };
+  if (!(load(R0) >= Fz_N)) return 0;
+  double lo = 0, hi = R0;
+  while (hi - lo > 1e-12) {
+    const double mid = 0.5 * (lo + hi);
+    (load(mid) < Fz_N ? lo : hi) = mid;
+  }
+  return R0 - 0.5 * (lo + hi);
+}
 
 /// The property text of a path or builtin:NAME; empty on failure.
 std::string ReadTyre(const std::string& spec) {
@@ -40,7 +60,7 @@ std::string ReadTyre(const std::string& spec) {
 
 int main(int argc, char** argv) {
   const std::string spec = argc > 1 ? argv[1] : "builtin:mf61_car";
-  const double speed_mps = 20.0, radius_m = 50.0, centre_height_m = 0.30;
+  const double speed_mps = 20.0, radius_m = 50.0;
   const rtire::Dt dt{1'000'000};  // 1 ms
 
   // Outside the loop: parse, load, configure.
@@ -58,14 +78,24 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::array<rtire::Tire, kWheels> tyres;
-  for (rtire::Tire& t : tyres) {
-    if (t.Configure(model, rtire::TireConfig{}, dt) != rtire::Status::kOk) return 2;
+  std::array<rtire::Model, kWheels> mounted;
+  for (std::size_t k = 0; k < kWheels; ++k) {
+    mounted[k] = model;
+    (void)rtire::MountOnSide(mounted[k], kSide[k]);  // a law without sidedness stays as it is
+    if (tyres[k].Configure(mounted[k], rtire::TireConfig{}, dt) != rtire::Status::kOk) return 2;
   }
+  // At the file's nominal load: the loaded radius (the wheel-centre height) and R_e (free rolling).
+  const double rated_N = rtire::Geometry(model).Fz_rated_N;
   rtire::SlipInput probe;
-  probe.Fz_N = 3500;
+  probe.Fz_N = rated_N > 0 ? rated_N : 4000.0;
   probe.vx_mps = speed_mps;
-  const double rolling_radius_m = rtire::Evaluate(model, rtire::MakeSteadyState(probe), rtire::Outputs::kWrench).extras.Re_m;
+  const double rolling_radius_m =
+      rtire::Evaluate(mounted[0], rtire::MakeSteadyState(probe), rtire::Outputs::kWrench).extras.Re_m;
+  const double centre_height_m = LoadedRadius(mounted[0], probe.Fz_N);
+  if (!(centre_height_m > 0)) return 2;
   std::printf("rtire C++ API, %s law, dt %.4f s, R_e %.4f m\n", rtire::ModelName(model.kind), dt.s(), rolling_radius_m);
+  std::printf("wheel centres at R_l %.4f m, the loaded radius at the nominal load F_z %.1f N\n", centre_height_m,
+              probe.Fz_N);
   std::printf("%6s %5s %9s %9s %9s\n", "t_s", "wheel", "Fz_N", "Fx_N", "Fy_N");
 
   // Inside the loop: one step per tyre per tick, no allocation.

@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """rtire from Python through the C ABI (ctypes over librtire.so): a slip-angle sweep of the law
-at three loads, written as CSV; with python3-matplotlib installed, also a PNG.
+at half, once and 1.5 times the file's own nominal load, written as CSV; with python3-matplotlib
+installed, also a PNG. Before it, one wheel stands at the loaded radius of the nominal load
+(rtire_tyre_geometry, then rtire_tyre_loaded_radius) and a slip-level step from that penetration
+gives back the load it carries. A law without a nominal load gets 4000 N.
 
 Usage: rtire_sweep.py [--lib PATH/librtire.so] [--tir FILE|builtin:NAME] [--out DIR]
-The library is found from --lib, else $RTIRE_LIB, else the system's loader path (librtire.so.2).
+The library is found from --lib, else $RTIRE_LIB, else the system's loader path (librtire.so.3).
 """
 import argparse
 import csv
@@ -36,8 +39,28 @@ class ForceOutput(ctypes.Structure):
                [("extras", Extras), ("health", ctypes.c_uint32), ("reserved", ctypes.c_uint32)]
 
 
+class Geometry(ctypes.Structure):
+    """rtire_geometry."""
+    _fields_ = [(n, ctypes.c_double) for n in ("R0_m", "width_m", "Kz_Npm", "Cz_Nspm", "Fz_nominal_N")] + \
+               [("side", ctypes.c_int32), ("reserved", ctypes.c_int32)]
+
+
+class SlipLevelInput(ctypes.Structure):
+    """rtire_slip_level_input."""
+    _fields_ = [("use_penetration", ctypes.c_bool)] + \
+               [(n, ctypes.c_double) for n in ("Fz_N", "pen_m", "pen_rate_mps", "kappa", "alpha_rad", "gamma_rad",
+                                              "phit_1pm", "vx_mps", "omega_radps", "p_pa", "mu_road")] + \
+               [("slip_velocity_given", ctypes.c_bool), ("vsx_mps", ctypes.c_double), ("vsy_mps", ctypes.c_double)]
+
+
+class Output(ctypes.Structure):
+    """rtire_output: the contact wrench, then 35 doubles this example does not read."""
+    _fields_ = [("contact", ForceOutput), ("rest", ctypes.c_double * 35), ("health", ctypes.c_uint32),
+                ("reserved", ctypes.c_uint32)]
+
+
 def load_library(path):
-    lib = ctypes.CDLL(path or os.environ.get("RTIRE_LIB") or "librtire.so.2")
+    lib = ctypes.CDLL(path or os.environ.get("RTIRE_LIB") or "librtire.so.3")
     lib.rtire_version.restype = ctypes.c_char_p
     lib.rtire_abi_version.restype = ctypes.c_int32
     lib.rtire_status_name.restype = ctypes.c_char_p
@@ -50,9 +73,37 @@ def load_library(path):
     lib.rtire_tyre_model_name.argtypes = [ctypes.c_void_p]
     lib.rtire_evaluate.restype = ctypes.c_int32
     lib.rtire_evaluate.argtypes = [ctypes.c_void_p, ctypes.POINTER(SlipInput), ctypes.POINTER(ForceOutput)]
-    if lib.rtire_abi_version() != 2:
-        sys.exit("rtire_sweep.py: written for RTIRE_ABI_VERSION 2, library has %d" % lib.rtire_abi_version())
+    lib.rtire_tyre_geometry.restype = ctypes.c_int32
+    lib.rtire_tyre_geometry.argtypes = [ctypes.c_void_p, ctypes.POINTER(Geometry)]
+    lib.rtire_tyre_loaded_radius.restype = ctypes.c_int32
+    lib.rtire_tyre_loaded_radius.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.POINTER(ctypes.c_double)]
+    lib.rtire_tyre_step_slip.restype = ctypes.c_int32
+    lib.rtire_tyre_step_slip.argtypes = [ctypes.c_void_p, ctypes.POINTER(SlipLevelInput), ctypes.POINTER(Output)]
+    if lib.rtire_abi_version() != 3:
+        sys.exit("rtire_sweep.py: written for RTIRE_ABI_VERSION 3, library has %d" % lib.rtire_abi_version())
+    if ctypes.sizeof(Output) != 488 or ctypes.sizeof(SlipLevelInput) != 120 or ctypes.sizeof(Geometry) != 48:
+        sys.exit("rtire_sweep.py: ctypes layouts differ from rtire.h (CLayout.SizesAreTheAbiOfThisVersion)")
     return lib
+
+
+def standing_wheel(lib, tyre):
+    """The wheel at the loaded radius of the nominal load: (nominal load, R_l, the load it carries), N, m, N."""
+    g = Geometry()
+    if lib.rtire_tyre_geometry(tyre, ctypes.byref(g)) != 0:
+        return None
+    nominal = g.Fz_nominal_N if g.Fz_nominal_N > 0 else 4000.0
+    rolling = ForceOutput()  # R_e rolling at 20 m/s, for the spin rate
+    rl = ctypes.c_double()
+    if lib.rtire_evaluate(tyre, ctypes.byref(SlipInput(Fz_N=nominal, vx_mps=20.0, mu_road=1.0)),
+                          ctypes.byref(rolling)) != 0 or \
+       lib.rtire_tyre_loaded_radius(tyre, nominal, ctypes.byref(rl)) != 0:
+        return None
+    step = SlipLevelInput(use_penetration=True, pen_m=g.R0_m - rl.value, vx_mps=20.0,
+                          omega_radps=20.0 / rolling.extras.Re_m, mu_road=1.0)
+    out = Output()
+    if lib.rtire_tyre_step_slip(tyre, ctypes.byref(step), ctypes.byref(out)) != 0:
+        return None
+    return nominal, rl.value, out.contact.Fz_N
 
 
 def main():
@@ -70,9 +121,15 @@ def main():
         print("rtire_sweep.py: %s:%d:%d: %s: %s (%s)" % (args.tir, err.line, err.column,
               lib.rtire_status_name(status).decode(), err.message.decode(), err.key.decode()), file=sys.stderr)
         return 2
+    standing = standing_wheel(lib, tyre)
+    if standing is None:
+        return 1
+    nominal, rl, fz_standing = standing
+    print("wheel centre at R_l %.4f m, the loaded radius at the nominal load F_z %.1f N: carries F_z %.1f N"
+          % (rl, nominal, fz_standing))
     os.makedirs(args.out, exist_ok=True)
     rows = []
-    for fz in (2000.0, 4000.0, 6000.0):
+    for fz in (0.5 * nominal, nominal, 1.5 * nominal):
         for i in range(-60, 61):
             alpha = math.radians(i * 0.25)
             s = SlipInput(Fz_N=fz, alpha_rad=alpha, vx_mps=20.0, mu_road=1.0)

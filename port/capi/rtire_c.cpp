@@ -4,6 +4,7 @@
 // rtire_output in place: no copy either way.
 #include "rtire/rtire.h"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -237,11 +238,30 @@ bool DtFromSeconds(double dt_s, rtire::Dt& dt) noexcept {
 // ---- the state blob's tag and checksum: FNV-1a 64 (rtire/fnv1a.h) -------------------------
 using rtire::Fnv1a64;
 
-std::uint64_t TyreTag(std::string_view text, rtire::ModelKind kind, rtire::Dt dt) noexcept {
+/// The mounting side of a C one; false for a value out of range.
+bool SideFromC(std::int32_t side, rtire::mf::Side& out) noexcept {
+  switch (side) {
+    case RTIRE_SIDE_AS_FILE: out = rtire::mf::Side::kAsFile; return true;
+    case RTIRE_SIDE_LEFT: out = rtire::mf::Side::kLeft; return true;
+    case RTIRE_SIDE_RIGHT: out = rtire::mf::Side::kRight; return true;
+    default: return false;
+  }
+}
+
+std::int32_t SideToC(rtire::mf::Side side) noexcept {
+  return side == rtire::mf::Side::kLeft ? RTIRE_SIDE_LEFT
+         : side == rtire::mf::Side::kRight ? RTIRE_SIDE_RIGHT
+                                           : RTIRE_SIDE_AS_FILE;
+}
+
+/// The state blob's tag: the text, the law, dt and (when mounted on a side) the side, so that a
+/// left tyre's state is not restored into a right one. As-file tyres hash no side.
+std::uint64_t TyreTag(std::string_view text, rtire::ModelKind kind, rtire::Dt dt, std::int32_t side) noexcept {
   std::uint64_t h = Fnv1a64(text.data(), text.size());
   const auto k = static_cast<std::uint8_t>(kind);
   h = Fnv1a64(&k, sizeof k, h);
-  return Fnv1a64(&dt.ns, sizeof dt.ns, h);
+  h = Fnv1a64(&dt.ns, sizeof dt.ns, h);
+  return side == RTIRE_SIDE_AS_FILE ? h : Fnv1a64(&side, sizeof side, h);
 }
 
 struct StateBlob {
@@ -275,6 +295,10 @@ rtire_status Build(rtire_tyre& t, std::string_view text, const rtire_config* con
   if (!FromC(cfg_c, cfg, bad_field)) {
     return Fail(err, RTIRE_INVALID_ARGUMENT, "config field out of range", 0, 0, bad_field);
   }
+  rtire::mf::Side side = rtire::mf::Side::kAsFile;
+  if (!SideFromC(cfg_c.side, side)) {
+    return Fail(err, RTIRE_INVALID_ARGUMENT, "config field out of range", 0, 0, "side");
+  }
   rtire::Dt dt;
   if (!DtFromSeconds(dt_s, dt)) {
     return Fail(err, RTIRE_INVALID_ARGUMENT, "dt_s must be finite, > 0 and <= 1 s", 0, 0, "dt_s");
@@ -287,11 +311,12 @@ rtire_status Build(rtire_tyre& t, std::string_view text, const rtire_config* con
   rtire::LoadError le;
   const rtire::Status ls = rtire::LoadModel(doc, model, le);
   if (ls != rtire::Status::kOk) return Fail(err, ToCStatus(ls), le.message, le.line, 0, le.key);
+  (void)rtire::MountOnSide(model, side);  // a law without sidedness stays as it is
   const rtire::Status cs = t.tire.Configure(model, cfg, dt);
   if (cs != rtire::Status::kOk) {
     return Fail(err, ToCStatus(cs), "the runtime rejected the configuration or the law's geometry");
   }
-  t.tag = TyreTag(text, model.kind, dt);
+  t.tag = TyreTag(text, model.kind, dt, cfg_c.side);
   return Succeed(err);
 }
 
@@ -389,6 +414,7 @@ rtire_config rtire_config_default(void) {
   c.road_mu_scale = d.road.mu_scale;
   c.slip_limits = ToC(d.slip_limits);
   c.wheel_limits = ToC(d.wheel_limits);
+  c.side = RTIRE_SIDE_AS_FILE;
   return c;
 }
 
@@ -497,6 +523,32 @@ const char* rtire_builtin_name(size_t i) {
 const char* rtire_tyre_model_name(const rtire_tyre* tyre) {
   if (!Live(tyre) || !tyre->tire.configured()) return "none";
   return rtire::ModelName(tyre->tire.model().kind);
+}
+
+rtire_status rtire_tyre_geometry(const rtire_tyre* tyre, rtire_geometry* out) {
+  if (!Live(tyre) || out == nullptr) return RTIRE_NULL_ARGUMENT;
+  if (!tyre->tire.configured()) return RTIRE_NOT_CONFIGURED;
+  const rtire::Model& m = tyre->tire.model();
+  const rtire::ModelGeometry g = rtire::Geometry(m);
+  *out = rtire_geometry{g.R0_m, g.width_m, g.Kz_Npm, g.Cz_Nspm, g.Fz_rated_N, SideToC(rtire::MountedSide(m)), 0};
+  return RTIRE_OK;
+}
+
+rtire_status rtire_tyre_loaded_radius(const rtire_tyre* tyre, double Fz_N, double* Rl_m) {
+  if (!Live(tyre) || Rl_m == nullptr) return RTIRE_NULL_ARGUMENT;
+  if (!tyre->tire.configured()) return RTIRE_NOT_CONFIGURED;
+  const rtire::Model& m = tyre->tire.model();
+  const double R0 = rtire::Geometry(m).R0_m;
+  const rtire::SlipInput rest{};  // as the step's vertical load: no spin, no camber
+  auto load = [&m, &rest](double pen_m) { return static_cast<double>(rtire::VerticalForce(m, pen_m, 0, rest)); };
+  if (!(Fz_N >= 0.0) || !std::isfinite(Fz_N) || !(load(R0) >= Fz_N)) return RTIRE_INVALID_ARGUMENT;
+  double lo = 0, hi = R0;  // load(lo) <= Fz_N <= load(hi): the vertical law rises with penetration
+  while (hi - lo > 1e-12) {
+    const double mid = 0.5 * (lo + hi);
+    (load(mid) < Fz_N ? lo : hi) = mid;
+  }
+  *Rl_m = R0 - 0.5 * (lo + hi);
+  return RTIRE_OK;
 }
 
 double rtire_tyre_dt(const rtire_tyre* tyre) {

@@ -77,6 +77,7 @@ struct Instance {
   fmi2Boolean transient = fmi2True;
   fmi2Integer shape = 0;
   fmi2Real road_mu = 1;
+  fmi2Integer side = 0;  ///< RTIRE_SIDE_* (the state blob's tag covers it)
   // inputs (most live in `in` directly)
   rtire_wheel_input in{};
   fmi2Real road_height_m = 0;
@@ -417,6 +418,10 @@ bool CheckParameters(const Instance& s) {
     Fail(s, "parameter shape = %d: must be 0 (disc) or 1 (toroidal)", s.shape);
     return false;
   }
+  if (s.side != RTIRE_SIDE_AS_FILE && s.side != RTIRE_SIDE_LEFT && s.side != RTIRE_SIDE_RIGHT) {
+    Fail(s, "parameter side = %d: must be 0 (as the file), 1 (left) or 2 (right)", s.side);
+    return false;
+  }
   if (!(std::isfinite(s.road_mu) && s.road_mu >= 0.0 && s.road_mu <= mu_max)) {
     Fail(s, "parameter road_mu = %.17g: must be in [0, %g]", s.road_mu, mu_max);
     return false;
@@ -453,6 +458,7 @@ bool InitTyre(Instance& s) {
   config.shape = s.shape;
   config.transient = s.transient != fmi2False ? 1 : 0;
   config.road_mu_scale = s.road_mu;
+  config.side = s.side;
   rtire_error error{};
   const rtire_status status =
       rtire_tyre_init(storage, storage_size, text, text_len, &config, s.fixed_step_s, workspace,

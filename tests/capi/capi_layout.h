@@ -5,6 +5,7 @@
   X(rtire_slip_limits) \
   X(rtire_wheel_limits) \
   X(rtire_config) \
+  X(rtire_geometry) \
   X(rtire_wheel_input) \
   X(rtire_slip_level_input) \
   X(rtire_slip_input) \
@@ -53,6 +54,15 @@
   X(rtire_config, road_mu_scale) \
   X(rtire_config, slip_limits) \
   X(rtire_config, wheel_limits) \
+  X(rtire_config, side) \
+  X(rtire_config, reserved) \
+  X(rtire_geometry, R0_m) \
+  X(rtire_geometry, width_m) \
+  X(rtire_geometry, Kz_Npm) \
+  X(rtire_geometry, Cz_Nspm) \
+  X(rtire_geometry, Fz_nominal_N) \
+  X(rtire_geometry, side) \
+  X(rtire_geometry, reserved) \
   X(rtire_wheel_input, centre_pos_E_m) \
   X(rtire_wheel_input, centre_vel_E_mps) \
   X(rtire_wheel_input, R_EC) \

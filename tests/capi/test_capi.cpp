@@ -231,14 +231,15 @@ TEST(CLayout, CAndCppAgreeOnEveryStructAndField) {
 }
 
 TEST(CLayout, SizesAreTheAbiOfThisVersion) {
-  // RTIRE_ABI_VERSION 2. A change here is an ABI change: bump RTIRE_ABI_VERSION with it.
-  ASSERT_EQ(RTIRE_ABI_VERSION, 2);
+  // RTIRE_ABI_VERSION 3 (rtire_config.side, rtire_geometry). A change here is an ABI change:
+  // bump RTIRE_ABI_VERSION with it.
+  ASSERT_EQ(RTIRE_ABI_VERSION, 3);
   EXPECT_EQ(rtire_abi_version(), RTIRE_ABI_VERSION);
   const std::map<std::string, std::size_t> expected = {
       {"rtire_error", 272},       {"rtire_slip_limits", 80},       {"rtire_wheel_limits", 56},
-      {"rtire_config", 224},      {"rtire_wheel_input", 248},      {"rtire_slip_level_input", 120},
+      {"rtire_config", 232},      {"rtire_wheel_input", 248},      {"rtire_slip_level_input", 120},
       {"rtire_slip_input", 88},   {"rtire_extras", 144},           {"rtire_force_output", 200},
-      {"rtire_output", 488},
+      {"rtire_output", 488},      {"rtire_geometry", 48},
   };
   std::vector<capi_layout_entry> c(512);
   const std::size_t n = capi_layout(c.data(), c.size());
@@ -569,6 +570,100 @@ TEST(CEvaluate, EqualsTheLawWithTheIsoSlipForEveryBuiltin) {
     ASSERT_EQ(rtire_evaluate(o.tyre, &bad, &out), RTIRE_OK);
     EXPECT_TRUE(std::isfinite(out.Fx_N) && std::isfinite(out.Fy_N) && std::isfinite(out.Mz_Nm));
     EXPECT_NE(out.health & RTIRE_HEALTH_NONFINITE_INPUT, 0u) << name;
+  }
+}
+
+TEST(CSide, MountingSideMirrorsAHandedFileAndTagsTheState) {
+  // builtin:mf61_car is a LEFT file with PEY3, QDZ3, QEZ4 != 0: mounted on the right it is the
+  // mirror image, F(right; kappa, alpha, gamma) = (Fx, -Fy, Mz -> -Mz)(left; kappa, -alpha, -gamma).
+  const std::string text = MfText();
+  rtire_config left_cfg = rtire_config_default(), right_cfg = rtire_config_default();
+  left_cfg.side = RTIRE_SIDE_LEFT;
+  right_cfg.side = RTIRE_SIDE_RIGHT;
+  rtire_tyre *as_file = nullptr, *left = nullptr, *right = nullptr;
+  rtire_error err{};
+  ASSERT_EQ(rtire_tyre_create("builtin:mf61_car", nullptr, 1e-3, &as_file, &err), RTIRE_OK);
+  ASSERT_EQ(rtire_tyre_create("builtin:mf61_car", &left_cfg, 1e-3, &left, &err), RTIRE_OK);
+  ASSERT_EQ(rtire_tyre_create("builtin:mf61_car", &right_cfg, 1e-3, &right, &err), RTIRE_OK);
+  rtire_geometry g{};
+  ASSERT_EQ(rtire_tyre_geometry(right, &g), RTIRE_OK);
+  EXPECT_EQ(g.side, RTIRE_SIDE_RIGHT);
+  EXPECT_EQ(g.Fz_nominal_N, 4500.0) << "FNOMIN of mf61_car";
+  ASSERT_EQ(rtire_tyre_geometry(as_file, &g), RTIRE_OK);
+  EXPECT_EQ(g.side, RTIRE_SIDE_LEFT) << "the file's TYRESIDE";
+  EXPECT_GT(g.R0_m, 0.2);
+  EXPECT_EQ(rtire_tyre_geometry(nullptr, &g), RTIRE_NULL_ARGUMENT);
+  rtire_slip_input in{};
+  in.Fz_N = 4000;
+  in.kappa = 0.03;
+  in.alpha_rad = 0.05;
+  in.gamma_rad = 0.02;
+  in.vx_mps = 20;
+  in.mu_road = 1;
+  rtire_slip_input mirrored = in;
+  mirrored.alpha_rad = -in.alpha_rad;
+  mirrored.gamma_rad = -in.gamma_rad;
+  rtire_force_output f_file{}, f_left{}, f_right{};
+  ASSERT_EQ(rtire_evaluate(as_file, &in, &f_file), RTIRE_OK);
+  ASSERT_EQ(rtire_evaluate(left, &in, &f_left), RTIRE_OK);
+  ASSERT_EQ(rtire_evaluate(right, &mirrored, &f_right), RTIRE_OK);
+  EXPECT_EQ(Bits(f_left.Fy_N), Bits(f_file.Fy_N)) << "the file's own side is the file";
+  EXPECT_NEAR(f_right.Fy_N, -f_left.Fy_N, 1e-9 * std::fabs(f_left.Fy_N));
+  EXPECT_NEAR(f_right.Mz_Nm, -f_left.Mz_Nm, 1e-9 * std::fabs(f_left.Mz_Nm));
+  EXPECT_NEAR(f_right.Fx_N, f_left.Fx_N, 1e-9 * std::fabs(f_left.Fx_N));
+  rtire_force_output f_right_same{};
+  ASSERT_EQ(rtire_evaluate(right, &in, &f_right_same), RTIRE_OK);
+  EXPECT_GT(std::fabs(f_right_same.Fy_N - f_left.Fy_N), 1.0) << "N: the mirrored law differs";
+  // A state is the tyre's: a left tyre's blob does not restore into a right one.
+  std::vector<unsigned char> blob(rtire_tyre_state_size());
+  ASSERT_EQ(rtire_tyre_get_state(left, blob.data(), blob.size()), RTIRE_OK);
+  EXPECT_NE(rtire_tyre_set_state(right, blob.data(), blob.size()), RTIRE_OK);
+  EXPECT_EQ(rtire_tyre_set_state(left, blob.data(), blob.size()), RTIRE_OK);
+  // A side out of range is rejected with the field.
+  rtire_config bad = rtire_config_default();
+  bad.side = 3;
+  rtire_tyre* none = nullptr;
+  EXPECT_EQ(rtire_tyre_create("builtin:mf61_car", &bad, 1e-3, &none, &err), RTIRE_INVALID_ARGUMENT);
+  EXPECT_STREQ(err.key, "side");
+  EXPECT_EQ(none, nullptr);
+  // A law without sidedness is the same on either side.
+  rtire_tyre *h_left = nullptr, *h_right = nullptr;
+  ASSERT_EQ(rtire_tyre_create("builtin:harty_car", &left_cfg, 1e-3, &h_left, &err), RTIRE_OK);
+  ASSERT_EQ(rtire_tyre_create("builtin:harty_car", &right_cfg, 1e-3, &h_right, &err), RTIRE_OK);
+  rtire_force_output h_l{}, h_r{};
+  ASSERT_EQ(rtire_evaluate(h_left, &in, &h_l), RTIRE_OK);
+  ASSERT_EQ(rtire_evaluate(h_right, &in, &h_r), RTIRE_OK);
+  EXPECT_EQ(Bits(h_l.Fy_N), Bits(h_r.Fy_N));
+  ASSERT_EQ(rtire_tyre_geometry(h_right, &g), RTIRE_OK);
+  EXPECT_EQ(g.side, RTIRE_SIDE_AS_FILE);
+  for (rtire_tyre* t : {as_file, left, right, h_left, h_right}) rtire_tyre_destroy(t);
+}
+
+TEST(CGeometry, TheLoadedRadiusOfALoadCarriesItForEveryBuiltin) {
+  for (const std::string& name : BuiltinNames()) {
+    rtire_tyre* t = nullptr;
+    rtire_error err{};
+    ASSERT_EQ(rtire_tyre_create(("builtin:" + name).c_str(), nullptr, 1e-3, &t, &err), RTIRE_OK) << name;
+    rtire_geometry g{};
+    ASSERT_EQ(rtire_tyre_geometry(t, &g), RTIRE_OK);
+    EXPECT_GT(g.R0_m, 0.1) << name;
+    const double Fz_N = g.Fz_nominal_N > 0 ? g.Fz_nominal_N : 4000.0;
+    double Rl_m = 0;
+    ASSERT_EQ(rtire_tyre_loaded_radius(t, Fz_N, &Rl_m), RTIRE_OK) << name;
+    EXPECT_LT(Rl_m, g.R0_m) << name;
+    rtire_slip_level_input in{};
+    in.use_penetration = true;
+    in.pen_m = g.R0_m - Rl_m;
+    in.vx_mps = 10;
+    in.omega_radps = 10 / Rl_m;
+    in.mu_road = 1;
+    rtire_output out{};
+    ASSERT_EQ(rtire_tyre_step_slip(t, &in, &out), RTIRE_STEP_ACCEPTED) << name;
+    EXPECT_NEAR(out.contact.Fz_N, Fz_N, 1e-6 * Fz_N) << name << ": the step carries the load";
+    for (double bad : {-1.0, kNaN, 1e12})
+      EXPECT_EQ(rtire_tyre_loaded_radius(t, bad, &Rl_m), RTIRE_INVALID_ARGUMENT) << name << " " << bad;
+    EXPECT_EQ(rtire_tyre_loaded_radius(t, Fz_N, nullptr), RTIRE_NULL_ARGUMENT);
+    rtire_tyre_destroy(t);
   }
 }
 

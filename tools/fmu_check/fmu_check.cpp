@@ -290,6 +290,7 @@ struct Setup {
   const char* tir = "builtin:mf61_car";
   int transient = 1;
   int shape = RTIRE_SHAPE_DISC;
+  int side = RTIRE_SIDE_AS_FILE;
   double road_mu = 1.0;
   double fixed_step_s = kFixedStep_s;
   bool road_given = false;
@@ -304,6 +305,7 @@ bool ReferenceRun(const Setup& setup, int k0, int k1, double z_m, std::vector<Sa
                   std::string& error) {
   rtire_config config = rtire_config_default();
   config.shape = setup.shape;
+  config.side = setup.side;
   config.transient = setup.transient;
   config.road_mu_scale = setup.road_mu;
   rtire_tyre* tyre = nullptr;
@@ -451,7 +453,7 @@ void CheckInterface(const ModelDescription& md) {
   std::vector<Want> want = {
       {"tir", "String", "parameter"},        {"fixed_step", "Real", "parameter"},
       {"transient", "Boolean", "parameter"}, {"shape", "Integer", "parameter"},
-      {"road_mu", "Real", "parameter"},      {"road_height", "Real", "input"},
+      {"side", "Integer", "parameter"},      {"road_mu", "Real", "parameter"},      {"road_height", "Real", "input"},
       {"road_normal[1]", "Real", "input"},   {"road_normal[2]", "Real", "input"},
       {"road_normal[3]", "Real", "input"},   {"road_mu_in", "Real", "input"},
       {"road_given", "Boolean", "input"},    {"health", "Integer", "output"},
@@ -658,10 +660,13 @@ void CheckSetups(const Fmu& fmu) {
   road.road_mu_in = 0.8;
   Setup harty;
   harty.tir = "builtin:harty_car";
+  Setup right;  // builtin:mf61_car is a LEFT file: mounted on the right it is mirrored
+  right.side = RTIRE_SIDE_RIGHT;
   const std::vector<Case> cases = {
       {"transient=false shape=1 road_mu=0.6 fixed_step=0.0005", no_transient},
       {"road_given=true road_height=0.01 road_normal tilted 0.02 rad road_mu_in=0.8", road},
-      {"tir=builtin:harty_car", harty}};
+      {"tir=builtin:harty_car", harty},
+      {"side=2 (right: the LEFT file mirrored)", right}};
   const int n = 200;
   for (const Case& cs : cases) {
     g_log.clear();
@@ -676,6 +681,7 @@ void CheckSetups(const Fmu& fmu) {
       fmu.api.SetBoolean(cc, &transient, 1, &b_transient);
       fmu.api.SetBoolean(cc, &road_given, 1, &b_road);
       fmu.SetInteger(cc, "shape", su.shape);
+      fmu.SetInteger(cc, "side", su.side);
       fmu.SetReal(cc, "road_mu", su.road_mu);
       fmu.SetReal(cc, "fixed_step", su.fixed_step_s);
       fmu.SetReal(cc, "road_height", su.road_height_m);
@@ -701,6 +707,13 @@ void CheckSetups(const Fmu& fmu) {
                       : "Fz = " + Num(got.back().real[8]) + " N");
     if (c != nullptr) fmu.api.FreeInstance(c);
   }
+  // The side reaches the law: the right-mounted LEFT file steers with other lateral forces.
+  std::vector<Sample> as_file, mirrored;
+  std::string error;
+  const bool ok = ReferenceRun(Setup{}, 0, n, 0.2964479142971852, as_file, error) &&
+                  ReferenceRun(right, 0, n, 0.2964479142971852, mirrored, error);
+  Check(ok && FirstDifference(as_file, mirrored) >= 0, "side=2 changes the run (the mirrored law)",
+        ok ? "" : error);
 }
 
 /// A started instance (defaults, optionally a tir), for one error path.
@@ -909,6 +922,7 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
                {"road_mu"});
   CheckBadInit(fmu, "shape = 7", [&](fmi2Component c) { fmu.SetInteger(c, "shape", 7); },
                {"shape"});
+  CheckBadInit(fmu, "side = 3", [&](fmi2Component c) { fmu.SetInteger(c, "side", 3); }, {"side"});
   CheckBadInit(fmu, "road_mu = NaN",
                [&](fmi2Component c) { fmu.SetReal(c, "road_mu", std::nan("")); }, {"road_mu"});
   const fs::path missing = work / "no_such_tyre.tir";

@@ -35,7 +35,7 @@ extern "C" {
 #endif
 
 /** The ABI version: changes whenever a struct layout or a function's meaning changes. */
-#define RTIRE_ABI_VERSION 2
+#define RTIRE_ABI_VERSION 3
 
 /* ---- status -------------------------------------------------------------------------------- */
 
@@ -98,6 +98,12 @@ typedef struct rtire_error {
 /** Contact shape (rtire_config.shape). */
 enum { RTIRE_SHAPE_DISC = 0, RTIRE_SHAPE_TOROIDAL = 1 };
 
+/** Mounting side (rtire_config.side): the vehicle side the tyre is mounted on. A Magic Formula
+    file whose TYRESIDE is the other side is mirrored (y -> -y: ply steer, conicity and every
+    asymmetric coefficient change sign), as ADAMS does; laws without sidedness, and MF files with
+    TYRESIDE 'UNKNOWN', are unchanged. RTIRE_SIDE_AS_FILE: the file as written. */
+enum { RTIRE_SIDE_AS_FILE = 0, RTIRE_SIDE_LEFT = 1, RTIRE_SIDE_RIGHT = 2 };
+
 /** Bounds beyond which a slip-level input is absurd: the step is rejected and held. Each at most
     its rtire_config_default() value (the laws' own bounds); a looser bound is
     RTIRE_INVALID_ARGUMENT at configure. */
@@ -146,7 +152,21 @@ typedef struct rtire_config {
   double road_mu_scale;          /**< its friction scale (-), 1 = the file's friction */
   rtire_slip_limits slip_limits;
   rtire_wheel_limits wheel_limits;
+  int32_t side;                  /**< RTIRE_SIDE_AS_FILE (default), RTIRE_SIDE_LEFT or _RIGHT */
+  int32_t reserved;              /**< 0 */
 } rtire_config;
+
+/** A configured tyre's geometry and vertical properties (rtire_tyre_geometry). */
+typedef struct rtire_geometry {
+  double R0_m;          /**< unloaded radius, m */
+  double width_m;       /**< tread width, m */
+  double Kz_Npm;        /**< vertical stiffness at the nominal load, N/m */
+  double Cz_Nspm;       /**< vertical damping, N s/m */
+  double Fz_nominal_N;  /**< the file's nominal (rated) load (FNOMIN, RATED_LOAD), N; 0 if none */
+  int32_t side;         /**< the side the law describes: RTIRE_SIDE_LEFT or _RIGHT, or
+                             RTIRE_SIDE_AS_FILE for a law without sidedness */
+  int32_t reserved;     /**< 0 */
+} rtire_geometry;
 
 /* ---- inputs and outputs -------------------------------------------------------------------- */
 
@@ -318,6 +338,16 @@ RTIRE_API const char* rtire_builtin_name(size_t i);
 
 /** The law's name ("harty", "mf", "linear", ...) of a configured tyre; "none" otherwise. */
 RTIRE_API const char* rtire_tyre_model_name(const rtire_tyre* tyre);
+/** The configured tyre's geometry, nominal load and mounted side. RTIRE_NOT_CONFIGURED, or
+ *  RTIRE_NULL_ARGUMENT for NULL. */
+RTIRE_API rtire_status rtire_tyre_geometry(const rtire_tyre* tyre, rtire_geometry* out);
+/** The loaded radius at which the runtime's vertical law carries Fz_N (N, finite, >= 0) on the
+ *  flat road, at rest (no spin, camber or penetration rate): R0 minus the penetration that gives
+ *  that load, solved by bisection to 1e-12 m. The wheel-centre height at which a wheel stepped by
+ *  rtire_tyre_step carries Fz_N (examples/: at the nominal load of rtire_tyre_geometry).
+ *  RTIRE_INVALID_ARGUMENT for a bad load or one the law does not reach within R0. Not for the loop:
+ *  about 60 evaluations of the vertical law. */
+RTIRE_API rtire_status rtire_tyre_loaded_radius(const rtire_tyre* tyre, double Fz_N, double* Rl_m);
 /** The fixed step, s (0 for NULL). */
 RTIRE_API double rtire_tyre_dt(const rtire_tyre* tyre);
 /** Time of the state: accepted steps since reset times dt, s. */
