@@ -132,6 +132,7 @@ if(TARGET rtire_tools_lib)
     tools/test_report.cpp
     tools/test_input_limits.cpp
     tools/test_export_model.cpp
+    tools/test_tir_grade.cpp
     $<TARGET_OBJECTS:rtire_cli_exported_array>)
   target_link_libraries(test_tools PRIVATE rtire_tools_lib)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -16,6 +16,7 @@ add_library(rtire_tools_lib STATIC
   rtire/csv_io.cpp
   rtire/eval_cmd.cpp
   rtire/tir_cmd.cpp
+  rtire/mf_grade.cpp
   rtire/export_model_cmd.cpp
   rtire/blob_c_source.cpp
   rtire/replay_log.cpp

@@ -1,5 +1,5 @@
 // rtire tir check FILE: parse, load, validate; print warnings; for the Magic Formula also the
-// coefficient check in the spirit of MFeval's (mf::CheckCoefficients). rtire tir export-model:
+// coefficient check in the spirit of MFeval's (mf::CheckCoefficients), graded (mf_grade.h). rtire tir export-model:
 // export_model_cmd.cpp.
 #include "rtire/tir_cmd.h"
 
@@ -13,41 +13,38 @@
 #include <CLI/CLI.hpp>
 
 #include "rtire/export_model_cmd.h"
+#include "rtire/mf_grade.h"
 #include "rtire/models.h"
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
 namespace {
 
-// Runs the MF coefficient check; prints the findings. True if every check passed.
-bool CheckMf(const std::string& name, const mf::Params& p) {
-  static mf::CheckReport report;  // fixed capacity, no heap
-  report = mf::CheckReport{};
-  const Status s = mf::CheckCoefficients(p, report);
-  for (std::size_t i = 0; i < report.count; ++i) {
-    const mf::Finding& f = report.findings[i];
-    char buf[384];
-    std::snprintf(buf, sizeof buf,
-                  "%s: check failed: %s (worst %.6g at Fz %.6g N, kappa %.4g, alpha %.4g rad, "
-                  "gamma %.4g rad, p %.6g Pa; fails at %u of %u samples: %s)",
-                  name.c_str(), mf::CheckName(f.check), static_cast<double>(f.worst),
-                  static_cast<double>(f.Fz_N), static_cast<double>(f.kappa),
-                  static_cast<double>(f.alpha_rad), static_cast<double>(f.gamma_rad),
-                  static_cast<double>(f.p_pa), f.failures, f.checked, mf::CheckDomain(f.check));
-    std::cout << buf << "\n";
-  }
-  std::cout << name << ": coefficient check: " << (s == Status::kOk ? "passed" : "FAILED") << " ("
-            << report.points << " operating points: loads x pressures x cambers)\n";
-  return s == Status::kOk;
+// Runs and grades the MF coefficient check (mf_grade.h); prints each failing check with its grade.
+// Returns the grades.
+CoefficientGrades CheckMf(const std::string& name, const mf::Params& p, bool strict) {
+  CoefficientGrades g = GradeCoefficients(p);
+  for (const GradedCheck& c : g.checks) std::cout << name << ": " << GradeWord(c.grade, strict) << ": " << c.text << "\n";
+  const std::size_t errors = g.count(Grade::kError), warnings = g.count(Grade::kWarning);
+  std::cout << name << ": coefficient check: ";
+  if (g.checks.empty()) std::cout << "passed";
+  else if (strict) std::cout << errors + warnings << " errors (--strict: warnings are errors)";
+  else std::cout << errors << (errors == 1 ? " error, " : " errors, ") << warnings << (warnings == 1 ? " warning" : " warnings");
+  std::cout << " (" << g.points << " operating points: loads x pressures x cambers)\n";
+  return g;
 }
 
 constexpr const char* kUsage =
-    "usage: rtire tir check FILE|builtin:NAME [--model NAME]\n"
+    "usage: rtire tir check FILE|builtin:NAME [--model NAME] [--strict]\n"
     "       rtire tir export-model FILE|builtin:NAME -o OUT [--format bin|c] [--name SYMBOL]\n"
     "check: parses and validates a property file; prints warnings (unknown keys and\n"
     "blocks, suspicious values); for Magic Formula files also runs the coefficient\n"
     "check (shape factors, curvatures, stiffnesses over a grid of loads, slips,\n"
-    "cambers and pressures). Exits 1 on a failed check, 2 on any error.\n"
+    "cambers and pressures) and grades it: a bound violated only in the outer quarter\n"
+    "of a declared range is a warning with the region where it holds, one violated\n"
+    "inside the ranges is an error (docs/eval.md). --strict: warnings are errors.\n"
+    "Exit status: 0 usable (warnings possible), 1 not usable (a parse or load error,\n"
+    "an error, or with --strict a warning), 2 bad usage or an unreadable file.\n"
     "export-model: writes the loaded model as a blob for a target (--help for more).\n";
 
 }  // namespace
@@ -61,9 +58,11 @@ int RunTir(int argc, char** argv) {
     return help ? 0 : 2;
   }
   std::string name, model_name;
+  bool strict = false;
   CLI::App app("rtire tir check", "rtire tir check");
   app.add_option("FILE", name)->required();
   app.add_option("--model", model_name);
+  app.add_flag("--strict", strict);
   std::vector<std::string> args(argv + 1, argv + argc);
   std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
   try {
@@ -87,24 +86,30 @@ int RunTir(int argc, char** argv) {
   std::string err;
   if (!LoadTyre(name, kind, t, err)) {
     std::cerr << err << "\n";
+    if (t.doc == nullptr) return 2;  // not read: nothing to judge
     // An MF file that fails validation is still read for the coefficient check.
-    if (t.doc != nullptr && (kind == ModelKind::kMagicFormula ||
-                             (kind == ModelKind::kNone && DetectModel(*t.doc) == ModelKind::kMagicFormula))) {
+    if (kind == ModelKind::kMagicFormula || (kind == ModelKind::kNone && DetectModel(*t.doc) == ModelKind::kMagicFormula)) {
       static mf::Params p;
       LoadError le;
       mf::LoadOptions opt;
       opt.validate = false;
-      if (mf::Load(*t.doc, p, le, opt) == Status::kOk) (void)CheckMf(name, p);
+      if (mf::Load(*t.doc, p, le, opt) == Status::kOk) (void)CheckMf(name, p, strict);
     }
-    return 2;
+    std::cout << name << ": FAILED: the file cannot be used (" << err << ")\n";
+    return 1;
   }
   std::cout << FormatWarnings(t);
-  bool ok = true;
-  if (t.model.kind == ModelKind::kMagicFormula) ok = CheckMf(name, t.model.mf);
-  std::cout << name << ": " << (ok ? "ok" : "FAILED") << ": model " << ModelName(t.model.kind)
-            << ", " << t.doc->entry_count() << " entries, "
+  bool usable = true;
+  std::size_t graded_warnings = 0;
+  if (t.model.kind == ModelKind::kMagicFormula) {
+    const CoefficientGrades g = CheckMf(name, t.model.mf, strict);
+    usable = !g.unusable(strict);
+    graded_warnings = g.count(Grade::kWarning);
+  }
+  std::cout << name << ": " << (!usable ? "FAILED" : graded_warnings > 0 ? "ok with warnings" : "ok") << ": model "
+            << ModelName(t.model.kind) << ", " << t.doc->entry_count() << " entries, "
             << t.doc->warning_count() + t.doc->dropped_warning_count() << " warnings\n";
-  return ok ? 0 : 1;
+  return usable ? 0 : 1;
 }
 
 }  // namespace rtire::tools

@@ -33,6 +33,7 @@ class Tally {
       where_ = w;
     }
   }
+  Check check() const noexcept { return check_; }
   void Report(CheckReport& r) const noexcept {
     if (failures_ == 0 || r.count >= CheckReport::kMaxFindings) return;
     Finding& f = r.findings[r.count++];
@@ -112,8 +113,10 @@ const char* CheckDomain(Check c) noexcept {
   return "?";
 }
 
-Status CheckCoefficients(const Params& p, CheckReport& report) noexcept {
+Status CheckCoefficients(const Params& p, CheckReport& report, std::uint32_t checks) noexcept {
   report = CheckReport{};
+  const auto want = [checks](Check c) noexcept { return (checks & CheckBit(c)) != 0; };
+  const bool want_slips = want(Check::kEtAtMostOne) || want(Check::kGxaPositive) || want(Check::kGykPositive);
   Tally cx(Check::kCxPositive, true, 0), dx(Check::kDxPositive, true, 0), ex(Check::kExAtMostOne, false, 1),
       kxk(Check::kKxkPositive, true, 0), cy(Check::kCyPositive, true, 0), dy(Check::kDyPositive, true, 0),
       ey(Check::kEyAtMostOne, false, 1), kya(Check::kKyaNegative, false, 0), bt(Check::kBtPositive, true, 0),
@@ -168,21 +171,21 @@ Status CheckCoefficients(const Params& p, CheckReport& report) noexcept {
         const Real SHt = p.QHZ1 + p.QHZ2 * dfz + (p.QHZ3 + p.QHZ4 * dfz) * g;
         const Real Exa = p.REX1 + p.REX2 * dfz, Eyk = p.REY1 + p.REY2 * dfz;
         const Real SHyk = p.RHY1 + p.RHY2 * dfz;
-        for (int is = 0; is < kSlips; ++is) {
+        for (int is = 0; is < (want_slips ? kSlips : 0); ++is) {
           const Real a = Grid(p.ALPMIN, p.ALPMAX, is, kSlips);
           const Real k = Grid(p.KPUMIN, p.KPUMAX, is, kSlips);
           w.alpha_rad = a;
           w.kappa = 0;
           et.Add((p.QEZ1 + p.QEZ2 * dfz + p.QEZ3 * dfz * dfz) *
                      (1 + (p.QEZ4 + p.QEZ5 * g) * (2 / kPi) * rmath::inl::Atan(Bt * p.QCZ1 * (a + SHt))), w);
-          for (int jk = 0; jk < kSlips; jk += 5) {
+          for (int jk = 0; jk < (want(Check::kGxaPositive) ? kSlips : 0); jk += 5) {
             const Real kk = Grid(p.KPUMIN, p.KPUMAX, jk, kSlips);
             w.kappa = kk;
             const Real Bxa = (p.RBX1 + p.RBX3 * g * g) * rmath::inl::Cos(rmath::inl::Atan(p.RBX2 * kk)) * p.LXAL;
             gxa.Add(CosShape(Bxa, p.RCX1, Exa, a + p.RHX1) / CosShape(Bxa, p.RCX1, Exa, p.RHX1), w);
           }
           w.kappa = k;
-          for (int ja = 0; ja < kSlips; ja += 5) {
+          for (int ja = 0; ja < (want(Check::kGykPositive) ? kSlips : 0); ja += 5) {
             const Real aa = Grid(p.ALPMIN, p.ALPMAX, ja, kSlips);
             w.alpha_rad = aa;
             const Real Byk = (p.RBY1 + p.RBY4 * g * g) * rmath::inl::Cos(rmath::inl::Atan(p.RBY2 * (aa - p.RBY3))) * p.LYKA;
@@ -194,7 +197,7 @@ Status CheckCoefficients(const Params& p, CheckReport& report) noexcept {
   }
   report.points = points;
   for (const Tally* t : {&cx, &dx, &ex, &kxk, &cy, &dy, &ey, &kya, &bt, &ct, &et, &gxa, &gyk, &exa, &eyk})
-    t->Report(report);
+    if (want(t->check())) t->Report(report);
   return report.ok() ? Status::kOk : Status::kInvalidParameter;
 }
 

@@ -388,8 +388,16 @@ struct CheckReport {
   bool ok() const noexcept { return count == 0; }
 };
 
-/// Evaluates the checks on a fixed grid (11 loads, 5 pressures, 9 cambers, 21 slips). Pure; no
-/// allocation; bounded cost. Returns kOk when all pass, kInvalidParameter when some fail.
-Status CheckCoefficients(const Params& p, CheckReport& report) noexcept;
+/// Bit of a check in a CheckCoefficients mask.
+constexpr std::uint32_t CheckBit(Check c) noexcept { return std::uint32_t{1} << static_cast<unsigned>(c); }
+/// Every check.
+constexpr std::uint32_t kAllChecks = (std::uint32_t{1} << static_cast<unsigned>(Check::kCount)) - 1;
+
+/// Evaluates the checks on a fixed grid (11 loads, 5 pressures, 9 cambers, 21 slips) over the
+/// ranges in p (FZMIN..FZMAX, PRESMIN..PRESMAX, CAMMIN..CAMMAX, ALPMIN..ALPMAX, KPUMIN..KPUMAX).
+/// `checks`: a mask of CheckBit, the checks to evaluate (the others are skipped and not
+/// reported). Pure; no allocation; bounded cost. Returns kOk when all pass, kInvalidParameter
+/// when some fail.
+Status CheckCoefficients(const Params& p, CheckReport& report, std::uint32_t checks = kAllChecks) noexcept;
 
 }  // namespace rtire::mf
