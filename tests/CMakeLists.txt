@@ -253,7 +253,6 @@ if(TARGET rtire_fmu)
   add_test(NAME fmu_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_fmu>
     -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
 endif()
-rtire_add_verification_doc_test(double)
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_vehicle
     vehicle/test_single_track.cpp
@@ -264,3 +263,4 @@ if(TARGET rtire_tools_lib)
     vehicle/test_mounting.cpp)
   target_link_libraries(test_vehicle PRIVATE rtire_tools_lib)
 endif()
+rtire_add_verification_doc_test(double)  # last: it lists every test binary added above

@@ -180,6 +180,27 @@ TEST(TirGrade, WordsNameTheQuantityTheRegionAndTheWorstValue) {
                             0),
             0u)
       << kxk->text;
+  const GradedCheck* ex_h = Find(hmmwv, mf::Check::kExAtMostOne);
+  ASSERT_NE(ex_h, nullptr);
+  EXPECT_NE(ex_h->text.find("Ex <= 1 holds for F_z <= 43.02 kN"), std::string::npos) << ex_h->text;
+  // The other regions docs/eval.md quotes.
+  const struct {
+    const char* file;
+    mf::Check check;
+    const char* words;
+  } quoted[] = {
+      {"chrono/Polaris_Pac02Tire.tir", mf::Check::kKxkPositive, "Kxk > 0 holds for F_z <= 8.545 kN"},
+      {"mfeval/FSAE_Defaults.tir", mf::Check::kKxkPositive, "Kxk > 0 holds for F_z <= 1.625 kN"},
+      {"chrono/HMMWV_pacejka.tir", mf::Check::kGxaPositive, "gamma -7.5 deg, alpha 45 deg, kappa 0"},
+      {"chrono/UAZBUS_Pac02Tire.tir", mf::Check::kExaAtMostOne, "Exa <= 1 violated throughout the declared ranges (worst 1.65"},
+  };
+  for (const auto& q : quoted) {
+    ASSERT_TRUE(ReadUnvalidated(test::SharedData(std::string("tir/") + q.file), t, p)) << q.file;
+    const CoefficientGrades g = GradeCoefficients(p);
+    const GradedCheck* c = Find(g, q.check);
+    ASSERT_NE(c, nullptr) << q.file;
+    EXPECT_NE(c->text.find(q.words), std::string::npos) << q.file << ": " << c->text;
+  }
 }
 
 }  // namespace

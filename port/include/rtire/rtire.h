@@ -369,7 +369,7 @@ RTIRE_API rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_i
 /** Bytes of a state blob (the same for every tyre of this library version). */
 RTIRE_API size_t rtire_tyre_state_size(void);
 /** Writes the tyre's state into buf: versioned, size-prefixed, tagged with the tyre (a hash of
- *  its property text, its law and dt) and checksummed. */
+ *  its property text, its law, dt and, when mounted on a side, the side) and checksummed. */
 RTIRE_API rtire_status rtire_tyre_get_state(const rtire_tyre* tyre, void* buf, size_t buf_size);
 /** Restores a state from rtire_tyre_get_state of the same tyre (same text, law and dt). A blob
  *  of another version, tyre or size, or a corrupted one, is rejected and the tyre unchanged. */
