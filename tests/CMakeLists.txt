@@ -132,6 +132,7 @@ if(TARGET rtire_tools_lib)
     tools/test_report.cpp
     tools/test_input_limits.cpp
     tools/test_export_model.cpp
+    tools/test_tir_grade.cpp
     $<TARGET_OBJECTS:rtire_cli_exported_array>)
   target_link_libraries(test_tools PRIVATE rtire_tools_lib)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -258,13 +259,14 @@ if(TARGET rtire_fmu)
   add_test(NAME fmu_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_fmu>
     -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
 endif()
-rtire_add_verification_doc_test(double)
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_vehicle
     vehicle/test_single_track.cpp
     vehicle/test_vehicle_file.cpp
     vehicle/test_quarter_car.cpp
     vehicle/test_two_track.cpp
-    vehicle/test_drive_cmd.cpp)
+    vehicle/test_drive_cmd.cpp
+    vehicle/test_mounting.cpp)
   target_link_libraries(test_vehicle PRIVATE rtire_tools_lib)
 endif()
+rtire_add_verification_doc_test(double)  # last: it lists every test binary added above
