@@ -105,6 +105,11 @@ if(RTIRE_BUILD_TOOLS OR RTIRE_BUILD_BENCH)
 endif()
 if(RTIRE_BUILD_TOOLS)
   add_subdirectory(tools)
+  # rtire for Python (port/python: the pybind11 module over the tools' drive and rig libraries;
+  # gcc preset only, CMakeLists.txt there says why). Before tests/, which runs its pytest suite.
+  if(TARGET rtire_c_static)
+    add_subdirectory(port/python)
+  endif()
 endif()
 if(RTIRE_BUILD_TESTS)
   enable_testing()

@@ -192,12 +192,13 @@ std::string BodePlot(const DriveResult& r, const std::string& vehicle_name, bool
   return rig::svg::Render(f);
 }
 
-std::string Summary(const DriveResult& r, const Cli& c, const std::string& model, const std::string& tyres) {
+std::string Summary(const DriveResult& r, const std::string& vehicle_spec, const DriveOptions& o, const std::string& model,
+                    const std::string& tyres) {
   const bool pass = r.all_pass();
-  std::string m = "# rtire drive: " + c.o.manoeuvre + "\n\n";
-  m += "Vehicle `" + c.vehicle + "` (tyres " + tyres + "), " + model + " model, dt = " + FormatExact(c.o.dt_s) +
-       " s" + (c.o.linear_slip ? ", linearised slips (--linear-slip)" : "") +
-       (c.o.parallel_steer ? ", parallel steer" : "") + ". " + r.title +
+  std::string m = "# rtire drive: " + o.manoeuvre + "\n\n";
+  m += "Vehicle `" + vehicle_spec + "` (tyres " + tyres + "), " + model + " model, dt = " + FormatExact(o.dt_s) +
+       " s" + (o.linear_slip ? ", linearised slips (--linear-slip)" : "") +
+       (o.parallel_steer ? ", parallel steer" : "") + ". " + r.title +
        ". The model and the checks are explained in docs/vehicle.md.\n\n";
   m += std::string("**Result: ") + (pass ? "every check passed" : "A CHECK FAILED") + ".**\n\n";
   m += "| check | result | detail |\n|---|---|---|\n";
@@ -208,13 +209,13 @@ std::string Summary(const DriveResult& r, const Cli& c, const std::string& model
   }
   m += "\n";
   for (const std::string& n : r.notes) m += "- " + n + "\n";
-  if (!r.bode.empty()) return m + "\n![" + c.o.manoeuvre + "](" + c.o.manoeuvre + ".svg)\n";
+  if (!r.bode.empty()) return m + "\n![" + o.manoeuvre + "](" + o.manoeuvre + ".svg)\n";
   char b[256];
   std::snprintf(b, sizeof b, "- per-step compute time of the model: p50 %.2f us, p99.9 %.2f us, max %.2f us%s\n",
-                r.timing.p50_us, r.timing.p999_us, r.timing.max_us, c.o.realtime ? "" : " (not paced)");
+                r.timing.p50_us, r.timing.p999_us, r.timing.max_us, o.realtime ? "" : " (not paced)");
   m += b;
-  if (c.o.realtime) m += "- real time: " + std::to_string(r.timing.overruns) + " overruns; " + r.timing.rt_setup + "\n";
-  m += "\n![" + c.o.manoeuvre + "](" + c.o.manoeuvre + ".svg)\n";
+  if (o.realtime) m += "- real time: " + std::to_string(r.timing.overruns) + " overruns; " + r.timing.rt_setup + "\n";
+  m += "\n![" + o.manoeuvre + "](" + o.manoeuvre + ".svg)\n";
   return m;
 }
 
@@ -357,6 +358,26 @@ int CheckLog(const std::string& path) {
 
 }  // namespace
 
+bool WriteDriveFiles(const DriveResult& r, const std::string& vehicle_spec, const DriveOptions& o,
+                     const std::string& front_tyre, const std::string& rear_tyre, const std::string& out_dir,
+                     std::string& error) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    error = out_dir + ": error: cannot create directory: " + ec.message();
+    return false;
+  }
+  const std::string model = vehicle::ModelTypeName(o.model);
+  const std::string tyres = front_tyre + (rear_tyre == front_tyre ? "" : " / " + rear_tyre);
+  const std::string base = out_dir + "/" + o.manoeuvre;
+  const bool ride = !r.bode.empty();
+  bool ok = WriteFile(base + ".csv", ride ? BodeCsv(r) : ToCsv(r));
+  ok = WriteFile(base + ".svg", ride ? BodePlot(r, vehicle_spec, r.all_pass()) : Plot(r, vehicle_spec, model, r.all_pass())) && ok;
+  ok = WriteFile(out_dir + "/summary.md", Summary(r, vehicle_spec, o, model, tyres)) && ok;
+  if (!ok) error = out_dir + ": error: cannot write the output files";
+  return ok;
+}
+
 int RunDrive(int argc, char** argv) {
   Cli c;
   CLI::App app{"rtire drive: a vehicle on rtire's tyres through a manoeuvre (docs/vehicle.md). Writes DIR/NAME.csv "
@@ -415,22 +436,16 @@ int RunDrive(int argc, char** argv) {
     std::cerr << "rtire drive: " << err << "\n";
     return 2;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(c.out, ec);
-  if (ec) {
-    std::cerr << c.out << ": error: cannot create directory: " << ec.message() << "\n";
-    return 2;
-  }
   const std::string model = vehicle::ModelTypeName(c.o.model);
-  const std::string tyres = v.file.front_tyre + (v.file.rear_tyre == v.file.front_tyre ? "" : " / " + v.file.rear_tyre);
   const std::string base = c.out + "/" + c.o.manoeuvre;
   const bool ride = !r.bode.empty();
-  bool io_ok = WriteFile(base + ".csv", ride ? BodeCsv(r) : ToCsv(r));
-  io_ok = WriteFile(base + ".svg", ride ? BodePlot(r, c.vehicle, r.all_pass()) : Plot(r, c.vehicle, model, r.all_pass())) && io_ok;
-  io_ok = WriteFile(c.out + "/summary.md", Summary(r, c, model, tyres)) && io_ok;
-  if (!c.record.empty()) io_ok = WriteFile(c.record, FormatLog(c, c.o.model, r)) && io_ok;
+  bool io_ok = WriteDriveFiles(r, c.vehicle, c.o, v.file.front_tyre, v.file.rear_tyre, c.out, err);
+  if (io_ok && !c.record.empty() && !WriteFile(c.record, FormatLog(c, c.o.model, r))) {
+    err = c.record + ": error: cannot write the replay log";
+    io_ok = false;
+  }
   if (!io_ok) {
-    std::cerr << c.out << ": error: cannot write the output files\n";
+    std::cerr << err << "\n";
     return 2;
   }
   std::printf("rtire drive: %s, %s model, %s: %zu steps\n", c.vehicle.c_str(), model.c_str(), c.o.manoeuvre.c_str(),

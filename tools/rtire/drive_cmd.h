@@ -1,7 +1,18 @@
 // rtire drive: a vehicle on rtire's tyres through the manoeuvres of docs/vehicle.md.
 #pragma once
 
+#include <string>
+
+#include "vehicle/drive.h"
+
 namespace rtire::tools {
+
+/// Writes OUT_DIR/MANOEUVRE.csv (every step; ride: the Bode table), MANOEUVRE.svg and summary.md
+/// of a run, as `rtire drive` does (the Python module's rtire.drive(out=...) too). `vehicle_spec`
+/// and the tyre specs name them in the plot and the summary. False with a one-line `error`.
+bool WriteDriveFiles(const vehicle::DriveResult& r, const std::string& vehicle_spec, const vehicle::DriveOptions& o,
+                     const std::string& front_tyre, const std::string& rear_tyre, const std::string& out_dir,
+                     std::string& error);
 
 /// Runs `rtire drive` with argv after the command name. Exit status: 0 every check passed,
 /// 1 a check failed (or a replay check differed), 2 bad usage or input.
