@@ -252,6 +252,11 @@ if(TARGET rtire_fmu)
   add_test(NAME fmu_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_fmu>
     -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
 endif()
+# The Python module (port/python, gcc preset only): pytest suites as ctests of this directory
+# (docs/verification.md names them).
+if(TARGET rtire_python)
+  include(python/python_tests.cmake)
+endif()
 rtire_add_verification_doc_test(double)
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_vehicle

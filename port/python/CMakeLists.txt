@@ -33,6 +33,7 @@ if(NOT Python3_FOUND OR NOT Python3_NumPy_FOUND OR NOT pybind11_FOUND)
 endif()
 
 set(RTIRE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "the build tree's importable rtire package")
+set(RTIRE_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
 pybind11_add_module(rtire_python MODULE NO_EXTRAS module.cpp tyre.cpp tire.cpp drive.cpp)
 set_target_properties(rtire_python PROPERTIES OUTPUT_NAME _rtire LIBRARY_OUTPUT_DIRECTORY ${RTIRE_PYTHON_DIR}/rtire)
 target_compile_definitions(rtire_python PRIVATE RTIRE_VERSION_STRING="${PROJECT_VERSION}")
@@ -56,6 +57,6 @@ add_dependencies(rtire_python rtire_python_package)
 # Installed where Debian's python3 looks for packages under a prefix (PREFIX/lib/python3/dist-packages;
 # for /usr/local and /usr it is on sys.path already, elsewhere add it to PYTHONPATH).
 set(RTIRE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Python package directory under the install prefix")
-install(TARGETS rtire_python LIBRARY DESTINATION ${RTIRE_PYTHON_INSTALL_DIR}/rtire)
+install(TARGETS rtire_python LIBRARY DESTINATION ${RTIRE_PYTHON_INSTALL_DIR}/rtire COMPONENT python)
 list(TRANSFORM _rtire_py_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/rtire/)
-install(FILES ${_rtire_py_files} DESTINATION ${RTIRE_PYTHON_INSTALL_DIR}/rtire)
+install(FILES ${_rtire_py_files} DESTINATION ${RTIRE_PYTHON_INSTALL_DIR}/rtire COMPONENT python)

@@ -1,0 +1,124 @@
+// The C++ API's numbers for the Python module's tests (tests/python/test_module.py): the law
+// (rtire::Evaluate) and the runtime (rtire::Tire::StepSlip) on rows read from stdin, every number
+// written as a C99 hex float so the test compares bits. No pybind11, no C ABI: the path the
+// module's results must equal.
+//
+//   python_reference evaluate BUILTIN wrench|all   rows: Fz kappa alpha gamma vx omega omega_given p phit mu
+//   python_reference step BUILTIN DT_NS EXTRAS     rows: use_pen Fz pen pen_rate kappa alpha gamma phit vx omega
+//                                                         p mu slip_velocity_given vsx vsy
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rtire/builtin_tyres.h"
+#include "rtire/models.h"
+#include "rtire/tir.h"
+#include "rtire/tire.h"
+
+namespace {
+
+void Hex(double v) { std::printf(" %a", v); }
+
+bool ReadRow(std::vector<double>& row, std::size_t n) {
+  row.resize(n);
+  for (double& v : row) {
+    char tok[64];
+    if (std::scanf("%63s", tok) != 1) return false;
+    v = std::strtod(tok, nullptr);  // hex floats, nan, inf: the test writes them
+  }
+  return true;
+}
+
+void WriteExtras(const rtire::ModelExtras& x) {
+  const double v[] = {x.Re_m, x.Rl_m, x.rho_m, x.contact_length_m, x.contact_width_m, x.trail_m,
+                      x.Mzr_Nm, x.mu_x, x.mu_y, x.Cx_Npm, x.Cy_Npm, x.Cz_Npm, x.Kxk_N, x.Kya_Nprad,
+                      x.sigma_x_m, x.sigma_y_m, x.kappa_sat, x.alpha_sat_rad};
+  for (double d : v) Hex(d);
+}
+
+// Output per row: Fx Fy Fz Mx My Mz health, then the 18 extras.
+int Evaluate(const rtire::Model& model, bool all) {
+  std::vector<double> r;
+  while (ReadRow(r, 10)) {
+    rtire::SlipInput s;
+    s.Fz_N = r[0];
+    s.kappa = r[1];
+    s.alpha_rad = r[2];
+    s.gamma_rad = r[3];
+    s.vx_mps = r[4];
+    s.omega_radps = r[5];
+    s.omega_given = r[6] != 0.0;
+    s.p_pa = r[7];
+    s.phit_1pm = r[8];
+    s.mu_road = r[9];
+    const rtire::ForceOutput f =
+        rtire::Evaluate(model, rtire::MakeSteadyState(s), all ? rtire::Outputs::kAll : rtire::Outputs::kWrench);
+    for (double d : {f.Fx_N, f.Fy_N, f.Fz_N, f.Mx_Nm, f.My_Nm, f.Mz_Nm}) Hex(d);
+    std::printf(" %u", f.health.bits);
+    WriteExtras(f.extras);
+    std::printf("\n");
+  }
+  return 0;
+}
+
+// Output per row: status health Fx Fy Fz Mx My Mz, the 16 step fields of tests/python's
+// STEP_FIELDS, then the 18 extras.
+int Step(const rtire::Model& model, long long dt_ns, bool extras) {
+  rtire::TireConfig cfg;
+  cfg.law_extras = extras;
+  auto tire = std::make_unique<rtire::Tire>();
+  if (tire->Configure(model, cfg, rtire::Dt{dt_ns}) != rtire::Status::kOk) return 2;
+  std::vector<double> r;
+  while (ReadRow(r, 15)) {
+    rtire::SlipLevelInput in;
+    in.use_penetration = r[0] != 0.0;
+    in.Fz_N = r[1];
+    in.pen_m = r[2];
+    in.pen_rate_mps = r[3];
+    in.kappa = r[4];
+    in.alpha_rad = r[5];
+    in.gamma_rad = r[6];
+    in.phit_1pm = r[7];
+    in.vx_mps = r[8];
+    in.omega_radps = r[9];
+    in.p_pa = r[10];
+    in.mu_road = r[11];
+    in.slip_velocity_given = r[12] != 0.0;
+    in.vsx_mps = r[13];
+    in.vsy_mps = r[14];
+    rtire::StepOutput o;
+    const rtire::StepStatus st = tire->StepSlip(in, o);
+    std::printf("%d %u", static_cast<int>(st), o.health.bits);
+    const rtire::ForceOutput& c = o.contact;
+    for (double d : {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm, o.rho_m, o.rho_dot_mps, o.Re_m, o.gamma_rad,
+                     o.vx_mps, o.vy_mps, o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
+                     o.alpha_t_rad, o.low_speed_weight, o.k_low_Nspm, o.dFx_domega_Nsprad})
+      Hex(d);
+    WriteExtras(c.extras);
+    std::printf("\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: python_reference evaluate BUILTIN wrench|all | step BUILTIN DT_NS EXTRAS\n");
+    return 2;
+  }
+  const rtire::BuiltinTyre* b = rtire::FindBuiltinTyre(argv[2]);
+  if (b == nullptr) return 2;
+  static rtire::tir::Document doc;
+  rtire::Model model;
+  rtire::LoadError err;
+  if (doc.Parse(b->text).status != rtire::Status::kOk || rtire::LoadModel(doc, model, err) != rtire::Status::kOk)
+    return 2;
+  if (std::strcmp(argv[1], "evaluate") == 0) return Evaluate(model, std::strcmp(argv[3], "all") == 0);
+  if (std::strcmp(argv[1], "step") == 0 && argc == 5)
+    return Step(model, std::atoll(argv[3]), std::strcmp(argv[4], "1") == 0);
+  return 2;
+}
