@@ -25,3 +25,6 @@ rtire_add_pytest(PythonModule.TireStepAndRunEqualTheCxxApiBitForBit test_module.
 rtire_add_pytest(PythonModule.ErrorsNameKeyLineAndColumn test_module.py "load_errors or configuration_errors")
 rtire_add_pytest(PythonModule.DriveAndRigEqualTheTools test_module.py "drive or rig")
 rtire_add_pytest(PythonModule.InstalledPackageImports test_module.py "install")
+rtire_add_pytest(PythonStudy.DistributedRunEqualsTheSerialRunBitForBit test_study.py "equals_the_serial_run")
+rtire_add_pytest(PythonStudy.KilledWorkerChangesNothing test_study.py "killed")
+rtire_add_pytest(PythonStudy.FailedRunsAreReportedNotDropped test_study.py "failed_runs")
