@@ -56,3 +56,19 @@ endif()
 add_executable(bench_mf bench_mf.cpp)
 target_link_libraries(bench_mf PRIVATE rtire_bench_support benchmark::benchmark)
 target_compile_definitions(bench_mf PRIVATE RTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Tyre.evaluate against the C++ loop over the same points (bench/python_evaluate.py, which loads
+# the loop's shared library with ctypes), where the Python module is built. The smoke test runs it
+# on 2000 points: it checks the output bits agree; its ratio at that size is not the claim
+# (docs/python.md has the 10^6-point figures).
+if(TARGET rtire_python)
+  add_library(evaluate_loop MODULE evaluate_loop.cpp)
+  set_target_properties(evaluate_loop PROPERTIES PREFIX lib)
+  target_link_libraries(evaluate_loop PRIVATE rtire::core rtire::builtin rtire_flags)
+  target_link_options(evaluate_loop PRIVATE ${RTIRE_LINK_NO_UNDEFINED})
+  if(RTIRE_BUILD_TESTS)
+    add_test(NAME bench_smoke_python_evaluate
+      COMMAND ${RTIRE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_evaluate.py --build ${CMAKE_BINARY_DIR}
+              --points 2000 --repeats 1 --bits-only)
+  endif()
+endif()

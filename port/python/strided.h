@@ -1,12 +1,11 @@
-// rtire for Python: a walk over K numpy arrays of one shape and any strides (0 for a
-// broadcast axis), in C order, without copying them. The GIL may be released during the walk: it
+// rtire for Python: a walk over K numpy double arrays of one shape and any strides (0 for a
+// broadcast axis), in C order, row by row, without copying them. The GIL may be released during the walk: it
 // reads only the arrays' memory, never a Python object.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <cstring>
 #include <vector>
 
 #include "bindings.h"
@@ -31,29 +30,33 @@ struct StridedInputs {
         throw std::invalid_argument("rtire: the input arrays do not have one shape (broadcast them first)");
       base[k] = reinterpret_cast<const char*>(a.data());
       strides[k].assign(a.strides(), a.strides() + a.ndim());
+      for (const py::ssize_t st : strides[k])
+        if (st % static_cast<py::ssize_t>(sizeof(double)) != 0)
+          throw std::invalid_argument("rtire: an input array's strides are not whole doubles");
     }
   }
 
-  /// Calls f(flat_index, values) for every element in C order; values[k] is array k's element.
+  /// Calls f(flat, rows, steps, n) once per innermost row, in C order: the row's n elements are
+  /// array k's rows[k][i * steps[k]] (i < n) and the outputs' flat + i. One call per row, not per
+  /// element: the caller's loop over the row keeps its pointers in registers.
   template <class F>
-  void ForEach(F&& f) const {
+  void ForEachRow(F&& f) const {
     if (size == 0) return;
-    double v[K];
+    std::array<const double*, K> rows{};
+    std::array<py::ssize_t, K> steps{};  // elements, not bytes (a double array's strides are multiples of 8)
     const std::size_t nd = shape.size();
     if (nd == 0) {
-      for (std::size_t k = 0; k < K; ++k) std::memcpy(&v[k], base[k], sizeof(double));
-      f(py::ssize_t{0}, v);
+      for (std::size_t k = 0; k < K; ++k) rows[k] = reinterpret_cast<const double*>(base[k]);
+      f(py::ssize_t{0}, rows, steps, py::ssize_t{1});
       return;
     }
     std::array<const char*, K> row = base;  // the current innermost row of each array
+    for (std::size_t k = 0; k < K; ++k) steps[k] = strides[k][nd - 1] / static_cast<py::ssize_t>(sizeof(double));
     std::vector<py::ssize_t> index(nd, 0);
     const py::ssize_t inner = shape[nd - 1];
-    py::ssize_t flat = 0;
-    for (;;) {
-      for (py::ssize_t i = 0; i < inner; ++i, ++flat) {
-        for (std::size_t k = 0; k < K; ++k) std::memcpy(&v[k], row[k] + i * strides[k][nd - 1], sizeof(double));
-        f(flat, v);
-      }
+    for (py::ssize_t flat = 0;; flat += inner) {
+      for (std::size_t k = 0; k < K; ++k) rows[k] = reinterpret_cast<const double*>(row[k]);
+      f(flat, rows, steps, inner);
       if (!NextRow(index, row)) return;
     }
   }

@@ -88,51 +88,86 @@ constexpr std::size_t kWrenchCount = sizeof kWrenchNames / sizeof kWrenchNames[0
 
 enum Input : std::size_t { kFz, kKappa, kAlpha, kGamma, kVx, kOmega, kP, kPhit, kMu, kInputCount };
 
+// The law over one row of the inputs into the outputs at flat + i. Its own function, so its
+// pointers are locals the compiler may keep in registers across the law calls.
+void EvaluateRow(const Model& model, Outputs what, bool omega_given, const std::array<const double*, kInputCount>& rows,
+                 const std::array<py::ssize_t, kInputCount>& steps, py::ssize_t n,
+                 const std::array<double*, kWrenchCount>& w, std::uint32_t* health, const std::vector<double*>& extras,
+                 py::ssize_t flat) {
+  const double *fz = rows[kFz], *kappa = rows[kKappa], *alpha = rows[kAlpha], *gamma = rows[kGamma], *vx = rows[kVx],
+               *omega = rows[kOmega], *p = rows[kP], *phit = rows[kPhit], *mu = rows[kMu];
+  double *fx = w[0] + flat, *fy = w[1] + flat, *fzo = w[2] + flat, *mx = w[3] + flat, *my = w[4] + flat,
+         *mz = w[5] + flat, *re = w[6] + flat, *rl = w[7] + flat;
+  std::uint32_t* hb = health + flat;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    SlipInput s;
+    s.Fz_N = fz[i * steps[kFz]];
+    s.kappa = kappa[i * steps[kKappa]];
+    s.alpha_rad = alpha[i * steps[kAlpha]];
+    s.gamma_rad = gamma[i * steps[kGamma]];
+    s.vx_mps = vx[i * steps[kVx]];
+    s.omega_radps = omega[i * steps[kOmega]];
+    s.omega_given = omega_given;
+    s.p_pa = p[i * steps[kP]];
+    s.phit_1pm = phit[i * steps[kPhit]];
+    s.mu_road = mu[i * steps[kMu]];
+    const ForceOutput f = rtire::Evaluate(model, MakeSteadyState(s), what);
+    fx[i] = f.Fx_N;
+    fy[i] = f.Fy_N;
+    fzo[i] = f.Fz_N;
+    mx[i] = f.Mx_Nm;
+    my[i] = f.My_Nm;
+    mz[i] = f.Mz_Nm;
+    re[i] = f.extras.Re_m;
+    rl[i] = f.extras.Rl_m;
+    hb[i] = f.health.bits;
+    for (std::size_t k = 0; k < extras.size(); ++k) extras[k][flat + i] = f.extras.*kExtras[k].member;
+  }
+}
+
+// out[name] when `out` is a dict holding a writable, C-contiguous array of type T and this
+// shape (Tyre.evaluate(out=...) reuses a previous result's arrays), else a new array.
+template <class T>
+py::array_t<T> OutputArray(const py::object& out, const char* name, const std::vector<py::ssize_t>& shape) {
+  if (out.is_none()) return py::array_t<T>(shape);
+  const py::dict d = out.cast<py::dict>();
+  if (!d.contains(name)) throw py::value_error(std::string("rtire.Tyre.evaluate: out has no '") + name + "'");
+  const py::object a = d[name];
+  if (!py::isinstance<py::array_t<T>>(a) || !py::array_t<T>::check_(a))
+    throw py::value_error(std::string("rtire.Tyre.evaluate: out['") + name + "'] is not an array of the output's type");
+  py::array_t<T> arr = a.cast<py::array_t<T>>();
+  if ((arr.flags() & py::array::c_style) == 0 || !arr.writeable() || arr.ndim() != static_cast<py::ssize_t>(shape.size()) ||
+      !std::equal(shape.begin(), shape.end(), arr.shape()))
+    throw py::value_error(std::string("rtire.Tyre.evaluate: out['") + name +
+                          "'] is not a writable C-contiguous array of the inputs' broadcast shape");
+  return arr;
+}
+
 py::dict Evaluate(const Tyre& tyre, const InArray& Fz_N, const InArray& kappa, const InArray& alpha_rad,
                   const InArray& gamma_rad, const InArray& vx_mps, const InArray& omega_radps, bool omega_given,
-                  const InArray& p_pa, const InArray& phit_1pm, const InArray& mu_road, bool all) {
+                  const InArray& p_pa, const InArray& phit_1pm, const InArray& mu_road, bool all,
+                  const py::object& out_arrays) {
   const StridedInputs<kInputCount> in({&Fz_N, &kappa, &alpha_rad, &gamma_rad, &vx_mps, &omega_radps, &p_pa,
                                        &phit_1pm, &mu_road});
   std::vector<py::array_t<double>> wrench, extras;
   std::array<double*, kWrenchCount> w{};
   std::vector<double*> x;
   for (std::size_t i = 0; i < kWrenchCount; ++i) {
-    wrench.emplace_back(in.shape);
+    wrench.push_back(OutputArray<double>(out_arrays, kWrenchNames[i], in.shape));
     w[i] = wrench.back().mutable_data();
   }
   for (std::size_t i = 0; all && i < kExtraCount; ++i) {
-    extras.emplace_back(in.shape);
+    extras.push_back(OutputArray<double>(out_arrays, kExtras[i].name, in.shape));
     x.push_back(extras.back().mutable_data());
   }
-  py::array_t<std::uint32_t> health(in.shape);
+  py::array_t<std::uint32_t> health = OutputArray<std::uint32_t>(out_arrays, "health", in.shape);
   std::uint32_t* h = health.mutable_data();
   const Model& model = tyre.model;
   const Outputs what = all ? Outputs::kAll : Outputs::kWrench;
   {
     py::gil_scoped_release unlocked;
-    in.ForEach([&](py::ssize_t i, const double (&v)[kInputCount]) {
-      SlipInput s;
-      s.Fz_N = v[kFz];
-      s.kappa = v[kKappa];
-      s.alpha_rad = v[kAlpha];
-      s.gamma_rad = v[kGamma];
-      s.vx_mps = v[kVx];
-      s.omega_radps = v[kOmega];
-      s.omega_given = omega_given;
-      s.p_pa = v[kP];
-      s.phit_1pm = v[kPhit];
-      s.mu_road = v[kMu];
-      const ForceOutput f = rtire::Evaluate(model, MakeSteadyState(s), what);
-      w[0][i] = f.Fx_N;
-      w[1][i] = f.Fy_N;
-      w[2][i] = f.Fz_N;
-      w[3][i] = f.Mx_Nm;
-      w[4][i] = f.My_Nm;
-      w[5][i] = f.Mz_Nm;
-      w[6][i] = f.extras.Re_m;
-      w[7][i] = f.extras.Rl_m;
-      h[i] = f.health.bits;
-      for (std::size_t k = 0; k < x.size(); ++k) x[k][i] = f.extras.*kExtras[k].member;
+    in.ForEachRow([&](py::ssize_t flat, const auto& rows, const auto& steps, py::ssize_t n) {
+      EvaluateRow(model, what, omega_given, rows, steps, n, w, h, x, flat);
     });
   }
   py::dict out;
@@ -189,7 +224,7 @@ void BindTyre(py::module_& m) {
                              "(N s/m), vx_low_mps (m/s), Fz_rated_N (N).")
       .def("_evaluate", &Evaluate, py::arg("Fz_N"), py::arg("kappa"), py::arg("alpha_rad"), py::arg("gamma_rad"),
            py::arg("vx_mps"), py::arg("omega_radps"), py::arg("omega_given"), py::arg("p_pa"), py::arg("phit_1pm"),
-           py::arg("mu_road"), py::arg("all"),
+           py::arg("mu_road"), py::arg("all"), py::arg("out"),
            "The law over arrays of one shape (rtire.Tyre.evaluate broadcasts them first).")
       .def("__repr__", [](const Tyre& t) { return "rtire.Tyre('" + t.name + "', law='" + ModelName(t.model.kind) + "')"; });
   m.def(

@@ -142,6 +142,25 @@ def test_broadcasting_follows_numpy_and_equals_pointwise_calls():
     b = tyre.evaluate(4000.0, np.ascontiguousarray(view), 0.01, vx=20.0)
     for k in b:
         assert_same_bits(a[k], b[k], k)
+    # A view into a record array (elements 12 bytes apart) is read as its values.
+    rec = np.zeros(5, dtype=[("kappa", "f8"), ("tag", "i4")])
+    rec["kappa"] = np.linspace(-0.1, 0.1, 5)
+    c = tyre.evaluate(4000.0, rec["kappa"], 0.0)
+    d = tyre.evaluate(4000.0, np.linspace(-0.1, 0.1, 5), 0.0)
+    assert_same_bits(c["Fx_N"], d["Fx_N"], "record view")
+    # out= writes a previous result's arrays in place and returns them.
+    prev = tyre.evaluate(fz, 0.02, alpha, gamma=0.01)
+    arrays = {k: v for k, v in prev.items()}
+    again = tyre.evaluate(fz * 1.1, 0.02, alpha, gamma=0.01, out=prev)
+    assert all(again[k] is arrays[k] for k in arrays)
+    for k in arrays:
+        assert_same_bits(again[k], tyre.evaluate(fz * 1.1, 0.02, alpha, gamma=0.01)[k], "out= " + k)
+    with pytest.raises(ValueError, match="overlaps"):
+        tyre.evaluate(again["Fz_N"], 0.02, alpha, out=again)
+    with pytest.raises(ValueError, match="broadcast shape"):
+        tyre.evaluate(3000.0, 0.0, 0.0, out=again)
+    with pytest.raises(ValueError, match="has no"):
+        tyre.evaluate(fz, 0.02, alpha, outputs="all", out=again)
     # Integers and lists are converted; an empty input gives empty outputs; bad shapes raise.
     assert tyre.evaluate([3000, 4000], 0, 0)["Fz_N"].shape == (2,)
     assert tyre.evaluate(np.zeros((0, 3)), 0.0, 0.0)["Fx_N"].shape == (0, 3)

@@ -22,11 +22,14 @@ __all__ = ["Tyre", "Tire", "LoadError", "DriveResult", "RigResult", "drive", "ri
 
 
 def _f64(x):
-    return _np.asarray(x, dtype=_np.float64)
+    """x as float64 without a copy where it already is (a view into a record array, whose
+    elements are not aligned doubles, is copied)."""
+    a = _np.asarray(x, dtype=_np.float64)
+    return a if a.flags.aligned else a.copy()
 
 
 def _evaluate(self, fz, kappa, alpha, gamma=0.0, vx=10.0, omega=None, p=None, phit=0.0, mu=1.0,
-              outputs="wrench"):
+              outputs="wrench", out=None):
     """The tyre's steady-state force law at every point of the broadcast inputs.
 
     Inputs (numpy broadcasting, converted to float64; ISO-W, SI):
@@ -47,6 +50,9 @@ def _evaluate(self, fz, kappa, alpha, gamma=0.0, vx=10.0, omega=None, p=None, ph
     health (uint32 Health bits, HEALTH_BITS), and with outputs="all" the extras. A NaN or Inf
     input gives finite outputs with the nonfinite_input bit; an absurd one is clamped with
     input_clamped: exactly the C++ rtire::Evaluate(model, MakeSteadyState(in), outputs).
+
+    out: a previous result (a dict of the same outputs and shape) whose arrays are written in
+    place and returned, instead of new arrays: for repeated calls; they must not overlap the inputs.
     """
     if outputs not in ("wrench", "all"):
         raise ValueError("rtire.Tyre.evaluate: outputs must be 'wrench' or 'all'")
@@ -54,7 +60,11 @@ def _evaluate(self, fz, kappa, alpha, gamma=0.0, vx=10.0, omega=None, p=None, ph
     args = _np.broadcast_arrays(_f64(fz), _f64(kappa), _f64(alpha), _f64(gamma), _f64(vx),
                                 _f64(0.0 if omega is None else omega), _f64(0.0 if p is None else p),
                                 _f64(phit), _f64(mu))
-    return self._evaluate(*args[:6], omega_given, *args[6:], outputs == "all")
+    if out is not None:
+        for a in out.values():
+            if any(_np.may_share_memory(a, x) for x in args):
+                raise ValueError("rtire.Tyre.evaluate: out overlaps an input")
+    return self._evaluate(*args[:6], omega_given, *args[6:], outputs == "all", out)
 
 
 Tyre.evaluate = _evaluate
