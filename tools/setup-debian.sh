@@ -6,8 +6,11 @@
 set -euo pipefail
 want=${1:-all}
 # libclang-rt-14-dev: Clang 14's ASan/UBSan runtimes and libFuzzer (the asan preset).
+# pybind11-dev, python3-dev, python3-numpy: the Python module (port/python); python3-pytest and
+# python3-distributed: its tests and rtire.study (Dask).
 pkgs=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
-      pkg-config python3 libcli11-dev libtinyxml2-dev)
+      pkg-config python3 libcli11-dev libtinyxml2-dev
+      pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed)
 embedded=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 case "$want" in
   host) ;;
