@@ -253,7 +253,8 @@ if(TARGET rtire_fmu)
     -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
 endif()
 # The Python module (port/python, gcc preset only): pytest suites as ctests of this directory
-# (docs/verification.md names them).
+# named in docs/verification.md. Without a dot: the gcc preset alone has them, and the doc check of
+# the other presets checks only Suite.Test names.
 if(TARGET rtire_python)
   include(python/python_tests.cmake)
 endif()

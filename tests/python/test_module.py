@@ -72,6 +72,7 @@ def evaluate_rows(tyre, pts, omega, outputs):
 def test_evaluate_equals_cxx(name, outputs):
     tyre = rtire.Tyre.builtin(name)
     pts = operating_points()
+    assert len(pts) == 512  # docs/python.md
     for omega in (None, np.where(pts[:, 4] > 0, 1.02, 0.97) * pts[:, 4] / 0.3):
         got = evaluate_rows(tyre, pts, omega, outputs)
         given = 0.0 if omega is None else 1.0

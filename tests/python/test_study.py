@@ -48,6 +48,7 @@ def test_grid_study_on_two_workers_equals_the_serial_run(tmp_path, cluster):
     assert len(runs) == 48
     serial = study.run_serial(runs, per_run=True)
     study.write(serial, str(tmp_path / "serial"))
+    # Through --scheduler, as on a multi-node cluster (the workers' rtire version is checked).
     distributed = study.run(GRID, scheduler=cluster.scheduler_address, per_run=True, out=str(tmp_path / "dask"))
     assert study.summary_csv(distributed) == study.summary_csv(serial)
     a = (tmp_path / "serial" / "summary.csv").read_bytes()

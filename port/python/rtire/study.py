@@ -1,8 +1,8 @@
 """rtire.study: a design of experiments over tyres, vehicles, manoeuvres and named parameters,
 each run one rtire.drive, run as independent tasks on Dask distributed (docs/scale-out.md).
 
-    python3 -m rtire.study SPEC.toml [--out DIR] [--workers N | --scheduler tcp://HOST:PORT]
-                                     [--serial] [--per-run]
+    python3 -m rtire.study SPEC.toml [--out DIR] [--workers N | --scheduler tcp://HOST:PORT |
+                                     --scheduler-file FILE] [--serial] [--per-run]
 
 A spec (TOML):
 
@@ -208,12 +208,29 @@ def gather(futures, runs):
     return results
 
 
-def run_distributed(runs, scheduler=None, workers=2, per_run=False, name="study"):
-    """Runs on the Dask cluster at `scheduler` (tcp://HOST:PORT), or on a LocalCluster of
-    `workers` single-threaded worker processes bound to 127.0.0.1."""
+def _worker_version():
+    import rtire as r
+    return r.__version__
+
+
+def check_workers(client):
+    """Refuses a cluster whose workers import another rtire version than this process: their
+    runs would not be this build's numbers. Returns the number of workers."""
+    versions = client.run(_worker_version)
+    other = {w: v for w, v in versions.items() if v != rtire.__version__}
+    if other:
+        raise SpecError("workers run another rtire than %s: %s" % (rtire.__version__, other))
+    return len(versions)
+
+
+def run_distributed(runs, scheduler=None, workers=2, per_run=False, name="study", scheduler_file=None):
+    """Runs on the Dask cluster at `scheduler` (tcp://HOST:PORT) or described by
+    `scheduler_file` (dask scheduler --scheduler-file), or on a LocalCluster of `workers`
+    single-threaded worker processes bound to 127.0.0.1."""
     from distributed import Client, LocalCluster
-    if scheduler:
-        with Client(scheduler) as client:
+    if scheduler or scheduler_file:
+        with (Client(scheduler_file=scheduler_file) if scheduler_file else Client(scheduler)) as client:
+            check_workers(client)
             return gather(submit(client, runs, per_run, name), runs)
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster, Client(cluster) as client:
@@ -249,7 +266,7 @@ def write(results, out):
                 f.write(r["csv"])
 
 
-def run(spec, scheduler=None, workers=2, serial=False, per_run=False, out=None):
+def run(spec, scheduler=None, workers=2, serial=False, per_run=False, out=None, scheduler_file=None):
     """Runs a spec (a dict, or a TOML path) and returns the results in run order (each a dict:
     `row`, the summary row; `csv`, the history with per_run); writes them to `out` if given."""
     if isinstance(spec, (str, os.PathLike)):
@@ -259,7 +276,7 @@ def run(spec, scheduler=None, workers=2, serial=False, per_run=False, out=None):
     if serial:
         results = run_serial(runs, per_run)
     else:
-        results = run_distributed(runs, scheduler, workers, per_run, name)
+        results = run_distributed(runs, scheduler, workers, per_run, name, scheduler_file)
     if out:
         write(results, out)
     return results
@@ -271,11 +288,13 @@ def main(argv=None):
     ap.add_argument("--out", default="study-out", help="output directory (summary.csv, runs/)")
     ap.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
     ap.add_argument("--scheduler", help="an existing Dask scheduler, tcp://HOST:PORT")
+    ap.add_argument("--scheduler-file", help="an existing Dask scheduler's file (dask scheduler --scheduler-file)")
     ap.add_argument("--serial", action="store_true", help="run in this process, without Dask")
     ap.add_argument("--per-run", action="store_true", help="also write every run's time history")
     args = ap.parse_args(argv)
     try:
-        results = run(args.spec, args.scheduler, args.workers, args.serial, args.per_run, args.out)
+        results = run(args.spec, args.scheduler, args.workers, args.serial, args.per_run, args.out,
+                      args.scheduler_file)
     except (SpecError, OSError) as e:
         print("rtire.study: %s" % e, file=sys.stderr)
         return 2
