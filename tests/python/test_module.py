@@ -8,6 +8,7 @@ import os
 import re
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -169,6 +170,32 @@ def test_broadcasting_follows_numpy_and_equals_pointwise_calls():
         tyre.evaluate([1.0, 2.0], [0.0, 0.1, 0.2], 0.0)
     with pytest.raises(ValueError):
         tyre.evaluate(3000.0, 0.0, 0.0, outputs="forces")
+
+
+def test_evaluate_and_run_release_the_gil():
+    """While a long C++ loop runs on one thread, Python code runs on another: it would not if
+    the loop held the GIL."""
+    import threading
+    tyre = rtire.Tyre.builtin("mf61_car")
+    alpha = np.linspace(-0.2, 0.2, 400_000)
+    tire = rtire.Tire(tyre)
+    for work in (lambda: tyre.evaluate(4000.0, 0.01, alpha),
+                 lambda: tire.run({"Fz_N": 4000.0, "alpha_rad": alpha[:100_000], "vx_mps": 20.0})):
+        window, ticks = {}, []
+
+        def worker():
+            window["start"] = time.perf_counter()
+            work()
+            window["end"] = time.perf_counter()
+
+        t = threading.Thread(target=worker)
+        t.start()
+        while t.is_alive():
+            ticks.append(time.perf_counter())
+        t.join()
+        lo, hi = window["start"], window["end"]
+        inside = [x for x in ticks if lo + 0.25 * (hi - lo) < x < hi - 0.25 * (hi - lo)]
+        assert hi - lo > 0.02 and len(inside) > 100, (hi - lo, len(inside))
 
 
 @pytest.mark.parametrize("name", TYRES)
