@@ -1,5 +1,6 @@
 // rtire for Python: rtire.Tire, the tyre runtime at slip level through the C ABI (rtire.h), so a
 // state saved here restores in a C host or the FMU of the same tyre and dt, and back.
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstring>
@@ -38,6 +39,35 @@ constexpr Field<rtire_slip_level_input> kInputs[] = {
     {"vsy_mps", &rtire_slip_level_input::vsy_mps},
 };
 constexpr std::size_t kInputCount = sizeof kInputs / sizeof kInputs[0];
+
+// The wheel-level inputs (rtire_wheel_input), by name: where their doubles start and how many.
+struct WheelField {
+  const char* name;
+  std::size_t offset;
+  std::size_t width;
+};
+const WheelField kWheelInputs[] = {
+    {"centre_pos_E_m", offsetof(rtire_wheel_input, centre_pos_E_m), 3},
+    {"centre_vel_E_mps", offsetof(rtire_wheel_input, centre_vel_E_mps), 3},
+    {"R_EC", offsetof(rtire_wheel_input, R_EC), 9},
+    {"carrier_angvel_E_radps", offsetof(rtire_wheel_input, carrier_angvel_E_radps), 3},
+    {"omega_radps", offsetof(rtire_wheel_input, omega_radps), 1},
+    {"p_pa", offsetof(rtire_wheel_input, p_pa), 1},
+    {"road_point_E_m", offsetof(rtire_wheel_input, road_point_E_m), 3},
+    {"road_normal_E", offsetof(rtire_wheel_input, road_normal_E), 3},
+    {"road_velocity_E_mps", offsetof(rtire_wheel_input, road_velocity_E_mps), 3},
+    {"road_mu_scale", offsetof(rtire_wheel_input, road_mu_scale), 1},
+};
+constexpr std::size_t kFirstRoadInput = 6;  // road_point_E_m: a road input makes road_given true
+
+// The wheel-level outputs beyond the slip level's: name, offset in rtire_output, width.
+const WheelField kWheelOutputs[] = {
+    {"Rl_m", offsetof(rtire_output, Rl_m), 1},
+    {"F_E_N", offsetof(rtire_output, F_E_N), 3},
+    {"M_E_Nm", offsetof(rtire_output, M_E_Nm), 3},
+    {"P_E_m", offsetof(rtire_output, P_E_m), 3},
+    {"R_EW", offsetof(rtire_output, R_EW), 9},
+};
 
 constexpr Field<rtire_force_output> kContact[] = {
     {"Fx_N", &rtire_force_output::Fx_N},   {"Fy_N", &rtire_force_output::Fy_N},
@@ -193,7 +223,7 @@ class Tire {
     }
     const bool use_pen = src[1] != nullptr;
     const bool slip_velocity = src[11] != nullptr || src[12] != nullptr;
-    Outputs out(n, law_extras_);
+    Outputs out(n, law_extras_, false);
     Busy guard(busy_);
     {
       py::gil_scoped_release unlocked;
@@ -207,6 +237,47 @@ class Tire {
             std::memcpy(&(s.*kInputs[k].member), reinterpret_cast<const char*>(src[k]) + i * stride[k], sizeof(double));
         rtire_output o;
         const rtire_step_result r = rtire_tyre_step_slip(tyre_, &s, &o);
+        out.Write(i, r, o);
+      }
+    }
+    return out.ToDict();
+  }
+
+  /// Wheel-level steps, one per row of the inputs: each a C-contiguous (n, width) array by name
+  /// as kWheelInputs (rtire/__init__.py shapes them); a dict of arrays, (n) or (n, width).
+  py::dict RunWheel(const py::dict& inputs, py::ssize_t n) {
+    std::array<const double*, std::size(kWheelInputs)> src{};
+    std::vector<InArray> keep;
+    bool road_given = false;
+    for (const auto& item : inputs) {
+      const std::string key = py::str(item.first);
+      std::size_t k = 0;
+      while (k < std::size(kWheelInputs) && key != kWheelInputs[k].name) ++k;
+      if (k == std::size(kWheelInputs))
+        throw py::value_error("rtire.Tire: unknown wheel input '" + key + "' (have " + WheelInputKeys() + ")");
+      keep.emplace_back(InArray(py::array::ensure(item.second)));
+      const InArray& a = keep.back();
+      if (a.ndim() != 2 || a.shape(0) != n || a.shape(1) != static_cast<py::ssize_t>(kWheelInputs[k].width) ||
+          (a.flags() & py::array::c_style) == 0)
+        throw py::value_error("rtire.Tire: wheel input '" + key + "' is not a C-contiguous (n, width) array");
+      src[k] = a.data();
+      road_given = road_given || k >= kFirstRoadInput;
+    }
+    Outputs out(n, law_extras_, true);
+    Busy guard(busy_);
+    {
+      py::gil_scoped_release unlocked;
+      for (py::ssize_t i = 0; i < n; ++i) {
+        rtire_wheel_input w = DefaultWheelInput();
+        w.road_given = road_given;
+        for (std::size_t k = 0; k < std::size(kWheelInputs); ++k) {
+          if (src[k] == nullptr) continue;
+          const std::size_t width = kWheelInputs[k].width;
+          std::memcpy(reinterpret_cast<char*>(&w) + kWheelInputs[k].offset, src[k] + static_cast<std::size_t>(i) * width,
+                      width * sizeof(double));
+        }
+        rtire_output o;
+        const rtire_step_result r = rtire_tyre_step(tyre_, &w, &o);
         out.Write(i, r, o);
       }
     }
@@ -234,10 +305,15 @@ class Tire {
  private:
   // The output arrays of a run.
   struct Outputs {
-    Outputs(py::ssize_t n, bool extras) : status(n), health(n) {
+    Outputs(py::ssize_t n, bool extras, bool wheel) : status(n), health(n) {
       for (std::size_t k = 0; k < std::size(kContact) + std::size(kStep) + (extras ? std::size(kExtras) : 0); ++k) {
         columns.emplace_back(n);
         data.push_back(columns.back().mutable_data());
+      }
+      for (std::size_t k = 0; wheel && k < std::size(kWheelOutputs); ++k) {
+        const auto width = static_cast<py::ssize_t>(kWheelOutputs[k].width);
+        vectors.push_back(width == 1 ? py::array_t<double>(n) : py::array_t<double>({n, width}));
+        vector_data.push_back(vectors.back().mutable_data());
       }
       s = status.mutable_data();
       h = health.mutable_data();
@@ -247,6 +323,11 @@ class Tire {
       for (const auto& f : kContact) data[c++][i] = o.contact.*f.member;
       for (const auto& f : kStep) data[c++][i] = o.*f.member;
       for (std::size_t k = 0; c < data.size(); ++k) data[c++][i] = o.contact.extras.*kExtras[k].member;
+      for (std::size_t k = 0; k < vector_data.size(); ++k) {
+        const std::size_t width = kWheelOutputs[k].width;
+        std::memcpy(vector_data[k] + static_cast<std::size_t>(i) * width,
+                    reinterpret_cast<const char*>(&o) + kWheelOutputs[k].offset, width * sizeof(double));
+      }
       s[i] = r;
       h[i] = o.health;
     }
@@ -256,12 +337,13 @@ class Tire {
       for (const auto& f : kContact) d[f.name] = columns[c++];
       for (const auto& f : kStep) d[f.name] = columns[c++];
       for (std::size_t k = 0; c < columns.size(); ++k) d[kExtras[k].name] = columns[c++];
+      for (std::size_t k = 0; k < vectors.size(); ++k) d[kWheelOutputs[k].name] = vectors[k];
       d["health"] = health;
       d["status"] = status;
       return d;
     }
-    std::vector<py::array_t<double>> columns;
-    std::vector<double*> data;
+    std::vector<py::array_t<double>> columns, vectors;
+    std::vector<double*> data, vector_data;
     py::array_t<std::int32_t> status;
     py::array_t<std::uint32_t> health;
     std::int32_t* s = nullptr;
@@ -277,6 +359,19 @@ class Tire {
     Busy& operator=(const Busy&) = delete;
     std::atomic<bool>& flag;
   };
+  static std::string WheelInputKeys() {
+    std::string s;
+    for (const auto& f : kWheelInputs) s += (s.empty() ? "" : ", ") + std::string(f.name);
+    return s;
+  }
+  // Upright wheel heading +x_E (R_EC the identity), flat road normal +z_E, friction 1.
+  static rtire_wheel_input DefaultWheelInput() {
+    rtire_wheel_input w{};
+    w.R_EC[0] = w.R_EC[4] = w.R_EC[8] = 1;
+    w.road_normal_E[2] = 1;
+    w.road_mu_scale = 1;
+    return w;
+  }
   static std::string InputKeys() {
     std::string s;
     for (const auto& f : kInputs) s += (s.empty() ? "" : ", ") + std::string(f.name);
@@ -297,6 +392,7 @@ void BindTire(py::module_& m) {
       .def(py::init<const Tyre&, const py::dict&, double>(), py::arg("tyre"), py::arg("config"), py::arg("dt_s"))
       .def("step", &Tire::Step, "One step; keyword inputs by name (see rtire.Tire).")
       .def("_run", &Tire::Run, py::arg("inputs"), py::arg("n"))
+      .def("_run_wheel", &Tire::RunWheel, py::arg("inputs"), py::arg("n"))
       .def("save", &Tire::Save, "The state as a checked blob (bytes, the C ABI's rtire_tyre_get_state).")
       .def("restore", &Tire::Restore, py::arg("state"),
            "Restores a blob from save() of a tyre with the same property text, law and dt; ValueError otherwise.")
@@ -307,6 +403,9 @@ void BindTire(py::module_& m) {
   std::vector<std::string> inputs;
   for (const auto& f : kInputs) inputs.emplace_back(f.name);
   m.attr("TIRE_INPUT_NAMES") = inputs;
+  py::dict wheel;
+  for (const auto& f : kWheelInputs) wheel[f.name] = f.width;
+  m.attr("TIRE_WHEEL_INPUTS") = wheel;
 }
 
 }  // namespace rtire::python

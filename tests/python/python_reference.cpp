@@ -6,6 +6,7 @@
 //   python_reference evaluate BUILTIN wrench|all   rows: Fz kappa alpha gamma vx omega omega_given p phit mu
 //   python_reference step BUILTIN DT_NS EXTRAS     rows: use_pen Fz pen pen_rate kappa alpha gamma phit vx omega
 //                                                         p mu slip_velocity_given vsx vsy
+//   python_reference wheel BUILTIN DT_NS            rows: the wheel-level input (StepWheel below)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -103,11 +104,53 @@ int Step(const rtire::Model& model, long long dt_ns, bool extras) {
   return 0;
 }
 
+rtire::Vec3 V3(const std::vector<double>& r, std::size_t i) { return rtire::Vec3(r[i], r[i + 1], r[i + 2]); }
+
+// Wheel level. Rows: centre_pos(3) centre_vel(3) R_EC(9, row-major) angvel(3) omega p road_given
+// road_point(3) road_normal(3) road_velocity(3) road_mu. Output per row: as Step, then Rl, F_E(3),
+// M_E(3), P_E(3), R_EW(9, column-major).
+int StepWheel(const rtire::Model& model, long long dt_ns) {
+  auto tire = std::make_unique<rtire::Tire>();
+  if (tire->Configure(model, rtire::TireConfig{}, rtire::Dt{dt_ns}) != rtire::Status::kOk) return 2;
+  std::vector<double> r;
+  while (ReadRow(r, 31)) {
+    rtire::WheelInput in;
+    in.carrier.centre_pos_E_m = V3(r, 0);
+    in.carrier.centre_vel_E_mps = V3(r, 3);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) in.carrier.R_EC(i, j) = r[static_cast<std::size_t>(6 + 3 * i + j)];
+    in.carrier.carrier_angvel_E_radps = V3(r, 15);
+    in.omega_radps = r[18];
+    in.p_pa = r[19];
+    in.road_given = r[20] != 0.0;
+    in.road.point_E_m = V3(r, 21);
+    in.road.normal_E = V3(r, 24);
+    in.road.velocity_E_mps = V3(r, 27);
+    in.road.mu_scale = r[30];
+    rtire::StepOutput o;
+    const rtire::StepStatus st = tire->Step(in, o);
+    std::printf("%d %u", static_cast<int>(st), o.health.bits);
+    const rtire::ForceOutput& c = o.contact;
+    for (double d : {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm, o.rho_m, o.rho_dot_mps, o.Re_m, o.gamma_rad,
+                     o.vx_mps, o.vy_mps, o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
+                     o.alpha_t_rad, o.low_speed_weight, o.k_low_Nspm, o.dFx_domega_Nsprad})
+      Hex(d);
+    WriteExtras(c.extras);
+    Hex(o.Rl_m);
+    for (int i = 0; i < 3; ++i) Hex(o.centre.F_E_N[i]);
+    for (int i = 0; i < 3; ++i) Hex(o.centre.M_E_Nm[i]);
+    for (int i = 0; i < 3; ++i) Hex(o.P_E_m[i]);
+    for (int k = 0; k < 9; ++k) Hex(o.R_EW.data()[k]);
+    std::printf("\n");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: python_reference evaluate BUILTIN wrench|all | step BUILTIN DT_NS EXTRAS\n");
+    std::fprintf(stderr, "usage: python_reference evaluate BUILTIN wrench|all | step BUILTIN DT_NS EXTRAS | wheel BUILTIN DT_NS\n");
     return 2;
   }
   const rtire::BuiltinTyre* b = rtire::FindBuiltinTyre(argv[2]);
@@ -118,6 +161,7 @@ int main(int argc, char** argv) {
   if (doc.Parse(b->text).status != rtire::Status::kOk || rtire::LoadModel(doc, model, err) != rtire::Status::kOk)
     return 2;
   if (std::strcmp(argv[1], "evaluate") == 0) return Evaluate(model, std::strcmp(argv[3], "all") == 0);
+  if (std::strcmp(argv[1], "wheel") == 0) return StepWheel(model, std::atoll(argv[3]));
   if (std::strcmp(argv[1], "step") == 0 && argc == 5)
     return Step(model, std::atoll(argv[3]), std::strcmp(argv[4], "1") == 0);
   return 2;

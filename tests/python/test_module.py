@@ -277,6 +277,71 @@ def test_tire_run_and_step_equal_cxx(name):
             assert_same_bits([r[key] for r in rows], out[key], "%s step %s" % (name, key))
 
 
+def wheel_trajectory(n, road):
+    """Wheel-level inputs over n steps: a wheel rolling along x_E over the built-in road (or a
+    given inclined road sample) at a varying height, yawing (slip angle) and rolling (camber),
+    its spin a little off free rolling; a NaN row and a row whose spin axis is not a unit vector
+    (both rejected)."""
+    t = np.arange(n) * 1e-3
+    yaw, camber = 0.08 * np.sin(20.0 * t), 0.03 * np.sin(7.0 * t)
+    cy, sy, cg, sg = np.cos(yaw), np.sin(yaw), np.cos(camber), np.sin(camber)
+    R = np.zeros((n, 3, 3))  # Rz(yaw) Rx(camber): columns x_C, y_C, z_C in E
+    R[:, 0, 0], R[:, 0, 1], R[:, 0, 2] = cy, -sy * cg, sy * sg
+    R[:, 1, 0], R[:, 1, 1], R[:, 1, 2] = sy, cy * cg, -cy * sg
+    R[:, 2, 1], R[:, 2, 2] = sg, cg
+    vx = 15.0 + 5.0 * np.sin(3.0 * t)
+    inputs = {
+        "centre_pos_E_m": np.column_stack([np.cumsum(vx) * 1e-3, np.zeros(n), 0.300 + 0.004 * np.sin(50.0 * t)]),
+        "centre_vel_E_mps": np.column_stack([vx, np.zeros(n), 0.2 * np.cos(50.0 * t)]),
+        "R_EC": R, "carrier_angvel_E_radps": [0.0, 0.0, 0.1],
+        "omega_radps": vx / 0.305 * (1.0 + 0.03 * np.sin(11.0 * t)),
+    }
+    if road:
+        inputs["road_point_E_m"] = [0.0, 0.0, 0.01]
+        inputs["road_normal_E"] = [0.0, np.sin(0.02), np.cos(0.02)]
+        inputs["road_mu_scale"] = 0.8
+    inputs["omega_radps"][n // 4] = np.nan
+    inputs["R_EC"][n // 2] *= 1.1
+    return inputs
+
+
+def wheel_rows(inputs, n, road):
+    """python_reference's wheel rows for `inputs` (defaults as rtire.Tire.run_wheel's)."""
+    def col(name, default, width=3):
+        return np.broadcast_to(np.asarray(inputs.get(name, default), dtype=np.float64).reshape(-1, width), (n, width))
+    return np.hstack([col("centre_pos_E_m", [0.0] * 3), col("centre_vel_E_mps", [0.0] * 3),
+                      col("R_EC", np.eye(3), 9), col("carrier_angvel_E_radps", [0.0] * 3),
+                      col("omega_radps", 0.0, 1), col("p_pa", 0.0, 1), np.full((n, 1), 1.0 if road else 0.0),
+                      col("road_point_E_m", [0.0] * 3), col("road_normal_E", [0.0, 0.0, 1.0]),
+                      col("road_velocity_E_mps", [0.0] * 3), col("road_mu_scale", 1.0, 1)])
+
+
+@pytest.mark.parametrize("name", TYRES)
+def test_tire_wheel_level_equals_cxx(name):
+    n = 300
+    for road in (False, True):
+        inputs = wheel_trajectory(n, road)
+        out = rtire.Tire(rtire.Tyre.builtin(name)).run_wheel(inputs)
+        rows = wheel_rows(inputs, n, road)
+        assert rows.shape == (n, 31)
+        ref = reference(["wheel", name, "1000000"], rows)
+        assert_run_equals_reference(name, out, ref, False)
+        assert set(out["status"][[n // 4, n // 2]]) == {1} and np.sum(out["status"] == 0) == n - 2
+        col = 42
+        for key, width in (("Rl_m", 1), ("F_E_N", 3), ("M_E_Nm", 3), ("P_E_m", 3)):
+            want = [[float.fromhex(x) for x in r[col:col + width]] for r in ref]
+            assert_same_bits(out[key].reshape(n, width), want, "%s %s" % (name, key))
+            col += width
+        want = np.array([[float.fromhex(x) for x in r[col:col + 9]] for r in ref]).reshape(n, 3, 3).transpose(0, 2, 1)
+        assert_same_bits(out["R_EW"], want, "%s R_EW" % name)  # [i, j]: row i, column j
+        assert np.max(out["Fz_N"]) > 500.0
+        first = {k: (v[0] if np.ndim(v) > 0 and np.shape(v)[0] == n else v) for k, v in inputs.items()}
+        one = rtire.Tire(rtire.Tyre.builtin(name)).step_wheel(**first)
+        assert_same_bits(one["F_E_N"], out["F_E_N"][0], "%s step_wheel" % name)
+    with pytest.raises(ValueError, match="unknown wheel input"):
+        rtire.Tire(rtire.Tyre.builtin(name)).run_wheel({"centre_pos": [0.0, 0.0, 0.3]})
+
+
 @pytest.mark.parametrize("name", ["mf61_car", "harty_car", "brush_car"])
 def test_tire_save_restore_replays_bit_for_bit(name):
     tyre = rtire.Tyre.builtin(name)

@@ -14,11 +14,13 @@ API's, bit for bit.
 import numpy as _np
 
 from . import _rtire
-from ._rtire import EXTRA_NAMES, HEALTH_BITS, MANOEUVRE_NAMES, TIRE_INPUT_NAMES, LoadError, Tyre, builtin_names
+from ._rtire import (EXTRA_NAMES, HEALTH_BITS, MANOEUVRE_NAMES, TIRE_INPUT_NAMES, TIRE_WHEEL_INPUTS, LoadError, Tyre,
+                     builtin_names)
 
 __version__ = _rtire.__version__
 __all__ = ["Tyre", "Tire", "LoadError", "DriveResult", "RigResult", "drive", "rig", "builtin_names",
-           "health_names", "HEALTH_BITS", "EXTRA_NAMES", "MANOEUVRE_NAMES", "TIRE_INPUT_NAMES", "__version__"]
+           "health_names", "HEALTH_BITS", "EXTRA_NAMES", "MANOEUVRE_NAMES", "TIRE_INPUT_NAMES", "TIRE_WHEEL_INPUTS",
+           "__version__"]
 
 
 def _f64(x):
@@ -76,8 +78,9 @@ def health_names(bits):
 
 
 class Tire:
-    """The tyre runtime at slip level (docs/runtime.md): transient slip with contact-deflection
-    states, low speed and standstill, then the law. Fixed step; deterministic.
+    """The tyre runtime (docs/runtime.md): transient slip with contact-deflection states, low
+    speed and standstill, then the law; at slip level (step, run) or wheel level (step_wheel,
+    run_wheel: contact kinematics and the wrench at the wheel centre). Fixed step; deterministic.
 
     Tire(tyre, config=None, dt_s=1e-3): `tyre` an rtire.Tyre; `config` a dict of the C ABI's
     rtire_config fields (docs/embedding.md): shape ('disc' | 'toroidal'), transient,
@@ -117,6 +120,44 @@ class Tire:
             raise ValueError("rtire.Tire.run: inputs must be scalars or 1-D arrays of one length")
         n = lengths.pop() if lengths else 1
         return self._tire._run(arrays, n)
+
+    def run_wheel(self, inputs):
+        """Wheel-level steps (docs/runtime.md: contact kinematics on the built-in or a given road,
+        vertical load, transient slip, the law), one per row, in one C++ loop. Inputs by name
+        (TIRE_WHEEL_INPUTS; E the world frame, z up; SI), each held when given once:
+          centre_pos_E_m, centre_vel_E_mps  wheel-centre position (m) and velocity (m/s): (n, 3) or (3,)
+          R_EC            carrier orientation, (n, 3, 3) or (3, 3): columns x_C, y_C, z_C in E
+                          (y_C the spin axis, a unit vector; only it is read); default the identity
+          carrier_angvel_E_radps  carrier angular velocity without the spin, rad/s: (n, 3) or (3,)
+          omega_radps     spin rate about +y_C, rad/s (> 0 rolling forward); p_pa (<= 0 nominal)
+          road_point_E_m, road_normal_E, road_velocity_E_mps, road_mu_scale: a road sample (any of
+                          them given: the sample, default a flat road at z = 0 with normal +z_E);
+                          absent: the configuration's built-in road.
+        Outputs: those of run, plus Rl_m (loaded radius, m), F_E_N and M_E_Nm (the wrench at the
+        wheel centre, E: what a multibody host applies to the wheel), P_E_m (contact point, E),
+        R_EW (contact frame, (n, 3, 3), columns x_W, y_W, z_W in E)."""
+        shaped = {}
+        for k, v in inputs.items():
+            width = TIRE_WHEEL_INPUTS.get(k)
+            if width is None:
+                raise ValueError("rtire.Tire: unknown wheel input '%s' (have %s)" % (k, ", ".join(TIRE_WHEEL_INPUTS)))
+            a = _f64(v)
+            tail = {1: (), 3: (3,), 9: (3, 3)}[width]
+            if a.shape[a.ndim - len(tail):] != tail or a.ndim - len(tail) > 1:
+                raise ValueError("rtire.Tire: wheel input '%s' must have shape %s or (n,) + %s" % (k, tail, tail))
+            shaped[k] = a.reshape(-1, width)
+        lengths = {a.shape[0] for a in shaped.values() if a.shape[0] != 1}
+        if len(lengths) > 1:
+            raise ValueError("rtire.Tire.run_wheel: inputs of different lengths %s" % sorted(lengths))
+        n = lengths.pop() if lengths else 1
+        arrays = {k: _np.ascontiguousarray(_np.broadcast_to(a, (n, a.shape[1]))) for k, a in shaped.items()}
+        out = self._tire._run_wheel(arrays, n)
+        out["R_EW"] = _np.ascontiguousarray(out["R_EW"].reshape(n, 3, 3).transpose(0, 2, 1))  # column-major in C
+        return out
+
+    def step_wheel(self, **inputs):
+        """One wheel-level step (inputs and outputs as run_wheel, one row)."""
+        return {k: (v[0].item() if v.ndim == 1 else v[0]) for k, v in self.run_wheel(inputs).items()}
 
     def save(self):
         """The state as bytes: the C ABI's checked blob (rtire_tyre_get_state)."""
