@@ -65,8 +65,18 @@ int Evaluate(const rtire::Model& model, bool all) {
   return 0;
 }
 
-// Output per row: status health Fx Fy Fz Mx My Mz, the 16 step fields of tests/python's
-// STEP_FIELDS, then the 18 extras.
+// status health Fx Fy Fz Mx My Mz, the 16 step fields of tests/python's STEP_FIELDS, the 18 extras.
+void WriteStep(rtire::StepStatus st, const rtire::StepOutput& o) {
+  std::printf("%d %u", static_cast<int>(st), o.health.bits);
+  const rtire::ForceOutput& c = o.contact;
+  for (double d : {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm, o.rho_m, o.rho_dot_mps, o.Re_m, o.gamma_rad,
+                   o.vx_mps, o.vy_mps, o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
+                   o.alpha_t_rad, o.low_speed_weight, o.k_low_Nspm, o.dFx_domega_Nsprad})
+    Hex(d);
+  WriteExtras(c.extras);
+}
+
+// Output per row: WriteStep's.
 int Step(const rtire::Model& model, long long dt_ns, bool extras) {
   rtire::TireConfig cfg;
   cfg.law_extras = extras;
@@ -92,13 +102,7 @@ int Step(const rtire::Model& model, long long dt_ns, bool extras) {
     in.vsy_mps = r[14];
     rtire::StepOutput o;
     const rtire::StepStatus st = tire->StepSlip(in, o);
-    std::printf("%d %u", static_cast<int>(st), o.health.bits);
-    const rtire::ForceOutput& c = o.contact;
-    for (double d : {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm, o.rho_m, o.rho_dot_mps, o.Re_m, o.gamma_rad,
-                     o.vx_mps, o.vy_mps, o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
-                     o.alpha_t_rad, o.low_speed_weight, o.k_low_Nspm, o.dFx_domega_Nsprad})
-      Hex(d);
-    WriteExtras(c.extras);
+    WriteStep(st, o);
     std::printf("\n");
   }
   return 0;
@@ -107,7 +111,7 @@ int Step(const rtire::Model& model, long long dt_ns, bool extras) {
 rtire::Vec3 V3(const std::vector<double>& r, std::size_t i) { return rtire::Vec3(r[i], r[i + 1], r[i + 2]); }
 
 // Wheel level. Rows: centre_pos(3) centre_vel(3) R_EC(9, row-major) angvel(3) omega p road_given
-// road_point(3) road_normal(3) road_velocity(3) road_mu. Output per row: as Step, then Rl, F_E(3),
+// road_point(3) road_normal(3) road_velocity(3) road_mu. Output per row: WriteStep's, then Rl, F_E(3),
 // M_E(3), P_E(3), R_EW(9, column-major).
 int StepWheel(const rtire::Model& model, long long dt_ns) {
   auto tire = std::make_unique<rtire::Tire>();
@@ -129,13 +133,7 @@ int StepWheel(const rtire::Model& model, long long dt_ns) {
     in.road.mu_scale = r[30];
     rtire::StepOutput o;
     const rtire::StepStatus st = tire->Step(in, o);
-    std::printf("%d %u", static_cast<int>(st), o.health.bits);
-    const rtire::ForceOutput& c = o.contact;
-    for (double d : {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm, o.rho_m, o.rho_dot_mps, o.Re_m, o.gamma_rad,
-                     o.vx_mps, o.vy_mps, o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
-                     o.alpha_t_rad, o.low_speed_weight, o.k_low_Nspm, o.dFx_domega_Nsprad})
-      Hex(d);
-    WriteExtras(c.extras);
+    WriteStep(st, o);
     Hex(o.Rl_m);
     for (int i = 0; i < 3; ++i) Hex(o.centre.F_E_N[i]);
     for (int i = 0; i < 3; ++i) Hex(o.centre.M_E_Nm[i]);
