@@ -259,6 +259,12 @@ if(TARGET rtire_fmu)
   add_test(NAME fmu_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_fmu>
     -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_exports.cmake)
 endif()
+# The Python module (port/python, gcc preset only): pytest suites as ctests of this directory
+# named in docs/verification.md. Without a dot: the gcc preset alone has them, and the doc check of
+# the other presets checks only Suite.Test names.
+if(TARGET rtire_python)
+  include(python/python_tests.cmake)
+endif()
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_vehicle
     vehicle/test_single_track.cpp
