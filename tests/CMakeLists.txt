@@ -147,6 +147,16 @@ if(TARGET rtire_tools_lib)
   endif()
 endif()
 
+# rtire fit (tools/fit): where the tool builds it (Ceres found; the gcc and clang presets). The
+# fits are small (a few thousand points) so the binary runs in seconds.
+if(TARGET rtire_fit_lib)
+  rtire_add_test(test_fit fit/test_fit_data.cpp fit/test_fit_solve.cpp)
+  target_link_libraries(test_fit PRIVATE rtire_fit_lib)
+  add_test(NAME FitExample.CommandWritesACheckedTirAndReport
+    COMMAND ${CMAKE_COMMAND} -DRTIRE=$<TARGET_FILE:rtire> -DDATA=${PROJECT_SOURCE_DIR}/data/fit/mf61_car_sweeps.tdx
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fit-example -P ${CMAKE_CURRENT_SOURCE_DIR}/fit/run_example.cmake)
+endif()
+
 # Every public header compiles on its own, with the core's flags.
 file(GLOB_RECURSE RTIRE_PUBLIC_HEADERS CONFIGURE_DEPENDS
   RELATIVE ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/include/rtire/*.h)

@@ -42,8 +42,39 @@ target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtire_tools_lib PRIVATE rtire_cli11)
 target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port rtire::builtin PRIVATE rtire_flags)
 
+# rtire fit (tools/fit/, docs/fit.md) needs Ceres Solver (Debian libceres-dev, with glog and
+# gflags). Only where it is found, and only in the native double-precision builds that build the
+# tools without sanitizers: the gcc and clang presets. The cross (aarch64), sanitizer (asan) and
+# fuzz builds have no Ceres built for them, and fitting is desktop work, never a target's.
+if(NOT CMAKE_CROSSCOMPILING AND NOT RTIRE_SANITIZE AND NOT RTIRE_BUILD_FUZZ AND RTIRE_REAL STREQUAL "double")
+  find_package(Ceres 2.0 QUIET)
+endif()
+if(Ceres_FOUND)
+  add_library(rtire_fit_lib STATIC
+    fit/data.cpp
+    fit/units.cpp
+    fit/tydex.cpp
+    fit/csv_data.cpp
+    fit/prepare.cpp
+    fit/stages.cpp
+    fit/solver.cpp
+    fit/synth.cpp
+    fit/tir_writer.cpp
+    fit/fit_report.cpp
+    fit/fit_run.cpp
+    rtire/fit_cmd.cpp)
+  target_link_libraries(rtire_fit_lib PUBLIC rtire_tools_lib Ceres::ceres PRIVATE rtire_cli11 rtire_flags)
+  message(STATUS "rtire fit: Ceres ${Ceres_VERSION} found, building the fit")
+else()
+  message(STATUS "rtire fit: not built (Ceres not found, or not a native gcc/clang host build)")
+endif()
+
 add_executable(rtire rtire/main.cpp)
 target_link_libraries(rtire PRIVATE rtire_tools_lib rtire_flags)
+if(TARGET rtire_fit_lib)
+  target_link_libraries(rtire PRIVATE rtire_fit_lib)
+  target_compile_definitions(rtire PRIVATE RTIRE_HAVE_FIT=1)
+endif()
 
 # fmu_check: the FMI 2.0 importer that checks rtire_tyre.fmu (port/fmi).
 add_subdirectory(fmu_check)

@@ -7,7 +7,7 @@ set -euo pipefail
 want=${1:-all}
 # libclang-rt-14-dev: Clang 14's ASan/UBSan runtimes and libFuzzer (the asan preset).
 pkgs=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
-      pkg-config python3 libcli11-dev libtinyxml2-dev)
+      pkg-config python3 libcli11-dev libtinyxml2-dev libceres-dev)
 embedded=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 case "$want" in
   host) ;;

@@ -128,6 +128,13 @@ void RenderPanel(const Panel& p, const Figure& f, int ox, int oy, std::string& o
   for (const Series& s : p.series) {
     // Decimate to about one point per pixel column so files stay small (deterministic).
     const std::size_t n = std::min(s.x.size(), s.y.size());
+    if (s.markers) {  // every point (measured data are not decimated): a circle of radius 1.5 px
+      for (std::size_t i = 0; i < n; ++i)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+          o += "<circle cx=\"" + Num(X(s.x[i])) + "\" cy=\"" + Num(Y(s.y[i])) + "\" r=\"1.5\" fill=\"" + s.colour +
+               "\" fill-opacity=\"0.45\"/>\n";
+      continue;
+    }
     const std::size_t stride = std::max<std::size_t>(1, n / static_cast<std::size_t>(w));
     o += "<polyline fill=\"none\" stroke=\"" + s.colour + "\" stroke-width=\"1.4\"" + DashAttr(s) +
          " points=\"";

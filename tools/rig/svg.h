@@ -14,6 +14,7 @@ struct Series {
   bool dashed = false;
   std::string dash;           ///< SVG stroke-dasharray (e.g. "2,2"); overrides `dashed` when set
   bool in_legend = true;      ///< listed in the figure's legend (first panel's series only)
+  bool markers = false;       ///< points as small circles (measured data) instead of a line
   std::vector<double> x, y;   ///< same length
 };
 

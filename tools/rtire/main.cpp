@@ -4,6 +4,9 @@
 
 #include "rtire/drive_cmd.h"
 #include "rtire/eval_cmd.h"
+#ifdef RTIRE_HAVE_FIT
+#include "rtire/fit_cmd.h"
+#endif
 #include "rtire/replay_cmd.h"
 #include "rtire/report_cmd.h"
 #include "rtire/rig_cmd.h"
@@ -20,6 +23,9 @@ constexpr const char* kUsage =
     "  rig      virtual tyre test rig: the verification matrix, forward and reverse\n"
     "  report   a tyre's characteristics (stiffnesses, peaks, radii) as tables and plots\n"
     "  drive    a vehicle on rtire's tyres: step steer, ... (CSV, SVG, checks; replay)\n"
+#ifdef RTIRE_HAVE_FIT
+    "  fit      a property file from measured data (TYDEX, CSV): staged fits, report\n"
+#endif
     "Run 'rtire <command> --help' for the options of a command.\n";
 
 }  // namespace
@@ -36,6 +42,9 @@ int main(int argc, char** argv) {
   if (std::strcmp(cmd, "rig") == 0) return rtire::tools::RunRig(argc - 2, argv + 2);
   if (std::strcmp(cmd, "report") == 0) return rtire::tools::RunReport(argc - 2, argv + 2);
   if (std::strcmp(cmd, "drive") == 0) return rtire::tools::RunDrive(argc - 1, argv + 1);
+#ifdef RTIRE_HAVE_FIT
+  if (std::strcmp(cmd, "fit") == 0) return rtire::tools::RunFit(argc - 2, argv + 2);
+#endif
   std::cerr << "rtire: unknown command '" << cmd << "'\n" << kUsage;
   return 2;
 }

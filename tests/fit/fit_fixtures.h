@@ -1,0 +1,31 @@
+// Shared set-up of the fit tests: the built-in tyres as truth, the shipped example's spec.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "fit/synth.h"
+#include "support/tyres.h"
+
+namespace rtire::fit::test {
+
+inline std::unique_ptr<rtire::test::LoadedTyre> BuiltinTyre(const std::string& name) {
+  return rtire::test::LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/" + name + ".tir");
+}
+
+/// The spec of data/fit/mf61_car_sweeps.tdx: 3 loads, 3 cambers, pure and combined sweeps, 1 %
+/// noise, seed 31.
+inline SynthSpec ExampleSpec() {
+  SynthSpec s;
+  s.loads_N = {2500, 4500, 6500};
+  s.cambers_rad = {0.0, 0.0349065850398866, 0.0698131700797732};  // 0, 2, 4 deg
+  s.combined_alphas_rad = {-0.0698131700797732, -0.0349065850398866, 0.0349065850398866, 0.0698131700797732};
+  s.points_per_sweep = 41;
+  s.noise = 0.01;
+  s.seed = 31;
+  return s;
+}
+
+inline const char* ExamplePath() { return RTIRE_SOURCE_DIR "/data/fit/mf61_car_sweeps.tdx"; }
+
+}  // namespace rtire::fit::test
