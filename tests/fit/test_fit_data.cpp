@@ -231,3 +231,22 @@ TEST(FitExample, ShippedDataAreTheGeneratorsOutput) {
 
 }  // namespace
 }  // namespace rtire::fit
+
+namespace rtire::fit {
+namespace {
+
+// Not a timed test: writes the 20,000-point data set of docs/fit.md's speed figure (3 loads,
+// 3 cambers, pure and combined sweeps) to $RTIRE_FIT_SPEED_DATA for `rtire fit` to be timed on.
+TEST(FitSpeed, DISABLED_WriteTwentyThousandPoints) {
+  const char* path = std::getenv("RTIRE_FIT_SPEED_DATA");
+  ASSERT_NE(path, nullptr) << "set RTIRE_FIT_SPEED_DATA to the file to write";
+  const auto truth = test::BuiltinTyre("mf61_car");
+  SynthSpec spec = test::ExampleSpec();
+  spec.points_per_sweep = 370;  // 9 bins x 6 sweeps x 370 = 19,980 points
+  const Dataset d = Synthesize(truth->model, spec);
+  EXPECT_EQ(d.samples.size(), 19980u);
+  std::ofstream(path, std::ios::binary) << WriteTydex(ToTydex(d, 0.205, 0.55, 0.203, 4500, 230e3));
+}
+
+}  // namespace
+}  // namespace rtire::fit

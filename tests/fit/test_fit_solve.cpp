@@ -53,7 +53,7 @@ void ExpectCharacteristicsWithin(const Model& fit, const Model& truth, const std
 }
 
 // The MF 6.1 car tyre at 3 loads and 3 cambers, pure and combined sweeps, 1 % noise, fitted
-// from the data's own starting values (rtire's defaults elsewhere), every force stage.
+// from the data's own starting values (rtire's defaults elsewhere), every stage.
 TEST(FitMf61, RecoversCurvesAndCharacteristicsFromNoisyData) {
   const auto truth = test::BuiltinTyre("mf61_car");
   ASSERT_EQ(truth->status, Status::kOk);
@@ -72,7 +72,6 @@ TEST(FitMf61, RecoversCurvesAndCharacteristicsFromNoisyData) {
   StartFromData(d, FitModel::kMf61, start, notes);
   EXPECT_FALSE(notes.empty());
   FitOptions opt;
-  opt.stages = {"fx0", "fy0", "mz0", "fx", "fy"};
   FitResult r;
   std::string error;
   ASSERT_TRUE(RunFit(d, start, opt, r, error)) << error;
@@ -85,7 +84,10 @@ TEST(FitMf61, RecoversCurvesAndCharacteristicsFromNoisyData) {
   EXPECT_LT(WorstCurveError(r.model, truth->model, d, kPureLongitudinal, kFx), 0.01);
   EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kFx), 0.01);
   EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kFy), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kPureLateral, kMz), 0.02);
+  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kPureLateral, kMz), 0.01);
+  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kMz), 0.01);
+  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kMx), 0.01);
+  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kMy), 0.01);
   ExpectCharacteristicsWithin(r.model, truth->model, spec.loads_N, 0.02);
 }
 

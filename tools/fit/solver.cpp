@@ -139,11 +139,12 @@ int LevelCount(const Levels& l, const std::vector<std::size_t>& idx) {
 }
 
 // Why the data cannot identify a parameter ("" if they can).
-std::string Unidentifiable(std::uint8_t needs, int loads, int cambers, int pressures, int speeds) {
+std::string Unidentifiable(std::uint8_t needs, int loads, int cambers, int pressures, int speeds, bool both_signs) {
   if ((needs & kNeedLoads3) && loads < 3) return "needs 3 load levels (data: " + std::to_string(loads) + ")";
   if ((needs & kNeedLoads2) && loads < 2) return "needs 2 load levels (data: 1)";
   if ((needs & kNeedCambers3) && cambers < 3) return "needs 3 camber levels (data: " + std::to_string(cambers) + ")";
   if ((needs & kNeedCambers2) && cambers < 2) return "no camber sweep: camber term not identifiable";
+  if ((needs & kNeedCamberSigns) && !both_signs) return "cambers of one sign: |gamma| and gamma terms are the same";
   if ((needs & kNeedPressures3) && pressures < 3) return "needs 3 pressure levels (data: " + std::to_string(pressures) + ")";
   if ((needs & kNeedPressures2) && pressures < 2) return "one pressure: pressure term not identifiable";
   if ((needs & kNeedSpeeds2) && speeds < 2) return "one speed: speed term not identifiable";
@@ -171,6 +172,11 @@ bool RunStage(const Prepared& data, const StageDef& def, const FitOptions& opt, 
   }
   const int loads = LevelCount(data.load, idx), cambers = LevelCount(data.camber, idx),
             pressures = LevelCount(data.pressure, idx), speeds = LevelCount(data.speed, idx);
+  bool negative_camber = false, positive_camber = false;
+  for (const std::size_t i : idx) {
+    negative_camber = negative_camber || data.samples[i].gamma_rad < -1e-3;
+    positive_camber = positive_camber || data.samples[i].gamma_rad > 1e-3;
+  }
   StageCost proto;
   double peak = 0;
   for (const std::size_t i : idx)
@@ -187,7 +193,7 @@ bool RunStage(const Prepared& data, const StageDef& def, const FitOptions& opt, 
     pr.key = d.key;
     pr.start = pr.value = ParamValue(model, d.key);
     pr.std_error = kNaN;
-    const std::string why = Unidentifiable(d.needs, loads, cambers, pressures, speeds);
+    const std::string why = Unidentifiable(d.needs, loads, cambers, pressures, speeds, negative_camber && positive_camber);
     if (opt.fixed.count(d.key)) {
       pr.note = "fixed (--fix)";
     } else if (!why.empty()) {
@@ -248,9 +254,9 @@ bool RunStage(const Prepared& data, const StageDef& def, const FitOptions& opt, 
       pr.note = "at bound";
       sr.warnings.push_back(pr.key + ": at its bound " + std::to_string(p2.x[i]) + " (standard error not meaningful)");
     } else if (std::isfinite(se[i]) && se[i] > std::fabs(p2.x[i]) && std::fabs(p2.x[i]) > 1e-9) {
-      pr.note = "poorly determined";
+      pr.note = "not distinguishable from 0";
       char buf[160];
-      std::snprintf(buf, sizeof buf, "%s: poorly determined (%.4g +- %.3g)", pr.key.c_str(), p2.x[i], se[i]);
+      std::snprintf(buf, sizeof buf, "%s = %.4g +- %.3g: not distinguishable from 0", pr.key.c_str(), p2.x[i], se[i]);
       sr.warnings.push_back(buf);
     }
   }

@@ -45,7 +45,8 @@ const FialaMember kFialaMembers[] = {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint8_t L2 = kNeedLoads2, L3 = kNeedLoads3, C2 = kNeedCambers2, C3 = kNeedCambers3,
-                       P2 = kNeedPressures2, P3 = kNeedPressures3, S2 = kNeedSpeeds2;
+                       P2 = kNeedPressures2, P3 = kNeedPressures3, S2 = kNeedSpeeds2,
+                       CS = kNeedCamberSigns;
 
 std::vector<StageDef> MfStages(FitModel m) {
   const bool v6 = m != FitModel::kMf52;
@@ -71,11 +72,11 @@ std::vector<StageDef> MfStages(FitModel m) {
     fy0.params.push_back({"PHY3", C2});
   }
   StageDef mz0{"mz0", "pure lateral M_z0(alpha)", kPureLateral, kMz, false,
-               {{"QBZ1", 0, 0.1, 100.0}, {"QBZ2", L2}, {"QBZ3", L3}, {"QBZ4", C2}, {"QBZ5", C2}, {"QBZ9", 0},
+               {{"QBZ1", 0, 0.1, 100.0}, {"QBZ2", L2}, {"QBZ3", L3}, {"QBZ4", C2}, {"QBZ5", CS}, {"QBZ9", 0, 0.0, 200.0},
                 {"QBZ10", 0}, {"QCZ1", 0, 0.1, 5.0}, {"QDZ1", 0}, {"QDZ2", L2}, {"QDZ3", C2}, {"QDZ4", C3},
                 {"QDZ6", 0}, {"QDZ7", L2}, {"QDZ8", C2}, {"QDZ9", static_cast<std::uint8_t>(C2 | L2)},
                 {"QDZ10", C3}, {"QDZ11", static_cast<std::uint8_t>(C3 | L2)}, {"QEZ1", 0, -kInf, 1.0},
-                {"QEZ2", L2}, {"QEZ3", L3}, {"QEZ4", 0}, {"QEZ5", C2}, {"QHZ1", 0}, {"QHZ2", L2}, {"QHZ3", C2},
+                {"QEZ2", L2}, {"QEZ3", L3}, {"QEZ4", 0, -10.0, 10.0}, {"QEZ5", C2, -10.0, 10.0}, {"QHZ1", 0}, {"QHZ2", L2}, {"QHZ3", C2},
                 {"QHZ4", static_cast<std::uint8_t>(C2 | L2)}}};
   if (v6)
     for (const ParamDef& d : {ParamDef{"PPZ1", P2}, ParamDef{"PPZ2", static_cast<std::uint8_t>(P2 | C2)}})
@@ -87,8 +88,13 @@ std::vector<StageDef> MfStages(FitModel m) {
               {{"RBY1", 0, 0.0, 500.0}, {"RBY2", 0}, {"RBY3", 0}, {"RBY4", C3}, {"RCY1", 0, 0.1, 5.0},
                {"REY1", 0, -kInf, 1.0}, {"REY2", L2}, {"RHY1", 0}, {"RHY2", L2}, {"RVY1", 0}, {"RVY2", L2},
                {"RVY3", C2}}};
-  StageDef mz{"mz", "combined M_z (lever arm s)", kCombined, kMz, false,
-              {{"SSZ1", 0}, {"SSZ2", 0}, {"SSZ3", C2}, {"SSZ4", static_cast<std::uint8_t>(C2 | L2)}}};
+  // Combined M_z: the lever arm s, and the M_z0 parameters again. Pure sweeps alone do not
+  // separate the trail from the residual torque under camber (both fit the pure M_z0); the
+  // combined sweeps weight them differently (t F_y' with F_y' at zero camber, M_zr with
+  // alpha_r,eq), so the last M_z stage refines them all on every M_z point, from the M_z0 result.
+  StageDef mz{"mz", "combined M_z (lever arm s; M_z0 refined)", static_cast<std::uint8_t>(kPureLateral | kCombined),
+              kMz, false, {{"SSZ1", 0}, {"SSZ2", 0}, {"SSZ3", C2}, {"SSZ4", static_cast<std::uint8_t>(C2 | L2)}}};
+  for (const ParamDef& d : mz0.params) mz.params.push_back(d);
   StageDef mx{"mx", "overturning moment M_x", static_cast<std::uint8_t>(kPureLateral | kPureLongitudinal | kCombined),
               kMx, false, {{"QSX1", 0}, {"QSX2", C2}, {"QSX3", 0}}};
   if (v6)

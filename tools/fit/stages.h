@@ -32,6 +32,7 @@ enum Need : std::uint8_t {
   kNeedPressures2 = 1u << 4,  ///< two pressure levels
   kNeedPressures3 = 1u << 5,  ///< three pressure levels (dpi^2)
   kNeedSpeeds2 = 1u << 6,     ///< two speed levels
+  kNeedCamberSigns = 1u << 7, ///< cambers of both signs (a |gamma| term beside a gamma term)
 };
 
 struct ParamDef {
