@@ -69,9 +69,14 @@ function(rtire_add_verification_doc_test mode)
   string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
   get_property(ctests DIRECTORY PROPERTY TESTS)  # the script tests (HeaderDeps.*, Registry.*)
   string(REPLACE ";" "," ctests "${ctests}")
+  # The fit's tests (Fit* suites) exist only where rtire fit is built (Ceres; gcc and clang).
+  set(absent "")
+  if(NOT TARGET rtire_fit_lib)
+    set(absent "Fit")
+  endif()
   add_test(NAME Docs.VerificationTableNamesExistingTests
     COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md -DMODE=${mode}
-            -DBINARIES=${bins} -DEMULATOR=${emulator} -DCTESTS=${ctests}
+            -DBINARIES=${bins} -DEMULATOR=${emulator} -DCTESTS=${ctests} -DABSENT_PREFIX=${absent}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_verification_doc.cmake)
 endfunction()
 

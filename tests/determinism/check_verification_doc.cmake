@@ -5,7 +5,7 @@
 # without their instantiation prefix and parameter). Rows of FloatBuild.* tests are checked by the
 # float build only, every other row by the double build.
 # Usage: cmake -DDOC=<md> -DMODE=double|float -DBINARIES=<a,b,...> [-DEMULATOR=<cmd,arg,...>]
-#              [-DCTESTS=<a,b,...>] -P <this>
+#              [-DCTESTS=<a,b,...>] [-DABSENT_PREFIX=<suite prefix not built here>] -P <this>
 cmake_minimum_required(VERSION 3.25)
 if(NOT DOC OR NOT MODE OR NOT BINARIES)
   message(FATAL_ERROR "usage: -DDOC=<md> -DMODE=double|float -DBINARIES=<list>")
@@ -47,6 +47,9 @@ foreach(row IN LISTS rows)
   string(REGEX MATCHALL "`[A-Za-z0-9_]+\\.[A-Za-z0-9_]+`" names "${tests}")
   foreach(q IN LISTS names)
     string(REPLACE "`" "" name "${q}")
+    if(ABSENT_PREFIX AND name MATCHES "^${ABSENT_PREFIX}")
+      continue()  # a part this build does not have (tests/CMakeLists.txt says which)
+    endif()
     if(name MATCHES "^FloatBuild\\.")
       if(NOT MODE STREQUAL "float")
         continue()

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "fit/fit_report.h"
@@ -42,14 +43,27 @@ double WorstCurveError(const Model& fit, const Model& truth, const Prepared& d, 
 
 void ExpectCharacteristicsWithin(const Model& fit, const Model& truth, const std::vector<double>& loads, double tol,
                                  bool peaks = true) {
+  double worst = 0;
   for (const double Fz : loads) {
     const Characteristics f = Characterise(fit, Fz, 16.7), t = Characterise(truth, Fz, 16.7);
+    for (const double e : {f.C_alpha_Nprad / t.C_alpha_Nprad, f.C_kappa_N / t.C_kappa_N, f.mu_y_peak / t.mu_y_peak,
+                           f.mu_x_peak / t.mu_x_peak})
+      worst = std::max(worst, std::fabs(e - 1));
     EXPECT_NEAR(f.C_alpha_Nprad / t.C_alpha_Nprad, 1.0, tol) << "C_alpha at " << Fz << " N";
     EXPECT_NEAR(f.C_kappa_N / t.C_kappa_N, 1.0, tol) << "C_kappa at " << Fz << " N";
     if (!peaks) continue;
     EXPECT_NEAR(f.mu_y_peak / t.mu_y_peak, 1.0, tol) << "mu_y at " << Fz << " N";
     EXPECT_NEAR(f.mu_x_peak / t.mu_x_peak, 1.0, tol) << "mu_x at " << Fz << " N";
   }
+  std::cout << "worst relative error of C_alpha, C_kappa" << (peaks ? ", mu_y, mu_x: " : " (and mu): ") << worst << "\n";
+}
+
+// The worst curve error, printed (docs/verification.md's measured column) and bounded.
+void ExpectCurveWithin(const Model& fit, const Model& truth, const Prepared& d, std::uint8_t kind, Channel c,
+                       double bound) {
+  const double e = WorstCurveError(fit, truth, d, kind, c);
+  std::cout << "curve RMS / peak, " << ChannelName(c) << " kind " << int{kind} << ": " << e << "\n";
+  EXPECT_LT(e, bound) << ChannelName(c) << " kind " << int{kind};
 }
 
 // The MF 6.1 car tyre at 3 loads and 3 cambers, pure and combined sweeps, 1 % noise, fitted
@@ -80,14 +94,14 @@ TEST(FitMf61, RecoversCurvesAndCharacteristicsFromNoisyData) {
     EXPECT_TRUE(s.ran) << s.name;
     EXPECT_LT(s.rms, s.rms_start) << s.name;
   }
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kPureLateral, kFy), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kPureLongitudinal, kFx), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kFx), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kFy), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kPureLateral, kMz), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kMz), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kMx), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kCombined, kMy), 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kPureLateral, kFy, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kPureLongitudinal, kFx, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kCombined, kFx, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kCombined, kFy, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kPureLateral, kMz, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kCombined, kMz, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kCombined, kMx, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kCombined, kMy, 0.01);
   ExpectCharacteristicsWithin(r.model, truth->model, spec.loads_N, 0.02);
 }
 
@@ -112,8 +126,8 @@ void FitSimpleLaw(const char* tyre, FitModel fm, const std::vector<std::string>&
   for (const std::string& k : keys)
     EXPECT_NEAR(ParamValue(r.model, k) / ParamValue(truth->model, k), 1.0, 0.02) << k;
   ExpectCharacteristicsWithin(r.model, truth->model, spec.loads_N, 0.02, peaks);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kPureLateral, kFy), 0.01);
-  EXPECT_LT(WorstCurveError(r.model, truth->model, d, kPureLongitudinal, kFx), 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kPureLateral, kFy, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kPureLongitudinal, kFx, 0.01);
 }
 
 TEST(FitLinear, RecoversStiffnessesFromNoisyData) {
@@ -160,6 +174,7 @@ TEST(FitCoverage, StandardErrorsCoverTheTruthInAboutTheStatedFraction) {
   EXPECT_GT(f1, 0.55) << within1 << " of " << total;
   EXPECT_LT(f1, 0.82) << within1 << " of " << total;
   EXPECT_GT(f2, 0.88) << within2 << " of " << total;
+  std::cout << "within 1 se: " << f1 << ", within 2 se: " << f2 << " (" << total << " estimates)\n";
   RecordProperty("within_1se", std::to_string(f1));
   RecordProperty("within_2se", std::to_string(f2));
 }

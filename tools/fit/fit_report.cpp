@@ -223,9 +223,10 @@ Report BuildReport(const Prepared& d, const FitResult& r, const ReportInput& in)
     bins.rows.push_back({BinLabel(d, b), std::to_string(b.lateral), std::to_string(b.longitudinal), std::to_string(b.combined)});
   doc.T(bins);
   doc.H(2, "Stages");
-  Table st{{"stage", "points", "iterations", "RMS at start", "RMS fitted", "result"}, {}};
+  Table st{{"stage", "points", "iterations", "time (s)", "RMS at start", "RMS fitted", "result"}, {}};
   for (const StageResult& s : r.stages)
     st.rows.push_back({s.name + " (" + s.title + ")", std::to_string(s.points), std::to_string(s.iterations),
+                       Fmt("%.2f", s.seconds),
                        s.ran ? Sig(s.rms_start) : "-", s.ran ? Sig(s.rms) : "-",
                        !s.ran ? "not run: " + s.reason : s.converged ? "converged" : "NOT CONVERGED: " + s.reason});
   doc.T(st);

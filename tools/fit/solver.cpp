@@ -92,7 +92,7 @@ PassOutcome SolvePass(const StageCost& proto, const Model& model, const std::vec
     cost->offsets.push_back(static_cast<std::size_t>(reinterpret_cast<char*>(ParamRef(m, d->key)) -
                                                      reinterpret_cast<char*>(&m)));
   }
-  auto* fn = new ceres::DynamicNumericDiffCostFunction<StageCost, ceres::CENTRAL>(cost);
+  auto* fn = new ceres::DynamicNumericDiffCostFunction<StageCost, ceres::FORWARD>(cost);
   fn->AddParameterBlock(static_cast<int>(free.size()));
   fn->SetNumResiduals(static_cast<int>(proto.inputs.size()));
   ceres::Problem problem;
@@ -109,8 +109,8 @@ PassOutcome SolvePass(const StageCost& proto, const Model& model, const std::vec
   so.max_num_iterations = opt.max_iterations;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
-  so.function_tolerance = 1e-10;
-  so.parameter_tolerance = 1e-10;
+  so.function_tolerance = 1e-9;  // relative change of the cost: far below the noise of any data
+  so.parameter_tolerance = 1e-9;
   ceres::Solve(so, &problem, &out.summary);
   if (!covariance) return out;
   ceres::Covariance::Options co;
@@ -471,7 +471,9 @@ bool RunFit(const Prepared& data, const Model& start, const FitOptions& opt, Fit
     const bool requested = std::find(opt.stages.begin(), opt.stages.end(), d.name) != opt.stages.end();
     if (!opt.stages.empty() && !requested) continue;
     StageResult sr;
+    const auto ts = std::chrono::steady_clock::now();
     if (!RunStage(data, d, opt, requested, result.model, sr, error)) return false;
+    sr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     if (sr.ran && !sr.converged) result.converged = false;
     result.stages.push_back(std::move(sr));
   }

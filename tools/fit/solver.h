@@ -1,4 +1,4 @@
-// The staged least-squares fit (Ceres Solver, Levenberg-Marquardt, central-difference Jacobians
+// The staged least-squares fit (Ceres Solver, Levenberg-Marquardt, forward-difference Jacobians
 // of rtire's own law evaluation), and the data-derived starting values used when no template
 // gives them. docs/fit.md.
 #pragma once
@@ -37,6 +37,7 @@ struct StageResult {
   bool converged = false;
   std::string reason;    ///< Ceres' termination message, or why the stage did not run
   int iterations = 0;
+  double seconds = 0;    ///< wall time of the stage
   double rms_start = 0;  ///< residual RMS at the starting values (channel unit)
   double rms = 0;        ///< residual RMS at the solution
   std::vector<ParamResult> params;
