@@ -1,5 +1,6 @@
 # ctest FitExample.CommandWritesACheckedTirAndReport: `rtire fit` on the shipped example data
-# writes a .tir, fit.md, fit.html and the overlays, and `rtire tir check` accepts the .tir.
+# writes a .tir, fit.md, fit.html and the overlays; `rtire tir check` accepts the .tir and
+# `rtire report` renders it.
 # Usage: cmake -DRTIRE=<rtire> -DDATA=<tdx> -DOUT=<dir> -P run_example.cmake
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${RTIRE} fit --model mf61 --data ${DATA} -o ${OUT}/fit.tir --report ${OUT}
@@ -21,4 +22,9 @@ execute_process(COMMAND ${RTIRE} tir check ${OUT}/fit.tir RESULT_VARIABLE rc OUT
 message(STATUS "${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "rtire tir check of the fitted file exited ${rc}")
+endif()
+execute_process(COMMAND ${RTIRE} report --tir ${OUT}/fit.tir --out ${OUT}/report RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/report/report.html)
+  message(FATAL_ERROR "rtire report of the fitted file exited ${rc}: ${out}${err}")
 endif()

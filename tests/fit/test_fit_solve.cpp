@@ -105,6 +105,44 @@ TEST(FitMf61, RecoversCurvesAndCharacteristicsFromNoisyData) {
   ExpectCharacteristicsWithin(r.model, truth->model, spec.loads_N, 0.02);
 }
 
+// MF 6.2 with three pressures: the pressure terms are fitted (F_x0 and F_y0 stages), and the
+// curves at every pressure come back within 1 % of the peak. MF 5.2's F_y0 set on the same data
+// (no pressure terms, PHY3 for the camber) runs as well.
+TEST(FitMf62, FitsPressureTermsFromThreePressures) {
+  const auto truth = test::BuiltinTyre("mf61_car");
+  SynthSpec spec = test::ExampleSpec();
+  spec.cambers_rad = {0.0};
+  spec.pressures_pa = {200e3, 230e3, 260e3};
+  spec.combined_alphas_rad = {};
+  spec.seed = 11;
+  const Prepared d = Prepare(Synthesize(truth->model, spec), 0.0);
+  ASSERT_EQ(d.pressure.size(), 3u);
+  Model start = truth->model;
+  for (const char* k : {"PPX1", "PPX2", "PPX3", "PPX4", "PPY1", "PPY2", "PPY3", "PPY4"}) *ParamRef(start, k) = 0;
+  start.mf.version = mf::Version::kMf62;
+  FinalizeModel(start);
+  FitOptions opt;
+  opt.model = FitModel::kMf62;
+  opt.stages = {"fx0", "fy0"};
+  FitResult r;
+  std::string error;
+  ASSERT_TRUE(RunFit(d, start, opt, r, error)) << error;
+  EXPECT_TRUE(r.converged);
+  int pressure_terms = 0;
+  for (const StageResult& s : r.stages)
+    for (const ParamResult& p : s.params) pressure_terms += p.fitted && p.key.rfind("PP", 0) == 0;
+  EXPECT_EQ(pressure_terms, 4 + 4);  // PPX1-4, PPY1-4 (PPY5 is a camber term: one camber here)
+  Model t62 = truth->model;
+  t62.mf.version = mf::Version::kMf62;
+  FinalizeModel(t62);
+  ExpectCurveWithin(r.model, t62, d, kPureLateral, kFy, 0.01);
+  ExpectCurveWithin(r.model, t62, d, kPureLongitudinal, kFx, 0.01);
+  opt.model = FitModel::kMf52;
+  opt.stages = {"fy0"};
+  ASSERT_TRUE(RunFit(d, start, opt, r, error)) << error;
+  for (const ParamResult& p : r.stages[0].params) EXPECT_NE(p.key.rfind("PP", 0), 0u) << p.key;
+}
+
 // The linear and Fiala laws: start 30 % off the truth, fitted back from 1 % noise.
 void FitSimpleLaw(const char* tyre, FitModel fm, const std::vector<std::string>& keys, bool peaks) {
   const auto truth = test::BuiltinTyre(tyre);
