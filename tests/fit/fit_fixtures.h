@@ -26,6 +26,10 @@ inline SynthSpec ExampleSpec() {
   return s;
 }
 
+/// The samples as TYDEX with mf61_car's prerequisites as constants (205 mm, 55 %, rim 0.203 m,
+/// 4500 N, 230 kPa).
+inline TydexFile ExampleTydex(const Dataset& d) { return ToTydex(d, 0.205, 0.55, 0.203, 4500, 230e3); }
+
 inline const char* ExamplePath() { return RTIRE_SOURCE_DIR "/data/fit/mf61_car_sweeps.tdx"; }
 
 }  // namespace rtire::fit::test

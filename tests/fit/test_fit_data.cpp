@@ -82,7 +82,7 @@ TEST(FitTydex, WrittenFileReadsBackToTheSameSamples) {
   SynthSpec spec = test::ExampleSpec();
   spec.points_per_sweep = 7;
   const Dataset d = Synthesize(truth->model, spec);
-  const TydexFile f = ToTydex(d, 0.205, 0.55, 0.203, 4500, 230e3);
+  const TydexFile f = test::ExampleTydex(d);
   const std::string text = WriteTydex(f);
   TydexFile back;
   DataError err;
@@ -213,7 +213,7 @@ TEST(FitPrepare, ClassifiesSweepsAndBinsLoadsCambersPressures) {
 TEST(FitExample, ShippedDataAreTheGeneratorsOutput) {
   const auto truth = test::BuiltinTyre("mf61_car");
   const Dataset d = Synthesize(truth->model, test::ExampleSpec());
-  const TydexFile f = ToTydex(d, 0.205, 0.55, 0.203, 4500, 230e3);
+  const TydexFile f = test::ExampleTydex(d);
   if (std::getenv("RTIRE_FIT_WRITE_EXAMPLE")) {
     std::ofstream(test::ExamplePath(), std::ios::binary) << WriteTydex(f);
   }
@@ -245,7 +245,7 @@ TEST(FitSpeed, DISABLED_WriteTwentyThousandPoints) {
   spec.points_per_sweep = 370;  // 9 bins x 6 sweeps x 370 = 19,980 points
   const Dataset d = Synthesize(truth->model, spec);
   EXPECT_EQ(d.samples.size(), 19980u);
-  std::ofstream(path, std::ios::binary) << WriteTydex(ToTydex(d, 0.205, 0.55, 0.203, 4500, 230e3));
+  std::ofstream(path, std::ios::binary) << WriteTydex(test::ExampleTydex(d));
 }
 
 }  // namespace

@@ -217,6 +217,34 @@ TEST(FitCoverage, StandardErrorsCoverTheTruthInAboutTheStatedFraction) {
   RecordProperty("within_2se", std::to_string(f2));
 }
 
+// --robust: 2 % of the points replaced by gross outliers (10 x the peak) hardly move a Huber fit;
+// the plain least-squares fit of the same data is pulled off.
+TEST(FitRobust, HuberLossResistsOutliers) {
+  const auto truth = test::BuiltinTyre("linear_car");
+  SynthSpec spec = test::ExampleSpec();
+  spec.cambers_rad = {0.0};
+  spec.alpha_max_rad = 0.03;
+  spec.kappa_max = 0.02;
+  spec.combined_alphas_rad = {};
+  Dataset data = Synthesize(truth->model, spec);
+  for (std::size_t i = 0; i < data.samples.size(); i += 50) data.samples[i].Fy_N += 10 * 1500.0;
+  const Prepared d = Prepare(data, 0.0);
+  Model start = truth->model;
+  *ParamRef(start, "CORNERING_STIFFNESS") *= 0.7;
+  FitOptions opt;
+  opt.model = FitModel::kLinear;
+  opt.stages = {"fy0"};
+  auto fitted = [&](bool robust) {
+    opt.robust = robust;
+    FitResult r;
+    std::string error;
+    EXPECT_TRUE(RunFit(d, start, opt, r, error)) << error;
+    return ParamValue(r.model, "CORNERING_STIFFNESS") / ParamValue(truth->model, "CORNERING_STIFFNESS");
+  };
+  EXPECT_NEAR(fitted(true), 1.0, 0.01);
+  EXPECT_GT(std::fabs(fitted(false) - 1.0), 0.01);
+}
+
 TEST(FitTir, WrittenFilesLoadToTheSameParameters) {
   for (const auto& [tyre, fm] : {std::pair{"mf61_car", FitModel::kMf61}, std::pair{"linear_car", FitModel::kLinear},
                                  std::pair{"fiala_car", FitModel::kFiala}}) {
@@ -280,6 +308,11 @@ TEST(FitCommand, ExitStatusesForBadUseBadDataAndNoConvergence) {
   EXPECT_NE(err.find("did not converge"), std::string::npos) << err;
   o = base;
   EXPECT_EQ(run(o, err), 0) << err;
+  o = base;
+  o.template_tir = "builtin:mf61_car";
+  EXPECT_EQ(run(o, err), 0) << err;
+  o.template_tir = "builtin:harty_car";  // not an MF file
+  EXPECT_EQ(run(o, err), 2);
 }
 
 }  // namespace

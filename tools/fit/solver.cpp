@@ -46,6 +46,10 @@ struct StageCost {
   std::vector<SlipInput> inputs;
   std::vector<Channel> channel;  ///< the channel of each residual
   std::vector<double> measured;
+  /// > 0: the Huber loss of this width (channel unit), applied per residual: each residual r
+  /// becomes sgn(r) sqrt(rho(r^2)), so the least-squares cost is the sum of Huber losses. (A
+  /// Ceres LossFunction would act on the whole block, all points at once.)
+  double huber = 0;
 
   void Apply(const double* x, Model& m) const {
     char* bytes = reinterpret_cast<char*>(&m);
@@ -58,13 +62,16 @@ struct StageCost {
     for (std::size_t j = 0; j < inputs.size(); ++j) {
       r[j] = Pick(Evaluate(m, inputs[j], Outputs::kWrench), channel[j]) - measured[j];
       if (!std::isfinite(r[j])) return false;  // Ceres steps back
+      if (huber > 0 && std::fabs(r[j]) > huber) r[j] = std::copysign(std::sqrt(2 * huber * std::fabs(r[j]) - huber * huber), r[j]);
     }
     return true;
   }
-  double SumSquares(const double* x) const {
+  double SumSquares(const double* x) const {  // of the residuals themselves (no loss)
     std::vector<double> r(inputs.size());
     const double* blocks[] = {x};
-    if (!(*this)(blocks, r.data())) return std::numeric_limits<double>::infinity();
+    StageCost raw = *this;
+    raw.huber = 0;
+    if (!raw(blocks, r.data())) return std::numeric_limits<double>::infinity();
     double s = 0;
     for (const double v : r) s += v * v;
     return s;
@@ -96,8 +103,8 @@ PassOutcome SolvePass(const StageCost& proto, const Model& model, const std::vec
   fn->AddParameterBlock(static_cast<int>(free.size()));
   fn->SetNumResiduals(static_cast<int>(proto.inputs.size()));
   ceres::Problem problem;
-  ceres::LossFunction* loss = opt.robust ? new ceres::HuberLoss(0.03 * peak) : nullptr;
-  problem.AddResidualBlock(fn, loss, out.x.data());
+  cost->huber = opt.robust ? 0.03 * peak : 0.0;
+  problem.AddResidualBlock(fn, nullptr, out.x.data());
   for (std::size_t i = 0; i < free.size(); ++i) {
     // A start outside the bounds (a template's value) is moved inside them first.
     out.x[i] = std::min(std::max(out.x[i], free[i]->lo), free[i]->hi);
@@ -187,6 +194,29 @@ bool RunStage(const Prepared& data, const StageDef& def, const FitOptions& opt, 
         proto.measured.push_back(Measured(data.samples[i], c));
         peak = std::max(peak, std::fabs(proto.measured.back()));
       }
+  // A parameter of a simple law that does not change a single residual (LOAD_SENSITIVITY under a
+  // linear law that is not exponential) is not identifiable. Not applied to the Magic Formula: a
+  // term there can be flat at the start (an E clipped at 1, a factor whose partner is still 0)
+  // and matter at the solution.
+  proto.base = &model;
+  std::vector<double> r0(proto.inputs.size()), r1(proto.inputs.size());
+  {
+    const double* none[] = {nullptr};
+    (void)proto(none, r0.data());
+  }
+  auto has_effect = [&](const ParamDef& d) {
+    StageCost one = proto;
+    Model m = model;
+    one.offsets = {static_cast<std::size_t>(reinterpret_cast<char*>(ParamRef(m, d.key)) - reinterpret_cast<char*>(&m))};
+    const double x = *ParamRef(m, d.key);
+    const double step = std::fabs(x) * 1e-3 + 1e-4;
+    const double xs[] = {x + step <= d.hi ? x + step : x - step};
+    const double* blocks[] = {xs};
+    if (!one(blocks, r1.data())) return true;
+    for (std::size_t j = 0; j < r0.size(); ++j)
+      if (r1[j] != r0[j]) return true;
+    return false;
+  };
   std::vector<const ParamDef*> free, core;
   for (const ParamDef& d : def.params) {
     ParamResult pr;
@@ -199,6 +229,10 @@ bool RunStage(const Prepared& data, const StageDef& def, const FitOptions& opt, 
     } else if (!why.empty()) {
       pr.note = "kept at start: " + why;
       sr.warnings.push_back(std::string(d.key) + ": " + why + "; kept at " + std::to_string(pr.start));
+    } else if (model.kind != ModelKind::kMagicFormula && !has_effect(d)) {
+      pr.note = "kept at start: no effect on these data";
+      sr.warnings.push_back(std::string(d.key) + ": changes no residual of this stage (at the other parameters' "
+                            "values); kept at " + std::to_string(pr.start));
     } else {
       pr.fitted = true;
       free.push_back(&d);
