@@ -19,7 +19,6 @@
 namespace rtire::fit {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // RMS of (fit - truth) of channel c over the samples of one kind in each load x camber bin,
 // as a fraction of the truth's peak |value| in the bin; the worst bin.
