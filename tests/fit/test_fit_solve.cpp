@@ -245,10 +245,14 @@ TEST(FitRobust, HuberLossResistsOutliers) {
 }
 
 TEST(FitTir, WrittenFilesLoadToTheSameParameters) {
-  for (const auto& [tyre, fm] : {std::pair{"mf61_car", FitModel::kMf61}, std::pair{"linear_car", FitModel::kLinear},
-                                 std::pair{"fiala_car", FitModel::kFiala}}) {
-    const auto truth = test::BuiltinTyre(tyre);
+  for (const auto& [tyre, fm] : {std::pair{"mf61_car", FitModel::kMf61}, std::pair{"mf61_car", FitModel::kMf52},
+                                 std::pair{"linear_car", FitModel::kLinear}, std::pair{"fiala_car", FitModel::kFiala}}) {
+    auto truth = test::BuiltinTyre(tyre);
     ASSERT_EQ(truth->status, Status::kOk);
+    if (fm == FitModel::kMf52) {  // the same coefficients read by the MF 5.2 equations
+      truth->model.mf.version = mf::Version::kMf52;
+      FinalizeModel(truth->model);
+    }
     const auto back = rtire::test::LoadTyreText(WriteTir(truth->model, fm, {"test"}));
     ASSERT_EQ(back->status, Status::kOk) << tyre << ": " << back->load.message << " " << back->parse.message;
     for (const StageDef& s : StagesOf(fm))

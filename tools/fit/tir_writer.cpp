@@ -37,13 +37,15 @@ std::string WriteMf(const mf::Params& p, FitModel model) {
   const bool v52 = model == FitModel::kMf52;
   std::string section;
   for (const MfKeyInfo& k : MfKeysInFileOrder()) {
-    if (OnlyMf52(k.key) != v52) continue;
+    if (OnlyMf52(k.key) && !v52) continue;
     if (section != k.section) {
       section = k.section;
       o += "[" + section + "]\n";
       if (section == "MODEL") {
         o += Line("FITTYP", model == FitModel::kMf62 ? "62" : model == FitModel::kMf61 ? "61" : "6");
-        o += Line("TYRESIDE", "'LEFT'") + Line("PROPERTY_FILE_FORMAT", "'USER'") + Line("USE_MODE", "4");
+        // An MF 5.2 file names its format (rtire and MFeval detect 5.2 from 'PAC2002').
+        o += Line("TYRESIDE", "'LEFT'") + Line("PROPERTY_FILE_FORMAT", v52 ? "'PAC2002'" : "'USER'") +
+             Line("USE_MODE", "4");
       }
     }
     Model m;
