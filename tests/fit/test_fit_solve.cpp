@@ -142,6 +142,39 @@ TEST(FitMf62, FitsPressureTermsFromThreePressures) {
   for (const ParamResult& p : r.stages[0].params) EXPECT_NE(p.key.rfind("PP", 0), 0u) << p.key;
 }
 
+// MF 5.2: mf61_car's coefficients read by the MF 5.2 equations as the truth (3 loads, 3
+// cambers), fitted from the data's starting values: pure and combined forces within 1 % of peak.
+TEST(FitMf52, RecoversCurvesFromNoisyData) {
+  auto truth = test::BuiltinTyre("mf61_car");
+  truth->model.mf.version = mf::Version::kMf52;
+  FinalizeModel(truth->model);
+  SynthSpec spec = test::ExampleSpec();
+  spec.seed = 5;
+  spec.points_per_sweep = 21;
+  const Prepared d = Prepare(Synthesize(truth->model, spec), 0.0);
+  Model start;
+  start.kind = ModelKind::kMagicFormula;
+  start.mf = mf::Params{};
+  start.mf.version = mf::Version::kMf52;
+  const mf::Params& t = truth->model.mf;
+  start.mf.FNOMIN = t.FNOMIN, start.mf.UNLOADED_RADIUS = t.UNLOADED_RADIUS, start.mf.WIDTH = t.WIDTH;
+  start.mf.NOMPRES = start.mf.INFLPRES = t.NOMPRES;
+  FinalizeModel(start);
+  std::vector<std::string> notes;
+  StartFromData(d, FitModel::kMf52, start, notes);
+  FitOptions opt;
+  opt.model = FitModel::kMf52;
+  opt.stages = {"fx0", "fy0", "fx", "fy"};
+  FitResult r;
+  std::string error;
+  ASSERT_TRUE(RunFit(d, start, opt, r, error)) << error;
+  EXPECT_TRUE(r.converged);
+  ExpectCurveWithin(r.model, truth->model, d, kPureLateral, kFy, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kPureLongitudinal, kFx, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kCombined, kFx, 0.01);
+  ExpectCurveWithin(r.model, truth->model, d, kCombined, kFy, 0.01);
+}
+
 // The linear and Fiala laws: start 30 % off the truth, fitted back from 1 % noise.
 void FitSimpleLaw(const char* tyre, FitModel fm, const std::vector<std::string>& keys, bool peaks) {
   const auto truth = test::BuiltinTyre(tyre);
