@@ -176,7 +176,8 @@ TEST(FitMf52, RecoversCurvesFromNoisyData) {
 }
 
 // The linear and Fiala laws: start 30 % off the truth, fitted back from 1 % noise.
-void FitSimpleLaw(const char* tyre, FitModel fm, const std::vector<std::string>& keys, bool peaks) {
+void FitSimpleLaw(const char* tyre, FitModel fm, const std::vector<std::string>& keys, bool peaks,
+                  bool check_params = true, double start_factor = 0.7, int points_per_sweep = 41) {
   const auto truth = test::BuiltinTyre(tyre);
   ASSERT_EQ(truth->status, Status::kOk);
   SynthSpec spec = test::ExampleSpec();
@@ -184,17 +185,20 @@ void FitSimpleLaw(const char* tyre, FitModel fm, const std::vector<std::string>&
   spec.alpha_max_rad = peaks ? 0.21 : 0.03;
   spec.kappa_max = peaks ? 0.3 : 0.02;
   spec.combined_alphas_rad = {};
+  spec.points_per_sweep = points_per_sweep;
   const Prepared d = Prepare(Synthesize(truth->model, spec), 0.0);
   Model start = truth->model;
-  for (const std::string& k : keys) *ParamRef(start, k) *= 0.7;
+  for (const std::string& k : keys) *ParamRef(start, k) *= start_factor;
   FitOptions opt;
   opt.model = fm;
   FitResult r;
   std::string error;
   ASSERT_TRUE(RunFit(d, start, opt, r, error)) << error;
   EXPECT_TRUE(r.converged);
-  for (const std::string& k : keys)
+  for (const std::string& k : keys) {
+    if (!check_params) break;
     EXPECT_NEAR(ParamValue(r.model, k) / ParamValue(truth->model, k), 1.0, 0.02) << k;
+  }
   ExpectCharacteristicsWithin(r.model, truth->model, spec.loads_N, 0.02, peaks);
   ExpectCurveWithin(r.model, truth->model, d, kPureLateral, kFy, 0.01);
   ExpectCurveWithin(r.model, truth->model, d, kPureLongitudinal, kFx, 0.01);
@@ -203,6 +207,14 @@ void FitSimpleLaw(const char* tyre, FitModel fm, const std::vector<std::string>&
 TEST(FitLinear, RecoversStiffnessesFromNoisyData) {
   FitSimpleLaw("linear_car", FitModel::kLinear, {"CORNERING_STIFFNESS", "LONGITUDINAL_STIFFNESS", "ALIGNING_STIFFNESS"},
                false);
+}
+
+// Harty, started 15 % off in UMAX, ALPHA_CRITICAL and SLIP_RATIO_CRITICAL: the curves and
+// C_alpha, C_kappa, peak mu come back (the parameters trade off within the noise: UMAX against
+// SCALE_FACTOR_LATERAL, so they are not asserted one by one). 121 points per sweep: Harty's
+// C_kappa = dF_x/dkappa at 0 needs points at small slip (its F_x rises to the peak by 12 %).
+TEST(FitHarty, RecoversCurvesAndCharacteristicsFromNoisyData) {
+  FitSimpleLaw("harty_car", FitModel::kHarty, {"UMAX", "ALPHA_CRITICAL", "SLIP_RATIO_CRITICAL"}, true, false, 0.85, 121);
 }
 
 TEST(FitFiala, RecoversStiffnessesAndFrictionFromNoisyData) {
@@ -279,7 +291,8 @@ TEST(FitRobust, HuberLossResistsOutliers) {
 
 TEST(FitTir, WrittenFilesLoadToTheSameParameters) {
   for (const auto& [tyre, fm] : {std::pair{"mf61_car", FitModel::kMf61}, std::pair{"mf61_car", FitModel::kMf52},
-                                 std::pair{"linear_car", FitModel::kLinear}, std::pair{"fiala_car", FitModel::kFiala}}) {
+                                 std::pair{"linear_car", FitModel::kLinear}, std::pair{"fiala_car", FitModel::kFiala},
+                                 std::pair{"harty_car", FitModel::kHarty}}) {
     auto truth = test::BuiltinTyre(tyre);
     ASSERT_EQ(truth->status, Status::kOk);
     if (fm == FitModel::kMf52) {  // the same coefficients read by the MF 5.2 equations

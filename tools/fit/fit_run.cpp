@@ -53,7 +53,9 @@ bool StartModel(const RunOptions& o, FitModel fm, Model& m, std::ostream& err) {
       m.kind = ModelKind::kMagicFormula;
       m.mf = mf::Params{};
     } else {
-      spec = kind == ModelKind::kLinear ? "builtin:linear_car" : "builtin:fiala_car";
+      spec = kind == ModelKind::kLinear ? "builtin:linear_car"
+             : kind == ModelKind::kHarty  ? "builtin:harty_car"
+                                          : "builtin:fiala_car";
     }
   }
   if (!spec.empty()) {
@@ -187,7 +189,7 @@ bool WriteText(const std::filesystem::path& p, const std::string& text) {
 int RunFitCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
   FitModel fm{};
   if (!FitModelFromName(o.model, fm)) {
-    err << "rtire fit: unknown --model '" << o.model << "' (mf61, mf62, mf52, fiala, linear)\n";
+    err << "rtire fit: unknown --model '" << o.model << "' (mf61, mf62, mf52, fiala, linear, harty)\n";
     return 2;
   }
   if (o.data.empty() || o.out_tir.empty()) {

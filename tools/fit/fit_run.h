@@ -9,7 +9,7 @@
 namespace rtire::fit {
 
 struct RunOptions {
-  std::string model = "mf61";           ///< mf61|mf62|mf52|fiala|linear
+  std::string model = "mf61";           ///< mf61|mf62|mf52|fiala|linear|harty
   std::vector<std::string> data;        ///< TYDEX files, or CSV with csv set
   std::string csv;                      ///< "" (TYDEX), "sae" or "iso"
   std::string template_tir;             ///< path or builtin:NAME; "" = start from the data

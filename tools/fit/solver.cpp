@@ -479,6 +479,8 @@ double ModelValue(const Model& m, const Sample& s, Channel c) {
 void StartFromData(const Prepared& data, FitModel model, Model& m, std::vector<std::string>& notes) {
   if (KindOf(model) == ModelKind::kMagicFormula)
     StartMf(data, m.mf, notes);
+  else if (KindOf(model) == ModelKind::kHarty)
+    notes.push_back("Harty: starting values of the template (builtin:harty_car without one)");
   else
     StartSimple(data, m, notes);
   FinalizeModel(m);

@@ -43,6 +43,25 @@ const FialaMember kFialaMembers[] = {
     {"UMIN", &fiala::Params::mu_min},               {"UMAX", &fiala::Params::mu_max},
 };
 
+struct HartyMember {
+  const char* key;
+  Real harty::Params::*member;
+};
+// With [UNITS] in SI (meter, newton, radians, kg, sec) every factor of Harty's reader is 1, so
+// these fields are the file's values: ALPHA_CRITICAL in degrees, SLIP_RATIO_CRITICAL in percent.
+const HartyMember kHartyMembers[] = {
+    {"UNLOADED_RADIUS", &harty::Params::R0_m},       {"WIDTH", &harty::Params::width_m},
+    {"VERTICAL_STIFFNESS", &harty::Params::Kz_Npm},  {"VERTICAL_DAMPING", &harty::Params::Cz_Nspm},
+    {"ROLLING_RESISTANCE", &harty::Params::crr_m},   {"CMX", &harty::Params::Cmx},
+    {"CGAMMA", &harty::Params::Cgamma},              {"UMIN", &harty::Params::mu_min},
+    {"UMAX", &harty::Params::mu_max},                {"RELAXATION_LENGTH", &harty::Params::sigma_m},
+    {"ALPHA_CRITICAL", &harty::Params::alpha_c_deg}, {"CURVATURE_FACTOR_ANGLE", &harty::Params::Ay},
+    {"SCALE_FACTOR_LATERAL", &harty::Params::B0},    {"RATED_LOAD", &harty::Params::Fr_N},
+    {"SCALE_FACTOR_DIM", &harty::Params::kB_pN},     {"SLIP_RATIO_CRITICAL", &harty::Params::sc_pct},
+    {"CURVATURE_FACTOR_RATIO", &harty::Params::Ax},  {"PNEUM_TRAILING_SCALING", &harty::Params::tp},
+    {"PNEUMATIC_LEAD_CAMBER", &harty::Params::lgamma_m}, {"LIMIT_CAMBER_ONSET_FRIC", &harty::Params::T},
+};
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint8_t L2 = kNeedLoads2, L3 = kNeedLoads3, C2 = kNeedCambers2, C3 = kNeedCambers3,
                        P2 = kNeedPressures2, P3 = kNeedPressures3, S2 = kNeedSpeeds2,
@@ -115,7 +134,7 @@ std::vector<StageDef> MfStages(FitModel m) {
 bool FitModelFromName(const std::string& name, FitModel& out) {
   static const struct { const char* name; FitModel m; } kNames[] = {
       {"mf61", FitModel::kMf61}, {"mf62", FitModel::kMf62}, {"mf52", FitModel::kMf52},
-      {"fiala", FitModel::kFiala}, {"linear", FitModel::kLinear}};
+      {"fiala", FitModel::kFiala}, {"linear", FitModel::kLinear}, {"harty", FitModel::kHarty}};
   for (const auto& n : kNames)
     if (name == n.name) {
       out = n.m;
@@ -131,6 +150,7 @@ const char* FitModelName(FitModel m) {
     case FitModel::kMf52: return "mf52";
     case FitModel::kFiala: return "fiala";
     case FitModel::kLinear: return "linear";
+    case FitModel::kHarty: return "harty";
   }
   return "?";
 }
@@ -139,6 +159,7 @@ ModelKind KindOf(FitModel m) {
   switch (m) {
     case FitModel::kFiala: return ModelKind::kFiala;
     case FitModel::kLinear: return ModelKind::kLinear;
+    case FitModel::kHarty: return ModelKind::kHarty;
     default: return ModelKind::kMagicFormula;
   }
 }
@@ -160,6 +181,18 @@ std::vector<StageDef> StagesOf(FitModel m) {
                static_cast<std::uint16_t>(kFx | kFy), false,
                {{"CALPHA", 0, 1.0, kInf}, {"CSLIP", 0, 1.0, kInf}, {"UMAX", 0, 0.05, 5.0}, {"UMIN", 0, 0.05, 5.0}}},
               {"my", "rolling resistance", kAll, kMy, false, {{"ROLLING_RESISTANCE", 0}}}};
+    case FitModel::kHarty:
+      // One stage for both forces (the combined friction UMAX..UMIN is seen by both), then the
+      // aligning moment and the rolling resistance.
+      return {{"fxy", "pure F_y0(alpha) and F_x0(kappa)", static_cast<std::uint8_t>(kPureLateral | kPureLongitudinal),
+               static_cast<std::uint16_t>(kFx | kFy), false,
+               {{"UMAX", 0, 0.05, 5.0}, {"UMIN", 0, 0.05, 5.0}, {"ALPHA_CRITICAL", 0, 0.5, 45.0},
+                {"CURVATURE_FACTOR_ANGLE", 0, 0.05, 20.0}, {"SCALE_FACTOR_LATERAL", 0, 0.05, 20.0},
+                {"SCALE_FACTOR_DIM", L2, 0.0, kInf},  // the reader takes ABS() of a negative one {"SLIP_RATIO_CRITICAL", 0, 0.5, 100.0},
+                {"CURVATURE_FACTOR_RATIO", 0, 0.05, 20.0}, {"CGAMMA", C2, 0.0, 5.0}}},
+              {"mz0", "aligning moment", kPureLateral, kMz, false,
+               {{"PNEUM_TRAILING_SCALING", 0, 0.0, 10.0}, {"PNEUMATIC_LEAD_CAMBER", C2}}},
+              {"my", "rolling resistance", kAll, kMy, false, {{"ROLLING_RESISTANCE", 0}}}};
     default: return MfStages(m);
   }
 }
@@ -178,6 +211,10 @@ double* ParamRef(Model& m, const std::string& key) {
       for (const FialaMember& k : kFialaMembers)
         if (key == k.key) return &(m.fiala.*k.member);
       return nullptr;
+    case ModelKind::kHarty:
+      for (const HartyMember& k : kHartyMembers)
+        if (key == k.key) return &(m.harty.*k.member);
+      return nullptr;
     default: return nullptr;
   }
 }
@@ -190,6 +227,7 @@ double ParamValue(const Model& m, const std::string& key) {
 
 void FinalizeModel(Model& m) {
   if (m.kind == ModelKind::kMagicFormula) mf::Finalize(m.mf);
+  if (m.kind == ModelKind::kHarty) harty::Prepare(m.harty);
 }
 
 std::vector<MfKeyInfo> MfKeysInFileOrder() {

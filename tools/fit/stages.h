@@ -15,9 +15,9 @@
 
 namespace rtire::fit {
 
-enum class FitModel { kMf61, kMf62, kMf52, kFiala, kLinear };
+enum class FitModel { kMf61, kMf62, kMf52, kFiala, kLinear, kHarty };
 
-/// "mf61", ... <-> FitModel. False for an unknown name.
+/// "mf61", ..., "harty" <-> FitModel. False for an unknown name.
 bool FitModelFromName(const std::string& name, FitModel& out);
 const char* FitModelName(FitModel m);
 /// The law a FitModel is (kMagicFormula for the three MF versions).

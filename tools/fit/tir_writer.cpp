@@ -82,6 +82,20 @@ std::string WriteFiala(const fiala::Params& p) {
          Line("RELAX_LENGTH_Y", Num(p.sigma_y_m));
 }
 
+// Harty in SI units, where the reader's factors are all 1 (stages.cpp, kHartyMembers).
+std::string WriteHarty(const Model& m) {
+  std::string o = "[MODEL]\n" + Line("PROPERTY_FILE_FORMAT", "'USER'") + Line("FUNCTION_NAME", "'HTire501_2013::TYR501'") +
+                  Line("USE_MODE", std::to_string(m.harty.use_mode)) + "[DIMENSION]\n";
+  for (const char* k : {"UNLOADED_RADIUS", "WIDTH"}) o += Line(k, Num(ParamValue(m, k)));
+  o += "[PARAMETER]\n";
+  for (const char* k : {"VERTICAL_STIFFNESS", "VERTICAL_DAMPING", "ROLLING_RESISTANCE", "CMX", "CGAMMA", "UMIN", "UMAX",
+                        "RELAXATION_LENGTH", "ALPHA_CRITICAL", "CURVATURE_FACTOR_ANGLE", "SCALE_FACTOR_LATERAL",
+                        "RATED_LOAD", "SCALE_FACTOR_DIM", "SLIP_RATIO_CRITICAL", "CURVATURE_FACTOR_RATIO",
+                        "PNEUM_TRAILING_SCALING", "PNEUMATIC_LEAD_CAMBER", "LIMIT_CAMBER_ONSET_FRIC"})
+    o += Line(k, Num(ParamValue(m, k)));
+  return o;
+}
+
 }  // namespace
 
 std::string WriteTir(const Model& m, FitModel model, const std::vector<std::string>& comments) {
@@ -90,6 +104,7 @@ std::string WriteTir(const Model& m, FitModel model, const std::vector<std::stri
     case ModelKind::kMagicFormula: return o + WriteMf(m.mf, model);
     case ModelKind::kLinear: return o + WriteLinear(m.linear);
     case ModelKind::kFiala: return o + WriteFiala(m.fiala);
+    case ModelKind::kHarty: return o + WriteHarty(m);
     default: return o;
   }
 }

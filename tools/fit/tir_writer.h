@@ -1,5 +1,5 @@
 // Property files from fitted models: the Magic Formula (every key rtire's MF reads, SI units,
-// FITTYP 61/62 or 6 for MF 5.2), Fiala and linear files in the keys their loaders read
+// FITTYP 61/62 or 6 for MF 5.2), Fiala, linear and Harty (TYR501, SI units) files in the keys their loaders read
 // (docs/models.md). The text reads back through rtire's parser to the same parameters (every
 // number written with %.17g).
 #pragma once

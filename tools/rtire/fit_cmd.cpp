@@ -20,7 +20,7 @@ int RunFit(int argc, char** argv) {
       "1 a stage did not converge, 2 bad use or bad data. docs/fit.md.\n"
       "Templates: a .tir path or " + BuiltinList(),
       "rtire fit"};
-  app.add_option("--model", o.model, "mf61, mf62, mf52, fiala or linear")->capture_default_str();
+  app.add_option("--model", o.model, "mf61, mf62, mf52, fiala, linear or harty")->capture_default_str();
   app.add_option("--data", o.data, "measurement files (TYDEX, or CSV with --csv)")->required()->expected(1, -1);
   app.add_option("--csv", o.csv, "the data are CSV: sae (TTC names and signs) or iso (rtire's names, SI)")
       ->check(CLI::IsMember({"sae", "iso"}));
