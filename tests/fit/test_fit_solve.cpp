@@ -65,6 +65,22 @@ void ExpectCurveWithin(const Model& fit, const Model& truth, const Prepared& d, 
   EXPECT_LT(e, bound) << ChannelName(c) << " kind " << int{kind};
 }
 
+// What `rtire fit` starts an MF fit from without a template: rtire's MF defaults with the
+// truth's prerequisites (as the TYDEX constants give them) and the data-derived start values.
+Model MfStartFromData(const Prepared& d, const mf::Params& truth, FitModel fm) {
+  Model start;
+  start.kind = ModelKind::kMagicFormula;
+  start.mf = mf::Params{};
+  start.mf.version = fm == FitModel::kMf52 ? mf::Version::kMf52 : mf::Version::kMf61;
+  start.mf.FNOMIN = truth.FNOMIN, start.mf.UNLOADED_RADIUS = truth.UNLOADED_RADIUS, start.mf.WIDTH = truth.WIDTH;
+  start.mf.NOMPRES = start.mf.INFLPRES = truth.NOMPRES;
+  FinalizeModel(start);
+  std::vector<std::string> notes;
+  StartFromData(d, fm, start, notes);
+  EXPECT_FALSE(notes.empty());
+  return start;
+}
+
 // The MF 6.1 car tyre at 3 loads and 3 cambers, pure and combined sweeps, 1 % noise, fitted
 // from the data's own starting values (rtire's defaults elsewhere), every stage.
 TEST(FitMf61, RecoversCurvesAndCharacteristicsFromNoisyData) {
@@ -74,16 +90,7 @@ TEST(FitMf61, RecoversCurvesAndCharacteristicsFromNoisyData) {
   spec.seed = 7;
   const Dataset data = Synthesize(truth->model, spec);
   const Prepared d = Prepare(data, 0.0);
-  Model start;
-  start.kind = ModelKind::kMagicFormula;
-  start.mf = mf::Params{};
-  const mf::Params& t = truth->model.mf;
-  start.mf.FNOMIN = t.FNOMIN, start.mf.UNLOADED_RADIUS = t.UNLOADED_RADIUS, start.mf.WIDTH = t.WIDTH;
-  start.mf.NOMPRES = start.mf.INFLPRES = t.NOMPRES;
-  FinalizeModel(start);
-  std::vector<std::string> notes;
-  StartFromData(d, FitModel::kMf61, start, notes);
-  EXPECT_FALSE(notes.empty());
+  const Model start = MfStartFromData(d, truth->model.mf, FitModel::kMf61);
   FitOptions opt;
   FitResult r;
   std::string error;
@@ -152,16 +159,7 @@ TEST(FitMf52, RecoversCurvesFromNoisyData) {
   spec.seed = 5;
   spec.points_per_sweep = 21;
   const Prepared d = Prepare(Synthesize(truth->model, spec), 0.0);
-  Model start;
-  start.kind = ModelKind::kMagicFormula;
-  start.mf = mf::Params{};
-  start.mf.version = mf::Version::kMf52;
-  const mf::Params& t = truth->model.mf;
-  start.mf.FNOMIN = t.FNOMIN, start.mf.UNLOADED_RADIUS = t.UNLOADED_RADIUS, start.mf.WIDTH = t.WIDTH;
-  start.mf.NOMPRES = start.mf.INFLPRES = t.NOMPRES;
-  FinalizeModel(start);
-  std::vector<std::string> notes;
-  StartFromData(d, FitModel::kMf52, start, notes);
+  const Model start = MfStartFromData(d, truth->model.mf, FitModel::kMf52);
   FitOptions opt;
   opt.model = FitModel::kMf52;
   opt.stages = {"fx0", "fy0", "fx", "fy"};
