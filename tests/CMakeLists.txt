@@ -69,9 +69,14 @@ function(rtire_add_verification_doc_test mode)
   string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
   get_property(ctests DIRECTORY PROPERTY TESTS)  # the script tests (HeaderDeps.*, Registry.*)
   string(REPLACE ";" "," ctests "${ctests}")
+  # The fit's tests (Fit* suites) exist only where rtire fit is built (Ceres; gcc and clang).
+  set(absent "")
+  if(NOT TARGET rtire_fit_lib)
+    set(absent "Fit")
+  endif()
   add_test(NAME Docs.VerificationTableNamesExistingTests
     COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md -DMODE=${mode}
-            -DBINARIES=${bins} -DEMULATOR=${emulator} -DCTESTS=${ctests}
+            -DBINARIES=${bins} -DEMULATOR=${emulator} -DCTESTS=${ctests} -DABSENT_PREFIX=${absent}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_verification_doc.cmake)
 endfunction()
 
@@ -146,6 +151,16 @@ if(TARGET rtire_tools_lib)
     target_link_libraries(test_tools PRIVATE ${RTIRE_TINYXML2_LIB})
     target_compile_definitions(test_tools PRIVATE RTIRE_HAVE_TINYXML2=1)
   endif()
+endif()
+
+# rtire fit (tools/fit): where the tool builds it (Ceres found; the gcc and clang presets). The
+# fits are small (a few thousand points) so the binary runs in seconds.
+if(TARGET rtire_fit_lib)
+  rtire_add_test(test_fit fit/test_fit_data.cpp fit/test_fit_solve.cpp)
+  target_link_libraries(test_fit PRIVATE rtire_fit_lib)
+  add_test(NAME FitExample.CommandWritesACheckedTirAndReport
+    COMMAND ${CMAKE_COMMAND} -DRTIRE=$<TARGET_FILE:rtire> -DDATA=${PROJECT_SOURCE_DIR}/data/fit/mf61_car_sweeps.tdx
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fit-example -P ${CMAKE_CURRENT_SOURCE_DIR}/fit/run_example.cmake)
 endif()
 
 # Every public header compiles on its own, with the core's flags.
