@@ -1,10 +1,12 @@
 # ctest Registry.OnlyTheRegistryDispatchesOnTheKind (docs/conventions.md, "Adding a law"): a
 # law's knowledge lives in its module, so no source outside the registry (core/src/models.cpp,
-# core/src/models/visit_law.h) and the rig's law traits (tools/rig/law_traits.cpp) has a
-# `case ModelKind::` label.
+# core/src/models/visit_law.h), the rig's law traits (tools/rig/law_traits.cpp) and the fitter's
+# two per-law tables (tools/fit/stages.cpp: which parameters each law fits; tools/fit/tir_writer.cpp:
+# how each law's file is written) has a `case ModelKind::` label.
 # Usage: cmake -DROOT=source_dir -P this.cmake
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
-set(allowed core/src/models.cpp core/src/models/visit_law.h tools/rig/law_traits.cpp)
+set(allowed core/src/models.cpp core/src/models/visit_law.h tools/rig/law_traits.cpp
+  tools/fit/stages.cpp tools/fit/tir_writer.cpp)
 file(GLOB_RECURSE sources RELATIVE ${ROOT}
   ${ROOT}/core/*.h ${ROOT}/core/*.cpp ${ROOT}/port/*.h ${ROOT}/port/*.cpp ${ROOT}/port/*.c
   ${ROOT}/tools/*.h ${ROOT}/tools/*.cpp ${ROOT}/bench/*.h ${ROOT}/bench/*.cpp

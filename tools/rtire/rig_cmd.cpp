@@ -18,6 +18,7 @@
 #include "rtire/builtin_tyres.h"
 #include "rtire/cli_parse.h"
 #include "rtire/csv_io.h"
+#include "rtire/mf_grade.h"
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
@@ -188,18 +189,28 @@ std::string CheckLine(const rig::CheckResult& c, bool markdown) {
   return (loud && markdown ? "**" + v + "**" : v) + " " + rig::CheckName(c.kind) + ": " + c.detail;
 }
 
+// A Magic Formula file's coefficient grades in rtire tir check's words ("warning: Ex <= 1 holds
+// for ..."), one per line; empty for other laws or a file whose every bound holds.
+std::vector<std::string> CoefficientLines(const Model& m) {
+  std::vector<std::string> lines;
+  if (m.kind != ModelKind::kMagicFormula) return lines;
+  for (const GradedCheck& c : GradeCoefficients(m.mf).checks)
+    lines.push_back(std::string(GradeWord(c.grade, false)) + ": " + c.text);
+  return lines;
+}
+
 // Which side the rig mounts the tyre on: the file as written (a Magic Formula file's TYRESIDE).
-std::string MountedSide(const Model& m) {
-  if (m.kind != ModelKind::kMagicFormula) return "the law has no sides";
-  return std::string("mounted as the file is written, TYRESIDE ") +
-         (m.mf.file_side == mf::Side::kRight ? "RIGHT" : "LEFT");
+std::string RigSide(const Model& m) {
+  const mf::Side side = MountedSide(m);
+  if (side == mf::Side::kAsFile) return "the law has no sides";
+  return std::string("mounted as the file is written, ") + SideName(side);
 }
 
 std::string Summary(const std::vector<ScenarioResult>& results, const std::vector<rig::CheckResult>& cross,
                     const std::string& tyre, const Model& model, const Options& o, bool all_pass) {
   std::string m;
   m += "# rtire rig: verification matrix\n\n";
-  m += "Tyre `" + tyre + "` (" + ModelName(model.kind) + ", " + MountedSide(model) + "), |V| = " +
+  m += "Tyre `" + tyre + "` (" + ModelName(model.kind) + ", " + RigSide(model) + "), |V| = " +
        FormatExact(o.speed) + " m/s, dt = " + FormatExact(o.dt_s) +
        " s. Every scenario runs forward (V > 0) and reverse (V < 0, the antiphase mirror: same rig yaw, "
        "camber negated). Scenarios and checks are explained in docs/rig.md.\n\n";
@@ -246,6 +257,14 @@ std::string Summary(const std::vector<ScenarioResult>& results, const std::vecto
     for (const rig::CheckResult& c : r.checks) m += "- " + CheckLine(c, true) + "\n";
     m += "\n![" + r.def->name + "](" + r.def->name + ".svg)\n\n";
   }
+  const std::vector<std::string> coefficients = CoefficientLines(model);
+  if (!coefficients.empty()) {
+    m += "## The file's coefficients (rtire tir check)\n\n"
+         "The Magic Formula's coefficient bounds over the file's declared ranges, graded as `rtire tir check` "
+         "grades them (docs/eval.md, \"Grades\"); they inform, the rig's verdicts above do not depend on them.\n\n";
+    for (const std::string& l : coefficients) m += "- " + l + "\n";
+    m += "\n";
+  }
   if (!cross.empty()) {
     m += "## Across scenarios\n\n";
     for (const rig::CheckResult& c : cross) m += "- " + CheckLine(c, true) + "\n";
@@ -291,7 +310,7 @@ int RunRig(int argc, char** argv) {
     return 2;
   }
   std::printf("rtire rig: %s (%s, %s; %s contact), |V| = %g m/s, dt = %g s, %zu scenarios forward and reverse\n",
-              o.tir.c_str(), ModelName(ts.model.kind), MountedSide(ts.model).c_str(), toroidal ? "toroidal" : "disc",
+              o.tir.c_str(), ModelName(ts.model.kind), RigSide(ts.model).c_str(), toroidal ? "toroidal" : "disc",
               o.speed, o.dt_s, run.size());
   std::vector<ScenarioResult> results;
   bool all_pass = true, io_ok = true;
@@ -323,6 +342,7 @@ int RunRig(int argc, char** argv) {
     std::printf("%-22s %-22s %-16s %-16s %s%s\n", r.def->name.c_str(), r.def->group.c_str(),
                 Status(r.fwd).c_str(), Status(r.rev).c_str(), r.pass ? "pass" : "FAIL", NaSuffix(Count(r.checks)).c_str());
   for (const rig::CheckResult& c : cross) std::printf("%s\n", CheckLine(c, false).c_str());
+  for (const std::string& l : CoefficientLines(ts.model)) std::printf("coefficients (rtire tir check): %s\n", l.c_str());
   io_ok = WriteFile(o.out + "/summary.md", Summary(results, cross, o.tir, ts.model, o, all_pass)) && io_ok;
   if (!io_ok) {
     std::cerr << o.out << ": error: cannot write the output files\n";
