@@ -4,13 +4,14 @@
 include(CMakePackageConfigHelpers)
 set(RTIRE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rtire)
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/rtire ${PROJECT_SOURCE_DIR}/port/include/rtire
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/rtire ${PROJECT_SOURCE_DIR}/core/roads/include/rtire
+                  ${PROJECT_SOURCE_DIR}/port/include/rtire
                   ${PROJECT_SOURCE_DIR}/data/include/rtire
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/tyres/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rtire/tyres
         FILES_MATCHING PATTERN "*.tir")
 
-set(_rtire_targets rtire_core rtire_port rtire_builtin)
+set(_rtire_targets rtire_core rtire_roads rtire_port rtire_builtin)
 if(TARGET rtire_c_shared)
   list(APPEND _rtire_targets rtire_c_shared rtire_c_static)
 endif()

@@ -14,6 +14,13 @@ target_link_libraries(rtire_port PRIVATE $<BUILD_INTERFACE:rtire_flags>)
 find_package(Threads REQUIRED)
 target_link_libraries(rtire_port PUBLIC Threads::Threads)
 
+# rtire::crg: OpenCRG files (read LRFI/LDFI/KRBI/KDBI, write LDFI/KDBI) and the storage of a
+# core GridRoad. Here, not in tools/: the C ABI and the FMU load a road file at create.
+add_library(rtire_crg crg/crg_file.cpp)
+add_library(rtire::crg ALIAS rtire_crg)
+target_include_directories(rtire_crg PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(rtire_crg PUBLIC rtire_core PRIVATE $<BUILD_INTERFACE:rtire_flags>)
+
 # The C ABI (capi/, header include/rtire/rtire.h) over the double core:
 #   rtire::c         librtire.so, SONAME librtire.so.<RTIRE_ABI_VERSION>; only rtire_* exported
 #   rtire::c_static  librtire.a (the same functions; link rtire::core, port, builtin with it)

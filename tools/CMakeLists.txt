@@ -23,6 +23,8 @@ add_library(rtire_tools_lib STATIC
   rtire/rig_cmd.cpp
   rtire/report_cmd.cpp
   rtire/drive_cmd.cpp
+  rtire/road_cmd.cpp
+  roads/road_make.cpp
   report/characteristics.cpp
   report/curves.cpp
   report/peak.cpp
@@ -40,7 +42,7 @@ add_library(rtire_tools_lib STATIC
   ${RTIRE_BUILTIN_VEHICLES_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtire_tools_lib PRIVATE rtire_cli11)
-target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port rtire::builtin PRIVATE rtire_flags)
+target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port rtire::crg rtire::builtin PRIVATE rtire_flags)
 
 add_executable(rtire rtire/main.cpp)
 target_link_libraries(rtire PRIVATE rtire_tools_lib rtire_flags)

@@ -7,6 +7,7 @@
 #include "rtire/replay_cmd.h"
 #include "rtire/report_cmd.h"
 #include "rtire/rig_cmd.h"
+#include "rtire/road_cmd.h"
 #include "rtire/tir_cmd.h"
 
 namespace {
@@ -19,6 +20,7 @@ constexpr const char* kUsage =
     "  replay   runtime replay logs: rtire replay record|check|list\n"
     "  rig      virtual tyre test rig: the verification matrix, forward and reverse\n"
     "  report   a tyre's characteristics (stiffnesses, peaks, radii) as tables and plots\n"
+    "  road     roads: check and evaluate OpenCRG files, the enveloping contact, generated roads\n"
     "  drive    a vehicle on rtire's tyres: step steer, ... (CSV, SVG, checks; replay)\n"
     "Run 'rtire <command> --help' for the options of a command.\n";
 
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
   if (std::strcmp(cmd, "replay") == 0) return rtire::tools::RunReplay(argc - 2, argv + 2);
   if (std::strcmp(cmd, "rig") == 0) return rtire::tools::RunRig(argc - 2, argv + 2);
   if (std::strcmp(cmd, "report") == 0) return rtire::tools::RunReport(argc - 2, argv + 2);
+  if (std::strcmp(cmd, "road") == 0) return rtire::tools::RunRoad(argc - 2, argv + 2);
   if (std::strcmp(cmd, "drive") == 0) return rtire::tools::RunDrive(argc - 1, argv + 1);
   std::cerr << "rtire: unknown command '" << cmd << "'\n" << kUsage;
   return 2;

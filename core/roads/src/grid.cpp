@@ -1,0 +1,443 @@
+#include "rtire/roads/grid.h"
+
+#include <cmath>
+
+#include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
+
+namespace rtire::roads {
+namespace {
+
+// OpenCRG's tolerance for a position on an explicit long section's border (crgEvalz.c).
+constexpr Real kVBorderSnap_m = Real(1e-8);
+
+bool Finite(Real x) noexcept { return std::isfinite(x); }
+
+Real ZAt(const GridRoad& g, std::int32_t iu, std::int32_t iv) noexcept {
+  const std::int64_t k = static_cast<std::int64_t>(iu) * g.n_v + iv;
+  return g.z_f32_m != nullptr ? static_cast<Real>(g.z_f32_m[k]) : static_cast<Real>(g.z_f64_m[k]);
+}
+
+Real VAt(const GridRoad& g, std::int32_t iv) noexcept {
+  return g.v_m != nullptr ? g.v_m[iv] : g.v_first_m + static_cast<Real>(iv) * g.v_inc_m;
+}
+
+bool KnownMode(BorderMode m) noexcept { return static_cast<std::uint8_t>(m) <= 4; }
+
+// The cell index and fraction along a uniform axis: OpenCRG clamps the index to the last cell
+// (fraction 1 there) and a negative fraction to 0.
+void UniformCell(Real frac, std::int32_t n, std::int32_t& index, Real& frac_in_cell) noexcept {
+  if (frac < 0) frac = 0;
+  if (frac >= static_cast<Real>(n - 1)) {
+    index = n - 2;
+    frac_in_cell = 1;
+    return;
+  }
+  index = static_cast<std::int32_t>(frac);
+  frac_in_cell = frac - static_cast<Real>(index);
+}
+
+// Border handling along one uniform axis (u, or v with uniform long sections), crgEvalz.c.
+// pos is moved into the grid for repeat and reflect; frac is (pos - first) / inc.
+struct AxisState {
+  bool in_core = true;     // inside [first, last] (or brought back by repeat / reflect)
+  bool keep_low = false;   // keep-last below the first node: index 0, fraction 0
+  bool zero = false;       // zero mode beyond the border
+};
+
+bool UniformBorder(BorderMode mode, Real first, Real last, Real inc, Real& pos, Real& frac,
+                   AxisState& st) noexcept {
+  if (pos >= first && pos <= last) return true;
+  st.in_core = false;
+  const Real size = last - first;
+  const Real max_frac = size / inc;
+  switch (mode) {
+    case BorderMode::kNone:
+      return false;
+    case BorderMode::kKeepLast:
+      if (frac < 0) {
+        frac = 0;
+        st.keep_low = true;
+      }
+      return true;
+    case BorderMode::kZero:
+      st.zero = true;
+      return true;
+    case BorderMode::kRepeat:
+      frac = std::fmod((pos - first) / inc, max_frac);
+      if (frac < 0) frac += max_frac;
+      st.in_core = true;
+      pos = first + frac * inc;
+      return true;
+    case BorderMode::kReflect: {
+      const Real rep = std::trunc((pos - first) / size);
+      const bool revert = std::fmod(std::abs(rep), Real(2)) > Real(0.5);
+      frac = std::abs(frac) - std::abs(rep) * max_frac;
+      if (revert) frac = max_frac - frac;
+      st.in_core = true;
+      pos = first + frac * inc;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Real GridULast(const GridRoad& grid) noexcept {
+  return grid.u_first_m + static_cast<Real>(grid.n_u - 1) * grid.u_inc_m;
+}
+
+Real GridVLast(const GridRoad& grid) noexcept { return VAt(grid, grid.n_v - 1); }
+
+Status ValidateGrid(const GridRoad& g, std::int64_t* nan_cells) noexcept {
+  if (nan_cells != nullptr) *nan_cells = 0;
+  if (g.n_u < 2 || g.n_v < 2) return Status::kInvalidArgument;
+  if (!Finite(g.u_first_m) || !Finite(g.u_inc_m) || !(g.u_inc_m > 0)) return Status::kInvalidArgument;
+  if ((g.z_f32_m == nullptr) == (g.z_f64_m == nullptr)) return Status::kInvalidArgument;
+  if (g.v_m == nullptr) {
+    if (!Finite(g.v_first_m) || !Finite(g.v_inc_m) || !(g.v_inc_m > 0)) return Status::kInvalidArgument;
+  } else {
+    for (std::int32_t i = 0; i < g.n_v; ++i) {
+      if (!Finite(g.v_m[i])) return Status::kNonFinite;
+      if (i > 0 && !(g.v_m[i] > g.v_m[i - 1])) return Status::kInvalidArgument;
+    }
+  }
+  if ((g.ref_x_m == nullptr) != (g.ref_y_m == nullptr)) return Status::kInvalidArgument;
+  const Real scalars[] = {g.x0_m, g.y0_m, g.cos_phi0, g.sin_phi0, g.cos_phi_end, g.sin_phi_end,
+                          g.bank_const, g.z_mean_m, g.border_offset_u_m, g.border_offset_v_m, g.mu_scale};
+  for (const Real s : scalars)
+    if (!Finite(s)) return Status::kNonFinite;
+  if (g.mu_scale < 0) return Status::kInvalidArgument;
+  if (!KnownMode(g.border_u) || !KnownMode(g.border_v)) return Status::kInvalidArgument;
+  for (std::int32_t i = 0; i < g.n_u; ++i) {
+    if (g.ref_x_m != nullptr && (!Finite(g.ref_x_m[i]) || !Finite(g.ref_y_m[i]))) return Status::kNonFinite;
+    if (g.ref_z_m != nullptr && !Finite(g.ref_z_m[i])) return Status::kNonFinite;
+    if (g.bank != nullptr && !Finite(g.bank[i])) return Status::kNonFinite;
+  }
+  if (g.ref_x_m != nullptr) {
+    // Consecutive rows must be distinct points (the search divides by their distance).
+    for (std::int32_t i = 1; i < g.n_u; ++i) {
+      const Real dx = g.ref_x_m[i] - g.ref_x_m[i - 1];
+      const Real dy = g.ref_y_m[i] - g.ref_y_m[i - 1];
+      if (!(dx * dx + dy * dy > 0)) return Status::kInvalidArgument;
+    }
+  }
+  if (nan_cells != nullptr) {
+    std::int64_t n = 0;
+    for (std::int32_t iu = 0; iu < g.n_u; ++iu)
+      for (std::int32_t iv = 0; iv < g.n_v; ++iv)
+        if (std::isnan(ZAt(g, iu, iv))) ++n;
+    *nan_cells = n;
+  }
+  return Status::kOk;
+}
+
+namespace {
+
+// The row interval of a curved line for (x, y): OpenCRG's walk (crgEvalxy2uv.c). Returns the
+// index i >= 1 of the interval's upper row (the interval is rows i-1 .. i).
+std::int32_t CurvedInterval(const GridRoad& g, Real x, Real y, const GridHint* hint) noexcept {
+  const Real* X = g.ref_x_m;
+  const Real* Y = g.ref_y_m;
+  const std::int32_t n = g.n_u;
+  std::int32_t i = 0;
+  if (hint != nullptr && hint->row >= 0 && hint->row < n) {
+    i = hint->row;
+  } else {
+    // The closest of every tenth row and the last one.
+    Real best = 0;
+    std::int32_t k = 0;
+    for (;;) {
+      const Real dx = x - X[k];
+      const Real dy = y - Y[k];
+      const Real d2 = dx * dx + dy * dy;
+      if (k == 0 || d2 < best) {
+        best = d2;
+        i = k;
+      }
+      if (k < n - 10) k += 10;
+      else if (k < n - 1) k = n - 1;
+      else break;
+    }
+  }
+  if (i < 1) i = 1;
+  // Up while P lies beyond the normal through row i (direction rows i-1 -> i+1).
+  for (;;) {
+    const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
+    const Real dprod = (x - X[i]) * (X[ip1] - X[i - 1]) + (y - Y[i]) * (Y[ip1] - Y[i - 1]);
+    if (dprod > 0 && i < n - 1) ++i;
+    else break;
+  }
+  // Down while P lies before the normal through row i-1 (direction rows i-2 -> i).
+  for (;;) {
+    const std::int32_t im2 = i > 1 ? i - 2 : 0;
+    const Real dprod = (x - X[i - 1]) * (X[i] - X[im2]) + (y - Y[i - 1]) * (Y[i] - Y[im2]);
+    if (dprod < 0 && i > 1) --i;
+    else break;
+  }
+  return i;
+}
+
+}  // namespace
+
+void GridXYToUV(const GridRoad& g, Real x, Real y, Real& u, Real& v, GridHint* hint) noexcept {
+  const Real u_last = GridULast(g);
+  if (g.ref_x_m == nullptr) {
+    // Straight: the projection onto the line through the start along phi0.
+    const Real dx = x - g.x0_m;
+    const Real dy = y - g.y0_m;
+    u = g.u_first_m + dx * g.cos_phi0 + dy * g.sin_phi0;
+    v = dy * g.cos_phi0 - dx * g.sin_phi0;
+    return;
+  }
+  const Real* X = g.ref_x_m;
+  const Real* Y = g.ref_y_m;
+  const std::int32_t n = g.n_u;
+  const std::int32_t i = CurvedInterval(g, x, y, hint);
+  if (hint != nullptr) hint->row = i;
+  const std::int32_t im2 = i > 1 ? i - 2 : 0;
+  const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
+  const Real x0 = X[im2], x1 = X[i - 1], x2 = X[i], x3 = X[ip1];
+  const Real y0 = Y[im2], y1 = Y[i - 1], y2 = Y[i], y3 = Y[ip1];
+  const Real x2x1 = x2 - x1, y2y1 = y2 - y1;
+  const Real xxx1 = x - x1, yyy1 = y - y1;
+  v = (x2x1 * yyy1 - y2y1 * xxx1) / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
+  // u between the normals at rows i-1 and i: du = ta / (ta + tb) * inc (crgEvalxy2uv.c).
+  const Real x2x0 = x2 - x0, y2y0 = y2 - y0;
+  const Real x3x1 = x3 - x1, y3y1 = y3 - y1;
+  const Real ta = (xxx1 * x2x0 + yyy1 * y2y0) / (x2x0 * x2x1 + y2y0 * y2y1);
+  const Real tb = (x3x1 * (x2 - x) + y3y1 * (y2 - y)) / (x3x1 * x2x1 + y3y1 * y2y1);
+  u = static_cast<Real>(i - 1) * g.u_inc_m + ta / (ta + tb) * g.u_inc_m + g.u_first_m;
+  if (u < g.u_first_m) {
+    const Real dx = x - X[0], dy = y - Y[0];
+    u = g.u_first_m + dx * g.cos_phi0 + dy * g.sin_phi0;
+    v = dy * g.cos_phi0 - dx * g.sin_phi0;
+  } else if (u > u_last) {
+    const Real dx = x - X[n - 1], dy = y - Y[n - 1];
+    u = u_last + dx * g.cos_phi_end + dy * g.sin_phi_end;
+    v = dy * g.cos_phi_end - dx * g.sin_phi_end;
+  }
+}
+
+GridPoint EvaluateGridUV(const GridRoad& g, Real u, Real v) noexcept {
+  GridPoint p;
+  p.u_m = u;
+  p.v_m = v;
+  const Real u_last = GridULast(g);
+  const Real v_first = VAt(g, 0);
+  const Real v_last = GridVLast(g);
+  Real z_offset = 0;
+
+  // u: the row interval and the fraction in it. The border offsets add up as in crgEvalz.c:
+  // each axis outside its range adds its offset, whatever its mode.
+  Real frac_u = (u - g.u_first_m) / g.u_inc_m;
+  AxisState su;
+  const bool u_out = !(u >= g.u_first_m && u <= u_last);
+  if (!UniformBorder(g.border_u, g.u_first_m, u_last, g.u_inc_m, u, frac_u, su)) {
+    p.status = GridEval::kOutside;
+    return p;
+  }
+  if (u_out) z_offset += g.border_offset_u_m;
+  std::int32_t iu = 0;
+  if (su.keep_low) frac_u = 0;
+  else UniformCell(frac_u, g.n_u, iu, frac_u);
+
+  // v: the long-section interval and the fraction in it.
+  AxisState sv;
+  BorderMode mode_v = g.border_v;  // the mode the final offset follows
+  std::int32_t iv = 0;
+  Real frac_v = 0;
+  if (g.v_m == nullptr) {
+    frac_v = (v - g.v_first_m) / g.v_inc_m;
+    const bool v_out = !(v >= g.v_first_m && v <= v_last);
+    if (!UniformBorder(g.border_v, g.v_first_m, v_last, g.v_inc_m, v, frac_v, sv)) {
+      p.status = GridEval::kOutside;
+      return p;
+    }
+    if (v_out) z_offset += g.border_offset_v_m;
+    if (sv.keep_low) frac_v = 0;
+    else UniformCell(frac_v, g.n_v, iv, frac_v);
+  } else {
+    Real v_pos = v;
+    if (v_pos < v_first || v_pos > v_last) {
+      sv.in_core = false;
+      mode_v = BorderMode::kKeepLast;
+      // A position within kVBorderSnap_m of a border is taken as on it (keep-last, offset added).
+      if (std::abs(v_pos - v_first) < kVBorderSnap_m) v_pos = v_first;
+      else if (std::abs(v_pos - v_last) < kVBorderSnap_m) v_pos = v_last;
+      else {
+        mode_v = g.border_v;
+        if (mode_v == BorderMode::kNone) {
+          p.status = GridEval::kOutside;
+          return p;
+        }
+        if (mode_v == BorderMode::kZero) sv.zero = true;
+      }
+      const Real range = v_last - v_first;
+      if (mode_v == BorderMode::kRepeat) {
+        if (v_pos > v_last) v_pos = v_first + std::fmod(v_pos - v_last, range);
+        else if (v_pos < v_first) v_pos = v_last + std::fmod(v_pos - v_first, range);
+        sv.in_core = true;
+        if (std::abs(v_pos - v_first) < kVBorderSnap_m) v_pos = v_first;
+        else if (std::abs(v_pos - v_last) < kVBorderSnap_m) v_pos = v_last;
+      } else if (mode_v == BorderMode::kReflect) {
+        if (v_pos > v_last) {
+          const Real rem = std::fmod(v_pos - v_last, range);
+          const Real rep = std::trunc((v_pos - v_last) / range);
+          const bool revert = !(std::fmod(std::abs(rep), Real(2)) > Real(0.5));
+          v_pos = revert ? v_last - rem : v_first + rem;
+        } else if (v_pos < v_first) {
+          const Real rem = std::fmod(v_pos - v_first, range);
+          const Real rep = std::trunc((v_pos - v_first) / range);
+          const bool revert = std::fmod(std::abs(rep), Real(2)) > Real(0.5);
+          v_pos = revert ? v_last + rem : v_first - rem;
+        }
+        sv.in_core = true;
+      }
+      z_offset += g.border_offset_v_m;
+    }
+    // Binary search for v_m[iv] <= v_pos < v_m[iv + 1], iv in [0, n_v - 2].
+    std::int32_t lo = 0, hi = g.n_v - 1;
+    for (;;) {
+      const std::int32_t mid = (lo + hi) / 2;
+      if (mid <= lo) break;
+      if (v_pos < g.v_m[mid]) hi = mid;
+      else lo = mid;
+    }
+    iv = lo;
+    frac_v = (v_pos - g.v_m[iv]) / (g.v_m[iv + 1] - g.v_m[iv]);
+    if (frac_v > 1) frac_v = 1;
+    else if (frac_v < 0) frac_v = 0;
+  }
+  Real v_bank = v;  // the v banking multiplies: v (moved by a uniform repeat / reflect), clipped
+
+  // The bilinear height in the cell, in OpenCRG's order of operations.
+  const bool zero_value = su.zero || sv.zero;
+  Real dz_dfu = 0, dz_dfv = 0;
+  Real z = 0;
+  if (!zero_value) {
+    const Real z00 = ZAt(g, iu, iv);
+    const Real z10 = ZAt(g, iu + 1, iv) - z00;
+    Real z01 = ZAt(g, iu, iv + 1);
+    const Real z11 = ZAt(g, iu + 1, iv + 1) - (z10 + z01);
+    z01 -= z00;
+    z = (z11 * frac_v + z10) * frac_u + z01 * frac_v + z00;
+    if (std::isnan(z)) {
+      p.status = GridEval::kNaNCell;
+      return p;
+    }
+    z += g.z_mean_m;
+    dz_dfu = z11 * frac_v + z10;
+    dz_dfv = z11 * frac_u + z01;
+  }
+  if (frac_u < 0) frac_u = 0;
+  else if (frac_u > 1) frac_u = 1;
+  Real dz_du_extra = 0;
+  if (g.ref_z_m != nullptr) {
+    const Real dz = g.ref_z_m[iu + 1] - g.ref_z_m[iu];
+    z += g.ref_z_m[iu] + frac_u * dz;
+    dz_du_extra += dz / g.u_inc_m;
+  }
+  Real bank = 0;
+  if (g.has_bank && !su.zero) {
+    bank = g.bank != nullptr ? g.bank[iu] + frac_u * (g.bank[iu + 1] - g.bank[iu]) : g.bank_const;
+    if (v_bank < v_first) v_bank = v_first;
+    else if (v_bank > v_last) v_bank = v_last;
+    z += bank * v_bank;
+  }
+  if (!su.in_core) {
+    if (g.border_u == BorderMode::kZero) z = z_offset;
+    else if (g.border_u == BorderMode::kKeepLast) z += z_offset;
+  } else if (!sv.in_core) {
+    if (mode_v == BorderMode::kZero) z = z_offset;
+    else if (mode_v == BorderMode::kKeepLast) z += z_offset;
+  }
+  p.z_m = z;
+  // The gradient in (u, v) within the cell; zero along an axis held at its border.
+  const Real v_cell = VAt(g, iv + 1) - VAt(g, iv);
+  Real dz_du = su.in_core && !zero_value ? dz_dfu / g.u_inc_m + dz_du_extra : Real(0);
+  Real dz_dv = sv.in_core && !zero_value ? dz_dfv / v_cell + bank : Real(0);
+  if (!su.in_core && g.border_u == BorderMode::kZero) dz_du = dz_dv = 0;
+  p.dz_dx = dz_du;  // in (u, v) here; EvaluateGrid turns them into E
+  p.dz_dy = dz_dv;
+  return p;
+}
+
+GridPoint EvaluateGrid(const GridRoad& g, Real x, Real y, GridHint* hint) noexcept {
+  Real u = 0, v = 0;
+  GridXYToUV(g, x, y, u, v, hint);
+  GridPoint p = EvaluateGridUV(g, u, v);
+  p.u_m = u;
+  p.v_m = v;
+  // The line's direction at u: the start heading (straight) or the row interval's chord.
+  Real tx = g.cos_phi0, ty = g.sin_phi0;
+  if (g.ref_x_m != nullptr) {
+    const Real fu = (u - g.u_first_m) / g.u_inc_m;
+    std::int32_t i = 0;
+    Real unused = 0;
+    UniformCell(fu, g.n_u, i, unused);
+    const Real dx = g.ref_x_m[i + 1] - g.ref_x_m[i];
+    const Real dy = g.ref_y_m[i + 1] - g.ref_y_m[i];
+    const Real len = std::sqrt(dx * dx + dy * dy);
+    tx = dx / len;
+    ty = dy / len;
+  }
+  const Real dz_du = p.dz_dx, dz_dv = p.dz_dy;
+  p.dz_dx = dz_du * tx - dz_dv * ty;
+  p.dz_dy = dz_du * ty + dz_dv * tx;
+  return p;
+}
+
+Status PrepareReferenceLine(const Real* phi, std::int32_t n, Real inc, Real x0, Real y0, bool has_end,
+                            Real x_end, Real y_end, Real* x, Real* y) noexcept {
+  if (phi == nullptr || x == nullptr || y == nullptr || n < 2 || !(inc > 0)) return Status::kInvalidArgument;
+  for (std::int32_t i = 0; i < n; ++i)
+    if (!Finite(phi[i])) return Status::kNonFinite;
+  x[0] = x0;
+  y[0] = y0;
+  if (!has_end) {
+    for (std::int32_t i = 0; i + 1 < n; ++i) {
+      x[i + 1] = x[i] + inc * rmath::inl::Cos(phi[i + 1]);
+      y[i + 1] = y[i] + inc * rmath::inl::Sin(phi[i + 1]);
+    }
+    return Status::kOk;
+  }
+  // Backward from the end, then forward from the start blended with it (crgLoader.c calcRefLine).
+  x[n - 1] = x_end;
+  y[n - 1] = y_end;
+  for (std::int32_t i = n - 1; i > 0; --i) {
+    x[i - 1] = x[i] - inc * rmath::inl::Cos(phi[i]);
+    y[i - 1] = y[i] - inc * rmath::inl::Sin(phi[i]);
+  }
+  x[0] = x0;
+  y[0] = y0;
+  for (std::int32_t i = 0; i + 1 < n; ++i) {
+    const Real f = static_cast<Real>(i + 1) / static_cast<Real>(n - 1);
+    x[i + 1] = (1 - f) * (x[i] + inc * rmath::inl::Cos(phi[i + 1])) + f * x[i + 1];
+    y[i + 1] = (1 - f) * (y[i] + inc * rmath::inl::Sin(phi[i + 1])) + f * y[i + 1];
+  }
+  return Status::kOk;
+}
+
+Status IntegrateSlope(const Real* slope, std::int32_t n, Real inc, Real z0, bool has_end, Real z_end,
+                      Real* z) noexcept {
+  if (slope == nullptr || z == nullptr || n < 2 || !(inc > 0)) return Status::kInvalidArgument;
+  for (std::int32_t i = 0; i < n; ++i)
+    if (!Finite(slope[i])) return Status::kNonFinite;
+  z[0] = z0;
+  if (!has_end) {
+    for (std::int32_t i = 0; i + 1 < n; ++i) z[i + 1] = z[i] + slope[i + 1] * inc;
+    return Status::kOk;
+  }
+  // crgLoader.c calcRefLineZ: backward from the end, then forward blended (its weights as written).
+  z[n - 1] = z_end;
+  for (std::int32_t i = n - 1; i > 0; --i) z[i - 1] = z[i] - slope[i] * inc;
+  z[0] = z0;
+  for (std::int32_t i = 0; i + 2 < n; ++i) {
+    const Real f = static_cast<Real>(i) / static_cast<Real>(n - 1);
+    z[i + 1] = (1 - f) * (z[i] + slope[i + 1] * inc) + f * z[i + 1];
+  }
+  return Status::kOk;
+}
+
+}  // namespace rtire::roads
