@@ -79,6 +79,9 @@ endfunction()
 add_test(NAME CoreObjects.NoInexactLibmSymbols
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:rtire_core>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_libm_symbols.cmake)
+add_test(NAME RoadsObjects.NoInexactLibmSymbols
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:rtire_roads>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_libm_symbols.cmake)
 if(RTIRE_BUILD_FUZZ AND TARGET rtire_tools_lib)
   add_subdirectory(fuzz)
 endif()
@@ -150,6 +153,9 @@ endif()
 # Every public header compiles on its own, with the core's flags.
 file(GLOB_RECURSE RTIRE_PUBLIC_HEADERS CONFIGURE_DEPENDS
   RELATIVE ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/include/rtire/*.h)
+file(GLOB_RECURSE RTIRE_ROADS_HEADERS CONFIGURE_DEPENDS
+  RELATIVE ${PROJECT_SOURCE_DIR}/core/roads/include ${PROJECT_SOURCE_DIR}/core/roads/include/rtire/*.h)
+list(APPEND RTIRE_PUBLIC_HEADERS ${RTIRE_ROADS_HEADERS})
 add_library(rtire_header_check OBJECT)
 foreach(h IN LISTS RTIRE_PUBLIC_HEADERS)
   string(MAKE_C_IDENTIFIER ${h} id)
@@ -171,6 +177,10 @@ add_test(NAME HeaderDeps.RuntimeHeadersDoNotIncludeTheParser
 add_test(NAME Registry.OnlyTheRegistryDispatchesOnTheKind
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_check/kind_dispatch_in_registry.cmake)
+
+# Roads: the OpenCRG reader against the C library's heights, the grid, the cams (issue 27).
+rtire_add_test(test_roads roads/test_roads_crg.cpp roads/test_roads_envelope.cpp)
+target_link_libraries(test_roads PRIVATE rtire_crg)
 
 rtire_add_test(test_runtime
   support/test_alloc_guard.cpp

@@ -12,30 +12,10 @@ constexpr Real kInvPhi = Real(0.6180339887498949);
 
 bool PositiveFinite(Real x) noexcept { return std::isfinite(x) && x > 0; }
 
-// H = max over xi of [z(xi) - g(xi)]: the coarse offsets, then the golden-section refinement in
-// the bracket of the best one's neighbours. z(xi) returns false where the road has no height.
-template <typename HeightAt>
-bool CamRest(const EnvelopeSetup& s, HeightAt&& z_at, Real& rest_m) noexcept {
-  const std::int32_t n = s.geo.samples;
-  std::int32_t best_k = 0;
-  Real best = 0;
-  for (std::int32_t k = 0; k < n; ++k) {
-    Real z = 0;
-    if (!z_at(s.xi_m[k], z)) return false;
-    const Real f = z - s.g_m[k];
-    if (k == 0 || f > best) {
-      best = f;
-      best_k = k;
-    }
-  }
-  Real lo = s.xi_m[best_k > 0 ? best_k - 1 : 0];
-  Real hi = s.xi_m[best_k + 1 < n ? best_k + 1 : n - 1];
-  const auto f_at = [&](Real xi, Real& f) {
-    Real z = 0;
-    if (!z_at(xi, z)) return false;
-    f = z - CamContour(s.geo, xi);
-    return true;
-  };
+// Golden-section search for the maximum of f over [lo, hi] (f concave there): kCamRefineSteps
+// evaluations; the best value seen is folded into best.
+template <typename F>
+bool GoldenMax(F&& f_at, Real lo, Real hi, Real& best) noexcept {
   Real c1 = hi - kInvPhi * (hi - lo);
   Real c2 = lo + kInvPhi * (hi - lo);
   Real f1 = 0, f2 = 0;
@@ -59,6 +39,46 @@ bool CamRest(const EnvelopeSetup& s, HeightAt&& z_at, Real& rest_m) noexcept {
   }
   if (f1 > best) best = f1;
   if (f2 > best) best = f2;
+  return true;
+}
+
+// H = max over xi of [z(xi) - g(xi)]: the coarse offsets, then a golden-section refinement in
+// the bracket of each of the two best local maxima of the coarse samples (an obstacle edge and
+// the flat road beside it are two basins whose maxima can be close). z(xi) returns false where
+// the road has no height.
+template <typename HeightAt>
+bool CamRest(const EnvelopeSetup& s, HeightAt&& z_at, Real& rest_m) noexcept {
+  const std::int32_t n = s.geo.samples;
+  Real f[kMaxCamSamples];
+  for (std::int32_t k = 0; k < n; ++k) {
+    Real z = 0;
+    if (!z_at(s.xi_m[k], z)) return false;
+    f[k] = z - s.g_m[k];
+  }
+  std::int32_t first = -1, second = -1;
+  for (std::int32_t k = 0; k < n; ++k) {
+    const bool peak = (k == 0 || f[k] >= f[k - 1]) && (k == n - 1 || f[k] >= f[k + 1]);
+    if (!peak) continue;
+    if (first < 0 || f[k] > f[first]) {
+      second = first;
+      first = k;
+    } else if (second < 0 || f[k] > f[second]) {
+      second = k;
+    }
+  }
+  if (second < 0) second = first;
+  Real best = f[first];
+  const auto f_at = [&](Real xi, Real& value) {
+    Real z = 0;
+    if (!z_at(xi, z)) return false;
+    value = z - CamContour(s.geo, xi);
+    return true;
+  };
+  for (const std::int32_t k : {first, second}) {
+    const Real lo = s.xi_m[k > 0 ? k - 1 : 0];
+    const Real hi = s.xi_m[k + 1 < n ? k + 1 : n - 1];
+    if (!GoldenMax(f_at, lo, hi, best)) return false;
+  }
   rest_m = best;
   return true;
 }

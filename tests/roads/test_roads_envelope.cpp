@@ -1,0 +1,231 @@
+// The grid road's geometry and the tandem elliptical cams: the plane degeneracy (envelope ==
+// point on any plane), and the effective road over a step and a cleat against a brute-force
+// sampling of the cam over the bilinear surface (a different method, computed here).
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "rtire/roads/envelope.h"
+#include "rtire/roads/grid.h"
+#include "rtire/roads/surface.h"
+
+namespace rtire {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A straight grid along +x from the origin: z(x) from a profile, the same across v.
+struct TestGrid {
+  std::vector<double> z;
+  roads::GridRoad g;
+  TestGrid(double length, double du, double width, double dv, double (*profile)(double)) {
+    g.n_u = static_cast<std::int32_t>(std::lround(length / du)) + 1;
+    g.n_v = static_cast<std::int32_t>(std::lround(width / dv)) + 1;
+    g.u_inc_m = du;
+    g.v_first_m = -width / 2;
+    g.v_inc_m = dv;
+    z.resize(static_cast<std::size_t>(g.n_u * g.n_v));
+    for (int i = 0; i < g.n_u; ++i)
+      for (int j = 0; j < g.n_v; ++j) z[static_cast<std::size_t>(i * g.n_v + j)] = profile(i * du);
+    g.z_f64_m = z.data();
+  }
+  // The bilinear surface along x (constant across v), evaluated independently of core.
+  double At(double x) const {
+    const double f = x / g.u_inc_m;
+    if (f <= 0) return z[0];
+    const int i = static_cast<int>(f);
+    if (i >= g.n_u - 1) return z[static_cast<std::size_t>((g.n_u - 1) * g.n_v)];
+    const double t = f - i;
+    return (1 - t) * z[static_cast<std::size_t>(i * g.n_v)] + t * z[static_cast<std::size_t>((i + 1) * g.n_v)];
+  }
+};
+
+double Step20(double x) { return x >= 5.0 - 1e-12 ? 0.02 : 0.0; }
+double Cleat10x50(double x) { return (x >= 5.0 - 1e-12 && x <= 5.05 + 1e-12) ? 0.01 : 0.0; }
+
+roads::CamGeometry TestCams() {
+  roads::CamGeometry geo;
+  geo.half_length_m = 0.31;  // a = R0 (ELLIPS_LENGTH 1)
+  geo.half_height_m = 0.31;  // b = R0
+  geo.exponent = 1.8;
+  geo.spacing_m = 0.8 * 2 * 0.07;
+  geo.rows = 5;
+  geo.width_m = 0.2;
+  geo.max_step_m = 0.025;
+  geo.samples = 41;
+  return geo;
+}
+
+// Brute force: one cam's rest height, max over 20001 offsets in [-a, a] of z(xc + xi) - g(xi),
+// with g written out here from the contour's definition.
+double BruteCam(const TestGrid& t, const roads::CamGeometry& geo, double xc) {
+  double best = -1e300;
+  const int n = 20000;
+  for (int k = 0; k <= n; ++k) {
+    const double xi = -geo.half_length_m + 2 * geo.half_length_m * k / n;
+    const double r = std::abs(xi / geo.half_length_m);
+    const double g = geo.half_height_m - geo.half_height_m * std::pow(std::max(0.0, 1 - std::pow(r, geo.exponent)),
+                                                                      1 / geo.exponent);
+    best = std::max(best, t.At(xc + xi) - g);
+  }
+  return best;
+}
+
+void ExpectEnvelopeMatchesBruteForce(double (*profile)(double), const char* what) {
+  const TestGrid t(10, 0.005, 3, 0.1, profile);
+  ASSERT_EQ(roads::ValidateGrid(t.g), Status::kOk);
+  const roads::Road road = roads::MakeGridRoad(t.g);
+  const roads::CamGeometry geo = TestCams();
+  roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(geo, setup), Status::kOk);
+  double worst_h = 0, worst_s = 0;
+  for (double x = 4.5; x <= 5.6; x += 0.005) {
+    roads::EffectiveRoad e;
+    ASSERT_EQ(roads::EvaluateEnvelope(setup, road, x, 0.0, 0.0, e), Status::kOk);
+    const double hf = BruteCam(t, geo, x + geo.spacing_m / 2), hr = BruteCam(t, geo, x - geo.spacing_m / 2);
+    worst_h = std::max(worst_h, std::abs(e.height_m - (hf + hr) / 2));
+    worst_s = std::max(worst_s, std::abs(e.slope_x - (hf - hr) / geo.spacing_m));
+    EXPECT_NEAR(e.slope_y, 0.0, 1e-12);
+  }
+  EXPECT_LE(worst_h, 0.2e-3) << what;
+  EXPECT_LE(worst_s, 0.002) << what;
+  std::printf("[envelope] %s: worst height error %.3g m, worst slope error %.3g\n", what, worst_h, worst_s);
+}
+
+TEST(Envelope, StepMatchesBruteForceCam) { ExpectEnvelopeMatchesBruteForce(Step20, "step 20 mm"); }
+TEST(Envelope, CleatMatchesBruteForceCam) { ExpectEnvelopeMatchesBruteForce(Cleat10x50, "cleat 10 x 50 mm"); }
+
+// Over a cleat shorter than the contact length the effective height stays below the cleat.
+TEST(Envelope, CleatShorterThanPatchStaysBelowItsHeight) {
+  const TestGrid t(10, 0.005, 3, 0.1, Cleat10x50);
+  const roads::Road road = roads::MakeGridRoad(t.g);
+  roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  double peak = 0;
+  for (double x = 4.5; x <= 5.6; x += 0.005) {
+    roads::EffectiveRoad e;
+    ASSERT_EQ(roads::EvaluateEnvelope(setup, road, x, 0.0, 0.0, e), Status::kOk);
+    peak = std::max(peak, e.height_m);
+  }
+  EXPECT_GT(peak, 0.001);
+  EXPECT_LT(peak, 0.01);
+}
+
+// GIVEN planes of several grades and headings, and wheels of several headings WHEN the envelope
+// contact and the point contact are evaluated THEN they give the same plane within 1e-9 m and
+// 1e-9 rad.
+TEST(Envelope, EveryPlaneGivesThePointContactPlane) {
+  roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  for (const double grade : {0.0, 0.05, 0.2, -0.15})
+    for (const double plane_heading : {0.0, 0.7, 2.0, -2.5})
+      for (const double wheel_heading : {0.0, 0.3, 1.6, -3.0}) {
+        const roads::Road road = roads::MakePlaneRoad(InclinedRoad(grade, plane_heading, 0.1));
+        RoadSample point, env;
+        ASSERT_EQ(roads::PointContact(road, 3.0, -2.0, point), Status::kOk);
+        ASSERT_EQ(roads::EnvelopeContact(setup, road, 3.0, -2.0, wheel_heading, env), Status::kOk);
+        EXPECT_NEAR(env.point_E_m.z(), point.point_E_m.z(), 1e-9) << grade << " " << plane_heading;
+        // |n1 x n2| = sin(angle): exact for small angles (acos near 1 is not).
+        const double angle = env.normal_E.cross(point.normal_E).norm();
+        EXPECT_LE(angle, 1e-9) << grade << " " << plane_heading << " " << wheel_heading;
+      }
+}
+
+// The cams' own output on an incline keeps the lift c(k) > 0 (about R k^2 / 2).
+TEST(Envelope, CamsOwnHeightOnInclineKeepsTheLift) {
+  roads::CamGeometry geo = TestCams();
+  geo.exponent = 2;
+  geo.max_step_m = 0.31;
+  roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(geo, setup), Status::kOk);
+  const double k = 0.2;
+  const double lift = roads::CamInclineOffset(setup, k);
+  // Circle of radius R: max over xi of k xi - (R - sqrt(R^2 - xi^2)) = R (sqrt(1 + k^2) - 1).
+  EXPECT_NEAR(lift, 0.31 * (std::sqrt(1 + k * k) - 1), 1e-9);
+}
+
+// Banked and sloped grid planes are exact: a grid that is a plane evaluates as the plane.
+TEST(GridRoad, BankedAndSlopedPlanesExact) {
+  std::vector<double> z(11 * 5, 0.0);
+  std::vector<Real> bank(11, 0.04), refz(11);
+  for (int i = 0; i < 11; ++i) refz[static_cast<std::size_t>(i)] = 0.03 * i;
+  roads::GridRoad g;
+  g.n_u = 11;
+  g.u_inc_m = 1;
+  g.n_v = 5;
+  g.v_first_m = -2;
+  g.v_inc_m = 1;
+  g.z_f64_m = z.data();
+  g.bank = bank.data();
+  g.has_bank = true;
+  g.ref_z_m = refz.data();
+  ASSERT_EQ(roads::ValidateGrid(g), Status::kOk);
+  for (double x = 0.1; x < 10; x += 0.37)
+    for (double y = -1.9; y < 2; y += 0.41) {
+      const roads::GridPoint p = roads::EvaluateGrid(g, x, y);
+      ASSERT_EQ(p.status, roads::GridEval::kOk);
+      EXPECT_NEAR(p.z_m, 0.03 * x + 0.04 * y, 1e-12);
+      EXPECT_NEAR(p.dz_dx, 0.03, 1e-12);
+      EXPECT_NEAR(p.dz_dy, 0.04, 1e-12);
+    }
+}
+
+// Border modes in u (OpenCRG's definitions) on a ramp z = u over u in [0, 4].
+TEST(GridRoad, BorderModesInU) {
+  std::vector<double> z;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 2; ++j) z.push_back(i);
+  roads::GridRoad g;
+  g.n_u = 5;
+  g.n_v = 2;
+  g.v_first_m = -1;
+  g.v_inc_m = 2;
+  g.z_f64_m = z.data();
+  g.border_offset_u_m = 0.5;
+  g.border_u = roads::BorderMode::kKeepLast;
+  EXPECT_DOUBLE_EQ(roads::EvaluateGridUV(g, 6, 0).z_m, 4.5);
+  EXPECT_DOUBLE_EQ(roads::EvaluateGridUV(g, -1, 0).z_m, 0.5);
+  g.border_u = roads::BorderMode::kZero;
+  EXPECT_DOUBLE_EQ(roads::EvaluateGridUV(g, 6, 0).z_m, 0.5);
+  g.border_u = roads::BorderMode::kRepeat;
+  EXPECT_DOUBLE_EQ(roads::EvaluateGridUV(g, 5, 0).z_m, 1);
+  g.border_u = roads::BorderMode::kReflect;
+  EXPECT_DOUBLE_EQ(roads::EvaluateGridUV(g, 5, 0).z_m, 3);
+  g.border_u = roads::BorderMode::kNone;
+  EXPECT_EQ(roads::EvaluateGridUV(g, 5, 0).status, roads::GridEval::kOutside);
+}
+
+// A curved line (a circle of radius 20 m): the search hint changes nothing but the walk.
+TEST(GridRoad, CurvedSearchHintGivesTheSameBits) {
+  const int n = 101;
+  std::vector<Real> phi(n), x(n), y(n);
+  for (int i = 0; i < n; ++i) phi[static_cast<std::size_t>(i)] = i * 0.5 / 20.0;
+  ASSERT_EQ(roads::PrepareReferenceLine(phi.data(), n, 0.5, 0, 0, false, 0, 0, x.data(), y.data()), Status::kOk);
+  std::vector<double> z(static_cast<std::size_t>(n) * 3);
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.001 * static_cast<double>(i % 7);
+  roads::GridRoad g;
+  g.n_u = n;
+  g.u_inc_m = 0.5;
+  g.n_v = 3;
+  g.v_first_m = -2;
+  g.v_inc_m = 2;
+  g.z_f64_m = z.data();
+  g.ref_x_m = x.data();
+  g.ref_y_m = y.data();
+  ASSERT_EQ(roads::ValidateGrid(g), Status::kOk);
+  roads::GridHint hint;
+  for (int k = 0; k < 400; ++k) {
+    const double s = 0.123 * k, r = 20 - 1.9 + 0.0095 * (k % 400);
+    const double px = r * std::sin(s / 20), py = 20 - r * std::cos(s / 20);
+    const roads::GridPoint a = roads::EvaluateGrid(g, px, py);
+    const roads::GridPoint b = roads::EvaluateGrid(g, px, py, &hint);
+    EXPECT_EQ(a.z_m, b.z_m);
+    EXPECT_EQ(a.u_m, b.u_m);
+    EXPECT_EQ(a.v_m, b.v_m);
+  }
+}
+
+}  // namespace
+}  // namespace rtire
