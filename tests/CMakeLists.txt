@@ -181,6 +181,10 @@ add_test(NAME Registry.OnlyTheRegistryDispatchesOnTheKind
 # Roads: the OpenCRG reader against the C library's heights, the grid, the cams (issue 27).
 rtire_add_test(test_roads roads/test_roads_crg.cpp roads/test_roads_envelope.cpp)
 target_link_libraries(test_roads PRIVATE rtire_crg)
+if(TARGET rtire_tools_lib)
+  rtire_add_test(test_roads_tools roads/test_roads_tools.cpp)
+  target_link_libraries(test_roads_tools PRIVATE rtire_tools_lib)
+endif()
 
 rtire_add_test(test_runtime
   support/test_alloc_guard.cpp
