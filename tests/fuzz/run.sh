@@ -22,7 +22,7 @@ build=${2:-build/asan}
 runs=${RTIRE_FUZZ_RUNS:-}
 out="$build/fuzz"
 mkdir -p "$out/artifacts"
-targets=(${RTIRE_FUZZ_TARGETS:-tir eval_csv replay_log step})
+targets=(${RTIRE_FUZZ_TARGETS:-tir eval_csv replay_log step crg})
 jobs=${RTIRE_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 1)}
 
 # One target; its summary line goes to $out/NAME.result, its output to $out/NAME.log.
@@ -37,6 +37,7 @@ run_one() {
     eval_csv) args+=(-dict=tests/fuzz/csv.dict -max_len=4096) ;;
     replay_log) args+=(-dict=tests/fuzz/replay.dict -max_len=16384) ;;
     step) args+=(-max_len=2048) ;;
+    crg) args+=(-dict=tests/fuzz/crg.dict -max_len=16384) ;;
   esac
   [ -z "$runs" ] || args+=(-runs="$runs")
   [ "$seconds" -eq 0 ] || args+=(-max_total_time="$seconds")

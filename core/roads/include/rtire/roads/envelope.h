@@ -36,7 +36,7 @@ struct CamGeometry {
   Real spacing_m = 0;       ///< l_s: front-to-rear cam spacing, m (> 0)
   std::int32_t rows = 1;    ///< n: tandems side by side, 1 .. kMaxCamRows
   Real width_m = 0;         ///< W: the rows' total lateral span, m (>= 0)
-  Real max_step_m = 0.025;  ///< the obstacle height the model covers, m (> 0; the search span)
+  Real max_step_m = Real(0.025);  ///< the obstacle height the model covers, m (> 0; the search span)
   std::int32_t samples = 41;  ///< coarse offsets per cam, 3 .. kMaxCamSamples
 };
 
