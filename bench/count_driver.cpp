@@ -9,7 +9,8 @@
 // step), so the driver's own loop and the dumps are not counted. Without valgrind the client
 // requests are no-ops and the driver just runs.
 //
-// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct|c-wheel|c-slip|hil-period]
+// Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct|c-wheel|c-slip|hil-period|
+//                                           road-grid|road-height|road-envelope]
 //        [--outputs all|wrench] [--list-modes] [--tyres N] [--rate-hz R]
 // hil-period: hil_loop's work under callgrind (bench/hil_instructions.sh): N tyres (default 16) of
 // harty_car and of mf61_car, each at its own phase of the HIL manoeuvre, Tire::Step at dt = 1/R
@@ -37,13 +38,16 @@
 #include "CLI/CLI.hpp"
 #include "inputs.h"
 #include "rtire/models.h"
+#include "rtire/rmath.h"
+#include "rtire/roads/envelope.h"
+#include "rtire/roads/grid.h"
 #include "rtire/rtire.h"
 #include "support/capi_convert.h"
 
 namespace rtire::bench {
 namespace {
 
-enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect, kCWheel, kCSlip, kHilPeriod };
+enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect, kCWheel, kCSlip, kHilPeriod, kRoadGrid, kRoadHeight, kRoadEnvelope };
 
 Outputs g_outputs = Outputs::kAll;  // --outputs, read by CallLaw
 
@@ -190,6 +194,116 @@ double Run(Mode mode, const std::string& tyre, const Model& m, int per_call) {
   return sink;
 }
 
+// Roads (issue 27): a grid-road point evaluation on a straight and on a curved reference line,
+// and one enveloping-contact query, counted like a law call ("batch <road> on_road <n>", then
+// "call <road> on_road <i>").
+[[gnu::noinline]] Real CallGrid(const roads::GridRoad& g, Real x, Real y, roads::GridHint* hint) {
+  return roads::EvaluateGrid(g, x, y, hint).z_m;
+}
+[[gnu::noinline]] Real CallHeight(const roads::GridRoad& g, Real x, Real y, roads::GridHint* hint) {
+  Real z = 0;
+  return roads::GridHeight(g, x, y, z, hint) ? z : Real(-1);
+}
+[[gnu::noinline]] Real CallEnvelope(const roads::EnvelopeSetup& s, const roads::Road& r, Real x, Real y) {
+  roads::EffectiveRoad e;
+  (void)roads::EvaluateEnvelope(s, r, x, y, 0, e);
+  return e.height_m;
+}
+
+// A 20 m x 3 m grid, 1 cm rows and 10 cm long sections, float heights (a pave-like pattern);
+// curved: the same on a circle of radius 50 m.
+struct BenchGrid {
+  std::vector<float> z;
+  std::vector<Real> phi, x, y;
+  roads::GridRoad g;
+  explicit BenchGrid(bool curved) {
+    g.n_u = 2001;
+    g.u_inc_m = Real(0.01);
+    g.n_v = 31;
+    g.v_first_m = Real(-1.5);
+    g.v_inc_m = Real(0.1);
+    z.resize(static_cast<std::size_t>(g.n_u) * static_cast<std::size_t>(g.n_v));
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = static_cast<float>((i * 2654435761u) % 1000) * 1e-5f;
+    g.z_f32_m = z.data();
+    if (curved) {
+      phi.resize(static_cast<std::size_t>(g.n_u));
+      x.resize(phi.size());
+      y.resize(phi.size());
+      for (std::size_t i = 0; i < phi.size(); ++i) phi[i] = static_cast<Real>(i) * g.u_inc_m / 50;
+      (void)roads::PrepareReferenceLine(phi.data(), g.n_u, g.u_inc_m, 0, 0, false, 0, 0, x.data(), y.data());
+      g.ref_x_m = x.data();
+      g.ref_y_m = y.data();
+    }
+    if (roads::PrepareGrid(g) != Status::kOk) std::fprintf(stderr, "count_driver: bench grid invalid\n");
+  }
+};
+
+// The query points: a tyre's path along the road at 1 m/s sampled at 1 kHz (1 mm apart) with a
+// lateral wander, so the curved line's search hint moves row by row as in a simulation.
+std::vector<std::pair<Real, Real>> RoadPath(const roads::GridRoad& g, std::size_t n) {
+  std::vector<std::pair<Real, Real>> pts;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real u = Real(2) + Real(0.001) * static_cast<Real>(i);
+    const Real v = Real(0.4) * static_cast<Real>((i * 7919) % 1000) / Real(1000) - Real(0.2);
+    if (g.ref_x_m == nullptr) {
+      pts.emplace_back(u, v);
+    } else {
+      const Real a = u / 50;
+      pts.emplace_back((50 - v) * static_cast<Real>(rmath::Sin(a)), 50 - (50 - v) * static_cast<Real>(rmath::Cos(a)));
+    }
+  }
+  return pts;
+}
+
+double RunRoads(Mode mode, int per_call) {
+  double sink = 0;
+  const std::size_t n = 4096;
+  if (mode == Mode::kRoadGrid || mode == Mode::kRoadHeight) {
+    const auto call = mode == Mode::kRoadGrid ? CallGrid : CallHeight;
+    for (const bool curved : {false, true}) {
+      const BenchGrid b(curved);
+      const std::string name = curved ? "curved" : "straight";
+      const auto pts = RoadPath(b.g, n);
+      roads::GridHint hint;
+      for (const auto& [x, y] : pts) sink += static_cast<double>(call(b.g, x, y, &hint));
+      Dump("warmup");
+      roads::GridHint hint2;
+      for (const auto& [x, y] : pts) sink += static_cast<double>(call(b.g, x, y, &hint2));
+      Dump("batch " + name + " on_road " + std::to_string(n));
+      for (int i = 0; i < per_call; ++i) {
+        const auto& [x, y] = pts[static_cast<std::size_t>(i)];
+        sink += static_cast<double>(call(b.g, x, y, &hint2));
+        Dump("call " + name + " on_road " + std::to_string(i));
+      }
+    }
+    return sink;
+  }
+  // The envelope: 5 rows, the placeholders' 41 samples, on the straight grid.
+  const BenchGrid b(false);
+  const roads::Road road = roads::MakeGridRoad(b.g);
+  roads::CamGeometry geo;
+  geo.half_length_m = Real(0.31);
+  geo.half_height_m = Real(0.31);
+  geo.exponent = Real(1.8);
+  geo.spacing_m = Real(0.112);
+  geo.rows = 5;
+  geo.width_m = Real(0.2);
+  roads::EnvelopeSetup setup;
+  if (roads::ConfigureEnvelope(geo, setup) != Status::kOk) return 0;
+  const std::size_t m = 256;
+  const auto pts = RoadPath(b.g, m);
+  for (const auto& [x, y] : pts) sink += static_cast<double>(CallEnvelope(setup, road, x, y));
+  Dump("warmup");
+  for (const auto& [x, y] : pts) sink += static_cast<double>(CallEnvelope(setup, road, x, y));
+  Dump("batch rows5_samples41 on_road " + std::to_string(m));
+  for (int i = 0; i < per_call && i < 16; ++i) {
+    const auto& [x, y] = pts[static_cast<std::size_t>(i)];
+    sink += static_cast<double>(CallEnvelope(setup, road, x, y));
+    Dump("call rows5_samples41 on_road " + std::to_string(i));
+  }
+  return sink;
+}
+
 }  // namespace
 }  // namespace rtire::bench
 
@@ -202,7 +316,8 @@ int main(int argc, char** argv) {
   const std::map<std::string, Mode> modes = {
       {"law", Mode::kLaw},           {"harty-direct", Mode::kHartyDirect}, {"tire-wheel", Mode::kTireWheel},
       {"tire-slip", Mode::kTireSlip}, {"mf-direct", Mode::kMfDirect},      {"c-wheel", Mode::kCWheel},
-      {"c-slip", Mode::kCSlip},       {"hil-period", Mode::kHilPeriod}};
+      {"c-slip", Mode::kCSlip},       {"hil-period", Mode::kHilPeriod},
+      {"road-grid", Mode::kRoadGrid}, {"road-height", Mode::kRoadHeight}, {"road-envelope", Mode::kRoadEnvelope}};
   const std::map<std::string, rtire::Outputs> outputs = {{"all", rtire::Outputs::kAll},
                                                          {"wrench", rtire::Outputs::kWrench}};
   bool list_modes = false;
@@ -219,7 +334,11 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (list_modes) {
-    std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\nc-wheel\nc-slip\nhil-period\n");
+    std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\nc-wheel\nc-slip\nhil-period\nroad-grid\nroad-height\nroad-envelope\n");
+    return 0;
+  }
+  if (mode == Mode::kRoadGrid || mode == Mode::kRoadHeight || mode == Mode::kRoadEnvelope) {
+    std::printf("count_driver done (checksum %.6g)\n", RunRoads(mode, per_call));
     return 0;
   }
   // Every shipped tyre whose law this build has; harty-direct only the Harty ones.

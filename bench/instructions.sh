@@ -54,6 +54,14 @@ if "$driver" --list-modes 2>/dev/null | grep -q '^c-wheel$'; then
   runs+=("c_step_slip|c-slip|rtire_tyre_step_slip")
 fi
 
+# Roads (issue 27): a grid-road point (height and gradient; the height alone), on a straight and
+# a curved reference line, and an envelope query.
+if "$driver" --list-modes 2>/dev/null | grep -q '^road-grid$'; then
+  runs+=("grid_point|road-grid|rtire::roads::EvaluateGrid(*")
+  runs+=("grid_height|road-height|rtire::roads::GridHeight(*")
+  runs+=("envelope|road-envelope|rtire::roads::EvaluateEnvelope(*")
+fi
+
 for r in "${runs[@]}"; do
   IFS='|' read -r name mode fn <<<"$r"  # mode: the driver's mode and options (word-split)
   mkdir -p "$tmp/$name"

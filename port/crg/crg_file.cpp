@@ -628,7 +628,7 @@ bool CrgRoad::Build(const CrgData& d, const CrgLoadOptions& opts, CrgError& err)
       g.z_mean_m = -from_z;
     }
   }
-  if (roads::ValidateGrid(g) != Status::kOk) return Fail(err, 0, "", "the grid is inconsistent");
+  if (roads::PrepareGrid(g) != Status::kOk) return Fail(err, 0, "", "the grid is inconsistent");
   grid_ = g;
   return true;
 }

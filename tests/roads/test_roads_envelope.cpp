@@ -30,6 +30,7 @@ struct TestGrid {
     for (int i = 0; i < g.n_u; ++i)
       for (int j = 0; j < g.n_v; ++j) z[static_cast<std::size_t>(i * g.n_v + j)] = profile(i * du);
     g.z_f64_m = z.data();
+    EXPECT_EQ(roads::PrepareGrid(g), Status::kOk);
   }
   // The bilinear surface along x (constant across v), evaluated independently of core.
   double At(double x) const {
@@ -133,17 +134,23 @@ TEST(Envelope, EveryPlaneGivesThePointContactPlane) {
       }
 }
 
-// The cams' own output on an incline keeps the lift c(k) > 0 (about R k^2 / 2).
+// The cams' own output on an incline keeps the lift c(k) > 0 (about R k^2 / 2): for a circular
+// cam, within the contour table's interpolation error (2e-8 m here).
 TEST(Envelope, CamsOwnHeightOnInclineKeepsTheLift) {
   roads::CamGeometry geo = TestCams();
   geo.exponent = 2;
-  geo.max_step_m = 0.31;
   roads::EnvelopeSetup setup;
   ASSERT_EQ(roads::ConfigureEnvelope(geo, setup), Status::kOk);
   const double k = 0.2;
   const double lift = roads::CamInclineOffset(setup, k);
   // Circle of radius R: max over xi of k xi - (R - sqrt(R^2 - xi^2)) = R (sqrt(1 + k^2) - 1).
-  EXPECT_NEAR(lift, 0.31 * (std::sqrt(1 + k * k) - 1), 1e-9);
+  EXPECT_NEAR(lift, 0.31 * (std::sqrt(1 + k * k) - 1), 1e-7);
+  const roads::Road road = roads::MakePlaneRoad(InclinedRoad(std::atan(k)));
+  roads::EffectiveRoad e;
+  ASSERT_EQ(roads::EvaluateEnvelope(setup, road, 2.0, 0.0, 0.0, e), Status::kOk);
+  EXPECT_NEAR(e.height_m, k * 2.0 + lift, 1e-12);
+  EXPECT_NEAR(e.slope_x, k, 1e-12);
+  EXPECT_NEAR(e.curvature_1pm, 0.0, 1e-9);
 }
 
 // Banked and sloped grid planes are exact: a grid that is a plane evaluates as the plane.
@@ -170,6 +177,53 @@ TEST(GridRoad, BankedAndSlopedPlanesExact) {
       EXPECT_NEAR(p.dz_dx, 0.03, 1e-12);
       EXPECT_NEAR(p.dz_dy, 0.04, 1e-12);
     }
+}
+
+// The prepared grid's fast path and the general path agree to rounding, inside and at the
+// borders, with slope and banking channels, in float and in double storage.
+TEST(GridRoad, FastPathEqualsGeneralPath) {
+  std::vector<double> zd(41 * 9);
+  std::vector<float> zf(zd.size());
+  for (std::size_t i = 0; i < zd.size(); ++i) {
+    zd[i] = 0.01 * std::sin(0.37 * static_cast<double>(i));
+    zf[i] = static_cast<float>(zd[i]);
+  }
+  std::vector<Real> bank(41), refz(41);
+  for (int i = 0; i < 41; ++i) {
+    bank[static_cast<std::size_t>(i)] = 0.01 * i;
+    refz[static_cast<std::size_t>(i)] = 0.002 * i * i;
+  }
+  for (const bool use_float : {false, true}) {
+    roads::GridRoad slow;
+    slow.n_u = 41;
+    slow.u_first_m = 3;
+    slow.u_inc_m = 0.25;
+    slow.n_v = 9;
+    slow.v_first_m = -2;
+    slow.v_inc_m = 0.5;
+    if (use_float) slow.z_f32_m = zf.data();
+    else slow.z_f64_m = zd.data();
+    slow.bank = bank.data();
+    slow.has_bank = true;
+    slow.ref_z_m = refz.data();
+    slow.x0_m = 1;
+    slow.y0_m = -1;
+    slow.cos_phi0 = std::cos(0.4);
+    slow.sin_phi0 = std::sin(0.4);
+    roads::GridRoad fast = slow;
+    ASSERT_EQ(roads::PrepareGrid(fast), Status::kOk);
+    for (int k = 0; k < 2000; ++k) {
+      const double x = -2 + 16 * std::fmod(0.6180339887 * k, 1.0), y = -5 + 10 * std::fmod(0.7548776662 * k, 1.0);
+      const roads::GridPoint a = roads::EvaluateGrid(slow, x, y), b = roads::EvaluateGrid(fast, x, y);
+      ASSERT_EQ(a.status, b.status);
+      EXPECT_NEAR(a.z_m, b.z_m, 1e-12) << x << ", " << y;
+      EXPECT_NEAR(a.dz_dx, b.dz_dx, 1e-9) << x << ", " << y;
+      EXPECT_NEAR(a.dz_dy, b.dz_dy, 1e-9) << x << ", " << y;
+      Real h = 0;
+      ASSERT_TRUE(roads::GridHeight(fast, x, y, h));
+      EXPECT_NEAR(h, b.z_m, 1e-12);
+    }
+  }
 }
 
 // Border modes in u (OpenCRG's definitions) on a ramp z = u over u in [0, 4].

@@ -71,7 +71,7 @@ bool CamRest(const EnvelopeSetup& s, HeightAt&& z_at, Real& rest_m) noexcept {
   const auto f_at = [&](Real xi, Real& value) {
     Real z = 0;
     if (!z_at(xi, z)) return false;
-    value = z - CamContour(s.geo, xi);
+    value = z - CamContourTable(s, xi);
     return true;
   };
   for (const std::int32_t k : {first, second}) {
@@ -92,6 +92,16 @@ Real CamContour(const CamGeometry& geo, Real xi_m) noexcept {
   const Real inner = 1 - rmath::inl::PowPos(t, geo.exponent);
   if (!(inner > 0)) return geo.half_height_m;
   return geo.half_height_m - geo.half_height_m * rmath::inl::PowPos(inner, 1 / geo.exponent);
+}
+
+Real CamContourTable(const EnvelopeSetup& s, Real xi_m) noexcept {
+  Real f = std::abs(xi_m) * s.inv_table_step_1pm;
+  const Real last = static_cast<Real>(kContourTable - 1);
+  if (!(f < last)) f = last;
+  std::int32_t i = static_cast<std::int32_t>(f);
+  if (i >= kContourTable - 1) i = kContourTable - 2;
+  const Real t = f - static_cast<Real>(i);
+  return s.table_g_m[i] + t * (s.table_g_m[i + 1] - s.table_g_m[i]);
 }
 
 Real DiscContactHalfLength(Real r0, Real fz, Real cz) noexcept { return std::sqrt(r0 * fz / cz); }
@@ -133,6 +143,9 @@ Status ConfigureEnvelope(const CamGeometry& geo, EnvelopeSetup& out) noexcept {
     s.xi_m[k] = -s.span_m + 2 * s.span_m * static_cast<Real>(k) / static_cast<Real>(geo.samples - 1);
     s.g_m[k] = CamContour(geo, s.xi_m[k]);
   }
+  for (std::int32_t k = 0; k < kContourTable; ++k)
+    s.table_g_m[k] = CamContour(geo, s.span_m * static_cast<Real>(k) / static_cast<Real>(kContourTable - 1));
+  s.inv_table_step_1pm = static_cast<Real>(kContourTable - 1) / s.span_m;
   Real sxx = 0;
   for (std::int32_t j = 0; j < geo.rows; ++j) {
     const Real y = (static_cast<Real>(j) + Real(0.5)) * geo.width_m / static_cast<Real>(geo.rows) -

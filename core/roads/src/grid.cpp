@@ -132,11 +132,25 @@ Status ValidateGrid(const GridRoad& g, std::int64_t* nan_cells) noexcept {
   return Status::kOk;
 }
 
+Status PrepareGrid(GridRoad& g, std::int64_t* nan_cells) noexcept {
+  g.prepared = false;
+  if (const Status st = ValidateGrid(g, nan_cells); st != Status::kOk) return st;
+  g.inv_u_inc = 1 / g.u_inc_m;
+  g.inv_v_inc = g.v_m == nullptr ? 1 / g.v_inc_m : Real(0);
+  g.u_cells = static_cast<Real>(g.n_u - 1);
+  g.v_cells = static_cast<Real>(g.n_v - 1);
+  g.prepared = true;
+  g.plain = g.v_m == nullptr && g.ref_z_m == nullptr && !g.has_bank && !(g.z_mean_m < 0) && !(g.z_mean_m > 0);
+  return Status::kOk;
+}
+
 namespace {
 
 // The row interval of a curved line for (x, y): OpenCRG's walk (crgEvalxy2uv.c). Returns the
-// index i >= 1 of the interval's upper row (the interval is rows i-1 .. i).
-std::int32_t CurvedInterval(const GridRoad& g, Real x, Real y, const GridHint* hint) noexcept {
+// index i >= 1 of the interval's upper row (the interval is rows i-1 .. i) and, in dprod_lower,
+// the walk's last product (P - P[i-1]).(P[i] - P[i-2]): OpenCRG's ta numerator.
+RTIRE_RMATH_INLINE std::int32_t CurvedInterval(const GridRoad& g, Real x, Real y, const GridHint* hint,
+                                               Real& dprod_lower) noexcept {
   const Real* X = g.ref_x_m;
   const Real* Y = g.ref_y_m;
   const std::int32_t n = g.n_u;
@@ -172,28 +186,39 @@ std::int32_t CurvedInterval(const GridRoad& g, Real x, Real y, const GridHint* h
   for (;;) {
     const std::int32_t im2 = i > 1 ? i - 2 : 0;
     const Real dprod = (x - X[i - 1]) * (X[i] - X[im2]) + (y - Y[i - 1]) * (Y[i] - Y[im2]);
-    if (dprod < 0 && i > 1) --i;
-    else break;
+    if (dprod < 0 && i > 1) {
+      --i;
+    } else {
+      dprod_lower = dprod;
+      break;
+    }
   }
   return i;
 }
 
 }  // namespace
 
-void GridXYToUV(const GridRoad& g, Real x, Real y, Real& u, Real& v, GridHint* hint) noexcept {
-  const Real u_last = GridULast(g);
+namespace {
+
+// (x, y) to (u, v) and the line's unit direction (tx, ty) there: the start heading (straight,
+// and before the start), the end heading beyond the end, else the row interval's chord.
+RTIRE_RMATH_INLINE void XYToUVDir(const GridRoad& g, Real x, Real y, Real& u, Real& v, Real& tx, Real& ty,
+                                  GridHint* hint) noexcept {
   if (g.ref_x_m == nullptr) {
     // Straight: the projection onto the line through the start along phi0.
     const Real dx = x - g.x0_m;
     const Real dy = y - g.y0_m;
-    u = g.u_first_m + dx * g.cos_phi0 + dy * g.sin_phi0;
+    u = g.u_first_m + (dx * g.cos_phi0 + dy * g.sin_phi0);
     v = dy * g.cos_phi0 - dx * g.sin_phi0;
+    tx = g.cos_phi0;
+    ty = g.sin_phi0;
     return;
   }
   const Real* X = g.ref_x_m;
   const Real* Y = g.ref_y_m;
   const std::int32_t n = g.n_u;
-  const std::int32_t i = CurvedInterval(g, x, y, hint);
+  Real dprod_lower = 0;
+  const std::int32_t i = CurvedInterval(g, x, y, hint, dprod_lower);
   if (hint != nullptr) hint->row = i;
   const std::int32_t im2 = i > 1 ? i - 2 : 0;
   const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
@@ -201,23 +226,143 @@ void GridXYToUV(const GridRoad& g, Real x, Real y, Real& u, Real& v, GridHint* h
   const Real y0 = Y[im2], y1 = Y[i - 1], y2 = Y[i], y3 = Y[ip1];
   const Real x2x1 = x2 - x1, y2y1 = y2 - y1;
   const Real xxx1 = x - x1, yyy1 = y - y1;
-  v = (x2x1 * yyy1 - y2y1 * xxx1) / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
+  const Real inv_len = 1 / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
+  v = (x2x1 * yyy1 - y2y1 * xxx1) * inv_len;
+  tx = x2x1 * inv_len;
+  ty = y2y1 * inv_len;
   // u between the normals at rows i-1 and i: du = ta / (ta + tb) * inc (crgEvalxy2uv.c).
   const Real x2x0 = x2 - x0, y2y0 = y2 - y0;
   const Real x3x1 = x3 - x1, y3y1 = y3 - y1;
-  const Real ta = (xxx1 * x2x0 + yyy1 * y2y0) / (x2x0 * x2x1 + y2y0 * y2y1);
+  const Real ta = dprod_lower / (x2x0 * x2x1 + y2y0 * y2y1);  // (xxx1 x2x0 + yyy1 y2y0) / ...
   const Real tb = (x3x1 * (x2 - x) + y3y1 * (y2 - y)) / (x3x1 * x2x1 + y3y1 * y2y1);
   u = static_cast<Real>(i - 1) * g.u_inc_m + ta / (ta + tb) * g.u_inc_m + g.u_first_m;
+  const Real u_last = GridULast(g);
   if (u < g.u_first_m) {
     const Real dx = x - X[0], dy = y - Y[0];
     u = g.u_first_m + dx * g.cos_phi0 + dy * g.sin_phi0;
     v = dy * g.cos_phi0 - dx * g.sin_phi0;
+    tx = g.cos_phi0;
+    ty = g.sin_phi0;
   } else if (u > u_last) {
     const Real dx = x - X[n - 1], dy = y - Y[n - 1];
     u = u_last + dx * g.cos_phi_end + dy * g.sin_phi_end;
     v = dy * g.cos_phi_end - dx * g.sin_phi_end;
+    tx = g.cos_phi_end;
+    ty = g.sin_phi_end;
   }
 }
+
+// Inside the grid with uniform long sections (the common case), on a prepared grid: the
+// bilinear height plus the channels, and the gradient in (u, v) when asked. false: the general
+// path decides (a border, explicit v, an unprepared grid, a NaN cell).
+template <typename Z>
+RTIRE_RMATH_INLINE bool FastCell(const GridRoad& g, const Z* zs, Real u, Real v, Real& z, Real* dz_du,
+                                 Real* dz_dv) noexcept {
+  const Real fu = (u - g.u_first_m) * g.inv_u_inc;
+  const Real fv = (v - g.v_first_m) * g.inv_v_inc;
+  if (!(fu >= 0 && fu < g.u_cells && fv >= 0 && fv < g.v_cells)) return false;
+  const std::int32_t iu = static_cast<std::int32_t>(fu), iv = static_cast<std::int32_t>(fv);
+  const Real t = fu - static_cast<Real>(iu), s = fv - static_cast<Real>(iv);
+  const Z* c = zs + (static_cast<std::int64_t>(iu) * g.n_v + iv);
+  const Real z00 = static_cast<Real>(c[0]), z01 = static_cast<Real>(c[1]);
+  const Real z10 = static_cast<Real>(c[g.n_v]), z11 = static_cast<Real>(c[g.n_v + 1]);
+  const Real a = z00 + t * (z10 - z00), b = z01 + t * (z11 - z01);
+  Real h = a + s * (b - a) + g.z_mean_m;
+  if (std::isnan(h)) return false;
+  Real dzu = 0, bank = 0;
+  if (g.ref_z_m != nullptr) {
+    const Real d = g.ref_z_m[iu + 1] - g.ref_z_m[iu];
+    h += g.ref_z_m[iu] + t * d;
+    dzu = d;
+  }
+  if (g.has_bank) {
+    bank = g.bank != nullptr ? g.bank[iu] + t * (g.bank[iu + 1] - g.bank[iu]) : g.bank_const;
+    h += bank * v;
+  }
+  z = h;
+  if (dz_du != nullptr) {
+    *dz_du = ((z10 - z00) + s * ((z11 - z01) - (z10 - z00)) + dzu) * g.inv_u_inc;
+    *dz_dv = (b - a) * g.inv_v_inc + bank;
+  }
+  return true;
+}
+
+RTIRE_RMATH_INLINE bool FastCell(const GridRoad& g, Real u, Real v, Real& z, Real* dz_du, Real* dz_dv) noexcept {
+  if (!g.prepared || g.v_m != nullptr) return false;
+  return g.z_f32_m != nullptr ? FastCell(g, g.z_f32_m, u, v, z, dz_du, dz_dv)
+                              : FastCell(g, g.z_f64_m, u, v, z, dz_du, dz_dv);
+}
+
+}  // namespace
+
+void GridXYToUV(const GridRoad& g, Real x, Real y, Real& u, Real& v, GridHint* hint) noexcept {
+  Real tx = 0, ty = 0;
+  XYToUVDir(g, x, y, u, v, tx, ty, hint);
+}
+
+namespace {
+
+// The height by the general path (borders, explicit v, NaN cells): out of line, so that the fast
+// path's frame stays small.
+[[gnu::noinline]] bool GeneralHeight(const GridRoad& g, Real u, Real v, Real& z) noexcept {
+  const GridPoint p = EvaluateGridUV(g, u, v);
+  z = p.z_m;
+  return p.status == GridEval::kOk;
+}
+
+RTIRE_RMATH_INLINE bool HeightAtUV(const GridRoad& g, Real u, Real v, Real& z) noexcept {
+  return FastCell(g, u, v, z, nullptr, nullptr) || GeneralHeight(g, u, v, z);
+}
+
+}  // namespace
+
+namespace {
+
+// A plain grid's height at the fractional cell position (fu, fv): false outside the cells or on
+// a NaN cell (the general path then decides).
+template <typename Z>
+RTIRE_RMATH_INLINE bool PlainHeight(const GridRoad& g, const Z* zs, Real fu, Real fv, Real& z) noexcept {
+  if (!(fu >= 0 && fu < g.u_cells && fv >= 0 && fv < g.v_cells)) return false;
+  const std::int32_t iu = static_cast<std::int32_t>(fu), iv = static_cast<std::int32_t>(fv);
+  const Real t = fu - static_cast<Real>(iu), s = fv - static_cast<Real>(iv);
+  const Z* c = zs + (static_cast<std::int64_t>(iu) * g.n_v + iv);
+  const Real z00 = static_cast<Real>(c[0]), z01 = static_cast<Real>(c[1]);
+  const Real z10 = static_cast<Real>(c[g.n_v]), z11 = static_cast<Real>(c[g.n_v + 1]);
+  const Real a = z00 + t * (z10 - z00), b = z01 + t * (z11 - z01);
+  const Real h = a + s * (b - a);
+  z = h;
+  return !std::isnan(h);
+}
+
+// A curved line's height: out of line, so that the straight line's path needs no frame.
+[[gnu::noinline]] bool CurvedHeight(const GridRoad& g, Real x, Real y, Real& z, GridHint* hint) noexcept {
+  Real u = 0, v = 0, tx = 0, ty = 0;
+  XYToUVDir(g, x, y, u, v, tx, ty, hint);
+  if (g.plain) {
+    const Real fu = (u - g.u_first_m) * g.inv_u_inc, fv = (v - g.v_first_m) * g.inv_v_inc;
+    if (g.z_f32_m != nullptr ? PlainHeight(g, g.z_f32_m, fu, fv, z) : PlainHeight(g, g.z_f64_m, fu, fv, z))
+      return true;
+  }
+  return HeightAtUV(g, u, v, z);
+}
+
+}  // namespace
+
+bool GridHeight(const GridRoad& g, Real x, Real y, Real& z, GridHint* hint) noexcept {
+  if (g.ref_x_m == nullptr) {
+    // Straight (the common case), inline: the projection onto the line.
+    const Real dx = x - g.x0_m, dy = y - g.y0_m;
+    const Real along = dx * g.cos_phi0 + dy * g.sin_phi0, v = dy * g.cos_phi0 - dx * g.sin_phi0;
+    if (g.plain) {
+      const Real fu = along * g.inv_u_inc, fv = (v - g.v_first_m) * g.inv_v_inc;
+      if (g.z_f32_m != nullptr ? PlainHeight(g, g.z_f32_m, fu, fv, z) : PlainHeight(g, g.z_f64_m, fu, fv, z))
+        return true;
+    }
+    return HeightAtUV(g, g.u_first_m + along, v, z);
+  }
+  return CurvedHeight(g, x, y, z, hint);
+}
+
 
 GridPoint EvaluateGridUV(const GridRoad& g, Real u, Real v) noexcept {
   GridPoint p;
@@ -364,25 +509,19 @@ GridPoint EvaluateGridUV(const GridRoad& g, Real u, Real v) noexcept {
 }
 
 GridPoint EvaluateGrid(const GridRoad& g, Real x, Real y, GridHint* hint) noexcept {
-  Real u = 0, v = 0;
-  GridXYToUV(g, x, y, u, v, hint);
-  GridPoint p = EvaluateGridUV(g, u, v);
+  Real u = 0, v = 0, tx = 0, ty = 0;
+  XYToUVDir(g, x, y, u, v, tx, ty, hint);
+  GridPoint p;
+  Real dz_du = 0, dz_dv = 0;
+  if (FastCell(g, u, v, p.z_m, &dz_du, &dz_dv)) {
+    p.status = GridEval::kOk;
+  } else {
+    p = EvaluateGridUV(g, u, v);
+    dz_du = p.dz_dx;  // EvaluateGridUV leaves the (u, v) gradient there
+    dz_dv = p.dz_dy;
+  }
   p.u_m = u;
   p.v_m = v;
-  // The line's direction at u: the start heading (straight) or the row interval's chord.
-  Real tx = g.cos_phi0, ty = g.sin_phi0;
-  if (g.ref_x_m != nullptr) {
-    const Real fu = (u - g.u_first_m) / g.u_inc_m;
-    std::int32_t i = 0;
-    Real unused = 0;
-    UniformCell(fu, g.n_u, i, unused);
-    const Real dx = g.ref_x_m[i + 1] - g.ref_x_m[i];
-    const Real dy = g.ref_y_m[i + 1] - g.ref_y_m[i];
-    const Real len = std::sqrt(dx * dx + dy * dy);
-    tx = dx / len;
-    ty = dy / len;
-  }
-  const Real dz_du = p.dz_dx, dz_dv = p.dz_dy;
   p.dz_dx = dz_du * tx - dz_dv * ty;
   p.dz_dy = dz_du * ty + dz_dv * tx;
   return p;

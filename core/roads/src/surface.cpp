@@ -77,13 +77,7 @@ bool RoadHeight(const Road& road, Real x_m, Real y_m, Real& z_m, GridHint* hint)
     z_m = r.plane.height_m + r.tan_grade * (x_m * r.cos_heading + y_m * r.sin_heading);
     return true;
   }
-  if (road.kind == RoadKind::kGrid && road.grid != nullptr) {
-    Real u = 0, v = 0;
-    GridXYToUV(*road.grid, x_m, y_m, u, v, hint);
-    const GridPoint p = EvaluateGridUV(*road.grid, u, v);
-    z_m = p.z_m;
-    return p.status == GridEval::kOk;
-  }
+  if (road.kind == RoadKind::kGrid && road.grid != nullptr) return GridHeight(*road.grid, x_m, y_m, z_m, hint);
   RoadPoint p;
   if (QueryRoad(road, x_m, y_m, p, hint) != Status::kOk) return false;
   z_m = p.z_m;

@@ -10,9 +10,9 @@
 // for the curvature; `rows` tandems sit side by side across width_m.
 //
 // The search per cam: `samples` offsets spread evenly over the span, then a golden-section
-// refinement of kCamRefineSteps steps between the best sample's neighbours (the function is
-// concave there: a flat top minus the convex contour). The work per query is fixed at
-// ConfigureEnvelope: 3 * rows * (samples + kCamRefineSteps) road heights.
+// refinement of kCamRefineSteps steps between the neighbours of each of the two best local
+// maxima of the samples (the function is concave there: a flat top minus the convex contour). The work per query is fixed at
+// ConfigureEnvelope: 3 * rows * (samples + 2 kCamRefineSteps) road heights.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +27,9 @@ namespace rtire::roads {
 inline constexpr std::int32_t kMaxCamRows = 16;      ///< tandems across the width
 inline constexpr std::int32_t kMaxCamSamples = 128;  ///< coarse offsets per cam
 inline constexpr std::int32_t kCamRefineSteps = 24;  ///< golden-section steps per cam
+/// Entries of the contour table over [0, span] the refinement interpolates (linear: its error
+/// is below (span / 512)^2 / 8 * max g'', 1e-6 m for a 0.31 m cam).
+inline constexpr std::int32_t kContourTable = 513;
 
 /// The cams' geometry.
 struct CamGeometry {
@@ -72,6 +75,8 @@ struct EnvelopeSetup {
   Real g_m[kMaxCamSamples] = {};     ///< g at them, m
   Real row_y_m[kMaxCamRows] = {};    ///< each row's lateral offset from the wheel centre, m
   Real row_y_sxx_m2 = 0;             ///< sum of row_y^2 (the lateral fit's denominator), m^2
+  Real table_g_m[kContourTable] = {};  ///< g at xi = span * k / (kContourTable - 1), m
+  Real inv_table_step_1pm = 0;       ///< (kContourTable - 1) / span, 1/m
 };
 
 /// kInvalidArgument for a geometry outside the ranges above.
@@ -79,6 +84,8 @@ Status ConfigureEnvelope(const CamGeometry& geo, EnvelopeSetup& out) noexcept;
 
 /// The contour g(xi), m.
 Real CamContour(const CamGeometry& geo, Real xi_m) noexcept;
+/// The contour from the setup's table (linear interpolation), m; |xi| <= span.
+Real CamContourTable(const EnvelopeSetup& setup, Real xi_m) noexcept;
 
 /// The cams' own result (what `rtire road envelope` prints): mean cam-bottom height, front-minus-
 /// rear slope, the rows' lateral least-squares slope, the curvature

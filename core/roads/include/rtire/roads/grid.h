@@ -64,6 +64,14 @@ struct GridRoad {
   Real border_offset_u_m = 0;     ///< z offset beyond the u border (keep-last, zero modes), m
   Real border_offset_v_m = 0;     ///< z offset beyond the v border, m
   Real mu_scale = 1;              ///< road friction scale, -, >= 0
+  // Derived by PrepareGrid (the evaluation's fast path inside the grid); not prepared: every
+  // query takes the general path, with the same result to rounding.
+  bool prepared = false;
+  bool plain = false;             ///< prepared, uniform v, no slope, banking or mean: heights only
+  Real inv_u_inc = 0;             ///< 1 / u_inc_m, 1/m
+  Real inv_v_inc = 0;             ///< 1 / v_inc_m (uniform long sections), 1/m
+  Real u_cells = 0;               ///< n_u - 1
+  Real v_cells = 0;               ///< n_v - 1
 };
 
 /// The outcome of one evaluation.
@@ -95,6 +103,14 @@ struct GridHint {
 /// storage, explicit v strictly increasing, channels finite, border modes known, mu_scale >= 0.
 /// NaN heights are allowed (they are reported per query); nan_cells (if given) counts them.
 Status ValidateGrid(const GridRoad& grid, std::int64_t* nan_cells = nullptr) noexcept;
+
+/// ValidateGrid, then the derived values of the fast path (grid.prepared). kOk or ValidateGrid's
+/// status (the grid is then left unprepared).
+Status PrepareGrid(GridRoad& grid, std::int64_t* nan_cells = nullptr) noexcept;
+
+/// The height alone at (x, y) in E (what the enveloping contact queries): false where
+/// EvaluateGrid's status would not be kOk.
+bool GridHeight(const GridRoad& grid, Real x_m, Real y_m, Real& z_m, GridHint* hint = nullptr) noexcept;
 
 /// u (m) of the last row.
 Real GridULast(const GridRoad& grid) noexcept;
