@@ -9,6 +9,7 @@ add_library(rtire_roads
   src/grid.cpp
   src/surface.cpp
   src/envelope.cpp
+  src/contact.cpp
 )
 add_library(rtire::roads ALIAS rtire_roads)
 set_target_properties(rtire_roads PROPERTIES EXPORT_NAME roads)

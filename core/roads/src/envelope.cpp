@@ -162,6 +162,11 @@ Status EvaluateEnvelope(const EnvelopeSetup& s, const Road& road, Real x_m, Real
                         EffectiveRoad& out) noexcept {
   Real sin_h = 0, cos_h = 1;
   rmath::inl::SinCos(heading_rad, sin_h, cos_h);
+  return EvaluateEnvelopeDir(s, road, x_m, y_m, cos_h, sin_h, out);
+}
+
+Status EvaluateEnvelopeDir(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Real cos_h, Real sin_h,
+                           EffectiveRoad& out) noexcept {
   const Real half = s.geo.spacing_m / 2;
   const Real centres[3] = {half, 0, -half};  // front, middle, rear
   GridHint hint;
@@ -207,10 +212,15 @@ Real CamInclineOffset(const EnvelopeSetup& s, Real slope) noexcept {
 
 Status EnvelopeContact(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Real heading_rad,
                        RoadSample& out) noexcept {
-  EffectiveRoad e;
-  if (const Status st = EvaluateEnvelope(s, road, x_m, y_m, heading_rad, e); st != Status::kOk) return st;
   Real sin_h = 0, cos_h = 1;
   rmath::inl::SinCos(heading_rad, sin_h, cos_h);
+  return EnvelopeContactDir(s, road, x_m, y_m, cos_h, sin_h, out);
+}
+
+Status EnvelopeContactDir(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Real cos_h, Real sin_h,
+                          RoadSample& out) noexcept {
+  EffectiveRoad e;
+  if (const Status st = EvaluateEnvelopeDir(s, road, x_m, y_m, cos_h, sin_h, e); st != Status::kOk) return st;
   // The effective gradient in E, and the normal (-dz/dx, -dz/dy, 1) normalised.
   const Real gx = e.slope_x * cos_h - e.slope_y * sin_h;
   const Real gy = e.slope_x * sin_h + e.slope_y * cos_h;

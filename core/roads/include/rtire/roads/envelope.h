@@ -104,6 +104,10 @@ struct EffectiveRoad {
 Status EvaluateEnvelope(const EnvelopeSetup& setup, const Road& road, Real x_m, Real y_m,
                         Real heading_rad, EffectiveRoad& out) noexcept;
 
+/// The same with the heading given as its unit direction (cos, sin), no angle.
+Status EvaluateEnvelopeDir(const EnvelopeSetup& setup, const Road& road, Real x_m, Real y_m, Real cos_heading,
+                           Real sin_heading, EffectiveRoad& out) noexcept;
+
 /// The lift of a cam on a plane of slope k along its travel: max over xi of [k xi - g(xi)], m
 /// (the same search as on a road, so on a plane it cancels to rounding).
 Real CamInclineOffset(const EnvelopeSetup& setup, Real slope) noexcept;
@@ -112,5 +116,8 @@ Real CamInclineOffset(const EnvelopeSetup& setup, Real slope) noexcept;
 /// the normal of the effective slopes. On any plane it is the point contact's plane.
 Status EnvelopeContact(const EnvelopeSetup& setup, const Road& road, Real x_m, Real y_m, Real heading_rad,
                        RoadSample& out) noexcept;
+/// The same with the heading's unit direction.
+Status EnvelopeContactDir(const EnvelopeSetup& setup, const Road& road, Real x_m, Real y_m, Real cos_heading,
+                          Real sin_heading, RoadSample& out) noexcept;
 
 }  // namespace rtire::roads

@@ -1,0 +1,145 @@
+// The road under a stepping tyre: roads::SampleContact feeding Tire::Step (WheelInput::road).
+// A wheel at a fixed axle height rolls over the 10 mm x 50 mm cleat at three speeds, point
+// contact and enveloping contact side by side.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rtire/roads/contact.h"
+#include "rtire/roads/grid.h"
+#include "rtire/tire.h"
+#include "support/tyres.h"
+
+namespace rtire {
+namespace {
+
+// The cleat road as the builtin makes it: 10 m, 5 mm rows, 3 m wide, 10 mm x 50 mm at x = 5 m.
+struct CleatRoad {
+  std::vector<double> z;
+  roads::GridRoad g;
+  CleatRoad() {
+    g.n_u = 2001;
+    g.u_inc_m = 0.005;
+    g.n_v = 31;
+    g.v_first_m = -1.5;
+    g.v_inc_m = 0.1;
+    z.resize(static_cast<std::size_t>(g.n_u * g.n_v));
+    for (int i = 0; i < g.n_u; ++i)
+      for (int j = 0; j < g.n_v; ++j)
+        z[static_cast<std::size_t>(i * g.n_v + j)] = (i >= 1000 && i <= 1010) ? 0.01 : 0.0;
+    g.z_f64_m = z.data();
+    EXPECT_EQ(roads::PrepareGrid(g), Status::kOk);
+  }
+};
+
+struct CleatRun {
+  double flat_Fz_N = 0, peak_Fz_N = 0, peak_abs_Fx_N = 0, width_above_flat_m = 0;
+  bool finite = true;
+};
+
+CleatRun RollOverCleat(const Model& model, const roads::Road& road, roads::ContactMethod method, double speed_mps,
+                       double axle_height_m) {
+  roads::CamGeometry geo;
+  geo.half_length_m = Geometry(model).R0_m;
+  geo.half_height_m = Geometry(model).R0_m;
+  geo.exponent = 1.8;
+  geo.spacing_m = 0.112;
+  geo.rows = 5;
+  geo.width_m = 0.2;
+  static roads::ContactSetup setup;  // several kB: not on the test's stack
+  EXPECT_EQ(roads::ConfigureContact(method, geo, setup), Status::kOk);
+  Tire tire;
+  EXPECT_EQ(tire.Configure(model, TireConfig{}, Dt{1'000'000}), Status::kOk);
+  roads::GridHint hint;
+  CleatRun r;
+  const double x0 = 4.0, x1 = 6.0, dt = 1e-3;
+  const int n = static_cast<int>((x1 - x0) / (speed_mps * dt));
+  double above = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double x = x0 + speed_mps * dt * k;
+    WheelInput in;
+    in.carrier.centre_pos_E_m = Vec3(x, 0, axle_height_m);
+    in.carrier.centre_vel_E_mps = Vec3(speed_mps, 0, 0);
+    in.omega_radps = speed_mps / Geometry(model).R0_m;
+    in.road_given = true;
+    EXPECT_EQ(roads::SampleContact(setup, road, in.carrier.centre_pos_E_m, in.carrier.R_EC.col(1), hint, in.road),
+              Status::kOk);
+    StepOutput out;
+    EXPECT_EQ(tire.Step(in, out), StepStatus::kAccepted) << x;
+    const double fz = out.contact.Fz_N, fx = out.contact.Fx_N;
+    r.finite = r.finite && std::isfinite(fz) && std::isfinite(fx);
+    if (x < 4.5) r.flat_Fz_N = fz;
+    if (x > 4.6 && x < 5.5) {
+      r.peak_Fz_N = std::max(r.peak_Fz_N, fz);
+      r.peak_abs_Fx_N = std::max(r.peak_abs_Fx_N, std::abs(fx));
+      if (fz > r.flat_Fz_N + 100) above += speed_mps * dt;
+    }
+  }
+  r.width_above_flat_m = above;
+  return r;
+}
+
+// GIVEN harty_car at a fixed axle height WHEN it rolls over the 10 mm x 50 mm cleat at 10, 39 and
+// 70 km/h THEN with the envelope the F_z peak is lower and the raised load lasts longer than
+// with the point contact, and both stay finite; the cleat raises F_z and brings an F_x.
+TEST(RoadContact, CleatPeakLowerAndLongerWithEnvelope) {
+  const auto t = test::LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_car.tir");
+  ASSERT_EQ(t->status, Status::kOk);
+  const CleatRoad cleat;
+  const roads::Road road = roads::MakeGridRoad(cleat.g);
+  const double axle = Geometry(t->model).R0_m - 0.015;
+  for (const double kmh : {10.0, 39.0, 70.0}) {
+    const double v = kmh / 3.6;
+    const CleatRun p = RollOverCleat(t->model, road, roads::ContactMethod::kPoint, v, axle);
+    const CleatRun e = RollOverCleat(t->model, road, roads::ContactMethod::kEnvelope, v, axle);
+    EXPECT_TRUE(p.finite && e.finite);
+    EXPECT_GT(p.peak_Fz_N, p.flat_Fz_N + 500) << kmh;
+    EXPECT_LT(e.peak_Fz_N, p.peak_Fz_N) << kmh;
+    EXPECT_GT(e.width_above_flat_m, p.width_above_flat_m) << kmh;
+    EXPECT_GT(e.peak_abs_Fx_N, 10.0) << kmh;
+    EXPECT_NEAR(e.flat_Fz_N, p.flat_Fz_N, 1e-6 * p.flat_Fz_N) << kmh;
+    std::printf("[cleat] %.0f km/h: flat Fz %.1f N; point peak Fz %.1f N, |Fx| %.1f N, raised over %.3f m; "
+                "envelope peak Fz %.1f N, |Fx| %.1f N, raised over %.3f m\n",
+                kmh, p.flat_Fz_N, p.peak_Fz_N, p.peak_abs_Fx_N, p.width_above_flat_m, e.peak_Fz_N,
+                e.peak_abs_Fx_N, e.width_above_flat_m);
+  }
+}
+
+// GIVEN a plane road WHEN a tyre steps on SampleContact's point sample THEN it gives the bits of
+// the tyre stepping on its built-in road (TireConfig::road): the road layer adds nothing.
+TEST(RoadContact, PointSampleOnPlaneStepsLikeTheBuiltInRoad) {
+  const auto t = test::LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_car.tir");
+  ASSERT_EQ(t->status, Status::kOk);
+  const RoadPlane plane = InclinedRoad(0.05, 0.3, 0.01);
+  const roads::Road road = roads::MakePlaneRoad(plane);
+  roads::ContactSetup setup;
+  ASSERT_EQ(roads::ConfigureContact(roads::ContactMethod::kPoint, roads::CamGeometry{}, setup), Status::kOk);
+  TireConfig cfg;
+  cfg.road = plane;
+  Tire builtin, sampled;
+  ASSERT_EQ(builtin.Configure(t->model, cfg, Dt{1'000'000}), Status::kOk);
+  ASSERT_EQ(sampled.Configure(t->model, cfg, Dt{1'000'000}), Status::kOk);
+  roads::GridHint hint;
+  for (int k = 0; k < 500; ++k) {
+    WheelInput in;
+    const double x = 0.01 * k;
+    const Real under = SampleRoad(PrepareRoad(plane), Vec3(x, 0.2, 0)).point_E_m.z();
+    in.carrier.centre_pos_E_m = Vec3(x, 0.2, under + 0.298 + 0.002 * std::sin(0.1 * k));
+    in.carrier.centre_vel_E_mps = Vec3(10, 0, 0);
+    in.omega_radps = 10 / 0.31;
+    StepOutput a, b;
+    ASSERT_EQ(builtin.Step(in, a), StepStatus::kAccepted);
+    in.road_given = true;
+    ASSERT_EQ(roads::SampleContact(setup, road, in.carrier.centre_pos_E_m, in.carrier.R_EC.col(1), hint, in.road),
+              Status::kOk);
+    ASSERT_EQ(sampled.Step(in, b), StepStatus::kAccepted);
+    EXPECT_NEAR(a.contact.Fz_N, b.contact.Fz_N, 1e-9 * std::max(1.0, std::abs(a.contact.Fz_N)));
+    EXPECT_NEAR(a.contact.Fx_N, b.contact.Fx_N, 1e-9 * std::max(1.0, std::abs(a.contact.Fx_N)));
+  }
+}
+
+}  // namespace
+}  // namespace rtire
