@@ -14,7 +14,6 @@
 namespace rtire {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A straight grid along +x from the origin: z(x) from a profile, the same across v.
 struct TestGrid {

@@ -91,7 +91,16 @@ TEST(RoadContact, CleatPeakLowerAndLongerWithEnvelope) {
   const CleatRoad cleat;
   const roads::Road road = roads::MakeGridRoad(cleat.g);
   const double axle = Geometry(t->model).R0_m - 0.015;
-  for (const double kmh : {10.0, 39.0, 70.0}) {
+  // The figures docs/roads.md quotes: speed, point and envelope F_z peaks (N), the distances
+  // over which F_z exceeds the flat load by 100 N (m).
+  struct Figures {
+    double kmh, point_peak_N, envelope_peak_N, point_raised_m, envelope_raised_m;
+  };
+  const Figures figures[] = {{10, 39403.0, 4692.5, 0.058, 0.281},
+                             {39, 42901.2, 4851.1, 0.065, 0.282},
+                             {70, 29986.7, 5181.8, 0.058, 0.272}};
+  for (const Figures& f : figures) {
+    const double kmh = f.kmh;
     const double v = kmh / 3.6;
     const CleatRun p = RollOverCleat(t->model, road, roads::ContactMethod::kPoint, v, axle);
     const CleatRun e = RollOverCleat(t->model, road, roads::ContactMethod::kEnvelope, v, axle);
@@ -101,6 +110,10 @@ TEST(RoadContact, CleatPeakLowerAndLongerWithEnvelope) {
     EXPECT_GT(e.width_above_flat_m, p.width_above_flat_m) << kmh;
     EXPECT_GT(e.peak_abs_Fx_N, 10.0) << kmh;
     EXPECT_NEAR(e.flat_Fz_N, p.flat_Fz_N, 1e-6 * p.flat_Fz_N) << kmh;
+    EXPECT_NEAR(p.peak_Fz_N, f.point_peak_N, 0.1) << kmh;
+    EXPECT_NEAR(e.peak_Fz_N, f.envelope_peak_N, 0.1) << kmh;
+    EXPECT_NEAR(p.width_above_flat_m, f.point_raised_m, 0.001) << kmh;
+    EXPECT_NEAR(e.width_above_flat_m, f.envelope_raised_m, 0.001) << kmh;
     std::printf("[cleat] %.0f km/h: flat Fz %.1f N; point peak Fz %.1f N, |Fx| %.1f N, raised over %.3f m; "
                 "envelope peak Fz %.1f N, |Fx| %.1f N, raised over %.3f m\n",
                 kmh, p.flat_Fz_N, p.peak_Fz_N, p.peak_abs_Fx_N, p.width_above_flat_m, e.peak_Fz_N,
