@@ -170,7 +170,7 @@ set(RTIRE_RUNTIME_HEADERS rtire/tire.h rtire/corner.h rtire/models.h rtire/model
   ${RTIRE_LAW_HEADERS})
 add_test(NAME HeaderDeps.RuntimeHeadersDoNotIncludeTheParser
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/roads/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
     "-DHEADERS=${RTIRE_RUNTIME_HEADERS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_check/no_parser_in_runtime_headers.cmake)
 # ... and only the registry and the rig's traits dispatch on the law's kind.
