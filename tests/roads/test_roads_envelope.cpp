@@ -225,6 +225,29 @@ TEST(GridRoad, FastPathEqualsGeneralPath) {
   }
 }
 
+// Evaluating a grid, the cams and a contact sample allocates nothing (and leaves Eigen's
+// no-malloc check quiet).
+TEST(GridRoad, QueriesDoNotAllocate) {
+  const TestGrid t(10, 0.005, 3, 0.1, Cleat10x50);
+  const roads::Road road = roads::MakeGridRoad(t.g);
+  static roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  roads::GridHint hint;
+  double sink = 0;
+  const test::AllocGuard guard;
+  for (int k = 0; k < 50; ++k) {
+    const double x = 4.8 + 0.01 * k;
+    sink += roads::EvaluateGrid(t.g, x, 0.3, &hint).z_m;
+    roads::EffectiveRoad e;
+    EXPECT_EQ(roads::EvaluateEnvelope(setup, road, x, 0.0, 0.1, e), Status::kOk);
+    RoadSample s;
+    EXPECT_EQ(roads::EnvelopeContact(setup, road, x, 0.0, 0.1, s), Status::kOk);
+    sink += e.height_m + s.point_E_m.z();
+  }
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
 // Border modes in u (OpenCRG's definitions) on a ramp z = u over u in [0, 4].
 TEST(GridRoad, BorderModesInU) {
   std::vector<double> z;
