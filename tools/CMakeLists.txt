@@ -25,6 +25,8 @@ add_library(rtire_tools_lib STATIC
   rtire/report_cmd.cpp
   rtire/cli_parse.cpp
   rtire/drive_cmd.cpp
+  rtire/road_cmd.cpp
+  roads/road_make.cpp
   report/characteristics.cpp
   report/curves.cpp
   report/peak.cpp
@@ -43,7 +45,7 @@ add_library(rtire_tools_lib STATIC
   ${RTIRE_BUILTIN_VEHICLES_CPP})
 target_include_directories(rtire_tools_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtire_tools_lib PRIVATE rtire_cli11)
-target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port rtire::builtin PRIVATE rtire_flags)
+target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port rtire::crg rtire::builtin PRIVATE rtire_flags)
 
 # rtire fit (tools/fit/, docs/fit.md) needs Ceres Solver (Debian libceres-dev, with glog and
 # gflags). Only where it is found, and only in the native double-precision builds that build the
