@@ -47,3 +47,16 @@ if(RTIRE_REAL STREQUAL "double")
   add_library(rtire::c ALIAS rtire_c_shared)
   add_library(rtire::c_static ALIAS rtire_c_static)
 endif()
+
+# The STI tyre (sti/, docs/sti.md): librtire_sti.so with the TYR501 entry for ADAMS-style hosts,
+# the core inside it, only tyr501_, TYR501 and rtire_flat_road_ exported (a version script).
+if(RTIRE_REAL STREQUAL "double")
+  add_library(rtire_sti SHARED sti/rtire_sti.cpp)
+  set_target_properties(rtire_sti PROPERTIES OUTPUT_NAME rtire_sti CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sti/rtire_sti.map)
+  target_include_directories(rtire_sti PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(rtire_sti PRIVATE rtire_core rtire_port rtire_builtin
+    $<BUILD_INTERFACE:rtire_core_flags>)
+  target_link_options(rtire_sti PRIVATE
+    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/sti/rtire_sti.map ${RTIRE_LINK_NO_UNDEFINED})
+endif()

@@ -336,8 +336,11 @@ StepStatus Tire::StepSlip(const SlipLevelInput& in) noexcept { return StepSlip(i
 // by both levels. k: the wheel-level kinematics (nullptr at slip level: no centre wrench, no
 // dF_x/domega, R_l from the law). Inlined into both (defined before them for that): the
 // operating point and the properties then pass in registers, not through memory and a call.
+template <bool kHost>
 RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
-                                            const Vec3& centre_E_m, StepOutput& out) noexcept {
+                                            const Vec3& centre_E_m, StepOutput& out,
+                                            [[maybe_unused]] const Deflection* host,
+                                            [[maybe_unused]] Deflection* rate) noexcept {
   const TireConfig& cfg = config_;
   const Real w = detail::LowSpeedWeight(c.vx_mps, v_low_mps_);
 
@@ -349,12 +352,26 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   rp.v_low_mps = v_low_mps_;
   // tan(alpha_sat), kept while alpha_sat is unchanged (constant for Harty and the linear law):
   // a pure function of its key, so it is not state (snapshot/restore need not copy it).
-  if (!(tan_sat_.alpha_rad >= rp.alpha_sat_rad && tan_sat_.alpha_rad <= rp.alpha_sat_rad)) {
-    tan_sat_.alpha_rad = rp.alpha_sat_rad;
-    tan_sat_.tan = rmath::inl::Tan(rp.alpha_sat_rad);
+  // The host form reads the memo but never writes it (it changes nothing).
+  const bool memo_hit = tan_sat_.alpha_rad >= rp.alpha_sat_rad && tan_sat_.alpha_rad <= rp.alpha_sat_rad;
+  if constexpr (kHost) {
+    rp.tan_alpha_sat = memo_hit ? tan_sat_.tan : Real(-1);  // < 0: HostDeflectionRates computes it
+  } else {
+    if (!memo_hit) {
+      tan_sat_.alpha_rad = rp.alpha_sat_rad;
+      tan_sat_.tan = rmath::inl::Tan(rp.alpha_sat_rad);
+    }
+    rp.tan_alpha_sat = tan_sat_.tan;
   }
-  rp.tan_alpha_sat = tan_sat_.tan;
-  const DeflectionStep ds = detail::AdvanceDeflection(state_.defl, rp, c.vx_mps, c.kin.vsx_mps, c.kin.vsy_mps, dt_s_);
+  DeflectionStep ds;
+  if constexpr (kHost) {
+    const DeflectionRates hr = detail::HostDeflectionRates(*host, rp, c.vx_mps, c.kin.vsx_mps, c.kin.vsy_mps);
+    ds.next = hr.used;
+    ds.limited = hr.limited;
+    *rate = hr.rate;
+  } else {
+    ds = detail::AdvanceDeflection(state_.defl, rp, c.vx_mps, c.kin.vsx_mps, c.kin.vsy_mps, dt_s_);
+  }
   const bool lag_x = rp.sigma_x_m >= kNoLagSigma_m;
   const bool lag_y = rp.sigma_y_m >= kNoLagSigma_m;
 
@@ -429,7 +446,7 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
 
   out.dFx_domega_Nsprad = 0;
   if (k != nullptr) {
-    if (cfg.linearise_spin) {
+    if (!kHost && cfg.linearise_spin) {
       // dF_x/domega (only when asked: Corner) by a forward difference of the law along the
       // slips' dependence on omega: a second law call. d(kappa)/d(omega) through the kinematic
       // slip (Re/den), the deflection (phi Re/sigma) and the low-speed damping (w k Re/K).
@@ -463,7 +480,16 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   }
   if (!Committable(out, ds.next, k != nullptr)) {
     HeldStepOutput(state_, Health{Health::kUnstable}, out);
+    if constexpr (kHost) *rate = Deflection{};
     return StepStatus::kRejectedHeld;
+  }
+  if constexpr (kHost) {
+    if (!std::isfinite(rate->u_m + rate->v_m)) {
+      HeldStepOutput(state_, Health{Health::kUnstable}, out);
+      *rate = Deflection{};
+      return StepStatus::kRejectedHeld;
+    }
+    return StepStatus::kAccepted;
   }
   state_.defl = ds.next;
   state_.in_contact = 1;
@@ -472,7 +498,25 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   return StepStatus::kAccepted;
 }
 
-StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
+namespace {
+
+// Out of contact in the host form: the host's deflections return to zero at
+// max(|V_x|, V_low)/sigma (the step resets them at once; the host integrates them).
+void ReleaseRates(const Model& m, const TireConfig& cfg, Real v_low_mps, const ContactKinematics& k,
+                  const Deflection& d, Deflection& rate) noexcept {
+  const RuntimeProperties x =
+      ZeroSlipPropertiesInRuntime(m, ZeroSlipPoint{Real(0), k.gamma_rad, k.vx_mps, Real(0), Real(0), Real(1)});
+  const Real v_back = std::max(std::abs(k.vx_mps), v_low_mps);
+  if (cfg.transient && x.sigma_x_m >= kNoLagSigma_m) rate.u_m = -d.u_m * v_back / x.sigma_x_m;
+  if (cfg.transient && x.sigma_y_m >= kNoLagSigma_m) rate.v_m = -d.v_m * v_back / x.sigma_y_m;
+}
+
+}  // namespace
+
+template <bool kHost>
+RTIRE_RMATH_INLINE StepStatus Tire::Wheel(const WheelInput& in, StepOutput& out,
+                                          [[maybe_unused]] const Deflection* host,
+                                          [[maybe_unused]] Deflection* rate) noexcept {
   Health why;
   if (!configured_) {
     out = StepOutput{};
@@ -490,7 +534,12 @@ StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   if (k.degenerate) {
     out = StepOutput{};
     SetGeometry(k, out);
-    NoContact(state_, Health::kDegenerateGeometry, out);
+    if constexpr (kHost) {
+      out.health.Raise(Health::kDegenerateGeometry);
+      ReleaseRates(model_, config_, v_low_mps_, k, *host, *rate);
+    } else {
+      NoContact(state_, Health::kDegenerateGeometry, out);
+    }
     return StepStatus::kAccepted;
   }
   Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
@@ -498,7 +547,12 @@ StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   if (!(Fz_N > 0)) {
     out = StepOutput{};
     SetGeometry(k, out);
-    NoContact(state_, Health::kAirborne, out);
+    if constexpr (kHost) {
+      out.health.Raise(Health::kAirborne);
+      ReleaseRates(model_, config_, v_low_mps_, k, *host, *rate);
+    } else {
+      NoContact(state_, Health::kAirborne, out);
+    }
     return StepStatus::kAccepted;
   }
 
@@ -512,7 +566,21 @@ StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
   c.kin = detail::ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
   c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
-  return Advance(c, x, &k, in.carrier.centre_pos_E_m, out);
+  return Advance<kHost>(c, x, &k, in.carrier.centre_pos_E_m, out, host, rate);
+}
+
+StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
+  return Wheel<false>(in, out, nullptr, nullptr);
+}
+
+StepStatus Tire::EvaluateAt(const WheelInput& in, const Deflection& defl, StepOutput& out,
+                            Deflection& rate) noexcept {
+  rate = Deflection{};
+  if (configured_ && !std::isfinite(defl.u_m + defl.v_m)) {
+    HeldStepOutput(state_, Health{Health::kNonFiniteInput}, out);
+    return StepStatus::kRejectedHeld;
+  }
+  return Wheel<true>(in, out, &defl, &rate);
 }
 
 StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
@@ -558,7 +626,7 @@ StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   c.kin.phit_1pm = in.phit_1pm;
   c.den_mps = std::max(abs_vx, config_.v_eps_mps);
   out.vy_mps = c.kin.vsy_mps;
-  return Advance(c, x, nullptr, Vec3::Zero(), out);
+  return Advance<false>(c, x, nullptr, Vec3::Zero(), out, nullptr, nullptr);
 }
 
 }  // namespace rtire

@@ -25,4 +25,9 @@ DeflectionStep AdvanceDeflection(const Deflection& d, const RelaxationParams& p,
   return detail::AdvanceDeflection(d, p, vx_mps, vsx_mps, vsy_mps, dt_s);
 }
 
+DeflectionRates HostDeflectionRates(const Deflection& d, const RelaxationParams& p, Real vx_mps,
+                                    Real vsx_mps, Real vsy_mps) noexcept {
+  return detail::HostDeflectionRates(d, p, vx_mps, vsx_mps, vsy_mps);
+}
+
 }  // namespace rtire

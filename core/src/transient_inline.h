@@ -93,4 +93,36 @@ RTIRE_RMATH_INLINE DeflectionStep AdvanceDeflection(const Deflection& d, const R
   return s;
 }
 
+// One direction of the host-integrated form: x is the host's deflection, drive its ODE drive
+// (-V_sx or V_sy), lambda = |V_x|/sigma, lim the wind-up limit, k_back = max(|V_x|, V_low)/sigma.
+RTIRE_RMATH_INLINE Real HostRateOne(Real x, Real drive, Real lambda_ps, Real lim, Real k_back_ps,
+                                    Real& used, bool& limited) noexcept {
+  used = std::clamp(x, -lim, lim);
+  const Real rate = drive - lambda_ps * x;
+  if (!(std::abs(x) >= lim)) return rate;
+  limited = true;
+  // At or beyond the limit: never further out; back to the limit when beyond it.
+  const bool outward = x > 0 ? rate > 0 : rate < 0;
+  return outward ? -k_back_ps * (x - used) : rate;
+}
+
+RTIRE_RMATH_INLINE DeflectionRates HostDeflectionRates(const Deflection& d, const RelaxationParams& p,
+                                                       Real vx_mps, Real vsx_mps, Real vsy_mps) noexcept {
+  DeflectionRates r;
+  const Real abs_vx = std::abs(vx_mps);
+  const Real v_back = std::max(abs_vx, p.v_low_mps);
+  if (p.sigma_x_m >= kNoLagSigma_m) {
+    const Real lim = DeflectionLimit(p.sigma_x_m, p.kappa_sat, vsx_mps, vx_mps, p.v_low_mps);
+    r.rate.u_m = HostRateOne(d.u_m, -vsx_mps, abs_vx / p.sigma_x_m, lim, v_back / p.sigma_x_m,
+                             r.used.u_m, r.limited);
+  }
+  if (p.sigma_y_m >= kNoLagSigma_m) {
+    const Real tan_sat = p.tan_alpha_sat >= 0 ? p.tan_alpha_sat : rmath::inl::Tan(p.alpha_sat_rad);
+    const Real lim = DeflectionLimit(p.sigma_y_m, tan_sat, vsy_mps, vx_mps, p.v_low_mps);
+    r.rate.v_m = HostRateOne(d.v_m, vsy_mps, abs_vx / p.sigma_y_m, lim, v_back / p.sigma_y_m,
+                             r.used.v_m, r.limited);
+  }
+  return r;
+}
+
 }  // namespace rtire::detail

@@ -191,6 +191,17 @@ class Tire {
   /// The same, into the tyre's own output (read it with output()).
   StepStatus StepSlip(const SlipLevelInput& in) noexcept;
 
+  /// Host-integrated form, for a host that integrates the deflections itself (an STI host:
+  /// port/sti, docs/sti.md): the wheel-level outputs at the host's deflection state `defl` and
+  /// its time derivative `rate` (transient.h HostDeflectionRates), from the same kinematics, load,
+  /// low-speed fade and damping and law call as Step. Changes nothing: neither the state (tick,
+  /// deflections, held wrench) nor output(). Out of contact (airborne, degenerate) the wrench is
+  /// zero and `rate` returns `defl` to zero at max(|V_x|, V_low)/sigma (Step resets it at once).
+  /// A rejected input, or a non-finite `defl`, gives kRejectedHeld with the wrench held in the
+  /// state (zero unless Step was used) and `rate` zero. RT-safe, O(1), no allocation.
+  StepStatus EvaluateAt(const WheelInput& in, const Deflection& defl, StepOutput& out,
+                        Deflection& rate) noexcept;
+
   /// Zero deflections, tick 0, no held wrench.
   void Reset() noexcept;
   const TireState& state() const noexcept { return state_; }
@@ -212,8 +223,15 @@ class Tire {
  private:
   struct ContactState;  // the step's load, speeds and slips (tire.cpp)
   // Transient slip, the law, the outputs and the commit: the part both levels share.
+  // kHost (EvaluateAt): the host's deflection `host` instead of the ZOH update, its derivative
+  // into `rate`, nothing committed. Step and StepSlip instantiate kHost = false.
+  template <bool kHost>
   StepStatus Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
-                     const Vec3& centre_E_m, StepOutput& out) noexcept;
+                     const Vec3& centre_E_m, StepOutput& out, const Deflection* host,
+                     Deflection* rate) noexcept;
+  // Step (kHost = false) and EvaluateAt (kHost = true): the wheel level up to Advance.
+  template <bool kHost>
+  StepStatus Wheel(const WheelInput& in, StepOutput& out, const Deflection* host, Deflection* rate) noexcept;
 
   Model model_{};  ///< as given to Configure
   TireConfig config_{};

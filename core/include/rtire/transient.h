@@ -62,4 +62,19 @@ struct DeflectionStep {
 DeflectionStep AdvanceDeflection(const Deflection& d, const RelaxationParams& p, Real vx_mps,
                                  Real vsx_mps, Real vsy_mps, Real dt_s) noexcept;
 
+/// The host-integrated form of the same equations (an STI host integrates the deflections:
+/// port/sti): at the host's deflection d, the deflection the force uses and d's time derivative.
+/// Within the wind-up limit: `used` = d and rate = the ODE's right-hand side
+/// (du/dt = -V_sx - |V_x|/sigma_x u, dv/dt = V_sy - |V_x|/sigma_y v). Beyond it, `used` is the
+/// limit (the force is released at once, as the step's clamp does) and a rate that drives d
+/// outward is replaced by a return to the limit at max(|V_x|, V_low)/sigma. Without lag
+/// (sigma < kNoLagSigma_m) that direction's used deflection and rate are 0.
+struct DeflectionRates {
+  Deflection used{};     ///< deflections the force uses, m
+  Deflection rate{};     ///< du/dt, dv/dt, m/s
+  bool limited = false;  ///< d was at or beyond the wind-up limit
+};
+DeflectionRates HostDeflectionRates(const Deflection& d, const RelaxationParams& p, Real vx_mps,
+                                    Real vsx_mps, Real vsy_mps) noexcept;
+
 }  // namespace rtire

@@ -1,0 +1,441 @@
+// rtire as a Standard Tyre Interface (STI, TYDEX STI 1.4) tyre for ADAMS-style hosts: the TYR501
+// entry (docs/sti.md). Fortran conventions: every argument by reference, the CHARACTER*256
+// lengths as hidden size_t arguments after the last one (gfortran's convention), the symbols
+// tyr501_ and TYR501. The host integrates the relaxation states (DEQVAR/DEQDER: the contact
+// deflections u, v of rtire's runtime, Tire::EvaluateAt); the entry keeps no state of its own:
+// each tyre's Tire lives in the host's WRKARR, written only at INIT and RESET, so calls are
+// re-entrant and any number of tyres run at once. Also exported: RTIRE_FLAT_ROAD, a flat ROAD
+// for hosts without one.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <string_view>
+
+#include "rtire/builtin_tyres.h"
+#include "rtire/kinematics.h"
+#include "rtire/models.h"
+#include "rtire/port/file.h"
+#include "rtire/tir.h"
+#include "rtire/tire.h"
+
+namespace {
+
+using rtire::Real;
+static_assert(std::is_same_v<Real, double>, "the STI is double precision: build it on the double core");
+
+// ---- the STI's numbers -------------------------------------------------------------------------
+// JOBFLG (Adams numbering, ac_tir_jobflg.inc).
+constexpr int kNoEval = -1, kNormal = 0, kInquire = 1, kInit = 2, kReset = 3, kSuccessfulStep = 4,
+              kDifferencing = 5, kEndSim = 99;
+// ISWTCH (a copy of USE_MODE's mode): 0 static (F_z only), 1 dynamic, 2 quasi-static.
+constexpr int kStatic = 0, kQuasiStatic = 2;
+// IERR: 0 ok; 2 this call's input was rejected (zero outputs); 3 fatal (setup: file, sizes, not
+// initialised, an unknown JOBFLG or ISWTCH; the host should stop).
+constexpr int kErrRejected = 2, kErrFatal = 3;
+constexpr std::size_t kChar = 256;  // CHARACTER*256
+
+// Sizes the entry asks for at INQUIRE.
+constexpr int kNdeqvr = 2;   // DEQVAR(1) = u (longitudinal deflection, m), DEQVAR(2) = v (lateral, m)
+constexpr int kNtypar = 0;   // TYPARR unused: the model lives in WRKARR
+constexpr int kNvars = 95;   // VARINF up to the loaded radius (Adams slot 95)
+constexpr int kNiwork = 4;   // IWRKAR(1) magic, (2) law, (3) NWORK used, (4) reserved
+
+// VARINF slots (1-based, Adams/TYDEX layout: abg_varptr.inc).
+namespace var {
+constexpr int kFxW = 1, kMxW = 4;            // 1-3 forces, 4-6 moments at P in W (ISO-W), N, N m
+constexpr int kSlipAngle = 7, kSlip = 8, kCamber = 9;  // transient slips as given to the law, inclination
+constexpr int kFxSae = 26, kMxSae = 29;      // 26-28, 29-31 the same wrench in SAE axes
+constexpr int kFxHub = 32, kMxHub = 35;      // 32-34, 35-37 FORCES and TORQUE (hub, C)
+constexpr int kFxIso = 38, kMxIso = 41;      // 38-40, 41-43 ISO copy of 1-6
+constexpr int kPen = 44, kPenRate = 45, kVsx = 46, kVsy = 47, kVx = 48, kRe = 49, kOmega = 50;
+constexpr int kSlipAngleKin = 51, kSlipKin = 52;  // kinematic slips (no relaxation)
+constexpr int kDudt = 53, kDvdt = 54;        // DEQDER
+constexpr int kMuX = 55, kMuY = 56;          // |F_x|/F_z, |F_y|/F_z
+constexpr int kContact = 66, kNormal = 69, kSurface = 72;  // 66-68 P (E), 69-71 n (E), 72-74 friction
+constexpr int kLoadedRadius = 95;
+}  // namespace var
+
+constexpr std::uint64_t kSlotMagic = 0x72746972'53544931ull;  // "rtireSTI1"
+constexpr int kIntMagic = 0x53544931;                         // "STI1"
+
+// One tyre in the host's WRKARR.
+struct Slot {
+  std::uint64_t magic = 0;
+  rtire::Tire tire{};
+};
+static_assert(std::is_trivially_destructible_v<Slot>, "WRKARR is released by the host without a call");
+
+// WRKARR is a DOUBLE PRECISION array: 8-byte aligned. The slot goes at its first aligned address.
+constexpr int kNwork = static_cast<int>((sizeof(Slot) + alignof(Slot) + sizeof(double) - 1) / sizeof(double));
+
+Slot* SlotIn(double* wrkarr) noexcept {
+  const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(wrkarr);
+  const std::uintptr_t skip = (alignof(Slot) - a % alignof(Slot)) % alignof(Slot);
+  return reinterpret_cast<Slot*>(reinterpret_cast<char*>(wrkarr) + skip);
+}
+
+// ---- messages (TYRMOD, blank-padded as Fortran strings are) ----------------------------------
+void SetText(char* dst, std::size_t len, std::string_view a, std::string_view b = {},
+             std::string_view c = {}) noexcept {
+  if (dst == nullptr) return;
+  std::memset(dst, ' ', len);
+  std::size_t n = 0;
+  for (std::string_view part : {a, b, c}) {
+    const std::size_t k = std::min(part.size(), len - n);
+    std::memcpy(dst + n, part.data(), k);
+    n += k;
+  }
+}
+
+// A Fortran CHARACTER argument as text: its first `n` characters (n <= 0: the whole length),
+// trailing blanks dropped.
+std::string_view FortranText(const char* s, int n, std::size_t len) noexcept {
+  std::size_t k = n > 0 ? std::min(static_cast<std::size_t>(n), len) : len;
+  while (k > 0 && (s[k - 1] == ' ' || s[k - 1] == '\0')) --k;
+  return {s, k};
+}
+
+int Fail(int code, int* ierr, char* tyrmod, std::size_t tyrmod_len, std::string_view what,
+         std::string_view detail = {}, std::string_view more = {}) noexcept {
+  *ierr = code;
+  char text[kChar];
+  SetText(text, sizeof(text), what, detail, more);
+  SetText(tyrmod, tyrmod_len, "rtire STI: ", FortranText(text, 0, sizeof(text)));
+  return code;
+}
+
+// ---- INIT / RESET: the property file -----------------------------------------------------------
+// The law: [MODEL] RTIRE_MODEL = 'harty' | 'mf' | ... when given (FUNCTION_NAME then names this
+// library, not a law); else FITTYP means the Magic Formula (its file may still name TYR501 as
+// the function); else the usual detection (rtire/models.h DetectModel).
+rtire::ModelKind StiModelKind(const rtire::tir::Document& doc) noexcept {
+  const rtire::tir::Entry* e = doc.Find("MODEL", "RTIRE_MODEL");
+  if (e != nullptr && e->kind == rtire::tir::ValueKind::kString) return rtire::ModelFromName(e->text);
+  if (doc.Find("", "FITTYP") != nullptr) return rtire::ModelKind::kMagicFormula;
+  return rtire::DetectModel(doc);
+}
+
+// Reads, parses and loads the file into `model`. Allocates (the text and the 130 KB Document)
+// and frees before it returns: only INIT and RESET come here.
+bool LoadStiModel(std::string_view spec, rtire::Model& model, int* ierr, char* tyrmod,
+                  std::size_t tyrmod_len) noexcept {
+  constexpr std::string_view kBuiltin = "builtin:";
+  constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
+  char path[kChar + 1];
+  if (spec.size() > kChar) return Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "CHTDST longer than 256 characters"), false;
+  std::memcpy(path, spec.data(), spec.size());
+  path[spec.size()] = '\0';
+  std::string_view text;
+  char* file_buf = nullptr;
+  if (spec.substr(0, kBuiltin.size()) == kBuiltin) {
+    const rtire::BuiltinTyre* b = rtire::FindBuiltinTyre(spec.substr(kBuiltin.size()));
+    if (b == nullptr) return Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "no such built-in tyre: ", spec), false;
+    text = b->text;
+  } else {
+    std::size_t size = 0;
+    rtire::port::FileStatus fs = rtire::port::FileStatus::kTooLarge;
+    for (std::size_t cap = std::size_t{1} << 16; fs == rtire::port::FileStatus::kTooLarge && cap <= kMaxFileBytes; cap <<= 2) {
+      std::free(file_buf);
+      file_buf = static_cast<char*>(std::malloc(cap));
+      if (file_buf == nullptr) return Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "out of memory reading ", spec), false;
+      fs = rtire::port::ReadFile(path, file_buf, cap, size);
+    }
+    if (fs != rtire::port::FileStatus::kOk) {
+      std::free(file_buf);
+      return Fail(kErrFatal, ierr, tyrmod, tyrmod_len, rtire::port::ToString(fs), ": ", spec), false;
+    }
+    text = std::string_view(file_buf, size);
+  }
+  void* doc_mem = std::malloc(sizeof(rtire::tir::Document));
+  bool ok = false;
+  if (doc_mem == nullptr) {
+    Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "out of memory parsing ", spec);
+  } else {
+    auto* doc = new (doc_mem) rtire::tir::Document{};
+    const rtire::tir::ParseError pe = doc->Parse(text);
+    rtire::LoadError le;
+    if (pe.status != rtire::Status::kOk) {
+      Fail(kErrFatal, ierr, tyrmod, tyrmod_len, pe.message, " at key ", pe.key);
+    } else if (rtire::LoadModel(*doc, model, le, StiModelKind(*doc)) != rtire::Status::kOk) {
+      Fail(kErrFatal, ierr, tyrmod, tyrmod_len, le.message, " at key ", le.key);
+    } else {
+      ok = true;
+    }
+    doc->~Document();
+    std::free(doc_mem);
+  }
+  std::free(file_buf);
+  return ok;
+}
+
+// Toroidal contact when the file gives a crown radius, else a disc (rtire/kinematics.h).
+bool Initialise(Slot& slot, std::string_view spec, int* ierr, char* tyrmod, std::size_t tyrmod_len) noexcept {
+  rtire::Model model;
+  if (!LoadStiModel(spec, model, ierr, tyrmod, tyrmod_len)) return false;
+  rtire::TireConfig cfg;
+  cfg.shape = rtire::Geometry(model).crown_radius_m > 0 ? rtire::ContactShape::kToroidal
+                                                        : rtire::ContactShape::kDisc;
+  // dt is the runtime's own step, which the host form never takes: any valid value.
+  const rtire::Status s = slot.tire.Configure(model, cfg, rtire::Dt{1'000'000});
+  if (s != rtire::Status::kOk) {
+    Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "the model does not configure: ", rtire::ToString(s));
+    return false;
+  }
+  slot.magic = kSlotMagic;
+  return true;
+}
+
+// ---- a normal call -----------------------------------------------------------------------------
+// The host's ROAD routine (Adams contact-road signature; the hidden lengths of CHRDST and ERRMSG
+// trail).
+using RoadFn = void (*)(const int* jobflg, const int* idtyre, const double* time, const double* dis,
+                        const double* tramat, const int* idroad, const int* nropar, const double* ropar,
+                        const int* nchrds, const char* chrdst, const int* n_t_shape, const double* t_shape,
+                        const double* unlrad, const double* tirew, int* nroad, double* effvol,
+                        double* effpen, double* rcp, double* rnorm, double* surfac, int* ierr,
+                        char* errmsg, std::size_t chrdst_len, std::size_t errmsg_len);
+
+// TRAMAT (Fortran column-major: column j is carrier axis j in the global frame) as rtire's R_EC,
+// and whether its columns are orthonormal within 1e-6: the forces are returned in these axes.
+bool CarrierAxes(const double* t, rtire::Mat33RowMajor& R) noexcept {
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) R(i, j) = t[i + 3 * j];
+  const rtire::Mat33 g = R.transpose() * R - rtire::Mat33::Identity();
+  return g.cwiseAbs().maxCoeff() <= 1e-6;  // false for NaN too
+}
+
+bool Finite3(const double* v) noexcept { return std::isfinite(v[0] + v[1] + v[2]); }
+
+struct Road {
+  rtire::RoadSample sample{};
+  bool contact = true;
+  double effpen_m = 0;
+};
+
+// The STI's wrench at the centre in carrier axes (FORCES, TORQUE), and the contact wrench's
+// copies, kinematics and road in VARINF.
+void FillOutputs(const rtire::StepOutput& o, const rtire::Mat33RowMajor& R_EC, const rtire::Deflection& rate,
+                 const Road& road, double omegar, double* forces, double* torque, double* varinf) noexcept {
+  const rtire::Vec3 F_C = R_EC.transpose() * o.centre.F_E_N;
+  const rtire::Vec3 M_C = R_EC.transpose() * o.centre.M_E_Nm;
+  for (int i = 0; i < 3; ++i) {
+    forces[i] = F_C[i];
+    torque[i] = M_C[i];
+  }
+  double* v = varinf - 1;  // 1-based, as the Adams slot numbers
+  std::fill(varinf, varinf + kNvars, 0.0);
+  const rtire::ForceOutput& c = o.contact;
+  const double w[6] = {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm};
+  // ISO-W -> SAE: x kept, y and z negated (F_y, F_z, M_y, M_z change sign).
+  const double sae[6] = {w[0], -w[1], -w[2], w[3], -w[4], -w[5]};
+  for (int i = 0; i < 3; ++i) {
+    v[var::kFxW + i] = w[i];
+    v[var::kMxW + i] = w[3 + i];
+    v[var::kFxIso + i] = w[i];
+    v[var::kMxIso + i] = w[3 + i];
+    v[var::kFxSae + i] = sae[i];
+    v[var::kMxSae + i] = sae[3 + i];
+    v[var::kFxHub + i] = F_C[i];
+    v[var::kMxHub + i] = M_C[i];
+    v[var::kContact + i] = o.P_E_m[i];
+    v[var::kNormal + i] = road.sample.normal_E[i];
+    v[var::kSurface + i] = road.sample.mu_scale;
+  }
+  v[var::kSlipAngle] = o.alpha_t_rad;
+  v[var::kSlip] = o.kappa_t;
+  v[var::kCamber] = o.gamma_rad;
+  v[var::kPen] = o.rho_m;
+  v[var::kPenRate] = o.rho_dot_mps;
+  v[var::kVsx] = o.vsx_mps;
+  v[var::kVsy] = o.vsy_mps;
+  v[var::kVx] = o.vx_mps;
+  v[var::kRe] = o.Re_m;
+  v[var::kOmega] = omegar;
+  v[var::kSlipAngleKin] = o.alpha_rad;
+  v[var::kSlipKin] = o.kappa;
+  v[var::kDudt] = rate.u_m;
+  v[var::kDvdt] = rate.v_m;
+  if (c.Fz_N > 0) {
+    v[var::kMuX] = std::abs(c.Fx_N) / c.Fz_N;
+    v[var::kMuY] = std::abs(c.Fy_N) / c.Fz_N;
+  }
+  v[var::kLoadedRadius] = o.Rl_m;
+}
+
+// Static mode (ISWTCH 0): the vertical force alone, moved to the centre.
+void KeepVerticalOnly(rtire::StepOutput& o, const rtire::Vec3& centre_E_m) noexcept {
+  const double Fz = o.contact.Fz_N;
+  o.contact = rtire::ForceOutput{};
+  o.contact.Fz_N = Fz;
+  o.centre = rtire::WrenchAtCentre(o.R_EW, o.P_E_m, centre_E_m, rtire::Vec3(0, 0, Fz), rtire::Vec3::Zero());
+}
+
+}  // namespace
+
+extern "C" {
+
+// The flat ROAD: the plane z = ROPAR(1) (0 without it) of the global frame, z up, friction
+// ROPAR(2) (1 without it). Reports the contact point under the wheel centre, the normal and a
+// disc's penetration (EFFPEN); NROAD = 1 whenever the plane lies below the centre.
+__attribute__((visibility("default"))) void rtire_flat_road_(
+    const int* /*jobflg*/, const int* /*idtyre*/, const double* /*time*/, const double* dis,
+    const double* tramat, const int* /*idroad*/, const int* nropar, const double* ropar,
+    const int* /*nchrds*/, const char* /*chrdst*/, const int* /*n_t_shape*/, const double* /*t_shape*/,
+    const double* unlrad, const double* /*tirew*/, int* nroad, double* effvol, double* effpen,
+    double* rcp, double* rnorm, double* surfac, int* ierr, char* errmsg, std::size_t /*chrdst_len*/,
+    std::size_t errmsg_len) {
+  const int n = *nropar;
+  const double height_m = n >= 1 ? ropar[0] : 0.0;
+  const double mu = n >= 2 ? ropar[1] : 1.0;
+  *ierr = 0;
+  SetText(errmsg, errmsg_len, "");
+  if (!Finite3(dis) || !std::isfinite(height_m + mu + *unlrad) || mu < 0) {
+    *ierr = kErrFatal;
+    *nroad = 0;
+    SetText(errmsg, errmsg_len, "RTIRE_FLAT_ROAD: non-finite position or ROPAR, or negative friction");
+    return;
+  }
+  rcp[0] = dis[0];
+  rcp[1] = dis[1];
+  rcp[2] = height_m;
+  rnorm[0] = 0;
+  rnorm[1] = 0;
+  rnorm[2] = 1;
+  *surfac = mu;
+  *effvol = 0;
+  // A disc: centre height over cos(inclination), the spin axis y_C = TRAMAT(:,2).
+  const double h_m = dis[2] - height_m;
+  const double cos_gamma = std::sqrt(std::max(0.0, 1.0 - tramat[5] * tramat[5]));
+  *effpen = cos_gamma > 0 ? *unlrad - h_m / cos_gamma : -h_m;
+  *nroad = h_m > 0 ? 1 : 0;
+}
+
+__attribute__((visibility("default"))) void tyr501_(
+    const int* /*ndev*/, const int* iswtch, const int* jobflg, const int* idtyre, const double* time,
+    const double* dis, const double* tramat, const double* /*angtwc*/, const double* vel,
+    const double* omega, const double* omegar, int* ndeqvr, const double* deqvar, int* ntypar,
+    const double* /*typarr*/, const int* nchtds, const char* chtdst, RoadFn road, const int* idroad,
+    const int* nropar, const double* ropar, const int* nchrds, const char* chrdst, double* forces,
+    double* torque, double* deqini, double* deqder, char* tyrmod, int* nvars, double* varinf,
+    int* nwork, double* wrkarr, int* niwork, int* iwrkar, int* ierr, std::size_t chtdst_len,
+    std::size_t chrdst_len, std::size_t tyrmod_len) {
+  *ierr = 0;
+  const int job = *jobflg;
+  if (job == kNoEval) return;
+  if (job == kInquire) {
+    *ndeqvr = kNdeqvr;
+    *ntypar = kNtypar;
+    *nvars = kNvars;
+    *nwork = kNwork;
+    *niwork = kNiwork;
+    SetText(tyrmod, tyrmod_len, "rtire (librtire_sti)");
+    return;
+  }
+  const bool sized = *ndeqvr >= kNdeqvr && *nvars >= kNvars && *nwork >= kNwork && *niwork >= kNiwork;
+  if (!sized) {
+    Fail(kErrFatal, ierr, tyrmod, tyrmod_len,
+         "array sizes below what INQUIRE returned (NDEQVR 2, NVARS 95, NWORK, NIWORK 4)");
+    return;
+  }
+  Slot* slot = SlotIn(wrkarr);
+  if (job == kInit || job == kReset) {
+    iwrkar[0] = 0;
+    slot = new (slot) Slot{};
+    if (!Initialise(*slot, FortranText(chtdst, *nchtds, chtdst_len), ierr, tyrmod, tyrmod_len)) return;
+    iwrkar[0] = kIntMagic;
+    iwrkar[1] = static_cast<int>(slot->tire.model().kind);
+    iwrkar[2] = kNwork;
+    iwrkar[3] = 0;
+    deqini[0] = 0;
+    deqini[1] = 0;
+    SetText(tyrmod, tyrmod_len, "rtire ", rtire::ModelName(slot->tire.model().kind), " (librtire_sti)");
+    return;
+  }
+  if (iwrkar[0] != kIntMagic || slot->magic != kSlotMagic) {
+    Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "tyre not initialised (JOBFLG 2 first)");
+    return;
+  }
+  if (job == kEndSim) {  // the Tire needs no release; the slot is marked unused
+    iwrkar[0] = 0;
+    slot->magic = 0;
+    return;
+  }
+  if (job != kNormal && job != kSuccessfulStep && job != kDifferencing) {
+    Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "unknown JOBFLG");
+    return;
+  }
+  if (*iswtch < kStatic || *iswtch > kQuasiStatic) {
+    Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "unknown ISWTCH (0 static, 1 dynamic, 2 quasi-static)");
+    return;
+  }
+
+  // Inputs: carrier axes, then the host's road under the wheel.
+  rtire::WheelInput in;
+  const bool axes_ok = CarrierAxes(tramat, in.carrier.R_EC);
+  const rtire::ContactGeometry& geo = slot->tire.geometry();
+  const double width_m = rtire::Geometry(slot->tire.model()).width_m;
+  Road r;
+  char errmsg[kChar];
+  int road_err = 0;
+  int nroad = 0;
+  double rcp[3] = {0, 0, 0}, rnorm[3] = {0, 0, 1}, surfac = 1, effvol = 0;
+  static constexpr double kNoShape[2] = {0, 0};
+  static constexpr int kNoShapeCount = 0;
+  road(jobflg, idtyre, time, dis, tramat, idroad, nropar, ropar, nchrds, chrdst, &kNoShapeCount, kNoShape,
+       &geo.R0_m, &width_m, &nroad, &effvol, &r.effpen_m, rcp, rnorm, &surfac, &road_err, errmsg, chrdst_len,
+       sizeof(errmsg));
+  if (road_err != 0) {
+    Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "ROAD: ", FortranText(errmsg, 0, sizeof(errmsg)));
+    return;
+  }
+  in.carrier.centre_pos_E_m = rtire::Vec3(dis[0], dis[1], dis[2]);
+  in.carrier.centre_vel_E_mps = rtire::Vec3(vel[0], vel[1], vel[2]);
+  in.carrier.carrier_angvel_E_radps = rtire::Vec3(omega[0], omega[1], omega[2]);
+  in.omega_radps = *omegar;
+  in.road_given = true;
+  if (nroad > 0) {
+    r.sample.point_E_m = rtire::Vec3(rcp[0], rcp[1], rcp[2]);
+    r.sample.normal_E = rtire::Vec3(rnorm[0], rnorm[1], rnorm[2]);
+    r.sample.mu_scale = surfac;
+  } else {  // no contact: a plane two radii below the centre, so the tyre is airborne
+    r.contact = false;
+    r.sample.point_E_m = in.carrier.centre_pos_E_m - rtire::Vec3(0, 0, 2 * geo.R0_m);
+  }
+  in.road = r.sample;
+
+  const bool dynamic = *iswtch != kStatic;
+  const rtire::Deflection state{deqvar[0], deqvar[1]};
+  rtire::StepOutput o;
+  rtire::Deflection rate;
+  const rtire::StepStatus st = slot->tire.EvaluateAt(in, state, o, rate);
+  if (!axes_ok || st != rtire::StepStatus::kAccepted) {
+    std::fill(forces, forces + 3, 0.0);
+    std::fill(torque, torque + 3, 0.0);
+    deqder[0] = deqder[1] = 0;
+    std::fill(varinf, varinf + kNvars, 0.0);
+    Fail(kErrRejected, ierr, tyrmod, tyrmod_len,
+         !axes_ok ? "TRAMAT is not orthonormal" : "input rejected (non-finite or beyond rtire's bounds)");
+    return;
+  }
+  if (!dynamic) {
+    KeepVerticalOnly(o, in.carrier.centre_pos_E_m);
+    rate = rtire::Deflection{};
+  }
+  deqder[0] = rate.u_m;
+  deqder[1] = rate.v_m;
+  FillOutputs(o, in.carrier.R_EC, rate, r, *omegar, forces, torque, varinf);
+}
+
+// The same entry under the upper-case name some hosts look up.
+__attribute__((visibility("default"), alias("tyr501_"))) void TYR501(
+    const int*, const int*, const int*, const int*, const double*, const double*, const double*,
+    const double*, const double*, const double*, const double*, int*, const double*, int*,
+    const double*, const int*, const char*, RoadFn, const int*, const int*, const double*, const int*,
+    const char*, double*, double*, double*, double*, char*, int*, double*, int*, double*, int*, int*,
+    int*, std::size_t, std::size_t, std::size_t);
+
+}  // extern "C"

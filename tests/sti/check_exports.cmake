@@ -1,0 +1,20 @@
+# ctest sti_exports: `nm -D --defined-only librtire_sti.so` lists exactly the STI entry (tyr501_,
+# TYR501) and the flat ROAD (rtire_flat_road_), nothing else.
+# cmake -DNM=<nm> -DSO=<librtire_sti.so> -P check_exports.cmake
+execute_process(COMMAND ${NM} -D --defined-only ${SO} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${NM} -D --defined-only ${SO} failed (${rc})")
+endif()
+string(REPLACE "\n" ";" lines "${out}")
+set(found "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^[0-9a-fA-F]+ [A-Za-z] (.+)$")
+    list(APPEND found ${CMAKE_MATCH_1})
+  endif()
+endforeach()
+list(SORT found)
+set(want TYR501 rtire_flat_road_ tyr501_)
+if(NOT found STREQUAL want)
+  message(FATAL_ERROR "librtire_sti.so exports [${found}], not exactly [${want}]")
+endif()
+message(STATUS "librtire_sti.so exports exactly ${want}")
