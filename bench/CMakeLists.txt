@@ -21,6 +21,11 @@ target_include_directories(count_driver PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # 
 if(TARGET rtire_c_shared)
   target_link_libraries(count_driver PRIVATE rtire::c)  # the C ABI's modes (c-wheel, c-slip)
 endif()
+if(TARGET rtire_sti)
+  target_link_libraries(count_driver PRIVATE rtire_sti)  # the STI entry's mode (sti-normal)
+  target_include_directories(count_driver PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
+  target_compile_definitions(count_driver PRIVATE RTIRE_BENCH_STI)
+endif()
 
 # Fixed-rate HIL loop on two pinned cores (SCHED_FIFO/mlockall when allowed): hil_loop.cpp.
 add_executable(hil_loop hil_loop.cpp)

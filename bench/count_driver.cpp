@@ -38,12 +38,15 @@
 #include "inputs.h"
 #include "rtire/models.h"
 #include "rtire/rtire.h"
+#ifdef RTIRE_BENCH_STI
+#include "rtire/sti.h"
+#endif
 #include "support/capi_convert.h"
 
 namespace rtire::bench {
 namespace {
 
-enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect, kCWheel, kCSlip, kHilPeriod };
+enum class Mode { kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect, kCWheel, kCSlip, kHilPeriod, kStiNormal };
 
 Outputs g_outputs = Outputs::kAll;  // --outputs, read by CallLaw
 
@@ -144,6 +147,74 @@ double RunCStep(Mode mode, const std::string& tyre, const std::string& path, con
   return sink;
 }
 
+#ifdef RTIRE_BENCH_STI
+// The STI entry (port/sti, librtire_sti.so): one JOBFLG 0 (normal) call per wheel input, on the
+// library's flat ROAD, states at zero (the host integrates them; the cost does not depend on them).
+struct StiTyre {
+  int ndeqvr = 0, ntypar = 0, nvars = 0, nwork = 0, niwork = 0, ierr = 0;
+  std::vector<double> wrk, varinf;
+  std::vector<int> iwrk;
+  double deqvar[2] = {0, 0}, deqini[2] = {0, 0}, deqder[2] = {0, 0}, forces[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
+  double dis[3] = {0, 0, 0}, tramat[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, vel[3] = {0, 0, 0}, omega[3] = {0, 0, 0};
+  double omegar = 0, ropar[2] = {0, 1};
+  char file[256] = {}, tyrmod[256] = {};
+};
+
+[[gnu::noinline]] double CallSti(StiTyre& t, int job) {
+  const int ndev = 6, iswtch = 1, idtyre = 1, idroad = 1, nropar = 2, nchrds = 0;
+  const int nchtds = static_cast<int>(std::strlen(t.file));
+  const double time = 0, angtwc = 0, typarr[1] = {0};
+  static const char chrdst[256] = {};
+  tyr501_(&ndev, &iswtch, &job, &idtyre, &time, t.dis, t.tramat, &angtwc, t.vel, t.omega, &t.omegar, &t.ndeqvr,
+          t.deqvar, &t.ntypar, typarr, &nchtds, t.file, rtire_flat_road_, &idroad, &nropar, t.ropar, &nchrds,
+          chrdst, t.forces, t.torque, t.deqini, t.deqder, t.tyrmod, &t.nvars, t.varinf.data(), &t.nwork,
+          t.wrk.data(), &t.niwork, t.iwrk.data(), &t.ierr, 256, 256, 256);
+  return t.forces[0];
+}
+
+double RunSti(const std::string& tyre, const std::string& path, const Model& m, int per_call) {
+  auto t = std::make_unique<StiTyre>();
+  std::snprintf(t->file, sizeof(t->file), "%s", path.c_str());
+  t->varinf.assign(1, 0.0);
+  t->wrk.assign(1, 0.0);
+  t->iwrk.assign(1, 0);
+  CallSti(*t, 1);  // INQUIRE
+  t->varinf.assign(static_cast<std::size_t>(t->nvars), 0.0);
+  t->wrk.assign(static_cast<std::size_t>(t->nwork), 0.0);
+  t->iwrk.assign(static_cast<std::size_t>(t->niwork), 0);
+  CallSti(*t, 2);  // INIT
+  if (t->ierr != 0) {
+    std::fprintf(stderr, "count_driver: TYR501 INIT(%s) failed: %.256s\n", path.c_str(), t->tyrmod);
+    std::exit(2);
+  }
+  double sink = 0;
+  for (const Regime r : kAllRegimes) {
+    const InputSet set = MakeInputSet(r, ScalesOf(m));
+    const std::vector<WheelInput> wi = ToWheelInputs(set, m);
+    auto call = [&](std::size_t i) {
+      const WheelInput& w = wi[i];
+      for (int a = 0; a < 3; ++a) {
+        t->dis[a] = w.carrier.centre_pos_E_m[a];
+        t->vel[a] = w.carrier.centre_vel_E_mps[a];
+        t->omega[a] = w.carrier.carrier_angvel_E_radps[a];
+        for (int b = 0; b < 3; ++b) t->tramat[a + 3 * b] = w.carrier.R_EC(a, b);  // column-major
+      }
+      t->omegar = w.omega_radps;
+      return CallSti(*t, 0);
+    };
+    for (std::size_t i = 0; i < wi.size(); ++i) sink += call(i);
+    Dump("warmup");
+    for (std::size_t i = 0; i < wi.size(); ++i) sink += call(i);
+    Dump("batch " + tyre + " " + set.name + " " + std::to_string(wi.size()));
+    for (int i = 0; i < per_call && static_cast<std::size_t>(i) < wi.size(); ++i) {
+      sink += call(static_cast<std::size_t>(i));
+      Dump("call " + tyre + " " + set.name + " " + std::to_string(i));
+    }
+  }
+  return sink;
+}
+#endif
+
 double RunStep(Mode mode, const std::string& tyre, const Model& m, int per_call) {
   double sink = 0;
   auto tire = std::make_unique<Tire>();
@@ -202,7 +273,7 @@ int main(int argc, char** argv) {
   const std::map<std::string, Mode> modes = {
       {"law", Mode::kLaw},           {"harty-direct", Mode::kHartyDirect}, {"tire-wheel", Mode::kTireWheel},
       {"tire-slip", Mode::kTireSlip}, {"mf-direct", Mode::kMfDirect},      {"c-wheel", Mode::kCWheel},
-      {"c-slip", Mode::kCSlip},       {"hil-period", Mode::kHilPeriod}};
+      {"c-slip", Mode::kCSlip},       {"hil-period", Mode::kHilPeriod},    {"sti-normal", Mode::kStiNormal}};
   const std::map<std::string, rtire::Outputs> outputs = {{"all", rtire::Outputs::kAll},
                                                          {"wrench", rtire::Outputs::kWrench}};
   bool list_modes = false;
@@ -220,6 +291,9 @@ int main(int argc, char** argv) {
   }
   if (list_modes) {
     std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\nc-wheel\nc-slip\nhil-period\n");
+#ifdef RTIRE_BENCH_STI
+    std::printf("sti-normal\n");
+#endif
     return 0;
   }
   // Every shipped tyre whose law this build has; harty-direct only the Harty ones.
@@ -234,6 +308,12 @@ int main(int argc, char** argv) {
     if (mode == Mode::kMfDirect && m.kind != rtire::ModelKind::kMagicFormula) continue;
     if (mode == Mode::kHilPeriod) {
       if (name == "harty_car" || name == "mf61_car") sink += RunHilPeriods(name, m, hil_tyres, rate_hz);
+      continue;
+    }
+    if (mode == Mode::kStiNormal) {
+#ifdef RTIRE_BENCH_STI
+      sink += RunSti(name, path, m, per_call);
+#endif
       continue;
     }
     if (mode == Mode::kCWheel || mode == Mode::kCSlip) {

@@ -54,6 +54,13 @@ if "$driver" --list-modes 2>/dev/null | grep -q '^c-wheel$'; then
   runs+=("c_step_slip|c-slip|rtire_tyre_step_slip")
 fi
 
+# The STI entry's normal call (port/sti: TYR501 with JOBFLG 0, the library's flat ROAD included):
+# at most the wheel step's count + 600 per tyre (issue 32), checked below. tyr501_ and TYR501
+# are one address; callgrind names it TYR501.
+if "$driver" --list-modes 2>/dev/null | grep -q '^sti-normal$'; then
+  runs+=("sti_normal|sti-normal|TYR501")
+fi
+
 for r in "${runs[@]}"; do
   IFS='|' read -r name mode fn <<<"$r"  # mode: the driver's mode and options (word-split)
   mkdir -p "$tmp/$name"
@@ -121,6 +128,15 @@ def worst_means():
     for r in rows:
         worst[(r[0], r[1])] = max(worst[(r[0], r[1])], r[3])
     return worst
+
+# The STI call over the wheel step (same tyre, worst regime means): at most + 600 instructions.
+w = worst_means()
+for (run, tyre), ir in sorted(w.items()):
+    if run == "sti_normal" and ("step_wheel", tyre) in w:
+        over = ir - w[("step_wheel", tyre)]
+        print("sti_normal %s: %.1f = step_wheel + %.1f (limit + 600)" % (tyre, ir, over))
+        if over > 600:
+            bad.append("sti_normal %s: step_wheel + %.1f > + 600" % (tyre, over))
 
 new_table = os.environ.get("RTIRE_IR_LIMITS_WRITE")
 if new_table:

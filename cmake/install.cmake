@@ -1,6 +1,6 @@
 # `cmake --install BUILD --prefix P`: headers, libraries, the CMake package (find_package(rtire):
 # rtire::core, rtire::port, rtire::builtin, rtire::c, rtire::c_static), rtire.pc for pkg-config,
-# the rtire tool and the built-in property files.
+# the rtire tool, the built-in property files and librtire_sti.so (the STI tyre).
 include(CMakePackageConfigHelpers)
 set(RTIRE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rtire)
 
@@ -21,6 +21,9 @@ install(TARGETS ${_rtire_targets} EXPORT rtireTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TARGET rtire)
   install(TARGETS rtire RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+if(TARGET rtire_sti)  # the STI tyre a multibody host loads (docs/sti.md); not a link target
+  install(TARGETS rtire_sti LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 install(EXPORT rtireTargets NAMESPACE rtire:: DESTINATION ${RTIRE_CMAKE_DIR})
 

@@ -217,12 +217,14 @@ if(TARGET rtire_c_shared AND TARGET rtire_tools_lib)
   target_link_libraries(test_capi PRIVATE rtire::c rtire_tools_lib)
 endif()
 
-# The STI tyre (port/sti): the exported names; a Fortran host (sti/sti_host.f90, gfortran)
-# drives librtire_sti.so and test_sti checks what it wrote against the runtime and the Harty
-# tables (fixture sti_output: the host runs first). The host only where CMake finds a Fortran
-# compiler that targets this build (check_language): the gcc and clang presets (Debian's
-# gfortran); cross builds (aarch64) would need gfortran-aarch64-linux-gnu, the sanitizer preset
-# gains nothing from a Fortran caller of the same C++ (RTIRE_SANITIZE: skipped).
+# The STI tyre (port/sti): the exported names, and test_sti: the entry called from C++ (every
+# double build: under ASan and qemu-aarch64 too) and, where a Fortran host exists, what the host
+# (sti/sti_host.f90, gfortran) wrote, against the runtime and the Harty tables (fixture
+# sti_output: the host runs first). The host only where CMake finds a Fortran compiler for this
+# build (check_language): the gcc and clang presets (Debian's gfortran). Not in the cross build
+# (aarch64 would need gfortran-aarch64-linux-gnu and its libgfortran under qemu for a host that
+# calls the same C++ the aarch64 test_sti already runs) nor under the sanitizers (a Fortran
+# caller adds nothing ASan checks); there test_sti's StiHost.* tests skip with that reason.
 if(TARGET rtire_sti)
   add_test(NAME sti_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DSO=$<TARGET_FILE:rtire_sti>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sti/check_exports.cmake)
@@ -230,26 +232,29 @@ if(TARGET rtire_sti)
   if(NOT CMAKE_CROSSCOMPILING AND RTIRE_SANITIZE STREQUAL "")
     check_language(Fortran)
   endif()
+  set(sti_out ${CMAKE_CURRENT_BINARY_DIR}/sti_out)
+  file(MAKE_DIRECTORY ${sti_out})
+  set(sti_car ${PROJECT_SOURCE_DIR}/data/tyres/harty_car.tir)
+  set(sti_tg2 ${PROJECT_SOURCE_DIR}/data/tyres/harty_tg2.tir)
+  set(sti_props "")
+  set(sti_host 0)
   if(CMAKE_Fortran_COMPILER)
     enable_language(Fortran)
     add_executable(sti_host sti/sti_host.f90)
     # The ROAD signature is the STI's: the host's flat road ignores most of it.
     target_compile_options(sti_host PRIVATE -Wall -Wno-unused-dummy-argument -Werror -std=f2008 -ffp-contract=off)
     target_link_libraries(sti_host PRIVATE rtire_sti)
-    set(sti_out ${CMAKE_CURRENT_BINARY_DIR}/sti_out)
-    file(MAKE_DIRECTORY ${sti_out})
-    set(sti_car ${PROJECT_SOURCE_DIR}/data/tyres/harty_car.tir)
-    set(sti_tg2 ${PROJECT_SOURCE_DIR}/data/tyres/harty_tg2.tir)
     add_test(NAME sti_host_run COMMAND sti_host ${sti_out} ${sti_car} ${sti_tg2} ${RTIRE_SHARED_DATA_DEFAULT}/harty)
     set_tests_properties(sti_host_run PROPERTIES FIXTURES_SETUP sti_output)
-    add_executable(test_sti sti/test_sti.cpp support/alloc_guard.cpp)
-    target_link_libraries(test_sti PRIVATE rtire_test_support GTest::gtest_main rtire_sti)
-    target_compile_definitions(test_sti PRIVATE RTIRE_STI_OUT_DIR="${sti_out}"
-      RTIRE_STI_CAR_TIR="${sti_car}" RTIRE_STI_TG2_TIR="${sti_tg2}")
-    gtest_discover_tests(test_sti DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST
-      PROPERTIES FIXTURES_REQUIRED sti_output)
-    set_property(GLOBAL APPEND PROPERTY RTIRE_TEST_BINARIES "$<TARGET_FILE:test_sti>")
+    set(sti_props PROPERTIES FIXTURES_REQUIRED sti_output)
+    set(sti_host 1)
   endif()
+  add_executable(test_sti sti/test_sti.cpp support/alloc_guard.cpp)
+  target_link_libraries(test_sti PRIVATE rtire_test_support GTest::gtest_main rtire_sti)
+  target_compile_definitions(test_sti PRIVATE RTIRE_STI_OUT_DIR="${sti_out}" RTIRE_STI_HOST=${sti_host}
+    RTIRE_STI_CAR_TIR="${sti_car}" RTIRE_STI_TG2_TIR="${sti_tg2}")
+  gtest_discover_tests(test_sti DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST ${sti_props})
+  set_property(GLOBAL APPEND PROPERTY RTIRE_TEST_BINARIES "$<TARGET_FILE:test_sti>")
 endif()
 
 # The installed package used from outside (tests/downstream/run.sh): host builds only.

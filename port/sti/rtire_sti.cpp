@@ -19,6 +19,10 @@
 #include "rtire/kinematics.h"
 #include "rtire/models.h"
 #include "rtire/port/file.h"
+// The entry points are the library's only exported names (with the version script).
+#pragma GCC visibility push(default)
+#include "rtire/sti.h"
+#pragma GCC visibility pop
 #include "rtire/tir.h"
 #include "rtire/tire.h"
 
@@ -112,9 +116,12 @@ int Fail(int code, int* ierr, char* tyrmod, std::size_t tyrmod_len, std::string_
 // The law: [MODEL] RTIRE_MODEL = 'harty' | 'mf' | ... when given (FUNCTION_NAME then names this
 // library, not a law); else FITTYP means the Magic Formula (its file may still name TYR501 as
 // the function); else the usual detection (rtire/models.h DetectModel).
+// kNone: RTIRE_MODEL is given but names no law (or no law is detected).
 rtire::ModelKind StiModelKind(const rtire::tir::Document& doc) noexcept {
   const rtire::tir::Entry* e = doc.Find("MODEL", "RTIRE_MODEL");
-  if (e != nullptr && e->kind == rtire::tir::ValueKind::kString) return rtire::ModelFromName(e->text);
+  if (e != nullptr) {
+    return e->kind == rtire::tir::ValueKind::kString ? rtire::ModelFromName(e->text) : rtire::ModelKind::kNone;
+  }
   if (doc.Find("", "FITTYP") != nullptr) return rtire::ModelKind::kMagicFormula;
   return rtire::DetectModel(doc);
 }
@@ -160,6 +167,9 @@ bool LoadStiModel(std::string_view spec, rtire::Model& model, int* ierr, char* t
     rtire::LoadError le;
     if (pe.status != rtire::Status::kOk) {
       Fail(kErrFatal, ierr, tyrmod, tyrmod_len, pe.message, " at key ", pe.key);
+    } else if (StiModelKind(*doc) == rtire::ModelKind::kNone) {
+      Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "[MODEL] names no law rtire has: give RTIRE_MODEL = "
+           "'harty' | 'mf' | 'linear' | 'hsri' | 'fiala' | 'foundation' | 'brush'");
     } else if (rtire::LoadModel(*doc, model, le, StiModelKind(*doc)) != rtire::Status::kOk) {
       Fail(kErrFatal, ierr, tyrmod, tyrmod_len, le.message, " at key ", le.key);
     } else {
@@ -190,14 +200,7 @@ bool Initialise(Slot& slot, std::string_view spec, int* ierr, char* tyrmod, std:
 }
 
 // ---- a normal call -----------------------------------------------------------------------------
-// The host's ROAD routine (Adams contact-road signature; the hidden lengths of CHRDST and ERRMSG
-// trail).
-using RoadFn = void (*)(const int* jobflg, const int* idtyre, const double* time, const double* dis,
-                        const double* tramat, const int* idroad, const int* nropar, const double* ropar,
-                        const int* nchrds, const char* chrdst, const int* n_t_shape, const double* t_shape,
-                        const double* unlrad, const double* tirew, int* nroad, double* effvol,
-                        double* effpen, double* rcp, double* rnorm, double* surfac, int* ierr,
-                        char* errmsg, std::size_t chrdst_len, std::size_t errmsg_len);
+using RoadFn = rtire_sti_road_fn;  // the host's ROAD routine (rtire/sti.h)
 
 // TRAMAT (Fortran column-major: column j is carrier axis j in the global frame) as rtire's R_EC,
 // and whether its columns are orthonormal within 1e-6: the forces are returned in these axes.
@@ -281,7 +284,7 @@ extern "C" {
 // The flat ROAD: the plane z = ROPAR(1) (0 without it) of the global frame, z up, friction
 // ROPAR(2) (1 without it). Reports the contact point under the wheel centre, the normal and a
 // disc's penetration (EFFPEN); NROAD = 1 whenever the plane lies below the centre.
-__attribute__((visibility("default"))) void rtire_flat_road_(
+void rtire_flat_road_(
     const int* /*jobflg*/, const int* /*idtyre*/, const double* /*time*/, const double* dis,
     const double* tramat, const int* /*idroad*/, const int* nropar, const double* ropar,
     const int* /*nchrds*/, const char* /*chrdst*/, const int* /*n_t_shape*/, const double* /*t_shape*/,
@@ -314,7 +317,7 @@ __attribute__((visibility("default"))) void rtire_flat_road_(
   *nroad = h_m > 0 ? 1 : 0;
 }
 
-__attribute__((visibility("default"))) void tyr501_(
+void tyr501_(
     const int* /*ndev*/, const int* iswtch, const int* jobflg, const int* idtyre, const double* time,
     const double* dis, const double* tramat, const double* /*angtwc*/, const double* vel,
     const double* omega, const double* omegar, int* ndeqvr, const double* deqvar, int* ntypar,

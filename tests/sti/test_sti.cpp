@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rtire/sti.h"
 #include "rtire/tire.h"
 #include "support/alloc_guard.h"
 #include "support/csv.h"
@@ -24,29 +25,16 @@
 #error "RTIRE_STI_OUT_DIR is set by tests/CMakeLists.txt"
 #endif
 
-extern "C" {
-using RoadFn = void (*)(const int*, const int*, const double*, const double*, const double*, const int*,
-                        const int*, const double*, const int*, const char*, const int*, const double*,
-                        const double*, const double*, int*, double*, double*, double*, double*, double*,
-                        int*, char*, std::size_t, std::size_t);
-void tyr501_(const int* ndev, const int* iswtch, const int* jobflg, const int* idtyre, const double* time,
-             const double* dis, const double* tramat, const double* angtwc, const double* vel,
-             const double* omega, const double* omegar, int* ndeqvr, const double* deqvar, int* ntypar,
-             const double* typarr, const int* nchtds, const char* chtdst, RoadFn road, const int* idroad,
-             const int* nropar, const double* ropar, const int* nchrds, const char* chrdst, double* forces,
-             double* torque, double* deqini, double* deqder, char* tyrmod, int* nvars, double* varinf,
-             int* nwork, double* wrkarr, int* niwork, int* iwrkar, int* ierr, std::size_t chtdst_len,
-             std::size_t chrdst_len, std::size_t tyrmod_len);
-void rtire_flat_road_(const int*, const int*, const double*, const double*, const double*, const int*,
-                      const int*, const double*, const int*, const char*, const int*, const double*,
-                      const double*, const double*, int*, double*, double*, double*, double*, double*, int*,
-                      char*, std::size_t, std::size_t);
-}
-
 namespace rtire::test {
 namespace {
 
 const std::string kOut = RTIRE_STI_OUT_DIR;
+
+// The StiHost.* tests read what the Fortran host wrote; a build without one skips them.
+#define RTIRE_REQUIRE_STI_HOST()                                                              \
+  do {                                                                                        \
+    if (!RTIRE_STI_HOST) GTEST_SKIP() << "no Fortran host in this build (tests/CMakeLists.txt)"; \
+  } while (0)
 
 std::map<std::string, long> Summary() {
   std::map<std::string, long> m;
@@ -58,6 +46,7 @@ std::map<std::string, long> Summary() {
 }
 
 TEST(StiHost, RanWithoutErrorsOrSideEffects) {
+  RTIRE_REQUIRE_STI_HOST();
   const auto s = Summary();
   ASSERT_EQ(s.count("side_effects"), 1u) << "run sti_host first (ctest fixture sti_output)";
   EXPECT_EQ(s.at("side_effects"), 0) << "differencing calls changed WRKARR or IWRKAR";
@@ -76,14 +65,17 @@ Vec3 Vec(const CsvTable& t, std::size_t i, const std::string& p) {
 }
 
 // The transient scenarios: the host's RK4 of the deflection ODE (1 ms) against the runtime's
-// exact zero-order hold (Tire::Step, 1 ms) on the same wheel motion. The two integrations
+// exact zero-order hold (Tire::Step, 1 ms) on the same wheel motion, both from zero deflections
+// at t = 0. The two integrations
 // differ by O(dt) while the inputs change; worst difference per scenario as a fraction of the
 // scenario's peak |force| (forces) and |moment| (moments), at the wheel centre in carrier axes.
 struct Worst {
   double force = 0, moment = 0;
+  double t_s = 0;  // time of the worst force difference
 };
 
 TEST(StiHost, TransientMatchesRuntime) {
+  RTIRE_REQUIRE_STI_HOST();
   CsvTable t;
   ASSERT_TRUE(ReadCsv(kOut + "/sti_transient.csv", t)) << "run sti_host first";
   const char* files[2] = {RTIRE_STI_CAR_TIR, RTIRE_STI_TG2_TIR};
@@ -101,6 +93,9 @@ TEST(StiHost, TransientMatchesRuntime) {
       const Model& m = tyres[static_cast<std::size_t>(k - 1)]->model;
       cfg.shape = Geometry(m).crown_radius_m > 0 ? ContactShape::kToroidal : ContactShape::kDisc;
       ASSERT_EQ(rt[key].Configure(m, cfg, Dt{1'000'000}), Status::kOk);
+      // The host's first row is its initial state (zero deflections, before any step); the
+      // runtime's step n advances from t_(n-1) to t_n: it starts at the host's second row.
+      continue;
     }
     WheelInput in;
     in.carrier.centre_pos_E_m = Vec(t, i, "dis");
@@ -115,21 +110,23 @@ TEST(StiHost, TransientMatchesRuntime) {
     const Vec3 Fh = Vec(t, i, "F"), Mh = Vec(t, i, "T");
     Worst& d = diff[key];
     Worst& p = peak[key];
+    if ((F - Fh).cwiseAbs().maxCoeff() > d.force) d.t_s = t.Num(i, "t_s");
     d.force = std::max(d.force, (F - Fh).cwiseAbs().maxCoeff());
     d.moment = std::max(d.moment, (M - Mh).cwiseAbs().maxCoeff());
     p.force = std::max(p.force, F.cwiseAbs().maxCoeff());
     p.moment = std::max(p.moment, M.cwiseAbs().maxCoeff());
   }
   ASSERT_EQ(diff.size(), 10u) << "5 scenarios x 2 tyres";
-  // The figures docs/sti.md states (car tyre, sigma = 0.4 m; fraction of the scenario's peak):
-  // free rolling 0 (the deflections stay 0 in both), drop 0.3 %, forward-reverse 4 % (through
-  // standstill, where the deflection is a stiff damped spring), braking 1e-4, cornering 0.6 %.
-  // The TG2 tyre has no relaxation (sigma = 0): no states, the same bits.
-  const double bound[6] = {0, 0, 0.003, 0.04, 1e-4, 0.006};
+  // The figures docs/sti.md states (car tyre, sigma = 0.4 m; worst difference over the scenario
+  // as a fraction of its peak): free rolling 0 (the deflections stay 0 in both), drop 0.3 % (the
+  // step where the prescribed descent stops), forward-reverse 2e-5, braking 1.2e-4, cornering
+  // 0.6 % (during the steer ramp: the ZOH holds each step's input, RK4 follows it within the
+  // step). The TG2 tyre has no relaxation (sigma = 0): no states, the same bits.
+  const double bound[6] = {0, 0, 0.003, 2e-5, 1.2e-4, 0.006};
   for (const auto& [key, d] : diff) {
     const double rf = d.force / peak[key].force, rm = d.moment / peak[key].moment;
-    std::printf("[sti] scenario %d tyre %d: |dF| %.3g N (%.3g of peak), |dM| %.3g N m (%.3g of peak)\n",
-                key.first, key.second, d.force, rf, d.moment, rm);
+    std::printf("[sti] scenario %d tyre %d: |dF| %.3g N (%.3g of peak, at %.3f s), |dM| %.3g N m (%.3g of peak)\n",
+                key.first, key.second, d.force, rf, d.t_s, d.moment, rm);
     const double b = key.second == 2 ? 0.0 : bound[key.first];
     EXPECT_LE(std::max(rf, rm), b) << "scenario " << key.first << " tyre " << key.second;
   }
@@ -137,6 +134,7 @@ TEST(StiHost, TransientMatchesRuntime) {
 
 // The Harty verification plan's sense checks on the host's own run (ISO-W at the contact).
 TEST(StiHost, SenseOfForcesForwardAndReverse) {
+  RTIRE_REQUIRE_STI_HOST();
   CsvTable t;
   ASSERT_TRUE(ReadCsv(kOut + "/sti_transient.csv", t));
   int checked = 0;
@@ -170,6 +168,7 @@ TEST(StiHost, SenseOfForcesForwardAndReverse) {
 // relative (scale max(1, |ref|)), and FORCES/TORQUE as that wrench moved to the wheel centre in
 // carrier axes.
 TEST(StiHost, SteadyStateMatchesHartyTables) {
+  RTIRE_REQUIRE_STI_HOST();
   RTIRE_REQUIRE_SHARED_DATA();
   CsvTable h;
   ASSERT_TRUE(ReadCsv(kOut + "/sti_tables.csv", h)) << "run sti_host with the shared data";
@@ -303,6 +302,50 @@ TEST(StiEntry, BadInputGivesIerrAndMessage) {
   g.Call(0);
   EXPECT_EQ(g.ierr, 0) << g.Message();
   for (double v : g.forces) EXPECT_TRUE(std::isfinite(v));
+}
+
+// Any law rtire loads, from a property file that names this library as its function
+// ([MODEL] PROPERTY_FILE_FORMAT = 'USER', FUNCTION_NAME = 'librtire_sti::TYR501'): the Magic
+// Formula by its FITTYP, another law by RTIRE_MODEL; a name that is no law is an error.
+std::string UserFile(const std::string& from, const std::string& name, const std::string& law) {
+  std::string text = ReadText(from);
+  const std::string head = "[MODEL]\n";
+  const std::size_t at = text.find(head);
+  EXPECT_NE(at, std::string::npos);
+  std::string model = "PROPERTY_FILE_FORMAT = 'USER'\nFUNCTION_NAME = 'librtire_sti::TYR501'\n";
+  if (!law.empty()) model += "RTIRE_MODEL = '" + law + "'\n";
+  // The file's own PROPERTY_FILE_FORMAT and FUNCTION_NAME give way to the STI's.
+  for (const char* key : {"PROPERTY_FILE_FORMAT", "FUNCTION_NAME"}) {
+    const std::size_t k = text.find(key);
+    if (k != std::string::npos) text.insert(k, "$ ");
+  }
+  text.insert(at + head.size(), model);
+  const std::string path = kOut + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(StiEntry, LoadsAnyLawFromAUserPropertyFile) {
+  const std::string dir = std::string(RTIRE_SOURCE_DIR) + "/data/tyres/";
+  const struct {
+    const char* file;
+    const char* law;
+    const char* want;
+  } cases[] = {{"mf61_car.tir", "", "mf"}, {"linear_car.tir", "linear", "linear"},
+               {"fiala_car.tir", "fiala", "fiala"}, {"harty_tg2.tir", "harty", "harty"}};
+  for (const auto& c : cases) {
+    Host g;
+    g.Setup(UserFile(dir + c.file, std::string("user_") + c.file, c.law).c_str());
+    ASSERT_EQ(g.ierr, 0) << c.file << ": " << g.Message();
+    EXPECT_NE(g.Message().find(std::string("rtire ") + c.want), std::string::npos) << g.Message();
+    g.Call(0);
+    EXPECT_EQ(g.ierr, 0) << c.file << ": " << g.Message();
+    EXPECT_GT(g.varinf[2], 0) << c.file << ": loaded";
+  }
+  Host bad;
+  bad.Setup(UserFile(dir + "linear_car.tir", "user_bad.tir", "no_such_law").c_str());
+  EXPECT_EQ(bad.ierr, 3);
+  EXPECT_NE(bad.Message().find("RTIRE_MODEL"), std::string::npos) << bad.Message();
 }
 
 TEST(StiEntry, StaticModeGivesVerticalForceOnly) {
