@@ -33,13 +33,16 @@ PreparedRoad PrepareRoad(const RoadPlane& road) noexcept {
   return r;
 }
 
+// On squared norms, without a square root: ||n| - 1| <= tol is (1 - tol)^2 <= |n|^2 <= (1 + tol)^2.
+// Every comparison is false for NaN, and a squared norm with an infinite component is +Inf, so
+// the bounds also reject every non-finite number.
 bool RoadSampleValid(const RoadSample& s, Real mu_max, Real pos_max_m, Real vel_max_mps) noexcept {
-  if (!s.point_E_m.allFinite() || !s.normal_E.allFinite() || !s.velocity_E_mps.allFinite() ||
-      !std::isfinite(s.mu_scale))
-    return false;
-  if (std::abs(s.normal_E.norm() - Real(1)) > kRoadNormalTolerance) return false;
-  if (s.mu_scale < 0 || s.mu_scale > mu_max) return false;
-  return s.point_E_m.norm() <= pos_max_m && s.velocity_E_mps.norm() <= vel_max_mps;
+  constexpr Real kLo = (Real(1) - kRoadNormalTolerance) * (Real(1) - kRoadNormalTolerance);
+  constexpr Real kHi = (Real(1) + kRoadNormalTolerance) * (Real(1) + kRoadNormalTolerance);
+  const Real n2 = s.normal_E.squaredNorm();
+  return n2 >= kLo && n2 <= kHi && s.mu_scale >= 0 && s.mu_scale <= mu_max &&
+         s.point_E_m.squaredNorm() <= pos_max_m * pos_max_m &&
+         s.velocity_E_mps.squaredNorm() <= vel_max_mps * vel_max_mps;
 }
 
 }  // namespace rtire

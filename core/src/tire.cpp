@@ -156,7 +156,9 @@ bool WheelInputSane(const WheelInput& in, const WheelInputLimits& lim) noexcept 
          (!in.road_given || RoadSampleValid(in.road, lim.mu_max, lim.pos_max_m, lim.vel_max_mps));
 }
 
-bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
+// Always inlined: the step and the host form (EvaluateAt) both call it, and GCC inlines a function
+// with two callers no longer on its own (the step's count, bench/instruction_limits.csv).
+RTIRE_RMATH_INLINE bool WheelInputOk(const WheelInput& in, const WheelInputLimits& lim, Health& why) noexcept {
   if (WheelInputSane(in, lim)) return true;
   const CarrierMotion& m = in.carrier;
   // Only the values the step reads (x_C and z_C of R_EC are not: tire.h WheelInput).
@@ -316,7 +318,13 @@ Status Tire::Configure(const Model& model, const TireConfig& config, Dt dt) noex
   dt_s_ = dt.s();
   geo_ = geo;
   v_low_mps_ = config.v_low_mps > 0 ? config.v_low_mps : (g.vx_low_mps > 0 ? g.vx_low_mps : Real(1));
-  tan_sat_.alpha_rad = -1;
+  // The tan(alpha_sat) memo primed at zero load: a pure function of its key, so this changes no
+  // result; it lets EvaluateAt (which never writes it) hit it for a law whose alpha_sat does not
+  // depend on the operating point (Harty, linear). A NaN key never hits.
+  const Real alpha_sat0 =
+      std::clamp(ZeroSlipPropertiesInRuntime(model_, ZeroSlipPoint{}).alpha_sat_rad, kMinSatSlip, kMaxSatAngle_rad);
+  tan_sat_.alpha_rad = alpha_sat0;
+  tan_sat_.tan = rmath::inl::Tan(alpha_sat0);
   configured_ = true;
   Reset();
   return Status::kOk;

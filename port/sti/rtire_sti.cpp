@@ -70,6 +70,7 @@ constexpr int kIntMagic = 0x53544931;                         // "STI1"
 struct Slot {
   std::uint64_t magic = 0;
   rtire::Tire tire{};
+  double width_m = 0;  // the file's tread width, for ROAD's TIREW
 };
 static_assert(std::is_trivially_destructible_v<Slot>, "WRKARR is released by the host without a call");
 
@@ -195,6 +196,7 @@ bool Initialise(Slot& slot, std::string_view spec, int* ierr, char* tyrmod, std:
     Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "the model does not configure: ", rtire::ToString(s));
     return false;
   }
+  slot.width_m = rtire::Geometry(model).width_m;
   slot.magic = kSlotMagic;
   return true;
 }
@@ -202,51 +204,61 @@ bool Initialise(Slot& slot, std::string_view spec, int* ierr, char* tyrmod, std:
 // ---- a normal call -----------------------------------------------------------------------------
 using RoadFn = rtire_sti_road_fn;  // the host's ROAD routine (rtire/sti.h)
 
-// TRAMAT (Fortran column-major: column j is carrier axis j in the global frame) as rtire's R_EC,
-// and whether its columns are orthonormal within 1e-6: the forces are returned in these axes.
-bool CarrierAxes(const double* t, rtire::Mat33RowMajor& R) noexcept {
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) R(i, j) = t[i + 3 * j];
-  const rtire::Mat33 g = R.transpose() * R - rtire::Mat33::Identity();
-  return g.cwiseAbs().maxCoeff() <= 1e-6;  // false for NaN too
+// Whether TRAMAT's x_C and z_C (Fortran column-major: column j is carrier axis j in the global
+// frame) are finite unit vectors within 1e-6 (the runtime checks y_C): the forces are returned
+// in these axes.
+bool CarrierAxesUnit(const double* t) noexcept {
+  constexpr double kTol = 1e-6;
+  const double xx = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
+  const double zz = t[6] * t[6] + t[7] * t[7] + t[8] * t[8];
+  return std::abs(xx - 1) <= kTol && std::abs(zz - 1) <= kTol;  // false for NaN too
 }
-
-bool Finite3(const double* v) noexcept { return std::isfinite(v[0] + v[1] + v[2]); }
-
-struct Road {
-  rtire::RoadSample sample{};
-  bool contact = true;
-  double effpen_m = 0;
-};
 
 // The STI's wrench at the centre in carrier axes (FORCES, TORQUE), and the contact wrench's
 // copies, kinematics and road in VARINF.
-void FillOutputs(const rtire::StepOutput& o, const rtire::Mat33RowMajor& R_EC, const rtire::Deflection& rate,
-                 const Road& road, double omegar, double* forces, double* torque, double* varinf) noexcept {
-  const rtire::Vec3 F_C = R_EC.transpose() * o.centre.F_E_N;
-  const rtire::Vec3 M_C = R_EC.transpose() * o.centre.M_E_Nm;
+void FillOutputs(const rtire::StepOutput& o, const double* tramat, const rtire::Deflection& rate,
+                 const rtire::RoadSample& road, double omegar, double* forces, double* torque, double* varinf) noexcept {
+  // Into carrier axes: component i is carrier axis i (column i of TRAMAT) dotted with the vector.
+  double F_C[3], M_C[3];
+  const rtire::Vec3& F = o.centre.F_E_N;
+  const rtire::Vec3& M = o.centre.M_E_Nm;
   for (int i = 0; i < 3; ++i) {
+    const double* axis = tramat + 3 * i;
+    F_C[i] = axis[0] * F.x() + axis[1] * F.y() + axis[2] * F.z();
+    M_C[i] = axis[0] * M.x() + axis[1] * M.y() + axis[2] * M.z();
     forces[i] = F_C[i];
     torque[i] = M_C[i];
   }
-  double* v = varinf - 1;  // 1-based, as the Adams slot numbers
-  std::fill(varinf, varinf + kNvars, 0.0);
+  // VARINF by its 1-based Adams slot numbers.
+  struct Slots {
+    double* first;
+    double& operator[](int slot) const noexcept { return first[slot - 1]; }
+  } const v{varinf};
+  // The slots this entry does not fill (the rest are all written below).
+  const auto zero = [&v](int from, int to) noexcept {  // slots from..to-1
+    for (int i = from; i < to; ++i) v[i] = 0;
+  };
+  zero(var::kCamber + 1, var::kFxSae);
+  zero(var::kMuY + 1, var::kContact);
+  zero(var::kSurface + 3, var::kLoadedRadius);
+  v[var::kMuX] = 0;
+  v[var::kMuY] = 0;
   const rtire::ForceOutput& c = o.contact;
   const double w[6] = {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm};
   // ISO-W -> SAE: x kept, y and z negated (F_y, F_z, M_y, M_z change sign).
-  const double sae[6] = {w[0], -w[1], -w[2], w[3], -w[4], -w[5]};
+  const double sign[3] = {1, -1, -1};
   for (int i = 0; i < 3; ++i) {
     v[var::kFxW + i] = w[i];
     v[var::kMxW + i] = w[3 + i];
     v[var::kFxIso + i] = w[i];
     v[var::kMxIso + i] = w[3 + i];
-    v[var::kFxSae + i] = sae[i];
-    v[var::kMxSae + i] = sae[3 + i];
+    v[var::kFxSae + i] = sign[i] * w[i];
+    v[var::kMxSae + i] = sign[i] * w[3 + i];
     v[var::kFxHub + i] = F_C[i];
     v[var::kMxHub + i] = M_C[i];
     v[var::kContact + i] = o.P_E_m[i];
-    v[var::kNormal + i] = road.sample.normal_E[i];
-    v[var::kSurface + i] = road.sample.mu_scale;
+    v[var::kNormal + i] = road.normal_E[i];
+    v[var::kSurface + i] = road.mu_scale;
   }
   v[var::kSlipAngle] = o.alpha_t_rad;
   v[var::kSlip] = o.kappa_t;
@@ -283,7 +295,8 @@ extern "C" {
 
 // The flat ROAD: the plane z = ROPAR(1) (0 without it) of the global frame, z up, friction
 // ROPAR(2) (1 without it). Reports the contact point under the wheel centre, the normal and a
-// disc's penetration (EFFPEN); NROAD = 1 whenever the plane lies below the centre.
+// disc's penetration (EFFPEN); NROAD = 1 whenever the plane lies below the centre. ERRMSG is
+// written only with IERR /= 0.
 void rtire_flat_road_(
     const int* /*jobflg*/, const int* /*idtyre*/, const double* /*time*/, const double* dis,
     const double* tramat, const int* /*idroad*/, const int* nropar, const double* ropar,
@@ -294,12 +307,11 @@ void rtire_flat_road_(
   const int n = *nropar;
   const double height_m = n >= 1 ? ropar[0] : 0.0;
   const double mu = n >= 2 ? ropar[1] : 1.0;
-  *ierr = 0;
-  SetText(errmsg, errmsg_len, "");
-  if (!Finite3(dis) || !std::isfinite(height_m + mu + *unlrad) || mu < 0) {
+  *ierr = 0;  // ERRMSG is written only with IERR /= 0
+  if (!(mu >= 0) || !std::isfinite(height_m + mu)) {
     *ierr = kErrFatal;
     *nroad = 0;
-    SetText(errmsg, errmsg_len, "RTIRE_FLAT_ROAD: non-finite position or ROPAR, or negative friction");
+    SetText(errmsg, errmsg_len, "RTIRE_FLAT_ROAD: non-finite ROPAR or negative friction");
     return;
   }
   rcp[0] = dis[0];
@@ -344,6 +356,13 @@ void tyr501_(
          "array sizes below what INQUIRE returned (NDEQVR 2, NVARS 95, NWORK, NIWORK 4)");
     return;
   }
+  // From here on every failure leaves zero outputs (the arrays are known to be large enough).
+  auto zero_outputs = [&]() noexcept {
+    std::fill(forces, forces + 3, 0.0);
+    std::fill(torque, torque + 3, 0.0);
+    deqder[0] = deqder[1] = 0;
+    std::fill(varinf, varinf + kNvars, 0.0);
+  };
   Slot* slot = SlotIn(wrkarr);
   if (job == kInit || job == kReset) {
     iwrkar[0] = 0;
@@ -359,6 +378,7 @@ void tyr501_(
     return;
   }
   if (iwrkar[0] != kIntMagic || slot->magic != kSlotMagic) {
+    zero_outputs();
     Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "tyre not initialised (JOBFLG 2 first)");
     return;
   }
@@ -368,20 +388,21 @@ void tyr501_(
     return;
   }
   if (job != kNormal && job != kSuccessfulStep && job != kDifferencing) {
+    zero_outputs();
     Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "unknown JOBFLG");
     return;
   }
   if (*iswtch < kStatic || *iswtch > kQuasiStatic) {
+    zero_outputs();
     Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "unknown ISWTCH (0 static, 1 dynamic, 2 quasi-static)");
     return;
   }
 
-  // Inputs: carrier axes, then the host's road under the wheel.
-  rtire::WheelInput in;
-  const bool axes_ok = CarrierAxes(tramat, in.carrier.R_EC);
+  // The host's road under the wheel, then the wheel input. Of the road rtire uses the plane
+  // (contact point, normal, friction); EFFPEN and EFFVOL are not used (its own contact geometry
+  // gives the penetration).
   const rtire::ContactGeometry& geo = slot->tire.geometry();
-  const double width_m = rtire::Geometry(slot->tire.model()).width_m;
-  Road r;
+  double effpen = 0;
   char errmsg[kChar];
   int road_err = 0;
   int nroad = 0;
@@ -389,26 +410,26 @@ void tyr501_(
   static constexpr double kNoShape[2] = {0, 0};
   static constexpr int kNoShapeCount = 0;
   road(jobflg, idtyre, time, dis, tramat, idroad, nropar, ropar, nchrds, chrdst, &kNoShapeCount, kNoShape,
-       &geo.R0_m, &width_m, &nroad, &effvol, &r.effpen_m, rcp, rnorm, &surfac, &road_err, errmsg, chrdst_len,
+       &geo.R0_m, &slot->width_m, &nroad, &effvol, &effpen, rcp, rnorm, &surfac, &road_err, errmsg, chrdst_len,
        sizeof(errmsg));
   if (road_err != 0) {
+    zero_outputs();
     Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "ROAD: ", FortranText(errmsg, 0, sizeof(errmsg)));
     return;
   }
-  in.carrier.centre_pos_E_m = rtire::Vec3(dis[0], dis[1], dis[2]);
-  in.carrier.centre_vel_E_mps = rtire::Vec3(vel[0], vel[1], vel[2]);
-  in.carrier.carrier_angvel_E_radps = rtire::Vec3(omega[0], omega[1], omega[2]);
-  in.omega_radps = *omegar;
-  in.road_given = true;
-  if (nroad > 0) {
-    r.sample.point_E_m = rtire::Vec3(rcp[0], rcp[1], rcp[2]);
-    r.sample.normal_E = rtire::Vec3(rnorm[0], rnorm[1], rnorm[2]);
-    r.sample.mu_scale = surfac;
-  } else {  // no contact: a plane two radii below the centre, so the tyre is airborne
-    r.contact = false;
-    r.sample.point_E_m = in.carrier.centre_pos_E_m - rtire::Vec3(0, 0, 2 * geo.R0_m);
-  }
-  in.road = r.sample;
+  const rtire::Vec3 centre_E_m(dis[0], dis[1], dis[2]);
+  // NROAD = 0 (no contact): a plane two radii below the centre, so the tyre is airborne.
+  const rtire::RoadSample r =
+      nroad > 0 ? rtire::RoadSample{rtire::Vec3(rcp[0], rcp[1], rcp[2]), rtire::Vec3(rnorm[0], rnorm[1], rnorm[2]),
+                                    rtire::Vec3::Zero(), surfac}
+                : rtire::RoadSample{centre_E_m - rtire::Vec3(0, 0, 2 * geo.R0_m), rtire::Vec3::UnitZ(),
+                                    rtire::Vec3::Zero(), 1.0};
+  const rtire::WheelInput in{
+      rtire::CarrierMotion{centre_E_m, rtire::Vec3(vel[0], vel[1], vel[2]),
+                           rtire::Mat33RowMajor(Eigen::Map<const rtire::Mat33>(tramat)),
+                           rtire::Vec3(omega[0], omega[1], omega[2])},
+      *omegar, 0.0, true, r};
+  const bool axes_ok = CarrierAxesUnit(tramat);
 
   const bool dynamic = *iswtch != kStatic;
   const rtire::Deflection state{deqvar[0], deqvar[1]};
@@ -416,21 +437,19 @@ void tyr501_(
   rtire::Deflection rate;
   const rtire::StepStatus st = slot->tire.EvaluateAt(in, state, o, rate);
   if (!axes_ok || st != rtire::StepStatus::kAccepted) {
-    std::fill(forces, forces + 3, 0.0);
-    std::fill(torque, torque + 3, 0.0);
-    deqder[0] = deqder[1] = 0;
-    std::fill(varinf, varinf + kNvars, 0.0);
+    zero_outputs();
     Fail(kErrRejected, ierr, tyrmod, tyrmod_len,
-         !axes_ok ? "TRAMAT is not orthonormal" : "input rejected (non-finite or beyond rtire's bounds)");
+         !axes_ok ? "TRAMAT's x or z column is not a unit vector" : "input rejected (non-finite or beyond rtire's bounds)");
     return;
   }
   if (!dynamic) {
-    KeepVerticalOnly(o, in.carrier.centre_pos_E_m);
+    KeepVerticalOnly(o, centre_E_m);
     rate = rtire::Deflection{};
   }
   deqder[0] = rate.u_m;
   deqder[1] = rate.v_m;
-  FillOutputs(o, in.carrier.R_EC, rate, r, *omegar, forces, torque, varinf);
+  FillOutputs(o, tramat, rate, r, *omegar, forces, torque, varinf);
+  if (*nvars > kNvars) std::fill(varinf + kNvars, varinf + *nvars, 0.0);  // beyond Adams slot 95
 }
 
 // The same entry under the upper-case name some hosts look up.

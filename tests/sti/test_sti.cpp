@@ -288,7 +288,7 @@ TEST(StiEntry, BadInputGivesIerrAndMessage) {
   EXPECT_EQ(g.forces[0], 0.0);
   EXPECT_EQ(g.deqder[0], 0.0);
   g.vel[0] = 20;
-  g.tramat[0] = 2;  // not orthonormal
+  g.tramat[0] = 2;  // x_C not a unit vector
   g.Call(0);
   EXPECT_EQ(g.ierr, 2);
   EXPECT_NE(g.Message().find("TRAMAT"), std::string::npos) << g.Message();
@@ -306,7 +306,8 @@ TEST(StiEntry, BadInputGivesIerrAndMessage) {
 
 // Any law rtire loads, from a property file that names this library as its function
 // ([MODEL] PROPERTY_FILE_FORMAT = 'USER', FUNCTION_NAME = 'librtire_sti::TYR501'): the Magic
-// Formula by its FITTYP, another law by RTIRE_MODEL; a name that is no law is an error.
+// Formula by its FITTYP, another law by RTIRE_MODEL; a built-in file by builtin:NAME; a name
+// that is no law is an error.
 std::string UserFile(const std::string& from, const std::string& name, const std::string& law) {
   std::string text = ReadText(from);
   const std::string head = "[MODEL]\n";
@@ -342,6 +343,10 @@ TEST(StiEntry, LoadsAnyLawFromAUserPropertyFile) {
     EXPECT_EQ(g.ierr, 0) << c.file << ": " << g.Message();
     EXPECT_GT(g.varinf[2], 0) << c.file << ": loaded";
   }
+  Host builtin;  // a property file compiled into the library
+  builtin.Setup("builtin:mf61_car");
+  ASSERT_EQ(builtin.ierr, 0) << builtin.Message();
+  EXPECT_NE(builtin.Message().find("rtire mf"), std::string::npos) << builtin.Message();
   Host bad;
   bad.Setup(UserFile(dir + "linear_car.tir", "user_bad.tir", "no_such_law").c_str());
   EXPECT_EQ(bad.ierr, 3);
