@@ -6,8 +6,9 @@
 set -euo pipefail
 want=${1:-all}
 # libclang-rt-14-dev: Clang 14's ASan/UBSan runtimes and libFuzzer (the asan preset).
+# gfortran: the Fortran STI host of tests/sti (gcc and clang presets).
 pkgs=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
-      pkg-config python3 libcli11-dev libtinyxml2-dev)
+      pkg-config python3 libcli11-dev libtinyxml2-dev gfortran)
 embedded=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 case "$want" in
   host) ;;
