@@ -91,7 +91,7 @@ void SetText(char* dst, std::size_t len, std::string_view a, std::string_view b 
   std::size_t n = 0;
   for (std::string_view part : {a, b, c}) {
     const std::size_t k = std::min(part.size(), len - n);
-    std::memcpy(dst + n, part.data(), k);
+    if (k > 0) std::memcpy(dst + n, part.data(), k);  // an empty view's data() may be null
     n += k;
   }
 }
