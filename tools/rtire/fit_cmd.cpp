@@ -1,11 +1,10 @@
 // rtire fit: the command line of fit::RunFitCommand (tools/fit/fit_run.h). docs/fit.md.
 #include "rtire/fit_cmd.h"
 
-#include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "fit/fit_run.h"
+#include "rtire/cli_parse.h"
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
@@ -36,17 +35,7 @@ int RunFit(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_option("-o,--out", o.out_tir, "the property file to write")->required();
   app.add_option("--report", o.report_dir, "directory for fit.md, fit.html and the SVGs");
-  std::vector<const char*> args = {"rtire fit"};
-  for (int i = 0; i < argc; ++i) args.push_back(argv[i]);
-  try {
-    app.parse(static_cast<int>(args.size()), args.data());
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "rtire fit: " << e.what() << " (see rtire fit --help)\n";
-    return 2;
-  }
+  if (const int status = ParseCommandLine(app, "rtire fit", argc, argv); status >= 0) return status;
   return fit::RunFitCommand(o, std::cout, std::cerr);
 }
 
