@@ -69,10 +69,20 @@ function(rtire_add_verification_doc_test mode)
   string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
   get_property(ctests DIRECTORY PROPERTY TESTS)  # the script tests (HeaderDeps.*, Registry.*)
   string(REPLACE ";" "," ctests "${ctests}")
-  # The fit's tests (Fit* suites) exist only where rtire fit is built (Ceres; gcc and clang).
-  set(absent "")
+  # Suites built only in some presets: the fit's (Fit*: Ceres, gcc and clang) and the rig over
+  # the public files (RigPublicFiles, RigInjected: native unsanitised hosts). A regular
+  # expression of their prefixes; "" when every suite is here.
+  set(absent_list "")
   if(NOT TARGET rtire_fit_lib)
-    set(absent "Fit")
+    list(APPEND absent_list "Fit")
+  endif()
+  if(NOT TARGET test_rig_files)
+    list(APPEND absent_list "RigPublicFiles[.]" "RigInjected[.]")
+  endif()
+  set(absent "")
+  if(absent_list)
+    list(JOIN absent_list "|" absent)
+    set(absent "(${absent})")
   endif()
   add_test(NAME Docs.VerificationTableNamesExistingTests
     COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md -DMODE=${mode}
