@@ -17,6 +17,9 @@ namespace rtire::crg {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMaxHeight_m = 1e5;      // |z| of a road, m
+constexpr double kMaxGrade = 1e3;         // |slope|, |bank| (-)
+constexpr double kMaxHeading_rad = 1e4;   // |phi| of the reference line, rad
 constexpr std::size_t kRecordBytes = 80;
 // (end - start) / increment must be this close to an integer (a count of intervals).
 constexpr double kCountTolerance = 1e-6;
@@ -412,8 +415,16 @@ bool ParseCrg(const std::string& bytes, CrgData& out, CrgError& err) {
       ++iv;
     }
   }
+  // A height beyond kMaxHeight_m, or a slope or bank beyond kMaxGrade, is no road: its
+  // differences would overflow the bilinear gradient (fuzz_crg). NaN cells stay (reported).
   for (const double z : d.z_m)
-    if (std::isinf(z)) return Fail(err, sep_line + 1, "D:long section", "infinite height");
+    if (std::isinf(z) || std::abs(z) > kMaxHeight_m)
+      return Fail(err, sep_line + 1, "D:long section", "height beyond 1e5 m in magnitude (absurd)");
+  for (const std::vector<double>* ch : {&d.slope, &d.bank})
+    for (const double v : *ch)
+      if (std::abs(v) > kMaxGrade) return Fail(err, sep_line + 1, "D:", "slope or bank beyond 1e3 (absurd)");
+  for (const double v : d.phi_rad)
+    if (std::abs(v) > kMaxHeading_rad) return Fail(err, sep_line + 1, "D:", "heading beyond 1e4 rad (absurd)");
   out = std::move(d);
   return true;
 }
