@@ -20,6 +20,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMaxHeight_m = 1e5;      // |z| of a road, m
 constexpr double kMaxGrade = 1e3;         // |slope|, |bank| (-)
 constexpr double kMaxHeading_rad = 1e4;   // |phi| of the reference line, rad
+constexpr double kMaxHeaderValue = 1e9;   // any header number (m, rad, a mode): beyond, no road
 constexpr std::size_t kRecordBytes = 80;
 // (end - start) / increment must be this close to an integer (a count of intervals).
 constexpr double kCountTolerance = 1e-6;
@@ -174,6 +175,7 @@ bool ParseHeader(const std::vector<Line>& lines, CrgData& d, std::vector<Channel
     const std::string key = Lower(Trim(body.substr(0, eq)));
     double value = 0;
     if (!ParseDouble(body.substr(eq + 1), value)) return Fail(err, ln.number, key, "not a finite number");
+    if (std::abs(value) > kMaxHeaderValue) return Fail(err, ln.number, key, "beyond 1e9 in magnitude (absurd)");
     if (section == Section::kRoad) {
       if (!RoadKey(d, key, value)) {
         if (!IgnoredRoadKey(key)) return Fail(err, ln.number, key, "unknown $ROAD_CRG key");
@@ -228,7 +230,8 @@ bool CheckGeometry(CrgData& d, const std::vector<Channel>& channels, int sep_lin
       return Fail(err, sep_line, "long_section_v_right", "v range missing with an increment");
     if (!(d.v_inc.value > 0)) return Fail(err, sep_line, "long_section_v_increment", "must be > 0");
     const double nv = (d.v_left.value - d.v_right.value) / d.v_inc.value;
-    if (std::abs(nv - std::round(nv)) > kCountTolerance * std::max(1.0, std::abs(nv)) ||
+    if (!(std::abs(nv) <= static_cast<double>(kMaxLongSections)) ||
+        std::abs(nv - std::round(nv)) > kCountTolerance * std::max(1.0, std::abs(nv)) ||
         static_cast<int>(std::round(nv)) + 1 != d.n_v)
       return Fail(err, sep_line, "long_section_v_increment", "v range / increment does not give the long sections defined");
     for (int i = 0; i < d.n_v; ++i) d.v_m[static_cast<std::size_t>(i)] = d.v_right.value + i * d.v_inc.value;

@@ -177,8 +177,11 @@ TEST(CrgBadFiles, RejectedWithTheLine) {
   ExpectRejected(Replace(kGood, "REFERENCE_LINE_END_U     = 2.0", "REFERENCE_LINE_END_U     = 2.5"), 15,
                  "reference_line_increment");
   // Absurd sizes: rejected before anything is allocated.
-  ExpectRejected(Replace(kGood, "REFERENCE_LINE_END_U     = 2.0", "REFERENCE_LINE_END_U     = 1e12"), 15,
+  ExpectRejected(Replace(kGood, "REFERENCE_LINE_END_U     = 2.0", "REFERENCE_LINE_END_U     = 1e12"), 5,
                  "reference_line_end_u");
+  // A height no road has (its gradient would overflow): rejected at load, after the separator.
+  ExpectRejected(Replace(kGood, " 0.0000000 0.0200000 0.0000000\n", " 0.0000000 1.00e+300 0.0000000\n"), 16,
+                 "height beyond 1e5 m");
   // An unknown key, a bad border mode.
   ExpectRejected(Replace(kGood, "$KD_DEFINITION\n", "REFERENCE_LINE_FOO = 1\n$KD_DEFINITION\n"), 10,
                  "reference_line_foo");
