@@ -338,7 +338,7 @@ struct MatrixTally {
 };
 
 // The sum of summary.md's scenario rows ("| name | group | fwd | rev | 3/3 pass, 1 n/a | ...") and
-// of its checks across scenarios ("- pass drive and brake symmetric: ...", always applicable).
+// of its checks across scenarios ("- pass drive and brake as the law has them: ...").
 MatrixTally TallyOfSummary(const std::string& md) {
   MatrixTally t;
   const std::regex row(R"(\| (\d+)/(\d+) (?:pass|\*\*FAIL\*\*)(?:, (\d+) n/a)?(?:, [^|]*)? \|)");

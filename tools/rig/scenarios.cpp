@@ -903,7 +903,7 @@ std::vector<CheckResult> CrossChecks(const TyreSetup& tyre, const std::vector<Sc
   const Real diff = std::abs(fd) - std::abs(fb), diff_law = std::abs(fd_law) - std::abs(fb_law);
   const Real dev = std::abs(diff - diff_law) / std::max(scale, Real(1e-9));
   c.pass = fd > 0 && fb < 0 && dev < Real(1e-3);
-  c.detail = "drive and brake as the law has them: |F_x| " + Fmt2("%.2f N (drive) vs %.2f N (brake)", fd, -fb) +
+  c.detail = "|F_x| " + Fmt2("%.2f N (drive) vs %.2f N (brake)", fd, -fb) +
              ", the law " + Fmt2("%.2f N vs %.2f N", fd_law, -fb_law) +
              Fmt2(" (the law's own asymmetry %.2e; the runtime's differs from it by %.2e)", diff_law / std::max(scale, Real(1e-9)), dev);
   out.push_back(std::move(c));
