@@ -11,7 +11,6 @@
 #include "rtire/tyre_source.h"
 #include "vehicle/corner_tyres.h"
 #include "vehicle/drive.h"
-#include "vehicle/vehicle_output.h"
 #include "vehicle/vehicle.h"
 
 namespace rtire::python {
@@ -128,12 +127,7 @@ py::dict Drive(const std::string& vehicle_spec, const std::string& manoeuvre, co
     models[w] = TyreModel(given.is_none() ? py::str(v.tyre[w]) : given);
     name[w] = given.is_none() ? v.tyre[w] : TyreName(given);
   }
-  // As `rtire drive` names them: one spec when every corner has it, else "fl A, fr B, ...".
-  std::string names = name[0];
-  if (!(name[1] == name[0] && name[2] == name[0] && name[3] == name[0])) {
-    names.clear();
-    for (int w = 0; w < vehicle::kWheels; ++w) names += std::string(w == 0 ? "" : ", ") + vehicle::kWheelNames[w] + " " + name[w];
-  }
+  const std::string names = tools::CornerTyreNames(name);
   const vehicle::CornerTyres tyres =
       vehicle::MountCorners(models[vehicle::kFL], models[vehicle::kFR], models[vehicle::kRL], models[vehicle::kRR]);
   vehicle::DriveResult r;

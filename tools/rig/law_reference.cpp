@@ -38,19 +38,10 @@ void SymmetricLimit(Real lo, Real hi, const char* lo_key, const char* hi_key, Re
 
 }  // namespace
 
-ForceOutput LawSteadyStateAt(const Model& m, const Sample& s, Real kappa, Real alpha_rad, Real gamma_rad) noexcept {
-  SlipInput in;
-  in.Fz_N = s.Fz_N;
-  in.kappa = kappa;
-  in.alpha_rad = alpha_rad;
-  in.gamma_rad = gamma_rad;
-  in.vx_mps = s.vx_mps;
-  in.omega_radps = s.omega_radps;
-  in.omega_given = true;
-  return Evaluate(m, MakeSteadyState(in));
-}
+namespace {
 
-ForceOutput LawAtRuntimeInputs(const Model& m, const Sample& s) noexcept {
+// The law's input as the runtime gave it at the sample (transient slips, turn slip, penetration rate).
+SlipInput RuntimeInput(const Sample& s) noexcept {
   SlipInput in;
   in.Fz_N = s.Fz_N;
   in.kappa = s.kappa;
@@ -63,8 +54,23 @@ ForceOutput LawAtRuntimeInputs(const Model& m, const Sample& s) noexcept {
   in.kappa_t = s.kappa_t;
   in.alpha_t_rad = s.alpha_t_rad;
   in.pen_rate_mps = s.pen_rate_mps;
-  return Evaluate(m, in);
+  return in;
 }
+
+}  // namespace
+
+ForceOutput LawSteadyStateAt(const Model& m, const Sample& s, Real kappa, Real alpha_rad, Real gamma_rad) noexcept {
+  // The steady state: the kinematic slips as the transient ones, no turn slip or penetration rate.
+  SlipInput in = RuntimeInput(s);
+  in.kappa = kappa;
+  in.alpha_rad = alpha_rad;
+  in.gamma_rad = gamma_rad;
+  in.phit_1pm = 0;
+  in.pen_rate_mps = 0;
+  return Evaluate(m, MakeSteadyState(in));
+}
+
+ForceOutput LawAtRuntimeInputs(const Model& m, const Sample& s) noexcept { return Evaluate(m, RuntimeInput(s)); }
 
 bool Settled(const Sample& s) noexcept {
   constexpr Real kAlphaTol_rad = Real(0.1) * Real(0.017453292519943295);

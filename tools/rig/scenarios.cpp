@@ -757,8 +757,9 @@ void JudgeScenario(const Model& model, ScenarioResult& res) {
         return;
       }
       c.pass = vf.pass && vr.pass;
-      c.defect = (!vf.pass && vf.defect) || (!vr.pass && vr.defect);
-      c.defect = c.defect && !((!vf.pass && !vf.defect) || (!vr.pass && !vr.defect));  // a runtime failure wins
+      // The tyre's defect only when neither direction failed through the runtime.
+      const bool runtime_failure = (!vf.pass && !vf.defect) || (!vr.pass && !vr.defect);
+      c.defect = !c.pass && !runtime_failure;
       c.detail = "fwd: " + vf.detail + "; rev: " + vr.detail;
     };
     auto both = [&](auto fn) { take(fn(res.fwd), fn(res.rev)); };

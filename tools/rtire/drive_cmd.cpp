@@ -288,15 +288,6 @@ bool LoadAll(const std::string& spec, LoadedVehicle& v) {
   return true;
 }
 
-// "FILE" when every corner has the same file, else "fl FILE, fr FILE, ...".
-std::string TyreNames(const vehicle::VehicleFile& f) {
-  bool same = true;
-  for (const std::string& t : f.tyre) same = same && t == f.tyre[0];
-  if (same) return f.tyre[0];
-  std::string s;
-  for (int w = 0; w < vehicle::kWheels; ++w) s += std::string(w == 0 ? "" : ", ") + vehicle::kWheelNames[w] + " " + f.tyre[w];
-  return s;
-}
 
 int CheckLog(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -382,6 +373,15 @@ int CheckLog(const std::string& path) {
 
 }  // namespace
 
+std::string CornerTyreNames(const std::string (&tyre)[vehicle::kWheels]) {
+  bool same = true;
+  for (const std::string& t : tyre) same = same && t == tyre[0];
+  if (same) return tyre[0];
+  std::string s;
+  for (int w = 0; w < vehicle::kWheels; ++w) s += std::string(w == 0 ? "" : ", ") + vehicle::kWheelNames[w] + " " + tyre[w];
+  return s;
+}
+
 bool WriteDriveFiles(const DriveResult& r, const std::string& vehicle_spec, const DriveOptions& o,
                      const std::string& tyres, const std::string& out_dir, std::string& error) {
   std::error_code ec;
@@ -461,7 +461,7 @@ int RunDrive(int argc, char** argv) {
   const std::string model = vehicle::ModelTypeName(c.o.model);
   const std::string base = c.out + "/" + c.o.manoeuvre;
   const bool ride = !r.bode.empty();
-  bool io_ok = WriteDriveFiles(r, c.vehicle, c.o, TyreNames(v.file), c.out, err);
+  bool io_ok = WriteDriveFiles(r, c.vehicle, c.o, CornerTyreNames(v.file.tyre), c.out, err);
   if (io_ok && !c.record.empty() && !WriteFile(c.record, FormatLog(c, c.o.model, r))) {
     err = c.record + ": error: cannot write the replay log";
     io_ok = false;

@@ -7,6 +7,10 @@
 
 namespace rtire::tools {
 
+/// The tyres of a vehicle as one line: "FILE" when every corner has the same spec, else
+/// "fl A, fr B, rl C, rr D" (the plot and summary of `rtire drive` and rtire.drive).
+std::string CornerTyreNames(const std::string (&tyre)[vehicle::kWheels]);
+
 /// Writes OUT_DIR/MANOEUVRE.csv (every step; ride: the Bode table), MANOEUVRE.svg and summary.md
 /// of a run, as `rtire drive` does (the Python module's rtire.drive(out=...) too). `vehicle_spec`
 /// and `tyres` (the tyre specs as one line) name them in the plot and the summary. False with a

@@ -207,7 +207,8 @@ std::string RigSide(const Model& m) {
 }
 
 std::string Summary(const std::vector<ScenarioResult>& results, const std::vector<rig::CheckResult>& cross,
-                    const std::string& tyre, const Model& model, const Options& o, bool all_pass) {
+                    const std::vector<std::string>& coefficients, const std::string& tyre, const Model& model,
+                    const Options& o, bool all_pass) {
   std::string m;
   m += "# rtire rig: verification matrix\n\n";
   m += "Tyre `" + tyre + "` (" + ModelName(model.kind) + ", " + RigSide(model) + "), |V| = " +
@@ -257,7 +258,6 @@ std::string Summary(const std::vector<ScenarioResult>& results, const std::vecto
     for (const rig::CheckResult& c : r.checks) m += "- " + CheckLine(c, true) + "\n";
     m += "\n![" + r.def->name + "](" + r.def->name + ".svg)\n\n";
   }
-  const std::vector<std::string> coefficients = CoefficientLines(model);
   if (!coefficients.empty()) {
     m += "## The file's coefficients (rtire tir check)\n\n"
          "The Magic Formula's coefficient bounds over the file's declared ranges, graded as `rtire tir check` "
@@ -342,8 +342,9 @@ int RunRig(int argc, char** argv) {
     std::printf("%-22s %-22s %-16s %-16s %s%s\n", r.def->name.c_str(), r.def->group.c_str(),
                 Status(r.fwd).c_str(), Status(r.rev).c_str(), r.pass ? "pass" : "FAIL", NaSuffix(Count(r.checks)).c_str());
   for (const rig::CheckResult& c : cross) std::printf("%s\n", CheckLine(c, false).c_str());
-  for (const std::string& l : CoefficientLines(ts.model)) std::printf("coefficients (rtire tir check): %s\n", l.c_str());
-  io_ok = WriteFile(o.out + "/summary.md", Summary(results, cross, o.tir, ts.model, o, all_pass)) && io_ok;
+  const std::vector<std::string> coefficients = CoefficientLines(ts.model);
+  for (const std::string& l : coefficients) std::printf("coefficients (rtire tir check): %s\n", l.c_str());
+  io_ok = WriteFile(o.out + "/summary.md", Summary(results, cross, coefficients, o.tir, ts.model, o, all_pass)) && io_ok;
   if (!io_ok) {
     std::cerr << o.out << ": error: cannot write the output files\n";
     return 2;
