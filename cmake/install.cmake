@@ -42,3 +42,13 @@ if(TARGET rtire_c_shared)
   configure_file(${CMAKE_CURRENT_LIST_DIR}/rtire.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rtire.pc @ONLY)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtire.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()
+
+# Everything `cmake --install` copies, as one build target: `cmake --build B --target
+# rtire_installed` before `cmake --install B` (examples/run.sh) builds exactly that, not the tests.
+add_custom_target(rtire_installed)
+add_dependencies(rtire_installed ${_rtire_targets})
+foreach(_t rtire rtire_sti rtire_tyre_fmu rtire_python rtire_python_package)
+  if(TARGET ${_t})
+    add_dependencies(rtire_installed ${_t})
+  endif()
+endforeach()

@@ -28,10 +28,10 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 case "$what" in
   python-module|python-study)
-    cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target rtire_python >/dev/null
+    cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target rtire_python rtire_python_package >/dev/null
     cmake --install "$build" --prefix "$prefix" --component python >/dev/null ;;
   *)
-    cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target rtire_c_shared rtire_c_static rtire >/dev/null
+    cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target rtire_installed >/dev/null
     cmake --install "$build" --prefix "$prefix" >/dev/null ;;
 esac
 work="$prefix/examples-build"
