@@ -26,7 +26,8 @@
 #include <benchmark/benchmark.h>
 
 #include "inputs.h"
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/port/rt.h"
 #include "rtire/tire.h"
 #include "timer.h"
@@ -52,7 +53,7 @@ std::vector<Tyre>& Tyres() {
 }
 
 void AddCoverageCounters(benchmark::State& st, const Model& m, const InputSet& set) {
-  if (m.kind != ModelKind::kHarty) return;
+  if (m.kind != KindOf<harty::Params>()) return;
   const HartyCoverage c = CoverageHarty(m.harty, set.inputs);
   st.counters["cov_saturated"] = c.saturated;
   st.counters["cov_deep_blend"] = c.deep_blend;

@@ -13,7 +13,8 @@
 #include <string>
 
 #include "inputs.h"
-#include "rtire/models/mf.h"
+#include "rtire/law_load.h"
+#include "rtire/laws/mf.h"
 #include "rtire/tir.h"
 
 #ifndef RTIRE_SOURCE_DIR

@@ -6,7 +6,8 @@
 #include <benchmark/benchmark.h>
 
 #include "rtire/corner.h"
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/tire.h"
 #include "rtire/tir.h"
 

@@ -16,7 +16,7 @@
 // harty_car and of mf61_car, each at its own phase of the HIL manoeuvre, Tire::Step at dt = 1/R
 // (default 10 kHz); one pass of the manoeuvre as warm-up, then one dump "period <tyre> <k>" per
 // period of the next pass: the instructions of one whole period, all tyres.
-// --outputs: what the law modes ask for (model.h Outputs; default all: wrench and extras).
+// --outputs: what the law modes ask for (law.h Outputs; default all: wrench and extras).
 // mf-direct: mf::Evaluate on each shipped MF tyre and, for each MF 6.1 one, its MF 6.2 variant
 // (Mf62BenchVariant, named <tyre>_as62): the loaded-radius Newton solve included.
 // Tyre-step modes: one Tire (default TireConfig, dt 1 ms) per tyre, reset at each regime, stepping
@@ -37,7 +37,8 @@
 
 #include "CLI/CLI.hpp"
 #include "inputs.h"
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/rmath.h"
 #include "rtire/roads/envelope.h"
 #include "rtire/roads/grid.h"
@@ -427,8 +428,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "count_driver: skipping %s\n", name.c_str());
       continue;
     }
-    if (mode == Mode::kHartyDirect && m.kind != rtire::ModelKind::kHarty) continue;
-    if (mode == Mode::kMfDirect && m.kind != rtire::ModelKind::kMagicFormula) continue;
+    if (mode == Mode::kHartyDirect && m.kind != rtire::KindOf<rtire::harty::Params>()) continue;
+    if (mode == Mode::kMfDirect && m.kind != rtire::KindOf<rtire::mf::Params>()) continue;
     if (mode == Mode::kHilPeriod) {
       if (name == "harty_car" || name == "mf61_car") sink += RunHilPeriods(name, m, hil_tyres, rate_hz);
       continue;

@@ -6,7 +6,8 @@
 #include <cstdint>
 
 #include "rtire/builtin_tyres.h"
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/tir.h"
 
 namespace {

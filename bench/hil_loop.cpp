@@ -51,7 +51,8 @@
 
 #include "CLI/CLI.hpp"
 #include "inputs.h"
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/port/clock.h"
 #include "rtire/port/rt.h"
 #include "rtire/tire.h"
@@ -416,7 +417,7 @@ int main(int argc, char** argv) {
   rtire::Model model;
   const std::string tyre_path = o.tyre.empty() ? ShippedTyre("harty_car.tir") : o.tyre;
   if (!LoadModelFile(tyre_path, model)) return 2;
-  if (o.work == Work::kStandIn && model.kind != rtire::ModelKind::kHarty) {
+  if (o.work == Work::kStandIn && model.kind != rtire::KindOf<rtire::harty::Params>()) {
     std::fprintf(stderr, "--work standin needs a Harty tyre\n");
     return 2;
   }

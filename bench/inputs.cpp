@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "rtire/law_load.h"
 #include "rtire/tir.h"
 
 namespace rtire::bench {
@@ -67,7 +68,7 @@ const char* RegimeName(Regime r) noexcept {
 
 Scales ScalesOf(const Model& m) noexcept {
   Scales s;
-  if (m.kind == ModelKind::kHarty) {
+  if (m.kind == KindOf<harty::Params>()) {
     s.Fz_nom_N = m.harty.Fr_N;
     s.kappa_peak = m.harty.sc_pct / Real(100);
     s.alpha_peak_rad = m.harty.alpha_c_deg / harty::kDegPerRad;

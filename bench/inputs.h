@@ -29,8 +29,9 @@
 #include <utility>
 #include <vector>
 
+#include "rtire/law.h"
+#include "rtire/law_load.h"
 #include "rtire/model.h"
-#include "rtire/models.h"
 #include "rtire/tire.h"
 
 namespace rtire::bench {

@@ -39,7 +39,7 @@ mf_fn="rtire::mf::Evaluate(rtire::mf::Params const&, rtire::SlipInput const&, rt
 if "$driver" --list-modes 2>/dev/null | grep -q '^mf-direct$'; then
   runs+=("mf_direct|mf-direct|$mf_fn")
 fi
-# The same laws asked for the wrench only (model.h Outputs::kWrench: what the tyre step asks for).
+# The same laws asked for the wrench only (law.h Outputs::kWrench: what the tyre step asks for).
 runs+=("harty_direct_wrench|harty-direct --outputs wrench|rtire::harty::Evaluate(*")
 runs+=("mf_direct_wrench|mf-direct --outputs wrench|$mf_fn")
 # The tyre step (wheel level: kinematics + vertical + transient + law; slip level: from slips).

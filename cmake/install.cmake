@@ -1,17 +1,19 @@
 # `cmake --install BUILD --prefix P`: headers, libraries, the CMake package (find_package(rtire):
-# rtire::core, rtire::port, rtire::builtin, rtire::c, rtire::c_static), rtire.pc for pkg-config,
-# the rtire tool, the built-in property files and librtire_sti.so (the STI tyre).
+# rtire::core, the union of the rooms rtire::math, laws, io, roads and runtime; rtire::port,
+# rtire::builtin, rtire::c, rtire::c_static), rtire.pc for pkg-config, the rtire tool, the built-in property files and librtire_sti.so (the STI tyre).
 include(CMakePackageConfigHelpers)
 set(RTIRE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rtire)
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/rtire ${PROJECT_SOURCE_DIR}/core/roads/include/rtire
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/math/include/rtire ${PROJECT_SOURCE_DIR}/core/laws/include/rtire
+                  ${PROJECT_SOURCE_DIR}/core/io/include/rtire ${PROJECT_SOURCE_DIR}/core/roads/include/rtire
+                  ${PROJECT_SOURCE_DIR}/core/runtime/include/rtire
                   ${PROJECT_SOURCE_DIR}/port/include/rtire
                   ${PROJECT_SOURCE_DIR}/data/include/rtire
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/tyres/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rtire/tyres
         FILES_MATCHING PATTERN "*.tir")
 
-set(_rtire_targets rtire_core rtire_roads rtire_port rtire_builtin)
+set(_rtire_targets rtire_core rtire_math rtire_laws rtire_io rtire_roads rtire_runtime rtire_port rtire_builtin)
 if(TARGET rtire_c_shared)
   list(APPEND _rtire_targets rtire_c_shared rtire_c_static)
 endif()
@@ -46,7 +48,9 @@ endif()
 # Everything `cmake --install` copies, as one build target: `cmake --build B --target
 # rtire_installed` before `cmake --install B` (examples/run.sh) builds exactly that, not the tests.
 add_custom_target(rtire_installed)
-add_dependencies(rtire_installed ${_rtire_targets})
+set(_rtire_built ${_rtire_targets})
+list(REMOVE_ITEM _rtire_built rtire_core)  # an interface target: nothing to build
+add_dependencies(rtire_installed ${_rtire_built})
 foreach(_t rtire rtire_sti rtire_tyre_fmu rtire_python rtire_python_package)
   if(TARGET ${_t})
     add_dependencies(rtire_installed ${_t})

@@ -90,9 +90,11 @@ function(rtire_add_verification_doc_test mode)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_verification_doc.cmake)
 endfunction()
 
-# Determinism: no core object calls an inexact platform libm function (rmath.h).
+# Determinism: no core object calls an inexact platform libm function (rmath.h): every room's
+# library ('|' separates them on the command line).
 add_test(NAME CoreObjects.NoInexactLibmSymbols
-  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:rtire_core>
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+          "-DLIB=$<TARGET_FILE:rtire_math>|$<TARGET_FILE:rtire_laws>|$<TARGET_FILE:rtire_io>|$<TARGET_FILE:rtire_runtime>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_libm_symbols.cmake)
 add_test(NAME RoadsObjects.NoInexactLibmSymbols
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:rtire_roads>
@@ -176,12 +178,16 @@ if(TARGET rtire_fit_lib)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fit-example -P ${CMAKE_CURRENT_SOURCE_DIR}/fit/run_example.cmake)
 endif()
 
-# Every public header compiles on its own, with the core's flags.
-file(GLOB_RECURSE RTIRE_PUBLIC_HEADERS CONFIGURE_DEPENDS
-  RELATIVE ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/include/rtire/*.h)
-file(GLOB_RECURSE RTIRE_ROADS_HEADERS CONFIGURE_DEPENDS
-  RELATIVE ${PROJECT_SOURCE_DIR}/core/roads/include ${PROJECT_SOURCE_DIR}/core/roads/include/rtire/*.h)
-list(APPEND RTIRE_PUBLIC_HEADERS ${RTIRE_ROADS_HEADERS})
+# Every public header compiles on its own, with the core's flags (every room's headers).
+set(RTIRE_CORE_ROOMS math laws io roads runtime)
+set(RTIRE_PUBLIC_HEADERS "")
+set(RTIRE_CORE_INCLUDES "")
+foreach(room IN LISTS RTIRE_CORE_ROOMS)
+  file(GLOB_RECURSE room_headers CONFIGURE_DEPENDS
+    RELATIVE ${PROJECT_SOURCE_DIR}/core/${room}/include ${PROJECT_SOURCE_DIR}/core/${room}/include/rtire/*.h)
+  list(APPEND RTIRE_PUBLIC_HEADERS ${room_headers})
+  list(APPEND RTIRE_CORE_INCLUDES ${PROJECT_SOURCE_DIR}/core/${room}/include)
+endforeach()
 add_library(rtire_header_check OBJECT)
 foreach(h IN LISTS RTIRE_PUBLIC_HEADERS)
   string(MAKE_C_IDENTIFIER ${h} id)
@@ -189,17 +195,21 @@ foreach(h IN LISTS RTIRE_PUBLIC_HEADERS)
   target_sources(rtire_header_check PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
 endforeach()
 target_link_libraries(rtire_header_check PRIVATE rtire::core rtire_core_flags)
-# ... and the runtime's headers do not include the .tir parser (tests/header_check/).
-file(GLOB RTIRE_LAW_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/core/include
-  ${PROJECT_SOURCE_DIR}/core/include/rtire/models/*.h)
-set(RTIRE_RUNTIME_HEADERS rtire/tire.h rtire/corner.h rtire/models.h rtire/model.h rtire/model_blob.h
-  ${RTIRE_LAW_HEADERS})
+# ... and the headers of the laws and the runtime do not include the .tir parser (only io's do).
+file(GLOB RTIRE_LAW_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/core/laws/include
+  ${PROJECT_SOURCE_DIR}/core/laws/include/rtire/*.h ${PROJECT_SOURCE_DIR}/core/laws/include/rtire/laws/*.h)
+set(RTIRE_RUNTIME_HEADERS rtire/tire.h rtire/corner.h rtire/kinematics.h rtire/transient.h
+  rtire/model_blob.h ${RTIRE_LAW_HEADERS})
 add_test(NAME HeaderDeps.RuntimeHeadersDoNotIncludeTheParser
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/roads/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+    "-DINCLUDES=${RTIRE_CORE_INCLUDES};$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
     "-DHEADERS=${RTIRE_RUNTIME_HEADERS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_check/no_parser_in_runtime_headers.cmake)
-# ... and only the registry and the rig's traits dispatch on the law's kind.
+# ... and a runtime-only program links rtire::runtime alone: the runtime needs no reader.
+add_executable(runtime_only rooms/runtime_only.cpp)
+target_link_libraries(runtime_only PRIVATE rtire::runtime rtire_flags)
+add_test(NAME Rooms.RuntimeOnlyProgramLinksWithoutIo COMMAND runtime_only)
+# ... and the laws are enumerated only by the law list.
 add_test(NAME Registry.OnlyTheRegistryDispatchesOnTheKind
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_check/kind_dispatch_in_registry.cmake)

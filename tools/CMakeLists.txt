@@ -34,7 +34,6 @@ add_library(rtire_tools_lib STATIC
   report/writers.cpp
   rig/rig.cpp
   rig/scenarios.cpp
-  rig/law_traits.cpp
   rig/law_reference.cpp
   rig/svg.cpp
   vehicle/vehicle.cpp

@@ -14,10 +14,11 @@
 #include <vector>
 
 #include <rtire/builtin_tyres.h>
-#include <rtire/models.h>
+#include <rtire/model.h>
 #include <rtire/port/file.h>
 #include <rtire/tir.h>
 #include <rtire/tire.h>
+#include "rtire/law_load.h"
 
 namespace {
 

@@ -2,6 +2,7 @@
 // step's input and output structs are layout-identical to rtire::WheelInput / SlipLevelInput and
 // rtire::StepOutput (checked below), so a step reads the caller's input and writes the caller's
 // rtire_output in place: no copy either way.
+#include "rtire/law_load.h"
 #include "rtire/rtire.h"
 
 #include <cmath>
@@ -15,7 +16,7 @@
 
 #include "rtire/builtin_tyres.h"
 #include "rtire/fnv1a.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/port/file.h"
 #include "rtire/status.h"
 #include "rtire/tir.h"

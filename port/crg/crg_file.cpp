@@ -11,6 +11,7 @@
 #include <limits>
 #include <sstream>
 
+#include "rtire/law_load.h"
 #include "rtire/rmath.h"
 
 namespace rtire::crg {

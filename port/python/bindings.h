@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::python {
 

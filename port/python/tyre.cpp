@@ -8,6 +8,7 @@
 
 #include "bindings.h"
 #include "rtire/builtin_tyres.h"
+#include "rtire/law_load.h"
 #include "rtire/text_file.h"
 #include "rtire/tir.h"
 #include "rtire/tyre_source.h"

@@ -17,7 +17,8 @@
 
 #include "rtire/builtin_tyres.h"
 #include "rtire/kinematics.h"
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/port/file.h"
 // The entry points are the library's only exported names (with the version script).
 #pragma GCC visibility push(default)
@@ -116,14 +117,14 @@ int Fail(int code, int* ierr, char* tyrmod, std::size_t tyrmod_len, std::string_
 // ---- INIT / RESET: the property file -----------------------------------------------------------
 // The law: [MODEL] RTIRE_MODEL = 'harty' | 'mf' | ... when given (FUNCTION_NAME then names this
 // library, not a law); else FITTYP means the Magic Formula (its file may still name TYR501 as
-// the function); else the usual detection (rtire/models.h DetectModel).
+// the function); else the usual detection (rtire/law_load.h DetectModel).
 // kNone: RTIRE_MODEL is given but names no law (or no law is detected).
 rtire::ModelKind StiModelKind(const rtire::tir::Document& doc) noexcept {
   const rtire::tir::Entry* e = doc.Find("MODEL", "RTIRE_MODEL");
   if (e != nullptr) {
     return e->kind == rtire::tir::ValueKind::kString ? rtire::ModelFromName(e->text) : rtire::ModelKind::kNone;
   }
-  if (doc.Find("", "FITTYP") != nullptr) return rtire::ModelKind::kMagicFormula;
+  if (doc.Find("", "FITTYP") != nullptr) return rtire::KindOf<rtire::mf::Params>();
   return rtire::DetectModel(doc);
 }
 

@@ -1,12 +1,13 @@
-# ctest: fails when an object of librtire_core.a has an undefined libm symbol outside the
+# ctest: fails when an object of the core's libraries (librtire_math.a, ...) has an undefined libm symbol outside the
 # allow-list of exactly rounded operations (IEEE-754 requires sqrt, fmod, rounding and the
 # bit-level functions to give one result everywhere); every other elementary function must come
 # from rtire::rmath, because platform libms differ in the last bits (rmath.h).
-# Usage: cmake -DNM=<nm> -DLIB=<librtire_core.a> -P check_libm_symbols.cmake
+# Usage: cmake -DNM=<nm> -DLIB=<lib.a>[|<lib.a>...] -P check_libm_symbols.cmake
 cmake_minimum_required(VERSION 3.25)
 if(NOT NM OR NOT LIB)
-  message(FATAL_ERROR "usage: -DNM=<nm> -DLIB=<librtire_core.a>")
+  message(FATAL_ERROR "usage: -DNM=<nm> -DLIB=<lib.a>[|<lib.a>...]")
 endif()
+string(REPLACE "|" ";" LIB "${LIB}")
 execute_process(COMMAND ${NM} -A -u ${LIB} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR out STREQUAL "")
   message(FATAL_ERROR "${NM} -A -u ${LIB} failed (${rc})")

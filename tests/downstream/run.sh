@@ -19,7 +19,8 @@ exported=$(nm -D --defined-only "$so" | awk '{print $3}')
 foreign=$(grep -v '^rtire_' <<<"$exported" || true)
 [ -z "$foreign" ] || { echo "FAIL: librtire.so exports non-rtire_ symbols:"; echo "$foreign"; exit 1; }
 echo "librtire.so: SONAME $soname, $(wc -l <<<"$exported") symbols exported, all rtire_*"
-for f in include/rtire/rtire.h include/rtire/tire.h lib/librtire.a lib/librtire_core.a \
+for f in include/rtire/rtire.h include/rtire/tire.h include/rtire/law_list.h lib/librtire.a \
+         lib/librtire_math.a lib/librtire_laws.a lib/librtire_io.a lib/librtire_roads.a lib/librtire_runtime.a \
          lib/cmake/rtire/rtireConfig.cmake lib/cmake/rtire/rtireConfigVersion.cmake \
          lib/pkgconfig/rtire.pc bin/rtire share/rtire/tyres/mf61_car.tir share/rtire/fmu/rtire_tyre.fmu; do
   [ -e "$prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }

@@ -69,7 +69,7 @@ void ExpectCurveWithin(const Model& fit, const Model& truth, const Prepared& d, 
 // truth's prerequisites (as the TYDEX constants give them) and the data-derived start values.
 Model MfStartFromData(const Prepared& d, const mf::Params& truth, FitModel fm) {
   Model start;
-  start.kind = ModelKind::kMagicFormula;
+  start.kind = rtire::KindOf<mf::Params>();
   start.mf = mf::Params{};
   start.mf.version = fm == FitModel::kMf52 ? mf::Version::kMf52 : mf::Version::kMf61;
   start.mf.FNOMIN = truth.FNOMIN, start.mf.UNLOADED_RADIUS = truth.UNLOADED_RADIUS, start.mf.WIDTH = truth.WIDTH;

@@ -28,7 +28,7 @@
 #pragma GCC diagnostic ignored "-Wfloat-conversion"
 #include "../mf/mf_rows.h"
 #include "../runtime/runtime_fixture.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "support/csv.h"
 #include "support/shared_data.h"
 #include "support/tyres.h"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rtire/builtin_tyres.h"
+#include "rtire/law_load.h"
 #include "rtire/tir.h"
 
 namespace rtire::fuzz {

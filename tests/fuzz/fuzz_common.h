@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/tire.h"
 
 namespace rtire::fuzz {

@@ -10,6 +10,7 @@
 
 #include "fuzz_common.h"
 #include "rtire/crg_file.h"
+#include "rtire/law_load.h"
 #include "rtire/roads/grid.h"
 
 namespace rtire::fuzz {

@@ -7,16 +7,17 @@
 #include <string_view>
 
 #include "fuzz_common.h"
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/tir.h"
 #include "rtire/tire.h"
 
 namespace rtire::fuzz {
 namespace {
 
-constexpr ModelKind kKinds[] = {ModelKind::kNone,   ModelKind::kHarty, ModelKind::kMagicFormula,
-                                ModelKind::kLinear, ModelKind::kHsri,  ModelKind::kFiala,
-                                ModelKind::kFoundation, ModelKind::kBrush};
+constexpr ModelKind kKinds[] = {ModelKind::kNone,   KindOf<harty::Params>(), KindOf<mf::Params>(),
+                                KindOf<linear::Params>(), KindOf<hsri::Params>(),  KindOf<fiala::Params>(),
+                                KindOf<foundation::Params>(), KindOf<brush::Params>()};
 
 // Operating points: load N, kappa, alpha rad, gamma rad, vx m/s (spin from the slip).
 struct Point {

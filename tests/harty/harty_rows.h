@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rtire/models/harty.h"
+#include "rtire/laws/harty.h"
 #include "support/csv.h"
 #include "support/shared_data.h"
 #include "support/tyres.h"

@@ -5,7 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "support/alloc_guard.h"
 #include "support/csv.h"
 #include "support/tyres.h"

@@ -1,5 +1,5 @@
 # ctest HeaderDeps.RuntimeHeadersDoNotIncludeTheParser: the runtime's public headers (tire.h,
-# corner.h, models.h, model.h, model_blob.h and each law's header) must not pull in the .tir parser (rtire/tir.h, its
+# corner.h, kinematics.h, transient.h, model.h, law.h, law_list.h, model_blob.h and each law's header) must not pull in the .tir parser (rtire/tir.h, its
 # Document, ~95 KiB on a 32-bit target) or the parameter reader: an embedder who ships a pre-built Model links and
 # compiles neither. Runs the compiler's dependency scan (-M) on each header.
 # Usage: cmake -DCXX=compiler -DINCLUDES="dir;dir" -DHEADERS="rtire/tire.h;..." -P this.cmake

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "support/csv.h"
 #include "support/shared_data.h"
 #include "support/tyres.h"

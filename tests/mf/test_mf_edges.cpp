@@ -13,6 +13,7 @@
 
 #include "mf_rows.h"
 #include "support/alloc_guard.h"
+#include "rtire/law_load.h"
 
 namespace rtire::test {
 namespace {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "mf_rows.h"
+#include "rtire/law_load.h"
 
 namespace rtire::test {
 namespace {
@@ -53,7 +54,7 @@ TEST(MfSampleFiles, EachLoadsOrIsRejectedWithItsReason) {
                                    << t->load.message << " / parse: " << t->parse.message << " line "
                                    << t->parse.line;
     if (t->status == Status::kOk) {
-      EXPECT_EQ(t->model.kind, ModelKind::kMagicFormula) << x.file;
+      EXPECT_EQ(t->model.kind, KindOf<mf::Params>()) << x.file;
       EXPECT_EQ(t->model.mf.version, x.version) << x.file;
     }
   }

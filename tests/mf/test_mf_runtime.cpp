@@ -19,7 +19,7 @@ Model MfCar() {
 
 TEST(MfRuntime, SettlesAndRunsBackwardsWithTheRunningDirectionSlip) {
   const Model m = MfCar();
-  ASSERT_EQ(m.kind, ModelKind::kMagicFormula);
+  ASSERT_EQ(m.kind, KindOf<mf::Params>());
   for (const double kappa : {-0.1, 0.05}) {
     for (const double alpha : {-0.05, 0.03}) {
       // GIVEN the same slips forward and backward (ISO kappa flips with V_sx)

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "support/tyres.h"
 
 namespace rtire::test {

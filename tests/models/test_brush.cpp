@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "laws_support.h"
-#include "rtire/models/brush.h"
+#include "rtire/laws/brush.h"
 #include "support/alloc_guard.h"
 
 namespace rtire::test {

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "laws_support.h"
-#include "rtire/models/brush.h"
-#include "rtire/models/fiala.h"
+#include "rtire/laws/brush.h"
+#include "rtire/laws/fiala.h"
 
 namespace rtire::test {
 namespace {

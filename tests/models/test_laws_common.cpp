@@ -11,6 +11,7 @@
 
 #include "laws_support.h"
 #include "support/alloc_guard.h"
+#include "rtire/law_load.h"
 
 namespace rtire::test {
 namespace {
@@ -25,13 +26,13 @@ struct LawCase {
 };
 
 const LawCase kLaws[] = {
-    {"linear_car.tir", ModelKind::kLinear, 0.0, true, false, true},
-    {"hsri_car.tir", ModelKind::kHsri, 1.0, true, false, true},
-    {"fiala_car.tir", ModelKind::kFiala, 1.0, true, true, true},
-    {"foundation_car.tir", ModelKind::kFoundation, 1.0, true, false, true},
+    {"linear_car.tir", KindOf<linear::Params>(), 0.0, true, false, true},
+    {"hsri_car.tir", KindOf<hsri::Params>(), 1.0, true, false, true},
+    {"fiala_car.tir", KindOf<fiala::Params>(), 1.0, true, true, true},
+    {"foundation_car.tir", KindOf<foundation::Params>(), 1.0, true, false, true},
     // brush: sigma_x = kappa/(1 + kappa_r) is not odd in kappa (driving vs braking differ), and
     // 1 + kappa_r is taken in the running direction (test_brush.cpp: the reverse mirror)
-    {"brush_car.tir", ModelKind::kBrush, 1.0, false, false, false},
+    {"brush_car.tir", KindOf<brush::Params>(), 1.0, false, false, false},
 };
 
 class Law : public ::testing::TestWithParam<LawCase> {};
@@ -250,18 +251,18 @@ INSTANTIATE_TEST_SUITE_P(AllLaws, Law, ::testing::ValuesIn(kLaws),
                          });
 
 TEST(LawDispatch, NamesRoundTrip) {
-  for (ModelKind k : {ModelKind::kLinear, ModelKind::kHsri, ModelKind::kFiala,
-                      ModelKind::kFoundation, ModelKind::kBrush}) {
+  for (ModelKind k : {KindOf<linear::Params>(), KindOf<hsri::Params>(), KindOf<fiala::Params>(),
+                      KindOf<foundation::Params>(), KindOf<brush::Params>()}) {
     EXPECT_EQ(ModelFromName(ModelName(k)), k);
   }
-  EXPECT_EQ(ModelFromName("FIALA"), ModelKind::kFiala);
-  EXPECT_EQ(ModelFromName("Brush"), ModelKind::kBrush);
-  EXPECT_STREQ(ModelName(ModelKind::kFoundation), "foundation");
+  EXPECT_EQ(ModelFromName("FIALA"), KindOf<fiala::Params>());
+  EXPECT_EQ(ModelFromName("Brush"), KindOf<brush::Params>());
+  EXPECT_STREQ(ModelName(KindOf<foundation::Params>()), "foundation");
 }
 
 TEST(LawDispatch, ForcedKindOverridesDetection) {
   // GIVEN a brush file WHEN loaded as Fiala THEN the Fiala loader reports its missing key
-  const auto t = LoadTyreFile(DefaultTyre("brush_car.tir"), ModelKind::kFiala);
+  const auto t = LoadTyreFile(DefaultTyre("brush_car.tir"), KindOf<fiala::Params>());
   EXPECT_EQ(t->status, Status::kMissingKey);
   EXPECT_FALSE(std::string(t->load.key).empty());
 }

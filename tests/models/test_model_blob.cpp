@@ -15,6 +15,7 @@
 
 #include "rtire/blob_c_source.h"
 #include "rtire/fnv1a.h"
+#include "rtire/law_load.h"
 #include "rtire/model_blob.h"
 #include "rtire/tire.h"
 #include "support/tyres.h"
@@ -165,8 +166,8 @@ TEST(ModelBlob, HeaderIsTheDocumentedLayout) {
   EXPECT_EQ(offsetof(ModelBlobHeader, reserved), 36u);
   EXPECT_EQ(offsetof(ModelBlobHeader, checksum), 40u);
   EXPECT_EQ(ModelBlobSize(ModelKind::kNone), 0u);
-  EXPECT_EQ(ModelBlobSize(ModelKind::kHarty), 48u + sizeof(harty::Params));
-  EXPECT_EQ(ModelBlobSize(ModelKind::kMagicFormula), 48u + sizeof(mf::Params));
+  EXPECT_EQ(ModelBlobSize(KindOf<harty::Params>()), 48u + sizeof(harty::Params));
+  EXPECT_EQ(ModelBlobSize(KindOf<mf::Params>()), 48u + sizeof(mf::Params));
   EXPECT_EQ(ModelBlobSize(static_cast<ModelKind>(200)), 0u);
 }
 
@@ -244,13 +245,13 @@ std::size_t PoisonPadding(P& p) {
   return n;
 }
 std::size_t PoisonPadding(Model& m) {
-  if (m.kind == ModelKind::kHarty) return PoisonPadding(m.harty);
-  if (m.kind == ModelKind::kMagicFormula) return PoisonPadding(m.mf);
-  if (m.kind == ModelKind::kLinear) return PoisonPadding(m.linear);
-  if (m.kind == ModelKind::kHsri) return PoisonPadding(m.hsri);
-  if (m.kind == ModelKind::kFiala) return PoisonPadding(m.fiala);
-  if (m.kind == ModelKind::kFoundation) return PoisonPadding(m.foundation);
-  if (m.kind == ModelKind::kBrush) return PoisonPadding(m.brush);
+  if (m.kind == KindOf<harty::Params>()) return PoisonPadding(m.harty);
+  if (m.kind == KindOf<mf::Params>()) return PoisonPadding(m.mf);
+  if (m.kind == KindOf<linear::Params>()) return PoisonPadding(m.linear);
+  if (m.kind == KindOf<hsri::Params>()) return PoisonPadding(m.hsri);
+  if (m.kind == KindOf<fiala::Params>()) return PoisonPadding(m.fiala);
+  if (m.kind == KindOf<foundation::Params>()) return PoisonPadding(m.foundation);
+  if (m.kind == KindOf<brush::Params>()) return PoisonPadding(m.brush);
   return 0;
 }
 #endif
@@ -277,7 +278,7 @@ TEST(ModelBlob, WriterRejectsWhatItCannotWrite) {
   auto t = LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_car.tir");
   unsigned char buf[4096];
   std::size_t n = 99;
-  EXPECT_EQ(WriteModelBlob(t->model, buf, ModelBlobSize(ModelKind::kHarty) - 1, n), BlobStatus::kBufferTooSmall);
+  EXPECT_EQ(WriteModelBlob(t->model, buf, ModelBlobSize(KindOf<harty::Params>()) - 1, n), BlobStatus::kBufferTooSmall);
   EXPECT_EQ(n, 0u);
   EXPECT_EQ(WriteModelBlob(t->model, nullptr, 4096, n), BlobStatus::kBufferTooSmall);
   EXPECT_EQ(WriteModelBlob(Model{}, buf, sizeof buf, n), BlobStatus::kUnknownKind);
@@ -366,7 +367,7 @@ TEST_F(ModelBlobFailure, EachHeaderFieldHasItsStatus) {
     ExpectFails(b, BlobStatus::kUnknownKind, "kind");
   }
   h = h0;
-  h.kind = static_cast<std::uint32_t>(ModelKind::kLinear);  // a Harty payload is not a linear one
+  h.kind = static_cast<std::uint32_t>(KindOf<linear::Params>());  // a Harty payload is not a linear one
   b = good_;
   SetHeader(b, h);
   ExpectFails(b, BlobStatus::kWrongModelSize, "payload size of another law");

@@ -1,4 +1,4 @@
-// Absurd parameter magnitudes (model.h ParamMagnitudeSane): a value of 1e308 or 1e-308 in any
+// Absurd parameter magnitudes (law.h ParamMagnitudeSane): a value of 1e308 or 1e-308 in any
 // numeric key of a shipped file either is rejected at load, naming the key and its line, or is
 // a key the law does not read, and the law's output stays finite. Found by fuzz_tir: Harty's
 // SCALE_FACTOR_LATERAL = 1.01e308 loaded and gave F_y = -inf with the health "ok"
@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "laws_support.h"
 #include "rtire/tir.h"
 #include "support/tyres.h"

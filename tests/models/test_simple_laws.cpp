@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "laws_support.h"
-#include "rtire/models/foundation.h"
-#include "rtire/models/hsri.h"
-#include "rtire/models/linear.h"
+#include "rtire/laws/foundation.h"
+#include "rtire/laws/hsri.h"
+#include "rtire/laws/linear.h"
 
 namespace rtire::test {
 namespace {

@@ -15,7 +15,8 @@
 #include <vector>
 
 #include "rtire/builtin_tyres.h"
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/tir.h"
 #include "rtire/tire.h"
 

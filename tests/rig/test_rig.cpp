@@ -19,7 +19,7 @@
 
 #include "rig/rig.h"
 #include "rig/scenarios.h"
-#include "rtire/models/hsri.h"
+#include "rtire/laws/hsri.h"
 #include "rtire/rig_cmd.h"
 #include "support/alloc_guard.h"
 #include "support/tyres.h"
@@ -405,7 +405,7 @@ TEST(RigLaws, ApplicableChecksPassAndTheOthersAreNotApplicable) {
   // GIVEN each shipped tyre's law and its traits
   for (const std::string& stem : ShippedTyres()) {
     const rig::TyreSetup tyre = LoadSetup({(stem + ".tir").c_str(), ContactShape::kDisc});
-    const rig::LawTraits law = rig::TraitsOf(tyre.model);
+    const LawTraits law = Traits(tyre.model);
     // WHEN the slip-angle sweep runs THEN the side force opposes the slip and reverse mirrors
     // strictly (M_z included: no camber here), for every law
     const rig::ScenarioResult slip = rig::RunScenario(tyre, Find("slip_sweep"), {});
@@ -429,7 +429,7 @@ TEST(RigLaws, ApplicableChecksPassAndTheOthersAreNotApplicable) {
     const rig::ScenarioResult ds = rig::RunScenario(tyre, Find("drive_slip"), {});
     const rig::CheckResult* el = FindCheck(ds, rig::CheckKind::kEllipse);
     ASSERT_NE(el, nullptr);
-    EXPECT_EQ(el->applicable, law.bound != rig::FrictionBound::kNone) << stem;
+    EXPECT_EQ(el->applicable, law.bound != FrictionBound::kNone) << stem;
     EXPECT_EQ(el->pass, el->applicable) << stem << ": " << el->detail;
     EXPECT_TRUE(ds.pass) << stem;
   }
@@ -538,7 +538,7 @@ TEST(RigLaws, MagicFormulaMirrorIsTheLawsOwnAsymmetry) {
 TEST(RigLaws, HsriMzExemptionIsTheFxYcTermThatKeepsItsSign) {
   // The rig exempts HSRI's M_z from the mirror: M_z = -F_y n_y - F_x y_c + C_Mgamma gamma, and in
   // the antiphase reverse the law sees (-kappa, -alpha, -gamma), so the trail and camber terms
-  // change sign while -F_x y_c (two odd factors) keeps it (law_traits.cpp, docs/rig.md).
+  // change sign while -F_x y_c (two odd factors) keeps it (the law's Traits, docs/rig.md).
   const rig::TyreSetup tyre = LoadSetup({"hsri_car.tir", ContactShape::kDisc});
   const hsri::Params& p = tyre.model.hsri;
   // GIVEN the rig's drive_slip run: its reverse gives the law the negated slips
@@ -784,23 +784,23 @@ TEST(RigFigures, HartyTyresGiveTheNumbersDocsRigMdQuotes) {
 TEST(RigLaws, TraitsTable) {
   // GIVEN the laws WHEN their traits are asked THEN they say what docs/models.md says
   Model m;
-  m.kind = ModelKind::kFiala;
-  EXPECT_FALSE(rig::TraitsOf(m).camber_force);
-  EXPECT_EQ(rig::TraitsOf(m).bound, rig::FrictionBound::kPerAxis);
-  m.kind = ModelKind::kLinear;
-  EXPECT_EQ(rig::TraitsOf(m).bound, rig::FrictionBound::kNone);
-  EXPECT_TRUE(rig::TraitsOf(m).camber_force);
-  m.kind = ModelKind::kHarty;
-  EXPECT_TRUE(rig::TraitsOf(m).contact_mx_zero_without_camber);
-  EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, -1);
+  m.kind = KindOf<fiala::Params>();
+  EXPECT_FALSE(Traits(m).camber_force);
+  EXPECT_EQ(Traits(m).bound, FrictionBound::kPerAxis);
+  m.kind = KindOf<linear::Params>();
+  EXPECT_EQ(Traits(m).bound, FrictionBound::kNone);
+  EXPECT_TRUE(Traits(m).camber_force);
+  m.kind = KindOf<harty::Params>();
+  EXPECT_TRUE(Traits(m).contact_mx_zero_without_camber);
+  EXPECT_EQ(Traits(m).mz_mirror_sign, -1);
   m.mf = mf::Params{};
-  m.kind = ModelKind::kMagicFormula;
-  EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, 1);
-  EXPECT_EQ(rig::TraitsOf(m).bound, rig::FrictionBound::kWeighting);  // not an ellipse: G_xa, G_yk <= 1
-  for (const ModelKind k : {ModelKind::kHsri, ModelKind::kFoundation, ModelKind::kBrush}) {
+  m.kind = KindOf<mf::Params>();
+  EXPECT_EQ(Traits(m).mz_mirror_sign, 1);
+  EXPECT_EQ(Traits(m).bound, FrictionBound::kWeighting);  // not an ellipse: G_xa, G_yk <= 1
+  for (const ModelKind k : {KindOf<hsri::Params>(), KindOf<foundation::Params>(), KindOf<brush::Params>()}) {
     m.kind = k;
-    EXPECT_EQ(rig::TraitsOf(m).mz_mirror_sign, -1) << ModelName(k);
-    EXPECT_EQ(rig::TraitsOf(m).bound, rig::FrictionBound::kEllipse) << ModelName(k);
+    EXPECT_EQ(Traits(m).mz_mirror_sign, -1) << ModelName(k);
+    EXPECT_EQ(Traits(m).bound, FrictionBound::kEllipse) << ModelName(k);
   }
 }
 

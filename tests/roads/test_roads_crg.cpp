@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "rtire/crg_file.h"
+#include "rtire/law_load.h"
 #include "rtire/roads/grid.h"
 #include "support/csv.h"
 #include "support/shared_data.h"

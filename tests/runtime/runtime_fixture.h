@@ -135,7 +135,7 @@ inline constexpr SlipBound kSlipBounds[] = {
 /// The model as the step evaluates it: the law's own low-speed model off (only the Magic Formula
 /// has one; tire.h Configure).
 inline Model AsTheStepEvaluatesIt(Model m) {
-  if (m.kind == ModelKind::kMagicFormula) m.mf.options.low_speed_model = false;
+  if (m.kind == KindOf<mf::Params>()) m.mf.options.low_speed_model = false;
   return m;
 }
 

@@ -56,7 +56,7 @@ TEST(MfRuntime, TheStepEvaluatesTheLawWithItsLowSpeedModelOff) {
 
 TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {
   const Model m = Mf61Car();
-  ASSERT_EQ(m.kind, ModelKind::kMagicFormula);
+  ASSERT_EQ(m.kind, KindOf<mf::Params>());
   for (const auto& [kappa, alpha, gamma, vx] : {std::tuple{0.05, 0.03, 0.0, 20.0},
                                                 std::tuple{-0.1, -0.06, 0.03, 15.0},
                                                 std::tuple{0.02, 0.1, -0.02, -10.0}}) {

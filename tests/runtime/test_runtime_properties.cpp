@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "support/shared_data.h"
 #include "support/tyres.h"
 
@@ -70,7 +70,7 @@ TEST(ZeroSlipProperties, EqualTheZeroSlipExtrasOfEveryShippedTyre) {
     // WHEN the properties are computed over loads, camber, speeds, spin, pressure and friction
     // THEN each equals the law's zero-slip extras bit for bit
     EXPECT_EQ(CompareOverGrid(m, f), 864);
-    if (m.kind == ModelKind::kMagicFormula) {  // the runtime's options, and the other switches
+    if (m.kind == KindOf<mf::Params>()) {  // the runtime's options, and the other switches
       m.mf.options.low_speed_model = false;
       CompareOverGrid(m, f + " (runtime options)");
       m.mf.options.turn_slip = true;
@@ -90,7 +90,7 @@ TEST(ZeroSlipProperties, EqualTheZeroSlipExtrasOfTheReferenceMagicFormulaFiles) 
   for (const char* dir : {"tir/chrono", "tir/mfeval"}) {
     for (const std::string& f : TirFiles(SharedData(dir))) {
       const auto t = LoadTyreFile(f);
-      if (t->status != Status::kOk || t->model.kind != ModelKind::kMagicFormula) continue;
+      if (t->status != Status::kOk || t->model.kind != KindOf<mf::Params>()) continue;
       ++loaded;
       Model m = t->model;
       m.mf.options.low_speed_model = false;
@@ -147,7 +147,7 @@ TEST(Outputs, WrenchOnlyGivesTheSameWrenchHealthAndRadiiAsAll) {
       ASSERT_TRUE(SameBits(all.extras.Re_m, wrench.extras.Re_m)) << at;
       ASSERT_TRUE(SameBits(all.extras.Rl_m, wrench.extras.Rl_m)) << at;
       // AND Harty and the Magic Formula skip the rest (the point of the option)
-      if (m.kind == ModelKind::kHarty || m.kind == ModelKind::kMagicFormula) {
+      if (m.kind == KindOf<harty::Params>() || m.kind == KindOf<mf::Params>()) {
         ASSERT_EQ(wrench.extras.sigma_x_m, 0) << at;
         ASSERT_EQ(wrench.extras.Kya_Nprad, 0) << at;
         ASSERT_EQ(wrench.extras.contact_length_m, 0) << at;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "csv.h"
+#include "rtire/law_load.h"
 
 namespace rtire::test {
 

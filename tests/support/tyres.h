@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/tir.h"
 
 namespace rtire::test {

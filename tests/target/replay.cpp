@@ -5,6 +5,7 @@
 #include "harness.h"
 #include "hexfloat.h"
 #include "step.h"
+#include "rtire/law_load.h"
 
 namespace rtire::target {
 namespace {

@@ -8,7 +8,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/tir.h"
 #include "rtire/tire.h"
 

@@ -7,12 +7,13 @@
 #include <new>
 
 #include "harness.h"
+#include "rtire/law_load.h"
 #include "rtire/port/baremetal.h"
 #include "rtire/tire.h"
 #include "step.h"
 #if defined(RTIRE_PROBE_TIR)
 #include "blobs.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/tir.h"
 #else
 #include "rtire/model_blob.h"

@@ -10,6 +10,7 @@
 #include "blobs.h"
 #include "harness.h"
 #include "replay.h"
+#include "rtire/law_load.h"
 #include "rtire/model_blob.h"
 
 extern "C" {
@@ -75,7 +76,7 @@ int TargetTest() noexcept {
   Print("\n");
   TARGET_EXPECT(s == BlobStatus::kOk);
   if (s != BlobStatus::kOk) return Finish("model_blob");
-  TARGET_EXPECT(g_ws.model.kind == ModelKind::kHarty);
+  TARGET_EXPECT(g_ws.model.kind == KindOf<harty::Params>());
   g_ws.model_given = true;
   std::size_t logs = 0;
   for (std::size_t i = 0; i < kBlobCount; ++i) {

@@ -9,8 +9,8 @@
 #include "harness.h"
 #include "reference_rows.h"
 #include "replay.h"
-#include "rtire/models/harty.h"
-#include "rtire/models/mf.h"
+#include "rtire/laws/harty.h"
+#include "rtire/laws/mf.h"
 
 namespace rtire::target {
 namespace {

@@ -6,7 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "rtire/models.h"
+#include "rtire/law_load.h"
+#include "rtire/model.h"
 #include "rtire/tir.h"
 #include "support/alloc_guard.h"
 #include "support/csv.h"
@@ -207,7 +208,7 @@ TEST(Tir, HartyReferenceFilesParseAndLoad) {
     Model m;
     LoadError le;
     ASSERT_EQ(LoadModel(*doc, m, le), Status::kOk) << f << ": " << le.message;
-    EXPECT_EQ(m.kind, ModelKind::kHarty);
+    EXPECT_EQ(m.kind, KindOf<harty::Params>());
     // The negative SCALE_FACTOR_DIM is loaded as ABS() and reported.
     bool warned = false;
     for (std::size_t i = 0; i < doc->warning_count(); ++i)

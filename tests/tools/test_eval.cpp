@@ -12,7 +12,7 @@
 
 #include "rtire/eval_cmd.h"
 #include "rtire/tir_cmd.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "support/csv.h"
 #include "support/shared_data.h"
 #include "support/tyres.h"

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "rtire/builtin_tyres.h"
+#include "rtire/law_load.h"
 #include "rtire/model_blob.h"
 #include "rtire/tir_cmd.h"
 #include "support/tyres.h"
@@ -91,7 +92,7 @@ TEST(ExportModel, GeneratedCSourceCompilesAndHoldsTheBlob) {
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(rtire_test_cli_harty_car) % 8, 0u) << "8-byte aligned";
   Model m;
   ASSERT_EQ(LoadModelBlob(rtire_test_cli_harty_car, rtire_test_cli_harty_car_size, m), BlobStatus::kOk);
-  EXPECT_EQ(m.kind, ModelKind::kHarty);
+  EXPECT_EQ(m.kind, KindOf<harty::Params>());
   const std::string bin = TempPath("cli.bin");
   ASSERT_EQ(Tir({"export-model", "builtin:harty_car", "-o", bin}), 0);
   EXPECT_EQ(ReadFile(bin), got);

@@ -22,7 +22,7 @@
 #include "report/characteristics.h"
 #include "report/curves.h"
 #include "report/writers.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/report_cmd.h"
 #include "support/tyres.h"
 
@@ -152,7 +152,7 @@ void ExpectRel(double actual, double expected, double tol, const char* what) {
 TEST(Report, Mf61AgreesWithAnIndependentEvaluation) {
   const auto tyre = Shipped("mf61_car");
   ASSERT_EQ(tyre->status, Status::kOk);
-  ASSERT_EQ(tyre->model.kind, ModelKind::kMagicFormula);
+  ASSERT_EQ(tyre->model.kind, KindOf<mf::Params>());
   report::Conditions c;
   c.vx_mps = report::DefaultSpeed(tyre->model);
   EXPECT_EQ(c.vx_mps, 16.7);  // LONGVL

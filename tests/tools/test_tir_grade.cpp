@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "rtire/law_load.h"
 #include "rtire/mf_grade.h"
 #include "rtire/tir_cmd.h"
 #include "rtire/tyre_source.h"
@@ -129,7 +130,7 @@ const Expected kPublic[] = {
 // The parameters as `rtire tir check` grades them: read without validation (Model_Unstable).
 bool ReadUnvalidated(const std::string& path, LoadedTyre& t, mf::Params& p) {
   std::string err;
-  (void)LoadTyre(path, ModelKind::kMagicFormula, t, err);
+  (void)LoadTyre(path, KindOf<mf::Params>(), t, err);
   if (t.doc == nullptr) return false;
   LoadError le;
   mf::LoadOptions opt;

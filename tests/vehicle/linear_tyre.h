@@ -2,13 +2,13 @@
 // dependence, no lag; R_0 0.3 m, C_z 2e5 N/m, F_z,nom 4000 N, C_kappa 8e4 N.
 #pragma once
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::test {
 
 inline Model LinearTyre(double C_Nprad) {
   Model m;
-  m.kind = ModelKind::kLinear;
+  m.kind = KindOf<linear::Params>();
   m.linear = linear::Params{};
   m.linear.R0_m = 0.3;
   m.linear.width_m = 0.2;

@@ -49,12 +49,12 @@ bool StartModel(const RunOptions& o, FitModel fm, Model& m, std::ostream& err) {
   const ModelKind kind = KindOf(fm);
   std::string spec = o.template_tir;
   if (spec.empty()) {
-    if (kind == ModelKind::kMagicFormula) {
-      m.kind = ModelKind::kMagicFormula;
+    if (kind == rtire::KindOf<mf::Params>()) {
+      m.kind = rtire::KindOf<mf::Params>();
       m.mf = mf::Params{};
     } else {
-      spec = kind == ModelKind::kLinear ? "builtin:linear_car"
-             : kind == ModelKind::kHarty  ? "builtin:harty_car"
+      spec = kind == rtire::KindOf<linear::Params>() ? "builtin:linear_car"
+             : kind == rtire::KindOf<harty::Params>()  ? "builtin:harty_car"
                                           : "builtin:fiala_car";
     }
   }
@@ -67,7 +67,7 @@ bool StartModel(const RunOptions& o, FitModel fm, Model& m, std::ostream& err) {
     }
     m = t.model;
   }
-  if (kind == ModelKind::kMagicFormula) {
+  if (kind == rtire::KindOf<mf::Params>()) {
     m.mf.version = fm == FitModel::kMf52 ? mf::Version::kMf52 : fm == FitModel::kMf62 ? mf::Version::kMf62 : mf::Version::kMf61;
     m.mf.fittyp = fm == FitModel::kMf52 ? 6 : fm == FitModel::kMf62 ? 62 : 61;
   }
@@ -122,9 +122,9 @@ bool ApplyPrerequisites(const RunOptions& o, Dataset& data, Model& m,
       report.emplace_back(k.key, std::to_string(*ref) + " (rtire's default: not in the data)");
     }
   }
-  if (m.kind == ModelKind::kMagicFormula && o.template_tir.empty()) m.mf.INFLPRES = m.mf.NOMPRES;
+  if (m.kind == rtire::KindOf<mf::Params>() && o.template_tir.empty()) m.mf.INFLPRES = m.mf.NOMPRES;
   for (Sample& s : data.samples)
-    if (s.p_pa <= 0) s.p_pa = m.kind == ModelKind::kMagicFormula ? m.mf.NOMPRES : 0;
+    if (s.p_pa <= 0) s.p_pa = m.kind == rtire::KindOf<mf::Params>() ? m.mf.NOMPRES : 0;
   return true;
 }
 
@@ -166,7 +166,7 @@ void SetRanges(const Prepared& d, bool from_template, mf::Params& p, std::vector
 
 std::vector<std::string> CheckFindings(const Model& m) {
   std::vector<std::string> out;
-  if (m.kind != ModelKind::kMagicFormula) return out;
+  if (m.kind != rtire::KindOf<mf::Params>()) return out;
   mf::CheckReport rep;
   (void)mf::CheckCoefficients(m.mf, rep);
   for (std::size_t i = 0; i < rep.count; ++i) {
@@ -216,7 +216,7 @@ int RunFitCommand(const RunOptions& o, std::ostream& out, std::ostream& err) {
     err << "rtire fit: no points left after --skip-seconds and the load floor\n";
     return 2;
   }
-  if (start.kind == ModelKind::kMagicFormula) SetRanges(prepared, !o.template_tir.empty(), start.mf, rin.start_notes);
+  if (start.kind == rtire::KindOf<mf::Params>()) SetRanges(prepared, !o.template_tir.empty(), start.mf, rin.start_notes);
   FinalizeModel(start);
   if (o.template_tir.empty()) StartFromData(prepared, fm, start, rin.start_notes);
   FitOptions fo;

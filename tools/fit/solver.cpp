@@ -229,7 +229,7 @@ bool RunStage(const Prepared& data, const StageDef& def, const FitOptions& opt, 
     } else if (!why.empty()) {
       pr.note = "kept at start: " + why;
       sr.warnings.push_back(std::string(d.key) + ": " + why + "; kept at " + std::to_string(pr.start));
-    } else if (model.kind != ModelKind::kMagicFormula && !has_effect(d)) {
+    } else if (model.kind != rtire::KindOf<mf::Params>() && !has_effect(d)) {
       pr.note = "kept at start: no effect on these data";
       sr.warnings.push_back(std::string(d.key) + ": changes no residual of this stage (at the other parameters' "
                             "values); kept at " + std::to_string(pr.start));
@@ -437,7 +437,7 @@ void StartMf(const Prepared& d, mf::Params& p, std::vector<std::string>& notes) 
 void StartSimple(const Prepared& d, Model& m, std::vector<std::string>& notes) {
   const std::vector<SweepStats> lat = PureSweepStats(d, kPureLateral, kFy);
   const std::vector<SweepStats> lon = PureSweepStats(d, kPureLongitudinal, kFx);
-  const double Fz_nom = m.kind == ModelKind::kLinear ? m.linear.Fz_nom_N : 0;
+  const double Fz_nom = m.kind == rtire::KindOf<linear::Params>() ? m.linear.Fz_nom_N : 0;
   auto nearest = [&](const std::vector<SweepStats>& st) {
     std::size_t best = st.size() / 2;
     for (std::size_t i = 0; i < st.size(); ++i)
@@ -446,7 +446,7 @@ void StartSimple(const Prepared& d, Model& m, std::vector<std::string>& notes) {
   };
   if (!lat.empty()) {
     const SweepStats s = nearest(lat);
-    if (m.kind == ModelKind::kLinear) {
+    if (m.kind == rtire::KindOf<linear::Params>()) {
       m.linear.Calpha_Nprad = -s.slope;
       Note(notes, "CORNERING_STIFFNESS", -s.slope, "slope of F_y at zero slip");
     } else {
@@ -460,7 +460,7 @@ void StartSimple(const Prepared& d, Model& m, std::vector<std::string>& notes) {
   }
   if (!lon.empty()) {
     const SweepStats s = nearest(lon);
-    if (m.kind == ModelKind::kLinear) {
+    if (m.kind == rtire::KindOf<linear::Params>()) {
       m.linear.Ckappa_N = s.slope;
       Note(notes, "LONGITUDINAL_STIFFNESS", s.slope, "slope of F_x at zero slip");
     } else {
@@ -477,9 +477,9 @@ double ModelValue(const Model& m, const Sample& s, Channel c) {
 }
 
 void StartFromData(const Prepared& data, FitModel model, Model& m, std::vector<std::string>& notes) {
-  if (KindOf(model) == ModelKind::kMagicFormula)
+  if (KindOf(model) == rtire::KindOf<mf::Params>())
     StartMf(data, m.mf, notes);
-  else if (KindOf(model) == ModelKind::kHarty)
+  else if (KindOf(model) == rtire::KindOf<harty::Params>())
     notes.push_back("Harty: starting values of the template (builtin:harty_car without one)");
   else
     StartSimple(data, m, notes);

@@ -9,7 +9,7 @@
 
 #include "fit/prepare.h"
 #include "fit/stages.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::fit {
 

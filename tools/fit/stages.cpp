@@ -157,10 +157,10 @@ const char* FitModelName(FitModel m) {
 
 ModelKind KindOf(FitModel m) {
   switch (m) {
-    case FitModel::kFiala: return ModelKind::kFiala;
-    case FitModel::kLinear: return ModelKind::kLinear;
-    case FitModel::kHarty: return ModelKind::kHarty;
-    default: return ModelKind::kMagicFormula;
+    case FitModel::kFiala: return rtire::KindOf<fiala::Params>();
+    case FitModel::kLinear: return rtire::KindOf<linear::Params>();
+    case FitModel::kHarty: return rtire::KindOf<harty::Params>();
+    default: return rtire::KindOf<mf::Params>();
   }
 }
 
@@ -199,19 +199,19 @@ std::vector<StageDef> StagesOf(FitModel m) {
 
 double* ParamRef(Model& m, const std::string& key) {
   switch (m.kind) {
-    case ModelKind::kMagicFormula:
+    case rtire::KindOf<mf::Params>():
       for (const MfMember& k : kMfMembers)
         if (key == k.key) return &(m.mf.*k.member);
       return nullptr;
-    case ModelKind::kLinear:
+    case rtire::KindOf<linear::Params>():
       for (const LinearMember& k : kLinearMembers)
         if (key == k.key) return &(m.linear.*k.member);
       return nullptr;
-    case ModelKind::kFiala:
+    case rtire::KindOf<fiala::Params>():
       for (const FialaMember& k : kFialaMembers)
         if (key == k.key) return &(m.fiala.*k.member);
       return nullptr;
-    case ModelKind::kHarty:
+    case rtire::KindOf<harty::Params>():
       for (const HartyMember& k : kHartyMembers)
         if (key == k.key) return &(m.harty.*k.member);
       return nullptr;
@@ -226,8 +226,8 @@ double ParamValue(const Model& m, const std::string& key) {
 }
 
 void FinalizeModel(Model& m) {
-  if (m.kind == ModelKind::kMagicFormula) mf::Finalize(m.mf);
-  if (m.kind == ModelKind::kHarty) harty::Prepare(m.harty);
+  if (m.kind == rtire::KindOf<mf::Params>()) mf::Finalize(m.mf);
+  if (m.kind == rtire::KindOf<harty::Params>()) harty::Prepare(m.harty);
 }
 
 std::vector<MfKeyInfo> MfKeysInFileOrder() {

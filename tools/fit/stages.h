@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "fit/data.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::fit {
 

@@ -9,7 +9,7 @@
 
 #include "fit/data.h"
 #include "fit/tydex.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::fit {
 

@@ -49,7 +49,7 @@ std::string WriteMf(const mf::Params& p, FitModel model) {
       }
     }
     Model m;
-    m.kind = ModelKind::kMagicFormula;
+    m.kind = rtire::KindOf<mf::Params>();
     m.mf = p;
     o += Line(k.key, Num(ParamValue(m, k.key)));
   }
@@ -101,10 +101,10 @@ std::string WriteHarty(const Model& m) {
 std::string WriteTir(const Model& m, FitModel model, const std::vector<std::string>& comments) {
   std::string o = Header(comments);
   switch (m.kind) {
-    case ModelKind::kMagicFormula: return o + WriteMf(m.mf, model);
-    case ModelKind::kLinear: return o + WriteLinear(m.linear);
-    case ModelKind::kFiala: return o + WriteFiala(m.fiala);
-    case ModelKind::kHarty: return o + WriteHarty(m);
+    case rtire::KindOf<mf::Params>(): return o + WriteMf(m.mf, model);
+    case rtire::KindOf<linear::Params>(): return o + WriteLinear(m.linear);
+    case rtire::KindOf<fiala::Params>(): return o + WriteFiala(m.fiala);
+    case rtire::KindOf<harty::Params>(): return o + WriteHarty(m);
     default: return o;
   }
 }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fit/stages.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::fit {
 

@@ -133,7 +133,7 @@ NominalLoad NominalLoadOf(const Model& m, const tir::Document* doc) {
 }
 
 double DefaultSpeed(const Model& m) noexcept {
-  return m.kind == ModelKind::kMagicFormula ? m.mf.LONGVL : 20.0;
+  return m.kind == KindOf<mf::Params>() ? m.mf.LONGVL : 20.0;
 }
 
 ForceOutput SteadyState(const Model& m, const Conditions& c, double Fz_N, double kappa,

@@ -8,7 +8,7 @@
 // (gamma > 0 leans the top to -y and pushes the tyre to -y), C_kappa = dF_x/dkappa,
 // C_Malpha = dM_z/dalpha, all at zero slip and zero camber.
 //
-// Slip convention: kappa is the ISO slip -V_sx/|V_x| (SlipInput::kappa of every law, model.h);
+// Slip convention: kappa is the ISO slip -V_sx/|V_x| (SlipInput::kappa of every law, law.h);
 // every evaluation here runs forward (V_x > 0).
 #pragma once
 
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::report {
 

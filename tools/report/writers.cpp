@@ -68,7 +68,7 @@ const char* const kConventions[] = {
     ("Axes and signs: ISO 8855 / TYDEX-W at the contact point (x forward, y left, z up); α > 0 gives "
      "F_y < 0, γ > 0 leans the top of the wheel to -y. The stiffnesses are positive magnitudes: "
      "C_α = -dF_y/dα, C_γ = -dF_y/dγ, C_κ = dF_x/dκ, C_Mα = dM_z/dα, at zero slip and camber."),
-    ("Slip: κ is the ISO slip -V_sx/|V_x|, which every law takes (model.h SlipInput::kappa); "
+    ("Slip: κ is the ISO slip -V_sx/|V_x|, which every law takes (law.h SlipInput::kappa); "
      "everything here runs forward (V_x > 0)."),
     ("Sources: \"law\" is the law's own extra (ModelExtras: Kya_Nprad, Kxk_N, relaxation lengths, radii, "
      "C_z; the Magic Formula's C_z is MFeval's secant F_z/ρ); \"central difference\" a symmetric "

@@ -84,7 +84,7 @@ ForceOutput LawSteadyState(const Model& m, const Sample& s) noexcept {
 
 DeclaredRanges RangesOf(const Model& m) noexcept {
   DeclaredRanges r;
-  if (m.kind != ModelKind::kMagicFormula) return r;
+  if (m.kind != KindOf<mf::Params>()) return r;
   const mf::Params& p = m.mf;
   r.declared = true;
   r.kappa_min = p.KPUMIN;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "rig/rig.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::rig {
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "rtire/corner.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/status.h"
 #include "rtire/tire.h"
 #include "rtire/types.h"

@@ -239,7 +239,7 @@ Real CamberThrust(const Model& m, const Sample& s, const Forces& f) {
 // For a Magic Formula camber defect: whether the kappa-induced side force S_Vyk (RVY1..RVY6)
 // is what reverses the thrust (the law with LVYKA = 0 has it towards the lean), else "".
 std::string MfCamberCause(const Model& m, const Sample& s) {
-  if (m.kind != ModelKind::kMagicFormula) return "";
+  if (m.kind != KindOf<mf::Params>()) return "";
   Model no_sv = m;
   no_sv.mf.LVYKA = 0;
   const Real thrust = LawSteadyState(no_sv, s).Fy_N - LawSteadyStateAt(no_sv, s, s.kappa, s.alpha_rad, 0).Fy_N;
@@ -366,7 +366,7 @@ Verdict WeightingBound(const Model& m, const RunResult& r) {
   return {true, nums};
 }
 
-// The combined-slip bound in the law's own form (law_traits.h). Truncation "reached": the law
+// The combined-slip bound in the law's own form (the law's Traits, rtire/law.h). Truncation "reached": the law
 // flagged Health::kSaturated, or, for a law that only approaches its bound asymptotically and
 // does not flag, the combined force came within 10 % of it.
 Verdict Ellipse(const RunResult& r, const LawTraits& law) {
@@ -393,7 +393,7 @@ Verdict Ellipse(const RunResult& r, const LawTraits& law) {
 }
 
 // Mirror map for the antiphase reverse: F_x, F_y, M_x, M_y, omega change sign; F_z, z do not.
-// M_z's sign is the law's (law_traits.h): Harty and the simple laws keep their trail in the
+// M_z's sign is the law's (the law's Traits, rtire/law.h): Harty and the simple laws keep their trail in the
 // wheel's frame (M_z changes sign), the MF's trail follows the running direction (M_z kept).
 // The runtime must mirror exactly what the law mirrors, in two parts:
 // - its inputs to the law mirror: slip angles, inclination, speed, and the slip and spin when
@@ -741,7 +741,7 @@ void JudgeScenario(const Model& model, ScenarioResult& res) {
   const ScenarioDef& def = *res.def;
   res.checks.clear();
   res.pass = true;
-  const LawTraits law = TraitsOf(model);
+  const LawTraits law = Traits(model);
   for (const CheckKind k : def.checks) {
     CheckResult c;
     c.kind = k;

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "rig/law_traits.h"
+#include "rtire/model.h"  // Traits: the law's physical facts
 #include "rig/rig.h"
 
 namespace rtire::rig {
@@ -63,7 +63,7 @@ RigSetup ReverseOf(const RigSetup& fwd);
 /// the rig's own prediction was not borne out (reported, not a failure); n/a with the reason.
 struct CheckResult {
   CheckKind kind{};
-  bool applicable = true;  ///< false: the law lacks the property (law_traits.h); pass stays false
+  bool applicable = true;  ///< false: the law lacks the property (the law's Traits, rtire/law.h); pass stays false
   bool pass = false;       ///< meaningful only when applicable
   bool defect = false;     ///< !pass because of the tyre's own law (else the runtime's failure)
   bool finding = false;    ///< pass, with a prediction of the rig's criterion not borne out

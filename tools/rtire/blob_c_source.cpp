@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "rtire/law_load.h"
 #include "rtire/model_blob.h"
 
 namespace rtire::tools {

@@ -15,7 +15,7 @@
 
 #include "rtire/builtin_tyres.h"
 #include "rtire/csv_io.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/text_file.h"
 #include "rtire/tyre_source.h"
 
@@ -215,7 +215,7 @@ int RunEval(int argc, char** argv) {
   LoadedTyre tyre;
   if (!LoadCommandTyre("rtire eval", o.tir, o.model, tyre)) return 2;
   if (o.use_mode != 0) {
-    if (tyre.model.kind != ModelKind::kMagicFormula ||
+    if (tyre.model.kind != KindOf<mf::Params>() ||
         !mf::OptionsFromUseMode(o.use_mode, tyre.model.mf.options)) {
       std::cerr << "rtire eval: --use-mode takes MFeval's digits (111, 112, 121, 122, 211, 212, "
                    "221, 222) and applies to Magic Formula tyres only\n";

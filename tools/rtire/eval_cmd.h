@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 
 namespace rtire::tools {
 

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "rtire/blob_c_source.h"
+#include "rtire/law_load.h"
 #include "rtire/model_blob.h"
 #include "rtire/tyre_source.h"
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "rtire/models/mf.h"
+#include "rtire/laws/mf.h"
 
 namespace rtire::tools {
 

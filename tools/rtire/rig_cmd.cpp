@@ -193,7 +193,7 @@ std::string CheckLine(const rig::CheckResult& c, bool markdown) {
 // for ..."), one per line; empty for other laws or a file whose every bound holds.
 std::vector<std::string> CoefficientLines(const Model& m) {
   std::vector<std::string> lines;
-  if (m.kind != ModelKind::kMagicFormula) return lines;
+  if (m.kind != KindOf<mf::Params>()) return lines;
   for (const GradedCheck& c : GradeCoefficients(m.mf).checks)
     lines.push_back(std::string(GradeWord(c.grade, false)) + ": " + c.text);
   return lines;

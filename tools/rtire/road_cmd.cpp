@@ -1,5 +1,6 @@
 // rtire road: check a CRG file, evaluate a road at points, the cams' effective road along a
 // line, and generated roads written as OpenCRG files.
+#include "rtire/law_load.h"
 #include "rtire/road_cmd.h"
 
 #include <cstdio>

@@ -1,6 +1,7 @@
 // rtire tir check FILE: parse, load, validate; print warnings; for the Magic Formula also the
 // coefficient check in the spirit of MFeval's (mf::CheckCoefficients), graded (mf_grade.h). rtire tir export-model:
 // export_model_cmd.cpp.
+#include "rtire/law_load.h"
 #include "rtire/tir_cmd.h"
 
 #include <algorithm>
@@ -14,7 +15,7 @@
 
 #include "rtire/export_model_cmd.h"
 #include "rtire/mf_grade.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
@@ -88,7 +89,7 @@ int RunTir(int argc, char** argv) {
     std::cerr << err << "\n";
     if (t.doc == nullptr) return 2;  // not read: nothing to judge
     // An MF file that fails validation is still read for the coefficient check.
-    if (kind == ModelKind::kMagicFormula || (kind == ModelKind::kNone && DetectModel(*t.doc) == ModelKind::kMagicFormula)) {
+    if (kind == KindOf<mf::Params>() || (kind == ModelKind::kNone && DetectModel(*t.doc) == KindOf<mf::Params>())) {
       static mf::Params p;
       LoadError le;
       mf::LoadOptions opt;
@@ -101,7 +102,7 @@ int RunTir(int argc, char** argv) {
   std::cout << FormatWarnings(t);
   bool usable = true;
   std::size_t graded_warnings = 0;
-  if (t.model.kind == ModelKind::kMagicFormula) {
+  if (t.model.kind == KindOf<mf::Params>()) {
     const CoefficientGrades g = CheckMf(name, t.model.mf, strict);
     usable = !g.unusable(strict);
     graded_warnings = g.count(Grade::kWarning);

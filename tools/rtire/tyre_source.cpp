@@ -1,3 +1,4 @@
+#include "rtire/law_load.h"
 #include "rtire/tyre_source.h"
 
 #include <iostream>

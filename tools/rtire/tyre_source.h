@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/tir.h"
 
 namespace rtire::tools {

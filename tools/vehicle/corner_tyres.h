@@ -9,7 +9,7 @@
 // 'UNKNOWN') are mounted as they are.
 #pragma once
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "vehicle/vehicle_output.h"
 
 namespace rtire::vehicle {

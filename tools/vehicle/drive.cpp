@@ -903,7 +903,7 @@ std::string MountingNote(const CornerTyres& tyres, ModelType model) {
     const Model& m = tyres.front();
     return std::string("tyre mounting: the quarter car mounts its tyre as the front-left corner's (") +
            (MountedSide(m) == mf::Side::kAsFile ? std::string("the law has no side: as the file")
-                                                 : std::string("left") + (m.kind == ModelKind::kMagicFormula && m.mf.mirrored
+                                                 : std::string("left") + (m.kind == KindOf<mf::Params>() && m.mf.mirrored
                                                                               ? ", mirrored from the file's TYRESIDE"
                                                                               : ", the file's TYRESIDE")) +
            "); its vertical law has no side";
@@ -914,7 +914,7 @@ std::string MountingNote(const CornerTyres& tyres, ModelType model) {
     const mf::Side side = MountedSide(m);
     s += std::string(w == 0 ? " " : ", ") + kWheelNames[w] + " ";
     if (side == mf::Side::kAsFile) s += "as the file (the law has no side)";
-    else s += std::string(SideName(side)) + (m.kind == ModelKind::kMagicFormula && m.mf.mirrored ? " (mirrored from the file's TYRESIDE)" : "");
+    else s += std::string(SideName(side)) + (m.kind == KindOf<mf::Params>() && m.mf.mirrored ? " (mirrored from the file's TYRESIDE)" : "");
   }
   return s;
 }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/types.h"
 #include "vehicle/corner_tyres.h"
 #include "vehicle/vehicle.h"

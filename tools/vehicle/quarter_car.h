@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "rtire/tire.h"
 #include "vehicle/vehicle.h"
 #include "vehicle/vehicle_output.h"

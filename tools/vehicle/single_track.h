@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "vehicle/corner_tyres.h"
 #include "rtire/tire.h"
 #include "vehicle/vehicle.h"

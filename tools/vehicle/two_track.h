@@ -22,7 +22,7 @@
 #include <type_traits>
 
 #include "rtire/corner.h"
-#include "rtire/models.h"
+#include "rtire/model.h"
 #include "vehicle/corner_tyres.h"
 #include "vehicle/vehicle.h"
 #include "vehicle/vehicle_output.h"

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "rtire/law_load.h"
 #include "rtire/roads/grid.h"
 
 namespace rtire::crg {

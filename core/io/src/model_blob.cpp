@@ -1,0 +1,161 @@
+#include "rtire/model_blob.h"
+
+#include <cstring>
+#include <new>
+#include <type_traits>
+
+#include "visit_law.h"
+#include "rtire/fnv1a.h"
+
+namespace rtire {
+namespace {
+
+static_assert(std::is_standard_layout_v<Model>, "the payload is read at the union's offset");
+static_assert(std::is_trivially_copyable_v<ModelBlobHeader>, "the header is copied as bytes");
+static_assert(offsetof(ModelBlobHeader, checksum) == kModelBlobChecksummedHeader,
+              "the checksum follows the 40 checked header bytes");
+
+constexpr std::uint32_t ByteSwapped(std::uint32_t v) noexcept {
+  return ((v & 0xffu) << 24) | ((v & 0xff00u) << 8) | ((v >> 8) & 0xff00u) | (v >> 24);
+}
+
+/// sizeof the Params of law k; 0 for kNone or a value that names no law.
+std::size_t PayloadSize(ModelKind k) noexcept {
+  Model probe;
+  probe.kind = k;
+  return VisitLaw<std::size_t>(probe, [](const auto& p) noexcept { return sizeof p; });
+}
+
+std::uint64_t BlobChecksum(const ModelBlobHeader& h, const void* payload) noexcept {
+  const std::uint64_t head = Fnv1a64(&h, kModelBlobChecksummedHeader);
+  return Fnv1a64(payload, h.payload_size, head);
+}
+
+/// Copies the active law's Params of `m` to `out` with every padding byte 0: the padding of a
+/// loaded Params holds whatever the loader's stack held, which would make the blob vary from
+/// run to run.
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_clear_padding)
+#define RTIRE_HAVE_CLEAR_PADDING 1
+#endif
+#endif
+#if defined(RTIRE_HAVE_CLEAR_PADDING)
+constexpr bool kCanClearPadding = true;
+bool CopyCanonicalPayload(const Model& m, unsigned char* out) noexcept {
+  return VisitLaw<bool>(m, [out](const auto& p) noexcept {
+    auto canonical = p;
+    __builtin_clear_padding(&canonical);
+    std::memcpy(out, &canonical, sizeof canonical);
+    return true;
+  });
+}
+#else
+constexpr bool kCanClearPadding = false;
+bool CopyCanonicalPayload(const Model&, unsigned char*) noexcept { return false; }
+#endif
+
+/// Makes the law of kind `k` the active member of `m` and fills it from `payload`.
+void SetPayload(Model& m, ModelKind k, const unsigned char* payload) noexcept {
+  m.kind = k;
+  (void)VisitLaw<bool>(m, [payload](auto& p) noexcept {
+    using Params = std::decay_t<decltype(p)>;
+    Params* params = ::new (static_cast<void*>(&p)) Params;  // starts the member's lifetime
+    std::memcpy(static_cast<void*>(params), payload, sizeof(Params));
+    return true;
+  });
+}
+
+}  // namespace
+
+const char* ToString(BlobStatus s) noexcept {
+  switch (s) {
+    case BlobStatus::kOk: return "ok";
+    case BlobStatus::kTruncated: return "truncated";
+    case BlobStatus::kTrailingBytes: return "trailing bytes after the payload";
+    case BlobStatus::kBadMagic: return "not a model blob (bad magic)";
+    case BlobStatus::kWrongByteOrder: return "written with the other byte order";
+    case BlobStatus::kBadVersion: return "unsupported format version";
+    case BlobStatus::kBadChecksum: return "checksum mismatch (corrupted)";
+    case BlobStatus::kWrongRealSize: return "written by a build with another Real (double/float)";
+    case BlobStatus::kWrongModelSize: return "written by a build with another Model layout";
+    case BlobStatus::kUnknownKind: return "unknown model kind";
+    case BlobStatus::kInvalidParameter: return "invalid parameter";
+    case BlobStatus::kBufferTooSmall: return "output buffer too small";
+    case BlobStatus::kUnsupported: return "this compiler cannot write deterministic blobs";
+  }
+  return "unknown blob status";
+}
+
+std::size_t ModelBlobSize(ModelKind k) noexcept {
+  const std::size_t payload = PayloadSize(k);
+  return payload == 0 ? 0 : sizeof(ModelBlobHeader) + payload;
+}
+
+BlobStatus LoadModelBlob(const void* data, std::size_t size, Model& out, LoadError& err) noexcept {
+  err = LoadError{};
+  if (data == nullptr || size < sizeof(ModelBlobHeader)) return BlobStatus::kTruncated;
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  ModelBlobHeader h;
+  std::memcpy(&h, bytes, sizeof h);
+  // The order: what the blob is (magic, byte order, version), whether it is whole (length,
+  // checksum), then whether this build can use it. The checksum comes before the build checks so
+  // that a corrupted size field reads as corruption, not as a foreign build.
+  if (std::memcmp(h.magic, kModelBlobMagic, sizeof h.magic) != 0) return BlobStatus::kBadMagic;
+  if (h.byte_order == ByteSwapped(kModelBlobByteOrder)) return BlobStatus::kWrongByteOrder;
+  if (h.byte_order != kModelBlobByteOrder) return BlobStatus::kBadMagic;
+  if (h.version != kModelBlobVersion || h.reserved != 0) return BlobStatus::kBadVersion;
+  const std::size_t payload_bytes = size - sizeof(ModelBlobHeader);
+  if (payload_bytes < h.payload_size) return BlobStatus::kTruncated;
+  if (payload_bytes > h.payload_size) return BlobStatus::kTrailingBytes;
+  const unsigned char* payload = bytes + sizeof(ModelBlobHeader);
+  if (h.checksum != BlobChecksum(h, payload)) return BlobStatus::kBadChecksum;
+  if (h.real_size != sizeof(Real)) return BlobStatus::kWrongRealSize;
+  if (h.model_size != sizeof(Model) || h.model_align != alignof(Model))
+    return BlobStatus::kWrongModelSize;
+  if (h.kind > 0xffu) return BlobStatus::kUnknownKind;
+  const auto kind = static_cast<ModelKind>(h.kind);
+  const std::size_t law_size = PayloadSize(kind);
+  if (law_size == 0) return BlobStatus::kUnknownKind;
+  if (h.payload_size != law_size) return BlobStatus::kWrongModelSize;
+  Model m;
+  SetPayload(m, kind, payload);
+  if (ValidateModel(m, err) != Status::kOk) return BlobStatus::kInvalidParameter;
+  out = m;
+  return BlobStatus::kOk;
+}
+
+BlobStatus LoadModelBlob(const void* data, std::size_t size, Model& out) noexcept {
+  LoadError err;
+  return LoadModelBlob(data, size, out, err);
+}
+
+BlobStatus WriteModelBlob(const Model& m, void* out, std::size_t capacity,
+                          std::size_t& written) noexcept {
+  written = 0;
+  if (!kCanClearPadding) return BlobStatus::kUnsupported;
+  const std::size_t payload_size = PayloadSize(m.kind);
+  if (payload_size == 0) return BlobStatus::kUnknownKind;
+  LoadError err;
+  if (ValidateModel(m, err) != Status::kOk) return BlobStatus::kInvalidParameter;
+  const std::size_t total = sizeof(ModelBlobHeader) + payload_size;
+  if (out == nullptr || capacity < total) return BlobStatus::kBufferTooSmall;
+  auto* bytes = static_cast<unsigned char*>(out);
+  unsigned char* payload = bytes + sizeof(ModelBlobHeader);
+  if (!CopyCanonicalPayload(m, payload)) return BlobStatus::kUnsupported;
+  ModelBlobHeader h;
+  std::memset(&h, 0, sizeof h);
+  std::memcpy(h.magic, kModelBlobMagic, sizeof h.magic);
+  h.byte_order = kModelBlobByteOrder;
+  h.version = kModelBlobVersion;
+  h.real_size = sizeof(Real);
+  h.model_size = sizeof(Model);
+  h.model_align = alignof(Model);
+  h.kind = static_cast<std::uint32_t>(m.kind);
+  h.payload_size = static_cast<std::uint32_t>(payload_size);
+  h.checksum = BlobChecksum(h, payload);
+  std::memcpy(bytes, &h, sizeof h);
+  written = total;
+  return BlobStatus::kOk;
+}
+
+}  // namespace rtire

@@ -1,0 +1,40 @@
+// Which law a property file declares, and LoadModel: the law's Params read by its Load.
+#include "rtire/law_load.h"
+
+#include <type_traits>
+
+#include "visit_law.h"  // the registry's dispatch
+#include "rtire/tir.h"
+
+namespace rtire {
+
+ModelKind DetectModel(const tir::Document& doc) noexcept {
+  // The list's order: the first law whose reader says the file is its own.
+#define RTIRE_LAW_DETECT(Kind, ns) \
+  if (ns::Declares(doc)) return ModelKind::k##Kind;
+  RTIRE_LAW_LIST(RTIRE_LAW_DETECT)
+#undef RTIRE_LAW_DETECT
+  return ModelKind::kNone;
+}
+
+Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force_kind) noexcept {
+  const ModelKind kind = force_kind != ModelKind::kNone ? force_kind : DetectModel(doc);
+  if (kind == ModelKind::kNone) {
+    const tir::Entry* e = doc.Find("MODEL", "PROPERTY_FILE_FORMAT");
+    err = LoadError{Status::kUnsupported, e != nullptr ? e->line : 0, "PROPERTY_FILE_FORMAT",
+                    "cannot tell the tyre model from [MODEL] (FUNCTION_NAME, "
+                    "PROPERTY_FILE_FORMAT, FITTYP); choose one with --model"};
+    return err.status;
+  }
+  Model m;
+  m.kind = kind;
+  // The law's Params made the union's active member with its defaults, then read (its Load).
+  const Status s = VisitLaw<Status>(m, [&doc, &err](auto& p) noexcept {
+    p = std::decay_t<decltype(p)>{};
+    return Load(doc, p, err);
+  });
+  if (s == Status::kOk) out = m;
+  return s;
+}
+
+}  // namespace rtire

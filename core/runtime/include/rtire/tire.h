@@ -1,0 +1,254 @@
+// rtire: the tyre runtime (runtime.md). Between a host's wheel motion and a steady-state force
+// law: contact kinematics (§3) -> vertical load (§4) -> transient slip with contact-deflection
+// states (§5) -> the force law (any `Model`). Fixed step, deterministic, allocation-free.
+//
+// Lifecycle: Configure(model, config, dt) before the loop (validates; may fail with a Status),
+// then Step(...) once per tick in the loop: noexcept, no allocation, no system call, no
+// data-dependent loop, never a non-finite output. All mutable state is one trivially copyable
+// TireState: snapshot = state(), restore = Restore(s). Time = tick * dt, never a running sum.
+//
+// Frames and signs: kinematics.h (E world, C carrier, W contact). Outputs at the contact point
+// are in W (ISO-W: F_x forward, F_y left, F_z >= 0 load); the wrench at the wheel centre is in E.
+// User documentation: docs/runtime.md.
+#pragma once
+
+#include <cstdint>
+#include <type_traits>
+
+#include "rtire/kinematics.h"
+#include "rtire/law.h"
+#include "rtire/model.h"
+#include "rtire/road.h"
+#include "rtire/status.h"
+#include "rtire/transient.h"
+#include "rtire/types.h"
+
+namespace rtire {
+
+/// Bounds beyond which a wheel-level input is absurd: the sample is rejected (Health::kRejected,
+/// StepStatus::kRejectedHeld), the output repeats the last accepted step, the state is untouched.
+/// Every bound must be finite and > 0 (Configure checks).
+struct WheelInputLimits {
+  Real pos_max_m = Real(1e6);          ///< |wheel-centre position| bound, m
+  Real vel_max_mps = Real(1e3);        ///< |wheel-centre / road velocity| bound, m/s
+  Real angvel_max_radps = Real(1e3);   ///< |carrier angular velocity| bound, rad/s
+  Real omega_max_radps = Real(1e4);    ///< |spin rate| bound, rad/s
+  /// max ||y_C|^2 - 1| of the spin axis y_C = R_EC.col(1) (-): the one column the step reads
+  Real spin_axis_tol = Real(1e-6);
+  Real p_max_pa = Real(1e8);           ///< pressure bound, Pa
+  Real mu_max = Real(10);              ///< road friction scale bound (-)
+};
+
+/// Configuration fixed at Configure (besides the model and dt).
+struct TireConfig {
+  ContactShape shape = ContactShape::kDisc;  ///< disc (car) or toroidal (motorcycle) contact
+  Real crown_radius_m = 0;      ///< toroidal crown radius, m; <= 0: the model's, else width/2
+  bool transient = true;        ///< false: steady state (no deflection lag; kinematic slips only)
+  bool continuous_touchdown = true;  ///< limit the damping part of F_z to ±(spring part) (§4)
+  Real v_low_mps = 0;           ///< low-speed threshold V_low, m/s; <= 0: the model's VXLOW, else 1
+  Real lowspeed_zeta = Real(1);    ///< low-speed damping as a fraction of critical damping of the
+                                   ///< deflection spring C_kappa/sigma against the carried mass F_z/g
+  Real lowspeed_damping_Nspm = 0;  ///< > 0: fixed low-speed damping k_low, N s/m (overrides zeta)
+  Real v_eps_mps = Real(1e-3);  ///< denominator floor of the kinematic slips, m/s (> 0)
+  Real gravity_mps2 = Real(9.80665);  ///< g for the carried mass F_z/g of the default damping, m/s^2
+  /// true: fill StepOutput::dFx_domega_Nsprad (wheel level) for a host that integrates the spin
+  /// semi-implicitly; it costs a second law call per step (a finite difference). Corner sets it
+  /// on its tyre. false (default): dFx_domega_Nsprad is 0 and the step calls the law once.
+  bool linearise_spin = false;
+  /// true: the law computes every ModelExtras field, so StepOutput::contact.extras is complete
+  /// (mu_x, mu_y, trail, contact length, stiffnesses, relaxation lengths, ...) for a host that
+  /// reads them (the rig, a logger). false (default): the step asks the law for
+  /// Outputs::kWrench (model.h): wrench, F_z, health, extras.Re_m and extras.Rl_m; Harty and the
+  /// Magic Formula leave the other extras 0 (linear, HSRI and foundation their zero-slip ones).
+  /// The step itself never reads them.
+  bool law_extras = false;
+  RoadPlane road{};             ///< built-in road, used when WheelInput::road_given is false
+  /// Absurd bounds of slip-level inputs, each at most the law's (the InputLimits defaults): the
+  /// step checks the law's input once, so the laws' bounds are the widest the runtime accepts.
+  InputLimits slip_limits{};
+  /// Absurd bounds of wheel-level inputs; the spin rate, pressure and friction bounds at most
+  /// slip_limits' (and the built-in road's mu_scale at most mu_max).
+  WheelInputLimits wheel_limits{};
+};
+
+/// Level (a): wheel motion. The host gives the carrier pose and motion, the spin rate and either
+/// a road sample or nothing (the configured RoadPlane is sampled under the wheel centre).
+struct WheelInput {
+  CarrierMotion carrier{};   ///< wheel-centre position/velocity, R_EC (only y_C read), angular velocity (E)
+  Real omega_radps = 0;      ///< spin rate about +y_C, rad/s (> 0 forward rolling)
+  Real p_pa = 0;             ///< inflation pressure, Pa (<= 0: the model's nominal)
+  bool road_given = false;   ///< true: use `road`; false: sample TireConfig::road
+  RoadSample road{};         ///< host road sample (point, unit normal, surface velocity, friction)
+};
+
+/// Level (b): slip level, for vehicle models that already have slips. ISO-W signs as SlipInput.
+struct SlipLevelInput {
+  bool use_penetration = false;  ///< false: Fz_N is the load; true: load from pen_m/pen_rate_mps
+  Real Fz_N = 0;             ///< vertical load, N (>= 0) when !use_penetration
+  Real pen_m = 0;            ///< penetration, m (> 0 in contact) when use_penetration
+  Real pen_rate_mps = 0;     ///< penetration rate, m/s (> 0 compressing)
+  Real kappa = 0;            ///< kinematic longitudinal slip -V_sx/|V_x| (-)
+  Real alpha_rad = 0;        ///< kinematic slip angle, rad (tan alpha = V_sy/|V_x|)
+  Real gamma_rad = 0;        ///< inclination, rad (> 0 top leaning to -y_W)
+  Real phit_1pm = 0;         ///< turn slip, 1/m
+  Real vx_mps = 0;           ///< contact-point longitudinal speed, m/s (sign: running direction)
+  Real omega_radps = 0;      ///< spin rate, rad/s (> 0 forward)
+  Real p_pa = 0;             ///< inflation pressure, Pa (<= 0: nominal)
+  Real mu_road = 1;          ///< road friction scale (-)
+  /// true: the slip velocities below drive the deflections (needed at standstill, where kappa
+  /// and alpha carry no velocity); false: V_sx = -kappa |V_x|, V_sy = tan(alpha) |V_x|.
+  bool slip_velocity_given = false;
+  Real vsx_mps = 0;          ///< longitudinal slip velocity V_x - R_e omega, m/s
+  Real vsy_mps = 0;          ///< lateral slip velocity V_y, m/s
+};
+
+/// Everything one step produces. On a rejected (non-finite / absurd) input the forces and
+/// wrench repeat the last accepted step, everything else is zero, and the health says why
+/// (HeldStepOutput).
+struct StepOutput {
+  ForceOutput contact{};     ///< forces/moments at P in W, health and the law's extras (complete
+                             ///< only with TireConfig::law_extras, else just Re_m and Rl_m)
+  Wrench centre{};           ///< the same wrench at the wheel centre, E (wheel level; zero at slip level)
+  Vec3 P_E_m = Vec3::Zero();       ///< contact point, E, m (wheel level)
+  Mat33 R_EW = Mat33::Identity();  ///< contact frame, columns x_W y_W z_W in E (wheel level)
+  Real rho_m = 0;            ///< penetration, m (> 0 in contact)
+  Real rho_dot_mps = 0;      ///< penetration rate, m/s (> 0 compressing)
+  Real Rl_m = 0;             ///< loaded radius |P - centre|, m (wheel level)
+  Real Re_m = 0;             ///< effective rolling radius used in V_sx, m (the model's)
+  Real gamma_rad = 0;        ///< inclination, rad
+  Real vx_mps = 0;           ///< contact-point V_x, m/s
+  Real vy_mps = 0;           ///< contact-point V_y, m/s
+  Real vsx_mps = 0;          ///< slip velocity V_x - R_e omega, m/s
+  Real vsy_mps = 0;          ///< slip velocity V_y, m/s
+  // The law's slip inputs as it was given them: within its InputLimits, clamped to them when
+  // beyond (Health::kInputClamped).
+  Real kappa = 0;            ///< kinematic slip given to the law (low-speed faded), ISO -V_sx/|V_x| (-)
+  Real alpha_rad = 0;        ///< kinematic slip angle as given to the law (low-speed faded), rad
+  Real phit_1pm = 0;         ///< turn slip as given to the law, 1/m
+  Real kappa_t = 0;          ///< transient slip u/sigma_x (+ low-speed damping) given to the law, ISO sign (-)
+  Real alpha_t_rad = 0;      ///< transient slip angle atan(v/sigma_y) (+ damping) given to the law, rad
+  Real low_speed_weight = 0;  ///< w in [0, 1]: 1 at standstill, 0 above V_low
+  Real k_low_Nspm = 0;       ///< low-speed damping coefficient in use, N s/m
+  /// Linearisation for wheel-spin integrators: dF_x/d(omega) at this step, N s/rad (>= 0): the
+  /// larger of the local slope (finite difference of the law along the slips' dependence on
+  /// omega) and the secant |F_x|/|kappa| dkappa/domega, so that a linearised implicit spin step
+  /// never jumps across the friction peak. Only with TireConfig::linearise_spin (Corner sets
+  /// it); zero otherwise and at slip level.
+  Real dFx_domega_Nsprad = 0;
+  Health health{};           ///< runtime bits merged with the law's bits
+};
+
+/// Forces held from the last accepted step (returned on a rejected sample).
+struct HeldWrench {
+  Real Fx_N = 0, Fy_N = 0, Fz_N = 0;     ///< contact forces, W, N
+  Real Mx_Nm = 0, My_Nm = 0, Mz_Nm = 0;  ///< contact moments, W, N m
+  Real F_E_N[3] = {0, 0, 0};             ///< wheel-centre force, E, N
+  Real M_E_Nm[3] = {0, 0, 0};            ///< wheel-centre moment, E, N m
+};
+
+/// All mutable runtime state. Trivially copyable: snapshot = copy, restore = copy.
+struct TireState {
+  std::int64_t tick = 0;         ///< accepted steps since Reset (time = tick * dt)
+  Deflection defl{};             ///< contact deflections u, v, m
+  HeldWrench held{};             ///< last accepted output's wrench
+  std::uint32_t in_contact = 0;  ///< 1 if the last accepted step had load
+  std::uint32_t reserved = 0;    ///< padding made explicit (always 0)
+};
+static_assert(std::is_trivially_copyable_v<TireState>, "snapshot/replay copy the state");
+
+/// The output of a rejected step: the wrench held in `st` (contact and centre), every other field
+/// zero, health = `why` plus kRejected (and kAirborne when the held load is zero). What Step and
+/// StepSlip write on StepStatus::kRejectedHeld; Corner uses it for its own rejections.
+void HeldStepOutput(const TireState& st, Health why, StepOutput& out) noexcept;
+
+/// The tyre runtime for one wheel over any force law.
+class Tire {
+ public:
+  /// Validates and stores the model, configuration and step; resets the state. Errors:
+  /// kInvalidArgument (dt <= 0, a config value out of domain or non-finite, a slip_limits or
+  /// wheel_limits bound not finite and > 0, spin_axis_tol not below 1, a slip_limits bound above
+  /// the law's InputLimits default, a wheel_limits spin, pressure or friction bound above
+  /// slip_limits', the built-in road's mu_scale above wheel_limits.mu_max), kUnsupported (model kind none),
+  /// kInvalidParameter (model geometry unusable: R0 <= 0, crown radius > R0). On failure the
+  /// tire stays unconfigured (Step returns StepStatus::kUnconfigured).
+  ///
+  /// The tyre keeps one copy of `model`, as given (model()). The step evaluates it with the
+  /// law's own low-speed model off: the runtime's deflection states and low-speed damping replace
+  /// it (only the Magic Formula has one: MFeval's scaling takes all force away at standstill, so a
+  /// braked wheel could not hold on a slope; docs/runtime.md "Low speed").
+  Status Configure(const Model& model, const TireConfig& config, Dt dt) noexcept;
+
+  /// Wheel-level step: kinematics, load, transient slip, law. RT-safe, O(1). Writes `out` on
+  /// every status: this step's outputs (kAccepted), the held wrench (kRejectedHeld), or zeros
+  /// with no health bit (kUnconfigured).
+  StepStatus Step(const WheelInput& in, StepOutput& out) noexcept;
+  /// The same, into the tyre's own output (read it with output()).
+  StepStatus Step(const WheelInput& in) noexcept;
+
+  /// Slip-level step: load (given or from penetration), transient slip, law. RT-safe, O(1).
+  /// Writes `out` as Step does.
+  StepStatus StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept;
+  /// The same, into the tyre's own output (read it with output()).
+  StepStatus StepSlip(const SlipLevelInput& in) noexcept;
+
+  /// Host-integrated form, for a host that integrates the deflections itself (an STI host:
+  /// port/sti, docs/sti.md): the wheel-level outputs at the host's deflection state `defl` and
+  /// its time derivative `rate` (transient.h HostDeflectionRates), from the same kinematics, load,
+  /// low-speed fade and damping and law call as Step. Changes nothing: neither the state (tick,
+  /// deflections, held wrench) nor output(). Out of contact (airborne, degenerate) the wrench is
+  /// zero and `rate` returns `defl` to zero at max(|V_x|, V_low)/sigma (Step resets it at once).
+  /// A rejected input, or a non-finite `defl`, gives kRejectedHeld with the wrench held in the
+  /// state (zero unless Step was used) and `rate` zero. RT-safe, O(1), no allocation.
+  StepStatus EvaluateAt(const WheelInput& in, const Deflection& defl, StepOutput& out,
+                        Deflection& rate) noexcept;
+
+  /// Zero deflections, tick 0, no held wrench.
+  void Reset() noexcept;
+  const TireState& state() const noexcept { return state_; }
+  void Restore(const TireState& s) noexcept { state_ = s; }
+
+  /// Time of the state: tick * dt, s.
+  Real time_s() const noexcept;
+  Dt dt() const noexcept { return dt_; }
+  bool configured() const noexcept { return configured_; }
+  /// The model given to Configure, unchanged.
+  const Model& model() const noexcept { return model_; }
+  const TireConfig& config() const noexcept { return config_; }
+  /// Effective V_low, m/s, and contact geometry after Configure's defaults.
+  Real v_low_mps() const noexcept { return v_low_mps_; }
+  const ContactGeometry& geometry() const noexcept { return geo_; }
+  /// The output of the last Step/StepSlip without an output argument.
+  const StepOutput& output() const noexcept { return out_; }
+
+ private:
+  struct ContactState;  // the step's load, speeds and slips (tire.cpp)
+  // Transient slip, the law, the outputs and the commit: the part both levels share.
+  // kHost (EvaluateAt): the host's deflection `host` instead of the ZOH update, its derivative
+  // into `rate`, nothing committed. Step and StepSlip instantiate kHost = false.
+  template <bool kHost>
+  StepStatus Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
+                     const Vec3& centre_E_m, StepOutput& out, const Deflection* host,
+                     Deflection* rate) noexcept;
+  // Step (kHost = false) and EvaluateAt (kHost = true): the wheel level up to Advance.
+  template <bool kHost>
+  StepStatus Wheel(const WheelInput& in, StepOutput& out, const Deflection* host, Deflection* rate) noexcept;
+
+  Model model_{};  ///< as given to Configure
+  TireConfig config_{};
+  Dt dt_{};
+  Real dt_s_ = 0;
+  Real v_low_mps_ = 1;
+  ContactGeometry geo_{};
+  PreparedRoad road_{};  ///< config_.road with its trigonometry done at Configure
+  /// tan(alpha_sat) for the wind-up limit, recomputed only when alpha_sat changes: a pure
+  /// function of its key, not state.
+  struct TanMemo {
+    Real alpha_rad = -1;
+    Real tan = 0;
+  } tan_sat_{};
+  bool configured_ = false;
+  TireState state_{};
+  StepOutput out_{};
+};
+
+}  // namespace rtire
