@@ -11,7 +11,7 @@
 //
 // Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct|c-wheel|c-slip|hil-period|
 //                                           road-grid|road-height|road-envelope]
-//        [--outputs all|wrench] [--list-modes] [--tyres N] [--rate-hz R]
+//        [--outputs all|wrench] [--diagnostics none|all] [--list-modes] [--tyres N] [--rate-hz R]
 // hil-period: hil_loop's work under callgrind (bench/hil_instructions.sh): N tyres (default 16) of
 // harty_car and of mf61_car, each at its own phase of the HIL manoeuvre, Tire::Step at dt = 1/R
 // (default 10 kHz); one pass of the manoeuvre as warm-up, then one dump "period <tyre> <k>" per
@@ -21,6 +21,7 @@
 // (Mf62BenchVariant, named <tyre>_as62): the loaded-radius Newton solve included.
 // Tyre-step modes: one Tire (default TireConfig, dt 1 ms) per tyre, reset at each regime, stepping
 // through the regime's points converted by ToWheelInputs / ToSlipLevelInputs (inputs.h).
+// --diagnostics: the tyre-step modes' TireConfig::diagnostics (default none; all: kDiagAll).
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
 #else
@@ -56,6 +57,7 @@ enum class Mode {
 };
 
 Outputs g_outputs = Outputs::kAll;  // --outputs, read by CallLaw
+std::uint32_t g_diagnostics = 0;     // --diagnostics, read by RunStep
 
 // noinline: callgrind toggles on these functions' callees only via the patterns in the script;
 // keeping the call sites out of line keeps the driver's loop out of the counted region.
@@ -226,7 +228,7 @@ double RunStep(Mode mode, const std::string& tyre, const Model& m, int per_call)
   double sink = 0;
   auto tire = std::make_unique<Tire>();
   auto out = std::make_unique<StepOutput>();
-  if (ConfigureBenchTire(*tire, m) != Status::kOk) {
+  if (ConfigureBenchTire(*tire, m, g_diagnostics) != Status::kOk) {
     std::fprintf(stderr, "Tire::Configure failed\n");
     std::exit(2);
   }
@@ -395,11 +397,14 @@ int main(int argc, char** argv) {
       {"sti-normal", Mode::kStiNormal}};
   const std::map<std::string, rtire::Outputs> outputs = {{"all", rtire::Outputs::kAll},
                                                          {"wrench", rtire::Outputs::kWrench}};
+  const std::map<std::string, std::uint32_t> diagnostics = {{"none", 0u}, {"all", rtire::kDiagAll}};
   bool list_modes = false;
   CLI::App app{"count_driver: the calls bench/instructions.sh counts under callgrind"};
   app.add_option("--per-call", per_call, "single calls dumped one by one per regime")->check(CLI::NonNegativeNumber);
   app.add_option("--mode", mode, "what is called")->transform(CLI::CheckedTransformer(modes));
   app.add_option("--outputs", g_outputs, "what the law modes ask for")->transform(CLI::CheckedTransformer(outputs));
+  app.add_option("--diagnostics", g_diagnostics, "the tyre-step modes' diagnostic groups")
+      ->transform(CLI::CheckedTransformer(diagnostics));
   app.add_option("--tyres", hil_tyres, "hil-period: tyres per period")->check(CLI::Range(1, 1024));
   app.add_option("--rate-hz", rate_hz, "hil-period: loop rate, Hz")->check(CLI::Range(1, 1000000));
   app.add_flag("--list-modes", list_modes, "print the modes and exit");

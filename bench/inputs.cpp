@@ -218,10 +218,12 @@ std::vector<SlipLevelInput> ToSlipLevelInputs(const InputSet& set) {
   return out;
 }
 
-Status ConfigureBenchTire(Tire& t, const Model& m) {
+Status ConfigureBenchTire(Tire& t, const Model& m, std::uint32_t diagnostics) {
   Dt dt;
   dt.ns = 1'000'000;
-  return t.Configure(m, TireConfig{}, dt);
+  TireConfig cfg;
+  cfg.diagnostics = diagnostics;
+  return t.Configure(m, cfg, dt);
 }
 
 bool LoadModelFile(const std::string& path, Model& out) {

@@ -106,8 +106,9 @@ std::vector<SlipInput> MakeHilManoeuvre();
 inline std::size_t HilPhase(std::size_t tyre, std::size_t tyres) { return tyre * (kHilManoeuvreSteps / tyres); }
 inline std::size_t HilPoint(std::size_t period, std::size_t phase) { return (period + phase) & (kHilManoeuvreSteps - 1); }
 
-/// The runtime configured as the benchmarks use it: default TireConfig, dt = 1 ms.
-Status ConfigureBenchTire(Tire& t, const Model& m);
+/// The runtime configured as the benchmarks use it: default TireConfig with the given diagnostic
+/// groups (tire.h Diagnostics; default none), dt = 1 ms.
+Status ConfigureBenchTire(Tire& t, const Model& m, std::uint32_t diagnostics = 0);
 
 /// Loads a property file (path) into a model; prints the error and returns false on failure.
 bool LoadModelFile(const std::string& path, Model& out);

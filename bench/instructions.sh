@@ -47,6 +47,10 @@ runs+=("mf_direct_wrench|mf-direct --outputs wrench|$mf_fn")
 if "$driver" --list-modes 2>/dev/null | grep -q '^tire-wheel$'; then
   runs+=("step_wheel|tire-wheel|rtire::Tire::Step(rtire::WheelInput const&, rtire::StepOutput&)")
   runs+=("step_slip|tire-slip|rtire::Tire::StepSlip(rtire::SlipLevelInput const&, rtire::StepOutput&)")
+  # The wheel step with every diagnostic group on (tire.h kDiagAll): what the diagnostics cost.
+  if "$driver" --help 2>/dev/null | grep -q -- '--diagnostics'; then
+    runs+=("step_wheel_diag|tire-wheel --diagnostics all|rtire::Tire::Step(rtire::WheelInput const&, rtire::StepOutput&)")
+  fi
 fi
 # The same steps through the C ABI (librtire.so): the C call's cost over the C++ one.
 if "$driver" --list-modes 2>/dev/null | grep -q '^c-wheel$'; then

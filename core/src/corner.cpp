@@ -26,7 +26,8 @@ Status Corner::Configure(const Model& model, const TireConfig& config, const Cor
       p.susp_damping_Nspm < 0 || p.gravity_mps2 < 0 || (p.vertical_dof && !(p.mass_kg > 0)))
     return Status::kInvalidArgument;
   TireConfig tire_config = config;
-  tire_config.linearise_spin = true;  // the semi-implicit spin step needs dF_x/domega
+  // The semi-implicit spin step needs dF_x/domega and the contact frame and point (its lever).
+  tire_config.diagnostics |= kDiagContact | kDiagSpinLinearisation;
   const Status s = tire_.Configure(model, tire_config, dt);
   if (s != Status::kOk) return s;
   params_ = p;
@@ -88,19 +89,20 @@ StepStatus Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
   const TireState tire_before = tire_.state();  // restored if the spin or height diverges
   const StepStatus tyre_status = tire_.Step(w, out.tire);
   const StepOutput& t = out.tire;
+  const StepDiagnostics& d = tire_.diagnostics();  // the contact frame and point, dF_x/domega
   out.health = t.health;
   if (tyre_status != StepStatus::kAccepted) return tyre_status;  // nothing moves
 
   // Spin: I domega/dt = T_drive + T_tyre - T_friction. T_tyre is the tyre's moment about +y_C
   // at the centre without the rolling-resistance part; M_y acts as Coulomb resistance.
   const Vec3 y_C = in.wheel.carrier.R_EC.col(1).normalized();
-  const Vec3 y_W = t.R_EW.col(1);
+  const Vec3 y_W = d.R_EW.col(1);
   const Real T_rr_Nm = t.contact.My_Nm * y_W.dot(y_C);
   const Real T_tyre_Nm = t.centre.M_E_Nm.dot(y_C) - T_rr_Nm;
   // dT_tyre/domega = L dF_x/domega with the lever L = ((P - centre) × x_W) · y_C (= -R_l, disc).
-  const Vec3 r = t.P_E_m - w.carrier.centre_pos_E_m;
-  const Real lever_m = r.cross(Vec3(t.R_EW.col(0))).dot(y_C);
-  const Real D_Nms = std::max(-lever_m * t.dFx_domega_Nsprad, Real(0));
+  const Vec3 r = d.P_E_m - w.carrier.centre_pos_E_m;
+  const Real lever_m = r.cross(Vec3(d.R_EW.col(0))).dot(y_C);
+  const Real D_Nms = std::max(-lever_m * d.dFx_domega_Nsprad, Real(0));
   const Real I_eff = params_.spin_inertia_kgm2 + dt_s_ * D_Nms;
   const Real T_free_Nm = in.drive_torque_Nm + T_tyre_Nm;
   const Real T_cap_Nm = std::max(in.brake_torque_Nm, Real(0)) + std::abs(T_rr_Nm);

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <new>
 
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
 #include "kinematics_inline.h"  // ComputeSlip and WrenchAtCentre, inlined
@@ -25,8 +24,6 @@ constexpr Real kFdSlip = Real(1e-6);  // slip step of the dF_x/domega finite dif
 constexpr Real kSecantSlipFloor = Real(1e-3);  // |kappa| floor of the secant slope (-)
 constexpr Real kMinSatSlip = Real(1e-3);  // wind-up limit floor when a law reports no saturation
 constexpr Real kMaxSatAngle_rad = Real(1.5);  // alpha_sat cap below pi/2 (tan stays finite)
-
-static_assert(std::is_trivially_destructible_v<ForceOutput>, "Advance constructs it in place");
 
 bool Finite(Real v) noexcept { return std::isfinite(v); }
 bool Within(Real v, Real bound) noexcept { return std::abs(v) <= bound; }
@@ -88,6 +85,7 @@ RoadSample HostRoad(const RoadSample& given) noexcept {
 
 void HeldStepOutput(const TireState& st, Health why, StepOutput& out) noexcept {
   out = StepOutput{};
+  out.status = StepStatus::kRejectedHeld;
   const HeldWrench& h = st.held;
   out.contact.Fx_N = h.Fx_N;
   out.contact.Fy_N = h.Fy_N;
@@ -107,7 +105,7 @@ namespace {
 // Built as a value and assigned whole: out and the state may alias as far as the compiler
 // knows, so field-by-field stores would be 12 ordered scalar copies; this is 6 paired ones.
 void Hold(const StepOutput& out, HeldWrench& held) noexcept {
-  const ForceOutput& c = out.contact;
+  const ContactWrench& c = out.contact;
   const Wrench& w = out.centre;
   const HeldWrench h{c.Fx_N,
                      c.Fy_N,
@@ -212,18 +210,36 @@ RTIRE_RMATH_INLINE bool FormedInputWithin(const SlipInput& s) noexcept {
 // its components, and NaN and +-Inf survive a product (even by 0) and a sum: it is finite only
 // if the contact wrench is, so testing it covers both. Always inlined, so that its values stay in
 // registers.
-RTIRE_RMATH_INLINE bool Committable(const StepOutput& o, const Deflection& next, bool wheel_level) noexcept {
-  const ForceOutput& c = o.contact;
+// The slips given to the law need no test: FormedInputWithin is false for a non-finite one, and
+// SanitizeSlipInput makes it finite. dF_x/domega (0 when not computed) is tested with the wrench.
+RTIRE_RMATH_INLINE bool Committable(const StepOutput& o, const Deflection& next, Real dFx_domega,
+                                    bool wheel_level) noexcept {
+  const ContactWrench& c = o.contact;
   const Real wrench = wheel_level ? Z(o.centre.F_E_N) + Z(o.centre.M_E_Nm)
                                   : Z(c.Fx_N) + Z(c.Fy_N) + Z(c.Fz_N) + Z(c.Mx_Nm) + Z(c.My_Nm) + Z(c.Mz_Nm);
-  const Real z = wrench + Z(next.u_m) + Z(next.v_m) + Z(o.dFx_domega_Nsprad) + Z(o.kappa) +
-                 Z(o.alpha_rad) + Z(o.kappa_t) + Z(o.alpha_t_rad);
-  return Finite(z);
+  return Finite(wrench + Z(next.u_m) + Z(next.v_m) + Z(dFx_domega));
+}
+
+// The diagnostic groups asked for, zeroed: a rejected or out-of-contact step's.
+// groups != 0 only with a caller's `diag`.
+void ZeroDiagnostics(std::uint32_t groups, StepDiagnostics* diag) noexcept {
+  if (groups == 0) return;
+  StepDiagnostics& d = *diag;
+  const StepDiagnostics zero{};
+  if ((groups & kDiagContact) != 0) {
+    d.P_E_m = zero.P_E_m;
+    d.R_EW = zero.R_EW;
+    d.rho_m = d.rho_dot_mps = d.gamma_rad = d.vx_mps = d.vy_mps = d.vsx_mps = d.vsy_mps = 0;
+  }
+  if ((groups & kDiagSlips) != 0)
+    d.kappa = d.alpha_rad = d.phit_1pm = d.kappa_t = d.alpha_t_rad = d.low_speed_weight = d.k_low_Nspm = 0;
+  if ((groups & kDiagLawExtras) != 0) d.extras = ModelExtras{};
+  if ((groups & kDiagSpinLinearisation) != 0) d.dFx_domega_Nsprad = 0;
 }
 
 // Out of contact (airborne or degenerate): zero wrench, deflections reset, state advanced.
 void NoContact(TireState& st, Health::Bit why, StepOutput& out) noexcept {
-  out.contact = ForceOutput{};
+  out.contact = ContactWrench{};
   out.centre = Wrench{};
   out.health.Raise(why);
   st.defl = Deflection{};
@@ -232,24 +248,26 @@ void NoContact(TireState& st, Health::Bit why, StepOutput& out) noexcept {
   st.tick += 1;
 }
 
-// The geometry outputs of the wheel level.
-RTIRE_RMATH_INLINE void SetGeometry(const ContactKinematics& k, StepOutput& out) noexcept {
-  out.P_E_m = k.P_E_m;
-  out.R_EW = k.R_EW;
-  out.rho_m = k.rho_m;
-  out.rho_dot_mps = k.rho_dot_mps;
-  out.Rl_m = k.Rl_m;
-  out.gamma_rad = k.gamma_rad;
-  out.vx_mps = k.vx_mps;
-  out.vy_mps = k.vy_mps;
+// The wheel level's contact diagnostics (the slip velocities are written with the slips).
+void SetGeometry(const ContactKinematics& k, StepDiagnostics& d) noexcept {
+  d.P_E_m = k.P_E_m;
+  d.R_EW = k.R_EW;
+  d.rho_m = k.rho_m;
+  d.rho_dot_mps = k.rho_dot_mps;
+  d.gamma_rad = k.gamma_rad;
+  d.vx_mps = k.vx_mps;
+  d.vy_mps = k.vy_mps;
 }
 
-// The geometry outputs the slip level has.
-void SetSlipLevelGeometry(const SlipLevelInput& in, StepOutput& out) noexcept {
-  out.rho_m = in.use_penetration ? in.pen_m : Real(0);
-  out.rho_dot_mps = in.use_penetration ? in.pen_rate_mps : Real(0);
-  out.gamma_rad = in.gamma_rad;
-  out.vx_mps = in.vx_mps;
+// The contact diagnostics the slip level has (no contact point or frame).
+void SetSlipLevelGeometry(const SlipLevelInput& in, StepDiagnostics& d) noexcept {
+  d.P_E_m.setZero();
+  d.R_EW.setIdentity();
+  d.rho_m = in.use_penetration ? in.pen_m : Real(0);
+  d.rho_dot_mps = in.use_penetration ? in.pen_rate_mps : Real(0);
+  d.gamma_rad = in.gamma_rad;
+  d.vx_mps = in.vx_mps;
+  d.vy_mps = 0;
 }
 
 // Every absurd-input bound finite and > 0 (false for NaN), and the angle bounds in order: |alpha|
@@ -336,9 +354,9 @@ Real Tire::time_s() const noexcept {
   return static_cast<Real>(static_cast<double>(state_.tick) * static_cast<double>(dt_.ns) * 1e-9);
 }
 
-StepStatus Tire::Step(const WheelInput& in) noexcept { return Step(in, out_); }
+StepStatus Tire::Step(const WheelInput& in) noexcept { return Wheel<false>(in, out_, &diag_, nullptr, nullptr); }
 
-StepStatus Tire::StepSlip(const SlipLevelInput& in) noexcept { return StepSlip(in, out_); }
+StepStatus Tire::StepSlip(const SlipLevelInput& in) noexcept { return Slip(in, out_, &diag_); }
 
 // Transient slip, low-speed fade and damping, the law (once), the outputs and the commit; shared
 // by both levels. k: the wheel-level kinematics (nullptr at slip level: no centre wrench, no
@@ -346,10 +364,12 @@ StepStatus Tire::StepSlip(const SlipLevelInput& in) noexcept { return StepSlip(i
 // operating point and the properties then pass in registers, not through memory and a call.
 template <bool kHost>
 RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
-                                            const Vec3& centre_E_m, StepOutput& out,
+                                            const Vec3& centre_E_m, StepOutput& out, StepDiagnostics* diag,
                                             [[maybe_unused]] const Deflection* host,
                                             [[maybe_unused]] Deflection* rate) noexcept {
   const TireConfig& cfg = config_;
+  std::uint32_t groups = diag != nullptr ? cfg.diagnostics : 0u;
+  if constexpr (kHost) groups &= ~std::uint32_t{kDiagSpinLinearisation};
   const Real w = detail::LowSpeedWeight(c.vx_mps, v_low_mps_);
 
   RelaxationParams rp;
@@ -433,28 +453,32 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   if (!FormedInputWithin(s)) s = SanitizeSlipInput(s, kLawLimits, out.health);
 
   // The law, once, through its runtime entry (no input check, its own low-speed model off:
-  // runtime_entries.h), constructed in place: the 200-byte ForceOutput is the law's return slot
-  // (guaranteed elision through both returns), not a temporary copied into out.contact.
-  const Outputs wanted = cfg.law_extras ? Outputs::kAll : Outputs::kWrench;
-  ::new (static_cast<void*>(&out.contact)) ForceOutput(EvaluateInRuntime(model_, s, wanted));
-  const ForceOutput& f = out.contact;
+  // runtime_entries.h).
+  const bool extras = (groups & kDiagLawExtras) != 0;
+  const ForceOutput f = EvaluateInRuntime(model_, s, extras ? Outputs::kAll : Outputs::kWrench);
+  out.contact = ContactWrench{f.Fx_N, f.Fy_N, f.Fz_N, f.Mx_Nm, f.My_Nm, f.Mz_Nm};
   out.Re_m = c.Re_m;
-  out.vsx_mps = c.kin.vsx_mps;
-  out.vsy_mps = c.kin.vsy_mps;
-  out.kappa = s.kappa;
-  out.alpha_rad = s.alpha_rad;
-  out.phit_1pm = s.phit_1pm;
-  out.kappa_t = s.kappa_t;
-  out.alpha_t_rad = s.alpha_t_rad;
-  out.low_speed_weight = w;
-  out.k_low_Nspm = kx;
   out.health.Merge(f.health);
   if (w > 0) out.health.Raise(Health::kLowSpeed);
   if (ds.limited) out.health.Raise(Health::kSaturated);
+  if ((groups & kDiagContact) != 0) {
+    diag->vsx_mps = c.kin.vsx_mps;
+    diag->vsy_mps = c.kin.vsy_mps;
+  }
+  if ((groups & kDiagSlips) != 0) {
+    diag->kappa = s.kappa;
+    diag->alpha_rad = s.alpha_rad;
+    diag->phit_1pm = s.phit_1pm;
+    diag->kappa_t = s.kappa_t;
+    diag->alpha_t_rad = s.alpha_t_rad;
+    diag->low_speed_weight = w;
+    diag->k_low_Nspm = kx;
+  }
+  if (extras) diag->extras = f.extras;
 
-  out.dFx_domega_Nsprad = 0;
+  Real dFx_domega_Nsprad = 0;
   if (k != nullptr) {
-    if (!kHost && cfg.linearise_spin) {
+    if (!kHost && (groups & kDiagSpinLinearisation) != 0) {
       // dF_x/domega (only when asked: Corner) by a forward difference of the law along the
       // slips' dependence on omega: a second law call. d(kappa)/d(omega) through the kinematic
       // slip (Re/den), the deflection (phi Re/sigma) and the low-speed damping (w k Re/K).
@@ -477,7 +501,7 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
         // equilibrium.
         const Real secant = std::abs(f.Fx_N) * std::abs(dkappa_domega) /
                             std::max(std::abs(kappa_iso), kSecantSlipFloor);
-        out.dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
+        dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
       }
     }
     out.centre = detail::WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
@@ -486,14 +510,18 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
     out.centre = Wrench{};
     out.Rl_m = f.extras.Rl_m;
   }
-  if (!Committable(out, ds.next, k != nullptr)) {
+  if (!Committable(out, ds.next, dFx_domega_Nsprad, k != nullptr)) {
     HeldStepOutput(state_, Health{Health::kUnstable}, out);
+    ZeroDiagnostics(groups, diag);
     if constexpr (kHost) *rate = Deflection{};
     return StepStatus::kRejectedHeld;
   }
+  if ((groups & kDiagSpinLinearisation) != 0) diag->dFx_domega_Nsprad = dFx_domega_Nsprad;
+  out.status = StepStatus::kAccepted;
   if constexpr (kHost) {
     if (!std::isfinite(rate->u_m + rate->v_m)) {
       HeldStepOutput(state_, Health{Health::kUnstable}, out);
+      ZeroDiagnostics(groups, diag);
       *rate = Deflection{};
       return StepStatus::kRejectedHeld;
     }
@@ -522,7 +550,7 @@ void ReleaseRates(const Model& m, const TireConfig& cfg, Real v_low_mps, const C
 }  // namespace
 
 template <bool kHost>
-RTIRE_RMATH_INLINE StepStatus Tire::Wheel(const WheelInput& in, StepOutput& out,
+RTIRE_RMATH_INLINE StepStatus Tire::Wheel(const WheelInput& in, StepOutput& out, StepDiagnostics* diag,
                                           [[maybe_unused]] const Deflection* host,
                                           [[maybe_unused]] Deflection* rate) noexcept {
   Health why;
@@ -530,8 +558,11 @@ RTIRE_RMATH_INLINE StepStatus Tire::Wheel(const WheelInput& in, StepOutput& out,
     out = StepOutput{};
     return StepStatus::kUnconfigured;
   }
+  std::uint32_t groups = diag != nullptr ? config_.diagnostics : 0u;
+  if constexpr (kHost) groups &= ~std::uint32_t{kDiagSpinLinearisation};
   if (!WheelInputOk(in, config_.wheel_limits, why)) {
     HeldStepOutput(state_, why, out);
+    ZeroDiagnostics(groups, diag);
     return StepStatus::kRejectedHeld;
   }
 
@@ -539,46 +570,58 @@ RTIRE_RMATH_INLINE StepStatus Tire::Wheel(const WheelInput& in, StepOutput& out,
   const RoadSample road = in.road_given ? HostRoad(in.road)
                                         : SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal unit at Configure
   const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
-  if (k.degenerate) {
-    out = StepOutput{};
-    SetGeometry(k, out);
-    if constexpr (kHost) {
-      out.health.Raise(Health::kDegenerateGeometry);
-      ReleaseRates(model_, config_, v_low_mps_, k, *host, *rate);
-    } else {
-      NoContact(state_, Health::kDegenerateGeometry, out);
-    }
-    return StepStatus::kAccepted;
+  Real Fz_N = 0;
+  bool clamped = false;
+  if (!k.degenerate) {
+    Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
+    clamped = ClampLoad(Fz_N, config_.slip_limits.Fz_max_N);
   }
-  Real Fz_N = VerticalLoad(model_, config_.continuous_touchdown, k.rho_m, k.rho_dot_mps);
-  const bool clamped = ClampLoad(Fz_N, config_.slip_limits.Fz_max_N);
-  if (!(Fz_N > 0)) {
+  if (k.degenerate || !(Fz_N > 0)) {
+    const Health::Bit bit = k.degenerate ? Health::kDegenerateGeometry : Health::kAirborne;
     out = StepOutput{};
-    SetGeometry(k, out);
+    out.status = StepStatus::kAccepted;
+    out.Rl_m = k.Rl_m;
+    ZeroDiagnostics(groups, diag);
+    if ((groups & kDiagContact) != 0) SetGeometry(k, *diag);
     if constexpr (kHost) {
-      out.health.Raise(Health::kAirborne);
+      out.health.Raise(bit);
       ReleaseRates(model_, config_, v_low_mps_, k, *host, *rate);
     } else {
-      NoContact(state_, Health::kAirborne, out);
+      NoContact(state_, bit, out);
     }
     return StepStatus::kAccepted;
   }
 
-  // Every output field is written below (no zeroing of the whole StepOutput first).
   out.health = Health{};
   if (clamped) out.health.Raise(Health::kInputClamped);
-  SetGeometry(k, out);
+  out.Rl_m = k.Rl_m;
+  if ((groups & kDiagContact) != 0) SetGeometry(k, *diag);
   ContactState c;
   const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
                                       in.omega_radps, in.p_pa, road.mu_scale);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
   c.kin = detail::ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
   c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
-  return Advance<kHost>(c, x, &k, in.carrier.centre_pos_E_m, out, host, rate);
+  return Advance<kHost>(c, x, &k, in.carrier.centre_pos_E_m, out, groups != 0 ? diag : nullptr, host, rate);
+}
+
+StepStatus Tire::Step(const WheelInput& in, StepOutput& out, StepDiagnostics& diag) noexcept {
+  return Wheel<false>(in, out, &diag, nullptr, nullptr);
 }
 
 StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
-  return Wheel<false>(in, out, nullptr, nullptr);
+  return Wheel<false>(in, out, &diag_, nullptr, nullptr);
+}
+
+StepStatus Tire::EvaluateAt(const WheelInput& in, const Deflection& defl, StepOutput& out,
+                            Deflection& rate, StepDiagnostics& diag) noexcept {
+  rate = Deflection{};
+  if (configured_ && !std::isfinite(defl.u_m + defl.v_m)) {
+    HeldStepOutput(state_, Health{Health::kNonFiniteInput}, out);
+    ZeroDiagnostics(config_.diagnostics & ~std::uint32_t{kDiagSpinLinearisation}, &diag);
+    return StepStatus::kRejectedHeld;
+  }
+  return Wheel<true>(in, out, &diag, &defl, &rate);
 }
 
 StepStatus Tire::EvaluateAt(const WheelInput& in, const Deflection& defl, StepOutput& out,
@@ -588,17 +631,25 @@ StepStatus Tire::EvaluateAt(const WheelInput& in, const Deflection& defl, StepOu
     HeldStepOutput(state_, Health{Health::kNonFiniteInput}, out);
     return StepStatus::kRejectedHeld;
   }
-  return Wheel<true>(in, out, &defl, &rate);
+  return Wheel<true>(in, out, nullptr, &defl, &rate);
 }
 
-StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
+StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out, StepDiagnostics& diag) noexcept {
+  return Slip(in, out, &diag);
+}
+
+StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept { return Slip(in, out, &diag_); }
+
+StepStatus Tire::Slip(const SlipLevelInput& in, StepOutput& out, StepDiagnostics* diag) noexcept {
   Health why;
   if (!configured_) {
     out = StepOutput{};
     return StepStatus::kUnconfigured;
   }
+  const std::uint32_t groups = config_.diagnostics;
   if (!SlipInputOk(in, config_.slip_limits, config_.wheel_limits.pos_max_m, why)) {
     HeldStepOutput(state_, why, out);
+    ZeroDiagnostics(groups, diag);
     return StepStatus::kRejectedHeld;
   }
   Real Fz_N = in.Fz_N;
@@ -609,18 +660,15 @@ StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   }
   if (!(Fz_N > 0)) {
     out = StepOutput{};
-    SetSlipLevelGeometry(in, out);
+    out.status = StepStatus::kAccepted;
+    ZeroDiagnostics(groups, diag);
+    if ((groups & kDiagContact) != 0) SetSlipLevelGeometry(in, *diag);
     NoContact(state_, Health::kAirborne, out);
     return StepStatus::kAccepted;
   }
-  // Every output field is written (the wheel-level geometry is zero at slip level).
   out.health = Health{};
   if (clamped) out.health.Raise(Health::kInputClamped);
-  out.P_E_m.setZero();
-  out.R_EW.setIdentity();
-  out.Rl_m = 0;
-  out.vy_mps = 0;
-  SetSlipLevelGeometry(in, out);
+  if ((groups & kDiagContact) != 0) SetSlipLevelGeometry(in, *diag);
 
   ContactState c;
   const RuntimeProperties x = c.Start(model_, Fz_N, in.pen_rate_mps, in.gamma_rad, in.vx_mps,
@@ -633,8 +681,8 @@ StepStatus Tire::StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept {
   c.kin.alpha_rad = in.alpha_rad;
   c.kin.phit_1pm = in.phit_1pm;
   c.den_mps = std::max(abs_vx, config_.v_eps_mps);
-  out.vy_mps = c.kin.vsy_mps;
-  return Advance<false>(c, x, nullptr, Vec3::Zero(), out, nullptr, nullptr);
+  if ((groups & kDiagContact) != 0) diag->vy_mps = c.kin.vsy_mps;
+  return Advance<false>(c, x, nullptr, Vec3::Zero(), out, diag, nullptr, nullptr);
 }
 
 }  // namespace rtire

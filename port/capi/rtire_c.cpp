@@ -1,7 +1,7 @@
 // rtire C ABI (rtire/rtire.h) over the C++ runtime. The tyre lives in caller memory; the
-// step's input and output structs are layout-identical to rtire::WheelInput / SlipLevelInput and
-// rtire::StepOutput (checked below), so a step reads the caller's input and writes the caller's
-// rtire_output in place: no copy either way.
+// step's input structs are layout-identical to rtire::WheelInput / SlipLevelInput (checked
+// below), so a step reads the caller's input in place; its rtire_output is filled from the
+// step's StepOutput and StepDiagnostics (CopyStepOutput).
 #include "rtire/rtire.h"
 
 #include <cmath>
@@ -47,7 +47,7 @@ struct rtire_tyre {
 
 namespace {
 
-// ---- layout: rtire_output is rtire::StepOutput, rtire_force_output is rtire::ForceOutput -----
+// ---- layout: rtire_force_output is rtire::ForceOutput, the inputs are the C++ inputs ---------
 #define RTIRE_SAME_OFFSET(C, Cpp, c_field, cpp_field) \
   static_assert(offsetof(C, c_field) == offsetof(Cpp, cpp_field), #c_field " moved")
 RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, Re_m, Re_m);
@@ -59,31 +59,6 @@ RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, Mz_Nm, Mz_Nm);
 RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, extras, extras);
 RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, health, health);
 static_assert(sizeof(rtire_force_output) == sizeof(rtire::ForceOutput), "force output size");
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, contact, contact);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, F_E_N, centre.F_E_N);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, M_E_Nm, centre.M_E_Nm);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, P_E_m, P_E_m);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, R_EW, R_EW);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, rho_m, rho_m);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, rho_dot_mps, rho_dot_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, Rl_m, Rl_m);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, Re_m, Re_m);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, gamma_rad, gamma_rad);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vx_mps, vx_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vy_mps, vy_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vsx_mps, vsx_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vsy_mps, vsy_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, kappa, kappa);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, alpha_rad, alpha_rad);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, phit_1pm, phit_1pm);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, kappa_t, kappa_t);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, alpha_t_rad, alpha_t_rad);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, low_speed_weight, low_speed_weight);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, k_low_Nspm, k_low_Nspm);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, dFx_domega_Nsprad, dFx_domega_Nsprad);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, health, health);
-static_assert(sizeof(rtire_output) == sizeof(rtire::StepOutput), "step output size");
-static_assert(alignof(rtire_output) == alignof(rtire::StepOutput), "step output alignment");
 static_assert(sizeof(rtire::Health) == sizeof(std::uint32_t), "health is a uint32_t");
 // The inputs: rtire_wheel_input is rtire::WheelInput, rtire_slip_level_input rtire::SlipLevelInput
 // (Vec3 = 3 doubles, R_EC row-major 3x3 = 9 doubles, C99 bool = C++ bool, one byte).
@@ -122,10 +97,60 @@ static_assert(sizeof(rtire_slip_level_input) == sizeof(rtire::SlipLevelInput), "
 static_assert(alignof(rtire_slip_level_input) == alignof(rtire::SlipLevelInput), "slip input alignment");
 #undef RTIRE_SAME_OFFSET
 
-// The caller's rtire_output is written as the StepOutput it is laid out as (asserted above):
-// plain doubles and one uint32_t, no constructor run, no copy.
-rtire::StepOutput& AsStepOutput(rtire_output* out) noexcept {
-  return *std::launder(reinterpret_cast<rtire::StepOutput*>(out));
+// The C tyre's diagnostic groups: every field of rtire_output (the law's extras and dF_x/domega
+// when the C configuration asks for them).
+std::uint32_t CDiagnostics(bool linearise_spin, bool law_extras) noexcept {
+  return rtire::kDiagContact | rtire::kDiagSlips | (law_extras ? rtire::kDiagLawExtras : 0u) |
+         (linearise_spin ? rtire::kDiagSpinLinearisation : 0u);
+}
+
+void Copy3(const rtire::Vec3& v, double* dst) noexcept {
+  for (int i = 0; i < 3; ++i) dst[i] = v[i];
+}
+
+// The step's output and diagnostics into the caller's rtire_output. Without law_extras the extras
+// hold R_e and R_l alone (rtire.h), the step's.
+void CopyStepOutput(const rtire::StepOutput& o, const rtire::StepDiagnostics& d, bool law_extras,
+                    rtire_output* out) noexcept {
+  rtire::ForceOutput c{};
+  c.Fx_N = o.contact.Fx_N;
+  c.Fy_N = o.contact.Fy_N;
+  c.Fz_N = o.contact.Fz_N;
+  c.Mx_Nm = o.contact.Mx_Nm;
+  c.My_Nm = o.contact.My_Nm;
+  c.Mz_Nm = o.contact.Mz_Nm;
+  if (law_extras) {
+    c.extras = d.extras;
+  } else {
+    c.extras.Re_m = o.Re_m;
+    c.extras.Rl_m = o.Rl_m;
+  }
+  c.health = o.health;
+  *std::launder(reinterpret_cast<rtire::ForceOutput*>(&out->contact)) = c;
+  Copy3(o.centre.F_E_N, out->F_E_N);
+  Copy3(o.centre.M_E_Nm, out->M_E_Nm);
+  Copy3(d.P_E_m, out->P_E_m);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) out->R_EW[3 * j + i] = d.R_EW(i, j);
+  out->rho_m = d.rho_m;
+  out->rho_dot_mps = d.rho_dot_mps;
+  out->Rl_m = o.Rl_m;
+  out->Re_m = o.Re_m;
+  out->gamma_rad = d.gamma_rad;
+  out->vx_mps = d.vx_mps;
+  out->vy_mps = d.vy_mps;
+  out->vsx_mps = d.vsx_mps;
+  out->vsy_mps = d.vsy_mps;
+  out->kappa = d.kappa;
+  out->alpha_rad = d.alpha_rad;
+  out->phit_1pm = d.phit_1pm;
+  out->kappa_t = d.kappa_t;
+  out->alpha_t_rad = d.alpha_t_rad;
+  out->low_speed_weight = d.low_speed_weight;
+  out->k_low_Nspm = d.k_low_Nspm;
+  out->dFx_domega_Nsprad = d.dFx_domega_Nsprad;
+  out->health = o.health.bits;
+  out->reserved = 0;
 }
 // The caller's input is read as the C++ input it is laid out as (asserted above): the step
 // reads it in place, so a C step costs the pointer checks and the call, not a copy.
@@ -211,8 +236,7 @@ bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) 
   o.shape = c.shape == RTIRE_SHAPE_DISC ? rtire::ContactShape::kDisc : rtire::ContactShape::kToroidal;
   o.transient = c.transient;
   o.continuous_touchdown = c.continuous_touchdown;
-  o.linearise_spin = c.linearise_spin;
-  o.law_extras = c.law_extras;
+  o.diagnostics = CDiagnostics(c.linearise_spin, c.law_extras);
   o.crown_radius_m = c.crown_radius_m;
   o.v_low_mps = c.v_low_mps;
   o.lowspeed_zeta = c.lowspeed_zeta;
@@ -400,8 +424,8 @@ rtire_config rtire_config_default(void) {
   c.shape = d.shape == rtire::ContactShape::kDisc ? RTIRE_SHAPE_DISC : RTIRE_SHAPE_TOROIDAL;
   c.transient = d.transient;
   c.continuous_touchdown = d.continuous_touchdown;
-  c.linearise_spin = d.linearise_spin;
-  c.law_extras = d.law_extras;
+  c.linearise_spin = (d.diagnostics & rtire::kDiagSpinLinearisation) != 0;
+  c.law_extras = (d.diagnostics & rtire::kDiagLawExtras) != 0;
   c.crown_radius_m = d.crown_radius_m;
   c.v_low_mps = d.v_low_mps;
   c.lowspeed_zeta = d.lowspeed_zeta;
@@ -566,15 +590,29 @@ rtire_status rtire_tyre_reset(rtire_tyre* tyre) {
   return RTIRE_OK;
 }
 
+namespace {
+bool LawExtras(const rtire_tyre* tyre) noexcept {
+  return (tyre->tire.config().diagnostics & rtire::kDiagLawExtras) != 0;
+}
+}  // namespace
+
 rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  return ToC(tyre->tire.Step(AsWheelInput(in), AsStepOutput(out)));
+  rtire::StepOutput o;
+  rtire::StepDiagnostics d;
+  const rtire::StepStatus st = tyre->tire.Step(AsWheelInput(in), o, d);
+  CopyStepOutput(o, d, LawExtras(tyre), out);
+  return ToC(st);
 }
 
 rtire_step_result rtire_tyre_step_slip(rtire_tyre* tyre, const rtire_slip_level_input* in,
                                        rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  return ToC(tyre->tire.StepSlip(AsSlipLevelInput(in), AsStepOutput(out)));
+  rtire::StepOutput o;
+  rtire::StepDiagnostics d;
+  const rtire::StepStatus st = tyre->tire.StepSlip(AsSlipLevelInput(in), o, d);
+  CopyStepOutput(o, d, LawExtras(tyre), out);
+  return ToC(st);
 }
 
 rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, rtire_force_output* out) {
@@ -593,7 +631,7 @@ rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, 
   s.mu_road = in->mu_road;
   s.pen_rate_mps = in->pen_rate_mps;
   s.omega_given = in->omega_given;
-  const rtire::Outputs what = tyre->tire.config().law_extras ? rtire::Outputs::kAll : rtire::Outputs::kWrench;
+  const rtire::Outputs what = LawExtras(tyre) ? rtire::Outputs::kAll : rtire::Outputs::kWrench;
   AsForceOutput(out) = rtire::Evaluate(m, rtire::MakeSteadyState(s), what);
   return RTIRE_OK;
 }

@@ -215,7 +215,6 @@ py::dict Rig(const Tyre& tyre, bool toroidal, double duration_s, double dt_s, co
   rig::TyreSetup t;
   t.model = tyre.model;
   t.config.shape = toroidal ? ContactShape::kToroidal : ContactShape::kDisc;
-  t.config.law_extras = true;  // the rig records mu_x, mu_y
   const rig::RigSetup setup = RigSetupFrom(options);
   if (!(dt_s > 0 && dt_s <= 0.01) || !(duration_s > 0 && duration_s <= 1000))
     throw py::value_error("rtire.rig: dt_s must be in (0, 0.01] s and duration_s in (0, 1000] s");

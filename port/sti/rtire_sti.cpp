@@ -190,6 +190,7 @@ bool Initialise(Slot& slot, std::string_view spec, int* ierr, char* tyrmod, std:
   rtire::TireConfig cfg;
   cfg.shape = rtire::Geometry(model).crown_radius_m > 0 ? rtire::ContactShape::kToroidal
                                                         : rtire::ContactShape::kDisc;
+  cfg.diagnostics = rtire::kDiagContact | rtire::kDiagSlips;  // VARINF's kinematics and slips
   // dt is the runtime's own step, which the host form never takes: any valid value.
   const rtire::Status s = slot.tire.Configure(model, cfg, rtire::Dt{1'000'000});
   if (s != rtire::Status::kOk) {
@@ -216,7 +217,8 @@ bool CarrierAxesUnit(const double* t) noexcept {
 
 // The STI's wrench at the centre in carrier axes (FORCES, TORQUE), and the contact wrench's
 // copies, kinematics and road in VARINF.
-void FillOutputs(const rtire::StepOutput& o, const double* tramat, const rtire::Deflection& rate,
+void FillOutputs(const rtire::StepOutput& o, const rtire::StepDiagnostics& d, const double* tramat,
+                 const rtire::Deflection& rate,
                  const rtire::RoadSample& road, double omegar, double* forces, double* torque, double* varinf) noexcept {
   // Into carrier axes: component i is carrier axis i (column i of TRAMAT) dotted with the vector.
   double F_C[3], M_C[3];
@@ -243,7 +245,7 @@ void FillOutputs(const rtire::StepOutput& o, const double* tramat, const rtire::
   zero(var::kSurface + 3, var::kLoadedRadius);
   v[var::kMuX] = 0;
   v[var::kMuY] = 0;
-  const rtire::ForceOutput& c = o.contact;
+  const rtire::ContactWrench& c = o.contact;
   const double w[6] = {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm};
   // ISO-W -> SAE: x kept, y and z negated (F_y, F_z, M_y, M_z change sign).
   const double sign[3] = {1, -1, -1};
@@ -256,22 +258,22 @@ void FillOutputs(const rtire::StepOutput& o, const double* tramat, const rtire::
     v[var::kMxSae + i] = sign[i] * w[3 + i];
     v[var::kFxHub + i] = F_C[i];
     v[var::kMxHub + i] = M_C[i];
-    v[var::kContact + i] = o.P_E_m[i];
+    v[var::kContact + i] = d.P_E_m[i];
     v[var::kNormal + i] = road.normal_E[i];
     v[var::kSurface + i] = road.mu_scale;
   }
-  v[var::kSlipAngle] = o.alpha_t_rad;
-  v[var::kSlip] = o.kappa_t;
-  v[var::kCamber] = o.gamma_rad;
-  v[var::kPen] = o.rho_m;
-  v[var::kPenRate] = o.rho_dot_mps;
-  v[var::kVsx] = o.vsx_mps;
-  v[var::kVsy] = o.vsy_mps;
-  v[var::kVx] = o.vx_mps;
+  v[var::kSlipAngle] = d.alpha_t_rad;
+  v[var::kSlip] = d.kappa_t;
+  v[var::kCamber] = d.gamma_rad;
+  v[var::kPen] = d.rho_m;
+  v[var::kPenRate] = d.rho_dot_mps;
+  v[var::kVsx] = d.vsx_mps;
+  v[var::kVsy] = d.vsy_mps;
+  v[var::kVx] = d.vx_mps;
   v[var::kRe] = o.Re_m;
   v[var::kOmega] = omegar;
-  v[var::kSlipAngleKin] = o.alpha_rad;
-  v[var::kSlipKin] = o.kappa;
+  v[var::kSlipAngleKin] = d.alpha_rad;
+  v[var::kSlipKin] = d.kappa;
   v[var::kDudt] = rate.u_m;
   v[var::kDvdt] = rate.v_m;
   if (c.Fz_N > 0) {
@@ -282,11 +284,11 @@ void FillOutputs(const rtire::StepOutput& o, const double* tramat, const rtire::
 }
 
 // Static mode (ISWTCH 0): the vertical force alone, moved to the centre.
-void KeepVerticalOnly(rtire::StepOutput& o, const rtire::Vec3& centre_E_m) noexcept {
+void KeepVerticalOnly(rtire::StepOutput& o, const rtire::StepDiagnostics& d, const rtire::Vec3& centre_E_m) noexcept {
   const double Fz = o.contact.Fz_N;
-  o.contact = rtire::ForceOutput{};
+  o.contact = rtire::ContactWrench{};
   o.contact.Fz_N = Fz;
-  o.centre = rtire::WrenchAtCentre(o.R_EW, o.P_E_m, centre_E_m, rtire::Vec3(0, 0, Fz), rtire::Vec3::Zero());
+  o.centre = rtire::WrenchAtCentre(d.R_EW, d.P_E_m, centre_E_m, rtire::Vec3(0, 0, Fz), rtire::Vec3::Zero());
 }
 
 }  // namespace
@@ -434,8 +436,9 @@ void tyr501_(
   const bool dynamic = *iswtch != kStatic;
   const rtire::Deflection state{deqvar[0], deqvar[1]};
   rtire::StepOutput o;
+  rtire::StepDiagnostics d;
   rtire::Deflection rate;
-  const rtire::StepStatus st = slot->tire.EvaluateAt(in, state, o, rate);
+  const rtire::StepStatus st = slot->tire.EvaluateAt(in, state, o, rate, d);
   if (!axes_ok || st != rtire::StepStatus::kAccepted) {
     zero_outputs();
     Fail(kErrRejected, ierr, tyrmod, tyrmod_len,
@@ -443,12 +446,12 @@ void tyr501_(
     return;
   }
   if (!dynamic) {
-    KeepVerticalOnly(o, centre_E_m);
+    KeepVerticalOnly(o, d, centre_E_m);
     rate = rtire::Deflection{};
   }
   deqder[0] = rate.u_m;
   deqder[1] = rate.v_m;
-  FillOutputs(o, tramat, rate, r, *omegar, forces, torque, varinf);
+  FillOutputs(o, d, tramat, rate, r, *omegar, forces, torque, varinf);
   if (*nvars > kNvars) std::fill(varinf + kNvars, varinf + *nvars, 0.0);  // beyond Adams slot 95
 }
 

@@ -37,7 +37,28 @@ inline Model HartyTg2() {
   return t->model;
 }
 
+/// A step's output and its diagnostics in one value, for the tests that read both: passed as both
+/// out-parameters, Step(in, r, r) (the two have no field name in common).
+struct StepRecord : StepOutput, StepDiagnostics {};
+
+/// `cfg` with every diagnostic group on.
+inline TireConfig AllDiagnostics(TireConfig cfg = {}) {
+  cfg.diagnostics = kDiagAll;
+  return cfg;
+}
+
+/// A tyre with the default configuration and the diagnostic groups `diagnostics`.
+inline Tire MakeTireWith(const Model& m, std::uint32_t diagnostics) {
+  TireConfig cfg;
+  cfg.diagnostics = diagnostics;
+  Tire t;
+  EXPECT_EQ(t.Configure(m, cfg, Dt{1'000'000}), Status::kOk);
+  return t;
+}
+
+/// A tyre configured with `cfg` and every diagnostic group on (the runtime tests read them).
 inline Tire MakeTire(const Model& m, TireConfig cfg = {}, std::int64_t dt_ns = 1'000'000) {
+  cfg.diagnostics = kDiagAll;
   Tire t;
   EXPECT_EQ(t.Configure(m, cfg, Dt{dt_ns}), Status::kOk);
   return t;
@@ -141,7 +162,7 @@ inline Model AsTheStepEvaluatesIt(Model m) {
 
 /// The law's input a step reports (StepOutput: as given to the law), with the spin rate,
 /// pressure and road friction of the step's input: what the law's checked entry is compared on.
-inline SlipInput LawInputOf(const StepOutput& o, Real omega_radps, Real p_pa, Real mu_road) {
+inline SlipInput LawInputOf(const StepRecord& o, Real omega_radps, Real p_pa, Real mu_road) {
   SlipInput s;
   s.Fz_N = o.contact.Fz_N;
   s.kappa = o.kappa;
@@ -173,13 +194,19 @@ inline bool BitEqual(const TireState& a, const TireState& b) {
 }
 
 inline bool OutputFinite(const StepOutput& o) {
-  const ForceOutput& c = o.contact;
+  const ContactWrench& c = o.contact;
   return std::isfinite(c.Fx_N) && std::isfinite(c.Fy_N) && std::isfinite(c.Fz_N) &&
          std::isfinite(c.Mx_Nm) && std::isfinite(c.My_Nm) && std::isfinite(c.Mz_Nm) &&
-         o.centre.F_E_N.allFinite() && o.centre.M_E_Nm.allFinite() && o.P_E_m.allFinite() &&
-         o.R_EW.allFinite() && std::isfinite(o.kappa) && std::isfinite(o.alpha_rad) &&
-         std::isfinite(o.kappa_t) && std::isfinite(o.alpha_t_rad) && std::isfinite(o.rho_m) &&
-         std::isfinite(o.dFx_domega_Nsprad) && std::isfinite(o.vsx_mps) && std::isfinite(o.vsy_mps);
+         o.centre.F_E_N.allFinite() && o.centre.M_E_Nm.allFinite() && std::isfinite(o.Re_m) &&
+         std::isfinite(o.Rl_m);
+}
+
+/// The output and every diagnostic finite.
+inline bool OutputFinite(const StepRecord& o) {
+  return OutputFinite(static_cast<const StepOutput&>(o)) && o.P_E_m.allFinite() && o.R_EW.allFinite() &&
+         std::isfinite(o.kappa) && std::isfinite(o.alpha_rad) && std::isfinite(o.kappa_t) &&
+         std::isfinite(o.alpha_t_rad) && std::isfinite(o.rho_m) && std::isfinite(o.dFx_domega_Nsprad) &&
+         std::isfinite(o.vsx_mps) && std::isfinite(o.vsy_mps);
 }
 
 /// A point mass carried by one corner on a road (test-side "vehicle"): semi-implicit Euler in

@@ -18,9 +18,9 @@ TEST(Toroidal, LeanedMotorcycleTyreKeepsItsLoadAndGivesCamberForce) {
   in.carrier.R_EC = CarrierRotation(g);
   in.carrier.centre_pos_E_m = Vec3(0, 0, rc - rho + (R0 - rc) * std::cos(g));
   in.carrier.centre_vel_E_mps = Vec3(15, 0, 0);
-  StepOutput o;
+  StepRecord o;
   in.omega_radps = 15 / (R0 - rho);  // free rolling on Harty's R_e = R0 - F_z/K_z
-  for (int i = 0; i < 500; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
+  for (int i = 0; i < 500; ++i) EXPECT_EQ(tire.Step(in, o, o), StepStatus::kAccepted);
   // THEN the penetration is measured on the crown (10 mm at any lean: a disc would lose contact),
   EXPECT_NEAR(o.rho_m, rho, 1e-12);
   EXPECT_NEAR(o.contact.Fz_N, m.harty.Kz_Npm * rho, 1e-6);

@@ -181,8 +181,8 @@ TEST(InclinedRoad, ContactFrameFromTheNormalAndWrenchOnATenDegreeSlope) {
   in.carrier.R_EC = Eigen::AngleAxis<Real>(-th, Vec3::UnitY()).toRotationMatrix();  // pitched up the slope
   in.carrier.centre_vel_E_mps = 5 * Vec3(std::cos(th), 0, std::sin(th));
   in.omega_radps = 5 / (g.R0_m - rho) * 1.02;  // driving, kappa = 0.02
-  StepOutput o;
-  for (int i = 0; i < 400; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
+  StepRecord o;
+  for (int i = 0; i < 400; ++i) EXPECT_EQ(tire.Step(in, o, o), StepStatus::kAccepted);
   // THEN z_W = n, x_W up the slope, P on the plane, rho = 10 mm, load Kz rho
   EXPECT_TRUE(o.R_EW.col(2).isApprox(n, 1e-15));
   EXPECT_TRUE(o.R_EW.col(0).isApprox(Vec3(std::cos(th), 0, std::sin(th)), 1e-15));

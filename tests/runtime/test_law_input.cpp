@@ -56,7 +56,7 @@ TEST(Configure, RejectsBoundsLooserThanTheLaws) {
 }
 
 // The law's input of a wheel-level step on the built-in road.
-SlipInput WheelLawInputOf(const WheelInput& in, const StepOutput& o) {
+SlipInput WheelLawInputOf(const WheelInput& in, const StepRecord& o) {
   return LawInputOf(o, in.omega_radps, in.p_pa, TireConfig{}.road.mu_scale);
 }
 
@@ -93,9 +93,9 @@ TEST(LawInput, IsWithinTheLawsLimitsAndGivesTheForcesOfTheCheckedEntry) {
       // GIVEN 600 random wheel states, a quarter of them at standstill under a spinning wheel
       for (int i = 0; i < 600; ++i) {
         const WheelInput in = RandomWheel(g, d);
-        StepOutput o;
+        StepRecord o;
         // WHEN the tyre steps
-        ASSERT_EQ(t.Step(in, o), StepStatus::kAccepted) << name << " step " << i;
+        ASSERT_EQ(t.Step(in, o, o), StepStatus::kAccepted) << name << " step " << i;
         if (!(o.contact.Fz_N > 0)) continue;
         // THEN the law was given slips within its limits, flagged when they were clamped
         EXPECT_LE(std::abs(o.kappa), law.kappa_max) << name;
@@ -135,8 +135,8 @@ TEST(LawInput, ASpinningWheelAtWalkingPaceGivesTheLawTheSlipBound) {
   Tire t = MakeTire(m, cfg);
   WheelInput in = RollingInput(m, Rolling{2, 0, 0, 0, 4000});
   in.omega_radps = 1000;
-  StepOutput o;
-  ASSERT_EQ(t.Step(in, o), StepStatus::kAccepted);
+  StepRecord o;
+  ASSERT_EQ(t.Step(in, o, o), StepStatus::kAccepted);
   ASSERT_GT(o.Re_m * in.omega_radps / o.vx_mps - 1, InputLimits{}.kappa_max);
   // THEN the law is given kappa at its bound +100 (ISO: driving), and the step says so
   EXPECT_EQ(o.low_speed_weight, 0);

@@ -40,8 +40,8 @@ TEST(MfRuntime, TheStepEvaluatesTheLawWithItsLowSpeedModelOff) {
   s.alpha_rad = 0.04;
   s.vx_mps = 0.5 * m.mf.VXLOW;
   s.omega_radps = 3;
-  StepOutput o;
-  ASSERT_EQ(t.StepSlip(s, o), StepStatus::kAccepted);
+  StepRecord o;
+  ASSERT_EQ(t.StepSlip(s, o, o), StepStatus::kAccepted);
   // THEN the wrench is the law's on the step's input with the low-speed model off, bit for bit,
   // and not the one with it on
   const Model off = AsTheStepEvaluatesIt(m);
@@ -61,9 +61,7 @@ TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {
                                                 std::tuple{-0.1, -0.06, 0.03, 15.0},
                                                 std::tuple{0.02, 0.1, -0.02, -10.0}}) {
     // GIVEN constant slips at 4 kN
-    TireConfig cfg;
-    cfg.law_extras = true;  // sigma is read from the step's extras below
-    Tire t = MakeTire(m, cfg);
+    Tire t = MakeTire(m);  // every diagnostic: sigma is read from the step's extras below
     SlipLevelInput s;
     s.Fz_N = 4000;
     s.kappa = kappa;
@@ -73,12 +71,12 @@ TEST(MfRuntime, SlipLevelConvergesToTheSteadyStateLaw) {
     s.omega_radps = (vx + kappa * std::abs(vx)) / 0.3;
     // WHEN run for 30 of the law's relaxation lengths
     ASSERT_EQ(t.StepSlip(s), StepStatus::kAccepted);
-    const StepOutput& first = t.output();
-    const double sigma = std::max(first.contact.extras.sigma_x_m, first.contact.extras.sigma_y_m);
+    const StepDiagnostics& first = t.diagnostics();
+    const double sigma = std::max(first.extras.sigma_x_m, first.extras.sigma_y_m);
     ASSERT_GT(sigma, 1e-3) << "the MF file gives relaxation lengths";
     const int n = static_cast<int>(30 * sigma / (std::abs(vx) * 1e-3)) + 1;
-    StepOutput o;
-    for (int i = 0; i < n; ++i) EXPECT_EQ(t.StepSlip(s, o), StepStatus::kAccepted);
+    StepRecord o;
+    for (int i = 0; i < n; ++i) EXPECT_EQ(t.StepSlip(s, o, o), StepStatus::kAccepted);
     // THEN the forces equal the law's steady state within 1e-9 relative
     SlipInput ref;
     ref.Fz_N = 4000;

@@ -32,8 +32,8 @@ TEST_P(SteadyState, ConvergesToTheForceLaw) {
   // first-order lag from rest is still e^-20 = 2e-9 away, above the 1e-9 target)
   const double sigma_m = m.harty.sigma_m;
   const int steps = static_cast<int>(std::ceil(30 * sigma_m / (std::abs(c.V_mps) * 1e-3)));
-  StepOutput o;
-  for (int i = 0; i < steps; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
+  StepRecord o;
+  for (int i = 0; i < steps; ++i) EXPECT_EQ(tire.Step(in, o, o), StepStatus::kAccepted);
   // THEN every output equals the law's steady state within 1e-9 relative (scale max(1, |ref|))
   const ForceOutput ref = SteadyLaw(m, r);
   EXPECT_LT(RelErr(o.contact.Fz_N, ref.Fz_N), 1e-9);
@@ -93,8 +93,8 @@ TEST(Reverse, RunningBackwardsMirrorsTheForces) {
       const WheelInput in_f = RollingInput(m, {15, kappa, alpha, 0.02, 4000});
       // mirrored motion: V_x and V_sx reversed, so the ISO slip -V_sx/|V_x| changes sign
       const WheelInput in_r = RollingInput(m, {-15, -kappa, alpha, 0.02, 4000});
-      StepOutput f, r;
-      for (int i = 0; i < 1000; ++i) { EXPECT_EQ(fwd.Step(in_f, f), StepStatus::kAccepted); EXPECT_EQ(rev.Step(in_r, r), StepStatus::kAccepted); }
+      StepRecord f, r;
+      for (int i = 0; i < 1000; ++i) { EXPECT_EQ(fwd.Step(in_f, f, f), StepStatus::kAccepted); EXPECT_EQ(rev.Step(in_r, r, r), StepStatus::kAccepted); }
       // THEN (Harty's definition, harty.md §1.3): F_x and M_y flip with the running direction,
       // F_y, M_x and M_z stay; the deflections mirror the same way
       EXPECT_NEAR(r.contact.Fx_N, -f.contact.Fx_N, 1e-9 * std::max(1.0, std::abs(f.contact.Fx_N)));
@@ -119,12 +119,12 @@ TEST(Airborne, LiftOffGivesZeroWrenchAndResetsTheDeflections) {
   const Model m = HartyCar();
   Tire tire = MakeTire(m);
   WheelInput in = RollingInput(m, {20, 0.05, 0.05, 0, 4000});
-  StepOutput o;
-  for (int i = 0; i < 200; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
+  StepRecord o;
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(tire.Step(in, o, o), StepStatus::kAccepted);
   ASSERT_GT(std::abs(tire.state().defl.v_m), 1e-3);
   // WHEN the wheel leaves the road
   in.carrier.centre_pos_E_m.z() = Geometry(m).R0_m + 0.01;
-  EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
+  EXPECT_EQ(tire.Step(in, o, o), StepStatus::kAccepted);
   // THEN all forces are exactly zero, flagged, the deflections are reset
   EXPECT_TRUE(o.health.Has(Health::kAirborne));
   EXPECT_EQ(o.contact.Fx_N, 0.0);
@@ -207,12 +207,12 @@ TEST(BadInput, EveryWheelFieldNonFiniteOrAbsurdLeavesTheStateUntouched) {
     for (const double bad : {nan, inf, -inf, 1e30, -1e30}) {
       // WHEN step 150 carries the bad value in one field (and is then sent again, good)
       Tire t = MakeTire(m);
-      StepOutput o;
-      for (int i = 0; i < 150; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o), StepStatus::kAccepted);
+      StepRecord o;
+      for (int i = 0; i < 150; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o, o), StepStatus::kAccepted);
       WheelInput w = ManoeuvreInput(m, 150);
       f.set(w, bad);
       const std::string what = std::string(f.name) + " = " + std::to_string(bad);
-      EXPECT_EQ(t.Step(w, o), StepStatus::kRejectedHeld) << what;
+      EXPECT_EQ(t.Step(w, o, o), StepStatus::kRejectedHeld) << what;
       // THEN the output is finite, flagged rejected (and non-finite for NaN/Inf, never
       // "clamped": nothing was used), holds the last good wrench, the state is unchanged
       EXPECT_TRUE(OutputFinite(o)) << what;
@@ -222,7 +222,7 @@ TEST(BadInput, EveryWheelFieldNonFiniteOrAbsurdLeavesTheStateUntouched) {
       EXPECT_EQ(o.contact.Fy_N, ref_out[149].contact.Fy_N) << what;
       EXPECT_TRUE(BitEqual(t.state(), ref_state[149])) << what;
       // and the run continues bit-identical to the one that never saw the bad sample
-      for (int i = 150; i < 300; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o), StepStatus::kAccepted);
+      for (int i = 150; i < 300; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o, o), StepStatus::kAccepted);
       EXPECT_TRUE(BitEqual(t.state(), ref_state[299])) << what;
       EXPECT_TRUE(BitEqual(o.contact.Fx_N, ref_out[299].contact.Fx_N)) << what;
       EXPECT_TRUE(BitEqual(o.contact.Mz_Nm, ref_out[299].contact.Mz_Nm)) << what;
@@ -266,26 +266,26 @@ TEST(BadInput, EverySlipLevelFieldNonFiniteOrAbsurdLeavesTheStateUntouched) {
   const Model m = HartyCar();
   const double nan = std::nan(""), inf = HUGE_VAL;
   Tire ref = MakeTire(m);
-  StepOutput ro;
-  for (int i = 0; i < 300; ++i) EXPECT_EQ(ref.StepSlip(SlipManoeuvre(i), ro), StepStatus::kAccepted);
+  StepRecord ro;
+  for (int i = 0; i < 300; ++i) EXPECT_EQ(ref.StepSlip(SlipManoeuvre(i), ro, ro), StepStatus::kAccepted);
   for (const SlipField& f : kSlipFields) {
     for (const double bad : {nan, inf, -inf, 1e30, -1e30}) {
       Tire t = MakeTire(m);
-      StepOutput o;
-      for (int i = 0; i < 150; ++i) EXPECT_EQ(t.StepSlip(SlipManoeuvre(i), o), StepStatus::kAccepted);
+      StepRecord o;
+      for (int i = 0; i < 150; ++i) EXPECT_EQ(t.StepSlip(SlipManoeuvre(i), o, o), StepStatus::kAccepted);
       const TireState before = t.state();
       const double Fy_before = o.contact.Fy_N;
       SlipLevelInput s = SlipManoeuvre(150);
       f.set(s, bad);
       const std::string what = std::string(f.name) + " = " + std::to_string(bad);
-      EXPECT_EQ(t.StepSlip(s, o), StepStatus::kRejectedHeld) << what;
+      EXPECT_EQ(t.StepSlip(s, o, o), StepStatus::kRejectedHeld) << what;
       EXPECT_TRUE(OutputFinite(o)) << what;
       EXPECT_TRUE(o.health.Has(Health::kRejected)) << what;
       EXPECT_EQ(o.health.Has(Health::kNonFiniteInput), !std::isfinite(bad)) << what;
       EXPECT_FALSE(o.health.Has(Health::kInputClamped)) << what;
       EXPECT_EQ(o.contact.Fy_N, Fy_before) << what;
       EXPECT_TRUE(BitEqual(t.state(), before)) << what;
-      for (int i = 150; i < 300; ++i) EXPECT_EQ(t.StepSlip(SlipManoeuvre(i), o), StepStatus::kAccepted);
+      for (int i = 150; i < 300; ++i) EXPECT_EQ(t.StepSlip(SlipManoeuvre(i), o, o), StepStatus::kAccepted);
       EXPECT_TRUE(BitEqual(t.state(), ref.state())) << what;
       EXPECT_TRUE(BitEqual(o.contact.Fy_N, ro.contact.Fy_N)) << what;
     }
@@ -303,10 +303,10 @@ TEST(BadInput, ALoadAboveItsBoundIsClampedAndUsedNotRejected) {
   sl.Fz_N = 0;  // unused with a penetration (it is checked against the bound all the same)
   sl.use_penetration = true;
   sl.pen_m = 4000 / m.harty.Kz_Npm;
-  StepOutput o, os;
+  StepRecord o, os;
   // WHEN it steps at both levels
-  EXPECT_EQ(t.Step(RollingInput(m, {20, 0.02, 0.01, 0, 4000}), o), StepStatus::kAccepted);
-  EXPECT_EQ(ts.StepSlip(sl, os), StepStatus::kAccepted);
+  EXPECT_EQ(t.Step(RollingInput(m, {20, 0.02, 0.01, 0, 4000}), o, o), StepStatus::kAccepted);
+  EXPECT_EQ(ts.StepSlip(sl, os, os), StepStatus::kAccepted);
   // THEN the load is the bound, flagged clamped (and not rejected), and the state advanced
   for (const StepOutput* out : {&o, &os}) {
     EXPECT_EQ(out->contact.Fz_N, 3000.0);
@@ -322,7 +322,7 @@ TEST(BadInput, ExtremeButValidInputsGiveFiniteOutput) {
   // penetration, large camber, the friction scale 0)
   const Model m = HartyCar();
   Tire t = MakeTire(m);
-  StepOutput o;
+  StepRecord o;
   for (const double vx : {0.0, 1e-9, -1e-9, 0.3, -50.0, 999.0}) {
     for (const double omega : {0.0, -500.0, 9000.0}) {
       for (const double z : {0.0, 0.1, 0.31, 0.5}) {
@@ -332,7 +332,7 @@ TEST(BadInput, ExtremeButValidInputsGiveFiniteOutput) {
           w.carrier.centre_pos_E_m = Vec3(0, 0, z);
           w.carrier.centre_vel_E_mps = Vec3(vx, 3, -1);
           w.omega_radps = omega;
-          EXPECT_EQ(t.Step(w, o), StepStatus::kAccepted);
+          EXPECT_EQ(t.Step(w, o, o), StepStatus::kAccepted);
           EXPECT_TRUE(OutputFinite(o)) << vx << " " << omega << " " << z << " " << g;
           EXPECT_GE(o.contact.Fz_N, 0.0);
         }
@@ -358,14 +358,14 @@ TEST(RealTime, StepDoesNotAllocate) {
     for (int i = 0; i < 2000; ++i) inputs.push_back(ManoeuvreInput(m, i));
     inputs[500].omega_radps = std::nan("");
     inputs[600].carrier.centre_pos_E_m.z() = 1;  // airborne
-    StepOutput o;
+    StepRecord o;
     CornerInput ci;
     // WHEN Tire::Step, Tire::StepSlip and Corner::Step run under the guard
     const AllocGuard guard;
     int rejected = 0;
     for (const WheelInput& w : inputs) {
-      rejected += t.Step(w, o) == StepStatus::kRejectedHeld ? 1 : 0;
-      EXPECT_EQ(t.StepSlip(SlipManoeuvre(3), o), StepStatus::kAccepted) << f;
+      rejected += t.Step(w, o, o) == StepStatus::kRejectedHeld ? 1 : 0;
+      EXPECT_EQ(t.StepSlip(SlipManoeuvre(3), o, o), StepStatus::kAccepted) << f;
       ci.wheel = w;
       ci.brake_torque_Nm = 100;
       rejected += c.Step(ci) == StepStatus::kRejectedHeld ? 1 : 0;
@@ -382,8 +382,8 @@ TEST(RealTime, StateIsTriviallyCopyableAndRestoreReplaysBitForBit) {
   static_assert(std::is_trivially_copyable_v<CornerState>);
   const Model m = HartyCar();
   Tire t = MakeTire(m);
-  StepOutput o;
-  for (int i = 0; i < 100; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o), StepStatus::kAccepted);
+  StepRecord o;
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o, o), StepStatus::kAccepted);
   const TireState snap = t.state();
   std::vector<double> first;
   for (int i = 100; i < 200; ++i) {
@@ -417,15 +417,15 @@ TEST(Configure, RejectsBadArguments) {
   EXPECT_EQ(t.Configure(m, bad, Dt{}), Status::kInvalidParameter);
   EXPECT_FALSE(t.configured());
   // an unconfigured tyre says so: zero outputs, no health bit (it is not airborne)
-  StepOutput o;
+  StepRecord o;
   o.contact.Fz_N = 123;
-  EXPECT_EQ(t.Step(RollingInput(m, {20, 0.05, 0, 0, 4000}), o), StepStatus::kUnconfigured);
+  EXPECT_EQ(t.Step(RollingInput(m, {20, 0.05, 0, 0, 4000}), o, o), StepStatus::kUnconfigured);
   EXPECT_EQ(o.contact.Fz_N, 0.0);
   EXPECT_EQ(o.health.bits, 0u);
   SlipLevelInput sl;
   sl.Fz_N = 4000;
   sl.vx_mps = 20;
-  EXPECT_EQ(t.StepSlip(sl, o), StepStatus::kUnconfigured);
+  EXPECT_EQ(t.StepSlip(sl, o, o), StepStatus::kUnconfigured);
   EXPECT_EQ(o.health.bits, 0u);
   EXPECT_EQ(t.state().tick, 0);
   bad.crown_radius_m = 0;  // default: width / 2
@@ -489,27 +489,25 @@ TEST(SlipLevel, AgreesWithTheWheelLevelInSteadyState) {
   s.gamma_rad = r.gamma_rad;
   s.vx_mps = r.V_mps * std::cos(r.alpha_rad);
   s.omega_radps = w.omega_radps;
-  StepOutput oa, ob;
-  for (int i = 0; i < 1000; ++i) { EXPECT_EQ(a.Step(w, oa), StepStatus::kAccepted); EXPECT_EQ(b.StepSlip(s, ob), StepStatus::kAccepted); }
+  StepRecord oa, ob;
+  for (int i = 0; i < 1000; ++i) { EXPECT_EQ(a.Step(w, oa, oa), StepStatus::kAccepted); EXPECT_EQ(b.StepSlip(s, ob, ob), StepStatus::kAccepted); }
   EXPECT_NEAR(ob.contact.Fy_N, oa.contact.Fy_N, 1e-8 * std::abs(oa.contact.Fy_N));
   EXPECT_NEAR(ob.contact.Fx_N, oa.contact.Fx_N, 1e-8 * std::abs(oa.contact.Fx_N));
 }
 
-// ---- dF_x/domega only when asked (TireConfig::linearise_spin) ---------------------------------
+// ---- dF_x/domega only when asked (kDiagSpinLinearisation) ------------------------------------
 
 TEST(SpinLinearisation, OnlyWhenAskedAndTheForcesDoNotDependOnIt) {
-  // GIVEN the Harty car tyre rolling at 20 m/s with a mild driving slip, once with and once
-  // without linearise_spin
+  // GIVEN the Harty car tyre rolling at 20 m/s with a mild driving slip, once with every
+  // diagnostic group and once with all but kDiagSpinLinearisation
   const Model m = HartyCar();
-  TireConfig lin;
-  lin.linearise_spin = true;
-  Tire a = MakeTire(m, lin);
-  Tire b = MakeTire(m);
+  Tire a = MakeTireWith(m, kDiagAll);
+  Tire b = MakeTireWith(m, kDiagAll & ~std::uint32_t{kDiagSpinLinearisation});
   const WheelInput in = RollingInput(m, Rolling{20, 0.02, 0.01, 0.0, 4000});
-  StepOutput oa, ob;
+  StepRecord oa, ob;
   for (int i = 0; i < 500; ++i) {
-    EXPECT_EQ(a.Step(in, oa), StepStatus::kAccepted);
-    EXPECT_EQ(b.Step(in, ob), StepStatus::kAccepted);
+    EXPECT_EQ(a.Step(in, oa, oa), StepStatus::kAccepted);
+    EXPECT_EQ(b.Step(in, ob, ob), StepStatus::kAccepted);
   }
   // THEN the forces, moments and states are bit-identical; only the linearised tyre reports
   // dF_x/domega
@@ -523,38 +521,46 @@ TEST(SpinLinearisation, OnlyWhenAskedAndTheForcesDoNotDependOnIt) {
   // AND it is the larger of the local slope (a central difference of two steps from the same
   // state with omega +- h) and the secant |F_x| (dkappa/domega) / |kappa|, dkappa/domega = R_e/|V_x|
   const TireState s0 = a.state();
-  EXPECT_EQ(a.Step(in, oa), StepStatus::kAccepted);
+  EXPECT_EQ(a.Step(in, oa, oa), StepStatus::kAccepted);
   const double h = 1e-3;
   WheelInput up = in, down = in;
   up.omega_radps += h;
   down.omega_radps -= h;
-  StepOutput ou, od;
+  StepRecord ou, od;
   a.Restore(s0);
-  EXPECT_EQ(a.Step(up, ou), StepStatus::kAccepted);
+  EXPECT_EQ(a.Step(up, ou, ou), StepStatus::kAccepted);
   a.Restore(s0);
-  EXPECT_EQ(a.Step(down, od), StepStatus::kAccepted);
+  EXPECT_EQ(a.Step(down, od, od), StepStatus::kAccepted);
   const double slope = (ou.contact.Fx_N - od.contact.Fx_N) / (2 * h);
   const double secant = std::abs(oa.contact.Fx_N) * (oa.Re_m / std::abs(oa.vx_mps)) /
                         std::max(std::abs(oa.kappa), 1e-3);
   EXPECT_NEAR(oa.dFx_domega_Nsprad, std::max(slope, secant), 1e-4 * std::max(slope, secant));
 }
 
-// ---- the law's extras only when asked (TireConfig::law_extras) --------------------------------
+// ---- the law's extras only when asked (kDiagLawExtras) ---------------------------------------
 
-// Every StepOutput field except contact.extras, bit for bit.
-bool SameStepBesidesExtras(const StepOutput& a, const StepOutput& b) {
-  const ForceOutput &x = a.contact, &y = b.contact;
+// Every StepOutput field, bit for bit.
+bool SameStep(const StepOutput& a, const StepOutput& b) {
+  const ContactWrench &x = a.contact, &y = b.contact;
   bool eq = BitEqual(x.Fx_N, y.Fx_N) && BitEqual(x.Fy_N, y.Fy_N) && BitEqual(x.Fz_N, y.Fz_N) &&
             BitEqual(x.Mx_Nm, y.Mx_Nm) && BitEqual(x.My_Nm, y.My_Nm) && BitEqual(x.Mz_Nm, y.Mz_Nm) &&
-            x.health.bits == y.health.bits && a.health.bits == b.health.bits;
+            a.health.bits == b.health.bits && a.status == b.status && BitEqual(a.Re_m, b.Re_m) &&
+            BitEqual(a.Rl_m, b.Rl_m);
+  for (int i = 0; i < 3; ++i)
+    eq = eq && BitEqual(a.centre.F_E_N[i], b.centre.F_E_N[i]) && BitEqual(a.centre.M_E_Nm[i], b.centre.M_E_Nm[i]);
+  return eq;
+}
+
+// Every StepOutput field and every diagnostic except the law's extras, bit for bit.
+bool SameStepBesidesExtras(const StepRecord& a, const StepRecord& b) {
+  bool eq = SameStep(a, b);
   for (int i = 0; i < 3; ++i) {
-    eq = eq && BitEqual(a.centre.F_E_N[i], b.centre.F_E_N[i]) &&
-         BitEqual(a.centre.M_E_Nm[i], b.centre.M_E_Nm[i]) && BitEqual(a.P_E_m[i], b.P_E_m[i]);
+    eq = eq && BitEqual(a.P_E_m[i], b.P_E_m[i]);
     for (int j = 0; j < 3; ++j) eq = eq && BitEqual(a.R_EW(i, j), b.R_EW(i, j));
   }
   for (const auto& [u, v] :
-       {std::pair{a.rho_m, b.rho_m}, std::pair{a.rho_dot_mps, b.rho_dot_mps}, std::pair{a.Rl_m, b.Rl_m},
-        std::pair{a.Re_m, b.Re_m}, std::pair{a.gamma_rad, b.gamma_rad}, std::pair{a.vx_mps, b.vx_mps},
+       {std::pair{a.rho_m, b.rho_m}, std::pair{a.rho_dot_mps, b.rho_dot_mps},
+        std::pair{a.gamma_rad, b.gamma_rad}, std::pair{a.vx_mps, b.vx_mps},
         std::pair{a.vy_mps, b.vy_mps}, std::pair{a.vsx_mps, b.vsx_mps}, std::pair{a.vsy_mps, b.vsy_mps},
         std::pair{a.kappa, b.kappa}, std::pair{a.alpha_rad, b.alpha_rad}, std::pair{a.phit_1pm, b.phit_1pm},
         std::pair{a.kappa_t, b.kappa_t}, std::pair{a.alpha_t_rad, b.alpha_t_rad},
@@ -566,32 +572,29 @@ bool SameStepBesidesExtras(const StepOutput& a, const StepOutput& b) {
 
 TEST(LawExtras, OnlyWhenAskedAndTheStepDoesNotDependOnThem) {
   // GIVEN the Harty car tyre over rolling states with slip, camber and a low-speed one, once
-  // with law_extras and once without (the default)
+  // with every diagnostic group and once with all but kDiagLawExtras
   const Model m = HartyCar();
-  TireConfig with;
-  with.law_extras = true;
-  Tire a = MakeTire(m, with);
-  Tire b = MakeTire(m);
-  EXPECT_FALSE(TireConfig{}.law_extras);
+  Tire a = MakeTireWith(m, kDiagAll);
+  Tire b = MakeTireWith(m, kDiagAll & ~std::uint32_t{kDiagLawExtras});
+  EXPECT_EQ(TireConfig{}.diagnostics, 0u);
   for (const Rolling& r : {Rolling{20, 0.02, 0.01, 0.0, 4000}, Rolling{15, -0.3, 0.2, 0.04, 6000},
                            Rolling{-8, 0.05, -0.05, -0.02, 3000}, Rolling{0.3, 0.0, 0.02, 0.0, 4000}}) {
     const WheelInput in = RollingInput(m, r);
-    StepOutput oa, ob;
+    StepRecord oa, ob;
     for (int i = 0; i < 300; ++i) {
-      EXPECT_EQ(a.Step(in, oa), StepStatus::kAccepted);
-      EXPECT_EQ(b.Step(in, ob), StepStatus::kAccepted);
+      EXPECT_EQ(a.Step(in, oa, oa), StepStatus::kAccepted);
+      EXPECT_EQ(b.Step(in, ob, ob), StepStatus::kAccepted);
       // THEN every output but the extras and the state are bit-identical at every step
       ASSERT_TRUE(SameStepBesidesExtras(oa, ob)) << "V " << r.V_mps << " step " << i;
       ASSERT_TRUE(BitEqual(a.state(), b.state())) << "V " << r.V_mps << " step " << i;
     }
-    // AND without law_extras Harty reports only R_e and R_l among the extras; with them it
-    // reports its friction, contact length and the zero-slip properties the runtime uses
-    const ModelExtras& xa = oa.contact.extras;
-    const ModelExtras& xb = ob.contact.extras;
-    EXPECT_TRUE(BitEqual(xa.Re_m, xb.Re_m));
-    EXPECT_TRUE(BitEqual(xa.Rl_m, xb.Rl_m));
-    EXPECT_GT(xb.Rl_m, 0.0);
-    for (const double zero : {xb.rho_m, xb.contact_length_m, xb.contact_width_m, xb.trail_m, xb.mu_x,
+    // AND without kDiagLawExtras the extras are not written (they stay as constructed); with it
+    // Harty reports its friction, contact length and the zero-slip properties the runtime uses
+    const ModelExtras& xa = oa.extras;
+    const ModelExtras& xb = ob.extras;
+    EXPECT_GT(xa.Rl_m, 0.0);
+    EXPECT_GT(ob.Rl_m, 0.0);
+    for (const double zero : {xb.Re_m, xb.Rl_m, xb.rho_m, xb.contact_length_m, xb.contact_width_m, xb.trail_m, xb.mu_x,
                               xb.mu_y, xb.Cz_Npm, xb.Kxk_N, xb.Kya_Nprad, xb.sigma_x_m, xb.sigma_y_m,
                               xb.kappa_sat, xb.alpha_sat_rad})
       EXPECT_EQ(zero, 0.0) << "V " << r.V_mps;
@@ -608,25 +611,71 @@ TEST(LawExtras, OnlyWhenAskedAndTheStepDoesNotDependOnThem) {
 }
 
 TEST(LawExtras, SlipLevelLoadedRadiusComesFromTheLawEitherWay) {
-  // GIVEN the Harty car tyre at slip level, with and without law_extras
+  // GIVEN the Harty car tyre at slip level, with and without kDiagLawExtras
   const Model m = HartyCar();
-  TireConfig with;
-  with.law_extras = true;
-  Tire a = MakeTire(m, with);
-  Tire b = MakeTire(m);
+  Tire a = MakeTireWith(m, kDiagAll);
+  Tire b = MakeTireWith(m, kDiagAll & ~std::uint32_t{kDiagLawExtras});
   SlipLevelInput s;
   s.Fz_N = 4000;
   s.kappa = 0.05;
   s.alpha_rad = 0.03;
   s.vx_mps = 20;
   s.omega_radps = 20 * 1.05 / 0.3;
-  StepOutput oa, ob;
-  for (int i = 0; i < 100; ++i) { EXPECT_EQ(a.StepSlip(s, oa), StepStatus::kAccepted); EXPECT_EQ(b.StepSlip(s, ob), StepStatus::kAccepted); }
+  StepRecord oa, ob;
+  for (int i = 0; i < 100; ++i) { EXPECT_EQ(a.StepSlip(s, oa, oa), StepStatus::kAccepted); EXPECT_EQ(b.StepSlip(s, ob, ob), StepStatus::kAccepted); }
   // THEN the outputs are bit-identical and R_l (from the law's extras) is there in both
   EXPECT_TRUE(SameStepBesidesExtras(oa, ob));
   EXPECT_GT(ob.Rl_m, 0.0);
-  EXPECT_EQ(ob.contact.extras.mu_x, 0.0);
-  EXPECT_GT(oa.contact.extras.mu_x, 0.0);
+  EXPECT_EQ(ob.extras.mu_x, 0.0);
+  EXPECT_GT(oa.extras.mu_x, 0.0);
+}
+
+// ---- the lean step: diagnostics are computed only when asked and change nothing ---------------
+
+TEST(Diagnostics, OffOrOnTheStepOutputAndTheStateAreBitIdentical) {
+  // GIVEN the Harty car tyre on the manoeuvre (with its two bad samples' neighbourhood: wheel
+  // level), once without diagnostics (the default) and once with every group
+  const Model m = HartyCar();
+  Tire off = MakeTireWith(m, 0);
+  Tire on = MakeTireWith(m, kDiagAll);
+  StepOutput o_off;
+  StepRecord o_on;
+  for (int i = 0; i < 400; ++i) {
+    const WheelInput in = ManoeuvreInput(m, i);
+    const StepStatus s_off = off.Step(in, o_off);
+    // WHEN both step the same input
+    EXPECT_EQ(on.Step(in, o_on, o_on), s_off);
+    // THEN the output (status included) and the state are the same bits
+    ASSERT_TRUE(SameStep(o_off, o_on)) << "step " << i;
+    ASSERT_TRUE(BitEqual(off.state(), on.state())) << "step " << i;
+    EXPECT_EQ(o_off.status, s_off);
+  }
+  // AND the tyre without diagnostics never wrote its own (they are as constructed)
+  const StepDiagnostics untouched{};
+  EXPECT_EQ(off.diagnostics().kappa, untouched.kappa);
+  EXPECT_EQ(off.diagnostics().rho_m, untouched.rho_m);
+  EXPECT_EQ(off.diagnostics().extras.Rl_m, untouched.extras.Rl_m);
+  EXPECT_GT(o_on.rho_m, 0.0);
+  EXPECT_NE(o_on.kappa, 0.0);
+}
+
+TEST(Diagnostics, EachGroupWritesItsFieldsAlone) {
+  // GIVEN the Harty car tyre rolling with slip, one tyre per diagnostic group
+  const Model m = HartyCar();
+  const WheelInput in = RollingInput(m, Rolling{20, 0.02, 0.01, 0.0, 4000});
+  for (const Diagnostics g : {kDiagContact, kDiagSlips, kDiagLawExtras, kDiagSpinLinearisation}) {
+    Tire t = MakeTireWith(m, g);
+    StepRecord o;
+    // WHEN it steps
+    for (int i = 0; i < 50; ++i) ASSERT_EQ(t.Step(in, o, o), StepStatus::kAccepted);
+    // THEN the group's fields are written and the other groups' are as constructed
+    EXPECT_EQ(o.rho_m > 0, g == kDiagContact) << g;
+    EXPECT_EQ(o.kappa > 0, g == kDiagSlips) << g;
+    EXPECT_EQ(o.extras.mu_x > 0, g == kDiagLawExtras) << g;
+    EXPECT_EQ(o.dFx_domega_Nsprad > 0, g == kDiagSpinLinearisation) << g;
+  }
+  // AND the step's result is at most 128 bytes (issue 28)
+  EXPECT_LE(sizeof(StepOutput), 128u);
 }
 
 // ---- what of R_EC the step reads (tire.h WheelInput) -----------------------------------------
@@ -636,18 +685,21 @@ TEST(CarrierRotation, OnlyTheSpinAxisColumnIsReadTheOtherColumnsCannotChangeTheS
   const Model m = HartyCar();
   const double nan = std::nan(""), inf = HUGE_VAL;
   Tire ref = MakeTire(m);
-  std::vector<StepOutput> ref_out(200);
-  for (int i = 0; i < 200; ++i) EXPECT_EQ(ref.Step(ManoeuvreInput(m, i), ref_out[static_cast<std::size_t>(i)]), StepStatus::kAccepted);
+  std::vector<StepRecord> ref_out(200);
+  for (int i = 0; i < 200; ++i) {
+    StepRecord& r = ref_out[static_cast<std::size_t>(i)];
+    EXPECT_EQ(ref.Step(ManoeuvreInput(m, i), r, r), StepStatus::kAccepted);
+  }
   for (const double bad : {nan, inf, -inf, 1e30, 0.0, 0.5}) {
     // WHEN every step carries x_C and z_C (columns 0 and 2) replaced by garbage: non-finite,
     // absurd, zero, or finite but not orthogonal to y_C
     Tire t = MakeTire(m);
-    StepOutput o;
+    StepRecord o;
     for (int i = 0; i < 200; ++i) {
       WheelInput w = ManoeuvreInput(m, i);
       w.carrier.R_EC.col(0).setConstant(bad);
       w.carrier.R_EC.col(2).setConstant(bad);
-      EXPECT_EQ(t.Step(w, o), StepStatus::kAccepted);
+      EXPECT_EQ(t.Step(w, o, o), StepStatus::kAccepted);
       // THEN every output (health included) is bit-identical to the reference run's
       ASSERT_TRUE(SameStepBesidesExtras(o, ref_out[static_cast<std::size_t>(i)])) << bad << " step " << i;
     }
@@ -661,14 +713,14 @@ TEST(CarrierRotation, ASpinAxisThatIsNotUnitIsRejectedWithinTheToleranceAccepted
   for (const double scale : {1 + tol, 1 - tol, 10.0, 0.0, 1 + 0.4 * tol, 1 - 0.4 * tol}) {
     // GIVEN a tyre 150 steps into the manoeuvre
     Tire t = MakeTire(m);
-    StepOutput o;
-    for (int i = 0; i < 150; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o), StepStatus::kAccepted);
+    StepRecord o;
+    for (int i = 0; i < 150; ++i) EXPECT_EQ(t.Step(ManoeuvreInput(m, i), o, o), StepStatus::kAccepted);
     const TireState before = t.state();
     const double Fy_before = o.contact.Fy_N;
     // WHEN the next sample's spin axis y_C is scaled: |y_C|^2 - 1 ~ 2 (scale - 1)
     WheelInput w = ManoeuvreInput(m, 150);
     w.carrier.R_EC.col(1) *= scale;
-    const StepStatus status = t.Step(w, o);
+    const StepStatus status = t.Step(w, o, o);
     EXPECT_TRUE(OutputFinite(o)) << scale;
     if (std::abs(scale * scale - 1) > tol) {
       // THEN beyond the tolerance the sample is rejected: flagged, held wrench, state untouched
@@ -698,13 +750,13 @@ TEST(CommitGuard, ANonFiniteLawWrenchIsRejectedAtBothLevels) {
     broken.linear.Fx0_N = bad;
     Tire ref = MakeTire(good);
     const WheelInput in = RollingInput(good, Rolling{20, 0.02, 0.01, 0.0, 4000});
-    StepOutput o;
-    for (int i = 0; i < 100; ++i) EXPECT_EQ(ref.Step(in, o), StepStatus::kAccepted);
+    StepRecord o;
+    for (int i = 0; i < 100; ++i) EXPECT_EQ(ref.Step(in, o, o), StepStatus::kAccepted);
     const TireState s0 = ref.state();
     Tire t = MakeTire(broken);
     // WHEN it steps at wheel level and at slip level
     t.Restore(s0);
-    EXPECT_EQ(t.Step(in, o), StepStatus::kRejectedHeld);
+    EXPECT_EQ(t.Step(in, o, o), StepStatus::kRejectedHeld);
     // THEN the step is rejected (kUnstable, kRejected), the output is finite and holds the last
     // good wrench, the state is untouched
     EXPECT_TRUE(o.health.Has(Health::kUnstable)) << bad;
@@ -718,7 +770,7 @@ TEST(CommitGuard, ANonFiniteLawWrenchIsRejectedAtBothLevels) {
     sl.kappa = 0.02;
     sl.vx_mps = 20;
     sl.omega_radps = 20 * 1.02 / 0.3;
-    EXPECT_EQ(t.StepSlip(sl, o), StepStatus::kRejectedHeld);
+    EXPECT_EQ(t.StepSlip(sl, o, o), StepStatus::kRejectedHeld);
     EXPECT_TRUE(o.health.Has(Health::kUnstable)) << bad;
     EXPECT_TRUE(o.health.Has(Health::kRejected)) << bad;
     EXPECT_TRUE(OutputFinite(o)) << bad;

@@ -14,8 +14,8 @@ inline rtire_config ToC(const TireConfig& t) {
   c.shape = t.shape == ContactShape::kDisc ? RTIRE_SHAPE_DISC : RTIRE_SHAPE_TOROIDAL;
   c.transient = t.transient;
   c.continuous_touchdown = t.continuous_touchdown;
-  c.linearise_spin = t.linearise_spin;
-  c.law_extras = t.law_extras;
+  c.linearise_spin = (t.diagnostics & kDiagSpinLinearisation) != 0;
+  c.law_extras = (t.diagnostics & kDiagLawExtras) != 0;
   c.crown_radius_m = t.crown_radius_m;
   c.v_low_mps = t.v_low_mps;
   c.lowspeed_zeta = t.lowspeed_zeta;

@@ -69,7 +69,8 @@ Status Rig::Configure(const TyreSetup& tyre, const RigSetup& setup, Dt dt) noexc
   cp.vertical_dof = false;  // the rig integrates its own guide (with the anti angle)
   cp.gravity_mps2 = setup.gravity_mps2;
   TireConfig tire_config = tyre.config;
-  tire_config.law_extras = true;  // the samples record extras.mu_x and mu_y
+  // The samples record the kinematics, the slips and extras.mu_x and mu_y.
+  tire_config.diagnostics |= kDiagContact | kDiagSlips | kDiagLawExtras;
   const Status s = corner_.Configure(tyre.model, tire_config, cp, dt);
   if (s != Status::kOk) return s;
   setup_ = setup;
@@ -172,6 +173,7 @@ bool Rig::Step(Sample& out) noexcept {
   const StepStatus step = corner_.Step(in);  // the rig's own inputs: a rejection is a divergence
   const CornerOutput& co = corner_.output();
   const StepOutput& to = co.tire;
+  const StepDiagnostics& d = corner_.tire().diagnostics();
   const bool prescribed = setup_.spin == SpinMode::kOverspeed || setup_.spin == SpinMode::kStationary;
 
   // Guide: m s'' = F_tyre . u - m g cos(theta) - c s'  (semi-implicit, damper implicit).
@@ -183,18 +185,18 @@ bool Rig::Step(Sample& out) noexcept {
   Sample smp;
   smp.t_s = t;
   smp.speed_mps = V;
-  smp.vx_mps = to.vx_mps;
+  smp.vx_mps = d.vx_mps;
   smp.yaw_rad = psi;
   smp.camber_rad = gamma;
   smp.overspeed = overspeed;
   smp.torque_Nm = torque;
-  smp.kappa = to.kappa;
-  smp.alpha_rad = to.alpha_rad;
-  smp.gamma_rad = to.gamma_rad;
-  smp.kappa_t = to.kappa_t;
-  smp.alpha_t_rad = to.alpha_t_rad;
-  smp.phit_1pm = to.phit_1pm;
-  smp.pen_rate_mps = to.rho_dot_mps;
+  smp.kappa = d.kappa;
+  smp.alpha_rad = d.alpha_rad;
+  smp.gamma_rad = d.gamma_rad;
+  smp.kappa_t = d.kappa_t;
+  smp.alpha_t_rad = d.alpha_t_rad;
+  smp.phit_1pm = d.phit_1pm;
+  smp.pen_rate_mps = d.rho_dot_mps;
   smp.Fx_N = to.contact.Fx_N;
   smp.Fy_N = to.contact.Fy_N;
   smp.Fz_N = to.contact.Fz_N;
@@ -208,8 +210,8 @@ bool Rig::Step(Sample& out) noexcept {
   smp.Rl_m = to.Rl_m;
   smp.z_m = m.centre_pos_E_m.z();
   smp.travel_m = s_m_;
-  smp.mu_x = to.contact.extras.mu_x;
-  smp.mu_y = to.contact.extras.mu_y;
+  smp.mu_x = d.extras.mu_x;
+  smp.mu_y = d.extras.mu_y;
   Health h = co.health;
 
   // Divergence: load or travel runaway, or anything non-finite. Stop, flag, never NaN.

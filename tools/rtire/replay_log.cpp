@@ -82,17 +82,17 @@ WheelInput InputsFrom(const std::vector<double>& v) {
 }
 
 // Output fields as text (health and integers in decimal, doubles in %a).
-std::vector<std::string> OutputFields(const StepOutput& o, const TireState& s) {
+std::vector<std::string> OutputFields(const StepOutput& o, const StepDiagnostics& d, const TireState& s) {
   std::vector<std::string> f;
   f.push_back(std::to_string(o.health.bits));
-  const ForceOutput& c = o.contact;
+  const ContactWrench& c = o.contact;
   for (const double v : {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm}) f.push_back(HexDouble(v));
   for (int i = 0; i < 3; ++i) f.push_back(HexDouble(o.centre.F_E_N[i]));
   for (int i = 0; i < 3; ++i) f.push_back(HexDouble(o.centre.M_E_Nm[i]));
-  for (int i = 0; i < 3; ++i) f.push_back(HexDouble(o.P_E_m[i]));
-  for (const double v : {o.rho_m, o.rho_dot_mps, o.Rl_m, o.Re_m, o.gamma_rad, o.vx_mps, o.vy_mps,
-                         o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
-                         o.alpha_t_rad, o.low_speed_weight, o.k_low_Nspm, o.dFx_domega_Nsprad})
+  for (int i = 0; i < 3; ++i) f.push_back(HexDouble(d.P_E_m[i]));
+  for (const double v : {d.rho_m, d.rho_dot_mps, o.Rl_m, o.Re_m, d.gamma_rad, d.vx_mps, d.vy_mps,
+                         d.vsx_mps, d.vsy_mps, d.kappa, d.alpha_rad, d.phit_1pm, d.kappa_t,
+                         d.alpha_t_rad, d.low_speed_weight, d.k_low_Nspm, d.dFx_domega_Nsprad})
     f.push_back(HexDouble(v));
   f.push_back(std::to_string(s.tick));
   f.push_back(HexDouble(s.defl.u_m));
@@ -138,9 +138,13 @@ std::string ConfigLine(const TireConfig& c) {
   add("road_grade_rad", HexDouble(c.road.grade_rad));
   add("road_heading_rad", HexDouble(c.road.heading_rad));
   add("road_mu", HexDouble(c.road.mu_scale));
-  add("linearise_spin", c.linearise_spin ? "1" : "0");
-  add("law_extras", c.law_extras ? "1" : "0");
+  add("linearise_spin", (c.diagnostics & kDiagSpinLinearisation) != 0 ? "1" : "0");
+  add("law_extras", (c.diagnostics & kDiagLawExtras) != 0 ? "1" : "0");
   return s;
+}
+
+void SetDiagnostic(TireConfig& c, Diagnostics group, bool on) {
+  c.diagnostics = on ? c.diagnostics | group : c.diagnostics & ~std::uint32_t{group};
 }
 
 bool ParseConfig(const std::vector<std::string>& w, TireConfig& c, std::string& error) {
@@ -168,8 +172,8 @@ bool ParseConfig(const std::vector<std::string>& w, TireConfig& c, std::string& 
     else if (k == "road_grade_rad") c.road.grade_rad = v;
     else if (k == "road_heading_rad") c.road.heading_rad = v;
     else if (k == "road_mu") c.road.mu_scale = v;
-    else if (k == "linearise_spin") c.linearise_spin = v > 0.5;
-    else if (k == "law_extras") c.law_extras = v > 0.5;
+    else if (k == "linearise_spin") SetDiagnostic(c, kDiagSpinLinearisation, v > 0.5);
+    else if (k == "law_extras") SetDiagnostic(c, kDiagLawExtras, v > 0.5);
     else {
       error = "unknown config key " + k;
       return false;
@@ -178,8 +182,11 @@ bool ParseConfig(const std::vector<std::string>& w, TireConfig& c, std::string& 
   return true;
 }
 
+// The log records the contact and slip diagnostics (kOutputColumns), whatever the header asks.
 bool MakeTire(const ReplayHeader& h, const Model& model, Tire& tire, std::string& error) {
-  const Status s = tire.Configure(model, h.config, h.dt);
+  TireConfig cfg = h.config;
+  cfg.diagnostics |= kDiagContact | kDiagSlips;
+  const Status s = tire.Configure(model, cfg, h.dt);
   if (s != Status::kOk) {
     error = std::string("Tire::Configure failed: ") + ToString(s);
     return false;
@@ -274,7 +281,7 @@ bool RecordScenario(const std::string& name, const std::string& tyre_spec, Dt dt
   }
   if (name == "drop_stop") {
     // The Corner's tyre computes dF_x/domega; the log's re-run does the same.
-    out.header.config.linearise_spin = true;
+    out.header.config.diagnostics |= kDiagSpinLinearisation;
     return DropStop(tyre.model, out.header.config, dt, out.inputs, error);
   }
   error = "unknown scenario '" + name + "'";
@@ -306,7 +313,7 @@ bool FormatLog(const ReplayRecording& rec, std::string& text, std::string& error
     (void)tire.Step(in, o);  // configured above; the health column records a rejection
     s += "r";
     for (const double x : v) s += " " + HexDouble(x);
-    for (const std::string& f : OutputFields(o, tire.state())) s += " " + f;
+    for (const std::string& f : OutputFields(o, tire.diagnostics(), tire.state())) s += " " + f;
     s += "\n";
   }
   s += "end " + std::to_string(rec.inputs.size()) + "\n";
@@ -386,7 +393,7 @@ bool CheckLog(const std::string& text, const TyreResolver& resolve, ReplayCheck&
         }
       }
       (void)tire.Step(InputsFrom(v), o);  // configured above; health compared as a column
-      const std::vector<std::string> got = OutputFields(o, tire.state());
+      const std::vector<std::string> got = OutputFields(o, tire.diagnostics(), tire.state());
       bool row_ok = true;
       for (std::size_t i = 0; i < kNumOutputs; ++i) {
         if (got[i] != w[1 + kNumInputs + i]) {

@@ -16,6 +16,7 @@ Status SingleTrack::Configure(const VehicleParams& p, const CornerTyres& tyres, 
   dt_s_ = static_cast<double>(dt.ns) * 1e-9;
   TireConfig tc;
   tc.transient = c.transient;
+  tc.diagnostics = kDiagSlips;  // the wheel samples record the slips
   const double L = p.wheelbase_m;
   for (int i = 0; i < kWheels; ++i) {
     const bool is_front = i < 2;
@@ -80,7 +81,8 @@ const VehicleOutput& SingleTrack::Step(const SingleTrackInput& in) noexcept {
     const StepOutput& o = StepTyreSlip(tyre_[i], si);
     Fx_axle[k] += o.contact.Fx_N;
     Fy_axle[k] += o.contact.Fy_N;
-    out_.wheel[i] = WheelSample{o.contact.Fz_N, o.contact.Fx_N, o.contact.Fy_N, o.kappa, o.alpha_rad, si.omega_radps};
+    const StepDiagnostics& d = tyre_[i].diagnostics();
+    out_.wheel[i] = WheelSample{o.contact.Fz_N, o.contact.Fx_N, o.contact.Fy_N, d.kappa, d.alpha_rad, si.omega_radps};
     out_.health.Merge(o.health);
   }
 

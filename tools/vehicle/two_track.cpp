@@ -29,6 +29,7 @@ Status TwoTrack::Configure(const VehicleParams& p, const CornerTyres& tyres, con
   TireConfig tc;
   tc.transient = c.transient;
   tc.road = FlatRoad();
+  tc.diagnostics = kDiagSlips;  // the wheel samples record the slips
   CornerParams cp;
   cp.spin_inertia_kgm2 = p.wheel_inertia_kgm2;
   cp.gravity_mps2 = c.gravity_mps2;
@@ -141,8 +142,9 @@ const VehicleOutput& TwoTrack::Step(const TwoTrackInput& in) noexcept {
     Fx_body += fx;
     Fy_body += fy;
     Mz += xi * fy - yi * fx + o.tire.centre.M_E_Nm.z();
-    out_.wheel[i] = WheelSample{o.tire.contact.Fz_N, o.tire.contact.Fx_N, o.tire.contact.Fy_N, o.tire.kappa,
-                                o.tire.alpha_rad, o.omega_radps};
+    const StepDiagnostics& d = corner_[i].tire().diagnostics();
+    out_.wheel[i] = WheelSample{o.tire.contact.Fz_N, o.tire.contact.Fx_N, o.tire.contact.Fy_N, d.kappa,
+                                d.alpha_rad, o.omega_radps};
     out_.health.Merge(o.health);
   }
 

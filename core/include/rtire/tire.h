@@ -51,17 +51,11 @@ struct TireConfig {
   Real lowspeed_damping_Nspm = 0;  ///< > 0: fixed low-speed damping k_low, N s/m (overrides zeta)
   Real v_eps_mps = Real(1e-3);  ///< denominator floor of the kinematic slips, m/s (> 0)
   Real gravity_mps2 = Real(9.80665);  ///< g for the carried mass F_z/g of the default damping, m/s^2
-  /// true: fill StepOutput::dFx_domega_Nsprad (wheel level) for a host that integrates the spin
-  /// semi-implicitly; it costs a second law call per step (a finite difference). Corner sets it
-  /// on its tyre. false (default): dFx_domega_Nsprad is 0 and the step calls the law once.
-  bool linearise_spin = false;
-  /// true: the law computes every ModelExtras field, so StepOutput::contact.extras is complete
-  /// (mu_x, mu_y, trail, contact length, stiffnesses, relaxation lengths, ...) for a host that
-  /// reads them (the rig, a logger). false (default): the step asks the law for
-  /// Outputs::kWrench (model.h): wrench, F_z, health, extras.Re_m and extras.Rl_m; Harty and the
-  /// Magic Formula leave the other extras 0 (linear, HSRI and foundation their zero-slip ones).
-  /// The step itself never reads them.
-  bool law_extras = false;
+  /// The diagnostic groups each step computes beside its StepOutput (a bitwise OR of
+  /// Diagnostics bits), into the tyre's diagnostics() or a caller's StepDiagnostics. 0 (default):
+  /// none, the step computes what a host integrates and nothing else. Corner asks for
+  /// kDiagSpinLinearisation on its tyre.
+  std::uint32_t diagnostics = 0;
   RoadPlane road{};             ///< built-in road, used when WheelInput::road_given is false
   /// Absurd bounds of slip-level inputs, each at most the law's (the InputLimits defaults): the
   /// step checks the law's input once, so the laws' bounds are the widest the runtime accepts.
@@ -102,26 +96,55 @@ struct SlipLevelInput {
   Real vsy_mps = 0;          ///< lateral slip velocity V_y, m/s
 };
 
-/// Everything one step produces. On a rejected (non-finite / absurd) input the forces and
-/// wrench repeat the last accepted step, everything else is zero, and the health says why
-/// (HeldStepOutput).
+/// The wrench at the contact point P, in W (ISO-W), and the load.
+struct ContactWrench {
+  Real Fx_N = 0;   ///< longitudinal force, N (> 0 forward)
+  Real Fy_N = 0;   ///< lateral force, N (> 0 left)
+  Real Fz_N = 0;   ///< vertical load, N (>= 0)
+  Real Mx_Nm = 0;  ///< overturning moment about x_W, N m
+  Real My_Nm = 0;  ///< rolling-resistance moment about y_W, N m (< 0 opposes forward rolling)
+  Real Mz_Nm = 0;  ///< aligning moment about z_W, N m
+};
+
+/// What a host integrates from one step. On a rejected (non-finite / absurd) input the wrenches
+/// repeat the last accepted step, the radii are zero, and the health says why (HeldStepOutput).
 struct StepOutput {
-  ForceOutput contact{};     ///< forces/moments at P in W, health and the law's extras (complete
-                             ///< only with TireConfig::law_extras, else just Re_m and Rl_m)
+  ContactWrench contact{};   ///< forces/moments at P in W, and F_z
   Wrench centre{};           ///< the same wrench at the wheel centre, E (wheel level; zero at slip level)
+  Real Re_m = 0;             ///< effective rolling radius used in V_sx, m (the model's)
+  Real Rl_m = 0;             ///< loaded radius, m: |P - centre| at wheel level, the law's at slip level
+  Health health{};           ///< runtime bits merged with the law's bits
+  StepStatus status = StepStatus::kUnconfigured;  ///< what the step returned
+};
+static_assert(sizeof(StepOutput) <= 128, "the step's result fits two cache lines");
+
+/// The diagnostic groups (TireConfig::diagnostics, bitwise OR). A step writes the fields of the
+/// groups asked for and leaves the others as they were.
+enum Diagnostics : std::uint32_t {
+  kDiagContact = 1u << 0,    ///< P_E_m, R_EW, rho, rho_dot, gamma, V_x, V_y, V_sx, V_sy
+  kDiagSlips = 1u << 1,      ///< the law's slips, low-speed weight and damping
+  kDiagLawExtras = 1u << 2,  ///< every ModelExtras field (the law computes them: 10-25 % of its call)
+  /// dF_x/domega for a host that integrates the spin semi-implicitly (a second law call)
+  kDiagSpinLinearisation = 1u << 3,
+  kDiagAll = kDiagContact | kDiagSlips | kDiagLawExtras | kDiagSpinLinearisation,
+};
+
+/// What a step computes beside its StepOutput, group by group (Diagnostics), for a host or a tool
+/// that reads it (the rig, a logger, a spin integrator). On a rejected or out-of-contact step the
+/// groups asked for are zero (the contact group keeps the geometry when there is one).
+struct StepDiagnostics {
+  // kDiagContact (wheel level; at slip level the penetration, gamma, V_x and V_sy given)
   Vec3 P_E_m = Vec3::Zero();       ///< contact point, E, m (wheel level)
   Mat33 R_EW = Mat33::Identity();  ///< contact frame, columns x_W y_W z_W in E (wheel level)
   Real rho_m = 0;            ///< penetration, m (> 0 in contact)
   Real rho_dot_mps = 0;      ///< penetration rate, m/s (> 0 compressing)
-  Real Rl_m = 0;             ///< loaded radius |P - centre|, m (wheel level)
-  Real Re_m = 0;             ///< effective rolling radius used in V_sx, m (the model's)
   Real gamma_rad = 0;        ///< inclination, rad
   Real vx_mps = 0;           ///< contact-point V_x, m/s
   Real vy_mps = 0;           ///< contact-point V_y, m/s
   Real vsx_mps = 0;          ///< slip velocity V_x - R_e omega, m/s
   Real vsy_mps = 0;          ///< slip velocity V_y, m/s
-  // The law's slip inputs as it was given them: within its InputLimits, clamped to them when
-  // beyond (Health::kInputClamped).
+  // kDiagSlips: the law's slip inputs as it was given them: within its InputLimits, clamped to
+  // them when beyond (Health::kInputClamped).
   Real kappa = 0;            ///< kinematic slip given to the law (low-speed faded), ISO -V_sx/|V_x| (-)
   Real alpha_rad = 0;        ///< kinematic slip angle as given to the law (low-speed faded), rad
   Real phit_1pm = 0;         ///< turn slip as given to the law, 1/m
@@ -129,13 +152,14 @@ struct StepOutput {
   Real alpha_t_rad = 0;      ///< transient slip angle atan(v/sigma_y) (+ damping) given to the law, rad
   Real low_speed_weight = 0;  ///< w in [0, 1]: 1 at standstill, 0 above V_low
   Real k_low_Nspm = 0;       ///< low-speed damping coefficient in use, N s/m
+  // kDiagLawExtras
+  ModelExtras extras{};      ///< the law's extras at this step (model.h)
+  // kDiagSpinLinearisation
   /// Linearisation for wheel-spin integrators: dF_x/d(omega) at this step, N s/rad (>= 0): the
   /// larger of the local slope (finite difference of the law along the slips' dependence on
   /// omega) and the secant |F_x|/|kappa| dkappa/domega, so that a linearised implicit spin step
-  /// never jumps across the friction peak. Only with TireConfig::linearise_spin (Corner sets
-  /// it); zero otherwise and at slip level.
+  /// never jumps across the friction peak. Wheel level only (zero at slip level).
   Real dFx_domega_Nsprad = 0;
-  Health health{};           ///< runtime bits merged with the law's bits
 };
 
 /// Forces held from the last accepted step (returned on a rejected sample).
@@ -180,13 +204,18 @@ class Tire {
 
   /// Wheel-level step: kinematics, load, transient slip, law. RT-safe, O(1). Writes `out` on
   /// every status: this step's outputs (kAccepted), the held wrench (kRejectedHeld), or zeros
-  /// with no health bit (kUnconfigured).
+  /// with no health bit (kUnconfigured); and the diagnostic groups of TireConfig::diagnostics
+  /// into `diag` (unconfigured: nothing).
+  StepStatus Step(const WheelInput& in, StepOutput& out, StepDiagnostics& diag) noexcept;
+  /// The same, the diagnostics into the tyre's own (read them with diagnostics()).
   StepStatus Step(const WheelInput& in, StepOutput& out) noexcept;
   /// The same, into the tyre's own output (read it with output()).
   StepStatus Step(const WheelInput& in) noexcept;
 
   /// Slip-level step: load (given or from penetration), transient slip, law. RT-safe, O(1).
-  /// Writes `out` as Step does.
+  /// Writes `out` and `diag` as Step does.
+  StepStatus StepSlip(const SlipLevelInput& in, StepOutput& out, StepDiagnostics& diag) noexcept;
+  /// The same, the diagnostics into the tyre's own (read them with diagnostics()).
   StepStatus StepSlip(const SlipLevelInput& in, StepOutput& out) noexcept;
   /// The same, into the tyre's own output (read it with output()).
   StepStatus StepSlip(const SlipLevelInput& in) noexcept;
@@ -199,6 +228,11 @@ class Tire {
   /// zero and `rate` returns `defl` to zero at max(|V_x|, V_low)/sigma (Step resets it at once).
   /// A rejected input, or a non-finite `defl`, gives kRejectedHeld with the wrench held in the
   /// state (zero unless Step was used) and `rate` zero. RT-safe, O(1), no allocation.
+  /// The diagnostic groups of TireConfig::diagnostics go to `diag` (kDiagSpinLinearisation
+  /// excepted: the host form never computes dF_x/domega).
+  StepStatus EvaluateAt(const WheelInput& in, const Deflection& defl, StepOutput& out,
+                        Deflection& rate, StepDiagnostics& diag) noexcept;
+  /// The same without diagnostics.
   StepStatus EvaluateAt(const WheelInput& in, const Deflection& defl, StepOutput& out,
                         Deflection& rate) noexcept;
 
@@ -219,6 +253,8 @@ class Tire {
   const ContactGeometry& geometry() const noexcept { return geo_; }
   /// The output of the last Step/StepSlip without an output argument.
   const StepOutput& output() const noexcept { return out_; }
+  /// The diagnostics of the last step that wrote the tyre's own (the groups asked for).
+  const StepDiagnostics& diagnostics() const noexcept { return diag_; }
 
  private:
   struct ContactState;  // the step's load, speeds and slips (tire.cpp)
@@ -227,11 +263,13 @@ class Tire {
   // into `rate`, nothing committed. Step and StepSlip instantiate kHost = false.
   template <bool kHost>
   StepStatus Advance(const ContactState& c, const RuntimeProperties& x, const ContactKinematics* k,
-                     const Vec3& centre_E_m, StepOutput& out, const Deflection* host,
-                     Deflection* rate) noexcept;
+                     const Vec3& centre_E_m, StepOutput& out, StepDiagnostics* diag,
+                     const Deflection* host, Deflection* rate) noexcept;
   // Step (kHost = false) and EvaluateAt (kHost = true): the wheel level up to Advance.
   template <bool kHost>
-  StepStatus Wheel(const WheelInput& in, StepOutput& out, const Deflection* host, Deflection* rate) noexcept;
+  StepStatus Wheel(const WheelInput& in, StepOutput& out, StepDiagnostics* diag, const Deflection* host,
+                   Deflection* rate) noexcept;
+  StepStatus Slip(const SlipLevelInput& in, StepOutput& out, StepDiagnostics* diag) noexcept;
 
   Model model_{};  ///< as given to Configure
   TireConfig config_{};
@@ -249,6 +287,7 @@ class Tire {
   bool configured_ = false;
   TireState state_{};
   StepOutput out_{};
+  StepDiagnostics diag_{};
 };
 
 }  // namespace rtire
