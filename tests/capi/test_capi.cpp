@@ -23,10 +23,12 @@
 #include "support/alloc_guard.h"
 #include "support/capi_convert.h"
 #include "support/tyres.h"
+#include "support/step_record.h"
 
 namespace rtire {
 
 using test_support::ToC;
+using test_support::StepRecord;
 
 namespace {
 
@@ -40,7 +42,8 @@ std::uint64_t Bits(double v) {
 
 /// Every double of a C output against the C++ one, bit for bit; "" when equal, else the first
 /// differing field.
-std::string FirstDifference(const StepOutput& cpp, const rtire_output& c) {
+/// The C tyre's extras are the law's with law_extras, else R_e and R_l of the step (rtire.h).
+std::string FirstDifference(const StepRecord& cpp, const rtire_output& c) {
   const auto cmp = [](const char* name, double a, double b) -> std::string {
     return Bits(a) == Bits(b) ? "" : std::string(name) + ": C++ " + std::to_string(a) + ", C " + std::to_string(b);
   };
@@ -54,9 +57,10 @@ std::string FirstDifference(const StepOutput& cpp, const rtire_output& c) {
   check("Mx_Nm", cpp.contact.Mx_Nm, c.contact.Mx_Nm);
   check("My_Nm", cpp.contact.My_Nm, c.contact.My_Nm);
   check("Mz_Nm", cpp.contact.Mz_Nm, c.contact.Mz_Nm);
-  check("extras.Re_m", cpp.contact.extras.Re_m, c.contact.extras.Re_m);
-  check("extras.Rl_m", cpp.contact.extras.Rl_m, c.contact.extras.Rl_m);
-  check("extras.Kya_Nprad", cpp.contact.extras.Kya_Nprad, c.contact.extras.Kya_Nprad);
+  const bool law_extras = cpp.extras.Rl_m > 0;  // written only with kDiagLawExtras
+  check("extras.Re_m", law_extras ? cpp.extras.Re_m : cpp.Re_m, c.contact.extras.Re_m);
+  check("extras.Rl_m", law_extras ? cpp.extras.Rl_m : cpp.Rl_m, c.contact.extras.Rl_m);
+  check("extras.Kya_Nprad", cpp.extras.Kya_Nprad, c.contact.extras.Kya_Nprad);
   for (int i = 0; i < 3; ++i) {
     check("F_E_N", cpp.centre.F_E_N[i], c.F_E_N[i]);
     check("M_E_Nm", cpp.centre.M_E_Nm[i], c.M_E_Nm[i]);
@@ -81,7 +85,7 @@ std::string FirstDifference(const StepOutput& cpp, const rtire_output& c) {
   check("k_low_Nspm", cpp.k_low_Nspm, c.k_low_Nspm);
   check("dFx_domega_Nsprad", cpp.dFx_domega_Nsprad, c.dFx_domega_Nsprad);
   if (d.empty() && cpp.health.bits != c.health) d = "health";
-  if (d.empty() && cpp.contact.health.bits != c.contact.health) d = "contact.health";
+  if (d.empty() && cpp.health.bits != c.contact.health) d = "contact.health";
   return d;
 }
 
@@ -148,14 +152,16 @@ TEST_P(CReplay, CSteppingEqualsTheCppApiBitForBit) {
   auto loaded = test::LoadTyreText(b->text);
   ASSERT_EQ(loaded->status, Status::kOk);
   Tire tire;
-  ASSERT_EQ(tire.Configure(loaded->model, rec.header.config, rec.header.dt), Status::kOk);
+  TireConfig cpp_cfg = rec.header.config;
+  cpp_cfg.diagnostics |= kDiagContact | kDiagSlips;  // every rtire_output field
+  ASSERT_EQ(tire.Configure(loaded->model, cpp_cfg, rec.header.dt), Status::kOk);
   std::size_t rejected = 0;
   for (std::size_t i = 0; i < in.size(); ++i) {
     WheelInput w = rec.inputs[i];
     w.carrier.centre_vel_E_mps[0] = in[i].centre_vel_E_mps[0];
     w.omega_radps = in[i].omega_radps;
-    StepOutput cpp;
-    const StepStatus status = tire.Step(w, cpp);
+    StepRecord cpp;
+    const StepStatus status = tire.Step(w, cpp, cpp);
     rejected += status == StepStatus::kRejectedHeld ? 1u : 0u;
     ASSERT_EQ(results[i], static_cast<rtire_step_result>(status)) << "step " << i;
     const std::string diff = FirstDifference(cpp, out[i]);
@@ -197,10 +203,12 @@ TEST_P(CSlipLevel, CSteppingEqualsTheCppApiBitForBit) {
             RTIRE_OK);
   auto loaded = test::LoadTyreText(FindBuiltinTyre(GetParam())->text);
   Tire tire;
-  ASSERT_EQ(tire.Configure(loaded->model, TireConfig{}, Dt{}), Status::kOk);
+  TireConfig cpp_cfg;
+  cpp_cfg.diagnostics = kDiagContact | kDiagSlips;  // every rtire_output field
+  ASSERT_EQ(tire.Configure(loaded->model, cpp_cfg, Dt{}), Status::kOk);
   for (std::size_t i = 0; i < in.size(); ++i) {
-    StepOutput cpp;
-    ASSERT_EQ(static_cast<rtire_step_result>(tire.StepSlip(cpp_in[i], cpp)), results[i]) << i;
+    StepRecord cpp;
+    ASSERT_EQ(static_cast<rtire_step_result>(tire.StepSlip(cpp_in[i], cpp, cpp)), results[i]) << i;
     const std::string diff = FirstDifference(cpp, out[i]);
     ASSERT_TRUE(diff.empty()) << GetParam() << " step " << i << ": " << diff;
   }
@@ -260,9 +268,6 @@ TEST(CLayout, SizesAreTheAbiOfThisVersion) {
     EXPECT_EQ(sizeof(Tire), 3296u);
     EXPECT_EQ(sizeof(Model), 2288u);
   }
-  // The output is written in place as the C++ StepOutput: same size (offsets: static_asserts in
-  // port/capi/rtire_c.cpp).
-  EXPECT_EQ(sizeof(rtire_output), sizeof(StepOutput));
   EXPECT_EQ(sizeof(rtire_force_output), sizeof(ForceOutput));
 }
 

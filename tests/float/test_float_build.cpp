@@ -32,6 +32,9 @@
 #include "support/csv.h"
 #include "support/shared_data.h"
 #include "support/tyres.h"
+#include "support/step_record.h"
+
+using rtire::test_support::StepRecord;
 
 namespace rtire::test {
 namespace {
@@ -154,8 +157,8 @@ TEST(FloatBuild, TyreStepSettlesToTheHartyLaw) {
       // WHEN the float step runs for 30 relaxation lengths of travel (at least 1 s: the motorcycle
       // file has no relaxation length, its deflection states still settle)
       const int steps = std::max(1000, static_cast<int>(std::ceil(30 * m.harty.sigma_m / (std::abs(r.V_mps) * 1e-3))));
-      StepOutput o;
-      for (int i = 0; i < steps; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
+      StepRecord o;
+      for (int i = 0; i < steps; ++i) EXPECT_EQ(tire.Step(in, o, o), StepStatus::kAccepted);
       // THEN the wrench is the law's steady state to float accuracy: within 2e-5 of F_z (measured
       // up to 2e-6: float rounding of the kinematics' slips, times the slip stiffnesses)
       const ForceOutput ref = SteadyLaw(m, r);

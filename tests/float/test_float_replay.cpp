@@ -37,10 +37,11 @@ struct Writer {
   std::string rows;
 };
 
-void WriteRow(void* context, std::string_view inputs, const StepOutput& out, const TireState& state) {
+void WriteRow(void* context, std::string_view inputs, const StepOutput& out, const StepDiagnostics& diag,
+              const TireState& state) {
   Writer& w = *static_cast<Writer*>(context);
   double v[target::kLogOutputs];
-  target::OutputValues(out, state, v);
+  target::OutputValues(out, diag, state, v);
   w.rows += "r ";
   w.rows += inputs;
   char buf[64];

@@ -43,7 +43,7 @@ bool SlipInputFinite(const SlipLevelInput& in) {
 }
 
 StepSeen CheckStep(const Tire& t, const TireState& before, bool input_finite, StepStatus status,
-                   const StepOutput& out) {
+                   const StepRecord& out) {
   Check(Finite(out), "a step output is not finite");
   const TireState& after = t.state();
   StepSeen seen;
@@ -99,18 +99,22 @@ void Fail(const char* what) {
   std::abort();
 }
 
-bool Finite(const ForceOutput& f) {
-  const ModelExtras& e = f.extras;
-  return AllFinite({f.Fx_N, f.Fy_N, f.Fz_N, f.Mx_Nm, f.My_Nm, f.Mz_Nm, e.Re_m, e.Rl_m, e.rho_m,
-                    e.contact_length_m, e.contact_width_m, e.trail_m, e.Mzr_Nm, e.mu_x, e.mu_y,
-                    e.Cx_Npm, e.Cy_Npm, e.Cz_Npm, e.Kxk_N, e.Kya_Nprad, e.sigma_x_m, e.sigma_y_m,
-                    e.kappa_sat, e.alpha_sat_rad});
+bool Finite(const ModelExtras& e) {
+  return AllFinite({e.Re_m, e.Rl_m, e.rho_m, e.contact_length_m, e.contact_width_m, e.trail_m, e.Mzr_Nm,
+                    e.mu_x, e.mu_y, e.Cx_Npm, e.Cy_Npm, e.Cz_Npm, e.Kxk_N, e.Kya_Nprad, e.sigma_x_m,
+                    e.sigma_y_m, e.kappa_sat, e.alpha_sat_rad});
 }
 
-bool Finite(const StepOutput& o) {
+bool Finite(const ForceOutput& f) {
+  return AllFinite({f.Fx_N, f.Fy_N, f.Fz_N, f.Mx_Nm, f.My_Nm, f.Mz_Nm}) && Finite(f.extras);
+}
+
+bool Finite(const StepRecord& o) {
   bool r_ok = true;
   for (int i = 0; i < 9; ++i) r_ok = r_ok && std::isfinite(o.R_EW(i / 3, i % 3));
-  return Finite(o.contact) && FiniteVec(o.centre.F_E_N) && FiniteVec(o.centre.M_E_Nm) &&
+  const ContactWrench& c = o.contact;
+  return AllFinite({c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm}) && Finite(o.extras) &&
+         FiniteVec(o.centre.F_E_N) && FiniteVec(o.centre.M_E_Nm) &&
          FiniteVec(o.P_E_m) && r_ok &&
          AllFinite({o.rho_m, o.rho_dot_mps, o.Rl_m, o.Re_m, o.gamma_rad, o.vx_mps, o.vy_mps,
                     o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
@@ -120,15 +124,15 @@ bool Finite(const StepOutput& o) {
 std::size_t BuiltinCount() { return TheBuiltins().models.size(); }
 const Model& Builtin(std::size_t i) { return TheBuiltins().models[i]; }
 
-StepSeen StepChecked(Tire& t, const WheelInput& in, StepOutput& out) {
+StepSeen StepChecked(Tire& t, const WheelInput& in, StepRecord& out) {
   const TireState before = t.state();
-  const StepStatus status = t.Step(in, out);
+  const StepStatus status = t.Step(in, out, out);
   return CheckStep(t, before, WheelInputFinite(in), status, out);
 }
 
-StepSeen StepSlipChecked(Tire& t, const SlipLevelInput& in, StepOutput& out) {
+StepSeen StepSlipChecked(Tire& t, const SlipLevelInput& in, StepRecord& out) {
   const TireState before = t.state();
-  const StepStatus status = t.StepSlip(in, out);
+  const StepStatus status = t.StepSlip(in, out, out);
   return CheckStep(t, before, SlipInputFinite(in), status, out);
 }
 

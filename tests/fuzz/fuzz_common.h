@@ -7,8 +7,11 @@
 
 #include "rtire/models.h"
 #include "rtire/tire.h"
+#include "support/step_record.h"
 
 namespace rtire::fuzz {
+
+using test_support::StepRecord;
 
 /// A contract violation: prints `what` and aborts, so libFuzzer keeps the input as a crash.
 [[noreturn]] void Fail(const char* what);
@@ -19,7 +22,8 @@ inline void Check(bool ok, const char* what) {
 /// Every number of a law's output (wrench and extras) is finite.
 bool Finite(const ForceOutput& f);
 /// Every number of a step's output is finite.
-bool Finite(const StepOutput& o);
+bool Finite(const ModelExtras& e);
+bool Finite(const StepRecord& o);
 
 /// The built-in tyres (data/tyres/*.tir), parsed and loaded once.
 std::size_t BuiltinCount();
@@ -34,8 +38,8 @@ struct StepSeen {
 // every output finite; kAccepted advances the state by exactly one tick; kRejectedHeld (flagged
 // kRejected) and kUnconfigured leave it bit for bit; a sample with a non-finite value the step
 // reads is rejected and flagged kNonFiniteInput.
-StepSeen StepChecked(Tire& t, const WheelInput& in, StepOutput& out);
-StepSeen StepSlipChecked(Tire& t, const SlipLevelInput& in, StepOutput& out);
+StepSeen StepChecked(Tire& t, const WheelInput& in, StepRecord& out);
+StepSeen StepSlipChecked(Tire& t, const SlipLevelInput& in, StepRecord& out);
 
 /// A wheel rolling at v_mps along x_E on the default flat road, pressed in by pen_m, at time t_s,
 /// with slip angle alpha_rad and longitudinal slip kappa (the spin rate is set from them).

@@ -66,8 +66,8 @@ Setup ReadSetup(Bytes& b) {
   const std::uint8_t f = b.U8();
   s.config.transient = (f & 1) == 0;
   s.config.continuous_touchdown = (f & 2) == 0;
-  s.config.linearise_spin = (f & 4) != 0;
-  s.config.law_extras = (f & 8) != 0;
+  s.config.diagnostics = ((f & 4) != 0 ? kDiagSpinLinearisation : 0u) | ((f & 8) != 0 ? kDiagLawExtras : 0u) |
+                         ((f & 128) != 0 ? kDiagContact | kDiagSlips : 0u);
   s.config.shape = (f & 16) != 0 ? ContactShape::kToroidal : ContactShape::kDisc;
   if ((f & 32) != 0) s.config.road.grade_rad = 0.2;
   if ((f & 64) != 0) s.config.lowspeed_damping_Nspm = 2000;
@@ -126,13 +126,13 @@ struct Sample {
 };
 
 // One step through the checked helpers.
-StepSeen Run(Tire& t, const Sample& x, StepOutput& out) {
+StepSeen Run(Tire& t, const Sample& x, StepRecord& out) {
   return x.wheel ? StepChecked(t, x.w, out) : StepSlipChecked(t, x.s, out);
 }
 
 bool SameWrench(const StepOutput& a, const StepOutput& b) {
-  const ForceOutput& p = a.contact;
-  const ForceOutput& q = b.contact;
+  const ContactWrench& p = a.contact;
+  const ContactWrench& q = b.contact;
   const double x[] = {p.Fx_N, p.Fy_N, p.Fz_N, p.Mx_Nm, p.My_Nm, p.Mz_Nm};
   const double y[] = {q.Fx_N, q.Fy_N, q.Fz_N, q.Mx_Nm, q.My_Nm, q.Mz_Nm};
   return std::memcmp(x, y, sizeof x) == 0 && a.health.bits == b.health.bits;
@@ -149,7 +149,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Model& m = Builtin(setup.tyre);
   const ModelGeometry g = Geometry(m);
   static Sample samples[kMaxSteps];
-  static StepOutput first[kMaxSteps];
+  static StepRecord first[kMaxSteps];
   int n = 0;
   while (!b.empty() && n < kMaxSteps) {
     Sample& x = samples[n];
@@ -167,7 +167,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int i = 0; i < n; ++i) (void)Run(t, samples[i], first[i]);
   // Replay: the same inputs from the same state give the same bits.
   t.Restore(start);
-  StepOutput again;
+  StepRecord again;
   for (int i = 0; i < n; ++i) {
     (void)Run(t, samples[i], again);
     Check(SameWrench(first[i], again), "a replay from the same state gave different bits");

@@ -46,12 +46,11 @@ void EvaluateAll(const Model& m) {
 void Steps(const Model& m) {
   Tire t;
   TireConfig cfg;
-  cfg.law_extras = true;
-  cfg.linearise_spin = true;
+  cfg.diagnostics = kDiagAll;
   if (t.Configure(m, cfg, Dt{}) != Status::kOk) return;
   const ModelGeometry g = Geometry(m);
   const double pen_m = g.Kz_Npm > 0 ? 4000 / g.Kz_Npm : 0.01;
-  StepOutput out;
+  StepRecord out;
   for (int i = 0; i < 20; ++i) {
     const double t_s = 1e-3 * i;
     (void)StepChecked(t, Rolling(g, 15, pen_m, t_s, 0.01 * (i - 10), 0.02 * (i % 7 - 3)), out);

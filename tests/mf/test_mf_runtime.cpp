@@ -7,6 +7,9 @@
 
 #include "runtime/runtime_fixture.h"
 #include "support/alloc_guard.h"
+#include "support/step_record.h"
+
+using rtire::test_support::StepRecord;
 
 namespace rtire::test {
 namespace {
@@ -24,13 +27,13 @@ TEST(MfRuntime, SettlesAndRunsBackwardsWithTheRunningDirectionSlip) {
     for (const double alpha : {-0.05, 0.03}) {
       // GIVEN the same slips forward and backward (ISO kappa flips with V_sx)
       TireConfig cfg;
-      cfg.law_extras = true;  // the relaxation lengths are read from the extras below
+      cfg.diagnostics = kDiagAll;  // the relaxation lengths are read from the extras below
       Tire fwd = MakeTire(m, cfg), rev = MakeTire(m, cfg);
       const WheelInput in_f = RollingInput(m, {15, kappa, alpha, 0.0, 4000});
       const WheelInput in_r = RollingInput(m, {-15, -kappa, alpha, 0.0, 4000});
-      StepOutput f, r;
+      StepRecord f, r;
       const AllocGuard guard;
-      for (int i = 0; i < 2000; ++i) { EXPECT_EQ(fwd.Step(in_f, f), StepStatus::kAccepted); EXPECT_EQ(rev.Step(in_r, r), StepStatus::kAccepted); }
+      for (int i = 0; i < 2000; ++i) { EXPECT_EQ(fwd.Step(in_f, f, f), StepStatus::kAccepted); EXPECT_EQ(rev.Step(in_r, r, r), StepStatus::kAccepted); }
       EXPECT_EQ(guard.allocations(), 0);
       // THEN the law forms its running-direction slip from the ISO one, so F_x opposes sliding
       // both ways
@@ -42,8 +45,8 @@ TEST(MfRuntime, SettlesAndRunsBackwardsWithTheRunningDirectionSlip) {
         EXPECT_LT(r.contact.Fx_N * -15, 0);
       }
       // and the relaxation lengths come from the MF model (|K/C|)
-      EXPECT_GT(f.contact.extras.sigma_x_m, 0);
-      EXPECT_GT(f.contact.extras.sigma_y_m, 0);
+      EXPECT_GT(f.extras.sigma_x_m, 0);
+      EXPECT_GT(f.extras.sigma_y_m, 0);
     }
   }
 }

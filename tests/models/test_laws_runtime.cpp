@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "runtime/runtime_fixture.h"
+#include "support/step_record.h"
+
+using rtire::test_support::StepRecord;
 
 namespace rtire::test {
 namespace {
@@ -35,8 +38,8 @@ TEST_P(LawInRuntime, SteadyStateConvergesToTheLaw) {
     // WHEN it runs for 30 relaxation lengths of travel (at least 2 s)
     const double sigma_m = std::max({ref.extras.sigma_x_m, ref.extras.sigma_y_m, 0.01});
     const int steps = std::max(2000, static_cast<int>(std::ceil(30 * sigma_m / (std::abs(r.V_mps) * 1e-3))));
-    StepOutput o;
-    for (int i = 0; i < steps; ++i) EXPECT_EQ(tire.Step(in, o), StepStatus::kAccepted);
+    StepRecord o;
+    for (int i = 0; i < steps; ++i) EXPECT_EQ(tire.Step(in, o, o), StepStatus::kAccepted);
     // THEN the outputs equal the law's steady state
     EXPECT_LT(RelErr(o.contact.Fz_N, ref.Fz_N), 1e-9) << GetParam();
     EXPECT_LT(RelErr(o.contact.Fx_N, ref.Fx_N), 1e-7) << o.contact.Fx_N << " vs " << ref.Fx_N;

@@ -18,6 +18,9 @@
 #include "rtire/model_blob.h"
 #include "rtire/tire.h"
 #include "support/tyres.h"
+#include "support/step_record.h"
+
+using rtire::test_support::StepRecord;
 
 extern "C" {
 extern const unsigned char rtire_model_harty_car[];
@@ -128,8 +131,8 @@ int ExpectSameSteps(const Model& a, const Model& b, const std::string& what) {
     in.gamma_rad = Real(0.001 * (i % 40 - 20));
     in.vx_mps = Real(i < 350 ? 25.0 - 0.07 * i : -2.0);
     in.omega_radps = in.vx_mps / Real(0.3);
-    StepOutput oa, ob;
-    EXPECT_EQ(ta.StepSlip(in, oa), tb.StepSlip(in, ob));
+    StepRecord oa, ob;
+    EXPECT_EQ(ta.StepSlip(in, oa, oa), tb.StepSlip(in, ob, ob));
     const ForceOutput& ca = oa.contact;
     const ForceOutput& cb = ob.contact;
     const bool same = Bits(ca.Fx_N) == Bits(cb.Fx_N) && Bits(ca.Fy_N) == Bits(cb.Fy_N) &&

@@ -18,6 +18,9 @@
 #include "rtire/replay_log.h"
 #include "rtire/tyre_source.h"
 #include "support/alloc_guard.h"
+#include "support/step_record.h"
+
+using rtire::test_support::StepRecord;
 
 namespace rtire::test {
 namespace {
@@ -85,10 +88,10 @@ TEST_P(Golden, ReplayStepsDoNotAllocate) {
   ASSERT_TRUE(tools::LoadTyre(rec.header.tyre, ModelKind::kNone, loaded, error)) << error;
   Tire tire;
   ASSERT_EQ(tire.Configure(loaded.model, rec.header.config, rec.header.dt), Status::kOk);
-  StepOutput o;
+  StepRecord o;
   // WHEN the replay's step loop runs under the guard
   const AllocGuard guard;
-  for (const WheelInput& in : rec.inputs) (void)tire.Step(in, o);  // outputs: ReplaysBitForBit
+  for (const WheelInput& in : rec.inputs) (void)tire.Step(in, o, o);  // outputs: ReplaysBitForBit
   // THEN it makes no heap call
   EXPECT_EQ(guard.allocations(), 0);
   EXPECT_EQ(guard.calls(HeapCall::kEigenNoMallocCheck), 0);

@@ -12,6 +12,9 @@
 #include "rtire/roads/grid.h"
 #include "rtire/tire.h"
 #include "support/tyres.h"
+#include "support/step_record.h"
+
+using rtire::test_support::StepRecord;
 
 namespace rtire {
 namespace {
@@ -67,8 +70,8 @@ CleatRun RollOverCleat(const Model& model, const roads::Road& road, roads::Conta
     in.road_given = true;
     EXPECT_EQ(roads::SampleContact(setup, road, in.carrier.centre_pos_E_m, in.carrier.R_EC.col(1), hint, in.road),
               Status::kOk);
-    StepOutput out;
-    EXPECT_EQ(tire.Step(in, out), StepStatus::kAccepted) << x;
+    StepRecord out;
+    EXPECT_EQ(tire.Step(in, out, out), StepStatus::kAccepted) << x;
     const double fz = out.contact.Fz_N, fx = out.contact.Fx_N;
     r.finite = r.finite && std::isfinite(fz) && std::isfinite(fx);
     if (x < 4.5) r.flat_Fz_N = fz;
@@ -143,12 +146,12 @@ TEST(RoadContact, PointSampleOnPlaneStepsLikeTheBuiltInRoad) {
     in.carrier.centre_pos_E_m = Vec3(x, 0.2, under + 0.298 + 0.002 * std::sin(0.1 * k));
     in.carrier.centre_vel_E_mps = Vec3(10, 0, 0);
     in.omega_radps = 10 / 0.31;
-    StepOutput a, b;
-    ASSERT_EQ(builtin.Step(in, a), StepStatus::kAccepted);
+    StepRecord a, b;
+    ASSERT_EQ(builtin.Step(in, a, a), StepStatus::kAccepted);
     in.road_given = true;
     ASSERT_EQ(roads::SampleContact(setup, road, in.carrier.centre_pos_E_m, in.carrier.R_EC.col(1), hint, in.road),
               Status::kOk);
-    ASSERT_EQ(sampled.Step(in, b), StepStatus::kAccepted);
+    ASSERT_EQ(sampled.Step(in, b, b), StepStatus::kAccepted);
     EXPECT_NEAR(a.contact.Fz_N, b.contact.Fz_N, 1e-9 * std::max(1.0, std::abs(a.contact.Fz_N)));
     EXPECT_NEAR(a.contact.Fx_N, b.contact.Fx_N, 1e-9 * std::max(1.0, std::abs(a.contact.Fx_N)));
   }

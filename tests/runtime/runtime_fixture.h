@@ -16,6 +16,7 @@
 
 #include "rtire/corner.h"
 #include "rtire/tire.h"
+#include "support/step_record.h"
 #include "support/tyres.h"
 
 namespace rtire::test {
@@ -37,9 +38,7 @@ inline Model HartyTg2() {
   return t->model;
 }
 
-/// A step's output and its diagnostics in one value, for the tests that read both: passed as both
-/// out-parameters, Step(in, r, r) (the two have no field name in common).
-struct StepRecord : StepOutput, StepDiagnostics {};
+using test_support::StepRecord;
 
 /// `cfg` with every diagnostic group on.
 inline TireConfig AllDiagnostics(TireConfig cfg = {}) {

@@ -20,6 +20,9 @@
 #include "support/csv.h"
 #include "support/shared_data.h"
 #include "support/tyres.h"
+#include "support/step_record.h"
+
+using rtire::test_support::StepRecord;
 
 #ifndef RTIRE_STI_OUT_DIR
 #error "RTIRE_STI_OUT_DIR is set by tests/CMakeLists.txt"
@@ -103,8 +106,8 @@ TEST(StiHost, TransientMatchesRuntime) {
     in.carrier.carrier_angvel_E_radps = Vec(t, i, "omega");
     in.carrier.R_EC = Tramat(t, i);
     in.omega_radps = t.Num(i, "omegar");
-    StepOutput o;
-    ASSERT_EQ(rt[key].Step(in, o), StepStatus::kAccepted) << "row " << i;
+    StepRecord o;
+    ASSERT_EQ(rt[key].Step(in, o, o), StepStatus::kAccepted) << "row " << i;
     const Vec3 F = in.carrier.R_EC.transpose() * o.centre.F_E_N;
     const Vec3 M = in.carrier.R_EC.transpose() * o.centre.M_E_Nm;
     const Vec3 Fh = Vec(t, i, "F"), Mh = Vec(t, i, "T");

@@ -54,6 +54,14 @@ bool ParseFlag(std::string_view w, bool& flag) noexcept {
   return true;
 }
 
+// A 0/1 flag that switches one diagnostic group (tire.h Diagnostics) in `groups`.
+bool ParseDiagnostic(std::string_view w, Diagnostics group, std::uint32_t& groups) noexcept {
+  bool on = false;
+  if (!ParseFlag(w, on)) return false;
+  groups = on ? groups | group : groups & ~std::uint32_t{group};
+  return true;
+}
+
 bool ParseReal(std::string_view w, Real& r) noexcept {
   double v = 0;
   if (!ParseHexDouble(w, v)) return false;
@@ -83,8 +91,8 @@ bool ParseConfig(Words& words, TireConfig& c) noexcept {
     else if (key == "road_grade_rad") ok = ParseReal(value, c.road.grade_rad);
     else if (key == "road_heading_rad") ok = ParseReal(value, c.road.heading_rad);
     else if (key == "road_mu") ok = ParseReal(value, c.road.mu_scale);
-    else if (key == "linearise_spin") ok = ParseFlag(value, c.linearise_spin);
-    else if (key == "law_extras") ok = ParseFlag(value, c.law_extras);
+    else if (key == "linearise_spin") ok = ParseDiagnostic(value, kDiagSpinLinearisation, c.diagnostics);
+    else if (key == "law_extras") ok = ParseDiagnostic(value, kDiagLawExtras, c.diagnostics);
     if (!ok) return false;
   }
   return true;
@@ -167,9 +175,11 @@ bool ReadHeader(Lines& lines, TyreTextLookup tyres, ReplayWorkspace& ws, const c
         if (text == nullptr) return (error = "tyre not built in"), false;
         if (!LoadTyreText(text, ws, error)) return false;
       }
-      if (ws.tire.Configure(ws.model, h.config, h.dt) != Status::kOk)
+      TireConfig cfg = h.config;
+      cfg.diagnostics |= kDiagContact | kDiagSlips;  // the log's columns
+      if (ws.tire.Configure(ws.model, cfg, h.dt) != Status::kOk)
         return (error = "Tire::Configure failed"), false;
-      if (setup != nullptr) *setup = LogSetup{h.config, h.dt};
+      if (setup != nullptr) *setup = LogSetup{h.config, h.dt};  // as the log's header gives it
       return true;
     } else {
       return (error = "unknown header line"), false;
@@ -189,17 +199,18 @@ bool LoadTyreText(const char* text, ReplayWorkspace& ws, const char*& error) noe
   return true;
 }
 
-void OutputValues(const StepOutput& o, const TireState& s, double (&v)[kLogOutputs]) noexcept {
+void OutputValues(const StepOutput& o, const StepDiagnostics& d, const TireState& s,
+                  double (&v)[kLogOutputs]) noexcept {
   std::size_t k = 0;
   v[k++] = static_cast<double>(o.health.bits);
-  const ForceOutput& c = o.contact;
+  const ContactWrench& c = o.contact;
   for (const Real x : {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm}) v[k++] = static_cast<double>(x);
   for (int i = 0; i < 3; ++i) v[k++] = static_cast<double>(o.centre.F_E_N[i]);
   for (int i = 0; i < 3; ++i) v[k++] = static_cast<double>(o.centre.M_E_Nm[i]);
-  for (int i = 0; i < 3; ++i) v[k++] = static_cast<double>(o.P_E_m[i]);
-  for (const Real x : {o.rho_m, o.rho_dot_mps, o.Rl_m, o.Re_m, o.gamma_rad, o.vx_mps, o.vy_mps,
-                       o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
-                       o.alpha_t_rad, o.low_speed_weight, o.k_low_Nspm, o.dFx_domega_Nsprad})
+  for (int i = 0; i < 3; ++i) v[k++] = static_cast<double>(d.P_E_m[i]);
+  for (const Real x : {d.rho_m, d.rho_dot_mps, o.Rl_m, o.Re_m, d.gamma_rad, d.vx_mps, d.vy_mps,
+                       d.vsx_mps, d.vsy_mps, d.kappa, d.alpha_rad, d.phit_1pm, d.kappa_t,
+                       d.alpha_t_rad, d.low_speed_weight, d.k_low_Nspm, d.dFx_domega_Nsprad})
     v[k++] = static_cast<double>(x);
   v[k++] = static_cast<double>(s.tick);
   v[k++] = static_cast<double>(s.defl.u_m);
@@ -240,11 +251,11 @@ bool Replay(std::string_view log, TyreTextLookup tyres, ReplayWorkspace& ws, Rep
     }
     const std::string_view inputs_text =
         inputs_start.substr(0, inputs_start.size() - words.rest().size());
-    static_cast<void>(StepTire(ws.tire, in, ws.out));  // the health column records a rejection
+    static_cast<void>(StepTire(ws.tire, in, ws.out, ws.diag));  // the health column records a rejection
     ++r.rows;
-    if (callback != nullptr) callback(context, inputs_text, ws.out, ws.tire.state());
+    if (callback != nullptr) callback(context, inputs_text, ws.out, ws.diag, ws.tire.state());
     if (!compare) continue;
-    OutputValues(ws.out, ws.tire.state(), got);
+    OutputValues(ws.out, ws.diag, ws.tire.state(), got);
     bool row_ok = true;
     for (std::size_t i = 0; i < kLogOutputs; ++i) {
       double want = 0;

@@ -29,6 +29,7 @@ struct ReplayWorkspace {
   bool model_given = false;
   Tire tire;
   StepOutput out;
+  StepDiagnostics diag;  ///< the contact and slip groups (the log's columns), and the header's
 };
 
 struct ReplayResult {
@@ -43,7 +44,7 @@ struct ReplayResult {
 
 /// Called after each row's step: the row's input text (verbatim) and the run's results.
 using RowCallback = void (*)(void* context, std::string_view inputs_text, const StepOutput& out,
-                             const TireState& state);
+                             const StepDiagnostics& diag, const TireState& state);
 
 /// Replays `log`; false (with result.error) on a malformed log or a tyre that does not load.
 /// With `compare` false the outputs are not compared (writing a golden for another build).
@@ -63,7 +64,8 @@ bool LoadInputs(std::string_view log, TyreTextLookup tyres, ReplayWorkspace& ws,
                 const char*& error, LogSetup* setup = nullptr) noexcept;
 
 /// The output columns of a step in log order as doubles (integers exactly).
-void OutputValues(const StepOutput& out, const TireState& state, double (&values)[kLogOutputs]) noexcept;
+void OutputValues(const StepOutput& out, const StepDiagnostics& diag, const TireState& state,
+                  double (&values)[kLogOutputs]) noexcept;
 
 /// Loads a property-file text into ws.model (tir parse + LoadModel); false with `error`.
 bool LoadTyreText(const char* text, ReplayWorkspace& ws, const char*& error) noexcept;

@@ -10,4 +10,9 @@ inline StepStatus StepTire(Tire& tire, const WheelInput& in, StepOutput& out) no
   return tire.Step(in, out);
 }
 
+/// The same with the diagnostics the tyre's configuration asks for into `diag`.
+inline StepStatus StepTire(Tire& tire, const WheelInput& in, StepOutput& out, StepDiagnostics& diag) noexcept {
+  return tire.Step(in, out, diag);
+}
+
 }  // namespace rtire::target

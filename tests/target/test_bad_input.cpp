@@ -42,15 +42,15 @@ const Field kFields[] = {
     {"road.mu", [](WheelInput& w, Real v) { w.road_given = true; w.road.mu_scale = v; }},
 };
 
-bool Finite(const StepOutput& o) {
+bool Finite(const StepOutput& o, const StepDiagnostics& d) {
   double v[kLogOutputs];
   static const TireState kAny{};
-  OutputValues(o, kAny, v);
+  OutputValues(o, d, kAny, v);
   for (const double x : v)
     if (!std::isfinite(x)) return false;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (!std::isfinite(o.R_EW(i, j))) return false;
+      if (!std::isfinite(d.R_EW(i, j))) return false;
   return true;
 }
 
@@ -67,8 +67,9 @@ void CheckTyre(const Blob& log) {
   if (!loaded || n <= 160) return;
   // The good run up to step 150, kept as the snapshot every poisoned step starts from.
   StepOutput o;
+  StepDiagnostics& d = g_ws.diag;  // the replay's groups: contact and slips
   for (std::size_t i = 0; i < 150; ++i)
-    TARGET_EXPECT(StepTire(g_ws.tire, g_inputs[i], o) == StepStatus::kAccepted);
+    TARGET_EXPECT(StepTire(g_ws.tire, g_inputs[i], o, d) == StepStatus::kAccepted);
   g_snapshot = g_ws.tire;
   const Real held_Fy_N = o.contact.Fy_N;
   const TireState good = g_snapshot.state();
@@ -81,10 +82,10 @@ void CheckTyre(const Blob& log) {
       g_ws.tire = g_snapshot;
       WheelInput w = g_inputs[150];
       f.set(w, bad);
-      const StepStatus status = StepTire(g_ws.tire, w, o);
+      const StepStatus status = StepTire(g_ws.tire, w, o, d);
       const std::uint32_t before = Failures();
       TARGET_EXPECT(status == StepStatus::kRejectedHeld);
-      TARGET_EXPECT(Finite(o));
+      TARGET_EXPECT(Finite(o, d));
       TARGET_EXPECT(o.health.Has(Health::kRejected));
       TARGET_EXPECT(o.health.Has(Health::kNonFiniteInput) == !std::isfinite(bad));
       TARGET_EXPECT(!o.health.Has(Health::kInputClamped));
