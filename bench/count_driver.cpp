@@ -11,7 +11,7 @@
 //
 // Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct|c-wheel|c-slip|hil-period|
 //                                           road-grid|road-height|road-envelope]
-//        [--outputs all|wrench] [--diagnostics none|all] [--list-modes] [--tyres N] [--rate-hz R]
+//        [--outputs all|wrench] [--diagnostics none|contact-slips|all] [--list-modes] [--tyres N] [--rate-hz R]
 // hil-period: hil_loop's work under callgrind (bench/hil_instructions.sh): N tyres (default 16) of
 // harty_car and of mf61_car, each at its own phase of the HIL manoeuvre, Tire::Step at dt = 1/R
 // (default 10 kHz); one pass of the manoeuvre as warm-up, then one dump "period <tyre> <k>" per
@@ -21,7 +21,8 @@
 // (Mf62BenchVariant, named <tyre>_as62): the loaded-radius Newton solve included.
 // Tyre-step modes: one Tire (default TireConfig, dt 1 ms) per tyre, reset at each regime, stepping
 // through the regime's points converted by ToWheelInputs / ToSlipLevelInputs (inputs.h).
-// --diagnostics: the tyre-step modes' TireConfig::diagnostics (default none; all: kDiagAll).
+// --diagnostics: the tyre-step modes' TireConfig::diagnostics (default none; contact-slips:
+// kDiagContact | kDiagSlips, the groups the C tyre fills rtire_output with; all: kDiagAll).
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
 #else
@@ -397,7 +398,8 @@ int main(int argc, char** argv) {
       {"sti-normal", Mode::kStiNormal}};
   const std::map<std::string, rtire::Outputs> outputs = {{"all", rtire::Outputs::kAll},
                                                          {"wrench", rtire::Outputs::kWrench}};
-  const std::map<std::string, std::uint32_t> diagnostics = {{"none", 0u}, {"all", rtire::kDiagAll}};
+  const std::map<std::string, std::uint32_t> diagnostics = {
+      {"none", 0u}, {"contact-slips", rtire::kDiagContact | rtire::kDiagSlips}, {"all", rtire::kDiagAll}};
   bool list_modes = false;
   CLI::App app{"count_driver: the calls bench/instructions.sh counts under callgrind"};
   app.add_option("--per-call", per_call, "single calls dumped one by one per regime")->check(CLI::NonNegativeNumber);

@@ -47,9 +47,11 @@ runs+=("mf_direct_wrench|mf-direct --outputs wrench|$mf_fn")
 if "$driver" --list-modes 2>/dev/null | grep -q '^tire-wheel$'; then
   runs+=("step_wheel|tire-wheel|rtire::Tire::Step(rtire::WheelInput const&, rtire::StepOutput&)")
   runs+=("step_slip|tire-slip|rtire::Tire::StepSlip(rtire::SlipLevelInput const&, rtire::StepOutput&)")
-  # The wheel step with every diagnostic group on (tire.h kDiagAll): what the diagnostics cost.
+  # The same steps with the contact and slip diagnostics (tire.h): what they cost, and the C++
+  # side of the C ABI's overhead below (the C tyre fills rtire_output from these groups).
   if "$driver" --help 2>/dev/null | grep -q -- '--diagnostics'; then
-    runs+=("step_wheel_diag|tire-wheel --diagnostics all|rtire::Tire::Step(rtire::WheelInput const&, rtire::StepOutput&)")
+    runs+=("step_wheel_diag|tire-wheel --diagnostics contact-slips|rtire::Tire::Step(rtire::WheelInput const&, rtire::StepOutput&)")
+    runs+=("step_slip_diag|tire-slip --diagnostics contact-slips|rtire::Tire::StepSlip(rtire::SlipLevelInput const&, rtire::StepOutput&)")
   fi
 fi
 # The same steps through the C ABI (librtire.so): the C call's cost over the C++ one.
@@ -189,11 +191,12 @@ if table:
             else:
                 print("limit ok: %s %s worst regime mean %.1f <= %s" % (run, tyre, worst[(run, tyre)], lim))
     print("%d limits checked from %s" % (checked, table))
-# The C ABI's overhead: the C step minus the C++ step on the same inputs and states, per regime.
-# RTIRE_MAX_C_OVERHEAD_IR (default 12) bounds it: the NULL checks and the tail call (no copy).
-c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "12"))
+# The C ABI's overhead: the C step minus the C++ step with the same diagnostic groups (the ones
+# rtire_output holds) on the same inputs and states, per regime. RTIRE_MAX_C_OVERHEAD_IR bounds
+# it: the NULL checks, the call and the copy into rtire_output.
+c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "150"))
 means = {(r[0], r[1], r[2]): r[3] for r in rows}
-pairs = [("c_step_wheel", "step_wheel"), ("c_step_slip", "step_slip")]
+pairs = [("c_step_wheel", "step_wheel_diag"), ("c_step_slip", "step_slip_diag")]
 overhead = [(c, t, g, means[(c, t, g)] - means[(cpp, t, g)]) for c, cpp in pairs
             for (run, t, g) in sorted(means) if run == c and (cpp, t, g) in means]
 if overhead:

@@ -60,6 +60,8 @@ RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, extras, extras);
 RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, health, health);
 static_assert(sizeof(rtire_force_output) == sizeof(rtire::ForceOutput), "force output size");
 static_assert(sizeof(rtire::Health) == sizeof(std::uint32_t), "health is a uint32_t");
+static_assert(sizeof(rtire::Mat33) == 9 * sizeof(double) && !(rtire::Mat33::Flags & Eigen::RowMajorBit),
+              "R_EW is 9 doubles, column-major, as rtire_output.R_EW");
 // The inputs: rtire_wheel_input is rtire::WheelInput, rtire_slip_level_input rtire::SlipLevelInput
 // (Vec3 = 3 doubles, R_EC row-major 3x3 = 9 doubles, C99 bool = C++ bool, one byte).
 static_assert(sizeof(bool) == 1 && sizeof(rtire::Vec3) == 3 * sizeof(double) &&
@@ -108,11 +110,11 @@ void Copy3(const rtire::Vec3& v, double* dst) noexcept {
   for (int i = 0; i < 3; ++i) dst[i] = v[i];
 }
 
-// The step's output and diagnostics into the caller's rtire_output. Without law_extras the extras
-// hold R_e and R_l alone (rtire.h), the step's.
+// The step's output and diagnostics into the caller's rtire_output, field by field. Without
+// law_extras the extras hold R_e and R_l alone (rtire.h), the step's.
 void CopyStepOutput(const rtire::StepOutput& o, const rtire::StepDiagnostics& d, bool law_extras,
                     rtire_output* out) noexcept {
-  rtire::ForceOutput c{};
+  rtire_force_output& c = out->contact;
   c.Fx_N = o.contact.Fx_N;
   c.Fy_N = o.contact.Fy_N;
   c.Fz_N = o.contact.Fz_N;
@@ -120,18 +122,18 @@ void CopyStepOutput(const rtire::StepOutput& o, const rtire::StepDiagnostics& d,
   c.My_Nm = o.contact.My_Nm;
   c.Mz_Nm = o.contact.Mz_Nm;
   if (law_extras) {
-    c.extras = d.extras;
+    std::memcpy(&c.extras, &d.extras, sizeof c.extras);  // the same layout (asserted above)
   } else {
+    c.extras = rtire_extras{};
     c.extras.Re_m = o.Re_m;
     c.extras.Rl_m = o.Rl_m;
   }
-  c.health = o.health;
-  *std::launder(reinterpret_cast<rtire::ForceOutput*>(&out->contact)) = c;
+  c.health = o.health.bits;
+  c.reserved = 0;
   Copy3(o.centre.F_E_N, out->F_E_N);
   Copy3(o.centre.M_E_Nm, out->M_E_Nm);
   Copy3(d.P_E_m, out->P_E_m);
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) out->R_EW[3 * j + i] = d.R_EW(i, j);
+  std::memcpy(out->R_EW, d.R_EW.data(), sizeof out->R_EW);  // both column-major
   out->rho_m = d.rho_m;
   out->rho_dot_mps = d.rho_dot_mps;
   out->Rl_m = o.Rl_m;
@@ -598,20 +600,17 @@ bool LawExtras(const rtire_tyre* tyre) noexcept {
 
 rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  rtire::StepOutput o;
-  rtire::StepDiagnostics d;
-  const rtire::StepStatus st = tyre->tire.Step(AsWheelInput(in), o, d);
-  CopyStepOutput(o, d, LawExtras(tyre), out);
+  // Into the tyre's own output and diagnostics (nothing constructed per call), then copied.
+  const rtire::StepStatus st = tyre->tire.Step(AsWheelInput(in));
+  CopyStepOutput(tyre->tire.output(), tyre->tire.diagnostics(), LawExtras(tyre), out);
   return ToC(st);
 }
 
 rtire_step_result rtire_tyre_step_slip(rtire_tyre* tyre, const rtire_slip_level_input* in,
                                        rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  rtire::StepOutput o;
-  rtire::StepDiagnostics d;
-  const rtire::StepStatus st = tyre->tire.StepSlip(AsSlipLevelInput(in), o, d);
-  CopyStepOutput(o, d, LawExtras(tyre), out);
+  const rtire::StepStatus st = tyre->tire.StepSlip(AsSlipLevelInput(in));
+  CopyStepOutput(tyre->tire.output(), tyre->tire.diagnostics(), LawExtras(tyre), out);
   return ToC(st);
 }
 

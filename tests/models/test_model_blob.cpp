@@ -120,8 +120,10 @@ std::uint64_t Bits(Real v) {
 // output compared must be bit-identical. Returns the number of steps compared.
 int ExpectSameSteps(const Model& a, const Model& b, const std::string& what) {
   Tire ta, tb;
-  EXPECT_EQ(ta.Configure(a, TireConfig{}, Dt{}), Status::kOk) << what;
-  EXPECT_EQ(tb.Configure(b, TireConfig{}, Dt{}), Status::kOk) << what;
+  TireConfig cfg;
+  cfg.diagnostics = kDiagSlips;  // the transient slips are compared
+  EXPECT_EQ(ta.Configure(a, cfg, Dt{}), Status::kOk) << what;
+  EXPECT_EQ(tb.Configure(b, cfg, Dt{}), Status::kOk) << what;
   int steps = 0;
   for (int i = 0; i < 400; ++i) {
     SlipLevelInput in;
@@ -133,13 +135,13 @@ int ExpectSameSteps(const Model& a, const Model& b, const std::string& what) {
     in.omega_radps = in.vx_mps / Real(0.3);
     StepRecord oa, ob;
     EXPECT_EQ(ta.StepSlip(in, oa, oa), tb.StepSlip(in, ob, ob));
-    const ForceOutput& ca = oa.contact;
-    const ForceOutput& cb = ob.contact;
+    const ContactWrench& ca = oa.contact;
+    const ContactWrench& cb = ob.contact;
     const bool same = Bits(ca.Fx_N) == Bits(cb.Fx_N) && Bits(ca.Fy_N) == Bits(cb.Fy_N) &&
                       Bits(ca.Fz_N) == Bits(cb.Fz_N) && Bits(ca.Mx_Nm) == Bits(cb.Mx_Nm) &&
                       Bits(ca.My_Nm) == Bits(cb.My_Nm) && Bits(ca.Mz_Nm) == Bits(cb.Mz_Nm) &&
                       Bits(oa.kappa_t) == Bits(ob.kappa_t) && Bits(oa.alpha_t_rad) == Bits(ob.alpha_t_rad) &&
-                      Bits(oa.Re_m) == Bits(ob.Re_m) && ca.health.bits == cb.health.bits &&
+                      Bits(oa.Re_m) == Bits(ob.Re_m) && oa.health.bits == ob.health.bits &&
                       Bits(ta.state().defl.u_m) == Bits(tb.state().defl.u_m) &&
                       Bits(ta.state().defl.v_m) == Bits(tb.state().defl.v_m);
     EXPECT_TRUE(same) << what << " step " << i;

@@ -18,6 +18,7 @@
 #include "rtire/models.h"
 #include "rtire/tir.h"
 #include "rtire/tire.h"
+#include "../support/step_record.h"  // the target has no tests/ include path
 
 namespace {
 
@@ -66,20 +67,24 @@ int Evaluate(const rtire::Model& model, bool all) {
 }
 
 // status health Fx Fy Fz Mx My Mz, the 16 step fields of tests/python's STEP_FIELDS, the 18 extras.
-void WriteStep(rtire::StepStatus st, const rtire::StepOutput& o) {
+// Without the law's extras the C tyre's extras are R_e and R_l of the step (rtire.h).
+void WriteStep(rtire::StepStatus st, const rtire::test_support::StepRecord& o, bool extras) {
   std::printf("%d %u", static_cast<int>(st), o.health.bits);
-  const rtire::ForceOutput& c = o.contact;
+  const rtire::ContactWrench& c = o.contact;
   for (double d : {c.Fx_N, c.Fy_N, c.Fz_N, c.Mx_Nm, c.My_Nm, c.Mz_Nm, o.rho_m, o.rho_dot_mps, o.Re_m, o.gamma_rad,
                    o.vx_mps, o.vy_mps, o.vsx_mps, o.vsy_mps, o.kappa, o.alpha_rad, o.phit_1pm, o.kappa_t,
                    o.alpha_t_rad, o.low_speed_weight, o.k_low_Nspm, o.dFx_domega_Nsprad})
     Hex(d);
-  WriteExtras(c.extras);
+  rtire::ModelExtras step_radii;
+  step_radii.Re_m = o.Re_m;
+  step_radii.Rl_m = o.Rl_m;
+  WriteExtras(extras ? o.extras : step_radii);
 }
 
 // Output per row: WriteStep's.
 int Step(const rtire::Model& model, long long dt_ns, bool extras) {
-  rtire::TireConfig cfg;
-  cfg.law_extras = extras;
+  rtire::TireConfig cfg;  // the C tyre's groups: every rtire_output field
+  cfg.diagnostics = rtire::kDiagContact | rtire::kDiagSlips | (extras ? rtire::kDiagLawExtras : 0u);
   auto tire = std::make_unique<rtire::Tire>();
   if (tire->Configure(model, cfg, rtire::Dt{dt_ns}) != rtire::Status::kOk) return 2;
   std::vector<double> r;
@@ -100,9 +105,9 @@ int Step(const rtire::Model& model, long long dt_ns, bool extras) {
     in.slip_velocity_given = r[12] != 0.0;
     in.vsx_mps = r[13];
     in.vsy_mps = r[14];
-    rtire::StepOutput o;
-    const rtire::StepStatus st = tire->StepSlip(in, o);
-    WriteStep(st, o);
+    rtire::test_support::StepRecord o;
+    const rtire::StepStatus st = tire->StepSlip(in, o, o);
+    WriteStep(st, o, extras);
     std::printf("\n");
   }
   return 0;
@@ -115,7 +120,9 @@ rtire::Vec3 V3(const std::vector<double>& r, std::size_t i) { return rtire::Vec3
 // M_E(3), P_E(3), R_EW(9, column-major).
 int StepWheel(const rtire::Model& model, long long dt_ns) {
   auto tire = std::make_unique<rtire::Tire>();
-  if (tire->Configure(model, rtire::TireConfig{}, rtire::Dt{dt_ns}) != rtire::Status::kOk) return 2;
+  rtire::TireConfig cfg;
+  cfg.diagnostics = rtire::kDiagContact | rtire::kDiagSlips;  // the C tyre's groups
+  if (tire->Configure(model, cfg, rtire::Dt{dt_ns}) != rtire::Status::kOk) return 2;
   std::vector<double> r;
   while (ReadRow(r, 31)) {
     rtire::WheelInput in;
@@ -131,9 +138,9 @@ int StepWheel(const rtire::Model& model, long long dt_ns) {
     in.road.normal_E = V3(r, 24);
     in.road.velocity_E_mps = V3(r, 27);
     in.road.mu_scale = r[30];
-    rtire::StepOutput o;
-    const rtire::StepStatus st = tire->Step(in, o);
-    WriteStep(st, o);
+    rtire::test_support::StepRecord o;
+    const rtire::StepStatus st = tire->Step(in, o, o);
+    WriteStep(st, o, false);
     Hex(o.Rl_m);
     for (int i = 0; i < 3; ++i) Hex(o.centre.F_E_N[i]);
     for (int i = 0; i < 3; ++i) Hex(o.centre.M_E_Nm[i]);
