@@ -149,13 +149,16 @@ def worst_means():
 # for the tyres with relaxation (their step pays the ZOH), not for harty_tg2 (no relaxation:
 # its step has no ZOH to save); bench/README.md has the figures.
 sti_max = float(os.environ.get("RTIRE_MAX_STI_OVER_STEP_IR", "700"))
+# The STI fills VARINF from the contact and slip diagnostics: compared with the wheel step that
+# computes the same groups (step_wheel_diag) when it was measured.
 w = worst_means()
 for (run, tyre), ir in sorted(w.items()):
-    if run == "sti_normal" and ("step_wheel", tyre) in w:
-        over = ir - w[("step_wheel", tyre)]
-        print("sti_normal %s: %.1f = step_wheel + %.1f (limit + %g)" % (tyre, ir, over, sti_max))
+    ref = "step_wheel_diag" if ("step_wheel_diag", tyre) in w else "step_wheel"
+    if run == "sti_normal" and (ref, tyre) in w:
+        over = ir - w[(ref, tyre)]
+        print("sti_normal %s: %.1f = %s + %.1f (limit + %g)" % (tyre, ir, ref, over, sti_max))
         if over > sti_max:
-            bad.append("sti_normal %s: step_wheel + %.1f > + %g" % (tyre, over, sti_max))
+            bad.append("sti_normal %s: %s + %.1f > + %g" % (tyre, ref, over, sti_max))
 
 new_table = os.environ.get("RTIRE_IR_LIMITS_WRITE")
 if new_table:
@@ -194,7 +197,7 @@ if table:
 # The C ABI's overhead: the C step minus the C++ step with the same diagnostic groups (the ones
 # rtire_output holds) on the same inputs and states, per regime. RTIRE_MAX_C_OVERHEAD_IR bounds
 # it: the NULL checks, the call and the copy into rtire_output.
-c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "150"))
+c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "120"))
 means = {(r[0], r[1], r[2]): r[3] for r in rows}
 pairs = [("c_step_wheel", "step_wheel_diag"), ("c_step_slip", "step_slip_diag")]
 overhead = [(c, t, g, means[(c, t, g)] - means[(cpp, t, g)]) for c, cpp in pairs
