@@ -132,31 +132,22 @@ rtire::ModelKind StiModelKind(const rtire::tir::Document& doc) noexcept {
 bool LoadStiModel(std::string_view spec, rtire::Model& model, int* ierr, char* tyrmod,
                   std::size_t tyrmod_len) noexcept {
   constexpr std::string_view kBuiltin = "builtin:";
-  constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
   char path[kChar + 1];
   if (spec.size() > kChar) return Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "CHTDST longer than 256 characters"), false;
   std::memcpy(path, spec.data(), spec.size());
   path[spec.size()] = '\0';
   std::string_view text;
-  char* file_buf = nullptr;
+  rtire::port::FileBuffer file;
   if (spec.substr(0, kBuiltin.size()) == kBuiltin) {
     const rtire::BuiltinTyre* b = rtire::FindBuiltinTyre(spec.substr(kBuiltin.size()));
     if (b == nullptr) return Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "no such built-in tyre: ", spec), false;
     text = b->text;
   } else {
-    std::size_t size = 0;
-    rtire::port::FileStatus fs = rtire::port::FileStatus::kTooLarge;
-    for (std::size_t cap = std::size_t{1} << 16; fs == rtire::port::FileStatus::kTooLarge && cap <= kMaxFileBytes; cap <<= 2) {
-      std::free(file_buf);
-      file_buf = static_cast<char*>(std::malloc(cap));
-      if (file_buf == nullptr) return Fail(kErrFatal, ierr, tyrmod, tyrmod_len, "out of memory reading ", spec), false;
-      fs = rtire::port::ReadFile(path, file_buf, cap, size);
-    }
+    const rtire::port::FileStatus fs = file.Read(path);
     if (fs != rtire::port::FileStatus::kOk) {
-      std::free(file_buf);
       return Fail(kErrFatal, ierr, tyrmod, tyrmod_len, rtire::port::ToString(fs), ": ", spec), false;
     }
-    text = std::string_view(file_buf, size);
+    text = file.text();
   }
   void* doc_mem = std::malloc(sizeof(rtire::tir::Document));
   bool ok = false;
@@ -179,7 +170,6 @@ bool LoadStiModel(std::string_view spec, rtire::Model& model, int* ierr, char* t
     doc->~Document();
     std::free(doc_mem);
   }
-  std::free(file_buf);
   return ok;
 }
 
