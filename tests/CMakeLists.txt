@@ -253,7 +253,8 @@ rtire_add_test(test_models
   models/test_laws_runtime.cpp)
 
 # The C ABI: C code (capi/capi_host.c, compiled as strict C99) drives librtire.so; the C++ side
-# compares with the C++ API, checks the layout in C and C++, misuse, state blobs and threads.
+# compares with the C++ API, checks the layout in C and C++ (and that the shim's copy tables
+# cover every field), misuse, state blobs and threads.
 if(TARGET rtire_c_shared AND TARGET rtire_tools_lib)
   add_library(rtire_capi_host OBJECT capi/capi_host.c)
   set_target_properties(rtire_capi_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
@@ -261,6 +262,9 @@ if(TARGET rtire_c_shared AND TARGET rtire_tools_lib)
   target_link_libraries(rtire_capi_host PRIVATE rtire::c)
   rtire_add_test(test_capi capi/test_capi.cpp $<TARGET_OBJECTS:rtire_capi_host>)
   target_link_libraries(test_capi PRIVATE rtire::c rtire_tools_lib)
+  # port/capi/abi_fields.h: the shim's copy tables, whose rows the layout tests check.
+  target_include_directories(rtire_capi_host PRIVATE ${PROJECT_SOURCE_DIR}/port/capi)
+  target_include_directories(test_capi PRIVATE ${PROJECT_SOURCE_DIR}/port/capi)
 endif()
 
 # The STI tyre (port/sti): the exported names, and test_sti: the entry called from C++ (every

@@ -1,7 +1,7 @@
-// rtire C ABI (rtire/rtire.h) over the C++ runtime. The tyre lives in caller memory; the
-// step's input and output structs are layout-identical to rtire::WheelInput / SlipLevelInput and
-// rtire::StepOutput (checked below), so a step reads the caller's input and writes the caller's
-// rtire_output in place: no copy either way.
+// rtire C ABI (rtire/rtire.h) over the C++ runtime. The tyre lives in caller memory. rtire.h's
+// structs are the ABI's own layout: a step copies the caller's input into the C++ one field by
+// field, steps, and copies the C++ output into the caller's (the tables of port/capi/abi_fields.h),
+// so a C++ struct may change without changing rtire.h.
 #include "rtire/rtire.h"
 
 #include <cmath>
@@ -13,6 +13,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "abi_fields.h"
 #include "rtire/builtin_tyres.h"
 #include "rtire/fnv1a.h"
 #include "rtire/models.h"
@@ -47,97 +48,81 @@ struct rtire_tyre {
 
 namespace {
 
-// ---- layout: rtire_output is rtire::StepOutput, rtire_force_output is rtire::ForceOutput -----
-#define RTIRE_SAME_OFFSET(C, Cpp, c_field, cpp_field) \
-  static_assert(offsetof(C, c_field) == offsetof(Cpp, cpp_field), #c_field " moved")
-RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, Re_m, Re_m);
-RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, Kxk_N, Kxk_N);
-RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, alpha_sat_rad, alpha_sat_rad);
-static_assert(sizeof(rtire_extras) == sizeof(rtire::ModelExtras), "extras size");
-RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, Fx_N, Fx_N);
-RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, Mz_Nm, Mz_Nm);
-RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, extras, extras);
-RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, health, health);
-static_assert(sizeof(rtire_force_output) == sizeof(rtire::ForceOutput), "force output size");
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, contact, contact);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, F_E_N, centre.F_E_N);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, M_E_Nm, centre.M_E_Nm);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, P_E_m, P_E_m);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, R_EW, R_EW);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, rho_m, rho_m);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, rho_dot_mps, rho_dot_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, Rl_m, Rl_m);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, Re_m, Re_m);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, gamma_rad, gamma_rad);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vx_mps, vx_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vy_mps, vy_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vsx_mps, vsx_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, vsy_mps, vsy_mps);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, kappa, kappa);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, alpha_rad, alpha_rad);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, phit_1pm, phit_1pm);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, kappa_t, kappa_t);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, alpha_t_rad, alpha_t_rad);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, low_speed_weight, low_speed_weight);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, k_low_Nspm, k_low_Nspm);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, dFx_domega_Nsprad, dFx_domega_Nsprad);
-RTIRE_SAME_OFFSET(rtire_output, rtire::StepOutput, health, health);
-static_assert(sizeof(rtire_output) == sizeof(rtire::StepOutput), "step output size");
-static_assert(alignof(rtire_output) == alignof(rtire::StepOutput), "step output alignment");
-static_assert(sizeof(rtire::Health) == sizeof(std::uint32_t), "health is a uint32_t");
-// The inputs: rtire_wheel_input is rtire::WheelInput, rtire_slip_level_input rtire::SlipLevelInput
-// (Vec3 = 3 doubles, R_EC row-major 3x3 = 9 doubles, C99 bool = C++ bool, one byte).
-static_assert(sizeof(bool) == 1 && sizeof(rtire::Vec3) == 3 * sizeof(double) &&
-                  sizeof(rtire::Mat33RowMajor) == 9 * sizeof(double),
-              "the C inputs' arrays and flags are the C++ types' bytes");
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, centre_pos_E_m, carrier.centre_pos_E_m);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, centre_vel_E_mps, carrier.centre_vel_E_mps);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, R_EC, carrier.R_EC);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, carrier_angvel_E_radps, carrier.carrier_angvel_E_radps);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, omega_radps, omega_radps);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, p_pa, p_pa);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_given, road_given);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_point_E_m, road.point_E_m);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_normal_E, road.normal_E);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_velocity_E_mps, road.velocity_E_mps);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_mu_scale, road.mu_scale);
-static_assert(sizeof(rtire_wheel_input) == sizeof(rtire::WheelInput), "wheel input size");
-static_assert(alignof(rtire_wheel_input) == alignof(rtire::WheelInput), "wheel input alignment");
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, use_penetration, use_penetration);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, Fz_N, Fz_N);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, pen_m, pen_m);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, pen_rate_mps, pen_rate_mps);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, kappa, kappa);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, alpha_rad, alpha_rad);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, gamma_rad, gamma_rad);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, phit_1pm, phit_1pm);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vx_mps, vx_mps);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, omega_radps, omega_radps);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, p_pa, p_pa);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, mu_road, mu_road);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, slip_velocity_given, slip_velocity_given);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vsx_mps, vsx_mps);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vsy_mps, vsy_mps);
-static_assert(sizeof(rtire_slip_level_input) == sizeof(rtire::SlipLevelInput), "slip input size");
-static_assert(alignof(rtire_slip_level_input) == alignof(rtire::SlipLevelInput), "slip input alignment");
-#undef RTIRE_SAME_OFFSET
+// ---- the copies between the C structs and the C++ ones (port/capi/abi_fields.h) ---------------
+// One function per struct, each the expansion of its table: a field of the C struct is copied
+// from (or to) its C++ counterpart by the Copy overload of the pair's types.
+void Copy(double from, double& to) noexcept { to = from; }
+void Copy(bool from, bool& to) noexcept { to = from; }
+void Copy(const rtire::Vec3& from, double (&to)[3]) noexcept {
+  for (int i = 0; i < 3; ++i) to[i] = from[i];
+}
+void Copy(const double (&from)[3], rtire::Vec3& to) noexcept {
+  for (int i = 0; i < 3; ++i) to[i] = from[i];
+}
+// rtire_output.R_EW is column-major: R_EW[3 j + i] is row i, column j.
+void Copy(const rtire::Mat33& from, double (&to)[9]) noexcept {
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) to[3 * j + i] = from(i, j);
+  }
+}
+// rtire_wheel_input.R_EC is row-major: R_EC[3 i + j] is row i, column j.
+void Copy(const double (&from)[9], rtire::Mat33RowMajor& to) noexcept {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) to(i, j) = from[3 * i + j];
+  }
+}
+void Copy(const rtire::Health& from, std::uint32_t& to) noexcept { to = from.bits; }
 
-// The caller's rtire_output is written as the StepOutput it is laid out as (asserted above):
-// plain doubles and one uint32_t, no constructor run, no copy.
-rtire::StepOutput& AsStepOutput(rtire_output* out) noexcept {
-  return *std::launder(reinterpret_cast<rtire::StepOutput*>(out));
+// Row macros of the tables: C++ to C (outputs, the default limits) and C to C++ (inputs).
+#define RTIRE_TO_C(c_struct, c_field, cpp_field) Copy(from.cpp_field, to.c_field);
+#define RTIRE_ZERO_IN_C(c_struct, c_field) to.c_field = 0;
+#define RTIRE_FROM_C(c_struct, c_field, cpp_field) Copy(from.c_field, to.cpp_field);
+#define RTIRE_NOT_IN_CPP(c_struct, c_field)
+
+void CopyExtras(const rtire::ModelExtras& from, rtire_extras& to) noexcept {
+  RTIRE_ABI_EXTRAS(RTIRE_TO_C, RTIRE_ZERO_IN_C)
 }
-// The caller's input is read as the C++ input it is laid out as (asserted above): the step
-// reads it in place, so a C step costs the pointer checks and the call, not a copy.
-const rtire::WheelInput& AsWheelInput(const rtire_wheel_input* in) noexcept {
-  return *std::launder(reinterpret_cast<const rtire::WheelInput*>(in));
+void Copy(const rtire::ModelExtras& from, rtire_extras& to) noexcept { CopyExtras(from, to); }
+
+void CopyForceOutput(const rtire::ForceOutput& from, rtire_force_output& to) noexcept {
+  RTIRE_ABI_FORCE_OUTPUT(RTIRE_TO_C, RTIRE_ZERO_IN_C)
 }
-const rtire::SlipLevelInput& AsSlipLevelInput(const rtire_slip_level_input* in) noexcept {
-  return *std::launder(reinterpret_cast<const rtire::SlipLevelInput*>(in));
+void Copy(const rtire::ForceOutput& from, rtire_force_output& to) noexcept { CopyForceOutput(from, to); }
+
+void CopyStepOutput(const rtire::StepOutput& from, rtire_output& to) noexcept {
+  RTIRE_ABI_OUTPUT(RTIRE_TO_C, RTIRE_ZERO_IN_C)
 }
-rtire::ForceOutput& AsForceOutput(rtire_force_output* out) noexcept {
-  return *std::launder(reinterpret_cast<rtire::ForceOutput*>(out));
+
+void CopyWheelInput(const rtire_wheel_input& from, rtire::WheelInput& to) noexcept {
+  RTIRE_ABI_WHEEL_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
 }
+
+void CopySlipLevelInput(const rtire_slip_level_input& from, rtire::SlipLevelInput& to) noexcept {
+  RTIRE_ABI_SLIP_LEVEL_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
+}
+
+void CopySlipInput(const rtire_slip_input& from, rtire::SlipInput& to) noexcept {
+  RTIRE_ABI_SLIP_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
+}
+
+void CopySlipLimits(const rtire::InputLimits& from, rtire_slip_limits& to) noexcept {
+  RTIRE_ABI_SLIP_LIMITS(RTIRE_TO_C, RTIRE_ZERO_IN_C)
+}
+void CopySlipLimits(const rtire_slip_limits& from, rtire::InputLimits& to) noexcept {
+  RTIRE_ABI_SLIP_LIMITS(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
+}
+
+void CopyWheelLimits(const rtire::WheelInputLimits& from, rtire_wheel_limits& to) noexcept {
+  RTIRE_ABI_WHEEL_LIMITS(RTIRE_TO_C, RTIRE_ZERO_IN_C)
+}
+void CopyWheelLimits(const rtire_wheel_limits& from, rtire::WheelInputLimits& to) noexcept {
+  RTIRE_ABI_WHEEL_LIMITS(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
+}
+
+#undef RTIRE_TO_C
+#undef RTIRE_ZERO_IN_C
+#undef RTIRE_FROM_C
+#undef RTIRE_NOT_IN_CPP
 
 // ---- errors ----------------------------------------------------------------------------------
 void CopyText(char* dst, std::size_t cap, std::string_view src) noexcept {
@@ -170,40 +155,6 @@ rtire_status ToCStatus(rtire::Status s) noexcept {
 }
 
 // ---- configuration ---------------------------------------------------------------------------
-rtire_slip_limits ToC(const rtire::InputLimits& l) noexcept {
-  return {l.Fz_max_N,     l.kappa_max,       l.alpha_max_rad, l.gamma_max_rad, l.phit_max_1pm,
-          l.vx_max_mps,   l.omega_max_radps, l.p_max_pa,      l.mu_road_max,   l.pen_rate_max_mps};
-}
-rtire_wheel_limits ToC(const rtire::WheelInputLimits& l) noexcept {
-  return {l.pos_max_m,       l.vel_max_mps,   l.angvel_max_radps, l.omega_max_radps,
-          l.spin_axis_tol,   l.p_max_pa,      l.mu_max};
-}
-rtire::InputLimits FromC(const rtire_slip_limits& l) noexcept {
-  rtire::InputLimits o;
-  o.Fz_max_N = l.Fz_max_N;
-  o.kappa_max = l.kappa_max;
-  o.alpha_max_rad = l.alpha_max_rad;
-  o.gamma_max_rad = l.gamma_max_rad;
-  o.phit_max_1pm = l.phit_max_1pm;
-  o.vx_max_mps = l.vx_max_mps;
-  o.omega_max_radps = l.omega_max_radps;
-  o.p_max_pa = l.p_max_pa;
-  o.mu_road_max = l.mu_road_max;
-  o.pen_rate_max_mps = l.pen_rate_max_mps;
-  return o;
-}
-rtire::WheelInputLimits FromC(const rtire_wheel_limits& l) noexcept {
-  rtire::WheelInputLimits o;
-  o.pos_max_m = l.pos_max_m;
-  o.vel_max_mps = l.vel_max_mps;
-  o.angvel_max_radps = l.angvel_max_radps;
-  o.omega_max_radps = l.omega_max_radps;
-  o.spin_axis_tol = l.spin_axis_tol;
-  o.p_max_pa = l.p_max_pa;
-  o.mu_max = l.mu_max;
-  return o;
-}
-
 /// The C++ configuration of a C one; false (with the field's name) for an enum out of range.
 /// Value domains are Tire::Configure's to check.
 bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) noexcept {
@@ -220,8 +171,8 @@ bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) 
   o.v_eps_mps = c.v_eps_mps;
   o.gravity_mps2 = c.gravity_mps2;
   o.road = rtire::RoadPlane{c.road_height_m, c.road_grade_rad, c.road_heading_rad, c.road_mu_scale};
-  o.slip_limits = FromC(c.slip_limits);
-  o.wheel_limits = FromC(c.wheel_limits);
+  CopySlipLimits(c.slip_limits, o.slip_limits);
+  CopyWheelLimits(c.wheel_limits, o.wheel_limits);
   return true;
 }
 
@@ -412,8 +363,8 @@ rtire_config rtire_config_default(void) {
   c.road_grade_rad = d.road.grade_rad;
   c.road_heading_rad = d.road.heading_rad;
   c.road_mu_scale = d.road.mu_scale;
-  c.slip_limits = ToC(d.slip_limits);
-  c.wheel_limits = ToC(d.wheel_limits);
+  CopySlipLimits(d.slip_limits, c.slip_limits);
+  CopyWheelLimits(d.wheel_limits, c.wheel_limits);
   c.side = RTIRE_SIDE_AS_FILE;
   return c;
 }
@@ -458,28 +409,22 @@ rtire_status rtire_tyre_create(const char* spec, const rtire_config* config, dou
   }
   // The text: a built-in's static string, or the file read into a temporary buffer.
   constexpr std::string_view kBuiltin = "builtin:";
-  constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
   const std::string_view spec_view(spec);
   std::string_view text;
-  char* file_buf = nullptr;
+  rtire::port::FileBuffer file;  // freed on return: the tyre keeps no copy of its text
   if (spec_view.substr(0, kBuiltin.size()) == kBuiltin) {
     const rtire::BuiltinTyre* b = rtire::FindBuiltinTyre(spec_view.substr(kBuiltin.size()));
     if (b == nullptr) return Fail(error, RTIRE_FILE_ERROR, "no such built-in tyre", 0, 0, spec_view);
     text = b->text;
   } else {
-    std::size_t size = 0;
-    rtire::port::FileStatus fs = rtire::port::FileStatus::kTooLarge;
-    for (std::size_t cap = std::size_t{1} << 16; fs == rtire::port::FileStatus::kTooLarge && cap <= kMaxFileBytes; cap <<= 2) {
-      std::free(file_buf);
-      file_buf = static_cast<char*>(std::malloc(cap));
-      if (file_buf == nullptr) return Fail(error, RTIRE_OUT_OF_MEMORY, "cannot allocate the file buffer");
-      fs = rtire::port::ReadFile(spec, file_buf, cap, size);
+    const rtire::port::FileStatus fs = file.Read(spec);
+    if (fs == rtire::port::FileStatus::kOutOfMemory) {
+      return Fail(error, RTIRE_OUT_OF_MEMORY, "cannot allocate the file buffer", 0, 0, spec_view);
     }
     if (fs != rtire::port::FileStatus::kOk) {
-      std::free(file_buf);
       return Fail(error, RTIRE_FILE_ERROR, rtire::port::ToString(fs), 0, 0, spec_view);
     }
-    text = std::string_view(file_buf, size);
+    text = file.text();
   }
   void* storage = std::aligned_alloc(alignof(rtire_tyre), (sizeof(rtire_tyre) + alignof(rtire_tyre) - 1) /
                                                               alignof(rtire_tyre) * alignof(rtire_tyre));
@@ -494,7 +439,6 @@ rtire_status rtire_tyre_create(const char* spec, const rtire_config* config, dou
                         workspace, ws_size, &t, error);
   }
   std::free(workspace);
-  std::free(file_buf);
   if (s != RTIRE_OK) {
     if (storage != nullptr && Live(static_cast<rtire_tyre*>(storage))) {
       static_cast<rtire_tyre*>(storage)->~rtire_tyre();
@@ -568,13 +512,21 @@ rtire_status rtire_tyre_reset(rtire_tyre* tyre) {
 
 rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  return ToC(tyre->tire.Step(AsWheelInput(in), AsStepOutput(out)));
+  rtire::WheelInput wheel;
+  CopyWheelInput(*in, wheel);
+  const rtire::StepStatus s = tyre->tire.Step(wheel);  // into the tyre's own output
+  CopyStepOutput(tyre->tire.output(), *out);
+  return ToC(s);
 }
 
 rtire_step_result rtire_tyre_step_slip(rtire_tyre* tyre, const rtire_slip_level_input* in,
                                        rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  return ToC(tyre->tire.StepSlip(AsSlipLevelInput(in), AsStepOutput(out)));
+  rtire::SlipLevelInput slip;
+  CopySlipLevelInput(*in, slip);
+  const rtire::StepStatus s = tyre->tire.StepSlip(slip);  // into the tyre's own output
+  CopyStepOutput(tyre->tire.output(), *out);
+  return ToC(s);
 }
 
 rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, rtire_force_output* out) {
@@ -582,19 +534,9 @@ rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, 
   if (!tyre->tire.configured()) return RTIRE_NOT_CONFIGURED;
   const rtire::Model& m = tyre->tire.model();
   rtire::SlipInput s;
-  s.Fz_N = in->Fz_N;
-  s.kappa = in->kappa;  // the ISO slip, as every law takes it
-  s.alpha_rad = in->alpha_rad;
-  s.gamma_rad = in->gamma_rad;
-  s.phit_1pm = in->phit_1pm;
-  s.vx_mps = in->vx_mps;
-  s.omega_radps = in->omega_radps;
-  s.p_pa = in->p_pa;
-  s.mu_road = in->mu_road;
-  s.pen_rate_mps = in->pen_rate_mps;
-  s.omega_given = in->omega_given;
+  CopySlipInput(*in, s);  // the ISO slip, as every law takes it
   const rtire::Outputs what = tyre->tire.config().law_extras ? rtire::Outputs::kAll : rtire::Outputs::kWrench;
-  AsForceOutput(out) = rtire::Evaluate(m, rtire::MakeSteadyState(s), what);
+  CopyForceOutput(rtire::Evaluate(m, rtire::MakeSteadyState(s), what), *out);
   return RTIRE_OK;
 }
 

@@ -64,9 +64,58 @@ size_t capi_layout(capi_layout_entry* entries, size_t capacity) {
     entries[n].value = offsetof(s, f);                                   \
   }                                                                      \
   ++n;
+#define CAPI_ROW(s, f, cpp_field) CAPI_FIELD(s, f)
+#define CAPI_ZERO_ROW(s, f) CAPI_FIELD(s, f)
+#define CAPI_TABLE(table, s) table(CAPI_ROW, CAPI_ZERO_ROW)
   RTIRE_CAPI_STRUCTS(CAPI_STRUCT)
-  RTIRE_CAPI_FIELDS(CAPI_FIELD)
+  RTIRE_CAPI_HAND_FIELDS(CAPI_FIELD)
+  RTIRE_ABI_TABLES(CAPI_TABLE)
 #undef CAPI_STRUCT
 #undef CAPI_FIELD
+#undef CAPI_ROW
+#undef CAPI_ZERO_ROW
+#undef CAPI_TABLE
   return n;
+}
+
+static size_t RoundUp(size_t n, size_t align) { return (n + align - 1u) / align * align; }
+
+/* The alignment of a field of `size` bytes in the tabled structs (double, arrays of double, bool,
+ * uint32_t, structs of doubles): the largest power of two dividing its size, at most 8. */
+static size_t FieldAlign(size_t size) {
+  size_t a = 1;
+  while (a < 8u && size % (2u * a) == 0u) a *= 2u;
+  return a;
+}
+
+size_t capi_table_check(long drop_row, size_t* tables, const char** first_bad) {
+  size_t bad = 0;
+  size_t end = 0;
+  long row = 0;
+  int ok = 1;
+  *tables = 0;
+  *first_bad = "";
+/* Each row's field starts where the previous one ends, rounded up to its alignment. */
+#define CHECK_FIELD(s, f)                                                        \
+  if (row++ != drop_row) {                                                       \
+    if (offsetof(s, f) != RoundUp(end, FieldAlign(sizeof(((s*)0)->f)))) ok = 0;  \
+    end = offsetof(s, f) + sizeof(((s*)0)->f);                                   \
+  }
+#define CHECK_ROW(s, f, cpp_field) CHECK_FIELD(s, f)
+#define CHECK_ZERO_ROW(s, f) CHECK_FIELD(s, f)
+/* ... and the last one ends the struct but for its tail padding (every tabled struct holds a
+ * double: 8-byte aligned). */
+#define CHECK_TABLE(table, s)                       \
+  end = 0;                                          \
+  ok = 1;                                           \
+  table(CHECK_ROW, CHECK_ZERO_ROW)                  \
+  if (RoundUp(end, 8u) != sizeof(s)) ok = 0;        \
+  if (!ok && bad++ == 0) *first_bad = #s;           \
+  ++*tables;
+  RTIRE_ABI_TABLES(CHECK_TABLE)
+#undef CHECK_FIELD
+#undef CHECK_ROW
+#undef CHECK_ZERO_ROW
+#undef CHECK_TABLE
+  return bad;
 }

@@ -30,6 +30,14 @@ typedef struct capi_layout_entry {
  *  returns the count (entries filled up to capacity). */
 size_t capi_layout(capi_layout_entry* entries, size_t capacity);
 
+/** Whether the rows of port/capi/abi_fields.h cover every byte of their structs but padding:
+ *  in each table, every field starts where the previous one ends (rounded up to its alignment)
+ *  and the last one ends the struct. Returns the number of tables that do not, *tables the
+ *  number checked, *first_bad the first failing struct's name ("" if none). drop_row >= 0
+ *  leaves out that row (counted over all tables in order) to show the check finds a missing
+ *  field; -1 checks the tables as they are. */
+size_t capi_table_check(long drop_row, size_t* tables, const char** first_bad);
+
 #ifdef __cplusplus
 }
 #endif

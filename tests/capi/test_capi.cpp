@@ -54,9 +54,26 @@ std::string FirstDifference(const StepOutput& cpp, const rtire_output& c) {
   check("Mx_Nm", cpp.contact.Mx_Nm, c.contact.Mx_Nm);
   check("My_Nm", cpp.contact.My_Nm, c.contact.My_Nm);
   check("Mz_Nm", cpp.contact.Mz_Nm, c.contact.Mz_Nm);
-  check("extras.Re_m", cpp.contact.extras.Re_m, c.contact.extras.Re_m);
-  check("extras.Rl_m", cpp.contact.extras.Rl_m, c.contact.extras.Rl_m);
-  check("extras.Kya_Nprad", cpp.contact.extras.Kya_Nprad, c.contact.extras.Kya_Nprad);
+  const ModelExtras& e = cpp.contact.extras;
+  const rtire_extras& ce = c.contact.extras;
+  check("extras.Re_m", e.Re_m, ce.Re_m);
+  check("extras.Rl_m", e.Rl_m, ce.Rl_m);
+  check("extras.rho_m", e.rho_m, ce.rho_m);
+  check("extras.contact_length_m", e.contact_length_m, ce.contact_length_m);
+  check("extras.contact_width_m", e.contact_width_m, ce.contact_width_m);
+  check("extras.trail_m", e.trail_m, ce.trail_m);
+  check("extras.Mzr_Nm", e.Mzr_Nm, ce.Mzr_Nm);
+  check("extras.mu_x", e.mu_x, ce.mu_x);
+  check("extras.mu_y", e.mu_y, ce.mu_y);
+  check("extras.Cx_Npm", e.Cx_Npm, ce.Cx_Npm);
+  check("extras.Cy_Npm", e.Cy_Npm, ce.Cy_Npm);
+  check("extras.Cz_Npm", e.Cz_Npm, ce.Cz_Npm);
+  check("extras.Kxk_N", e.Kxk_N, ce.Kxk_N);
+  check("extras.Kya_Nprad", e.Kya_Nprad, ce.Kya_Nprad);
+  check("extras.sigma_x_m", e.sigma_x_m, ce.sigma_x_m);
+  check("extras.sigma_y_m", e.sigma_y_m, ce.sigma_y_m);
+  check("extras.kappa_sat", e.kappa_sat, ce.kappa_sat);
+  check("extras.alpha_sat_rad", e.alpha_sat_rad, ce.alpha_sat_rad);
   for (int i = 0; i < 3; ++i) {
     check("F_E_N", cpp.centre.F_E_N[i], c.F_E_N[i]);
     check("M_E_Nm", cpp.centre.M_E_Nm[i], c.M_E_Nm[i]);
@@ -82,6 +99,7 @@ std::string FirstDifference(const StepOutput& cpp, const rtire_output& c) {
   check("dFx_domega_Nsprad", cpp.dFx_domega_Nsprad, c.dFx_domega_Nsprad);
   if (d.empty() && cpp.health.bits != c.health) d = "health";
   if (d.empty() && cpp.contact.health.bits != c.contact.health) d = "contact.health";
+  if (d.empty() && (c.reserved != 0u || c.contact.reserved != 0u)) d = "reserved";
   return d;
 }
 
@@ -189,23 +207,29 @@ TEST_P(CSlipLevel, CSteppingEqualsTheCppApiBitForBit) {
     cpp_in.push_back(s);
     in.push_back(ToC(s));
   }
-  std::vector<rtire_output> out(in.size());
-  std::vector<rtire_step_result> results(in.size());
-  const rtire_config cfg = rtire_config_default();
-  ASSERT_EQ(capi_replay_slip(("builtin:" + GetParam()).c_str(), &cfg, 1e-3, in.data(), in.size(),
-                             out.data(), results.data()),
-            RTIRE_OK);
-  auto loaded = test::LoadTyreText(FindBuiltinTyre(GetParam())->text);
-  Tire tire;
-  ASSERT_EQ(tire.Configure(loaded->model, TireConfig{}, Dt{}), Status::kOk);
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    StepOutput cpp;
-    ASSERT_EQ(static_cast<rtire_step_result>(tire.StepSlip(cpp_in[i], cpp)), results[i]) << i;
-    const std::string diff = FirstDifference(cpp, out[i]);
-    ASSERT_TRUE(diff.empty()) << GetParam() << " step " << i << ": " << diff;
+  // Both with the law's extras (every rtire_extras field copied) and without.
+  for (const bool law_extras : {false, true}) {
+    std::vector<rtire_output> out(in.size());
+    std::vector<rtire_step_result> results(in.size());
+    rtire_config cfg = rtire_config_default();
+    cfg.law_extras = law_extras;
+    ASSERT_EQ(capi_replay_slip(("builtin:" + GetParam()).c_str(), &cfg, 1e-3, in.data(), in.size(),
+                               out.data(), results.data()),
+              RTIRE_OK);
+    auto loaded = test::LoadTyreText(FindBuiltinTyre(GetParam())->text);
+    TireConfig cpp_cfg;
+    cpp_cfg.law_extras = law_extras;
+    Tire tire;
+    ASSERT_EQ(tire.Configure(loaded->model, cpp_cfg, Dt{}), Status::kOk);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      StepOutput cpp;
+      ASSERT_EQ(static_cast<rtire_step_result>(tire.StepSlip(cpp_in[i], cpp)), results[i]) << i;
+      const std::string diff = FirstDifference(cpp, out[i]);
+      ASSERT_TRUE(diff.empty()) << GetParam() << " law_extras " << law_extras << " step " << i << ": " << diff;
+    }
+    EXPECT_EQ(results[100], RTIRE_STEP_REJECTED_HELD);
+    EXPECT_EQ(results[101], RTIRE_STEP_ACCEPTED);
   }
-  EXPECT_EQ(results[100], RTIRE_STEP_REJECTED_HELD);
-  EXPECT_EQ(results[101], RTIRE_STEP_ACCEPTED);
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinTyres, CSlipLevel, ::testing::ValuesIn(BuiltinNames()));
@@ -219,10 +243,17 @@ TEST(CLayout, CAndCppAgreeOnEveryStructAndField) {
   std::vector<capi_layout_entry> cpp;
 #define CPP_STRUCT(s) cpp.push_back({#s, sizeof(s)});
 #define CPP_FIELD(s, f) cpp.push_back({#s "." #f, offsetof(s, f)});
+#define CPP_ROW(s, f, cpp_field) CPP_FIELD(s, f)
+#define CPP_ZERO_ROW(s, f) CPP_FIELD(s, f)
+#define CPP_TABLE(table, s) table(CPP_ROW, CPP_ZERO_ROW)
   RTIRE_CAPI_STRUCTS(CPP_STRUCT)
-  RTIRE_CAPI_FIELDS(CPP_FIELD)
+  RTIRE_CAPI_HAND_FIELDS(CPP_FIELD)
+  RTIRE_ABI_TABLES(CPP_TABLE)
 #undef CPP_STRUCT
 #undef CPP_FIELD
+#undef CPP_ROW
+#undef CPP_ZERO_ROW
+#undef CPP_TABLE
   ASSERT_EQ(n, cpp.size());
   for (std::size_t i = 0; i < n; ++i) {
     EXPECT_STREQ(c[i].name, cpp[i].name);
@@ -231,9 +262,9 @@ TEST(CLayout, CAndCppAgreeOnEveryStructAndField) {
 }
 
 TEST(CLayout, SizesAreTheAbiOfThisVersion) {
-  // RTIRE_ABI_VERSION 3 (rtire_config.side, rtire_geometry). A change here is an ABI change:
-  // bump RTIRE_ABI_VERSION with it.
-  ASSERT_EQ(RTIRE_ABI_VERSION, 3);
+  // RTIRE_ABI_VERSION 4 (rtire.h's structs the ABI's own layout, copied to and from the C++
+  // ones). A change here is an ABI change: bump RTIRE_ABI_VERSION with it.
+  ASSERT_EQ(RTIRE_ABI_VERSION, 4);
   EXPECT_EQ(rtire_abi_version(), RTIRE_ABI_VERSION);
   const std::map<std::string, std::size_t> expected = {
       {"rtire_error", 272},       {"rtire_slip_limits", 80},       {"rtire_wheel_limits", 56},
@@ -260,10 +291,32 @@ TEST(CLayout, SizesAreTheAbiOfThisVersion) {
     EXPECT_EQ(sizeof(Tire), 3296u);
     EXPECT_EQ(sizeof(Model), 2288u);
   }
-  // The output is written in place as the C++ StepOutput: same size (offsets: static_asserts in
-  // port/capi/rtire_c.cpp).
-  EXPECT_EQ(sizeof(rtire_output), sizeof(StepOutput));
-  EXPECT_EQ(sizeof(rtire_force_output), sizeof(ForceOutput));
+}
+
+TEST(CLayout, TheCopyTablesCoverEveryFieldOfTheirStructs) {
+  // GIVEN the shim's copy tables (port/capi/abi_fields.h) as the C compiler lays out their structs
+  std::size_t tables = 0;
+  const char* first_bad = "";
+  // THEN their rows tile every struct but its padding: no rtire.h field is left uncopied
+  EXPECT_EQ(capi_table_check(-1, &tables, &first_bad), 0u) << first_bad;
+  EXPECT_EQ(tables, 8u);
+  // AND the check finds a missing row: leaving out any field of 8 bytes or more fails it (a
+  // bool or uint32_t followed by padding may hide in it; the replay tests cover those).
+  std::vector<std::size_t> row_size;
+#define SIZE_ROW(s, f, cpp_field) row_size.push_back(sizeof(s::f));
+#define SIZE_ZERO_ROW(s, f) row_size.push_back(sizeof(s::f));
+#define SIZE_TABLE(table, s) table(SIZE_ROW, SIZE_ZERO_ROW)
+  RTIRE_ABI_TABLES(SIZE_TABLE)
+#undef SIZE_ROW
+#undef SIZE_ZERO_ROW
+#undef SIZE_TABLE
+  std::size_t sized = 0;
+  for (std::size_t r = 0; r < row_size.size(); ++r) {
+    if (row_size[r] < 8) continue;
+    ++sized;
+    EXPECT_EQ(capi_table_check(static_cast<long>(r), &tables, &first_bad), 1u) << "row " << r;
+  }
+  EXPECT_GT(sized, 80u);
 }
 
 // ---- misuse: a status, never a crash, and the tyre untouched ----------------------------------

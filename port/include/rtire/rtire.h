@@ -13,7 +13,9 @@
  * an rtire_error. NULL or undersized arguments give a status, never a crash.
  *
  * Units: SI. Frames: E the world frame (z up), C the wheel carrier (y_C the spin axis), W the
- * ISO 8855 / TYDEX-W contact frame (x forward, y left, z up along the road normal).
+ * ISO 8855 / TYDEX-W contact frame (x forward, y left, z up along the road normal). Moments are
+ * right-handed about the axes named. Every field below states its unit and, where it has one,
+ * its sign.
  * Longitudinal slip is the ISO slip kappa = -V_sx/|V_x| for every law (> 0 driving). */
 #ifndef RTIRE_RTIRE_H
 #define RTIRE_RTIRE_H
@@ -34,8 +36,9 @@
 extern "C" {
 #endif
 
-/** The ABI version: changes whenever a struct layout or a function's meaning changes. */
-#define RTIRE_ABI_VERSION 3
+/** The ABI version: changes whenever a struct layout or a function's meaning changes. The structs
+    below are the ABI's own layout, not the C++ runtime's: the library copies between them. */
+#define RTIRE_ABI_VERSION 4
 
 /* ---- status -------------------------------------------------------------------------------- */
 
@@ -212,11 +215,11 @@ typedef struct rtire_slip_level_input {
 typedef struct rtire_slip_input {
   double Fz_N;          /**< vertical load, N (>= 0) */
   double kappa;         /**< ISO longitudinal slip -V_sx/|V_x| (-) */
-  double alpha_rad;     /**< slip angle, rad */
-  double gamma_rad;     /**< inclination, rad */
+  double alpha_rad;     /**< slip angle, rad (tan alpha = V_sy/|V_x|; > 0 gives F_y < 0) */
+  double gamma_rad;     /**< inclination, rad (> 0 top leaning to -y_W) */
   double phit_1pm;      /**< turn slip, 1/m */
   double vx_mps;        /**< contact-point longitudinal speed, m/s (sign: running direction) */
-  double omega_radps;   /**< spin rate, rad/s (read only when omega_given) */
+  double omega_radps;   /**< spin rate about +y_C, rad/s (> 0 forward; read only when omega_given) */
   double p_pa;          /**< inflation pressure, Pa (<= 0: nominal) */
   double mu_road;       /**< road friction scale (-) */
   double pen_rate_mps;  /**< penetration rate, m/s (> 0 compressing) */
@@ -231,14 +234,14 @@ typedef struct rtire_extras {
   double contact_length_m;  /**< contact length 2a, m */
   double contact_width_m;   /**< contact width 2b, m */
   double trail_m;           /**< pneumatic trail, m */
-  double Mzr_Nm;            /**< residual aligning moment, N m */
+  double Mzr_Nm;            /**< residual aligning moment, N m (about z_W) */
   double mu_x;              /**< longitudinal friction coefficient in use (-) */
   double mu_y;              /**< lateral friction coefficient in use (-) */
   double Cx_Npm;            /**< longitudinal carcass stiffness, N/m */
   double Cy_Npm;            /**< lateral carcass stiffness, N/m */
   double Cz_Npm;            /**< vertical stiffness, N/m */
-  double Kxk_N;             /**< longitudinal slip stiffness at zero slip, N */
-  double Kya_Nprad;         /**< cornering stiffness at zero slip, N/rad (< 0 normal tyre) */
+  double Kxk_N;             /**< longitudinal slip stiffness dF_x/dkappa at zero slip, N (> 0 normal tyre) */
+  double Kya_Nprad;         /**< cornering stiffness dF_y/dalpha at zero slip, N/rad (< 0 normal tyre) */
   double sigma_x_m;         /**< longitudinal relaxation length, m */
   double sigma_y_m;         /**< lateral relaxation length, m */
   double kappa_sat;         /**< |kappa| beyond which F_x no longer grows (-) */
@@ -250,12 +253,12 @@ typedef struct rtire_force_output {
   double Fx_N;     /**< longitudinal force, N (> 0 forward) */
   double Fy_N;     /**< lateral force, N (> 0 left) */
   double Fz_N;     /**< vertical load, N (>= 0) */
-  double Mx_Nm;    /**< overturning moment about x_W, N m */
+  double Mx_Nm;    /**< overturning moment about x_W, N m (right-handed about x_W) */
   double My_Nm;    /**< rolling-resistance moment about y_W, N m (< 0 opposes forward rolling) */
-  double Mz_Nm;    /**< aligning moment about z_W, N m */
+  double Mz_Nm;    /**< aligning moment about z_W, N m (right-handed about z_W) */
   rtire_extras extras;  /**< complete only with rtire_config.law_extras, else Re_m and Rl_m */
   uint32_t health; /**< RTIRE_HEALTH_* bits */
-  uint32_t reserved;
+  uint32_t reserved; /**< 0 */
 } rtire_force_output;
 
 /** Everything one step produces. On a rejected step the forces and wrenches repeat the last
@@ -271,21 +274,21 @@ typedef struct rtire_output {
   double rho_dot_mps;          /**< penetration rate, m/s (> 0 compressing) */
   double Rl_m;                 /**< loaded radius |P - centre|, m (wheel level) */
   double Re_m;                 /**< effective rolling radius, m */
-  double gamma_rad;            /**< inclination, rad */
-  double vx_mps;               /**< contact-point V_x, m/s */
-  double vy_mps;               /**< contact-point V_y, m/s */
+  double gamma_rad;            /**< inclination, rad (> 0 top leaning to -y_W) */
+  double vx_mps;               /**< contact-point V_x along x_W, m/s (sign: running direction) */
+  double vy_mps;               /**< contact-point V_y along y_W, m/s (> 0 to the left) */
   double vsx_mps;              /**< slip velocity V_x - R_e omega, m/s */
   double vsy_mps;              /**< slip velocity V_y, m/s */
   double kappa;                /**< kinematic ISO slip given to the law (low-speed faded) (-) */
   double alpha_rad;            /**< kinematic slip angle given to the law, rad */
   double phit_1pm;             /**< turn slip given to the law, 1/m */
-  double kappa_t;              /**< transient slip (ISO sign) (-) */
-  double alpha_t_rad;          /**< transient slip angle, rad */
+  double kappa_t;              /**< transient slip given to the law, ISO sign as kappa (-) */
+  double alpha_t_rad;          /**< transient slip angle given to the law, rad (sign as alpha) */
   double low_speed_weight;     /**< 1 at standstill, 0 above V_low (-) */
   double k_low_Nspm;           /**< low-speed damping in use, N s/m */
-  double dFx_domega_Nsprad;    /**< dF_x/domega, N s/rad (with linearise_spin; else 0) */
+  double dFx_domega_Nsprad;    /**< dF_x/domega, N s/rad (>= 0; with linearise_spin, else 0) */
   uint32_t health;             /**< RTIRE_HEALTH_* bits of the step (as contact.health) */
-  uint32_t reserved;
+  uint32_t reserved;           /**< 0 */
 } rtire_output;
 
 /* ---- the tyre ------------------------------------------------------------------------------ */
