@@ -21,6 +21,7 @@
 #include "rtire/status.h"
 #include "rtire/tir.h"
 #include "rtire/tire.h"
+#include "rtire/types.h"
 
 #ifndef RTIRE_VERSION_STRING
 #error "RTIRE_VERSION_STRING is set by port/CMakeLists.txt"
@@ -54,54 +55,53 @@ namespace {
 void Copy(double from, double& to) noexcept { to = from; }
 void Copy(bool from, bool& to) noexcept { to = from; }
 void Copy(const rtire::Vec3& from, double (&to)[3]) noexcept {
-  for (int i = 0; i < 3; ++i) to[i] = from[i];
+  Eigen::Map<rtire::Vec3> to_map(to);
+  to_map = from;
 }
-void Copy(const double (&from)[3], rtire::Vec3& to) noexcept {
-  for (int i = 0; i < 3; ++i) to[i] = from[i];
-}
-// rtire_output.R_EW is column-major: R_EW[3 j + i] is row i, column j.
+void Copy(const double (&from)[3], rtire::Vec3& to) noexcept { to = Eigen::Map<const rtire::Vec3>(from); }
+// rtire_output.R_EW is column-major (R_EW[3 j + i] is row i, column j), as a Mat33 is stored.
 void Copy(const rtire::Mat33& from, double (&to)[9]) noexcept {
-  for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 3; ++i) to[3 * j + i] = from(i, j);
-  }
+  Eigen::Map<rtire::Mat33> to_map(to);
+  to_map = from;
 }
-// rtire_wheel_input.R_EC is row-major: R_EC[3 i + j] is row i, column j.
+// rtire_wheel_input.R_EC is row-major (R_EC[3 i + j] is row i, column j).
 void Copy(const double (&from)[9], rtire::Mat33RowMajor& to) noexcept {
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) to(i, j) = from[3 * i + j];
-  }
+  to = Eigen::Map<const rtire::Mat33RowMajor>(from);
 }
 void Copy(const rtire::Health& from, std::uint32_t& to) noexcept { to = from.bits; }
 
+// The functions below take their two structs __restrict: the caller's struct never overlaps the
+// C++ one, so the compiler may copy two doubles per instruction pair.
 // Row macros of the tables: C++ to C (outputs, the default limits) and C to C++ (inputs).
 #define RTIRE_TO_C(c_struct, c_field, cpp_field) Copy(from.cpp_field, to.c_field);
 #define RTIRE_ZERO_IN_C(c_struct, c_field) to.c_field = 0;
 #define RTIRE_FROM_C(c_struct, c_field, cpp_field) Copy(from.c_field, to.cpp_field);
 #define RTIRE_NOT_IN_CPP(c_struct, c_field)
 
-void CopyExtras(const rtire::ModelExtras& from, rtire_extras& to) noexcept {
+void CopyExtras(const rtire::ModelExtras& __restrict from, rtire_extras& __restrict to) noexcept {
   RTIRE_ABI_EXTRAS(RTIRE_TO_C, RTIRE_ZERO_IN_C)
 }
 void Copy(const rtire::ModelExtras& from, rtire_extras& to) noexcept { CopyExtras(from, to); }
 
-void CopyForceOutput(const rtire::ForceOutput& from, rtire_force_output& to) noexcept {
+void CopyForceOutput(const rtire::ForceOutput& __restrict from, rtire_force_output& __restrict to) noexcept {
   RTIRE_ABI_FORCE_OUTPUT(RTIRE_TO_C, RTIRE_ZERO_IN_C)
 }
 void Copy(const rtire::ForceOutput& from, rtire_force_output& to) noexcept { CopyForceOutput(from, to); }
 
-void CopyStepOutput(const rtire::StepOutput& from, rtire_output& to) noexcept {
+void CopyStepOutput(const rtire::StepOutput& __restrict from, rtire_output& __restrict to) noexcept {
   RTIRE_ABI_OUTPUT(RTIRE_TO_C, RTIRE_ZERO_IN_C)
 }
 
-void CopyWheelInput(const rtire_wheel_input& from, rtire::WheelInput& to) noexcept {
+void CopyWheelInput(const rtire_wheel_input& __restrict from, rtire::WheelInput& __restrict to) noexcept {
   RTIRE_ABI_WHEEL_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
 }
 
-void CopySlipLevelInput(const rtire_slip_level_input& from, rtire::SlipLevelInput& to) noexcept {
+void CopySlipLevelInput(const rtire_slip_level_input& __restrict from,
+                        rtire::SlipLevelInput& __restrict to) noexcept {
   RTIRE_ABI_SLIP_LEVEL_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
 }
 
-void CopySlipInput(const rtire_slip_input& from, rtire::SlipInput& to) noexcept {
+void CopySlipInput(const rtire_slip_input& __restrict from, rtire::SlipInput& __restrict to) noexcept {
   RTIRE_ABI_SLIP_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
 }
 
