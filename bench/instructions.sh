@@ -186,8 +186,9 @@ if table:
                 print("limit ok: %s %s worst regime mean %.1f <= %s" % (run, tyre, worst[(run, tyre)], lim))
     print("%d limits checked from %s" % (checked, table))
 # The C ABI's overhead: the C step minus the C++ step on the same inputs and states, per regime.
-# RTIRE_MAX_C_OVERHEAD_IR (default 12) bounds it: the NULL checks and the tail call (no copy).
-c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "12"))
+# RTIRE_MAX_C_OVERHEAD_IR (default 150) bounds it: the NULL checks, the copy of the caller's input
+# into the C++ one and of the C++ output into the caller's (port/capi/abi_fields.h).
+c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "150"))
 means = {(r[0], r[1], r[2]): r[3] for r in rows}
 pairs = [("c_step_wheel", "step_wheel"), ("c_step_slip", "step_slip")]
 overhead = [(c, t, g, means[(c, t, g)] - means[(cpp, t, g)]) for c, cpp in pairs
