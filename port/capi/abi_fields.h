@@ -13,7 +13,9 @@
  * rtire::WheelInputLimits, rtire_wheel_input rtire::WheelInput, rtire_slip_level_input
  * rtire::SlipLevelInput, rtire_slip_input rtire::SlipInput, rtire_extras rtire::ModelExtras,
  * rtire_force_output rtire::ForceOutput, rtire_output rtire::StepOutput. When a C++ struct
- * changes, its rows change here; rtire.h (and so the ABI) changes only when a C field does.
+ * changes, its rows change here, rtire.h (and so the ABI) only when a C field does: a C field
+ * whose C++ field is gone becomes a Z row (0), or its copy function fills it from where the
+ * value now lives.
  * Not installed: a build and test detail of the shim. */
 #ifndef RTIRE_PORT_CAPI_ABI_FIELDS_H
 #define RTIRE_PORT_CAPI_ABI_FIELDS_H
