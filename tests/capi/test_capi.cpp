@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -509,6 +510,43 @@ TEST(CMisuse, CreateFromAFileEqualsCreateFromTheBuiltin) {
   EXPECT_NEAR(rtire_tyre_time(a), 0.2, 1e-12);
   rtire_tyre_destroy(a);
   rtire_tyre_destroy(b);
+}
+
+TEST(CMisuse, CreateReadsAFileOfAnySizeAndNamesAMissingOne) {
+  // GIVEN harty_car.tir with 300 KB of comment lines after it: the file buffer (64 KiB at first)
+  // grows twice before the file fits
+  const std::string path = ::testing::TempDir() + "capi_large_harty_car.tir";
+  std::string text = HartyText();
+  while (text.size() < 300'000) text += "$ a comment line that the parser skips, to make the file large\n";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    ASSERT_EQ(std::fwrite(text.data(), 1, text.size(), f), text.size());
+    std::fclose(f);
+  }
+  rtire_tyre* a = nullptr;
+  rtire_tyre* b = nullptr;
+  ASSERT_EQ(rtire_tyre_create("builtin:harty_car", nullptr, 1e-3, &a, nullptr), RTIRE_OK);
+  rtire_error err{};
+  // WHEN it is created from that file THEN it steps as the built-in, bit for bit
+  ASSERT_EQ(rtire_tyre_create(path.c_str(), nullptr, 1e-3, &b, &err), RTIRE_OK) << err.message;
+  for (int i = 0; i < 50; ++i) {
+    const rtire_wheel_input in = Rolling(i * 1e-3);
+    rtire_output oa{}, ob{};
+    ASSERT_EQ(rtire_tyre_step(a, &in, &oa), RTIRE_STEP_ACCEPTED);
+    ASSERT_EQ(rtire_tyre_step(b, &in, &ob), RTIRE_STEP_ACCEPTED);
+    ASSERT_TRUE(SameOutput(oa, ob)) << "step " << i;
+  }
+  rtire_tyre_destroy(a);
+  rtire_tyre_destroy(b);
+  std::remove(path.c_str());
+  // AND a missing file is a file error naming the path
+  rtire_tyre* c = nullptr;
+  EXPECT_EQ(rtire_tyre_create(path.c_str(), nullptr, 1e-3, &c, &err), RTIRE_FILE_ERROR);
+  EXPECT_EQ(c, nullptr);
+  EXPECT_EQ(err.status, RTIRE_FILE_ERROR);
+  EXPECT_STREQ(err.key, path.substr(0, sizeof(err.key) - 1).c_str());
+  EXPECT_STREQ(err.message, "cannot open file");
 }
 
 // ---- state blob ---------------------------------------------------------------------------
