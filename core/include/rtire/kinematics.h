@@ -38,8 +38,8 @@ struct ContactGeometry {
 struct CarrierMotion {
   Vec3 centre_pos_E_m = Vec3::Zero();        ///< wheel-centre position, E, m
   Vec3 centre_vel_E_mps = Vec3::Zero();      ///< wheel-centre velocity, E, m/s
-  /// carrier orientation: columns x_C, y_C, z_C in E; only y_C is read. Stored row-major, as
-  /// the C ABI's rtire_wheel_input.R_EC, so a C input is this struct's bytes (no copy).
+  /// carrier orientation: columns x_C, y_C, z_C in E; only y_C is read. Stored row-major, in
+  /// the order of the C ABI's rtire_wheel_input.R_EC (which the C ABI copies from).
   Mat33RowMajor R_EC = Mat33RowMajor::Identity();
   Vec3 carrier_angvel_E_radps = Vec3::Zero();  ///< carrier angular velocity (no spin), E, rad/s
 };
