@@ -1,8 +1,7 @@
-// rtire C ABI (rtire/rtire.h) over the C++ runtime. The tyre lives in caller memory; the
-// step's input structs are layout-identical to rtire::WheelInput / SlipLevelInput (checked
-// below), so a step reads the caller's input in place; its rtire_output is filled from the
-// step's StepOutput and StepDiagnostics (CopyStepOutput).
-#include "rtire/law_load.h"
+// rtire C ABI (rtire/rtire.h) over the C++ runtime. The tyre lives in caller memory. rtire.h's
+// structs are the ABI's own layout: a step copies the caller's input into the C++ one field by
+// field, steps, and copies the C++ output into the caller's (the tables of port/capi/abi_fields.h),
+// so a C++ struct may change without changing rtire.h.
 #include "rtire/rtire.h"
 
 #include <cmath>
@@ -14,13 +13,16 @@
 #include <string_view>
 #include <type_traits>
 
+#include "abi_fields.h"
 #include "rtire/builtin_tyres.h"
 #include "rtire/fnv1a.h"
 #include "rtire/model.h"
 #include "rtire/port/file.h"
 #include "rtire/status.h"
+#include "rtire/law_load.h"
 #include "rtire/tir.h"
 #include "rtire/tire.h"
+#include "rtire/types.h"
 
 #ifndef RTIRE_VERSION_STRING
 #error "RTIRE_VERSION_STRING is set by port/CMakeLists.txt"
@@ -48,124 +50,108 @@ struct rtire_tyre {
 
 namespace {
 
-// ---- layout: rtire_force_output is rtire::ForceOutput, the inputs are the C++ inputs ---------
-#define RTIRE_SAME_OFFSET(C, Cpp, c_field, cpp_field) \
-  static_assert(offsetof(C, c_field) == offsetof(Cpp, cpp_field), #c_field " moved")
-RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, Re_m, Re_m);
-RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, Kxk_N, Kxk_N);
-RTIRE_SAME_OFFSET(rtire_extras, rtire::ModelExtras, alpha_sat_rad, alpha_sat_rad);
-static_assert(sizeof(rtire_extras) == sizeof(rtire::ModelExtras), "extras size");
-RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, Fx_N, Fx_N);
-RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, Mz_Nm, Mz_Nm);
-RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, extras, extras);
-RTIRE_SAME_OFFSET(rtire_force_output, rtire::ForceOutput, health, health);
-static_assert(sizeof(rtire_force_output) == sizeof(rtire::ForceOutput), "force output size");
-static_assert(sizeof(rtire::Health) == sizeof(std::uint32_t), "health is a uint32_t");
-static_assert(sizeof(rtire::Mat33) == 9 * sizeof(double) && !(rtire::Mat33::Flags & Eigen::RowMajorBit),
-              "R_EW is 9 doubles, column-major, as rtire_output.R_EW");
-// The inputs: rtire_wheel_input is rtire::WheelInput, rtire_slip_level_input rtire::SlipLevelInput
-// (Vec3 = 3 doubles, R_EC row-major 3x3 = 9 doubles, C99 bool = C++ bool, one byte).
-static_assert(sizeof(bool) == 1 && sizeof(rtire::Vec3) == 3 * sizeof(double) &&
-                  sizeof(rtire::Mat33RowMajor) == 9 * sizeof(double),
-              "the C inputs' arrays and flags are the C++ types' bytes");
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, centre_pos_E_m, carrier.centre_pos_E_m);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, centre_vel_E_mps, carrier.centre_vel_E_mps);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, R_EC, carrier.R_EC);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, carrier_angvel_E_radps, carrier.carrier_angvel_E_radps);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, omega_radps, omega_radps);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, p_pa, p_pa);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_given, road_given);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_point_E_m, road.point_E_m);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_normal_E, road.normal_E);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_velocity_E_mps, road.velocity_E_mps);
-RTIRE_SAME_OFFSET(rtire_wheel_input, rtire::WheelInput, road_mu_scale, road.mu_scale);
-static_assert(sizeof(rtire_wheel_input) == sizeof(rtire::WheelInput), "wheel input size");
-static_assert(alignof(rtire_wheel_input) == alignof(rtire::WheelInput), "wheel input alignment");
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, use_penetration, use_penetration);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, Fz_N, Fz_N);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, pen_m, pen_m);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, pen_rate_mps, pen_rate_mps);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, kappa, kappa);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, alpha_rad, alpha_rad);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, gamma_rad, gamma_rad);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, phit_1pm, phit_1pm);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vx_mps, vx_mps);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, omega_radps, omega_radps);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, p_pa, p_pa);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, mu_road, mu_road);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, slip_velocity_given, slip_velocity_given);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vsx_mps, vsx_mps);
-RTIRE_SAME_OFFSET(rtire_slip_level_input, rtire::SlipLevelInput, vsy_mps, vsy_mps);
-static_assert(sizeof(rtire_slip_level_input) == sizeof(rtire::SlipLevelInput), "slip input size");
-static_assert(alignof(rtire_slip_level_input) == alignof(rtire::SlipLevelInput), "slip input alignment");
-#undef RTIRE_SAME_OFFSET
+// ---- the copies between the C structs and the C++ ones (port/capi/abi_fields.h) ---------------
+// One function per struct, each the expansion of its table: a field of the C struct is copied
+// from (or to) its C++ counterpart by the Copy overload of the pair's types.
+void Copy(double from, double& to) noexcept { to = from; }
+void Copy(bool from, bool& to) noexcept { to = from; }
+void Copy(const rtire::Vec3& from, double (&to)[3]) noexcept {
+  Eigen::Map<rtire::Vec3> to_map(to);
+  to_map = from;
+}
+void Copy(const double (&from)[3], rtire::Vec3& to) noexcept { to = Eigen::Map<const rtire::Vec3>(from); }
+// rtire_output.R_EW is column-major (R_EW[3 j + i] is row i, column j), as a Mat33 is stored.
+void Copy(const rtire::Mat33& from, double (&to)[9]) noexcept {
+  Eigen::Map<rtire::Mat33> to_map(to);
+  to_map = from;
+}
+// rtire_wheel_input.R_EC is row-major (R_EC[3 i + j] is row i, column j).
+void Copy(const double (&from)[9], rtire::Mat33RowMajor& to) noexcept {
+  to = Eigen::Map<const rtire::Mat33RowMajor>(from);
+}
+void Copy(const rtire::Health& from, std::uint32_t& to) noexcept { to = from.bits; }
 
-// The C tyre's diagnostic groups: every field of rtire_output (the law's extras and dF_x/domega
-// when the C configuration asks for them).
-std::uint32_t CDiagnostics(bool linearise_spin, bool law_extras) noexcept {
-  return rtire::kDiagContact | rtire::kDiagSlips | (law_extras ? rtire::kDiagLawExtras : 0u) |
-         (linearise_spin ? rtire::kDiagSpinLinearisation : 0u);
+// The functions below take their two structs __restrict: the caller's struct never overlaps the
+// C++ one, so the compiler may copy two doubles per instruction pair.
+// Row macros of the tables: C++ to C (outputs, the default limits) and C to C++ (inputs).
+#define RTIRE_TO_C(c_struct, c_field, cpp_field) Copy(from.cpp_field, to.c_field);
+#define RTIRE_ZERO_IN_C(c_struct, c_field) to.c_field = 0;
+#define RTIRE_FROM_C(c_struct, c_field, cpp_field) Copy(from.c_field, to.cpp_field);
+#define RTIRE_NOT_IN_CPP(c_struct, c_field)
+
+void CopyExtras(const rtire::ModelExtras& __restrict from, rtire_extras& __restrict to) noexcept {
+  RTIRE_ABI_EXTRAS(RTIRE_TO_C, RTIRE_ZERO_IN_C)
+}
+void Copy(const rtire::ModelExtras& from, rtire_extras& to) noexcept { CopyExtras(from, to); }
+
+void CopyForceOutput(const rtire::ForceOutput& __restrict from, rtire_force_output& __restrict to) noexcept {
+  RTIRE_ABI_FORCE_OUTPUT(RTIRE_TO_C, RTIRE_ZERO_IN_C)
 }
 
-void Copy3(const rtire::Vec3& v, double* dst) noexcept {
-  for (int i = 0; i < 3; ++i) dst[i] = v[i];
-}
-
-// The step's output and diagnostics into the caller's rtire_output, field by field. Without
-// law_extras the extras hold R_e and R_l alone (rtire.h), the step's.
-void CopyStepOutput(const rtire::StepOutput& o, const rtire::StepDiagnostics& d, bool law_extras,
-                    rtire_output* out) noexcept {
-  rtire_force_output& c = out->contact;
-  c.Fx_N = o.contact.Fx_N;
-  c.Fy_N = o.contact.Fy_N;
-  c.Fz_N = o.contact.Fz_N;
-  c.Mx_Nm = o.contact.Mx_Nm;
-  c.My_Nm = o.contact.My_Nm;
-  c.Mz_Nm = o.contact.Mz_Nm;
-  if (law_extras) {
-    std::memcpy(&c.extras, &d.extras, sizeof c.extras);  // the same layout (asserted above)
+// What a C step reports: the step's output and its diagnostics (a C tyre asks for every group
+// rtire_output holds: CDiagnostics). Without law_extras the contact's extras hold just the radii.
+struct StepResult {
+  struct Contact {
+    const rtire::StepOutput& out;
+    const rtire::StepDiagnostics& diag;
+    bool law_extras;
+  } contact;
+  const rtire::StepOutput& out;
+  const rtire::StepDiagnostics& diag;
+};
+void Copy(const StepResult::Contact& from, rtire_force_output& to) noexcept {
+  to.Fx_N = from.out.contact.Fx_N;
+  to.Fy_N = from.out.contact.Fy_N;
+  to.Fz_N = from.out.contact.Fz_N;
+  to.Mx_Nm = from.out.contact.Mx_Nm;
+  to.My_Nm = from.out.contact.My_Nm;
+  to.Mz_Nm = from.out.contact.Mz_Nm;
+  if (from.law_extras) {
+    CopyExtras(from.diag.extras, to.extras);
   } else {
-    c.extras = rtire_extras{};
-    c.extras.Re_m = o.Re_m;
-    c.extras.Rl_m = o.Rl_m;
+    to.extras = rtire_extras{};
+    to.extras.Re_m = from.out.Re_m;
+    to.extras.Rl_m = from.out.Rl_m;
   }
-  c.health = o.health.bits;
-  c.reserved = 0;
-  Copy3(o.centre.F_E_N, out->F_E_N);
-  Copy3(o.centre.M_E_Nm, out->M_E_Nm);
-  Copy3(d.P_E_m, out->P_E_m);
-  std::memcpy(out->R_EW, d.R_EW.data(), sizeof out->R_EW);  // both column-major
-  out->rho_m = d.rho_m;
-  out->rho_dot_mps = d.rho_dot_mps;
-  out->Rl_m = o.Rl_m;
-  out->Re_m = o.Re_m;
-  out->gamma_rad = d.gamma_rad;
-  out->vx_mps = d.vx_mps;
-  out->vy_mps = d.vy_mps;
-  out->vsx_mps = d.vsx_mps;
-  out->vsy_mps = d.vsy_mps;
-  out->kappa = d.kappa;
-  out->alpha_rad = d.alpha_rad;
-  out->phit_1pm = d.phit_1pm;
-  out->kappa_t = d.kappa_t;
-  out->alpha_t_rad = d.alpha_t_rad;
-  out->low_speed_weight = d.low_speed_weight;
-  out->k_low_Nspm = d.k_low_Nspm;
-  out->dFx_domega_Nsprad = d.dFx_domega_Nsprad;
-  out->health = o.health.bits;
-  out->reserved = 0;
+  to.health = from.out.health.bits;  // every bit of the step
+  to.reserved = 0;
 }
-// The caller's input is read as the C++ input it is laid out as (asserted above): the step
-// reads it in place, so a C step costs the pointer checks and the call, not a copy.
-const rtire::WheelInput& AsWheelInput(const rtire_wheel_input* in) noexcept {
-  return *std::launder(reinterpret_cast<const rtire::WheelInput*>(in));
+
+void CopyStepOutput(const StepResult& from, rtire_output& __restrict to) noexcept {
+  RTIRE_ABI_OUTPUT(RTIRE_TO_C, RTIRE_ZERO_IN_C)
 }
-const rtire::SlipLevelInput& AsSlipLevelInput(const rtire_slip_level_input* in) noexcept {
-  return *std::launder(reinterpret_cast<const rtire::SlipLevelInput*>(in));
+
+void CopyWheelInput(const rtire_wheel_input& __restrict from, rtire::WheelInput& __restrict to) noexcept {
+  RTIRE_ABI_WHEEL_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
 }
-rtire::ForceOutput& AsForceOutput(rtire_force_output* out) noexcept {
-  return *std::launder(reinterpret_cast<rtire::ForceOutput*>(out));
+
+void CopySlipLevelInput(const rtire_slip_level_input& __restrict from,
+                        rtire::SlipLevelInput& __restrict to) noexcept {
+  RTIRE_ABI_SLIP_LEVEL_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
 }
+
+void CopySlipInput(const rtire_slip_input& __restrict from, rtire::SlipInput& __restrict to) noexcept {
+  RTIRE_ABI_SLIP_INPUT(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
+}
+
+void CopySlipLimits(const rtire::InputLimits& from, rtire_slip_limits& to) noexcept {
+  RTIRE_ABI_SLIP_LIMITS(RTIRE_TO_C, RTIRE_ZERO_IN_C)
+}
+void CopySlipLimits(const rtire_slip_limits& from, rtire::InputLimits& to) noexcept {
+  RTIRE_ABI_SLIP_LIMITS(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
+}
+
+void CopyWheelLimits(const rtire::WheelInputLimits& from, rtire_wheel_limits& to) noexcept {
+  RTIRE_ABI_WHEEL_LIMITS(RTIRE_TO_C, RTIRE_ZERO_IN_C)
+}
+void CopyWheelLimits(const rtire_wheel_limits& from, rtire::WheelInputLimits& to) noexcept {
+  RTIRE_ABI_WHEEL_LIMITS(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
+}
+
+#undef RTIRE_TO_C
+#undef RTIRE_ZERO_IN_C
+#undef RTIRE_FROM_C
+#undef RTIRE_NOT_IN_CPP
 
 // ---- errors ----------------------------------------------------------------------------------
 void CopyText(char* dst, std::size_t cap, std::string_view src) noexcept {
@@ -198,41 +184,14 @@ rtire_status ToCStatus(rtire::Status s) noexcept {
 }
 
 // ---- configuration ---------------------------------------------------------------------------
-rtire_slip_limits ToC(const rtire::InputLimits& l) noexcept {
-  return {l.Fz_max_N,     l.kappa_max,       l.alpha_max_rad, l.gamma_max_rad, l.phit_max_1pm,
-          l.vx_max_mps,   l.omega_max_radps, l.p_max_pa,      l.mu_road_max,   l.pen_rate_max_mps};
-}
-rtire_wheel_limits ToC(const rtire::WheelInputLimits& l) noexcept {
-  return {l.pos_max_m,       l.vel_max_mps,   l.angvel_max_radps, l.omega_max_radps,
-          l.spin_axis_tol,   l.p_max_pa,      l.mu_max};
-}
-rtire::InputLimits FromC(const rtire_slip_limits& l) noexcept {
-  rtire::InputLimits o;
-  o.Fz_max_N = l.Fz_max_N;
-  o.kappa_max = l.kappa_max;
-  o.alpha_max_rad = l.alpha_max_rad;
-  o.gamma_max_rad = l.gamma_max_rad;
-  o.phit_max_1pm = l.phit_max_1pm;
-  o.vx_max_mps = l.vx_max_mps;
-  o.omega_max_radps = l.omega_max_radps;
-  o.p_max_pa = l.p_max_pa;
-  o.mu_road_max = l.mu_road_max;
-  o.pen_rate_max_mps = l.pen_rate_max_mps;
-  return o;
-}
-rtire::WheelInputLimits FromC(const rtire_wheel_limits& l) noexcept {
-  rtire::WheelInputLimits o;
-  o.pos_max_m = l.pos_max_m;
-  o.vel_max_mps = l.vel_max_mps;
-  o.angvel_max_radps = l.angvel_max_radps;
-  o.omega_max_radps = l.omega_max_radps;
-  o.spin_axis_tol = l.spin_axis_tol;
-  o.p_max_pa = l.p_max_pa;
-  o.mu_max = l.mu_max;
-  return o;
+/// The C++ configuration of a C one; false (with the field's name) for an enum out of range.
+// The C tyre's diagnostic groups: every field of rtire_output (the law's extras and dF_x/domega
+// when the C configuration asks for them).
+std::uint32_t CDiagnostics(bool linearise_spin, bool law_extras) noexcept {
+  return rtire::kDiagContact | rtire::kDiagSlips | (law_extras ? rtire::kDiagLawExtras : 0u) |
+         (linearise_spin ? rtire::kDiagSpinLinearisation : 0u);
 }
 
-/// The C++ configuration of a C one; false (with the field's name) for an enum out of range.
 /// Value domains are Tire::Configure's to check.
 bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) noexcept {
   if (c.shape != RTIRE_SHAPE_DISC && c.shape != RTIRE_SHAPE_TOROIDAL) return bad_field = "shape", false;
@@ -247,8 +206,8 @@ bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) 
   o.v_eps_mps = c.v_eps_mps;
   o.gravity_mps2 = c.gravity_mps2;
   o.road = rtire::RoadPlane{c.road_height_m, c.road_grade_rad, c.road_heading_rad, c.road_mu_scale};
-  o.slip_limits = FromC(c.slip_limits);
-  o.wheel_limits = FromC(c.wheel_limits);
+  CopySlipLimits(c.slip_limits, o.slip_limits);
+  CopyWheelLimits(c.wheel_limits, o.wheel_limits);
   return true;
 }
 
@@ -439,8 +398,8 @@ rtire_config rtire_config_default(void) {
   c.road_grade_rad = d.road.grade_rad;
   c.road_heading_rad = d.road.heading_rad;
   c.road_mu_scale = d.road.mu_scale;
-  c.slip_limits = ToC(d.slip_limits);
-  c.wheel_limits = ToC(d.wheel_limits);
+  CopySlipLimits(d.slip_limits, c.slip_limits);
+  CopyWheelLimits(d.wheel_limits, c.wheel_limits);
   c.side = RTIRE_SIDE_AS_FILE;
   return c;
 }
@@ -485,28 +444,22 @@ rtire_status rtire_tyre_create(const char* spec, const rtire_config* config, dou
   }
   // The text: a built-in's static string, or the file read into a temporary buffer.
   constexpr std::string_view kBuiltin = "builtin:";
-  constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
   const std::string_view spec_view(spec);
   std::string_view text;
-  char* file_buf = nullptr;
+  rtire::port::FileBuffer file;  // freed on return: the tyre keeps no copy of its text
   if (spec_view.substr(0, kBuiltin.size()) == kBuiltin) {
     const rtire::BuiltinTyre* b = rtire::FindBuiltinTyre(spec_view.substr(kBuiltin.size()));
     if (b == nullptr) return Fail(error, RTIRE_FILE_ERROR, "no such built-in tyre", 0, 0, spec_view);
     text = b->text;
   } else {
-    std::size_t size = 0;
-    rtire::port::FileStatus fs = rtire::port::FileStatus::kTooLarge;
-    for (std::size_t cap = std::size_t{1} << 16; fs == rtire::port::FileStatus::kTooLarge && cap <= kMaxFileBytes; cap <<= 2) {
-      std::free(file_buf);
-      file_buf = static_cast<char*>(std::malloc(cap));
-      if (file_buf == nullptr) return Fail(error, RTIRE_OUT_OF_MEMORY, "cannot allocate the file buffer");
-      fs = rtire::port::ReadFile(spec, file_buf, cap, size);
+    const rtire::port::FileStatus fs = file.Read(spec);
+    if (fs == rtire::port::FileStatus::kOutOfMemory) {
+      return Fail(error, RTIRE_OUT_OF_MEMORY, "cannot allocate the file buffer", 0, 0, spec_view);
     }
     if (fs != rtire::port::FileStatus::kOk) {
-      std::free(file_buf);
       return Fail(error, RTIRE_FILE_ERROR, rtire::port::ToString(fs), 0, 0, spec_view);
     }
-    text = std::string_view(file_buf, size);
+    text = file.text();
   }
   void* storage = std::aligned_alloc(alignof(rtire_tyre), (sizeof(rtire_tyre) + alignof(rtire_tyre) - 1) /
                                                               alignof(rtire_tyre) * alignof(rtire_tyre));
@@ -521,7 +474,6 @@ rtire_status rtire_tyre_create(const char* spec, const rtire_config* config, dou
                         workspace, ws_size, &t, error);
   }
   std::free(workspace);
-  std::free(file_buf);
   if (s != RTIRE_OK) {
     if (storage != nullptr && Live(static_cast<rtire_tyre*>(storage))) {
       static_cast<rtire_tyre*>(storage)->~rtire_tyre();
@@ -594,25 +546,34 @@ rtire_status rtire_tyre_reset(rtire_tyre* tyre) {
 }
 
 namespace {
-bool LawExtras(const rtire_tyre* tyre) noexcept {
-  return (tyre->tire.config().diagnostics & rtire::kDiagLawExtras) != 0;
+bool LawExtras(const rtire_tyre& tyre) noexcept {
+  return (tyre.tire.config().diagnostics & rtire::kDiagLawExtras) != 0;
+}
+// The tyre's last step: its own output and diagnostics (nothing constructed per call).
+StepResult Result(const rtire_tyre& tyre) noexcept {
+  const rtire::StepOutput& o = tyre.tire.output();
+  const rtire::StepDiagnostics& d = tyre.tire.diagnostics();
+  return StepResult{{o, d, LawExtras(tyre)}, o, d};
 }
 }  // namespace
 
 rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  // Into the tyre's own output and diagnostics (nothing constructed per call), then copied.
-  const rtire::StepStatus st = tyre->tire.Step(AsWheelInput(in));
-  CopyStepOutput(tyre->tire.output(), tyre->tire.diagnostics(), LawExtras(tyre), out);
-  return ToC(st);
+  rtire::WheelInput wheel;
+  CopyWheelInput(*in, wheel);
+  const rtire::StepStatus s = tyre->tire.Step(wheel);  // into the tyre's own output
+  CopyStepOutput(Result(*tyre), *out);
+  return ToC(s);
 }
 
 rtire_step_result rtire_tyre_step_slip(rtire_tyre* tyre, const rtire_slip_level_input* in,
                                        rtire_output* out) {
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
-  const rtire::StepStatus st = tyre->tire.StepSlip(AsSlipLevelInput(in));
-  CopyStepOutput(tyre->tire.output(), tyre->tire.diagnostics(), LawExtras(tyre), out);
-  return ToC(st);
+  rtire::SlipLevelInput slip;
+  CopySlipLevelInput(*in, slip);
+  const rtire::StepStatus s = tyre->tire.StepSlip(slip);  // into the tyre's own output
+  CopyStepOutput(Result(*tyre), *out);
+  return ToC(s);
 }
 
 rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, rtire_force_output* out) {
@@ -620,19 +581,9 @@ rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_input* in, 
   if (!tyre->tire.configured()) return RTIRE_NOT_CONFIGURED;
   const rtire::Model& m = tyre->tire.model();
   rtire::SlipInput s;
-  s.Fz_N = in->Fz_N;
-  s.kappa = in->kappa;  // the ISO slip, as every law takes it
-  s.alpha_rad = in->alpha_rad;
-  s.gamma_rad = in->gamma_rad;
-  s.phit_1pm = in->phit_1pm;
-  s.vx_mps = in->vx_mps;
-  s.omega_radps = in->omega_radps;
-  s.p_pa = in->p_pa;
-  s.mu_road = in->mu_road;
-  s.pen_rate_mps = in->pen_rate_mps;
-  s.omega_given = in->omega_given;
-  const rtire::Outputs what = LawExtras(tyre) ? rtire::Outputs::kAll : rtire::Outputs::kWrench;
-  AsForceOutput(out) = rtire::Evaluate(m, rtire::MakeSteadyState(s), what);
+  CopySlipInput(*in, s);  // the ISO slip, as every law takes it
+  const rtire::Outputs what = LawExtras(*tyre) ? rtire::Outputs::kAll : rtire::Outputs::kWrench;
+  CopyForceOutput(rtire::Evaluate(m, rtire::MakeSteadyState(s), what), *out);
   return RTIRE_OK;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -58,9 +59,26 @@ std::string FirstDifference(const StepRecord& cpp, const rtire_output& c) {
   check("My_Nm", cpp.contact.My_Nm, c.contact.My_Nm);
   check("Mz_Nm", cpp.contact.Mz_Nm, c.contact.Mz_Nm);
   const bool law_extras = cpp.extras.Rl_m > 0;  // written only with kDiagLawExtras
-  check("extras.Re_m", law_extras ? cpp.extras.Re_m : cpp.Re_m, c.contact.extras.Re_m);
-  check("extras.Rl_m", law_extras ? cpp.extras.Rl_m : cpp.Rl_m, c.contact.extras.Rl_m);
-  check("extras.Kya_Nprad", cpp.extras.Kya_Nprad, c.contact.extras.Kya_Nprad);
+  const ModelExtras& e = cpp.extras;  // zero without kDiagLawExtras, as rtire_extras then is
+  const rtire_extras& ce = c.contact.extras;
+  check("extras.Re_m", law_extras ? e.Re_m : cpp.Re_m, ce.Re_m);
+  check("extras.Rl_m", law_extras ? e.Rl_m : cpp.Rl_m, ce.Rl_m);
+  check("extras.rho_m", e.rho_m, ce.rho_m);
+  check("extras.contact_length_m", e.contact_length_m, ce.contact_length_m);
+  check("extras.contact_width_m", e.contact_width_m, ce.contact_width_m);
+  check("extras.trail_m", e.trail_m, ce.trail_m);
+  check("extras.Mzr_Nm", e.Mzr_Nm, ce.Mzr_Nm);
+  check("extras.mu_x", e.mu_x, ce.mu_x);
+  check("extras.mu_y", e.mu_y, ce.mu_y);
+  check("extras.Cx_Npm", e.Cx_Npm, ce.Cx_Npm);
+  check("extras.Cy_Npm", e.Cy_Npm, ce.Cy_Npm);
+  check("extras.Cz_Npm", e.Cz_Npm, ce.Cz_Npm);
+  check("extras.Kxk_N", e.Kxk_N, ce.Kxk_N);
+  check("extras.Kya_Nprad", e.Kya_Nprad, ce.Kya_Nprad);
+  check("extras.sigma_x_m", e.sigma_x_m, ce.sigma_x_m);
+  check("extras.sigma_y_m", e.sigma_y_m, ce.sigma_y_m);
+  check("extras.kappa_sat", e.kappa_sat, ce.kappa_sat);
+  check("extras.alpha_sat_rad", e.alpha_sat_rad, ce.alpha_sat_rad);
   for (int i = 0; i < 3; ++i) {
     check("F_E_N", cpp.centre.F_E_N[i], c.F_E_N[i]);
     check("M_E_Nm", cpp.centre.M_E_Nm[i], c.M_E_Nm[i]);
@@ -86,6 +104,7 @@ std::string FirstDifference(const StepRecord& cpp, const rtire_output& c) {
   check("dFx_domega_Nsprad", cpp.dFx_domega_Nsprad, c.dFx_domega_Nsprad);
   if (d.empty() && cpp.health.bits != c.health) d = "health";
   if (d.empty() && cpp.health.bits != c.contact.health) d = "contact.health";
+  if (d.empty() && (c.reserved != 0u || c.contact.reserved != 0u)) d = "reserved";
   return d;
 }
 
@@ -195,25 +214,29 @@ TEST_P(CSlipLevel, CSteppingEqualsTheCppApiBitForBit) {
     cpp_in.push_back(s);
     in.push_back(ToC(s));
   }
-  std::vector<rtire_output> out(in.size());
-  std::vector<rtire_step_result> results(in.size());
-  const rtire_config cfg = rtire_config_default();
-  ASSERT_EQ(capi_replay_slip(("builtin:" + GetParam()).c_str(), &cfg, 1e-3, in.data(), in.size(),
-                             out.data(), results.data()),
-            RTIRE_OK);
-  auto loaded = test::LoadTyreText(FindBuiltinTyre(GetParam())->text);
-  Tire tire;
-  TireConfig cpp_cfg;
-  cpp_cfg.diagnostics = kDiagContact | kDiagSlips;  // every rtire_output field
-  ASSERT_EQ(tire.Configure(loaded->model, cpp_cfg, Dt{}), Status::kOk);
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    StepRecord cpp;
-    ASSERT_EQ(static_cast<rtire_step_result>(tire.StepSlip(cpp_in[i], cpp, cpp)), results[i]) << i;
-    const std::string diff = FirstDifference(cpp, out[i]);
-    ASSERT_TRUE(diff.empty()) << GetParam() << " step " << i << ": " << diff;
+  // Both with the law's extras (every rtire_extras field copied) and without.
+  for (const bool law_extras : {false, true}) {
+    std::vector<rtire_output> out(in.size());
+    std::vector<rtire_step_result> results(in.size());
+    rtire_config cfg = rtire_config_default();
+    cfg.law_extras = law_extras;
+    ASSERT_EQ(capi_replay_slip(("builtin:" + GetParam()).c_str(), &cfg, 1e-3, in.data(), in.size(),
+                               out.data(), results.data()),
+              RTIRE_OK);
+    auto loaded = test::LoadTyreText(FindBuiltinTyre(GetParam())->text);
+    TireConfig cpp_cfg;  // every rtire_output field
+    cpp_cfg.diagnostics = kDiagContact | kDiagSlips | (law_extras ? kDiagLawExtras : 0u);
+    Tire tire;
+    ASSERT_EQ(tire.Configure(loaded->model, cpp_cfg, Dt{}), Status::kOk);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      StepRecord cpp;
+      ASSERT_EQ(static_cast<rtire_step_result>(tire.StepSlip(cpp_in[i], cpp, cpp)), results[i]) << i;
+      const std::string diff = FirstDifference(cpp, out[i]);
+      ASSERT_TRUE(diff.empty()) << GetParam() << " law_extras " << law_extras << " step " << i << ": " << diff;
+    }
+    EXPECT_EQ(results[100], RTIRE_STEP_REJECTED_HELD);
+    EXPECT_EQ(results[101], RTIRE_STEP_ACCEPTED);
   }
-  EXPECT_EQ(results[100], RTIRE_STEP_REJECTED_HELD);
-  EXPECT_EQ(results[101], RTIRE_STEP_ACCEPTED);
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinTyres, CSlipLevel, ::testing::ValuesIn(BuiltinNames()));
@@ -227,10 +250,17 @@ TEST(CLayout, CAndCppAgreeOnEveryStructAndField) {
   std::vector<capi_layout_entry> cpp;
 #define CPP_STRUCT(s) cpp.push_back({#s, sizeof(s)});
 #define CPP_FIELD(s, f) cpp.push_back({#s "." #f, offsetof(s, f)});
+#define CPP_ROW(s, f, cpp_field) CPP_FIELD(s, f)
+#define CPP_ZERO_ROW(s, f) CPP_FIELD(s, f)
+#define CPP_TABLE(table, s) table(CPP_ROW, CPP_ZERO_ROW)
   RTIRE_CAPI_STRUCTS(CPP_STRUCT)
-  RTIRE_CAPI_FIELDS(CPP_FIELD)
+  RTIRE_CAPI_HAND_FIELDS(CPP_FIELD)
+  RTIRE_ABI_TABLES(CPP_TABLE)
 #undef CPP_STRUCT
 #undef CPP_FIELD
+#undef CPP_ROW
+#undef CPP_ZERO_ROW
+#undef CPP_TABLE
   ASSERT_EQ(n, cpp.size());
   for (std::size_t i = 0; i < n; ++i) {
     EXPECT_STREQ(c[i].name, cpp[i].name);
@@ -239,9 +269,9 @@ TEST(CLayout, CAndCppAgreeOnEveryStructAndField) {
 }
 
 TEST(CLayout, SizesAreTheAbiOfThisVersion) {
-  // RTIRE_ABI_VERSION 3 (rtire_config.side, rtire_geometry). A change here is an ABI change:
-  // bump RTIRE_ABI_VERSION with it.
-  ASSERT_EQ(RTIRE_ABI_VERSION, 3);
+  // RTIRE_ABI_VERSION 4 (rtire.h's structs the ABI's own layout, copied to and from the C++
+  // ones). A change here is an ABI change: bump RTIRE_ABI_VERSION with it.
+  ASSERT_EQ(RTIRE_ABI_VERSION, 4);
   EXPECT_EQ(rtire_abi_version(), RTIRE_ABI_VERSION);
   const std::map<std::string, std::size_t> expected = {
       {"rtire_error", 272},       {"rtire_slip_limits", 80},       {"rtire_wheel_limits", 56},
@@ -268,7 +298,32 @@ TEST(CLayout, SizesAreTheAbiOfThisVersion) {
     EXPECT_EQ(sizeof(Tire), 3288u);
     EXPECT_EQ(sizeof(Model), 2288u);
   }
-  EXPECT_EQ(sizeof(rtire_force_output), sizeof(ForceOutput));
+}
+
+TEST(CLayout, TheCopyTablesCoverEveryFieldOfTheirStructs) {
+  // GIVEN the shim's copy tables (port/capi/abi_fields.h) as the C compiler lays out their structs
+  std::size_t tables = 0;
+  const char* first_bad = "";
+  // THEN their rows tile every struct but its padding: no rtire.h field is left uncopied
+  EXPECT_EQ(capi_table_check(-1, &tables, &first_bad), 0u) << first_bad;
+  EXPECT_EQ(tables, 8u);
+  // AND the check finds a missing row: leaving out any field of 8 bytes or more fails it (a
+  // bool or uint32_t followed by padding may hide in it; the replay tests cover those).
+  std::vector<std::size_t> row_size;
+#define SIZE_ROW(s, f, cpp_field) row_size.push_back(sizeof(s::f));
+#define SIZE_ZERO_ROW(s, f) row_size.push_back(sizeof(s::f));
+#define SIZE_TABLE(table, s) table(SIZE_ROW, SIZE_ZERO_ROW)
+  RTIRE_ABI_TABLES(SIZE_TABLE)
+#undef SIZE_ROW
+#undef SIZE_ZERO_ROW
+#undef SIZE_TABLE
+  std::size_t sized = 0;
+  for (std::size_t r = 0; r < row_size.size(); ++r) {
+    if (row_size[r] < 8) continue;
+    ++sized;
+    EXPECT_EQ(capi_table_check(static_cast<long>(r), &tables, &first_bad), 1u) << "row " << r;
+  }
+  EXPECT_GT(sized, 80u);
 }
 
 // ---- misuse: a status, never a crash, and the tyre untouched ----------------------------------
@@ -461,6 +516,43 @@ TEST(CMisuse, CreateFromAFileEqualsCreateFromTheBuiltin) {
   EXPECT_NEAR(rtire_tyre_time(a), 0.2, 1e-12);
   rtire_tyre_destroy(a);
   rtire_tyre_destroy(b);
+}
+
+TEST(CMisuse, CreateReadsAFileOfAnySizeAndNamesAMissingOne) {
+  // GIVEN harty_car.tir with 300 KB of comment lines after it: the file buffer (64 KiB at first)
+  // grows twice before the file fits
+  const std::string path = ::testing::TempDir() + "capi_large_harty_car.tir";
+  std::string text = HartyText();
+  while (text.size() < 300'000) text += "$ a comment line that the parser skips, to make the file large\n";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    ASSERT_EQ(std::fwrite(text.data(), 1, text.size(), f), text.size());
+    std::fclose(f);
+  }
+  rtire_tyre* a = nullptr;
+  rtire_tyre* b = nullptr;
+  ASSERT_EQ(rtire_tyre_create("builtin:harty_car", nullptr, 1e-3, &a, nullptr), RTIRE_OK);
+  rtire_error err{};
+  // WHEN it is created from that file THEN it steps as the built-in, bit for bit
+  ASSERT_EQ(rtire_tyre_create(path.c_str(), nullptr, 1e-3, &b, &err), RTIRE_OK) << err.message;
+  for (int i = 0; i < 50; ++i) {
+    const rtire_wheel_input in = Rolling(i * 1e-3);
+    rtire_output oa{}, ob{};
+    ASSERT_EQ(rtire_tyre_step(a, &in, &oa), RTIRE_STEP_ACCEPTED);
+    ASSERT_EQ(rtire_tyre_step(b, &in, &ob), RTIRE_STEP_ACCEPTED);
+    ASSERT_TRUE(SameOutput(oa, ob)) << "step " << i;
+  }
+  rtire_tyre_destroy(a);
+  rtire_tyre_destroy(b);
+  std::remove(path.c_str());
+  // AND a missing file is a file error naming the path
+  rtire_tyre* c = nullptr;
+  EXPECT_EQ(rtire_tyre_create(path.c_str(), nullptr, 1e-3, &c, &err), RTIRE_FILE_ERROR);
+  EXPECT_EQ(c, nullptr);
+  EXPECT_EQ(err.status, RTIRE_FILE_ERROR);
+  EXPECT_STREQ(err.key, path.substr(0, sizeof(err.key) - 1).c_str());
+  EXPECT_STREQ(err.message, "cannot open file");
 }
 
 // ---- state blob ---------------------------------------------------------------------------
