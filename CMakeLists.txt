@@ -88,6 +88,8 @@ include(GNUInstallDirs)
 add_subdirectory(port)
 add_subdirectory(core)
 add_subdirectory(data)
+# The replay-log reader: every build, the bare-metal target tests included (not only the tools).
+add_subdirectory(tools/replay)
 # rtire_tyre.fmu (port/fmi): the FMI 2.0 co-simulation FMU over the C ABI (double core, Linux).
 if(RTIRE_BUILD_FMU AND RTIRE_REAL STREQUAL "double" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(port/fmi)

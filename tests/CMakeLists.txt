@@ -108,7 +108,8 @@ if(RTIRE_REAL STREQUAL "float")
   target_compile_options(rtire_test_support PRIVATE -Wno-conversion -Wno-double-promotion -Wno-float-conversion)
   # The float goldens of the Cortex-M4F replay, written and checked with the target's replay code.
   rtire_add_test(test_float_replay float/test_float_replay.cpp
-    target/replay.cpp target/hexfloat.cpp target/harness.cpp)
+    target/replay.cpp target/harness.cpp)
+  target_link_libraries(test_float_replay PRIVATE rtire_replay)
   rtire_add_model_blob_test()
   rtire_add_verification_doc_test(float)
   return()

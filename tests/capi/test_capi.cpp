@@ -17,7 +17,7 @@
 #include "capi/capi_host.h"
 #include "capi/capi_layout.h"
 #include "rtire/builtin_tyres.h"
-#include "rtire/replay_log.h"
+#include "replay/replay_log.h"
 #include "rtire/rtire.h"
 #include "rtire/tire.h"
 #include "support/alloc_guard.h"

@@ -1,4 +1,4 @@
-// Fuzz target: the replay-log reader (tools/rtire/replay_log.h CheckLog) on any text. Contract:
+// Fuzz target: the replay-log reader (tools/replay/replay_log.h CheckLog over replay/log_format.h) on any text. Contract:
 // no crash, no sanitizer finding; on success the rows compared are counted and the mismatches
 // are at most the rows; on failure an error message. The target's resolver gives only built-in
 // tyres ("tyre builtin:NAME"), so it never opens a file, and loads each of them once: the .tir
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "fuzz_common.h"
-#include "rtire/replay_log.h"
+#include "replay/replay_log.h"
 #include "rtire/tyre_source.h"
 
 namespace {

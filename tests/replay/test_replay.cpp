@@ -15,7 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "rtire/builtin_tyres.h"
-#include "rtire/replay_log.h"
+#include "replay/replay_log.h"
 #include "rtire/tyre_source.h"
 #include "support/alloc_guard.h"
 

@@ -8,9 +8,9 @@ add_library(rtire_target_flags INTERFACE)
 target_link_libraries(rtire_target_flags INTERFACE rtire_flags)
 target_compile_options(rtire_target_flags INTERFACE -fno-exceptions -fno-rtti)
 
-add_library(rtire_target_harness STATIC harness.cpp hexfloat.cpp replay.cpp blobs.cpp)
+add_library(rtire_target_harness STATIC harness.cpp replay.cpp blobs.cpp)
 target_include_directories(rtire_target_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rtire_target_harness PUBLIC rtire::core rtire::port PRIVATE rtire_target_flags)
+target_link_libraries(rtire_target_harness PUBLIC rtire::core rtire::port rtire_replay PRIVATE rtire_target_flags)
 
 # rtire_target_program(NAME SOURCES f.cpp ... BLOBS name path name path ...): an ELF whose
 # blob table (blobs.h) holds the given files under the given names.

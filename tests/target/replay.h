@@ -1,21 +1,23 @@
-// Allocation-free replay of the committed golden logs (format: tools/rtire/replay_log.cpp,
-// docs/runtime.md "Replay log"): the header configures a fresh Tire on a built-in tyre, every
-// row's inputs are stepped, and every output is compared with the log's to the last bit. Runs
-// on the bare-metal targets and, in the host float build, writes and checks the float goldens.
+// Allocation-free replay of the committed golden logs, read by the one log reader
+// (tools/replay/log_format.h, docs/runtime.md "Replay log"): the header configures a fresh Tire
+// on a built-in tyre, every row's inputs are stepped, and every output is compared with the
+// log's to the last bit. Runs on the bare-metal targets and, in the host float build, writes
+// and checks the float goldens.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
+#include "replay/log_format.h"
 #include "rtire/models.h"
 #include "rtire/tir.h"
 #include "rtire/tire.h"
 
 namespace rtire::target {
 
-inline constexpr std::size_t kLogInputs = 31;   ///< input columns of a row
-inline constexpr std::size_t kLogOutputs = 37;  ///< output and state columns of a row
+inline constexpr std::size_t kLogInputs = replay::kInputs;    ///< input columns of a row
+inline constexpr std::size_t kLogOutputs = replay::kOutputs;  ///< output and state columns of a row
 
 /// The property-file text of built-in tyre `name` ("harty_car"), nullptr when unknown.
 using TyreTextLookup = const char* (*)(std::string_view name);
@@ -63,7 +65,7 @@ bool LoadInputs(std::string_view log, TyreTextLookup tyres, ReplayWorkspace& ws,
                 const char*& error, LogSetup* setup = nullptr) noexcept;
 
 /// The output columns of a step in log order as doubles (integers exactly).
-void OutputValues(const StepOutput& out, const TireState& state, double (&values)[kLogOutputs]) noexcept;
+using replay::OutputValues;
 
 /// Loads a property-file text into ws.model (tir parse + LoadModel); false with `error`.
 bool LoadTyreText(const char* text, ReplayWorkspace& ws, const char*& error) noexcept;

@@ -98,8 +98,8 @@ std::vector<std::size_t> SweepIndices(const Prepared& d, const BinSummary& b, st
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
 void AddOverlay(const Model& m, const Prepared& d, const std::vector<std::size_t>& idx, bool x_alpha, Channel c,
-                const std::string& label, const char* colour, rig::svg::Panel& panel, bool legend) {
-  rig::svg::Series data, fit;
+                const std::string& label, const char* colour, plot::Panel& panel, bool legend) {
+  plot::Series data, fit;
   data.label = label + " data";
   fit.label = label + " fit";
   data.colour = fit.colour = colour;
@@ -119,13 +119,13 @@ void AddOverlay(const Model& m, const Prepared& d, const std::vector<std::size_t
   panel.series.push_back(std::move(fit));
 }
 
-rig::svg::Figure BinFigure(const Model& m, const Prepared& d, const BinSummary& b) {
-  rig::svg::Figure f;
+plot::Figure BinFigure(const Model& m, const Prepared& d, const BinSummary& b) {
+  plot::Figure f;
   f.title = "rtire fit: data and fit, " + BinLabel(d, b);
   f.subtitle = "points: measured; lines: the fitted model at the measured operating points (ISO-W)";
   f.x_label = "slip: alpha (deg) in the pure lateral panels, kappa (-) in the others";
   f.columns = 3;
-  rig::svg::Panel fy{"F_y(alpha), pure lateral", "F_y (N)", {}}, mz{"M_z(alpha), pure lateral", "M_z (N m)", {}},
+  plot::Panel fy{"F_y(alpha), pure lateral", "F_y (N)", {}}, mz{"M_z(alpha), pure lateral", "M_z (N m)", {}},
       fx{"F_x(kappa), pure longitudinal", "F_x (N)", {}}, cfx{"F_x(kappa), combined", "F_x (N)", {}},
       cfy{"F_y(kappa), combined", "F_y (N)", {}}, cmz{"M_z(kappa), combined", "M_z (N m)", {}};
   const std::vector<std::size_t> lat = SweepIndices(d, b, kPureLateral, -1);
@@ -142,14 +142,14 @@ rig::svg::Figure BinFigure(const Model& m, const Prepared& d, const BinSummary& 
     AddOverlay(m, d, idx, false, kFy, label, col, cfy, false);
     AddOverlay(m, d, idx, false, kMz, label, col, cmz, false);
   }
-  for (rig::svg::Panel* p : {&fy, &mz, &fx, &cfx, &cfy, &cmz})
+  for (plot::Panel* p : {&fy, &mz, &fx, &cfx, &cfy, &cmz})
     if (!p->series.empty()) f.panels.push_back(*p);
   // The legend comes from the first panel: list the combined sweeps' colours there too.
   if (!f.panels.empty())
-    for (const rig::svg::Panel& p : {cfx, cfy})
-      for (const rig::svg::Series& s : p.series)
+    for (const plot::Panel& p : {cfx, cfy})
+      for (const plot::Series& s : p.series)
         if (!s.markers && f.panels[0].series.size() < 12) {
-          rig::svg::Series key = s;
+          plot::Series key = s;
           key.x.clear();
           key.y.clear();
           key.in_legend = true;
@@ -272,7 +272,7 @@ Report BuildReport(const Prepared& d, const FitResult& r, const ReportInput& in)
   std::string html_figs;
   for (std::size_t i = 0; i < d.bins.size(); ++i) {
     const std::string name = "fit_bin" + std::to_string(i + 1) + ".svg";
-    rep.svgs.emplace_back(name, rig::svg::Render(BinFigure(r.model, d, d.bins[i])));
+    rep.svgs.emplace_back(name, plot::Render(BinFigure(r.model, d, d.bins[i])));
     doc.md += "![" + BinLabel(d, d.bins[i]) + "](" + name + ")\n\n";
     std::string svg = rep.svgs.back().second;
     if (svg.rfind("<?xml", 0) == 0) svg = svg.substr(svg.find('\n') + 1);

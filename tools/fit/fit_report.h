@@ -7,7 +7,7 @@
 
 #include "fit/prepare.h"
 #include "fit/solver.h"
-#include "rig/svg.h"
+#include "plot/svg.h"
 
 namespace rtire::fit {
 

@@ -97,8 +97,8 @@ std::string Format(const char* fmt, double v) {
   return b;
 }
 
-rig::svg::Series Line(const Curve& c, std::string label, const char* colour, std::size_t tyre) {
-  rig::svg::Series s;
+plot::Series Line(const Curve& c, std::string label, const char* colour, std::size_t tyre) {
+  plot::Series s;
   s.label = std::move(label);
   s.colour = colour;
   s.dash = kTyreDashes[tyre % 4];
@@ -108,9 +108,9 @@ rig::svg::Series Line(const Curve& c, std::string label, const char* colour, std
 }
 
 // One series per tyre and load of the curve `member`.
-rig::svg::Panel PerLoadPanel(const std::vector<TyreCurves>& tyres, Curve LoadCurves::*member,
+plot::Panel PerLoadPanel(const std::vector<TyreCurves>& tyres, Curve LoadCurves::*member,
                              std::string title, std::string y_label) {
-  rig::svg::Panel p{std::move(title), std::move(y_label), {}};
+  plot::Panel p{std::move(title), std::move(y_label), {}};
   for (std::size_t t = 0; t < tyres.size(); ++t)
     for (std::size_t i = 0; i < tyres[t].loads.size(); ++i) {
       const LoadCurves& l = tyres[t].loads[i];
@@ -121,9 +121,9 @@ rig::svg::Panel PerLoadPanel(const std::vector<TyreCurves>& tyres, Curve LoadCur
 }
 
 // One series per tyre of the F_z curve `member`.
-rig::svg::Panel PerTyrePanel(const std::vector<TyreCurves>& tyres, Curve TyreCurves::*member,
+plot::Panel PerTyrePanel(const std::vector<TyreCurves>& tyres, Curve TyreCurves::*member,
                              std::string title, std::string y_label) {
-  rig::svg::Panel p{std::move(title), std::move(y_label), {}};
+  plot::Panel p{std::move(title), std::move(y_label), {}};
   for (std::size_t t = 0; t < tyres.size(); ++t)
     p.series.push_back(Line(tyres[t].*member, tyres[t].name, kLoadColours[t % 8], t));
   return p;
@@ -138,9 +138,9 @@ std::string TyreNames(const std::vector<TyreCurves>& tyres) {
   return s;
 }
 
-rig::svg::Figure MakeFigure(std::string title, const std::vector<TyreCurves>& tyres, std::string x_label,
-                            std::string note, std::vector<rig::svg::Panel> panels) {
-  rig::svg::Figure f;
+plot::Figure MakeFigure(std::string title, const std::vector<TyreCurves>& tyres, std::string x_label,
+                            std::string note, std::vector<plot::Panel> panels) {
+  plot::Figure f;
   f.title = std::move(title);
   f.subtitle = TyreNames(tyres) + "; steady state, forward running, ISO-W" + note;
   f.x_label = std::move(x_label);
@@ -151,8 +151,8 @@ rig::svg::Figure MakeFigure(std::string title, const std::vector<TyreCurves>& ty
   return f;
 }
 
-rig::svg::Figure EllipseFigure(const std::vector<TyreCurves>& tyres) {
-  rig::svg::Panel p{"F_x vs F_y, α swept ±15°, at each κ", "F_x (N)", {}};
+plot::Figure EllipseFigure(const std::vector<TyreCurves>& tyres) {
+  plot::Panel p{"F_x vs F_y, α swept ±15°, at each κ", "F_x (N)", {}};
   for (std::size_t t = 0; t < tyres.size(); ++t)
     for (std::size_t i = 0; i < tyres[t].ellipse.size(); ++i) {
       const EllipseCurve& e = tyres[t].ellipse[i];
@@ -184,7 +184,7 @@ TyreCurves ComputeCurves(const std::string& name, const Model& m, const Conditio
 }
 
 std::vector<NamedFigure> BuildFigures(const std::vector<TyreCurves>& tyres) {
-  using rig::svg::Panel;
+  using plot::Panel;
   const double camber_deg = tyres.empty() ? 0.0 : tyres[0].camber_rad / kRadPerDeg;
   const std::string camber = Format("F_y at γ = %.1f°", camber_deg);
   std::vector<NamedFigure> figs;

@@ -1,5 +1,5 @@
 // The report's plots: steady-state curves of one tyre (pure functions of the law) and the
-// figures that overlay several tyres (rendered by rig/svg.h). ISO-W signs throughout; every
+// figures that overlay several tyres (rendered by plot/svg.h). ISO-W signs throughout; every
 // evaluation at forward running (see characteristics.h on the slip convention).
 #pragma once
 
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "report/characteristics.h"
-#include "rig/svg.h"
+#include "plot/svg.h"
 
 namespace rtire::report {
 
@@ -51,7 +51,7 @@ TyreCurves ComputeCurves(const std::string& name, const Model& m, const Conditio
 
 struct NamedFigure {
   std::string file;  ///< e.g. "fy_alpha.svg"
-  rig::svg::Figure figure;
+  plot::Figure figure;
 };
 
 /// The report's figures, several tyres overlaid (colour: load or slip; dash: tyre).

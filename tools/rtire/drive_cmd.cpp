@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "rig/svg.h"
+#include "plot/svg.h"
 #include "rtire/csv_io.h"
-#include "rtire/replay_log.h"
+#include "replay/replay_log.h"
 #include "rtire/tyre_source.h"
 #include "vehicle/drive.h"
 #include "vehicle/vehicle.h"
@@ -83,9 +83,9 @@ std::string ToCsv(const DriveResult& r) {
   return s;
 }
 
-rig::svg::Series Line(const DriveResult& r, const char* label, const char* colour, bool dashed,
+plot::Series Line(const DriveResult& r, const char* label, const char* colour, bool dashed,
                       double (*get)(const Row&, int), int arg) {
-  rig::svg::Series s;
+  plot::Series s;
   s.label = label;
   s.colour = colour;
   s.dashed = dashed;
@@ -101,12 +101,12 @@ rig::svg::Series Line(const DriveResult& r, const char* label, const char* colou
 constexpr double kRad2Deg = 57.29577951308232;
 
 std::string Plot(const DriveResult& r, const std::string& vehicle_name, const std::string& model, bool pass) {
-  rig::svg::Figure f;
+  plot::Figure f;
   f.title = r.title;
   f.subtitle = vehicle_name + ", " + model + " model; " + (pass ? "all checks pass" : "A CHECK FAILED");
   using G = double (*)(const Row&, int);
-  auto panel = [&](const char* title, const char* ylabel, std::vector<rig::svg::Series> series) {
-    rig::svg::Panel p;
+  auto panel = [&](const char* title, const char* ylabel, std::vector<plot::Series> series) {
+    plot::Panel p;
     p.title = title;
     p.y_label = ylabel;
     p.series = std::move(series);
@@ -120,10 +120,10 @@ std::string Plot(const DriveResult& r, const std::string& vehicle_name, const st
            Line(r, "body", colours[0], false, [](const Row& x, int) { return 1e3 * x.pose.z_m; }, 0)});
     panel("tyre load", "F_z (N)", {Line(r, "F_z", colours[0], false, [](const Row& x, int) { return x.out.wheel[0].fz_N; }, 0)});
     f.columns = 2;
-    return rig::svg::Render(f);
+    return plot::Render(f);
   }
   auto per_wheel = [&](G g) {
-    std::vector<rig::svg::Series> v;
+    std::vector<plot::Series> v;
     for (int w = 0; w < vehicle::kWheels; ++w) v.push_back(Line(r, vehicle::kWheelNames[w], colours[w], w % 2 == 1, g, w));
     return v;
   };
@@ -141,7 +141,7 @@ std::string Plot(const DriveResult& r, const std::string& vehicle_name, const st
   panel("longitudinal slip", "kappa (-)", per_wheel([](const Row& x, int w) { return x.out.wheel[w].kappa; }));
   panel("wheel spin", "omega (rad/s)", per_wheel([](const Row& x, int w) { return x.out.wheel[w].omega_radps; }));
   f.columns = 3;
-  return rig::svg::Render(f);
+  return plot::Render(f);
 }
 
 std::string BodeCsv(const DriveResult& r) {
@@ -159,14 +159,14 @@ std::string BodeCsv(const DriveResult& r) {
 }
 
 std::string BodePlot(const DriveResult& r, const std::string& vehicle_name, bool pass) {
-  rig::svg::Figure f;
+  plot::Figure f;
   f.title = r.title;
   f.subtitle = vehicle_name + ", quarter-car model; simulated solid, analytic 2-DoF dashed; " +
                (pass ? "all checks pass" : "A CHECK FAILED");
   f.x_label = "frequency (Hz)";
   using F = double DriveResult::Bode::*;
   auto series = [&](const char* label, const char* colour, bool dashed, F field) {
-    rig::svg::Series s;
+    plot::Series s;
     s.label = label;
     s.colour = colour;
     s.dashed = dashed;
@@ -189,7 +189,7 @@ std::string BodePlot(const DriveResult& r, const std::string& vehicle_name, bool
                       {series("simulated", "#1f5fbf", false, &B::upright_phase_deg),
                        series("analytic", "#d0402a", true, &B::upright_phase_ref_deg)}});
   f.columns = 2;
-  return rig::svg::Render(f);
+  return plot::Render(f);
 }
 
 std::string Summary(const DriveResult& r, const std::string& vehicle_spec, const DriveOptions& o, const std::string& model,

@@ -11,7 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "rtire/replay_log.h"
+#include "replay/replay_log.h"
 #include "rtire/text_file.h"
 #include "rtire/tyre_source.h"
 

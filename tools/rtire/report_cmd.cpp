@@ -14,7 +14,7 @@
 #include "report/characteristics.h"
 #include "report/curves.h"
 #include "report/writers.h"
-#include "rig/svg.h"
+#include "plot/svg.h"
 #include "rtire/cli_parse.h"
 #include "rtire/tyre_source.h"
 
@@ -97,7 +97,7 @@ bool WriteReport(const Options& o, const std::vector<LoadedTyre>& tyres) {
   const std::filesystem::path dir(o.out);
   std::vector<std::string> svgs;
   for (const report::NamedFigure& f : figures) {
-    svgs.push_back(rig::svg::Render(f.figure));
+    svgs.push_back(plot::Render(f.figure));
     if (!WriteFile(dir / f.file, svgs.back())) {
       std::cerr << "rtire report: cannot write " << (dir / f.file).string() << "\n";
       return false;

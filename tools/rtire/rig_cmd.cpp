@@ -14,7 +14,7 @@
 
 
 #include "rig/scenarios.h"
-#include "rig/svg.h"
+#include "plot/svg.h"
 #include "rtire/builtin_tyres.h"
 #include "rtire/cli_parse.h"
 #include "rtire/csv_io.h"
@@ -74,9 +74,9 @@ bool WriteFile(const std::string& path, const std::string& text) {
   return static_cast<bool>(f);
 }
 
-rig::svg::Series Line(const RunResult& r, double Sample::*field, double scale, const char* label,
+plot::Series Line(const RunResult& r, double Sample::*field, double scale, const char* label,
                       const char* colour, bool dashed) {
-  rig::svg::Series s;
+  plot::Series s;
   s.label = label;
   s.colour = colour;
   s.dashed = dashed;
@@ -97,7 +97,7 @@ std::string Status(const RunResult& r) {
 }
 
 std::string Plot(const ScenarioResult& res, const std::string& tyre, double speed) {
-  rig::svg::Figure f;
+  plot::Figure f;
   const ScenarioDef& d = *res.def;
   f.title = d.name + " (" + d.group + "): " + d.title;
   char sub[256];
@@ -126,7 +126,7 @@ std::string Plot(const ScenarioResult& res, const std::string& tyre, double spee
                   {"wheel-centre height", "z (mm)", &Sample::z_m, 1000},
                   {"spin moment on the wheel", "T_spin (N m)", &Sample::spin_torque_Nm, 1}};
   for (const P& p : ps) {
-    rig::svg::Panel panel;
+    plot::Panel panel;
     panel.title = p.title;
     panel.y_label = p.ylabel;
     panel.series.push_back(Line(res.fwd, p.field, p.scale, "forward (V > 0)", "#1f5fbf", false));
@@ -134,7 +134,7 @@ std::string Plot(const ScenarioResult& res, const std::string& tyre, double spee
     f.panels.push_back(std::move(panel));
   }
   f.columns = 3;
-  return rig::svg::Render(f);
+  return plot::Render(f);
 }
 
 double PeakAbs(const RunResult& r, double Sample::*field) {

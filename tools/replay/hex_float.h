@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string_view>
 
-namespace rtire::target {
+namespace rtire::replay {
 
 bool ParseHexDouble(std::string_view text, double& value) noexcept;
 bool ParseUnsigned(std::string_view text, std::uint64_t& value) noexcept;
 
-}  // namespace rtire::target
+}  // namespace rtire::replay

@@ -1,4 +1,4 @@
-// A small SVG writer for the rig's time histories and the report's characteristic curves: a
+// The tools' one SVG writer (rig, report, drive, fit): a
 // grid of panels, each with axes, nice ticks, a y label with units and any number of line
 // series; the legend wraps onto more lines when it is wider than the figure. No dependencies.
 #pragma once
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace rtire::rig::svg {
+namespace rtire::plot {
 
 struct Series {
   std::string label;          ///< legend text
@@ -37,4 +37,4 @@ struct Figure {
 /// Renders the figure as a standalone SVG document. Deterministic text (fixed formatting).
 std::string Render(const Figure& f);
 
-}  // namespace rtire::rig::svg
+}  // namespace rtire::plot

@@ -1,25 +1,13 @@
-// Replay log format v1 (docs/runtime.md). Line-oriented text:
-//   rtire-replay 1
-//   tyre <spec>            path or builtin:NAME
-//   scenario <name>
-//   dt_ns <integer>
-//   config <key> <value> ...   every TireConfig field the runtime reads (hex floats)
-//   columns <name> ...     names of the row fields after the leading "r"
-//   r <field> ...          one per step: inputs | outputs | state, space separated
-//   end <rows>
-// Lines starting with '#' are comments.
-#include "rtire/replay_log.h"
+// Recording and checking replay logs; the format and its reader are replay/log_format.h.
+#include "replay/replay_log.h"
 
-#include <charconv>
-#include <system_error>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 #include <Eigen/Geometry>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <sstream>
 
+#include "replay/log_format.h"
 #include "rtire/corner.h"
 #include "rtire/tyre_source.h"
 
@@ -27,24 +15,6 @@ namespace rtire::tools {
 namespace {
 
 constexpr double kPi = 3.141592653589793;
-
-const char* const kInputColumns[] = {
-    "in.px_m", "in.py_m", "in.pz_m", "in.vx_mps", "in.vy_mps", "in.vz_mps",
-    "in.R00", "in.R01", "in.R02", "in.R10", "in.R11", "in.R12", "in.R20", "in.R21", "in.R22",
-    "in.wx_radps", "in.wy_radps", "in.wz_radps", "in.omega_radps", "in.p_pa", "in.road_given",
-    "in.road_px_m", "in.road_py_m", "in.road_pz_m", "in.road_nx", "in.road_ny", "in.road_nz",
-    "in.road_vx_mps", "in.road_vy_mps", "in.road_vz_mps", "in.road_mu"};
-constexpr std::size_t kNumInputs = sizeof(kInputColumns) / sizeof(kInputColumns[0]);
-
-const char* const kOutputColumns[] = {
-    "out.health", "out.Fx_N", "out.Fy_N", "out.Fz_N", "out.Mx_Nm", "out.My_Nm", "out.Mz_Nm",
-    "out.Fcx_N", "out.Fcy_N", "out.Fcz_N", "out.Mcx_Nm", "out.Mcy_Nm", "out.Mcz_Nm",
-    "out.Px_m", "out.Py_m", "out.Pz_m", "out.rho_m", "out.rho_dot_mps", "out.Rl_m", "out.Re_m",
-    "out.gamma_rad", "out.vx_mps", "out.vy_mps", "out.vsx_mps", "out.vsy_mps", "out.kappa",
-    "out.alpha_rad", "out.phit_1pm", "out.kappa_t", "out.alpha_t_rad", "out.w_low",
-    "out.k_low_Nspm", "out.dFx_domega_Nsprad",
-    "state.tick", "state.u_m", "state.v_m", "state.in_contact"};
-constexpr std::size_t kNumOutputs = sizeof(kOutputColumns) / sizeof(kOutputColumns[0]);
 
 void AppendInputs(const WheelInput& in, std::vector<double>& v) {
   const CarrierMotion& c = in.carrier;
@@ -60,25 +30,6 @@ void AppendInputs(const WheelInput& in, std::vector<double>& v) {
   for (int i = 0; i < 3; ++i) v.push_back(in.road.normal_E[i]);
   for (int i = 0; i < 3; ++i) v.push_back(in.road.velocity_E_mps[i]);
   v.push_back(in.road.mu_scale);
-}
-
-WheelInput InputsFrom(const std::vector<double>& v) {
-  WheelInput in;
-  std::size_t k = 0;
-  CarrierMotion& c = in.carrier;
-  for (int i = 0; i < 3; ++i) c.centre_pos_E_m[i] = v[k++];
-  for (int i = 0; i < 3; ++i) c.centre_vel_E_mps[i] = v[k++];
-  for (int r = 0; r < 3; ++r)
-    for (int j = 0; j < 3; ++j) c.R_EC(r, j) = v[k++];
-  for (int i = 0; i < 3; ++i) c.carrier_angvel_E_radps[i] = v[k++];
-  in.omega_radps = v[k++];
-  in.p_pa = v[k++];
-  in.road_given = v[k++] > 0.5;
-  for (int i = 0; i < 3; ++i) in.road.point_E_m[i] = v[k++];
-  for (int i = 0; i < 3; ++i) in.road.normal_E[i] = v[k++];
-  for (int i = 0; i < 3; ++i) in.road.velocity_E_mps[i] = v[k++];
-  in.road.mu_scale = v[k++];
-  return in;
 }
 
 // Output fields as text (health and integers in decimal, doubles in %a).
@@ -99,27 +50,6 @@ std::vector<std::string> OutputFields(const StepOutput& o, const TireState& s) {
   f.push_back(HexDouble(s.defl.v_m));
   f.push_back(std::to_string(s.in_contact));
   return f;
-}
-
-bool ParseDouble(const std::string& s, double& v) {
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end != s.c_str() && *end == '\0';
-}
-
-// A whole token as a decimal integer (from_chars: no locale, no silent 0 on garbage, no overflow).
-bool ParseInt64(const std::string& s, std::int64_t& v) {
-  const char* end = s.data() + s.size();
-  const std::from_chars_result r = std::from_chars(s.data(), end, v);
-  return r.ec == std::errc() && r.ptr == end;
-}
-
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out;
-  std::istringstream is(line);
-  std::string w;
-  while (is >> w) out.push_back(w);
-  return out;
 }
 
 std::string ConfigLine(const TireConfig& c) {
@@ -143,41 +73,6 @@ std::string ConfigLine(const TireConfig& c) {
   return s;
 }
 
-bool ParseConfig(const std::vector<std::string>& w, TireConfig& c, std::string& error) {
-  if (w.size() % 2 == 0) {
-    error = "config expects KEY VALUE pairs; " + w.back() + " has no value";
-    return false;
-  }
-  for (std::size_t i = 1; i + 1 < w.size(); i += 2) {
-    const std::string& k = w[i];
-    double v = 0;
-    if (!ParseDouble(w[i + 1], v)) {
-      error = "config value of " + k + " is not a number: " + w[i + 1];
-      return false;
-    }
-    if (k == "shape") c.shape = v > 0.5 ? ContactShape::kToroidal : ContactShape::kDisc;
-    else if (k == "crown_radius_m") c.crown_radius_m = v;
-    else if (k == "transient") c.transient = v > 0.5;
-    else if (k == "continuous_touchdown") c.continuous_touchdown = v > 0.5;
-    else if (k == "v_low_mps") c.v_low_mps = v;
-    else if (k == "lowspeed_zeta") c.lowspeed_zeta = v;
-    else if (k == "lowspeed_damping_Nspm") c.lowspeed_damping_Nspm = v;
-    else if (k == "v_eps_mps") c.v_eps_mps = v;
-    else if (k == "gravity_mps2") c.gravity_mps2 = v;
-    else if (k == "road_height_m") c.road.height_m = v;
-    else if (k == "road_grade_rad") c.road.grade_rad = v;
-    else if (k == "road_heading_rad") c.road.heading_rad = v;
-    else if (k == "road_mu") c.road.mu_scale = v;
-    else if (k == "linearise_spin") c.linearise_spin = v > 0.5;
-    else if (k == "law_extras") c.law_extras = v > 0.5;
-    else {
-      error = "unknown config key " + k;
-      return false;
-    }
-  }
-  return true;
-}
-
 bool MakeTire(const ReplayHeader& h, const Model& model, Tire& tire, std::string& error) {
   const Status s = tire.Configure(model, h.config, h.dt);
   if (s != Status::kOk) {
@@ -185,6 +80,24 @@ bool MakeTire(const ReplayHeader& h, const Model& model, Tire& tire, std::string
     return false;
   }
   return true;
+}
+
+// "line N: " and the reader's message (no line when the log ended early).
+std::string LogErrorText(const replay::LogError& e) {
+  std::string s = e.line > 0 ? "line " + std::to_string(e.line) + ": " : "";
+  return s + e.text + std::string(e.subject) + e.suffix;
+}
+
+// The first output column whose bits differ, kOutputs if none.
+std::size_t FirstDifference(const double (&want)[replay::kOutputs], const double (&got)[replay::kOutputs]) {
+  for (std::size_t i = 0; i < replay::kOutputs; ++i)
+    if (std::memcmp(&want[i], &got[i], sizeof(double)) != 0) return i;
+  return replay::kOutputs;
+}
+
+// An output column's value as the log writes it.
+std::string FieldText(std::size_t column, double v) {
+  return replay::IsIntegerColumn(column) ? std::to_string(static_cast<std::uint64_t>(v)) : HexDouble(v);
 }
 
 // ---- scenarios -------------------------------------------------------------------------------
@@ -295,8 +208,8 @@ bool FormatLog(const ReplayRecording& rec, std::string& text, std::string& error
   s += "dt_ns " + std::to_string(rec.header.dt.ns) + "\n";
   s += ConfigLine(rec.header.config) + "\n";
   s += "columns";
-  for (const char* c : kInputColumns) s += std::string(" ") + c;
-  for (const char* c : kOutputColumns) s += std::string(" ") + c;
+  for (const char* c : replay::kInputColumns) s += std::string(" ") + c;
+  for (const char* c : replay::kOutputColumns) s += std::string(" ") + c;
   s += "\n";
   std::vector<double> v;
   StepOutput o;
@@ -325,93 +238,41 @@ bool CheckLog(const std::string& text, ReplayCheck& result, std::string& error) 
 bool CheckLog(const std::string& text, const TyreResolver& resolve, ReplayCheck& result,
               std::string& error) {
   result = ReplayCheck{};
-  std::istringstream is(text);
-  std::string line;
-  ReplayHeader h;
-  bool have_version = false, have_columns = false, ended = false;
-  Tire tire;
-  StepOutput o;
-  std::size_t line_no = 0;
-  while (std::getline(is, line)) {
-    ++line_no;
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> w = Split(line);
-    if (w.empty()) continue;  // blanks only (spaces, tabs, a CR)
-    const std::string where = "line " + std::to_string(line_no) + ": ";
-    if (w[0] == "rtire-replay") {
-      if (w.size() != 2 || w[1] != std::to_string(kReplayFormatVersion)) {
-        error = where + "unsupported log format version";
-        return false;
-      }
-      have_version = true;
-    } else if (w[0] == "tyre" && w.size() == 2) {
-      h.tyre = w[1];
-    } else if (w[0] == "scenario" && w.size() == 2) {
-      h.scenario = w[1];
-    } else if (w[0] == "dt_ns" && w.size() == 2) {
-      if (!ParseInt64(w[1], h.dt.ns)) {
-        error = where + "dt_ns is not an integer: " + w[1];
-        return false;
-      }
-    } else if (w[0] == "config") {
-      if (!ParseConfig(w, h.config, error)) {
-        error = where + error;
-        return false;
-      }
-    } else if (w[0] == "columns") {
-      if (w.size() != 1 + kNumInputs + kNumOutputs) {
-        error = where + "expected " + std::to_string(kNumInputs + kNumOutputs) + " columns";
-        return false;
-      }
-      if (!have_version) {
-        error = where + "missing rtire-replay line";
-        return false;
-      }
-      const Model* model = resolve(h.tyre, error);
-      if (model == nullptr || !MakeTire(h, *model, tire, error)) {
-        error = where + error;
-        return false;
-      }
-      have_columns = true;
-    } else if (w[0] == "r") {
-      if (!have_columns || w.size() != 1 + kNumInputs + kNumOutputs) {
-        error = where + "row before the columns line or with the wrong field count";
-        return false;
-      }
-      std::vector<double> v(kNumInputs);
-      for (std::size_t i = 0; i < kNumInputs; ++i) {
-        if (!ParseDouble(w[1 + i], v[i])) {
-          error = where + "not a number in " + kInputColumns[i] + ": " + w[1 + i];
-          return false;
-        }
-      }
-      (void)tire.Step(InputsFrom(v), o);  // configured above; health compared as a column
-      const std::vector<std::string> got = OutputFields(o, tire.state());
-      bool row_ok = true;
-      for (std::size_t i = 0; i < kNumOutputs; ++i) {
-        if (got[i] != w[1 + kNumInputs + i]) {
-          if (row_ok && result.mismatches == 0)
-            result.first = "row " + std::to_string(result.rows + 1) + " (line " + std::to_string(line_no) +
-                           ") column " + kOutputColumns[i] + ": log " + w[1 + kNumInputs + i] +
-                           ", run " + got[i];
-          row_ok = false;
-        }
-      }
-      if (!row_ok) ++result.mismatches;
-      ++result.rows;
-    } else if (w[0] == "end" && w.size() == 2) {
-      if (std::to_string(result.rows) != w[1]) {
-        error = where + "end count " + w[1] + " but " + std::to_string(result.rows) + " rows";
-        return false;
-      }
-      ended = true;
-    } else {
-      error = where + "unknown line '" + w[0] + "'";
-      return false;
-    }
+  replay::Lines lines(text);
+  replay::Header h;
+  replay::LogError e;
+  if (!replay::ReadHeader(lines, h, e)) {
+    error = LogErrorText(e);
+    return false;
   }
-  if (!ended) {
-    error = "log has no end line (truncated?)";
+  const std::string where = "line " + std::to_string(lines.number()) + ": ";
+  ReplayHeader header;
+  header.dt = h.dt;
+  header.config = h.config;
+  const Model* model = resolve(std::string(h.tyre), error);
+  Tire tire;
+  if (model == nullptr || !MakeTire(header, *model, tire, error)) {
+    error = where + error;
+    return false;
+  }
+  StepOutput o;
+  double got[replay::kOutputs], want[replay::kOutputs];
+  const auto check_row = [&](const WheelInput& in, std::string_view, replay::Words& words) {
+    if (!replay::ParseOutputs(words, want, e)) return false;
+    (void)tire.Step(in, o);  // configured above; the health is compared as a column
+    replay::OutputValues(o, tire.state(), got);
+    ++result.rows;
+    const std::size_t differs = FirstDifference(want, got);
+    if (differs == replay::kOutputs) return true;
+    if (result.mismatches++ == 0)
+      result.first = "row " + std::to_string(result.rows) + " (line " + std::to_string(lines.number()) + ") column " +
+                     replay::kOutputColumns[differs] + ": log " + FieldText(differs, want[differs]) + ", run " +
+                     FieldText(differs, got[differs]);
+    return true;
+  };
+  std::uint32_t rows = 0;
+  if (!replay::ReadRows(lines, check_row, rows, e)) {
+    error = LogErrorText(e);
     return false;
   }
   return true;

@@ -1,8 +1,8 @@
-#include "hexfloat.h"
+#include "replay/hex_float.h"
 
 #include <cstring>
 
-namespace rtire::target {
+namespace rtire::replay {
 namespace {
 
 int HexDigit(char c) noexcept {
@@ -87,4 +87,4 @@ bool ParseHexDouble(std::string_view text, double& value) noexcept {
   return true;
 }
 
-}  // namespace rtire::target
+}  // namespace rtire::replay

@@ -1,7 +1,8 @@
 // Replay logs of the tyre runtime (docs/runtime.md "Replay log"): one text row per step with
 // every input and output of Tire::Step, doubles in C99 hex-float (%a) so they round-trip exactly.
 // Recording runs a named scenario; checking re-runs the logged inputs through a fresh Tire and
-// compares every output bit for bit. Tool-side code: it allocates and does I/O (core does none).
+// compares every output bit for bit, the log read by the one reader replay/log_format.h (which
+// the target tests use too). Tool-side code: it allocates and does I/O (core does none).
 #pragma once
 
 #include <cstdint>

@@ -1,10 +1,10 @@
-#include "rig/svg.h"
+#include "plot/svg.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace rtire::rig::svg {
+namespace rtire::plot {
 namespace {
 
 constexpr int kMarginL = 70, kMarginR = 15, kMarginT = 30, kMarginB = 42;
@@ -189,4 +189,4 @@ std::string Render(const Figure& f) {
   return o;
 }
 
-}  // namespace rtire::rig::svg
+}  // namespace rtire::plot
