@@ -222,6 +222,11 @@ rtire_add_test(test_runtime
   runtime/test_mf_runtime.cpp
   runtime/test_runtime_properties.cpp
   runtime/test_law_input.cpp)
+# The tools' SVG writer alone (tools/plot): legends and text extents, in milliseconds.
+if(TARGET rtire_plot)
+  rtire_add_test(test_plot tools/test_plot.cpp)
+  target_link_libraries(test_plot PRIVATE rtire_plot)
+endif()
 if(TARGET rtire_tools_lib)
   rtire_add_test(test_replay
     replay/test_replay.cpp)

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <regex>
 #include <string>
@@ -22,6 +23,7 @@
 #include "rtire/models/hsri.h"
 #include "rtire/rig_cmd.h"
 #include "support/alloc_guard.h"
+#include "support/svg_check.h"
 #include "support/tyres.h"
 
 namespace rtire::test {
@@ -300,6 +302,14 @@ TEST(RigCommand, WritesCsvSvgAndSummaryAndExitsZero) {
   ASSERT_EQ(Rig({"--scenario", "free_landing", "--out", dir}), 0);
   for (const char* f : {"free_landing_forward.csv", "free_landing_reverse.csv", "free_landing.svg", "summary.md"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  {  // every line named (forward and reverse by the figure's legend), no text past the figure
+    std::ifstream in(dir + "/free_landing.svg", std::ios::binary);
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_NE(svg.find("<svg"), std::string::npos);
+    for (const std::string& s : test::SvgUnnamedLines(svg)) ADD_FAILURE() << "unnamed line " << s;
+    for (const std::string& s : test::SvgTextsOutside(svg)) ADD_FAILURE() << "text outside " << s;
+    EXPECT_EQ(svg.find("panel-legend"), std::string::npos) << "the figure's legend names every line";
+  }
   EXPECT_EQ(Rig({"--scenario", "no_such_scenario", "--out", dir}), 2);
   EXPECT_EQ(Rig({"--dt", "zero"}), 2);
   EXPECT_EQ(Rig({"--list"}), 0);

@@ -24,6 +24,7 @@
 #include "report/writers.h"
 #include "rtire/models.h"
 #include "rtire/report_cmd.h"
+#include "support/svg_check.h"
 #include "support/tyres.h"
 
 namespace rtire::test {
@@ -279,6 +280,9 @@ TEST(ReportCommand, WritesReportFilesAndWellFormedSvgs) {
     const std::string svg = ReadAll(dir + "/" + f);
     ASSERT_FALSE(svg.empty());
     EXPECT_NE(md.find(std::string("](") + f + ")"), std::string::npos) << "report.md links it";
+    // Three tyres' names in the subtitle: it wraps within the page; every line is named.
+    for (const std::string& s : test::SvgTextsOutside(svg)) ADD_FAILURE() << "text outside " << s;
+    for (const std::string& s : test::SvgUnnamedLines(svg)) ADD_FAILURE() << "unnamed line " << s;
 #if defined(RTIRE_HAVE_TINYXML2)
     tinyxml2::XMLDocument doc;
     ASSERT_EQ(doc.Parse(svg.c_str(), svg.size()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();

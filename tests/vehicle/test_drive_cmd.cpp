@@ -13,6 +13,7 @@
 
 #include "rtire/drive_cmd.h"
 #include "rtire/tyre_source.h"
+#include "support/svg_check.h"
 #include "vehicle/drive.h"
 #include "vehicle/vehicle.h"
 
@@ -42,7 +43,19 @@ TEST(DriveCommand, SmallCarStepSteerWritesEverythingAndPasses) {
   const std::string csv = Slurp(dir / "step-steer.csv");
   EXPECT_EQ(csv.rfind("t_s,x_m,y_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,ax_mps2,ay_mps2,steer_rad,fz_fl_N", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10002);  // header + 10 s at 1 kHz + the last sample
-  EXPECT_NE(Slurp(dir / "step-steer.svg").find("<svg"), std::string::npos);
+  const std::string svg = Slurp(dir / "step-steer.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  // Every panel's lines are named (the per-wheel panels by their own legends: FL, FR, RL, RR),
+  // and no text runs past the figure.
+  std::string listed;
+  for (const std::string& s : test::SvgUnnamedLines(svg)) listed += s + "\n";
+  EXPECT_TRUE(listed.empty()) << listed;
+  for (const std::string& s : test::SvgTextsOutside(svg)) ADD_FAILURE() << s;
+  std::vector<test::SvgKey> figure_legend;
+  const std::vector<test::SvgPanel> panels = test::SvgPanels(svg, figure_legend);
+  ASSERT_EQ(panels.size(), 12u);
+  EXPECT_EQ(panels.back().title, "wheel spin");
+  EXPECT_EQ(panels.back().legend.size(), 4u) << "one entry per wheel";
   const std::string summary = Slurp(dir / "summary.md");
   EXPECT_NE(summary.find("**Result: every check passed.**"), std::string::npos) << summary;
   EXPECT_EQ(summary.find("FAIL"), std::string::npos) << summary;

@@ -1,6 +1,9 @@
-// The tools' one SVG writer (rig, report, drive, fit): a
-// grid of panels, each with axes, nice ticks, a y label with units and any number of line
-// series; the legend wraps onto more lines when it is wider than the figure. No dependencies.
+// The tools' one SVG writer (rig, report, drive, fit): a grid of panels, each with axes, nice
+// ticks, a y label with units and any number of line series. Every line is named: the figure's
+// legend lists the first panel's series, and a panel with a line that legend does not name (the
+// same label in the same colour) gets its own legend. The title and subtitle wrap, and panel
+// titles and x labels shrink, to stay within the figure (a fixed width per character
+// estimates a text's width). No dependencies.
 #pragma once
 
 #include <string>
@@ -14,6 +17,7 @@ struct Series {
   bool dashed = false;
   std::string dash;           ///< SVG stroke-dasharray (e.g. "2,2"); overrides `dashed` when set
   bool in_legend = true;      ///< listed in the figure's legend (first panel's series only)
+                              ///< (false: a same-labelled, same-coloured entry names it)
   bool markers = false;       ///< points as small circles (measured data) instead of a line
   std::vector<double> x, y;   ///< same length
 };
