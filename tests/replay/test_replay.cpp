@@ -5,6 +5,7 @@
 // scenario again reproduces it byte for byte, and a one-bit change in a log is caught.
 // To regenerate every golden after an intended numeric change: tools/update-goldens.sh (see
 // docs/verification.md), and commit the new logs with the reason.
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -16,6 +17,7 @@
 
 #include "rtire/builtin_tyres.h"
 #include "replay/replay_log.h"
+#include "rtire/replay_cmd.h"
 #include "rtire/tyre_source.h"
 #include "support/alloc_guard.h"
 
@@ -185,6 +187,31 @@ TEST(ReplayCheck, MalformedHeaderLinesAreErrors) {
     EXPECT_FALSE(tools::CheckLog(c.text, r, error)) << c.text;
     EXPECT_EQ(error, c.error) << c.text;
   }
+}
+
+int Replay(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return tools::RunReplay(static_cast<int>(argv.size()), argv.data());
+}
+
+// `rtire replay` parses with CLI11 (tools/rtire/cli_parse.h): help 0, bad usage 2, a recorded
+// log checks identical.
+TEST(ReplayCommand, RecordsAndChecksThroughCli11) {
+  EXPECT_EQ(Replay({"record", "--help"}), 0);
+  EXPECT_EQ(Replay({"check", "--help"}), 0);
+  EXPECT_EQ(Replay({"record", "--scenario", "manoeuvre", "--dt-ns", "0"}), 2);
+  EXPECT_EQ(Replay({"record", "--scenario", "manoeuvre", "--dt-ns", "1ms"}), 2);
+  EXPECT_EQ(Replay({"record", "--dt-ns", "1000000"}), 2) << "--scenario is required";
+  EXPECT_EQ(Replay({"check"}), 2) << "LOG is required";
+  EXPECT_EQ(Replay({"frobnicate"}), 2);
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string log = std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_replay_cmd_" +
+                          std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".log";
+  ASSERT_EQ(Replay({"record", "--scenario", "drop_stop", "--out", log}), 0);
+  EXPECT_EQ(Slurp(log), Slurp(GoldenPath("drop_stop"))) << "the golden is today's recording";
+  EXPECT_EQ(Replay({"check", log}), 0);
+  std::remove(log.c_str());
 }
 
 }  // namespace

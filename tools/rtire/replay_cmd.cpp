@@ -1,7 +1,6 @@
 // rtire replay: record | check | list. Exit codes: 0 ok, 1 mismatch, 2 usage or I/O error.
 #include "rtire/replay_cmd.h"
 
-#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
@@ -9,9 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "replay/replay_log.h"
+#include "rtire/cli_parse.h"
 #include "rtire/text_file.h"
 #include "rtire/tyre_source.h"
 
@@ -29,19 +27,6 @@ constexpr const char* kHelp =
     "        bit; exit 0 if identical, 1 on the first differing row (reported), 2 on errors.\n"
     "list    prints the scenario names.\n"
     "Default tyre builtin:harty_car, default dt 1000000 ns (1 kHz).\n";
-
-// Parses a subcommand's arguments (after its name); prints the error and usage on failure.
-bool Parse(CLI::App& app, int argc, char** argv) {
-  std::vector<std::string> args(argv, argv + argc);
-  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
-  try {
-    app.parse(args);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << app.get_name() << ": " << e.what() << "\n" << kHelp;
-    return false;
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -62,17 +47,13 @@ int RunReplay(int argc, char** argv) {
   if (sub == "record") {
     std::string scenario, tyre = "builtin:harty_car", out;
     std::int64_t dt_ns = 1'000'000;
-    CLI::App app("rtire replay record", "rtire replay record");
-    app.set_help_flag();
-    app.add_option("--scenario", scenario)->required();
-    app.add_option("--tir", tyre);
-    app.add_option("--out", out);
-    app.add_option("--dt-ns", dt_ns);
-    if (!Parse(app, argc - 1, argv + 1)) return 2;
-    if (dt_ns <= 0) {
-      std::cerr << "rtire replay record: --dt-ns must be > 0\n";
-      return 2;
-    }
+    CLI::App app{"rtire replay record: runs a built-in runtime scenario (rtire replay list) and writes its log",
+                 "rtire replay record"};
+    app.add_option("--scenario", scenario, "the scenario")->required();
+    app.add_option("--tir", tyre, "tyre property file or builtin:NAME")->capture_default_str();
+    app.add_option("--out", out, "the log file (default: stdout)");
+    app.add_option("--dt-ns", dt_ns, "fixed step, ns")->capture_default_str()->check(CLI::PositiveNumber);
+    if (const int status = ParseCommandLine(app, "rtire replay record", argc - 1, argv + 1); status >= 0) return status;
     ReplayRecording rec;
     std::string text, error;
     if (!RecordScenario(scenario, tyre, Dt{dt_ns}, rec, error) || !FormatLog(rec, text, error)) {
@@ -93,10 +74,11 @@ int RunReplay(int argc, char** argv) {
   }
   if (sub == "check") {
     std::string log;
-    CLI::App app("rtire replay check", "rtire replay check");
-    app.set_help_flag();
-    app.add_option("LOG", log)->required();
-    if (!Parse(app, argc - 1, argv + 1)) return 2;
+    CLI::App app{"rtire replay check: re-runs a log's inputs through a fresh Tire and compares every output bit "
+                 "for bit (exit 0 identical, 1 a row differs, 2 a malformed log)",
+                 "rtire replay check"};
+    app.add_option("LOG", log, "the replay log")->required();
+    if (const int status = ParseCommandLine(app, "rtire replay check", argc - 1, argv + 1); status >= 0) return status;
     std::string text, error;
     if (!ReadTextFile(log, text, error)) {
       std::cerr << "rtire replay check: " << error << "\n";
