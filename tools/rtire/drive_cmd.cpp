@@ -17,6 +17,7 @@
 
 #include "plot/svg.h"
 #include "rtire/csv_io.h"
+#include "replay/hex_float.h"
 #include "replay/replay_log.h"
 #include "rtire/tyre_source.h"
 #include "vehicle/drive.h"
@@ -252,11 +253,8 @@ std::string FormatLog(const Cli& c, ModelType model, const DriveResult& r) {
   return s;
 }
 
-bool ParseHexDouble(const std::string& t, double& v) {
-  char* end = nullptr;
-  v = std::strtod(t.c_str(), &end);
-  return end != t.c_str() && *end == '\0';
-}
+// The drive log's numbers are read as the replay logs' are: exact hex floats, no strtod.
+using replay::ParseHexDouble;
 
 struct LoadedVehicle {
   vehicle::VehicleFile file;
