@@ -1,16 +1,14 @@
 // rtire tir export-model: a property file's model blob, as bytes or as a C/C++ array.
 #include "rtire/export_model_cmd.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "rtire/blob_c_source.h"
+#include "rtire/cli_parse.h"
 #include "rtire/model_blob.h"
 #include "rtire/tyre_source.h"
 
@@ -30,21 +28,6 @@ constexpr const char* kHelp =
     "                    const size_t SYMBOL_size, with C linkage\n"
     "  --name SYMBOL     the array's name (default rtire_model_<file stem>)\n"
     "  --model NAME      the law, if the file does not say (harty, mf, linear, ...)\n";
-
-bool Parse(CLI::App& app, int argc, char** argv) {
-  std::vector<std::string> args(argv, argv + argc);
-  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
-  try {
-    app.parse(args);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << kHelp;
-    return false;
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "rtire tir export-model: " << e.what() << "\n" << kHelp;
-    return false;
-  }
-  return true;
-}
 
 /// The input as the generated source names it: builtin:NAME as is, a path by its file name (so
 /// that the output does not depend on where the file lies).
@@ -86,13 +69,13 @@ std::string DefaultBlobSymbol(const std::string& input) {
 
 int RunExportModel(int argc, char** argv) {
   std::string input, output, format = "bin", symbol, model_name;
-  CLI::App app("rtire tir export-model", "rtire tir export-model");
-  app.add_option("FILE", input)->required();
-  app.add_option("-o,--output", output)->required();
-  app.add_option("--format", format)->check(CLI::IsMember({"bin", "c"}));
-  app.add_option("--name", symbol);
-  app.add_option("--model", model_name);
-  if (!Parse(app, argc, argv)) return app.get_help_ptr()->count() > 0 ? 0 : 2;
+  CLI::App app{kHelp, "rtire tir export-model"};
+  app.add_option("FILE", input, "property file or builtin:NAME")->required();
+  app.add_option("-o,--output", output, "the file to write")->required();
+  app.add_option("--format", format, "bin or c")->capture_default_str()->check(CLI::IsMember({"bin", "c"}));
+  app.add_option("--name", symbol, "the C array's name");
+  app.add_option("--model", model_name, "the law, if the file does not say");
+  if (const int status = ParseCommandLine(app, "rtire tir export-model", argc, argv); status >= 0) return status;
   if (symbol.empty()) symbol = DefaultBlobSymbol(input);
   if (!IsCIdentifier(symbol)) {
     std::cerr << "rtire tir export-model: --name " << symbol << ": not a C identifier\n";

@@ -3,15 +3,12 @@
 // export_model_cmd.cpp.
 #include "rtire/tir_cmd.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
-#include <vector>
 
-#include <CLI/CLI.hpp>
-
+#include "rtire/cli_parse.h"
 #include "rtire/export_model_cmd.h"
 #include "rtire/mf_grade.h"
 #include "rtire/models.h"
@@ -59,21 +56,11 @@ int RunTir(int argc, char** argv) {
   }
   std::string name, model_name;
   bool strict = false;
-  CLI::App app("rtire tir check", "rtire tir check");
-  app.add_option("FILE", name)->required();
-  app.add_option("--model", model_name);
-  app.add_flag("--strict", strict);
-  std::vector<std::string> args(argv + 1, argv + argc);
-  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
-  try {
-    app.parse(args);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << kUsage;
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "rtire tir check: " << e.what() << "\n" << kUsage;
-    return 2;
-  }
+  CLI::App app{kUsage, "rtire tir check"};
+  app.add_option("FILE", name, "property file or builtin:NAME")->required();
+  app.add_option("--model", model_name, "force the law (default: detected from the file)");
+  app.add_flag("--strict", strict, "warnings are errors");
+  if (const int status = ParseCommandLine(app, "rtire tir check", argc - 1, argv + 1); status >= 0) return status;
   ModelKind kind = ModelKind::kNone;
   if (!model_name.empty()) {
     kind = ModelFromName(model_name);
