@@ -30,27 +30,40 @@ if(RTIRE_REAL STREQUAL "double")
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/rtire/rtire.h _abi REGEX "^#define RTIRE_ABI_VERSION [0-9]+")
   string(REGEX REPLACE "^#define RTIRE_ABI_VERSION ([0-9]+).*" "\\1" RTIRE_ABI_VERSION "${_abi}")
   set(RTIRE_ABI_VERSION ${RTIRE_ABI_VERSION} PARENT_SCOPE)
-  foreach(kind SHARED STATIC)
-    string(TOLOWER ${kind} k)
-    set(t rtire_c_${k})
-    add_library(${t} ${kind} capi/rtire_c.cpp)
-    target_include_directories(${t} PUBLIC
+  # One build of capi/rtire_c.cpp: the shared library carries the core inside it; a version
+  # script keeps every C++ symbol local.
+  function(rtire_add_c_library target kind output_name)
+    add_library(${target} ${kind} capi/rtire_c.cpp)
+    target_include_directories(${target} PUBLIC
       $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-    target_compile_definitions(${t} PRIVATE RTIRE_VERSION_STRING="${PROJECT_VERSION}")
-    set_target_properties(${t} PROPERTIES OUTPUT_NAME rtire C_VISIBILITY_PRESET hidden
+    target_compile_definitions(${target} PRIVATE RTIRE_VERSION_STRING="${PROJECT_VERSION}")
+    set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output_name} C_VISIBILITY_PRESET hidden
       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  endforeach()
-  # The shared library carries the core inside it; a version script keeps every C++ symbol local.
-  target_link_libraries(rtire_c_shared PRIVATE rtire_core rtire_port rtire_builtin
-    $<BUILD_INTERFACE:rtire_core_flags>)
-  target_link_options(rtire_c_shared PRIVATE
-    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/rtire.map ${RTIRE_LINK_NO_UNDEFINED})
-  set_target_properties(rtire_c_shared PROPERTIES EXPORT_NAME c
-    VERSION ${RTIRE_ABI_VERSION}.${PROJECT_VERSION_MINOR}.${PROJECT_VERSION_PATCH}
-    SOVERSION ${RTIRE_ABI_VERSION} LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/rtire.map)
+    if(kind STREQUAL "SHARED")
+      target_link_libraries(${target} PRIVATE rtire_core rtire_port rtire_builtin
+        $<BUILD_INTERFACE:rtire_core_flags>)
+      target_link_options(${target} PRIVATE
+        -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/rtire.map ${RTIRE_LINK_NO_UNDEFINED})
+      set_target_properties(${target} PROPERTIES
+        VERSION ${RTIRE_ABI_VERSION}.${PROJECT_VERSION_MINOR}.${PROJECT_VERSION_PATCH}
+        SOVERSION ${RTIRE_ABI_VERSION} LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/rtire.map)
+    endif()
+  endfunction()
+  rtire_add_c_library(rtire_c_shared SHARED rtire)
+  rtire_add_c_library(rtire_c_static STATIC rtire)
+  set_target_properties(rtire_c_shared PROPERTIES EXPORT_NAME c)
   target_link_libraries(rtire_c_static PUBLIC rtire_core rtire_port rtire_builtin
     PRIVATE $<BUILD_INTERFACE:rtire_core_flags>)
   set_target_properties(rtire_c_static PROPERTIES EXPORT_NAME c_static)
+  # The allocation probe (tests only, never installed): librtire_alloc_probe.so allocates once in
+  # every rtire_tyre_init and rtire_tyre_step (RTIRE_ALLOC_PROBE in capi/rtire_c.cpp), so the
+  # allocation guard's tests show it would see a heap call inside the library. On in the gcc
+  # preset (CMakePresets.json): one more compile of rtire_c.cpp, no need in every preset.
+  option(RTIRE_ALLOC_PROBES "Build the allocation probes of librtire.so and the FMU (tests)" OFF)
+  if(RTIRE_ALLOC_PROBES AND RTIRE_BUILD_TESTS)
+    rtire_add_c_library(rtire_c_alloc_probe SHARED rtire_alloc_probe)
+    target_compile_definitions(rtire_c_alloc_probe PRIVATE RTIRE_ALLOC_PROBE)
+  endif()
   add_library(rtire::c ALIAS rtire_c_shared)
   add_library(rtire::c_static ALIAS rtire_c_static)
 endif()

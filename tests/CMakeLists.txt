@@ -259,8 +259,15 @@ if(TARGET rtire_c_shared AND TARGET rtire_tools_lib)
   set_target_properties(rtire_capi_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(rtire_capi_host PRIVATE -Wall -Wextra -pedantic -Werror)
   target_link_libraries(rtire_capi_host PRIVATE rtire::c)
-  rtire_add_test(test_capi capi/test_capi.cpp $<TARGET_OBJECTS:rtire_capi_host>)
+  rtire_add_test(test_capi capi/test_capi.cpp capi/library_heap_calls.cpp
+    $<TARGET_OBJECTS:rtire_capi_host>)
   target_link_libraries(test_capi PRIVATE rtire::c rtire_tools_lib)
+endif()
+# The allocation probe (RTIRE_ALLOC_PROBES, gcc preset): the same measurement on the build of
+# librtire that allocates must count its calls, exactly.
+if(TARGET rtire_c_alloc_probe)
+  rtire_add_test(test_capi_alloc_probe capi/test_capi_alloc_probe.cpp capi/library_heap_calls.cpp)
+  target_link_libraries(test_capi_alloc_probe PRIVATE rtire_c_alloc_probe rtire_builtin)
 endif()
 
 # The STI tyre (port/sti): the exported names, and test_sti: the entry called from C++ (every
@@ -335,6 +342,15 @@ if(TARGET fmu_check)
   target_link_libraries(test_fmu_model_description PRIVATE tinyxml2::tinyxml2)
   add_test(NAME fmu_check COMMAND fmu_check --fmu ${RTIRE_FMU_FILE}
     --work ${CMAKE_CURRENT_BINARY_DIR}/fmu_check_work)
+  # The positive control of fmu_check's heap check: the FMU build that allocates in every
+  # fmi2DoStep (port/fmi, RTIRE_ALLOC_PROBES) must be reported with exactly its 1,000 malloc and
+  # 1,000 free (its static libstdc++'s operator new and delete) on every built-in tyre.
+  if(TARGET rtire_fmu_alloc_probe)
+    add_test(NAME fmu_check_alloc_probe COMMAND ${CMAKE_COMMAND}
+      -DCHECK=$<TARGET_FILE:fmu_check> -DFMU=${RTIRE_FMU_FILE}
+      -DBINARY=$<TARGET_FILE:rtire_fmu_alloc_probe> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fmu_probe_work
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/fmu/check_alloc_probe.cmake)
+  endif()
 endif()
 if(TARGET rtire_fmu)
   add_test(NAME fmu_guid COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/port/fmi

@@ -35,6 +35,25 @@ constexpr std::uint32_t kStateMagic = 0x54535452u;              // "RTST"
 constexpr std::uint32_t kStateVersion = 1;
 constexpr double kMaxDt_s = 1.0;
 
+// The allocation probe: a test build of this library only (RTIRE_ALLOC_PROBE, set for the
+// target rtire_c_alloc_probe when RTIRE_ALLOC_PROBES is on). Each rtire_tyre_init makes one
+// malloc and one free, each rtire_tyre_step one operator new and one operator delete, so the
+// tests can show that their allocation guard sees heap calls made inside the shared library
+// (tests/capi/test_capi_alloc_probe.cpp). The volatile pointer keeps the pair from being elided.
+#if defined(RTIRE_ALLOC_PROBE)
+void ProbeMalloc() noexcept {
+  void* volatile p = std::malloc(16);
+  std::free(p);
+}
+void ProbeNew() noexcept {
+  char* volatile p = new (std::nothrow) char[16];
+  delete[] p;
+}
+#else
+constexpr void ProbeMalloc() noexcept {}
+constexpr void ProbeNew() noexcept {}
+#endif
+
 }  // namespace
 
 /// The object behind the opaque handle.
@@ -425,6 +444,7 @@ size_t rtire_parse_workspace_size(void) { return sizeof(rtire::tir::Document) + 
 rtire_status rtire_tyre_init(void* storage, size_t storage_size, const char* tir, size_t tir_len,
                              const rtire_config* config, double dt_s, void* workspace,
                              size_t workspace_size, rtire_tyre** out_tyre, rtire_error* error) {
+  ProbeMalloc();
   if (out_tyre != nullptr) *out_tyre = nullptr;
   if (storage == nullptr || tir == nullptr || workspace == nullptr || out_tyre == nullptr) {
     return Fail(error, RTIRE_NULL_ARGUMENT, "storage, tir, workspace and out_tyre must not be NULL");
@@ -567,6 +587,7 @@ rtire_status rtire_tyre_reset(rtire_tyre* tyre) {
 }
 
 rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
+  ProbeNew();
   if (tyre == nullptr || in == nullptr || out == nullptr) return RTIRE_STEP_BAD_ARGUMENT;
   return ToC(tyre->tire.Step(AsWheelInput(in), AsStepOutput(out)));
 }

@@ -20,11 +20,6 @@ set(RTIRE_FMU_PLATFORM ${RTIRE_FMU_PLATFORM} PARENT_SCOPE)
 
 # The binary: only fmi2* exported (fmi2.map); the C++ runtime linked statically so the FMU loads
 # in hosts that ship an older libstdc++ of their own (MATLAB does).
-add_library(rtire_fmu MODULE rtire_fmu.cpp)
-target_include_directories(rtire_fmu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${CMAKE_CURRENT_SOURCE_DIR} ${RTIRE_FMU_GEN})
-target_link_libraries(rtire_fmu PRIVATE rtire_c_static rtire_flags)
-target_compile_options(rtire_fmu PRIVATE -fno-exceptions -fno-rtti)
 # Sanitizer builds link the C++ runtime dynamically: a static copy inside the FMU allocates its
 # own exception pool (72704 bytes) that is never freed once the importer unloads the FMU, and
 # LeakSanitizer reports it.
@@ -33,11 +28,25 @@ if(RTIRE_SANITIZE OR RTIRE_BUILD_FUZZ)
 else()
   set(RTIRE_FMU_STATIC_RUNTIME -static-libstdc++ -static-libgcc)
 endif()
-target_link_options(rtire_fmu PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map
-  ${RTIRE_LINK_NO_UNDEFINED} ${RTIRE_FMU_STATIC_RUNTIME})
-set_target_properties(rtire_fmu PROPERTIES OUTPUT_NAME rtire_tyre PREFIX "" SUFFIX ".so"
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map)
+function(rtire_add_fmu_binary target output_name)
+  add_library(${target} MODULE rtire_fmu.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR} ${RTIRE_FMU_GEN})
+  target_link_libraries(${target} PRIVATE rtire_c_static rtire_flags)
+  target_compile_options(${target} PRIVATE -fno-exceptions -fno-rtti)
+  target_link_options(${target} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map
+    ${RTIRE_LINK_NO_UNDEFINED} ${RTIRE_FMU_STATIC_RUNTIME})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output_name} PREFIX "" SUFFIX ".so"
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map)
+endfunction()
+rtire_add_fmu_binary(rtire_fmu rtire_tyre)
+# The allocation probe (tests only, never packed): one heap call pair in every fmi2DoStep
+# (RTIRE_ALLOC_PROBE in rtire_fmu.cpp); the ctest fmu_check_alloc_probe runs fmu_check on it.
+if(RTIRE_ALLOC_PROBES AND RTIRE_BUILD_TESTS)
+  rtire_add_fmu_binary(rtire_fmu_alloc_probe rtire_tyre_alloc_probe)
+  target_compile_definitions(rtire_fmu_alloc_probe PRIVATE RTIRE_ALLOC_PROBE)
+endif()
 
 # The archive: modelDescription.xml, binaries/<platform>/rtire_tyre.so, resources/ (the built-in
 # property files, data/tyres/*.tir), documentation/index.html.

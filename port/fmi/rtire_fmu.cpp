@@ -35,6 +35,20 @@ constexpr long kMaxTirBytes = 4L << 20;       ///< property files above 4 MiB ar
 constexpr double kStepTolerance_s = 1e-12;    ///< |h - n dt| allowed for a communication step h
 constexpr double kMaxStepsPerCall = 1e9;      ///< fixed steps one fmi2DoStep may take
 
+// The allocation probe: a test build of this FMU only (RTIRE_ALLOC_PROBE, target
+// rtire_fmu_alloc_probe when RTIRE_ALLOC_PROBES is on). Each fmi2DoStep makes one operator new and
+// one operator delete: the statically linked libstdc++'s, which call malloc and free, so
+// fmu_check --binary shows that its interposed allocator sees a heap call made inside the FMU.
+// The volatile pointer keeps the pair from being elided.
+#if defined(RTIRE_ALLOC_PROBE)
+void ProbeNew() noexcept {
+  char* volatile p = new (std::nothrow) char[16];
+  delete[] p;
+}
+#else
+constexpr void ProbeNew() noexcept {}
+#endif
+
 enum class Phase { kInstantiated, kInitialization, kStepping, kTerminated, kError };
 enum : unsigned {
   kInInstantiated = 1u << 0,
@@ -1018,6 +1032,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
   (void)currentCommunicationPoint;  // time is the FMU's own: start + whole fixed steps
   (void)noSetFMUStatePriorToCurrentPoint;
+  ProbeNew();
   Instance* s = From(c);
   if (s == nullptr) return fmi2Error;
   if (!InPhase(*s, "fmi2DoStep", kInStepping)) return fmi2Error;

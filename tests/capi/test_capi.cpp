@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -16,6 +17,7 @@
 
 #include "capi/capi_host.h"
 #include "capi/capi_layout.h"
+#include "capi/library_heap_calls.h"
 #include "rtire/builtin_tyres.h"
 #include "rtire/replay_log.h"
 #include "rtire/rtire.h"
@@ -706,6 +708,25 @@ TEST(CNoAllocation, StepsEvaluateAndStateNeverAllocate) {
     (void)rtire_tyre_set_state(o.tyre, blob.data(), blob.size());
   }
   EXPECT_EQ(guard.allocations(), 0);
+}
+
+// The library's own heap calls, not only this executable's: librtire.so resolves malloc, free and
+// operator new/delete to this executable's (support/alloc_guard.cpp), as test_capi_alloc_probe
+// shows with a build of the library that allocates. Every built-in tyre: rtire_tyre_init, steps,
+// evaluations, state save and restore.
+TEST(CNoAllocation, EveryBuiltinInitStepAndStateInsideTheLibrary) {
+  constexpr int kSteps = 1000;
+  const std::vector<test::TyreHeapCalls> tyres = test::MeasureLibraryHeapCalls(kSteps);
+  EXPECT_EQ(tyres.size(), rtire_builtin_count());
+  for (const test::TyreHeapCalls& t : tyres) {
+    EXPECT_EQ(t.init_status, RTIRE_OK) << t.name;
+    EXPECT_GT(t.steps_accepted, kSteps * 9 / 10) << t.name;
+    EXPECT_EQ(test::HeapCallList(t.init), "none") << t.name << ": rtire_tyre_init";
+    EXPECT_EQ(test::HeapCallList(t.run), "none") << t.name << ": " << kSteps << " steps";
+    std::printf("%s: heap calls: rtire_tyre_init %s; %d rounds of step, step_slip, evaluate, "
+                "get_state, set_state %s\n", t.name.c_str(), test::HeapCallList(t.init).c_str(),
+                kSteps, test::HeapCallList(t.run).c_str());
+  }
 }
 
 // ---- threads -----------------------------------------------------------------------------------

@@ -11,10 +11,16 @@ endif()
 find_package(tinyxml2 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(fmu_check fmu_check.cpp model_description.cpp fmu_binary.cpp)
-target_include_directories(fmu_check PRIVATE ${PROJECT_SOURCE_DIR}/port/fmi/include)
+# The tests' allocation guard (tests/support/alloc_guard.cpp) is linked in: its malloc, free,
+# operator new, ... defined in this executable are the ones the dlopen'ed FMU resolves to.
+add_executable(fmu_check fmu_check.cpp model_description.cpp fmu_binary.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/alloc_guard.cpp)
+target_include_directories(fmu_check PRIVATE ${PROJECT_SOURCE_DIR}/port/fmi/include
+  ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fmu_check PRIVATE tinyxml2::tinyxml2 CLI11::CLI11 rtire_c_shared
-  rtire_flags ${CMAKE_DL_LIBS})
+  Eigen3::Eigen rtire_flags ${CMAKE_DL_LIBS})
+# As in the test binaries: Eigen's runtime no-malloc switch, which AllocGuard turns on.
+target_compile_definitions(fmu_check PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_definitions(fmu_check PRIVATE RTIRE_FMU_PLATFORM="${RTIRE_FMU_PLATFORM}"
   RTIRE_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(fmu_check rtire_tyre_fmu)

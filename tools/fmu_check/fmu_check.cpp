@@ -2,8 +2,13 @@
 //   unpacks the archive (cmake -E tar xf), checks modelDescription.xml against the FMI 2.0
 //   rules, resolves every fmi2 function with dlsym, runs a manoeuvre through the FMU and the
 //   same inputs through the C ABI (rtire.h, linked in) and compares every output bit for bit,
-//   replays from saved and from serialized FMU states, and drives the error paths.
-// Usage: fmu_check --fmu rtire_tyre.fmu [--work DIR] [--cmake PATH]
+//   replays from saved and from serialized FMU states, and drives the error paths. Counts every
+//   heap call of the process (tests/support/alloc_guard.cpp interposes malloc, free, operator new,
+//   ... in this executable; the FMU's malloc and free, which its static libstdc++'s operator new
+//   and delete call, resolve to them) from fmi2ExitInitializationMode to fmi2Terminate on every
+//   built-in tyre.
+// Usage: fmu_check --fmu rtire_tyre.fmu [--work DIR] [--cmake PATH] [--binary SO]
+//   --binary: load this shared object instead of the archive's (the allocation probe's ctest).
 // Exit status: 0 every check passed, 1 a check failed, 2 bad command line.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,6 +31,7 @@
 #include "fmu_binary.h"
 #include "model_description.h"
 #include "rtire/rtire.h"
+#include "support/alloc_guard.h"
 
 #ifndef RTIRE_FMU_PLATFORM
 #error "RTIRE_FMU_PLATFORM is set by tools/fmu_check/CMakeLists.txt"
@@ -640,6 +646,93 @@ void CheckRun(const Fmu& fmu) {
         std::to_string(g_live_blocks - blocks_before) + " blocks left");
 }
 
+/// Heap calls by kind since a guard's start, copied out before anything is formatted (a string
+/// allocates).
+struct HeapCallCounts {
+  std::int64_t by_kind[static_cast<int>(rtire::test::HeapCall::kCount)] = {};
+  explicit HeapCallCounts(const rtire::test::AllocGuard& guard) {
+    for (int k = 0; k < static_cast<int>(rtire::test::HeapCall::kCount); ++k) {
+      by_kind[k] = guard.calls(static_cast<rtire::test::HeapCall>(k));
+    }
+  }
+  /// "malloc 1000, free 1000": the non-zero kinds, "" when none.
+  std::string List() const {
+    std::string list;
+    for (int k = 0; k < static_cast<int>(rtire::test::HeapCall::kCount); ++k) {
+      if (by_kind[k] == 0) continue;
+      list += (list.empty() ? "" : ", ") +
+              std::string(rtire::test::HeapCallName(static_cast<rtire::test::HeapCall>(k))) + " " +
+              std::to_string(by_kind[k]);
+    }
+    return list;
+  }
+};
+
+/// No heap call at all (the process's interposed allocator, callbacks included) from the return
+/// of fmi2ExitInitializationMode to that of fmi2Terminate, on every built-in tyre: 1,000
+/// communication steps of the manoeuvre with inputs set and outputs read, get / set / serialize /
+/// deserialize / free an FMU state. Everything the host needs is made before the window.
+void CheckNoHeapAfterInitialisation(const Fmu& fmu) {
+  constexpr int kSteps = 1000;
+  fmi2ValueReference in_vr[kInputCount];
+  for (std::size_t i = 0; i < kInputCount; ++i) in_vr[i] = fmu.Vr(kInputNames[i]);
+  fmi2ValueReference out_vr[kRealOutputCount];
+  for (std::size_t i = 0; i < kRealOutputCount; ++i) out_vr[i] = fmu.Vr(kRealOutputNames[i]);
+  std::vector<fmi2Byte> bytes(1u << 16);
+  std::cout << "fmu_check: heap check on " << rtire_builtin_count() << " built-in tyres\n";
+  for (std::size_t t = 0; t < rtire_builtin_count(); ++t) {
+    const std::string tir = std::string("builtin:") + rtire_builtin_name(t);
+    g_log.clear();
+    fmi2Component c = fmu.Instantiate("heap");
+    const bool started = c != nullptr && fmu.Start(c, [&](fmi2Component cc) {
+      fmu.SetString(cc, "tir", tir);
+    }) == fmi2OK;
+    const double z_m = started ? fmu.GetReal(c, "pos[3]") : 0.0;
+    const long dosteps_before = g_dostep_calls;
+    bool ok = started;
+    double Fz_N = 0.0;
+    std::size_t size = 0;
+    rtire::test::AllocGuard guard;
+    for (int k = 0; ok && k < kSteps; ++k) {
+      const double t_s = k * kCommStep_s;
+      const Kinematics kin = Manoeuvre(t_s, z_m);
+      double values[kInputCount];
+      std::memcpy(values, &kin, sizeof values);
+      double out[kRealOutputCount] = {};
+      ok = fmu.api.SetReal(c, in_vr, kInputCount, values) == fmi2OK &&
+           fmu.DoStep(c, t_s, kCommStep_s) == fmi2OK &&
+           fmu.api.GetReal(c, out_vr, kRealOutputCount, out) == fmi2OK;
+      Fz_N = out[8];
+      if (k == kSteps / 2) {
+        fmi2FMUstate state = nullptr;
+        fmi2FMUstate restored = nullptr;
+        ok = ok && fmu.api.GetFMUstate(c, &state) == fmi2OK &&
+             fmu.api.SetFMUstate(c, state) == fmi2OK &&
+             fmu.api.SerializedFMUstateSize(c, state, &size) == fmi2OK && size <= bytes.size() &&
+             fmu.api.SerializeFMUstate(c, state, bytes.data(), size) == fmi2OK &&
+             fmu.api.DeSerializeFMUstate(c, bytes.data(), size, &restored) == fmi2OK &&
+             fmu.api.SetFMUstate(c, restored) == fmi2OK &&
+             fmu.api.FreeFMUstate(c, &restored) == fmi2OK &&
+             fmu.api.FreeFMUstate(c, &state) == fmi2OK;
+      }
+    }
+    ok = ok && fmu.api.Terminate(c) == fmi2OK;
+    const std::int64_t heap_calls = guard.allocations();
+    const HeapCallCounts counts(guard);
+    const std::string calls = counts.List();
+    Check(ok && g_dostep_calls - dosteps_before == kSteps && Fz_N > 0.0,
+          tir + ": " + std::to_string(kSteps) + " fmi2DoStep, get/set/serialize/deserialize/free "
+              "FMU state, fmi2Terminate",
+          ok ? "Fz = " + Num(Fz_N) + " N, state " + std::to_string(size) + " bytes"
+             : std::string(kLastLog));
+    Check(heap_calls == 0,
+          tir + ": no heap call from fmi2ExitInitializationMode to fmi2Terminate (interposed "
+              "malloc/free/new/delete, allocateMemory)",
+          std::to_string(heap_calls) + " calls" + (calls.empty() ? "" : ": " + calls));
+    if (c != nullptr) fmu.api.FreeInstance(c);
+  }
+}
+
 /// Parameters and road inputs reach the tyre as the C ABI takes them: each setup run through
 /// the FMU and through rtire.h, 200 communication steps (roll, steer), compared bit for bit.
 void CheckSetups(const Fmu& fmu) {
@@ -974,6 +1067,9 @@ int main(int argc, char** argv) {
   app.add_option("--fmu", fmu_path, "the .fmu archive")->required()->check(CLI::ExistingFile);
   app.add_option("--work", work_dir, "scratch directory (default: a new one under /tmp)");
   app.add_option("--cmake", cmake, "the cmake that unpacks the archive (cmake -E tar xf)");
+  std::string binary;
+  app.add_option("--binary", binary, "load this shared object instead of the archive's")
+      ->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -1026,9 +1122,13 @@ int main(int argc, char** argv) {
 
   Fmi2Api api;
   std::vector<std::string> missing;
-  const fs::path so = root / "binaries" / RTIRE_FMU_PLATFORM / (md.model_identifier + ".so");
+  const fs::path so = binary.empty()
+                         ? root / "binaries" / RTIRE_FMU_PLATFORM / (md.model_identifier + ".so")
+                         : fs::absolute(binary);
   if (!Check(rtire::fmu_check::LoadFmi2Binary(so.string(), api, missing, error),
-             "dlopen binaries/" RTIRE_FMU_PLATFORM "/" + md.model_identifier + ".so", error)) {
+             "dlopen " + (binary.empty() ? "binaries/" RTIRE_FMU_PLATFORM "/" + md.model_identifier + ".so"
+                                         : so.string()),
+             error)) {
     return 1;
   }
   std::string missing_list;
@@ -1045,6 +1145,7 @@ int main(int argc, char** argv) {
   const Fmu fmu{api, md, FileUri(root / "resources")};
   CheckStartState(fmu);
   CheckRun(fmu);
+  CheckNoHeapAfterInitialisation(fmu);
   CheckSetups(fmu);
   CheckErrors(fmu, work, root);
 

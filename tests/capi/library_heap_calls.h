@@ -1,0 +1,35 @@
+// The heap calls librtire.so makes for every built-in tyre, counted by the test executable's
+// interposed allocator (support/alloc_guard.cpp: the executable defines malloc, free, operator
+// new, ... and exports them, so the shared library's calls resolve to them). Used by test_capi
+// (none allowed) and by test_capi_alloc_probe (the allocation probe's calls, exactly).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rtire/rtire.h"
+#include "support/alloc_guard.h"
+
+namespace rtire::test {
+
+constexpr int kHeapCallKinds = static_cast<int>(HeapCall::kCount);
+
+struct TyreHeapCalls {
+  std::string name;                          ///< "harty_car", ...
+  rtire_status init_status = RTIRE_OK;       ///< of rtire_tyre_init
+  int steps_accepted = 0;                    ///< rtire_tyre_step calls that gave ACCEPTED
+  std::int64_t init[kHeapCallKinds] = {};    ///< heap calls of rtire_tyre_init, by kind
+  std::int64_t run[kHeapCallKinds] = {};     ///< of the run (steps, evaluations, state), by kind
+};
+
+/// For every built-in tyre: rtire_tyre_init in test-owned memory, then `steps` rounds of
+/// rtire_tyre_step (rolling, steering; a NaN input every 97th), rtire_tyre_step_slip,
+/// rtire_evaluate, rtire_tyre_get_state and rtire_tyre_set_state. Every buffer is made before
+/// the counting starts.
+std::vector<TyreHeapCalls> MeasureLibraryHeapCalls(int steps);
+
+/// "malloc 1, free 1" (the non-zero kinds), "none" when every count is zero.
+std::string HeapCallList(const std::int64_t (&by_kind)[kHeapCallKinds]);
+
+}  // namespace rtire::test
