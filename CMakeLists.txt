@@ -26,6 +26,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(cmake/ci.cmake)  # rtire_require_under_ci: under CI=true a missing tool fails the configure
 
 # Every library is position-independent (the C ABI's shared library carries the core inside it)
 # and exports nothing by default: librtire.so's only public names are rtire_* (port/capi).

@@ -40,21 +40,23 @@ if(RTIRE_BUILD_TESTS)
   add_test(NAME bench_smoke_count_driver COMMAND count_driver --per-call 2)
   add_test(NAME bench_smoke_hil_loop COMMAND hil_loop --rates 1000 --tyres 4 --seconds 0.05 --no-rt)
   # Instruction-count regression guard: deterministic counts (callgrind), not timings. The limits
-  # in instruction_limits.csv are GCC's at RelWithDebInfo, so only that build checks them.
-  find_program(RTIRE_VALGRIND valgrind)
-  if(RTIRE_VALGRIND AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CROSSCOMPILING
+  # in instruction_limits.csv are GCC's at RelWithDebInfo, so only that build checks them. The
+  # tests exist in that build whether or not valgrind is installed: the scripts find it when they
+  # run, skip (exit 77) without it in a user's clone and fail without it under CI=true, so a
+  # missing valgrind never makes the guard vanish from CI.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CROSSCOMPILING
      AND CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
     add_test(NAME bench_instruction_limits
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instructions.sh ${CMAKE_BINARY_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/instructions.csv)
-    set_tests_properties(bench_instruction_limits PROPERTIES TIMEOUT 900
+    set_tests_properties(bench_instruction_limits PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
       ENVIRONMENT "RTIRE_IR_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/instruction_limits.csv")
     # The HIL period's worst instruction count (16 tyres at 10 kHz): the bound an isolated core holds.
     add_test(NAME bench_hil_period_instructions
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hil_instructions.sh ${CMAKE_BINARY_DIR})
-    set_tests_properties(bench_hil_period_instructions PROPERTIES TIMEOUT 900
+    set_tests_properties(bench_hil_period_instructions PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
       ENVIRONMENT "RTIRE_HIL_MAX_IR=${CMAKE_CURRENT_SOURCE_DIR}/hil_period_limits.csv")
-  endif()
+endif()
 endif()
 
 # The Magic Formula's own benchmark (mf branch): MF 6.1/6.2 combined slip, loaded-radius solve.

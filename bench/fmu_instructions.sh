@@ -12,7 +12,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-$here/../build/gcc}"
 check="$build/tools/fmu_check/fmu_check"
 [ -x "$check" ] || { echo "build $check first (cmake --build --preset gcc --target fmu_check)" >&2; exit 2; }
-command -v valgrind >/dev/null || { echo "valgrind not installed" >&2; exit 2; }
+source "$(dirname "$0")/require_valgrind.sh"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 LD_BIND_NOW=1 valgrind --tool=callgrind --collect-atstart=no --toggle-collect=fmi2DoStep \

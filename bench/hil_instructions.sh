@@ -18,7 +18,7 @@ build="$here/../build/gcc"
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then build=$1; shift; fi
 driver="$build/bench/count_driver"
 [ -x "$driver" ] || { echo "build $driver first (cmake --build --preset gcc --target count_driver)" >&2; exit 2; }
-command -v valgrind >/dev/null || { echo "valgrind not installed" >&2; exit 2; }
+source "$(dirname "$0")/require_valgrind.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 LD_BIND_NOW=1 valgrind --tool=callgrind --collect-atstart=no '--toggle-collect=*CallPeriod*' \

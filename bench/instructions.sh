@@ -24,7 +24,7 @@ build="${1:-$here/../build/gcc}"
 out="${2:-$build/bench/instructions.csv}"
 driver="$build/bench/count_driver"
 [ -x "$driver" ] || { echo "build $driver first (cmake --build --preset gcc --target count_driver)" >&2; exit 2; }
-command -v valgrind >/dev/null || { echo "valgrind not installed" >&2; exit 2; }
+source "$(dirname "$0")/require_valgrind.sh"
 
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT

@@ -292,6 +292,7 @@ if(TARGET rtire_sti)
   set(sti_props "")
   set(sti_host 0)
   if(NOT CMAKE_Fortran_COMPILER AND NOT CMAKE_CROSSCOMPILING AND RTIRE_SANITIZE STREQUAL "")
+    rtire_require_under_ci(CMAKE_Fortran_COMPILER "gfortran (the STI's Fortran host)")
     message(WARNING "no Fortran compiler (gfortran, tools/setup-debian.sh): the STI's Fortran host "
                     "is not built and test_sti's StiHost.* tests skip")
   endif()

@@ -53,6 +53,7 @@ target_link_libraries(rtire_tools_lib PUBLIC rtire::core rtire::port rtire::crg 
 # fuzz builds have no Ceres built for them, and fitting is desktop work, never a target's.
 if(NOT CMAKE_CROSSCOMPILING AND NOT RTIRE_SANITIZE AND NOT RTIRE_BUILD_FUZZ AND RTIRE_REAL STREQUAL "double")
   find_package(Ceres 2.0 QUIET)
+  rtire_require_under_ci(Ceres_FOUND "Ceres Solver (libceres-dev, rtire fit and its Fit* tests)")
 endif()
 if(Ceres_FOUND)
   add_library(rtire_fit_lib STATIC

@@ -6,6 +6,10 @@
 # Usage: tools/update-goldens.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${CI:-}" = true ]; then
+  echo "update-goldens: refused under CI=true (CI compares with the committed goldens)" >&2
+  exit 1
+fi
 cmake --preset gcc >/dev/null
 cmake --build --preset gcc --target test_replay -j "$(nproc 2>/dev/null || echo 2)"
 RTIRE_UPDATE_GOLDEN=1 build/gcc/tests/test_replay --gtest_filter='Traces/Golden.Recording*' >/dev/null

@@ -62,8 +62,8 @@ if [ -f "$mf62" ]; then
   check_nominal "cpp_host MagicFormula62" "$("$prefix/examples-build/cpp_host/cpp_host" "$mf62")"
   check_nominal "python MagicFormula62" "$(python3 "$root/examples/python/rtire_sweep.py" --lib "$prefix/lib/librtire.so" \
     --tir "$mf62" --out "$prefix/examples-build/python62")"
-elif [ -n "${CI:-}" ] && [ "${CI}" != "false" ] && [ "${CI}" != "0" ]; then
-  echo "FAIL: CI is set and $mf62 is missing"; exit 1
+elif [ "${CI:-}" = true ]; then
+  echo "FAIL: CI=true and $mf62 is missing"; exit 1
 else
   echo "downstream: $mf62 not found: the MF 6.2 placement is not checked (set RTIRE_SHARED_DATA)"
 fi

@@ -231,7 +231,7 @@ TEST(FloatBuild, ManoeuvreBitsMatchTheFloatGoldens) {
     now[f.substr(f.rfind('/') + 1)] = buf;
   }
   ASSERT_GE(now.size(), 8u);
-  if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
+  if (test::UpdateGoldenRequested()) {
     std::ofstream out(path);
     out << "# tyre  FNV-1a of the bits of F_x, F_y, M_z over the float build's 2 s manoeuvre (test_float_build.cpp)\n";
     for (const auto& [tyre, hash] : now) out << tyre << " " << hash << "\n";

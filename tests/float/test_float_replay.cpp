@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "../target/replay.h"
+#include "support/shared_data.h"
 
 namespace rtire::test {
 namespace {
@@ -74,7 +75,7 @@ TEST_P(FloatGolden, TheFloatBuildReproducesItsGolden) {
   // WHEN its inputs are stepped by this float build
   const std::string got = FloatLog(name, text);
   const std::string path = GoldenDir() + "float/" + name;
-  if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
+  if (test::UpdateGoldenRequested()) {
     std::ofstream(path, std::ios::binary) << got;
     GTEST_SKIP() << "float golden rewritten: " << path;
   }

@@ -18,6 +18,7 @@
 #include "rtire/model_blob.h"
 #include "rtire/tire.h"
 #include "support/tyres.h"
+#include "support/shared_data.h"
 
 extern "C" {
 extern const unsigned char rtire_model_harty_car[];
@@ -424,7 +425,7 @@ TEST(ModelBlob, CommittedTargetArrayIsTodaysExport) {
   if (writer) {
     today = Write(t->model);
     text = tools::FormatBlobAsC(today.data(), today.size(), "rtire_model_harty_car", "builtin:harty_car");
-    if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
+    if (test::UpdateGoldenRequested()) {
       std::ofstream(path, std::ios::binary) << text;
       GTEST_SKIP() << "rewrote " << path << ": rebuild and run again";
     }

@@ -12,12 +12,14 @@
 #include <tuple>
 #include <vector>
 
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include "rtire/builtin_tyres.h"
 #include "rtire/replay_log.h"
 #include "rtire/tyre_source.h"
 #include "support/alloc_guard.h"
+#include "support/shared_data.h"
 
 namespace rtire::test {
 namespace {
@@ -68,7 +70,7 @@ TEST_P(Golden, RecordingTheScenarioReproducesTheLog) {
   std::string text, error;
   ASSERT_TRUE(tools::RecordScenario(scenario(), "builtin:" + tyre(), Dt{}, rec, error)) << error;
   ASSERT_TRUE(tools::FormatLog(rec, text, error)) << error;
-  if (const char* up = std::getenv("RTIRE_UPDATE_GOLDEN"); up != nullptr && std::string(up) == "1") {
+  if (test::UpdateGoldenRequested()) {
     std::ofstream(path(), std::ios::binary) << text;
     GTEST_SKIP() << "golden rewritten: " << path();
   }
@@ -185,6 +187,57 @@ TEST(ReplayCheck, MalformedHeaderLinesAreErrors) {
     EXPECT_FALSE(tools::CheckLog(c.text, r, error)) << c.text;
     EXPECT_EQ(error, c.error) << c.text;
   }
+}
+
+// ---- CI guards (support/shared_data.h): CI means CI=true and nothing else, and a golden is never
+// rewritten under it.
+
+/// Sets an environment variable for its lifetime (restores the old value or its absence).
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) {
+      old_ = old;
+      had_ = true;
+    }
+    Set(value);
+  }
+  ~ScopedEnv() { Set(had_ ? old_.c_str() : nullptr); }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  void Set(const char* value) {
+    if (value != nullptr) {
+      setenv(name_, value, 1);
+    } else {
+      unsetenv(name_);
+    }
+  }
+  const char* name_;
+  std::string old_;
+  bool had_ = false;
+};
+
+TEST(CiGuards, CiIsExactlyTrue) {
+  for (const char* v : {"1", "yes", "TRUE", "", "false"}) {
+    ScopedEnv ci("CI", v);
+    EXPECT_FALSE(UnderCi()) << "CI=" << v;
+  }
+  ScopedEnv ci("CI", "true");
+  EXPECT_TRUE(UnderCi());
+}
+
+TEST(CiGuards, AGoldenUpdateUnderCiFailsAndIsRefused) {
+  ScopedEnv up("RTIRE_UPDATE_GOLDEN", "1");
+  {
+    ScopedEnv ci("CI", nullptr);
+    EXPECT_TRUE(UpdateGoldenRequested());
+  }
+  ScopedEnv ci("CI", "true");
+  bool requested = true;
+  EXPECT_NONFATAL_FAILURE(requested = UpdateGoldenRequested(), "RTIRE_UPDATE_GOLDEN=1 under CI=true");
+  EXPECT_FALSE(requested);
 }
 
 }  // namespace

@@ -20,9 +20,18 @@ std::string SharedDataDir() {
 
 bool UnderCi() {
   const char* ci = std::getenv("CI");
-  if (ci == nullptr || *ci == '\0') return false;
-  const std::string v(ci);
-  return v != "false" && v != "0";
+  return ci != nullptr && std::string(ci) == "true";
+}
+
+bool UpdateGoldenRequested() {
+  const char* up = std::getenv("RTIRE_UPDATE_GOLDEN");
+  if (up == nullptr || std::string(up) != "1") return false;
+  if (UnderCi()) {
+    ADD_FAILURE() << "RTIRE_UPDATE_GOLDEN=1 under CI=true: CI never rewrites a golden; the test "
+                     "compares with the committed file";
+    return false;
+  }
+  return true;
 }
 
 void ReportReference(const std::string& suite, const std::string& what, std::size_t rows,

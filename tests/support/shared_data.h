@@ -19,8 +19,15 @@ std::string SharedDataCandidate();
 /// Path below the shared data directory.
 inline std::string SharedData(const std::string& rel) { return SharedDataDir() + "/" + rel; }
 
-/// True when the environment says CI (CI set and not "false" or "0"): reference data must exist.
+/// True when CI=true, the one definition of CI in every script and test (tools/run-tests.sh,
+/// tests/downstream/run.sh, tests/target/missing_data.cmake, bench/*.sh, tools/update-goldens.sh):
+/// reference data must exist, guards must run, goldens are never rewritten.
 bool UnderCi();
+
+/// True when RTIRE_UPDATE_GOLDEN=1 asks the calling test to rewrite its golden file. Under CI=true
+/// it records a test failure and returns false (the test then compares with the committed file):
+/// CI never rewrites a golden and skips the comparison.
+bool UpdateGoldenRequested();
 
 /// One reference test's tally: prints "[reference] <suite> <what>: N rows, M values, worst error E
 /// (<unit>)" and, when RTIRE_REFERENCE_COUNTS names a file, appends "<suite> <values>" to it
