@@ -353,6 +353,27 @@ if(TARGET fmu_check)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/fmu/check_alloc_probe.cmake)
   endif()
 endif()
+# The independent importer (fmu/test_fmu_importer.py): an FMI 2.0 master in Python (ctypes and the
+# standard library, from the standard's prototypes, not port/fmi/include) on every built-in tyre,
+# against the C ABI (fmu/capi_driver.c) bit for bit. The gcc preset only: the FMU's code is the
+# same in clang's build, and its sanitizer build cannot be loaded into an unsanitized python3.
+if(TARGET rtire_fmu AND TARGET rtire_c_shared AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND NOT CMAKE_CROSSCOMPILING AND RTIRE_SANITIZE STREQUAL "")
+  add_executable(capi_driver fmu/capi_driver.c)
+  set_target_properties(capi_driver PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(capi_driver PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_link_libraries(capi_driver PRIVATE rtire::c)
+  find_package(Python3 COMPONENTS Interpreter)
+  rtire_require_under_ci(Python3_Interpreter_FOUND "python3 (the independent FMU importer)")
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME fmu_independent_importer
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/fmu/test_fmu_importer.py
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(fmu_independent_importer PROPERTIES TIMEOUT 120
+      ENVIRONMENT "RTIRE_FMU=${RTIRE_FMU_FILE};RTIRE_CAPI_DRIVER=$<TARGET_FILE:capi_driver>")
+  endif()
+endif()
 if(TARGET rtire_fmu)
   add_test(NAME fmu_guid COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/port/fmi
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fmu_guid -P ${PROJECT_SOURCE_DIR}/tools/fmu_check/check_guid.cmake)
