@@ -4,6 +4,8 @@
 # sanitizer build (asan: Clang Debug at -O1 with ASan + UBSan), after whose tests every libFuzzer
 # target runs for RTIRE_FUZZ_SECONDS (default 60) each (tests/fuzz/run.sh), and the bare-metal
 # Cortex-M7 (double) and Cortex-M4F (float) builds under qemu-system-arm.
+# Before the gcc preset, on a clean clone, runs README's and docs' host commands
+# (tools/check-documented-commands.sh).
 # Also checks that GCC and Clang produce the same golden bits (the replay tests compare both
 # against the same committed golden files).
 # Usage: tools/run-tests.sh [preset ...]   (default: gcc clang float aarch64 asan cortex-m7 cortex-m4f)
@@ -20,6 +22,20 @@ for p in "${presets[@]}"; do
 done
 bash tools/setup-debian.sh "$need"
 jobs=$(nproc 2>/dev/null || echo 2)
+# The documented host commands as a new user runs them (tools/check-documented-commands.sh), first,
+# on the clean clone CI starts from: they configure build/gcc and build what they need, and the
+# gcc preset below reuses that build. Under CI=true a tree that is not clean fails.
+if [[ " ${presets[*]} " == *" gcc "* ]]; then
+  if [ ! -e build/gcc ]; then
+    echo "=== documented commands on a clean clone (no build directory)"
+    bash tools/check-documented-commands.sh
+  elif [ "${CI:-}" = true ]; then
+    echo "CI=true and build/gcc exists: the documented commands must run on a clean clone" >&2
+    exit 1
+  else
+    echo "=== documented commands: not run (build/gcc exists; a fresh clone runs them, as CI does)"
+  fi
+fi
 # Each reference test appends "<suite> <values compared>" to this file (tests/support/shared_data.h).
 counts_line=""
 for p in "${presets[@]}"; do
