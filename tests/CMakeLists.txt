@@ -69,8 +69,9 @@ function(rtire_add_verification_doc_test mode)
   string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
   get_property(ctests DIRECTORY PROPERTY TESTS)  # the script tests (HeaderDeps.*, Registry.*)
   string(REPLACE ";" "," ctests "${ctests}")
-  # Suites built only in some presets: the fit's (Fit*: Ceres, gcc and clang) and the rig over
-  # the public files (RigPublicFiles, RigInjected: native unsanitised hosts). A regular
+  # Suites built only in some presets: the fit's (Fit*: Ceres, gcc and clang), the rig over
+  # the public files (RigPublicFiles, RigInjected: native unsanitised hosts) and the allocation
+  # probe's (CAllocProbe: gcc). A regular
   # expression of their prefixes; "" when every suite is here.
   set(absent_list "")
   if(NOT TARGET rtire_fit_lib)
@@ -78,6 +79,9 @@ function(rtire_add_verification_doc_test mode)
   endif()
   if(NOT TARGET test_rig_files)
     list(APPEND absent_list "RigPublicFiles[.]" "RigInjected[.]")
+  endif()
+  if(NOT TARGET test_capi_alloc_probe)  # the allocation probe: RTIRE_ALLOC_PROBES, gcc preset
+    list(APPEND absent_list "CAllocProbe[.]")
   endif()
   set(absent "")
   if(absent_list)

@@ -11,7 +11,13 @@ namespace rtire::test {
 
 namespace {
 
-rtire_wheel_input Rolling(double t_s) {
+void CallsSince(const AllocGuard& guard, std::int64_t (&by_kind)[kHeapCallKinds]) {
+  for (int k = 0; k < kHeapCallKinds; ++k) by_kind[k] = guard.calls(static_cast<HeapCall>(k));
+}
+
+}  // namespace
+
+rtire_wheel_input RollingInput(double t_s) {
   rtire_wheel_input in{};
   const double R_EC[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   std::memcpy(in.R_EC, R_EC, sizeof R_EC);
@@ -23,12 +29,6 @@ rtire_wheel_input Rolling(double t_s) {
   in.road_mu_scale = 1;
   return in;
 }
-
-void CallsSince(const AllocGuard& guard, std::int64_t (&by_kind)[kHeapCallKinds]) {
-  for (int k = 0; k < kHeapCallKinds; ++k) by_kind[k] = guard.calls(static_cast<HeapCall>(k));
-}
-
-}  // namespace
 
 std::vector<TyreHeapCalls> MeasureLibraryHeapCalls(int steps) {
   std::vector<TyreHeapCalls> result;
@@ -67,7 +67,7 @@ std::vector<TyreHeapCalls> MeasureLibraryHeapCalls(int steps) {
     if (r.init_status == RTIRE_OK) {
       AllocGuard guard;
       for (int k = 0; k < steps; ++k) {
-        rtire_wheel_input in = Rolling(k * 1e-3);
+        rtire_wheel_input in = RollingInput(k * 1e-3);
         if (k % 97 == 96) in.omega_radps = std::numeric_limits<double>::quiet_NaN();
         if (rtire_tyre_step(tyre, &in, &out) == RTIRE_STEP_ACCEPTED) ++r.steps_accepted;
         (void)rtire_tyre_step_slip(tyre, &sl, &out);

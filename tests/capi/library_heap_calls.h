@@ -23,6 +23,9 @@ struct TyreHeapCalls {
   std::int64_t run[kHeapCallKinds] = {};     ///< of the run (steps, evaluations, state), by kind
 };
 
+/// A wheel rolling at 20 m/s, centre 0.30 m up, with a lateral sway of 0.5 m/s at 9 rad/s.
+rtire_wheel_input RollingInput(double t_s);
+
 /// For every built-in tyre: rtire_tyre_init in test-owned memory, then `steps` rounds of
 /// rtire_tyre_step (rolling, steering; a NaN input every 97th), rtire_tyre_step_slip,
 /// rtire_evaluate, rtire_tyre_get_state and rtire_tyre_set_state. Every buffer is made before

@@ -286,18 +286,8 @@ struct OwnedTyre {
   }
 };
 
-rtire_wheel_input Rolling(double t) {
-  rtire_wheel_input in{};
-  const double R_EC[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  std::memcpy(in.R_EC, R_EC, sizeof R_EC);
-  in.centre_pos_E_m[0] = 20 * t;
-  in.centre_pos_E_m[2] = 0.30;
-  in.centre_vel_E_mps[0] = 20;
-  in.centre_vel_E_mps[1] = 0.5 * std::sin(9 * t);
-  in.omega_radps = 20 / 0.31;
-  in.road_mu_scale = 1;
-  return in;
-}
+/// Rolling at 20 m/s with a lateral sway (capi/library_heap_calls.h).
+rtire_wheel_input Rolling(double t) { return test::RollingInput(t); }
 
 std::vector<unsigned char> StateOf(const rtire_tyre* t) {
   std::vector<unsigned char> s(rtire_tyre_state_size());
