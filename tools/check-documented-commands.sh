@@ -33,6 +33,9 @@ run() {  # a documented command, echoed; its output kept in $out/log, shown when
   echo "  ok ($((SECONDS - t0)) s)"
 }
 tool=./build/gcc/tools/rtire
+# python3 as the docs mean it: Debian's, where python3-numpy and -distributed install (a pyenv
+# shim or virtual environment first on PATH may lack them; examples/run.sh does the same).
+py=/usr/bin/python3; [ -x "$py" ] || py=python3
 
 run bash tools/run-rig.sh
 run "$tool" report --tir builtin:mf61_car --tir builtin:harty_car --out "$out/r"
@@ -45,9 +48,9 @@ run "$tool" tir export-model builtin:harty_car -o "$out/harty_car.blob"
 
 run bash examples/run.sh python-module
 run bash examples/run.sh python-study
-run env PYTHONPATH="$prefix/lib/python3/dist-packages" python3 -c "import rtire; print(rtire.__version__)"
+run env PYTHONPATH="$prefix/lib/python3/dist-packages" "$py" -c "import rtire; print(rtire.__version__)"
 run cmake --build --preset gcc --target rtire_python
-run env PYTHONPATH=build/gcc/python python3 -c "import rtire; print(rtire.__version__)"
+run env PYTHONPATH=build/gcc/python "$py" -c "import rtire; print(rtire.__version__)"
 
 run bash examples/run.sh python
 run bash examples/run.sh all
