@@ -267,6 +267,16 @@ if(TARGET rtire_c_shared AND TARGET rtire_tools_lib)
     $<TARGET_OBJECTS:rtire_capi_host>)
   target_link_libraries(test_capi PRIVATE rtire::c rtire_tools_lib)
 endif()
+# The allocator the shared libraries resolve to is the executables' (not under ASan, which owns
+# malloc and counts through its hooks): their dynamic symbols, in every preset that builds them.
+if(TARGET test_capi AND RTIRE_SANITIZE STREQUAL "")
+  set(interposing $<TARGET_FILE:test_capi>)
+  if(TARGET fmu_check)
+    set(interposing "${interposing},$<TARGET_FILE:fmu_check>")
+  endif()
+  add_test(NAME alloc_guard_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DEXES=${interposing}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_interposer_exports.cmake)
+endif()
 # The allocation probe (RTIRE_ALLOC_PROBES, gcc preset): the same measurement on the build of
 # librtire that allocates must count its calls, exactly.
 if(TARGET rtire_c_alloc_probe)

@@ -1,6 +1,9 @@
 // See alloc_guard.h. The C allocator is interposed by defining its functions in the executable
 // (they preempt libc's) and forwarding to glibc's own entry points (__libc_malloc, ...), so no
-// dlsym (which itself allocates) is needed.
+// dlsym (which itself allocates) is needed. They are defined with default visibility so the
+// executable exports them even under -fvisibility=hidden (Clang hides them otherwise): the shared
+// libraries a test loads (librtire.so, the FMU) resolve their malloc and free to these
+// (ctest alloc_guard_exports checks the dynamic symbols).
 #include "alloc_guard.h"
 
 #include <atomic>
@@ -50,6 +53,7 @@ void AsanFreeHook(const volatile void*) { Count(HeapCall::kFree); }
 #define RTIRE_RAW_MEMALIGN(a, n) std::aligned_alloc(a, n)
 #define RTIRE_COUNT_C(k) static_cast<void>(0)
 #else
+#define RTIRE_EXPORTED __attribute__((visibility("default")))
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -59,27 +63,27 @@ void* __libc_memalign(std::size_t, std::size_t);
 void* __libc_valloc(std::size_t);
 void* __libc_pvalloc(std::size_t);
 
-void* malloc(std::size_t n) {
+RTIRE_EXPORTED void* malloc(std::size_t n) {
   Count(HeapCall::kMalloc);
   return __libc_malloc(n);
 }
-void* calloc(std::size_t n, std::size_t size) {
+RTIRE_EXPORTED void* calloc(std::size_t n, std::size_t size) {
   Count(HeapCall::kCalloc);
   return __libc_calloc(n, size);
 }
-void* realloc(void* p, std::size_t n) {
+RTIRE_EXPORTED void* realloc(void* p, std::size_t n) {
   Count(HeapCall::kRealloc);
   return __libc_realloc(p, n);
 }
-void free(void* p) {
+RTIRE_EXPORTED void free(void* p) {
   if (p != nullptr) Count(HeapCall::kFree);
   __libc_free(p);
 }
-void* aligned_alloc(std::size_t alignment, std::size_t n) {
+RTIRE_EXPORTED void* aligned_alloc(std::size_t alignment, std::size_t n) {
   Count(HeapCall::kAlignedAlloc);
   return __libc_memalign(alignment, n);
 }
-int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+RTIRE_EXPORTED int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
   Count(HeapCall::kPosixMemalign);
   if (alignment < sizeof(void*) || (alignment & (alignment - 1)) != 0) return EINVAL;
   void* p = __libc_memalign(alignment, n);
@@ -87,15 +91,15 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
   *out = p;
   return 0;
 }
-void* memalign(std::size_t alignment, std::size_t n) {
+RTIRE_EXPORTED void* memalign(std::size_t alignment, std::size_t n) {
   Count(HeapCall::kMemalign);
   return __libc_memalign(alignment, n);
 }
-void* valloc(std::size_t n) {
+RTIRE_EXPORTED void* valloc(std::size_t n) {
   Count(HeapCall::kValloc);
   return __libc_valloc(n);
 }
-void* pvalloc(std::size_t n) {
+RTIRE_EXPORTED void* pvalloc(std::size_t n) {
   Count(HeapCall::kValloc);
   return __libc_pvalloc(n);
 }
