@@ -5,11 +5,13 @@
 # first, and each one finds only what the commands before it built (one fresh build directory,
 # build/gcc, shared by all: a fresh directory per command would cost a full build each, and the
 # gcc preset of tools/run-tests.sh then reuses this one):
-#   1. bash tools/run-rig.sh                          configures the gcc preset, builds the tool
-#   2. the tool's documented commands                 report, drive, fit, tir check, export-model
-#   3. bash examples/run.sh python-module, python-study   the Python module alone, installed
-#   4. the README's and docs/python.md's imports      from the prefix and from the build tree
-#   5. bash examples/run.sh python, then all          everything cmake --install copies
+#   1. bash examples/run.sh python-module, python-study   no build directory: run.sh configures
+#      the gcc preset itself and builds the Python module alone, installs it, runs it
+#   2. the README's and docs/python.md's imports      from the prefix and from the build tree
+#   3. bash tools/run-rig.sh                          builds the tool (a build directory exists)
+#   4. the tool's documented commands                 report, drive, fit, tir check, export-model
+#   5. bash examples/run.sh python, then all          after the rig and the module: everything
+#      cmake --install copies must still be built (the FMU, the STI library, librtire.so)
 # Not run: the cross and bare-metal presets (CI's own steps), the Dask commands that name a
 # cluster (tcp://10.0.0.1), and cmake --install into /opt/rtire (build/install stands for it).
 # Usage: tools/check-documented-commands.sh   (CI: tools/run-tests.sh, before the gcc preset)
@@ -37,6 +39,12 @@ tool=./build/gcc/tools/rtire
 # shim or virtual environment first on PATH may lack them; examples/run.sh does the same).
 py=/usr/bin/python3; [ -x "$py" ] || py=python3
 
+run bash examples/run.sh python-module
+run bash examples/run.sh python-study
+run env PYTHONPATH="$prefix/lib/python3/dist-packages" "$py" -c "import rtire; print(rtire.__version__)"
+run cmake --build --preset gcc --target rtire_python
+run env PYTHONPATH=build/gcc/python "$py" -c "import rtire; print(rtire.__version__)"
+
 run bash tools/run-rig.sh
 run "$tool" report --tir builtin:mf61_car --tir builtin:harty_car --out "$out/r"
 run "$tool" drive --vehicle builtin:small_car --manoeuvre step-steer --out "$out/drive-out"
@@ -45,12 +53,6 @@ run "$tool" drive --help
 run "$tool" fit --model mf61 --data data/fit/mf61_car_sweeps.tdx -o "$out/fit/fit.tir" --report "$out/fit"
 run "$tool" tir check "$out/fit/fit.tir"
 run "$tool" tir export-model builtin:harty_car -o "$out/harty_car.blob"
-
-run bash examples/run.sh python-module
-run bash examples/run.sh python-study
-run env PYTHONPATH="$prefix/lib/python3/dist-packages" "$py" -c "import rtire; print(rtire.__version__)"
-run cmake --build --preset gcc --target rtire_python
-run env PYTHONPATH=build/gcc/python "$py" -c "import rtire; print(rtire.__version__)"
 
 run bash examples/run.sh python
 run bash examples/run.sh all
