@@ -69,8 +69,9 @@ function(rtire_add_verification_doc_test mode)
   string(REPLACE ";" "," emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
   get_property(ctests DIRECTORY PROPERTY TESTS)  # the script tests (HeaderDeps.*, Registry.*)
   string(REPLACE ";" "," ctests "${ctests}")
-  # Suites built only in some presets: the fit's (Fit*: Ceres, gcc and clang) and the rig over
-  # the public files (RigPublicFiles, RigInjected: native unsanitised hosts). A regular
+  # Suites built only in some presets: the fit's (Fit*: Ceres, gcc and clang), the rig over
+  # the public files (RigPublicFiles, RigInjected: native unsanitised hosts) and the allocation
+  # probe's (CAllocProbe: gcc). A regular
   # expression of their prefixes; "" when every suite is here.
   set(absent_list "")
   if(NOT TARGET rtire_fit_lib)
@@ -78,6 +79,9 @@ function(rtire_add_verification_doc_test mode)
   endif()
   if(NOT TARGET test_rig_files)
     list(APPEND absent_list "RigPublicFiles[.]" "RigInjected[.]")
+  endif()
+  if(NOT TARGET test_capi_alloc_probe)  # the allocation probe: RTIRE_ALLOC_PROBES, gcc preset
+    list(APPEND absent_list "CAllocProbe[.]")
   endif()
   set(absent "")
   if(absent_list)
@@ -276,11 +280,28 @@ if(TARGET rtire_c_shared AND TARGET rtire_tools_lib)
   set_target_properties(rtire_capi_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(rtire_capi_host PRIVATE -Wall -Wextra -pedantic -Werror)
   target_link_libraries(rtire_capi_host PRIVATE rtire::c)
-  rtire_add_test(test_capi capi/test_capi.cpp $<TARGET_OBJECTS:rtire_capi_host>)
+  rtire_add_test(test_capi capi/test_capi.cpp capi/library_heap_calls.cpp
+    $<TARGET_OBJECTS:rtire_capi_host>)
   target_link_libraries(test_capi PRIVATE rtire::c rtire_tools_lib)
   # port/capi/abi_fields.h: the shim's copy tables, whose rows the layout tests check.
   target_include_directories(rtire_capi_host PRIVATE ${PROJECT_SOURCE_DIR}/port/capi)
   target_include_directories(test_capi PRIVATE ${PROJECT_SOURCE_DIR}/port/capi)
+endif()
+# The allocator the shared libraries resolve to is the executables' (not under ASan, which owns
+# malloc and counts through its hooks): their dynamic symbols, in every preset that builds them.
+if(TARGET test_capi AND RTIRE_SANITIZE STREQUAL "")
+  set(interposing $<TARGET_FILE:test_capi>)
+  if(TARGET fmu_check)
+    set(interposing "${interposing},$<TARGET_FILE:fmu_check>")
+  endif()
+  add_test(NAME alloc_guard_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DEXES=${interposing}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_interposer_exports.cmake)
+endif()
+# The allocation probe (RTIRE_ALLOC_PROBES, gcc preset): the same measurement on the build of
+# librtire that allocates must count its calls, exactly.
+if(TARGET rtire_c_alloc_probe)
+  rtire_add_test(test_capi_alloc_probe capi/test_capi_alloc_probe.cpp capi/library_heap_calls.cpp)
+  target_link_libraries(test_capi_alloc_probe PRIVATE rtire_c_alloc_probe rtire_builtin)
 endif()
 
 # The STI tyre (port/sti): the exported names, and test_sti: the entry called from C++ (every
@@ -305,6 +326,7 @@ if(TARGET rtire_sti)
   set(sti_props "")
   set(sti_host 0)
   if(NOT CMAKE_Fortran_COMPILER AND NOT CMAKE_CROSSCOMPILING AND RTIRE_SANITIZE STREQUAL "")
+    rtire_require_under_ci(CMAKE_Fortran_COMPILER "gfortran (the STI's Fortran host)")
     message(WARNING "no Fortran compiler (gfortran, tools/setup-debian.sh): the STI's Fortran host "
                     "is not built and test_sti's StiHost.* tests skip")
   endif()
@@ -355,6 +377,36 @@ if(TARGET fmu_check)
   target_link_libraries(test_fmu_model_description PRIVATE tinyxml2::tinyxml2)
   add_test(NAME fmu_check COMMAND fmu_check --fmu ${RTIRE_FMU_FILE}
     --work ${CMAKE_CURRENT_BINARY_DIR}/fmu_check_work)
+  # The positive control of fmu_check's heap check: the FMU build that allocates in every
+  # fmi2DoStep (port/fmi, RTIRE_ALLOC_PROBES) must be reported with exactly its 1,000 malloc and
+  # 1,000 free (its static libstdc++'s operator new and delete) on every built-in tyre.
+  if(TARGET rtire_fmu_alloc_probe)
+    add_test(NAME fmu_check_alloc_probe COMMAND ${CMAKE_COMMAND}
+      -DCHECK=$<TARGET_FILE:fmu_check> -DFMU=${RTIRE_FMU_FILE}
+      -DBINARY=$<TARGET_FILE:rtire_fmu_alloc_probe> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fmu_probe_work
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/fmu/check_alloc_probe.cmake)
+  endif()
+endif()
+# The independent importer (fmu/test_fmu_importer.py): an FMI 2.0 master in Python (ctypes and the
+# standard library, from the standard's prototypes, not port/fmi/include) on every built-in tyre,
+# against the C ABI (fmu/capi_driver.c) bit for bit. The gcc preset only: the FMU's code is the
+# same in clang's build, and its sanitizer build cannot be loaded into an unsanitized python3.
+if(TARGET rtire_fmu AND TARGET rtire_c_shared AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND NOT CMAKE_CROSSCOMPILING AND RTIRE_SANITIZE STREQUAL "")
+  add_executable(capi_driver fmu/capi_driver.c)
+  set_target_properties(capi_driver PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(capi_driver PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_link_libraries(capi_driver PRIVATE rtire::c)
+  find_package(Python3 COMPONENTS Interpreter)
+  rtire_require_under_ci(Python3_Interpreter_FOUND "python3 (the independent FMU importer)")
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME fmu_independent_importer
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/fmu/test_fmu_importer.py
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(fmu_independent_importer PROPERTIES TIMEOUT 120
+      ENVIRONMENT "RTIRE_FMU=${RTIRE_FMU_FILE};RTIRE_CAPI_DRIVER=$<TARGET_FILE:capi_driver>")
+  endif()
 endif()
 if(TARGET rtire_fmu)
   add_test(NAME fmu_guid COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/port/fmi
