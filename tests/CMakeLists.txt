@@ -85,7 +85,7 @@ function(rtire_add_verification_doc_test mode)
     set(absent "(${absent})")
   endif()
   add_test(NAME Docs.VerificationTableNamesExistingTests
-    COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md -DMODE=${mode}
+    COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md -DROOT=${PROJECT_SOURCE_DIR} -DMODE=${mode}
             -DBINARIES=${bins} -DEMULATOR=${emulator} -DCTESTS=${ctests} -DABSENT_PREFIX=${absent}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_verification_doc.cmake)
 endfunction()
@@ -355,7 +355,8 @@ if(TARGET rtire_tools_lib)
     vehicle/test_quarter_car.cpp
     vehicle/test_two_track.cpp
     vehicle/test_drive_cmd.cpp
-    vehicle/test_mounting.cpp)
+    vehicle/test_mounting.cpp
+    vehicle/test_vehicle_references.cpp)
   target_link_libraries(test_vehicle PRIVATE rtire_tools_lib)
 endif()
 rtire_add_verification_doc_test(double)  # last: it lists every test binary added above
