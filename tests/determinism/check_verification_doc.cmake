@@ -1,14 +1,15 @@
 # ctest: every test named in docs/verification.md's claims table exists in this build's gtest
-# binaries or among the directory's ctest tests (-DCTESTS). A table row is
+# binaries or among the directory's ctest tests (-DCTESTS), and every bound a row states is in the
+# sources of the tests it names, ctest-only rows included (check_verification_bounds.py). A table row is
 # "| claim | figure | `Suite.Test` ... | bound | measured |"; every `Suite.Test` in the third cell
 # must be a test of one of the binaries or a ctest test (parameterised tests match
 # without their instantiation prefix and parameter). Rows of FloatBuild.* tests are checked by the
 # float build only, every other row by the double build.
-# Usage: cmake -DDOC=<md> -DMODE=double|float -DBINARIES=<a,b,...> [-DEMULATOR=<cmd,arg,...>]
+# Usage: cmake -DDOC=<md> -DROOT=<repository> -DMODE=double|float -DBINARIES=<a,b,...> [-DEMULATOR=<cmd,arg,...>]
 #              [-DCTESTS=<a,b,...>] [-DABSENT_PREFIX=<suite prefix not built here>] -P <this>
 cmake_minimum_required(VERSION 3.25)
-if(NOT DOC OR NOT MODE OR NOT BINARIES)
-  message(FATAL_ERROR "usage: -DDOC=<md> -DMODE=double|float -DBINARIES=<list>")
+if(NOT DOC OR NOT ROOT OR NOT MODE OR NOT BINARIES)
+  message(FATAL_ERROR "usage: -DDOC=<md> -DROOT=<repository> -DMODE=double|float -DBINARIES=<list>")
 endif()
 string(REPLACE "," ";" BINARIES "${BINARIES}")
 string(REPLACE "," ";" EMULATOR "${EMULATOR}")
@@ -70,3 +71,11 @@ if(NOT missing STREQUAL "")
   message(FATAL_ERROR "${DOC} names tests that do not exist in this build:\n${missing}")
 endif()
 message(STATUS "${DOC}: ${checked} test names checked (${MODE} build), all exist")
+# The bounds: each row's "asserted bound" figures are in the sources of the tests it names, the
+# ctest-only rows' in their add_test command and the files it runs (check_verification_bounds.py).
+execute_process(COMMAND python3 ${CMAKE_CURRENT_LIST_DIR}/check_verification_bounds.py ${DOC} ${ROOT}
+                OUTPUT_VARIABLE bounds_out ERROR_VARIABLE bounds_err RESULT_VARIABLE bounds_rc)
+if(NOT bounds_rc EQUAL 0)
+  message(FATAL_ERROR "${bounds_out}${bounds_err}")
+endif()
+message(STATUS "${bounds_out}")
