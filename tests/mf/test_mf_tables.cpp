@@ -115,7 +115,24 @@ TEST_P(MfTable, ReproducesMfeval) {
   std::printf("%s\n", summary.c_str());
   RecordProperty("summary", summary);
   EXPECT_EQ(compared, t.rows.size());
-  (void)skipped;
+  // docs/magic-formula.md "Acceptance": the rows excluded by rule, each table's count exactly
+  // (a table or a rule that changes shows here): the 38 NaN Mz/Mzr rows of each 6.x turn-slip
+  // table, and the rows whose MFeval Rl ended beyond R_omega (mf62: 35 camber, 32 load, 60
+  // pressure; mf52: 30 load); none elsewhere.
+  struct Excluded {
+    const char* folder;
+    const char* file;
+    std::size_t nan_mz, plateau;
+  };
+  const Excluded kExcluded[] = {{"mf61", "turn_slip.csv", 38, 0}, {"mf62", "turn_slip.csv", 38, 0},
+                                {"mf62", "camber.csv", 0, 35},    {"mf62", "load.csv", 0, 32},
+                                {"mf62", "pressure.csv", 0, 60},  {"mf52", "load.csv", 0, 30}};
+  std::size_t nan_expected = 0, plateau_expected = 0;
+  for (const Excluded& e : kExcluded) {
+    if (folder == e.folder && std::string(cs.file) == e.file) nan_expected = e.nan_mz, plateau_expected = e.plateau;
+  }
+  EXPECT_EQ(skipped, nan_expected) << cs.folder << "/" << cs.file << ": NaN Mz rows excluded";
+  EXPECT_EQ(plateau_rows, plateau_expected) << cs.folder << "/" << cs.file << ": MFeval Rl beyond R_omega";
   // The documented worst errors (docs/magic-formula.md "Acceptance"), each with a stated margin:
   // forces and moments 1.34e-11 (6.x) / 1.4e-13 (5.2) asserted <= 2e-11 / 2e-13; other extras
   // 1.9e-15 asserted <= 5e-15; Re 3.3e-7 m asserted <= 5e-7 m; Rl 4.6e-7 m asserted <= 1e-6 m;

@@ -124,9 +124,10 @@ TEST(MfRuntime, BrakedCornerOnTwentyPercentSlopeHolds) {
   EXPECT_LT(Fx_max - Fx_min, 0.01 * o.tire.contact.Fz_N);
   EXPECT_LT(Fz_max - Fz_min, 0.01 * o.tire.contact.Fz_N);
   EXPECT_NEAR(o.tire.contact.Fx_N, 400 * 9.80665 * std::sin(std::atan(0.2)), 5.0);
-  // docs/runtime.md's figures: creep 2e-10 m (asserted <= 1e-9 m), F_x p-p 6e-5 N (<= 2e-4 N)
-  EXPECT_LE(creep, 1e-9);
-  EXPECT_LE(Fx_max - Fx_min, 2e-4);
+  // docs/runtime.md's figures, asserted at the figures: creep 2e-10 m, F_x p-p 6e-5 N (the gcc,
+  // clang and aarch64 builds give the same bits)
+  EXPECT_LE(creep, 2e-10);
+  EXPECT_LE(Fx_max - Fx_min, 6e-5);
 }
 
 }  // namespace
