@@ -6,9 +6,10 @@ calls. This joins the files of a build, and walks the call graph from each root:
 function is its frame plus the deepest of its callees. Functions without a node (libm, libc) count
 0 and are listed; a cycle (recursion) or a dynamic frame makes the bound unknown and is an error.
 
-Usage: stack_usage.py BUILD_DIR ROOT [ROOT ...] [--max BYTES] [--chain]
+Usage: stack_usage.py BUILD_DIR ROOT [ROOT ...] [--max BYTES[,BYTES...]] [--chain]
 ROOT is a C function's name ('rtire_tyre_step') or a C++ signature's prefix ('rtire::Tire::Step(').
-Exit 1 when a root's depth exceeds --max, is unbounded, or the root is not found.
+Exit 1 when a root's depth exceeds --max (one limit for every root, or one per root in order),
+is unbounded, or the root is not found.
 """
 import argparse
 import os
@@ -65,7 +66,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("build")
     ap.add_argument("roots", nargs="+")
-    ap.add_argument("--max", type=int, default=0, help="fail when a root's depth exceeds this, bytes")
+    ap.add_argument("--max", default="0",
+                    help="fail when a root's depth exceeds this, bytes; a comma list gives each root its own")
     ap.add_argument("--chain", action="store_true", help="print the deepest chain of each root")
     args = ap.parse_args()
     frames, kinds, names, edges = read_graph(args.build)
@@ -74,8 +76,13 @@ def main():
         return 1
     demangled = dict(zip(names, subprocess.run(["c++filt"], input="\n".join(names), capture_output=True,
                                                text=True).stdout.split("\n")))
+    limits = [int(x) for x in args.max.split(",")]
+    if len(limits) not in (1, len(args.roots)):
+        print("stack_usage.py: --max needs one limit or one per root (%d roots)" % len(args.roots))
+        return 2
+    limits = limits * len(args.roots) if len(limits) == 1 else limits
     failed = False
-    for root in args.roots:
+    for root, limit in zip(args.roots, limits):
         # A name without '(' is a C function (exact); with it, a C++ signature prefix.
         matches = sorted(s for s in frames if demangled.get(s, s) == root or
                          ("(" in root and demangled.get(s, s).startswith(root)))
@@ -93,10 +100,10 @@ def main():
                 while s is not None:
                     print("    %6d  %s" % (frames.get(s, 0), demangled.get(s, s)))
                     s = memo.get(s, (0, None))[1]
-            if problems or (args.max and total > args.max):
+            if problems or (limit and total > limit):
                 failed = True
-                if args.max and total > args.max:
-                    print("  exceeds the limit of %d bytes" % args.max)
+                if limit and total > limit:
+                    print("  exceeds the limit of %d bytes" % limit)
     return 1 if failed else 0
 
 

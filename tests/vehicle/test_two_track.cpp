@@ -88,6 +88,9 @@ TEST(TwoTrack, NonFiniteInputsGiveFiniteState) {
 // finite outputs, no rejected step.
 TEST(TwoTrack, EveryManoeuvreEveryBuiltinTyreFinite) {
   VehicleParams p = SmallCar();
+  // docs/vehicle.md: 8 tyres x 10 manoeuvres
+  EXPECT_EQ(rtire::kBuiltinTyreCount, 8u);
+  EXPECT_EQ(ManoeuvreNames().size(), 10u);
   for (std::size_t k = 0; k < rtire::kBuiltinTyreCount; ++k) {
     const std::string spec = std::string("builtin:") + rtire::kBuiltinTyres[k].name;
     tools::LoadedTyre t;
