@@ -2,6 +2,7 @@
 // finite for every law and the tyre step, flags bad input, and tracks the double reference tables
 // (Harty, Magic Formula) and the law's steady state (tyre step) to float accuracy. The double build is the
 // reference; this build is checked for being usable, not for 1e-9 agreement.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
 #include <type_traits>
 
 #include <vector>
@@ -26,6 +28,7 @@
 #pragma GCC diagnostic ignored "-Wdouble-promotion"
 #pragma GCC diagnostic ignored "-Wconversion"
 #pragma GCC diagnostic ignored "-Wfloat-conversion"
+#include "../harty/harty_rows.h"
 #include "../mf/mf_rows.h"
 #include "../runtime/runtime_fixture.h"
 #include "rtire/models.h"
@@ -38,79 +41,94 @@ namespace {
 
 static_assert(std::is_same_v<Real, float>, "this test belongs to the float build");
 
+// The worst error of a table sweep, as a fraction of max(1, F_z): F_x, F_y, F_z, M_x, M_y, M_z.
+struct FloatWorst {
+  double value = 0;
+  std::size_t rows = 0, values = 0;
+  std::string where;
+  void Add(double got, double ref, double scale, const std::string& at) {
+    const double err = std::abs(got - ref) / scale;
+    if (!(err <= value)) value = err, where = at;
+    ++values;
+  }
+};
+
 TEST(FloatBuild, HartyTablesToFloatAccuracy) {
   RTIRE_REQUIRE_SHARED_DATA();
-  const auto tg2 = LoadTyreFile(SharedData("harty/harty_tg2_motorcycle.tir"));
-  const auto car = LoadTyreFile(SharedData("harty/harty_car_205_60R15.tir"));
-  ASSERT_EQ(tg2->status, Status::kOk);
-  ASSERT_EQ(car->status, Status::kOk);
-  double worst = 0.0;
-  std::size_t rows = 0, values = 0;
-  for (const char* f : {"harty/sweep_alpha.csv", "harty/sweep_kappa.csv", "harty/sweep_camber.csv",
-                        "harty/combined_drive_alpha.csv"}) {
+  // GIVEN every Harty table of the original Fortran (double reference values), both sets
+  const HartySets sets = LoadHartySets();
+  ASSERT_TRUE(sets.ok);
+  FloatWorst worst;
+  for (const char* f : {"sweep_alpha.csv", "sweep_kappa.csv", "sweep_camber.csv", "combined_alpha_camber.csv",
+                        "combined_drive_alpha.csv", "vertical.csv", "relaxation.csv"}) {
     CsvTable t;
-    ASSERT_TRUE(ReadCsv(SharedData(f), t));
+    ASSERT_TRUE(ReadCsv(SharedData(std::string("harty/") + f), t)) << f;
+    const bool relax = t.Col("kappa_state") >= 0;
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
-      const harty::Params& p = t.Str(i, "set") == "car" ? car->model.harty : tg2->model.harty;
-      SlipInput in;
-      in.kappa = static_cast<float>(t.Num(i, "kappa"));
-      in.alpha_rad = static_cast<float>(-t.Num(i, "alpha_rad"));
-      in.gamma_rad = static_cast<float>(t.Num(i, "gamma_rad"));
-      in.mu_road = static_cast<float>(t.Num(i, "surf"));
-      in.vx_mps = t.Num(i, "dir") > 0 ? 1.0f : -1.0f;
-      in.kappa *= in.vx_mps;  // the table's running-direction slip, as the ISO slip the law takes
-      in = MakeSteadyState(in);
-      in.Fz_N = harty::VerticalForce(p, static_cast<float>(t.Num(i, "pen_m")), 0.0f);
-      const ForceOutput o = harty::Evaluate(p, in);
-      const double scale = std::max(1.0, t.Num(i, "Fz_N"));
-      for (const auto& [got, col] : {std::pair<float, const char*>{o.Fx_N, "Fx_N"}, {o.Fy_N, "Fy_N"},
-                                     {o.Mz_Nm, "Mz_Nm"}, {o.Mx_Nm, "Mx_Nm"}}) {
-        const double err = std::abs(static_cast<double>(got) - t.Num(i, col)) / scale;
-        worst = std::max(worst, err);
-        ++values;
-        ASSERT_LT(err, 1e-4) << f << " row " << i + 2 << " " << col;
+      // WHEN the float build evaluates the row (its load from the float vertical law)
+      HartyRow row = ReadHartyRow(t, i, relax);
+      const harty::Params& p = sets.Get(row.set);
+      ApplyLoad(row, p);
+      const ForceOutput o = harty::Evaluate(p, row.in);
+      // THEN every force and moment is within float accuracy of max(1, F_z)
+      const double scale = std::max(1.0, row.ref.Fz);
+      const std::string at = std::string(f) + " row " + std::to_string(i + 2);
+      for (const auto& [got, ref, col] :
+           {std::tuple<float, double, const char*>{o.Fx_N, row.ref.Fx, "Fx"}, {o.Fy_N, row.ref.Fy, "Fy"},
+            {o.Fz_N, row.ref.Fz, "Fz"}, {o.Mx_Nm, row.ref.Mx, "Mx"}, {o.My_Nm, row.ref.My, "My"},
+            {o.Mz_Nm, row.ref.Mz, "Mz"}}) {
+        worst.Add(got, ref, scale, at + " " + col);
+        ASSERT_LT(std::abs(static_cast<double>(got) - ref) / scale, 1e-4) << at << " " << col;
       }
-      ++rows;
+      ++worst.rows;
     }
   }
-  ReportReference("float-harty-fortran", "4 tables", rows, values, worst, "of max(1, F_z)");
-  // docs/conventions.md claims about 3e-7 of F_z: asserted <= 1e-6.
-  EXPECT_LE(worst, 1e-6);
+  ReportReference("float-harty-fortran", "7 tables", worst.rows, worst.values, worst.value, "of max(1, F_z)");
+  std::printf("float vs the Harty tables: worst %.3g of max(1, F_z) at %s\n", worst.value, worst.where.c_str());
+  // docs/conventions.md: 7 tables, every component, worst 5.4e-7 of max(1, F_z): at the figure
+  EXPECT_EQ(worst.values, 6 * worst.rows);
+  EXPECT_EQ(worst.rows, 8838u);
+  EXPECT_LE(worst.value, 5.4e-7);
 }
 
 TEST(FloatBuild, MagicFormulaTablesToFloatAccuracy) {
   RTIRE_REQUIRE_SHARED_DATA();
-  // GIVEN the MFeval 4.0 tables of MF 5.2, 6.1 and 6.2 (double reference values)
-  double worst = 0.0;
-  std::size_t rows = 0, values = 0;
+  // GIVEN every MFeval 4.0 table of MF 5.2, 6.1 and 6.2 (double reference values)
+  FloatWorst worst;
   for (const char* folder : {"mf52", "mf61", "mf62"}) {
     const auto tyre = LoadTyreFile(MfTirPath(folder));
     ASSERT_EQ(tyre->status, Status::kOk) << folder;
-    for (const char* file : {"pure_long.csv", "pure_lat.csv", "camber.csv", "load.csv"}) {
+    for (const char* file :
+         {"pure_long.csv", "pure_lat.csv", "camber.csv", "load.csv", "pressure.csv", "low_speed.csv", "turn_slip.csv"}) {
+      const std::string name = file;
+      if (std::string(folder) == "mf52" && (name == "pressure.csv" || name == "turn_slip.csv")) continue;  // not in 5.2
       CsvTable t;
       ASSERT_TRUE(ReadCsv(SharedData(std::string("mf/") + folder + "/" + file), t)) << file;
       for (std::size_t i = 0; i < t.rows.size(); ++i) {
-        if (std::isnan(t.Num(i, "Mz"))) continue;  // MFeval's 0/0 rows (test_mf_edges.cpp)
         // WHEN the float build evaluates the row
         const MfRow row = ReadMfRow(t, i);
         const ForceOutput o = mf::Evaluate(tyre->model.mf, row.in, row.opt);
-        // THEN forces and moments are within 1e-5 of max(1, F_z) (measured 9e-7: float rounding)
+        // THEN forces and moments are within float accuracy of max(1, F_z); M_z where MFeval
+        // gives 0/0 (NaN, test_mf_edges.cpp) is left out, as in the double build
         const double scale = std::max(1.0, t.Num(i, "Fz_in"));
+        const std::string at = std::string(folder) + "/" + file + " line " + std::to_string(i + 2);
         for (const auto& [got, col] : {std::pair<float, const char*>{o.Fx_N, "Fx"}, {o.Fy_N, "Fy"},
-                                       {o.Mx_Nm, "Mx"}, {o.My_Nm, "My"}, {o.Mz_Nm, "Mz"}}) {
-          const double err = std::abs(static_cast<double>(got) - t.Num(i, col)) / scale;
-          worst = std::max(worst, err);
-          ++values;
-          ASSERT_LT(err, 1e-5) << folder << "/" << file << " line " << i + 2 << " " << col;
+                                       {o.Fz_N, "Fz"}, {o.Mx_Nm, "Mx"}, {o.My_Nm, "My"}, {o.Mz_Nm, "Mz"}}) {
+          if (std::isnan(t.Num(i, col))) continue;
+          worst.Add(got, t.Num(i, col), scale, at + " " + col);
+          ASSERT_LT(std::abs(static_cast<double>(got) - t.Num(i, col)) / scale, 1e-5) << at << " " << col;
         }
-        ++rows;
+        ++worst.rows;
       }
     }
   }
-  ReportReference("float-mfeval", "mf52, mf61, mf62: 4 tables each", rows, values, worst, "of max(1, F_z)");
-  EXPECT_GT(rows, 100u);
-  // docs/conventions.md claims about 1e-6 of F_z for the Magic Formula: asserted <= 2e-6.
-  EXPECT_LE(worst, 2e-6);
+  ReportReference("float-mfeval", "mf52, mf61, mf62: every table", worst.rows, worst.values, worst.value,
+                  "of max(1, F_z)");
+  std::printf("float vs the MFeval tables: worst %.3g of max(1, F_z) at %s\n", worst.value, worst.where.c_str());
+  // docs/conventions.md: every table of the three families, every component, worst 2.1e-6 of
+  // max(1, F_z): at the figure
+  EXPECT_EQ(worst.rows, 2u * 10656u + 7928u);
+  EXPECT_LE(worst.value, 2.1e-6);
 }
 
 TEST(FloatBuild, EveryShippedTyreFiniteAndFlaggedForAnyInput) {
