@@ -21,7 +21,7 @@ import os
 import re
 import sys
 
-NUM = r"\d[\d,]*(?:\.\d+)?(?:[eE][-+−]?\d+)?"
+NUM = r"\d(?:[\d,]*\d)?(?:\.\d+)?(?:[eE][-+−]?\d+)?"
 UNIT = r"(\s*(?:%|mm|KB|kN|ms)(?![\w]))?"
 NUMBER = re.compile(r"(?<![\w.])(" + NUM + ")" + UNIT)
 # "a ± b unit" and "a-b unit": the unit is both numbers'; a range may be asserted as its
@@ -79,28 +79,39 @@ class Index:
     def __init__(self, root):
         self.root = root
         self.files = {p: read(p) for p in source_files(root)}
+        self.tests = None  # (suite, test) -> (file, end of the TEST(...) head)
+        self.defs = {}     # file -> its definitions (definitions())
 
     def gtest_text(self, suite, test):
         """The test's body and, recursively, the definitions in its file and the tests/ headers
         that file includes of every name the body uses (helpers, constants, structs)."""
-        pat = re.compile(r"\bTEST(?:_F|_P)?\(\s*%s\s*,\s*%s\s*\)" % (re.escape(suite), re.escape(test)))
-        for path, text in self.files.items():
-            m = pat.search(text)
-            if not m:
+        if self.tests is None:
+            self.tests = {}
+            for path, text in self.files.items():
+                if path.endswith((".cpp", ".h")):
+                    for m in TEST_HEAD.finditer(text):
+                        self.tests.setdefault((m.group(1), m.group(2)), (path, m.end()))
+        if (suite, test) not in self.tests:
+            return None
+        path, end = self.tests[(suite, test)]
+        defs = self.definitions_in(path)
+        body = braced(self.files[path], end)
+        texts, seen, todo = [body], set(), set(IDENT.findall(body))
+        while todo:
+            name = todo.pop()
+            if name in seen or name in KEYWORDS:
                 continue
-            scope = "\n".join(read(f) for f in local_includes(path, self.root))
-            body = braced(text, m.end())
-            texts, seen, todo = [body], set(), set(IDENT.findall(body))
-            while todo:
-                name = todo.pop()
-                if name in seen or name in KEYWORDS:
-                    continue
-                seen.add(name)
-                for d in definitions(scope, name):
-                    texts.append(d)
-                    todo |= set(IDENT.findall(d)) - seen
-            return "\n".join(texts)
-        return None
+            seen.add(name)
+            for d in defs.get(name, ()):
+                texts.append(d)
+                todo |= set(IDENT.findall(d)) - seen
+        return "\n".join(texts)
+
+    def definitions_in(self, path):
+        """name -> the texts defining it in the file and the tests/ headers it includes."""
+        if path not in self.defs:
+            self.defs[path] = definitions("\n".join(read(f) for f in local_includes(path, self.root)))
+        return self.defs[path]
 
     def ctest_files(self, name):
         out = []
@@ -125,10 +136,16 @@ class Index:
 
 
 IDENT = re.compile(r"\b([A-Za-z_]\w*)\b")
-KEYWORDS = {"const", "double", "float", "int", "auto", "for", "if", "else", "return", "std", "size_t", "bool",
+KEYWORDS = {"if", "while", "switch", "catch", "const", "double", "float", "int", "auto", "for", "if", "else", "return", "std", "size_t", "bool",
             "EXPECT_LT", "EXPECT_LE", "EXPECT_GT", "EXPECT_GE", "EXPECT_NEAR", "EXPECT_EQ", "ASSERT_EQ",
             "ASSERT_TRUE", "EXPECT_TRUE", "static_cast", "printf", "fabs", "abs", "max", "min", "fmax", "fmin",
             "string", "vector", "char", "void", "struct", "class", "namespace", "true", "false", "nullptr"}
+
+
+TEST_HEAD = re.compile(r"\bTEST(?:_F|_P)?\(\s*(\w+)\s*,\s*(\w+)\s*\)")
+# A struct or class head, or a function head (name, parameters, qualifiers) before its '{'.
+DEFINITION = re.compile(r"(?:\b(?:struct|class)\s+(\w+)\b[^;{]*|\b(\w+)\s*\([^;{}]*\)\s*(?:const\s*)?(?:noexcept\s*)?)(?=\{)")
+CONSTANT_DEF = re.compile(r"\b(?:constexpr|const)\b[^;{}()]*?\b(\w+)\s*(?:=|\[\]\s*=|\{)[^;]*;")
 
 
 def braced(text, start):
@@ -147,16 +164,17 @@ def braced(text, start):
     return text[start:]
 
 
-def definitions(scope, name):
-    """The definitions of name in scope: a function's or a struct's body, a constant's initialiser."""
-    out = []
-    n = re.escape(name)
-    for m in re.finditer(r"(?:\bstruct|\bclass)\s+%s\b[^;{]*(?=\{)" % n, scope):
-        out.append(braced(scope, m.start()))
-    for m in re.finditer(r"\b%s\s*\([^;{}]*\)\s*(?:const\s*)?(?:noexcept\s*)?(?=\{)" % n, scope):
-        out.append(braced(scope, m.start()))
-    for m in re.finditer(r"\b(?:constexpr|const)\b[^;{}()]*\b%s\b\s*(?:=|\[\]\s*=|\{)[^;]*;" % n, scope):
-        out.append(m.group(0))
+def definitions(scope):
+    """name -> texts: each struct's or class's body, each function's body, each constant's
+    initialiser in scope."""
+    out = {}
+    for m in DEFINITION.finditer(scope):
+        name = m.group(1) or m.group(2)
+        if name in KEYWORDS:
+            continue
+        out.setdefault(name, []).append(braced(scope, m.start()))
+    for m in CONSTANT_DEF.finditer(scope):
+        out.setdefault(m.group(1), []).append(m.group(0))
     return out
 
 
