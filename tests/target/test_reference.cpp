@@ -56,14 +56,15 @@ void HartyRows() {
     in.pen_rate_mps = static_cast<Real>(r.pen_rate_mps);
     in.Fz_N = harty::VerticalForce(p, static_cast<Real>(r.pen_m), in.pen_rate_mps);
     const ForceOutput o = harty::Evaluate(p, in);
-    bool ok = Within(o.Fx_N, r.Fx_N, r.Fz_N, tol) && Within(o.Fy_N, r.Fy_N, r.Fz_N, tol) &&
-              Within(o.Mx_Nm, r.Mx_Nm, r.Fz_N, tol) && Within(o.Mz_Nm, r.Mz_Nm, r.Fz_N, tol);
-    if (!kFloat)
-      ok = ok && Within(o.Fz_N, r.Fz_N, r.Fz_N, tol) && Within(o.My_Nm, r.My_Nm, r.Fz_N, tol);
-    if (!ok) ++bad;
+    // Every component, each one's error taken (no short cut), so the worst is the worst of all six.
+    const bool fx = Within(o.Fx_N, r.Fx_N, r.Fz_N, tol), fy = Within(o.Fy_N, r.Fy_N, r.Fz_N, tol);
+    const bool fz = Within(o.Fz_N, r.Fz_N, r.Fz_N, tol), mx = Within(o.Mx_Nm, r.Mx_Nm, r.Fz_N, tol);
+    const bool my = Within(o.My_Nm, r.My_Nm, r.Fz_N, tol), mz = Within(o.Mz_Nm, r.Mz_Nm, r.Fz_N, tol);
+    if (!(fx && fy && fz && mx && my && mz)) ++bad;
   }
   TARGET_EXPECT(kHartyRowCount == 253);  // docs/embedded.md
   TARGET_EXPECT(bad == 0);
+  if (kFloat) TARGET_EXPECT(g_worst <= 2.6e-7);  // docs/embedded.md: the float worst, at the figure
   Print("Harty: ");
   PrintUnsigned(kHartyRowCount);
   Print(" rows, ");
@@ -101,6 +102,7 @@ void MfRows() {
   }
   TARGET_EXPECT(kMfRowCount == 202);  // docs/embedded.md
   TARGET_EXPECT(bad == 0);
+  if (kFloat) TARGET_EXPECT(g_worst <= 2.3e-7);  // docs/embedded.md: the float worst, at the figure
   Print("MF 6.1: ");
   PrintUnsigned(kMfRowCount);
   Print(" rows, ");
