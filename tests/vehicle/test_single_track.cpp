@@ -173,6 +173,12 @@ TEST(SingleTrackClosedForm, Seed004Section5) {
   const LinearBicycle sheet{950, 1200, 1.9, 0.8, Cf, Cr, V};
   std::printf("seed 004 with a = 1.9 m: K %.4e s^2/m, det A %.3f (< 0: divergent)\n", sheet.K(), sheet.det());
   EXPECT_LT(sheet.det(), 0);
+  EXPECT_NEAR(sheet.K(), -8.36e-3, 5e-6);  // docs/vehicle.md's K = -8.36e-3 s^2/m
+  // The sheet's Y_r/V = -74 794 is -(a C_f - b C_r) with a = 1.9 m, not divided by V; its
+  // N_beta = 40 102 is a C_f - b C_r neither with a = 1.9 m nor with the 65/35 split.
+  EXPECT_NEAR(-(1.9 * Cf - 0.8 * Cr), -74794, 1);
+  EXPECT_GT(std::fabs((1.9 * Cf - 0.8 * Cr) - 40102), 1000);
+  EXPECT_GT(std::fabs((0.35 * L * Cf - 0.65 * L * Cr) - 40102), 1000);
 }
 
 TEST(SingleTrack, StepDoesNotAllocate) {
