@@ -1,6 +1,7 @@
 #include "rtire/roads/envelope.h"
 
 #include <cmath>
+#include <limits>
 
 #include "rmath_inline.h"  // deterministic elementary functions (rtire/rmath.h), inline
 
@@ -9,6 +10,9 @@ namespace {
 
 // 1 / golden ratio: each golden-section step keeps this fraction of the bracket.
 constexpr Real kInvPhi = Real(0.6180339887498949);
+// A profile segment shorter than this has no slope of its own: its ends are the same point, and
+// a slope from it would cancel badly against the lift at the window's ends.
+constexpr Real kMinSegment_m = Real(1e-9);
 
 bool PositiveFinite(Real x) noexcept { return std::isfinite(x) && x > 0; }
 
@@ -83,6 +87,150 @@ bool CamRest(const EnvelopeSetup& s, HeightAt&& z_at, Real& rest_m) noexcept {
   return true;
 }
 
+// The contour's slope g'(xi) for 0 <= xi < a: (b / a) t^(c-1) (1 - t^c)^(1/c - 1), t = xi / a.
+Real CamSlope(const CamGeometry& geo, Real xi_m) noexcept {
+  const Real t = xi_m / geo.half_length_m;
+  if (!(t > 0)) return geo.exponent > 1 ? Real(0) : geo.half_height_m / geo.half_length_m;
+  const Real inner = 1 - rmath::inl::PowPos(t, geo.exponent);
+  if (!(inner > 0)) return std::numeric_limits<Real>::infinity();
+  return geo.half_height_m / geo.half_length_m * rmath::inl::PowPos(t, geo.exponent - 1) *
+         rmath::inl::PowPos(inner, 1 / geo.exponent - 1);
+}
+
+// The offset xi* in [0, span] where the contour's slope reaches m >= 0 (bisection: g' rises).
+Real ConjugateOffset(const EnvelopeSetup& s, Real m) noexcept {
+  Real lo = 0, hi = s.span_m;
+  for (int i = 0; i < 60; ++i) {
+    const Real mid = (lo + hi) / 2;
+    if (CamSlope(s.geo, mid) < m) lo = mid;
+    else hi = mid;
+  }
+  return (lo + hi) / 2;
+}
+
+// For a line of slope m: the offset xi* in [-span, span] maximising m xi - g(xi), from the
+// conjugate table (beyond max_slope: the span's end).
+RTIRE_RMATH_INLINE Real TangencyOffset(const EnvelopeSetup& s, Real m) noexcept {
+  const Real f = std::abs(m) * s.inv_conj_step;
+  Real xi = s.span_m;
+  if (f < static_cast<Real>(kConjugateTable - 1)) {
+    const std::int32_t i = static_cast<std::int32_t>(f);
+    xi = s.conj_xi_m[i] + (f - static_cast<Real>(i)) * (s.conj_xi_m[i + 1] - s.conj_xi_m[i]);
+  }
+  return m < 0 ? -xi : xi;
+}
+
+// That maximum, the lift g*(m) = max over [-span, span] of m xi - g(xi), m.
+Real ConjugateLift(const EnvelopeSetup& s, Real m) noexcept {
+  const Real am = std::abs(m);
+  const Real f = am * s.inv_conj_step;
+  if (!(f < static_cast<Real>(kConjugateTable - 1))) return am * s.span_m - s.table_g_m[kContourTable - 1];
+  const std::int32_t i = static_cast<std::int32_t>(f);
+  return s.conj_lift_m[i] + (f - static_cast<Real>(i)) * (s.conj_lift_m[i + 1] - s.conj_lift_m[i]);
+}
+
+// The contour from the table for |xi| <= span (the profile's nodes within a window): no clamp.
+RTIRE_RMATH_INLINE Real ContourInSpan(const EnvelopeSetup& s, Real xi_m) noexcept {
+  const Real f = std::abs(xi_m) * s.inv_table_step_1pm;
+  const std::int32_t i = static_cast<std::int32_t>(f);  // <= kContourTable - 1: the table's padding
+  const Real t = f - static_cast<Real>(i);
+  return s.table_g_m[i] + t * (s.table_g_m[i + 1] - s.table_g_m[i]);
+}
+
+// The segment k in [lo, hi) with s_m[k] < s <= s_m[k+1] (lo for s <= s_m[lo], hi - 1 for s >
+// s_m[hi]): a bisection over the increasing nodes.
+std::int32_t SegmentBelow(const Real* s_m, std::int32_t lo, std::int32_t hi, Real s) noexcept {
+  while (hi - lo > 1) {
+    const std::int32_t mid = (lo + hi) / 2;
+    if (s_m[mid] < s) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
+
+// One row's cams on a profile linear between its nodes (s_m increasing, covering every cam's
+// window [d - span, d + span]): H[c] = max over the window of z(d_c + xi) - g(xi). On each
+// segment z - g is concave, so the maximum is at a node, at a window's end, or at a segment's
+// tangency point d + xi*(m), where the contour's slope is the segment's.
+void ProfileCams(const EnvelopeSetup& st, const Real* s_m, const Real* z_m, std::int32_t n, const Real (&d)[3],
+                 Real (&H)[3]) noexcept {
+  // Segment k holds its tangency point for a cam centred in (tangent_lo[k], tangent_hi[k]).
+  Real slope[kMaxProfileNodes], tangent_lo[kMaxProfileNodes], tangent_hi[kMaxProfileNodes];
+  for (std::int32_t k = 0; k + 1 < n; ++k) {
+    const Real ds = s_m[k + 1] - s_m[k];
+    slope[k] = ds > kMinSegment_m ? (z_m[k + 1] - z_m[k]) / ds : Real(0);
+    const Real xi = TangencyOffset(st, slope[k]);
+    tangent_lo[k] = s_m[k] - xi;
+    tangent_hi[k] = s_m[k + 1] - xi;
+  }
+  const Real span = st.span_m, g_span = st.table_g_m[kContourTable - 1];
+  for (int c = 0; c < 3; ++c) {
+    const Real dc = d[c], w0 = dc - span, w1 = dc + span;
+    // The segments holding the window's start (s_k0 < w0 <= s_k0+1), centre and end.
+    const std::int32_t k0 = SegmentBelow(s_m, 0, n - 1, w0);
+    const std::int32_t kc = SegmentBelow(s_m, k0, n - 1, dc);
+    const std::int32_t k1 = SegmentBelow(s_m, kc, n - 1, w1);
+    // The window's ends, then (an early high value to skip nodes against) the node below dc.
+    Real best = z_m[k0] + slope[k0] * (w0 - s_m[k0]) - g_span;
+    const Real end = z_m[k1] + slope[k1] * (w1 - s_m[k1]) - g_span;
+    if (end > best) best = end;
+    if (kc > k0) {
+      const Real centre = z_m[kc] - ContourInSpan(st, s_m[kc] - dc);
+      if (centre > best) best = centre;
+    }
+    for (std::int32_t k = k0; k < k1; ++k) {
+      if (tangent_lo[k] < dc && dc < tangent_hi[k]) {
+        const Real v = z_m[k] + slope[k] * (dc - s_m[k]) + ConjugateLift(st, slope[k]);
+        if (v > best) best = v;
+      }
+      // The node ending segment k, inside the window; g >= 0, so a node no higher than the
+      // best cannot beat it.
+      if (z_m[k + 1] > best) {
+        const Real v = z_m[k + 1] - ContourInSpan(st, s_m[k + 1] - dc);
+        if (v > best) best = v;
+      }
+    }
+    if (tangent_lo[k1] < dc && dc < tangent_hi[k1]) {
+      const Real v = z_m[k1] + slope[k1] * (dc - s_m[k1]) + ConjugateLift(st, slope[k1]);
+      if (v > best) best = v;
+    }
+    H[c] = best;
+  }
+}
+
+// The effective road from the rows' cam heights (front, middle, rear per row).
+struct RowSums {
+  Real h = 0, slope = 0, curv = 0, yh = 0;
+  void Add(const EnvelopeSetup& s, Real y_m, const Real (&H)[3]) noexcept {
+    const Real half = s.geo.spacing_m / 2;
+    const Real row_h = (H[0] + H[2]) / 2;
+    h += row_h;
+    slope += (H[0] - H[2]) / s.geo.spacing_m;
+    curv += (H[0] - 2 * H[1] + H[2]) / (half * half);
+    yh += y_m * row_h;
+  }
+};
+
+// Every row's cams on its grid profile (GridProfile): false when the road is not a grid or the
+// grid cannot give a row's profile, and the point search decides.
+bool ProfileEnvelope(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Real cos_h, Real sin_h,
+                     RowSums& sums) noexcept {
+  if (road.kind != RoadKind::kGrid || road.grid == nullptr) return false;
+  const Real half = s.geo.spacing_m / 2;
+  const Real d[3] = {half, 0, -half};  // front, middle, rear
+  Real node_s[kMaxProfileNodes], node_z[kMaxProfileNodes];
+  for (std::int32_t j = 0; j < s.geo.rows; ++j) {
+    const Real yj = s.row_y_m[j];
+    const std::int32_t n = GridProfile(*road.grid, x_m - sin_h * yj, y_m + cos_h * yj, cos_h, sin_h,
+                                       -half - s.span_m, half + s.span_m, kMaxProfileNodes, node_s, node_z);
+    if (n < 2) return false;
+    Real H[3];
+    ProfileCams(s, node_s, node_z, n, d, H);
+    sums.Add(s, yj, H);
+  }
+  return true;
+}
+
 }  // namespace
 
 Real CamContour(const CamGeometry& geo, Real xi_m) noexcept {
@@ -145,7 +293,20 @@ Status ConfigureEnvelope(const CamGeometry& geo, EnvelopeSetup& out) noexcept {
   }
   for (std::int32_t k = 0; k < kContourTable; ++k)
     s.table_g_m[k] = CamContour(geo, s.span_m * static_cast<Real>(k) / static_cast<Real>(kContourTable - 1));
+  s.table_g_m[kContourTable] = s.table_g_m[kContourTable - 1];  // |xi| rounded up to the span
   s.inv_table_step_1pm = static_cast<Real>(kContourTable - 1) / s.span_m;
+  // The conjugate tables over m in [0, g'(span)] (g' at the span's end, where the contour
+  // reaches b, is infinite: the last finite slope below it then).
+  Real max_slope = CamSlope(geo, s.span_m);
+  if (!std::isfinite(max_slope)) max_slope = CamSlope(geo, s.span_m * (1 - Real(1) / Real(1 << 20)));
+  s.max_slope = max_slope;
+  s.inv_conj_step = static_cast<Real>(kConjugateTable - 1) / max_slope;
+  for (std::int32_t k = 0; k < kConjugateTable; ++k) {
+    const Real m = max_slope * static_cast<Real>(k) / static_cast<Real>(kConjugateTable - 1);
+    const Real xi = ConjugateOffset(s, m);
+    s.conj_xi_m[k] = xi;
+    s.conj_lift_m[k] = m * xi - CamContourTable(s, xi);
+  }
   Real sxx = 0;
   for (std::int32_t j = 0; j < geo.rows; ++j) {
     const Real y = (static_cast<Real>(j) + Real(0.5)) * geo.width_m / static_cast<Real>(geo.rows) -
@@ -165,40 +326,57 @@ Status EvaluateEnvelope(const EnvelopeSetup& s, const Road& road, Real x_m, Real
   return EvaluateEnvelopeDir(s, road, x_m, y_m, cos_h, sin_h, out);
 }
 
-Status EvaluateEnvelopeDir(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Real cos_h, Real sin_h,
-                           EffectiveRoad& out) noexcept {
-  const Real half = s.geo.spacing_m / 2;
-  const Real centres[3] = {half, 0, -half};  // front, middle, rear
+namespace {
+
+// The cams' own result and whether the grid profile gave it (its lift on an incline is then
+// the conjugate table's, ProfileLift).
+Status Envelope(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Real cos_h, Real sin_h,
+                EffectiveRoad& out, bool& profiled) noexcept {
+  RowSums sums;
   GridHint hint;
-  Real sum_h = 0, sum_slope = 0, sum_curv = 0, sum_yh = 0;
-  for (std::int32_t j = 0; j < s.geo.rows; ++j) {
-    const Real yj = s.row_y_m[j];
-    Real H[3] = {0, 0, 0};
-    for (int c = 0; c < 3; ++c) {
-      const Real d = centres[c];
-      const auto z_at = [&](Real xi, Real& z) {
-        const Real along = d + xi;
-        return RoadHeight(road, x_m + cos_h * along - sin_h * yj, y_m + sin_h * along + cos_h * yj, z, &hint);
-      };
-      if (!CamRest(s, z_at, H[c])) return Status::kNonFinite;
+  profiled = ProfileEnvelope(s, road, x_m, y_m, cos_h, sin_h, sums);
+  if (!profiled) {
+    // The point search: every cam on its own road heights.
+    sums = RowSums{};
+    const Real half = s.geo.spacing_m / 2;
+    const Real centres[3] = {half, 0, -half};  // front, middle, rear
+    for (std::int32_t j = 0; j < s.geo.rows; ++j) {
+      const Real yj = s.row_y_m[j];
+      Real H[3] = {0, 0, 0};
+      for (int c = 0; c < 3; ++c) {
+        const Real d = centres[c];
+        const auto z_at = [&](Real xi, Real& z) {
+          const Real along = d + xi;
+          return RoadHeight(road, x_m + cos_h * along - sin_h * yj, y_m + sin_h * along + cos_h * yj, z, &hint);
+        };
+        if (!CamRest(s, z_at, H[c])) return Status::kNonFinite;
+      }
+      sums.Add(s, yj, H);
     }
-    const Real row_h = (H[0] + H[2]) / 2;
-    sum_h += row_h;
-    sum_slope += (H[0] - H[2]) / s.geo.spacing_m;
-    sum_curv += (H[0] - 2 * H[1] + H[2]) / (half * half);
-    sum_yh += yj * row_h;
   }
   const Real n = static_cast<Real>(s.geo.rows);
   EffectiveRoad e;
-  e.height_m = sum_h / n;
-  e.slope_x = sum_slope / n;
-  e.curvature_1pm = sum_curv / n;
-  e.slope_y = s.row_y_sxx_m2 > 0 ? sum_yh / s.row_y_sxx_m2 : Real(0);
+  e.height_m = sums.h / n;
+  e.slope_x = sums.slope / n;
+  e.curvature_1pm = sums.curv / n;
+  e.slope_y = s.row_y_sxx_m2 > 0 ? sums.yh / s.row_y_sxx_m2 : Real(0);
   RoadPoint centre;
   if (QueryRoad(road, x_m, y_m, centre, &hint) != Status::kOk) return Status::kNonFinite;
   e.mu_scale = centre.mu_scale;
   out = e;
   return Status::kOk;
+}
+
+// The lift of the profile path's cams on an incline of slope k: the conjugate table's g*(k),
+// the value the profile path gives on a plane, so that the two cancel to rounding.
+Real ProfileLift(const EnvelopeSetup& s, Real slope) noexcept { return ConjugateLift(s, slope); }
+
+}  // namespace
+
+Status EvaluateEnvelopeDir(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Real cos_h, Real sin_h,
+                           EffectiveRoad& out) noexcept {
+  bool profiled = false;
+  return Envelope(s, road, x_m, y_m, cos_h, sin_h, out, profiled);
 }
 
 Real CamInclineOffset(const EnvelopeSetup& s, Real slope) noexcept {
@@ -220,12 +398,13 @@ Status EnvelopeContact(const EnvelopeSetup& s, const Road& road, Real x_m, Real 
 Status EnvelopeContactDir(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Real cos_h, Real sin_h,
                           RoadSample& out) noexcept {
   EffectiveRoad e;
-  if (const Status st = EvaluateEnvelopeDir(s, road, x_m, y_m, cos_h, sin_h, e); st != Status::kOk) return st;
+  bool profiled = false;
+  if (const Status st = Envelope(s, road, x_m, y_m, cos_h, sin_h, e, profiled); st != Status::kOk) return st;
   // The effective gradient in E, and the normal (-dz/dx, -dz/dy, 1) normalised.
   const Real gx = e.slope_x * cos_h - e.slope_y * sin_h;
   const Real gy = e.slope_x * sin_h + e.slope_y * cos_h;
   const Vec3 n(-gx, -gy, 1);
-  out.point_E_m = Vec3(x_m, y_m, e.height_m - CamInclineOffset(s, e.slope_x));
+  out.point_E_m = Vec3(x_m, y_m, e.height_m - (profiled ? ProfileLift(s, e.slope_x) : CamInclineOffset(s, e.slope_x)));
   out.normal_E = n / n.norm();
   out.velocity_E_mps = Vec3::Zero();
   out.mu_scale = e.mu_scale;

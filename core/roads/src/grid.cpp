@@ -364,6 +364,93 @@ bool GridHeight(const GridRoad& g, Real x, Real y, Real& z, GridHint* hint) noex
 }
 
 
+namespace {
+
+// GridProfile's row crossings on a plain grid: count rows from k0 in steps of dk, the first at
+// s_first with the fraction fv_first across the long sections, ds_m and dfv apart, appended to
+// s_m[], z_m[] from index n. false on a NaN cell or beyond the long sections.
+template <typename Z>
+bool PlainRowNodes(const GridRoad& g, const Z* zs, std::int32_t k0, std::int32_t dk, std::int32_t count,
+                   Real s_first, Real ds_m, Real fv_first, Real dfv, std::int32_t& n, Real* s_m,
+                   Real* z_m) noexcept {
+  const Z* row = zs + static_cast<std::int64_t>(k0) * g.n_v;
+  const std::int64_t row_step = static_cast<std::int64_t>(dk) * g.n_v;
+  // fv is linear in the step: inside the long sections at both ends, inside at every node.
+  const Real fv_last = fv_first + static_cast<Real>(count - 1) * dfv;
+  if (count > 0 && !(fv_first >= 0 && fv_first < g.v_cells && fv_last >= 0 && fv_last < g.v_cells)) return false;
+  Real step = 0;
+  for (std::int32_t i = 0; i < count; ++i, step += 1, row += row_step) {
+    const Real fv = fv_first + step * dfv;  // a rounding below 0 truncates to cell 0
+    std::int32_t iv = static_cast<std::int32_t>(fv);
+    if (iv > g.n_v - 2) iv = g.n_v - 2;  // a rounding up to the last long section
+    const Real z0 = static_cast<Real>(row[iv]);
+    const Real z = z0 + (fv - static_cast<Real>(iv)) * (static_cast<Real>(row[iv + 1]) - z0);
+    if (std::isnan(z)) return false;
+    s_m[n] = s_first + step * ds_m;
+    z_m[n] = z;
+    ++n;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::int32_t GridProfile(const GridRoad& g, Real x, Real y, Real dir_x, Real dir_y, Real s_from, Real s_to,
+                         std::int32_t max_nodes, Real* s_m, Real* z_m) noexcept {
+  if (!g.prepared || g.ref_x_m != nullptr || g.v_m != nullptr || max_nodes < 2 || !(s_to > s_from)) return 0;
+  // u and v at s = 0 and their rates along the line.
+  const Real dx = x - g.x0_m, dy = y - g.y0_m;
+  const Real u0 = g.u_first_m + (dx * g.cos_phi0 + dy * g.sin_phi0);
+  const Real v0 = dy * g.cos_phi0 - dx * g.sin_phi0;
+  const Real du_ds = dir_x * g.cos_phi0 + dir_y * g.sin_phi0;
+  const Real dv_ds = dir_y * g.cos_phi0 - dir_x * g.sin_phi0;
+  // Rows crossed per metre against long sections crossed per metre (false for NaN too).
+  if (!(std::abs(du_ds) > 0) || !(std::abs(du_ds) * g.inv_u_inc >= std::abs(dv_ds) * g.inv_v_inc)) return 0;
+  const Real fu_from = (u0 + s_from * du_ds - g.u_first_m) * g.inv_u_inc;
+  const Real fu_to = (u0 + s_to * du_ds - g.u_first_m) * g.inv_u_inc;
+  const Real f_lo = fu_from < fu_to ? fu_from : fu_to, f_hi = fu_from < fu_to ? fu_to : fu_from;
+  if (!(f_lo >= 0 && f_hi < g.u_cells)) return 0;
+  // The rows strictly between the ends: k_first .. k_last.
+  const std::int32_t k_first = static_cast<std::int32_t>(f_lo) + 1;
+  std::int32_t k_last = static_cast<std::int32_t>(f_hi);
+  if (!(static_cast<Real>(k_last) < f_hi)) --k_last;
+  const std::int32_t crossings = k_last >= k_first ? k_last - k_first + 1 : 0;
+  if (crossings > max_nodes - 2) return 0;
+  std::int32_t n = 0;
+  const auto node = [&](Real s) {
+    Real z = 0;
+    if (!FastCell(g, u0 + s * du_ds, v0 + s * dv_ds, z, nullptr, nullptr)) return false;
+    s_m[n] = s;
+    z_m[n] = z;
+    ++n;
+    return true;
+  };
+  if (!node(s_from)) return 0;
+  const Real s_per_row = g.u_inc_m / du_ds;  // signed: s increases with k when du_ds > 0
+  std::int32_t k0 = du_ds > 0 ? k_first : k_last, count = crossings;
+  const std::int32_t dk = du_ds > 0 ? 1 : -1;
+  const auto crossing_s = [&](std::int32_t k) { return s_from + (static_cast<Real>(k) - fu_from) * s_per_row; };
+  // Rounding: the nodes strictly increasing, the crossings strictly inside (s_from, s_to).
+  while (count > 0 && !(crossing_s(k0) > s_from)) {
+    k0 += dk;
+    --count;
+  }
+  while (count > 0 && !(crossing_s(k0 + (count - 1) * dk) < s_to)) --count;
+  const Real s_first = crossing_s(k0), ds_m = s_per_row * static_cast<Real>(dk);
+  if (g.plain) {
+    // Heights only: a node on row k is the row's linear interpolation in v.
+    const Real fv_first = (v0 + s_first * dv_ds - g.v_first_m) * g.inv_v_inc, dfv = ds_m * dv_ds * g.inv_v_inc;
+    const bool ok = g.z_f32_m != nullptr
+                        ? PlainRowNodes(g, g.z_f32_m, k0, dk, count, s_first, ds_m, fv_first, dfv, n, s_m, z_m)
+                        : PlainRowNodes(g, g.z_f64_m, k0, dk, count, s_first, ds_m, fv_first, dfv, n, s_m, z_m);
+    if (!ok) return 0;
+  } else {
+    for (std::int32_t i = 0; i < count; ++i)
+      if (!node(s_first + static_cast<Real>(i) * ds_m)) return 0;
+  }
+  return node(s_to) ? n : 0;
+}
+
 GridPoint EvaluateGridUV(const GridRoad& g, Real u, Real v) noexcept {
   GridPoint p;
   p.u_m = u;

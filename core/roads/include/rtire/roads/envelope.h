@@ -30,6 +30,12 @@ inline constexpr std::int32_t kCamRefineSteps = 24;  ///< golden-section steps p
 /// Entries of the contour table over [0, span] the refinement interpolates (linear: its error
 /// is below (span / 512)^2 / 8 * max g'', 1e-6 m for a 0.31 m cam).
 inline constexpr std::int32_t kContourTable = 513;
+/// Entries of the conjugate tables over contour slopes m in [0, g'(span)]: the offset
+/// xi*(m) where g' = m, and the lift g*(m) = m xi* - g(xi*) (linear interpolation).
+inline constexpr std::int32_t kConjugateTable = 513;
+/// Profile nodes per row on a grid road (GridProfile): the profile spans l_s + 2 span, so a
+/// grid whose rows are at least (l_s + 2 span) / (kMaxProfileNodes - 2) apart takes the profile path.
+inline constexpr std::int32_t kMaxProfileNodes = 128;
 
 /// The cams' geometry.
 struct CamGeometry {
@@ -75,8 +81,12 @@ struct EnvelopeSetup {
   Real g_m[kMaxCamSamples] = {};     ///< g at them, m
   Real row_y_m[kMaxCamRows] = {};    ///< each row's lateral offset from the wheel centre, m
   Real row_y_sxx_m2 = 0;             ///< sum of row_y^2 (the lateral fit's denominator), m^2
-  Real table_g_m[kContourTable] = {};  ///< g at xi = span * k / (kContourTable - 1), m
+  Real table_g_m[kContourTable + 1] = {};  ///< g at xi = span * k / (kContourTable - 1), m; the last twice
   Real inv_table_step_1pm = 0;       ///< (kContourTable - 1) / span, 1/m
+  Real max_slope = 0;                ///< g'(span): the steepest contour slope searched, -
+  Real conj_xi_m[kConjugateTable] = {};    ///< xi*(m) at m = max_slope * k / (kConjugateTable - 1), m
+  Real conj_lift_m[kConjugateTable] = {};  ///< g*(m) there, m
+  Real inv_conj_step = 0;            ///< (kConjugateTable - 1) / max_slope, -
 };
 
 /// kInvalidArgument for a geometry outside the ranges above.

@@ -129,6 +129,20 @@ GridPoint EvaluateGridUV(const GridRoad& grid, Real u_m, Real v_m) noexcept;
 /// The height at (x, y) in E: GridXYToUV then EvaluateGridUV; the gradient in E.
 GridPoint EvaluateGrid(const GridRoad& grid, Real x_m, Real y_m, GridHint* hint = nullptr) noexcept;
 
+/// The heights along the line (x_m, y_m) + s (dir_x, dir_y) in E (dir a unit vector), s from
+/// s_from_m to s_to_m (m, s_to_m > s_from_m), as a profile linear between its nodes: s_from_m,
+/// every crossing of a row (a line u = const) between, s_to_m, in increasing s, each node's
+/// height exact. Between two nodes the line stays in one row interval, where the bilinear
+/// surface is linear along u: the profile is exact along the reference line and differs from
+/// the surface only by the cell's twist times the lateral travel in the interval elsewhere.
+/// For a prepared grid with a straight reference line and uniform long sections, on a line
+/// that crosses rows at least as often as long sections. Returns the number of nodes (2 ..
+/// max_nodes) written to s_m[] and z_m[], or 0 when the grid cannot give the profile this way
+/// (any other grid or line, a node beyond the grid or on a NaN cell, more than max_nodes
+/// nodes): the caller then queries points.
+std::int32_t GridProfile(const GridRoad& grid, Real x_m, Real y_m, Real dir_x, Real dir_y, Real s_from_m,
+                         Real s_to_m, std::int32_t max_nodes, Real* s_m, Real* z_m) noexcept;
+
 /// A curved reference line from its heading channel, as OpenCRG's loader builds it: row i+1
 /// lies u_inc_m from row i along phi_rad[i+1] (phi_rad[0] is the start heading). With the end
 /// point given (has_end), the backward integration from the end and the forward one from the
