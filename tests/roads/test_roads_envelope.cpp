@@ -1,7 +1,9 @@
 // The grid road's geometry and the tandem elliptical cams: the plane degeneracy (envelope ==
 // point on any plane), and the effective road over a step and a cleat against a brute-force
 // sampling of the cam over the bilinear surface (a different method, computed here).
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -96,6 +98,120 @@ void ExpectEnvelopeMatchesBruteForce(double (*profile)(double), const char* what
 
 TEST(Envelope, StepMatchesBruteForceCam) { ExpectEnvelopeMatchesBruteForce(Step20, "step 20 mm"); }
 TEST(Envelope, CleatMatchesBruteForceCam) { ExpectEnvelopeMatchesBruteForce(Cleat10x50, "cleat 10 x 50 mm"); }
+
+// A grid that varies along u and across v: 1 cm rows, 10 cm long sections, a smooth swell plus a
+// 10 mm step at u = 2 m that starts at v = -0.3 m (so a row crosses it or not).
+struct RoughGrid {
+  std::vector<float> z;
+  roads::GridRoad g;
+  explicit RoughGrid(bool prepare) {
+    g.n_u = 401;
+    g.u_inc_m = 0.01;
+    g.n_v = 31;
+    g.v_first_m = -1.5;
+    g.v_inc_m = 0.1;
+    z.resize(static_cast<std::size_t>(g.n_u * g.n_v));
+    for (int i = 0; i < g.n_u; ++i)
+      for (int j = 0; j < g.n_v; ++j) {
+        const double u = i * g.u_inc_m, v = g.v_first_m + j * g.v_inc_m;
+        const double swell = 0.004 * std::sin(7.0 * u) * std::cos(3.0 * v);
+        const double step = (u >= 2.0 - 1e-9 && v >= -0.3 - 1e-9) ? 0.01 : 0.0;
+        z[static_cast<std::size_t>(i * g.n_v + j)] = static_cast<float>(swell + step);
+      }
+    g.z_f32_m = z.data();
+    if (prepare) {
+      EXPECT_EQ(roads::PrepareGrid(g), Status::kOk);
+    }
+  }
+};
+
+// GIVEN the same grid prepared (the cams on each row's profile) and unprepared (GridProfile
+// declines it: every cam searches its own road heights) WHEN the envelope is evaluated along
+// paths at several headings, forwards and backwards THEN the two methods agree within 0.05 mm
+// in height and 0.001 in slope.
+TEST(Envelope, RowProfileAgreesWithThePointSearch) {
+  const RoughGrid fast(true), slow(false);
+  const roads::Road fast_road = roads::MakeGridRoad(fast.g), slow_road = roads::MakeGridRoad(slow.g);
+  static roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  double worst_h = 0, worst_s = 0, worst_y = 0, worst_c = 0;
+  for (const double heading : {0.0, 0.05, -0.3, 0.6, 3.14159265358979, 2.9})
+    for (double t = -0.4; t <= 0.4; t += 0.0037) {
+      const double x = 2.0 + t * std::cos(heading), y = -0.3 + 0.02 + t * std::sin(heading);
+      roads::EffectiveRoad a, b;
+      ASSERT_EQ(roads::EvaluateEnvelope(setup, fast_road, x, y, heading, a), Status::kOk);
+      ASSERT_EQ(roads::EvaluateEnvelope(setup, slow_road, x, y, heading, b), Status::kOk);
+      worst_h = std::max(worst_h, std::abs(a.height_m - b.height_m));
+      worst_s = std::max(worst_s, std::abs(a.slope_x - b.slope_x));
+      worst_y = std::max(worst_y, std::abs(a.slope_y - b.slope_y));
+      worst_c = std::max(worst_c, std::abs(a.curvature_1pm - b.curvature_1pm));
+    }
+  EXPECT_LE(worst_h, 0.05e-3);
+  EXPECT_LE(worst_s, 0.001);
+  EXPECT_LE(worst_y, 0.001);
+  std::printf("[envelope] row profile vs point search: height %.3g m, slope_x %.3g, slope_y %.3g, curvature %.3g 1/m\n",
+              worst_h, worst_s, worst_y, worst_c);
+}
+
+// GIVEN a grid that is a plane (slope and banking channels, the grid's general nodes) WHEN the
+// envelope contact and the point contact are evaluated at several wheel headings THEN they give
+// the same plane within 1e-9 m and 1e-9 rad (the profile path's lift cancels its own).
+TEST(Envelope, GridPlaneGivesThePointContactPlane) {
+  std::vector<double> z(401 * 31, 0.0);
+  std::vector<Real> bank(401, 0.04), refz(401);
+  for (int i = 0; i < 401; ++i) refz[static_cast<std::size_t>(i)] = 0.15 * 0.01 * i;
+  roads::GridRoad g;
+  g.n_u = 401;
+  g.u_inc_m = 0.01;
+  g.n_v = 31;
+  g.v_first_m = -1.5;
+  g.v_inc_m = 0.1;
+  g.z_f64_m = z.data();
+  g.bank = bank.data();
+  g.has_bank = true;
+  g.ref_z_m = refz.data();
+  ASSERT_EQ(roads::PrepareGrid(g), Status::kOk);
+  const roads::Road road = roads::MakeGridRoad(g);
+  static roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  for (const double heading : {0.0, 0.2, -0.5, 3.0}) {
+    RoadSample point, env;
+    ASSERT_EQ(roads::PointContact(road, 2.0, 0.1, point), Status::kOk);
+    ASSERT_EQ(roads::EnvelopeContact(setup, road, 2.0, 0.1, heading, env), Status::kOk);
+    EXPECT_NEAR(env.point_E_m.z(), point.point_E_m.z(), 1e-9) << heading;
+    EXPECT_LE(env.normal_E.cross(point.normal_E).norm(), 1e-9) << heading;
+  }
+}
+
+// GridProfile: its nodes are the ends and every row crossed between, in increasing s, each at
+// the grid's own height there; it declines lines it cannot give exactly.
+TEST(GridRoad, ProfileNodesAreTheRowCrossings) {
+  const RoughGrid t(true);
+  Real s[64], z[64];
+  const double heading = 0.1, c = std::cos(heading), sn = std::sin(heading);
+  const std::int32_t n = roads::GridProfile(t.g, 1.5, 0.2, c, sn, -0.1, 0.2, 64, s, z);
+  // 0.3 m at 0.1 rad crosses 1 cm rows floor or ceil of 0.3 cos(0.1) / 0.01 = 29.85 times.
+  ASSERT_GE(n, 31);
+  ASSERT_LE(n, 32);
+  EXPECT_EQ(s[0], -0.1);
+  EXPECT_EQ(s[n - 1], 0.2);
+  for (std::int32_t k = 0; k < n; ++k) {
+    if (k > 0) {
+      EXPECT_GT(s[k], s[k - 1]);
+    }
+    const double x = 1.5 + s[k] * c, y = 0.2 + s[k] * sn;
+    EXPECT_NEAR(z[k], roads::EvaluateGrid(t.g, x, y).z_m, 1e-12) << k;
+    if (k > 0 && k < n - 1) {
+      const double fu = x / t.g.u_inc_m;  // straight line from the origin along +x: u = x
+      EXPECT_NEAR(fu, std::round(fu), 1e-9) << k;
+    }
+  }
+  EXPECT_EQ(roads::GridProfile(t.g, 1.5, 0.2, c, sn, -0.1, 0.2, 16, s, z), 0);  // more nodes than given
+  EXPECT_EQ(roads::GridProfile(t.g, 1.5, 0.2, 0.0, 1.0, -0.1, 0.2, 64, s, z), 0);  // across the long sections
+  EXPECT_EQ(roads::GridProfile(t.g, 3.95, 0.2, 1.0, 0.0, -0.1, 0.2, 64, s, z), 0);  // beyond the last row
+  const RoughGrid unprepared(false);
+  EXPECT_EQ(roads::GridProfile(unprepared.g, 1.5, 0.2, c, sn, -0.1, 0.2, 64, s, z), 0);
+}
 
 // Over a cleat shorter than the contact length the effective height stays below the cleat.
 TEST(Envelope, CleatShorterThanPatchStaysBelowItsHeight) {
