@@ -389,6 +389,40 @@ TEST(GridRoad, BorderModesInU) {
   EXPECT_EQ(roads::EvaluateGridUV(g, 5, 0).status, roads::GridEval::kOutside);
 }
 
+// GIVEN a prepared curved grid (a circle of radius 20 m) WHEN the height alone is asked, with and
+// without a hint, inside the rows and beyond both ends THEN it is EvaluateGrid's height within
+// 1e-12 m (the lean cell position from the walk against XYToUVDir's u).
+TEST(GridRoad, CurvedHeightEqualsEvaluateGrid) {
+  const int n = 101;
+  std::vector<Real> phi(n), x(n), y(n);
+  for (int i = 0; i < n; ++i) phi[static_cast<std::size_t>(i)] = i * 0.5 / 20.0;
+  ASSERT_EQ(roads::PrepareReferenceLine(phi.data(), n, 0.5, 0, 0, false, 0, 0, x.data(), y.data()), Status::kOk);
+  std::vector<float> z(static_cast<std::size_t>(n) * 5);
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.001f * static_cast<float>(i % 11);
+  roads::GridRoad g;
+  g.n_u = n;
+  g.u_inc_m = 0.5;
+  g.n_v = 5;
+  g.v_first_m = -2;
+  g.v_inc_m = 1;
+  g.z_f32_m = z.data();
+  g.ref_x_m = x.data();
+  g.ref_y_m = y.data();
+  ASSERT_EQ(roads::PrepareGrid(g), Status::kOk);
+  ASSERT_TRUE(g.plain);
+  roads::GridHint hint;
+  for (int k = 0; k < 500; ++k) {
+    const double s = -3 + 0.113 * k, r = 20 - 1.9 + 0.0076 * k;  // arc length from before the start to beyond the end
+    const double px = s < 0 ? s : r * std::sin(s / 20), py = s < 0 ? 20 - r : 20 - r * std::cos(s / 20);
+    const roads::GridPoint p = roads::EvaluateGrid(g, px, py);
+    Real h = 0, h_hint = 0;
+    ASSERT_EQ(roads::GridHeight(g, px, py, h), p.status == roads::GridEval::kOk) << k;
+    ASSERT_EQ(roads::GridHeight(g, px, py, h_hint, &hint), p.status == roads::GridEval::kOk) << k;
+    EXPECT_NEAR(h, p.z_m, 1e-12) << k;
+    EXPECT_EQ(h, h_hint) << k;
+  }
+}
+
 // A curved line (a circle of radius 20 m): the search hint changes nothing but the walk.
 TEST(GridRoad, CurvedSearchHintGivesTheSameBits) {
   const int n = 101;

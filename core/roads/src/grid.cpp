@@ -334,15 +334,33 @@ RTIRE_RMATH_INLINE bool PlainHeight(const GridRoad& g, const Z* zs, Real fu, Rea
   return !std::isnan(h);
 }
 
-// A curved line's height: out of line, so that the straight line's path needs no frame.
+// A curved line's height: out of line, so that the straight line's path needs no frame. On a
+// plain grid the cell position comes straight from the walk's row interval, (i - 1) + ta / (ta +
+// tb), as XYToUVDir's u without its metres; beyond the rows, on a NaN cell or on any other grid
+// XYToUVDir and the general path decide.
 [[gnu::noinline]] bool CurvedHeight(const GridRoad& g, Real x, Real y, Real& z, GridHint* hint) noexcept {
-  Real u = 0, v = 0, tx = 0, ty = 0;
-  XYToUVDir(g, x, y, u, v, tx, ty, hint);
   if (g.plain) {
-    const Real fu = (u - g.u_first_m) * g.inv_u_inc, fv = (v - g.v_first_m) * g.inv_v_inc;
+    const Real* X = g.ref_x_m;
+    const Real* Y = g.ref_y_m;
+    const std::int32_t n = g.n_u;
+    Real dprod_lower = 0;
+    const std::int32_t i = CurvedInterval(g, x, y, hint, dprod_lower);
+    if (hint != nullptr) hint->row = i;
+    const std::int32_t im2 = i > 1 ? i - 2 : 0;
+    const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
+    const Real x1 = X[i - 1], x2 = X[i], y1 = Y[i - 1], y2 = Y[i];
+    const Real x2x1 = x2 - x1, y2y1 = y2 - y1;
+    const Real v = (x2x1 * (y - y1) - y2y1 * (x - x1)) / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
+    const Real x2x0 = x2 - X[im2], y2y0 = y2 - Y[im2];
+    const Real x3x1 = X[ip1] - x1, y3y1 = Y[ip1] - y1;
+    const Real ta = dprod_lower / (x2x0 * x2x1 + y2y0 * y2y1);
+    const Real tb = (x3x1 * (x2 - x) + y3y1 * (y2 - y)) / (x3x1 * x2x1 + y3y1 * y2y1);
+    const Real fu = static_cast<Real>(i - 1) + ta / (ta + tb), fv = (v - g.v_first_m) * g.inv_v_inc;
     if (g.z_f32_m != nullptr ? PlainHeight(g, g.z_f32_m, fu, fv, z) : PlainHeight(g, g.z_f64_m, fu, fv, z))
       return true;
   }
+  Real u = 0, v = 0, tx = 0, ty = 0;
+  XYToUVDir(g, x, y, u, v, tx, ty, hint);
   return HeightAtUV(g, u, v, z);
 }
 
