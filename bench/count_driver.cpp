@@ -10,7 +10,7 @@
 // requests are no-ops and the driver just runs.
 //
 // Usage: count_driver [--per-call K] [--mode law|harty-direct|tire-wheel|tire-slip|mf-direct|c-wheel|c-slip|hil-period|
-//                                           road-grid|road-height|road-envelope]
+//                                           road-grid|road-height|road-envelope|road-step]
 //        [--outputs all|wrench] [--list-modes] [--tyres N] [--rate-hz R]
 // hil-period: hil_loop's work under callgrind (bench/hil_instructions.sh): N tyres (default 16) of
 // harty_car and of mf61_car, each at its own phase of the HIL manoeuvre, Tire::Step at dt = 1/R
@@ -39,6 +39,7 @@
 #include "inputs.h"
 #include "rtire/models.h"
 #include "rtire/rmath.h"
+#include "rtire/roads/contact.h"
 #include "rtire/roads/envelope.h"
 #include "rtire/roads/grid.h"
 #include "rtire/rtire.h"
@@ -52,7 +53,7 @@ namespace {
 
 enum class Mode {
   kLaw, kHartyDirect, kTireWheel, kTireSlip, kMfDirect, kCWheel, kCSlip, kHilPeriod, kRoadGrid, kRoadHeight,
-  kRoadEnvelope, kStiNormal
+  kRoadEnvelope, kRoadStep, kStiNormal
 };
 
 Outputs g_outputs = Outputs::kAll;  // --outputs, read by CallLaw
@@ -283,16 +284,23 @@ double Run(Mode mode, const std::string& tyre, const Model& m, int per_call) {
   (void)roads::EvaluateEnvelope(s, r, x, y, 0, e);
   return e.height_m;
 }
+// A tyre step on the envelope's contact plane: SampleContact, then Tire::Step.
+[[gnu::noinline]] Real CallEnvelopeStep(const roads::ContactSetup& setup, const roads::Road& r, Tire& tire,
+                                        WheelInput& in, roads::GridHint& hint, StepOutput& out) {
+  (void)roads::SampleContact(setup, r, in.carrier.centre_pos_E_m, in.carrier.R_EC.col(1), hint, in.road);
+  (void)tire.Step(in, out);
+  return out.contact.Fz_N;
+}
 
-// A 20 m x 3 m grid, 1 cm rows and 10 cm long sections, float heights (a pave-like pattern);
-// curved: the same on a circle of radius 50 m.
+// A 20 m x 3 m grid, 1 cm rows (row_m) and 10 cm long sections, float heights (a pave-like
+// pattern); curved: the same on a circle of radius 50 m.
 struct BenchGrid {
   std::vector<float> z;
   std::vector<Real> phi, x, y;
   roads::GridRoad g;
-  explicit BenchGrid(bool curved) {
-    g.n_u = 2001;
-    g.u_inc_m = Real(0.01);
+  explicit BenchGrid(bool curved, Real row_m = Real(0.01)) {
+    g.n_u = static_cast<std::int32_t>(Real(20) / row_m + Real(0.5)) + 1;
+    g.u_inc_m = row_m;
     g.n_v = 31;
     g.v_first_m = Real(-1.5);
     g.v_inc_m = Real(0.1);
@@ -329,6 +337,59 @@ std::vector<std::pair<Real, Real>> RoadPath(const roads::GridRoad& g, std::size_
   return pts;
 }
 
+// The cams of the road tests: a = b = 0.31 m, c = 1.8, l_s = 0.112 m, rows over 0.2 m.
+roads::CamGeometry BenchCams(std::int32_t rows, std::int32_t samples) {
+  roads::CamGeometry geo;
+  geo.half_length_m = Real(0.31);
+  geo.half_height_m = Real(0.31);
+  geo.exponent = Real(1.8);
+  geo.spacing_m = Real(0.112);
+  geo.rows = rows;
+  geo.width_m = Real(0.2);
+  geo.samples = samples;
+  return geo;
+}
+
+// harty_car stepping on the envelope's contact plane (5 rows, 1 cm grid) at 10 m/s and a fixed
+// axle height (R0 - 15 mm), 1 ms steps, along the bench path: the issue's "Harty step with
+// envelope", SampleContact included.
+double RunEnvelopeStep(int per_call) {
+  Model m;
+  for (const auto& [name, path] : ShippedTyres())
+    if (name == "harty_car" && !LoadModelFile(path, m)) return 0;
+  if (m.kind != ModelKind::kHarty) return 0;
+  const BenchGrid b(false);
+  const roads::Road road = roads::MakeGridRoad(b.g);
+  auto setup = std::make_unique<roads::ContactSetup>();
+  roads::CamGeometry geo = BenchCams(5, 41);
+  geo.half_length_m = geo.half_height_m = Geometry(m).R0_m;
+  if (roads::ConfigureContact(roads::ContactMethod::kEnvelope, geo, *setup) != Status::kOk) return 0;
+  Tire tire;
+  if (tire.Configure(m, TireConfig{}, Dt{1'000'000}) != Status::kOk) return 0;
+  const std::size_t n = 256;
+  const auto pts = RoadPath(b.g, n);
+  const Real speed_mps = 10;
+  std::vector<WheelInput> ins(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ins[i].carrier.centre_pos_E_m = Vec3(pts[i].first, pts[i].second, Geometry(m).R0_m - Real(0.015));
+    ins[i].carrier.centre_vel_E_mps = Vec3(speed_mps, 0, 0);
+    ins[i].omega_radps = speed_mps / Geometry(m).R0_m;
+    ins[i].road_given = true;
+  }
+  roads::GridHint hint;
+  StepOutput out;
+  double sink = 0;
+  for (WheelInput& in : ins) sink += static_cast<double>(CallEnvelopeStep(*setup, road, tire, in, hint, out));
+  Dump("warmup");
+  for (WheelInput& in : ins) sink += static_cast<double>(CallEnvelopeStep(*setup, road, tire, in, hint, out));
+  Dump("batch harty_car envelope_rows5_du10mm " + std::to_string(n));
+  for (int i = 0; i < per_call && i < 16; ++i) {
+    sink += static_cast<double>(CallEnvelopeStep(*setup, road, tire, ins[static_cast<std::size_t>(i)], hint, out));
+    Dump("call harty_car envelope_rows5_du10mm " + std::to_string(i));
+  }
+  return sink;
+}
+
 double RunRoads(Mode mode, int per_call) {
   double sink = 0;
   const std::size_t n = 4096;
@@ -352,28 +413,37 @@ double RunRoads(Mode mode, int per_call) {
     }
     return sink;
   }
-  // The envelope: 5 rows, the placeholders' 41 samples, on the straight grid.
-  const BenchGrid b(false);
-  const roads::Road road = roads::MakeGridRoad(b.g);
-  roads::CamGeometry geo;
-  geo.half_length_m = Real(0.31);
-  geo.half_height_m = Real(0.31);
-  geo.exponent = Real(1.8);
-  geo.spacing_m = Real(0.112);
-  geo.rows = 5;
-  geo.width_m = Real(0.2);
-  roads::EnvelopeSetup setup;
-  if (roads::ConfigureEnvelope(geo, setup) != Status::kOk) return 0;
-  const std::size_t m = 256;
-  const auto pts = RoadPath(b.g, m);
-  for (const auto& [x, y] : pts) sink += static_cast<double>(CallEnvelope(setup, road, x, y));
-  Dump("warmup");
-  for (const auto& [x, y] : pts) sink += static_cast<double>(CallEnvelope(setup, road, x, y));
-  Dump("batch rows5_samples41 on_road " + std::to_string(m));
-  for (int i = 0; i < per_call && i < 16; ++i) {
-    const auto& [x, y] = pts[static_cast<std::size_t>(i)];
-    sink += static_cast<double>(CallEnvelope(setup, road, x, y));
-    Dump("call rows5_samples41 on_road " + std::to_string(i));
+  if (mode == Mode::kRoadStep) return RunEnvelopeStep(per_call);
+  // The envelope: rows x row spacing on the straight grid (the row profile), and rows x samples on
+  // the curved one (the point search). 5 rows on 1 cm rows is the issue's case.
+  struct Case {
+    std::int32_t rows, samples;
+    Real row_m;
+    bool curved;
+  };
+  const Case cases[] = {{1, 41, Real(0.01), false},  {3, 41, Real(0.01), false},  {5, 41, Real(0.01), false},
+                        {10, 41, Real(0.01), false}, {5, 41, Real(0.005), false}, {5, 41, Real(0.02), false},
+                        {1, 41, Real(0.01), true},   {5, 21, Real(0.01), true},   {5, 41, Real(0.01), true}};
+  for (const Case& c : cases) {
+    const BenchGrid b(c.curved, c.row_m);
+    const roads::Road road = roads::MakeGridRoad(b.g);
+    const auto setup_storage = std::make_unique<roads::EnvelopeSetup>();  // ~20 kB: not on the stack
+    roads::EnvelopeSetup& setup = *setup_storage;
+    if (roads::ConfigureEnvelope(BenchCams(c.rows, c.samples), setup) != Status::kOk) return 0;
+    const std::string name = c.curved ? "search_rows" + std::to_string(c.rows) + "_samples" + std::to_string(c.samples)
+                                      : "profile_rows" + std::to_string(c.rows) + "_du" +
+                                            std::to_string(static_cast<int>(c.row_m * 1000 + Real(0.5))) + "mm";
+    const std::size_t m = c.curved ? 64 : 256;
+    const auto pts = RoadPath(b.g, m);
+    for (const auto& [x, y] : pts) sink += static_cast<double>(CallEnvelope(setup, road, x, y));
+    Dump("warmup");
+    for (const auto& [x, y] : pts) sink += static_cast<double>(CallEnvelope(setup, road, x, y));
+    Dump("batch " + name + " on_road " + std::to_string(m));
+    for (int i = 0; i < per_call && i < 16; ++i) {
+      const auto& [x, y] = pts[static_cast<std::size_t>(i)];
+      sink += static_cast<double>(CallEnvelope(setup, road, x, y));
+      Dump("call " + name + " on_road " + std::to_string(i));
+    }
   }
   return sink;
 }
@@ -392,6 +462,7 @@ int main(int argc, char** argv) {
       {"tire-slip", Mode::kTireSlip}, {"mf-direct", Mode::kMfDirect},      {"c-wheel", Mode::kCWheel},
       {"c-slip", Mode::kCSlip},       {"hil-period", Mode::kHilPeriod},
       {"road-grid", Mode::kRoadGrid}, {"road-height", Mode::kRoadHeight}, {"road-envelope", Mode::kRoadEnvelope},
+      {"road-step", Mode::kRoadStep},
       {"sti-normal", Mode::kStiNormal}};
   const std::map<std::string, rtire::Outputs> outputs = {{"all", rtire::Outputs::kAll},
                                                          {"wrench", rtire::Outputs::kWrench}};
@@ -409,13 +480,13 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (list_modes) {
-    std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\nc-wheel\nc-slip\nhil-period\nroad-grid\nroad-height\nroad-envelope\n");
+    std::printf("law\nharty-direct\ntire-wheel\ntire-slip\nmf-direct\nc-wheel\nc-slip\nhil-period\nroad-grid\nroad-height\nroad-envelope\nroad-step\n");
 #ifdef RTIRE_BENCH_STI
     std::printf("sti-normal\n");
 #endif
     return 0;
   }
-  if (mode == Mode::kRoadGrid || mode == Mode::kRoadHeight || mode == Mode::kRoadEnvelope) {
+  if (mode == Mode::kRoadGrid || mode == Mode::kRoadHeight || mode == Mode::kRoadEnvelope || mode == Mode::kRoadStep) {
     std::printf("count_driver done (checksum %.6g)\n", RunRoads(mode, per_call));
     return 0;
   }

@@ -55,11 +55,15 @@ if "$driver" --list-modes 2>/dev/null | grep -q '^c-wheel$'; then
 fi
 
 # Roads (issue 27): a grid-road point (height and gradient; the height alone), on a straight and
-# a curved reference line, and an envelope query.
+# a curved reference line, and envelope queries (rows x row spacing, rows x samples).
 if "$driver" --list-modes 2>/dev/null | grep -q '^road-grid$'; then
   runs+=("grid_point|road-grid|rtire::roads::EvaluateGrid(*")
   runs+=("grid_height|road-height|rtire::roads::GridHeight(*")
   runs+=("envelope|road-envelope|rtire::roads::EvaluateEnvelope(*")
+fi
+# The issue's "Harty step with envelope": SampleContact (5 rows, 1 cm grid) and Tire::Step.
+if "$driver" --list-modes 2>/dev/null | grep -q '^road-step$'; then
+  runs+=("envelope_step|road-step|rtire::bench::(anonymous namespace)::CallEnvelopeStep(*")
 fi
 # The STI entry's normal call (port/sti: TYR501 with JOBFLG 0, the library's flat ROAD included),
 # checked against the wheel step below. tyr501_ and TYR501 are one address; callgrind names it
@@ -160,12 +164,17 @@ if new_table:
         "# the compiler). limit = the worst regime mean of (run, tyre), instructions per call, measured",
         "# plus 5 % headroom. Lower a limit when an optimisation lands; raise one only with a reason in",
         "# the commit message. Regenerate: RTIRE_IR_LIMITS_WRITE=bench/instruction_limits.csv",
-        "# bash bench/instructions.sh. Targets (issues 5, 7) are in bench/README.md, not here.",
+        "# bash bench/instructions.sh. Targets (issues 5, 7) are in bench/README.md, not here; where",
+        "# measured + 5 % passes issue 27's (envelope_step, grid_height), the limit is the target.",
         "run,tyre,limit"]
     with open(new_table, "w") as fh:
         fh.write("\n".join(head) + "\n")
+        # Where the measured + 5 % would pass an issue's target, the target is the limit (issue 27).
+        targets = {("envelope_step", "harty_car"): 25000, ("grid_height", "curved"): 200,
+                   ("grid_height", "straight"): 80}
         for (run, tyre), w in sorted(worst_means().items()):
-            fh.write("%s,%s,%d\n" % (run, tyre, int(math.ceil(w * 1.05 / 10) * 10)))
+            lim = int(math.ceil(w * 1.05 / 10) * 10)
+            fh.write("%s,%s,%d\n" % (run, tyre, min(lim, targets.get((run, tyre), lim))))
     print("limits written to " + new_table)
 table = os.environ.get("RTIRE_IR_LIMITS")
 if table:
