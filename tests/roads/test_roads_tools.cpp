@@ -131,5 +131,38 @@ TEST(RoadCommands, MakeCheckEval) {
   EXPECT_EQ(RunRoadCmd({"check", dir + "/does_not_exist.crg"}), 1);
 }
 
+// rtire road envelope --svg writes the CSV and a figure of the road under the wheel centre
+// against the cams' effective height; an SVG it cannot write is exit 2.
+TEST(RoadCommands, EnvelopeWritesItsPlot) {
+  const std::string dir = ::testing::TempDir();
+  const std::string crg = dir + "/rtire_test_env_step.crg", csv = dir + "/rtire_test_env.csv",
+                    svg = dir + "/rtire_test_env.svg";
+  ASSERT_EQ(RunRoadCmd({"make", "step", "--height", "0.02", "--position", "2", "--length", "4", "--du", "0.01",
+                 "--width", "1", "--dv", "0.1", "-o", crg}), 0);
+  ASSERT_EQ(RunRoadCmd({"envelope", "--road", crg, "--cam-a", "0.3", "--cam-b", "0.3", "--cam-c", "2",
+                 "--cam-spacing", "0.1", "--cam-rows", "3", "--cam-width", "0.2", "--y", "0", "--x-from", "1.8",
+                 "--x-to", "2.2", "--dx", "0.01", "--out", csv, "--svg", svg}), 0);
+  std::ifstream c(csv);
+  std::string line, last;
+  int rows = -1;  // the header
+  while (std::getline(c, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 41);
+  EXPECT_EQ(last.rfind("2.2,0.02,0,", 0), 0u) << last;  // past the step: 20 mm, flat
+  std::ifstream f(svg);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("</svg>"), std::string::npos);
+  EXPECT_NE(text.find("road under the wheel centre"), std::string::npos);
+  EXPECT_NE(text.find("cams' effective height"), std::string::npos);
+  EXPECT_EQ(RunRoadCmd({"envelope", "--road", crg, "--cam-a", "0.3", "--cam-b", "0.3", "--cam-c", "2",
+                 "--cam-spacing", "0.1", "--cam-rows", "3", "--cam-width", "0.2", "--y", "0", "--x-from", "1.8",
+                 "--x-to", "2.2", "--dx", "0.01", "--out", csv, "--svg", dir + "/no_such_dir/x.svg"}), 2);
+}
+
 }  // namespace
 }  // namespace rtire

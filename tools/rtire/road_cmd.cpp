@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "rig/svg.h"
 #include "roads/road_make.h"
 #include "rtire/crg_file.h"
 #include "rtire/csv_io.h"
@@ -26,7 +27,7 @@ constexpr const char* kUsage =
     "       rtire road eval FILE.crg|builtin:NAME [--crg-default-modifiers] --points IN.csv --out OUT.csv\n"
     "       rtire road envelope --road FILE.crg|builtin:NAME (--tir FILE|builtin:NAME | --cam-a M --cam-b M\n"
     "                  --cam-c X --cam-spacing M --cam-rows N --cam-width M) --y M --x-from M --x-to M\n"
-    "                  --dx M --out OUT.csv\n"
+    "                  --dx M --out OUT.csv [--svg OUT.svg]\n"
     "       rtire road make KIND [options] -o FILE.crg   (KIND: cleat step pothole kerb ramp sine plank\n"
     "                  iso8608 pave; rtire road make --help)\n";
 
@@ -135,6 +136,34 @@ int Eval(const std::string& source, bool mods, const std::string& points, const 
   return out ? 0 : 2;
 }
 
+// rtire road envelope --svg: the road under the wheel centre against the cams' effective height
+// (mm), and the effective forward slope, along the path.
+struct EnvelopePlot {
+  std::vector<double> x_m, road_mm, height_mm, slope_x;
+  void Add(double x, double road_z_m, const roads::EffectiveRoad& e) {
+    x_m.push_back(x);
+    road_mm.push_back(1e3 * road_z_m);
+    height_mm.push_back(1e3 * static_cast<double>(e.height_m));
+    slope_x.push_back(static_cast<double>(e.slope_x));
+  }
+  bool Write(const std::string& path, const std::string& subtitle) const {
+    rig::svg::Figure f;
+    f.title = "Effective road of the tandem elliptical cams";
+    f.subtitle = subtitle;
+    f.x_label = "wheel centre x (m)";
+    f.columns = 2;
+    rig::svg::Panel height{"height", "z (mm)", {}};
+    height.series.push_back({"road under the wheel centre", "#888888", true, "", true, false, x_m, road_mm});
+    height.series.push_back({"cams' effective height", "#1f77b4", false, "", true, false, x_m, height_mm});
+    rig::svg::Panel slope{"forward slope", "slope_x (-)", {}};
+    slope.series.push_back({"cams' effective slope", "#d62728", false, "", false, false, x_m, slope_x});
+    f.panels = {height, slope};
+    std::ofstream os(path);
+    os << rig::svg::Render(f);
+    return static_cast<bool>(os);
+  }
+};
+
 // The cam geometry of a property file: [CONTACT_PATCH] ELLIPS_* (MFeval's placeholders where
 // absent), the MF 6.1 contact half-length when Q_RA1/Q_RA2 are given, else the disc's.
 bool CamsFromTyre(const std::string& spec, roads::CamGeometry& geo) {
@@ -220,6 +249,8 @@ int RunRoad(int argc, char** argv) {
     app.add_option("--x-to", x_to, "last wheel-centre x, m")->required();
     app.add_option("--dx", dx, "step in x, m")->required();
     app.add_option("--out", out, "output CSV")->required();
+    std::string svg;
+    app.add_option("--svg", svg, "also plot the road under the wheel centre and the effective road (SVG)");
     try {
       app.parse(args);
     } catch (const CLI::ParseError& e) {
@@ -258,19 +289,28 @@ int RunRoad(int argc, char** argv) {
       return 2;
     }
     os << "x_m,height_m,slope_x,slope_y,curvature_1pm\n";
+    EnvelopePlot plot;
     const long n = static_cast<long>(std::floor((x_to - x_from) / dx + 1e-9)) + 1;
     for (long i = 0; i < n; ++i) {
       const double x = x_from + static_cast<double>(i) * dx;
       roads::EffectiveRoad e;
-      if (roads::EvaluateEnvelope(setup, r, static_cast<Real>(x), static_cast<Real>(y), 0, e) != Status::kOk) {
+      Real z_centre = 0;
+      if (roads::EvaluateEnvelope(setup, r, static_cast<Real>(x), static_cast<Real>(y), 0, e) != Status::kOk ||
+          !roads::RoadHeight(r, static_cast<Real>(x), static_cast<Real>(y), z_centre)) {
         std::cerr << "rtire road envelope: no road height under the cams at x = " << x << " m\n";
         return 1;
       }
       os << FormatExact(x) << ',' << FormatExact(static_cast<double>(e.height_m)) << ','
          << FormatExact(static_cast<double>(e.slope_x)) << ',' << FormatExact(static_cast<double>(e.slope_y)) << ','
          << FormatExact(static_cast<double>(e.curvature_1pm)) << '\n';
+      if (!svg.empty()) plot.Add(x, static_cast<double>(z_centre), e);
     }
-    return os ? 0 : 2;
+    if (!os) return 2;
+    if (!svg.empty() && !plot.Write(svg, source + ", y = " + FormatExact(y) + " m")) {
+      std::cerr << "rtire road envelope: cannot write " << svg << "\n";
+      return 2;
+    }
+    return 0;
   }
   if (sub == "make") {
     RoadMakeSpec p;

@@ -105,7 +105,7 @@ Real ConjugateOffset(const EnvelopeSetup& s, Real m) noexcept {
     if (CamSlope(s.geo, mid) < m) lo = mid;
     else hi = mid;
   }
-  return (lo + hi) / 2;
+  return lo;  // 0 for m = 0: the cam's lowest point
 }
 
 // For a line of slope m: the offset xi* in [-span, span] maximising m xi - g(xi), from the
