@@ -7,7 +7,7 @@
 # inputs of the set, min and max over the first 64 calls one by one; and the spread max/min of
 # the regime means. Deterministic for a given binary and libm (no timing involved).
 #
-# Usage: bench/instructions.sh [build_dir] [out.csv]
+# Usage: [RTIRE_IR_RUNS=REGEX] bench/instructions.sh [build_dir] [out.csv]
 #   build_dir  default build/gcc (RelWithDebInfo: -O2, the shipped flags)
 #   out.csv    default <build_dir>/bench/instructions.csv; a Markdown table goes to stdout.
 # Targets (issue 5): Harty force law <= 250 instructions per call on wide_random,
@@ -74,6 +74,8 @@ fi
 
 for r in "${runs[@]}"; do
   IFS='|' read -r name mode fn <<<"$r"  # mode: the driver's mode and options (word-split)
+  # RTIRE_IR_RUNS=REGEX: only the runs whose name matches (e.g. '^(grid_|envelope)' for the roads).
+  if [ -n "${RTIRE_IR_RUNS:-}" ] && ! [[ "$name" =~ $RTIRE_IR_RUNS ]]; then continue; fi
   mkdir -p "$tmp/$name"
   # LD_BIND_NOW: resolve libm symbols at start, not on the first (counted) call.
   LD_BIND_NOW=1 valgrind --tool=callgrind --collect-atstart=no "--toggle-collect=$fn" \

@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""The roads' cost tables for docs/roads.md, from bench/instructions.sh's CSV.
+
+    RTIRE_IR_RUNS='^(grid_|envelope)' bash bench/instructions.sh build/gcc /tmp/roads.csv
+    python3 bench/road_cost_table.py /tmp/roads.csv [bench/instruction_limits.csv]
+
+Prints Markdown: the grid point queries, the envelope on the row profile (rows x grid row
+spacing), the envelope's point search (rows x samples) and the harty_car step with the envelope,
+each with its mean over the bench path, the worst single call of the first 16, and the limit
+the instruction guard (ctest bench_instruction_limits) holds it to.
+"""
+import csv
+import os
+import re
+import sys
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    measured = sys.argv[1]
+    limits_path = sys.argv[2] if len(sys.argv) > 2 else os.path.join(here, "instruction_limits.csv")
+    limits = {}
+    with open(limits_path) as fh:
+        for line in fh:
+            if line.startswith("#") or line.startswith("run,") or not line.strip():
+                continue
+            run, tyre, lim = line.strip().split(",")[:3]
+            limits[(run, tyre)] = int(lim)
+    rows = {}
+    with open(measured) as fh:
+        for r in csv.DictReader(fh):
+            rows[(r["run"], r["tyre"])] = (float(r["mean_ir_per_call"]), int(r["max_ir_call"]))
+
+    def line(label, key):
+        mean, worst = rows[key]
+        return "| %s | %s | %s | %s |" % (label, f"{mean:,.0f}", f"{worst:,}", f"{limits.get(key, 0):,}")
+
+    head = "| query | mean | worst call | guard |\n|---|---:|---:|---:|"
+    print(head)
+    for line_name, tyre in (("straight", "straight"), ("curved", "curved")):
+        print(line("`GridHeight`, %s line" % line_name, ("grid_height", tyre)))
+    for line_name, tyre in (("straight", "straight"), ("curved", "curved")):
+        print(line("`EvaluateGrid` (height and gradient), %s line" % line_name, ("grid_point", tyre)))
+    print(line("harty_car step with `SampleContact` (envelope, 5 rows, 1 cm rows)", ("envelope_step", "harty_car")))
+    print()
+    print("`EvaluateEnvelope` on the row profile (straight grid), rows x the grid's row spacing:")
+    print()
+    print(head)
+    profile = sorted((int(m.group(1)), int(m.group(2)), k) for k in rows if k[0] == "envelope"
+                     for m in [re.match(r"profile_rows(\d+)_du(\d+)mm$", k[1])] if m)
+    for n_rows, du_mm, key in profile:
+        print(line("%d rows, %d mm rows" % (n_rows, du_mm), key))
+    print()
+    print("`EvaluateEnvelope` by the point search (curved grid), rows x samples per cam:")
+    print()
+    print(head)
+    search = sorted((int(m.group(1)), int(m.group(2)), k) for k in rows if k[0] == "envelope"
+                    for m in [re.match(r"search_rows(\d+)_samples(\d+)$", k[1])] if m)
+    for n_rows, samples, key in search:
+        print(line("%d rows, %d samples" % (n_rows, samples), key))
+
+
+if __name__ == "__main__":
+    main()
