@@ -42,23 +42,22 @@ def main():
     for line_name, tyre in (("straight", "straight"), ("curved", "curved")):
         print(line("`EvaluateGrid` (height and gradient), %s line" % line_name, ("grid_point", tyre)))
     print(line("harty_car step with `SampleContact` (envelope, 5 rows, 1 cm rows)", ("envelope_step", "harty_car")))
-    print()
-    print("`EvaluateEnvelope` on the row profile (straight grid), rows x the grid's row spacing:")
-    print()
-    print(head)
-    profile = sorted((int(m.group(1)), int(m.group(2)), k) for k in rows if k[0] == "envelope"
-                     for m in [re.match(r"profile_rows(\d+)_du(\d+)mm$", k[1])] if m)
-    for n_rows, du_mm, key in profile:
-        print(line("%d rows, %d mm rows" % (n_rows, du_mm), key))
-    print()
-    print("`EvaluateEnvelope` by the point search (curved grid), rows x samples per cam:")
-    print()
-    print(head)
-    search = sorted((int(m.group(1)), int(m.group(2)), k) for k in rows if k[0] == "envelope"
-                    for m in [re.match(r"search_rows(\d+)_samples(\d+)$", k[1])] if m)
-    for n_rows, samples, key in search:
-        print(line("%d rows, %d samples" % (n_rows, samples), key))
+    envelope_table(rows, line, head, r"profile_rows(\d+)_du(\d+)mm$", "%d rows, %d mm rows",
+                   "`EvaluateEnvelope` on the row profile (straight grid), rows x the grid's row spacing:")
+    envelope_table(rows, line, head, r"search_rows(\d+)_samples(\d+)$", "%d rows, %d samples",
+                   "`EvaluateEnvelope` by the point search (curved grid), rows x samples per cam:")
 
+
+def envelope_table(rows, line, head, pattern, label, caption):
+    """The envelope runs whose tyre matches pattern (two numbers), in their numbers' order."""
+    print()
+    print(caption)
+    print()
+    print(head)
+    cases = sorted((int(m.group(1)), int(m.group(2)), k) for k in rows if k[0] == "envelope"
+                   for m in [re.match(pattern, k[1])] if m)
+    for a, b, key in cases:
+        print(line(label % (a, b), key))
 
 if __name__ == "__main__":
     main()

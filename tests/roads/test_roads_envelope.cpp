@@ -389,25 +389,35 @@ TEST(GridRoad, BorderModesInU) {
   EXPECT_EQ(roads::EvaluateGridUV(g, 5, 0).status, roads::GridEval::kOutside);
 }
 
-// GIVEN a prepared curved grid (a circle of radius 20 m) WHEN the height alone is asked, with and
-// without a hint, inside the rows and beyond both ends THEN it is EvaluateGrid's height within
-// 1e-12 m (the lean cell position from the walk against XYToUVDir's u).
-TEST(GridRoad, CurvedHeightEqualsEvaluateGrid) {
-  const int n = 101;
-  std::vector<Real> phi(n), x(n), y(n);
-  for (int i = 0; i < n; ++i) phi[static_cast<std::size_t>(i)] = i * 0.5 / 20.0;
-  ASSERT_EQ(roads::PrepareReferenceLine(phi.data(), n, 0.5, 0, 0, false, 0, 0, x.data(), y.data()), Status::kOk);
-  std::vector<float> z(static_cast<std::size_t>(n) * 5);
-  for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.001f * static_cast<float>(i % 11);
+// A curved line, a circle of radius 20 m: 101 rows 0.5 m apart, n_v long sections from v = -2 m
+// every v_inc_m, heights 1 mm times (cell index mod period).
+struct CircleGrid {
+  std::vector<Real> phi, x, y;
+  std::vector<double> z;
   roads::GridRoad g;
-  g.n_u = n;
-  g.u_inc_m = 0.5;
-  g.n_v = 5;
-  g.v_first_m = -2;
-  g.v_inc_m = 1;
-  g.z_f32_m = z.data();
-  g.ref_x_m = x.data();
-  g.ref_y_m = y.data();
+  CircleGrid(int n_v, double v_inc_m, std::size_t period) : phi(101), x(101), y(101) {
+    const int n = 101;
+    for (int i = 0; i < n; ++i) phi[static_cast<std::size_t>(i)] = i * 0.5 / 20.0;
+    EXPECT_EQ(roads::PrepareReferenceLine(phi.data(), n, 0.5, 0, 0, false, 0, 0, x.data(), y.data()), Status::kOk);
+    z.resize(static_cast<std::size_t>(n * n_v));
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.001 * static_cast<double>(i % period);
+    g.n_u = n;
+    g.u_inc_m = 0.5;
+    g.n_v = n_v;
+    g.v_first_m = -2;
+    g.v_inc_m = v_inc_m;
+    g.z_f64_m = z.data();
+    g.ref_x_m = x.data();
+    g.ref_y_m = y.data();
+  }
+};
+
+// GIVEN a prepared curved grid WHEN the height alone is asked, with and without a hint, inside
+// the rows and beyond both ends THEN it is EvaluateGrid's height within 1e-12 m (the lean cell
+// position from the walk against XYToUVDir's u).
+TEST(GridRoad, CurvedHeightEqualsEvaluateGrid) {
+  CircleGrid c(5, 1, 11);
+  roads::GridRoad& g = c.g;
   ASSERT_EQ(roads::PrepareGrid(g), Status::kOk);
   ASSERT_TRUE(g.plain);
   roads::GridHint hint;
@@ -425,21 +435,8 @@ TEST(GridRoad, CurvedHeightEqualsEvaluateGrid) {
 
 // A curved line (a circle of radius 20 m): the search hint changes nothing but the walk.
 TEST(GridRoad, CurvedSearchHintGivesTheSameBits) {
-  const int n = 101;
-  std::vector<Real> phi(n), x(n), y(n);
-  for (int i = 0; i < n; ++i) phi[static_cast<std::size_t>(i)] = i * 0.5 / 20.0;
-  ASSERT_EQ(roads::PrepareReferenceLine(phi.data(), n, 0.5, 0, 0, false, 0, 0, x.data(), y.data()), Status::kOk);
-  std::vector<double> z(static_cast<std::size_t>(n) * 3);
-  for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.001 * static_cast<double>(i % 7);
-  roads::GridRoad g;
-  g.n_u = n;
-  g.u_inc_m = 0.5;
-  g.n_v = 3;
-  g.v_first_m = -2;
-  g.v_inc_m = 2;
-  g.z_f64_m = z.data();
-  g.ref_x_m = x.data();
-  g.ref_y_m = y.data();
+  const CircleGrid c(3, 2, 7);
+  const roads::GridRoad& g = c.g;
   ASSERT_EQ(roads::ValidateGrid(g), Status::kOk);
   roads::GridHint hint;
   for (int k = 0; k < 400; ++k) {

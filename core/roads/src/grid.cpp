@@ -200,6 +200,41 @@ RTIRE_RMATH_INLINE std::int32_t CurvedInterval(const GridRoad& g, Real x, Real y
 
 namespace {
 
+// A point against a curved line: the row interval i-1 .. i OpenCRG's walk finds, the fraction of
+// the interval at the point between the normals at its rows, ta / (ta + tb) (crgEvalxy2uv.c), v
+// and the interval's chord direction (tx, ty).
+struct CurvedPos {
+  std::int32_t i = 1;
+  Real frac = 0, v_m = 0, tx = 1, ty = 0;
+};
+
+RTIRE_RMATH_INLINE CurvedPos CurvedPosition(const GridRoad& g, Real x, Real y, GridHint* hint) noexcept {
+  const Real* X = g.ref_x_m;
+  const Real* Y = g.ref_y_m;
+  const std::int32_t n = g.n_u;
+  Real dprod_lower = 0;
+  CurvedPos p;
+  const std::int32_t i = CurvedInterval(g, x, y, hint, dprod_lower);
+  if (hint != nullptr) hint->row = i;
+  const std::int32_t im2 = i > 1 ? i - 2 : 0;
+  const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
+  const Real x0 = X[im2], x1 = X[i - 1], x2 = X[i], x3 = X[ip1];
+  const Real y0 = Y[im2], y1 = Y[i - 1], y2 = Y[i], y3 = Y[ip1];
+  const Real x2x1 = x2 - x1, y2y1 = y2 - y1;
+  const Real xxx1 = x - x1, yyy1 = y - y1;
+  const Real inv_len = 1 / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
+  p.i = i;
+  p.v_m = (x2x1 * yyy1 - y2y1 * xxx1) * inv_len;
+  p.tx = x2x1 * inv_len;
+  p.ty = y2y1 * inv_len;
+  const Real x2x0 = x2 - x0, y2y0 = y2 - y0;
+  const Real x3x1 = x3 - x1, y3y1 = y3 - y1;
+  const Real ta = dprod_lower / (x2x0 * x2x1 + y2y0 * y2y1);  // (xxx1 x2x0 + yyy1 y2y0) / ...
+  const Real tb = (x3x1 * (x2 - x) + y3y1 * (y2 - y)) / (x3x1 * x2x1 + y3y1 * y2y1);
+  p.frac = ta / (ta + tb);
+  return p;
+}
+
 // (x, y) to (u, v) and the line's unit direction (tx, ty) there: the start heading (straight,
 // and before the start), the end heading beyond the end, else the row interval's chord.
 RTIRE_RMATH_INLINE void XYToUVDir(const GridRoad& g, Real x, Real y, Real& u, Real& v, Real& tx, Real& ty,
@@ -214,28 +249,14 @@ RTIRE_RMATH_INLINE void XYToUVDir(const GridRoad& g, Real x, Real y, Real& u, Re
     ty = g.sin_phi0;
     return;
   }
+  const CurvedPos p = CurvedPosition(g, x, y, hint);
   const Real* X = g.ref_x_m;
   const Real* Y = g.ref_y_m;
   const std::int32_t n = g.n_u;
-  Real dprod_lower = 0;
-  const std::int32_t i = CurvedInterval(g, x, y, hint, dprod_lower);
-  if (hint != nullptr) hint->row = i;
-  const std::int32_t im2 = i > 1 ? i - 2 : 0;
-  const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
-  const Real x0 = X[im2], x1 = X[i - 1], x2 = X[i], x3 = X[ip1];
-  const Real y0 = Y[im2], y1 = Y[i - 1], y2 = Y[i], y3 = Y[ip1];
-  const Real x2x1 = x2 - x1, y2y1 = y2 - y1;
-  const Real xxx1 = x - x1, yyy1 = y - y1;
-  const Real inv_len = 1 / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
-  v = (x2x1 * yyy1 - y2y1 * xxx1) * inv_len;
-  tx = x2x1 * inv_len;
-  ty = y2y1 * inv_len;
-  // u between the normals at rows i-1 and i: du = ta / (ta + tb) * inc (crgEvalxy2uv.c).
-  const Real x2x0 = x2 - x0, y2y0 = y2 - y0;
-  const Real x3x1 = x3 - x1, y3y1 = y3 - y1;
-  const Real ta = dprod_lower / (x2x0 * x2x1 + y2y0 * y2y1);  // (xxx1 x2x0 + yyy1 y2y0) / ...
-  const Real tb = (x3x1 * (x2 - x) + y3y1 * (y2 - y)) / (x3x1 * x2x1 + y3y1 * y2y1);
-  u = static_cast<Real>(i - 1) * g.u_inc_m + ta / (ta + tb) * g.u_inc_m + g.u_first_m;
+  v = p.v_m;
+  tx = p.tx;
+  ty = p.ty;
+  u = static_cast<Real>(p.i - 1) * g.u_inc_m + p.frac * g.u_inc_m + g.u_first_m;
   const Real u_last = GridULast(g);
   if (u < g.u_first_m) {
     const Real dx = x - X[0], dy = y - Y[0];
@@ -335,27 +356,13 @@ RTIRE_RMATH_INLINE bool PlainHeight(const GridRoad& g, const Z* zs, Real fu, Rea
 }
 
 // A curved line's height: out of line, so that the straight line's path needs no frame. On a
-// plain grid the cell position comes straight from the walk's row interval, (i - 1) + ta / (ta +
-// tb), as XYToUVDir's u without its metres; beyond the rows, on a NaN cell or on any other grid
+// plain grid the cell position comes straight from the walk's row interval, (i - 1) + frac,
+// XYToUVDir's u without its metres; beyond the rows, on a NaN cell or on any other grid
 // XYToUVDir and the general path decide.
 [[gnu::noinline]] bool CurvedHeight(const GridRoad& g, Real x, Real y, Real& z, GridHint* hint) noexcept {
   if (g.plain) {
-    const Real* X = g.ref_x_m;
-    const Real* Y = g.ref_y_m;
-    const std::int32_t n = g.n_u;
-    Real dprod_lower = 0;
-    const std::int32_t i = CurvedInterval(g, x, y, hint, dprod_lower);
-    if (hint != nullptr) hint->row = i;
-    const std::int32_t im2 = i > 1 ? i - 2 : 0;
-    const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
-    const Real x1 = X[i - 1], x2 = X[i], y1 = Y[i - 1], y2 = Y[i];
-    const Real x2x1 = x2 - x1, y2y1 = y2 - y1;
-    const Real v = (x2x1 * (y - y1) - y2y1 * (x - x1)) / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
-    const Real x2x0 = x2 - X[im2], y2y0 = y2 - Y[im2];
-    const Real x3x1 = X[ip1] - x1, y3y1 = Y[ip1] - y1;
-    const Real ta = dprod_lower / (x2x0 * x2x1 + y2y0 * y2y1);
-    const Real tb = (x3x1 * (x2 - x) + y3y1 * (y2 - y)) / (x3x1 * x2x1 + y3y1 * y2y1);
-    const Real fu = static_cast<Real>(i - 1) + ta / (ta + tb), fv = (v - g.v_first_m) * g.inv_v_inc;
+    const CurvedPos p = CurvedPosition(g, x, y, hint);
+    const Real fu = static_cast<Real>(p.i - 1) + p.frac, fv = (p.v_m - g.v_first_m) * g.inv_v_inc;
     if (g.z_f32_m != nullptr ? PlainHeight(g, g.z_f32_m, fu, fv, z) : PlainHeight(g, g.z_f64_m, fu, fv, z))
       return true;
   }
