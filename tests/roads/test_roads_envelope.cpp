@@ -153,24 +153,35 @@ TEST(Envelope, RowProfileAgreesWithThePointSearch) {
               worst_h, worst_s, worst_y, worst_c);
 }
 
+// A grid that is a plane through the origin: zero heights, a slope channel (slope along u) and a
+// constant banking channel (bank across v).
+struct PlaneGrid {
+  std::vector<double> z;
+  std::vector<Real> bank, refz;
+  roads::GridRoad g;
+  PlaneGrid(int n_u, double du, int n_v, double v_first, double dv, double slope, double bank_slope)
+      : z(static_cast<std::size_t>(n_u * n_v), 0.0), bank(static_cast<std::size_t>(n_u), bank_slope),
+        refz(static_cast<std::size_t>(n_u)) {
+    for (int i = 0; i < n_u; ++i) refz[static_cast<std::size_t>(i)] = slope * du * i;
+    g.n_u = n_u;
+    g.u_inc_m = du;
+    g.n_v = n_v;
+    g.v_first_m = v_first;
+    g.v_inc_m = dv;
+    g.z_f64_m = z.data();
+    g.bank = bank.data();
+    g.has_bank = true;
+    g.ref_z_m = refz.data();
+  }
+};
+
 // GIVEN a grid that is a plane (slope and banking channels, the grid's general nodes) WHEN the
 // envelope contact and the point contact are evaluated at several wheel headings THEN they give
 // the same plane within 1e-9 m and 1e-9 rad (the profile path's lift cancels its own).
 TEST(Envelope, GridPlaneGivesThePointContactPlane) {
-  std::vector<double> z(401 * 31, 0.0);
-  std::vector<Real> bank(401, 0.04), refz(401);
-  for (int i = 0; i < 401; ++i) refz[static_cast<std::size_t>(i)] = 0.15 * 0.01 * i;
-  roads::GridRoad g;
-  g.n_u = 401;
-  g.u_inc_m = 0.01;
-  g.n_v = 31;
-  g.v_first_m = -1.5;
-  g.v_inc_m = 0.1;
-  g.z_f64_m = z.data();
-  g.bank = bank.data();
-  g.has_bank = true;
-  g.ref_z_m = refz.data();
-  ASSERT_EQ(roads::PrepareGrid(g), Status::kOk);
+  PlaneGrid plane(401, 0.01, 31, -1.5, 0.1, 0.15, 0.04);
+  const roads::GridRoad& g = plane.g;
+  ASSERT_EQ(roads::PrepareGrid(plane.g), Status::kOk);
   const roads::Road road = roads::MakeGridRoad(g);
   static roads::EnvelopeSetup setup;
   ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
@@ -270,19 +281,8 @@ TEST(Envelope, CamsOwnHeightOnInclineKeepsTheLift) {
 
 // Banked and sloped grid planes are exact: a grid that is a plane evaluates as the plane.
 TEST(GridRoad, BankedAndSlopedPlanesExact) {
-  std::vector<double> z(11 * 5, 0.0);
-  std::vector<Real> bank(11, 0.04), refz(11);
-  for (int i = 0; i < 11; ++i) refz[static_cast<std::size_t>(i)] = 0.03 * i;
-  roads::GridRoad g;
-  g.n_u = 11;
-  g.u_inc_m = 1;
-  g.n_v = 5;
-  g.v_first_m = -2;
-  g.v_inc_m = 1;
-  g.z_f64_m = z.data();
-  g.bank = bank.data();
-  g.has_bank = true;
-  g.ref_z_m = refz.data();
+  const PlaneGrid plane(11, 1, 5, -2, 1, 0.03, 0.04);
+  const roads::GridRoad& g = plane.g;
   ASSERT_EQ(roads::ValidateGrid(g), Status::kOk);
   for (double x = 0.1; x < 10; x += 0.37)
     for (double y = -1.9; y < 2; y += 0.41) {
