@@ -360,9 +360,13 @@ Status Envelope(const EnvelopeSetup& s, const Road& road, Real x_m, Real y_m, Re
   e.slope_x = sums.slope / n;
   e.curvature_1pm = sums.curv / n;
   e.slope_y = s.row_y_sxx_m2 > 0 ? sums.yh / s.row_y_sxx_m2 : Real(0);
-  RoadPoint centre;
-  if (QueryRoad(road, x_m, y_m, centre, &hint) != Status::kOk) return Status::kNonFinite;
-  e.mu_scale = centre.mu_scale;
+  if (profiled) {
+    e.mu_scale = road.grid->mu_scale;  // a grid's friction is one number; the centre is on the profile
+  } else {
+    RoadPoint centre;
+    if (QueryRoad(road, x_m, y_m, centre, &hint) != Status::kOk) return Status::kNonFinite;
+    e.mu_scale = centre.mu_scale;
+  }
   out = e;
   return Status::kOk;
 }
