@@ -175,22 +175,28 @@ struct PlaneGrid {
   }
 };
 
-// GIVEN a grid that is a plane (slope and banking channels, the grid's general nodes) WHEN the
-// envelope contact and the point contact are evaluated at several wheel headings THEN they give
-// the same plane within 1e-9 m and 1e-9 rad (the profile path's lift cancels its own).
+// GIVEN grids that are planes (slope and banking channels, the grid's general nodes), one
+// steeper than the cams' contour in their span WHEN the envelope contact and the point contact
+// are evaluated at several wheel headings THEN they give the same plane within 1e-9 m and 1e-9
+// rad (the row profile's lift cancels its own).
 TEST(Envelope, GridPlaneGivesThePointContactPlane) {
-  PlaneGrid plane(401, 0.01, 31, -1.5, 0.1, 0.15, 0.04);
-  const roads::GridRoad& g = plane.g;
-  ASSERT_EQ(roads::PrepareGrid(plane.g), Status::kOk);
-  const roads::Road road = roads::MakeGridRoad(g);
   static roads::EnvelopeSetup setup;
   ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
-  for (const double heading : {0.0, 0.2, -0.5, 3.0}) {
-    RoadSample point, env;
-    ASSERT_EQ(roads::PointContact(road, 2.0, 0.1, point), Status::kOk);
-    ASSERT_EQ(roads::EnvelopeContact(setup, road, 2.0, 0.1, heading, env), Status::kOk);
-    EXPECT_NEAR(env.point_E_m.z(), point.point_E_m.z(), 1e-9) << heading;
-    EXPECT_LE(env.normal_E.cross(point.normal_E).norm(), 1e-9) << heading;
+  // A 15 % grade banked 4 %, and a 60 % grade, steeper than the cams' steepest contour slope in
+  // their span (the maximum then at a window's end).
+  PlaneGrid banked(401, 0.01, 31, -1.5, 0.1, 0.15, 0.04), steep(401, 0.01, 31, -1.5, 0.1, 0.6, 0.0);
+  ASSERT_EQ(roads::PrepareGrid(banked.g), Status::kOk);
+  ASSERT_EQ(roads::PrepareGrid(steep.g), Status::kOk);
+  ASSERT_LT(setup.max_slope, 0.6);
+  for (const PlaneGrid* plane : {&banked, &steep}) {
+    const roads::Road road = roads::MakeGridRoad(plane->g);
+    for (const double heading : {0.0, 0.2, -0.5, 3.0}) {
+      RoadSample point, env;
+      ASSERT_EQ(roads::PointContact(road, 2.0, 0.1, point), Status::kOk);
+      ASSERT_EQ(roads::EnvelopeContact(setup, road, 2.0, 0.1, heading, env), Status::kOk);
+      EXPECT_NEAR(env.point_E_m.z(), point.point_E_m.z(), 1e-9) << heading;
+      EXPECT_LE(env.normal_E.cross(point.normal_E).norm(), 1e-9) << heading;
+    }
   }
 }
 

@@ -10,8 +10,7 @@ namespace {
 
 // 1 / golden ratio: each golden-section step keeps this fraction of the bracket.
 constexpr Real kInvPhi = Real(0.6180339887498949);
-// A profile segment shorter than this has no slope of its own: its ends are the same point, and
-// a slope from it would cancel badly against the lift at the window's ends.
+// A profile segment shorter than this has no slope of its own (its ends are the same point).
 constexpr Real kMinSegment_m = Real(1e-9);
 
 bool PositiveFinite(Real x) noexcept { return std::isfinite(x) && x > 0; }
@@ -108,16 +107,17 @@ Real ConjugateOffset(const EnvelopeSetup& s, Real m) noexcept {
   return lo;  // 0 for m = 0: the cam's lowest point
 }
 
-// For a line of slope m: the offset xi* in [-span, span] maximising m xi - g(xi), from the
-// conjugate table (beyond max_slope: the span's end).
-RTIRE_RMATH_INLINE Real TangencyOffset(const EnvelopeSetup& s, Real m) noexcept {
+// For a line of slope m: the offset xi* in (-span, span) where the contour's slope is m, from
+// the conjugate table; false beyond max_slope, where the maximum of m xi - g(xi) is at the
+// span's end (a window's end, which the cams take on their own: its value as a tangency would
+// be the difference of two large terms).
+RTIRE_RMATH_INLINE bool TangencyOffset(const EnvelopeSetup& s, Real m, Real& xi_m) noexcept {
   const Real f = std::abs(m) * s.inv_conj_step;
-  Real xi = s.span_m;
-  if (f < static_cast<Real>(kConjugateTable - 1)) {
-    const std::int32_t i = static_cast<std::int32_t>(f);
-    xi = s.conj_xi_m[i] + (f - static_cast<Real>(i)) * (s.conj_xi_m[i + 1] - s.conj_xi_m[i]);
-  }
-  return m < 0 ? -xi : xi;
+  if (!(f < static_cast<Real>(kConjugateTable - 1))) return false;
+  const std::int32_t i = static_cast<std::int32_t>(f);
+  const Real xi = s.conj_xi_m[i] + (f - static_cast<Real>(i)) * (s.conj_xi_m[i + 1] - s.conj_xi_m[i]);
+  xi_m = m < 0 ? -xi : xi;
+  return true;
 }
 
 // That maximum, the lift g*(m) = max over [-span, span] of m xi - g(xi), m.
@@ -159,9 +159,14 @@ void ProfileCams(const EnvelopeSetup& st, const Real* s_m, const Real* z_m, std:
   for (std::int32_t k = 0; k + 1 < n; ++k) {
     const Real ds = s_m[k + 1] - s_m[k];
     slope[k] = ds > kMinSegment_m ? (z_m[k + 1] - z_m[k]) / ds : Real(0);
-    const Real xi = TangencyOffset(st, slope[k]);
-    tangent_lo[k] = s_m[k] - xi;
-    tangent_hi[k] = s_m[k + 1] - xi;
+    Real xi = 0;
+    if (TangencyOffset(st, slope[k], xi)) {
+      tangent_lo[k] = s_m[k] - xi;
+      tangent_hi[k] = s_m[k + 1] - xi;
+    } else {  // no tangency: an empty interval
+      tangent_lo[k] = std::numeric_limits<Real>::infinity();
+      tangent_hi[k] = -std::numeric_limits<Real>::infinity();
+    }
   }
   const Real span = st.span_m, g_span = st.table_g_m[kContourTable - 1];
   for (int c = 0; c < 3; ++c) {

@@ -9,10 +9,15 @@
 // A tandem is a front and a rear cam spacing_m apart about the wheel centre, plus a middle cam
 // for the curvature; `rows` tandems sit side by side across width_m.
 //
-// The search per cam: `samples` offsets spread evenly over the span, then a golden-section
-// refinement of kCamRefineSteps steps between the neighbours of each of the two best local
-// maxima of the samples (the function is concave there: a flat top minus the convex contour). The work per query is fixed at
-// ConfigureEnvelope: 3 * rows * (samples + 2 kCamRefineSteps) road heights.
+// Each cam's rest height comes one of two ways (docs/roads.md):
+// - the row profile, on a prepared straight grid (GridProfile): one profile per row of cams, its
+//   nodes the grid rows it crosses, linear between them; each segment's maximum of z - g at its
+//   ends or at its tangency point, from the contour's conjugate tables. At most
+//   rows * kMaxProfileNodes nodes per query.
+// - the point search, on every other road: `samples` offsets spread evenly over the span, then a
+//   golden-section refinement of kCamRefineSteps steps between the neighbours of each of the two
+//   best local maxima of the samples (the function is concave there: a flat top minus the convex
+//   contour). 3 * rows * (samples + 2 kCamRefineSteps) road heights per query.
 #pragma once
 
 #include <cstdint>
@@ -118,8 +123,9 @@ Status EvaluateEnvelope(const EnvelopeSetup& setup, const Road& road, Real x_m, 
 Status EvaluateEnvelopeDir(const EnvelopeSetup& setup, const Road& road, Real x_m, Real y_m, Real cos_heading,
                            Real sin_heading, EffectiveRoad& out) noexcept;
 
-/// The lift of a cam on a plane of slope k along its travel: max over xi of [k xi - g(xi)], m
-/// (the same search as on a road, so on a plane it cancels to rounding).
+/// The lift of a cam on a plane of slope k along its travel: max over xi of [k xi - g(xi)], m,
+/// by the point search (the same search as on a road, so on a plane it cancels to rounding; the
+/// row profile's contact removes the conjugate table's lift instead, for the same reason).
 Real CamInclineOffset(const EnvelopeSetup& setup, Real slope) noexcept;
 
 /// The contact plane the runtime uses, from the cams: through (x, y, height - lift(slope_x)) with
