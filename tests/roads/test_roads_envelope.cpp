@@ -230,6 +230,23 @@ TEST(GridRoad, ProfileNodesAreTheRowCrossings) {
   EXPECT_EQ(roads::GridProfile(unprepared.g, 1.5, 0.2, c, sn, -0.1, 0.2, 64, s, z), 0);
 }
 
+// GIVEN a configured setup WHEN a geometry out of range is configured into it THEN the call says
+// kInvalidArgument and the setup keeps the cams it had.
+TEST(Envelope, BadGeometryLeavesTheSetupUntouched) {
+  static roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  const double span = setup.span_m, lift = roads::CamInclineOffset(setup, 0.1);
+  roads::CamGeometry bad = TestCams();
+  bad.rows = roads::kMaxCamRows + 1;
+  EXPECT_EQ(roads::ConfigureEnvelope(bad, setup), Status::kInvalidArgument);
+  bad = TestCams();
+  bad.exponent = 0.5;
+  EXPECT_EQ(roads::ConfigureEnvelope(bad, setup), Status::kInvalidArgument);
+  EXPECT_EQ(setup.geo.rows, 5);
+  EXPECT_EQ(setup.span_m, span);
+  EXPECT_EQ(roads::CamInclineOffset(setup, 0.1), lift);
+}
+
 // Over a cleat shorter than the contact length the effective height stays below the cleat.
 TEST(Envelope, CleatShorterThanPatchStaysBelowItsHeight) {
   const TestGrid t(10, 0.005, 3, 0.1, Cleat10x50);

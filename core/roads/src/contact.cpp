@@ -15,10 +15,9 @@ Status ConfigureContact(ContactMethod method, const CamGeometry& geo, ContactSet
     return Status::kOk;
   }
   if (method != ContactMethod::kEnvelope) return Status::kInvalidArgument;
-  EnvelopeSetup env;
-  if (const Status s = ConfigureEnvelope(geo, env); s != Status::kOk) return s;
+  // ConfigureEnvelope leaves the setup untouched when it fails.
+  if (const Status s = ConfigureEnvelope(geo, out.envelope); s != Status::kOk) return s;
   out.method = method;
-  out.envelope = env;
   return Status::kOk;
 }
 

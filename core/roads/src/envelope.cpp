@@ -285,7 +285,9 @@ Status ConfigureEnvelope(const CamGeometry& geo, EnvelopeSetup& out) noexcept {
       geo.width_m < 0 || geo.rows < 1 || geo.rows > kMaxCamRows || geo.samples < 3 ||
       geo.samples > kMaxCamSamples)
     return Status::kInvalidArgument;
-  EnvelopeSetup s;
+  // Valid: nothing below fails, so the setup is built in place (about 15 kB: not on the stack).
+  out = EnvelopeSetup{};
+  EnvelopeSetup& s = out;
   s.geo = geo;
   // The half-span where g reaches min(max_step, b): a (1 - (1 - h/b)^c)^(1/c).
   const Real h = geo.max_step_m < geo.half_height_m ? geo.max_step_m : geo.half_height_m;
@@ -320,7 +322,6 @@ Status ConfigureEnvelope(const CamGeometry& geo, EnvelopeSetup& out) noexcept {
     sxx += y * y;
   }
   s.row_y_sxx_m2 = sxx;
-  out = s;
   return Status::kOk;
 }
 

@@ -19,7 +19,8 @@ namespace rtire::roads {
 
 enum class ContactMethod : std::uint8_t { kPoint = 0, kEnvelope = 1 };
 
-/// What a tyre's contact needs, prepared once (the envelope's cams; several kilobytes).
+/// What a tyre's contact needs, prepared once (the envelope's cams and tables: about 15 kB in
+/// double, so a host keeps it in static or its own storage, not on a small stack).
 struct ContactSetup {
   ContactMethod method = ContactMethod::kPoint;
   EnvelopeSetup envelope{};

@@ -94,7 +94,7 @@ struct EnvelopeSetup {
   Real inv_conj_step = 0;            ///< (kConjugateTable - 1) / max_slope, -
 };
 
-/// kInvalidArgument for a geometry outside the ranges above.
+/// kInvalidArgument for a geometry outside the ranges above (out untouched).
 Status ConfigureEnvelope(const CamGeometry& geo, EnvelopeSetup& out) noexcept;
 
 /// The contour g(xi), m.
