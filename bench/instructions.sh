@@ -8,6 +8,7 @@
 # the regime means. Deterministic for a given binary and libm (no timing involved).
 #
 # Usage: [RTIRE_IR_RUNS=REGEX] bench/instructions.sh [build_dir] [out.csv]
+#   RTIRE_IR_RUNS  only the runs whose name matches, and only their limits checked
 #   build_dir  default build/gcc (RelWithDebInfo: -O2, the shipped flags)
 #   out.csv    default <build_dir>/bench/instructions.csv; a Markdown table goes to stdout.
 # Targets (issue 5): Harty force law <= 250 instructions per call on wide_random,
@@ -84,7 +85,7 @@ for r in "${runs[@]}"; do
 done
 
 python3 - "$tmp" "$out" <<'EOF'
-import collections, glob, os, sys
+import collections, glob, os, re, sys
 tmp, out = sys.argv[1], sys.argv[2]
 rows = []
 for run in sorted(os.listdir(tmp)):
@@ -188,6 +189,8 @@ if table:
             if not line or line.startswith("#") or line.startswith("run,"):
                 continue
             run, tyre, lim = [x.strip() for x in line.split(",")[:3]]
+            if os.environ.get("RTIRE_IR_RUNS") and not re.search(os.environ["RTIRE_IR_RUNS"], run):
+                continue  # a run the selection left out
             checked += 1
             if (run, tyre) not in worst:
                 bad.append("%s %s: listed in %s but not measured" % (run, tyre, table))
