@@ -1,7 +1,9 @@
 // The grid road's geometry and the tandem elliptical cams: the plane degeneracy (envelope ==
 // point on any plane), and the effective road over a step and a cleat against a brute-force
 // sampling of the cam over the bilinear surface (a different method, computed here).
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -97,6 +99,154 @@ void ExpectEnvelopeMatchesBruteForce(double (*profile)(double), const char* what
 TEST(Envelope, StepMatchesBruteForceCam) { ExpectEnvelopeMatchesBruteForce(Step20, "step 20 mm"); }
 TEST(Envelope, CleatMatchesBruteForceCam) { ExpectEnvelopeMatchesBruteForce(Cleat10x50, "cleat 10 x 50 mm"); }
 
+// A grid that varies along u and across v: 1 cm rows, 10 cm long sections, a smooth swell plus a
+// 10 mm step at u = 2 m that starts at v = -0.3 m (so a row crosses it or not).
+struct RoughGrid {
+  std::vector<float> z;
+  roads::GridRoad g;
+  explicit RoughGrid(bool prepare) {
+    g.n_u = 401;
+    g.u_inc_m = 0.01;
+    g.n_v = 31;
+    g.v_first_m = -1.5;
+    g.v_inc_m = 0.1;
+    z.resize(static_cast<std::size_t>(g.n_u * g.n_v));
+    for (int i = 0; i < g.n_u; ++i)
+      for (int j = 0; j < g.n_v; ++j) {
+        const double u = i * g.u_inc_m, v = g.v_first_m + j * g.v_inc_m;
+        const double swell = 0.004 * std::sin(7.0 * u) * std::cos(3.0 * v);
+        const double step = (u >= 2.0 - 1e-9 && v >= -0.3 - 1e-9) ? 0.01 : 0.0;
+        z[static_cast<std::size_t>(i * g.n_v + j)] = static_cast<float>(swell + step);
+      }
+    g.z_f32_m = z.data();
+    if (prepare) {
+      EXPECT_EQ(roads::PrepareGrid(g), Status::kOk);
+    }
+  }
+};
+
+// GIVEN the same grid prepared (the cams on each row's profile) and unprepared (GridProfile
+// declines it: every cam searches its own road heights) WHEN the envelope is evaluated along
+// paths at several headings, forwards and backwards THEN the two methods agree within 0.05 mm
+// in height and 0.001 in slope.
+TEST(Envelope, RowProfileAgreesWithThePointSearch) {
+  const RoughGrid fast(true), slow(false);
+  const roads::Road fast_road = roads::MakeGridRoad(fast.g), slow_road = roads::MakeGridRoad(slow.g);
+  static roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  double worst_h = 0, worst_s = 0, worst_y = 0, worst_c = 0;
+  for (const double heading : {0.0, 0.05, -0.3, 0.6, 3.14159265358979, 2.9})
+    for (double t = -0.4; t <= 0.4; t += 0.0037) {
+      const double x = 2.0 + t * std::cos(heading), y = -0.3 + 0.02 + t * std::sin(heading);
+      roads::EffectiveRoad a, b;
+      ASSERT_EQ(roads::EvaluateEnvelope(setup, fast_road, x, y, heading, a), Status::kOk);
+      ASSERT_EQ(roads::EvaluateEnvelope(setup, slow_road, x, y, heading, b), Status::kOk);
+      worst_h = std::max(worst_h, std::abs(a.height_m - b.height_m));
+      worst_s = std::max(worst_s, std::abs(a.slope_x - b.slope_x));
+      worst_y = std::max(worst_y, std::abs(a.slope_y - b.slope_y));
+      worst_c = std::max(worst_c, std::abs(a.curvature_1pm - b.curvature_1pm));
+    }
+  EXPECT_LE(worst_h, 0.05e-3);
+  EXPECT_LE(worst_s, 0.001);
+  EXPECT_LE(worst_y, 0.001);
+  std::printf("[envelope] row profile vs point search: height %.3g m, slope_x %.3g, slope_y %.3g, curvature %.3g 1/m\n",
+              worst_h, worst_s, worst_y, worst_c);
+}
+
+// A grid that is a plane through the origin: zero heights, a slope channel (slope along u) and a
+// constant banking channel (bank across v).
+struct PlaneGrid {
+  std::vector<double> z;
+  std::vector<Real> bank, refz;
+  roads::GridRoad g;
+  PlaneGrid(int n_u, double du, int n_v, double v_first, double dv, double slope, double bank_slope)
+      : z(static_cast<std::size_t>(n_u * n_v), 0.0), bank(static_cast<std::size_t>(n_u), bank_slope),
+        refz(static_cast<std::size_t>(n_u)) {
+    for (int i = 0; i < n_u; ++i) refz[static_cast<std::size_t>(i)] = slope * du * i;
+    g.n_u = n_u;
+    g.u_inc_m = du;
+    g.n_v = n_v;
+    g.v_first_m = v_first;
+    g.v_inc_m = dv;
+    g.z_f64_m = z.data();
+    g.bank = bank.data();
+    g.has_bank = true;
+    g.ref_z_m = refz.data();
+  }
+};
+
+// GIVEN grids that are planes (slope and banking channels, the grid's general nodes), one
+// steeper than the cams' contour in their span WHEN the envelope contact and the point contact
+// are evaluated at several wheel headings THEN they give the same plane within 1e-9 m and 1e-9
+// rad (the row profile's lift cancels its own).
+TEST(Envelope, GridPlaneGivesThePointContactPlane) {
+  static roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  // A 15 % grade banked 4 %, and a 60 % grade, steeper than the cams' steepest contour slope in
+  // their span (the maximum then at a window's end).
+  PlaneGrid banked(401, 0.01, 31, -1.5, 0.1, 0.15, 0.04), steep(401, 0.01, 31, -1.5, 0.1, 0.6, 0.0);
+  ASSERT_EQ(roads::PrepareGrid(banked.g), Status::kOk);
+  ASSERT_EQ(roads::PrepareGrid(steep.g), Status::kOk);
+  ASSERT_LT(setup.max_slope, 0.6);
+  for (const PlaneGrid* plane : {&banked, &steep}) {
+    const roads::Road road = roads::MakeGridRoad(plane->g);
+    for (const double heading : {0.0, 0.2, -0.5, 3.0}) {
+      RoadSample point, env;
+      ASSERT_EQ(roads::PointContact(road, 2.0, 0.1, point), Status::kOk);
+      ASSERT_EQ(roads::EnvelopeContact(setup, road, 2.0, 0.1, heading, env), Status::kOk);
+      EXPECT_NEAR(env.point_E_m.z(), point.point_E_m.z(), 1e-9) << heading;
+      EXPECT_LE(env.normal_E.cross(point.normal_E).norm(), 1e-9) << heading;
+    }
+  }
+}
+
+// GridProfile: its nodes are the ends and every row crossed between, in increasing s, each at
+// the grid's own height there; it declines lines it cannot give exactly.
+TEST(GridRoad, ProfileNodesAreTheRowCrossings) {
+  const RoughGrid t(true);
+  Real s[64], z[64];
+  const double heading = 0.1, c = std::cos(heading), sn = std::sin(heading);
+  const std::int32_t n = roads::GridProfile(t.g, 1.5, 0.2, c, sn, -0.1, 0.2, 64, s, z);
+  // 0.3 m at 0.1 rad crosses 1 cm rows floor or ceil of 0.3 cos(0.1) / 0.01 = 29.85 times.
+  ASSERT_GE(n, 31);
+  ASSERT_LE(n, 32);
+  EXPECT_EQ(s[0], -0.1);
+  EXPECT_EQ(s[n - 1], 0.2);
+  for (std::int32_t k = 0; k < n; ++k) {
+    if (k > 0) {
+      EXPECT_GT(s[k], s[k - 1]);
+    }
+    const double x = 1.5 + s[k] * c, y = 0.2 + s[k] * sn;
+    EXPECT_NEAR(z[k], roads::EvaluateGrid(t.g, x, y).z_m, 1e-12) << k;
+    if (k > 0 && k < n - 1) {
+      const double fu = x / t.g.u_inc_m;  // straight line from the origin along +x: u = x
+      EXPECT_NEAR(fu, std::round(fu), 1e-9) << k;
+    }
+  }
+  EXPECT_EQ(roads::GridProfile(t.g, 1.5, 0.2, c, sn, -0.1, 0.2, 16, s, z), 0);  // more nodes than given
+  EXPECT_EQ(roads::GridProfile(t.g, 1.5, 0.2, 0.0, 1.0, -0.1, 0.2, 64, s, z), 0);  // across the long sections
+  EXPECT_EQ(roads::GridProfile(t.g, 3.95, 0.2, 1.0, 0.0, -0.1, 0.2, 64, s, z), 0);  // beyond the last row
+  const RoughGrid unprepared(false);
+  EXPECT_EQ(roads::GridProfile(unprepared.g, 1.5, 0.2, c, sn, -0.1, 0.2, 64, s, z), 0);
+}
+
+// GIVEN a configured setup WHEN a geometry out of range is configured into it THEN the call says
+// kInvalidArgument and the setup keeps the cams it had.
+TEST(Envelope, BadGeometryLeavesTheSetupUntouched) {
+  static roads::EnvelopeSetup setup;
+  ASSERT_EQ(roads::ConfigureEnvelope(TestCams(), setup), Status::kOk);
+  const double span = setup.span_m, lift = roads::CamInclineOffset(setup, 0.1);
+  roads::CamGeometry bad = TestCams();
+  bad.rows = roads::kMaxCamRows + 1;
+  EXPECT_EQ(roads::ConfigureEnvelope(bad, setup), Status::kInvalidArgument);
+  bad = TestCams();
+  bad.exponent = 0.5;
+  EXPECT_EQ(roads::ConfigureEnvelope(bad, setup), Status::kInvalidArgument);
+  EXPECT_EQ(setup.geo.rows, 5);
+  EXPECT_EQ(setup.span_m, span);
+  EXPECT_EQ(roads::CamInclineOffset(setup, 0.1), lift);
+}
+
 // Over a cleat shorter than the contact length the effective height stays below the cleat.
 TEST(Envelope, CleatShorterThanPatchStaysBelowItsHeight) {
   const TestGrid t(10, 0.005, 3, 0.1, Cleat10x50);
@@ -154,19 +304,8 @@ TEST(Envelope, CamsOwnHeightOnInclineKeepsTheLift) {
 
 // Banked and sloped grid planes are exact: a grid that is a plane evaluates as the plane.
 TEST(GridRoad, BankedAndSlopedPlanesExact) {
-  std::vector<double> z(11 * 5, 0.0);
-  std::vector<Real> bank(11, 0.04), refz(11);
-  for (int i = 0; i < 11; ++i) refz[static_cast<std::size_t>(i)] = 0.03 * i;
-  roads::GridRoad g;
-  g.n_u = 11;
-  g.u_inc_m = 1;
-  g.n_v = 5;
-  g.v_first_m = -2;
-  g.v_inc_m = 1;
-  g.z_f64_m = z.data();
-  g.bank = bank.data();
-  g.has_bank = true;
-  g.ref_z_m = refz.data();
+  const PlaneGrid plane(11, 1, 5, -2, 1, 0.03, 0.04);
+  const roads::GridRoad& g = plane.g;
   ASSERT_EQ(roads::ValidateGrid(g), Status::kOk);
   for (double x = 0.1; x < 10; x += 0.37)
     for (double y = -1.9; y < 2; y += 0.41) {
@@ -273,23 +412,54 @@ TEST(GridRoad, BorderModesInU) {
   EXPECT_EQ(roads::EvaluateGridUV(g, 5, 0).status, roads::GridEval::kOutside);
 }
 
+// A curved line, a circle of radius 20 m: 101 rows 0.5 m apart, n_v long sections from v = -2 m
+// every v_inc_m, heights 1 mm times (cell index mod period).
+struct CircleGrid {
+  std::vector<Real> phi, x, y;
+  std::vector<double> z;
+  roads::GridRoad g;
+  CircleGrid(int n_v, double v_inc_m, std::size_t period) : phi(101), x(101), y(101) {
+    const int n = 101;
+    for (int i = 0; i < n; ++i) phi[static_cast<std::size_t>(i)] = i * 0.5 / 20.0;
+    EXPECT_EQ(roads::PrepareReferenceLine(phi.data(), n, 0.5, 0, 0, false, 0, 0, x.data(), y.data()), Status::kOk);
+    z.resize(static_cast<std::size_t>(n * n_v));
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.001 * static_cast<double>(i % period);
+    g.n_u = n;
+    g.u_inc_m = 0.5;
+    g.n_v = n_v;
+    g.v_first_m = -2;
+    g.v_inc_m = v_inc_m;
+    g.z_f64_m = z.data();
+    g.ref_x_m = x.data();
+    g.ref_y_m = y.data();
+  }
+};
+
+// GIVEN a prepared curved grid WHEN the height alone is asked, with and without a hint, inside
+// the rows and beyond both ends THEN it is EvaluateGrid's height within 1e-12 m (the lean cell
+// position from the walk against XYToUVDir's u).
+TEST(GridRoad, CurvedHeightEqualsEvaluateGrid) {
+  CircleGrid c(5, 1, 11);
+  roads::GridRoad& g = c.g;
+  ASSERT_EQ(roads::PrepareGrid(g), Status::kOk);
+  ASSERT_TRUE(g.plain);
+  roads::GridHint hint;
+  for (int k = 0; k < 500; ++k) {
+    const double s = -3 + 0.113 * k, r = 20 - 1.9 + 0.0076 * k;  // arc length from before the start to beyond the end
+    const double px = s < 0 ? s : r * std::sin(s / 20), py = s < 0 ? 20 - r : 20 - r * std::cos(s / 20);
+    const roads::GridPoint p = roads::EvaluateGrid(g, px, py);
+    Real h = 0, h_hint = 0;
+    ASSERT_EQ(roads::GridHeight(g, px, py, h), p.status == roads::GridEval::kOk) << k;
+    ASSERT_EQ(roads::GridHeight(g, px, py, h_hint, &hint), p.status == roads::GridEval::kOk) << k;
+    EXPECT_NEAR(h, p.z_m, 1e-12) << k;
+    EXPECT_EQ(h, h_hint) << k;
+  }
+}
+
 // A curved line (a circle of radius 20 m): the search hint changes nothing but the walk.
 TEST(GridRoad, CurvedSearchHintGivesTheSameBits) {
-  const int n = 101;
-  std::vector<Real> phi(n), x(n), y(n);
-  for (int i = 0; i < n; ++i) phi[static_cast<std::size_t>(i)] = i * 0.5 / 20.0;
-  ASSERT_EQ(roads::PrepareReferenceLine(phi.data(), n, 0.5, 0, 0, false, 0, 0, x.data(), y.data()), Status::kOk);
-  std::vector<double> z(static_cast<std::size_t>(n) * 3);
-  for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.001 * static_cast<double>(i % 7);
-  roads::GridRoad g;
-  g.n_u = n;
-  g.u_inc_m = 0.5;
-  g.n_v = 3;
-  g.v_first_m = -2;
-  g.v_inc_m = 2;
-  g.z_f64_m = z.data();
-  g.ref_x_m = x.data();
-  g.ref_y_m = y.data();
+  const CircleGrid c(3, 2, 7);
+  const roads::GridRoad& g = c.g;
   ASSERT_EQ(roads::ValidateGrid(g), Status::kOk);
   roads::GridHint hint;
   for (int k = 0; k < 400; ++k) {

@@ -200,6 +200,41 @@ RTIRE_RMATH_INLINE std::int32_t CurvedInterval(const GridRoad& g, Real x, Real y
 
 namespace {
 
+// A point against a curved line: the row interval i-1 .. i OpenCRG's walk finds, the fraction of
+// the interval at the point between the normals at its rows, ta / (ta + tb) (crgEvalxy2uv.c), v
+// and the interval's chord direction (tx, ty).
+struct CurvedPos {
+  std::int32_t i = 1;
+  Real frac = 0, v_m = 0, tx = 1, ty = 0;
+};
+
+RTIRE_RMATH_INLINE CurvedPos CurvedPosition(const GridRoad& g, Real x, Real y, GridHint* hint) noexcept {
+  const Real* X = g.ref_x_m;
+  const Real* Y = g.ref_y_m;
+  const std::int32_t n = g.n_u;
+  Real dprod_lower = 0;
+  CurvedPos p;
+  const std::int32_t i = CurvedInterval(g, x, y, hint, dprod_lower);
+  if (hint != nullptr) hint->row = i;
+  const std::int32_t im2 = i > 1 ? i - 2 : 0;
+  const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
+  const Real x0 = X[im2], x1 = X[i - 1], x2 = X[i], x3 = X[ip1];
+  const Real y0 = Y[im2], y1 = Y[i - 1], y2 = Y[i], y3 = Y[ip1];
+  const Real x2x1 = x2 - x1, y2y1 = y2 - y1;
+  const Real xxx1 = x - x1, yyy1 = y - y1;
+  const Real inv_len = 1 / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
+  p.i = i;
+  p.v_m = (x2x1 * yyy1 - y2y1 * xxx1) * inv_len;
+  p.tx = x2x1 * inv_len;
+  p.ty = y2y1 * inv_len;
+  const Real x2x0 = x2 - x0, y2y0 = y2 - y0;
+  const Real x3x1 = x3 - x1, y3y1 = y3 - y1;
+  const Real ta = dprod_lower / (x2x0 * x2x1 + y2y0 * y2y1);  // (xxx1 x2x0 + yyy1 y2y0) / ...
+  const Real tb = (x3x1 * (x2 - x) + y3y1 * (y2 - y)) / (x3x1 * x2x1 + y3y1 * y2y1);
+  p.frac = ta / (ta + tb);
+  return p;
+}
+
 // (x, y) to (u, v) and the line's unit direction (tx, ty) there: the start heading (straight,
 // and before the start), the end heading beyond the end, else the row interval's chord.
 RTIRE_RMATH_INLINE void XYToUVDir(const GridRoad& g, Real x, Real y, Real& u, Real& v, Real& tx, Real& ty,
@@ -214,28 +249,14 @@ RTIRE_RMATH_INLINE void XYToUVDir(const GridRoad& g, Real x, Real y, Real& u, Re
     ty = g.sin_phi0;
     return;
   }
+  const CurvedPos p = CurvedPosition(g, x, y, hint);
   const Real* X = g.ref_x_m;
   const Real* Y = g.ref_y_m;
   const std::int32_t n = g.n_u;
-  Real dprod_lower = 0;
-  const std::int32_t i = CurvedInterval(g, x, y, hint, dprod_lower);
-  if (hint != nullptr) hint->row = i;
-  const std::int32_t im2 = i > 1 ? i - 2 : 0;
-  const std::int32_t ip1 = i + 1 < n ? i + 1 : n - 1;
-  const Real x0 = X[im2], x1 = X[i - 1], x2 = X[i], x3 = X[ip1];
-  const Real y0 = Y[im2], y1 = Y[i - 1], y2 = Y[i], y3 = Y[ip1];
-  const Real x2x1 = x2 - x1, y2y1 = y2 - y1;
-  const Real xxx1 = x - x1, yyy1 = y - y1;
-  const Real inv_len = 1 / std::sqrt(x2x1 * x2x1 + y2y1 * y2y1);
-  v = (x2x1 * yyy1 - y2y1 * xxx1) * inv_len;
-  tx = x2x1 * inv_len;
-  ty = y2y1 * inv_len;
-  // u between the normals at rows i-1 and i: du = ta / (ta + tb) * inc (crgEvalxy2uv.c).
-  const Real x2x0 = x2 - x0, y2y0 = y2 - y0;
-  const Real x3x1 = x3 - x1, y3y1 = y3 - y1;
-  const Real ta = dprod_lower / (x2x0 * x2x1 + y2y0 * y2y1);  // (xxx1 x2x0 + yyy1 y2y0) / ...
-  const Real tb = (x3x1 * (x2 - x) + y3y1 * (y2 - y)) / (x3x1 * x2x1 + y3y1 * y2y1);
-  u = static_cast<Real>(i - 1) * g.u_inc_m + ta / (ta + tb) * g.u_inc_m + g.u_first_m;
+  v = p.v_m;
+  tx = p.tx;
+  ty = p.ty;
+  u = static_cast<Real>(p.i - 1) * g.u_inc_m + p.frac * g.u_inc_m + g.u_first_m;
   const Real u_last = GridULast(g);
   if (u < g.u_first_m) {
     const Real dx = x - X[0], dy = y - Y[0];
@@ -334,15 +355,19 @@ RTIRE_RMATH_INLINE bool PlainHeight(const GridRoad& g, const Z* zs, Real fu, Rea
   return !std::isnan(h);
 }
 
-// A curved line's height: out of line, so that the straight line's path needs no frame.
+// A curved line's height: out of line, so that the straight line's path needs no frame. On a
+// plain grid the cell position comes straight from the walk's row interval, (i - 1) + frac,
+// XYToUVDir's u without its metres; beyond the rows, on a NaN cell or on any other grid
+// XYToUVDir and the general path decide.
 [[gnu::noinline]] bool CurvedHeight(const GridRoad& g, Real x, Real y, Real& z, GridHint* hint) noexcept {
-  Real u = 0, v = 0, tx = 0, ty = 0;
-  XYToUVDir(g, x, y, u, v, tx, ty, hint);
   if (g.plain) {
-    const Real fu = (u - g.u_first_m) * g.inv_u_inc, fv = (v - g.v_first_m) * g.inv_v_inc;
+    const CurvedPos p = CurvedPosition(g, x, y, hint);
+    const Real fu = static_cast<Real>(p.i - 1) + p.frac, fv = (p.v_m - g.v_first_m) * g.inv_v_inc;
     if (g.z_f32_m != nullptr ? PlainHeight(g, g.z_f32_m, fu, fv, z) : PlainHeight(g, g.z_f64_m, fu, fv, z))
       return true;
   }
+  Real u = 0, v = 0, tx = 0, ty = 0;
+  XYToUVDir(g, x, y, u, v, tx, ty, hint);
   return HeightAtUV(g, u, v, z);
 }
 
@@ -363,6 +388,93 @@ bool GridHeight(const GridRoad& g, Real x, Real y, Real& z, GridHint* hint) noex
   return CurvedHeight(g, x, y, z, hint);
 }
 
+
+namespace {
+
+// GridProfile's row crossings on a plain grid: count rows from k0 in steps of dk, the first at
+// s_first with the fraction fv_first across the long sections, ds_m and dfv apart, appended to
+// s_m[], z_m[] from index n. false on a NaN cell or beyond the long sections.
+template <typename Z>
+bool PlainRowNodes(const GridRoad& g, const Z* zs, std::int32_t k0, std::int32_t dk, std::int32_t count,
+                   Real s_first, Real ds_m, Real fv_first, Real dfv, std::int32_t& n, Real* s_m,
+                   Real* z_m) noexcept {
+  const Z* row = zs + static_cast<std::int64_t>(k0) * g.n_v;
+  const std::int64_t row_step = static_cast<std::int64_t>(dk) * g.n_v;
+  // fv is linear in the step: inside the long sections at both ends, inside at every node.
+  const Real fv_last = fv_first + static_cast<Real>(count - 1) * dfv;
+  if (count > 0 && !(fv_first >= 0 && fv_first < g.v_cells && fv_last >= 0 && fv_last < g.v_cells)) return false;
+  Real step = 0;
+  for (std::int32_t i = 0; i < count; ++i, step += 1, row += row_step) {
+    const Real fv = fv_first + step * dfv;  // a rounding below 0 truncates to cell 0
+    std::int32_t iv = static_cast<std::int32_t>(fv);
+    if (iv > g.n_v - 2) iv = g.n_v - 2;  // a rounding up to the last long section
+    const Real z0 = static_cast<Real>(row[iv]);
+    const Real z = z0 + (fv - static_cast<Real>(iv)) * (static_cast<Real>(row[iv + 1]) - z0);
+    if (std::isnan(z)) return false;
+    s_m[n] = s_first + step * ds_m;
+    z_m[n] = z;
+    ++n;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::int32_t GridProfile(const GridRoad& g, Real x, Real y, Real dir_x, Real dir_y, Real s_from, Real s_to,
+                         std::int32_t max_nodes, Real* s_m, Real* z_m) noexcept {
+  if (!g.prepared || g.ref_x_m != nullptr || g.v_m != nullptr || max_nodes < 2 || !(s_to > s_from)) return 0;
+  // u and v at s = 0 and their rates along the line.
+  const Real dx = x - g.x0_m, dy = y - g.y0_m;
+  const Real u0 = g.u_first_m + (dx * g.cos_phi0 + dy * g.sin_phi0);
+  const Real v0 = dy * g.cos_phi0 - dx * g.sin_phi0;
+  const Real du_ds = dir_x * g.cos_phi0 + dir_y * g.sin_phi0;
+  const Real dv_ds = dir_y * g.cos_phi0 - dir_x * g.sin_phi0;
+  // Rows crossed per metre against long sections crossed per metre (false for NaN too).
+  if (!(std::abs(du_ds) > 0) || !(std::abs(du_ds) * g.inv_u_inc >= std::abs(dv_ds) * g.inv_v_inc)) return 0;
+  const Real fu_from = (u0 + s_from * du_ds - g.u_first_m) * g.inv_u_inc;
+  const Real fu_to = (u0 + s_to * du_ds - g.u_first_m) * g.inv_u_inc;
+  const Real f_lo = fu_from < fu_to ? fu_from : fu_to, f_hi = fu_from < fu_to ? fu_to : fu_from;
+  if (!(f_lo >= 0 && f_hi < g.u_cells)) return 0;
+  // The rows strictly between the ends: k_first .. k_last.
+  const std::int32_t k_first = static_cast<std::int32_t>(f_lo) + 1;
+  std::int32_t k_last = static_cast<std::int32_t>(f_hi);
+  if (!(static_cast<Real>(k_last) < f_hi)) --k_last;
+  const std::int32_t crossings = k_last >= k_first ? k_last - k_first + 1 : 0;
+  if (crossings > max_nodes - 2) return 0;
+  std::int32_t n = 0;
+  const auto node = [&](Real s) {
+    Real z = 0;
+    if (!FastCell(g, u0 + s * du_ds, v0 + s * dv_ds, z, nullptr, nullptr)) return false;
+    s_m[n] = s;
+    z_m[n] = z;
+    ++n;
+    return true;
+  };
+  if (!node(s_from)) return 0;
+  const Real s_per_row = g.u_inc_m / du_ds;  // signed: s increases with k when du_ds > 0
+  std::int32_t k0 = du_ds > 0 ? k_first : k_last, count = crossings;
+  const std::int32_t dk = du_ds > 0 ? 1 : -1;
+  const auto crossing_s = [&](std::int32_t k) { return s_from + (static_cast<Real>(k) - fu_from) * s_per_row; };
+  // Rounding: the nodes strictly increasing, the crossings strictly inside (s_from, s_to).
+  while (count > 0 && !(crossing_s(k0) > s_from)) {
+    k0 += dk;
+    --count;
+  }
+  while (count > 0 && !(crossing_s(k0 + (count - 1) * dk) < s_to)) --count;
+  const Real s_first = crossing_s(k0), ds_m = s_per_row * static_cast<Real>(dk);
+  if (g.plain) {
+    // Heights only: a node on row k is the row's linear interpolation in v.
+    const Real fv_first = (v0 + s_first * dv_ds - g.v_first_m) * g.inv_v_inc, dfv = ds_m * dv_ds * g.inv_v_inc;
+    const bool ok = g.z_f32_m != nullptr
+                        ? PlainRowNodes(g, g.z_f32_m, k0, dk, count, s_first, ds_m, fv_first, dfv, n, s_m, z_m)
+                        : PlainRowNodes(g, g.z_f64_m, k0, dk, count, s_first, ds_m, fv_first, dfv, n, s_m, z_m);
+    if (!ok) return 0;
+  } else {
+    for (std::int32_t i = 0; i < count; ++i)
+      if (!node(s_first + static_cast<Real>(i) * ds_m)) return 0;
+  }
+  return node(s_to) ? n : 0;
+}
 
 GridPoint EvaluateGridUV(const GridRoad& g, Real u, Real v) noexcept {
   GridPoint p;

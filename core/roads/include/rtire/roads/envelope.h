@@ -9,10 +9,15 @@
 // A tandem is a front and a rear cam spacing_m apart about the wheel centre, plus a middle cam
 // for the curvature; `rows` tandems sit side by side across width_m.
 //
-// The search per cam: `samples` offsets spread evenly over the span, then a golden-section
-// refinement of kCamRefineSteps steps between the neighbours of each of the two best local
-// maxima of the samples (the function is concave there: a flat top minus the convex contour). The work per query is fixed at
-// ConfigureEnvelope: 3 * rows * (samples + 2 kCamRefineSteps) road heights.
+// Each cam's rest height comes one of two ways (docs/roads.md):
+// - the row profile, on a prepared straight grid (GridProfile): one profile per row of cams, its
+//   nodes the grid rows it crosses, linear between them; each segment's maximum of z - g at its
+//   ends or at its tangency point, from the contour's conjugate tables. At most
+//   rows * kMaxProfileNodes nodes per query.
+// - the point search, on every other road: `samples` offsets spread evenly over the span, then a
+//   golden-section refinement of kCamRefineSteps steps between the neighbours of each of the two
+//   best local maxima of the samples (the function is concave there: a flat top minus the convex
+//   contour). 3 * rows * (samples + 2 kCamRefineSteps) road heights per query.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +35,12 @@ inline constexpr std::int32_t kCamRefineSteps = 24;  ///< golden-section steps p
 /// Entries of the contour table over [0, span] the refinement interpolates (linear: its error
 /// is below (span / 512)^2 / 8 * max g'', 1e-6 m for a 0.31 m cam).
 inline constexpr std::int32_t kContourTable = 513;
+/// Entries of the conjugate tables over contour slopes m in [0, g'(span)]: the offset
+/// xi*(m) where g' = m, and the lift g*(m) = m xi* - g(xi*) (linear interpolation).
+inline constexpr std::int32_t kConjugateTable = 513;
+/// Profile nodes per row on a grid road (GridProfile): the profile spans l_s + 2 span, so a
+/// grid whose rows are at least (l_s + 2 span) / (kMaxProfileNodes - 2) apart takes the profile path.
+inline constexpr std::int32_t kMaxProfileNodes = 128;
 
 /// The cams' geometry.
 struct CamGeometry {
@@ -75,11 +86,15 @@ struct EnvelopeSetup {
   Real g_m[kMaxCamSamples] = {};     ///< g at them, m
   Real row_y_m[kMaxCamRows] = {};    ///< each row's lateral offset from the wheel centre, m
   Real row_y_sxx_m2 = 0;             ///< sum of row_y^2 (the lateral fit's denominator), m^2
-  Real table_g_m[kContourTable] = {};  ///< g at xi = span * k / (kContourTable - 1), m
+  Real table_g_m[kContourTable + 1] = {};  ///< g at xi = span * k / (kContourTable - 1), m; the last twice
   Real inv_table_step_1pm = 0;       ///< (kContourTable - 1) / span, 1/m
+  Real max_slope = 0;                ///< g'(span): the steepest contour slope searched, -
+  Real conj_xi_m[kConjugateTable] = {};    ///< xi*(m) at m = max_slope * k / (kConjugateTable - 1), m
+  Real conj_lift_m[kConjugateTable] = {};  ///< g*(m) there, m
+  Real inv_conj_step = 0;            ///< (kConjugateTable - 1) / max_slope, -
 };
 
-/// kInvalidArgument for a geometry outside the ranges above.
+/// kInvalidArgument for a geometry outside the ranges above (out untouched).
 Status ConfigureEnvelope(const CamGeometry& geo, EnvelopeSetup& out) noexcept;
 
 /// The contour g(xi), m.
@@ -108,8 +123,9 @@ Status EvaluateEnvelope(const EnvelopeSetup& setup, const Road& road, Real x_m, 
 Status EvaluateEnvelopeDir(const EnvelopeSetup& setup, const Road& road, Real x_m, Real y_m, Real cos_heading,
                            Real sin_heading, EffectiveRoad& out) noexcept;
 
-/// The lift of a cam on a plane of slope k along its travel: max over xi of [k xi - g(xi)], m
-/// (the same search as on a road, so on a plane it cancels to rounding).
+/// The lift of a cam on a plane of slope k along its travel: max over xi of [k xi - g(xi)], m,
+/// by the point search (the same search as on a road, so on a plane it cancels to rounding; the
+/// row profile's contact removes the conjugate table's lift instead, for the same reason).
 Real CamInclineOffset(const EnvelopeSetup& setup, Real slope) noexcept;
 
 /// The contact plane the runtime uses, from the cams: through (x, y, height - lift(slope_x)) with
