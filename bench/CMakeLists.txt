@@ -50,7 +50,7 @@ if(RTIRE_BUILD_TESTS)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instructions.sh ${CMAKE_BINARY_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/instructions.csv)
     set_tests_properties(bench_instruction_limits PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
-      ENVIRONMENT "RTIRE_IR_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/instruction_limits.csv")
+      ENVIRONMENT "RTIRE_IR_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/instruction_limits.csv;RTIRE_IR_COMPARE_CSV=${CMAKE_CURRENT_SOURCE_DIR}/results/instructions.csv")
     # The HIL period's worst instruction count (16 tyres at 10 kHz): the bound an isolated core holds.
     add_test(NAME bench_hil_period_instructions
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hil_instructions.sh ${CMAKE_BINARY_DIR})

@@ -167,6 +167,25 @@ for (run, tyre), ir in sorted(w.items()):
         if over > sti_max:
             bad.append("sti_normal %s: %s + %.1f > + %g" % (tyre, ref, over, sti_max))
 
+# The committed counts (docs/performance.md is made from them): every (run, tyre, regime) measured
+# here and present in RTIRE_IR_COMPARE_CSV must agree within 1 %, so the page cannot go stale.
+committed = os.environ.get("RTIRE_IR_COMPARE_CSV")
+if committed:
+    import csv as csvmod
+    with open(committed, newline="") as fh:
+        old = {(r["run"], r["tyre"], r["regime"]): float(r["mean_ir_per_call"]) for r in csvmod.DictReader(fh)}
+    compared = 0
+    for (run, tyre, regime), now in sorted({(r[0], r[1], r[2]): r[3] for r in rows}.items()):
+        if (run, tyre, regime) not in old:
+            continue
+        compared += 1
+        if abs(now - old[(run, tyre, regime)]) > 0.01 * old[(run, tyre, regime)]:
+            bad.append("%s %s %s: %.1f measured, %.1f in %s (regenerate it and docs/performance.md)"
+                       % (run, tyre, regime, now, old[(run, tyre, regime)], committed))
+    print("%d counts compared with %s (1 %%)" % (compared, committed))
+    if compared == 0:
+        bad.append("no count of %s was measured" % committed)
+
 new_table = os.environ.get("RTIRE_IR_LIMITS_WRITE")
 if new_table:
     import math

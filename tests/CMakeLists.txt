@@ -94,6 +94,12 @@ function(rtire_add_verification_doc_test mode)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_verification_doc.cmake)
 endfunction()
 
+# The instruction counts are written in one place, docs/performance.md, made from the committed
+# bench/results/instructions.csv (which bench_instruction_limits re-measures).
+add_test(NAME Docs.PerformanceTableIsCurrent
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/instructions_table.py
+          ${PROJECT_SOURCE_DIR}/bench/results/instructions.csv --check ${PROJECT_SOURCE_DIR}/docs/performance.md)
+
 # Determinism: no core object calls an inexact platform libm function (rmath.h): every room's
 # library ('|' separates them on the command line).
 add_test(NAME CoreObjects.NoInexactLibmSymbols

@@ -1,6 +1,6 @@
 // rtire::rmath kernels, inline, for core's own translation units (laws, runtime): the same code
 // as the public rtire::rmath functions (rmath.cpp wraps these), without a call. Internal: only
-// core/src includes it, so it is always compiled with core's flags (-ffp-contract=off, no
+// core's rooms include it, so it is always compiled with core's flags (-ffp-contract=off, no
 // fast-math), which is what makes the results identical on every IEEE platform. See rmath.h.
 #pragma once
 
