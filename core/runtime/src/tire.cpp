@@ -25,6 +25,14 @@ constexpr Real kSecantSlipFloor = Real(1e-3);  // |kappa| floor of the secant sl
 constexpr Real kMinSatSlip = Real(1e-3);  // wind-up limit floor when a law reports no saturation
 constexpr Real kMaxSatAngle_rad = Real(1.5);  // alpha_sat cap below pi/2 (tan stays finite)
 
+// On a helper of a rare path: kept out of line, so that its locals are not in the step's frame
+// (which sits under the law's: tools/stack_usage.py).
+#if defined(__GNUC__)
+#define RTIRE_OUT_OF_LINE __attribute__((noinline))
+#else
+#define RTIRE_OUT_OF_LINE
+#endif
+
 bool Finite(Real v) noexcept { return std::isfinite(v); }
 bool Within(Real v, Real bound) noexcept { return std::abs(v) <= bound; }
 
@@ -202,6 +210,13 @@ RTIRE_RMATH_INLINE bool FormedInputWithin(const SlipInput& s) noexcept {
          std::abs(s.alpha_t_rad) <= kLawLimits.alpha_max_rad &&
          std::abs(s.phit_1pm) <= kLawLimits.phit_max_1pm && std::abs(s.vx_mps) <= kLawLimits.vx_max_mps &&
          std::abs(s.pen_rate_mps) <= kLawLimits.pen_rate_max_mps;
+}
+
+// The slips the step formed, clamped into the law's bounds (kInputClamped into `health`) as the
+// law's own check would: the same values and bits. Out of line: the sanitised copy (a SlipInput)
+// lives in this frame, not in the step's.
+RTIRE_OUT_OF_LINE void ClampFormedInput(SlipInput& s, Health& health) noexcept {
+  s = SanitizeSlipInput(s, kLawLimits, health);
 }
 
 // Last line of defence: a law or geometry bug must never reach the host or the state. A step
@@ -450,15 +465,21 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
 
   // Out of the law's bounds: clamped (kInputClamped) as the law's own check would (the same
   // values and bits), here instead of in the law.
-  if (!FormedInputWithin(s)) s = SanitizeSlipInput(s, kLawLimits, out.health);
+  if (!FormedInputWithin(s)) ClampFormedInput(s, out.health);
 
   // The law, once, through its runtime entry (no input check, its own low-speed model off:
-  // runtime_entries.h).
+  // runtime_entries.h). Its ForceOutput lives in this block alone, so the spin linearisation's
+  // second call below reuses its stack slot; what the step keeps of it is in `out`.
   const bool extras = (groups & kDiagLawExtras) != 0;
-  const ForceOutput f = EvaluateInRuntime(model_, s, extras ? Outputs::kAll : Outputs::kWrench);
-  out.contact = ContactWrench{f.Fx_N, f.Fy_N, f.Fz_N, f.Mx_Nm, f.My_Nm, f.Mz_Nm};
+  Real Rl_law_m = 0;
+  {
+    const ForceOutput f = EvaluateInRuntime(model_, s, extras ? Outputs::kAll : Outputs::kWrench);
+    out.contact = ContactWrench{f.Fx_N, f.Fy_N, f.Fz_N, f.Mx_Nm, f.My_Nm, f.Mz_Nm};
+    out.health.Merge(f.health);
+    if (extras) diag->extras = f.extras;
+    Rl_law_m = f.extras.Rl_m;
+  }
   out.Re_m = c.Re_m;
-  out.health.Merge(f.health);
   if (w > 0) out.health.Raise(Health::kLowSpeed);
   if (ds.limited) out.health.Raise(Health::kSaturated);
   if ((groups & kDiagContact) != 0) {
@@ -474,7 +495,6 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
     diag->low_speed_weight = w;
     diag->k_low_Nspm = kx;
   }
-  if (extras) diag->extras = f.extras;
 
   Real dFx_domega_Nsprad = 0;
   if (k != nullptr) {
@@ -489,26 +509,29 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
       const Real gain = std::max(std::abs(dkappa_domega), std::abs(dkappa_t_domega));
       if (gain > 0) {
         const Real h_radps = kFdSlip / gain;
-        SlipInput s2 = s;
-        s2.kappa += dkappa_domega * h_radps;
-        s2.kappa_t += dkappa_t_domega * h_radps;
+        // The probe's slips in place of the step's (in the diagnostics already): no second
+        // SlipInput in the frame.
+        s.kappa += dkappa_domega * h_radps;
+        s.kappa_t += dkappa_t_domega * h_radps;
         Health probe;  // the probe's clamp at the slip bound is not this step's news
-        if (!FormedInputWithin(s2)) s2 = SanitizeSlipInput(s2, kLawLimits, probe);
-        const Real slope = (EvaluateInRuntime(model_, s2, Outputs::kWrench).Fx_N - f.Fx_N) / h_radps;
+        if (!FormedInputWithin(s)) ClampFormedInput(s, probe);
+        const Real Fx_N = out.contact.Fx_N;
+        const Real slope = (EvaluateInRuntime(model_, s, Outputs::kWrench).Fx_N - Fx_N) / h_radps;
         // Never below the secant |F_x|/|kappa| (times dkappa/domega): in saturation the local
         // slope is ~0 and a spin integrator linearised with it would jump across the peak
         // (limit cycle at low speed); the secant keeps each linearised step short of the
         // equilibrium.
-        const Real secant = std::abs(f.Fx_N) * std::abs(dkappa_domega) /
+        const Real secant = std::abs(Fx_N) * std::abs(dkappa_domega) /
                             std::max(std::abs(kappa_iso), kSecantSlipFloor);
         dFx_domega_Nsprad = std::max(std::max(slope, secant), Real(0));
       }
     }
-    out.centre = detail::WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(f.Fx_N, f.Fy_N, f.Fz_N),
-                                Vec3(f.Mx_Nm, f.My_Nm, f.Mz_Nm));
+    const ContactWrench& cw = out.contact;
+    out.centre = detail::WrenchAtCentre(k->R_EW, k->P_E_m, centre_E_m, Vec3(cw.Fx_N, cw.Fy_N, cw.Fz_N),
+                                        Vec3(cw.Mx_Nm, cw.My_Nm, cw.Mz_Nm));
   } else {
     out.centre = Wrench{};
-    out.Rl_m = f.extras.Rl_m;
+    out.Rl_m = Rl_law_m;
   }
   if (!Committable(out, ds.next, dFx_domega_Nsprad, k != nullptr)) {
     HeldStepOutput(state_, Health{Health::kUnstable}, out);
