@@ -589,10 +589,15 @@ RTIRE_RMATH_INLINE StepStatus Tire::Wheel(const WheelInput& in, StepOutput& out,
     return StepStatus::kRejectedHeld;
   }
 
-  // One initialisation, no copy of a sample built elsewhere.
-  const RoadSample road = in.road_given ? HostRoad(in.road)
-                                        : SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal unit at Configure
-  const ContactKinematics k = ComputeContact(geo_, in.carrier, road);
+  // The road sample lives in the lambda alone (one initialisation, no copy of a sample built
+  // elsewhere): its stack slot is free again for the law's input and result below.
+  Real mu_road = 1;
+  const ContactKinematics k = [&]() noexcept {
+    const RoadSample road = in.road_given ? HostRoad(in.road)
+                                          : SampleRoad(road_, in.carrier.centre_pos_E_m);  // normal unit at Configure
+    mu_road = road.mu_scale;
+    return ComputeContact(geo_, in.carrier, road);
+  }();
   Real Fz_N = 0;
   bool clamped = false;
   if (!k.degenerate) {
@@ -621,7 +626,7 @@ RTIRE_RMATH_INLINE StepStatus Tire::Wheel(const WheelInput& in, StepOutput& out,
   if ((groups & kDiagContact) != 0) SetGeometry(k, *diag);
   ContactState c;
   const RuntimeProperties x = c.Start(model_, Fz_N, k.rho_dot_mps, k.gamma_rad, k.vx_mps,
-                                      in.omega_radps, in.p_pa, road.mu_scale);
+                                      in.omega_radps, in.p_pa, mu_road);
   c.Re_m = x.Re_m > 0 ? x.Re_m : k.Rl_m;
   c.kin = detail::ComputeSlip(k.vx_mps, k.vy_mps, k.yaw_rate_radps, in.omega_radps, c.Re_m, config_.v_eps_mps);
   c.den_mps = std::max(std::abs(k.vx_mps), config_.v_eps_mps);
