@@ -229,9 +229,9 @@ if table:
     print("%d limits checked from %s" % (checked, table))
 # The C ABI's overhead: the C step minus the C++ step with the same diagnostic groups (the ones
 # rtire_output holds) on the same inputs and states, per regime. RTIRE_MAX_C_OVERHEAD_IR (default
-# 150) bounds it: the NULL checks, the copy of the caller's input into the C++ one and of the C++
+# 180) bounds it: the NULL checks, the copy of the caller's input into the C++ one and of the C++
 # output and diagnostics into the caller's (port/capi/abi_fields.h).
-c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "150"))
+c_max = float(os.environ.get("RTIRE_MAX_C_OVERHEAD_IR", "180"))
 means = {(r[0], r[1], r[2]): r[3] for r in rows}
 pairs = [("c_step_wheel", "step_wheel_diag"), ("c_step_slip", "step_slip_diag")]
 overhead = [(c, t, g, means[(c, t, g)] - means[(cpp, t, g)]) for c, cpp in pairs

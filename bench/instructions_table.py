@@ -34,6 +34,8 @@ def table(rows):
     out = [head, "|---|---|" + "---:|" * (len(REGIMES) + 2)]
     for (run, tyre), regimes in sorted(by.items()):
         means = {g: float(regimes[g]["mean_ir_per_call"]) for g in REGIMES if g in regimes}
+        if not means:  # the roads' runs have their own cases: docs/roads.md (road_cost_table.py)
+            continue
         cells = ["%d" % round(means[g]) if g in means else "-" for g in REGIMES]
         rest = [v for g, v in means.items() if g != "airborne"]
         spread = "%.2f (%.2f)" % (max(means.values()) / min(means.values()), max(rest) / min(rest))
