@@ -19,6 +19,7 @@
 #include "rtire/cli_parse.h"
 #include "rtire/csv_io.h"
 #include "rtire/mf_grade.h"
+#include "rtire/rig_cleat.h"
 #include "rtire/tyre_source.h"
 
 namespace rtire::tools {
@@ -276,6 +277,10 @@ std::string Summary(const std::vector<ScenarioResult>& results, const std::vecto
 }  // namespace
 
 int RunRig(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i)  // the cleat test has its own options (rig_cleat.cpp)
+    if (std::strcmp(argv[i], "--scenario=cleat") == 0 ||
+        (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc && std::strcmp(argv[i + 1], "cleat") == 0))
+      return RunRigCleat(argc, argv);
   Options o;
   if (const int status = ParseArgs(argc, argv, o); status >= 0) return status;
   const std::vector<ScenarioDef>& all = rig::Scenarios();

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "plot/svg.h"
+#include "roads/road_inputs.h"
 #include "roads/road_make.h"
 #include "rtire/crg_file.h"
 #include "rtire/csv_io.h"
@@ -61,17 +62,9 @@ int Check(const std::string& path) {
 }
 
 bool LoadRoad(const std::string& source, bool mods, crg::CrgRoad& road) {
-  crg::CrgData d;
   std::string error;
-  if (!LoadRoadSource(source, d, error)) {
+  if (!LoadGridRoad(source, mods, road, error)) {
     std::cerr << "rtire road: " << error << "\n";
-    return false;
-  }
-  crg::CrgError err;
-  crg::CrgLoadOptions opts;
-  opts.default_modifiers = mods;
-  if (!road.Build(d, opts, err)) {
-    std::cerr << "rtire road: " << source << ": " << err.Format() << "\n";
     return false;
   }
   return true;
@@ -165,36 +158,14 @@ struct EnvelopePlot {
   }
 };
 
-// The cam geometry of a property file: [CONTACT_PATCH] ELLIPS_* (MFeval's placeholders where
-// absent), the MF 6.1 contact half-length when Q_RA1/Q_RA2 are given, else the disc's.
-bool CamsFromTyre(const std::string& spec, roads::CamGeometry& geo) {
+bool CamsFromTyreSpec(const std::string& spec, roads::CamGeometry& geo) {
   LoadedTyre t;
   if (!LoadCommandTyre("rtire road envelope", spec, "", t)) return false;
-  const auto num = [&](const char* key, double fallback) {
-    const tir::Entry* e = t.doc->Find("", key);
-    return e != nullptr && e->kind == tir::ValueKind::kNumber ? e->number : fallback;
-  };
-  const double r0 = num("UNLOADED_RADIUS", 0), width = num("WIDTH", 0.2), fz = num("FNOMIN", 4000);
-  const double cz = num("VERTICAL_STIFFNESS", 2e5);
-  if (!(r0 > 0) || !(cz > 0) || !(fz > 0)) {
-    std::cerr << "rtire road envelope: " << spec << " needs UNLOADED_RADIUS, FNOMIN, VERTICAL_STIFFNESS > 0\n";
+  std::string error;
+  if (!CamsFromTyre(t, geo, error)) {
+    std::cerr << "rtire road envelope: " << error << "\n";
     return false;
   }
-  roads::EllipsFactors f;
-  f.shift = static_cast<Real>(num("ELLIPS_SHIFT", static_cast<double>(f.shift)));
-  f.length = static_cast<Real>(num("ELLIPS_LENGTH", static_cast<double>(f.length)));
-  f.height = static_cast<Real>(num("ELLIPS_HEIGHT", static_cast<double>(f.height)));
-  f.order = static_cast<Real>(num("ELLIPS_ORDER", static_cast<double>(f.order)));
-  f.max_step_m = static_cast<Real>(num("ELLIPS_MAX_STEP", static_cast<double>(f.max_step_m)));
-  f.n_width = static_cast<std::int32_t>(num("ELLIPS_NWIDTH", f.n_width));
-  f.n_length = static_cast<std::int32_t>(num("ELLIPS_NLENGTH", f.n_length));
-  const tir::Entry* q1 = t.doc->Find("", "Q_RA1");
-  const tir::Entry* q2 = t.doc->Find("", "Q_RA2");
-  const Real a_c = q1 != nullptr && q2 != nullptr
-                       ? roads::MfContactHalfLength(static_cast<Real>(r0), static_cast<Real>(fz), static_cast<Real>(cz),
-                                                    static_cast<Real>(q1->number), static_cast<Real>(q2->number))
-                       : roads::DiscContactHalfLength(static_cast<Real>(r0), static_cast<Real>(fz), static_cast<Real>(cz));
-  geo = roads::CamGeometryFromFactors(f, static_cast<Real>(r0), static_cast<Real>(width), a_c);
   return true;
 }
 
@@ -259,7 +230,7 @@ int RunRoad(int argc, char** argv) {
     }
     roads::CamGeometry geo;
     if (!tyre.empty()) {
-      if (!CamsFromTyre(tyre, geo)) return 2;
+      if (!CamsFromTyreSpec(tyre, geo)) return 2;
     } else {
       if (!(a > 0 && b > 0 && c >= 1 && spacing > 0 && rows >= 1 && width >= 0)) {
         std::cerr << "rtire road envelope: give --tir, or every --cam-* option (a, b, spacing > 0, c >= 1, rows >= 1)\n";
