@@ -19,6 +19,7 @@
 #include "rtire/csv_io.h"
 #include "replay/hex_float.h"
 #include "replay/replay_log.h"
+#include "roads/road_inputs.h"
 #include "rtire/tyre_source.h"
 #include "vehicle/drive.h"
 #include "vehicle/vehicle.h"
@@ -38,6 +39,7 @@ struct Cli {
   std::string model;  // "" = the manoeuvre's default
   std::string out = "drive-out";
   std::string record, check;
+  std::string road;  // --road: FILE.crg or builtin:NAME ("" = none)
   DriveOptions o;
 };
 
@@ -421,6 +423,8 @@ int RunDrive(int argc, char** argv) {
   app.add_option("--record", c.record, "write a whole-vehicle replay log");
   app.add_option("--check", c.check, "re-run a replay log and compare every state bit for bit");
   app.add_option("--out", c.out, "output directory (default drive-out)");
+  app.add_option("--road", c.road, "ride-road: the road, FILE.crg or builtin:NAME (alone, it selects ride-road)");
+  app.add_option("--road-y", c.o.road_y_m, "ride-road: the wheel's lateral offset from the reference line, m (> 0 left)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -430,6 +434,16 @@ int RunDrive(int argc, char** argv) {
     return 2;
   }
   if (!c.check.empty()) return CheckLog(c.check);
+  crg::CrgRoad road;
+  if (!c.road.empty()) {
+    std::string error;
+    if (!LoadGridRoad(c.road, false, road, error)) {
+      std::cerr << "rtire drive: " << error << "\n";
+      return 2;
+    }
+    c.o.road = &road.grid();
+    if (app.count("--manoeuvre") == 0) c.o.manoeuvre = "ride-road";
+  }
   if (c.model.empty()) {
     if (!vehicle::DefaultModel(c.o.manoeuvre, c.o.model)) {
       std::cerr << "rtire drive: unknown manoeuvre '" << c.o.manoeuvre << "' (have " << manoeuvres << ")\n";

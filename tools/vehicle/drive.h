@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rtire/model.h"
+#include "rtire/roads/grid.h"
 #include "rtire/types.h"
 #include "vehicle/corner_tyres.h"
 #include "vehicle/vehicle.h"
@@ -61,6 +62,9 @@ struct DriveOptions {
   bool linear_slip = false;
   bool parallel_steer = false;  ///< two-track: parallel instead of Ackermann steering
   bool realtime = false;     ///< pace each step at the wall clock (absolute deadlines)
+  /// ride-road: the road (prepared; the caller owns it and its storage); nullptr: none.
+  const roads::GridRoad* road = nullptr;
+  double road_y_m = 0;       ///< ride-road: the wheel's lateral offset v from the reference line, m (> 0 left)
 };
 
 /// One step of the history (the CSV row).

@@ -1,10 +1,14 @@
 // The manoeuvres of `rtire drive` (docs/vehicle.md): how each one drives its model, and the
 // registry of their names, defaults and models. What a run is judged by is in verdicts.cpp, the
 // references it is compared with in references.cpp, the models in sims.h.
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <complex>
 
 #include "rtire/rmath.h"
+#include "rtire/roads/contact.h"
+#include "rtire/roads/surface.h"
 #include "vehicle/drive.h"
 #include "vehicle/drive_common.h"
 #include "vehicle/references.h"
@@ -328,6 +332,74 @@ void RideRandom(QuarterCarSim& sim, const DriveOptions& o, DriveResult& res) {
   RideRandomVerdict(sim.model().static_load_N(), o.dt_s, res);
 }
 
+
+// The E position of (u, v) on a grid road's reference line: straight, from its start along
+// phi0; curved, linear between the rows' reference points, v along that segment's left normal.
+void ReferencePoint(const roads::GridRoad& g, double u_m, double v_m, double& x_m, double& y_m) {
+  const double du = u_m - static_cast<double>(g.u_first_m);
+  if (g.ref_x_m == nullptr) {
+    x_m = static_cast<double>(g.x0_m) + du * static_cast<double>(g.cos_phi0) - v_m * static_cast<double>(g.sin_phi0);
+    y_m = static_cast<double>(g.y0_m) + du * static_cast<double>(g.sin_phi0) + v_m * static_cast<double>(g.cos_phi0);
+    return;
+  }
+  const double rows = du / static_cast<double>(g.u_inc_m);
+  const int i = std::clamp(static_cast<int>(std::floor(rows)), 0, g.n_u - 2);
+  const double f = rows - i;
+  const double x0 = static_cast<double>(g.ref_x_m[i]), y0 = static_cast<double>(g.ref_y_m[i]);
+  const double dx = static_cast<double>(g.ref_x_m[i + 1]) - x0, dy = static_cast<double>(g.ref_y_m[i + 1]) - y0;
+  const double len = std::sqrt(dx * dx + dy * dy);
+  x_m = x0 + f * dx - v_m * dy / len;
+  y_m = y0 + f * dy + v_m * dx / len;
+}
+
+// The quarter car on a road: the wheel centre follows the reference line at v = road_y from 1 m
+// after its start at the speed; the road height under it is the point contact's plane
+// (roads::SampleContact) below the centre, less its height at the start (the car starts in its
+// static equilibrium); the rate is the height's difference over the step.
+void RideRoad(QuarterCarSim& sim, const DriveOptions& o, DriveResult& res) {
+  const roads::GridRoad& g = *o.road;
+  const roads::Road road = roads::MakeGridRoad(g);
+  const auto point = std::make_unique<roads::ContactSetup>();  // ~15 kB: not on the stack
+  (void)roads::ConfigureContact(roads::ContactMethod::kPoint, roads::CamGeometry{}, *point);
+  const double V = o.speed_mps, T = o.duration_s, u0 = static_cast<double>(g.u_first_m) + 1.0;
+  const double u_end = u0 + V * T, u_last = static_cast<double>(roads::GridULast(g));
+  roads::GridHint hint;
+  std::size_t misses = 0;
+  double z_start = 0, z_prev = 0;
+  bool first = true;
+  const auto height_under = [&](double u) {
+    double x, y, xa, ya;
+    ReferencePoint(g, u, o.road_y_m, x, y);
+    ReferencePoint(g, u + 0.01, o.road_y_m, xa, ya);  // the heading, for the spin axis
+    const double hx = xa - x, hy = ya - y, hl = std::sqrt(hx * hx + hy * hy);
+    RoadSample s;
+    const Vec3 centre(static_cast<Real>(x), static_cast<Real>(y), 0);
+    const Vec3 axis(static_cast<Real>(-hy / hl), static_cast<Real>(hx / hl), 0);
+    if (roads::SampleContact(*point, road, centre, axis, hint, s) != Status::kOk || !(s.normal_E.z() > 0)) {
+      ++misses;
+      return z_prev + z_start;
+    }
+    // the plane through s.point_E_m with normal s.normal_E, at (x, y)
+    const Vec3 d = s.point_E_m - centre;
+    return static_cast<double>(s.point_E_m.z() + (s.normal_E.x() * d.x() + s.normal_E.y() * d.y()) / s.normal_E.z());
+  };
+  z_start = height_under(u0);
+  res.title = Fmt("ride road: quarter car over the road's profile at %.3g m/s", V) + Fmt(", v = %.3g m", o.road_y_m);
+  Loop(sim, T, o.dt_s, o.realtime,
+       [&](double t, const Pose&, const VehicleOutput&) {
+         DriverInput in;
+         in.road_z_m = height_under(u0 + V * t) - z_start;
+         in.road_vz_mps = first ? 0.0 : (in.road_z_m - z_prev) / o.dt_s;
+         first = false;
+         z_prev = in.road_z_m;
+         return in;
+       },
+       res);
+  RideRandomVerdict(sim.model().static_load_N(), o.dt_s, res);
+  res.checks.push_back({"road sampled at every step", misses == 0, Fmt("%.0f steps without a road sample", static_cast<double>(misses))});
+  res.checks.push_back({"run stays on the road", u_end <= u_last,
+                        Fmt("last u %.2f m", u_end) + Fmt(", the road ends at u = %.2f m", u_last)});
+}
 }  // namespace
 
 // ---- the registry ------------------------------------------------------------------------------
@@ -340,7 +412,7 @@ bool DriveResult::all_pass() const {
 
 std::vector<std::string> ManoeuvreNames() {
   return {"step-steer", "ramp-steer", "sine-dwell", "accelerate", "brake", "slope-hold", "reverse",
-          "ride",       "ride-step",  "ride-random"};
+          "ride",       "ride-step",  "ride-random", "ride-road"};
 }
 
 bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
@@ -348,7 +420,7 @@ bool DefaultModel(const std::string& manoeuvre, ModelType& out) {
     out = ModelType::kSingleTrack;
     return true;
   }
-  if (manoeuvre == "ride" || manoeuvre == "ride-step" || manoeuvre == "ride-random") {
+  if (manoeuvre == "ride" || manoeuvre == "ride-step" || manoeuvre == "ride-random" || manoeuvre == "ride-road") {
     out = ModelType::kQuarterCar;
     return true;
   }
@@ -374,6 +446,7 @@ const ManoeuvreEntry kManoeuvres[] = {
     {"slope-hold", {0, 0, 0, 61}},                    // 20 %: 1 s to settle, then 60 s
     {"reverse", {1, 0.3, 1, 8}},                      // 1 m/s backwards, steer at 1 s
     {"ride-step", {20, 0, 0.5, 3}},                   // 10 mm road step at 0.5 s
+    {"ride-road", {20, 0, 0, 8}},                     // the --road's profile at 20 m/s
     {"ride-random", {20, 0, 0, 10}},                  // ISO 8608 class B at 20 m/s             // duration: the settling time at each frequency
 };
 const ManoeuvreEntry* FindManoeuvre(const std::string& name) {
@@ -437,7 +510,11 @@ bool RunManoeuvreOn(const VehicleParams& p, const CornerTyres& tyres, const Driv
     Ride(p, front, o, e->d, out, error);  // the quarter car mounts it as the front-left's
     return error.empty();
   }
-  if (o.manoeuvre == "ride-step" || o.manoeuvre == "ride-random") {
+  if (o.manoeuvre == "ride-road" && o.road == nullptr) {
+    error = "manoeuvre ride-road needs a road (--road FILE.crg|builtin:NAME)";
+    return false;
+  }
+  if (o.manoeuvre == "ride-step" || o.manoeuvre == "ride-random" || o.manoeuvre == "ride-road") {
     if (o.model != ModelType::kQuarterCar) {
       error = std::string("manoeuvre ") + e->name + " runs on the quarter-car model";
       return false;
@@ -450,6 +527,7 @@ bool RunManoeuvreOn(const VehicleParams& p, const CornerTyres& tyres, const Driv
     auto& q = static_cast<QuarterCarSim&>(*qsim);
     if (o.manoeuvre == "ride-step") RideStep(q, o, out);
     if (o.manoeuvre == "ride-random") RideRandom(q, o, out);
+    if (o.manoeuvre == "ride-road") RideRoad(q, o, out);
     return true;
   }
   const bool steering = o.manoeuvre == "step-steer" || o.manoeuvre == "ramp-steer" || o.manoeuvre == "sine-dwell";
