@@ -71,6 +71,40 @@ TEST(DriveCommand, SmallCarStepSteerWritesEverythingAndPasses) {
   std::filesystem::remove_all(dir);
 }
 
+// GIVEN the small car's quarter car on builtin:iso8608_C WHEN rtire drive --road runs (the road
+// alone selects ride-road) THEN it writes the CSV, an SVG with every line named and a summary
+// whose every check passes (contact kept, road sampled at every step, the run on the road), with
+// the rms body acceleration docs/roads.md quotes; a recorded run replays bit for bit; ride-road
+// without a road, or with a road that does not load, exits 2.
+TEST(DriveCommand, RideRoadOnIso8608ClassCKeepsContactAndReportsBodyAcceleration) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rtire_test_drive_ride_road";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string log = (dir / "rr.log").string();
+  ASSERT_EQ(Drive({"--road", "builtin:iso8608_C", "--out", dir.string(), "--record", log}), 0);
+  const std::string csv = Slurp(dir / "ride-road.csv");
+  EXPECT_EQ(csv.rfind("t_s,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 80002);  // header + 8 s at 10 kHz + the last sample
+  const std::string svg = Slurp(dir / "ride-road.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  for (const std::string& s : test::SvgUnnamedLines(svg)) ADD_FAILURE() << "unnamed line " << s;
+  for (const std::string& s : test::SvgTextsOutside(svg)) ADD_FAILURE() << s;
+  const std::string summary = Slurp(dir / "summary.md");
+  EXPECT_NE(summary.find("**Result: every check passed.**"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("FAIL"), std::string::npos) << summary;
+  for (const char* check : {"| tyre stays in contact | pass |", "| road sampled at every step | pass |",
+                            "| run stays on the road | pass |"})
+    EXPECT_NE(summary.find(check), std::string::npos) << check;
+  EXPECT_NE(summary.find("road rms 7.11 mm; body acceleration rms 1.450 m/s^2"), std::string::npos) << summary;
+  EXPECT_EQ(Drive({"--check", log}), 0);
+  // off the centre line, on the same road: a different profile, every check still passing
+  EXPECT_EQ(Drive({"--road", "builtin:iso8608_C", "--road-y", "0.5", "--out", dir.string()}), 0);
+  EXPECT_EQ(Drive({"--manoeuvre", "ride-road", "--out", dir.string()}), 2);
+  EXPECT_EQ(Drive({"--road", "builtin:no_such_road", "--out", dir.string()}), 2);
+  EXPECT_EQ(Drive({"--road", "builtin:iso8608_C", "--model", "two-track", "--out", dir.string()}), 2);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(DriveCommand, BadUsageExitsTwo) {
   EXPECT_EQ(Drive({"--bogus"}), 2);
   EXPECT_EQ(Drive({"--dt", "abc"}), 2);
