@@ -48,14 +48,15 @@ struct Row {
 TEST(RigCleat, HartyAndMf61PassEveryCheckAtThreeSpeeds) {
   struct Case {
     const char* tyre;
+    const char* static_deflection;
     std::vector<Row> rows;
   };
   const Case cases[] = {
-      {"harty_car",
+      {"harty_car", "static deflection 19.05 mm at the rated load 4000.0 N",
        {{"10", "| 10 | 39793.6 | 5338.7 | 0.0083 | 0.2917 |"},
         {"40", "| 40 | 6100.0 | 5594.4 | 0.0556 | 0.2889 |"},
         {"70", "| 70 | 6100.0 | 5930.5 | 0.0583 | 0.2722 |"}}},
-      {"mf61_car",
+      {"mf61_car", "static deflection 20.55 mm at the rated load 4500.0 N",
        {{"10", "| 10 | 58115.6 | 6301.5 | 0.0083 | 0.2750 |"},
         {"40", "| 40 | 58209.6 | 6302.7 | 0.0222 | 0.2667 |"},
         {"70", "| 70 | 6853.7 | 6300.1 | 0.0583 | 0.2722 |"}}},
@@ -67,6 +68,7 @@ TEST(RigCleat, HartyAndMf61PassEveryCheckAtThreeSpeeds) {
     const std::string summary = Slurp(dir + "/summary.md");
     EXPECT_NE(summary.find("**Result: every check passed.**"), std::string::npos) << c.tyre;
     EXPECT_EQ(summary.find("FAIL"), std::string::npos) << summary;
+    EXPECT_NE(summary.find(c.static_deflection), std::string::npos) << summary;
     for (const char* check : {"- pass both finite at ", "- pass envelope peak F_z lower at ",
                               "- pass envelope F_z rise longer at ", "- pass envelope penetration below R0/2 at "})
       for (const Row& r : c.rows)

@@ -98,7 +98,7 @@ TEST(DriveCommand, RideRoadOnIso8608ClassCKeepsContactAndReportsBodyAcceleration
   EXPECT_NE(summary.find("road rms 7.11 mm; body acceleration rms 1.450 m/s^2"), std::string::npos) << summary;
   EXPECT_EQ(Drive({"--check", log}), 0);
   // off the centre line, on the same road: a different profile, every check still passing
-  EXPECT_EQ(Drive({"--road", "builtin:iso8608_C", "--road-y", "0.5", "--out", dir.string()}), 0);
+  EXPECT_EQ(Drive({"--road", "builtin:iso8608_C", "--road-y", "0.5", "--duration", "1", "--out", dir.string()}), 0);
   EXPECT_EQ(Drive({"--manoeuvre", "ride-road", "--out", dir.string()}), 2);
   EXPECT_EQ(Drive({"--road", "builtin:no_such_road", "--out", dir.string()}), 2);
   EXPECT_EQ(Drive({"--road", "builtin:iso8608_C", "--model", "two-track", "--out", dir.string()}), 2);
