@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "roads/road_inputs.h"
 #include "rtire/builtin_tyres.h"
 #include "rtire/tyre_source.h"
 #include "support/alloc_guard.h"
@@ -88,9 +89,12 @@ TEST(TwoTrack, NonFiniteInputsGiveFiniteState) {
 // finite outputs, no rejected step.
 TEST(TwoTrack, EveryManoeuvreEveryBuiltinTyreFinite) {
   VehicleParams p = SmallCar();
-  // docs/vehicle.md: 8 tyres x 10 manoeuvres
+  // docs/vehicle.md: 8 tyres x 11 manoeuvres (ride-road on builtin:iso8608_C)
   EXPECT_EQ(rtire::kBuiltinTyreCount, 8u);
-  EXPECT_EQ(ManoeuvreNames().size(), 10u);
+  EXPECT_EQ(ManoeuvreNames().size(), 11u);
+  crg::CrgRoad road;
+  std::string road_err;
+  ASSERT_TRUE(tools::LoadGridRoad("builtin:iso8608_C", false, road, road_err)) << road_err;
   for (std::size_t k = 0; k < rtire::kBuiltinTyreCount; ++k) {
     const std::string spec = std::string("builtin:") + rtire::kBuiltinTyres[k].name;
     tools::LoadedTyre t;
@@ -99,6 +103,7 @@ TEST(TwoTrack, EveryManoeuvreEveryBuiltinTyreFinite) {
     for (const std::string& m : ManoeuvreNames()) {
       DriveOptions o;
       o.manoeuvre = m;
+      o.road = &road.grid();
       ASSERT_TRUE(DefaultModel(m, o.model));
       // Short runs (the figures are the manoeuvres' own tests): each still passes its input's
       // start (steer, brakes, road step) and the ride sweep covers every frequency.
