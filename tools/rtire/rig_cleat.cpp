@@ -3,6 +3,7 @@
 // per speed a CSV, one SVG and summary.md with the checks. See docs/roads.md.
 #include "rtire/rig_cleat.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -84,11 +85,27 @@ std::string Csv(const SpeedResult& s) {
   return c;
 }
 
-plot::Series Line(const rig::CleatRun& r, double rig::CleatSample::*field, const char* label, const char* colour) {
+// The x span the plots show: where either run's F_z leaves its static value by more than 1 %,
+// widened by 0.3 m each side (the whole run when it never does).
+struct Window {
+  double from_m = 1e300, to_m = -1e300;
+  void Add(const rig::CleatRun& r) {
+    for (const rig::CleatSample& smp : r.samples)
+      if (std::abs(smp.Fz_N - r.static_Fz_N) > 0.01 * r.static_Fz_N) {
+        from_m = std::min(from_m, smp.x_m - 0.3);
+        to_m = std::max(to_m, smp.x_m + 0.3);
+      }
+  }
+  bool Shows(double x_m) const { return from_m > to_m || (x_m >= from_m && x_m <= to_m); }
+};
+
+plot::Series Line(const rig::CleatRun& r, double rig::CleatSample::*field, const char* label, const char* colour,
+                  const Window& w) {
   plot::Series s;
   s.label = label;
   s.colour = colour;
   for (const rig::CleatSample& smp : r.samples) {
+    if (!w.Shows(smp.x_m)) continue;
     s.x.push_back(smp.x_m);
     s.y.push_back(smp.*field);
   }
@@ -101,6 +118,11 @@ std::string Plot(const std::vector<SpeedResult>& results, const std::string& sub
   f.subtitle = subtitle;
   f.x_label = "wheel-centre x (m)";
   f.columns = 2;
+  Window w;
+  for (const SpeedResult& s : results) {
+    w.Add(s.point);
+    w.Add(s.envelope);
+  }
   for (const SpeedResult& s : results) {
     char kmh[32];
     std::snprintf(kmh, sizeof kmh, "%g km/h", s.kmh);
@@ -110,8 +132,8 @@ std::string Plot(const std::vector<SpeedResult>& results, const std::string& sub
       plot::Panel p;
       p.title = std::string(name) + ", " + kmh;
       p.y_label = unit;
-      p.series.push_back(Line(s.point, field, "point contact", "#d0402a"));
-      p.series.push_back(Line(s.envelope, field, "envelope contact", "#1f5fbf"));
+      p.series.push_back(Line(s.point, field, "point contact", "#d0402a", w));
+      p.series.push_back(Line(s.envelope, field, "envelope contact", "#1f5fbf", w));
       f.panels.push_back(std::move(p));
     }
   }
