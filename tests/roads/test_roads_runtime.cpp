@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "rtire/roads/contact.h"
+#include "rtire/corner.h"
 #include "rtire/roads/grid.h"
 #include "rtire/tire.h"
 #include "support/tyres.h"
@@ -155,6 +156,104 @@ TEST(RoadContact, PointSampleOnPlaneStepsLikeTheBuiltInRoad) {
     EXPECT_NEAR(a.contact.Fz_N, b.contact.Fz_N, 1e-9 * std::max(1.0, std::abs(a.contact.Fz_N)));
     EXPECT_NEAR(a.contact.Fx_N, b.contact.Fx_N, 1e-9 * std::max(1.0, std::abs(a.contact.Fx_N)));
   }
+}
+
+// The cams the cleat runs use, prepared once (several kB: not on the test's stack).
+const roads::ContactSetup& CleatSetup(const Model& model, roads::ContactMethod method) {
+  static roads::ContactSetup setup;
+  roads::CamGeometry geo;
+  geo.half_length_m = Geometry(model).R0_m;
+  geo.half_height_m = Geometry(model).R0_m;
+  geo.exponent = 1.8;
+  geo.spacing_m = 0.112;
+  geo.rows = 5;
+  geo.width_m = 0.2;
+  EXPECT_EQ(roads::ConfigureContact(method, geo, setup), Status::kOk);
+  return setup;
+}
+
+WheelInput RollingAt(double x_m, double axle_height_m, double speed_mps, double R0_m) {
+  WheelInput in;
+  in.carrier.centre_pos_E_m = Vec3(x_m, 0, axle_height_m);
+  in.carrier.centre_vel_E_mps = Vec3(speed_mps, 0, 0);
+  in.omega_radps = speed_mps / R0_m;
+  return in;
+}
+
+// GIVEN the cleat road and both contact methods WHEN a tyre steps with Tire::Step(in, road, out)
+// THEN every step gives the bits of the host path (SampleContact into WheelInput::road, then
+// Step): the runtime takes the road without changing a result, and the envelope's peak F_z over
+// the cleat is lower than the point contact's.
+TEST(RoadInTheRuntime, TireStepOnARoadEqualsTheHostSamplePath) {
+  const auto t = test::LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_car.tir");
+  ASSERT_EQ(t->status, Status::kOk);
+  const CleatRoad cleat;
+  const roads::Road road = roads::MakeGridRoad(cleat.g);
+  const double R0 = Geometry(t->model).R0_m, axle = R0 - 0.015, v = 10 / 3.6;
+  double peak[2] = {0, 0};
+  for (const roads::ContactMethod method : {roads::ContactMethod::kPoint, roads::ContactMethod::kEnvelope}) {
+    const roads::ContactSetup& setup = CleatSetup(t->model, method);
+    Tire own, host;
+    ASSERT_EQ(own.Configure(t->model, TireConfig{}, Dt{1'000'000}), Status::kOk);
+    ASSERT_EQ(host.Configure(t->model, TireConfig{}, Dt{1'000'000}), Status::kOk);
+    RoadContact contact{&road, &setup, {}};
+    roads::GridHint hint;
+    for (int k = 0; k <= 700; ++k) {
+      WheelInput in = RollingAt(4.0 + v * 1e-3 * k, axle, v, R0);
+      StepOutput a, b;
+      ASSERT_EQ(own.Step(in, contact, a), StepStatus::kAccepted) << k;
+      in.road_given = true;
+      ASSERT_EQ(roads::SampleContact(setup, road, in.carrier.centre_pos_E_m, in.carrier.R_EC.col(1), hint, in.road),
+                Status::kOk);
+      ASSERT_EQ(host.Step(in, b), StepStatus::kAccepted) << k;
+      ASSERT_EQ(a.contact.Fz_N, b.contact.Fz_N) << k;
+      ASSERT_EQ(a.contact.Fx_N, b.contact.Fx_N) << k;
+      ASSERT_EQ(a.centre.M_E_Nm, b.centre.M_E_Nm) << k;
+      peak[static_cast<int>(method)] = std::max(peak[static_cast<int>(method)], double(a.contact.Fz_N));
+    }
+    ASSERT_EQ(own.state().defl.u_m, host.state().defl.u_m);
+  }
+  EXPECT_LT(peak[1], peak[0]);
+}
+
+// GIVEN a RoadContact with no road, and a wheel off a grid with no border extension WHEN the tyre
+// steps on them THEN the step is rejected (kRejectedHeld, kRejected with kDegenerateGeometry),
+// the output finite and the state untouched; a Corner on a road steps its tyre on it.
+TEST(RoadInTheRuntime, NoRoadOrNoHeightIsRejectedAndTheCornerTakesARoad) {
+  const auto t = test::LoadTyreFile(std::string(RTIRE_SOURCE_DIR) + "/data/tyres/harty_car.tir");
+  ASSERT_EQ(t->status, Status::kOk);
+  const double R0 = Geometry(t->model).R0_m;
+  Tire tire;
+  ASSERT_EQ(tire.Configure(t->model, TireConfig{}, Dt{1'000'000}), Status::kOk);
+  StepOutput out;
+  ASSERT_EQ(tire.Step(RollingAt(0, R0 - 0.015, 10, R0), out), StepStatus::kAccepted);
+  const TireState before = tire.state();
+  RoadContact none;
+  StepOutput held;
+  EXPECT_EQ(tire.Step(RollingAt(0.01, R0 - 0.015, 10, R0), none, held), StepStatus::kRejectedHeld);
+  EXPECT_TRUE(held.health.Has(Health::kRejected));
+  EXPECT_TRUE(held.health.Has(Health::kDegenerateGeometry));
+  EXPECT_EQ(held.contact.Fz_N, out.contact.Fz_N) << "the held wrench";
+  EXPECT_EQ(tire.state().tick, before.tick);
+  CleatRoad cleat;
+  cleat.g.border_u = roads::BorderMode::kNone;  // no height before the grid's start
+  ASSERT_EQ(roads::PrepareGrid(cleat.g), Status::kOk);
+  const roads::Road road = roads::MakeGridRoad(cleat.g);
+  RoadContact on{&road, &CleatSetup(t->model, roads::ContactMethod::kPoint), {}};
+  EXPECT_EQ(tire.Step(RollingAt(-5.0, R0 - 0.015, 10, R0), on, held), StepStatus::kRejectedHeld);
+  EXPECT_TRUE(std::isfinite(held.contact.Fz_N));
+  EXPECT_EQ(tire.state().tick, before.tick);
+  EXPECT_EQ(tire.Step(RollingAt(1.0, R0 - 0.015, 10, R0), on, held), StepStatus::kAccepted);
+  EXPECT_TRUE(std::isfinite(held.contact.Fz_N) && held.contact.Fz_N > 0);
+
+  Corner corner;
+  CornerParams params;
+  ASSERT_EQ(corner.Configure(t->model, TireConfig{}, params, Dt{1'000'000}), Status::kOk);
+  CornerInput ci;
+  ci.wheel = RollingAt(1.0, R0 - 0.015, 10, R0);
+  CornerOutput co;
+  ASSERT_EQ(corner.Step(ci, on, co), StepStatus::kAccepted);
+  EXPECT_NEAR(co.tire.contact.Fz_N, held.contact.Fz_N, 0.05 * held.contact.Fz_N) << "same road, same height";
 }
 
 }  // namespace

@@ -63,7 +63,13 @@ void Corner::Restore(const CornerState& s) noexcept {
 
 StepStatus Corner::Step(const CornerInput& in) noexcept { return Step(in, out_); }
 
-StepStatus Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
+StepStatus Corner::Step(const CornerInput& in, CornerOutput& out) noexcept { return Advance(in, nullptr, out); }
+
+StepStatus Corner::Step(const CornerInput& in, RoadContact& road, CornerOutput& out) noexcept {
+  return Advance(in, &road, out);
+}
+
+StepStatus Corner::Advance(const CornerInput& in, RoadContact* road, CornerOutput& out) noexcept {
   out = CornerOutput{};
   out.omega_radps = omega_radps_;
   out.z_m = z_m_;
@@ -87,7 +93,7 @@ StepStatus Corner::Step(const CornerInput& in, CornerOutput& out) noexcept {
   }
   out.tire_input = w;
   const TireState tire_before = tire_.state();  // restored if the spin or height diverges
-  const StepStatus tyre_status = tire_.Step(w, out.tire);
+  const StepStatus tyre_status = road != nullptr ? tire_.Step(w, *road, out.tire) : tire_.Step(w, out.tire);
   const StepOutput& t = out.tire;
   const StepDiagnostics& d = tire_.diagnostics();  // the contact frame and point, dF_x/domega
   out.health = t.health;

@@ -641,6 +641,24 @@ StepStatus Tire::Step(const WheelInput& in, StepOutput& out) noexcept {
   return Wheel<false>(in, out, &diag_, nullptr, nullptr);
 }
 
+StepStatus Tire::Step(const WheelInput& in, RoadContact& road, StepOutput& out) noexcept {
+  if (!configured_) {
+    out = StepOutput{};
+    return StepStatus::kUnconfigured;
+  }
+  WheelInput on_road = in;
+  on_road.road_given = true;
+  const Vec3 spin_axis_E = in.carrier.R_EC.col(1);
+  if (road.road == nullptr || road.setup == nullptr ||
+      roads::SampleContact(*road.setup, *road.road, in.carrier.centre_pos_E_m, spin_axis_E, road.hint,
+                           on_road.road) != Status::kOk) {
+    HeldStepOutput(state_, Health{Health::kDegenerateGeometry}, out);
+    ZeroDiagnostics(config_.diagnostics, &diag_);
+    return StepStatus::kRejectedHeld;
+  }
+  return Step(on_road, out);  // the sample is checked as a host's (WheelInputSane)
+}
+
 StepStatus Tire::EvaluateAt(const WheelInput& in, const Deflection& defl, StepOutput& out,
                             Deflection& rate, StepDiagnostics& diag) noexcept {
   rate = Deflection{};

@@ -77,6 +77,9 @@ class Corner {
   StepStatus Step(const CornerInput& in, CornerOutput& out) noexcept;
   /// The same, into the corner's own output (read it with output()).
   StepStatus Step(const CornerInput& in) noexcept;
+  /// The same on a road: the tyre steps with Tire::Step(wheel, road, ...) at the corner's wheel
+  /// centre (its own z with vertical_dof); in.wheel.road is not read.
+  StepStatus Step(const CornerInput& in, RoadContact& road, CornerOutput& out) noexcept;
 
   CornerState state() const noexcept;
   void Restore(const CornerState& s) noexcept;
@@ -85,6 +88,8 @@ class Corner {
   const CornerOutput& output() const noexcept { return out_; }
 
  private:
+  // Step on the tyre's own road (road == nullptr: in.wheel.road or the built-in road) or on `road`.
+  StepStatus Advance(const CornerInput& in, RoadContact* road, CornerOutput& out) noexcept;
   Tire tire_{};
   CornerParams params_{};
   Real dt_s_ = 0;

@@ -19,6 +19,7 @@
 #include "rtire/law.h"
 #include "rtire/model.h"
 #include "rtire/road.h"
+#include "rtire/roads/contact.h"
 #include "rtire/status.h"
 #include "rtire/transient.h"
 #include "rtire/types.h"
@@ -185,6 +186,17 @@ static_assert(std::is_trivially_copyable_v<TireState>, "snapshot/replay copy the
 /// StepSlip write on StepStatus::kRejectedHeld; Corner uses it for its own rejections.
 void HeldStepOutput(const TireState& st, Health why, StepOutput& out) noexcept;
 
+/// A road under one tyre, with its contact method (docs/roads.md "Contact in the runtime"): the
+/// road (plane, OpenCRG grid or host road) and its contact setup (roads::ConfigureContact: the
+/// point contact, or the envelope's cams, about 15 kB), both the caller's and outliving the steps,
+/// and the tyre's grid search hint (the caller keeps one RoadContact per tyre; the hint changes no
+/// result, only where a grid lookup starts).
+struct RoadContact {
+  const roads::Road* road = nullptr;
+  const roads::ContactSetup* setup = nullptr;
+  roads::GridHint hint{};
+};
+
 /// The tyre runtime for one wheel over any force law.
 class Tire {
  public:
@@ -211,6 +223,13 @@ class Tire {
   StepStatus Step(const WheelInput& in, StepOutput& out) noexcept;
   /// The same, into the tyre's own output (read it with output()).
   StepStatus Step(const WheelInput& in) noexcept;
+  /// Wheel-level step on a road: the road sample under the wheel centre by the contact method of
+  /// `road.setup` (roads::SampleContact: the tangent plane under the centre, or the envelope's
+  /// plane), in place of in.road, then Step(in, out). A road with no height there, a spin axis
+  /// along the vertical, or a RoadContact without road or setup: kRejectedHeld (Health::kRejected
+  /// with kDegenerateGeometry), the state untouched, as for a bad host road sample. Not part of
+  /// the C ABI's step: the envelope's search needs about 7 kB of stack (docs/roads.md).
+  StepStatus Step(const WheelInput& in, RoadContact& road, StepOutput& out) noexcept;
 
   /// Slip-level step: load (given or from penetration), transient slip, law. RT-safe, O(1).
   /// Writes `out` and `diag` as Step does.
