@@ -343,6 +343,16 @@ static_assert(SameBit(RTIRE_HEALTH_NONFINITE_INPUT, rtire::Health::kNonFiniteInp
               "the health bits are the C++ ones");
 rtire_step_result ToC(rtire::StepStatus s) noexcept { return static_cast<rtire_step_result>(s); }
 
+bool LawExtras(const rtire_tyre& tyre) noexcept {
+  return (tyre.tire.config().diagnostics & rtire::kDiagLawExtras) != 0;
+}
+// The tyre's last step: its own output and diagnostics (nothing constructed per call).
+StepResult Result(const rtire_tyre& tyre) noexcept {
+  const rtire::StepOutput& o = tyre.tire.output();
+  const rtire::StepDiagnostics& d = tyre.tire.diagnostics();
+  return StepResult{{o, d, LawExtras(tyre)}, o, d};
+}
+
 }  // namespace
 
 extern "C" {
@@ -564,18 +574,6 @@ rtire_status rtire_tyre_reset(rtire_tyre* tyre) {
   tyre->tire.Reset();
   return RTIRE_OK;
 }
-
-namespace {
-bool LawExtras(const rtire_tyre& tyre) noexcept {
-  return (tyre.tire.config().diagnostics & rtire::kDiagLawExtras) != 0;
-}
-// The tyre's last step: its own output and diagnostics (nothing constructed per call).
-StepResult Result(const rtire_tyre& tyre) noexcept {
-  const rtire::StepOutput& o = tyre.tire.output();
-  const rtire::StepDiagnostics& d = tyre.tire.diagnostics();
-  return StepResult{{o, d, LawExtras(tyre)}, o, d};
-}
-}  // namespace
 
 rtire_step_result rtire_tyre_step(rtire_tyre* tyre, const rtire_wheel_input* in, rtire_output* out) {
   ProbeNew();
