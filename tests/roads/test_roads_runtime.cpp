@@ -44,8 +44,9 @@ struct CleatRun {
   bool finite = true;
 };
 
-CleatRun RollOverCleat(const Model& model, const roads::Road& road, roads::ContactMethod method, double speed_mps,
-                       double axle_height_m) {
+// The cams the cleat runs use, prepared once (several kB: not on the test's stack).
+const roads::ContactSetup& CleatSetup(const Model& model, roads::ContactMethod method) {
+  static roads::ContactSetup setup;
   roads::CamGeometry geo;
   geo.half_length_m = Geometry(model).R0_m;
   geo.half_height_m = Geometry(model).R0_m;
@@ -53,8 +54,13 @@ CleatRun RollOverCleat(const Model& model, const roads::Road& road, roads::Conta
   geo.spacing_m = 0.112;
   geo.rows = 5;
   geo.width_m = 0.2;
-  static roads::ContactSetup setup;  // several kB: not on the test's stack
   EXPECT_EQ(roads::ConfigureContact(method, geo, setup), Status::kOk);
+  return setup;
+}
+
+CleatRun RollOverCleat(const Model& model, const roads::Road& road, roads::ContactMethod method, double speed_mps,
+                       double axle_height_m) {
+  const roads::ContactSetup& setup = CleatSetup(model, method);
   Tire tire;
   EXPECT_EQ(tire.Configure(model, TireConfig{}, Dt{1'000'000}), Status::kOk);
   roads::GridHint hint;
@@ -156,20 +162,6 @@ TEST(RoadContact, PointSampleOnPlaneStepsLikeTheBuiltInRoad) {
     EXPECT_NEAR(a.contact.Fz_N, b.contact.Fz_N, 1e-9 * std::max(1.0, std::abs(a.contact.Fz_N)));
     EXPECT_NEAR(a.contact.Fx_N, b.contact.Fx_N, 1e-9 * std::max(1.0, std::abs(a.contact.Fx_N)));
   }
-}
-
-// The cams the cleat runs use, prepared once (several kB: not on the test's stack).
-const roads::ContactSetup& CleatSetup(const Model& model, roads::ContactMethod method) {
-  static roads::ContactSetup setup;
-  roads::CamGeometry geo;
-  geo.half_length_m = Geometry(model).R0_m;
-  geo.half_height_m = Geometry(model).R0_m;
-  geo.exponent = 1.8;
-  geo.spacing_m = 0.112;
-  geo.rows = 5;
-  geo.width_m = 0.2;
-  EXPECT_EQ(roads::ConfigureContact(method, geo, setup), Status::kOk);
-  return setup;
 }
 
 WheelInput RollingAt(double x_m, double axle_height_m, double speed_mps, double R0_m) {
