@@ -999,7 +999,7 @@ ForceOutput EvaluateInRuntime(const Params& p, const SlipInput& in, Outputs outp
 
 // Evaluate's path at zero slip (kappa = alpha = phit = 0, omega given), stopped at the extras the
 // runtime needs: the same expressions in the same order, so the values are bit-identical
-// (tests/models/test_runtime_properties.cpp). Kept next to Evaluate: change both together.
+// (tests/runtime/test_runtime_properties.cpp). Kept next to Evaluate: change both together.
 RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z, const Options& opt) noexcept {
   RuntimeProperties r;
   const Real R0 = p.UNLOADED_RADIUS, Fz0 = p.FNOMIN;
