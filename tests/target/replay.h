@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "replay/log_format.h"
+#include "rtire/law_load.h"
 #include "rtire/model.h"
 #include "rtire/tir.h"
 #include "rtire/tire.h"
