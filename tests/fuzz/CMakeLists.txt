@@ -1,7 +1,8 @@
 # libFuzzer targets (RTIRE_BUILD_FUZZ, the asan preset): see tests/fuzz/README.md. Each target
 # links the fuzzer's main; tests/fuzz/run.sh runs them.
 add_library(rtire_fuzz_support STATIC fuzz_common.cpp)
-target_include_directories(rtire_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# support/step_record.h: the tests' StepOutput and StepDiagnostics in one value (header only).
+target_include_directories(rtire_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(rtire_fuzz_support PUBLIC rtire_tools_lib rtire::core rtire::crg rtire_flags)
 
 foreach(t tir eval_csv replay_log step crg)
