@@ -104,6 +104,12 @@ add_test(NAME Docs.RoadCostTablesAreCurrent
   COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/road_cost_table.py
           ${PROJECT_SOURCE_DIR}/bench/results/instructions.csv --check ${PROJECT_SOURCE_DIR}/docs/roads.md)
 
+# docs/embedded.md's budget tables, made from the Cortex-M measurements committed in
+# tests/target/budget_measured.csv (which target_budget_limits re-measures on the target presets).
+add_test(NAME Docs.EmbeddedBudgetTablesAreCurrent
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/target/budget_table.py
+          ${PROJECT_SOURCE_DIR}/tests/target/budget_measured.csv --check ${PROJECT_SOURCE_DIR}/docs/embedded.md)
+
 # The docs' lists of what the code enumerates: README's built-in tyres (data/tyres/*.tir) and
 # docs/models.md's law names (the law list).
 add_test(NAME Docs.ReadmeListsTheBuiltInTyres

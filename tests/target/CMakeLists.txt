@@ -151,12 +151,13 @@ set(RTIRE_BUDGET_ARGS
   -DELF=$<TARGET_FILE:target_budget> -DMAP=$<TARGET_FILE_DIR:target_budget>/target_budget.map
   -DBOARD=${RTIRE_BAREMETAL_BOARD} -DCPU=${RTIRE_QEMU_CPU} -DBUILD=${RTIRE_BUDGET_BUILD}
   -DLIMITS=${CMAKE_CURRENT_SOURCE_DIR}/budget_limits.csv -DBUDGET_OUT=${CMAKE_BINARY_DIR}/budget.txt
+  -DMEASURED=${CMAKE_CURRENT_SOURCE_DIR}/budget_measured.csv
   -DSIZE_TOOL=${RTIRE_ARM_SIZE}
   "-DPROBES=tir=$<TARGET_FILE:target_startup_tir>|blob=$<TARGET_FILE:target_startup_blob>")
 add_test(NAME target_budget_limits
          COMMAND ${CMAKE_COMMAND} ${RTIRE_BUDGET_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_check.cmake)
 set_tests_properties(target_budget_limits PROPERTIES TIMEOUT 600)
-# Regenerates this build's rows of budget_limits.csv (measured + 5 %).
+# Regenerates this build's rows of budget_limits.csv (measured + 5 %) and budget_measured.csv.
 add_custom_target(target_budget_write_limits
   COMMAND ${CMAKE_COMMAND} ${RTIRE_BUDGET_ARGS} -DWRITE_LIMITS=${CMAKE_CURRENT_SOURCE_DIR}/budget_limits.csv
           -P ${CMAKE_CURRENT_SOURCE_DIR}/budget_check.cmake

@@ -4,7 +4,11 @@
 #       -DLIMITS=budget_limits.csv -DBUDGET_OUT=budget.txt [-DWRITE_LIMITS=file] -P budget_check.cmake
 # WRITE_LIMITS rewrites the rows of this BUILD with the measured values plus 5 % (sizes: exactly
 # the measured values; savings, which are lower bounds: minus 5 %), a regeneration for a commit
-# that changes the numbers on purpose.
+# that changes the numbers on purpose; with MEASURED it also rewrites that file's rows of this
+# BUILD with the measured values themselves.
+# MEASURED (budget_measured.csv, build,key,value: the figures docs/embedded.md is made from by
+# budget_table.py): every row of this BUILD must still be what is measured, sizes exactly, the
+# rest within 1 %, so that the doc's figures cannot drift from the code.
 cmake_minimum_required(VERSION 3.25)
 
 execute_process(
@@ -209,7 +213,52 @@ if(DEFINED WRITE_LIMITS)
   endforeach()
   file(WRITE ${WRITE_LIMITS} "${text}")
   message("limits of ${BUILD} written to ${WRITE_LIMITS}")
+  if(DEFINED MEASURED)
+    file(STRINGS ${MEASURED} mrows)
+    set(text "")
+    foreach(r IN LISTS mrows)
+      if(NOT r MATCHES "^${BUILD},")
+        string(APPEND text "${r}\n")
+      endif()
+    endforeach()
+    foreach(k IN LISTS keys)
+      string(APPEND text "${BUILD},${k},${value_${k}}\n")
+    endforeach()
+    file(WRITE ${MEASURED} "${text}")
+    message("measurements of ${BUILD} written to ${MEASURED}")
+  endif()
   return()
+endif()
+
+# The committed measurements the docs are made from: sizes exactly, the rest within 1 %.
+if(DEFINED MEASURED)
+  file(STRINGS ${MEASURED} mrows REGEX "^${BUILD},")
+  set(mchecked 0)
+  foreach(r IN LISTS mrows)
+    string(REPLACE "," ";" f "${r}")
+    list(GET f 1 k)
+    list(GET f 2 recorded)
+    if(NOT DEFINED value_${k})
+      list(APPEND failed "${k}: in ${MEASURED} but not measured")
+      continue()
+    endif()
+    math(EXPR diff "${value_${k}} - ${recorded}")
+    if(diff LESS 0)
+      math(EXPR diff "-${diff}")
+    endif()
+    if(k MATCHES "^sizeof_")
+      math(EXPR allowed "0")
+    else()
+      math(EXPR allowed "${recorded} / 100")
+    endif()
+    if(diff GREATER allowed)
+      list(APPEND failed "${k}: measured ${value_${k}}, ${MEASURED} says ${recorded} (regenerate: target_budget_write_limits, then tests/target/budget_table.py --doc docs/embedded.md)")
+    endif()
+    math(EXPR mchecked "${mchecked} + 1")
+  endforeach()
+  if(mchecked EQUAL 0)
+    list(APPEND failed "no measurements of ${BUILD} in ${MEASURED}")
+  endif()
 endif()
 if(checked EQUAL 0)
   message(FATAL_ERROR "no limits for build ${BUILD} in ${LIMITS}")
