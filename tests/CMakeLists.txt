@@ -303,7 +303,7 @@ if(TARGET rtire_c_shared AND TARGET rtire_tools_lib)
   set_target_properties(rtire_capi_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(rtire_capi_host PRIVATE -Wall -Wextra -pedantic -Werror)
   target_link_libraries(rtire_capi_host PRIVATE rtire::c)
-  rtire_add_test(test_capi capi/test_capi.cpp capi/test_capi_road.cpp capi/library_heap_calls.cpp
+  rtire_add_test(test_capi capi/test_capi.cpp capi/test_capi_road.cpp capi/test_capi_ring.cpp capi/library_heap_calls.cpp
     $<TARGET_OBJECTS:rtire_capi_host>)
   target_link_libraries(test_capi PRIVATE rtire::c rtire_tools_lib)
   # port/capi/abi_fields.h: the shim's copy tables, whose rows the layout tests check.

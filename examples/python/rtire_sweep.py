@@ -6,7 +6,7 @@ installed, also a PNG. Before it, one wheel stands at the loaded radius of the n
 gives back the load it carries. A law without a nominal load gets 4000 N.
 
 Usage: rtire_sweep.py [--lib PATH/librtire.so] [--tir FILE|builtin:NAME] [--out DIR]
-The library is found from --lib, else $RTIRE_LIB, else the system's loader path (librtire.so.5).
+The library is found from --lib, else $RTIRE_LIB, else the system's loader path (librtire.so.6).
 """
 import argparse
 import csv
@@ -60,7 +60,7 @@ class Output(ctypes.Structure):
 
 
 def load_library(path):
-    lib = ctypes.CDLL(path or os.environ.get("RTIRE_LIB") or "librtire.so.5")
+    lib = ctypes.CDLL(path or os.environ.get("RTIRE_LIB") or "librtire.so.6")
     lib.rtire_version.restype = ctypes.c_char_p
     lib.rtire_abi_version.restype = ctypes.c_int32
     lib.rtire_status_name.restype = ctypes.c_char_p
@@ -79,8 +79,8 @@ def load_library(path):
     lib.rtire_tyre_loaded_radius.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.POINTER(ctypes.c_double)]
     lib.rtire_tyre_step_slip.restype = ctypes.c_int32
     lib.rtire_tyre_step_slip.argtypes = [ctypes.c_void_p, ctypes.POINTER(SlipLevelInput), ctypes.POINTER(Output)]
-    if lib.rtire_abi_version() != 5:
-        sys.exit("rtire_sweep.py: written for RTIRE_ABI_VERSION 5, library has %d" % lib.rtire_abi_version())
+    if lib.rtire_abi_version() != 6:
+        sys.exit("rtire_sweep.py: written for RTIRE_ABI_VERSION 6, library has %d" % lib.rtire_abi_version())
     if ctypes.sizeof(Output) != 488 or ctypes.sizeof(SlipLevelInput) != 120 or ctypes.sizeof(Geometry) != 48:
         sys.exit("rtire_sweep.py: ctypes layouts differ from rtire.h (CLayout.SizesAreTheAbiOfThisVersion)")
     return lib

@@ -10,7 +10,8 @@
  *                                    (the copy's overloads convert arrays, matrices, health);
  *   Z(c_struct, c_field)             a field with no C++ counterpart: written 0, never read.
  * The C++ counterparts: rtire_slip_limits rtire::InputLimits, rtire_wheel_limits
- * rtire::WheelInputLimits, rtire_cams rtire::roads::CamGeometry, rtire_wheel_input rtire::WheelInput, rtire_slip_level_input
+ * rtire::WheelInputLimits, rtire_cams rtire::roads::CamGeometry, rtire_ring_structure
+ * rtire::RingStructure, rtire_wheel_input rtire::WheelInput, rtire_slip_level_input
  * rtire::SlipLevelInput, rtire_slip_input rtire::SlipInput, rtire_extras rtire::ModelExtras,
  * rtire_force_output rtire::ForceOutput, rtire_output rtire::StepOutput. When a C++ struct
  * changes, its rows change here, rtire.h (and so the ABI) only when a C field does: a C field
@@ -51,6 +52,25 @@
   F(rtire_cams, max_step_m, max_step_m)               \
   F(rtire_cams, rows, rows)                           \
   F(rtire_cams, samples, samples)
+
+/* rtire_ring_structure <-> rtire::RingStructure (rtire_config.ring_structure <-> TireConfig::ring_structure). */
+#define RTIRE_ABI_RING_STRUCTURE(F, Z)                                          \
+  F(rtire_ring_structure, belt_mass_kg, belt_mass_kg)                           \
+  F(rtire_ring_structure, belt_Ixx_kgm2, belt_Ixx_kgm2)                         \
+  F(rtire_ring_structure, belt_Iyy_kgm2, belt_Iyy_kgm2)                         \
+  F(rtire_ring_structure, freq_long_Hz, freq_long_Hz)                           \
+  F(rtire_ring_structure, freq_lat_Hz, freq_lat_Hz)                             \
+  F(rtire_ring_structure, freq_yaw_Hz, freq_yaw_Hz)                             \
+  F(rtire_ring_structure, freq_windup_Hz, freq_windup_Hz)                       \
+  F(rtire_ring_structure, damp_long, damp_long)                                 \
+  F(rtire_ring_structure, damp_lat, damp_lat)                                   \
+  F(rtire_ring_structure, damp_yaw, damp_yaw)                                   \
+  F(rtire_ring_structure, damp_windup, damp_windup)                             \
+  F(rtire_ring_structure, damp_residual_s, damp_residual_s)                     \
+  F(rtire_ring_structure, damp_vlow_s, damp_vlow_s)                             \
+  F(rtire_ring_structure, long_stiffness_Npm, long_stiffness_Npm)               \
+  F(rtire_ring_structure, lat_stiffness_Npm, lat_stiffness_Npm)                 \
+  F(rtire_ring_structure, yaw_stiffness_Nmprad, yaw_stiffness_Nmprad)
 
 #define RTIRE_ABI_WHEEL_INPUT(F, Z)                                                 \
   F(rtire_wheel_input, centre_pos_E_m, carrier.centre_pos_E_m)                     \
@@ -162,6 +182,7 @@
   T(RTIRE_ABI_SLIP_LIMITS, rtire_slip_limits)        \
   T(RTIRE_ABI_WHEEL_LIMITS, rtire_wheel_limits)      \
   T(RTIRE_ABI_CAMS, rtire_cams)                      \
+  T(RTIRE_ABI_RING_STRUCTURE, rtire_ring_structure)  \
   T(RTIRE_ABI_WHEEL_INPUT, rtire_wheel_input)        \
   T(RTIRE_ABI_SLIP_LEVEL_INPUT, rtire_slip_level_input) \
   T(RTIRE_ABI_SLIP_INPUT, rtire_slip_input)          \

@@ -19,6 +19,7 @@
 #include "rtire/crg_file.h"
 #include "rtire/fnv1a.h"
 #include "rtire/model.h"
+#include "rtire/ring.h"
 #include "rtire/port/file.h"
 #include "rtire/status.h"
 #include "rtire/law_load.h"
@@ -191,6 +192,13 @@ void CopyCams(const rtire_cams& from, rtire::roads::CamGeometry& to) noexcept {
   RTIRE_ABI_CAMS(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
 }
 
+void CopyRingStructure(const rtire::RingStructure& from, rtire_ring_structure& to) noexcept {
+  RTIRE_ABI_RING_STRUCTURE(RTIRE_TO_C, RTIRE_ZERO_IN_C)
+}
+void CopyRingStructure(const rtire_ring_structure& from, rtire::RingStructure& to) noexcept {
+  RTIRE_ABI_RING_STRUCTURE(RTIRE_FROM_C, RTIRE_NOT_IN_CPP)
+}
+
 #undef RTIRE_TO_C
 #undef RTIRE_ZERO_IN_C
 #undef RTIRE_FROM_C
@@ -235,6 +243,17 @@ std::uint32_t CDiagnostics(bool linearise_spin, bool law_extras) noexcept {
          (linearise_spin ? rtire::kDiagSpinLinearisation : 0u);
 }
 
+/// Every number of a ring structure finite (PrepareRing reads a NaN total as "the law's").
+bool RingStructureFinite(const rtire_ring_structure& r) noexcept {
+  bool finite = true;
+#define RTIRE_FINITE_ROW(c_struct, c_field, cpp_field) finite = finite && std::isfinite(r.c_field);
+#define RTIRE_NO_ROW(c_struct, c_field)
+  RTIRE_ABI_RING_STRUCTURE(RTIRE_FINITE_ROW, RTIRE_NO_ROW)
+#undef RTIRE_FINITE_ROW
+#undef RTIRE_NO_ROW
+  return finite;
+}
+
 /// Value domains are Tire::Configure's to check.
 bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) noexcept {
   if (c.shape != RTIRE_SHAPE_DISC && c.shape != RTIRE_SHAPE_TOROIDAL) return bad_field = "shape", false;
@@ -256,6 +275,16 @@ bool FromC(const rtire_config& c, rtire::TireConfig& o, const char*& bad_field) 
       c.contact == RTIRE_CONTACT_POINT ? rtire::roads::ContactMethod::kPoint : rtire::roads::ContactMethod::kEnvelope;
   o.contact.cams_given = c.cams_given;
   CopyCams(c.cams, o.contact.cams);
+  switch (c.ring) {
+    case RTIRE_RING_AS_MODEL: o.ring = rtire::RingMode::kAsModel; break;
+    case RTIRE_RING_OFF: o.ring = rtire::RingMode::kOff; break;
+    case RTIRE_RING_ON: o.ring = rtire::RingMode::kOn; break;
+    default: return bad_field = "ring", false;
+  }
+  if (c.ring_structure_given) {
+    CopyRingStructure(c.ring_structure, o.ring_structure);
+    if (!RingStructureFinite(c.ring_structure)) return bad_field = "ring_structure", false;
+  }
   return true;
 }
 
@@ -289,13 +318,23 @@ std::int32_t SideToC(rtire::mf::Side side) noexcept {
 }
 
 /// The state blob's tag: the text, the law, dt and (when mounted on a side) the side, so that a
-/// left tyre's state is not restored into a right one. As-file tyres hash no side.
-std::uint64_t TyreTag(std::string_view text, rtire::ModelKind kind, rtire::Dt dt, std::int32_t side) noexcept {
+/// left tyre's state is not restored into a right one. As-file tyres hash no side. A tyre on the
+/// rigid ring hashes that and, when its law takes the given structure, the structure's numbers
+/// (`ring_given`; nullptr: the file's own): a relaxation tyre's state is not a ring tyre's.
+std::uint64_t TyreTag(std::string_view text, rtire::ModelKind kind, rtire::Dt dt, std::int32_t side, bool ring,
+                      const rtire_ring_structure* ring_given) noexcept {
   std::uint64_t h = Fnv1a64(text.data(), text.size());
   const auto k = static_cast<std::uint8_t>(kind);
   h = Fnv1a64(&k, sizeof k, h);
   h = Fnv1a64(&dt.ns, sizeof dt.ns, h);
-  return side == RTIRE_SIDE_AS_FILE ? h : Fnv1a64(&side, sizeof side, h);
+  if (side != RTIRE_SIDE_AS_FILE) h = Fnv1a64(&side, sizeof side, h);
+  if (ring) {
+    const std::uint8_t on = 1;
+    h = Fnv1a64(&on, sizeof on, h);
+    static_assert(sizeof(rtire_ring_structure) == 16 * sizeof(double), "rtire_ring_structure: doubles, no padding");
+    if (ring_given != nullptr) h = Fnv1a64(ring_given, sizeof *ring_given, h);
+  }
+  return h;
 }
 
 struct StateBlob {
@@ -408,11 +447,28 @@ rtire_status Build(rtire_tyre& t, std::string_view text, const rtire_config* con
     if (ps != rtire::Status::kOk) return Fail(err, ToCStatus(ps), le.message, le.line, 0, le.key);
   }
   (void)rtire::MountOnSide(model, side);  // a law without sidedness stays as it is
+  // The ring's structure: the file's (a Magic Formula file's keys) or the one given; a law whose
+  // file has none takes the ring only with a structure given, not MFeval's placeholders unasked.
+  const bool own_structure = rtire::ModelCarriesRingStructure(model);
+  if (cfg.ring == rtire::RingMode::kOn && !own_structure && !cfg_c.ring_structure_given) {
+    return Fail(err, RTIRE_INVALID_PARAMETER,
+                "ring on: the law's file has no [STRUCTURAL]/[INERTIA] keys; give ring_structure (ring_structure_given)",
+                0, 0, "ring_structure");
+  }
   const rtire::Status cs = t.tire.Configure(model, cfg, dt);
   if (cs != rtire::Status::kOk) {
+    const bool ring_wanted =
+        cfg.ring == rtire::RingMode::kOn || (cfg.ring == rtire::RingMode::kAsModel && rtire::ModelAsksForRing(model));
+    if (ring_wanted) {
+      return Fail(err, ToCStatus(cs),
+                  "the runtime rejected the configuration, the law's geometry or the rigid ring's structure (out of "
+                  "its domain, a sidewall not stiffer than its total, a loaded mode at or above 1/(2 dt))",
+                  0, 0, own_structure ? "[STRUCTURAL]" : "ring_structure");
+    }
     return Fail(err, ToCStatus(cs), "the runtime rejected the configuration or the law's geometry");
   }
-  t.tag = TyreTag(text, model.kind, dt, cfg_c.side);
+  const bool ring = t.tire.ring().active;
+  t.tag = TyreTag(text, model.kind, dt, cfg_c.side, ring, ring && !own_structure ? &cfg_c.ring_structure : nullptr);
   return Succeed(err);
 }
 
@@ -524,6 +580,11 @@ rtire_config rtire_config_default(void) {
   c.contact = d.contact.method == rtire::roads::ContactMethod::kPoint ? RTIRE_CONTACT_POINT : RTIRE_CONTACT_ENVELOPE;
   c.cams_given = d.contact.cams_given;
   CopyCams(d.contact.cams, c.cams);
+  c.ring = d.ring == rtire::RingMode::kOff ? RTIRE_RING_OFF
+           : d.ring == rtire::RingMode::kOn ? RTIRE_RING_ON
+                                            : RTIRE_RING_AS_MODEL;
+  c.ring_structure_given = false;
+  CopyRingStructure(d.ring_structure, c.ring_structure);
   return c;
 }
 

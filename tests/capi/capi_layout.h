@@ -9,6 +9,7 @@
   X(rtire_slip_limits) \
   X(rtire_wheel_limits) \
   X(rtire_cams) \
+  X(rtire_ring_structure) \
   X(rtire_config) \
   X(rtire_geometry) \
   X(rtire_grid) \
@@ -48,6 +49,9 @@
   X(rtire_config, contact) \
   X(rtire_config, cams_given) \
   X(rtire_config, cams) \
+  X(rtire_config, ring) \
+  X(rtire_config, ring_structure_given) \
+  X(rtire_config, ring_structure) \
   X(rtire_grid, z_m) \
   X(rtire_grid, n_u) \
   X(rtire_grid, n_v) \

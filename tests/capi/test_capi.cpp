@@ -267,17 +267,17 @@ TEST(CLayout, CAndCppAgreeOnEveryStructAndField) {
 }
 
 TEST(CLayout, SizesAreTheAbiOfThisVersion) {
-  // RTIRE_ABI_VERSION 5 (rtire.h's structs the ABI's own layout, copied to and from the C++
-  // ones; v5: rtire_config's contact method and cams, rtire_cams, rtire_grid). A change here is
+  // RTIRE_ABI_VERSION 6 (rtire.h's structs the ABI's own layout, copied to and from the C++
+  // ones; v6: rtire_config's ring mode and structure, rtire_ring_structure). A change here is
   // an ABI change: bump RTIRE_ABI_VERSION with it.
-  ASSERT_EQ(RTIRE_ABI_VERSION, 5);
+  ASSERT_EQ(RTIRE_ABI_VERSION, 6);
   EXPECT_EQ(rtire_abi_version(), RTIRE_ABI_VERSION);
   const std::map<std::string, std::size_t> expected = {
       {"rtire_error", 272},       {"rtire_slip_limits", 80},       {"rtire_wheel_limits", 56},
-      {"rtire_config", 296},      {"rtire_wheel_input", 248},      {"rtire_slip_level_input", 120},
+      {"rtire_config", 432},      {"rtire_wheel_input", 248},      {"rtire_slip_level_input", 120},
       {"rtire_slip_input", 88},   {"rtire_extras", 144},           {"rtire_force_output", 200},
       {"rtire_output", 488},      {"rtire_geometry", 48},          {"rtire_cams", 56},
-      {"rtire_grid", 88},
+      {"rtire_grid", 88},         {"rtire_ring_structure", 128},
   };
   std::vector<capi_layout_entry> c(512);
   const std::size_t n = capi_layout(c.data(), c.size());
@@ -302,12 +302,12 @@ TEST(CLayout, SizesAreTheAbiOfThisVersion) {
 }
 
 TEST(CLayout, TheCopyTablesCoverEveryFieldOfTheirStructs) {
-  // GIVEN the shim's copy tables (port/capi/abi_fields.h, 9 structs) as the C compiler lays out their structs
+  // GIVEN the shim's copy tables (port/capi/abi_fields.h, 10 structs) as the C compiler lays out their structs
   std::size_t tables = 0;
   const char* first_bad = "";
   // THEN their rows tile every struct but its padding: no rtire.h field is left uncopied
   EXPECT_EQ(capi_table_check(-1, &tables, &first_bad), 0u) << first_bad;
-  EXPECT_EQ(tables, 9u);
+  EXPECT_EQ(tables, 10u);
   // AND the check finds a missing row: leaving out any field of 8 bytes or more fails it (a
   // bool or uint32_t followed by padding may hide in it; the replay tests cover those).
   std::vector<std::size_t> row_size;

@@ -14,7 +14,7 @@ cmake --install "$build" --prefix "$prefix" >/dev/null
 so="$prefix/lib/librtire.so"
 [ -L "$so" ] || { echo "FAIL: $so (the development symlink) not installed"; exit 1; }
 soname=$(readelf -d "$so" | sed -n 's/.*SONAME.*\[\(.*\)\].*/\1/p')
-[ "$soname" = "librtire.so.5" ] || { echo "FAIL: SONAME '$soname', expected librtire.so.5"; exit 1; }
+[ "$soname" = "librtire.so.6" ] || { echo "FAIL: SONAME '$soname', expected librtire.so.6"; exit 1; }
 exported=$(nm -D --defined-only "$so" | awk '{print $3}')
 foreign=$(grep -v '^rtire_' <<<"$exported" || true)
 [ -z "$foreign" ] || { echo "FAIL: librtire.so exports non-rtire_ symbols:"; echo "$foreign"; exit 1; }

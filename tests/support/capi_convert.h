@@ -26,6 +26,14 @@ inline rtire_config ToC(const TireConfig& t) {
   c.road_grade_rad = t.road.grade_rad;
   c.road_heading_rad = t.road.heading_rad;
   c.road_mu_scale = t.road.mu_scale;
+  c.ring = t.ring == RingMode::kOff ? RTIRE_RING_OFF : t.ring == RingMode::kOn ? RTIRE_RING_ON : RTIRE_RING_AS_MODEL;
+  // A C++ tyre always has a structure for a law whose file has none (TireConfig::ring_structure).
+  c.ring_structure_given = true;
+  const RingStructure& r = t.ring_structure;
+  c.ring_structure = rtire_ring_structure{r.belt_mass_kg,   r.belt_Ixx_kgm2,      r.belt_Iyy_kgm2,     r.freq_long_Hz,
+                                          r.freq_lat_Hz,    r.freq_yaw_Hz,        r.freq_windup_Hz,    r.damp_long,
+                                          r.damp_lat,       r.damp_yaw,           r.damp_windup,       r.damp_residual_s,
+                                          r.damp_vlow_s,    r.long_stiffness_Npm, r.lat_stiffness_Npm, r.yaw_stiffness_Nmprad};
   return c;
 }
 

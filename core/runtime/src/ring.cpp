@@ -165,6 +165,8 @@ RingStructure RingStructureOf(const Model& m, const RingStructure& given) noexce
   return s;
 }
 
+bool ModelCarriesRingStructure(const Model& m) noexcept { return ParamsOf<mf::Params>(m) != nullptr; }
+
 bool ModelAsksForRing(const Model& m) noexcept {
   const mf::Params* p = ParamsOf<mf::Params>(m);
   return p != nullptr && mf::RigidRingSelected(*p);

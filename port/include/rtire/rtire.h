@@ -38,7 +38,7 @@ extern "C" {
 
 /** The ABI version: changes whenever a struct layout or a function's meaning changes. The structs
     below are the ABI's own layout, not the C++ runtime's: the library copies between them. */
-#define RTIRE_ABI_VERSION 5
+#define RTIRE_ABI_VERSION 6
 
 /* ---- status -------------------------------------------------------------------------------- */
 
@@ -125,6 +125,43 @@ typedef struct rtire_cams {
   int32_t samples;        /**< coarse offsets per cam of the point search, 3 .. 128 */
 } rtire_cams;
 
+/** The tyre's dynamics at wheel level (rtire_config.ring; docs/comfort.md). rtire_tyre_step_slip
+    keeps the relaxation whatever the mode. */
+enum {
+  RTIRE_RING_AS_MODEL = 0,  /**< the rigid ring where the property file asks for it (Magic Formula
+                                 USE_MODE tens digit 3, MF-Swift's), else the relaxation */
+  RTIRE_RING_OFF = 1,       /**< the relaxation (contact deflections) whatever the file says */
+  RTIRE_RING_ON = 2         /**< the rigid ring for any law: a Magic Formula file's [STRUCTURAL] and
+                                 [INERTIA] keys, for every other law rtire_config.ring_structure
+                                 (ring_structure_given true, else RTIRE_INVALID_PARAMETER) */
+};
+
+/** The rigid ring's structure for a law whose file has none (rtire_config.ring_structure): the
+    MF-Swift keys in SI (docs/comfort.md, "Parameters"). rtire_config_default() gives MFeval's
+    placeholders. Every field finite, else RTIRE_INVALID_ARGUMENT (key "ring_structure"); out of
+    its domain, or a sidewall not stiffer than its total, RTIRE_INVALID_PARAMETER; a loaded mode at
+    or above the Nyquist frequency 1/(2 dt) RTIRE_INVALID_ARGUMENT. */
+typedef struct rtire_ring_structure {
+  double belt_mass_kg;          /**< BELT_MASS: the belt's mass, kg (> 0) */
+  double belt_Ixx_kgm2;         /**< BELT_IXX: its inertia about a diameter (yaw, camber), kg m^2 (> 0) */
+  double belt_Iyy_kgm2;         /**< BELT_IYY: its polar inertia (wind-up), kg m^2 (> 0) */
+  double freq_long_Hz;          /**< FREQ_LONG: fore-aft and vertical mode of the free ring, Hz (> 0) */
+  double freq_lat_Hz;           /**< FREQ_LAT: lateral mode of the free ring, Hz (> 0) */
+  double freq_yaw_Hz;           /**< FREQ_YAW: yaw and camber mode of the free ring, Hz (> 0) */
+  double freq_windup_Hz;        /**< FREQ_WINDUP: wind-up mode of the free ring, Hz (> 0) */
+  double damp_long;             /**< DAMP_LONG: damping ratio of the fore-aft and vertical sidewall (-), 0 .. 1 */
+  double damp_lat;              /**< DAMP_LAT: damping ratio of the lateral sidewall (-), 0 .. 1 */
+  double damp_yaw;              /**< DAMP_YAW: damping ratio of yaw and camber (-), 0 .. 1 */
+  double damp_windup;           /**< DAMP_WINDUP: damping ratio of the wind-up (-), 0 .. 1 */
+  double damp_residual_s;       /**< DAMP_RESIDUAL: residual vertical damping over its stiffness, s (>= 0) */
+  double damp_vlow_s;           /**< DAMP_VLOW: the patch's low-speed damping over its stiffness, s (>= 0) */
+  double long_stiffness_Npm;    /**< LONGITUDINAL_STIFFNESS: total at the contact point, N/m (> 0;
+                                     <= 0: the law's K_x / sigma_x at its rated load) */
+  double lat_stiffness_Npm;     /**< LATERAL_STIFFNESS: total at the contact point, N/m (> 0;
+                                     <= 0: the law's |K_y| / sigma_y at its rated load) */
+  double yaw_stiffness_Nmprad;  /**< YAW_STIFFNESS: total about z_W, N m/rad (> 0) */
+} rtire_ring_structure;
+
 /** Bounds beyond which a slip-level input is absurd: the step is rejected and held. Each at most
     its rtire_config_default() value (the laws' own bounds); a looser bound is
     RTIRE_INVALID_ARGUMENT at configure. */
@@ -182,6 +219,11 @@ typedef struct rtire_config {
                                       placeholders where absent) and the law's radius, width,
                                       rated load and stiffness (docs/roads.md, "Parameters") */
   rtire_cams cams;               /**< with cams_given and RTIRE_CONTACT_ENVELOPE */
+  int32_t ring;                  /**< RTIRE_RING_AS_MODEL (default), RTIRE_RING_OFF or RTIRE_RING_ON */
+  bool ring_structure_given;     /**< true: ring_structure is the ring's for a law whose file has
+                                      none (a Magic Formula file's own keys are used whatever it
+                                      says); false (default): such a law cannot take RTIRE_RING_ON */
+  rtire_ring_structure ring_structure;  /**< with ring_structure_given */
 } rtire_config;
 
 /** A configured tyre's geometry and vertical properties (rtire_tyre_geometry). */
@@ -397,7 +439,9 @@ RTIRE_API rtire_status rtire_evaluate(const rtire_tyre* tyre, const rtire_slip_i
 /** Bytes of a state blob (the same for every tyre of this library version). */
 RTIRE_API size_t rtire_tyre_state_size(void);
 /** Writes the tyre's state into buf: versioned, size-prefixed, tagged with the tyre (a hash of
- *  its property text, its law, dt and, when mounted on a side, the side) and checksummed. */
+ *  its property text, its law, dt, when mounted on a side the side, and when the rigid ring runs
+ *  the ring with the structure given) and checksummed. With the ring it holds the belt's states
+ *  too (its displacements, rotations, rates and the patch deflections). */
 RTIRE_API rtire_status rtire_tyre_get_state(const rtire_tyre* tyre, void* buf, size_t buf_size);
 /** Restores a state from rtire_tyre_get_state of the same tyre (same text, law and dt). A blob
  *  of another version, tyre or size, or a corrupted one, is rejected and the tyre unchanged. */

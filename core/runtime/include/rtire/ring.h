@@ -116,6 +116,9 @@ RingLoadedModes LoadedStandstillModes(const RingPrepared& p, Real r_m) noexcept;
 /// The ring's structure of a model: an MF model's [STRUCTURAL] and [INERTIA] keys (mf.h), for
 /// every other law `given`.
 RingStructure RingStructureOf(const Model& m, const RingStructure& given) noexcept;
+/// True when the model's file carries the ring's structure (an MF model: its [STRUCTURAL] and
+/// [INERTIA] keys, MFeval's placeholders where absent); false when RingStructureOf gives `given`.
+bool ModelCarriesRingStructure(const Model& m) noexcept;
 
 /// True when the model asks for the ring: an MF file whose USE_MODE tens digit is 3.
 bool ModelAsksForRing(const Model& m) noexcept;
