@@ -94,6 +94,7 @@ struct Instance {
   fmi2Integer side = 0;  ///< RTIRE_SIDE_* (the state blob's tag covers it)
   char road_file[kTirCapacity] = {};  ///< "" none, else the OpenCRG file (ResolveFile)
   char contact[kTirCapacity] = {};    ///< "point" or "envelope"
+  char rigid_ring[kTirCapacity] = {}; ///< "as_model", "off" or "on" (the state blob's tag covers the ring)
   // inputs (most live in `in` directly)
   rtire_wheel_input in{};
   fmi2Real road_height_m = 0;
@@ -391,6 +392,14 @@ bool ContactFromName(const char* name, std::int32_t& out) {
   return false;
 }
 
+/// The rigid_ring parameter's C ABI value; false for a name it does not know.
+bool RingFromName(const char* name, std::int32_t& out) {
+  if (std::strcmp(name, "as_model") == 0) return out = RTIRE_RING_AS_MODEL, true;
+  if (std::strcmp(name, "off") == 0) return out = RTIRE_RING_OFF, true;
+  if (std::strcmp(name, "on") == 0) return out = RTIRE_RING_ON, true;
+  return false;
+}
+
 /// Reads the file into memory from allocateMemory (*text, *len); the caller frees it.
 bool ReadTir(const Instance& s, const char* path, char** text, std::size_t* len) {
   std::FILE* f = std::fopen(path, "rb");
@@ -459,6 +468,11 @@ bool CheckParameters(const Instance& s) {
     Fail(s, "parameter contact = '%s': must be point or envelope", s.contact);
     return false;
   }
+  std::int32_t ring = 0;
+  if (!RingFromName(s.rigid_ring, ring)) {
+    Fail(s, "parameter rigid_ring = '%s': must be as_model, off or on", s.rigid_ring);
+    return false;
+  }
   return true;
 }
 
@@ -514,6 +528,7 @@ bool InitTyre(Instance& s) {
   config.road_mu_scale = s.road_mu;
   config.side = s.side;
   (void)ContactFromName(s.contact, config.contact);  // CheckParameters accepted it
+  (void)RingFromName(s.rigid_ring, config.ring);     // likewise
   rtire_error error{};
   const rtire_status status =
       rtire_tyre_init(storage, storage_size, text, text_len, &config, s.fixed_step_s, workspace,
@@ -524,13 +539,14 @@ bool InitTyre(Instance& s) {
     FreeTyre(s);
     // The file as the user named it, and where it resolved to when that differs.
     const bool same = std::strcmp(s.tir, path) == 0;
-    Fail(s, "tir '%s'%s%s%s: line %d, column %d, key '%s': %s [%s]", s.tir,
-         same ? "" : " (file '", same ? "" : path, same ? "" : "')", error.line, error.column,
-         error.key, error.message, rtire_status_name(status));
+    const bool ring_set = std::strcmp(s.rigid_ring, "as_model") != 0;
+    Fail(s, "tir '%s'%s%s%s%s%s: line %d, column %d, key '%s': %s [%s]", s.tir,
+         same ? "" : " (file '", same ? "" : path, same ? "" : "')", ring_set ? " with rigid_ring " : "",
+         ring_set ? s.rigid_ring : "", error.line, error.column, error.key, error.message, rtire_status_name(status));
     return false;
   }
-  Log(s, kLogEvents, "tir '%s' (file '%s'): law %s, fixed step %.17g s", s.tir, path,
-      rtire_tyre_model_name(s.tyre), rtire_tyre_dt(s.tyre));
+  Log(s, kLogEvents, "tir '%s' (file '%s'): law %s, fixed step %.17g s, rigid_ring %s", s.tir, path,
+      rtire_tyre_model_name(s.tyre), rtire_tyre_dt(s.tyre), s.rigid_ring);
   return s.road_file[0] == '\0' || InitRoad(s);
 }
 

@@ -3,7 +3,8 @@
  * disc, side as the file, the flat road z_E = 0 with friction 1) and writes what the FMU's
  * outputs would be.
  *   capi_driver --list                       the built-in tyre names, one a line
- *   capi_driver SPEC DT_S STEPS_PER_CALL     reads records of 19 doubles (the FMU's inputs pos,
+ *   capi_driver SPEC DT_S STEPS_PER_CALL [RING]   RING: as_model (default), off or on, as the
+ *       FMU's rigid_ring parameter (rtire_config.ring); reads records of 19 doubles (the FMU's inputs pos,
  *       vel, R_EC, angvel, omega, native byte order) from stdin; per record takes STEPS_PER_CALL
  *       fixed steps of DT_S with the inputs held and writes 17 doubles (F, M, Fx, Fy, Fz, Mx, My,
  *       Mz, kappa, alpha, gamma, Rl, Re) and two int32 (health of the steps ORed, rejected).
@@ -17,8 +18,9 @@
 
 enum { kInputs = 19, kReals = 17 };
 
-static int Run(const char* spec, double dt_s, long steps_per_call) {
+static int Run(const char* spec, double dt_s, long steps_per_call, int32_t ring) {
   rtire_config config = rtire_config_default();
+  config.ring = ring;
   config.transient = 1;
   config.shape = RTIRE_SHAPE_DISC;
   config.side = RTIRE_SIDE_AS_FILE;
@@ -68,9 +70,20 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < rtire_builtin_count(); ++i) printf("%s\n", rtire_builtin_name(i));
     return 0;
   }
-  if (argc != 4) {
-    fprintf(stderr, "usage: capi_driver --list | capi_driver SPEC DT_S STEPS_PER_CALL\n");
+  if (argc != 4 && argc != 5) {
+    fprintf(stderr, "usage: capi_driver --list | capi_driver SPEC DT_S STEPS_PER_CALL [as_model|off|on]\n");
     return 2;
+  }
+  int32_t ring = RTIRE_RING_AS_MODEL;
+  if (argc == 5) {
+    if (strcmp(argv[4], "off") == 0) {
+      ring = RTIRE_RING_OFF;
+    } else if (strcmp(argv[4], "on") == 0) {
+      ring = RTIRE_RING_ON;
+    } else if (strcmp(argv[4], "as_model") != 0) {
+      fprintf(stderr, "capi_driver: RING '%s' is not as_model, off or on\n", argv[4]);
+      return 2;
+    }
   }
   char* end = NULL;
   const double dt_s = strtod(argv[2], &end);
@@ -83,5 +96,5 @@ int main(int argc, char** argv) {
     fprintf(stderr, "capi_driver: STEPS_PER_CALL '%s' is not a positive integer\n", argv[3]);
     return 2;
   }
-  return Run(argv[1], dt_s, steps);
+  return Run(argv[1], dt_s, steps, ring);
 }

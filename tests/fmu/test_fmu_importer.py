@@ -208,10 +208,11 @@ class Run:
         return inputs, struct.pack("<%ddii" % len(OUTPUTS), *out, health[0], 1 if rejected[0] else 0)
 
 
-def c_abi_outputs(driver, tir, inputs):
-    """The C ABI's outputs for the records of inputs (capi_driver), one bytes record each."""
+def c_abi_outputs(driver, tir, inputs, rigid_ring="as_model"):
+    """The C ABI's outputs for the records of inputs (capi_driver, rtire_config.ring as the FMU's
+    rigid_ring), one bytes record each."""
     stdin = b"".join(struct.pack("=%dd" % len(r), *r) for r in inputs)
-    res = subprocess.run([driver, tir, repr(FIXED_STEP_S), str(STEPS_PER_CALL)], input=stdin,
+    res = subprocess.run([driver, tir, repr(FIXED_STEP_S), str(STEPS_PER_CALL), rigid_ring], input=stdin,
                          capture_output=True, check=True)
     size = 8 * len(OUTPUTS) + 8
     assert len(res.stdout) == size * len(inputs)
@@ -248,15 +249,23 @@ def test_model_description_and_version(fmu):
     assert fmu.GetTypesPlatform() == b"default"
     assert fmu.identifier == "rtire_tyre"
     assert float(fmu.start["fixed_step"]) == FIXED_STEP_S
-    for name in INPUTS + OUTPUTS + ["tir", "health", "rejected", "road_file", "contact"]:
+    for name in INPUTS + OUTPUTS + ["tir", "health", "rejected", "road_file", "contact", "rigid_ring"]:
         assert name in fmu.vr, name
     assert fmu.start["road_file"] == "" and fmu.start["contact"] == "point"
+    assert fmu.start["rigid_ring"] == "as_model"
 
 
 @pytest.mark.parametrize("tyre", builtin_tyres())
 def test_every_builtin_equals_the_c_abi_bit_for_bit(fmu, tyre):
-    tir = "builtin:" + tyre
-    run = Run(fmu, tir)
+    run_equals_the_c_abi_and_replays(fmu, "builtin:" + tyre)
+
+
+def run_equals_the_c_abi_and_replays(fmu, tir, rigid_ring=None):
+    """The manoeuvre through the FMU (rigid_ring set when given) equals the C ABI's bit for bit;
+    an FMU state saved mid-run, set again and serialized into a second instance, replays the
+    next steps bit for bit. Returns the outputs."""
+    strings = {"rigid_ring": rigid_ring} if rigid_ring else None
+    run = Run(fmu, tir, strings)
     inputs, got = [], []
     state = fmi2FMUstate()
     for k in range(N_STEPS):
@@ -265,7 +274,7 @@ def test_every_builtin_equals_the_c_abi_bit_for_bit(fmu, tyre):
         got.append(o)
         if k == K_SAVE - 1:
             ok(fmu.GetFMUstate(run.c, ctypes.byref(state)), "getFMUstate", fmu)
-    ref = c_abi_outputs(os.environ["RTIRE_CAPI_DRIVER"], tir, inputs)
+    ref = c_abi_outputs(os.environ["RTIRE_CAPI_DRIVER"], tir, inputs, rigid_ring or "as_model")
     assert first_difference(got, ref) == -1, \
         "%s: first communication step differing from the C ABI: %d" % (tir, first_difference(got, ref))
     fz = struct.unpack("<%ddii" % len(OUTPUTS), got[K_SAVE])[8]
@@ -283,7 +292,7 @@ def test_every_builtin_equals_the_c_abi_bit_for_bit(fmu, tyre):
     ok(fmu.SerializeFMUstate(run.c, state, buf, size.value), "serializeFMUstate", fmu)
     ok(fmu.FreeFMUstate(run.c, ctypes.byref(state)), "freeFMUstate", fmu)
     assert not state.value, "fmi2FreeFMUstate sets the state to NULL"
-    other = Run(fmu, tir)
+    other = Run(fmu, tir, strings)
     restored = fmi2FMUstate()
     ok(fmu.DeSerializeFMUstate(other.c, buf, size.value, ctypes.byref(restored)),
        "deSerializeFMUstate", fmu)
@@ -296,6 +305,36 @@ def test_every_builtin_equals_the_c_abi_bit_for_bit(fmu, tyre):
         ok(fmu.Terminate(r.c), "terminate", fmu)
         fmu.FreeInstance(r.c)
     assert not fmu.live, "%s: %d blocks not returned to freeMemory" % (tir, len(fmu.live))
+    return got
+
+
+def failed_init(fmu, strings):
+    """Initialisation with the string parameters `strings` fails; the last log line."""
+    c = fmu.Instantiate(b"bad", fmi2CoSimulation, fmu.guid, fmu.resources, ctypes.byref(fmu.callbacks),
+                        fmi2False, fmi2False)
+    ok(fmu.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), "setupExperiment", fmu)
+    ok(fmu.EnterInitializationMode(c), "enterInitializationMode", fmu)
+    for name, text in sorted(strings.items()):
+        ok(fmu.SetString(c, fmu.vrs([name]), 1, (fmi2String * 1)(text.encode())), "setString", fmu)
+    assert fmu.ExitInitializationMode(c) != fmi2OK, strings
+    fmu.FreeInstance(c)
+    return fmu.log[-1]
+
+
+def test_rigid_ring_reaches_the_tyre_and_its_state(fmu):
+    """GIVEN swift_car (USE_MODE 434) with rigid_ring off and on, and mf61_car with rigid_ring on
+    (its MF file's placeholder structure) WHEN each runs the manoeuvre THEN each equals the C ABI
+    with rtire_config.ring set so bit for bit, its FMU state (the belt's states in the tyre's
+    blob) replays bit for bit after set and after serialize/deserialize, and swift_car's ring and
+    relaxation runs differ; an unknown rigid_ring, or on for a law without [STRUCTURAL] keys
+    (linear_car), fails initialisation naming it."""
+    relax = run_equals_the_c_abi_and_replays(fmu, "builtin:swift_car", "off")
+    ring = run_equals_the_c_abi_and_replays(fmu, "builtin:swift_car", "on")
+    assert first_difference(relax, ring) >= 0, "rigid_ring on and off gave the same run"
+    run_equals_the_c_abi_and_replays(fmu, "builtin:mf61_car", "on")
+    assert "rigid_ring" in failed_init(fmu, {"rigid_ring": "bogus"})
+    assert "ring_structure" in failed_init(fmu, {"tir": "builtin:linear_car", "rigid_ring": "on"})
+    assert not fmu.live, "%d blocks not returned to freeMemory" % len(fmu.live)
 
 
 @pytest.fixture(scope="module")

@@ -303,7 +303,15 @@ struct Setup {
   double road_height_m = 0.0;
   double road_normal_E[3] = {0.0, 0.0, 1.0};
   double road_mu_in = 1.0;
+  const char* rigid_ring = "as_model";  ///< the FMU's rigid_ring; rtire_config.ring
 };
+
+/// rtire_config.ring of a rigid_ring name (as_model for any other: the FMU refuses those).
+std::int32_t RingOf(const char* name) {
+  if (std::strcmp(name, "off") == 0) return RTIRE_RING_OFF;
+  if (std::strcmp(name, "on") == 0) return RTIRE_RING_ON;
+  return RTIRE_RING_AS_MODEL;
+}
 
 /// The same inputs through rtire.h: communication steps k0 .. k1-1 of the manoeuvre, each a
 /// whole number of fixed steps with the inputs held.
@@ -314,6 +322,7 @@ bool ReferenceRun(const Setup& setup, int k0, int k1, double z_m, std::vector<Sa
   config.side = setup.side;
   config.transient = setup.transient;
   config.road_mu_scale = setup.road_mu;
+  config.ring = RingOf(setup.rigid_ring);
   rtire_tyre* tyre = nullptr;
   rtire_error err{};
   if (rtire_tyre_create(setup.tir, &config, setup.fixed_step_s, &tyre, &err) != RTIRE_OK) {
@@ -755,11 +764,18 @@ void CheckSetups(const Fmu& fmu) {
   harty.tir = "builtin:harty_car";
   Setup right;  // builtin:mf61_car is a LEFT file: mounted on the right it is mirrored
   right.side = RTIRE_SIDE_RIGHT;
+  Setup swift_off;  // builtin:swift_car asks for the rigid ring (USE_MODE 434): off is the relaxation
+  swift_off.tir = "builtin:swift_car";
+  swift_off.rigid_ring = "off";
+  Setup mf_ring;  // builtin:mf61_car on the ring of its file's placeholder structure
+  mf_ring.rigid_ring = "on";
   const std::vector<Case> cases = {
       {"transient=false shape=1 road_mu=0.6 fixed_step=0.0005", no_transient},
       {"road_given=true road_height=0.01 road_normal tilted 0.02 rad road_mu_in=0.8", road},
       {"tir=builtin:harty_car", harty},
-      {"side=2 (right: the LEFT file mirrored)", right}};
+      {"side=2 (right: the LEFT file mirrored)", right},
+      {"tir=builtin:swift_car rigid_ring=off", swift_off},
+      {"rigid_ring=on (mf61_car)", mf_ring}};
   const int n = 200;
   for (const Case& cs : cases) {
     g_log.clear();
@@ -767,6 +783,7 @@ void CheckSetups(const Fmu& fmu) {
     fmi2Component c = fmu.Instantiate("setup");
     const bool started = c != nullptr && fmu.Start(c, [&](fmi2Component cc) {
       fmu.SetString(cc, "tir", su.tir);
+      fmu.SetString(cc, "rigid_ring", su.rigid_ring);
       const fmi2ValueReference transient = fmu.Vr("transient");
       const fmi2ValueReference road_given = fmu.Vr("road_given");
       const fmi2Boolean b_transient = su.transient != 0 ? fmi2True : fmi2False;
@@ -807,6 +824,14 @@ void CheckSetups(const Fmu& fmu) {
                   ReferenceRun(right, 0, n, 0.2964479142971852, mirrored, error);
   Check(ok && FirstDifference(as_file, mirrored) >= 0, "side=2 changes the run (the mirrored law)",
         ok ? "" : error);
+  // The ring reaches the tyre: swift_car off (the relaxation) is another run than as its file asks.
+  Setup swift_file;
+  swift_file.tir = "builtin:swift_car";
+  std::vector<Sample> ring, relaxation;
+  const bool ring_ok = ReferenceRun(swift_file, 0, n, 0.2964479142971852, ring, error) &&
+                       ReferenceRun(swift_off, 0, n, 0.2964479142971852, relaxation, error);
+  Check(ring_ok && FirstDifference(ring, relaxation) >= 0, "rigid_ring=off changes swift_car's run (the relaxation)",
+        ring_ok ? "" : error);
 }
 
 /// A started instance (defaults, optionally a tir), for one error path.
@@ -1016,6 +1041,14 @@ void CheckErrors(const Fmu& fmu, const fs::path& work, const fs::path& root) {
   CheckBadInit(fmu, "shape = 7", [&](fmi2Component c) { fmu.SetInteger(c, "shape", 7); },
                {"shape"});
   CheckBadInit(fmu, "side = 3", [&](fmi2Component c) { fmu.SetInteger(c, "side", 3); }, {"side"});
+  CheckBadInit(fmu, "rigid_ring = sometimes", [&](fmi2Component c) { fmu.SetString(c, "rigid_ring", "sometimes"); },
+               {"rigid_ring"});
+  CheckBadInit(fmu, "rigid_ring = on for a law without [STRUCTURAL] (linear_car)",
+               [&](fmi2Component c) {
+                 fmu.SetString(c, "tir", "builtin:linear_car");
+                 fmu.SetString(c, "rigid_ring", "on");
+               },
+               {"with rigid_ring on", "ring_structure"});
   CheckBadInit(fmu, "road_mu = NaN",
                [&](fmi2Component c) { fmu.SetReal(c, "road_mu", std::nan("")); }, {"road_mu"});
   const fs::path missing = work / "no_such_tyre.tir";
