@@ -460,6 +460,7 @@ if(TARGET rtire_tools_lib)
     vehicle/test_quarter_car.cpp
     vehicle/test_two_track.cpp
     vehicle/test_drive_cmd.cpp
+    vehicle/test_drive_ring.cpp
     vehicle/test_mounting.cpp
     vehicle/test_vehicle_references.cpp)
   target_link_libraries(test_vehicle PRIVATE rtire_tools_lib)

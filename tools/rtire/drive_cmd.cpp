@@ -201,7 +201,9 @@ std::string Summary(const DriveResult& r, const std::string& vehicle_spec, const
   std::string m = "# rtire drive: " + o.manoeuvre + "\n\n";
   m += "Vehicle `" + vehicle_spec + "` (tyres " + tyres + "), " + model + " model, dt = " + FormatExact(o.dt_s) +
        " s" + (o.linear_slip ? ", linearised slips (--linear-slip)" : "") +
-       (o.parallel_steer ? ", parallel steer" : "") + ". " + r.title +
+       (o.parallel_steer ? ", parallel steer" : "") +
+       (o.tyre_dynamics == vehicle::TyreDynamics::kRing ? ", the tyres on the rigid ring (--tyre-dynamics ring)" : "") +
+       ". " + r.title +
        ". The model and the checks are explained in docs/vehicle.md.\n\n";
   m += std::string("**Result: ") + (pass ? "every check passed" : "A CHECK FAILED") + ".**\n\n";
   m += "| check | result | detail |\n|---|---|---|\n";
@@ -244,6 +246,7 @@ std::string FormatLog(const Cli& c, ModelType model, const DriveResult& r) {
   s += "options " + HexDouble(c.o.speed_mps) + " " + HexDouble(c.o.steer_rad) + " " + HexDouble(c.o.step_time_s) + " " +
        HexDouble(c.o.duration_s) + " " + HexDouble(c.o.dt_s) + " " + (c.o.linear_slip ? "1" : "0") + " " +
        (c.o.parallel_steer ? "1" : "0") + "\n";
+  if (c.o.tyre_dynamics == vehicle::TyreDynamics::kRing) s += "tyre-dynamics ring\n";
   s += "columns steer_rad ax_mps2 drive_torque_Nm brake_front_Nm brake_rear_Nm road_z_m road_vz_mps state\n";
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     const vehicle::DriverInput& in = r.rows[i].in;
@@ -328,6 +331,11 @@ int CheckLog(const std::string& path) {
         return bad("malformed options line");
       c.o.linear_slip = t[5] == "1";
       c.o.parallel_steer = t[6] == "1";
+    } else if (tag == "tyre-dynamics") {
+      std::string d;
+      ss >> d;
+      if (d != "ring" && d != "relaxation") return bad("unknown tyre dynamics '" + d + "'");
+      c.o.tyre_dynamics = d == "ring" ? vehicle::TyreDynamics::kRing : vehicle::TyreDynamics::kRelaxation;
     } else if (tag == "columns" || tag == "end") {
       continue;
     } else if (tag == "r") {
@@ -428,6 +436,11 @@ int RunDrive(int argc, char** argv) {
   std::string contact = "point";
   app.add_option("--contact", contact, "drive-road: the tyres' contact with the road, point or envelope")
       ->check(CLI::IsMember({"point", "envelope"}));
+  std::string dynamics = "relaxation";
+  app.add_option("--tyre-dynamics", dynamics,
+                 "the tyres' dynamics: relaxation (default, whatever the files say) or ring (the rigid-ring belt on "
+                 "every wheel, docs/comfort.md; two-track, tyres with [STRUCTURAL] keys)")
+      ->check(CLI::IsMember({"relaxation", "ring"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -449,6 +462,7 @@ int RunDrive(int argc, char** argv) {
     if (app.count("--manoeuvre") == 0) c.o.manoeuvre = c.model == "two-track" ? "drive-road" : "ride-road";
   }
   c.o.contact = contact == "envelope" ? roads::ContactMethod::kEnvelope : roads::ContactMethod::kPoint;
+  c.o.tyre_dynamics = dynamics == "ring" ? vehicle::TyreDynamics::kRing : vehicle::TyreDynamics::kRelaxation;
   if (c.o.manoeuvre == "drive-road" && !c.record.empty()) {
     std::cerr << "rtire drive: drive-road steps its tyres on the road: --record applies to the other manoeuvres\n";
     return 2;
@@ -473,6 +487,10 @@ int RunDrive(int argc, char** argv) {
   }
   LoadedVehicle v;
   if (!LoadAll(c.vehicle, v)) return 2;
+  if (const std::string why = vehicle::TyreDynamicsProblem(v.tyres, c.o.tyre_dynamics, v.file.tyre); !why.empty()) {
+    std::cerr << "rtire drive: --tyre-dynamics ring: " << why << "\n";
+    return 2;
+  }
   DriveResult r;
   r.record_states = !c.record.empty();
   if (!vehicle::RunManoeuvre(v.file.params, v.tyres, c.o, r, err)) {
@@ -491,7 +509,8 @@ int RunDrive(int argc, char** argv) {
     std::cerr << err << "\n";
     return 2;
   }
-  std::printf("rtire drive: %s, %s model, %s: %zu steps\n", c.vehicle.c_str(), model.c_str(), c.o.manoeuvre.c_str(),
+  std::printf("rtire drive: %s, %s model, %s, tyres on the %s: %zu steps\n", c.vehicle.c_str(), model.c_str(),
+              c.o.manoeuvre.c_str(), c.o.tyre_dynamics == vehicle::TyreDynamics::kRing ? "rigid ring" : "relaxation",
               ride ? r.bode.size() : r.rows.size());
   for (const vehicle::Check& k : r.checks) std::printf("  %s %s: %s\n", k.pass ? "pass" : "FAIL", k.name.c_str(), k.detail.c_str());
   for (const std::string& n : r.notes) std::printf("  %s\n", n.c_str());

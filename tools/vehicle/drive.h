@@ -20,6 +20,19 @@ namespace rtire::vehicle {
 enum class ModelType : std::uint8_t { kSingleTrack, kTwoTrack, kQuarterCar };
 const char* ModelTypeName(ModelType m) noexcept;
 
+/// The tyres' dynamics (`rtire drive --tyre-dynamics`, docs/vehicle.md): the relaxation runtime
+/// (every tyre's TireConfig::ring = kOff, whatever its file says) or the rigid-ring belt
+/// (RingMode::kOn, docs/comfort.md) on every wheel. The ring acts at wheel level: the two-track
+/// only (its Corners step their tyres with Tire::Step); the single-track and the quarter car step
+/// theirs at slip level and refuse it.
+enum class TyreDynamics : std::uint8_t { kRelaxation, kRing };
+const char* TyreDynamicsName(TyreDynamics d) noexcept;
+/// "" when every corner's tyre can run on `d`; else why not, naming the first wheel that cannot
+/// (a law whose file carries no [STRUCTURAL]/[INERTIA] keys: RingStructure's placeholders are
+/// not taken unasked).
+/// `tyre_names` (the vehicle file's specs, wheel order), when given, names the tyre too.
+std::string TyreDynamicsProblem(const CornerTyres& tyres, TyreDynamics d, const std::string* tyre_names = nullptr);
+
 /// The driver's (and the road's) inputs of one step: what a replay log records.
 struct DriverInput {
   double steer_rad = 0;         ///< road-wheel steer angle, rad (> 0 to the left)
@@ -68,6 +81,8 @@ struct DriveOptions {
   double road_y_m = 0;       ///< ride-road, drive-road: the wheel's (car's) lateral offset v from the reference line, m (> 0 left)
   /// drive-road: the tyres' contact with the road (the two-track's TireConfig::contact)
   roads::ContactMethod contact = roads::ContactMethod::kPoint;
+  /// the tyres' dynamics: relaxation, or the rigid ring (two-track only)
+  TyreDynamics tyre_dynamics = TyreDynamics::kRelaxation;
 };
 
 /// One step of the history (the CSV row).

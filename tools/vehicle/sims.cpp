@@ -15,9 +15,37 @@ const char* ModelTypeName(ModelType m) noexcept {
   return "?";
 }
 
+const char* TyreDynamicsName(TyreDynamics d) noexcept {
+  return d == TyreDynamics::kRing ? "ring" : "relaxation";
+}
+
+std::string TyreDynamicsProblem(const CornerTyres& tyres, TyreDynamics d, const std::string* tyre_names) {
+  if (d != TyreDynamics::kRing) return "";
+  for (int w = 0; w < kWheels; ++w) {
+    const Model& m = tyres.wheel[w];
+    if (ModelCarriesRingStructure(m)) continue;
+    const std::string tyre = tyre_names != nullptr ? "tyre '" + tyre_names[w] + "' (wheel " : "the tyre (wheel ";
+    return tyre + kWheelNames[w] + ", law " + ModelName(m.kind) +
+           ") carries no [STRUCTURAL]/[INERTIA] keys for the rigid ring; a Magic Formula file has them "
+           "(builtin:swift_car)";
+  }
+  return "";
+}
+
 std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const CornerTyres& tyres, const DriveOptions& o,
                              std::string& error) {
   const Dt dt{static_cast<std::int64_t>(std::llround(o.dt_s * 1e9))};
+  const bool ring = o.tyre_dynamics == TyreDynamics::kRing;
+  if (ring && type != ModelType::kTwoTrack) {
+    error = std::string(ModelTypeName(type)) +
+            ": --tyre-dynamics ring: this model steps its tyres at slip level (Tire::StepSlip), where the rigid "
+            "ring does not act; the two-track steps them at wheel level (--model two-track)";
+    return nullptr;
+  }
+  if (const std::string why = TyreDynamicsProblem(tyres, o.tyre_dynamics); !why.empty()) {
+    error = "--tyre-dynamics ring: " + why;
+    return nullptr;
+  }
   if (type == ModelType::kSingleTrack) {
     auto s = std::make_unique<SingleTrackSim>();
     SingleTrackConfig c;
@@ -36,8 +64,11 @@ std::unique_ptr<Sim> MakeSim(ModelType type, const VehicleParams& p, const Corne
     c.grade_rad = o.manoeuvre == "slope-hold" ? std::atan(0.2) : 0.0;
     c.ackermann = !o.parallel_steer;
     c.contact.method = o.contact;
+    c.ring = ring ? RingMode::kOn : RingMode::kOff;
     if (const Status st = s->Configure(p, tyres, c, dt); st != Status::kOk) {
-      error = std::string("two-track: configure failed: ") + ToString(st);
+      error = std::string("two-track: configure failed: ") + ToString(st) +
+              (ring ? " (the rigid ring: a structure out of its domain or a mode at or above 1/(2 dt), docs/comfort.md)"
+                    : "");
       return nullptr;
     }
     return s;

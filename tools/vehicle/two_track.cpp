@@ -40,6 +40,7 @@ Status TwoTrack::Configure(const VehicleParams& p, const CornerTyres& tyres, con
   tc.transient = c.transient;
   tc.road = FlatRoad();
   tc.contact = c.contact;
+  tc.ring = c.ring;
   tc.diagnostics = kDiagSlips;  // the wheel samples record the slips
   CornerParams cp;
   cp.spin_inertia_kgm2 = p.wheel_inertia_kgm2;

@@ -39,6 +39,8 @@ struct TwoTrackConfig {
   /// The tyres' contact with a road (AttachRoad): point or envelope, the cams by the tyre's rule
   /// (ContactCams with MFeval's placeholder factors) unless given.
   TireContact contact{};
+  /// The tyres' dynamics (TireConfig::ring): as each file asks (the default), off or the rigid ring.
+  RingMode ring = RingMode::kAsModel;
 };
 
 /// The road under the four wheels (TwoTrack::AttachRoad): each wheel's RoadContact (its tyre's
