@@ -51,6 +51,8 @@ run "$tool" rig --tir builtin:swift_car --scenario ring-modes --out "$out/ring-m
 run "$tool" rig --tir builtin:swift_car --scenario cleat-drum --out "$out/cleat-drum"
 run "$tool" drive --vehicle builtin:small_car --manoeuvre step-steer --out "$out/drive-out"
 run "$tool" drive --manoeuvre ride --out "$out/drive-ride"
+run "$tool" drive --vehicle builtin:small_car --tyres builtin:swift_car --model two-track --road builtin:cleat_10x50 \
+  --contact envelope --speed 10 --duration 0.6 --tyre-dynamics ring --out "$out/drive-ring"
 run "$tool" drive --help
 run "$tool" fit --model mf61 --data data/fit/mf61_car_sweeps.tdx -o "$out/fit/fit.tir" --report "$out/fit"
 run "$tool" tir check "$out/fit/fit.tir"

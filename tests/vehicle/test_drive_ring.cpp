@@ -1,7 +1,7 @@
 // rtire drive --tyre-dynamics ring (docs/vehicle.md, docs/comfort.md): the small car on swift_car
 // tyres, its two-track model's tyres on the rigid ring, against the same run on the relaxation:
 // a ride over a cleat (the wheel load's peak rises) and a step steer (the steady state agrees);
-// the replay log carries the dynamics; a tyre without a ring structure and a slip-level model are
+// the replay log carries the dynamics and the tyres; a tyre without a ring structure and a slip-level model are
 // refused with a message naming them.
 #include <gtest/gtest.h>
 
@@ -32,15 +32,6 @@ std::string Slurp(const fs::path& p) {
   std::ostringstream ss;
   ss << f.rdbuf();
   return ss.str();
-}
-
-/// The built-in small car with every tyre `tyre` (its [TYRES] lines rewritten), written to `path`.
-void WriteSmallCarOn(const std::string& tyre, const fs::path& path) {
-  std::string text = Slurp(fs::path(RTIRE_SOURCE_DIR) / "data/vehicles/small_car.tir");
-  const std::string from = "'builtin:mf61_car'";
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
-    text.replace(at, from.size(), "'" + tyre + "'");
-  std::ofstream(path, std::ios::binary) << text;
 }
 
 /// The column `name` of a drive CSV, every row.
@@ -78,7 +69,7 @@ bool AllFinite(const std::string& csv) {
   return csv.find("nan") == std::string::npos && csv.find("inf") == std::string::npos;
 }
 
-// GIVEN the small car on swift_car tyres, two-track model WHEN it drives over builtin:cleat_10x50
+// GIVEN the small car on swift_car tyres (--tyres), two-track model WHEN it drives over builtin:cleat_10x50
 // at 10 m/s on the enveloping contact (drive-road, 0.6 s: both axles cross the cleat) with
 // --tyre-dynamics relaxation and ring THEN both pass every check with finite outputs and the
 // ring's front-left wheel-load peak is above the relaxation's by more than 200 N (the belt's
@@ -88,20 +79,18 @@ TEST(DriveRing, RideOverACleatRaisesTheWheelLoadPeakAndASteadyCornerAgrees) {
   const fs::path dir = fs::temp_directory_path() / "rtire_test_drive_ring";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string car = (dir / "swift_small.tir").string();
-  WriteSmallCarOn("builtin:swift_car", car);
   double peak_N[2] = {0, 0}, yaw_rate_radps[2] = {0, 0};
   const char* dynamics[2] = {"relaxation", "ring"};
   for (int k = 0; k < 2; ++k) {
     const fs::path out = dir / dynamics[k];
-    ASSERT_EQ(Drive({"--vehicle", car, "--model", "two-track", "--road", "builtin:cleat_10x50", "--contact", "envelope",
+    ASSERT_EQ(Drive({"--tyres", "builtin:swift_car", "--model", "two-track", "--road", "builtin:cleat_10x50", "--contact", "envelope",
                      "--speed", "10", "--duration", "0.6", "--tyre-dynamics", dynamics[k], "--out", out.string()}),
               0)
         << dynamics[k] << ": " << Slurp(out / "summary.md");
     const std::string csv = Slurp(out / "drive-road.csv");
     EXPECT_TRUE(AllFinite(csv)) << dynamics[k];
     peak_N[k] = Peak(Column(csv, "fz_fl_N"));
-    const std::vector<std::string> steer = {"--vehicle", car, "--model", "two-track", "--manoeuvre", "step-steer",
+    const std::vector<std::string> steer = {"--tyres", "builtin:swift_car", "--model", "two-track", "--manoeuvre", "step-steer",
                                             "--duration", "5", "--tyre-dynamics", dynamics[k], "--out", out.string()};
     ASSERT_EQ(Drive(steer), 0) << dynamics[k] << ": " << Slurp(out / "summary.md");
     const std::string steer_csv = Slurp(out / "step-steer.csv");
@@ -119,35 +108,33 @@ TEST(DriveRing, RideOverACleatRaisesTheWheelLoadPeakAndASteadyCornerAgrees) {
               100 * (yaw_rate_radps[1] - yaw_rate_radps[0]) / yaw_rate_radps[0]);
   // The replay log says the tyres were on the ring: --check rebuilds them so.
   const std::string log = (dir / "ring.log").string();
-  ASSERT_EQ(Drive({"--vehicle", car, "--model", "two-track", "--manoeuvre", "step-steer", "--step-time", "0.5",
+  ASSERT_EQ(Drive({"--tyres", "builtin:swift_car", "--model", "two-track", "--manoeuvre", "step-steer", "--step-time", "0.5",
                    "--duration", "2.5", "--tyre-dynamics", "ring", "--out", (dir / "rec").string(), "--record", log}),
             0);
-  EXPECT_NE(Slurp(log).find("\ntyre-dynamics ring\n"), std::string::npos);
+  EXPECT_NE(Slurp(log).find("\ntyre-dynamics ring\ntyres builtin:swift_car\n"), std::string::npos);
   EXPECT_EQ(Drive({"--check", log}), 0);
   fs::remove_all(dir);
 }
 
-// GIVEN the small car on linear_car tyres (no [STRUCTURAL] keys) WHEN --tyre-dynamics ring THEN
+// GIVEN the small car on linear_car tyres (--tyres; no [STRUCTURAL] keys) WHEN --tyre-dynamics ring THEN
 // exit 2 with a message naming the tyre; the single-track and the quarter car (tyres at slip
 // level) refuse the ring; an unknown dynamics is bad usage.
 TEST(DriveRing, ATyreWithoutAStructureOrASlipLevelModelIsRefusedByName) {
   const fs::path dir = fs::temp_directory_path() / "rtire_test_drive_ring_refused";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string car = (dir / "linear_small.tir").string();
-  WriteSmallCarOn("builtin:linear_car", car);
   testing::internal::CaptureStderr();
-  EXPECT_EQ(Drive({"--vehicle", car, "--model", "two-track", "--manoeuvre", "step-steer", "--tyre-dynamics", "ring",
-                   "--out", dir.string()}),
+  EXPECT_EQ(Drive({"--tyres", "builtin:linear_car", "--model", "two-track", "--manoeuvre", "step-steer",
+                   "--tyre-dynamics", "ring", "--out", dir.string()}),
             2);
   const std::string why = testing::internal::GetCapturedStderr();
   EXPECT_NE(why.find("tyre 'builtin:linear_car'"), std::string::npos) << why;
   EXPECT_NE(why.find("[STRUCTURAL]"), std::string::npos) << why;
-  const std::string swift = (dir / "swift_small.tir").string();
-  WriteSmallCarOn("builtin:swift_car", swift);
   for (const char* manoeuvre : {"step-steer", "ride-step"}) {
     testing::internal::CaptureStderr();
-    EXPECT_EQ(Drive({"--vehicle", swift, "--manoeuvre", manoeuvre, "--tyre-dynamics", "ring", "--out", dir.string()}), 2)
+    EXPECT_EQ(Drive({"--tyres", "builtin:swift_car", "--manoeuvre", manoeuvre, "--tyre-dynamics", "ring", "--out",
+                     dir.string()}),
+              2)
         << manoeuvre;
     const std::string slip = testing::internal::GetCapturedStderr();
     EXPECT_NE(slip.find("slip level"), std::string::npos) << manoeuvre << ": " << slip;

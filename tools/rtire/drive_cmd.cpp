@@ -40,6 +40,7 @@ struct Cli {
   std::string out = "drive-out";
   std::string record, check;
   std::string road;  // --road: FILE.crg or builtin:NAME ("" = none)
+  std::string tyres;  // --tyres: every corner's tyre in place of the vehicle file's ("" = the file's)
   DriveOptions o;
 };
 
@@ -247,6 +248,7 @@ std::string FormatLog(const Cli& c, ModelType model, const DriveResult& r) {
        HexDouble(c.o.duration_s) + " " + HexDouble(c.o.dt_s) + " " + (c.o.linear_slip ? "1" : "0") + " " +
        (c.o.parallel_steer ? "1" : "0") + "\n";
   if (c.o.tyre_dynamics == vehicle::TyreDynamics::kRing) s += "tyre-dynamics ring\n";
+  if (!c.tyres.empty()) s += "tyres " + c.tyres + "\n";
   s += "columns steer_rad ax_mps2 drive_torque_Nm brake_front_Nm brake_rear_Nm road_z_m road_vz_mps state\n";
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     const vehicle::DriverInput& in = r.rows[i].in;
@@ -267,14 +269,16 @@ struct LoadedVehicle {
 };
 
 // Loads each distinct tyre file once (its warnings printed once) and mounts it on every corner
-// that names it.
-bool LoadAll(const std::string& spec, LoadedVehicle& v) {
+// that names it; `tyres` (not empty) names every corner's tyre in place of the file's [TYRES].
+bool LoadAll(const std::string& spec, const std::string& tyres, LoadedVehicle& v) {
   std::string err;
   if (!vehicle::LoadVehicle(spec, v.file, err)) {
     std::cerr << err << "\n";
     return false;
   }
   std::cerr << v.file.warnings;
+  if (!tyres.empty())
+    for (std::string& t : v.file.tyre) t = tyres;
   Model models[vehicle::kWheels];
   for (int w = 0; w < vehicle::kWheels; ++w) {
     int first = 0;
@@ -331,6 +335,8 @@ int CheckLog(const std::string& path) {
         return bad("malformed options line");
       c.o.linear_slip = t[5] == "1";
       c.o.parallel_steer = t[6] == "1";
+    } else if (tag == "tyres") {
+      ss >> c.tyres;
     } else if (tag == "tyre-dynamics") {
       std::string d;
       ss >> d;
@@ -354,7 +360,7 @@ int CheckLog(const std::string& path) {
   }
   if (version.empty() || !ParseModel(model_name, c.o.model)) return bad("not an rtire drive log (header)");
   LoadedVehicle v;
-  if (!LoadAll(c.vehicle, v)) return 2;
+  if (!LoadAll(c.vehicle, c.tyres, v)) return 2;
   // The run's initial state comes from the same options as the recording's.
   std::string err;
   std::unique_ptr<vehicle::Sim> sim = vehicle::MakeSim(c.o.model, v.file.params, v.tyres, c.o, err);
@@ -417,6 +423,7 @@ int RunDrive(int argc, char** argv) {
   std::string manoeuvres;
   for (const std::string& n : vehicle::ManoeuvreNames()) manoeuvres += (manoeuvres.empty() ? "" : "|") + n;
   app.add_option("--vehicle", c.vehicle, "vehicle file or builtin:NAME (" + vehicle::BuiltinVehicleList() + ")");
+  app.add_option("--tyres", c.tyres, "every corner's tyre, FILE.tir or builtin:NAME, in place of the vehicle file's [TYRES]");
   app.add_option("--model", c.model, "single-track|two-track|quarter-car (default: the manoeuvre's)");
   app.add_option("--manoeuvre", c.o.manoeuvre, manoeuvres);
   app.add_option("--speed", c.o.speed_mps, "speed, m/s (default: the manoeuvre's)")->check(CLI::Range(0.1, 100.0));
@@ -486,7 +493,7 @@ int RunDrive(int argc, char** argv) {
     return 2;
   }
   LoadedVehicle v;
-  if (!LoadAll(c.vehicle, v)) return 2;
+  if (!LoadAll(c.vehicle, c.tyres, v)) return 2;
   if (const std::string why = vehicle::TyreDynamicsProblem(v.tyres, c.o.tyre_dynamics, v.file.tyre); !why.empty()) {
     std::cerr << "rtire drive: --tyre-dynamics ring: " << why << "\n";
     return 2;
