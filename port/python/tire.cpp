@@ -139,7 +139,7 @@ constexpr FlagField kConfigFlags[] = {
 };
 
 std::string ConfigKeys() {
-  std::string s = "shape";
+  std::string s = "shape, ring";
   for (const FlagField& f : kConfigFlags) s += std::string(", ") + f.name;
   for (const Field<rtire_config>& f : kConfigReals) s += std::string(", ") + f.name;
   return s;
@@ -154,6 +154,13 @@ rtire_config ConfigFromDict(const py::dict& d) {
       const std::string shape = py::str(item.second);
       if (shape != "disc" && shape != "toroidal") throw py::value_error("rtire.Tire: shape must be 'disc' or 'toroidal'");
       c.shape = shape == "disc" ? RTIRE_SHAPE_DISC : RTIRE_SHAPE_TOROIDAL;
+      known = true;
+    }
+    if (key == "ring") {  // rtire_config.ring: the rigid ring at wheel level (docs/comfort.md)
+      const std::string ring = py::str(item.second);
+      if (ring != "as_model" && ring != "off" && ring != "on")
+        throw py::value_error("rtire.Tire: ring must be 'as_model', 'off' or 'on'");
+      c.ring = ring == "off" ? RTIRE_RING_OFF : ring == "on" ? RTIRE_RING_ON : RTIRE_RING_AS_MODEL;
       known = true;
     }
     for (const FlagField& f : kConfigFlags)

@@ -342,6 +342,26 @@ def test_tire_wheel_level_equals_cxx(name):
         rtire.Tire(rtire.Tyre.builtin(name)).run_wheel({"centre_pos": [0.0, 0.0, 0.3]})
 
 
+def test_tire_wheel_level_ring_config():
+    """GIVEN swift_car (USE_MODE 434: the file asks for the rigid ring) WHEN run at wheel level
+    with config ring 'as_model' (the default), 'on' and 'off' THEN 'on' is the default bit for
+    bit and 'off' (the relaxation) gives other axle forces; 'on' for linear_car (no
+    [STRUCTURAL] keys) is an rtire.LoadError naming ring_structure, an unknown ring a ValueError."""
+    n = 300
+    inputs = wheel_trajectory(n, False)
+    tyre = rtire.Tyre.builtin("swift_car")
+    as_model = rtire.Tire(tyre).run_wheel(inputs)
+    on = rtire.Tire(tyre, {"ring": "on"}).run_wheel(inputs)
+    off = rtire.Tire(tyre, {"ring": "off"}).run_wheel(inputs)
+    assert_same_bits(on["F_E_N"], as_model["F_E_N"], "swift_car ring on")
+    assert np.all(np.isfinite(off["F_E_N"])) and np.all(np.isfinite(on["F_E_N"]))
+    assert np.max(np.abs(on["F_E_N"][:, 2] - off["F_E_N"][:, 2])) > 10.0
+    with pytest.raises(rtire.LoadError, match="ring_structure"):
+        rtire.Tire(rtire.Tyre.builtin("linear_car"), {"ring": "on"})
+    with pytest.raises(ValueError, match="ring must be"):
+        rtire.Tire(tyre, {"ring": "belt"})
+
+
 @pytest.mark.parametrize("name", ["mf61_car", "harty_car", "brush_car"])
 def test_tire_save_restore_replays_bit_for_bit(name):
     tyre = rtire.Tyre.builtin(name)

@@ -83,7 +83,9 @@ class Tire:
     run_wheel: contact kinematics and the wrench at the wheel centre). Fixed step; deterministic.
 
     Tire(tyre, config=None, dt_s=1e-3): `tyre` an rtire.Tyre; `config` a dict of the C ABI's
-    rtire_config fields (docs/embedding.md): shape ('disc' | 'toroidal'), transient,
+    rtire_config fields (docs/embedding.md): shape ('disc' | 'toroidal'), ring ('as_model' |
+    'off' | 'on': the rigid ring at wheel level, docs/comfort.md; 'on' needs a file with
+    [STRUCTURAL] keys, else rtire.LoadError), transient,
     continuous_touchdown, linearise_spin, law_extras (bools), crown_radius_m (m), v_low_mps (m/s),
     lowspeed_zeta (-), lowspeed_damping_Nspm (N s/m), v_eps_mps (m/s), gravity_mps2 (m/s^2),
     road_height_m, road_grade_rad, road_heading_rad, road_mu_scale. dt_s is the fixed step, s
