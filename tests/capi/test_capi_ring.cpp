@@ -214,7 +214,7 @@ rtire_config RingWithStructure() {
 
 /// Builds `name` with `cfg` in caller memory; the status, `err` filled, the storage kept in `mem`.
 rtire_status Init(const char* name, const rtire_config& cfg, std::vector<unsigned char>& mem, rtire_tyre*& t,
-                  rtire_error& err) {
+                  rtire_error& err, double dt_s = kDt_s) {
   const std::string text = Text(name);
   const std::size_t align = rtire_tyre_storage_align();
   mem.assign(rtire_tyre_storage_size() + align, 0);
@@ -222,7 +222,7 @@ rtire_status Init(const char* name, const rtire_config& cfg, std::vector<unsigne
   const auto p = reinterpret_cast<std::uintptr_t>(mem.data());
   void* storage = reinterpret_cast<void*>((p + align - 1) / align * align);
   t = nullptr;
-  const rtire_status s = rtire_tyre_init(storage, rtire_tyre_storage_size(), text.data(), text.size(), &cfg, kDt_s,
+  const rtire_status s = rtire_tyre_init(storage, rtire_tyre_storage_size(), text.data(), text.size(), &cfg, dt_s,
                                          workspace.data(), workspace.size(), &t, &err);
   if (s != RTIRE_OK) t = static_cast<rtire_tyre*>(storage);  // what a careless host would step
   return s;
@@ -271,7 +271,8 @@ TEST(CRing, LawsWithoutAStructureTakeAGivenOneOrAreRefused) {
 // GIVEN a ring structure WHEN one value is bad THEN a status with the field, never a crash: an
 // unknown mode RTIRE_INVALID_ARGUMENT "ring"; a NaN anywhere RTIRE_INVALID_ARGUMENT
 // "ring_structure"; a negative mass or a damping ratio above 1 RTIRE_INVALID_PARAMETER; FREQ_LONG
-// at 600 Hz (above 1/(2 dt) = 500 Hz) RTIRE_INVALID_ARGUMENT. A Magic Formula file takes its own
+// at 600 Hz (above 1/(2 dt) = 500 Hz) RTIRE_INVALID_ARGUMENT; swift_car at dt = 10 ms (its own modes
+// above 50 Hz) RTIRE_INVALID_ARGUMENT naming [STRUCTURAL]. A Magic Formula file takes its own
 // keys: swift_car with ring on and a given (bad) structure is the file's ring bit for bit.
 TEST(CRing, BadRingValuesGiveAStatusWithTheField) {
   struct Case {
@@ -309,6 +310,14 @@ TEST(CRing, BadRingValuesGiveAStatusWithTheField) {
     rtire_output o{};
     const rtire_wheel_input in = Rolling(0, 0.3, 0.3);
     EXPECT_EQ(rtire_tyre_step(t, &in, &o), RTIRE_STEP_NOT_CONFIGURED) << k.what;
+  }
+  // swift_car's own modes (85.6 Hz loaded) above the Nyquist frequency of a 10 ms step: its keys named.
+  {
+    std::vector<unsigned char> mem;
+    rtire_tyre* t = nullptr;
+    rtire_error err{};
+    EXPECT_EQ(Init("swift_car", rtire_config_default(), mem, t, err, 0.01), RTIRE_INVALID_ARGUMENT);
+    EXPECT_STREQ(err.key, "[STRUCTURAL]");
   }
   // A Magic Formula file's own [STRUCTURAL] and [INERTIA]: the given structure is not read.
   rtire_config given = RingWithStructure();
