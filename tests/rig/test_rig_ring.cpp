@@ -83,17 +83,25 @@ TEST(RigRing, CleatDrumOnSwiftCarOrdersThePeaksAtThreeSpeeds) {
         << v;
   }
   // the peaks docs/comfort.md quotes
-  for (const char* row : {"| 10 | point + relaxation | 26432.0 |", "| 10 | envelope + ring | 7000.5 |",
-                          "| 20 | envelope + ring | 7986.5 |", "| 2 | envelope + ring | 6315.5 |"})
+  for (const char* row : {"| 10 | point + relaxation | 26432.0 |", "| 10 | envelope + ring | 6999.2 |",
+                          "| 20 | envelope + ring | 7985.4 |", "| 2 | envelope + ring | 6315.5 |"})
     EXPECT_NE(summary.find(row), std::string::npos) << row << "\n" << summary;
   std::filesystem::remove_all(dir);
 }
 
-TEST(RigRing, BrakeJudderOnSwiftCarAgreesWithTheRelaxationTyreAt5Hz) {
+// The rim's spin integrated with IYY - BELT_IYY loads the belt: the F_x transfer peaks at the
+// coupled rim/belt/tread mode of the linear model (docs/comfort.md), and at 5 Hz it is the
+// relaxation tyre's (the same wheel inertia, IYY).
+TEST(RigRing, BrakeJudderOnSwiftCarPeaksAtTheCoupledModeAndAgreesWithTheRelaxationTyreAt5Hz) {
   const std::string dir = OutDir("brake-judder");
   const std::string summary = RunScenario("brake-judder", dir);
+  for (const char* check :
+       {"- pass below the belt's modes (5 Hz) the ring's transfer is the relaxation tyre's within 5 %: 3.467 vs 3.449",
+        "- pass the ring's transfer peaks within 3 % of the rim + belt + tread model's peak: 31.21 Hz vs 31.39 Hz",
+        "0.200 kg m^2 (IYY - BELT_IYY) on the ring, 0.750 kg m^2 (IYY)"})
+    EXPECT_NE(summary.find(check), std::string::npos) << check << "\n" << summary;
   const std::string csv = Slurp(dir + "/brake-judder.csv");
-  EXPECT_EQ(csv.rfind("f_Hz,ring_N_per_Nm,relaxation_N_per_Nm\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("f_Hz,ring_N_per_Nm,relaxation_N_per_Nm,ring_model_N_per_Nm\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 24);
   std::filesystem::remove_all(dir);
 }

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <utility>
 
+#include "rtire/laws/mf.h"
 #include "rtire/tire.h"
 
 namespace rtire::rig {
@@ -178,6 +180,83 @@ std::vector<AxleSample> CleatDrumRun(const Model& m, RingMode mode, const roads:
     ok = ok && Finite(out.back());
   }
   return out;
+}
+
+double RimSpinInertia(const Model& m, const RingPrepared& ring) {
+  const mf::Params* p = ParamsOf<mf::Params>(m);
+  const double wheel = p != nullptr ? static_cast<double>(p->IYY) : 1.0;
+  return ring.active ? wheel - static_cast<double>(ring.Iyy_kgm2) : wheel;
+}
+
+JudderModel JudderModelOf(const Model& m, const RingPrepared& p, double Fz_N, double h_m, double speed_mps,
+                          double I_rim_kgm2) {
+  JudderModel j;
+  j.m_kg = static_cast<double>(p.m_kg);
+  j.Ib_kgm2 = static_cast<double>(p.Iyy_kgm2);
+  j.Ir_kgm2 = I_rim_kgm2;
+  j.cbx_Npm = static_cast<double>(p.c_bx);
+  j.kbx_Nspm = static_cast<double>(p.k_bx);
+  j.cth_Nmprad = static_cast<double>(p.c_btheta);
+  j.kth_Nmsprad = static_cast<double>(p.k_btheta);
+  j.crx_Npm = static_cast<double>(p.c_rx);
+  j.Fz_N = Fz_N;
+  j.z0_m = Fz_N / j.cbx_Npm;  // c_bz = c_bx
+  j.r_m = h_m + j.z0_m;
+  const RuntimeProperties x = ZeroSlipProperties(m, static_cast<Real>(Fz_N), 0, static_cast<Real>(speed_mps),
+                                                 static_cast<Real>(speed_mps / j.r_m), 0, 1);
+  j.Re_m = static_cast<double>(x.Re_m);
+  j.lambda_1ps = std::abs(speed_mps) * j.crx_Npm / std::abs(static_cast<double>(x.Kxk_N));  // |V| / sigma_rx
+  return j;
+}
+
+double JudderGain(const JudderModel& j, double f_Hz) {
+  using C = std::complex<double>;
+  const C s(0, kTwoPi * f_Hz);
+  const C side_x = j.cbx_Npm + j.kbx_Nspm * s, side_th = j.cth_Nmprad + j.kth_Nmsprad * s;
+  // Unknowns X (belt fore-aft), Phi (wind-up), Theta (rim spin angle), U (patch deflection); a
+  // unit brake torque on the rim.
+  C A[4][5] = {
+      {j.m_kg * s * s + side_x, 0, 0, -j.crx_Npm, 0},  // m x'' = -side_x x + c_rx u
+      {-j.Fz_N, j.Ib_kgm2 * s * s + side_th, j.Ib_kgm2 * s * s, j.r_m * j.crx_Npm, 0},  // I_b (theta + phi)''
+      {j.Fz_N - j.z0_m * side_x, -side_th, j.Ir_kgm2 * s * s, 0, -1},  // I_r theta'' = side - T
+      {s, -j.r_m * s, -j.Re_m * s, s + j.lambda_1ps, 0}};  // u' = -V_sx,b - lambda u
+  for (int c = 0; c < 4; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < 4; ++r)
+      if (std::abs(A[r][c]) > std::abs(A[piv][c])) piv = r;
+    for (int k = 0; k < 5; ++k) std::swap(A[c][k], A[piv][k]);
+    for (int r = c + 1; r < 4; ++r) {
+      const C f = A[r][c] / A[c][c];
+      for (int k = c; k < 5; ++k) A[r][k] -= f * A[c][k];
+    }
+  }
+  C x[4];
+  for (int c = 3; c >= 0; --c) {
+    C v = A[c][4];
+    for (int k = c + 1; k < 4; ++k) v -= A[c][k] * x[k];
+    x[c] = v / A[c][c];
+  }
+  return std::abs(side_x * x[0]);
+}
+
+double JudderPeak(const JudderModel& j, double lo_Hz, double hi_Hz) {
+  double best = -1, at = lo_Hz;
+  for (double f = lo_Hz; f <= hi_Hz + 1e-9; f += 0.01) {
+    const double g = JudderGain(j, f);
+    if (g > best) {
+      best = g;
+      at = f;
+    }
+  }
+  return at;
+}
+
+double InterpolatedPeak(const std::vector<double>& f_Hz, const std::vector<double>& y) {
+  if (y.empty() || f_Hz.size() < y.size()) return 0;
+  const std::size_t k = static_cast<std::size_t>(std::max_element(y.begin(), y.end()) - y.begin());
+  if (k == 0 || k + 1 >= y.size()) return f_Hz[k];
+  const double a = y[k - 1], b = y[k], c = y[k + 1], den = a - 2 * b + c;
+  return den < 0 ? f_Hz[k] + 0.5 * (a - c) / den * (f_Hz[k + 1] - f_Hz[k]) : f_Hz[k];
 }
 
 std::vector<double> BrakeJudderTransfer(const Model& m, RingMode mode, double h_m, double speed_mps, double I_rim_kgm2,

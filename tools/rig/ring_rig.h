@@ -47,6 +47,32 @@ std::vector<AxleSample> CleatDrumRun(const Model& m, RingMode mode, const roads:
                                      const roads::Road& road, double h_m, double x_from_m, double x_to_m,
                                      double speed_mps, double dt_s, bool& ok);
 
+/// The wheel's spin inertia the brake-judder rig integrates, kg m^2: an MF file's IYY (the
+/// tyre's), else 1 kg m^2; on the ring the belt's BELT_IYY is the ring's, so the rim's is IYY
+/// minus it (`ring` active), the same wheel in total.
+double RimSpinInertia(const Model& m, const RingPrepared& ring);
+
+/// The brake-judder rig's linear model (docs/comfort.md "brake-judder"): the rim (spin inertia
+/// I_rim) and the belt (fore-aft x, wind-up phi) on their sidewalls, the patch's residual spring
+/// c_rx behind its slip relaxation lambda = |V|/sigma_rx, linearised about steady rolling with
+/// the axle held; the sidewall's offsets' levers (z0 F_x, F_z x) included. SI units.
+struct JudderModel {
+  double m_kg = 0, Ib_kgm2 = 0, Ir_kgm2 = 0;       ///< belt mass, belt and rim spin inertias
+  double cbx_Npm = 0, kbx_Nspm = 0, cth_Nmprad = 0, kth_Nmsprad = 0;  ///< sidewalls
+  double crx_Npm = 0, lambda_1ps = 0;              ///< residual spring, patch relaxation rate
+  double r_m = 0, Re_m = 0, Fz_N = 0, z0_m = 0;    ///< belt lever, rolling radius, load, belt's static z
+};
+/// The model of the ring `p` under `m` at Fz_N rolling at speed_mps, rim at h_m (rim spin I_rim).
+JudderModel JudderModelOf(const Model& m, const RingPrepared& p, double Fz_N, double h_m, double speed_mps,
+                          double I_rim_kgm2);
+/// |F_x at the axle / brake torque| of the model at f_Hz, N per N m.
+double JudderGain(const JudderModel& j, double f_Hz);
+/// The frequency of the model's largest gain in [lo_Hz, hi_Hz] (0.01 Hz scan), Hz.
+double JudderPeak(const JudderModel& j, double lo_Hz, double hi_Hz);
+/// The peak of sampled values: the vertex of the parabola through the largest interior sample
+/// and its neighbours (f uniform), Hz; the largest sample's f at an end.
+double InterpolatedPeak(const std::vector<double>& f_Hz, const std::vector<double>& y);
+
 /// brake-judder: the rim at h_m moving at speed_mps, its spin integrated with the inertia
 /// I_rim (kg m^2) under a brake torque T0 + T1 sin(2 pi f t); returns the amplitude of F_x at f
 /// (over the last half of the run) divided by T1, N per N m, for each f. `ok` as RingModesRun.

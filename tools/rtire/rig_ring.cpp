@@ -314,23 +314,37 @@ int CleatDrum(const Options& o, const Common& c) {
   return Finish(o, "cleat-drum", checks, body);
 }
 
+// The brake-judder check's bound on the peak's frequency against the linear model: the rig's
+// 2.5 Hz grid interpolated, the law's non-linearity at a 50 N m torque amplitude and the
+// integrator's frequency error, well inside it at 0.5 ms and 1 ms (docs/comfort.md).
+constexpr double kJudderPeakBound = 0.03;
+
 int BrakeJudder(const Options& o, const Common& c) {
   const std::vector<double> f = Grid(5, 60, 2.5);
   bool ok_ring = true, ok_relax = true;
-  const auto ring = rig::BrakeJudderTransfer(c.tyre.model, RingMode::kOn, c.h_ring_m, 20, 1.0, 200, 50, f, o.dt_s, ok_ring);
+  const double I_rim_ring = rig::RimSpinInertia(c.tyre.model, c.ring);
+  const double I_wheel = rig::RimSpinInertia(c.tyre.model, RingPrepared{});
+  if (!(I_rim_ring > 0)) {
+    std::cerr << "rtire rig: " << o.tir << ": IYY " << I_wheel << " kg m^2 is not above BELT_IYY "
+              << static_cast<double>(c.ring.Iyy_kgm2) << " kg m^2: no rim left to spin\n";
+    return 2;
+  }
+  const auto ring =
+      rig::BrakeJudderTransfer(c.tyre.model, RingMode::kOn, c.h_ring_m, 20, I_rim_ring, 200, 50, f, o.dt_s, ok_ring);
   const auto relax =
-      rig::BrakeJudderTransfer(c.tyre.model, RingMode::kOff, c.h_relax_m, 20, 1.0, 200, 50, f, o.dt_s, ok_relax);
-  std::string csv = "f_Hz,ring_N_per_Nm,relaxation_N_per_Nm\n";
+      rig::BrakeJudderTransfer(c.tyre.model, RingMode::kOff, c.h_relax_m, 20, I_wheel, 200, 50, f, o.dt_s, ok_relax);
+  const rig::JudderModel jm = rig::JudderModelOf(c.tyre.model, c.ring, c.Fz_N, c.h_ring_m, 20, I_rim_ring);
+  const double f_model = rig::JudderPeak(jm, f.front(), f.back());
+  const double f_peak = rig::InterpolatedPeak(f, ring);
+  std::vector<double> model;
+  for (const double fk : f) model.push_back(rig::JudderGain(jm, fk));
+  std::string csv = "f_Hz,ring_N_per_Nm,relaxation_N_per_Nm,ring_model_N_per_Nm\n";
   for (std::size_t k = 0; k < f.size() && k < ring.size() && k < relax.size(); ++k)
-    csv += FormatExact(f[k]) + "," + FormatExact(ring[k]) + "," + FormatExact(relax[k]) + "\n";
+    csv += FormatExact(f[k]) + "," + FormatExact(ring[k]) + "," + FormatExact(relax[k]) + "," + FormatExact(model[k]) +
+           "\n";
   if (!WriteText(o.out + "/brake-judder.csv", csv)) return 2;
-  const RingLoadedModes cf = StandstillModes(c);
-  double peak_f = 0, peak = 0;
-  for (std::size_t k = 0; k < ring.size(); ++k)
-    if (ring[k] > peak) {
-      peak = ring[k];
-      peak_f = f[k];
-    }
+  const double top = std::max(*std::max_element(model.begin(), model.end()),
+                              ring.empty() ? 0.0 : *std::max_element(ring.begin(), ring.end()));
   plot::Figure fig;
   fig.title = "Brake judder: F_x per brake-torque amplitude";
   fig.subtitle = c.tyre.name + ", 20 m/s, brake torque 200 + 50 sin(2 pi f t) N m";
@@ -340,30 +354,33 @@ int BrakeJudder(const Options& o, const Common& c) {
   p.title = "F_x transfer";
   p.y_label = "|F_x| / |T| (N/(N m))";
   p.series.push_back(Line(f, ring, "rigid ring", "#1f5fbf"));
+  p.series.push_back(Line(f, model, "rigid ring, linear model", "#208040"));
   p.series.push_back(Line(f, relax, "relaxation", "#d0402a"));
-  plot::Series mark = Line({static_cast<double>(cf.fore_aft_low_Hz), static_cast<double>(cf.fore_aft_low_Hz)},
-                           {0, peak}, "fore-aft/wind-up mode (standstill)", "#808080");
+  plot::Series mark = Line({f_model, f_model}, {0, top}, "linear model's peak", "#808080");
   mark.dashed = true;
   p.series.push_back(mark);
   fig.panels.push_back(std::move(p));
   if (!WriteText(o.out + "/brake-judder.svg", plot::Render(fig))) return 2;
   std::vector<Check> checks;
   checks.push_back({"both runs finite and accepted", ok_ring && ok_relax, ok_ring && ok_relax ? "yes" : "no"});
-  const double fm = static_cast<double>(cf.fore_aft_low_Hz);
   const bool low = !ring.empty() && !relax.empty();
   checks.push_back({"below the belt's modes (5 Hz) the ring's transfer is the relaxation tyre's within 5 %",
                     low && std::abs(ring.front() / relax.front() - 1) < 0.05,
                     low ? Format("%.3f vs %.3f N/(N m)", ring.front(), relax.front(), 0) : std::string("no data")});
+  checks.push_back({"the ring's transfer peaks within 3 % of the rim + belt + tread model's peak",
+                    low && std::abs(f_peak / f_model - 1) < kJudderPeakBound,
+                    Format("%.2f Hz vs %.2f Hz", f_peak, f_model, 0)});
   const std::string body =
       "Tyre `" + c.tyre.name + "`, dt = " + FormatExact(o.dt_s) + " s, rim at z = " + FormatExact(c.h_ring_m) +
-      " m (ring) / " + FormatExact(c.h_relax_m) + " m (relaxation), its spin integrated with 1 kg m^2. Table: "
-      "brake-judder.csv. " +
-      Format("The ring's transfer peaks at %.1f Hz (%.3f N/(N m)); the loaded standstill fore-aft/wind-up mode of "
-             "the closed form is %.1f Hz. ",
-             peak_f, peak, fm) +
-      "The peak is the wheel's spin mode on the tyre's longitudinal stiffness: the ring's equations take the rim "
-      "as an inertial frame (its spin acceleration does not load the belt), so the belt's wind-up is not coupled "
-      "to the rim's inertia (docs/comfort.md, \"Limits\").\n";
+      " m (ring) / " + FormatExact(c.h_relax_m) + " m (relaxation), its spin integrated with " +
+      Format("%.3f kg m^2 (IYY - BELT_IYY) on the ring, %.3f kg m^2 (IYY) on the relaxation tyre. ", I_rim_ring,
+             I_wheel, 0) +
+      "Table: brake-judder.csv. " +
+      Format("The ring's transfer peaks at %.2f Hz (parabola through the grid's largest value); the linear rim + "
+             "belt + tread model (docs/comfort.md) peaks at %.2f Hz. ",
+             f_peak, f_model, 0) +
+      "The belt's inertia loads the rim through the wind-up sidewall: the mode is the wheel (rim and belt) turning "
+      "on the tread's residual spring in series with the sidewalls, damped by the patch's slip.\n";
   return Finish(o, "brake-judder", checks, body);
 }
 

@@ -76,6 +76,15 @@ void TrapezoidStep(const Real (&J)[N][N], const Real (&f)[N], Real dt_s, Real (&
   Solve(A, dx);
 }
 
+// A single oscillator q = [x, v], J = [[0, 1], [-a, -b]] (a = c/m, b = k/m, either 0 allowed):
+// the trapezoidal step (I - dt/2 J) dq = dt f in closed form (never singular for a, b >= 0).
+void OscillatorStep(Real a, Real b, const Real (&f)[2], Real dt_s, Real (&dq)[2]) noexcept {
+  const Real h = Real(0.5) * dt_s, r0 = dt_s * f[0], r1 = dt_s * f[1];
+  const Real inv = Real(1) / (Real(1) + h * b + h * h * a);
+  dq[0] = ((Real(1) + h * b) * r0 + h * r1) * inv;
+  dq[1] = (r1 - h * a * r0) * inv;
+}
+
 Real Clamp(Real v, Real lim) noexcept { return std::clamp(v, -lim, lim); }
 
 }  // namespace
@@ -223,49 +232,59 @@ void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Re
     const Real mi = Real(1) / p.m_kg;
     const Real crz = out.in_contact ? p.c_rz : Real(0), krz = out.in_contact ? p.k_rz_Nspm : Real(0);
     const Real fq[2] = {st.vz_mps, (-p.c_bz * st.z_m - p.k_bz * st.vz_mps + Fz_N) * mi};
-    const Real J[2][2] = {{0, 1}, {-(p.c_bz + crz) * mi, -(p.k_bz + krz) * mi}};
     Real dq[2];
-    TrapezoidStep(J, fq, dt, dq);
+    OscillatorStep((p.c_bz + crz) * mi, (p.k_bz + krz) * mi, fq, dt, dq);
     out.next.z_m = st.z_m + dq[0];
     out.next.vz_mps = st.vz_mps + dq[1];
   }
-  // Out of plane, q = [y, vy, phi, wphi, psi, wpsi, v]: F_y ~ -c_ry v - kd V_sy,b, M_x ~ r F_y,
-  // M_z explicit; v' = V_sy,b - lambda v with V_sy,b = ... + vy + r wphi. The belt's yaw is
-  // driven by M_z and loads the rim; its angle does not turn the patch's slip (the steady state is
-  // the law's at the rim's slips, whose fit holds the carcass' yaw compliance already).
+  // Out of plane, q = [y, vy, phi, wphi, v]: F_y ~ -c_ry v - kd V_sy,b, M_x ~ r F_y;
+  // v' = V_sy,b - lambda v with V_sy,b = ... + vy + r wphi.
   {
     const Real mi = Real(1) / p.m_kg, Ii = Real(1) / p.Ixx_kgm2;
-    const Real fq[7] = {st.vy_mps, (-p.c_by * st.y_m - p.k_by * st.vy_mps + f.Fy_N) * mi, st.wphi_radps,
-                        (-p.c_bphi * st.phi_rad - p.k_bphi * st.wphi_radps + M_W.x()) * Ii, st.wpsi_radps,
-                        (-p.c_bpsi * st.psi_rad - p.k_bpsi * st.wpsi_radps + M_W.z()) * Ii,
+    const Real fq[5] = {st.vy_mps, (-p.c_by * st.y_m - p.k_by * st.vy_mps + f.Fy_N) * mi, st.wphi_radps,
+                        (-p.c_bphi * st.phi_rad - p.k_bphi * st.wphi_radps + M_W.x()) * Ii,
                         out.in_contact ? vsy_b - lam_y * st.v_m : -st.v_m / dt};
     const Real on = out.in_contact ? Real(1) : Real(0);
-    const Real J[7][7] = {
-        {0, 1, 0, 0, 0, 0, 0},
-        {-p.c_by * mi, (-p.k_by - kd_y) * mi, 0, -kd_y * r_m * mi, 0, 0, -c_ry * mi},
-        {0, 0, 0, 1, 0, 0, 0},
-        {0, -r_m * kd_y * Ii, -p.c_bphi * Ii, (-p.k_bphi - kd_y * r_m * r_m) * Ii, 0, 0, -r_m * c_ry * Ii},
-        {0, 0, 0, 0, 0, 1, 0},
-        {0, 0, 0, 0, -p.c_bpsi * Ii, -p.k_bpsi * Ii, 0},
-        {0, on, 0, on * r_m, 0, 0, -on * lam_y}};
-    Real dq[7];
+    const Real J[5][5] = {
+        {0, 1, 0, 0, 0},
+        {-p.c_by * mi, (-p.k_by - kd_y) * mi, 0, -kd_y * r_m * mi, -c_ry * mi},
+        {0, 0, 0, 1, 0},
+        {0, -r_m * kd_y * Ii, -p.c_bphi * Ii, (-p.k_bphi - kd_y * r_m * r_m) * Ii, -r_m * c_ry * Ii},
+        {0, on, 0, on * r_m, -on * lam_y}};
+    Real dq[5];
     TrapezoidStep(J, fq, dt, dq);
     out.next.y_m = st.y_m + dq[0];
     out.next.vy_mps = st.vy_mps + dq[1];
     out.next.phi_rad = st.phi_rad + dq[2];
     out.next.wphi_radps = st.wphi_radps + dq[3];
-    out.next.psi_rad = st.psi_rad + dq[4];
-    out.next.wpsi_radps = st.wpsi_radps + dq[5];
-    out.next.v_m = out.in_contact ? Clamp(st.v_m + dq[6], v_lim) : Real(0);
-    out.limited = out.limited || (out.in_contact && std::abs(st.v_m + dq[6]) > v_lim);
+    out.next.v_m = out.in_contact ? Clamp(st.v_m + dq[4], v_lim) : Real(0);
+    out.limited = out.limited || (out.in_contact && std::abs(st.v_m + dq[4]) > v_lim);
+  }
+  // Yaw, q = [psi, wpsi]: driven by M_z (explicit), it loads the rim; its angle does not turn the
+  // patch's slip (the steady state is the law's at the rim's slips, whose fit holds the carcass'
+  // yaw compliance already).
+  {
+    const Real Ii = Real(1) / p.Ixx_kgm2;
+    const Real fq[2] = {st.wpsi_radps, (-p.c_bpsi * st.psi_rad - p.k_bpsi * st.wpsi_radps + M_W.z()) * Ii};
+    Real dq[2];
+    OscillatorStep(p.c_bpsi * Ii, p.k_bpsi * Ii, fq, dt, dq);
+    out.next.psi_rad = st.psi_rad + dq[0];
+    out.next.wpsi_radps = st.wpsi_radps + dq[1];
   }
   if (!out.in_contact) out.next.u_m = out.next.v_m = 0;
 
 }
 
 void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, const RingRim& rim,
-              const RingState& st, Outputs outputs, RingResult& out) noexcept {
+              const RingState& st_rim, Outputs outputs, RingResult& out) noexcept {
   out = RingResult{};
+  // The belt's absolute velocity is kept across the rim's velocity change since the last step:
+  // its rates relative to the rim at this step's rim velocity (docs/comfort.md "The rim's motion").
+  RingState st = st_rim;
+  st.vx_mps -= rim.dv_W_mps.x();
+  st.vy_mps -= rim.dv_W_mps.y();
+  st.vz_mps -= rim.dv_W_mps.z();
+  st.wtheta_radps -= rim.domega_radps;
   // The belt's offset from the rim centre and the lever from the belt centre to the contact
   // point P (on the road, the same point for rim and belt).
   const Vec3 d_W(st.x_m, st.y_m, st.z_m);

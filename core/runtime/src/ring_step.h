@@ -21,6 +21,11 @@ struct RingRim {
   Real omega_radps = 0;      ///< rim spin rate, rad/s
   Real p_pa = 0;             ///< pressure, Pa (<= 0: nominal)
   Real mu_road = 1;          ///< road friction scale
+  /// The rim's velocity change since the last step: its centre's, in W (m/s), and its spin's
+  /// (rad/s). The belt keeps its absolute velocity across it: its rates relative to the rim
+  /// change by minus these at the step's start (the rim's acceleration loads the belt).
+  Vec3 dv_W_mps = Vec3::Zero();
+  Real domega_radps = 0;
 };
 
 struct RingSettings {

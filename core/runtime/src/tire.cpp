@@ -710,11 +710,22 @@ StepStatus Tire::RingAdvance(const WheelInput& in, const ContactKinematics& k, R
   rim.omega_radps = in.omega_radps;
   rim.p_pa = in.p_pa;
   rim.mu_road = mu_road;
+  const RingState& last = state_.ring;
+  const Vec3& v_E = in.carrier.centre_vel_E_mps;
+  if (last.rim_known > 0) {
+    rim.dv_W_mps = k.R_EW.transpose() * (v_E - Vec3(last.rim_vx_E_mps, last.rim_vy_E_mps, last.rim_vz_E_mps));
+    rim.domega_radps = in.omega_radps - last.rim_omega_radps;
+  }
   const detail::RingSettings settings{dt_s_, v_low_mps_, config_.v_eps_mps, config_.slip_limits.Fz_max_N,
                                       config_.continuous_touchdown};
   const bool extras = (groups & kDiagLawExtras) != 0;
   detail::RingResult r;
   detail::RingStep(ring_, model_, settings, rim, state_.ring, extras ? Outputs::kAll : Outputs::kWrench, r);
+  r.next.rim_vx_E_mps = v_E.x();
+  r.next.rim_vy_E_mps = v_E.y();
+  r.next.rim_vz_E_mps = v_E.z();
+  r.next.rim_omega_radps = in.omega_radps;
+  r.next.rim_known = 1;
 
   out = StepOutput{};
   const ForceOutput& f = r.patch;

@@ -88,6 +88,12 @@ struct RingState {
   Real phi_rad = 0, wphi_radps = 0;    ///< camber rotation about x_W and its rate
   Real psi_rad = 0, wpsi_radps = 0;    ///< yaw rotation about z_W and its rate
   Real v_m = 0;                        ///< patch lateral residual deflection (tan alpha_t = v/sigma_ry)
+  // The rim's motion at the last step: the belt keeps its absolute velocity across the rim's
+  // velocity change from one step to the next (docs/comfort.md "The rim's motion").
+  Real rim_vx_E_mps = 0, rim_vy_E_mps = 0, rim_vz_E_mps = 0;  ///< rim centre velocity, E, m/s
+  Real rim_omega_radps = 0;            ///< rim spin rate, rad/s (> 0 forward rolling)
+  Real rim_known = 0;                  ///< 1 once a step has recorded the rim's motion (0 after Reset)
+  Real reserved = 0;                   ///< padding made explicit (always 0): an even count of Reals
 };
 static_assert(std::is_trivially_copyable_v<RingState>, "snapshot/replay copy the state");
 
