@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rtire/corner.h"
 #include "rtire/laws/mf.h"
 #include "rtire/ring.h"
 #include "rtire/tire.h"
@@ -478,6 +479,83 @@ TEST(RingReplay, TwoRunsAreBitIdenticalAndRestoreRepeatsTheRest) {
   c.Restore(mid);
   run(c, 1000, 2000, rc);
   EXPECT_EQ(std::memcmp(ra.data() + 3000, rc.data(), rc.size() * sizeof(double)), 0);
+}
+
+// The ring's spin linearisation (StepDiagnostics::dTy_domega_Nmsprad) is the derivative of the
+// step's centre moment about the spin axis: a central difference of two steps from one state.
+TEST(RingSpin, CentreMomentDerivativeMatchesAFiniteDifferenceOfTheStep) {
+  const Model m = SwiftCar();
+  TireConfig cfg;
+  cfg.diagnostics = kDiagSpinLinearisation;
+  Tire t;
+  ASSERT_EQ(t.Configure(m, cfg, Dt{1'000'000}), Status::kOk);
+  ASSERT_TRUE(t.ring().active);
+  const double h = R0(m) - RingStatic(m, t.ring(), m.mf.FNOMIN).rho_rim_m;
+  // braking at 10 m/s (kappa about -0.03) and creeping at 0.3 m/s (the patch's low-speed damping)
+  for (const double V : {10.0, 0.3}) {
+    t.Reset();
+    StepOutput o;
+    for (int i = 0; i < 500; ++i) ASSERT_EQ(t.Step(Rim(h, V, 0, 0.97 * V / h), o), StepStatus::kAccepted);
+    const TireState s = t.state();
+    const double w = 0.97 * V / h, dw = 1e-4;
+    StepDiagnostics d;
+    ASSERT_EQ(t.Step(Rim(h, V, 0, w), o, d), StepStatus::kAccepted);
+    const double D = d.dTy_domega_Nmsprad;
+    t.Restore(s);
+    ASSERT_EQ(t.Step(Rim(h, V, 0, w + dw), o), StepStatus::kAccepted);
+    const double T_plus = o.centre.M_E_Nm.y();
+    t.Restore(s);
+    ASSERT_EQ(t.Step(Rim(h, V, 0, w - dw), o), StepStatus::kAccepted);
+    const double fd = (T_plus - o.centre.M_E_Nm.y()) / (2 * dw);
+    std::printf("V %.1f m/s: dT/domega %.4f N m s/rad, central difference %.4f\n", V, D, fd);
+    EXPECT_LT(D, 0) << V;  // the tyre resists a faster spin
+    EXPECT_NEAR(D / fd, 1, 1e-3) << V;
+  }
+}
+
+// A Corner on the ring (the rim's spin inertia IYY - BELT_IYY) braking the wheel of a car that
+// decelerates to a stop at dt = 1 ms: finite, no growing spin oscillation, held at rest after.
+std::vector<double> CornerBrakingToRest(const Model& m, double I_rim_kgm2, bool& finite, bool& held) {
+  Corner c;
+  CornerParams cp;
+  cp.spin_inertia_kgm2 = I_rim_kgm2;
+  EXPECT_EQ(c.Configure(m, TireConfig{}, cp, Dt{1'000'000}), Status::kOk);
+  Tire probe = Configured(m, 1'000'000);
+  const double h = R0(m) - RingStatic(m, probe.ring(), m.mf.FNOMIN).rho_rim_m;
+  c.Reset(10 / h);
+  std::vector<double> slip_speed;  // V - omega h, m/s
+  finite = true;
+  CornerOutput out;
+  for (int i = 0; i < 3000; ++i) {
+    const double V = std::max(10 - 5e-3 * i, 0.0);  // 5 m/s^2 to rest at 2 s
+    CornerInput in;
+    in.wheel = Rim(h, V);
+    in.brake_torque_Nm = 600;
+    finite = finite && c.Step(in, out) == StepStatus::kAccepted && std::isfinite(out.omega_radps) &&
+             std::isfinite(out.tire.centre.F_E_N.x() + out.tire.centre.M_E_Nm.y());
+    slip_speed.push_back(V - out.omega_radps * h);
+  }
+  held = out.holding && out.omega_radps == 0;
+  return slip_speed;
+}
+
+TEST(RingCorner, BrakingToStandstillAtOneMillisecondIsStableAndFinite) {
+  const Model m = SwiftCar();
+  // The file's rim (IYY - BELT_IYY = 0.2 kg m^2) and a light one (0.02 kg m^2), on which a spin
+  // integrator explicit in the tyre's moment (no linearisation) diverges at 1 ms.
+  for (const double I_rim : {m.mf.IYY - m.mf.BELT_IYY, 0.02}) {
+    bool finite = false, held = false;
+    const std::vector<double> vs = CornerBrakingToRest(m, I_rim, finite, held);
+    EXPECT_TRUE(finite) << I_rim;
+    EXPECT_TRUE(held) << I_rim;
+    // After the start (0.2 s) the slip speed follows the slow deceleration: its step-to-step
+    // change stays small (an unstable spin integration oscillates at the step's Nyquist frequency).
+    double worst = 0;
+    for (std::size_t i = 201; i < vs.size(); ++i) worst = std::max(worst, std::abs(vs[i] - vs[i - 1]));
+    std::printf("corner on the ring, rim %.2f kg m^2, 1 ms: largest step-to-step slip-speed change %.4g m/s\n",
+                I_rim, worst);
+    EXPECT_LT(worst, 0.05) << I_rim;
+  }
 }
 
 }  // namespace

@@ -105,10 +105,12 @@ StepStatus Corner::Advance(const CornerInput& in, RoadContact* road, CornerOutpu
   const Vec3 y_W = d.R_EW.col(1);
   const Real T_rr_Nm = t.contact.My_Nm * y_W.dot(y_C);
   const Real T_tyre_Nm = t.centre.M_E_Nm.dot(y_C) - T_rr_Nm;
-  // dT_tyre/domega = L dF_x/domega with the lever L = ((P - centre) × x_W) · y_C (= -R_l, disc).
+  // dT_tyre/domega = L dF_x/domega with the lever L = ((P - centre) × x_W) · y_C (= -R_l, disc);
+  // on the ring the step's own derivative of the centre moment (the wind-up damper and spring).
   const Vec3 r = d.P_E_m - w.carrier.centre_pos_E_m;
   const Real lever_m = r.cross(Vec3(d.R_EW.col(0))).dot(y_C);
-  const Real D_Nms = std::max(-lever_m * d.dFx_domega_Nsprad, Real(0));
+  const Real D_Nms = tire_.ring().active ? std::max(-d.dTy_domega_Nmsprad, Real(0))
+                                         : std::max(-lever_m * d.dFx_domega_Nsprad, Real(0));
   const Real I_eff = params_.spin_inertia_kgm2 + dt_s_ * D_Nms;
   const Real T_free_Nm = in.drive_torque_Nm + T_tyre_Nm;
   const Real T_cap_Nm = std::max(in.brake_torque_Nm, Real(0)) + std::abs(T_rr_Nm);

@@ -64,16 +64,22 @@ void Solve(Real (&A)[N][N], Real (&b)[N]) noexcept {
   }
 }
 
-// b = dt f, A = I - dt/2 J: then x+ = x + solve(A, b).
+// x = solve(I - dt/2 J, b): b in, x out.
 template <std::size_t N>
-void TrapezoidStep(const Real (&J)[N][N], const Real (&f)[N], Real dt_s, Real (&dx)[N]) noexcept {
+void TrapezoidSolve(const Real (&J)[N][N], Real dt_s, Real (&bx)[N]) noexcept {
   Real A[N][N];
   for (std::size_t r = 0; r < N; ++r) {
     for (std::size_t c = 0; c < N; ++c) A[r][c] = -Real(0.5) * dt_s * J[r][c];
     A[r][r] += Real(1);
-    dx[r] = dt_s * f[r];
   }
-  Solve(A, dx);
+  Solve(A, bx);
+}
+
+// b = dt f, A = I - dt/2 J: then x+ = x + solve(A, b).
+template <std::size_t N>
+void TrapezoidStep(const Real (&J)[N][N], const Real (&f)[N], Real dt_s, Real (&dx)[N]) noexcept {
+  for (std::size_t r = 0; r < N; ++r) dx[r] = dt_s * f[r];
+  TrapezoidSolve(J, dt_s, dx);
 }
 
 // A single oscillator q = [x, v], J = [[0, 1], [-a, -b]] (a = c/m, b = k/m, either 0 allowed):
@@ -185,6 +191,7 @@ namespace detail {
 struct Coupling {
   Real r_m = 0, c_rx = 0, c_ry = 0, lam_x = 0, lam_y = 0, kd_x = 0, kd_y = 0, vsx_b = 0, vsy_b = 0, Fz_N = 0;
   Vec3 a_W = Vec3::Zero();
+  Real Re_m = 0;  // the patch's effective rolling radius, m
 };
 
 // The ring's equations of motion over one step (linearly implicit trapezoidal) with the patch
@@ -193,7 +200,8 @@ struct Coupling {
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Real dt, RingResult& out) noexcept {
+void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Real dt, RingResult& out,
+               bool spin, Real (&spin_dq)[5]) noexcept {
   const Real u_lim = out.next.u_m, v_lim = out.next.v_m;
   const Real r_m = k.r_m, c_rx = k.c_rx, c_ry = k.c_ry, lam_x = k.lam_x, lam_y = k.lam_y;
   const Real kd_x = k.kd_x, kd_y = k.kd_y, vsx_b = k.vsx_b, vsy_b = k.vsy_b, Fz_N = k.Fz_N;
@@ -226,6 +234,16 @@ void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Re
     out.next.wtheta_radps = st.wtheta_radps + dq[3];
     out.next.u_m = out.in_contact ? Clamp(st.u_m + dq[4], u_lim) : Real(0);
     out.limited = out.in_contact && std::abs(st.u_m + dq[4]) > u_lim;
+    if (spin) {
+      // d(next)/d(omega): omega enters at the step's start as -1 on wtheta (the belt keeps its
+      // absolute spin) and through V_sx,b = ... - R_e omega (g, the patch's rows), so
+      // d(next)/d(omega) = (I - dt/2 J)^-1 (-(I + dt/2 J) e_wtheta + dt g).
+      const Real Re = k.Re_m, on = out.in_contact ? Real(1) : Real(0);
+      const Real g[5] = {0, on * kd_x * Re * mi, 0, -on * r_m * kd_x * Re * Ii, on * Re};
+      for (std::size_t i = 0; i < 5; ++i) spin_dq[i] = -Real(0.5) * dt * J[i][3] + dt * g[i];
+      spin_dq[3] -= Real(1);
+      TrapezoidSolve(J, dt, spin_dq);
+    }
   }
   // Vertical, q = [z, vz]: m z'' = -c z - k z' + F_z, dF_z/dz = -c_rz, dF_z/dz' = -k_rz.
   {
@@ -384,7 +402,9 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
   k.vsy_b = vsy_b;
   k.Fz_N = Fz_N;
   k.a_W = a_W;
-  Integrate(p, st, k, s.dt_s, out);
+  k.Re_m = out.Re_m;
+  Real spin_dq[5] = {0, 0, 0, 0, 0};
+  Integrate(p, st, k, s.dt_s, out, s.spin_linearisation, spin_dq);
   // The sidewalls' wrench on the rim at the step's end: the springs and dampers pull the rim
   // towards the belt; the belt's translational force acts at the belt centre, d from the rim's.
   const RingState& n = out.next;
@@ -394,7 +414,15 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
                     p.c_btheta * n.theta_rad + p.k_btheta * n.wtheta_radps,
                     p.c_bpsi * n.psi_rad + p.k_bpsi * n.wpsi_radps);
   out.F_rim_W_N = F_side;
-  out.M_rim_W_Nm = M_side + Vec3(n.x_m, n.y_m, n.z_m).cross(F_side);
+  const Vec3 d_next(n.x_m, n.y_m, n.z_m);
+  out.M_rim_W_Nm = M_side + d_next.cross(F_side);
+  if (s.spin_linearisation) {
+    // Only the in-plane states move with omega: x (the offset's lever and the fore-aft force) and
+    // theta (the wind-up sidewall).
+    const Vec3 dd(spin_dq[0], 0, 0), dF(p.c_bx * spin_dq[0] + p.k_bx * spin_dq[1], 0, 0);
+    out.dM_rim_domega_W = Vec3(0, p.c_btheta * spin_dq[2] + p.k_btheta * spin_dq[3], 0) + dd.cross(F_side) +
+                          d_next.cross(dF);
+  }
 }
 
 }  // namespace detail

@@ -34,6 +34,8 @@ struct RingSettings {
   Real v_eps_mps = Real(1e-3);  ///< slip denominator floor, m/s
   Real Fz_max_N = 0;         ///< the laws' load bound, N
   bool continuous_touchdown = true;
+  /// Also the rim moment's derivative with respect to the rim's spin rate (RingResult::dM_rim_domega_W)
+  bool spin_linearisation = false;
 };
 
 /// One step's result. `next` is the state after the step; the patch wrench is the law's at the
@@ -46,6 +48,9 @@ struct RingResult {
   Vec3 F_rim_W_N = Vec3::Zero();   ///< force of the tyre on the rim, W, N
   Vec3 M_rim_W_Nm = Vec3::Zero();  ///< moment of the tyre on the rim about its centre, W, N m
   Real Re_m = 0;             ///< effective rolling radius, m
+  /// d(M_rim_W_Nm)/d(omega) of this step at its state (RingSettings::spin_linearisation), N m s/rad:
+  /// the step's own linear map (the law's wrench held), the patch's wind-up limit not applied
+  Vec3 dM_rim_domega_W = Vec3::Zero();
   Real low_speed_weight = 0;
   bool in_contact = false;   ///< the residual vertical spring carries load
   bool limited = false;      ///< a patch deflection was held at its wind-up limit

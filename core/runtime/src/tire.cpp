@@ -244,7 +244,7 @@ void ZeroDiagnostics(std::uint32_t groups, StepDiagnostics* diag) noexcept {
   if ((groups & kDiagSlips) != 0)
     d.kappa = d.alpha_rad = d.phit_1pm = d.kappa_t = d.alpha_t_rad = d.low_speed_weight = d.k_low_Nspm = 0;
   if ((groups & kDiagLawExtras) != 0) d.extras = ModelExtras{};
-  if ((groups & kDiagSpinLinearisation) != 0) d.dFx_domega_Nsprad = 0;
+  if ((groups & kDiagSpinLinearisation) != 0) d.dFx_domega_Nsprad = d.dTy_domega_Nmsprad = 0;
 }
 
 // Out of contact (airborne or degenerate): zero wrench, deflections reset, state advanced.
@@ -716,8 +716,9 @@ StepStatus Tire::RingAdvance(const WheelInput& in, const ContactKinematics& k, R
     rim.dv_W_mps = k.R_EW.transpose() * (v_E - Vec3(last.rim_vx_E_mps, last.rim_vy_E_mps, last.rim_vz_E_mps));
     rim.domega_radps = in.omega_radps - last.rim_omega_radps;
   }
+  const bool spin = (groups & kDiagSpinLinearisation) != 0;
   const detail::RingSettings settings{dt_s_, v_low_mps_, config_.v_eps_mps, config_.slip_limits.Fz_max_N,
-                                      config_.continuous_touchdown};
+                                      config_.continuous_touchdown, spin};
   const bool extras = (groups & kDiagLawExtras) != 0;
   detail::RingResult r;
   detail::RingStep(ring_, model_, settings, rim, state_.ring, extras ? Outputs::kAll : Outputs::kWrench, r);
@@ -761,6 +762,7 @@ StepStatus Tire::RingAdvance(const WheelInput& in, const ContactKinematics& k, R
     diag->low_speed_weight = r.low_speed_weight;
   }
   if (extras) diag->extras = f.extras;
+  if (spin) diag->dTy_domega_Nmsprad = (k.R_EW * r.dM_rim_domega_W).dot(in.carrier.R_EC.col(1).normalized());
   out.status = StepStatus::kAccepted;
   state_.ring = r.next;
   state_.defl = Deflection{};

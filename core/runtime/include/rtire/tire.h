@@ -193,6 +193,11 @@ struct StepDiagnostics {
   /// omega) and the secant |F_x|/|kappa| dkappa/domega, so that a linearised implicit spin step
   /// never jumps across the friction peak. Wheel level only (zero at slip level).
   Real dFx_domega_Nsprad = 0;
+  /// The rigid ring's linearisation (zero on the relaxation runtime): d(centre moment about +y_C)/
+  /// d(omega) of the step, N m s/rad (< 0: the tyre resists a faster spin), the ring step's exact
+  /// derivative with the law's wrench held (docs/comfort.md "Corner on the ring"). Corner
+  /// integrates the spin implicitly with it.
+  Real dTy_domega_Nmsprad = 0;
 };
 
 /// Forces held from the last accepted step (returned on a rejected sample).
