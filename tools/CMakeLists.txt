@@ -32,7 +32,8 @@ target_link_libraries(rtire_plot PRIVATE rtire_flags)
 add_library(rtire_replay_log STATIC replay/replay_log.cpp)
 target_link_libraries(rtire_replay_log PUBLIC rtire_replay rtire_tools_common PRIVATE rtire_flags)
 
-add_library(rtire_rig STATIC rig/rig.cpp rig/scenarios.cpp rig/law_reference.cpp rig/cleat.cpp rig/ring_rig.cpp)
+add_library(rtire_rig STATIC rig/rig.cpp rig/scenarios.cpp rig/law_reference.cpp rig/cleat.cpp rig/ring_rig.cpp
+  rig/checks.cpp)
 target_link_libraries(rtire_rig PUBLIC rtire_tools_common PRIVATE rtire_flags)
 
 add_library(rtire_vehicle STATIC

@@ -1,38 +1,20 @@
 // rtire rig --scenario cleat: the wheel at its static deflection rolls over builtin:cleat_10x50
 // at 10, 40 and 70 km/h, point and envelope contact side by side (docs/roads.md).
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "rig/cleat.h"
-#include "rtire/rig_cmd.h"
+#include "support/rig_run.h"
 #include "support/svg_check.h"
 
 namespace rtire::test {
 namespace {
 
-int Rig(std::vector<std::string> args) {
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  return tools::RunRig(static_cast<int>(argv.size()), argv.data());
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-std::string OutDir(const char* tyre) {
-  const char* tmp = std::getenv("TMPDIR");
-  return std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_cleat_" + tyre + "_" + std::to_string(::getpid());
-}
+std::string OutDir(const char* tyre) { return RigOutDir("cleat_", tyre); }
 
 // One summary row: "| 10 | 39793.6 | 5338.7 | 0.0083 | 0.2917 |" (speed, point and envelope peak
 // F_z, point and envelope rise).

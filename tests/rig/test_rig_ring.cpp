@@ -2,37 +2,19 @@
 // docs/comfort.md): every check passes, the CSVs carry the named columns, the SVGs name every
 // line, and the figures docs/comfort.md quotes.
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include "rtire/rig_cmd.h"
+#include "support/rig_run.h"
 #include "support/svg_check.h"
 
 namespace rtire::test {
 namespace {
 
-int Rig(std::vector<std::string> args) {
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  return tools::RunRig(static_cast<int>(argv.size()), argv.data());
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-std::string OutDir(const char* scenario) {
-  const char* tmp = std::getenv("TMPDIR");
-  return std::string(tmp != nullptr ? tmp : "/tmp") + "/rtire_test_" + scenario + "_" + std::to_string(::getpid());
-}
+std::string OutDir(const char* scenario) { return RigOutDir("", scenario); }
 
 void ExpectNamedSvg(const std::string& path) {
   const std::string svg = Slurp(path);

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "plot/svg.h"
+#include "rig/checks.h"
 #include "rig/cleat.h"
 #include "rig/scenarios.h"
 #include "roads/road_inputs.h"
@@ -62,11 +62,8 @@ int ParseArgs(int argc, char** argv, Options& o) {
   return ParseCommandLine(app, "rtire rig", argc, argv);
 }
 
-bool WriteText(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  return static_cast<bool>(f);
-}
+using rig::Check;
+using rig::WriteText;
 
 struct SpeedResult {
   double kmh = 0;
@@ -140,12 +137,6 @@ std::string Plot(const std::vector<SpeedResult>& results, const std::string& sub
   return plot::Render(f);
 }
 
-struct Check {
-  std::string name;
-  bool pass = false;
-  std::string detail;
-};
-
 std::vector<Check> Judge(const std::vector<SpeedResult>& results, double rho_limit_m) {
   std::vector<Check> checks;
   char b[256];
@@ -189,7 +180,7 @@ std::string Summary(const std::vector<SpeedResult>& results, const std::vector<C
     m += b;
   }
   m += "\n## Checks\n\n";
-  for (const Check& c : checks) m += std::string(c.pass ? "- pass " : "- **FAIL** ") + c.name + ": " + c.detail + "\n";
+  m += rig::ChecksMarkdown(checks);
   m += "\n![cleat](cleat.svg)\n";
   return m;
 }
@@ -248,8 +239,7 @@ int RunRigCleat(int argc, char** argv) {
     results.push_back(std::move(s));
   }
   const std::vector<Check> checks = Judge(results, 0.5 * r0);
-  bool all_pass = true;
-  for (const Check& c : checks) all_pass = all_pass && c.pass;
+  const bool all_pass = rig::AllPass(checks);
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   bool written = !ec;

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -15,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "plot/svg.h"
+#include "rig/checks.h"
 #include "rig/ring_rig.h"
 #include "roads/road_inputs.h"
 #include "rtire/cli_parse.h"
@@ -59,17 +59,8 @@ int ParseArgs(int argc, char** argv, Options& o) {
   return ParseCommandLine(app, "rtire rig", argc, argv);
 }
 
-bool WriteText(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  return static_cast<bool>(f);
-}
-
-struct Check {
-  std::string name;
-  bool pass = false;
-  std::string detail;
-};
+using rig::Check;
+using rig::WriteText;
 
 std::string AxleCsv(const std::vector<rig::AxleSample>& s) {
   std::string c = "t_s,fx_N,fy_N,fz_N,mx_Nm,my_Nm,mz_Nm\n";
@@ -141,11 +132,10 @@ std::vector<double> Grid(double lo, double hi, double step) {
 }
 
 int Finish(const Options& o, const std::string& title, const std::vector<Check>& checks, const std::string& body) {
-  bool all = true;
-  for (const Check& c : checks) all = all && c.pass;
+  const bool all = rig::AllPass(checks);
   std::string m = "# rtire rig: " + title + "\n\n" + body + "\n**Result: " +
                   (all ? std::string("every check passed") : std::string("A CHECK FAILED")) + ".**\n\n## Checks\n\n";
-  for (const Check& c : checks) m += std::string(c.pass ? "- pass " : "- **FAIL** ") + c.name + ": " + c.detail + "\n";
+  m += rig::ChecksMarkdown(checks);
   m += "\n![" + o.scenario + "](" + o.scenario + ".svg)\n";
   if (!WriteText(o.out + "/summary.md", m)) {
     std::cerr << "rtire rig: cannot write into " << o.out << "\n";
