@@ -481,6 +481,56 @@ TEST(RingReplay, TwoRunsAreBitIdenticalAndRestoreRepeatsTheRest) {
   EXPECT_EQ(std::memcmp(ra.data() + 3000, rc.data(), rc.size() * sizeof(double)), 0);
 }
 
+// The series stiffness of the tyre at the contact point at a load, lateral or longitudinal, from
+// the phase of F_y (F_x) behind a slow lateral-velocity (spin) sine at 5 m/s: first order with
+// the relaxation length sigma = |K| / C, so C = |K| omega / (V tan(lag)).
+double SeriesStiffness(const Model& m, RingMode mode, double Fz_N, bool lateral) {
+  Tire t = Configured(m, 1'000'000, mode);
+  double h = R0(m) - LawPenetration(m, Fz_N);
+  if (t.ring().active) h = R0(m) - RingStatic(m, t.ring(), Fz_N).rho_rim_m;
+  const double V = 5, w = kTwoPi * 1.0, dt = 1e-3;
+  double c = 0, s = 0;
+  StepOutput o;
+  for (int i = 0; i < 4000; ++i) {
+    const double ph = w * i * dt, sn = 0.002 * std::sin(ph);
+    EXPECT_EQ(t.Step(lateral ? Rim(h, V, V * sn, V / h) : Rim(h, V, 0, V / h * (1 + sn)), o), StepStatus::kAccepted);
+    if (i >= 2000) {  // two periods settled, two recorded
+      const double F = lateral ? -o.centre.F_E_N.y() : o.centre.F_E_N.x();
+      c += F * std::cos(ph);
+      s += F * std::sin(ph);
+    }
+  }
+  const RuntimeProperties x = ZeroSlipProperties(m, o.contact.Fz_N, 0, V, V / h, 0, 1);
+  return std::abs(lateral ? x.Kya_Nprad : x.Kxk_N) * w / (V * (-c / s));  // tan(lag) = -c/s
+}
+
+TEST(RingResidual, ResidualSpringsFollowPcfxAndPcfyAtTwoLoads) {
+  // GIVEN swift_car with PCFX1 = 0.2 and PCFY1 = 0.1 (the totals' load dependence), and the same
+  // file with both 0: C(F_z) = STIFFNESS (1 + PCF1 dfz), dfz = (F_z - FNOMIN) / FNOMIN (PCF2 = 0,
+  // PCF3 at the nominal pressure has no effect).
+  std::string text = Replace(SwiftText(), "PCFX1", "PCFX1 = 0.2");
+  const auto with = LoadTyreText(Replace(text, "PCFY1", "PCFY1 = 0.1"));
+  const auto without = LoadTyreText(Replace(Replace(text, "PCFX1", "PCFX1 = 0"), "PCFY1", "PCFY1 = 0"));
+  ASSERT_EQ(with->status, Status::kOk);
+  ASSERT_EQ(without->status, Status::kOk);
+  // Compliances add in series (sidewalls, wind-up or camber, residual): the residual spring alone
+  // changes between the two files, so the measured compliances differ by 1/C_with - 1/C_without
+  // whatever the sidewalls' share (docs/comfort.md "Parameters").
+  for (const bool lateral : {false, true}) {
+    const double C0 = lateral ? with->model.mf.LATERAL_STIFFNESS : with->model.mf.LONGITUDINAL_STIFFNESS;
+    const double pcf1 = lateral ? 0.1 : 0.2;
+    for (const double load : {1.0, 1.6}) {
+      const double Fz = load * with->model.mf.FNOMIN;
+      const double closed = 1 / (C0 * (1 + pcf1 * (load - 1))) - 1 / C0;
+      const double measured = 1 / SeriesStiffness(with->model, RingMode::kAsModel, Fz, lateral) -
+                              1 / SeriesStiffness(without->model, RingMode::kAsModel, Fz, lateral);
+      std::printf("%s, F_z %.0f N: compliance change closed form %.4g m/N, ring %.4g m/N\n",
+                  lateral ? "lateral" : "longitudinal", Fz, closed, measured);
+      EXPECT_NEAR(measured, closed, 0.05 * std::abs(1 / C0 - 1 / (C0 * (1 + 0.6 * pcf1)))) << lateral << " " << Fz;
+    }
+  }
+}
+
 // The ring's spin linearisation (StepDiagnostics::dTy_domega_Nmsprad) is the derivative of the
 // step's centre moment about the spin axis: a central difference of two steps from one state.
 TEST(RingSpin, CentreMomentDerivativeMatchesAFiniteDifferenceOfTheStep) {

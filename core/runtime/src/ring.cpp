@@ -93,6 +93,15 @@ void OscillatorStep(Real a, Real b, const Real (&f)[2], Real dt_s, Real (&dq)[2]
 
 Real Clamp(Real v, Real lim) noexcept { return std::clamp(v, -lim, lim); }
 
+// The residual spring that completes the law's total K/sigma at this load and pressure (MF 6.x:
+// LONGITUDINAL_STIFFNESS (1 + PCFX1 dfz + PCFX2 dfz^2)(1 + PCFX3 dpi), laterally PCFY):
+// 1/c_r = sigma/K - 1/c_side. The prepared one where the law has no lag or where the total
+// would need a residual spring above 10 times the side's.
+Real ResidualAt(Real K_N, Real sigma_m, Real inv_side, Real c_prepared) noexcept {
+  const Real inv = K_N > 0 && sigma_m >= kNoLagSigma_m ? sigma_m / K_N - inv_side : Real(0);
+  return inv > Real(0.1) * inv_side ? Real(1) / inv : c_prepared;
+}
+
 }  // namespace
 
 Status PrepareRing(const RingStructure& s, Real Cz_Npm, Real Cx_Npm, Real Cy_Npm, Real lever_m, Real dt_s,
@@ -130,6 +139,8 @@ Status PrepareRing(const RingStructure& s, Real Cz_Npm, Real Cx_Npm, Real Cy_Npm
   if (!Positive(lever_m) || !Residual(p.c_bx, Cx, p.c_rx) || (!p.lateral_total_met && !Residual(p.c_by, Cy, p.c_ry)) || !Residual(p.c_bz, Cz_Npm, p.c_rz) ||
       !Residual(p.c_bpsi, s.yaw_stiffness_Nmprad, p.c_rpsi))
     return Status::kInvalidParameter;
+  p.inv_side_x = Real(1) / p.c_bx;
+  p.inv_side_y = p.lateral_total_met ? Real(1) / c_lat_side : Real(1) / p.c_by;
   p.k_rz_Nspm = s.damp_residual_s * p.c_rz;
   p.kv_low_x_Nspm = s.damp_vlow_s * p.c_rx;
   p.kv_low_y_Nspm = s.damp_vlow_s * p.c_ry;
@@ -338,8 +349,8 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
         m, ZeroSlipPoint{Fz_N, rim.gamma_rad, rim.vx_mps, rim.omega_radps, rim.p_pa, rim.mu_road});
     out.Re_m = x.Re_m > 0 ? x.Re_m : r_m;
     const Real Kx_N = std::abs(x.Kxk_N), Ky_N = std::abs(x.Kya_Nprad);
-    const Real sx_m = std::max(Kx_N / p.c_rx, kNoLagSigma_m);
-    const Real sy_m = std::max(Ky_N / p.c_ry, kNoLagSigma_m);
+    const Real sx_m = std::max(Kx_N / ResidualAt(Kx_N, x.sigma_x_m, p.inv_side_x, p.c_rx), kNoLagSigma_m);
+    const Real sy_m = std::max(Ky_N / ResidualAt(Ky_N, x.sigma_y_m, p.inv_side_y, p.c_ry), kNoLagSigma_m);
     const Real abs_vx = std::abs(rim.vx_mps);
     vsx_b = rim.vx_mps - out.Re_m * rim.omega_radps + st.vx_mps - r_m * st.wtheta_radps;
     vsy_b = rim.vy_mps + st.vy_mps + r_m * st.wphi_radps;

@@ -76,6 +76,10 @@ struct RingPrepared {
   /// c_rz / Cz: the residual spring's force is the law's at s_z times the residual deflection,
   /// so that its tangent at the rated load is c_rz (docs/comfort.md "Vertical").
   Real s_z = 1;
+  /// The sidewall side's compliance in series with the residual springs, m/N: 1/c_bx, and
+  /// laterally 1/c_by (+ lever^2/c_bphi where lateral_total_met). The step completes the law's
+  /// totals at its load and pressure with them (docs/comfort.md "Parameters").
+  Real inv_side_x = 0, inv_side_y = 0;
 };
 
 /// The ring's mutable state, relative to the rim (part of TireState: snapshot and replay keep it).
