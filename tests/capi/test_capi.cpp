@@ -291,11 +291,11 @@ TEST(CLayout, SizesAreTheAbiOfThisVersion) {
   EXPECT_EQ(structs, expected.size());
   // The objects' memory as docs/embedding.md gives it (64-bit hosts).
   if (sizeof(void*) == 8) {
-    EXPECT_EQ(rtire_tyre_storage_size(), 24856u);  // the Tire and its RoadContact (21 kB)
+    EXPECT_EQ(rtire_tyre_storage_size(), 24928u);  // the Tire and its RoadContact (21 kB)
     EXPECT_EQ(rtire_tyre_storage_align(), 8u);
     EXPECT_EQ(rtire_parse_workspace_size(), 132760u);
-    EXPECT_EQ(rtire_tyre_state_size(), 272u);
-    EXPECT_EQ(sizeof(Tire), 4048u);
+    EXPECT_EQ(rtire_tyre_state_size(), 320u);
+    EXPECT_EQ(sizeof(Tire), 4120u);
     EXPECT_EQ(rtire_road_storage_size(), 384u);
     EXPECT_EQ(sizeof(Model), 2424u);
   }
