@@ -527,6 +527,9 @@ TEST(RingResidual, ResidualSpringsFollowPcfxAndPcfyAtTwoLoads) {
       std::printf("%s, F_z %.0f N: compliance change closed form %.4g m/N, ring %.4g m/N\n",
                   lateral ? "lateral" : "longitudinal", Fz, closed, measured);
       EXPECT_NEAR(measured, closed, 0.05 * std::abs(1 / C0 - 1 / (C0 * (1 + 0.6 * pcf1)))) << lateral << " " << Fz;
+      if (load > 1) {
+        EXPECT_NEAR(measured, lateral ? -3.742e-7 : -3.021e-7, 5e-11) << "docs/comfort.md's figure";
+      }
     }
   }
 }
@@ -560,6 +563,9 @@ TEST(RingSpin, CentreMomentDerivativeMatchesAFiniteDifferenceOfTheStep) {
     std::printf("V %.1f m/s: dT/domega %.4f N m s/rad, central difference %.4f\n", V, D, fd);
     EXPECT_LT(D, 0) << V;  // the tyre resists a faster spin
     EXPECT_NEAR(D / fd, 1, 1e-3) << V;
+    // the figures docs/comfort.md quotes
+    EXPECT_NEAR(D, V > 1 ? -99.2931 : -99.5257, 5e-4) << V;
+    EXPECT_NEAR(fd, V > 1 ? -99.2942 : -99.5255, 5e-4) << V;
   }
 }
 
