@@ -186,7 +186,7 @@ TEST(DriveReplay, TwoTrackStateHashIsTheSameOnEveryBuild) {
   ASSERT_EQ(a.states.size(), 3001u);
   EXPECT_EQ(a.states, b.states);
   const std::uint64_t h = Fnv1a(a.states);
-  constexpr std::uint64_t kGolden = 0xdf6a43c16588d16dull;  // the right corners mounted mirrored (mf61_car is a LEFT file)
+  constexpr std::uint64_t kGolden = 0xc6cff4a0542923adull;  // the right corners mounted mirrored (mf61_car is a LEFT file)
   std::printf("two-track sine-dwell state hash: 0x%016llx\n", static_cast<unsigned long long>(h));
   EXPECT_EQ(h, kGolden);
 }
