@@ -43,8 +43,9 @@ int ParseArgs(int argc, char** argv, Options& o) {
       "relaxation vs ring; cleat-drum_<V>mps.csv, cleat-drum.svg. Checks: finite; the peak F_z of\n"
       "ring + envelope below point + relaxation at every speed.\n"
       "brake-judder: a brake torque 200 + 50 sin(2 pi f t) N m, f 5-60 Hz, on a wheel rolling at\n"
-      "20 m/s (rim, hub and disc 1 kg m^2), the F_x transfer; brake-judder.csv, brake-judder.svg.\n"
-      "Checks: finite; at 5 Hz the ring's transfer is the relaxation tyre's within 5 %.\n"
+      "20 m/s, its spin integrated with IYY - BELT_IYY (ring) or IYY (relaxation), the F_x transfer;\n"
+      "brake-judder.csv, brake-judder.svg. Checks: finite; at 5 Hz the ring's transfer is the\n"
+      "relaxation tyre's within 5 %; its peak within 3 % of the rim + belt + tread linear model's.\n"
       "Exit status: 0 every check passed, 1 a check failed, 2 bad usage or input.",
       "rtire rig --scenario ring-modes"};
   app.add_option("--scenario", o.scenario, "ring-modes, cleat-drum or brake-judder")
