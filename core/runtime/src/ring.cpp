@@ -64,19 +64,43 @@ void Solve(Real (&A)[N][N], Real (&b)[N]) noexcept {
   }
 }
 
-// b = dt f, A = I - dt/2 J: then x+ = x + solve(A, b).
+// x = solve(I - dt/2 J, b): b in, x out.
 template <std::size_t N>
-void TrapezoidStep(const Real (&J)[N][N], const Real (&f)[N], Real dt_s, Real (&dx)[N]) noexcept {
+void TrapezoidSolve(const Real (&J)[N][N], Real dt_s, Real (&bx)[N]) noexcept {
   Real A[N][N];
   for (std::size_t r = 0; r < N; ++r) {
     for (std::size_t c = 0; c < N; ++c) A[r][c] = -Real(0.5) * dt_s * J[r][c];
     A[r][r] += Real(1);
-    dx[r] = dt_s * f[r];
   }
-  Solve(A, dx);
+  Solve(A, bx);
+}
+
+// b = dt f, A = I - dt/2 J: then x+ = x + solve(A, b).
+template <std::size_t N>
+void TrapezoidStep(const Real (&J)[N][N], const Real (&f)[N], Real dt_s, Real (&dx)[N]) noexcept {
+  for (std::size_t r = 0; r < N; ++r) dx[r] = dt_s * f[r];
+  TrapezoidSolve(J, dt_s, dx);
+}
+
+// A single oscillator q = [x, v], J = [[0, 1], [-a, -b]] (a = c/m, b = k/m, either 0 allowed):
+// the trapezoidal step (I - dt/2 J) dq = dt f in closed form (never singular for a, b >= 0).
+void OscillatorStep(Real a, Real b, const Real (&f)[2], Real dt_s, Real (&dq)[2]) noexcept {
+  const Real h = Real(0.5) * dt_s, r0 = dt_s * f[0], r1 = dt_s * f[1];
+  const Real inv = Real(1) / (Real(1) + h * b + h * h * a);
+  dq[0] = ((Real(1) + h * b) * r0 + h * r1) * inv;
+  dq[1] = (r1 - h * a * r0) * inv;
 }
 
 Real Clamp(Real v, Real lim) noexcept { return std::clamp(v, -lim, lim); }
+
+// The residual spring that completes the law's total K/sigma at this load and pressure (MF 6.x:
+// LONGITUDINAL_STIFFNESS (1 + PCFX1 dfz + PCFX2 dfz^2)(1 + PCFX3 dpi), laterally PCFY):
+// 1/c_r = sigma/K - 1/c_side. The prepared one where the law has no lag or where the total
+// would need a residual spring above 10 times the side's.
+Real ResidualAt(Real K_N, Real sigma_m, Real inv_side, Real c_prepared) noexcept {
+  const Real inv = K_N > 0 && sigma_m >= kNoLagSigma_m ? sigma_m / K_N - inv_side : Real(0);
+  return inv > Real(0.1) * inv_side ? Real(1) / inv : c_prepared;
+}
 
 }  // namespace
 
@@ -115,6 +139,8 @@ Status PrepareRing(const RingStructure& s, Real Cz_Npm, Real Cx_Npm, Real Cy_Npm
   if (!Positive(lever_m) || !Residual(p.c_bx, Cx, p.c_rx) || (!p.lateral_total_met && !Residual(p.c_by, Cy, p.c_ry)) || !Residual(p.c_bz, Cz_Npm, p.c_rz) ||
       !Residual(p.c_bpsi, s.yaw_stiffness_Nmprad, p.c_rpsi))
     return Status::kInvalidParameter;
+  p.inv_side_x = Real(1) / p.c_bx;
+  p.inv_side_y = p.lateral_total_met ? Real(1) / c_lat_side : Real(1) / p.c_by;
   p.k_rz_Nspm = s.damp_residual_s * p.c_rz;
   p.kv_low_x_Nspm = s.damp_vlow_s * p.c_rx;
   p.kv_low_y_Nspm = s.damp_vlow_s * p.c_ry;
@@ -178,6 +204,7 @@ namespace detail {
 struct Coupling {
   Real r_m = 0, c_rx = 0, c_ry = 0, lam_x = 0, lam_y = 0, kd_x = 0, kd_y = 0, vsx_b = 0, vsy_b = 0, Fz_N = 0;
   Vec3 a_W = Vec3::Zero();
+  Real Re_m = 0;  // the patch's effective rolling radius, m
 };
 
 // The ring's equations of motion over one step (linearly implicit trapezoidal) with the patch
@@ -186,7 +213,8 @@ struct Coupling {
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Real dt, RingResult& out) noexcept {
+void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Real dt, RingResult& out,
+               bool spin, Real (&spin_dq)[5]) noexcept {
   const Real u_lim = out.next.u_m, v_lim = out.next.v_m;
   const Real r_m = k.r_m, c_rx = k.c_rx, c_ry = k.c_ry, lam_x = k.lam_x, lam_y = k.lam_y;
   const Real kd_x = k.kd_x, kd_y = k.kd_y, vsx_b = k.vsx_b, vsy_b = k.vsy_b, Fz_N = k.Fz_N;
@@ -219,55 +247,75 @@ void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Re
     out.next.wtheta_radps = st.wtheta_radps + dq[3];
     out.next.u_m = out.in_contact ? Clamp(st.u_m + dq[4], u_lim) : Real(0);
     out.limited = out.in_contact && std::abs(st.u_m + dq[4]) > u_lim;
+    if (spin) {
+      // d(next)/d(omega): omega enters at the step's start as -1 on wtheta (the belt keeps its
+      // absolute spin) and through V_sx,b = ... - R_e omega (g, the patch's rows), so
+      // d(next)/d(omega) = (I - dt/2 J)^-1 (-(I + dt/2 J) e_wtheta + dt g).
+      const Real Re = k.Re_m, on = out.in_contact ? Real(1) : Real(0);
+      const Real g[5] = {0, on * kd_x * Re * mi, 0, -on * r_m * kd_x * Re * Ii, on * Re};
+      for (std::size_t i = 0; i < 5; ++i) spin_dq[i] = -Real(0.5) * dt * J[i][3] + dt * g[i];
+      spin_dq[3] -= Real(1);
+      TrapezoidSolve(J, dt, spin_dq);
+    }
   }
   // Vertical, q = [z, vz]: m z'' = -c z - k z' + F_z, dF_z/dz = -c_rz, dF_z/dz' = -k_rz.
   {
     const Real mi = Real(1) / p.m_kg;
     const Real crz = out.in_contact ? p.c_rz : Real(0), krz = out.in_contact ? p.k_rz_Nspm : Real(0);
     const Real fq[2] = {st.vz_mps, (-p.c_bz * st.z_m - p.k_bz * st.vz_mps + Fz_N) * mi};
-    const Real J[2][2] = {{0, 1}, {-(p.c_bz + crz) * mi, -(p.k_bz + krz) * mi}};
     Real dq[2];
-    TrapezoidStep(J, fq, dt, dq);
+    OscillatorStep((p.c_bz + crz) * mi, (p.k_bz + krz) * mi, fq, dt, dq);
     out.next.z_m = st.z_m + dq[0];
     out.next.vz_mps = st.vz_mps + dq[1];
   }
-  // Out of plane, q = [y, vy, phi, wphi, psi, wpsi, v]: F_y ~ -c_ry v - kd V_sy,b, M_x ~ r F_y,
-  // M_z explicit; v' = V_sy,b - lambda v with V_sy,b = ... + vy + r wphi. The belt's yaw is
-  // driven by M_z and loads the rim; its angle does not turn the patch's slip (the steady state is
-  // the law's at the rim's slips, whose fit holds the carcass' yaw compliance already).
+  // Out of plane, q = [y, vy, phi, wphi, v]: F_y ~ -c_ry v - kd V_sy,b, M_x ~ r F_y;
+  // v' = V_sy,b - lambda v with V_sy,b = ... + vy + r wphi.
   {
     const Real mi = Real(1) / p.m_kg, Ii = Real(1) / p.Ixx_kgm2;
-    const Real fq[7] = {st.vy_mps, (-p.c_by * st.y_m - p.k_by * st.vy_mps + f.Fy_N) * mi, st.wphi_radps,
-                        (-p.c_bphi * st.phi_rad - p.k_bphi * st.wphi_radps + M_W.x()) * Ii, st.wpsi_radps,
-                        (-p.c_bpsi * st.psi_rad - p.k_bpsi * st.wpsi_radps + M_W.z()) * Ii,
+    const Real fq[5] = {st.vy_mps, (-p.c_by * st.y_m - p.k_by * st.vy_mps + f.Fy_N) * mi, st.wphi_radps,
+                        (-p.c_bphi * st.phi_rad - p.k_bphi * st.wphi_radps + M_W.x()) * Ii,
                         out.in_contact ? vsy_b - lam_y * st.v_m : -st.v_m / dt};
     const Real on = out.in_contact ? Real(1) : Real(0);
-    const Real J[7][7] = {
-        {0, 1, 0, 0, 0, 0, 0},
-        {-p.c_by * mi, (-p.k_by - kd_y) * mi, 0, -kd_y * r_m * mi, 0, 0, -c_ry * mi},
-        {0, 0, 0, 1, 0, 0, 0},
-        {0, -r_m * kd_y * Ii, -p.c_bphi * Ii, (-p.k_bphi - kd_y * r_m * r_m) * Ii, 0, 0, -r_m * c_ry * Ii},
-        {0, 0, 0, 0, 0, 1, 0},
-        {0, 0, 0, 0, -p.c_bpsi * Ii, -p.k_bpsi * Ii, 0},
-        {0, on, 0, on * r_m, 0, 0, -on * lam_y}};
-    Real dq[7];
+    const Real J[5][5] = {
+        {0, 1, 0, 0, 0},
+        {-p.c_by * mi, (-p.k_by - kd_y) * mi, 0, -kd_y * r_m * mi, -c_ry * mi},
+        {0, 0, 0, 1, 0},
+        {0, -r_m * kd_y * Ii, -p.c_bphi * Ii, (-p.k_bphi - kd_y * r_m * r_m) * Ii, -r_m * c_ry * Ii},
+        {0, on, 0, on * r_m, -on * lam_y}};
+    Real dq[5];
     TrapezoidStep(J, fq, dt, dq);
     out.next.y_m = st.y_m + dq[0];
     out.next.vy_mps = st.vy_mps + dq[1];
     out.next.phi_rad = st.phi_rad + dq[2];
     out.next.wphi_radps = st.wphi_radps + dq[3];
-    out.next.psi_rad = st.psi_rad + dq[4];
-    out.next.wpsi_radps = st.wpsi_radps + dq[5];
-    out.next.v_m = out.in_contact ? Clamp(st.v_m + dq[6], v_lim) : Real(0);
-    out.limited = out.limited || (out.in_contact && std::abs(st.v_m + dq[6]) > v_lim);
+    out.next.v_m = out.in_contact ? Clamp(st.v_m + dq[4], v_lim) : Real(0);
+    out.limited = out.limited || (out.in_contact && std::abs(st.v_m + dq[4]) > v_lim);
+  }
+  // Yaw, q = [psi, wpsi]: driven by M_z (explicit), it loads the rim; its angle does not turn the
+  // patch's slip (the steady state is the law's at the rim's slips, whose fit holds the carcass'
+  // yaw compliance already).
+  {
+    const Real Ii = Real(1) / p.Ixx_kgm2;
+    const Real fq[2] = {st.wpsi_radps, (-p.c_bpsi * st.psi_rad - p.k_bpsi * st.wpsi_radps + M_W.z()) * Ii};
+    Real dq[2];
+    OscillatorStep(p.c_bpsi * Ii, p.k_bpsi * Ii, fq, dt, dq);
+    out.next.psi_rad = st.psi_rad + dq[0];
+    out.next.wpsi_radps = st.wpsi_radps + dq[1];
   }
   if (!out.in_contact) out.next.u_m = out.next.v_m = 0;
 
 }
 
 void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, const RingRim& rim,
-              const RingState& st, Outputs outputs, RingResult& out) noexcept {
+              const RingState& st_rim, Outputs outputs, RingResult& out) noexcept {
   out = RingResult{};
+  // The belt's absolute velocity is kept across the rim's velocity change since the last step:
+  // its rates relative to the rim at this step's rim velocity (docs/comfort.md "The rim's motion").
+  RingState st = st_rim;
+  st.vx_mps -= rim.dv_W_mps.x();
+  st.vy_mps -= rim.dv_W_mps.y();
+  st.vz_mps -= rim.dv_W_mps.z();
+  st.wtheta_radps -= rim.domega_radps;
   // The belt's offset from the rim centre and the lever from the belt centre to the contact
   // point P (on the road, the same point for rim and belt).
   const Vec3 d_W(st.x_m, st.y_m, st.z_m);
@@ -303,8 +351,8 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
         m, ZeroSlipPoint{Fz_N, rim.gamma_rad, rim.vx_mps, rim.omega_radps, rim.p_pa, rim.mu_road});
     out.Re_m = x.Re_m > 0 ? x.Re_m : r_m;
     const Real Kx_N = std::abs(x.Kxk_N), Ky_N = std::abs(x.Kya_Nprad);
-    const Real sx_m = std::max(Kx_N / p.c_rx, kNoLagSigma_m);
-    const Real sy_m = std::max(Ky_N / p.c_ry, kNoLagSigma_m);
+    const Real sx_m = std::max(Kx_N / ResidualAt(Kx_N, x.sigma_x_m, p.inv_side_x, p.c_rx), kNoLagSigma_m);
+    const Real sy_m = std::max(Ky_N / ResidualAt(Ky_N, x.sigma_y_m, p.inv_side_y, p.c_ry), kNoLagSigma_m);
     const Real abs_vx = std::abs(rim.vx_mps);
     vsx_b = rim.vx_mps - out.Re_m * rim.omega_radps + st.vx_mps - r_m * st.wtheta_radps;
     vsy_b = rim.vy_mps + st.vy_mps + r_m * st.wphi_radps;
@@ -367,7 +415,9 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
   k.vsy_b = vsy_b;
   k.Fz_N = Fz_N;
   k.a_W = a_W;
-  Integrate(p, st, k, s.dt_s, out);
+  k.Re_m = out.Re_m;
+  Real spin_dq[5] = {0, 0, 0, 0, 0};
+  Integrate(p, st, k, s.dt_s, out, s.spin_linearisation, spin_dq);
   // The sidewalls' wrench on the rim at the step's end: the springs and dampers pull the rim
   // towards the belt; the belt's translational force acts at the belt centre, d from the rim's.
   const RingState& n = out.next;
@@ -377,7 +427,15 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
                     p.c_btheta * n.theta_rad + p.k_btheta * n.wtheta_radps,
                     p.c_bpsi * n.psi_rad + p.k_bpsi * n.wpsi_radps);
   out.F_rim_W_N = F_side;
-  out.M_rim_W_Nm = M_side + Vec3(n.x_m, n.y_m, n.z_m).cross(F_side);
+  const Vec3 d_next(n.x_m, n.y_m, n.z_m);
+  out.M_rim_W_Nm = M_side + d_next.cross(F_side);
+  if (s.spin_linearisation) {
+    // Only the in-plane states move with omega: x (the offset's lever and the fore-aft force) and
+    // theta (the wind-up sidewall).
+    const Vec3 dd(spin_dq[0], 0, 0), dF(p.c_bx * spin_dq[0] + p.k_bx * spin_dq[1], 0, 0);
+    out.dM_rim_domega_W = Vec3(0, p.c_btheta * spin_dq[2] + p.k_btheta * spin_dq[3], 0) + dd.cross(F_side) +
+                          d_next.cross(dF);
+  }
 }
 
 }  // namespace detail

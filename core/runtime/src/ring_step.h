@@ -21,6 +21,11 @@ struct RingRim {
   Real omega_radps = 0;      ///< rim spin rate, rad/s
   Real p_pa = 0;             ///< pressure, Pa (<= 0: nominal)
   Real mu_road = 1;          ///< road friction scale
+  /// The rim's velocity change since the last step: its centre's, in W (m/s), and its spin's
+  /// (rad/s). The belt keeps its absolute velocity across it: its rates relative to the rim
+  /// change by minus these at the step's start (the rim's acceleration loads the belt).
+  Vec3 dv_W_mps = Vec3::Zero();
+  Real domega_radps = 0;
 };
 
 struct RingSettings {
@@ -29,6 +34,8 @@ struct RingSettings {
   Real v_eps_mps = Real(1e-3);  ///< slip denominator floor, m/s
   Real Fz_max_N = 0;         ///< the laws' load bound, N
   bool continuous_touchdown = true;
+  /// Also the rim moment's derivative with respect to the rim's spin rate (RingResult::dM_rim_domega_W)
+  bool spin_linearisation = false;
 };
 
 /// One step's result. `next` is the state after the step; the patch wrench is the law's at the
@@ -41,6 +48,9 @@ struct RingResult {
   Vec3 F_rim_W_N = Vec3::Zero();   ///< force of the tyre on the rim, W, N
   Vec3 M_rim_W_Nm = Vec3::Zero();  ///< moment of the tyre on the rim about its centre, W, N m
   Real Re_m = 0;             ///< effective rolling radius, m
+  /// d(M_rim_W_Nm)/d(omega) of this step at its state (RingSettings::spin_linearisation), N m s/rad:
+  /// the step's own linear map (the law's wrench held), the patch's wind-up limit not applied
+  Vec3 dM_rim_domega_W = Vec3::Zero();
   Real low_speed_weight = 0;
   bool in_contact = false;   ///< the residual vertical spring carries load
   bool limited = false;      ///< a patch deflection was held at its wind-up limit

@@ -244,7 +244,7 @@ void ZeroDiagnostics(std::uint32_t groups, StepDiagnostics* diag) noexcept {
   if ((groups & kDiagSlips) != 0)
     d.kappa = d.alpha_rad = d.phit_1pm = d.kappa_t = d.alpha_t_rad = d.low_speed_weight = d.k_low_Nspm = 0;
   if ((groups & kDiagLawExtras) != 0) d.extras = ModelExtras{};
-  if ((groups & kDiagSpinLinearisation) != 0) d.dFx_domega_Nsprad = 0;
+  if ((groups & kDiagSpinLinearisation) != 0) d.dFx_domega_Nsprad = d.dTy_domega_Nmsprad = 0;
 }
 
 // Out of contact (airborne or degenerate): zero wrench, deflections reset, state advanced.
@@ -710,11 +710,23 @@ StepStatus Tire::RingAdvance(const WheelInput& in, const ContactKinematics& k, R
   rim.omega_radps = in.omega_radps;
   rim.p_pa = in.p_pa;
   rim.mu_road = mu_road;
+  const RingState& last = state_.ring;
+  const Vec3& v_E = in.carrier.centre_vel_E_mps;
+  if (last.rim_known > 0) {
+    rim.dv_W_mps = k.R_EW.transpose() * (v_E - Vec3(last.rim_vx_E_mps, last.rim_vy_E_mps, last.rim_vz_E_mps));
+    rim.domega_radps = in.omega_radps - last.rim_omega_radps;
+  }
+  const bool spin = (groups & kDiagSpinLinearisation) != 0;
   const detail::RingSettings settings{dt_s_, v_low_mps_, config_.v_eps_mps, config_.slip_limits.Fz_max_N,
-                                      config_.continuous_touchdown};
+                                      config_.continuous_touchdown, spin};
   const bool extras = (groups & kDiagLawExtras) != 0;
   detail::RingResult r;
   detail::RingStep(ring_, model_, settings, rim, state_.ring, extras ? Outputs::kAll : Outputs::kWrench, r);
+  r.next.rim_vx_E_mps = v_E.x();
+  r.next.rim_vy_E_mps = v_E.y();
+  r.next.rim_vz_E_mps = v_E.z();
+  r.next.rim_omega_radps = in.omega_radps;
+  r.next.rim_known = 1;
 
   out = StepOutput{};
   const ForceOutput& f = r.patch;
@@ -750,6 +762,7 @@ StepStatus Tire::RingAdvance(const WheelInput& in, const ContactKinematics& k, R
     diag->low_speed_weight = r.low_speed_weight;
   }
   if (extras) diag->extras = f.extras;
+  if (spin) diag->dTy_domega_Nmsprad = (k.R_EW * r.dM_rim_domega_W).dot(in.carrier.R_EC.col(1).normalized());
   out.status = StepStatus::kAccepted;
   state_.ring = r.next;
   state_.defl = Deflection{};
