@@ -192,7 +192,8 @@ TEST(HartyLoad, SignedScaleFactorOptionMakesBFallWithLoad) {
   (void)doc;
   EXPECT_LT(signed_p.kB_pN, 0.0);
   SlipInput in = MakeSteadyState(SlipInput{3000.0, 0.0, 0.05, 0.0, 0.0, 10.0});
-  EXPECT_LT(std::abs(harty::Evaluate(signed_p, in).Fy_N), std::abs(harty::Evaluate(abs_p, in).Fy_N));
+  EXPECT_LT(std::abs(harty::Evaluate(harty::Prepare(signed_p), in).Fy_N),
+            std::abs(harty::Evaluate(harty::Prepare(abs_p), in).Fy_N));
 }
 
 TEST(HartyEvaluate, DoesNotAllocate) {

@@ -37,7 +37,7 @@ bool AllFinite(const ForceOutput& o) {
 
 class HartyProps : public ::testing::TestWithParam<const char*> {
  protected:
-  harty::Params p = LoadDefault(GetParam());
+  harty::Prepared p = harty::Prepare(LoadDefault(GetParam()));  // the law evaluates a Prepared
 };
 
 TEST_P(HartyProps, FiniteForAnyInputAndFlagsBadInput) {

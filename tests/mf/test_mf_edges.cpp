@@ -415,6 +415,7 @@ TEST(MfMirroring, OtherSideMountIsTheMirrorImage) {
     }
     ASSERT_EQ(mf::Load(d2, other, err, opt), Status::kOk);
     EXPECT_TRUE(other.mirrored) << folder;
+    const mf::Prepared other_p = mf::Prepare(other), as_file_p = mf::Prepare(as_file);
     Lcg rng;
     for (int k = 0; k < 400; ++k) {
       SlipInput in;
@@ -427,8 +428,8 @@ TEST(MfMirroring, OtherSideMountIsTheMirrorImage) {
       mirror.alpha_rad = -in.alpha_rad;
       mirror.gamma_rad = -in.gamma_rad;
       for (const mf::Options& o : {mf::Options{true, false, false}, mf::Options{false, true, false}}) {
-        const ForceOutput a = mf::Evaluate(other, MakeSteadyState(in), o);
-        const ForceOutput b = mf::Evaluate(as_file, MakeSteadyState(mirror), o);
+        const ForceOutput a = mf::Evaluate(other_p, MakeSteadyState(in), o);
+        const ForceOutput b = mf::Evaluate(as_file_p, MakeSteadyState(mirror), o);
         const double tol = 1e-10;
         EXPECT_NEAR(a.Fx_N, b.Fx_N, tol * std::max(1.0, std::abs(b.Fx_N)));
         EXPECT_NEAR(a.Fy_N, -b.Fy_N, tol * std::max(1.0, std::abs(b.Fy_N)));

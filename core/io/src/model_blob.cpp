@@ -91,7 +91,9 @@ template <class Prepared>
   using Params = FileParams<Prepared>;
   Params params;
   std::memcpy(static_cast<void*>(&params), payload, sizeof(Params));
-  ::new (static_cast<void*>(&p)) Prepared(Prepare(params));  // starts the member's lifetime
+  ::new (static_cast<void*>(&p)) Prepared();  // starts the member's lifetime
+  static_cast<Params&>(p) = params;
+  PrepareInPlace(p);
 }
 
 /// Makes the law of kind `k` the active member of `m`, prepared from the Params in `payload`.

@@ -2,6 +2,7 @@
 // prepared.
 #include "rtire/law_load.h"
 
+#include <new>
 #include <type_traits>
 
 #include "visit_law.h"  // the registry's dispatch
@@ -10,11 +11,12 @@
 namespace rtire {
 namespace {
 
-// p prepared from its parameters. Out of line, so that the prepared copy is on the stack only
-// after the reader has returned (a target's start-up stack budget).
+// p's derived values from the parameters just read, in place (the law's PrepareInPlace). Out of
+// line, so that its locals are on the stack only after the reader has returned (a target's
+// start-up stack budget).
 template <class Prepared>
 [[gnu::noinline]] void PrepareRead(Prepared& p) noexcept {
-  p = Prepare(p);
+  PrepareInPlace(p);
 }
 
 }  // namespace
@@ -42,7 +44,7 @@ Status LoadModel(tir::Document& doc, Model& out, LoadError& err, ModelKind force
   // The law's Prepared made the union's active member with its defaults, its Params read (the
   // law's Load), then prepared.
   const Status s = VisitLaw<Status>(m, [&doc, &err](auto& p) noexcept {
-    p = std::decay_t<decltype(p)>{};
+    ::new (static_cast<void*>(&p)) std::decay_t<decltype(p)>();  // starts the member's lifetime
     const Status read = Load(doc, p, err);
     if (read == Status::kOk) PrepareRead(p);
     return read;

@@ -91,7 +91,14 @@ Derived MakeDerived(const Params& p) noexcept {
 
 }  // namespace
 
-Prepared Prepare(const Params& p) noexcept { return Prepared{p, MakeDerived(p)}; }
+void PrepareInPlace(Prepared& p) noexcept { p.derived = MakeDerived(p); }
+
+Prepared Prepare(const Params& p) noexcept {
+  Prepared out;
+  static_cast<Params&>(out) = p;
+  PrepareInPlace(out);
+  return out;
+}
 
 Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept {
   // (V): F_Z = min(0, -Kz*rho - Cz*rho_dot) in SAE, i.e. the load max(0, ...) in ISO.
@@ -179,10 +186,6 @@ RuntimeProperties HartyPrepared(const Params& p, const Derived& k, const ZeroSli
 
 RuntimeProperties ZeroSlipProperties(const Prepared& p, const ZeroSlipPoint& z) noexcept {
   return HartyPrepared(p, p.derived, z);
-}
-
-RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept {
-  return HartyPrepared(p, MakeDerived(p), z);  // plain parameters: the constants derived here
 }
 
 namespace {
@@ -363,17 +366,6 @@ ForceOutput Evaluate(const Prepared& p, const SlipInput& raw, Outputs outputs) n
     EvaluateSane(p, p.derived, raw, outputs, out);  // no copy of the input
   } else {
     EvaluateSane(p, p.derived, SanitizeSlipInput(raw, kLimits, out.health), outputs, out);
-  }
-  return out;
-}
-
-// Plain parameters: their constants derived here (slower), without a copy of the parameters.
-ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
-  ForceOutput out;
-  if (SlipInputWithin(raw, kLimits)) {
-    EvaluateSane(p, MakeDerived(p), raw, outputs, out);
-  } else {
-    EvaluateSane(p, MakeDerived(p), SanitizeSlipInput(raw, kLimits, out.health), outputs, out);
   }
   return out;
 }

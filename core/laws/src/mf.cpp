@@ -52,11 +52,9 @@ Side MountedSide(const Params& p) noexcept {
   return p.file_side == Side::kLeft ? Side::kRight : Side::kLeft;
 }
 
-namespace {
-
 // The values the law derives from p's parameters, written into p in place: no copy of the
 // whole struct, so its padding stays as it was and mounting back gives the Model's bytes again.
-void Derive(Prepared& p) noexcept {
+void PrepareInPlace(Prepared& p) noexcept {
   const Real c = p.VERTICAL_STIFFNESS * p.UNLOADED_RADIUS / p.FNOMIN;
   const Real disc = c * c - Real(4) * p.Q_FZ2;
   p.Q_FZ1 = disc > 0 ? std::sqrt(disc) : Real(0);
@@ -116,19 +114,17 @@ void Derive(Prepared& p) noexcept {
   }
 }
 
-}  // namespace
-
 Prepared Prepare(const Params& params) noexcept {
   Prepared p;
   static_cast<Params&>(p) = params;
-  Derive(p);
+  PrepareInPlace(p);
   return p;
 }
 
 bool Mount(Prepared& p, Side side) noexcept {
   const bool mirrored = p.mirrored;
   if (!Mount(static_cast<Params&>(p), side)) return false;
-  if (p.mirrored != mirrored) Derive(p);  // in place (see Derive)
+  if (p.mirrored != mirrored) PrepareInPlace(p);
   return true;
 }
 

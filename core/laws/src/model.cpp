@@ -32,7 +32,7 @@ ModelKind ModelFromName(std::string_view name) noexcept {
 
 void Prepare(Model& m) noexcept {
   (void)VisitLaw<bool>(m, [](auto& p) noexcept {
-    p = Prepare(p);
+    PrepareInPlace(p);  // in place: the member's other bytes stay as they are
     return true;
   });
 }

@@ -184,8 +184,10 @@ struct LawTraits {
 };
 
 // Prepared: each law's `Prepared` is its `Params` (the file's parameters, nothing else) with the
-// constants the law derives from them once, built by the law's `Prepare(const Params&)`. A Model
-// holds the Prepared (MakeModel and LoadModel prepare), the law evaluates it, the model blob
+// constants the law derives from them once, derived in place by the law's
+// `PrepareInPlace(Prepared&)` (`Prepare(const Params&)` returns a Prepared made through it). A
+// Model holds the Prepared (MakeModel and LoadModel prepare its member in place), the law
+// evaluates it (only on a Prepared: its constants are never derived per call), the model blob
 // stores the Params alone and prepares on load. A law that derives nothing has
 // `using Prepared = Params`.
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <new>
 #include <string_view>
 #include <type_traits>
 
@@ -54,14 +55,17 @@ constexpr ModelKind KindOf() noexcept;
 RTIRE_LAW_LIST(RTIRE_LAW_KIND_OF)
 #undef RTIRE_LAW_KIND_OF
 
-/// MakeModel(p): a Model holding law p, prepared (ns::Prepare). ParamsOf<P>(m): the parameters
+/// MakeModel(p): a Model holding law p, prepared in place (ns::PrepareInPlace on the Model's
+/// member, whose lifetime starts value-initialised). ParamsOf<P>(m): the parameters
 /// of law P that m holds, or nullptr when m holds another law (or none); after editing them
 /// through the non-const form, Prepare(m).
 #define RTIRE_LAW_ACCESS(Kind, ns)                                                  \
   inline Model MakeModel(const ns::Params& p) noexcept {                            \
     Model m;                                                                        \
     m.kind = ModelKind::k##Kind;                                                    \
-    m.ns = ns::Prepare(p);                                                          \
+    ::new (static_cast<void*>(&m.ns)) ns::Prepared();                               \
+    static_cast<ns::Params&>(m.ns) = p;                                             \
+    ns::PrepareInPlace(m.ns);                                                       \
     return m;                                                                       \
   }                                                                                 \
   inline const ns::Params* ParamsOf(const Model& m, const ns::Params*) noexcept {   \
@@ -83,8 +87,8 @@ P* ParamsOf(Model& m) noexcept {
 
 static_assert(std::is_trivially_copyable_v<Model>, "snapshot/replay copy models by value");
 
-/// Derives the active law's values from its parameters again (ns::Prepare), after an edit of
-/// m's parameters in place. Nothing for kNone.
+/// Derives the active law's values from its parameters again, in place (ns::PrepareInPlace),
+/// after an edit of m's parameters in place. Nothing for kNone.
 void Prepare(Model& m) noexcept;
 
 /// Mounts the tyre on one side of a vehicle (left corners mf::Side::kLeft, right kRight): a law

@@ -70,6 +70,7 @@ RTIRE_PARAMS_LAYOUT(RTIRE_BRUSH_FIELDS)
 /// The law derives nothing from its parameters: a Model holds them as they are (rtire/law.h,
 /// "Prepared").
 using Prepared = Params;
+inline void PrepareInPlace(Prepared&) noexcept {}  // nothing to derive
 inline Prepared Prepare(const Params& p) noexcept { return p; }
 
 /// What its reader (rtire/law_load.h Load) can be asked beyond reading: nothing.

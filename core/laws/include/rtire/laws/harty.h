@@ -82,7 +82,10 @@ struct Prepared : Params {
   Derived derived{};
 };
 
-/// p with its derived constants (MakeModel and LoadModel call it).
+/// Derives p's constants from its parameters, in place (MakeModel, LoadModel, the model blob and
+/// Prepare(Model&) call it on the Model's member): the rest of p's bytes stay as they are.
+void PrepareInPlace(Prepared& p) noexcept;
+/// A Prepared holding p, derived by PrepareInPlace.
 [[nodiscard]] Prepared Prepare(const Params& p) noexcept;
 
 /// What its reader (rtire/law_load.h Load) can be asked beyond the original's behaviour.
@@ -104,16 +107,12 @@ Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept;
 /// kappa_t are ISO (model.h), the original's running-direction slip is d kappa, formed here.
 /// Outputs::kWrench leaves the extras other than Re_m and Rl_m at 0.
 ForceOutput Evaluate(const Prepared& p, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept;
-/// The same for parameters set in code: prepares a copy first (correct, slower).
-ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept;
 
 /// The geometry and vertical properties the runtime needs (model.h ModelGeometry).
 ModelGeometry Geometry(const Params& p) noexcept;
 /// The runtime's zero-slip properties at z (model.h RuntimeProperties): the extras Evaluate
 /// reports at zero slip (the same function computes both), without the forces.
 RuntimeProperties ZeroSlipProperties(const Prepared& p, const ZeroSlipPoint& z) noexcept;
-/// The same for parameters set in code: prepares a copy first.
-RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) noexcept;
 /// The vertical law in the registry's form (the slips are not used).
 inline Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput&) noexcept {
   return VerticalForce(p, pen_m, pen_rate_mps);

@@ -322,7 +322,10 @@ Status Validate(const Params& p, LoadError& err) noexcept;
 /// p with its derived values (Q_FZ1, Fz0', the parameter products and zero-coefficient flags
 /// Evaluate uses, the pressure factors at INFLPRES, MF 5.2 contact-length defaults). MakeModel
 /// and LoadModel call it; prepare again after editing parameters (Evaluate reads the derived
-/// values, not the keys they come from).
+/// values, not the keys they come from). PrepareInPlace derives them in p itself (MakeModel,
+/// LoadModel, the model blob, Prepare(Model&), Mount): the rest of p's bytes stay as they are;
+/// Prepare returns a Prepared holding p, derived by PrepareInPlace.
+void PrepareInPlace(Prepared& p) noexcept;
 [[nodiscard]] Prepared Prepare(const Params& p) noexcept;
 
 /// Steady-state combined slip with p.options. Inputs: in.Fz_N, kappa, alpha_rad, gamma_rad,
@@ -336,14 +339,6 @@ ForceOutput Evaluate(const Prepared& p, const SlipInput& in, const Options& opt,
 /// The same with p.options (the registry's form).
 inline ForceOutput Evaluate(const Prepared& p, const SlipInput& in, Outputs outputs) noexcept {
   return Evaluate(p, in, p.options, outputs);
-}
-/// The same for parameters set in code: prepares a copy first (correct, slower).
-inline ForceOutput Evaluate(const Params& p, const SlipInput& in, const Options& opt,
-                            Outputs outputs = Outputs::kAll) noexcept {
-  return Evaluate(Prepare(p), in, opt, outputs);
-}
-inline ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept {
-  return Evaluate(Prepare(p), in, p.options, outputs);
 }
 
 /// The geometry and vertical properties the runtime needs (model.h ModelGeometry).
