@@ -37,6 +37,44 @@ RTIRE_RMATH_INLINE bool FormedInputWithin(const LawInput& s) noexcept {
          std::abs(s.pen_rate_mps) <= kLawLimits.pen_rate_max_mps;
 }
 
+// The operating point of a law call: LawInput's fields that are not slips.
+struct LawPoint {
+  Real Fz_N = 0;          // vertical load, N, >= 0
+  Real gamma_rad = 0;     // inclination, rad (> 0 wheel top leaning to -y)
+  Real sin_gamma = 0;     // sin(gamma_rad) (-)
+  Real cos_gamma = 1;     // cos(gamma_rad) (-), >= 0
+  Real vx_mps = 0;        // contact-point longitudinal speed, m/s; sign = running direction
+  Real omega_radps = 0;   // wheel spin rate, rad/s (> 0 forward rolling)
+  Real p_pa = 0;          // inflation pressure, Pa (<= 0: nominal)
+  Real mu_road = 1;       // road friction scale (-)
+  Real pen_rate_mps = 0;  // penetration rate, m/s (> 0 compressing)
+};
+
+// The law's input as both steps form it (the relaxation step and the ring's patch): the
+// kinematic slips (ISO kappa, tan alpha, turn slip phi_t in 1/m) faded out with the low-speed
+// weight w in [0, 1] and the transient slips (kappa_t, tan alpha_t) faded in, because the
+// kinematic slips are not defined at standstill. Not checked: FormedInputWithin next.
+RTIRE_RMATH_INLINE LawInput FormLawInput(const LawPoint& at, Real w, Real kappa_kin, Real tan_alpha_kin,
+                                         Real phit_kin_1pm, Real kappa_t, Real tan_alpha_t) noexcept {
+  const Real fade = Real(1) - w;
+  LawInput s;
+  s.Fz_N = at.Fz_N;
+  s.kappa = fade * kappa_kin + w * kappa_t;
+  s.tan_alpha = fade * tan_alpha_kin + w * tan_alpha_t;
+  s.gamma_rad = at.gamma_rad;
+  s.sin_gamma = at.sin_gamma;
+  s.cos_gamma = at.cos_gamma;
+  s.phit_1pm = fade * phit_kin_1pm;
+  s.vx_mps = at.vx_mps;
+  s.omega_radps = at.omega_radps;
+  s.p_pa = at.p_pa;
+  s.mu_road = at.mu_road;
+  s.kappa_t = kappa_t;
+  s.tan_alpha_t = tan_alpha_t;
+  s.pen_rate_mps = at.pen_rate_mps;
+  return s;
+}
+
 // SanitizeSlipInput's rule for one value (law.cpp): non-finite -> safe (kNonFiniteInput), beyond
 // +-bound -> clamped (kInputClamped), else as is.
 inline Real CleanSlip(Real v, Real safe, Real bound, Health& health) noexcept {

@@ -313,7 +313,6 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
     kd_x = w * p.kv_low_x_Nspm;
     kd_y = w * p.kv_low_y_Nspm;
     const Real den = std::max(abs_vx, s.v_eps_mps);
-    const Real fade = Real(1) - w;
     const Real kappa_kin = -vsx_b / den;
     const Real tan_alpha_kin = vsy_b / den;
     // The low-speed damping force -w k V_s through the slips with the zero-slip stiffnesses (as
@@ -322,20 +321,10 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
     const Real dalpha = Ky_N > 0 ? kd_y * vsy_b / Ky_N : Real(0);
     const Real kappa_t = st.u_m / sx_m + dkappa;
     const Real tan_alpha_t = st.v_m / sy_m + dalpha;  // the patch's slip angle as its tangent
-    LawInput in;  // the law's input (law.h), formed and checked as the relaxation step's
-    in.Fz_N = Fz_N;
-    in.kappa = fade * kappa_kin + w * kappa_t;
-    in.tan_alpha = fade * tan_alpha_kin + w * tan_alpha_t;
-    in.gamma_rad = rim.gamma_rad;
-    rmath::inl::SinCos(rim.gamma_rad, in.sin_gamma, in.cos_gamma);
-    in.phit_1pm = fade * (-rim.yaw_rate_radps / den);
-    in.vx_mps = rim.vx_mps;
-    in.omega_radps = rim.omega_radps;
-    in.p_pa = rim.p_pa;
-    in.mu_road = rim.mu_road;
-    in.kappa_t = kappa_t;
-    in.tan_alpha_t = tan_alpha_t;
-    in.pen_rate_mps = rho_b_dot_mps;
+    // The law's input (law.h), formed and checked as the relaxation step's.
+    LawPoint at{Fz_N, rim.gamma_rad, 0, 1, rim.vx_mps, rim.omega_radps, rim.p_pa, rim.mu_road, rho_b_dot_mps};
+    rmath::inl::SinCos(rim.gamma_rad, at.sin_gamma, at.cos_gamma);
+    LawInput in = FormLawInput(at, w, kappa_kin, tan_alpha_kin, -rim.yaw_rate_radps / den, kappa_t, tan_alpha_t);
     if (!FormedInputWithin(in)) {
       Health h;
       ClampFormedInput(in, h);

@@ -24,6 +24,8 @@ namespace {
 
 using detail::ClampFormedInput;
 using detail::FormedInputWithin;
+using detail::FormLawInput;
+using detail::LawPoint;
 using detail::kLawLimits;
 
 constexpr Real kFdSlip = Real(1e-6);  // slip step of the dF_x/domega finite difference (-)
@@ -484,22 +486,11 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
 
   const Real kappa_t = kappa_def + dkappa;
   const Real tan_alpha_t = tan_alpha_def + dalpha;
-  const Real kappa_iso = fade * c.kin.kappa + w * kappa_t;
-  LawInput s;  // ISO slips for every law (law.h LawInput), checked once below
-  s.Fz_N = c.Fz_N;
-  s.kappa = kappa_iso;
-  s.tan_alpha = fade * c.kin.tan_alpha + w * tan_alpha_t;
-  s.gamma_rad = c.gamma_rad;
-  s.sin_gamma = c.sin_gamma;
-  s.cos_gamma = c.cos_gamma;
-  s.phit_1pm = fade * c.kin.phit_1pm;
-  s.vx_mps = c.vx_mps;
-  s.omega_radps = c.omega_radps;
-  s.p_pa = c.p_pa;
-  s.mu_road = c.mu_road;
-  s.kappa_t = kappa_t;
-  s.tan_alpha_t = tan_alpha_t;
-  s.pen_rate_mps = c.pen_rate_mps;
+  // ISO slips for every law (law.h LawInput), checked once below.
+  const LawPoint at{c.Fz_N, c.gamma_rad, c.sin_gamma, c.cos_gamma, c.vx_mps, c.omega_radps, c.p_pa, c.mu_road,
+                    c.pen_rate_mps};
+  LawInput s = FormLawInput(at, w, c.kin.kappa, c.kin.tan_alpha, c.kin.phit_1pm, kappa_t, tan_alpha_t);
+  const Real kappa_iso = s.kappa;
 
   // Out of the law's bounds: clamped (kInputClamped) as the law's own check would (the same
   // values and bits), here instead of in the law.
