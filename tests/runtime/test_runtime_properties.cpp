@@ -146,8 +146,9 @@ TEST(Outputs, WrenchOnlyGivesTheSameWrenchHealthAndRadiiAsAll) {
       ASSERT_EQ(all.health.bits, wrench.health.bits) << at;
       ASSERT_TRUE(SameBits(all.extras.Re_m, wrench.extras.Re_m)) << at;
       ASSERT_TRUE(SameBits(all.extras.Rl_m, wrench.extras.Rl_m)) << at;
-      // AND Harty and the Magic Formula skip the rest (the point of the option)
-      if (m.kind == KindOf<harty::Params>() || m.kind == KindOf<mf::Params>()) {
+      // AND Harty, the Magic Formula, linear and Fiala skip the rest (the point of the option)
+      if (m.kind == KindOf<harty::Params>() || m.kind == KindOf<mf::Params>() ||
+          m.kind == KindOf<linear::Params>() || m.kind == KindOf<fiala::Params>()) {
         ASSERT_EQ(wrench.extras.sigma_x_m, 0) << at;
         ASSERT_EQ(wrench.extras.Kya_Nprad, 0) << at;
         ASSERT_EQ(wrench.extras.contact_length_m, 0) << at;

@@ -55,17 +55,22 @@ namespace {
 // tan_a: tan(alpha_t), the slip the lateral force reads (the runtime's LawInput gives it; a
 // SlipInput's is taken by the caller). The saturation test |alpha_t| <= alpha_sat is made on the
 // tangents (tan is monotone below pi/2).
+// Outputs::kWrench: the extras but R_e and R_l left 0 (the contact length's sqrt and
+// alpha_sat's atan are the extras' cost).
 template <class In>
-void EvaluateSane(const Params& p, const In& in, Real tan_a, ForceOutput& out) noexcept {
+void EvaluateSane(const Params& p, const In& in, Real tan_a, Outputs outputs, ForceOutput& out) noexcept {
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
   const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
+  const bool extras = outputs == Outputs::kAll;
   ModelExtras& x = out.extras;
-  x.contact_length_m = laws::ContactLength(p.R0_m, rho);
-  x.contact_width_m = p.width_m;
-  x.sigma_x_m = p.sigma_x_m;
-  x.sigma_y_m = p.sigma_y_m;
-  x.kappa_sat = Real(1);  // F_x keeps growing towards U F_z up to the locked wheel
+  if (extras) {
+    x.contact_length_m = laws::ContactLength(p.R0_m, rho);
+    x.contact_width_m = p.width_m;
+    x.sigma_x_m = p.sigma_x_m;
+    x.sigma_y_m = p.sigma_y_m;
+    x.kappa_sat = Real(1);  // F_x keeps growing towards U F_z up to the locked wheel
+  }
 
   Real U = FrictionOfTan(p, in.kappa_t, tan_a, in.mu_road);
   if (U < 0) {  // UMIN >= 0 is validated; mu_road >= 0 sanitised: defensive only
@@ -73,12 +78,14 @@ void EvaluateSane(const Params& p, const In& in, Real tan_a, ForceOutput& out) n
     U = 0;
   }
   const Real UFz = U * Fz;
-  x.mu_x = U;
-  x.mu_y = U;
-  x.Kxk_N = p.Cslip_N;
-  x.Kya_Nprad = -p.Calpha_Nprad;
   const Real tan_sat = Real(3) * UFz / p.Calpha_Nprad;
-  x.alpha_sat_rad = rmath::inl::Atan(tan_sat);
+  if (extras) {
+    x.mu_x = U;
+    x.mu_y = U;
+    x.Kxk_N = p.Cslip_N;
+    x.Kya_Nprad = -p.Calpha_Nprad;
+    x.alpha_sat_rad = rmath::inl::Atan(tan_sat);
+  }
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
     return;
@@ -102,7 +109,7 @@ void EvaluateSane(const Params& p, const In& in, Real tan_a, ForceOutput& out) n
     out.Fy_N = -UFz * (Real(1) - H3) * sa;
     out.Mz_Nm = UFz * p.width_m * (Real(1) - H) * H3 * sa;
     const Real Fy_abs = std::abs(out.Fy_N);
-    x.trail_m = Fy_abs > 0 ? std::abs(out.Mz_Nm) / Fy_abs : p.width_m / Real(3);
+    if (extras) x.trail_m = Fy_abs > 0 ? std::abs(out.Mz_Nm) / Fy_abs : p.width_m / Real(3);
   } else {
     out.Fy_N = -UFz * sa;
     out.Mz_Nm = 0;
@@ -113,15 +120,15 @@ void EvaluateSane(const Params& p, const In& in, Real tan_a, ForceOutput& out) n
 
 }  // namespace
 
-ForceOutput Evaluate(const Params& p, const SlipInput& raw) noexcept {
-  return laws::EvaluateChecked(raw, [&p](const SlipInput& in, ForceOutput& out) noexcept {
-    EvaluateSane(p, in, rmath::inl::Tan(in.alpha_t_rad), out);
+ForceOutput Evaluate(const Params& p, const SlipInput& raw, Outputs outputs) noexcept {
+  return laws::EvaluateChecked(raw, [&p, outputs](const SlipInput& in, ForceOutput& out) noexcept {
+    EvaluateSane(p, in, rmath::inl::Tan(in.alpha_t_rad), outputs, out);
   });
 }
 
-ForceOutput EvaluateInRuntime(const Params& p, const LawInput& in, Outputs) noexcept {
-  return laws::EvaluateWithin(in, [&p](const LawInput& s, ForceOutput& out) noexcept {
-    EvaluateSane(p, s, s.tan_alpha_t, out);
+ForceOutput EvaluateInRuntime(const Params& p, const LawInput& in, Outputs outputs) noexcept {
+  return laws::EvaluateWithin(in, [&p, outputs](const LawInput& s, ForceOutput& out) noexcept {
+    EvaluateSane(p, s, s.tan_alpha_t, outputs, out);
   });
 }
 

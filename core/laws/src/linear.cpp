@@ -54,10 +54,13 @@ void EvaluateSane(const Params& p, const In& in, Real s_alpha, Outputs outputs, 
   const Real Fz = in.Fz_N;
   const Real rho = laws::Deflection(Fz, p.Kz_Npm, p.R0_m);
   const Real Rl = laws::SetLoadedRadius(out.extras, p.R0_m, rho, p.Kz_Npm);
+  const bool extras = outputs == Outputs::kAll;  // kWrench: the extras but R_e and R_l left 0
   ModelExtras& x = out.extras;
-  x.contact_length_m = laws::ContactLength(p.R0_m, rho);
-  x.contact_width_m = p.width_m;
-  if (outputs == Outputs::kAll) laws::SetZeroSlipExtras(ZeroSlipProperties(p, laws::PointAt(Fz, in.mu_road)), x);
+  if (extras) {
+    x.contact_length_m = laws::ContactLength(p.R0_m, rho);
+    x.contact_width_m = p.width_m;
+    laws::SetZeroSlipExtras(ZeroSlipProperties(p, laws::PointAt(Fz, in.mu_road)), x);
+  }
   if (!(Fz > 0)) {
     out.health.Raise(Health::kAirborne);
     return;
@@ -67,6 +70,7 @@ void EvaluateSane(const Params& p, const In& in, Real s_alpha, Outputs outputs, 
   out.Fy_N = -g * (p.Calpha_Nprad * s_alpha + p.Cgamma_Nprad * in.gamma_rad) + p.Fy0_N;
   out.Mz_Nm = g * (p.CMalpha_Nmprad * s_alpha + p.CMgamma_Nmprad * in.gamma_rad);
   out.My_Nm = -p.crr_m * Fz * laws::RollingDirection(in, Rl);
+  if (!extras) return;
   x.trail_m = p.Calpha_Nprad > 0 ? p.CMalpha_Nmprad / p.Calpha_Nprad : Real(0);
   x.mu_x = in.mu_road;
   x.mu_y = in.mu_road;

@@ -151,8 +151,8 @@ struct ForceOutput {
 enum class Outputs : std::uint8_t {
   kAll = 0,     ///< wrench, health and every ModelExtras field (the default)
   /// Wrench, health, ModelExtras::Re_m and Rl_m. Harty and the Magic Formula leave the other
-  /// extras 0; linear, HSRI and foundation leave the zero-slip ones (K_xk, K_ya, sigma, the
-  /// saturation slips) 0; Fiala and the brush compute them anyway.
+  /// extras 0; linear and Fiala all but rho_m and Cz_Npm; HSRI and foundation the zero-slip ones
+  /// (K_xk, K_ya, sigma, the saturation slips); the brush computes them anyway.
   kWrench = 1,
 };
 

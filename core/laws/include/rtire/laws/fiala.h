@@ -58,7 +58,7 @@ Status Validate(const Params& p, LoadError& err) noexcept;
 Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps) noexcept;
 /// Friction U of the comprehensive slip (before any floor), times mu_road.
 Real Friction(const Params& p, Real kappa, Real alpha_rad, Real mu_road) noexcept;
-ForceOutput Evaluate(const Params& p, const SlipInput& in) noexcept;
+ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs outputs = Outputs::kAll) noexcept;
 /// The geometry and vertical properties the runtime needs (model.h ModelGeometry).
 ModelGeometry Geometry(const Params& p) noexcept;
 /// The runtime's zero-slip properties at z (model.h RuntimeProperties): the extras Evaluate
@@ -68,8 +68,6 @@ RuntimeProperties ZeroSlipProperties(const Params& p, const ZeroSlipPoint& z) no
 inline Real VerticalForce(const Params& p, Real pen_m, Real pen_rate_mps, const SlipInput&) noexcept {
   return VerticalForce(p, pen_m, pen_rate_mps);
 }
-/// Evaluate in the registry's form: this law computes its extras either way.
-inline ForceOutput Evaluate(const Params& p, const SlipInput& in, Outputs) noexcept { return Evaluate(p, in); }
 
 /// The law's physical facts the rig checks (rtire/law.h LawTraits).
 constexpr LawTraits Traits(const Params&) noexcept {
