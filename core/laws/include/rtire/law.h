@@ -151,8 +151,8 @@ struct ForceOutput {
 enum class Outputs : std::uint8_t {
   kAll = 0,     ///< wrench, health and every ModelExtras field (the default)
   /// Wrench, health, ModelExtras::Re_m and Rl_m. Harty and the Magic Formula leave the other
-  /// extras 0; linear, HSRI and foundation leave the zero-slip ones (K_xk, K_ya, sigma, the
-  /// saturation slips) 0; Fiala and the brush compute them anyway.
+  /// extras 0; linear and Fiala all but rho_m and Cz_Npm; HSRI and foundation the zero-slip ones
+  /// (K_xk, K_ya, sigma, the saturation slips); the brush computes them anyway.
   kWrench = 1,
 };
 
@@ -184,8 +184,10 @@ struct LawTraits {
 };
 
 // Prepared: each law's `Prepared` is its `Params` (the file's parameters, nothing else) with the
-// constants the law derives from them once, built by the law's `Prepare(const Params&)`. A Model
-// holds the Prepared (MakeModel and LoadModel prepare), the law evaluates it, the model blob
+// constants the law derives from them once, derived in place by the law's
+// `PrepareInPlace(Prepared&)` (`Prepare(const Params&)` returns a Prepared made through it). A
+// Model holds the Prepared (MakeModel and LoadModel prepare its member in place), the law
+// evaluates it (only on a Prepared: its constants are never derived per call), the model blob
 // stores the Params alone and prepares on load. A law that derives nothing has
 // `using Prepared = Params`.
 
