@@ -326,6 +326,41 @@ TEST(RingSteadyState, SettledForcesEqualTheLawsSteadyStateWithin1e6) {
   EXPECT_NEAR(o.contact.Mz_Nm / law.Mz_Nm, 1, 1e-6);
 }
 
+TEST(RingYaw, SteadySeriesYawStiffnessIsTheFilesYawStiffness) {
+  // GIVEN swift_car rolling freely at 10 m/s with alpha 0.02 rad near FNOMIN: the law's M_z
+  const Model m = SwiftCar();
+  Tire t = Configured(m, 1'000'000);
+  const RingPrepared& p = t.ring();
+  const Static st = RingStatic(m, p, m.mf.FNOMIN);
+  const double h = R0(m) - st.rho_rim_m;
+  StepOutput o;
+  WheelInput in = Rim(h, 10, 0.2, 10 / h);
+  for (int i = 0; i < 100; ++i) ASSERT_EQ(t.Step(in, o), StepStatus::kAccepted);
+  in.omega_radps = 10 / o.Re_m;
+  t.Reset();
+  for (int i = 0; i < 6000; ++i) ASSERT_EQ(t.Step(in, o), StepStatus::kAccepted);
+  // THEN the residual yaw spring carries the law's M_z (the patch's yaw beta), and the yaw
+  // deflection rim to patch (the belt's psi + beta) is M_z / YAW_STIFFNESS: the belt's psi also
+  // carries the patch force's moment about the belt centre (its lateral and fore-aft offsets),
+  // 2e-5 of M_z at free rolling, hence the bound 1e-3; without beta the ratio is c_rpsi / (c_bpsi +
+  // c_rpsi) = 0.15
+  const RingState& r = t.state().ring;
+  const double Mz = o.contact.Mz_Nm;
+  ASSERT_GT(std::abs(Mz), 1.0);
+  const double total_rad = r.psi_rad + r.beta_rad;
+  std::printf("yaw: M_z %.4f N m, c_rpsi beta %.6f N m, psi %.4e + beta %.4e = %.4e rad vs M_z/K %.4e (%+.3f %%)\n",
+              Mz, p.c_rpsi * r.beta_rad, r.psi_rad, r.beta_rad, total_rad, Mz / m.mf.YAW_STIFFNESS,
+              100 * (total_rad * m.mf.YAW_STIFFNESS / Mz - 1));
+  EXPECT_NEAR(p.c_rpsi * r.beta_rad / Mz, 1, 1e-6);
+  EXPECT_NEAR(total_rad * m.mf.YAW_STIFFNESS / Mz, 1, 1e-3);
+  // AND the belt's yaw rate over the rim turns the patch: the law's turn slip is -(r + wpsi) / V_x
+  TireState s = t.state();
+  s.ring.wpsi_radps = 0.5;
+  t.Restore(s);
+  ASSERT_EQ(t.Step(in, o), StepStatus::kAccepted);
+  EXPECT_NEAR(t.diagnostics().phit_1pm, -0.5 / 10, 1e-12);
+}
+
 // Amplitude of a sinusoid at f_Hz in x (least squares over whole periods), from t0 on.
 double Amplitude(const std::vector<double>& x, double dt, double f_Hz, double t0) {
   double c = 0, s = 0;

@@ -144,6 +144,8 @@ Status PrepareRing(const RingStructure& s, Real Cz_Npm, Real Cx_Npm, Real Cy_Npm
   p.k_rz_Nspm = s.damp_residual_s * p.c_rz;
   p.kv_low_x_Nspm = s.damp_vlow_s * p.c_rx;
   p.kv_low_y_Nspm = s.damp_vlow_s * p.c_ry;
+  p.k_rpsi_Nmsprad = s.damp_residual_s * p.c_rpsi;
+  p.kv_low_psi_Nmsprad = s.damp_vlow_s * p.c_rpsi;
   p.Cz_Npm = Cz_Npm;
   p.s_z = p.c_rz / Cz_Npm;
   // The stiffest mode (vertical, loaded: the sidewall and the residual spring in parallel) below
@@ -203,6 +205,8 @@ namespace detail {
 // The patch's coupling to the belt for the integration's Jacobian, at the step's start.
 struct Coupling {
   Real r_m = 0, c_rx = 0, c_ry = 0, lam_x = 0, lam_y = 0, kd_x = 0, kd_y = 0, vsx_b = 0, vsy_b = 0, Fz_N = 0;
+  Real kd_psi = 0;          // the patch's low-speed yaw damping w DAMP_VLOW c_rpsi, N m s/rad
+  Real yaw_rate_radps = 0;  // the rim's yaw rate about z_W, rad/s
   Vec3 a_W = Vec3::Zero();
   Real Re_m = 0;  // the patch's effective rolling radius, m
 };
@@ -291,18 +295,25 @@ void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Re
     out.next.v_m = out.in_contact ? Clamp(st.v_m + dq[4], v_lim) : Real(0);
     out.limited = out.limited || (out.in_contact && std::abs(st.v_m + dq[4]) > v_lim);
   }
-  // Yaw, q = [psi, wpsi]: driven by M_z (explicit), it loads the rim; its angle does not turn the
-  // patch's slip (the steady state is the law's at the rim's slips, whose fit holds the carcass'
-  // yaw compliance already).
+  // Yaw, q = [psi, wpsi]: driven by the patch's yaw moment M_p = M_z - kd_psi (r + wpsi) (the
+  // law's, explicit; the low-speed damping on the belt's yaw rate over the road, implicit) and the
+  // lever's moment of the patch force. The patch is massless: its residual yaw spring and damper
+  // pass M_p to the belt whole, c_rpsi beta + k_rpsi beta' = M_p, so that beta is the residual
+  // deflection (c_rpsi beta = M_z at rest: the series yaw stiffness is YAW_STIFFNESS). beta by
+  // implicit Euler with M_p held: L-stable, beta = M_p / c_rpsi for k_rpsi = 0. Neither angle turns
+  // the patch's slip (the law's fit holds the carcass' yaw compliance already: M_z counted once).
   {
     const Real Ii = Real(1) / p.Ixx_kgm2;
-    const Real fq[2] = {st.wpsi_radps, (-p.c_bpsi * st.psi_rad - p.k_bpsi * st.wpsi_radps + M_W.z()) * Ii};
+    const Real Mp0 = f.Mz_Nm - k.kd_psi * (k.yaw_rate_radps + st.wpsi_radps);
+    const Real fq[2] = {st.wpsi_radps, (-p.c_bpsi * st.psi_rad - p.k_bpsi * st.wpsi_radps + M_W.z() -
+                                        k.kd_psi * (k.yaw_rate_radps + st.wpsi_radps)) * Ii};
     Real dq[2];
-    OscillatorStep(p.c_bpsi * Ii, p.k_bpsi * Ii, fq, dt, dq);
+    OscillatorStep(p.c_bpsi * Ii, (p.k_bpsi + k.kd_psi) * Ii, fq, dt, dq);
     out.next.psi_rad = st.psi_rad + dq[0];
     out.next.wpsi_radps = st.wpsi_radps + dq[1];
+    out.next.beta_rad = (p.k_rpsi_Nmsprad * st.beta_rad + dt * Mp0) / (p.k_rpsi_Nmsprad + dt * p.c_rpsi);
   }
-  if (!out.in_contact) out.next.u_m = out.next.v_m = 0;
+  if (!out.in_contact) out.next.u_m = out.next.v_m = out.next.beta_rad = 0;
 
 }
 
@@ -343,7 +354,7 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
   // The patch: slip velocities of the belt's contact point (the ring's rates move it), the
   // patch's first-order states u, v, the law on their slips.
   Real c_rx = 0, c_ry = 0, lam_x = 0, lam_y = 0, kd_x = 0, kd_y = 0;
-  Real vsx_b = 0, vsy_b = 0;
+  Real vsx_b = 0, vsy_b = 0, k_psi = 0;
   const Real w = out.in_contact ? LowSpeedWeight(rim.vx_mps, s.v_low_mps) : Real(0);
   out.low_speed_weight = w;
   if (out.in_contact) {
@@ -362,6 +373,7 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
     c_ry = Ky_N / sy_m;
     kd_x = w * p.kv_low_x_Nspm;
     kd_y = w * p.kv_low_y_Nspm;
+    k_psi = w * p.kv_low_psi_Nmsprad;
     const Real den = std::max(abs_vx, s.v_eps_mps);
     const Real fade = Real(1) - w;
     const Real kappa_kin = -vsx_b / den;
@@ -378,7 +390,10 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
     in.tan_alpha = fade * tan_alpha_kin + w * tan_alpha_t;
     in.gamma_rad = rim.gamma_rad;
     rmath::inl::SinCos(rim.gamma_rad, in.sin_gamma, in.cos_gamma);
-    in.phit_1pm = fade * (-rim.yaw_rate_radps / den);
+    // The patch's yaw rate over the road turns it: the rim's and the belt's relative to the rim
+    // (zero at steady state, so the steady state is the law's at the rim's slips). beta's own
+    // rate is left out: it follows the law's M_z, which this input gives (no algebraic loop).
+    in.phit_1pm = fade * (-(rim.yaw_rate_radps + st.wpsi_radps) / den);
     in.vx_mps = rim.vx_mps;
     in.omega_radps = rim.omega_radps;
     in.p_pa = rim.p_pa;
@@ -415,6 +430,8 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
   k.vsy_b = vsy_b;
   k.Fz_N = Fz_N;
   k.a_W = a_W;
+  k.kd_psi = k_psi;
+  k.yaw_rate_radps = rim.yaw_rate_radps;
   k.Re_m = out.Re_m;
   Real spin_dq[5] = {0, 0, 0, 0, 0};
   Integrate(p, st, k, s.dt_s, out, s.spin_linearisation, spin_dq);

@@ -678,7 +678,7 @@ namespace {
 
 Real Z(const RingState& r) noexcept {
   return Z(r.x_m) + Z(r.vx_mps) + Z(r.theta_rad) + Z(r.wtheta_radps) + Z(r.u_m) + Z(r.z_m) + Z(r.vz_mps) +
-         Z(r.y_m) + Z(r.vy_mps) + Z(r.phi_rad) + Z(r.wphi_radps) + Z(r.psi_rad) + Z(r.wpsi_radps) + Z(r.v_m);
+         Z(r.y_m) + Z(r.vy_mps) + Z(r.phi_rad) + Z(r.wphi_radps) + Z(r.psi_rad) + Z(r.wpsi_radps) + Z(r.v_m) + Z(r.beta_rad);
 }
 
 }  // namespace

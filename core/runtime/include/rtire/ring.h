@@ -7,7 +7,7 @@
 // (about y_W, wind-up: > 0 in the sense of forward rolling) and psi (about z_W, yaw). Sidewall
 // springs and dampers join it to the rim, one per degree of freedom. Between the ring and the
 // road: residual springs in series (so that the series stiffnesses are the tyre's totals) and a
-// massless contact patch with its own first-order slip states u, v (the residual deflections),
+// massless contact patch with its own first-order states u, v, beta (the residual deflections),
 // on which the law's steady state acts: F_x = F(kappa_t = u/sigma_rx), F_y = F(tan alpha_t =
 // v/sigma_ry), with sigma_r = K/c_r, so that K kappa_t = c_r u in the linear range.
 //
@@ -80,6 +80,10 @@ struct RingPrepared {
   /// laterally 1/c_by (+ lever^2/c_bphi where lateral_total_met). The step completes the law's
   /// totals at its load and pressure with them (docs/comfort.md "Parameters").
   Real inv_side_x = 0, inv_side_y = 0;
+  /// The residual yaw spring's damper DAMP_RESIDUAL c_rpsi, N m s/rad: with c_rpsi it carries the
+  /// patch's yaw moment to the belt (the patch's yaw state beta, docs/comfort.md "Yaw").
+  Real k_rpsi_Nmsprad = 0;
+  Real kv_low_psi_Nmsprad = 0;  ///< the patch's low-speed yaw damping DAMP_VLOW c_rpsi, N m s/rad
 };
 
 /// The ring's mutable state, relative to the rim (part of TireState: snapshot and replay keep it).
@@ -97,7 +101,9 @@ struct RingState {
   Real rim_vx_E_mps = 0, rim_vy_E_mps = 0, rim_vz_E_mps = 0;  ///< rim centre velocity, E, m/s
   Real rim_omega_radps = 0;            ///< rim spin rate, rad/s (> 0 forward rolling)
   Real rim_known = 0;                  ///< 1 once a step has recorded the rim's motion (0 after Reset)
-  Real reserved = 0;                   ///< padding made explicit (always 0): an even count of Reals
+  /// The patch's yaw relative to the belt about z_W, rad (> 0 counter-clockwise seen from above):
+  /// the residual yaw spring's deflection, c_rpsi beta -> M_z at steady state (docs/comfort.md "Yaw").
+  Real beta_rad = 0;
 };
 static_assert(std::is_trivially_copyable_v<RingState>, "snapshot/replay copy the state");
 
