@@ -93,6 +93,13 @@ void OscillatorStep(Real a, Real b, const Real (&f)[2], Real dt_s, Real (&dq)[2]
 
 Real Clamp(Real v, Real lim) noexcept { return std::clamp(v, -lim, lim); }
 
+// The residual yaw spring's damper DAMP_RESIDUAL c_rpsi and the patch's low-speed yaw damping
+// DAMP_VLOW c_rpsi, N m s/rad, from the prepared ratios k_rz / c_rz = DAMP_RESIDUAL and
+// kv_low_x / c_rx = DAMP_VLOW (c_rz, c_rx > 0 once prepared): RingPrepared keeps its size (the C
+// ABI's and the targets' memory figures).
+Real ResidualYawDamper(const RingPrepared& p) noexcept { return p.c_rpsi * (p.k_rz_Nspm / p.c_rz); }
+Real LowSpeedYawDamper(const RingPrepared& p) noexcept { return p.c_rpsi * (p.kv_low_x_Nspm / p.c_rx); }
+
 // The residual spring that completes the law's total K/sigma at this load and pressure (MF 6.x:
 // LONGITUDINAL_STIFFNESS (1 + PCFX1 dfz + PCFX2 dfz^2)(1 + PCFX3 dpi), laterally PCFY):
 // 1/c_r = sigma/K - 1/c_side. The prepared one where the law has no lag or where the total
@@ -144,8 +151,6 @@ Status PrepareRing(const RingStructure& s, Real Cz_Npm, Real Cx_Npm, Real Cy_Npm
   p.k_rz_Nspm = s.damp_residual_s * p.c_rz;
   p.kv_low_x_Nspm = s.damp_vlow_s * p.c_rx;
   p.kv_low_y_Nspm = s.damp_vlow_s * p.c_ry;
-  p.k_rpsi_Nmsprad = s.damp_residual_s * p.c_rpsi;
-  p.kv_low_psi_Nmsprad = s.damp_vlow_s * p.c_rpsi;
   p.Cz_Npm = Cz_Npm;
   p.s_z = p.c_rz / Cz_Npm;
   // The stiffest mode (vertical, loaded: the sidewall and the residual spring in parallel) below
@@ -311,7 +316,8 @@ void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Re
     OscillatorStep(p.c_bpsi * Ii, (p.k_bpsi + k.kd_psi) * Ii, fq, dt, dq);
     out.next.psi_rad = st.psi_rad + dq[0];
     out.next.wpsi_radps = st.wpsi_radps + dq[1];
-    out.next.beta_rad = (p.k_rpsi_Nmsprad * st.beta_rad + dt * Mp0) / (p.k_rpsi_Nmsprad + dt * p.c_rpsi);
+    const Real k_rpsi = ResidualYawDamper(p);
+    out.next.beta_rad = (k_rpsi * st.beta_rad + dt * Mp0) / (k_rpsi + dt * p.c_rpsi);
   }
   if (!out.in_contact) out.next.u_m = out.next.v_m = out.next.beta_rad = 0;
 
@@ -373,7 +379,7 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
     c_ry = Ky_N / sy_m;
     kd_x = w * p.kv_low_x_Nspm;
     kd_y = w * p.kv_low_y_Nspm;
-    k_psi = w * p.kv_low_psi_Nmsprad;
+    k_psi = w * LowSpeedYawDamper(p);
     const Real den = std::max(abs_vx, s.v_eps_mps);
     const Real fade = Real(1) - w;
     const Real kappa_kin = -vsx_b / den;

@@ -80,10 +80,6 @@ struct RingPrepared {
   /// laterally 1/c_by (+ lever^2/c_bphi where lateral_total_met). The step completes the law's
   /// totals at its load and pressure with them (docs/comfort.md "Parameters").
   Real inv_side_x = 0, inv_side_y = 0;
-  /// The residual yaw spring's damper DAMP_RESIDUAL c_rpsi, N m s/rad: with c_rpsi it carries the
-  /// patch's yaw moment to the belt (the patch's yaw state beta, docs/comfort.md "Yaw").
-  Real k_rpsi_Nmsprad = 0;
-  Real kv_low_psi_Nmsprad = 0;  ///< the patch's low-speed yaw damping DAMP_VLOW c_rpsi, N m s/rad
 };
 
 /// The ring's mutable state, relative to the rim (part of TireState: snapshot and replay keep it).
