@@ -316,8 +316,10 @@ void Integrate(const RingPrepared& p, const RingState& st, const Coupling& k, Re
     OscillatorStep(p.c_bpsi * Ii, (p.k_bpsi + k.kd_psi) * Ii, fq, dt, dq);
     out.next.psi_rad = st.psi_rad + dq[0];
     out.next.wpsi_radps = st.wpsi_radps + dq[1];
-    const Real k_rpsi = ResidualYawDamper(p);
-    out.next.beta_rad = (k_rpsi * st.beta_rad + dt * Mp0) / (k_rpsi + dt * p.c_rpsi);
+    if (out.in_contact) {
+      const Real k_rpsi = ResidualYawDamper(p);
+      out.next.beta_rad = (k_rpsi * st.beta_rad + dt * Mp0) / (k_rpsi + dt * p.c_rpsi);
+    }
   }
   if (!out.in_contact) out.next.u_m = out.next.v_m = out.next.beta_rad = 0;
 
