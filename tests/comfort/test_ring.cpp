@@ -361,6 +361,40 @@ TEST(RingYaw, SteadySeriesYawStiffnessIsTheFilesYawStiffness) {
   EXPECT_NEAR(t.diagnostics().phit_1pm, -0.5 / 10, 1e-12);
 }
 
+// The belt's yaw rung from psi = 1e-3 rad on the flat at standstill (rim held at FNOMIN's height):
+// the largest |psi| in [t0, t0 + 25 ms].
+double StandstillYawAmplitude(const Model& m, double t0) {
+  Tire t = Configured(m, 500'000);
+  const Static st = RingStatic(m, t.ring(), m.mf.FNOMIN);
+  const WheelInput in = Rim(R0(m) - st.rho_rim_m);
+  StepOutput o;
+  for (int i = 0; i < 2000; ++i) EXPECT_EQ(t.Step(in, o), StepStatus::kAccepted);
+  TireState s = t.state();
+  s.ring.psi_rad = 1e-3;
+  t.Restore(s);
+  double peak = 0;
+  for (int i = 1; i <= static_cast<int>((t0 + 0.025) / 5e-4); ++i) {
+    EXPECT_EQ(t.Step(in, o), StepStatus::kAccepted);
+    if (i * 5e-4 >= t0) peak = std::max(peak, std::abs(t.state().ring.psi_rad));
+  }
+  return peak;
+}
+
+TEST(RingYaw, LowSpeedYawDampingDecaysTheBeltsYawAsItsClosedForm) {
+  // GIVEN swift_car loaded at standstill (low-speed weight 1), with and without DAMP_VLOW
+  const Model m = SwiftCar();
+  Model undamped = m;
+  undamped.mf.DAMP_VLOW = 0;
+  const RingPrepared p = Configured(m, 500'000).ring();
+  // THEN the belt's yaw decays faster by exp(-k_vpsi t / (2 BELT_IXX)), k_vpsi = DAMP_VLOW c_rpsi
+  // (the yaw block is a damped oscillator: the law gives no M_z at zero slip): bound 1 %
+  const double t0 = 0.1;
+  const double ratio = StandstillYawAmplitude(m, t0) / StandstillYawAmplitude(undamped, t0);
+  const double expected = std::exp(-m.mf.DAMP_VLOW * p.c_rpsi * t0 / (2 * p.Ixx_kgm2));
+  std::printf("standstill yaw decay at %.2f s: DAMP_VLOW on/off %.4f, closed form %.4f\n", t0, ratio, expected);
+  EXPECT_NEAR(ratio / expected, 1, 0.01);
+}
+
 // Amplitude of a sinusoid at f_Hz in x (least squares over whole periods), from t0 on.
 double Amplitude(const std::vector<double>& x, double dt, double f_Hz, double t0) {
   double c = 0, s = 0;
