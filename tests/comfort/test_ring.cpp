@@ -613,7 +613,7 @@ TEST(RingSpin, CentreMomentDerivativeMatchesAFiniteDifferenceOfTheStep) {
   ASSERT_EQ(t.Configure(m, cfg, Dt{1'000'000}), Status::kOk);
   ASSERT_TRUE(t.ring().active);
   const double h = R0(m) - RingStatic(m, t.ring(), m.mf.FNOMIN).rho_rim_m;
-  // braking at 10 m/s (kappa about -0.03) and creeping at 0.3 m/s (the patch's low-speed damping)
+  // braking at 10 m/s (kappa about -0.03) and creeping at 0.3 m/s (the low-speed dampers)
   for (const double V : {10.0, 0.3}) {
     t.Reset();
     StepOutput o;
@@ -633,8 +633,8 @@ TEST(RingSpin, CentreMomentDerivativeMatchesAFiniteDifferenceOfTheStep) {
     EXPECT_LT(D, 0) << V;  // the tyre resists a faster spin
     EXPECT_NEAR(D / fd, 1, 1e-3) << V;
     // the figures docs/comfort.md quotes
-    EXPECT_NEAR(D, V > 1 ? -99.2931 : -99.5257, 5e-4) << V;
-    EXPECT_NEAR(fd, V > 1 ? -99.2942 : -99.5255, 5e-4) << V;
+    EXPECT_NEAR(D, V > 1 ? -99.2931 : -1938.2591, 5e-4) << V;
+    EXPECT_NEAR(fd, V > 1 ? -99.2942 : -1938.2598, 5e-4) << V;
   }
 }
 

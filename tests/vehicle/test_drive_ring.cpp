@@ -5,6 +5,7 @@
 // refused with a message naming them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -113,6 +114,34 @@ TEST(DriveRing, RideOverACleatRaisesTheWheelLoadPeakAndASteadyCornerAgrees) {
             0);
   EXPECT_NE(Slurp(log).find("\ntyre-dynamics ring\ntyres builtin:swift_car\n"), std::string::npos);
   EXPECT_EQ(Drive({"--check", log}), 0);
+  fs::remove_all(dir);
+}
+
+// GIVEN the small car on swift_car tyres on the ring, two-track model WHEN it brakes to a stop
+// (--manoeuvre brake, wheels locked at the end) THEN every check passes and at the end |v_x| <
+// 1e-3 m/s, the manoeuvre's "held at rest": the rim's low-speed damper (docs/comfort.md "Low
+// speed") damps the car's fore-aft rocking on its tyres. Without it the locked car rocked on
+// (F_x +-700 N; 0.0231 m/s at the end, 0.0641 m/s the largest over the last 0.5 s).
+TEST(DriveRing, TheBrakedCarOnTheRingIsHeldAtRest) {
+  const fs::path dir = fs::temp_directory_path() / "rtire_test_drive_ring_brake";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(Drive({"--tyres", "builtin:swift_car", "--model", "two-track", "--manoeuvre", "brake", "--tyre-dynamics",
+                   "ring", "--out", dir.string()}),
+            0)
+      << Slurp(dir / "summary.md");
+  const std::string csv = Slurp(dir / "brake.csv");
+  EXPECT_TRUE(AllFinite(csv));
+  const std::vector<double> vx = Column(csv, "vx_mps");
+  ASSERT_FALSE(vx.empty());
+  // The last 0.5 s (the car stops at about 3.4 s of 8): no rocking left, not just a zero crossing.
+  double worst = 0;
+  for (std::size_t i = vx.size() - std::min<std::size_t>(vx.size(), 500); i < vx.size(); ++i)
+    worst = std::fmax(worst, std::fabs(vx[i]));
+  std::printf("[drive ring] brake: |v_x| at the end %.3g m/s, largest over the last 0.5 s %.3g m/s\n",
+              std::fabs(vx.back()), worst);
+  EXPECT_LT(std::fabs(vx.back()), 1e-3);
+  EXPECT_LT(worst, 1e-3);
   fs::remove_all(dir);
 }
 

@@ -16,6 +16,7 @@
 #include "ring_step.h"
 #include "rmath_inline.h"
 #include "runtime_entries.h"
+#include "transient_inline.h"  // LowSpeedDamping
 #include "rtire/laws/mf.h"
 #include "rtire/transient.h"
 
@@ -363,6 +364,8 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
   // patch's first-order states u, v, the law on their slips.
   Real c_rx = 0, c_ry = 0, lam_x = 0, lam_y = 0, kd_x = 0, kd_y = 0;
   Real vsx_b = 0, vsy_b = 0, k_psi = 0;
+  Vec3 F_low_W_N = Vec3::Zero();  // the rim's low-speed damper, rim to road at P, N
+  Real kr_x = 0;                  // its fore-aft coefficient, N s/m
   const Real w = out.in_contact ? LowSpeedWeight(rim.vx_mps, s.v_low_mps) : Real(0);
   out.low_speed_weight = w;
   if (out.in_contact) {
@@ -389,6 +392,19 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
     // the relaxation step does; Kya < 0 for a normal tyre).
     const Real dkappa = Kx_N > 0 ? -kd_x * vsx_b / Kx_N : Real(0);
     const Real dalpha = Ky_N > 0 ? kd_y * vsy_b / Ky_N : Real(0);
+    // The relaxation runtime's low-speed damper (tire.cpp), in parallel with the whole tyre from
+    // the rim to the road, on the rim's slip velocity: the carried mass F_z/g rides on the tyre's
+    // total stiffness K/sigma (docs/comfort.md "Low speed"). On the rim directly, not through the
+    // belt: fed back through the belt's inertia it would excite the wind-up mode. Only below
+    // V_low (w > 0): the rolling step pays nothing for it.
+    if (w > 0 && s.gravity_mps2 > 0) {
+      const Real mass_kg = Fz_N / s.gravity_mps2;
+      kr_x = w * LowSpeedDamping(s.lowspeed_damping_Nspm, s.lowspeed_zeta, mass_kg, Kx_N,
+                                 std::max(x.sigma_x_m, kNoLagSigma_m));
+      const Real kr_y = w * LowSpeedDamping(s.lowspeed_damping_Nspm, s.lowspeed_zeta, mass_kg, Ky_N,
+                                            std::max(x.sigma_y_m, kNoLagSigma_m));
+      F_low_W_N = Vec3(-kr_x * (rim.vx_mps - out.Re_m * rim.omega_radps), -kr_y * rim.vy_mps, 0);
+    }
     const Real kappa_t = st.u_m / sx_m + dkappa;
     const Real tan_alpha_t = st.v_m / sy_m + dalpha;  // the patch's slip angle as its tangent
     // The law's input (law.h), formed and checked as the relaxation step's. The patch's yaw rate
@@ -441,15 +457,19 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
   const Vec3 M_side(p.c_bphi * n.phi_rad + p.k_bphi * n.wphi_radps,
                     p.c_btheta * n.theta_rad + p.k_btheta * n.wtheta_radps,
                     p.c_bpsi * n.psi_rad + p.k_bpsi * n.wpsi_radps);
-  out.F_rim_W_N = F_side;
   const Vec3 d_next(n.x_m, n.y_m, n.z_m);
-  out.M_rim_W_Nm = M_side + d_next.cross(F_side);
+  // The low-speed damper's force acts at P, rim.lever_W_m from the rim centre; the road feels it
+  // too (the contact wrench's).
+  out.F_rim_W_N = F_side + F_low_W_N;
+  out.M_rim_W_Nm = M_side + d_next.cross(F_side) + rim.lever_W_m.cross(F_low_W_N);
+  out.patch.Fx_N += F_low_W_N.x();
+  out.patch.Fy_N += F_low_W_N.y();
   if (s.spin_linearisation) {
     // Only the in-plane states move with omega: x (the offset's lever and the fore-aft force) and
     // theta (the wind-up sidewall).
     const Vec3 dd(spin_dq[0], 0, 0), dF(p.c_bx * spin_dq[0] + p.k_bx * spin_dq[1], 0, 0);
     out.dM_rim_domega_W = Vec3(0, p.c_btheta * spin_dq[2] + p.k_btheta * spin_dq[3], 0) + dd.cross(F_side) +
-                          d_next.cross(dF);
+                          d_next.cross(dF) + rim.lever_W_m.cross(Vec3(kr_x * out.Re_m, 0, 0));
   }
 }
 

@@ -36,6 +36,11 @@ struct RingSettings {
   bool continuous_touchdown = true;
   /// Also the rim moment's derivative with respect to the rim's spin rate (RingResult::dM_rim_domega_W)
   bool spin_linearisation = false;
+  /// The relaxation runtime's low-speed damping on the rim's slip velocity (TireConfig's fields):
+  /// zeta times critical against F_z/g on the tyre's total stiffness K/sigma, or fixed when > 0
+  Real lowspeed_zeta = 1;
+  Real lowspeed_damping_Nspm = 0;  ///< N s/m
+  Real gravity_mps2 = Real(9.80665);  ///< m/s^2
 };
 
 /// One step's result. `next` is the state after the step; the patch wrench is the law's at the

@@ -470,17 +470,14 @@ RTIRE_RMATH_INLINE StepStatus Tire::Advance(const ContactState& c, const Runtime
   Real kx = 0;
   if (w > 0 || (groups & kDiagSlips) != 0) {
     const Real sx_m = std::max(lag_x ? rp.sigma_x_m : Real(0), kNoLagSigma_m);
-    kx = cfg.lowspeed_damping_Nspm > 0 ? cfg.lowspeed_damping_Nspm
-                                       : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Kx_N / sx_m);
+    kx = detail::LowSpeedDamping(cfg.lowspeed_damping_Nspm, cfg.lowspeed_zeta, mass_kg, Kx_N, sx_m);
   }
   Real dkappa = 0, dalpha = 0;
   if (w > 0 && Kx_N > 0) dkappa = -w * kx * c.kin.vsx_mps / Kx_N;
   // Kya < 0 for a normal tyre: F_y ~ Kya alpha, so -k v_sy needs alpha += k v_sy / |Kya| (added
   // to tan alpha_t: the same to first order in the small slips of the low-speed range).
   if (w > 0 && Ky_N > 0) {
-    const Real ky = cfg.lowspeed_damping_Nspm > 0
-                        ? cfg.lowspeed_damping_Nspm
-                        : cfg.lowspeed_zeta * Real(2) * std::sqrt(mass_kg * Ky_N / sy_m);
+    const Real ky = detail::LowSpeedDamping(cfg.lowspeed_damping_Nspm, cfg.lowspeed_zeta, mass_kg, Ky_N, sy_m);
     dalpha = w * ky * c.kin.vsy_mps / Ky_N;
   }
 
@@ -709,7 +706,8 @@ StepStatus Tire::RingAdvance(const WheelInput& in, const ContactKinematics& k, R
   }
   const bool spin = (groups & kDiagSpinLinearisation) != 0;
   const detail::RingSettings settings{dt_s_, v_low_mps_, config_.v_eps_mps, config_.slip_limits.Fz_max_N,
-                                      config_.continuous_touchdown, spin};
+                                      config_.continuous_touchdown, spin,
+                                      config_.lowspeed_zeta,  config_.lowspeed_damping_Nspm, config_.gravity_mps2};
   const bool extras = (groups & kDiagLawExtras) != 0;
   detail::RingResult r;
   detail::RingStep(ring_, model_, settings, rim, state_.ring, extras ? Outputs::kAll : Outputs::kWrench, r);

@@ -68,6 +68,12 @@ RTIRE_RMATH_INLINE Real LowSpeedWeight(Real vx_mps, Real v_low_mps) noexcept {
   return Real(0.5) * (Real(1) + rmath::inl::Cos(kPi * a / v_low_mps));
 }
 
+// The low-speed damping k_low (Pacejka's k_Vlow), N s/m: fixed_Nspm when > 0, else zeta times
+// critical damping of the deflection spring K/sigma (N/m) against the carried mass F_z/g (kg).
+RTIRE_RMATH_INLINE Real LowSpeedDamping(Real fixed_Nspm, Real zeta, Real mass_kg, Real K_N, Real sigma_m) noexcept {
+  return fixed_Nspm > 0 ? fixed_Nspm : zeta * Real(2) * std::sqrt(mass_kg * K_N / sigma_m);
+}
+
 RTIRE_RMATH_INLINE bool SameLength(Real a, Real b) noexcept { return !(a < b) && !(a > b); }
 
 RTIRE_RMATH_INLINE DeflectionStep AdvanceDeflection(const Deflection& d, const RelaxationParams& p,
