@@ -208,6 +208,16 @@ bool ModelAsksForRing(const Model& m) noexcept {
 
 namespace detail {
 
+// Bounds the damper's force F_low so that |F_law + F_low| <= max(|F_law|, limit_N); true when it
+// was bounded.
+bool FrictionBounded(Real F_law_N, Real limit_N, Real& F_low_N) noexcept {
+  const Real L = std::max(std::abs(F_law_N), limit_N);
+  const Real sum = F_law_N + F_low_N;
+  if (!(std::abs(sum) > L)) return false;
+  F_low_N = std::clamp(sum, -L, L) - F_law_N;
+  return true;
+}
+
 // The patch's coupling to the belt for the integration's Jacobian, at the step's start.
 struct Coupling {
   Real r_m = 0, c_rx = 0, c_ry = 0, lam_x = 0, lam_y = 0, kd_x = 0, kd_y = 0, vsx_b = 0, vsy_b = 0, Fz_N = 0;
@@ -423,6 +433,12 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
     out.slips = in;
     out.patch = EvaluateInRuntime(m, in, outputs);
     out.patch.Fz_N = Fz_N;
+    // The road's friction bounds it: with the law's force the sum stays within mu_road F_z (or
+    // the law's own force, where that is larger), as the relaxation's damping saturates through
+    // the law's slip. Where the bound holds it, the force no longer follows omega.
+    const bool held_x = FrictionBounded(out.patch.Fx_N, rim.mu_road * Fz_N, F_low_W_N.x());
+    FrictionBounded(out.patch.Fy_N, rim.mu_road * Fz_N, F_low_W_N.y());
+    if (held_x) kr_x = 0;
 
     // The wind-up limits of the relaxation step on the patch deflections (after the step).
     out.next = st;
