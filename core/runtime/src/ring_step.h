@@ -44,8 +44,9 @@ struct RingSettings {
 };
 
 /// One step's result. `next` is the state after the step; the patch wrench is the law's at the
-/// state the step started from (with this step's rim input); the rim wrench is the sidewalls'
-/// at `next`, at the rim centre, in W.
+/// state the step started from (with this step's rim input) plus the rim's low-speed damper's
+/// force (below V_low); the rim wrench is the sidewalls' at `next` and that damper's, at the rim
+/// centre, in W.
 struct RingResult {
   RingState next{};
   ForceOutput patch{};       ///< the law's wrench at the patch, W (F_z the residual spring's)
