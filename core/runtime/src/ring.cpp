@@ -436,9 +436,10 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
     // The road's friction bounds it: with the law's force the sum stays within mu_road F_z (or
     // the law's own force, where that is larger), as the relaxation's damping saturates through
     // the law's slip. Where the bound holds it, the force no longer follows omega.
-    const bool held_x = FrictionBounded(out.patch.Fx_N, rim.mu_road * Fz_N, F_low_W_N.x());
-    FrictionBounded(out.patch.Fy_N, rim.mu_road * Fz_N, F_low_W_N.y());
-    if (held_x) kr_x = 0;
+    if (w > 0) {
+      if (FrictionBounded(out.patch.Fx_N, rim.mu_road * Fz_N, F_low_W_N.x())) kr_x = 0;
+      FrictionBounded(out.patch.Fy_N, rim.mu_road * Fz_N, F_low_W_N.y());
+    }
 
     // The wind-up limits of the relaxation step on the patch deflections (after the step).
     out.next = st;
@@ -476,16 +477,21 @@ void RingStep(const RingPrepared& p, const Model& m, const RingSettings& s, cons
   const Vec3 d_next(n.x_m, n.y_m, n.z_m);
   // The low-speed damper's force acts at P, rim.lever_W_m from the rim centre; the road feels it
   // too (the contact wrench's).
-  out.F_rim_W_N = F_side + F_low_W_N;
-  out.M_rim_W_Nm = M_side + d_next.cross(F_side) + rim.lever_W_m.cross(F_low_W_N);
-  out.patch.Fx_N += F_low_W_N.x();
-  out.patch.Fy_N += F_low_W_N.y();
+  out.F_rim_W_N = F_side;
+  out.M_rim_W_Nm = M_side + d_next.cross(F_side);
+  if (w > 0) {  // only below V_low: rolling, the step pays nothing for it
+    out.F_rim_W_N += F_low_W_N;
+    out.M_rim_W_Nm += rim.lever_W_m.cross(F_low_W_N);
+    out.patch.Fx_N += F_low_W_N.x();
+    out.patch.Fy_N += F_low_W_N.y();
+  }
   if (s.spin_linearisation) {
     // Only the in-plane states move with omega: x (the offset's lever and the fore-aft force) and
     // theta (the wind-up sidewall).
     const Vec3 dd(spin_dq[0], 0, 0), dF(p.c_bx * spin_dq[0] + p.k_bx * spin_dq[1], 0, 0);
     out.dM_rim_domega_W = Vec3(0, p.c_btheta * spin_dq[2] + p.k_btheta * spin_dq[3], 0) + dd.cross(F_side) +
-                          d_next.cross(dF) + rim.lever_W_m.cross(Vec3(kr_x * out.Re_m, 0, 0));
+                          d_next.cross(dF);
+    if (kr_x > 0) out.dM_rim_domega_W += rim.lever_W_m.cross(Vec3(kr_x * out.Re_m, 0, 0));
   }
 }
 
