@@ -638,6 +638,28 @@ TEST(RingSpin, CentreMomentDerivativeMatchesAFiniteDifferenceOfTheStep) {
   }
 }
 
+// The rim's low-speed damper (docs/comfort.md "Low speed") is bounded by the road's friction: a
+// locked wheel (omega = 0) loaded at FNOMIN sliding at 0.5 m/s (below V_low, w = 0.5) would give
+// w k_low 0.5 m/s, well over mu F_z, unbounded; bounded, the road's F_x stays within
+// max(|F_law|, F_z) (mu_road 1; F_law <= the MF peak, D_x below 1.3 F_z for swift_car) and the
+// damper still opposes the slide.
+TEST(RingLowSpeed, TheRimDamperStaysWithinTheRoadsFriction) {
+  const Model m = SwiftCar();
+  Tire t = Configured(m, 1'000'000);
+  ASSERT_TRUE(t.ring().active);
+  const double h = R0(m) - RingStatic(m, t.ring(), m.mf.FNOMIN).rho_rim_m;
+  StepOutput o;
+  double worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_EQ(t.Step(Rim(h, 0.5, 0, 0), o), StepStatus::kAccepted);
+    if (i >= 100) worst = std::max(worst, std::abs(o.contact.Fx_N) / o.contact.Fz_N);
+  }
+  std::printf("locked wheel sliding at 0.5 m/s on the ring: largest |F_x|/F_z %.4f, last F_x %.1f N\n", worst,
+              o.contact.Fx_N);
+  EXPECT_LT(o.contact.Fx_N, 0);  // against the slide
+  EXPECT_LT(worst, 1.3);
+}
+
 // A Corner on the ring (the rim's spin inertia IYY - BELT_IYY) braking the wheel of a car that
 // decelerates to a stop at dt = 1 ms: finite, no growing spin oscillation, held at rest after.
 std::vector<double> CornerBrakingToRest(const Model& m, double I_rim_kgm2, bool& finite, bool& held) {
