@@ -36,11 +36,17 @@ struct RingSettings {
   bool continuous_touchdown = true;
   /// Also the rim moment's derivative with respect to the rim's spin rate (RingResult::dM_rim_domega_W)
   bool spin_linearisation = false;
+  /// The relaxation runtime's low-speed damping on the rim's slip velocity (TireConfig's fields):
+  /// zeta times critical against F_z/g on the tyre's total stiffness K/sigma, or fixed when > 0
+  Real lowspeed_zeta = 1;
+  Real lowspeed_damping_Nspm = 0;  ///< N s/m
+  Real gravity_mps2 = Real(9.80665);  ///< m/s^2
 };
 
 /// One step's result. `next` is the state after the step; the patch wrench is the law's at the
-/// state the step started from (with this step's rim input); the rim wrench is the sidewalls'
-/// at `next`, at the rim centre, in W.
+/// state the step started from (with this step's rim input) plus the rim's low-speed damper's
+/// force (below V_low); the rim wrench is the sidewalls' at `next` and that damper's, at the rim
+/// centre, in W.
 struct RingResult {
   RingState next{};
   ForceOutput patch{};       ///< the law's wrench at the patch, W (F_z the residual spring's)
