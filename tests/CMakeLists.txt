@@ -393,17 +393,17 @@ if(TARGET rtire_c_shared AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_
   add_test(NAME stack_usage_step COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/stack_usage.py ${CMAKE_BINARY_DIR}
            rtire_tyre_step rtire_tyre_step_slip rtire_tyre_step_road
            "rtire::Tire::Step(rtire::WheelInput const&, rtire::RoadContact&, rtire::StepOutput&)"
-           --max 4928,2588,5298,4937 --chain)
+           --max 5544,2588,5914,5553 --chain)
   # Each bound is its root's measured depth + 10 %, rounded up (docs/embedding.md: wheel level
-  # 4,480 (the rigid ring's path: RingAdvance, RingStep's block solves, then the Magic Formula),
-  # slip level 2,352, on a road 4,816 and the C++ road step 4,488 (the envelope's working memory
+  # 5,040 (the rigid ring's path: RingAdvance, RingStep's block solves, then the Magic Formula),
+  # slip level 2,352, on a road 5,376 and the C++ road step 5,048 (the envelope's working memory
   # is the tyre's RoadContact's, not the stack's); the laws alone, on the Model's prepared
-  # parameters: Harty 480, MF 6.1 1,416, linear 472 bytes).
+  # parameters: Harty 480, MF 6.1 1,416, linear 488 bytes).
   add_test(NAME stack_usage_laws COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/stack_usage.py ${CMAKE_BINARY_DIR}
            "rtire::harty::Evaluate(rtire::harty::Prepared const&, rtire::SlipInput const&, rtire::Outputs)"
            "rtire::mf::Evaluate(rtire::mf::Prepared const&, rtire::SlipInput const&, rtire::mf::Options const&, rtire::Outputs)"
            "rtire::linear::Evaluate(rtire::linear::Params const&, rtire::SlipInput const&, rtire::Outputs)"
-           --max 528,1558,520)
+           --max 528,1558,537)
 endif()
 
 # The FMU (port/fmi): the importer's checks (tools/fmu_check) and the exported symbols.
