@@ -371,15 +371,8 @@ def test_road_file_with_point_and_envelope_contact(fmu, cleat_road):
     assert peak["envelope"] < peak["point"], peak
     for strings, word in (({"road_file": cleat_road + ".missing"}, "road_file"),
                           ({"road_file": cleat_road, "contact": "bogus"}, "contact")):
-        c = fmu.Instantiate(b"bad", fmi2CoSimulation, fmu.guid, fmu.resources, ctypes.byref(fmu.callbacks),
-                            fmi2False, fmi2False)
-        ok(fmu.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), "setupExperiment", fmu)
-        ok(fmu.EnterInitializationMode(c), "enterInitializationMode", fmu)
-        for name, text in sorted(strings.items()):
-            ok(fmu.SetString(c, fmu.vrs([name]), 1, (fmi2String * 1)(text.encode())), "setString", fmu)
-        assert fmu.ExitInitializationMode(c) != fmi2OK, strings
-        assert word in fmu.log[-1], fmu.log[-1]
-        fmu.FreeInstance(c)
+        last = failed_init(fmu, strings)
+        assert word in last, last
     assert not fmu.live, "%d blocks not returned to freeMemory" % len(fmu.live)
 
 

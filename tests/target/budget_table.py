@@ -14,8 +14,11 @@ Usage: tests/target/budget_table.py [CSV] [--doc docs/embedded.md] [--check docs
 """
 import argparse
 import csv
-import re
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench"))
+from instructions_table import fill  # noqa: E402  (the markers' one implementation)
 
 BUILDS = [("cortex-m7_double", "cortex-m7 (double)"), ("cortex-m4_float", "cortex-m4f (float)")]
 LAWS = [("harty", "harty_car", "Harty"), ("mf", "mf61_car", "MF 6.1"), ("linear", "linear_car", "linear"),
@@ -101,12 +104,9 @@ def blob(values):
     return rows(values, spec)
 
 
-def fill(doc, tables):
-    for name, text in tables.items():
-        pattern = re.compile(r"(<!-- %s -->\n).*?(<!-- /%s -->)" % (name, name), re.S)
-        if not pattern.search(doc):
-            sys.exit("docs: no <!-- %s --> ... <!-- /%s --> markers" % (name, name))
-        doc = pattern.sub(lambda m: m.group(1) + text + m.group(2), doc)
+def fill_all(doc, tables, path):
+    for name, body in tables.items():
+        doc = fill(doc, name, body, path)
     return doc
 
 
@@ -121,7 +121,7 @@ def main():
     if a.check:
         with open(a.check) as f:
             doc = f.read()
-        if fill(doc, tables) != doc:
+        if fill_all(doc, tables, a.check) != doc:
             print("%s: the budget tables are not %s's; run %s %s --doc %s"
                   % (a.check, a.csv, sys.argv[0], a.csv, a.check))
             return 1
@@ -130,7 +130,7 @@ def main():
         with open(a.doc) as f:
             doc = f.read()
         with open(a.doc, "w") as f:
-            f.write(fill(doc, tables))
+            f.write(fill_all(doc, tables, a.doc))
     sys.stdout.write(tables["budgets"] + "\n" + tables["blob-savings"])
     return 0
 
